@@ -1,0 +1,118 @@
+/* car.js — the kinematic car: a population of them in struct-of-arrays typed arrays.
+ * Owns: car settings, pose and speed, the move step driven by continuous controls, the body
+ * polygon, and collision with borders, obstacles and traffic (with a broad phase), plus the
+ * distance to the nearest border that defines a boundary violation. Must not import anything
+ * but utils and grid; never touches the browser.
+ *
+ * Boundary violation vs crash (the V of Eq. 7): a car whose centre comes closer to a road
+ * border than half its width plus violationMarginPx breaks the paper's constraint
+ * d(p, B) ≥ d_min (Section 3.A) — it is counted once per step as a violation and keeps driving.
+ * A crash is real contact: the body polygon crosses a border (off-road), an obstacle or a
+ * traffic car (collision); the car stops there and its episode ends.
+ */
+(function (root, factory) {
+  if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'), require('./grid.js'));
+  else root.car = factory(root.utils, root.grid);
+})(typeof self !== 'undefined' ? self : this, function (utils, grid) {
+  'use strict';
+
+  const DEFAULTS = Object.freeze({
+    widthPx: 30, // px, the classic course's car
+    lengthPx: 50, // px
+    accelPerStep: 0.2, // px/step² at a = 1
+    frictionPerStep: 0.05, // px/step² of speed lost every step
+    maxSpeedPx: 3, // px/step forward (one step = 1/60 s, so 180 px/s)
+    reverseFactor: 0.5, // reverse top speed as a fraction of maxSpeedPx
+    steerRadPerStep: 0.05, // rad/step at full lock and top speed; scales with speed
+    violationMarginPx: 10, // px: d_min, kept between the car's side and a border
+  });
+
+  const HIT = Object.freeze({ NONE: 0, BORDER: 1, OBSTACLE: 2, TRAFFIC: 3 });
+
+  function carSpec(options) {
+    const s = Object.assign({}, DEFAULTS, options || {});
+    s.radius = Math.hypot(s.widthPx, s.lengthPx) / 2; // half diagonal: the body's bounding circle
+    s.violationDistPx = s.widthPx / 2 + s.violationMarginPx;
+    return Object.freeze(s);
+  }
+
+  function createCars(n) {
+    return {
+      n,
+      x: new Float64Array(n), y: new Float64Array(n), angle: new Float64Array(n), speed: new Float64Array(n),
+      sin: new Float64Array(n), cos: new Float64Array(n), // of the heading, kept with it
+      corners: new Float64Array(n * 8),
+      borderDist: new Float64Array(n), // px from the centre to the nearest border (capped at the body radius + margin)
+    };
+  }
+
+  function placeCar(cars, i, x, y, angleRad, spec) {
+    cars.x[i] = x; cars.y[i] = y; cars.angle[i] = angleRad; cars.speed[i] = 0;
+    cars.sin[i] = Math.sin(angleRad); cars.cos[i] = Math.cos(angleRad);
+    utils.rectCorners(x, y, angleRad, spec.widthPx, spec.lengthPx, cars.corners, i * 8);
+  }
+
+  /** One fixed timestep of the kinematic model, from controls a, θ ∈ [−1, 1]:
+   * speed += a·accel, friction, speed clamped to [−reverse·max, max]; heading turns by
+   * θ·steerRate·(speed / max) (so a standing car cannot turn and reversing steers mirrored);
+   * then the car moves speed px along its heading. */
+  function moveCar(cars, i, a, theta, spec) {
+    let v = cars.speed[i] + a * spec.accelPerStep;
+    const max = spec.maxSpeedPx, min = -max * spec.reverseFactor;
+    if (v > max) v = max; else if (v < min) v = min;
+    if (v > spec.frictionPerStep) v -= spec.frictionPerStep;
+    else if (v < -spec.frictionPerStep) v += spec.frictionPerStep;
+    else v = 0;
+    cars.speed[i] = v;
+    if (theta !== 0 && v !== 0) {
+      const ang = cars.angle[i] + theta * spec.steerRadPerStep * (v / max);
+      cars.angle[i] = ang;
+      cars.sin[i] = Math.sin(ang); cars.cos[i] = Math.cos(ang);
+    }
+    cars.x[i] -= cars.sin[i] * v;
+    cars.y[i] -= cars.cos[i] * v;
+    // Body corners (front-left, front-right, back-right, back-left) from the kept sin / cos.
+    const s = cars.sin[i], c = cars.cos[i], hl = spec.lengthPx * 0.5, hw = spec.widthPx * 0.5;
+    const fx = -s * hl, fy = -c * hl, rx = c * hw, ry = -s * hw, x = cars.x[i], y = cars.y[i], o = i * 8, k = cars.corners;
+    k[o] = x + fx - rx; k[o + 1] = y + fy - ry;
+    k[o + 2] = x + fx + rx; k[o + 3] = y + fy + ry;
+    k[o + 4] = x - fx + rx; k[o + 5] = y - fy + ry;
+    k[o + 6] = x - fx - rx; k[o + 7] = y - fy - ry;
+  }
+
+  /** Collision of car i with the world. Broad phase: only segments in the grid cells under the
+   * body's bounding circle, and only traffic whose circle overlaps it; exact test: polygon edges.
+   * Also stores the centre's distance to the nearest border in cars.borderDist[i]. Returns a HIT. */
+  function collideCar(cars, i, world, spec) {
+    const x = cars.x[i], y = cars.y[i], R = spec.radius > spec.violationDistPx ? spec.radius : spec.violationDistPx;
+    const rd = world.road, segs = rd.segs, kind = rd.segKind, cand = world.candidates;
+    const m = grid.collectSegments(rd.grid, x - R, y - R, x + R, y + R, cand);
+    const body = cars.corners, o = i * 8, r2 = spec.radius * spec.radius;
+    let minBorder2 = R * R, hit = HIT.NONE;
+    for (let c = 0; c < m; c++) {
+      const p = cand[c] * 4;
+      const d2 = utils.pointSegmentDist2(x, y, segs[p], segs[p + 1], segs[p + 2], segs[p + 3]);
+      if (kind[cand[c]] === 0 && d2 < minBorder2) minBorder2 = d2;
+      if (hit === HIT.NONE && d2 <= r2) {
+        for (let e = 0; e < 8; e += 2) {
+          const f = (e + 2) & 7;
+          if (utils.segmentHit(body[o + e], body[o + e + 1], body[o + f], body[o + f + 1], segs[p], segs[p + 1], segs[p + 2], segs[p + 3]) >= 0) {
+            hit = kind[cand[c]] === 0 ? HIT.BORDER : HIT.OBSTACLE;
+            break;
+          }
+        }
+      }
+    }
+    cars.borderDist[i] = Math.sqrt(minBorder2);
+    if (hit !== HIT.NONE) return hit;
+    const tn = world.trafficCount, tx = world.trafficX, ty = world.trafficY, tc = world.trafficCorners;
+    const reach = spec.radius + world.trafficRadius, reach2 = reach * reach;
+    for (let k = 0; k < tn; k++) {
+      const dx = tx[k] - x, dy = ty[k] - y;
+      if (dx * dx + dy * dy <= reach2 && utils.polysIntersect(body, o, 8, tc, k * 8, 8)) return HIT.TRAFFIC;
+    }
+    return HIT.NONE;
+  }
+
+  return { DEFAULTS, HIT, carSpec, createCars, placeCar, moveCar, collideCar };
+});

@@ -1,0 +1,53 @@
+/* controls.js — where a car's two controls (a, θ ∈ [−1, 1]) come from.
+ * Owns: the control sources (AI, DUMMY, KEYS), the key *state* and its mapping to controls.
+ * The keyboard listener itself is attached by main.js, so this file stays DOM-free and runs
+ * under node --test. Must not import anything.
+ *
+ * Conventions: a = +1 full throttle, −1 full brake / reverse; θ = +1 full left, −1 full right
+ * (the classic course turns left by increasing the heading angle).
+ */
+(function (root, factory) {
+  if (typeof module === 'object' && module.exports) module.exports = factory();
+  else root.controls = factory();
+})(typeof self !== 'undefined' ? self : this, function () {
+  'use strict';
+
+  const CONTROL = Object.freeze({
+    AI: 'ai', // the car's network maps sensor readings to (a, θ)
+    DUMMY: 'dummy', // traffic: keeps its lane at constant speed (traffic.js moves it along the lane)
+    KEYS: 'keys', // a person: arrow keys or WASD
+  });
+
+  const KEY_BINDINGS = Object.freeze({
+    ArrowUp: 'forward', KeyW: 'forward',
+    ArrowDown: 'reverse', KeyS: 'reverse',
+    ArrowLeft: 'left', KeyA: 'left',
+    ArrowRight: 'right', KeyD: 'right',
+  });
+
+  function createKeyState() {
+    return { forward: false, reverse: false, left: false, right: false };
+  }
+
+  /** Records a key press or release (by KeyboardEvent.code); returns true when the key is bound. */
+  function setKey(state, code, down) {
+    const k = KEY_BINDINGS[code];
+    if (!k) return false;
+    state[k] = !!down;
+    return true;
+  }
+
+  /** Writes the controls of a key state into out[o], out[o + 1]. */
+  function keysToControls(state, out, o) {
+    out[o] = (state.forward ? 1 : 0) - (state.reverse ? 1 : 0);
+    out[o + 1] = (state.left ? 1 : 0) - (state.right ? 1 : 0);
+  }
+
+  /** DUMMY controls: no throttle change and no steering; the lane is kept by following it. */
+  function dummyControls(out, o) {
+    out[o] = 0;
+    out[o + 1] = 0;
+  }
+
+  return { CONTROL, KEY_BINDINGS, createKeyState, setKey, keysToControls, dummyControls };
+});

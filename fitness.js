@@ -1,0 +1,70 @@
+/* fitness.js — scores a finished episode (Eq. 7, or the points form of Eq. 12–13).
+ * Owns: the units of C, D, T and V, and both fitness forms. Must not import anything; never
+ * touches the browser. Definitions are repeated in README.md ("Fitness").
+ *
+ * Eq. 7: F = 0.4·C + 0.3·D − 0.2·T − 0.1·V, with every term on a per-mille scale of the episode:
+ *   C = K · checkpoints passed / checkpoints of the route
+ *   D = K · route progress made on steps without a boundary violation / route length
+ *   T = 1000 · steps driven / step budget
+ *   V = 1000 · violation steps / step budget
+ * where K = 1000 / 0.7 ≈ 1428.6, so that a car which completes the route with perfect lane
+ * discipline earns 0.4·C + 0.3·D = 1000 before the time and violation penalties. F lies in
+ * [−300, 1000]; a clean finish in 40 % of the budget scores 920, so a population mean above the
+ * paper's 850 stopping threshold means nearly every car finishes, cleanly and quickly.
+ */
+(function (root, factory) {
+  if (typeof module === 'object' && module.exports) module.exports = factory();
+  else root.fitness = factory();
+})(typeof self !== 'undefined' ? self : this, function () {
+  'use strict';
+
+  const DEFAULTS = Object.freeze({
+    form: 'weighted', // 'weighted' (Eq. 7) or 'points' (Eq. 12–13)
+    checkpointPoints: 100, // points per checkpoint (Eq. 12)
+    finishBonus: 500, // points for completing the route (Section 3.D)
+    crashTimePenalty: 0.5, // time factor added on leaving the track or crashing (Section 3.D)
+  });
+
+  const K = 1000 / 0.7;
+
+  /** The four terms of Eq. 7 for one car: { C, D, T, V }. */
+  function terms(checkpoints, totalCheckpoints, disciplinedPx, routeLengthPx, steps, violations, maxSteps) {
+    return {
+      C: (K * checkpoints) / totalCheckpoints,
+      D: (K * Math.min(disciplinedPx, routeLengthPx)) / routeLengthPx,
+      T: (1000 * steps) / maxSteps,
+      V: (1000 * violations) / maxSteps,
+    };
+  }
+
+  /** Eq. 7. */
+  function weighted(t) {
+    return 0.4 * t.C + 0.3 * t.D - 0.2 * t.T - 0.1 * t.V;
+  }
+
+  /** Eq. 12–13: Points = 100 · checkpoints (+ finish bonus); Fitness = Points / TimeFactor, with
+   * TimeFactor = 1 + (steps + violation steps) / budget (+ crashTimePenalty after a crash). */
+  function points(checkpoints, finished, crashed, steps, violations, maxSteps, opts) {
+    const o = opts || DEFAULTS;
+    const pts = checkpoints * o.checkpointPoints + (finished ? o.finishBonus : 0); // Eq. 12
+    const timeFactor = 1 + (steps + violations) / maxSteps + (crashed ? o.crashTimePenalty : 0);
+    return pts / timeFactor; // Eq. 13
+  }
+
+  /** Fitness of every car of a finished episode, written into out[o ..]. STATUS codes are those
+   * of simulation.js (1 finished, 2 crashed, 3 off-road). */
+  function scoreEpisode(ep, out, o, options) {
+    const opts = Object.assign({}, DEFAULTS, options || {});
+    const rd = ep.road;
+    for (let i = 0; i < ep.count; i++) {
+      if (opts.form === 'points') {
+        out[o + i] = points(ep.checkpoints[i], ep.status[i] === 1, ep.status[i] === 2 || ep.status[i] === 3, ep.steps[i], ep.violations[i], ep.maxSteps, opts);
+      } else {
+        out[o + i] = weighted(terms(ep.checkpoints[i], rd.totalCheckpoints, ep.disciplined[i], rd.routeLengthPx, ep.steps[i], ep.violations[i], ep.maxSteps));
+      }
+    }
+    return out;
+  }
+
+  return { DEFAULTS, K, terms, weighted, points, scoreEpisode };
+});

@@ -1,0 +1,116 @@
+/* network.js — the feedforward controller of Eq. 2–4 ([8-10-2] by default).
+ * Owns: network shapes, the flat genome layout, Eq. 10 initialisation, the allocation-free
+ * forward pass (with optional inverted dropout), and the brain JSON format with validation.
+ * Must not import anything but utils; never touches the browser.
+ *
+ * Genome layout (one flat Float64Array, n = nHidden·nIn + nHidden + nOut·nHidden + nOut):
+ *   [ W1 (nHidden × nIn, row-major: W1[j][i] at j·nIn + i) | b1 (nHidden) | W2 (nOut × nHidden) | b2 (nOut) ]
+ * For [8-10-2]: W1 = 0..79, b1 = 80..89, W2 = 90..109, b2 = 110..111 — 112 numbers (Section 3.C.1).
+ */
+(function (root, factory) {
+  if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'));
+  else root.network = factory(root.utils);
+})(typeof self !== 'undefined' ? self : this, function (utils) {
+  'use strict';
+
+  const BRAIN_FORMAT = 'neuroevo-brain';
+  const BRAIN_VERSION = 1;
+  const SHAPES = Object.freeze({ '8-10-2': [8, 10, 2], '6-8-2': [6, 8, 2], '9-12-2': [9, 12, 2] }); // Table 2
+
+  class BrainError extends Error {
+    constructor(fileName, field, problem) {
+      super(`${fileName}: ${field}: ${problem}`);
+      this.name = 'BrainError';
+      this.fileName = fileName;
+      this.field = field;
+    }
+  }
+
+  /** A network description (no weights): sizes, block offsets and the block boundaries. */
+  function createNetwork(shape) {
+    const s = typeof shape === 'string' ? SHAPES[shape] || shape.split('-').map(Number) : shape;
+    if (!Array.isArray(s) || s.length !== 3 || !s.every((v) => Number.isInteger(v) && v >= 1 && v <= 64)) {
+      throw new Error(`network shape must be [inputs, hidden, outputs] of whole numbers 1..64, got ${JSON.stringify(shape)}`);
+    }
+    if (s[2] !== 2) throw new Error(`network shape must have 2 outputs (acceleration, steering), got ${s[2]}`);
+    const [nIn, nHidden, nOut] = s;
+    const w1 = 0, b1 = nHidden * nIn, w2 = b1 + nHidden, b2 = w2 + nOut * nHidden, size = b2 + nOut;
+    return {
+      shape: [nIn, nHidden, nOut], nIn, nHidden, nOut, size,
+      offsets: { w1, b1, w2, b2 },
+      boundaries: [w1, b1, w2, b2, size], // where one weight matrix or bias vector ends and the next begins
+    };
+  }
+
+  /** Eq. 10: each weight and bias uniform in ±1/√(fan-in of its layer) (inside [−1, 1], Eq. 6). */
+  function initGenome(net, rng, out, o) {
+    const g = out || new Float64Array(net.size);
+    const base = o || 0;
+    const r1 = 1 / Math.sqrt(net.nIn), r2 = 1 / Math.sqrt(net.nHidden);
+    for (let k = net.offsets.w1; k < net.offsets.w2; k++) g[base + k] = (rng() * 2 - 1) * r1; // W1 and b1
+    for (let k = net.offsets.w2; k < net.size; k++) g[base + k] = (rng() * 2 - 1) * r2; // W2 and b2
+    return g;
+  }
+
+  /** Eq. 3–4: h = ReLU(W1·S + b1), C = tanh(W2·h + b2). Reads genome[g..], inputs[i..], writes
+   * out[o], out[o+1]; hidden is caller-owned scratch (≥ nHidden). With dropoutP > 0 each hidden
+   * unit is dropped with probability p and the survivors scaled by 1/(1 − p) (inverted dropout),
+   * drawing from the per-car stream rngState[rngIndex]. Allocation-free. */
+  function forward(net, genome, g, inputs, i, out, o, hidden, dropoutP, rngState, rngIndex) {
+    const nIn = net.nIn, nH = net.nHidden, nOut = net.nOut;
+    const b1 = g + net.offsets.b1, w2 = g + net.offsets.w2, b2 = g + net.offsets.b2;
+    const keep = dropoutP > 0 ? 1 / (1 - dropoutP) : 1;
+    for (let j = 0; j < nH; j++) {
+      let sum = genome[b1 + j];
+      const row = g + j * nIn;
+      for (let k = 0; k < nIn; k++) sum += genome[row + k] * inputs[i + k];
+      let h = sum > 0 ? sum : 0; // ReLU, Eq. 3
+      if (dropoutP > 0) h = utils.nextUniform(rngState, rngIndex) < dropoutP ? 0 : h * keep;
+      hidden[j] = h;
+    }
+    for (let m = 0; m < nOut; m++) {
+      let sum = genome[b2 + m];
+      const row = w2 + m * nH;
+      for (let j = 0; j < nH; j++) sum += genome[row + j] * hidden[j];
+      out[o + m] = Math.tanh(sum); // Eq. 4
+    }
+  }
+
+  /** A brain file object: the genome, its shape, and whatever metadata the caller adds
+   * (sensor settings, seed, tracks, metrics, generation). One format for page and Node. */
+  function toJSON(net, genome, meta) {
+    return Object.assign({ format: BRAIN_FORMAT, version: BRAIN_VERSION, shape: net.shape.slice() }, meta || {}, {
+      genome: Array.from(genome.subarray ? genome.subarray(0, net.size) : genome.slice(0, net.size)),
+    });
+  }
+
+  /** Reads and validates a brain object (already parsed JSON). Throws one BrainError naming
+   * the file and the field. expectShape (optional) rejects a brain of another shape. */
+  function fromJSON(obj, fileName, expectShape) {
+    const file = fileName || 'brain';
+    const fail = (field, problem) => { throw new BrainError(file, field, problem); };
+    if (!obj || typeof obj !== 'object' || Array.isArray(obj)) fail('(top level)', 'expected a brain object');
+    if (obj.format !== BRAIN_FORMAT) fail('format', `expected "${BRAIN_FORMAT}", got ${JSON.stringify(obj.format)}`);
+    if (obj.version !== BRAIN_VERSION) fail('version', `expected ${BRAIN_VERSION}, got ${JSON.stringify(obj.version)}`);
+    if (!Array.isArray(obj.shape)) fail('shape', 'missing: expected [inputs, hidden, outputs]');
+    let net;
+    try { net = createNetwork(obj.shape); } catch (e) { fail('shape', e.message); }
+    if (expectShape) {
+      const want = createNetwork(expectShape).shape;
+      if (want.join('-') !== net.shape.join('-')) fail('shape', `this brain is [${net.shape.join('-')}] but [${want.join('-')}] is needed`);
+    }
+    if (!Array.isArray(obj.genome)) fail('genome', 'missing: expected an array of numbers');
+    if (obj.genome.length !== net.size) fail('genome', `expected ${net.size} numbers for [${net.shape.join('-')}], got ${obj.genome.length}`);
+    for (let k = 0; k < net.size; k++) {
+      const v = obj.genome[k];
+      if (typeof v !== 'number' || !Number.isFinite(v)) fail(`genome[${k}]`, `expected a finite number, got ${JSON.stringify(v)}`);
+    }
+    if (obj.sensor !== undefined && (typeof obj.sensor !== 'object' || obj.sensor === null)) fail('sensor', 'expected an object of sensor settings');
+    if (obj.sensor && obj.sensor.rayCount !== undefined && obj.sensor.rayCount !== net.nIn) {
+      fail('sensor.rayCount', `${obj.sensor.rayCount} rays cannot feed a network with ${net.nIn} inputs`);
+    }
+    return { net, genome: Float64Array.from(obj.genome), meta: obj };
+  }
+
+  return { BRAIN_FORMAT, BRAIN_VERSION, SHAPES, BrainError, createNetwork, initGenome, forward, toJSON, fromJSON };
+});

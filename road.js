@@ -1,0 +1,219 @@
+/* road.js — turns a track file (data) into the geometry the simulation uses.
+ * Owns: centre-line smoothing, border offsetting, lane centres, the route with its ordered
+ * checkpoint gates, obstacle polygons, traffic lanes, and the spatial index over everything
+ * solid. Must not import anything but utils, grid and trackformat; never touches the browser.
+ *
+ * Coordinates are canvas pixels, y down; heading angle 0 points up the screen (−y), as in the
+ * classic course. "along" is arc length in px from the first point of the road.
+ */
+(function (root, factory) {
+  if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'), require('./grid.js'), require('./trackformat.js'));
+  else root.road = factory(root.utils, root.grid, root.trackformat);
+})(typeof self !== 'undefined' ? self : this, function (utils, grid, trackformat) {
+  'use strict';
+
+  const DEFAULTS = Object.freeze({
+    checkpointSpacingPx: 100, // px of centre line between two checkpoint gates
+    laps: 1, // laps of a closed route that complete an episode
+    lanes: 1, // lanes when a road does not say
+    smooth: 0, // Catmull–Rom subdivisions per control segment (0 = straight segments)
+    maxMiter: 3, // cap on the border offset at sharp corners, in half-widths
+    endGapPx: 40, // px kept between the last gate of an open road and its end cap
+  });
+
+  /** Catmull–Rom expansion of a road's control points; widths are interpolated linearly. */
+  function expandRoad(road) {
+    const pts = road.points, n = pts.length, closed = !!road.closed;
+    const widths = road.widths || pts.map(() => road.width);
+    const sub = road.smooth || DEFAULTS.smooth;
+    const xs = [], ys = [], ws = [];
+    const at = (i) => (closed ? pts[(i + n) % n] : pts[Math.max(0, Math.min(n - 1, i))]);
+    const segCount = closed ? n : n - 1;
+    for (let i = 0; i < segCount; i++) {
+      const p0 = at(i - 1), p1 = at(i), p2 = at(i + 1), p3 = at(i + 2);
+      const w1 = widths[i], w2 = widths[(i + 1) % n];
+      const steps = sub > 0 ? sub : 1;
+      for (let k = 0; k < steps; k++) {
+        const t = k / steps, t2 = t * t, t3 = t2 * t;
+        if (sub > 0) {
+          xs.push(0.5 * (2 * p1[0] + (-p0[0] + p2[0]) * t + (2 * p0[0] - 5 * p1[0] + 4 * p2[0] - p3[0]) * t2 + (-p0[0] + 3 * p1[0] - 3 * p2[0] + p3[0]) * t3));
+          ys.push(0.5 * (2 * p1[1] + (-p0[1] + p2[1]) * t + (2 * p0[1] - 5 * p1[1] + 4 * p2[1] - p3[1]) * t2 + (-p0[1] + 3 * p1[1] - 3 * p2[1] + p3[1]) * t3));
+        } else { xs.push(p1[0]); ys.push(p1[1]); }
+        ws.push(w1 + (w2 - w1) * t);
+      }
+    }
+    if (!closed) { xs.push(pts[n - 1][0]); ys.push(pts[n - 1][1]); ws.push(widths[n - 1]); }
+    return makePath(xs, ys, ws, closed);
+  }
+
+  /** A polyline with cumulative arc length; closed paths wrap from the last point to the first. */
+  function makePath(xs, ys, ws, closed) {
+    const n = xs.length, segs = closed ? n : n - 1;
+    const cum = new Float64Array(segs + 1);
+    for (let i = 0; i < segs; i++) {
+      const j = (i + 1) % n;
+      cum[i + 1] = cum[i] + Math.hypot(xs[j] - xs[i], ys[j] - ys[i]);
+    }
+    return { x: Float64Array.from(xs), y: Float64Array.from(ys), w: Float64Array.from(ws), closed, n, segs, cum, length: cum[segs] };
+  }
+
+  /** Point, unit tangent and width at arc length s on a path, written into out
+   * ([x, y, tx, ty, width]); hint (a segment index) makes sequential look-ups O(1).
+   * Returns the segment index, to pass back as the next hint. Allocation-free. */
+  function pointAt(path, s, out, hint) {
+    const L = path.length, cum = path.cum;
+    if (path.closed) { s %= L; if (s < 0) s += L; } else s = s < 0 ? 0 : s > L ? L : s;
+    let i = hint > 0 && hint < path.segs ? hint : 0;
+    while (i > 0 && cum[i] > s) i--;
+    while (i < path.segs - 1 && cum[i + 1] < s) i++;
+    const j = (i + 1) % path.n, len = cum[i + 1] - cum[i];
+    const t = len > 0 ? (s - cum[i]) / len : 0;
+    const dx = path.x[j] - path.x[i], dy = path.y[j] - path.y[i];
+    out[0] = path.x[i] + dx * t;
+    out[1] = path.y[i] + dy * t;
+    out[2] = len > 0 ? dx / len : 0;
+    out[3] = len > 0 ? dy / len : -1;
+    out[4] = path.w[i] + (path.w[j] - path.w[i]) * t;
+    return i;
+  }
+
+  /** Heading angle (0 = up, the classic convention) of a unit direction (tx, ty). */
+  function headingOf(tx, ty) {
+    return Math.atan2(-tx, -ty);
+  }
+
+  /** Left and right border polylines of a path (offset by ± width / 2 along the mitred normal). */
+  function offsetBorders(path) {
+    const n = path.n, lx = new Float64Array(n), ly = new Float64Array(n), rx = new Float64Array(n), ry = new Float64Array(n);
+    for (let i = 0; i < n; i++) {
+      const hasPrev = path.closed || i > 0, hasNext = path.closed || i < n - 1;
+      const p = (i - 1 + n) % n, q = (i + 1) % n;
+      let ax = 0, ay = 0, bx = 0, by = 0;
+      if (hasPrev) { const d = Math.hypot(path.x[i] - path.x[p], path.y[i] - path.y[p]); ax = -(path.y[i] - path.y[p]) / d; ay = (path.x[i] - path.x[p]) / d; }
+      if (hasNext) { const d = Math.hypot(path.x[q] - path.x[i], path.y[q] - path.y[i]); bx = -(path.y[q] - path.y[i]) / d; by = (path.x[q] - path.x[i]) / d; }
+      if (!hasPrev) { ax = bx; ay = by; }
+      if (!hasNext) { bx = ax; by = ay; }
+      let nx = ax + bx, ny = ay + by;
+      const nl = Math.hypot(nx, ny) || 1;
+      nx /= nl; ny /= nl;
+      const cos = nx * bx + ny * by;
+      const scale = Math.min(DEFAULTS.maxMiter, 1 / Math.max(cos, 1e-6)) * path.w[i] * 0.5;
+      rx[i] = path.x[i] + nx * scale; ry[i] = path.y[i] + ny * scale;
+      lx[i] = path.x[i] - nx * scale; ly[i] = path.y[i] - ny * scale;
+    }
+    return { lx, ly, rx, ry };
+  }
+
+  /** Throws a TrackError when a border polyline crosses itself (a curve too tight for its width). */
+  function checkBorderCrossings(xs, ys, closed, fileName, field, pointsPerControl) {
+    const n = xs.length, segs = closed ? n : n - 1;
+    const flat = new Float64Array(segs * 4);
+    for (let i = 0; i < segs; i++) { const j = (i + 1) % n; flat.set([xs[i], ys[i], xs[j], ys[j]], i * 4); }
+    const g = grid.buildSegmentGrid(flat);
+    const near = new Int32Array(segs);
+    for (let i = 0; i < segs; i++) {
+      const o = i * 4;
+      const k = grid.collectSegments(g, Math.min(flat[o], flat[o + 2]), Math.min(flat[o + 1], flat[o + 3]), Math.max(flat[o], flat[o + 2]), Math.max(flat[o + 1], flat[o + 3]), near);
+      for (let a = 0; a < k; a++) {
+        const j = near[a];
+        if (j <= i + 1 || (closed && i === 0 && j === segs - 1)) continue;
+        const p = j * 4;
+        if (utils.segmentHit(flat[o], flat[o + 1], flat[o + 2], flat[o + 3], flat[p], flat[p + 1], flat[p + 2], flat[p + 3]) >= 0) {
+          throw new trackformat.TrackError(fileName, field, `the road border crosses itself near point ${Math.floor(i / pointsPerControl)} (a curve too tight for the road width)`);
+        }
+      }
+    }
+  }
+
+  /** Builds the road geometry of a validated track. */
+  function buildRoad(data, fileName) {
+    const file = fileName || `tracks/${data && data.name}.js`;
+    trackformat.validateTrack(data, file);
+    const segList = [], kindList = []; // kind 0 = border, 1 = obstacle edge
+    const addSeg = (x1, y1, x2, y2, kind) => { segList.push(x1, y1, x2, y2); kindList.push(kind); };
+    const roads = data.roads.map((r, ri) => {
+      const path = expandRoad(r);
+      const b = offsetBorders(path);
+      const per = Math.max(1, r.smooth || 0);
+      checkBorderCrossings(b.lx, b.ly, path.closed, file, `roads[${ri}]`, per);
+      checkBorderCrossings(b.rx, b.ry, path.closed, file, `roads[${ri}]`, per);
+      for (let i = 0; i < path.segs; i++) {
+        const j = (i + 1) % path.n;
+        addSeg(b.lx[i], b.ly[i], b.lx[j], b.ly[j], 0);
+        addSeg(b.rx[i], b.ry[i], b.rx[j], b.ry[j], 0);
+      }
+      if (!path.closed) { // end caps keep cars on an open road
+        addSeg(b.lx[0], b.ly[0], b.rx[0], b.ry[0], 0);
+        addSeg(b.lx[path.n - 1], b.ly[path.n - 1], b.rx[path.n - 1], b.ry[path.n - 1], 0);
+      }
+      return { path, borders: b, lanes: r.lanes || DEFAULTS.lanes };
+    });
+
+    const routeSpec = data.route || {};
+    const main = roads[routeSpec.road || 0];
+    const path = main.path, lanes = main.lanes;
+    const spacing = routeSpec.checkpointSpacingPx || DEFAULTS.checkpointSpacingPx;
+    const laps = routeSpec.laps || DEFAULTS.laps;
+    const start = data.start || {};
+    const s0 = start.along || 0;
+    if (!path.closed && s0 > path.length - DEFAULTS.endGapPx - spacing) {
+      throw new trackformat.TrackError(file, 'start.along', `must leave room for a checkpoint before the road ends (road length ${path.length.toFixed(0)} px)`);
+    }
+    const laneOffset = (lane, width) => (lane + 0.5) * width / lanes - width / 2;
+    const tmp = new Float64Array(5);
+
+    // Gates: gate 0 is the start line; a closed route's last checkpoint is gate 0 again.
+    const span = path.closed ? path.length : path.length - DEFAULTS.endGapPx - s0;
+    const count = Math.max(path.closed ? 3 : 1, Math.round(span / spacing));
+    const gap = span / count;
+    const gateCount = path.closed ? count : count + 1;
+    const gates = new Float64Array(gateCount * 4), gateX = new Float64Array(gateCount), gateY = new Float64Array(gateCount);
+    const gateLen = new Float64Array(gateCount); // distance from this gate to the next
+    for (let g = 0; g < gateCount; g++) {
+      pointAt(path, s0 + g * gap, tmp, 0);
+      const half = tmp[4] / 2, nx = -tmp[3], ny = tmp[2];
+      gates[g * 4] = tmp[0] - nx * half; gates[g * 4 + 1] = tmp[1] - ny * half;
+      gates[g * 4 + 2] = tmp[0] + nx * half; gates[g * 4 + 3] = tmp[1] + ny * half;
+      gateX[g] = tmp[0]; gateY[g] = tmp[1]; gateLen[g] = gap;
+    }
+    const checkpointsPerLap = count;
+    const totalCheckpoints = path.closed ? count * laps : count;
+
+    const sIdx = pointAt(path, s0, tmp, 0);
+    const startLane = start.lane !== undefined ? start.lane : Math.floor(lanes / 2);
+    const off = lanes > 1 ? laneOffset(startLane, tmp[4]) : 0;
+    const startPose = { x: tmp[0] - tmp[3] * off, y: tmp[1] + tmp[2] * off, angleRad: headingOf(tmp[2], tmp[3]) };
+    void sIdx;
+
+    const obstacles = (data.obstacles || []).map((o) => {
+      let x = o.x, y = o.y, a = o.angleRad || 0;
+      if (o.along !== undefined && o.x === undefined) {
+        pointAt(path, o.along, tmp, 0);
+        const d = o.offsetPx || 0;
+        x = tmp[0] - tmp[3] * d; y = tmp[1] + tmp[2] * d; a = headingOf(tmp[2], tmp[3]) + (o.angleRad || 0);
+      }
+      const poly = new Float64Array(8);
+      utils.rectCorners(x, y, a, o.w, o.h, poly, 0);
+      for (let k = 0; k < 8; k += 2) addSeg(poly[k], poly[k + 1], poly[(k + 2) % 8], poly[(k + 3) % 8], 1);
+      return { x, y, angleRad: a, w: o.w, h: o.h, poly };
+    });
+
+    const traffic = (data.traffic || []).map((t) => {
+      pointAt(path, t.along, tmp, 0);
+      return { along: t.along, lane: t.lane, offsetPx: laneOffset(t.lane, tmp[4]), speed: t.speed };
+    });
+
+    const segs = Float64Array.from(segList);
+    const maxSteps = data.maxSteps || Math.ceil(2.5 * (totalCheckpoints * gap) / 3 + 300);
+    return {
+      name: data.name, title: data.title || data.name, file, source: data,
+      roads, path, lanes, laneOffset,
+      segs, segKind: Uint8Array.from(kindList), grid: grid.buildSegmentGrid(segs),
+      gates, gateX, gateY, gateLen, gateCount, checkpointsPerLap, totalCheckpoints, laps,
+      routeLengthPx: totalCheckpoints * gap, startAlong: s0,
+      start: startPose, obstacles, traffic, maxSteps,
+    };
+  }
+
+  return { DEFAULTS, buildRoad, expandRoad, makePath, pointAt, headingOf, offsetBorders };
+});

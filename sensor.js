@@ -1,0 +1,92 @@
+/* sensor.js — the ray sensor: 8 rays by default, each reading the nearest hit among road
+ * borders, obstacles and traffic, normalised as Eq. 5.
+ * Owns: sensor settings, the ray fan, ray casting through the segment grid. Must not import
+ * anything but utils and grid; never touches the browser.
+ */
+(function (root, factory) {
+  if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'), require('./grid.js'));
+  else root.sensor = factory(root.utils, root.grid);
+})(typeof self !== 'undefined' ? self : this, function (utils, grid) {
+  'use strict';
+
+  const DEFAULTS = Object.freeze({
+    rayCount: 8, // rays (Section 3.A: S = {s1 … s8})
+    rayLengthPx: 150, // px, the classic course's reach
+    raySpreadRad: Math.PI, // rad between the outermost rays, centred on the heading
+  });
+
+  /** Sensor settings plus the precomputed fan (cos / sin of each ray's angle to the heading;
+   * ray 0 is the leftmost, as in the classic course). Eq. 5: s' = (s − μ)/σ with s the hit
+   * distance in px (the ray length when nothing is hit), μ = σ = rayLength / 2, so s' runs from
+   * −1 (touching) to +1 (clear). */
+  function createSensor(options) {
+    const o = Object.assign({}, DEFAULTS, options || {});
+    if (!Number.isInteger(o.rayCount) || o.rayCount < 1 || o.rayCount > 64) throw new Error(`sensor.rayCount must be a whole number 1..64, got ${o.rayCount}`);
+    if (!(o.rayLengthPx > 0)) throw new Error(`sensor.rayLengthPx must be positive, got ${o.rayLengthPx}`);
+    if (!(o.raySpreadRad >= 0 && o.raySpreadRad <= 2 * Math.PI)) throw new Error(`sensor.raySpreadRad must be within 0..2π, got ${o.raySpreadRad}`);
+    const n = o.rayCount, cosRel = new Float64Array(n), sinRel = new Float64Array(n);
+    for (let r = 0; r < n; r++) {
+      const a = n === 1 ? 0 : o.raySpreadRad / 2 - (o.raySpreadRad * r) / (n - 1);
+      cosRel[r] = Math.cos(a); sinRel[r] = Math.sin(a);
+    }
+    return {
+      rayCount: n, rayLengthPx: o.rayLengthPx, raySpreadRad: o.raySpreadRad,
+      mu: o.rayLengthPx / 2, sigma: o.rayLengthPx / 2, // Eq. 5
+      cosRel, sinRel,
+    };
+  }
+
+  /** The settings a brain file stores, and that must match to drive with it. */
+  function sensorSettings(s) {
+    return { rayCount: s.rayCount, rayLengthPx: s.rayLengthPx, raySpreadRad: s.raySpreadRad, mu: s.mu, sigma: s.sigma };
+  }
+
+  /** Casts the fan of a car at (x, y) heading angleRad (with sin / cos of the heading given, so
+   * nothing is recomputed). Writes normalised readings (Eq. 5) into out[o ..], and the raw hit
+   * distances into dist[o ..] when dist is given. world supplies the road (segs + grid), traffic
+   * corners and a scratch candidate list. Allocation-free. */
+  function castRays(s, world, x, y, sn, cs, out, o, dist) {
+    const L = s.rayLengthPx, n = s.rayCount, cosRel = s.cosRel, sinRel = s.sinRel;
+    const segs = world.road.segs, cand = world.candidates;
+    // Broad phase 1: the segments in the cells under the fan's bounding box.
+    let x0 = x, x1 = x, y0 = y, y1 = y;
+    for (let r = 0; r < n; r++) {
+      const ex = x - (sn * cosRel[r] + cs * sinRel[r]) * L, ey = y - (cs * cosRel[r] - sn * sinRel[r]) * L;
+      if (ex < x0) x0 = ex; if (ex > x1) x1 = ex;
+      if (ey < y0) y0 = ey; if (ey > y1) y1 = ey;
+    }
+    const m = grid.collectSegments(world.road.grid, x0, y0, x1, y1, cand);
+    // Broad phase 2: traffic within reach of the rays.
+    const tn = world.trafficCount, tx = world.trafficX, ty = world.trafficY, tc = world.trafficCorners;
+    const reach = L + world.trafficRadius, reach2 = reach * reach;
+    let near = 0;
+    const nearList = world.nearTraffic;
+    for (let k = 0; k < tn; k++) {
+      const dx = tx[k] - x, dy = ty[k] - y;
+      if (dx * dx + dy * dy <= reach2) nearList[near++] = k;
+    }
+    for (let r = 0; r < n; r++) {
+      // Ray direction: heading + relative angle, by the angle-sum identities (no trig here).
+      const ex = x - (sn * cosRel[r] + cs * sinRel[r]) * L, ey = y - (cs * cosRel[r] - sn * sinRel[r]) * L;
+      let best = 1;
+      for (let c = 0; c < m; c++) {
+        const p = cand[c] * 4;
+        const t = utils.segmentHit(x, y, ex, ey, segs[p], segs[p + 1], segs[p + 2], segs[p + 3]);
+        if (t >= 0 && t < best) best = t;
+      }
+      for (let q = 0; q < near; q++) {
+        const b = nearList[q] * 8;
+        for (let e = 0; e < 8; e += 2) {
+          const f = (e + 2) & 7;
+          const t = utils.segmentHit(x, y, ex, ey, tc[b + e], tc[b + e + 1], tc[b + f], tc[b + f + 1]);
+          if (t >= 0 && t < best) best = t;
+        }
+      }
+      const d = best * L;
+      out[o + r] = (d - s.mu) / s.sigma; // Eq. 5
+      if (dist) dist[o + r] = d;
+    }
+  }
+
+  return { DEFAULTS, createSensor, sensorSettings, castRays };
+});

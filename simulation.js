@@ -1,0 +1,169 @@
+/* simulation.js — one episode: a population of cars on one road, stepped with a fixed timestep.
+ * Owns: the step sense → think → act → move → collide → score, per-car episode bookkeeping
+ * (checkpoints, route progress, violations, outcome) and the step budget. Knows nothing of
+ * frames or drawing: a page calls stepEpisode once per frame (or many times to fast-forward),
+ * Node calls runEpisode. Must not touch the browser.
+ */
+(function (root, factory) {
+  if (typeof module === 'object' && module.exports) {
+    module.exports = factory(require('./utils.js'), require('./sensor.js'), require('./car.js'), require('./network.js'), require('./traffic.js'));
+  } else root.simulation = factory(root.utils, root.sensor, root.car, root.network, root.traffic);
+})(typeof self !== 'undefined' ? self : this, function (utils, sensor, car, network, traffic) {
+  'use strict';
+
+  const DEFAULTS = Object.freeze({
+    stallSteps: 300, // steps (5 s) without a new checkpoint before a car is timed out
+    budgetFactor: 2.5, // step budget = budgetFactor × route length / top speed + budgetExtraSteps
+    budgetExtraSteps: 300, // steps added to every budget (5 s)
+    dropoutP: 0, // hidden-unit dropout while driving (training sets 0.2, Section 3.B)
+    respawn: false, // a car whose episode ends starts again at once (benchmarks use it)
+  });
+
+  /** Episode outcomes: terminated (finished, crashed, off-road) vs truncated (timed out). */
+  const STATUS = Object.freeze({ RUNNING: 0, FINISHED: 1, CRASHED: 2, OFFROAD: 3, TIMEOUT: 4 });
+
+  function stepBudget(rd, spec, opts) {
+    return rd.maxSteps || Math.ceil(opts.budgetFactor * rd.routeLengthPx / spec.maxSpeedPx + opts.budgetExtraSteps);
+  }
+
+  /** A reusable episode for `count` cars on road rd. options: net, sensor, car (spec), dropoutP,
+   * stallSteps, maxSteps, respawn. All buffers are allocated here, none in the step. */
+  function createEpisode(rd, options) {
+    const opts = Object.assign({}, DEFAULTS, options || {});
+    const count = opts.count;
+    const net = opts.net || network.createNetwork('8-10-2');
+    const sens = opts.sensor || sensor.createSensor();
+    if (sens.rayCount !== net.nIn) throw new Error(`the sensor has ${sens.rayCount} rays but the network takes ${net.nIn} inputs`);
+    const spec = opts.car || car.carSpec();
+    const tr = traffic.createTraffic(rd, spec);
+    const ep = {
+      road: rd, count, net, sensor: sens, spec, traffic: tr,
+      dropoutP: opts.dropoutP, stallSteps: opts.stallSteps, respawn: opts.respawn,
+      maxSteps: opts.maxSteps || stepBudget(rd, spec, opts),
+      cars: car.createCars(count),
+      status: new Uint8Array(count), checkpoints: new Int32Array(count), steps: new Int32Array(count),
+      violations: new Int32Array(count), sinceCheckpoint: new Int32Array(count),
+      progress: new Float64Array(count), // high-water mark of route progress, px
+      disciplined: new Float64Array(count), // D: route progress gained on steps without a violation, px
+      odometer: new Float64Array(count), // px actually driven
+      readings: new Float64Array(count * sens.rayCount), dists: new Float64Array(count * sens.rayCount),
+      outputs: new Float64Array(count * 2), hidden: new Float64Array(net.nHidden),
+      rng: new Uint32Array(count),
+      genomes: null, genomeStride: net.size,
+      overrideIndex: -1, override: new Float64Array(2), // a car driven by KEYS instead of its brain
+      time: 0, running: 0,
+      world: {
+        road: rd, candidates: new Int32Array(rd.segs.length / 4 + 1), nearTraffic: new Int32Array(tr.count + 1),
+        trafficCount: tr.count, trafficX: tr.x, trafficY: tr.y, trafficCorners: tr.corners, trafficRadius: tr.radius,
+      },
+    };
+    return ep;
+  }
+
+  function resetCar(ep, i) {
+    const s = ep.road.start;
+    car.placeCar(ep.cars, i, s.x, s.y, s.angleRad, ep.spec);
+    ep.status[i] = STATUS.RUNNING;
+    ep.checkpoints[i] = 0; ep.steps[i] = 0; ep.violations[i] = 0; ep.sinceCheckpoint[i] = 0;
+    ep.progress[i] = 0; ep.disciplined[i] = 0; ep.odometer[i] = 0;
+  }
+
+  /** Starts the episode over with genomes (a Float64Array of count × net.size) and one seed per
+   * car for its dropout stream (seeds: array-like of count integers). */
+  function resetEpisode(ep, genomes, seeds) {
+    if (genomes.length < ep.count * ep.net.size) throw new Error(`expected ${ep.count} genomes of ${ep.net.size} numbers, got ${genomes.length} numbers`);
+    ep.genomes = genomes;
+    for (let i = 0; i < ep.count; i++) {
+      resetCar(ep, i);
+      ep.rng[i] = seeds ? seeds[i] >>> 0 : i;
+    }
+    traffic.resetTraffic(ep.traffic, ep.road);
+    ep.time = 0;
+    ep.running = ep.count;
+  }
+
+  function endCar(ep, i, status) {
+    ep.status[i] = status;
+    if (ep.respawn) resetCar(ep, i);
+    else ep.running--;
+  }
+
+  /** Score bookkeeping after a car moved from (px, py): gate crossing, progress, D, V, stall. */
+  function scoreCar(ep, i, px, py) {
+    const rd = ep.road, cars = ep.cars, x = cars.x[i], y = cars.y[i];
+    const G = rd.gateCount, k = ep.checkpoints[i], next = (k + 1) % G, g = rd.gates, q = next * 4;
+    ep.steps[i]++;
+    ep.odometer[i] += Math.abs(cars.speed[i]);
+    const violating = cars.borderDist[i] < ep.spec.violationDistPx;
+    if (violating) ep.violations[i]++;
+    if (utils.segmentHit(px, py, x, y, g[q], g[q + 1], g[q + 2], g[q + 3]) >= 0) {
+      ep.checkpoints[i] = k + 1;
+      ep.sinceCheckpoint[i] = 0;
+      if (k + 1 >= rd.totalCheckpoints) {
+        const gain = rd.routeLengthPx - ep.progress[i];
+        if (!violating && gain > 0) ep.disciplined[i] += gain;
+        ep.progress[i] = rd.routeLengthPx;
+        endCar(ep, i, STATUS.FINISHED);
+        return;
+      }
+    } else if (++ep.sinceCheckpoint[i] >= ep.stallSteps) {
+      endCar(ep, i, STATUS.TIMEOUT);
+      return;
+    }
+    // Route progress: checkpoints passed plus the projection on the chord to the next gate.
+    const kk = ep.checkpoints[i], last = kk % G, nx = (kk + 1) % G;
+    const ax = rd.gateX[last], ay = rd.gateY[last], vx = rd.gateX[nx] - ax, vy = rd.gateY[nx] - ay;
+    let t = ((x - ax) * vx + (y - ay) * vy) / (vx * vx + vy * vy);
+    t = t < 0 ? 0 : t > 1 ? 1 : t;
+    const s = (kk + t) * rd.gateLen[last];
+    if (s > ep.progress[i]) {
+      if (!violating) ep.disciplined[i] += s - ep.progress[i];
+      ep.progress[i] = s;
+    }
+  }
+
+  /** One fixed timestep for every running car. Returns how many are still running. */
+  function stepEpisode(ep) {
+    const rd = ep.road, cars = ep.cars, sens = ep.sensor, net = ep.net, spec = ep.spec, world = ep.world;
+    const nr = sens.rayCount, readings = ep.readings, dists = ep.dists, outputs = ep.outputs, genomes = ep.genomes;
+    traffic.stepTraffic(ep.traffic, rd);
+    for (let i = 0; i < ep.count; i++) {
+      if (ep.status[i] !== STATUS.RUNNING) continue;
+      const x = cars.x[i], y = cars.y[i];
+      sensor.castRays(sens, world, x, y, cars.sin[i], cars.cos[i], readings, i * nr, dists); // sense
+      if (i === ep.overrideIndex) { outputs[i * 2] = ep.override[0]; outputs[i * 2 + 1] = ep.override[1]; }
+      else network.forward(net, genomes, i * ep.genomeStride, readings, i * nr, outputs, i * 2, ep.hidden, ep.dropoutP, ep.rng, i); // think
+      car.moveCar(cars, i, outputs[i * 2], outputs[i * 2 + 1], spec); // act + move
+      const hit = car.collideCar(cars, i, world, spec); // collide
+      if (hit !== car.HIT.NONE) {
+        ep.steps[i]++;
+        endCar(ep, i, hit === car.HIT.BORDER ? STATUS.OFFROAD : STATUS.CRASHED);
+        continue;
+      }
+      scoreCar(ep, i, x, y); // score
+    }
+    ep.time++;
+    if (ep.time >= ep.maxSteps) {
+      for (let i = 0; i < ep.count; i++) if (ep.status[i] === STATUS.RUNNING) { ep.status[i] = STATUS.TIMEOUT; ep.running--; }
+    }
+    return ep.running;
+  }
+
+  /** Steps until every car has finished, crashed or timed out (or maxSteps). */
+  function runEpisode(ep) {
+    while (ep.running > 0 && ep.time < ep.maxSteps) stepEpisode(ep);
+    return ep;
+  }
+
+  /** Index of the car that leads (most checkpoints, then most progress), preferring running cars. */
+  function leader(ep) {
+    let best = -1, bestScore = -Infinity;
+    for (let i = 0; i < ep.count; i++) {
+      const sc = ep.progress[i] + (ep.status[i] === STATUS.RUNNING || ep.status[i] === STATUS.FINISHED ? 1e9 : 0);
+      if (sc > bestScore) { bestScore = sc; best = i; }
+    }
+    return best;
+  }
+
+  return { DEFAULTS, STATUS, stepBudget, createEpisode, resetEpisode, stepEpisode, runEpisode, leader };
+});

@@ -1,0 +1,54 @@
+/* traffic.js — DUMMY traffic: cars that keep their lane at constant speed along the route.
+ * Owns: traffic state in typed arrays, its step and its corners. Must not import anything but
+ * utils and road; never touches the browser. Traffic is shared by all cars of a population
+ * (the evolving cars do not collide with each other, as in the classic course).
+ */
+(function (root, factory) {
+  if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'), require('./road.js'));
+  else root.traffic = factory(root.utils, root.road);
+})(typeof self !== 'undefined' ? self : this, function (utils, road) {
+  'use strict';
+
+  function createTraffic(rd, carSpec) {
+    const n = rd.traffic.length;
+    const t = {
+      count: n, widthPx: carSpec.widthPx, lengthPx: carSpec.lengthPx,
+      radius: Math.hypot(carSpec.widthPx, carSpec.lengthPx) / 2,
+      along: new Float64Array(n), speed: new Float64Array(n), offset: new Float64Array(n), hint: new Int32Array(n),
+      x: new Float64Array(n), y: new Float64Array(n), angle: new Float64Array(n), corners: new Float64Array(n * 8),
+      tmp: new Float64Array(5),
+    };
+    resetTraffic(t, rd);
+    return t;
+  }
+
+  function place(t, rd, k) {
+    const tmp = t.tmp;
+    t.hint[k] = road.pointAt(rd.path, t.along[k], tmp, t.hint[k]);
+    const off = t.offset[k];
+    t.x[k] = tmp[0] - tmp[3] * off;
+    t.y[k] = tmp[1] + tmp[2] * off;
+    t.angle[k] = road.headingOf(tmp[2], tmp[3]);
+    utils.rectCorners(t.x[k], t.y[k], t.angle[k], t.widthPx, t.lengthPx, t.corners, k * 8);
+  }
+
+  function resetTraffic(t, rd) {
+    for (let k = 0; k < t.count; k++) {
+      const spec = rd.traffic[k];
+      t.along[k] = spec.along; t.speed[k] = spec.speed; t.offset[k] = spec.offsetPx; t.hint[k] = 0;
+      place(t, rd, k);
+    }
+  }
+
+  /** One fixed timestep: each traffic car advances speed px along its lane (an open road's
+   * traffic stops at the road's end). */
+  function stepTraffic(t, rd) {
+    for (let k = 0; k < t.count; k++) {
+      t.along[k] += t.speed[k];
+      if (!rd.path.closed && t.along[k] > rd.path.length) t.along[k] = rd.path.length;
+      place(t, rd, k);
+    }
+  }
+
+  return { createTraffic, resetTraffic, stepTraffic };
+});

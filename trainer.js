@@ -1,0 +1,129 @@
+/* trainer.js — Algorithm 1: evaluate the population on the curriculum, score it (Eq. 7),
+ * stop or breed the next generation (genetic.js).
+ * Owns: the generation loop state (population, best so far, stagnation, history) and the
+ * seeded streams each part draws from. Used by train.js in Node and by the page, which may
+ * instead step the episodes itself and call finishGeneration. Never touches the browser.
+ *
+ * Streams: everything derives from one run seed. The initial population draws from
+ * deriveSeed(seed, 1); breeding after generation g from deriveSeed(seed, 2, g); car i's
+ * dropout on track t in generation g from deriveSeed(seed, 3, g, t, i) — so a car's evaluation
+ * never depends on the order in which cars or workers run.
+ */
+(function (root, factory) {
+  if (typeof module === 'object' && module.exports) {
+    module.exports = factory(require('./utils.js'), require('./network.js'), require('./sensor.js'), require('./car.js'), require('./simulation.js'), require('./fitness.js'), require('./genetic.js'));
+  } else root.trainer = factory(root.utils, root.network, root.sensor, root.car, root.simulation, root.fitness, root.genetic);
+})(typeof self !== 'undefined' ? self : this, function (utils, network, sensor, car, simulation, fitness, genetic) {
+  'use strict';
+
+  const DEFAULTS = Object.freeze({
+    seed: 1, // run seed (any 32-bit integer)
+    shape: '8-10-2', // network [inputs-hidden-outputs] (Table 2)
+    dropoutP: 0.2, // hidden dropout while training (Section 3.B); evaluation of the best is without
+    fitnessForm: 'weighted', // 'weighted' (Eq. 7) or 'points' (Eq. 12–13)
+  });
+
+  /** roads: built roads (road.buildRoad) of the curriculum, easiest first. options: DEFAULTS,
+   * genetic.DEFAULTS, sensor settings under `sensor`, car settings under `car`, simulation
+   * settings under `sim`. */
+  function createTrainer(roads, options) {
+    const o = Object.assign({}, DEFAULTS, options || {});
+    const ga = genetic.options(Object.assign({}, o));
+    const net = network.createNetwork(o.shape);
+    const sens = sensor.createSensor(Object.assign({ rayCount: net.nIn }, o.sensor || {}));
+    const spec = car.carSpec(o.car);
+    const n = ga.populationSize;
+    const episodes = roads.map((rd) => simulation.createEpisode(rd, Object.assign({}, o.sim || {}, { count: n, net, sensor: sens, car: spec, dropoutP: o.dropoutP })));
+    const initRng = utils.createRng(utils.deriveSeed(o.seed, 1));
+    const population = new Float64Array(n * net.size);
+    for (let i = 0; i < n; i++) network.initGenome(net, initRng, population, i * net.size); // Algorithm 1, step i
+    return {
+      options: o, ga, net, sensor: sens, carSpec: spec, roads, episodes, population,
+      generation: 0, stagnant: 0, history: [], stopped: '',
+      best: { fitness: -Infinity, genome: null, generation: -1 },
+      fitness: new Float64Array(n), seeds: new Uint32Array(n),
+    };
+  }
+
+  /** Resets track t's episode with the current population and its dropout streams. */
+  function startEpisode(tr, t) {
+    const ep = tr.episodes[t];
+    for (let i = 0; i < tr.seeds.length; i++) tr.seeds[i] = utils.deriveSeed(tr.options.seed, 3, tr.generation, t, i);
+    simulation.resetEpisode(ep, tr.population, tr.seeds);
+    return ep;
+  }
+
+  /** Runs every car of the population on every track to the end (step iv). */
+  function evaluate(tr) {
+    for (let t = 0; t < tr.episodes.length; t++) simulation.runEpisode(startEpisode(tr, t));
+  }
+
+  /** Summary of the finished episodes: mean fitness over tracks per car, and counts. */
+  function collect(tr) {
+    const n = tr.fitness.length, T = tr.episodes.length, f = tr.fitness, tmp = new Float64Array(n);
+    f.fill(0);
+    let finished = 0, maxCheckpoints = 0, sumCheckpoints = 0, maxProgress = 0, crashed = 0;
+    for (const ep of tr.episodes) {
+      fitness.scoreEpisode(ep, tmp, 0, { form: tr.options.fitnessForm });
+      for (let i = 0; i < n; i++) {
+        f[i] += tmp[i] / T;
+        if (ep.status[i] === simulation.STATUS.FINISHED) finished++;
+        if (ep.status[i] === simulation.STATUS.CRASHED || ep.status[i] === simulation.STATUS.OFFROAD) crashed++;
+        sumCheckpoints += ep.checkpoints[i];
+        if (ep.checkpoints[i] > maxCheckpoints) maxCheckpoints = ep.checkpoints[i];
+        if (ep.progress[i] > maxProgress) maxProgress = ep.progress[i];
+      }
+    }
+    return { finished, crashed, maxCheckpoints, meanCheckpoints: sumCheckpoints / (n * T), maxProgressPx: maxProgress };
+  }
+
+  /** Scores the evaluated generation, updates the best and the stagnation count (step ix),
+   * decides whether to stop, and otherwise breeds the next population (steps v–viii). */
+  function finishGeneration(tr) {
+    const c = collect(tr), f = tr.fitness, n = f.length;
+    let bestI = 0, sum = 0;
+    for (let i = 0; i < n; i++) { sum += f[i]; if (f[i] > f[bestI]) bestI = i; }
+    const mean = sum / n;
+    if (f[bestI] > tr.best.fitness) {
+      tr.best = { fitness: f[bestI], genome: tr.population.slice(bestI * tr.net.size, (bestI + 1) * tr.net.size), generation: tr.generation };
+      tr.stagnant = 0;
+    } else tr.stagnant++;
+    const record = Object.assign({ generation: tr.generation, best: f[bestI], mean, bestEver: tr.best.fitness }, c);
+    tr.history.push(record);
+    tr.generation++; // step x
+    tr.stopped = genetic.stopReason({ generation: tr.generation, lastMean: mean, stagnant: tr.stagnant }, tr.ga);
+    if (!tr.stopped) {
+      const rng = utils.createRng(utils.deriveSeed(tr.options.seed, 2, tr.generation));
+      const next = genetic.nextGeneration(tr.population, f, tr.net.size, Object.assign({}, tr.ga, { boundaries: tr.net.boundaries }), rng);
+      tr.population = next.population;
+    }
+    return record;
+  }
+
+  /** One whole generation (evaluate, score, breed). Returns its record. */
+  function step(tr) {
+    evaluate(tr);
+    return finishGeneration(tr);
+  }
+
+  /** Evaluates one genome without dropout on each road: { perTrack: [...], meanFitness }. */
+  function evaluateBrain(net, genome, roads, options) {
+    const o = Object.assign({}, DEFAULTS, options || {});
+    const sens = options && options.sensorObj ? options.sensorObj : sensor.createSensor(Object.assign({ rayCount: net.nIn }, o.sensor || {}));
+    const spec = car.carSpec(o.car);
+    const perTrack = roads.map((rd) => {
+      const ep = simulation.createEpisode(rd, Object.assign({}, o.sim || {}, { count: 1, net, sensor: sens, car: spec, dropoutP: 0 }));
+      simulation.resetEpisode(ep, genome, [0]);
+      simulation.runEpisode(ep);
+      const fit = fitness.scoreEpisode(ep, new Float64Array(1), 0, { form: o.fitnessForm })[0];
+      const statusName = Object.keys(simulation.STATUS).find((k) => simulation.STATUS[k] === ep.status[0]).toLowerCase();
+      return {
+        track: rd.name, fitness: fit, status: statusName, checkpoints: ep.checkpoints[0], totalCheckpoints: rd.totalCheckpoints,
+        steps: ep.steps[0], violations: ep.violations[0], progressPx: ep.progress[0], routeLengthPx: rd.routeLengthPx,
+      };
+    });
+    return { perTrack, meanFitness: perTrack.reduce((s, r) => s + r.fitness, 0) / perTrack.length };
+  }
+
+  return { DEFAULTS, createTrainer, startEpisode, evaluate, collect, finishGeneration, step, evaluateBrain };
+});

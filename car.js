@@ -39,7 +39,7 @@
   function createCars(n) {
     return {
       n,
-      x: new Float64Array(n), y: new Float64Array(n), angle: new Float64Array(n), speed: new Float64Array(n),
+      x: new Float64Array(n), y: new Float64Array(n), px: new Float64Array(n), py: new Float64Array(n), angle: new Float64Array(n), speed: new Float64Array(n),
       sin: new Float64Array(n), cos: new Float64Array(n), // of the heading, kept with it
       corners: new Float64Array(n * 8),
       borderDist: new Float64Array(n), // px from the centre to the nearest border (capped at the body radius + margin)
@@ -47,16 +47,18 @@
   }
 
   function placeCar(cars, i, x, y, angleRad, spec) {
-    cars.x[i] = x; cars.y[i] = y; cars.angle[i] = angleRad; cars.speed[i] = 0;
+    cars.x[i] = cars.px[i] = x; cars.y[i] = cars.py[i] = y; cars.angle[i] = angleRad; cars.speed[i] = 0;
     cars.sin[i] = Math.sin(angleRad); cars.cos[i] = Math.cos(angleRad);
     utils.rectCorners(x, y, angleRad, spec.widthPx, spec.lengthPx, cars.corners, i * 8);
   }
 
-  /** One fixed timestep of the kinematic model, from controls a, θ ∈ [−1, 1]:
+  /** One fixed timestep of the kinematic model, from controls a = controls[ci], θ = controls[ci + 1]
+   * (both in [−1, 1]):
    * speed += a·accel, friction, speed clamped to [−reverse·max, max]; heading turns by
    * θ·steerRate·(speed / max) (so a standing car cannot turn and reversing steers mirrored);
    * then the car moves speed px along its heading. */
-  function moveCar(cars, i, a, theta, spec) {
+  function moveCar(cars, i, controls, ci, spec) {
+    const a = controls[ci], theta = controls[ci + 1]; // read here: doubles passed as arguments are boxed
     let v = cars.speed[i] + a * spec.accelPerStep;
     const max = spec.maxSpeedPx, min = -max * spec.reverseFactor;
     if (v > max) v = max; else if (v < min) v = min;
@@ -69,6 +71,7 @@
       cars.angle[i] = ang;
       cars.sin[i] = Math.sin(ang); cars.cos[i] = Math.cos(ang);
     }
+    cars.px[i] = cars.x[i]; cars.py[i] = cars.y[i];
     cars.x[i] -= cars.sin[i] * v;
     cars.y[i] -= cars.cos[i] * v;
     // Body corners (front-left, front-right, back-right, back-left) from the kept sin / cos.
@@ -86,17 +89,23 @@
   function collideCar(cars, i, world, spec) {
     const x = cars.x[i], y = cars.y[i], R = spec.radius > spec.violationDistPx ? spec.radius : spec.violationDistPx;
     const rd = world.road, segs = rd.segs, kind = rd.segKind, cand = world.candidates;
-    const m = grid.collectSegments(rd.grid, x - R, y - R, x + R, y + R, cand);
+    const box = world.box;
+    box[0] = x - R; box[1] = y - R; box[2] = x + R; box[3] = y + R;
+    const m = grid.collectSegments(rd.grid, box, cand);
     const body = cars.corners, o = i * 8, r2 = spec.radius * spec.radius;
     let minBorder2 = R * R, hit = HIT.NONE;
     for (let c = 0; c < m; c++) {
       const p = cand[c] * 4;
-      const d2 = utils.pointSegmentDist2(x, y, segs[p], segs[p + 1], segs[p + 2], segs[p + 3]);
+      // utils.pointSegmentDist2 written out (a double returned from a call may be boxed).
+      const ax = segs[p], ay = segs[p + 1], vx = segs[p + 2] - ax, vy = segs[p + 3] - ay, len2 = vx * vx + vy * vy;
+      let t = len2 > 0 ? ((x - ax) * vx + (y - ay) * vy) / len2 : 0;
+      t = t < 0 ? 0 : t > 1 ? 1 : t;
+      const ox = ax + t * vx - x, oy = ay + t * vy - y, d2 = ox * ox + oy * oy;
       if (kind[cand[c]] === 0 && d2 < minBorder2) minBorder2 = d2;
       if (hit === HIT.NONE && d2 <= r2) {
         for (let e = 0; e < 8; e += 2) {
           const f = (e + 2) & 7;
-          if (utils.segmentHit(body[o + e], body[o + e + 1], body[o + f], body[o + f + 1], segs[p], segs[p + 1], segs[p + 2], segs[p + 3]) >= 0) {
+          if (utils.edgesCross(body, o + e, o + f, segs, p, p + 2)) {
             hit = kind[cand[c]] === 0 ? HIT.BORDER : HIT.OBSTACLE;
             break;
           }

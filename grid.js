@@ -49,11 +49,13 @@
     };
   }
 
-  /** Writes the indices of the segments whose cells overlap the box [x0, x1] × [y0, y1] into
-   * out (Int32Array, large enough: segs.length / 4) once each, and returns how many. */
-  function collectSegments(g, x0, y0, x1, y1, out) {
-    let c0 = Math.floor((x0 - g.minX) * g.invCell), c1 = Math.floor((x1 - g.minX) * g.invCell);
-    let r0 = Math.floor((y0 - g.minY) * g.invCell), r1 = Math.floor((y1 - g.minY) * g.invCell);
+  /** Writes the indices of the segments whose cells overlap the box [x0, x1] × [y0, y1], given
+   * as box = Float64Array [x0, y0, x1, y1], into out (Int32Array, large enough: segs.length / 4)
+   * once each, and returns how many. (The box comes in an array because doubles passed to a
+   * call that V8 does not inline are boxed on the heap; the hot loop must not allocate.) */
+  function collectSegments(g, box, out) {
+    let c0 = Math.floor((box[0] - g.minX) * g.invCell), c1 = Math.floor((box[2] - g.minX) * g.invCell);
+    let r0 = Math.floor((box[1] - g.minY) * g.invCell), r1 = Math.floor((box[3] - g.minY) * g.invCell);
     if (c0 < 0) c0 = 0;
     if (r0 < 0) r0 = 0;
     if (c1 >= g.cols) c1 = g.cols - 1;

@@ -61,6 +61,14 @@
    * ([x, y, tx, ty, width]); hint (a segment index) makes sequential look-ups O(1).
    * Returns the segment index, to pass back as the next hint. Allocation-free. */
   function pointAt(path, s, out, hint) {
+    out[0] = s;
+    return pointAtInPlace(path, out, hint);
+  }
+
+  /** pointAt with s read from out[0]: the hot-loop form (a double passed as an argument to a
+   * call that is not inlined is boxed on the heap; one read from an array is not). */
+  function pointAtInPlace(path, out, hint) {
+    let s = out[0];
     const L = path.length, cum = path.cum;
     if (path.closed) { s %= L; if (s < 0) s += L; } else s = s < 0 ? 0 : s > L ? L : s;
     let i = hint > 0 && hint < path.segs ? hint : 0;
@@ -113,7 +121,8 @@
     const near = new Int32Array(segs);
     for (let i = 0; i < segs; i++) {
       const o = i * 4;
-      const k = grid.collectSegments(g, Math.min(flat[o], flat[o + 2]), Math.min(flat[o + 1], flat[o + 3]), Math.max(flat[o], flat[o + 2]), Math.max(flat[o + 1], flat[o + 3]), near);
+      const box = [Math.min(flat[o], flat[o + 2]), Math.min(flat[o + 1], flat[o + 3]), Math.max(flat[o], flat[o + 2]), Math.max(flat[o + 1], flat[o + 3])];
+      const k = grid.collectSegments(g, box, near);
       for (let a = 0; a < k; a++) {
         const j = near[a];
         if (j <= i + 1 || (closed && i === 0 && j === segs - 1)) continue;
@@ -215,5 +224,5 @@
     };
   }
 
-  return { DEFAULTS, buildRoad, expandRoad, makePath, pointAt, headingOf, offsetBorders };
+  return { DEFAULTS, buildRoad, expandRoad, makePath, pointAt, pointAtInPlace, headingOf, offsetBorders };
 });

@@ -1,12 +1,12 @@
 /* sensor.js — the ray sensor: 8 rays by default, each reading the nearest hit among road
  * borders, obstacles and traffic, normalised as Eq. 5.
  * Owns: sensor settings, the ray fan, ray casting through the segment grid. Must not import
- * anything but utils and grid; never touches the browser.
+ * anything but grid; never touches the browser.
  */
 (function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'), require('./grid.js'));
-  else root.sensor = factory(root.utils, root.grid);
-})(typeof self !== 'undefined' ? self : this, function (utils, grid) {
+  if (typeof module === 'object' && module.exports) module.exports = factory(require('./grid.js'));
+  else root.sensor = factory(root.grid);
+})(typeof self !== 'undefined' ? self : this, function (grid) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -41,21 +41,26 @@
     return { rayCount: s.rayCount, rayLengthPx: s.rayLengthPx, raySpreadRad: s.raySpreadRad, mu: s.mu, sigma: s.sigma };
   }
 
-  /** Casts the fan of a car at (x, y) heading angleRad (with sin / cos of the heading given, so
-   * nothing is recomputed). Writes normalised readings (Eq. 5) into out[o ..], and the raw hit
-   * distances into dist[o ..] when dist is given. world supplies the road (segs + grid), traffic
-   * corners and a scratch candidate list. Allocation-free. */
-  function castRays(s, world, x, y, sn, cs, out, o, dist) {
+  /** Casts the fan of car i (pose from the cars arrays: x, y and the heading's sin / cos).
+   * Writes normalised readings (Eq. 5) into out[o ..], and the raw hit distances into
+   * dist[o ..] when dist is given. world supplies the road (segs + grid), traffic corners and
+   * scratch (candidate list, box). Takes indices, not doubles: a double passed to a call that
+   * is not inlined is boxed on the heap, and this loop must not allocate. */
+  function castRays(s, world, cars, i, out, o, dist) {
+    const x = cars.x[i], y = cars.y[i], sn = cars.sin[i], cs = cars.cos[i];
     const L = s.rayLengthPx, n = s.rayCount, cosRel = s.cosRel, sinRel = s.sinRel;
-    const segs = world.road.segs, cand = world.candidates;
+    const segs = world.road.segs, cand = world.candidates, box = world.box;
     // Broad phase 1: the segments in the cells under the fan's bounding box.
     let x0 = x, x1 = x, y0 = y, y1 = y;
     for (let r = 0; r < n; r++) {
       const ex = x - (sn * cosRel[r] + cs * sinRel[r]) * L, ey = y - (cs * cosRel[r] - sn * sinRel[r]) * L;
-      if (ex < x0) x0 = ex; if (ex > x1) x1 = ex;
-      if (ey < y0) y0 = ey; if (ey > y1) y1 = ey;
+      if (ex < x0) x0 = ex;
+      if (ex > x1) x1 = ex;
+      if (ey < y0) y0 = ey;
+      if (ey > y1) y1 = ey;
     }
-    const m = grid.collectSegments(world.road.grid, x0, y0, x1, y1, cand);
+    box[0] = x0; box[1] = y0; box[2] = x1; box[3] = y1;
+    const m = grid.collectSegments(world.road.grid, box, cand);
     // Broad phase 2: traffic within reach of the rays.
     const tn = world.trafficCount, tx = world.trafficX, ty = world.trafficY, tc = world.trafficCorners;
     const reach = L + world.trafficRadius, reach2 = reach * reach;
@@ -68,18 +73,29 @@
     for (let r = 0; r < n; r++) {
       // Ray direction: heading + relative angle, by the angle-sum identities (no trig here).
       const ex = x - (sn * cosRel[r] + cs * sinRel[r]) * L, ey = y - (cs * cosRel[r] - sn * sinRel[r]) * L;
+      // Narrow phase: utils.segmentHit written out here, because a call that returns a double
+      // boxes it on the heap when V8 does not inline it, and this is the hottest loop.
+      const rx = ex - x, ry = ey - y;
       let best = 1;
       for (let c = 0; c < m; c++) {
         const p = cand[c] * 4;
-        const t = utils.segmentHit(x, y, ex, ey, segs[p], segs[p + 1], segs[p + 2], segs[p + 3]);
-        if (t >= 0 && t < best) best = t;
+        const sx = segs[p + 2] - segs[p], sy = segs[p + 3] - segs[p + 1];
+        const den = rx * sy - ry * sx;
+        if (den === 0) continue;
+        const qx = segs[p] - x, qy = segs[p + 1] - y;
+        const t = (qx * sy - qy * sx) / den, u = (qx * ry - qy * rx) / den;
+        if (t >= 0 && t < best && u >= 0 && u <= 1) best = t;
       }
       for (let q = 0; q < near; q++) {
         const b = nearList[q] * 8;
         for (let e = 0; e < 8; e += 2) {
           const f = (e + 2) & 7;
-          const t = utils.segmentHit(x, y, ex, ey, tc[b + e], tc[b + e + 1], tc[b + f], tc[b + f + 1]);
-          if (t >= 0 && t < best) best = t;
+          const sx = tc[b + f] - tc[b + e], sy = tc[b + f + 1] - tc[b + e + 1];
+          const den = rx * sy - ry * sx;
+          if (den === 0) continue;
+          const qx = tc[b + e] - x, qy = tc[b + e + 1] - y;
+          const t = (qx * sy - qy * sx) / den, u = (qx * ry - qy * rx) / den;
+          if (t >= 0 && t < best && u >= 0 && u <= 1) best = t;
         }
       }
       const d = best * L;

@@ -51,9 +51,10 @@
       rng: new Uint32Array(count),
       genomes: null, genomeStride: net.size,
       overrideIndex: -1, override: new Float64Array(2), // a car driven by KEYS instead of its brain
+      move: new Float64Array(4), // scratch: the segment a car drove this step
       time: 0, running: 0,
       world: {
-        road: rd, candidates: new Int32Array(rd.segs.length / 4 + 1), nearTraffic: new Int32Array(tr.count + 1),
+        road: rd, candidates: new Int32Array(rd.segs.length / 4 + 1), box: new Float64Array(4), nearTraffic: new Int32Array(tr.count + 1),
         trafficCount: tr.count, trafficX: tr.x, trafficY: tr.y, trafficCorners: tr.corners, trafficRadius: tr.radius,
       },
     };
@@ -88,15 +89,16 @@
     else ep.running--;
   }
 
-  /** Score bookkeeping after a car moved from (px, py): gate crossing, progress, D, V, stall. */
-  function scoreCar(ep, i, px, py) {
-    const rd = ep.road, cars = ep.cars, x = cars.x[i], y = cars.y[i];
+  /** Score bookkeeping after car i moved (from cars.px/py to cars.x/y): gate crossing, progress, D, V, stall. */
+  function scoreCar(ep, i) {
+    const rd = ep.road, cars = ep.cars, x = cars.x[i], y = cars.y[i], mv = ep.move;
+    mv[0] = cars.px[i]; mv[1] = cars.py[i]; mv[2] = x; mv[3] = y;
     const G = rd.gateCount, k = ep.checkpoints[i], next = (k + 1) % G, g = rd.gates, q = next * 4;
     ep.steps[i]++;
     ep.odometer[i] += Math.abs(cars.speed[i]);
     const violating = cars.borderDist[i] < ep.spec.violationDistPx;
     if (violating) ep.violations[i]++;
-    if (utils.segmentHit(px, py, x, y, g[q], g[q + 1], g[q + 2], g[q + 3]) >= 0) {
+    if (utils.edgesCross(mv, 0, 2, g, q, q + 2)) {
       ep.checkpoints[i] = k + 1;
       ep.sinceCheckpoint[i] = 0;
       if (k + 1 >= rd.totalCheckpoints) {
@@ -129,18 +131,17 @@
     traffic.stepTraffic(ep.traffic, rd);
     for (let i = 0; i < ep.count; i++) {
       if (ep.status[i] !== STATUS.RUNNING) continue;
-      const x = cars.x[i], y = cars.y[i];
-      sensor.castRays(sens, world, x, y, cars.sin[i], cars.cos[i], readings, i * nr, dists); // sense
+      sensor.castRays(sens, world, cars, i, readings, i * nr, dists); // sense
       if (i === ep.overrideIndex) { outputs[i * 2] = ep.override[0]; outputs[i * 2 + 1] = ep.override[1]; }
       else network.forward(net, genomes, i * ep.genomeStride, readings, i * nr, outputs, i * 2, ep.hidden, ep.dropoutP, ep.rng, i); // think
-      car.moveCar(cars, i, outputs[i * 2], outputs[i * 2 + 1], spec); // act + move
+      car.moveCar(cars, i, outputs, i * 2, spec); // act + move
       const hit = car.collideCar(cars, i, world, spec); // collide
       if (hit !== car.HIT.NONE) {
         ep.steps[i]++;
         endCar(ep, i, hit === car.HIT.BORDER ? STATUS.OFFROAD : STATUS.CRASHED);
         continue;
       }
-      scoreCar(ep, i, x, y); // score
+      scoreCar(ep, i); // score
     }
     ep.time++;
     if (ep.time >= ep.maxSteps) {

@@ -1,12 +1,12 @@
 /* traffic.js — DUMMY traffic: cars that keep their lane at constant speed along the route.
  * Owns: traffic state in typed arrays, its step and its corners. Must not import anything but
- * utils and road; never touches the browser. Traffic is shared by all cars of a population
+ * road; never touches the browser. Traffic is shared by all cars of a population
  * (the evolving cars do not collide with each other, as in the classic course).
  */
 (function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'), require('./road.js'));
-  else root.traffic = factory(root.utils, root.road);
-})(typeof self !== 'undefined' ? self : this, function (utils, road) {
+  if (typeof module === 'object' && module.exports) module.exports = factory(require('./road.js'));
+  else root.traffic = factory(root.road);
+})(typeof self !== 'undefined' ? self : this, function (road) {
   'use strict';
 
   function createTraffic(rd, carSpec) {
@@ -24,12 +24,20 @@
 
   function place(t, rd, k) {
     const tmp = t.tmp;
-    t.hint[k] = road.pointAt(rd.path, t.along[k], tmp, t.hint[k]);
+    tmp[0] = t.along[k];
+    t.hint[k] = road.pointAtInPlace(rd.path, tmp, t.hint[k]);
     const off = t.offset[k];
     t.x[k] = tmp[0] - tmp[3] * off;
     t.y[k] = tmp[1] + tmp[2] * off;
-    t.angle[k] = road.headingOf(tmp[2], tmp[3]);
-    utils.rectCorners(t.x[k], t.y[k], t.angle[k], t.widthPx, t.lengthPx, t.corners, k * 8);
+    t.angle[k] = Math.atan2(-tmp[2], -tmp[3]); // road.headingOf, inline (no boxed return)
+    // Corners as utils.rectCorners, from the lane tangent (forward) and its normal (right).
+    const fx = tmp[2] * t.lengthPx * 0.5, fy = tmp[3] * t.lengthPx * 0.5;
+    const rx = -tmp[3] * t.widthPx * 0.5, ry = tmp[2] * t.widthPx * 0.5;
+    const x = t.x[k], y = t.y[k], c = t.corners, o = k * 8;
+    c[o] = x + fx - rx; c[o + 1] = y + fy - ry;
+    c[o + 2] = x + fx + rx; c[o + 3] = y + fy + ry;
+    c[o + 4] = x - fx + rx; c[o + 5] = y - fy + ry;
+    c[o + 6] = x - fx - rx; c[o + 7] = y - fy - ry;
   }
 
   function resetTraffic(t, rd) {

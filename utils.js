@@ -78,6 +78,20 @@
     return t;
   }
 
+  /** Does the segment from point p[i] to point p[j] cross the segment from q[k] to q[l]?
+   * (p[i], p[i + 1] are x, y.) The boolean, index-only form of segmentHit for hot paths: doubles
+   * passed to or returned from a call that V8 does not inline are boxed on the heap; indices
+   * and booleans are not. */
+  function edgesCross(p, i, j, q, k, l) {
+    const ax = p[i], ay = p[i + 1], rx = p[j] - ax, ry = p[j + 1] - ay;
+    const cx = q[k], cy = q[k + 1], sx = q[l] - cx, sy = q[l + 1] - cy;
+    const den = rx * sy - ry * sx;
+    if (den === 0) return false;
+    const qx = cx - ax, qy = cy - ay;
+    const t = (qx * sy - qy * sx) / den, u = (qx * ry - qy * rx) / den;
+    return t >= 0 && t <= 1 && u >= 0 && u <= 1;
+  }
+
   /** Do the closed polygons a and b (flat [x0, y0, x1, y1, ...] from offsets ao and bo, with
    * aLen and bLen numbers) have crossing edges? Like the classic course's polysIntersect:
    * edge–edge only (a polygon wholly inside another is not reported; bodies are far too large
@@ -87,17 +101,8 @@
       const j = (i + 2) % aLen;
       for (let k = 0; k < bLen; k += 2) {
         const l = (k + 2) % bLen;
-        if (segmentHit(a[ao + i], a[ao + i + 1], a[ao + j], a[ao + j + 1], b[bo + k], b[bo + k + 1], b[bo + l], b[bo + l + 1]) >= 0) return true;
+        if (edgesCross(a, ao + i, ao + j, b, bo + k, bo + l)) return true;
       }
-    }
-    return false;
-  }
-
-  /** Does the closed polygon p (flat, pLen numbers) cross the segment C→D? */
-  function polySegmentIntersect(p, pLen, cx, cy, dx, dy) {
-    for (let i = 0; i < pLen; i += 2) {
-      const j = (i + 2) % pLen;
-      if (segmentHit(p[i], p[i + 1], p[j], p[j + 1], cx, cy, dx, dy) >= 0) return true;
     }
     return false;
   }
@@ -132,6 +137,6 @@
 
   return {
     mix32, deriveSeed, nextUniform, createRng, gaussian, cauchy, randInt, clamp,
-    segmentHit, polysIntersect, polySegmentIntersect, pointSegmentDist2, pointSegmentDistance, rectCorners,
+    segmentHit, edgesCross, polysIntersect, pointSegmentDist2, pointSegmentDistance, rectCorners,
   };
 });

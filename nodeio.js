@@ -1,0 +1,65 @@
+/* nodeio.js — files, for the Node tools only (train.js, bench.js, tests): shipped and user
+ * tracks, brain files, and writes that never leave a file half-written.
+ * Owns: path handling and error messages that name the file. Node-only (uses fs); the page
+ * never loads it.
+ */
+'use strict';
+const fs = require('fs');
+const path = require('path');
+const road = require('./road.js');
+const network = require('./network.js');
+const { TrackError } = require('./trackformat.js');
+
+const TRACK_DIR = path.join(__dirname, 'tracks');
+const DEFAULT_CURRICULUM = Object.freeze(['oval', 'scurves', 'hairpins', 'obstacles']); // Section 3.E: increasing complexity
+
+/** Names of the shipped tracks (tracks/*.js). */
+function listTracks() {
+  return fs.readdirSync(TRACK_DIR).filter((f) => f.endsWith('.js')).map((f) => f.slice(0, -3)).sort();
+}
+
+/** Reads a track given by shipped name or by path (.js in the shipped wrapper, or .json) and
+ * builds its road. Throws one Error naming the file (and the field, for a malformed track). */
+function loadTrack(nameOrPath) {
+  const shipped = /^[a-z0-9_-]+$/i.test(nameOrPath) && !fs.existsSync(nameOrPath);
+  const file = shipped ? path.join(TRACK_DIR, `${nameOrPath}.js`) : path.resolve(nameOrPath);
+  const shown = shipped ? `tracks/${nameOrPath}.js` : nameOrPath;
+  if (!fs.existsSync(file)) {
+    throw new Error(shipped ? `${shown}: no such track (shipped tracks: ${listTracks().join(', ')})` : `${shown}: no such file`);
+  }
+  let data;
+  if (file.endsWith('.json')) {
+    const text = fs.readFileSync(file, 'utf8');
+    try { data = JSON.parse(text); } catch (e) { throw new TrackError(shown, '(file)', `not valid JSON: ${e.message}`); }
+  } else {
+    try { delete require.cache[file]; data = require(file); } catch (e) { throw new TrackError(shown, '(file)', `could not be read as a track script: ${e.message}`); }
+  }
+  return road.buildRoad(data, shown);
+}
+
+/** Reads and validates a brain file; expectShape (optional) rejects another network shape. */
+function readBrain(file, expectShape) {
+  let text;
+  try { text = fs.readFileSync(file, 'utf8'); } catch (e) { throw new network.BrainError(file, '(file)', e.code === 'ENOENT' ? 'no such file' : e.message); }
+  let obj;
+  try { obj = JSON.parse(text); } catch (e) { throw new network.BrainError(file, '(file)', `not valid JSON: ${e.message}`); }
+  return network.fromJSON(obj, file, expectShape);
+}
+
+/** Writes text to file atomically: a temporary file in the same folder, flushed, then renamed
+ * over the target, so a reader sees the old file or the new one, never half of one. */
+function writeFileAtomic(file, text) {
+  const dir = path.dirname(path.resolve(file));
+  fs.mkdirSync(dir, { recursive: true });
+  const tmp = path.join(dir, `.${path.basename(file)}.${process.pid}.tmp`);
+  const fd = fs.openSync(tmp, 'w');
+  try {
+    fs.writeSync(fd, text);
+    fs.fsyncSync(fd);
+  } finally {
+    fs.closeSync(fd);
+  }
+  fs.renameSync(tmp, file);
+}
+
+module.exports = { TRACK_DIR, DEFAULT_CURRICULUM, listTracks, loadTrack, readBrain, writeFileAtomic };

@@ -1,0 +1,129 @@
+#!/usr/bin/env node
+/* train.js — the main job: evolve a brain with the paper's GA on a curriculum and save the best.
+ * Owns: the command line, progress output, Ctrl-C handling and the brain file it writes.
+ * Node-only; the simulation and GA live in the shared modules.
+ */
+'use strict';
+const path = require('path');
+const cli = require('./cli.js');
+const nodeio = require('./nodeio.js');
+const network = require('./network.js');
+const sensor = require('./sensor.js');
+const genetic = require('./genetic.js');
+const trainer = require('./trainer.js');
+
+const G = genetic.DEFAULTS;
+const SPEC = [
+  { name: 'tracks', type: 'string', def: nodeio.DEFAULT_CURRICULUM.join(','), help: 'comma-separated track names or files (.js / .json); fitness is the mean over them' },
+  { name: 'generations', type: 'int', def: G.maxGenerations, min: 1, help: 'maximum generations T' },
+  { name: 'population', type: 'int', def: G.populationSize, min: 2, help: 'population size p' },
+  { name: 'seed', type: 'int', def: 1, help: 'run seed: the same seed gives the same result, bit for bit' },
+  { name: 'out', type: 'string', def: path.join('brains', 'best-brain.json'), help: 'where the best brain is written' },
+  { name: 'shape', type: 'string', def: '8-10-2', help: 'network inputs-hidden-outputs (6-8-2, 8-10-2, 9-12-2 or any I-H-2)' },
+  { name: 'selection', type: 'string', def: G.selection, choices: ['tournament', 'roulette'], help: 'parent selection' },
+  { name: 'tournament-size', type: 'int', def: G.tournamentSize, min: 1, help: 'tournament size k' },
+  { name: 'crossover', type: 'string', def: G.crossover, choices: ['two-point', 'uniform'], help: 'crossover: two-point at matrix boundaries, or uniform' },
+  { name: 'crossover-prob', type: 'number', def: G.crossoverProbability, min: 0, max: 1, help: 'crossover probability' },
+  { name: 'mutation-rate', type: 'number', def: G.mutationRate, min: 0, max: 1, help: 'base mutation rate μ (per-gene probability)' },
+  { name: 'fixed-mutation', type: 'bool', help: 'keep μ fixed instead of Eq. 11 adaptive mutation' },
+  { name: 'mutation-sigma', type: 'number', def: G.mutationSigma, min: 0, help: 'std. dev. of a Gaussian perturbation' },
+  { name: 'heavy-tail-prob', type: 'number', def: G.heavyTailProbability, min: 0, max: 1, help: 'share of perturbations that are Cauchy jumps' },
+  { name: 'heavy-tail-scale', type: 'number', def: G.heavyTailScale, min: 0, help: 'Cauchy scale of a jump' },
+  { name: 'elite-fraction', type: 'number', def: G.eliteFraction, min: 0, max: 1, help: 'elitism rate ε (0.02 keeps 3 of 150)' },
+  { name: 'fitness-update', type: 'bool', help: 'also apply the fitness-scaled update of Eq. 14–15' },
+  { name: 'learning-rate', type: 'number', def: G.learningRate, min: 0, help: 'α of Eq. 14' },
+  { name: 'target-mean', type: 'number', def: G.targetMeanFitness, help: 'stop when mean fitness exceeds this' },
+  { name: 'stagnation', type: 'int', def: G.stagnationLimit, min: 1, help: 'stop after this many generations without a new best' },
+  { name: 'dropout', type: 'number', def: trainer.DEFAULTS.dropoutP, min: 0, max: 0.95, help: 'hidden dropout p while training' },
+  { name: 'fitness', type: 'string', def: 'weighted', choices: ['weighted', 'points'], help: 'fitness: Eq. 7 weighted, or Eq. 12-13 points' },
+  { name: 'rays', type: 'int', def: sensor.DEFAULTS.rayCount, min: 1, help: 'sensor rays (must equal the network inputs)' },
+  { name: 'ray-length', type: 'number', def: sensor.DEFAULTS.rayLengthPx, min: 1, help: 'ray length, px' },
+  { name: 'ray-spread', type: 'number', def: 180, min: 0, max: 360, help: 'angle between the outermost rays, degrees' },
+  { name: 'json', type: 'bool', help: 'print one JSON object per generation (and a final summary) instead of text' },
+  { name: 'help', type: 'bool', help: 'show this help' },
+];
+
+function configFrom(a) {
+  const shape = network.createNetwork(a.shape).shape;
+  if (a.rays !== shape[0]) {
+    if (a.rays !== sensor.DEFAULTS.rayCount) throw new cli.UsageError(`--rays ${a.rays} does not match the network's ${shape[0]} inputs (--shape ${a.shape})`);
+    a.rays = shape[0]; // a shape given alone sets the ray count
+  }
+  return {
+    seed: a.seed, shape, dropoutP: a.dropout, fitnessForm: a.fitness,
+    populationSize: a.population, maxGenerations: a.generations, selection: a.selection, tournamentSize: a['tournament-size'],
+    crossover: a.crossover, crossoverProbability: a['crossover-prob'], mutationRate: a['mutation-rate'], adaptiveMutation: !a['fixed-mutation'],
+    mutationSigma: a['mutation-sigma'], heavyTailProbability: a['heavy-tail-prob'], heavyTailScale: a['heavy-tail-scale'],
+    eliteFraction: a['elite-fraction'], fitnessUpdate: !!a['fitness-update'], learningRate: a['learning-rate'],
+    targetMeanFitness: a['target-mean'], stagnationLimit: a.stagnation,
+    sensor: { rayCount: a.rays, rayLengthPx: a['ray-length'], raySpreadRad: (a['ray-spread'] * Math.PI) / 180 },
+  };
+}
+
+/** The brain file: genome + shape + sensor + seed + tracks + final metrics (network.fromJSON reads it). */
+function brainFile(tr, trackNames, config, reason) {
+  const roads = tr.roads;
+  const final = trainer.evaluateBrain(tr.net, tr.best.genome, roads, { sensor: config.sensor, fitnessForm: config.fitnessForm });
+  return network.toJSON(tr.net, tr.best.genome, {
+    sensor: sensor.sensorSettings(tr.sensor),
+    seed: config.seed, tracks: trackNames, generation: tr.best.generation, generations: tr.generation,
+    trainingFitness: tr.best.fitness, stopReason: reason,
+    metrics: final,
+    options: config, createdBy: 'train.js', createdAt: new Date().toISOString(),
+  });
+}
+
+async function main(argv) {
+  const a = cli.parse(SPEC, argv);
+  if (a.help) { process.stdout.write(cli.help('train.js — evolve a driving brain with the paper\'s genetic algorithm', 'node train.js [options]', SPEC)); return 0; }
+  const config = configFrom(a);
+  const trackNames = a.tracks.split(',').map((s) => s.trim()).filter(Boolean);
+  const roads = trackNames.map((t) => nodeio.loadTrack(t));
+  const tr = trainer.createTrainer(roads, config);
+  const tty = process.stdout.isTTY && !a.json;
+  let interrupted = false;
+  const onSigint = () => { interrupted = true; };
+  process.on('SIGINT', onSigint);
+  const t0 = Date.now();
+  if (!a.json) process.stdout.write(`training [${config.shape.join('-')}] × ${config.populationSize} on ${trackNames.join(', ')} (seed ${config.seed}); writing ${a.out}\n`);
+  while (!tr.stopped && !interrupted) {
+    const r = trainer.step(tr);
+    const elapsed = (Date.now() - t0) / 1000;
+    const eta = (elapsed / tr.generation) * (config.maxGenerations - tr.generation);
+    if (a.json) {
+      process.stdout.write(JSON.stringify(Object.assign({ type: 'generation', elapsedS: +elapsed.toFixed(3) }, r)) + '\n');
+    } else {
+      const cars = config.populationSize * roads.length;
+      const line = `gen ${String(r.generation + 1).padStart(3)}/${config.maxGenerations}  best ${r.best.toFixed(1).padStart(6)}  mean ${r.mean.toFixed(1).padStart(6)}  ` +
+        `checkpoints max ${r.maxCheckpoints} mean ${r.meanCheckpoints.toFixed(1)}  finished ${r.finished}/${cars}  ` +
+        `elapsed ${cli.duration(elapsed)}  ETA ≤${cli.duration(eta)}`;
+      process.stdout.write(tty ? `\r\x1b[2K${line}` : `${line}\n`);
+    }
+    await new Promise((res) => setImmediate(res)); // lets Ctrl-C through between generations
+  }
+  process.removeListener('SIGINT', onSigint);
+  if (tty) process.stdout.write('\n');
+  const reason = interrupted ? 'interrupted' : tr.stopped;
+  if (!tr.best.genome) { process.stderr.write('train.js: interrupted before the first generation was scored; no brain written\n'); return 130; }
+  const brain = brainFile(tr, trackNames, config, reason);
+  nodeio.writeFileAtomic(a.out, JSON.stringify(brain, null, 1) + '\n');
+  const summary = { type: 'summary', stopReason: reason, generations: tr.generation, bestGeneration: tr.best.generation, trainingFitness: tr.best.fitness, evaluation: brain.metrics, out: a.out, elapsedS: (Date.now() - t0) / 1000 };
+  if (a.json) process.stdout.write(JSON.stringify(summary) + '\n');
+  else {
+    process.stdout.write(`stopped: ${reason} after ${tr.generation} generations (${cli.duration(summary.elapsedS)}); best from generation ${tr.best.generation + 1}\n`);
+    for (const t of brain.metrics.perTrack) {
+      process.stdout.write(`  ${t.track.padEnd(10)} ${t.status.padEnd(9)} checkpoints ${t.checkpoints}/${t.totalCheckpoints}  fitness ${t.fitness.toFixed(1)}  steps ${t.steps}  violations ${t.violations}\n`);
+    }
+    process.stdout.write(`best brain written to ${a.out}\n`);
+  }
+  return interrupted ? 130 : 0;
+}
+
+if (require.main === module) {
+  main(process.argv.slice(2)).then((code) => { process.exitCode = code; }, (e) => {
+    process.stderr.write(`train.js: ${e instanceof cli.UsageError ? e.message : e.message}\n`);
+    process.exitCode = e instanceof cli.UsageError ? 2 : 1;
+  });
+}
+
+module.exports = { SPEC, configFrom, main };

@@ -4,9 +4,9 @@
  * distance to the nearest border that defines a boundary violation. Must not import anything
  * but utils and grid; never touches the browser.
  *
- * Boundary violation vs crash (the V of Eq. 7): a car whose centre comes closer to a road
- * border than half its width plus violationMarginPx breaks the paper's constraint
- * d(p, B) ≥ d_min (Section 3.A) — it is counted once per step as a violation and keeps driving.
+ * Boundary violation vs crash (the V of Eq. 7): a car whose body comes closer to a road border
+ * than violationMarginPx (d_min) breaks the paper's constraint d(p, B) ≥ d_min (Section 3.A) —
+ * it is counted once per step as a violation and keeps driving.
  * A crash is real contact: the body polygon crosses a border (off-road), an obstacle or a
  * traffic car (collision); the car stops there and its episode ends.
  */
@@ -32,7 +32,6 @@
   function carSpec(options) {
     const s = Object.assign({}, DEFAULTS, options || {});
     s.radius = Math.hypot(s.widthPx, s.lengthPx) / 2; // half diagonal: the body's bounding circle
-    s.violationDistPx = s.widthPx / 2 + s.violationMarginPx;
     return Object.freeze(s);
   }
 
@@ -42,7 +41,7 @@
       x: new Float64Array(n), y: new Float64Array(n), px: new Float64Array(n), py: new Float64Array(n), angle: new Float64Array(n), speed: new Float64Array(n),
       sin: new Float64Array(n), cos: new Float64Array(n), // of the heading, kept with it
       corners: new Float64Array(n * 8),
-      borderDist: new Float64Array(n), // px from the centre to the nearest border (capped at the body radius + margin)
+      borderDist: new Float64Array(n), // px from the body to the nearest border, capped at the violation margin
     };
   }
 
@@ -83,17 +82,30 @@
     k[o + 6] = x - fx - rx; k[o + 7] = y - fy - ry;
   }
 
+  /** Squared distance from corner k of the body (at body[k], body[k + 1]) to segment p of segs.
+   * Indices only: no double crosses a call boundary. */
+  function cornerDist2(body, k, segs, p) {
+    const ax = segs[p], ay = segs[p + 1], vx = segs[p + 2] - ax, vy = segs[p + 3] - ay, len2 = vx * vx + vy * vy;
+    const x = body[k], y = body[k + 1];
+    let t = len2 > 0 ? ((x - ax) * vx + (y - ay) * vy) / len2 : 0;
+    t = t < 0 ? 0 : t > 1 ? 1 : t;
+    const ox = ax + t * vx - x, oy = ay + t * vy - y;
+    return ox * ox + oy * oy;
+  }
+
   /** Collision of car i with the world. Broad phase: only segments in the grid cells under the
-   * body's bounding circle, and only traffic whose circle overlaps it; exact test: polygon edges.
-   * Also stores the centre's distance to the nearest border in cars.borderDist[i]. Returns a HIT. */
+   * body's bounding circle (plus the violation margin), and only traffic whose circle overlaps
+   * it; exact test: polygon edges. Also stores the body's clearance to the nearest border — the
+   * least distance from a corner to a border segment, capped at the margin — in
+   * cars.borderDist[i]; below violationMarginPx the step is a boundary violation. Returns a HIT. */
   function collideCar(cars, i, world, spec) {
-    const x = cars.x[i], y = cars.y[i], R = spec.radius > spec.violationDistPx ? spec.radius : spec.violationDistPx;
+    const x = cars.x[i], y = cars.y[i], margin = spec.violationMarginPx, R = spec.radius + margin;
     const rd = world.road, segs = rd.segs, kind = rd.segKind, cand = world.candidates;
     const box = world.box;
     box[0] = x - R; box[1] = y - R; box[2] = x + R; box[3] = y + R;
     const m = grid.collectSegments(rd.grid, box, cand);
-    const body = cars.corners, o = i * 8, r2 = spec.radius * spec.radius;
-    let minBorder2 = R * R, hit = HIT.NONE;
+    const body = cars.corners, o = i * 8, r2 = spec.radius * spec.radius, R2 = R * R;
+    let clear2 = margin * margin, hit = HIT.NONE;
     for (let c = 0; c < m; c++) {
       const p = cand[c] * 4;
       // utils.pointSegmentDist2 written out (a double returned from a call may be boxed).
@@ -101,7 +113,10 @@
       let t = len2 > 0 ? ((x - ax) * vx + (y - ay) * vy) / len2 : 0;
       t = t < 0 ? 0 : t > 1 ? 1 : t;
       const ox = ax + t * vx - x, oy = ay + t * vy - y, d2 = ox * ox + oy * oy;
-      if (kind[cand[c]] === 0 && d2 < minBorder2) minBorder2 = d2;
+      if (d2 > R2) continue;
+      if (kind[cand[c]] === 0) {
+        for (let k = 0; k < 8; k += 2) { const e2 = cornerDist2(body, o + k, segs, p); if (e2 < clear2) clear2 = e2; }
+      }
       if (hit === HIT.NONE && d2 <= r2) {
         for (let e = 0; e < 8; e += 2) {
           const f = (e + 2) & 7;
@@ -112,7 +127,7 @@
         }
       }
     }
-    cars.borderDist[i] = Math.sqrt(minBorder2);
+    cars.borderDist[i] = Math.sqrt(clear2);
     if (hit !== HIT.NONE) return hit;
     const tn = world.trafficCount, tx = world.trafficX, ty = world.trafficY, tc = world.trafficCorners;
     const reach = spec.radius + world.trafficRadius, reach2 = reach * reach;

@@ -112,11 +112,18 @@
     return { lx, ly, rx, ry };
   }
 
-  /** Throws a TrackError when a border polyline crosses itself (a curve too tight for its width). */
-  function checkBorderCrossings(xs, ys, closed, fileName, field, pointsPerControl) {
-    const n = xs.length, segs = closed ? n : n - 1;
+  /** Throws a TrackError when a border polyline of path runs backwards against the centre line
+   * or crosses itself: both mean a curve too tight for the road's width. */
+  function checkBorder(path, xs, ys, fileName, field, pointsPerControl) {
+    const n = xs.length, closed = path.closed, segs = closed ? n : n - 1;
+    const tooTight = (i) => new trackformat.TrackError(fileName, field, `the road border crosses itself near point ${Math.floor(i / pointsPerControl)} (a curve too tight for the road width)`);
     const flat = new Float64Array(segs * 4);
-    for (let i = 0; i < segs; i++) { const j = (i + 1) % n; flat.set([xs[i], ys[i], xs[j], ys[j]], i * 4); }
+    for (let i = 0; i < segs; i++) {
+      const j = (i + 1) % n;
+      flat.set([xs[i], ys[i], xs[j], ys[j]], i * 4);
+      const dot = (xs[j] - xs[i]) * (path.x[j] - path.x[i]) + (ys[j] - ys[i]) * (path.y[j] - path.y[i]);
+      if (dot <= 0) throw tooTight(i);
+    }
     const g = grid.buildSegmentGrid(flat);
     const near = new Int32Array(segs);
     for (let i = 0; i < segs; i++) {
@@ -128,7 +135,7 @@
         if (j <= i + 1 || (closed && i === 0 && j === segs - 1)) continue;
         const p = j * 4;
         if (utils.segmentHit(flat[o], flat[o + 1], flat[o + 2], flat[o + 3], flat[p], flat[p + 1], flat[p + 2], flat[p + 3]) >= 0) {
-          throw new trackformat.TrackError(fileName, field, `the road border crosses itself near point ${Math.floor(i / pointsPerControl)} (a curve too tight for the road width)`);
+          throw tooTight(i);
         }
       }
     }
@@ -144,8 +151,8 @@
       const path = expandRoad(r);
       const b = offsetBorders(path);
       const per = Math.max(1, r.smooth || 0);
-      checkBorderCrossings(b.lx, b.ly, path.closed, file, `roads[${ri}]`, per);
-      checkBorderCrossings(b.rx, b.ry, path.closed, file, `roads[${ri}]`, per);
+      checkBorder(path, b.lx, b.ly, file, `roads[${ri}]`, per);
+      checkBorder(path, b.rx, b.ry, file, `roads[${ri}]`, per);
       for (let i = 0; i < path.segs; i++) {
         const j = (i + 1) % path.n;
         addSeg(b.lx[i], b.ly[i], b.lx[j], b.ly[j], 0);

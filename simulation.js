@@ -96,7 +96,7 @@
     const G = rd.gateCount, k = ep.checkpoints[i], next = (k + 1) % G, g = rd.gates, q = next * 4;
     ep.steps[i]++;
     ep.odometer[i] += Math.abs(cars.speed[i]);
-    const violating = cars.borderDist[i] < ep.spec.violationDistPx;
+    const violating = cars.borderDist[i] < ep.spec.violationMarginPx;
     if (violating) ep.violations[i]++;
     if (utils.edgesCross(mv, 0, 2, g, q, q + 2)) {
       ep.checkpoints[i] = k + 1;

@@ -62,9 +62,9 @@ function configFrom(a) {
 
 /** The brain file: genome + shape + sensor + seed + tracks + final metrics (network.fromJSON reads it). */
 function brainFile(tr, trackNames, config, reason) {
-  const roads = tr.roads;
-  const final = trainer.evaluateBrain(tr.net, tr.best.genome, roads, { sensor: config.sensor, fitnessForm: config.fitnessForm });
-  return network.toJSON(tr.net, tr.best.genome, {
+  const best = trainer.finalBest(tr);
+  const final = trainer.evaluateBrain(tr.net, best.genome, tr.roads, { sensor: config.sensor, fitnessForm: config.fitnessForm });
+  return network.toJSON(tr.net, best.genome, {
     sensor: sensor.sensorSettings(tr.sensor),
     seed: config.seed, tracks: trackNames, generation: tr.best.generation, generations: tr.generation,
     trainingFitness: tr.best.fitness, stopReason: reason,

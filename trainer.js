@@ -106,6 +106,28 @@
     return finishGeneration(tr);
   }
 
+  /** Algorithm 1, step xi: the best-performing vehicle of the final population. Training
+   * fitness is measured with dropout, so it is noisy; the final population and the best genome
+   * seen so far are re-run without dropout and the one with the highest mean fitness is kept.
+   * Returns { genome, fitness, fromPopulation }. */
+  function finalBest(tr) {
+    const n = tr.fitness.length, size = tr.net.size, count = n + 1;
+    const genomes = new Float64Array(count * size);
+    genomes.set(tr.population.subarray(0, n * size));
+    genomes.set(tr.best.genome, n * size);
+    const total = new Float64Array(count), tmp = new Float64Array(count);
+    for (const rd of tr.roads) {
+      const ep = simulation.createEpisode(rd, Object.assign({}, tr.options.sim || {}, { count, net: tr.net, sensor: tr.sensor, car: tr.carSpec, dropoutP: 0 }));
+      simulation.resetEpisode(ep, genomes, null);
+      simulation.runEpisode(ep);
+      fitness.scoreEpisode(ep, tmp, 0, { form: tr.options.fitnessForm });
+      for (let i = 0; i < count; i++) total[i] += tmp[i] / tr.roads.length;
+    }
+    let b = 0;
+    for (let i = 1; i < count; i++) if (total[i] > total[b]) b = i;
+    return { genome: genomes.slice(b * size, (b + 1) * size), fitness: total[b], fromPopulation: b < n };
+  }
+
   /** Evaluates one genome without dropout on each road: { perTrack: [...], meanFitness }. */
   function evaluateBrain(net, genome, roads, options) {
     const o = Object.assign({}, DEFAULTS, options || {});
@@ -125,5 +147,5 @@
     return { perTrack, meanFitness: perTrack.reduce((s, r) => s + r.fitness, 0) / perTrack.length };
   }
 
-  return { DEFAULTS, createTrainer, startEpisode, evaluate, collect, finishGeneration, step, evaluateBrain };
+  return { DEFAULTS, createTrainer, startEpisode, evaluate, collect, finishGeneration, step, finalBest, evaluateBrain };
 });

@@ -1,0 +1,101 @@
+'use strict';
+const test = require('node:test');
+const assert = require('node:assert/strict');
+const network = require('../network.js');
+const utils = require('../utils.js');
+
+test('[8-10-2] has 112 genes laid out W1 | b1 | W2 | b2 (Section 3.C.1)', () => {
+  const net = network.createNetwork('8-10-2');
+  assert.equal(net.size, 112);
+  assert.deepEqual(net.offsets, { w1: 0, b1: 80, w2: 90, b2: 110 });
+  assert.deepEqual(net.boundaries, [0, 80, 90, 110, 112]);
+  assert.equal(network.createNetwork('6-8-2').size, 6 * 8 + 8 + 8 * 2 + 2);
+  assert.equal(network.createNetwork([9, 12, 2]).size, 9 * 12 + 12 + 12 * 2 + 2);
+});
+
+test('the forward pass matches a hand computation (ReLU hidden, tanh out; Eq. 3–4)', () => {
+  const net = network.createNetwork([2, 2, 2]);
+  // W1 = [[1, −1], [0.5, 0.5]], b1 = [0, −1], W2 = [[1, 2], [−1, 0]], b2 = [0.1, 0]
+  const g = Float64Array.from([1, -1, 0.5, 0.5, 0, -1, 1, 2, -1, 0, 0.1, 0]);
+  const out = new Float64Array(2), hidden = new Float64Array(2);
+  network.forward(net, g, 0, Float64Array.from([3, 1]), 0, out, 0, hidden, 0, null, 0);
+  // h = ReLU([3 − 1 + 0, 1.5 + 0.5 − 1]) = [2, 1]; C = tanh([2 + 2 + 0.1, −2 + 0]) = tanh([4.1, −2])
+  assert.deepEqual(Array.from(hidden), [2, 1]);
+  assert.equal(out[0], Math.tanh(4.1));
+  assert.equal(out[1], Math.tanh(-2));
+  network.forward(net, g, 0, Float64Array.from([-3, 1]), 0, out, 0, hidden, 0, null, 0);
+  assert.deepEqual(Array.from(hidden), [0, 0]); // both units negative: ReLU zeroes them
+  assert.equal(out[0], Math.tanh(0.1));
+});
+
+test('forward reads a genome and inputs at offsets and writes the outputs at an offset', () => {
+  const net = network.createNetwork('8-10-2');
+  const pop = new Float64Array(3 * 112);
+  network.initGenome(net, utils.createRng(2), pop, 112);
+  const single = pop.slice(112, 224);
+  const inputs = Float64Array.from({ length: 16 }, (_, k) => Math.sin(k));
+  const a = new Float64Array(4), b = new Float64Array(2), h = new Float64Array(10);
+  network.forward(net, pop, 112, inputs, 8, a, 2, h, 0, null, 0);
+  network.forward(net, single, 0, inputs.slice(8), 0, b, 0, h, 0, null, 0);
+  assert.deepEqual(Array.from(a.subarray(2)), Array.from(b));
+});
+
+test('initialisation follows Eq. 10: uniform within ±1/√fan-in per layer', () => {
+  const net = network.createNetwork('8-10-2');
+  const r = utils.createRng(1);
+  let maxW1 = 0, maxW2 = 0;
+  for (let k = 0; k < 200; k++) {
+    const g = network.initGenome(net, r);
+    for (let i = 0; i < 90; i++) maxW1 = Math.max(maxW1, Math.abs(g[i]));
+    for (let i = 90; i < 112; i++) maxW2 = Math.max(maxW2, Math.abs(g[i]));
+  }
+  assert.ok(maxW1 <= 1 / Math.sqrt(8) && maxW1 > 0.95 / Math.sqrt(8));
+  assert.ok(maxW2 <= 1 / Math.sqrt(10) && maxW2 > 0.95 / Math.sqrt(10));
+});
+
+test('inverted dropout zeroes about p of the hidden units and scales the rest by 1/(1 − p)', () => {
+  const net = network.createNetwork([1, 10, 2]);
+  const g = new Float64Array(net.size);
+  for (let j = 0; j < 10; j++) { g[j] = 1; g[10 + j] = 0; } // h_j = ReLU(1 · 1) = 1
+  const state = new Uint32Array([123]);
+  const hidden = new Float64Array(10), out = new Float64Array(2);
+  let zeros = 0, total = 0;
+  for (let k = 0; k < 5000; k++) {
+    network.forward(net, g, 0, Float64Array.of(1), 0, out, 0, hidden, 0.2, state, 0);
+    for (const h of hidden) { total++; if (h === 0) zeros++; else assert.equal(h, 1.25); }
+  }
+  assert.ok(Math.abs(zeros / total - 0.2) < 0.01, `dropped ${zeros / total}`);
+});
+
+test('a brain survives toJSON → JSON text → fromJSON exactly', () => {
+  const net = network.createNetwork('8-10-2');
+  const g = network.initGenome(net, utils.createRng(5));
+  const text = JSON.stringify(network.toJSON(net, g, { sensor: { rayCount: 8 }, seed: 5 }));
+  const back = network.fromJSON(JSON.parse(text), 'b.json', '8-10-2');
+  assert.deepEqual(Array.from(back.genome), Array.from(g));
+  assert.deepEqual(back.net.shape, [8, 10, 2]);
+  assert.equal(back.meta.seed, 5);
+});
+
+test('bad brains are rejected with the file and the field named', () => {
+  const net = network.createNetwork('8-10-2');
+  const good = () => network.toJSON(net, new Float64Array(112), { sensor: { rayCount: 8 } });
+  const cases = [
+    [(b) => { b.format = 'x'; }, 'format'],
+    [(b) => { b.version = 9; }, 'version'],
+    [(b) => { delete b.shape; }, 'shape'],
+    [(b) => { b.shape = [8, 10, 3]; }, 'shape'],
+    [(b) => { delete b.genome; }, 'genome'],
+    [(b) => { b.genome.pop(); }, 'genome'],
+    [(b) => { b.genome[7] = null; }, 'genome[7]'], // what JSON makes of NaN
+    [(b) => { b.genome[3] = 'x'; }, 'genome[3]'],
+    [(b) => { b.sensor.rayCount = 5; }, 'sensor.rayCount'],
+  ];
+  for (const [mutate, field] of cases) {
+    const b = good();
+    mutate(b);
+    assert.throws(() => network.fromJSON(b, 'brain.json'), (e) => e instanceof network.BrainError && e.field === field && e.message.startsWith(`brain.json: ${field}: `), field);
+  }
+  assert.throws(() => network.fromJSON(good(), 'brain.json', '6-8-2'), /brain\.json: shape: this brain is \[8-10-2\] but \[6-8-2\] is needed/);
+  assert.throws(() => network.fromJSON(null, 'brain.json'), /brain\.json: \(top level\)/);
+});

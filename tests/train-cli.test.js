@@ -1,0 +1,94 @@
+'use strict';
+const test = require('node:test');
+const assert = require('node:assert/strict');
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const { spawn, spawnSync } = require('child_process');
+const nodeio = require('../nodeio.js');
+const network = require('../network.js');
+
+const TRAIN = path.join(__dirname, '..', 'train.js');
+const tmp = () => fs.mkdtempSync(path.join(os.tmpdir(), 'train-'));
+const train = (args) => spawnSync(process.execPath, [TRAIN, ...args], { encoding: 'utf8' });
+
+test('train.js --json prints one object per generation and writes a brain fromJSON reads back', () => {
+  const dir = tmp(), out = path.join(dir, 'b.json');
+  const r = train(['--tracks', 'oval', '--generations', '2', '--population', '20', '--seed', '9', '--out', out, '--json']);
+  assert.equal(r.status, 0, r.stderr);
+  const lines = r.stdout.trim().split('\n').map((l) => JSON.parse(l));
+  assert.deepEqual(lines.map((l) => l.type), ['generation', 'generation', 'summary']);
+  assert.deepEqual(lines.map((l) => l.generation).slice(0, 2), [0, 1]);
+  for (const k of ['best', 'mean', 'maxCheckpoints', 'finished', 'elapsedS']) assert.ok(k in lines[0], k);
+  const brain = nodeio.readBrain(out, '8-10-2');
+  assert.equal(brain.genome.length, 112);
+  assert.deepEqual(brain.meta.tracks, ['oval']);
+  assert.equal(brain.meta.seed, 9);
+  assert.equal(brain.meta.sensor.rayCount, 8);
+  assert.equal(brain.meta.metrics.perTrack[0].track, 'oval');
+  assert.equal(lines[2].stopReason, 'generations');
+  assert.deepEqual(fs.readdirSync(dir), ['b.json']); // no temporary file left behind
+});
+
+test('train.js --help documents every option', () => {
+  const r = train(['--help']);
+  assert.equal(r.status, 0);
+  for (const o of require('../train.js').SPEC) assert.ok(r.stdout.includes(`--${o.name}`), o.name);
+});
+
+test('a malformed track file gives one clear message, a non-zero exit, and leaves the old brain alone', () => {
+  const dir = tmp(), out = path.join(dir, 'keep.json'), bad = path.join(dir, 'bad.json');
+  fs.writeFileSync(out, 'precious');
+  fs.writeFileSync(bad, JSON.stringify({ format: 'neuroevo-track', version: 1, name: 'bad', roads: [{ points: [[0, 0], [0, -500]], width: 'wide' }] }));
+  const r = train(['--tracks', bad, '--out', out]);
+  assert.equal(r.status, 1);
+  assert.equal(r.stderr, `train.js: ${bad}: roads[0].width: expected a finite number, got "wide"\n`);
+  assert.equal(fs.readFileSync(out, 'utf8'), 'precious');
+});
+
+test('bad options exit with status 2 and say which', () => {
+  const r = train(['--population', 'many']);
+  assert.equal(r.status, 2);
+  assert.match(r.stderr, /--population expects a whole number, got "many"/);
+  assert.equal(train(['--crossover', 'one-point']).status, 2);
+  assert.match(train(['--bogus']).stderr, /unknown option --bogus/);
+});
+
+test('Ctrl-C writes the best brain so far and exits 130', async () => {
+  const dir = tmp(), out = path.join(dir, 'b.json');
+  const child = spawn(process.execPath, [TRAIN, '--generations', '75', '--out', out, '--json', '--target-mean', '2000', '--stagnation', '75']);
+  let stdout = '';
+  await new Promise((resolve) => {
+    child.stdout.on('data', (d) => {
+      stdout += d;
+      if (stdout.split('\n').length > 2 && !child.killed) child.kill('SIGINT');
+    });
+    child.on('exit', resolve);
+  });
+  assert.equal(child.exitCode, 130);
+  const brain = nodeio.readBrain(out);
+  assert.equal(brain.meta.stopReason, 'interrupted');
+  assert.ok(brain.meta.generations >= 2 && brain.meta.generations < 75);
+});
+
+test('readBrain names the file for a missing file, bad JSON and a bad field', () => {
+  const dir = tmp();
+  assert.throws(() => nodeio.readBrain(path.join(dir, 'none.json')), /none\.json: \(file\): no such file/);
+  fs.writeFileSync(path.join(dir, 'x.json'), '{oops');
+  assert.throws(() => nodeio.readBrain(path.join(dir, 'x.json')), /x\.json: \(file\): not valid JSON/);
+  const net = network.createNetwork('8-10-2');
+  const b = network.toJSON(net, new Float64Array(112));
+  b.genome[0] = 'NaN';
+  fs.writeFileSync(path.join(dir, 'y.json'), JSON.stringify(b));
+  assert.throws(() => nodeio.readBrain(path.join(dir, 'y.json')), /y\.json: genome\[0\]: expected a finite number/);
+});
+
+test('writeFileAtomic replaces a file whole and leaves no temporary file', () => {
+  const dir = tmp(), f = path.join(dir, 'a.json');
+  fs.writeFileSync(f, 'old');
+  nodeio.writeFileAtomic(f, 'new contents');
+  assert.equal(fs.readFileSync(f, 'utf8'), 'new contents');
+  assert.deepEqual(fs.readdirSync(dir), ['a.json']);
+  nodeio.writeFileAtomic(path.join(dir, 'sub', 'b.json'), 'x'); // makes the folder
+  assert.equal(fs.readFileSync(path.join(dir, 'sub', 'b.json'), 'utf8'), 'x');
+});

@@ -60,8 +60,23 @@
       if (ey > y1) y1 = ey;
     }
     box[0] = x0; box[1] = y0; box[2] = x1; box[3] = y1;
-    const m = grid.collectSegments(world.road.grid, box, cand);
-    // Broad phase 2: traffic within reach of the rays.
+    const found = grid.collectSegments(world.road.grid, box, cand);
+    // Broad phase 2: keep only segments within reach of a ray — nearer than L to the car, and
+    // (for a fan no wider than 180°) not wholly behind it. Cheaper than 8 exact ray tests each.
+    const fx = -sn, fy = -cs, L2 = L * L, cullBehind = s.raySpreadRad <= Math.PI;
+    let m = 0;
+    for (let c = 0; c < found; c++) {
+      const p = cand[c] * 4;
+      const ax = segs[p] - x, ay = segs[p + 1] - y, vx = segs[p + 2] - segs[p], vy = segs[p + 3] - segs[p + 1];
+      if (cullBehind && ax * fx + ay * fy < 0 && (ax + vx) * fx + (ay + vy) * fy < 0) continue;
+      const len2 = vx * vx + vy * vy;
+      let t = len2 > 0 ? -(ax * vx + ay * vy) / len2 : 0;
+      t = t < 0 ? 0 : t > 1 ? 1 : t;
+      const ox = ax + t * vx, oy = ay + t * vy;
+      if (ox * ox + oy * oy > L2) continue;
+      cand[m++] = cand[c];
+    }
+    // Broad phase 3: traffic within reach of the rays.
     const tn = world.trafficCount, tx = world.trafficX, ty = world.trafficY, tc = world.trafficCorners;
     const reach = L + world.trafficRadius, reach2 = reach * reach;
     let near = 0;

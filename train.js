@@ -66,8 +66,11 @@ function brainFile(tr, trackNames, config, reason) {
   const final = trainer.evaluateBrain(tr.net, best.genome, tr.roads, { sensor: config.sensor, fitnessForm: config.fitnessForm });
   return network.toJSON(tr.net, best.genome, {
     sensor: sensor.sensorSettings(tr.sensor),
-    seed: config.seed, tracks: trackNames, generation: tr.best.generation, generations: tr.generation,
-    trainingFitness: tr.best.fitness, stopReason: reason,
+    seed: config.seed, tracks: trackNames, generations: tr.generation,
+    // the saved genome's generation: the last population (evaluated if the run stopped, just bred
+    // if it was interrupted) or the one where the best training fitness was seen
+    generation: best.fromPopulation ? (tr.stopped ? tr.generation - 1 : tr.generation) : tr.best.generation,
+    evaluationFitness: best.fitness, bestTrainingFitness: tr.best.fitness, bestTrainingGeneration: tr.best.generation, stopReason: reason,
     metrics: final,
     options: config, createdBy: 'train.js', createdAt: new Date().toISOString(),
   });
@@ -107,10 +110,11 @@ async function main(argv) {
   if (!tr.best.genome) { process.stderr.write('train.js: interrupted before the first generation was scored; no brain written\n'); return 130; }
   const brain = brainFile(tr, trackNames, config, reason);
   nodeio.writeFileAtomic(a.out, JSON.stringify(brain, null, 1) + '\n');
-  const summary = { type: 'summary', stopReason: reason, generations: tr.generation, bestGeneration: tr.best.generation, trainingFitness: tr.best.fitness, evaluation: brain.metrics, out: a.out, elapsedS: (Date.now() - t0) / 1000 };
+  const summary = { type: 'summary', stopReason: reason, generations: tr.generation, savedGeneration: brain.generation, bestTrainingGeneration: tr.best.generation, bestTrainingFitness: tr.best.fitness, evaluation: brain.metrics, out: a.out, elapsedS: (Date.now() - t0) / 1000 };
   if (a.json) process.stdout.write(JSON.stringify(summary) + '\n');
   else {
-    process.stdout.write(`stopped: ${reason} after ${tr.generation} generations (${cli.duration(summary.elapsedS)}); best from generation ${tr.best.generation + 1}\n`);
+    process.stdout.write(`stopped: ${reason} after ${tr.generation} generations (${cli.duration(summary.elapsedS)}); best training fitness ${tr.best.fitness.toFixed(1)} in generation ${tr.best.generation + 1}\n`);
+    process.stdout.write(`saved brain (generation ${brain.generation + 1}, the best of the final population and the best seen, re-run without dropout):\n`);
     for (const t of brain.metrics.perTrack) {
       process.stdout.write(`  ${t.track.padEnd(10)} ${t.status.padEnd(9)} checkpoints ${t.checkpoints}/${t.totalCheckpoints}  fitness ${t.fitness.toFixed(1)}  steps ${t.steps}  violations ${t.violations}\n`);
     }

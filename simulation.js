@@ -156,11 +156,13 @@
     return ep;
   }
 
-  /** Index of the car that leads (most checkpoints, then most progress), preferring running cars. */
+  /** Index of the car to follow: the running car with the most route progress; when none is
+   * running, the car that got furthest (finished cars first). */
   function leader(ep) {
-    let best = -1, bestScore = -Infinity;
+    let best = 0, bestScore = -Infinity;
     for (let i = 0; i < ep.count; i++) {
-      const sc = ep.progress[i] + (ep.status[i] === STATUS.RUNNING || ep.status[i] === STATUS.FINISHED ? 1e9 : 0);
+      const st = ep.status[i];
+      const sc = ep.progress[i] + (st === STATUS.RUNNING ? 2e9 : st === STATUS.FINISHED ? 1e9 : 0);
       if (sc > bestScore) { bestScore = sc; best = i; }
     }
     return best;

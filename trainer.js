@@ -92,12 +92,16 @@
     tr.history.push(record);
     tr.generation++; // step x
     tr.stopped = genetic.stopReason({ generation: tr.generation, lastMean: mean, stagnant: tr.stagnant }, tr.ga);
-    if (!tr.stopped) {
-      const rng = utils.createRng(utils.deriveSeed(tr.options.seed, 2, tr.generation));
-      const next = genetic.nextGeneration(tr.population, f, tr.net.size, Object.assign({}, tr.ga, { boundaries: tr.net.boundaries }), rng);
-      tr.population = next.population;
-    }
+    if (!tr.stopped) breed(tr);
     return record;
+  }
+
+  /** The next population from the last scored one (steps v–viii). finishGeneration calls it
+   * unless the run stopped; a page that lets the user evolve past a stop calls it itself. */
+  function breed(tr) {
+    const rng = utils.createRng(utils.deriveSeed(tr.options.seed, 2, tr.generation));
+    const next = genetic.nextGeneration(tr.population, tr.fitness, tr.net.size, Object.assign({}, tr.ga, { boundaries: tr.net.boundaries }), rng);
+    tr.population = next.population;
   }
 
   /** One whole generation (evaluate, score, breed). Returns its record. */
@@ -147,5 +151,5 @@
     return { perTrack, meanFitness: perTrack.reduce((s, r) => s + r.fitness, 0) / perTrack.length };
   }
 
-  return { DEFAULTS, createTrainer, startEpisode, evaluate, collect, finishGeneration, step, finalBest, evaluateBrain };
+  return { DEFAULTS, createTrainer, startEpisode, evaluate, collect, finishGeneration, breed, step, finalBest, evaluateBrain };
 });

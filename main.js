@@ -1,0 +1,329 @@
+/* main.js — the page: wires the canvas, input, the animation loop and storage to the session.
+ * The one browser-only place that touches the DOM, localStorage and files; everything it shows
+ * comes from session.js (state) through render.js, chart.js and netview.js (drawing).
+ */
+(function () {
+  'use strict';
+  const { session: Session, storage, network, render, chart, netview, controls } = window;
+  const $ = (id) => document.getElementById(id);
+  const store = (() => { try { return window.localStorage; } catch (e) { return null; } })();
+
+  const S = Session.createSession(window.TRACKS, { track: 'oval' });
+  const camera = { mode: 'whole', zoom: 1, panX: 0, panY: 0 }; // mode: 'follow' | 'whole'
+  const perf = { simMs: 0, drawMs: 0, steps: 0, rateT0: performance.now(), rate: 0, frames: 0 };
+  let lastPanel = 0, chartLength = -1, watchEndedAt = 0;
+  window.app = { session: S, camera, perf }; // for the browser test and the curious
+
+  // ---- notices -------------------------------------------------------------------------------
+  function notify(text, isError) {
+    $('notice-text').textContent = text;
+    $('notice').classList.toggle('error', !!isError);
+    $('notice').hidden = !text;
+  }
+  $('notice-close').addEventListener('click', () => notify(''));
+
+  // ---- canvases: fill their boxes, sharp on high-DPI screens ---------------------------------
+  function fit(canvas) {
+    const dpr = window.devicePixelRatio || 1, w = canvas.clientWidth, h = canvas.clientHeight;
+    if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(h * dpr)) {
+      canvas.width = Math.round(w * dpr);
+      canvas.height = Math.round(h * dpr);
+    }
+    const ctx = canvas.getContext('2d');
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    return { ctx, w, h };
+  }
+
+  function currentView(w, h) {
+    const ep = S.episode, f = S.focus;
+    if (camera.mode === 'whole') {
+      const v = render.fitView(S.road, w, h);
+      return { x: v.x + camera.panX, y: v.y + camera.panY, zoom: v.zoom * camera.zoom };
+    }
+    return { x: ep.cars.x[f] + camera.panX, y: ep.cars.y[f] + camera.panY, zoom: camera.zoom };
+  }
+
+  function draw() {
+    const { ctx, w, h } = fit($('scene'));
+    render.drawScene(ctx, w, h, currentView(w, h), { road: S.road, episode: S.episode, focus: S.focus });
+    const ep = S.episode, f = S.focus, nr = ep.sensor.rayCount;
+    const n = fit($('net'));
+    netview.drawNetwork(n.ctx, n.w, n.h, ep.net, ep.genomes, f * ep.genomeStride, ep.readings, f * nr);
+    const hist = S.mode === 'train' ? S.trainer.history : [];
+    if (hist.length !== chartLength || S.mode !== 'train') {
+      const c = fit($('chart'));
+      chart.drawChart(c.ctx, c.w, c.h, hist);
+      chartLength = hist.length;
+    }
+  }
+
+  // ---- the panel ------------------------------------------------------------------------------
+  function statusText(code) {
+    return ['driving', 'finished', 'crashed', 'off-road', 'timed out'][code];
+  }
+
+  function updatePanel() {
+    if (S.notice) { notify(S.notice); S.notice = ''; } // the session's own news (e.g. a stopped run)
+    const ep = S.episode;
+    let alive = 0, finished = 0;
+    for (let i = 0; i < ep.count; i++) { if (ep.status[i] === 0) alive++; else if (ep.status[i] === 1) finished++; }
+    $('mode-label').textContent = { train: 'training', watch: 'watching the brain', manual: 'you drive' }[S.mode] + (S.paused ? ' · paused' : '');
+    $('pause').textContent = S.paused ? 'Resume' : 'Pause';
+    $('view').textContent = camera.mode === 'whole' ? 'Follow car' : 'Whole track';
+    document.querySelectorAll('.speed').forEach((b) => b.setAttribute('aria-pressed', String(Number(b.dataset.speed) === S.speedIndex)));
+    ['train', 'watch', 'manual'].forEach((m) => $(`mode-${m}`).setAttribute('aria-pressed', String(S.mode === m)));
+    if (S.mode === 'train') {
+      const tr = S.trainer, last = tr.history[tr.history.length - 1];
+      $('stat-generation').textContent = String(tr.generation + 1);
+      $('stat-best').textContent = last ? last.best.toFixed(1) : '–';
+      $('stat-mean').textContent = last ? last.mean.toFixed(1) : '–';
+      $('stat-best-ever').textContent = tr.best.genome ? `${tr.best.fitness.toFixed(1)} (gen ${tr.best.generation + 1})` : '–';
+    } else {
+      $('stat-generation').textContent = S.mode === 'watch' && S.watchBrain.meta.generation !== undefined ? `brain of gen ${S.watchBrain.meta.generation + 1}` : '–';
+      ['stat-best', 'stat-mean', 'stat-best-ever'].forEach((id) => { $(id).textContent = '–'; });
+    }
+    $('stat-alive').textContent = `${alive} / ${ep.count}`;
+    $('stat-finished').textContent = String(finished);
+    $('stat-rate').textContent = `${Math.round(perf.rate).toLocaleString('en-US')} car-steps/s`;
+    $('stat-frame').textContent = `sim ${perf.simMs.toFixed(1)} ms · draw ${perf.drawMs.toFixed(1)} ms`;
+    updateHud();
+  }
+
+  function updateHud() {
+    const ep = S.episode, i = S.focus;
+    if (S.mode === 'train') { $('hud').textContent = ''; $('readings').textContent = ''; return; }
+    const lines = [
+      `speed        ${(ep.cars.speed[i] * 60).toFixed(0)} px/s`,
+      `checkpoints  ${ep.checkpoints[i]} / ${S.road.totalCheckpoints}`,
+      `time         ${(ep.steps[i] / 60).toFixed(1)} s`,
+      `violations   ${ep.violations[i]}`,
+      `status       ${statusText(ep.status[i])}`,
+    ];
+    $('hud').textContent = lines.join('\n');
+    const nr = ep.sensor.rayCount;
+    const rows = [];
+    for (let r = 0; r < nr; r++) rows.push(`ray ${r + 1}  ${ep.dists[i * nr + r].toFixed(0).padStart(4)} px  reading ${ep.readings[i * nr + r].toFixed(2).padStart(5)}`);
+    $('readings').textContent = rows.join('\n');
+  }
+
+  // ---- stored brain and population --------------------------------------------------------------
+  function brainSummary(b) {
+    const m = b.meta, s = m.sensor || {};
+    const parts = [`[${b.net.shape.join('-')}]`];
+    if (s.rayCount) parts.push(`${s.rayCount} rays × ${s.rayLengthPx} px`);
+    if (m.generation !== undefined) parts.push(`generation ${m.generation + 1}`);
+    if (m.tracks) parts.push(`trained on ${m.tracks.join(', ')}`);
+    return parts.join(', ');
+  }
+
+  /** Reads the stored brain; says what it is, and disables Load when it cannot drive. */
+  function refreshStored() {
+    if (!store) { $('brain-status').textContent = 'This browser gives the page no localStorage: saving is off.'; return null; }
+    const r = storage.readBrain(store);
+    let usable = null;
+    if (r.status === 'none') $('brain-status').textContent = 'Stored brain: none';
+    else if (r.status === 'corrupt') $('brain-status').textContent = `Stored brain unreadable — ${r.error}. It stays stored until you discard it.`;
+    else {
+      const why = storage.incompatibility(r.brain, Session.shapeOf(S.settings), Session.sensorOf(S.settings));
+      $('brain-status').textContent = why ? `Stored brain ${brainSummary(r.brain)} cannot drive: ${why}. Change the settings back, or discard it.` : `Stored brain: ${brainSummary(r.brain)}`;
+      if (!why) usable = r.brain;
+    }
+    $('brain-load').disabled = !usable;
+    $('mode-watch').disabled = !usable;
+    const p = storage.readPopulation(store);
+    $('population-status').textContent = p.status === 'none' ? 'Stored population: none'
+      : p.status === 'corrupt' ? `Stored population unreadable — ${p.error}. It stays stored until you discard it.`
+        : `Stored population: generation ${p.record.generation + 1} on ${p.record.track}, ${p.record.population.length / network.createNetwork(p.record.shape).size} cars`;
+    $('pop-resume').disabled = p.status !== 'ok';
+    return usable;
+  }
+
+  function guarded(fn) {
+    return (...args) => { try { fn(...args); } catch (e) { notify(e.message, true); } updatePanel(); };
+  }
+
+  function watch(brain) {
+    Session.setMode(S, 'watch', brain);
+    camera.mode = 'follow';
+    watchEndedAt = 0;
+  }
+
+  const actions = {
+    train: () => { Session.setMode(S, 'train'); camera.mode = S.road.path.closed ? 'whole' : 'follow'; },
+    watchStored: () => {
+      const b = refreshStored();
+      if (!b) throw new Error($('brain-status').textContent);
+      watch(b);
+    },
+    manual: () => { Session.setMode(S, 'manual'); camera.mode = 'follow'; },
+    pause: () => { S.paused = !S.paused; if (!S.paused && $('notice').dataset.kind === 'hidden') notify(''); },
+    step: () => { S.paused = true; Session.stepOnce(S); draw(); },
+    restart: () => { Session.restart(S); watchEndedAt = 0; chartLength = -1; },
+    view: () => { camera.mode = camera.mode === 'whole' ? 'follow' : 'whole'; camera.panX = camera.panY = 0; camera.zoom = 1; },
+    speed: (k) => { S.speedIndex = k; },
+    save: () => {
+      const b = Session.bestBrain(S);
+      if (!b) throw new Error('No brain yet: the first generation has not finished.');
+      storage.saveBrain(store, Object.assign(b, { savedAt: new Date().toISOString(), track: S.trackName }));
+      refreshStored();
+      notify('Best brain saved in this browser.');
+    },
+    discard: () => { storage.discardBrain(store); refreshStored(); notify('Stored brain discarded.'); },
+    exportBrain: () => {
+      const b = Session.bestBrain(S);
+      if (!b) throw new Error('No brain yet: the first generation has not finished.');
+      const url = URL.createObjectURL(new Blob([JSON.stringify(b, null, 1)], { type: 'application/json' }));
+      const a = document.createElement('a');
+      a.href = url;
+      a.download = `brain-${S.trackName}-gen${(b.generation || 0) + 1}.json`;
+      document.body.appendChild(a);
+      a.click();
+      a.remove();
+      setTimeout(() => URL.revokeObjectURL(url), 1000);
+    },
+    popSave: () => {
+      if (S.mode !== 'train') throw new Error('Switch to training to save its population.');
+      storage.savePopulation(store, storage.populationRecord(S.trainer, S.settings, S.trackName));
+      refreshStored();
+      notify(`Population of generation ${S.trainer.generation + 1} saved.`);
+    },
+    popResume: () => {
+      const p = storage.readPopulation(store);
+      if (p.status !== 'ok') throw new Error(p.error || 'No stored population.');
+      Session.resumePopulation(S, p.record);
+      $('track').value = S.trackName;
+      fillSettings();
+      chartLength = -1;
+      camera.mode = S.road.path.closed ? 'whole' : 'follow';
+      notify(`Resumed at generation ${S.trainer.generation + 1}.`);
+    },
+    popDiscard: () => { storage.discardPopulation(store); refreshStored(); },
+  };
+
+  /** A brain file chosen or dropped by the user: validated, checked against the settings, then
+   * watched. A bad file changes nothing and says why. */
+  function importFile(file) {
+    const reader = new FileReader();
+    reader.onload = guarded(() => {
+      let obj;
+      try { obj = JSON.parse(reader.result); } catch (e) { throw new Error(`${file.name}: (file): not valid JSON: ${e.message}`); }
+      const brain = network.fromJSON(obj, file.name);
+      const why = storage.incompatibility(brain, Session.shapeOf(S.settings), Session.sensorOf(S.settings));
+      if (why) throw new Error(`${file.name}: ${why}.`);
+      watch(brain);
+      notify(`Imported ${file.name}: ${brainSummary(brain)}. Save it to keep it.`);
+    });
+    reader.onerror = () => notify(`${file.name}: could not be read`, true);
+    reader.readAsText(file);
+  }
+
+  // ---- settings form --------------------------------------------------------------------------
+  const form = $('settings-form');
+  function fillSettings() {
+    for (const [k, v] of Object.entries(S.settings)) if (form.elements[k]) form.elements[k].value = String(v);
+  }
+  form.addEventListener('submit', guarded((e) => {
+    e.preventDefault();
+    const next = {};
+    for (const k of Object.keys(Session.DEFAULT_SETTINGS)) {
+      const el = form.elements[k];
+      if (!el) continue;
+      next[k] = typeof Session.DEFAULT_SETTINGS[k] === 'number' ? Number(el.value) : el.value;
+      if (typeof next[k] === 'number' && !Number.isFinite(next[k])) throw new Error(`Setting "${k}": expected a number, got "${el.value}"`);
+    }
+    Session.applySettings(S, next);
+    if (S.mode !== 'train') actions.train();
+    chartLength = -1;
+    refreshStored();
+  }));
+  $('settings-reset').addEventListener('click', guarded(() => { Session.applySettings(S, Session.DEFAULT_SETTINGS); fillSettings(); chartLength = -1; refreshStored(); }));
+
+  // ---- buttons, track selector, files ---------------------------------------------------------
+  const on = (id, fn) => $(id).addEventListener('click', guarded(fn));
+  on('mode-train', actions.train); on('mode-watch', actions.watchStored); on('mode-manual', actions.manual);
+  on('pause', actions.pause); on('step', actions.step); on('restart', actions.restart); on('view', actions.view);
+  on('brain-save', actions.save); on('brain-load', actions.watchStored); on('brain-discard', actions.discard); on('brain-export', actions.exportBrain);
+  on('pop-save', actions.popSave); on('pop-resume', actions.popResume); on('pop-discard', actions.popDiscard);
+  document.querySelectorAll('.speed').forEach((b) => b.addEventListener('click', guarded(() => actions.speed(Number(b.dataset.speed)))));
+  const trackSelect = $('track');
+  for (const name of Object.keys(window.TRACKS)) {
+    const opt = document.createElement('option');
+    opt.value = name;
+    opt.textContent = window.TRACKS[name].title || name;
+    trackSelect.appendChild(opt);
+  }
+  trackSelect.value = S.trackName;
+  trackSelect.addEventListener('change', guarded(() => {
+    Session.setTrack(S, trackSelect.value);
+    camera.mode = S.road.path.closed && S.mode === 'train' ? 'whole' : 'follow';
+    camera.panX = camera.panY = 0;
+    chartLength = -1;
+    trackSelect.blur();
+  }));
+  $('brain-import').addEventListener('change', (e) => { if (e.target.files[0]) importFile(e.target.files[0]); e.target.value = ''; });
+  window.addEventListener('dragover', (e) => { e.preventDefault(); $('drop-hint').hidden = false; });
+  window.addEventListener('dragleave', () => { $('drop-hint').hidden = true; });
+  window.addEventListener('drop', (e) => { e.preventDefault(); $('drop-hint').hidden = true; if (e.dataTransfer.files[0]) importFile(e.dataTransfer.files[0]); });
+
+  // ---- keyboard and mouse ---------------------------------------------------------------------
+  const SHORTCUTS = { ' ': 'pause', '.': 'step', r: 'restart', v: 'view', t: 'train', b: 'watchStored', k: 'manual', 1: 0, 2: 1, 3: 2, 4: 3 };
+  window.addEventListener('keydown', (e) => {
+    if (e.target.closest && e.target.closest('input, select, textarea')) return;
+    if (S.mode === 'manual' && controls.setKey(S.keys, e.code, true)) { e.preventDefault(); return; }
+    const a = SHORTCUTS[e.key.toLowerCase()];
+    if (a === undefined || e.ctrlKey || e.metaKey || e.altKey) return;
+    e.preventDefault();
+    guarded(() => (typeof a === 'number' ? actions.speed(a) : actions[a]()))();
+  });
+  window.addEventListener('keyup', (e) => { if (controls.setKey(S.keys, e.code, false)) e.preventDefault(); });
+  const scene = $('scene');
+  scene.addEventListener('wheel', (e) => {
+    e.preventDefault();
+    camera.zoom = Math.min(20, Math.max(0.05, camera.zoom * Math.exp(-e.deltaY * 0.0015)));
+  }, { passive: false });
+  let drag = null;
+  scene.addEventListener('pointerdown', (e) => { drag = { x: e.clientX, y: e.clientY }; scene.classList.add('dragging'); scene.setPointerCapture(e.pointerId); });
+  scene.addEventListener('pointermove', (e) => {
+    if (!drag) return;
+    const v = currentView(scene.clientWidth, scene.clientHeight);
+    camera.panX -= (e.clientX - drag.x) / v.zoom;
+    camera.panY -= (e.clientY - drag.y) / v.zoom;
+    drag = { x: e.clientX, y: e.clientY };
+  });
+  scene.addEventListener('pointerup', () => { drag = null; scene.classList.remove('dragging'); });
+
+  // ---- hidden tab: pause cleanly and say so ---------------------------------------------------
+  document.addEventListener('visibilitychange', () => {
+    if (document.hidden && !S.paused) {
+      S.paused = true;
+      notify('Paused because the tab was hidden (browsers stop animation frames in hidden tabs). Press Space or Resume to go on.');
+      $('notice').dataset.kind = 'hidden';
+    }
+  });
+
+  // ---- the loop: fixed-timestep simulation, one draw per frame --------------------------------
+  function loop(now) {
+    const t0 = performance.now();
+    const before = S.stepsDone;
+    Session.frame(S, 12, () => performance.now());
+    const t1 = performance.now();
+    if (S.mode === 'watch' && S.episode.running === 0) {
+      if (!watchEndedAt) watchEndedAt = now;
+      else if (now - watchEndedAt > 2000) { Session.restart(S); watchEndedAt = 0; } // replay after 2 s
+    }
+    draw();
+    const t2 = performance.now();
+    perf.simMs = perf.simMs * 0.9 + (t1 - t0) * 0.1;
+    perf.drawMs = perf.drawMs * 0.9 + (t2 - t1) * 0.1;
+    perf.steps += S.stepsDone >= before ? S.stepsDone - before : S.stepsDone;
+    perf.frames++;
+    if (now - perf.rateT0 > 1000) { perf.rate = (perf.steps * 1000) / (now - perf.rateT0); perf.fps = (perf.frames * 1000) / (now - perf.rateT0); perf.steps = 0; perf.frames = 0; perf.rateT0 = now; }
+    if (now - lastPanel > 150) { updatePanel(); lastPanel = now; }
+    requestAnimationFrame(loop);
+  }
+
+  fillSettings();
+  refreshStored();
+  updatePanel();
+  requestAnimationFrame(loop);
+})();

@@ -1,0 +1,165 @@
+/* render.js — draws the scene on a 2D canvas: road, lane markings, checkpoints, obstacles,
+ * traffic, every car (faded) and the followed car with its rays and hit points.
+ * Owns: the camera transform and the cached road geometry for drawing. Only reads simulation
+ * state; browser-only (it needs a CanvasRenderingContext2D), loaded by the page alone.
+ */
+(function (root, factory) {
+  if (typeof module === 'object' && module.exports) module.exports = factory();
+  else root.render = factory();
+})(typeof self !== 'undefined' ? self : this, function () {
+  'use strict';
+
+  const COLORS = Object.freeze({
+    grass: '#2f3b2f', road: '#555a60', border: '#e8e8e8', lane: 'rgba(255,255,255,0.55)',
+    gate: 'rgba(255,255,255,0.10)', nextGate: 'rgba(255,214,10,0.9)', obstacle: '#8b5a2b',
+    traffic: '#d9534f', car: '#4aa3ff', focus: '#1e90ff', dead: '#8a8f96', ray: 'rgba(255,214,10,0.85)', hit: '#ff3b30',
+  });
+
+  const cache = new WeakMap(); // road → { fill: Path2D, borders: Path2D, lanes: Path2D, bounds }
+
+  function roadPaths(rd) {
+    let c = cache.get(rd);
+    if (c) return c;
+    const fill = new Path2D(), borders = new Path2D(), lanes = new Path2D();
+    let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+    for (const r of rd.roads) {
+      const b = r.borders, n = b.lx.length, closed = r.path.closed;
+      const poly = (xs, ys, target, reverse) => {
+        for (let k = 0; k < n; k++) {
+          const i = reverse ? n - 1 - k : k;
+          if (k === 0) target.moveTo(xs[i], ys[i]); else target.lineTo(xs[i], ys[i]);
+          if (xs[i] < minX) minX = xs[i]; if (xs[i] > maxX) maxX = xs[i];
+          if (ys[i] < minY) minY = ys[i]; if (ys[i] > maxY) maxY = ys[i];
+        }
+      };
+      if (closed) {
+        poly(b.lx, b.ly, fill, false); fill.closePath();
+        poly(b.rx, b.ry, fill, true); fill.closePath();
+      } else {
+        poly(b.lx, b.ly, fill, false);
+        for (let k = n - 1; k >= 0; k--) fill.lineTo(b.rx[k], b.ry[k]);
+        fill.closePath();
+      }
+      poly(b.lx, b.ly, borders, false); if (closed) borders.closePath();
+      poly(b.rx, b.ry, borders, false); if (closed) borders.closePath();
+      for (let lane = 1; lane < r.lanes; lane++) {
+        const f = lane / r.lanes;
+        for (let i = 0; i <= (closed ? n : n - 1); i++) {
+          const k = i % n, x = b.lx[k] + (b.rx[k] - b.lx[k]) * f, y = b.ly[k] + (b.ry[k] - b.ly[k]) * f;
+          if (i === 0) lanes.moveTo(x, y); else lanes.lineTo(x, y);
+        }
+      }
+    }
+    c = { fill, borders, lanes, bounds: { minX, minY, maxX, maxY } };
+    cache.set(rd, c);
+    return c;
+  }
+
+  /** The whole-track view: centre and zoom that fit the road's bounds into w × h px. */
+  function fitView(rd, w, h, marginPx) {
+    const b = roadPaths(rd).bounds, m = marginPx || 30;
+    const zoom = Math.min((w - 2 * m) / Math.max(1, b.maxX - b.minX), (h - 2 * m) / Math.max(1, b.maxY - b.minY));
+    return { x: (b.minX + b.maxX) / 2, y: (b.minY + b.maxY) / 2, zoom };
+  }
+
+  /** Screen (CSS px) → world coordinates under a view. */
+  function toWorld(view, w, h, sx, sy) {
+    return { x: view.x + (sx - w / 2) / view.zoom, y: view.y + (sy - h / 2) / view.zoom };
+  }
+
+  function carsPath(ctx, ep, pick) {
+    const c = ep.cars.corners;
+    ctx.beginPath();
+    for (let i = 0; i < ep.count; i++) {
+      if (!pick(i)) continue;
+      const o = i * 8;
+      ctx.moveTo(c[o], c[o + 1]); ctx.lineTo(c[o + 2], c[o + 3]); ctx.lineTo(c[o + 4], c[o + 5]); ctx.lineTo(c[o + 6], c[o + 7]);
+      ctx.closePath();
+    }
+  }
+
+  /** Draws one frame. scene = { road, episode, focus }, view = { x, y, zoom }, w × h in CSS px. */
+  function drawScene(ctx, w, h, view, scene) {
+    const rd = scene.road, ep = scene.episode, focus = scene.focus, paths = roadPaths(rd);
+    ctx.save();
+    ctx.fillStyle = COLORS.grass;
+    ctx.fillRect(0, 0, w, h);
+    ctx.translate(w / 2, h / 2);
+    ctx.scale(view.zoom, view.zoom);
+    ctx.translate(-view.x, -view.y);
+    const px = 1 / view.zoom; // one screen pixel in world units
+    ctx.fillStyle = COLORS.road;
+    ctx.fill(paths.fill, 'evenodd');
+    ctx.lineWidth = 2 * px;
+    ctx.strokeStyle = COLORS.border;
+    ctx.stroke(paths.borders);
+    ctx.setLineDash([14, 12]);
+    ctx.strokeStyle = COLORS.lane;
+    ctx.stroke(paths.lanes);
+    ctx.setLineDash([]);
+    // checkpoint gates, the followed car's next one highlighted
+    const g = rd.gates;
+    ctx.strokeStyle = COLORS.gate;
+    ctx.lineWidth = 1 * px;
+    ctx.beginPath();
+    for (let k = 0; k < rd.gateCount; k++) { ctx.moveTo(g[k * 4], g[k * 4 + 1]); ctx.lineTo(g[k * 4 + 2], g[k * 4 + 3]); }
+    ctx.stroke();
+    if (focus >= 0 && ep.status[focus] === 0) {
+      const nx = ((ep.checkpoints[focus] + 1) % rd.gateCount) * 4;
+      ctx.strokeStyle = COLORS.nextGate;
+      ctx.lineWidth = 3 * px;
+      ctx.beginPath(); ctx.moveTo(g[nx], g[nx + 1]); ctx.lineTo(g[nx + 2], g[nx + 3]); ctx.stroke();
+    }
+    ctx.fillStyle = COLORS.obstacle;
+    for (const o of rd.obstacles) {
+      ctx.beginPath();
+      ctx.moveTo(o.poly[0], o.poly[1]); ctx.lineTo(o.poly[2], o.poly[3]); ctx.lineTo(o.poly[4], o.poly[5]); ctx.lineTo(o.poly[6], o.poly[7]);
+      ctx.closePath(); ctx.fill();
+    }
+    const t = ep.traffic;
+    ctx.fillStyle = COLORS.traffic;
+    ctx.beginPath();
+    for (let k = 0; k < t.count; k++) {
+      const o = k * 8, c = t.corners;
+      ctx.moveTo(c[o], c[o + 1]); ctx.lineTo(c[o + 2], c[o + 3]); ctx.lineTo(c[o + 4], c[o + 5]); ctx.lineTo(c[o + 6], c[o + 7]); ctx.closePath();
+    }
+    ctx.fill();
+    // every car, faded: running ones blue, ended ones grey
+    ctx.globalAlpha = 0.18;
+    ctx.fillStyle = COLORS.dead;
+    carsPath(ctx, ep, (i) => i !== focus && ep.status[i] !== 0);
+    ctx.fill();
+    ctx.globalAlpha = 0.3;
+    ctx.fillStyle = COLORS.car;
+    carsPath(ctx, ep, (i) => i !== focus && ep.status[i] === 0);
+    ctx.fill();
+    ctx.globalAlpha = 1;
+    if (focus >= 0) drawFocus(ctx, ep, focus, px);
+    ctx.restore();
+  }
+
+  function drawFocus(ctx, ep, i, px) {
+    const s = ep.sensor, nr = s.rayCount, x = ep.cars.x[i], y = ep.cars.y[i], sn = ep.cars.sin[i], cs = ep.cars.cos[i];
+    if (ep.status[i] === 0) {
+      ctx.lineWidth = 1.5 * px;
+      for (let r = 0; r < nr; r++) {
+        const d = ep.dists[i * nr + r];
+        const dx = -(sn * s.cosRel[r] + cs * s.sinRel[r]), dy = -(cs * s.cosRel[r] - sn * s.sinRel[r]);
+        ctx.strokeStyle = COLORS.ray;
+        ctx.beginPath(); ctx.moveTo(x, y); ctx.lineTo(x + dx * d, y + dy * d); ctx.stroke();
+        if (d < s.rayLengthPx) {
+          ctx.fillStyle = COLORS.hit;
+          ctx.beginPath(); ctx.arc(x + dx * d, y + dy * d, 4 * px, 0, 2 * Math.PI); ctx.fill();
+        }
+      }
+    }
+    ctx.fillStyle = ep.status[i] === 0 || ep.status[i] === 1 ? COLORS.focus : COLORS.dead;
+    carsPath(ctx, ep, (k) => k === i);
+    ctx.fill();
+    ctx.strokeStyle = '#fff';
+    ctx.lineWidth = 1.5 * px;
+    ctx.stroke();
+  }
+
+  return { COLORS, roadPaths, fitView, toWorld, drawScene };
+});

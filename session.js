@@ -1,0 +1,197 @@
+/* session.js — what the page is doing: training, watching a brain, or driving by hand, on one
+ * track, at some speed. DOM-free (main.js owns the page, render code only reads this state), so
+ * it runs under node --test.
+ * Owns: page settings and their defaults, the mode, the frame budget (1× / 4× / 16× /
+ * fast-forward in time slices), generation turnover, and the car the camera follows.
+ */
+(function (root, factory) {
+  if (typeof module === 'object' && module.exports) {
+    module.exports = factory(require('./road.js'), require('./network.js'), require('./sensor.js'), require('./simulation.js'), require('./genetic.js'), require('./trainer.js'), require('./controls.js'));
+  } else root.session = factory(root.road, root.network, root.sensor, root.simulation, root.genetic, root.trainer, root.controls);
+})(typeof self !== 'undefined' ? self : this, function (road, network, sensor, simulation, genetic, trainer, controls) {
+  'use strict';
+
+  /** The page's settings, with the paper's defaults (Table 2, Section 3). */
+  const DEFAULT_SETTINGS = Object.freeze({
+    populationSize: genetic.DEFAULTS.populationSize,
+    mutationRate: genetic.DEFAULTS.mutationRate,
+    tournamentSize: genetic.DEFAULTS.tournamentSize,
+    eliteFraction: genetic.DEFAULTS.eliteFraction,
+    crossoverProbability: genetic.DEFAULTS.crossoverProbability,
+    crossover: genetic.DEFAULTS.crossover,
+    selection: genetic.DEFAULTS.selection,
+    rayCount: sensor.DEFAULTS.rayCount,
+    rayLengthPx: sensor.DEFAULTS.rayLengthPx,
+    raySpreadDeg: 180,
+    hiddenSize: 10,
+    seed: 1,
+    dropoutP: trainer.DEFAULTS.dropoutP,
+  });
+
+  const SPEEDS = Object.freeze([1, 4, 16, Infinity]); // steps per frame; Infinity = fast-forward
+
+  function shapeOf(settings) {
+    return [settings.rayCount, settings.hiddenSize, 2];
+  }
+
+  function sensorOf(settings) {
+    return { rayCount: settings.rayCount, rayLengthPx: settings.rayLengthPx, raySpreadRad: (settings.raySpreadDeg * Math.PI) / 180 };
+  }
+
+  /** Trainer options from page settings (validated by the modules that own them). */
+  function trainerOptions(settings) {
+    return {
+      seed: settings.seed, shape: shapeOf(settings), dropoutP: settings.dropoutP, sensor: sensorOf(settings),
+      populationSize: settings.populationSize, mutationRate: settings.mutationRate, tournamentSize: settings.tournamentSize,
+      eliteFraction: settings.eliteFraction, crossoverProbability: settings.crossoverProbability,
+      crossover: settings.crossover, selection: settings.selection,
+    };
+  }
+
+  /** tracks: name → track data (the page's TRACKS registry). */
+  function createSession(tracks, options) {
+    const o = options || {};
+    const s = {
+      tracks, trackName: o.track || 'oval', road: null, settings: Object.assign({}, DEFAULT_SETTINGS, o.settings || {}),
+      mode: 'train', paused: false, speedIndex: 0, trainer: null, episode: null, generationStarted: false,
+      watchBrain: null, keys: controls.createKeyState(), notice: '', focus: 0, stepsDone: 0,
+    };
+    setTrack(s, s.trackName);
+    return s;
+  }
+
+  function setTrack(s, name) {
+    const data = s.tracks[name];
+    if (!data) throw new Error(`no track named "${name}"`);
+    s.road = road.buildRoad(data, `tracks/${name}.js`);
+    s.trackName = name;
+    restart(s);
+  }
+
+  /** Starts the current mode over (training restarts from generation 0 with the settings). */
+  function restart(s) {
+    s.notice = '';
+    if (s.mode === 'train') {
+      s.trainer = trainer.createTrainer([s.road], trainerOptions(s.settings));
+      s.episode = trainer.startEpisode(s.trainer, 0);
+    } else {
+      const shape = s.mode === 'watch' ? s.watchBrain.net.shape : shapeOf(s.settings);
+      const net = network.createNetwork(shape);
+      const sens = sensor.createSensor(s.mode === 'watch' && s.watchBrain.meta.sensor ? pickSensor(s.watchBrain.meta.sensor) : sensorOf(s.settings));
+      s.episode = simulation.createEpisode(s.road, { count: 1, net, sensor: sens, dropoutP: 0 });
+      simulation.resetEpisode(s.episode, s.mode === 'watch' ? s.watchBrain.genome : new Float64Array(net.size), [0]);
+      if (s.mode === 'manual') s.episode.overrideIndex = 0;
+    }
+    s.focus = 0;
+    s.stepsDone = 0;
+  }
+
+  function pickSensor(m) {
+    return { rayCount: m.rayCount, rayLengthPx: m.rayLengthPx, raySpreadRad: m.raySpreadRad };
+  }
+
+  /** Switches mode: 'train', 'watch' (needs brain = network.fromJSON result) or 'manual'. */
+  function setMode(s, mode, brain) {
+    if (mode === 'watch') {
+      if (!brain) throw new Error('watch mode needs a brain');
+      s.watchBrain = brain;
+    }
+    s.mode = mode;
+    s.paused = false;
+    restart(s);
+  }
+
+  function applySettings(s, settings) {
+    const next = Object.assign({}, s.settings, settings);
+    // Let the modules that own each setting refuse bad values before anything changes.
+    genetic.options(trainerOptions(next));
+    network.createNetwork(shapeOf(next));
+    sensor.createSensor(sensorOf(next));
+    s.settings = next;
+    if (s.mode === 'train') restart(s);
+  }
+
+  /** One simulation step of the current mode, with generation turnover when training. */
+  function stepOnce(s) {
+    const ep = s.episode;
+    if (s.mode === 'manual') controls.keysToControls(s.keys, ep.override, 0);
+    if (ep.running > 0 && ep.time < ep.maxSteps) {
+      simulation.stepEpisode(ep);
+      s.stepsDone += ep.running;
+    }
+    if (ep.running > 0) return;
+    if (s.mode === 'train') {
+      const tr = s.trainer;
+      trainer.finishGeneration(tr);
+      if (tr.stopped) {
+        s.paused = true;
+        s.notice = `Evolution stopped (${stopText(tr.stopped)}) after ${tr.generation} generations. Resume to keep evolving.`;
+        tr.stopped = '';
+        tr.stagnant = 0;
+        tr.ga = Object.assign({}, tr.ga, { maxGenerations: Infinity });
+        trainer.breed(tr);
+      }
+      s.episode = trainer.startEpisode(tr, 0);
+    } else if (s.mode === 'manual' && !s.paused) {
+      // a person's run ends where they crash; it starts again at once
+      simulation.resetEpisode(ep, ep.genomes, [0]);
+    }
+  }
+
+  function stopText(reason) {
+    return { generations: 'the generation limit', target: 'the mean fitness passed the target', stagnation: `${genetic.DEFAULTS.stagnationLimit} generations without a new best` }[reason] || reason;
+  }
+
+  /** Advances one animation frame: 1, 4 or 16 steps (always 1 when a person drives), or
+   * (fast-forward) as many as fit in
+   * budgetMs by the clock now() — checked every few steps, so the page keeps drawing.
+   * Returns the number of steps taken. */
+  function frame(s, budgetMs, now) {
+    if (s.paused) return 0;
+    const speed = s.mode === 'manual' ? 1 : SPEEDS[s.speedIndex]; // a person drives in real time
+    let steps = 0;
+    if (speed !== Infinity) {
+      for (; steps < speed; steps++) stepOnce(s);
+    } else {
+      const t0 = now();
+      do {
+        for (let k = 0; k < 8; k++) stepOnce(s);
+        steps += 8;
+      } while (now() - t0 < budgetMs && !s.paused);
+    }
+    s.focus = s.mode === 'train' ? simulation.leader(s.episode) : 0;
+    return steps;
+  }
+
+  /** Continues a saved run (storage.populationRecord): same settings, track, counters, best,
+   * history and population, so the next generations are those the run would have bred. */
+  function resumePopulation(s, record) {
+    s.settings = Object.assign({}, DEFAULT_SETTINGS, record.settings);
+    s.mode = 'train';
+    if (record.track && s.tracks[record.track]) s.road = road.buildRoad(s.tracks[record.track], `tracks/${record.track}.js`);
+    s.trackName = record.track && s.tracks[record.track] ? record.track : s.trackName;
+    restart(s);
+    const tr = s.trainer;
+    if (record.population.length !== tr.population.length) throw new Error(`the saved population has ${record.population.length / tr.net.size} genomes, the settings ask for ${tr.population.length / tr.net.size}`);
+    tr.population = Float64Array.from(record.population);
+    tr.generation = record.generation;
+    tr.stagnant = record.stagnant || 0;
+    tr.history = record.history || [];
+    if (record.best) tr.best = { fitness: record.best.fitness, generation: record.best.generation, genome: Float64Array.from(record.best.genome) };
+    s.episode = trainer.startEpisode(tr, 0);
+  }
+
+  /** A brain file object of the best car: of the whole run when training, else the watched one. */
+  function bestBrain(s) {
+    if (s.mode === 'watch') return network.toJSON(s.watchBrain.net, s.watchBrain.genome, s.watchBrain.meta);
+    const tr = s.trainer;
+    if (!tr.best.genome) return null;
+    return network.toJSON(tr.net, tr.best.genome, {
+      sensor: sensor.sensorSettings(tr.sensor), seed: s.settings.seed, tracks: [s.trackName],
+      generation: tr.best.generation, bestTrainingFitness: tr.best.fitness, options: trainerOptions(s.settings),
+      createdBy: 'index.html',
+    });
+  }
+
+  return { DEFAULT_SETTINGS, SPEEDS, shapeOf, sensorOf, trainerOptions, createSession, setTrack, restart, setMode, applySettings, stepOnce, frame, resumePopulation, bestBrain };
+});

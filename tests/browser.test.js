@@ -1,0 +1,186 @@
+'use strict';
+// The page in a real browser: headless Chromium on file://…/index.html, driven over the
+// DevTools protocol. Skips when no browser is found, unless REQUIRE_BROWSER=1 (CI sets it).
+const test = require('node:test');
+const assert = require('node:assert/strict');
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const cdp = require('./cdp.js');
+const { decodePng } = require('./png.js');
+const nodeio = require('../nodeio.js');
+const network = require('../network.js');
+const trainer = require('../trainer.js');
+const utils = require('../utils.js');
+
+const PAGE = 'file://' + path.join(__dirname, '..', 'index.html');
+const browser = cdp.findBrowser();
+const why = !browser ? 'no Chromium found (set CHROME_PATH, or install chromium)' : typeof WebSocket === 'undefined' ? 'this Node has no WebSocket (run through npm test, which passes --experimental-websocket)' : '';
+if (why && process.env.REQUIRE_BROWSER === '1') throw new Error(`REQUIRE_BROWSER=1 but ${why}`);
+const opts = why ? { skip: why } : { timeout: 120000 };
+
+test('the page in headless Chromium', opts, async (t) => {
+  const c = await cdp.launch(PAGE);
+  const problems = [];
+  c.on((method, p) => {
+    if (method === 'Runtime.consoleAPICalled' && ['error', 'warning', 'assert'].includes(p.type)) problems.push(`console.${p.type}: ${p.args.map((a) => a.value || a.description).join(' ')}`);
+    if (method === 'Runtime.exceptionThrown') problems.push(`exception: ${p.exceptionDetails.exception ? p.exceptionDetails.exception.description : p.exceptionDetails.text}`);
+    if (method === 'Log.entryAdded' && ['error', 'warning'].includes(p.entry.level)) problems.push(`log ${p.entry.level}: ${p.entry.text}`);
+  });
+  await c.send('Runtime.enable');
+  await c.send('Log.enable');
+  await c.send('Page.enable');
+  await c.send('DOM.enable');
+  const reload = async () => { await c.send('Page.reload', { ignoreCache: true }); await cdp.sleep(300); await c.waitFor('window.app && window.app.session'); };
+  try {
+    await reload();
+
+    await t.test('loads from file:// with no console error or warning', async () => {
+      await cdp.sleep(500);
+      assert.deepEqual(problems, []);
+      assert.equal(await c.eval('location.protocol'), 'file:');
+    });
+
+    await t.test('generation 1 in the page scores exactly as in Node (same seed, same modules)', async () => {
+      await c.eval("document.querySelector('.speed[data-speed=\"3\"]').click()");
+      await c.waitFor('app.session.trainer.history.length >= 1');
+      const page = await c.eval('app.session.trainer.history[0].best');
+      const tr = trainer.createTrainer([nodeio.loadTrack('oval')], { seed: 1 });
+      const node = trainer.step(tr).best;
+      assert.ok(Object.is(page, node), `page ${page} vs node ${node}`);
+    });
+
+    await t.test('fast-forward advances the generation counter shown on the page', async () => {
+      const before = Number(await c.eval("document.getElementById('stat-generation').textContent"));
+      await cdp.sleep(3000);
+      const after = Number(await c.eval("document.getElementById('stat-generation').textContent"));
+      assert.ok(after >= before + 2, `generation ${before} → ${after}`);
+    });
+
+    let saved;
+    await t.test('a saved brain survives a reload and is identical', async () => {
+      await c.eval("document.getElementById('brain-discard').click()");
+      await c.eval("document.getElementById('brain-save').click()");
+      saved = await c.eval(`localStorage.getItem(${JSON.stringify(require('../storage.js').KEYS.brain)})`);
+      assert.ok(saved, 'stored');
+      await reload();
+      const again = await c.eval(`localStorage.getItem(${JSON.stringify(require('../storage.js').KEYS.brain)})`);
+      assert.equal(again, saved);
+      assert.match(await c.eval("document.getElementById('brain-status').textContent"), /^Stored brain: \[8-10-2\], 8 rays × 150 px, generation \d+/);
+      await c.eval("document.getElementById('brain-load').click()");
+      assert.equal(await c.eval('app.session.mode'), 'watch');
+      const inPage = await c.eval('Array.from(app.session.watchBrain.genome)');
+      assert.deepEqual(inPage, JSON.parse(saved).genome);
+    });
+
+    await t.test('a brain exported by the page is accepted by the Node tools', async () => {
+      const exported = await c.eval('JSON.stringify(session.bestBrain(app.session))');
+      const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'page-brain-'));
+      fs.writeFileSync(path.join(dir, 'b.json'), exported);
+      const b = nodeio.readBrain(path.join(dir, 'b.json'), '8-10-2');
+      assert.deepEqual(Array.from(b.genome), JSON.parse(saved).genome);
+    });
+
+    await t.test('a brain file from Node imports and drives exactly as in Node; a malformed one shows a notice', async () => {
+      const net = network.createNetwork('8-10-2');
+      const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'import-'));
+      // a trained brain, from the Node trainer
+      const tr = trainer.createTrainer([nodeio.loadTrack('oval')], { seed: 2, populationSize: 60, maxGenerations: 6 });
+      while (!tr.stopped) trainer.step(tr);
+      const best = trainer.finalBest(tr);
+      const good = path.join(dir, 'good.json');
+      fs.writeFileSync(good, JSON.stringify(network.toJSON(net, best.genome, { sensor: require('../sensor.js').sensorSettings(tr.sensor), generation: 5 })));
+      const nodeRun = trainer.evaluateBrain(net, best.genome, [nodeio.loadTrack('oval')]).perTrack[0];
+      const input = async (file) => {
+        const { root } = await c.send('DOM.getDocument');
+        const { nodeId } = await c.send('DOM.querySelector', { nodeId: root.nodeId, selector: '#brain-import' });
+        await c.send('DOM.setFileInputFiles', { nodeId, files: [file] });
+      };
+      await c.eval("(()=>{const s=document.getElementById('track'); s.value='oval'; s.dispatchEvent(new Event('change'));})()");
+      await input(good);
+      await c.waitFor("app.session.mode === 'watch' && app.session.watchBrain.meta.generation === 5");
+      assert.match(await c.eval("document.getElementById('notice-text').textContent"), /^Imported good\.json/);
+      await c.waitFor('app.session.episode.running === 0', 60000);
+      const pageRun = await c.eval('({ steps: app.session.episode.steps[0], checkpoints: app.session.episode.checkpoints[0], status: app.session.episode.status[0] })');
+      assert.equal(pageRun.steps, nodeRun.steps);
+      assert.equal(pageRun.checkpoints, nodeRun.checkpoints);
+      const bad = path.join(dir, 'bad.json');
+      const broken = JSON.parse(fs.readFileSync(good, 'utf8'));
+      broken.genome[4] = 'x';
+      fs.writeFileSync(bad, JSON.stringify(broken));
+      await input(bad);
+      await c.waitFor("document.getElementById('notice-text').textContent.startsWith('bad.json')");
+      assert.equal(await c.eval("document.getElementById('notice-text').textContent"), 'bad.json: genome[4]: expected a finite number, got "x"');
+      assert.equal(await c.eval("document.getElementById('notice').classList.contains('error')"), true);
+      assert.equal(await c.eval('app.session.watchBrain.meta.generation'), 5); // the good brain is still loaded
+    });
+
+    await t.test('a corrupt stored brain shows a notice and stays stored until discarded', async () => {
+      const key = JSON.stringify(require('../storage.js').KEYS.brain);
+      await c.eval(`localStorage.setItem(${key}, '{"format":"neuroevo-brain","version":1,"shape":[8,10,2],"genome":[1,2]}')`);
+      await reload();
+      assert.match(await c.eval("document.getElementById('brain-status').textContent"), /unreadable .* genome: expected 112 numbers .* stays stored until you discard it/);
+      assert.equal(await c.eval("document.getElementById('brain-load').disabled"), true);
+      await c.eval("document.querySelector('.speed[data-speed=\"3\"]').click()");
+      await c.waitFor('app.session.trainer.best.genome');
+      await c.eval("document.getElementById('brain-save').click()");
+      assert.match(await c.eval("document.getElementById('notice-text').textContent"), /discard it before saving/);
+      assert.match(await c.eval(`localStorage.getItem(${key})`), /"genome":\[1,2\]/);
+      await c.eval("document.getElementById('brain-discard').click()");
+      assert.equal(await c.eval(`localStorage.getItem(${key})`), null);
+    });
+
+    await t.test('changing the sensor count makes a stored brain visibly unusable, without a crash', async () => {
+      await c.eval("document.querySelector('.speed[data-speed=\"3\"]').click()");
+      await c.waitFor('app.session.trainer.best.genome');
+      await c.eval("document.getElementById('brain-save').click()");
+      await c.eval("(()=>{const f=document.getElementById('settings-form'); f.elements.rayCount.value='6'; f.requestSubmit();})()");
+      assert.match(await c.eval("document.getElementById('brain-status').textContent"), /cannot drive: the brain is \[8-10-2\] but the current settings make \[6-10-2\]/);
+      assert.equal(await c.eval("document.getElementById('brain-load').disabled"), true);
+      assert.equal(await c.eval('app.session.trainer.net.nIn'), 6);
+      await c.eval("document.getElementById('settings-reset').click()");
+      assert.equal(await c.eval("document.getElementById('brain-load').disabled"), false);
+    });
+
+    await t.test('arrow keys drive the manual car, and its readings are shown', async () => {
+      await c.key('k', 'KeyK', 'keyDown'); await c.key('k', 'KeyK', 'keyUp');
+      assert.equal(await c.eval('app.session.mode'), 'manual');
+      const pose = () => c.eval('({ x: app.session.episode.cars.x[0], angle: app.session.episode.cars.angle[0] })');
+      const p0 = await pose(); // the oval's start, heading right (+x)
+      await c.key('ArrowUp', 'ArrowUp', 'keyDown');
+      await cdp.sleep(500);
+      await c.key('ArrowUp', 'ArrowUp', 'keyUp');
+      const p1 = await pose();
+      assert.ok(p1.x > p0.x + 20, `the car moved from x = ${p0.x} to ${p1.x}`);
+      assert.equal(p1.angle, p0.angle);
+      await c.key('ArrowLeft', 'ArrowLeft', 'keyDown');
+      await c.key('w', 'KeyW', 'keyDown');
+      await cdp.sleep(300);
+      await c.key('w', 'KeyW', 'keyUp'); await c.key('ArrowLeft', 'ArrowLeft', 'keyUp');
+      const p2 = await pose();
+      assert.ok(p2.angle > p1.angle, `turned left: ${p1.angle} → ${p2.angle}`);
+      await cdp.sleep(200);
+      assert.match(await c.eval("document.getElementById('readings').textContent"), /^ray 1 .* reading/);
+      assert.match(await c.eval("document.getElementById('hud').textContent"), /speed .*\ncheckpoints .*\ntime .*\nviolations/);
+    });
+
+    await t.test('a screenshot of the training page is not blank', async () => {
+      await c.key('t', 'KeyT', 'keyDown'); await c.key('t', 'KeyT', 'keyUp');
+      assert.equal(await c.eval('app.session.mode'), 'train');
+      await c.eval("document.querySelector('.speed[data-speed=\"2\"]').click()");
+      await cdp.sleep(3000);
+      const png = decodePng(await c.screenshot(process.env.SCREENSHOT || null));
+      const colours = new Set();
+      for (let k = 0; k < png.pixels.length; k += png.channels * 97) colours.add((png.pixels[k] << 16) | (png.pixels[k + 1] << 8) | png.pixels[k + 2]);
+      assert.ok(png.width >= 800 && png.height >= 500);
+      assert.ok(colours.size > 50, `${colours.size} colours`);
+    });
+
+    await t.test('no console error or warning after all of it', () => {
+      assert.deepEqual(problems, []);
+    });
+  } finally {
+    await c.close();
+  }
+});
+void utils;

@@ -1,0 +1,97 @@
+'use strict';
+// A zero-dependency driver for headless Chromium over the DevTools protocol: Node 20's
+// WebSocket (behind --experimental-websocket, which `npm test` passes) and fetch, nothing else.
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const { spawn, spawnSync } = require('child_process');
+
+const FLAGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+  '--disable-component-update', '--disable-sync', '--disable-default-apps', '--mute-audio', '--remote-debugging-port=0'];
+
+/** The browser to use: CHROME_PATH, else chromium / google-chrome on the PATH, else null. */
+function findBrowser() {
+  if (process.env.CHROME_PATH) return fs.existsSync(process.env.CHROME_PATH) ? process.env.CHROME_PATH : null;
+  for (const name of ['chromium', 'chromium-browser', 'google-chrome', 'google-chrome-stable']) {
+    const r = spawnSync('sh', ['-c', `command -v ${name}`], { encoding: 'utf8' });
+    if (r.status === 0 && r.stdout.trim()) return r.stdout.trim();
+  }
+  return null;
+}
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+/** Starts the browser on url (fresh profile) and connects to its page. */
+async function launch(url, { width = 1400, height = 900 } = {}) {
+  const exe = findBrowser();
+  if (!exe) throw new Error('no browser');
+  const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'cdp-profile-'));
+  const proc = spawn(exe, [...FLAGS, `--user-data-dir=${profile}`, `--window-size=${width},${height}`, url], { stdio: ['ignore', 'ignore', 'pipe'] });
+  let stderr = '';
+  proc.stderr.on('data', (d) => { stderr += d; });
+  const portFile = path.join(profile, 'DevToolsActivePort');
+  for (let k = 0; k < 200 && !fs.existsSync(portFile); k++) await sleep(50);
+  if (!fs.existsSync(portFile)) { proc.kill('SIGKILL'); throw new Error(`the browser did not start: ${stderr.slice(-500)}`); }
+  await sleep(100);
+  const port = fs.readFileSync(portFile, 'utf8').split('\n')[0].trim();
+  let page;
+  for (let k = 0; k < 100 && !page; k++) {
+    const list = await (await fetch(`http://127.0.0.1:${port}/json/list`)).json();
+    page = list.find((t) => t.type === 'page');
+    if (!page) await sleep(50);
+  }
+  const ws = new WebSocket(page.webSocketDebuggerUrl);
+  await new Promise((res, rej) => { ws.onopen = res; ws.onerror = () => rej(new Error('cannot connect to the page')); });
+  let nextId = 1;
+  const pending = new Map(), listeners = [];
+  ws.onmessage = (m) => {
+    const msg = JSON.parse(m.data);
+    if (msg.id && pending.has(msg.id)) {
+      const { resolve, reject } = pending.get(msg.id);
+      pending.delete(msg.id);
+      if (msg.error) reject(new Error(`${msg.error.message} ${msg.error.data || ''}`)); else resolve(msg.result);
+    } else if (msg.method) for (const l of listeners) l(msg.method, msg.params);
+  };
+  const send = (method, params) => new Promise((resolve, reject) => {
+    const id = nextId++;
+    pending.set(id, { resolve, reject });
+    ws.send(JSON.stringify({ id, method, params: params || {} }));
+  });
+  const client = {
+    send,
+    on: (fn) => listeners.push(fn),
+    /** Evaluates an expression in the page (awaiting promises) and returns its value. */
+    async eval(expression) {
+      const r = await send('Runtime.evaluate', { expression, awaitPromise: true, returnByValue: true });
+      if (r.exceptionDetails) throw new Error(`in page: ${r.exceptionDetails.exception ? r.exceptionDetails.exception.description : r.exceptionDetails.text}`);
+      return r.result.value;
+    },
+    async waitFor(expression, timeoutMs = 15000) {
+      const t0 = Date.now();
+      for (;;) {
+        if (await client.eval(`!!(${expression})`)) return;
+        if (Date.now() - t0 > timeoutMs) throw new Error(`timed out waiting for ${expression}`);
+        await sleep(50);
+      }
+    },
+    async key(key, code, type) {
+      const keyCode = { ArrowUp: 38, ArrowDown: 40, ArrowLeft: 37, ArrowRight: 39, ' ': 32 }[key] || key.toUpperCase().charCodeAt(0);
+      await send('Input.dispatchKeyEvent', { type, key, code, windowsVirtualKeyCode: keyCode, text: type === 'keyDown' && key.length === 1 ? key : undefined });
+    },
+    async screenshot(file) {
+      const r = await send('Page.captureScreenshot', { format: 'png' });
+      const buf = Buffer.from(r.data, 'base64');
+      if (file) fs.writeFileSync(file, buf);
+      return buf;
+    },
+    async close() {
+      try { ws.close(); } catch (e) { /* already closed */ }
+      proc.kill('SIGTERM');
+      await new Promise((r) => { if (proc.exitCode !== null) r(); else { proc.once('exit', r); setTimeout(() => { proc.kill('SIGKILL'); r(); }, 3000); } });
+      fs.rmSync(profile, { recursive: true, force: true });
+    },
+  };
+  return client;
+}
+
+module.exports = { findBrowser, launch, sleep };

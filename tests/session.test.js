@@ -1,0 +1,102 @@
+'use strict';
+const test = require('node:test');
+const assert = require('node:assert/strict');
+const session = require('../session.js');
+const storage = require('../storage.js');
+const trainer = require('../trainer.js');
+const network = require('../network.js');
+const nodeio = require('../nodeio.js');
+
+/** A fake clock that moves 1 ms each time it is read: a fast-forward frame of 5 ms is 40 steps. */
+const clock = () => { let t = 0; return () => (t += 1); };
+const TRACKS = {};
+for (const n of nodeio.listTracks()) TRACKS[n] = require(`../tracks/${n}.js`);
+
+test('the page defaults are the paper\'s', () => {
+  const d = session.DEFAULT_SETTINGS;
+  assert.deepEqual([d.populationSize, d.mutationRate, d.tournamentSize, d.eliteFraction, d.crossoverProbability, d.crossover, d.selection, d.rayCount, d.hiddenSize],
+    [150, 0.04, 5, 0.02, 0.7, 'two-point', 'tournament', 8, 10]);
+});
+
+test('speeds: 1, 4 and 16 steps per frame; fast-forward fills the time budget', () => {
+  const s = session.createSession(TRACKS, { track: 'highway' });
+  const steps = [0, 1, 2].map((k) => { s.speedIndex = k; return session.frame(s, 10, () => 0); });
+  assert.deepEqual(steps, [1, 4, 16]);
+  s.speedIndex = 3;
+  let clock = 0;
+  const n = session.frame(s, 10, () => (clock += 1)); // each look at the clock: 1 ms later
+  assert.ok(n >= 8 && n <= 16 * 8, `${n} steps`);
+  s.paused = true;
+  assert.equal(session.frame(s, 10, () => 0), 0);
+});
+
+test('training in the page runs generation after generation, exactly as trainer.step does', () => {
+  const s = session.createSession(TRACKS, { track: 'oval', settings: { populationSize: 20, seed: 7 } });
+  s.speedIndex = 3;
+  while (s.trainer.generation < 3) session.frame(s, 5, clock());
+  const tr = trainer.createTrainer([nodeio.loadTrack('oval')], session.trainerOptions(s.settings));
+  for (let g = 0; g < 3; g++) trainer.step(tr);
+  assert.deepEqual(s.trainer.history.slice(0, 3).map((h) => h.best), tr.history.map((h) => h.best));
+});
+
+test('a run that meets a stopping rule pauses with a notice and can evolve on', () => {
+  const s = session.createSession(TRACKS, { track: 'oval', settings: { populationSize: 10 } });
+  s.trainer.ga = Object.assign({}, s.trainer.ga, { maxGenerations: 2 });
+  s.speedIndex = 3;
+  while (!s.paused) session.frame(s, 5, clock());
+  assert.equal(s.trainer.generation, 2);
+  assert.match(s.notice, /^Evolution stopped \(the generation limit\) after 2 generations/);
+  s.paused = false;
+  while (s.trainer.generation < 4) session.frame(s, 5, clock());
+  assert.equal(s.paused, false);
+});
+
+test('a saved population resumes into exactly the run it left', () => {
+  const settings = { populationSize: 16, seed: 3 };
+  const a = session.createSession(TRACKS, { track: 'scurves', settings });
+  a.speedIndex = 3;
+  while (a.trainer.generation < 2) session.frame(a, 5, clock());
+  const record = JSON.parse(JSON.stringify(storage.populationRecord(a.trainer, a.settings, a.trackName)));
+  while (a.trainer.generation < 4) session.frame(a, 5, clock());
+  const b = session.createSession(TRACKS, { track: 'oval' });
+  session.resumePopulation(b, record);
+  assert.equal(b.trackName, 'scurves');
+  b.speedIndex = 3;
+  while (b.trainer.generation < 4) session.frame(b, 5, clock());
+  assert.deepEqual(b.trainer.history.slice(0, 4).map((h) => h.best), a.trainer.history.slice(0, 4).map((h) => h.best));
+});
+
+test('watch mode drives a brain exactly as evaluateBrain does', () => {
+  const tr = trainer.createTrainer([nodeio.loadTrack('oval')], { seed: 1, populationSize: 60 });
+  for (let g = 0; g < 6; g++) trainer.step(tr);
+  const best = trainer.finalBest(tr);
+  const brain = network.fromJSON(network.toJSON(tr.net, best.genome, { sensor: { rayCount: 8, rayLengthPx: 150, raySpreadRad: Math.PI } }), 'b');
+  const s = session.createSession(TRACKS, { track: 'oval' });
+  session.setMode(s, 'watch', brain);
+  while (s.episode.running > 0) session.frame(s, 5, clock());
+  const ev = trainer.evaluateBrain(tr.net, best.genome, [nodeio.loadTrack('oval')]).perTrack[0];
+  assert.equal(s.episode.steps[0], ev.steps);
+  assert.equal(s.episode.checkpoints[0], ev.checkpoints);
+});
+
+test('manual mode drives from the key state, one step per frame', () => {
+  const s = session.createSession(TRACKS, { track: 'oval' });
+  session.setMode(s, 'manual');
+  s.speedIndex = 3; // ignored: a person drives in real time
+  const x0 = s.episode.cars.x[0];
+  s.keys.forward = true;
+  assert.equal(session.frame(s, 5, clock()), 1);
+  for (let k = 0; k < 30; k++) session.frame(s, 5, clock());
+  assert.ok(s.episode.cars.x[0] > x0 + 20);
+});
+
+test('bad settings are refused and change nothing', () => {
+  const s = session.createSession(TRACKS, { track: 'oval' });
+  const before = s.trainer;
+  assert.throws(() => session.applySettings(s, { mutationRate: 3 }), /mutationRate/);
+  assert.throws(() => session.applySettings(s, { rayCount: 0 }), /whole numbers|rayCount/);
+  assert.equal(s.trainer, before);
+  assert.equal(s.settings.mutationRate, 0.04);
+  session.applySettings(s, { rayCount: 6, hiddenSize: 8 });
+  assert.deepEqual(s.trainer.net.shape, [6, 8, 2]);
+});

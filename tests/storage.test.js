@@ -1,0 +1,72 @@
+'use strict';
+const test = require('node:test');
+const assert = require('node:assert/strict');
+const storage = require('../storage.js');
+const network = require('../network.js');
+const trainer = require('../trainer.js');
+const nodeio = require('../nodeio.js');
+const utils = require('../utils.js');
+
+function memoryStore() {
+  const m = new Map();
+  return { getItem: (k) => (m.has(k) ? m.get(k) : null), setItem: (k, v) => m.set(k, String(v)), removeItem: (k) => m.delete(k), map: m };
+}
+
+const net = network.createNetwork('8-10-2');
+const brain = () => network.toJSON(net, network.initGenome(net, utils.createRng(1)), { sensor: { rayCount: 8, rayLengthPx: 150, raySpreadRad: Math.PI } });
+
+test('a stored brain reads back identical', () => {
+  const st = memoryStore();
+  assert.deepEqual(storage.readBrain(st), { status: 'none' });
+  const b = brain();
+  storage.saveBrain(st, b);
+  const r = storage.readBrain(st);
+  assert.equal(r.status, 'ok');
+  assert.deepEqual(Array.from(r.brain.genome), b.genome);
+});
+
+test('a corrupt entry is reported, kept, and not overwritten by a save', () => {
+  const st = memoryStore();
+  st.setItem(storage.KEYS.brain, '{not json');
+  const r = storage.readBrain(st);
+  assert.equal(r.status, 'corrupt');
+  assert.match(r.error, /^localStorage neuroevo-drive\.brain\.v1: \(entry\): not valid JSON/);
+  assert.throws(() => storage.saveBrain(st, brain()), /discard it before saving/);
+  assert.equal(st.getItem(storage.KEYS.brain), '{not json');
+  storage.discardBrain(st);
+  storage.saveBrain(st, brain());
+  assert.equal(storage.readBrain(st).status, 'ok');
+});
+
+test('an entry that parses but is not a valid brain names the field', () => {
+  const st = memoryStore();
+  const b = brain();
+  b.genome[9] = null;
+  st.setItem(storage.KEYS.brain, JSON.stringify(b));
+  assert.equal(storage.readBrain(st).error, 'localStorage neuroevo-drive.brain.v1: genome[9]: expected a finite number, got null');
+  assert.throws(() => storage.saveBrain(memoryStore(), b), /genome\[9\]/); // never stores what could not be read back
+});
+
+test('incompatibility names the shape or sensor mismatch, and is empty when they match', () => {
+  const b = network.fromJSON(brain(), 'b');
+  const sensorNow = { rayCount: 8, rayLengthPx: 150, raySpreadRad: Math.PI };
+  assert.equal(storage.incompatibility(b, [8, 10, 2], sensorNow), '');
+  assert.equal(storage.incompatibility(b, [6, 10, 2], sensorNow), 'the brain is [8-10-2] but the current settings make [6-10-2]');
+  assert.match(storage.incompatibility(b, [8, 10, 2], Object.assign({}, sensorNow, { rayLengthPx: 200 })), /150 px rays, the current sensor has 200 px/);
+  assert.match(storage.incompatibility(b, [8, 10, 2], Object.assign({}, sensorNow, { raySpreadRad: Math.PI / 2 })), /180° ray spread, the current sensor spreads 90°/);
+});
+
+test('a population record round-trips and a damaged one is refused by field', () => {
+  const tr = trainer.createTrainer([nodeio.loadTrack('oval')], { seed: 4, populationSize: 10 });
+  trainer.step(tr);
+  const st = memoryStore();
+  storage.savePopulation(st, storage.populationRecord(tr, { seed: 4 }, 'oval'));
+  const r = storage.readPopulation(st);
+  assert.equal(r.status, 'ok');
+  assert.deepEqual(r.record.population, Array.from(tr.population));
+  assert.equal(r.record.generation, 1);
+  const rec = JSON.parse(st.getItem(storage.KEYS.population));
+  rec.population.pop();
+  st.setItem(storage.KEYS.population, JSON.stringify(rec));
+  assert.match(storage.readPopulation(st).error, /population: expected whole genomes of 112 numbers/);
+});

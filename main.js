@@ -12,13 +12,19 @@
   const camera = { mode: 'whole', zoom: 1, panX: 0, panY: 0 }; // mode: 'follow' | 'whole'
   const perf = { simMs: 0, drawMs: 0, steps: 0, rateT0: performance.now(), rate: 0, frames: 0 };
   let lastPanel = 0, chartLength = -1, watchEndedAt = 0;
-  window.app = { session: S, camera, perf }; // for the browser test and the curious
+  window.app = { session: S, camera, perf, draw: () => draw() }; // for the browser test, bench-page.js and the curious
 
   // ---- notices -------------------------------------------------------------------------------
-  function notify(text, isError) {
+  let noticeTimer = 0;
+  /** Shows a notice (text only, never HTML). Errors and sticky notices stay until dismissed;
+   * plain confirmations fade after 4 s. */
+  function notify(text, isError, sticky) {
+    clearTimeout(noticeTimer);
     $('notice-text').textContent = text;
     $('notice').classList.toggle('error', !!isError);
     $('notice').hidden = !text;
+    $('notice').dataset.kind = '';
+    if (text && !isError && !sticky) noticeTimer = setTimeout(() => { $('notice').hidden = true; }, 4000);
   }
   $('notice-close').addEventListener('click', () => notify(''));
 
@@ -63,7 +69,7 @@
   }
 
   function updatePanel() {
-    if (S.notice) { notify(S.notice); S.notice = ''; } // the session's own news (e.g. a stopped run)
+    if (S.notice) { notify(S.notice, false, true); S.notice = ''; } // the session's own news (e.g. a stopped run)
     const ep = S.episode;
     let alive = 0, finished = 0;
     for (let i = 0; i < ep.count; i++) { if (ep.status[i] === 0) alive++; else if (ep.status[i] === 1) finished++; }
@@ -211,7 +217,7 @@
       const why = storage.incompatibility(brain, Session.shapeOf(S.settings), Session.sensorOf(S.settings));
       if (why) throw new Error(`${file.name}: ${why}.`);
       watch(brain);
-      notify(`Imported ${file.name}: ${brainSummary(brain)}. Save it to keep it.`);
+      notify(`Imported ${file.name}: ${brainSummary(brain)}. Save it to keep it.`, false, true);
     });
     reader.onerror = () => notify(`${file.name}: could not be read`, true);
     reader.readAsText(file);
@@ -296,16 +302,32 @@
   document.addEventListener('visibilitychange', () => {
     if (document.hidden && !S.paused) {
       S.paused = true;
-      notify('Paused because the tab was hidden (browsers stop animation frames in hidden tabs). Press Space or Resume to go on.');
+      notify('Paused because the tab was hidden (browsers stop animation frames in hidden tabs). Press Space or Resume to go on.', false, true);
       $('notice').dataset.kind = 'hidden';
     }
   });
 
   // ---- the loop: fixed-timestep simulation, one draw per frame --------------------------------
+  // At 1×, 4× and 16× each animation frame steps the simulation, then draws. Fast-forward runs
+  // the simulation in 8 ms slices as tasks of their own (a MessageChannel pump), so the frames
+  // in between only draw: the page keeps painting and answering input while it trains.
+  const pump = new MessageChannel();
+  let pumping = false;
+  const fastForward = () => Session.SPEEDS[S.speedIndex] === Infinity && !S.paused && S.mode !== 'manual';
+  pump.port1.onmessage = () => {
+    if (!fastForward()) { pumping = false; return; }
+    const t0 = performance.now();
+    Session.frame(S, 8, () => performance.now());
+    perf.sliceMs = performance.now() - t0;
+    pump.port2.postMessage(0);
+  };
+
   function loop(now) {
     const t0 = performance.now();
     const before = S.stepsDone;
-    Session.frame(S, 12, () => performance.now());
+    if (fastForward()) {
+      if (!pumping) { pumping = true; pump.port2.postMessage(0); }
+    } else Session.frame(S, 12, () => performance.now());
     const t1 = performance.now();
     if (S.mode === 'watch' && S.episode.running === 0) {
       if (!watchEndedAt) watchEndedAt = now;
@@ -313,7 +335,7 @@
     }
     draw();
     const t2 = performance.now();
-    perf.simMs = perf.simMs * 0.9 + (t1 - t0) * 0.1;
+    perf.simMs = perf.simMs * 0.9 + (pumping ? perf.sliceMs || 0 : t1 - t0) * 0.1;
     perf.drawMs = perf.drawMs * 0.9 + (t2 - t1) * 0.1;
     perf.steps += S.stepsDone >= before ? S.stepsDone - before : S.stepsDone;
     perf.frames++;

@@ -181,14 +181,17 @@
     s.episode = trainer.startEpisode(tr, 0);
   }
 
-  /** A brain file object of the best car: of the whole run when training, else the watched one. */
+  /** A brain file object of the best car: when training, the best of the current population and
+   * the best seen, re-run without dropout (as train.js saves); else the watched brain. */
   function bestBrain(s) {
     if (s.mode === 'watch') return network.toJSON(s.watchBrain.net, s.watchBrain.genome, s.watchBrain.meta);
     const tr = s.trainer;
     if (!tr.best.genome) return null;
-    return network.toJSON(tr.net, tr.best.genome, {
+    const best = trainer.finalBest(tr); // as train.js saves: re-run without dropout, keep the best
+    return network.toJSON(tr.net, best.genome, {
       sensor: sensor.sensorSettings(tr.sensor), seed: s.settings.seed, tracks: [s.trackName],
-      generation: tr.best.generation, bestTrainingFitness: tr.best.fitness, options: trainerOptions(s.settings),
+      generation: best.fromPopulation ? tr.generation : tr.best.generation, evaluationFitness: best.fitness,
+      bestTrainingFitness: tr.best.fitness, bestTrainingGeneration: tr.best.generation, options: trainerOptions(s.settings),
       createdBy: 'index.html',
     });
   }

@@ -17,12 +17,10 @@
   const BRAIN_VERSION = 1;
   const SHAPES = Object.freeze({ '8-10-2': [8, 10, 2], '6-8-2': [6, 8, 2], '9-12-2': [9, 12, 2] }); // Table 2
 
-  class BrainError extends Error {
+  class BrainError extends utils.DataError {
     constructor(fileName, field, problem) {
-      super(`${fileName}: ${field}: ${problem}`);
+      super(fileName, field, problem);
       this.name = 'BrainError';
-      this.fileName = fileName;
-      this.field = field;
     }
   }
 

@@ -53,7 +53,7 @@
     const o = options || {};
     const s = {
       tracks, trackName: o.track || 'oval', road: null, settings: Object.assign({}, DEFAULT_SETTINGS, o.settings || {}),
-      mode: 'train', paused: false, speedIndex: 0, trainer: null, episode: null, generationStarted: false,
+      mode: 'train', paused: false, speedIndex: 1, // 4×: lively, and every car still visible trainer: null, episode: null, generationStarted: false,
       watchBrain: null, keys: controls.createKeyState(), notice: '', focus: 0, stepsDone: 0,
     };
     setTrack(s, s.trackName);

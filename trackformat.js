@@ -1,23 +1,21 @@
 /* trackformat.js — what a track file may contain, and the check that rejects a bad one.
  * Owns: validateTrack(data, fileName) which throws one Error naming the file, the field and
- * what is wrong. Must not import anything; never touches the browser. The format is described
+ * what is wrong. Must not import anything but utils; never touches the browser. The format is described
  * in README.md ("Track format").
  */
 (function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory();
-  else root.trackformat = factory();
-})(typeof self !== 'undefined' ? self : this, function () {
+  if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'));
+  else root.trackformat = factory(root.utils);
+})(typeof self !== 'undefined' ? self : this, function (utils) {
   'use strict';
 
   const FORMAT = 'neuroevo-track';
   const VERSION = 1;
 
-  class TrackError extends Error {
+  class TrackError extends utils.DataError {
     constructor(fileName, field, problem) {
-      super(`${fileName}: ${field}: ${problem}`);
+      super(fileName, field, problem);
       this.name = 'TrackError';
-      this.fileName = fileName;
-      this.field = field;
     }
   }
 

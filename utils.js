@@ -1,5 +1,6 @@
 /* utils.js — the seeded PRNG and the plane geometry every other module needs.
- * Owns: createRng (mulberry32), gaussian / cauchy draws, seed mixing, segment and polygon tests.
+ * Owns: createRng (mulberry32), gaussian / cauchy draws, seed mixing, segment and polygon tests,
+ * and DataError (a file's bad field).
  * Must not import anything, and must not touch the browser: it runs unchanged in Node and in a page.
  */
 (function (root, factory) {
@@ -7,6 +8,17 @@
   else root.utils = factory();
 })(typeof self !== 'undefined' ? self : this, function () {
   'use strict';
+
+  /** Bad input in a file: one message naming the file, the field and what is wrong. Track and
+   * brain errors are this, under their own names. */
+  class DataError extends Error {
+    constructor(fileName, field, problem) {
+      super(`${fileName}: ${field}: ${problem}`);
+      this.name = 'DataError';
+      this.fileName = fileName;
+      this.field = field;
+    }
+  }
 
   /** Mixes a 32-bit value (murmur3 finalizer); used to derive independent stream seeds. */
   function mix32(h) {
@@ -136,7 +148,7 @@
   }
 
   return {
-    mix32, deriveSeed, nextUniform, createRng, gaussian, cauchy, randInt, clamp,
+    DataError, mix32, deriveSeed, nextUniform, createRng, gaussian, cauchy, randInt, clamp,
     segmentHit, edgesCross, polysIntersect, pointSegmentDist2, pointSegmentDistance, rectCorners,
   };
 });

@@ -122,6 +122,7 @@
     if (ep.running > 0) return;
     if (s.mode === 'train') {
       const tr = s.trainer;
+      trainer.recordEpisode(tr, 0);
       trainer.finishGeneration(tr);
       if (tr.stopped) {
         s.paused = true;

@@ -11,6 +11,8 @@ const network = require('./network.js');
 const sensor = require('./sensor.js');
 const genetic = require('./genetic.js');
 const trainer = require('./trainer.js');
+const os = require('os');
+const parallel = require('./parallel.js');
 
 const G = genetic.DEFAULTS;
 const SPEC = [
@@ -39,6 +41,7 @@ const SPEC = [
   { name: 'rays', type: 'int', def: sensor.DEFAULTS.rayCount, min: 1, help: 'sensor rays (must equal the network inputs)' },
   { name: 'ray-length', type: 'number', def: sensor.DEFAULTS.rayLengthPx, min: 1, help: 'ray length, px' },
   { name: 'ray-spread', type: 'number', def: 180, min: 0, max: 360, help: 'angle between the outermost rays, degrees' },
+  { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads evaluating the population (1 = this thread); the result is the same for any number' },
   { name: 'json', type: 'bool', help: 'print one JSON object per generation (and a final summary) instead of text' },
   { name: 'help', type: 'bool', help: 'show this help' },
 ];
@@ -61,8 +64,8 @@ function configFrom(a) {
 }
 
 /** The brain file: genome + shape + sensor + seed + tracks + final metrics (network.fromJSON reads it). */
-function brainFile(tr, trackNames, config, reason) {
-  const best = trainer.finalBest(tr);
+async function brainFile(tr, trackNames, config, reason, pool) {
+  const best = pool ? await pool.finalBest(tr) : trainer.finalBest(tr);
   const final = trainer.evaluateBrain(tr.net, best.genome, tr.roads, { sensor: config.sensor, fitnessForm: config.fitnessForm });
   return network.toJSON(tr.net, best.genome, {
     sensor: sensor.sensorSettings(tr.sensor),
@@ -88,9 +91,17 @@ async function main(argv) {
   const onSigint = () => { interrupted = true; };
   process.on('SIGINT', onSigint);
   const t0 = Date.now();
-  if (!a.json) process.stdout.write(`training [${config.shape.join('-')}] × ${config.populationSize} on ${trackNames.join(', ')} (seed ${config.seed}); writing ${a.out}\n`);
+  const pool = a.workers > 1 ? parallel.createPool(roads, config, a.workers) : null;
+  if (!a.json) process.stdout.write(`training [${config.shape.join('-')}] × ${config.populationSize} on ${trackNames.join(', ')} (seed ${config.seed}, ${a.workers} worker${a.workers > 1 ? 's' : ''}); writing ${a.out}\n`);
+  let failure = null;
   while (!tr.stopped && !interrupted) {
-    const r = trainer.step(tr);
+    let r;
+    try {
+      r = pool ? await pool.step(tr) : trainer.step(tr);
+    } catch (e) {
+      failure = e; // a worker threw: end the run with its error, but keep the best brain so far
+      break;
+    }
     const elapsed = (Date.now() - t0) / 1000;
     const eta = (elapsed / tr.generation) * (config.maxGenerations - tr.generation);
     if (a.json) {
@@ -106,9 +117,18 @@ async function main(argv) {
   }
   process.removeListener('SIGINT', onSigint);
   if (tty) process.stdout.write('\n');
-  const reason = interrupted ? 'interrupted' : tr.stopped;
-  if (!tr.best.genome) { process.stderr.write('train.js: interrupted before the first generation was scored; no brain written\n'); return 130; }
-  const brain = brainFile(tr, trackNames, config, reason);
+  const reason = failure ? 'failed' : interrupted ? 'interrupted' : tr.stopped;
+  if (!tr.best.genome) {
+    if (pool) await pool.close();
+    process.stderr.write(`train.js: ${failure ? failure.message + '\n' : ''}${reason} before the first generation was scored; no brain written\n`);
+    return failure ? 1 : 130;
+  }
+  let brain;
+  try {
+    brain = await brainFile(tr, trackNames, config, reason, failure ? null : pool);
+  } finally {
+    if (pool) await pool.close();
+  }
   nodeio.writeFileAtomic(a.out, JSON.stringify(brain, null, 1) + '\n');
   const summary = { type: 'summary', stopReason: reason, generations: tr.generation, savedGeneration: brain.generation, bestTrainingGeneration: tr.best.generation, bestTrainingFitness: tr.best.fitness, evaluation: brain.metrics, out: a.out, elapsedS: (Date.now() - t0) / 1000 };
   if (a.json) process.stdout.write(JSON.stringify(summary) + '\n');
@@ -119,6 +139,10 @@ async function main(argv) {
       process.stdout.write(`  ${t.track.padEnd(10)} ${t.status.padEnd(9)} checkpoints ${t.checkpoints}/${t.totalCheckpoints}  fitness ${t.fitness.toFixed(1)}  steps ${t.steps}  violations ${t.violations}\n`);
     }
     process.stdout.write(`best brain written to ${a.out}\n`);
+  }
+  if (failure) {
+    process.stderr.write(`train.js: ${failure.message}\nthe best brain so far (generation ${brain.generation + 1}) was written to ${a.out}\n`);
+    return 1;
   }
   return interrupted ? 130 : 0;
 }

@@ -42,36 +42,55 @@
       generation: 0, stagnant: 0, history: [], stopped: '',
       best: { fitness: -Infinity, genome: null, generation: -1 },
       fitness: new Float64Array(n), seeds: new Uint32Array(n),
+      results: roads.map(() => createResults(n)), // per track: what each car scored and did
+      indexOffset: 0, indexStride: 1, // car i is car indexOffset + i·indexStride of the population (workers take every N-th car)
     };
+  }
+
+  /** Per-car outcome of one track's episode: what finishGeneration needs, and what a worker
+   * sends back (typed arrays, so they cross threads as plain copies). */
+  function createResults(n) {
+    return { fitness: new Float64Array(n), status: new Uint8Array(n), checkpoints: new Int32Array(n), progress: new Float64Array(n) };
   }
 
   /** Resets track t's episode with the current population and its dropout streams. */
   function startEpisode(tr, t) {
     const ep = tr.episodes[t];
-    for (let i = 0; i < tr.seeds.length; i++) tr.seeds[i] = utils.deriveSeed(tr.options.seed, 3, tr.generation, t, i);
+    for (let i = 0; i < tr.seeds.length; i++) tr.seeds[i] = utils.deriveSeed(tr.options.seed, 3, tr.generation, t, tr.indexOffset + i * tr.indexStride);
     simulation.resetEpisode(ep, tr.population, tr.seeds);
     return ep;
   }
 
-  /** Runs every car of the population on every track to the end (step iv). */
-  function evaluate(tr) {
-    for (let t = 0; t < tr.episodes.length; t++) simulation.runEpisode(startEpisode(tr, t));
+  /** Scores track t's finished episode into tr.results[t]. */
+  function recordEpisode(tr, t) {
+    const ep = tr.episodes[t], r = tr.results[t];
+    fitness.scoreEpisode(ep, r.fitness, 0, { form: tr.options.fitnessForm });
+    r.status.set(ep.status);
+    r.checkpoints.set(ep.checkpoints);
+    r.progress.set(ep.progress);
   }
 
-  /** Summary of the finished episodes: mean fitness over tracks per car, and counts. */
+  /** Runs every car of the population on every track to the end and scores it (step iv). */
+  function evaluate(tr) {
+    for (let t = 0; t < tr.episodes.length; t++) {
+      simulation.runEpisode(startEpisode(tr, t));
+      recordEpisode(tr, t);
+    }
+  }
+
+  /** Summary of the scored generation: mean fitness over tracks per car, and counts. */
   function collect(tr) {
-    const n = tr.fitness.length, T = tr.episodes.length, f = tr.fitness, tmp = new Float64Array(n);
+    const n = tr.fitness.length, T = tr.results.length, f = tr.fitness;
     f.fill(0);
     let finished = 0, maxCheckpoints = 0, sumCheckpoints = 0, maxProgress = 0, crashed = 0;
-    for (const ep of tr.episodes) {
-      fitness.scoreEpisode(ep, tmp, 0, { form: tr.options.fitnessForm });
+    for (const r of tr.results) {
       for (let i = 0; i < n; i++) {
-        f[i] += tmp[i] / T;
-        if (ep.status[i] === simulation.STATUS.FINISHED) finished++;
-        if (ep.status[i] === simulation.STATUS.CRASHED || ep.status[i] === simulation.STATUS.OFFROAD) crashed++;
-        sumCheckpoints += ep.checkpoints[i];
-        if (ep.checkpoints[i] > maxCheckpoints) maxCheckpoints = ep.checkpoints[i];
-        if (ep.progress[i] > maxProgress) maxProgress = ep.progress[i];
+        f[i] += r.fitness[i] / T;
+        if (r.status[i] === simulation.STATUS.FINISHED) finished++;
+        if (r.status[i] === simulation.STATUS.CRASHED || r.status[i] === simulation.STATUS.OFFROAD) crashed++;
+        sumCheckpoints += r.checkpoints[i];
+        if (r.checkpoints[i] > maxCheckpoints) maxCheckpoints = r.checkpoints[i];
+        if (r.progress[i] > maxProgress) maxProgress = r.progress[i];
       }
     }
     return { finished, crashed, maxCheckpoints, meanCheckpoints: sumCheckpoints / (n * T), maxProgressPx: maxProgress };
@@ -115,21 +134,32 @@
    * seen so far are re-run without dropout and the one with the highest mean fitness is kept.
    * Returns { genome, fitness, fromPopulation }. */
   function finalBest(tr) {
-    const n = tr.fitness.length, size = tr.net.size, count = n + 1;
-    const genomes = new Float64Array(count * size);
-    genomes.set(tr.population.subarray(0, n * size));
-    genomes.set(tr.best.genome, n * size);
-    const total = new Float64Array(count), tmp = new Float64Array(count);
-    for (const rd of tr.roads) {
+    const genomes = finalCandidates(tr), count = genomes.length / tr.net.size;
+    const perTrack = tr.roads.map((rd) => {
       const ep = simulation.createEpisode(rd, Object.assign({}, tr.options.sim || {}, { count, net: tr.net, sensor: tr.sensor, car: tr.carSpec, dropoutP: 0 }));
       simulation.resetEpisode(ep, genomes, null);
       simulation.runEpisode(ep);
-      fitness.scoreEpisode(ep, tmp, 0, { form: tr.options.fitnessForm });
-      for (let i = 0; i < count; i++) total[i] += tmp[i] / tr.roads.length;
-    }
+      return fitness.scoreEpisode(ep, new Float64Array(count), 0, { form: tr.options.fitnessForm });
+    });
+    return chooseFinal(tr, genomes, perTrack);
+  }
+
+  /** The candidates of finalBest: the population, then the best genome seen. */
+  function finalCandidates(tr) {
+    const n = tr.fitness.length, size = tr.net.size;
+    const genomes = new Float64Array((n + 1) * size);
+    genomes.set(tr.population.subarray(0, n * size));
+    genomes.set(tr.best.genome, n * size);
+    return genomes;
+  }
+
+  /** The candidate with the highest mean over the tracks' fitness arrays. */
+  function chooseFinal(tr, genomes, perTrack) {
+    const size = tr.net.size, count = genomes.length / size, total = new Float64Array(count);
+    for (const f of perTrack) for (let i = 0; i < count; i++) total[i] += f[i] / perTrack.length;
     let b = 0;
     for (let i = 1; i < count; i++) if (total[i] > total[b]) b = i;
-    return { genome: genomes.slice(b * size, (b + 1) * size), fitness: total[b], fromPopulation: b < n };
+    return { genome: genomes.slice(b * size, (b + 1) * size), fitness: total[b], fromPopulation: b < count - 1 };
   }
 
   /** Evaluates one genome without dropout on each road: { perTrack: [...], meanFitness }. */
@@ -151,5 +181,5 @@
     return { perTrack, meanFitness: perTrack.reduce((s, r) => s + r.fitness, 0) / perTrack.length };
   }
 
-  return { DEFAULTS, createTrainer, startEpisode, evaluate, collect, finishGeneration, breed, step, finalBest, evaluateBrain };
+  return { DEFAULTS, createTrainer, createResults, startEpisode, recordEpisode, evaluate, collect, finishGeneration, breed, step, finalBest, finalCandidates, chooseFinal, evaluateBrain };
 });

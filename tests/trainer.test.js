@@ -58,7 +58,7 @@ test('fitness across several tracks is the mean of the per-track fitness', () =>
   trainer.collect(both);
   const per = roads.map((rd) => {
     const one = trainer.createTrainer([rd], small(5));
-    one.episodes[0] = both.episodes[roads.indexOf(rd)]; // the same finished episode
+    one.results[0] = both.results[roads.indexOf(rd)]; // the same scored episode
     trainer.collect(one);
     return one.fitness;
   });

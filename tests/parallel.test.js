@@ -1,0 +1,44 @@
+'use strict';
+const test = require('node:test');
+const assert = require('node:assert/strict');
+const path = require('path');
+const fs = require('fs');
+const os = require('os');
+const { spawnSync } = require('child_process');
+const trainer = require('../trainer.js');
+const parallel = require('../parallel.js');
+const nodeio = require('../nodeio.js');
+
+test('the same seed gives identical populations with 1 thread, 2 workers and 3 workers', async () => {
+  const roads = [nodeio.loadTrack('oval'), nodeio.loadTrack('obstacles')];
+  const opts = { seed: 11, populationSize: 40 };
+  const inline = trainer.createTrainer(roads, opts);
+  for (let g = 0; g < 4; g++) trainer.step(inline);
+  for (const workers of [2, 3]) {
+    const tr = trainer.createTrainer(roads, opts);
+    const pool = parallel.createPool(roads, opts, workers);
+    try {
+      for (let g = 0; g < 4; g++) await pool.step(tr);
+      assert.deepEqual(tr.history, inline.history, `${workers} workers`);
+      assert.deepEqual(Array.from(tr.population), Array.from(inline.population), `${workers} workers`);
+      const a = await pool.finalBest(tr), b = trainer.finalBest(inline);
+      assert.deepEqual(Array.from(a.genome), Array.from(b.genome));
+      assert.ok(Object.is(a.fitness, b.fitness));
+    } finally {
+      await pool.close();
+    }
+  }
+});
+
+test('a worker that throws ends train.js with its error, and the best brain so far is still written', () => {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'worker-fail-'));
+  const out = path.join(dir, 'b.json');
+  const r = spawnSync(process.execPath, [path.join(__dirname, '..', 'train.js'), '--tracks', 'oval', '--population', '20', '--workers', '2', '--out', out],
+    { encoding: 'utf8', env: Object.assign({}, process.env, { NEUROEVO_TEST_WORKER_THROW: '2' }) });
+  assert.equal(r.status, 1);
+  assert.match(r.stderr, /^train\.js: worker: Error: test failure requested at generation 2/);
+  assert.match(r.stderr, /the best brain so far \(generation \d+\) was written to /);
+  const brain = nodeio.readBrain(out);
+  assert.equal(brain.meta.stopReason, 'failed');
+  assert.equal(brain.meta.generations, 2);
+});

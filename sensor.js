@@ -45,7 +45,8 @@
    * Writes normalised readings (Eq. 5) into out[o ..], and the raw hit distances into
    * dist[o ..] when dist is given. world supplies the road (segs + grid), traffic corners and
    * scratch (candidate list, box). Takes indices, not doubles: a double passed to a call that
-   * is not inlined is boxed on the heap, and this loop must not allocate. */
+   * is not inlined is boxed on the heap, and this loop must not allocate. Returns the number of
+   * exact ray–segment tests it did. */
   function castRays(s, world, cars, i, out, o, dist) {
     const x = cars.x[i], y = cars.y[i], sn = cars.sin[i], cs = cars.cos[i];
     const L = s.rayLengthPx, n = s.rayCount, cosRel = s.cosRel, sinRel = s.sinRel;
@@ -117,6 +118,7 @@
       out[o + r] = (d - s.mu) / s.sigma; // Eq. 5
       if (dist) dist[o + r] = d;
     }
+    return n * (m + 4 * near); // exact ray–segment tests done (the profiler counts them)
   }
 
   return { DEFAULTS, createSensor, sensorSettings, castRays };

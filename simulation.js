@@ -168,5 +168,5 @@
     return best;
   }
 
-  return { DEFAULTS, STATUS, stepBudget, createEpisode, resetEpisode, stepEpisode, runEpisode, leader };
+  return { DEFAULTS, STATUS, stepBudget, createEpisode, resetEpisode, stepEpisode, runEpisode, leader, scoreCar, endCar }; // scoreCar, endCar: for bench/profile.js
 });

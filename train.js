@@ -130,7 +130,7 @@ async function main(argv) {
     if (pool) await pool.close();
   }
   nodeio.writeFileAtomic(a.out, JSON.stringify(brain, null, 1) + '\n');
-  const summary = { type: 'summary', stopReason: reason, generations: tr.generation, savedGeneration: brain.generation, bestTrainingGeneration: tr.best.generation, bestTrainingFitness: tr.best.fitness, evaluation: brain.metrics, out: a.out, elapsedS: (Date.now() - t0) / 1000 };
+  const summary = { type: 'summary', stopReason: reason, generations: tr.generation, savedGeneration: brain.generation, bestTrainingGeneration: tr.best.generation, bestTrainingFitness: tr.best.fitness, evaluation: brain.metrics, out: a.out, elapsedS: (Date.now() - t0) / 1000, peakRssMB: process.resourceUsage().maxRSS / 1024 };
   if (a.json) process.stdout.write(JSON.stringify(summary) + '\n');
   else {
     process.stdout.write(`stopped: ${reason} after ${tr.generation} generations (${cli.duration(summary.elapsedS)}); best training fitness ${tr.best.fitness.toFixed(1)} in generation ${tr.best.generation + 1}\n`);

@@ -1,0 +1,29 @@
+/* bench/protocol.js — the paper protocol end to end: 150 cars × 75 generations (the early stops
+ * switched off, so all 75 run) on the default curriculum, through train.js itself; wall time and
+ * peak resident memory of the process (all its threads). Node-only.
+ */
+'use strict';
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const { spawnSync } = require('child_process');
+
+function protocol(workers, a) {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'bench-protocol-'));
+  const args = [path.join(__dirname, '..', 'train.js'), '--generations', String(a.generations), '--population', '150', '--stagnation', '100000',
+    '--target-mean', '1e9', '--workers', String(workers), '--seed', String(a.seed), '--json', '--out', path.join(dir, 'b.json')];
+  const t0 = process.hrtime.bigint();
+  const r = spawnSync(process.execPath, args, { encoding: 'utf8', maxBuffer: 64 << 20 });
+  const wallS = Number(process.hrtime.bigint() - t0) / 1e9;
+  fs.rmSync(dir, { recursive: true, force: true });
+  if (r.status !== 0) throw new Error(`train.js failed: ${r.stderr}`);
+  const lines = r.stdout.trim().split('\n').map((l) => JSON.parse(l));
+  const summary = lines[lines.length - 1];
+  const finished = summary.evaluation.perTrack.filter((t) => t.status === 'finished').length;
+  return {
+    workers, generations: summary.generations, wallS: +wallS.toFixed(2), peakRssMB: Math.round(summary.peakRssMB),
+    tracksFinishedByBrain: `${finished}/${summary.evaluation.perTrack.length}`,
+  };
+}
+
+module.exports = { protocol };

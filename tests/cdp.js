@@ -88,7 +88,8 @@ async function launch(url, { width = 1400, height = 900 } = {}) {
       try { ws.close(); } catch (e) { /* already closed */ }
       proc.kill('SIGTERM');
       await new Promise((r) => { if (proc.exitCode !== null) r(); else { proc.once('exit', r); setTimeout(() => { proc.kill('SIGKILL'); r(); }, 3000); } });
-      fs.rmSync(profile, { recursive: true, force: true });
+      // Chromium's helper processes may still be writing for a moment: retry, and never fail a test over it
+      try { fs.rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 100 }); } catch (e) { /* left in the temp folder */ }
     },
   };
   return client;

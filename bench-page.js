@@ -2,8 +2,9 @@
 /* bench-page.js — `npm run bench:page`: the page's speed in headless Chromium, opened from
  * file://. Per track: ms per frame for simulation and drawing at 1× with 150 cars (cars whose
  * episode ends start again, so all 150 drive every frame), and fast-forward car-steps per second
- * (the same respawning scene, the page's own fast-forward: 8 ms simulation slices between
- * frames that only draw), with the frame rate the page keeps meanwhile. Node-only driver; needs Chromium (CHROME_PATH or on the PATH).
+ * on the page's own thread (the fallback: the same respawning scene in 8 ms slices between frames
+ * that only draw), and fast-forward training from generation 0 in the Web Worker (car-steps the
+ * worker reports per generation); each with the frame rate the page keeps meanwhile. Node-only driver; needs Chromium (CHROME_PATH or on the PATH).
  */
 'use strict';
 const path = require('path');
@@ -19,33 +20,44 @@ const SPEC = [
 ];
 
 const MEASURE = (frames, seconds) => `new Promise((resolve) => {
-  const S = app.session, ep = S.episode, perf = app.perf;
-  ep.respawn = true;            // keep all cars driving, as bench.js does
+  const S = app.session, perf = app.perf;
+  S.episode.respawn = true;     // keep all cars driving, as bench.js does
   S.paused = false;
   S.speedIndex = 0;
   const sim = [], draw = [];
   let n = 0;
+  const median = (a) => a.slice().sort((x, y) => x - y)[Math.floor(a.length / 2)];
+  const p95 = (a) => a.slice().sort((x, y) => x - y)[Math.floor(a.length * 0.95)];
+  // fps and the longest frame over a phase, while fn() says how many car-steps were done
+  function phase(stepsDone, then) {
+    const start = performance.now(), s0 = stepsDone();
+    let frames = 0, worst = 0, last = start;
+    function f(now) {
+      worst = Math.max(worst, now - last); last = now; frames++;
+      if (now - start < ${seconds * 1000}) { requestAnimationFrame(f); return; }
+      const dt = (performance.now() - start) / 1000;
+      then({ carStepsPerSec: (stepsDone() - s0) / dt, fps: frames / dt, worstFrameMs: worst });
+    }
+    requestAnimationFrame(f);
+  }
   // 1×: the page's own loop steps and draws; read its per-frame timings (smoothed over 10 frames)
   function oneX() {
     if (n++ > 60) { sim.push(perf.simMs); draw.push(perf.drawMs); }
-    if (sim.length < ${frames}) requestAnimationFrame(oneX); else fast();
+    if (sim.length < ${frames}) { requestAnimationFrame(oneX); return; }
+    app.noWorker = true; S.speedIndex = 3;          // fast-forward on this thread (the fallback), same respawning scene
+    phase(() => S.stepsDone, (pump) => {
+      app.noWorker = false; S.speedIndex = 0;
+      session.restart(S);                            // a real run from generation 0, trained in the Web Worker
+      Object.assign(S.trainer.ga, { targetMeanFitness: Infinity, stagnationLimit: Infinity, maxGenerations: Infinity }); // keep evolving
+      S.speedIndex = 3;
+      const g0 = app.worker().generations;
+      phase(() => app.worker().carSteps, (wk) => {
+        S.speedIndex = 0;
+        resolve({ cars: S.episode.count, simMsPerFrame: median(sim), drawMsPerFrame: median(draw), simMsP95: p95(sim), drawMsP95: p95(draw),
+          pump, worker: Object.assign(wk, { generations: app.worker().generations - g0 }) });
+      });
+    });
   }
-  function fast() {
-    S.speedIndex = 3;
-    const start = performance.now(), steps0 = S.stepsDone;
-    let frames = 0, worst = 0, last = start;
-    function ff(now) {
-      worst = Math.max(worst, now - last); last = now; frames++;
-      if (now - start < ${seconds * 1000}) { requestAnimationFrame(ff); return; }
-      const dt = (performance.now() - start) / 1000;
-      S.speedIndex = 0;
-      resolve({ cars: ep.count, simMsPerFrame: median(sim), drawMsPerFrame: median(draw), simMsP95: p95(sim), drawMsP95: p95(draw),
-        fastForwardCarStepsPerSec: (S.stepsDone - steps0) / dt, fastForwardFps: frames / dt, worstFrameMs: worst });
-    }
-    requestAnimationFrame(ff);
-  }
-  const median = (a) => a.slice().sort((x, y) => x - y)[Math.floor(a.length / 2)];
-  const p95 = (a) => a.slice().sort((x, y) => x - y)[Math.floor(a.length * 0.95)];
   requestAnimationFrame(oneX);
 })`;
 
@@ -66,9 +78,10 @@ async function main(argv) {
     if (a.json) process.stdout.write(JSON.stringify(out) + '\n');
     else {
       process.stdout.write(`${out.date} · ${browser.match(/(HeadlessChrome|Chrome)\/[\d.]+/)[0]} headless · file://index.html\n\n`);
-      process.stdout.write('track     cars  1× sim ms/frame (p95)  1× draw ms/frame (p95)  fast-forward car-steps/s  fps while fast-forwarding  worst frame ms\n');
+      process.stdout.write('track      1× sim ms/frame (p95)  1× draw ms/frame (p95)   fast-forward, this thread: car-steps/s  fps    in the worker: car-steps/s  fps   generations\n');
       for (const r of results) {
-        process.stdout.write(`${r.track.padEnd(9)} ${String(r.cars).padStart(4)}  ${r.simMsPerFrame.toFixed(2).padStart(8)} (${r.simMsP95.toFixed(2)})      ${r.drawMsPerFrame.toFixed(2).padStart(8)} (${r.drawMsP95.toFixed(2)})       ${Math.round(r.fastForwardCarStepsPerSec).toLocaleString('en-US').padStart(12)}              ${r.fastForwardFps.toFixed(1).padStart(5)}                ${r.worstFrameMs.toFixed(1)}\n`);
+        process.stdout.write(`${r.track.padEnd(9)} ${r.simMsPerFrame.toFixed(2).padStart(8)} (${r.simMsP95.toFixed(2)})      ${r.drawMsPerFrame.toFixed(2).padStart(8)} (${r.drawMsP95.toFixed(2)})        ` +
+          `${Math.round(r.pump.carStepsPerSec).toLocaleString('en-US').padStart(12)}  ${r.pump.fps.toFixed(1).padStart(5)}       ${Math.round(r.worker.carStepsPerSec).toLocaleString('en-US').padStart(12)}  ${r.worker.fps.toFixed(1).padStart(5)}  ${String(r.worker.generations).padStart(5)}\n`);
       }
     }
   } finally {

@@ -12,7 +12,10 @@
  */
 (function (root, factory) {
   if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'), require('./grid.js'));
-  else root.car = factory(root.utils, root.grid);
+  else {
+    root.car = factory(root.utils, root.grid);
+    (root.moduleFactories = root.moduleFactories || []).push({ name: 'car', deps: ['utils', 'grid'], factory }); // lets the page rebuild it in a Web Worker
+  }
 })(typeof self !== 'undefined' ? self : this, function (utils, grid) {
   'use strict';
 

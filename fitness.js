@@ -14,7 +14,10 @@
  */
 (function (root, factory) {
   if (typeof module === 'object' && module.exports) module.exports = factory();
-  else root.fitness = factory();
+  else {
+    root.fitness = factory();
+    (root.moduleFactories = root.moduleFactories || []).push({ name: 'fitness', deps: [], factory }); // lets the page rebuild it in a Web Worker
+  }
 })(typeof self !== 'undefined' ? self : this, function () {
   'use strict';
 

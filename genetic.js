@@ -8,7 +8,10 @@
  */
 (function (root, factory) {
   if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'));
-  else root.genetic = factory(root.utils);
+  else {
+    root.genetic = factory(root.utils);
+    (root.moduleFactories = root.moduleFactories || []).push({ name: 'genetic', deps: ['utils'], factory }); // lets the page rebuild it in a Web Worker
+  }
 })(typeof self !== 'undefined' ? self : this, function (utils) {
   'use strict';
 

@@ -4,7 +4,10 @@
  */
 (function (root, factory) {
   if (typeof module === 'object' && module.exports) module.exports = factory();
-  else root.grid = factory();
+  else {
+    root.grid = factory();
+    (root.moduleFactories = root.moduleFactories || []).push({ name: 'grid', deps: [], factory }); // lets the page rebuild it in a Web Worker
+  }
 })(typeof self !== 'undefined' ? self : this, function () {
   'use strict';
 

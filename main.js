@@ -10,7 +10,7 @@
 
   const S = Session.createSession(window.TRACKS, { track: 'oval' });
   const camera = { mode: 'whole', zoom: 1, panX: 0, panY: 0 }; // mode: 'follow' | 'whole'
-  const perf = { simMs: 0, drawMs: 0, steps: 0, rateT0: performance.now(), rate: 0, frames: 0 };
+  const perf = { simMs: 0, drawMs: 0, steps: 0, workerSteps: 0, rateT0: performance.now(), rate: 0, frames: 0 };
   let lastPanel = 0, chartLength = -1, watchEndedAt = 0;
   window.app = { session: S, camera, perf, draw: () => draw() }; // for the browser test, bench-page.js and the curious
 
@@ -97,7 +97,11 @@
 
   function updateHud() {
     const ep = S.episode, i = S.focus;
-    if (S.mode === 'train') { $('hud').textContent = ''; $('readings').textContent = ''; return; }
+    if (S.mode === 'train') {
+      $('hud').textContent = worker ? 'fast-forward: training in a background worker\nthe picture waits; the panel and the chart follow each generation' : '';
+      $('readings').textContent = '';
+      return;
+    }
     const lines = [
       `speed        ${(ep.cars.speed[i] * 60).toFixed(0)} px/s`,
       `checkpoints  ${ep.checkpoints[i]} / ${S.road.totalCheckpoints}`,
@@ -315,19 +319,69 @@
   let pumping = false;
   const fastForward = () => Session.SPEEDS[S.speedIndex] === Infinity && !S.paused && S.mode !== 'manual';
   pump.port1.onmessage = () => {
-    if (!fastForward()) { pumping = false; return; }
+    if (!fastForward() || workerTraining()) { pumping = false; return; }
     const t0 = performance.now();
     Session.frame(S, 8, () => performance.now());
     perf.sliceMs = performance.now() - t0;
     pump.port2.postMessage(0);
   };
 
+  // Fast-forward *training* runs in a Web Worker (trainworker.js) so the page stays at 60 fps:
+  // it evolves whole generations and posts each one back; the page mirrors them. Built from a
+  // Blob URL of the module factories already loaded, because new Worker('x.js') is refused on
+  // file:// pages. Where no worker can be made, the task pump above trains on this thread.
+  const WORKER_MODULES = ['utils', 'grid', 'trackformat', 'road', 'sensor', 'car', 'traffic', 'network', 'simulation', 'fitness', 'genetic', 'trainer', 'trainworker'];
+  let workerUrl = null, worker = null, workerFailed = false, workerGenerations = 0, workerCarSteps = 0;
+  function makeWorker() {
+    if (!workerUrl) {
+      const parts = ["'use strict';"];
+      for (const name of WORKER_MODULES) {
+        const m = window.moduleFactories.find((f) => f.name === name);
+        parts.push(`self.${name} = (${m.factory.toString()})(${m.deps.map((d) => `self.${d}`).join(', ')});`);
+      }
+      parts.push('self.trainworker.attach(self);');
+      workerUrl = URL.createObjectURL(new Blob([parts.join('\n')], { type: 'text/javascript' }));
+    }
+    const w = new Worker(workerUrl), run = S.trainer;
+    w.run = run;
+    w.onmessage = (e) => {
+      if (w !== worker) return; // a stopped worker's last word
+      if (S.trainer !== run || !workerTraining()) { stopWorker(); return; } // another mode, speed or run by now
+      const m = e.data;
+      if (m.type === 'generation') {
+        workerGenerations++;
+        perf.workerSteps += m.carSteps;
+        workerCarSteps += m.carSteps;
+        Session.adoptGeneration(S, m);
+        if (S.paused) stopWorker();
+      } else if (m.type === 'error') { stopWorker(); notify(`Training worker: ${m.message}`, true); S.paused = true; }
+    };
+    w.onerror = (e) => { e.preventDefault(); stopWorker(); workerFailed = true; notify(`The training worker failed (${e.message}); fast-forward trains on the page instead.`, true); };
+    return w;
+  }
+  function stopWorker() {
+    if (worker) { worker.terminate(); worker = null; }
+  }
+  const workerTraining = () => fastForward() && S.mode === 'train' && !workerFailed && !window.app.noWorker; // app.noWorker: bench-page.js measures the fallback
+  window.app.worker = () => ({ running: !!worker, generations: workerGenerations, carSteps: workerCarSteps });
+
   function loop(now) {
     const t0 = performance.now();
     const before = S.stepsDone;
-    if (fastForward()) {
-      if (!pumping) { pumping = true; pump.port2.postMessage(0); }
-    } else Session.frame(S, 12, () => performance.now());
+    if (worker && worker.run !== S.trainer) stopWorker(); // restarted, new track or settings
+    if (workerTraining()) {
+      if (!worker) {
+        try { worker = makeWorker(); worker.postMessage(Session.workerStart(S)); } catch (e) { workerFailed = true; worker = null; }
+      }
+    } else {
+      if (worker) {
+        stopWorker();
+        if (S.mode === 'train') S.episode = window.trainer.startEpisode(S.trainer, 0); // go on from the last whole generation
+      }
+      if (fastForward()) {
+        if (!pumping) { pumping = true; pump.port2.postMessage(0); }
+      } else Session.frame(S, 12, () => performance.now());
+    }
     const t1 = performance.now();
     if (S.mode === 'watch' && S.episode.running === 0) {
       if (!watchEndedAt) watchEndedAt = now;
@@ -337,7 +391,8 @@
     const t2 = performance.now();
     perf.simMs = perf.simMs * 0.9 + (pumping ? perf.sliceMs || 0 : t1 - t0) * 0.1;
     perf.drawMs = perf.drawMs * 0.9 + (t2 - t1) * 0.1;
-    perf.steps += S.stepsDone >= before ? S.stepsDone - before : S.stepsDone;
+    perf.steps += (S.stepsDone >= before ? S.stepsDone - before : S.stepsDone) + perf.workerSteps;
+    perf.workerSteps = 0;
     perf.frames++;
     if (now - perf.rateT0 > 1000) { perf.rate = (perf.steps * 1000) / (now - perf.rateT0); perf.fps = (perf.frames * 1000) / (now - perf.rateT0); perf.steps = 0; perf.frames = 0; perf.rateT0 = now; }
     if (now - lastPanel > 150) { updatePanel(); lastPanel = now; }

@@ -9,7 +9,10 @@
  */
 (function (root, factory) {
   if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'));
-  else root.network = factory(root.utils);
+  else {
+    root.network = factory(root.utils);
+    (root.moduleFactories = root.moduleFactories || []).push({ name: 'network', deps: ['utils'], factory }); // lets the page rebuild it in a Web Worker
+  }
 })(typeof self !== 'undefined' ? self : this, function (utils) {
   'use strict';
 

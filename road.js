@@ -8,7 +8,10 @@
  */
 (function (root, factory) {
   if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'), require('./grid.js'), require('./trackformat.js'));
-  else root.road = factory(root.utils, root.grid, root.trackformat);
+  else {
+    root.road = factory(root.utils, root.grid, root.trackformat);
+    (root.moduleFactories = root.moduleFactories || []).push({ name: 'road', deps: ['utils', 'grid', 'trackformat'], factory }); // lets the page rebuild it in a Web Worker
+  }
 })(typeof self !== 'undefined' ? self : this, function (utils, grid, trackformat) {
   'use strict';
 

@@ -5,7 +5,10 @@
  */
 (function (root, factory) {
   if (typeof module === 'object' && module.exports) module.exports = factory(require('./grid.js'));
-  else root.sensor = factory(root.grid);
+  else {
+    root.sensor = factory(root.grid);
+    (root.moduleFactories = root.moduleFactories || []).push({ name: 'sensor', deps: ['grid'], factory }); // lets the page rebuild it in a Web Worker
+  }
 })(typeof self !== 'undefined' ? self : this, function (grid) {
   'use strict';
 

@@ -68,9 +68,10 @@
     restart(s);
   }
 
-  /** Starts the current mode over (training restarts from generation 0 with the settings). */
+  /** Starts the current mode over, running (training restarts from generation 0 with the settings). */
   function restart(s) {
     s.notice = '';
+    s.paused = false;
     if (s.mode === 'train') {
       s.trainer = trainer.createTrainer([s.road], trainerOptions(s.settings));
       s.episode = trainer.startEpisode(s.trainer, 0);
@@ -124,19 +125,50 @@
       const tr = s.trainer;
       trainer.recordEpisode(tr, 0);
       trainer.finishGeneration(tr);
-      if (tr.stopped) {
-        s.paused = true;
-        s.notice = `Evolution stopped (${stopText(tr.stopped)}) after ${tr.generation} generations. Resume to keep evolving.`;
-        tr.stopped = '';
-        tr.stagnant = 0;
-        tr.ga = Object.assign({}, tr.ga, { maxGenerations: Infinity });
-        trainer.breed(tr);
-      }
+      if (tr.stopped) stoppedRun(s);
       s.episode = trainer.startEpisode(tr, 0);
     } else if (s.mode === 'manual' && !s.paused) {
       // a person's run ends where they crash; it starts again at once
       simulation.resetEpisode(ep, ep.genomes, [0]);
     }
+  }
+
+  /** A stopping rule of Algorithm 1 was met: pause, say which, and get ready to evolve on
+   * (without the rule that stopped it) when the user resumes. */
+  function stoppedRun(s) {
+    const tr = s.trainer;
+    s.paused = true;
+    s.notice = `Evolution stopped (${stopText(tr.stopped)}) after ${tr.generation} generations. Resume to keep evolving.`;
+    tr.stopped = '';
+    tr.stagnant = 0;
+    tr.ga = Object.assign({}, tr.ga, { maxGenerations: Infinity });
+    trainer.breed(tr);
+  }
+
+  /** The message a worker (trainworker.js) needs to evolve this session's run further. */
+  function workerStart(s) {
+    const tr = s.trainer;
+    return {
+      type: 'start', options: trainerOptions(s.settings), track: s.tracks[s.trackName], trackFile: `tracks/${s.trackName}.js`,
+      state: {
+        population: tr.population.slice(), generation: tr.generation, stagnant: tr.stagnant, ga: Object.assign({}, tr.ga),
+        best: tr.best.genome ? { fitness: tr.best.fitness, generation: tr.best.generation, genome: tr.best.genome.slice() } : null,
+      },
+    };
+  }
+
+  /** Mirrors a generation finished in the worker, so the page shows it and can go on from it. */
+  function adoptGeneration(s, msg) {
+    const tr = s.trainer;
+    tr.history.push(msg.record);
+    tr.population = msg.population;
+    tr.fitness.set(msg.fitness);
+    tr.generation = msg.generation;
+    tr.stagnant = msg.stagnant;
+    tr.best = { fitness: msg.best.fitness, generation: msg.best.generation, genome: msg.best.genome };
+    tr.stopped = msg.stopped;
+    if (tr.stopped) stoppedRun(s);
+    s.episode = trainer.startEpisode(tr, 0); // the page's own episode picks up from here
   }
 
   function stopText(reason) {
@@ -197,5 +229,5 @@
     });
   }
 
-  return { DEFAULT_SETTINGS, SPEEDS, shapeOf, sensorOf, trainerOptions, createSession, setTrack, restart, setMode, applySettings, stepOnce, frame, resumePopulation, bestBrain };
+  return { DEFAULT_SETTINGS, SPEEDS, shapeOf, sensorOf, trainerOptions, createSession, setTrack, restart, setMode, applySettings, stepOnce, frame, resumePopulation, bestBrain, workerStart, adoptGeneration };
 });

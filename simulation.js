@@ -7,7 +7,10 @@
 (function (root, factory) {
   if (typeof module === 'object' && module.exports) {
     module.exports = factory(require('./utils.js'), require('./sensor.js'), require('./car.js'), require('./network.js'), require('./traffic.js'));
-  } else root.simulation = factory(root.utils, root.sensor, root.car, root.network, root.traffic);
+  } else {
+    root.simulation = factory(root.utils, root.sensor, root.car, root.network, root.traffic);
+    (root.moduleFactories = root.moduleFactories || []).push({ name: 'simulation', deps: ['utils', 'sensor', 'car', 'network', 'traffic'], factory }); // lets the page rebuild it in a Web Worker
+  }
 })(typeof self !== 'undefined' ? self : this, function (utils, sensor, car, network, traffic) {
   'use strict';
 

@@ -5,7 +5,10 @@
  */
 (function (root, factory) {
   if (typeof module === 'object' && module.exports) module.exports = factory(require('./road.js'));
-  else root.traffic = factory(root.road);
+  else {
+    root.traffic = factory(root.road);
+    (root.moduleFactories = root.moduleFactories || []).push({ name: 'traffic', deps: ['road'], factory }); // lets the page rebuild it in a Web Worker
+  }
 })(typeof self !== 'undefined' ? self : this, function (road) {
   'use strict';
 

@@ -12,7 +12,10 @@
 (function (root, factory) {
   if (typeof module === 'object' && module.exports) {
     module.exports = factory(require('./utils.js'), require('./network.js'), require('./sensor.js'), require('./car.js'), require('./simulation.js'), require('./fitness.js'), require('./genetic.js'));
-  } else root.trainer = factory(root.utils, root.network, root.sensor, root.car, root.simulation, root.fitness, root.genetic);
+  } else {
+    root.trainer = factory(root.utils, root.network, root.sensor, root.car, root.simulation, root.fitness, root.genetic);
+    (root.moduleFactories = root.moduleFactories || []).push({ name: 'trainer', deps: ['utils', 'network', 'sensor', 'car', 'simulation', 'fitness', 'genetic'], factory }); // lets the page rebuild it in a Web Worker
+  }
 })(typeof self !== 'undefined' ? self : this, function (utils, network, sensor, car, simulation, fitness, genetic) {
   'use strict';
 

@@ -5,7 +5,10 @@
  */
 (function (root, factory) {
   if (typeof module === 'object' && module.exports) module.exports = factory();
-  else root.utils = factory();
+  else {
+    root.utils = factory();
+    (root.moduleFactories = root.moduleFactories || []).push({ name: 'utils', deps: [], factory }); // lets the page rebuild it in a Web Worker
+  }
 })(typeof self !== 'undefined' ? self : this, function () {
   'use strict';
 

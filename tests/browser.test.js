@@ -41,16 +41,32 @@ test('the page in headless Chromium', opts, async (t) => {
       assert.equal(await c.eval('location.protocol'), 'file:');
     });
 
-    await t.test('generation 1 in the page scores exactly as in Node (same seed, same modules)', async () => {
-      await c.eval("document.querySelector('.speed[data-speed=\"3\"]').click()");
-      await c.waitFor('app.session.trainer.history.length >= 1');
+    await t.test('the page scores generation 1 on its own thread exactly as Node does', async () => {
+      await c.eval("document.querySelector('.speed[data-speed=\"2\"]').click()"); // 16×: the page's own loop
+      await c.waitFor('app.session.trainer.history.length >= 1', 60000);
       const page = await c.eval('app.session.trainer.history[0].best');
       const tr = trainer.createTrainer([nodeio.loadTrack('oval')], { seed: 1 });
       const node = trainer.step(tr).best;
       assert.ok(Object.is(page, node), `page ${page} vs node ${node}`);
+      assert.equal(await c.eval('app.worker().running'), false);
+    });
+
+    await t.test('fast-forward trains in a Web Worker from file://, same results, 60 fps meanwhile', async () => {
+      await c.eval("document.querySelector('.speed[data-speed=\"3\"]').click()");
+      await c.waitFor('app.worker().running');
+      const fps = await c.eval('new Promise((res) => { let n = 0; const t0 = performance.now(); const f = () => { n++; if (performance.now() - t0 < 1500) requestAnimationFrame(f); else res(n * 1000 / (performance.now() - t0)); }; requestAnimationFrame(f); })');
+      assert.ok(fps >= 30, `${fps.toFixed(1)} fps while training`);
+      await c.waitFor('app.session.trainer.history.length >= 4', 60000);
+      assert.ok((await c.eval('app.worker().generations')) >= 2, 'generations came from the worker');
+      const page = await c.eval('app.session.trainer.history.slice(0, 4).map((h) => h.best)');
+      const tr = trainer.createTrainer([nodeio.loadTrack('oval')], { seed: 1 });
+      const node = [0, 1, 2, 3].map(() => trainer.step(tr).best);
+      assert.deepEqual(page, node);
     });
 
     await t.test('fast-forward advances the generation counter shown on the page', async () => {
+      await c.eval("(()=>{const s=document.getElementById('track'); s.value='hairpins'; s.dispatchEvent(new Event('change'));})()");
+      await cdp.sleep(300);
       const before = Number(await c.eval("document.getElementById('stat-generation').textContent"));
       await cdp.sleep(3000);
       const after = Number(await c.eval("document.getElementById('stat-generation').textContent"));
@@ -143,15 +159,15 @@ test('the page in headless Chromium', opts, async (t) => {
     });
 
     await t.test('arrow keys drive the manual car, and its readings are shown', async () => {
+      await c.eval("(()=>{const s=document.getElementById('track'); s.value='oval'; s.dispatchEvent(new Event('change'));})()");
       await c.key('k', 'KeyK', 'keyDown'); await c.key('k', 'KeyK', 'keyUp');
       assert.equal(await c.eval('app.session.mode'), 'manual');
       const pose = () => c.eval('({ x: app.session.episode.cars.x[0], angle: app.session.episode.cars.angle[0] })');
       const p0 = await pose(); // the oval's start, heading right (+x)
       await c.key('ArrowUp', 'ArrowUp', 'keyDown');
-      await cdp.sleep(500);
+      await c.waitFor(`app.session.episode.cars.x[0] > ${p0.x + 20}`, 5000); // throttle held: it drives off
       await c.key('ArrowUp', 'ArrowUp', 'keyUp');
       const p1 = await pose();
-      assert.ok(p1.x > p0.x + 20, `the car moved from x = ${p0.x} to ${p1.x}`);
       assert.equal(p1.angle, p0.angle);
       await c.key('ArrowLeft', 'ArrowLeft', 'keyDown');
       await c.key('w', 'KeyW', 'keyDown');

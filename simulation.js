@@ -24,6 +24,7 @@
 
   /** Episode outcomes: terminated (finished, crashed, off-road) vs truncated (timed out). */
   const STATUS = Object.freeze({ RUNNING: 0, FINISHED: 1, CRASHED: 2, OFFROAD: 3, TIMEOUT: 4 });
+  const NOT_RUNNING = 255; // in ep.hits: the car was not driving this step
 
   function stepBudget(rd, spec, opts) {
     return rd.maxSteps || Math.ceil(opts.budgetFactor * rd.routeLengthPx / spec.maxSpeedPx + opts.budgetExtraSteps);
@@ -51,7 +52,7 @@
       odometer: new Float64Array(count), // px actually driven
       readings: new Float64Array(count * sens.rayCount), dists: new Float64Array(count * sens.rayCount),
       outputs: new Float64Array(count * 2), hidden: new Float64Array(net.nHidden),
-      rng: new Uint32Array(count),
+      rng: new Uint32Array(count), hits: new Uint8Array(count), // hits: each car's collision this step (car.HIT)
       genomes: null, genomeStride: net.size,
       overrideIndex: -1, override: new Float64Array(2), // a car driven by KEYS instead of its brain
       move: new Float64Array(4), // scratch: the segment a car drove this step
@@ -127,28 +128,34 @@
     }
   }
 
-  /** One fixed timestep for every running car. Returns how many are still running. */
+  /** One fixed timestep for every running car. Returns how many are still running.
+   * The phases run one after another over all cars — sense every car, then think, move,
+   * collide, score — which gives the same result as car by car (the cars do not interact, and
+   * no car's status changes before the last phase) and runs faster: each loop stays small and
+   * monomorphic (bench.js, profile section). */
   function stepEpisode(ep) {
-    const rd = ep.road, cars = ep.cars, sens = ep.sensor, net = ep.net, spec = ep.spec, world = ep.world;
-    const nr = sens.rayCount, readings = ep.readings, dists = ep.dists, outputs = ep.outputs, genomes = ep.genomes;
+    const rd = ep.road, cars = ep.cars, sens = ep.sensor, net = ep.net, spec = ep.spec, world = ep.world, n = ep.count;
+    const nr = sens.rayCount, readings = ep.readings, dists = ep.dists, outputs = ep.outputs, genomes = ep.genomes, status = ep.status, hits = ep.hits;
     traffic.stepTraffic(ep.traffic, rd);
-    for (let i = 0; i < ep.count; i++) {
-      if (ep.status[i] !== STATUS.RUNNING) continue;
-      sensor.castRays(sens, world, cars, i, readings, i * nr, dists); // sense
+    for (let i = 0; i < n; i++) if (status[i] === STATUS.RUNNING) sensor.castRays(sens, world, cars, i, readings, i * nr, dists); // sense
+    for (let i = 0; i < n; i++) {
+      if (status[i] !== STATUS.RUNNING) continue;
       if (i === ep.overrideIndex) { outputs[i * 2] = ep.override[0]; outputs[i * 2 + 1] = ep.override[1]; }
       else network.forward(net, genomes, i * ep.genomeStride, readings, i * nr, outputs, i * 2, ep.hidden, ep.dropoutP, ep.rng, i); // think
-      car.moveCar(cars, i, outputs, i * 2, spec); // act + move
-      const hit = car.collideCar(cars, i, world, spec); // collide
+    }
+    for (let i = 0; i < n; i++) if (status[i] === STATUS.RUNNING) car.moveCar(cars, i, outputs, i * 2, spec); // act + move
+    for (let i = 0; i < n; i++) hits[i] = status[i] === STATUS.RUNNING ? car.collideCar(cars, i, world, spec) : NOT_RUNNING; // collide
+    for (let i = 0; i < n; i++) { // score
+      const hit = hits[i];
+      if (hit === NOT_RUNNING) continue;
       if (hit !== car.HIT.NONE) {
         ep.steps[i]++;
         endCar(ep, i, hit === car.HIT.BORDER ? STATUS.OFFROAD : STATUS.CRASHED);
-        continue;
-      }
-      scoreCar(ep, i); // score
+      } else scoreCar(ep, i);
     }
     ep.time++;
     if (ep.time >= ep.maxSteps) {
-      for (let i = 0; i < ep.count; i++) if (ep.status[i] === STATUS.RUNNING) { ep.status[i] = STATUS.TIMEOUT; ep.running--; }
+      for (let i = 0; i < n; i++) if (status[i] === STATUS.RUNNING) { status[i] = STATUS.TIMEOUT; ep.running--; }
     }
     return ep.running;
   }

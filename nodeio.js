@@ -9,6 +9,7 @@ const path = require('path');
 const road = require('./road.js');
 const network = require('./network.js');
 const { TrackError } = require('./trackformat.js');
+const trackgen = require('./trackgen.js');
 
 const TRACK_DIR = path.join(__dirname, 'tracks');
 const DEFAULT_CURRICULUM = Object.freeze(['oval', 'scurves', 'hairpins', 'obstacles']); // Section 3.E: increasing complexity
@@ -18,9 +19,11 @@ function listTracks() {
   return fs.readdirSync(TRACK_DIR).filter((f) => f.endsWith('.js')).map((f) => f.slice(0, -3)).sort();
 }
 
-/** Reads a track given by shipped name or by path (.js in the shipped wrapper, or .json) and
- * builds its road. Throws one Error naming the file (and the field, for a malformed track). */
+/** Reads a track given by shipped name, by `gen-SEED` (a procedural circuit, trackgen.js), or by
+ * path (.js in the shipped wrapper, or .json) and builds its road. Throws one Error naming the file (and the field, for a malformed track). */
 function loadTrack(nameOrPath) {
+  const gen = /^gen-(\d+)$/.exec(nameOrPath);
+  if (gen) return road.buildRoad(trackgen.generate(Number(gen[1])), nameOrPath);
   const shipped = /^[a-z0-9_-]+$/i.test(nameOrPath) && !fs.existsSync(nameOrPath);
   const file = shipped ? path.join(TRACK_DIR, `${nameOrPath}.js`) : path.resolve(nameOrPath);
   const shown = shipped ? `tracks/${nameOrPath}.js` : nameOrPath;
@@ -35,6 +38,18 @@ function loadTrack(nameOrPath) {
     try { delete require.cache[file]; data = require(file); } catch (e) { throw new TrackError(shown, '(file)', `could not be read as a track script: ${e.message}`); }
   }
   return road.buildRoad(data, shown);
+}
+
+/** Track names from a comma-separated list, where `train:N` / `test:N` stand for N procedural
+ * circuits of that seed range (`gen-SEED` names one) and anything else is a shipped name or a file. */
+function expandTracks(spec) {
+  const out = [];
+  for (const part of spec.split(',').map((x) => x.trim()).filter(Boolean)) {
+    const m = /^(train|test):(\d+)$/.exec(part);
+    if (m) out.push(...trackgen.seeds(m[1], Number(m[2])).map((sd) => `gen-${sd}`));
+    else out.push(part);
+  }
+  return out;
 }
 
 /** Reads and validates a brain file; expectShape (optional) rejects another network shape. */
@@ -62,4 +77,4 @@ function writeFileAtomic(file, text) {
   fs.renameSync(tmp, file);
 }
 
-module.exports = { TRACK_DIR, DEFAULT_CURRICULUM, listTracks, loadTrack, readBrain, writeFileAtomic };
+module.exports = { TRACK_DIR, DEFAULT_CURRICULUM, listTracks, loadTrack, expandTracks, readBrain, writeFileAtomic };

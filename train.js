@@ -16,7 +16,7 @@ const parallel = require('./parallel.js');
 
 const G = genetic.DEFAULTS;
 const SPEC = [
-  { name: 'tracks', type: 'string', def: nodeio.DEFAULT_CURRICULUM.join(','), help: 'comma-separated track names or files (.js / .json); fitness is the mean over them' },
+  { name: 'tracks', type: 'string', def: nodeio.DEFAULT_CURRICULUM.join(','), help: 'comma-separated track names, files (.js / .json), gen-SEED or train:N (N procedural circuits); fitness is the mean over them' },
   { name: 'generations', type: 'int', def: G.maxGenerations, min: 1, help: 'maximum generations T' },
   { name: 'population', type: 'int', def: G.populationSize, min: 2, help: 'population size p' },
   { name: 'seed', type: 'int', def: 1, help: 'run seed: the same seed gives the same result, bit for bit' },
@@ -83,7 +83,7 @@ async function main(argv) {
   const a = cli.parse(SPEC, argv);
   if (a.help) { process.stdout.write(cli.help('train.js — evolve a driving brain with the paper\'s genetic algorithm', 'node train.js [options]', SPEC)); return 0; }
   const config = configFrom(a);
-  const trackNames = a.tracks.split(',').map((s) => s.trim()).filter(Boolean);
+  const trackNames = nodeio.expandTracks(a.tracks);
   const roads = trackNames.map((t) => nodeio.loadTrack(t));
   const tr = trainer.createTrainer(roads, config);
   const tty = process.stdout.isTTY && !a.json;

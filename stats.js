@@ -1,0 +1,53 @@
+/* stats.js — intervals for reports: Wilson score intervals for rates, seeded percentile
+ * bootstrap for means, quantiles. DOM-free, no dependencies but utils (the bootstrap's PRNG).
+ */
+(function (root, factory) {
+  if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'));
+  else root.stats = factory(root.utils);
+})(typeof self !== 'undefined' ? self : this, function (utils) {
+  'use strict';
+
+  const Z95 = 1.959963984540054; // two-sided 95 % normal quantile
+
+  /** Wilson score interval for k successes in n trials: { p, lo, hi } as fractions.
+   * https://en.wikipedia.org/wiki/Binomial_proportion_confidence_interval#Wilson_score_interval */
+  function wilson(k, n, z) {
+    const zz = z || Z95;
+    if (!(n > 0)) return { p: null, lo: null, hi: null };
+    const p = k / n, z2 = zz * zz, den = 1 + z2 / n;
+    const centre = (p + z2 / (2 * n)) / den, half = (zz * Math.sqrt((p * (1 - p)) / n + z2 / (4 * n * n))) / den;
+    return { p, lo: Math.max(0, centre - half), hi: Math.min(1, centre + half) };
+  }
+
+  /** Linear-interpolation quantile (type 7) of a sorted array. */
+  function quantileSorted(s, q) {
+    if (s.length === 0) return null;
+    const h = (s.length - 1) * q, lo = Math.floor(h), hi = Math.ceil(h);
+    return s[lo] + (s[hi] - s[lo]) * (h - lo);
+  }
+
+  function quantile(values, q) {
+    return quantileSorted(values.slice().sort((a, b) => a - b), q);
+  }
+
+  function mean(values) {
+    return values.length ? values.reduce((s, v) => s + v, 0) / values.length : null;
+  }
+
+  /** Percentile bootstrap 95 % interval of the mean: { mean, lo, hi }, from `resamples` resamples
+   * drawn with a seeded PRNG (the same data and seed give the same interval). */
+  function bootstrapMean(values, seed, resamples) {
+    const v = values.filter((x) => x !== null && Number.isFinite(x));
+    if (v.length === 0) return { mean: null, lo: null, hi: null };
+    const B = resamples || 4000, rng = utils.createRng(seed === undefined ? 1 : seed), means = new Float64Array(B);
+    for (let b = 0; b < B; b++) {
+      let s = 0;
+      for (let i = 0; i < v.length; i++) s += v[utils.randInt(rng, v.length)];
+      means[b] = s / v.length;
+    }
+    means.sort();
+    return { mean: mean(v), lo: quantileSorted(means, 0.025), hi: quantileSorted(means, 0.975) };
+  }
+
+  return { Z95, wilson, quantile, quantileSorted, mean, bootstrapMean };
+});

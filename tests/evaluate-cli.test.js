@@ -1,0 +1,57 @@
+'use strict';
+const test = require('node:test');
+const assert = require('node:assert/strict');
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const { spawnSync } = require('child_process');
+const network = require('../network.js');
+const trainer = require('../trainer.js');
+const nodeio = require('../nodeio.js');
+
+const run = (script, args) => spawnSync(process.execPath, [path.join(__dirname, '..', script), ...args], { encoding: 'utf8' });
+
+test('evaluate.js prints the metrics of a brain on held-out circuits, as a table and as JSON', () => {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'eval-'));
+  const tr = trainer.createTrainer([nodeio.loadTrack('oval')], { seed: 1, populationSize: 40 });
+  for (let g = 0; g < 5; g++) trainer.step(tr);
+  const file = path.join(dir, 'b.json');
+  fs.writeFileSync(file, JSON.stringify(network.toJSON(tr.net, trainer.finalBest(tr).genome, { sensor: { rayCount: 8, rayLengthPx: 150, raySpreadRad: Math.PI } })));
+  const t = run('evaluate.js', ['--brain', file, '--episodes', '3']);
+  assert.equal(t.status, 0, t.stderr);
+  assert.match(t.stdout, /gen-1000000 .*\ngen-1000001 .*\ngen-1000002 /);
+  assert.match(t.stdout, /over 3 episodes: success rate [\d.]+ %/);
+  const j = JSON.parse(run('evaluate.js', ['--brain', file, '--tracks', 'oval,gen-1000005', '--json']).stdout);
+  assert.deepEqual(j.perTrack.map((p) => p.track), ['oval', 'gen-1000005']);
+  for (const k of ['successRate', 'navigationScore', 'efficiency', 'completionTimeS', 'pathDeviation', 'collisionAvoidance', 'obstacleResponseS', 'outcomes']) assert.ok(k in j.summary, k);
+  assert.equal(j.perTrack[0].status, 'finished'); // trained on the oval
+});
+
+test('evaluate.js refuses a bad brain file with the file and the field named', () => {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'eval-bad-'));
+  const file = path.join(dir, 'bad.json');
+  fs.writeFileSync(file, JSON.stringify({ format: 'neuroevo-brain', version: 1, shape: [8, 10, 2], genome: [1] }));
+  const r = run('evaluate.js', ['--brain', file]);
+  assert.equal(r.status, 1);
+  assert.equal(r.stderr, `evaluate.js: ${file}: genome: expected 112 numbers for [8-10-2], got 1\n`);
+});
+
+test('reproduce.js writes a report of Table 3 with intervals, the convergence SVG and per-seed curves', () => {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'repro-'));
+  const r = run('reproduce.js', ['--seeds', '2', '--test', '3', '--generations', '3', '--population', '20', '--workers', '1', '--train', 'oval,train:1', '--out', dir]);
+  assert.equal(r.status, 0, r.stderr);
+  const rep = JSON.parse(fs.readFileSync(path.join(dir, 'report.json'), 'utf8'));
+  assert.deepEqual(rep.testTracks, ['gen-1000000', 'gen-1000001', 'gen-1000002']);
+  assert.deepEqual(rep.trainTracks, ['oval', 'gen-0']);
+  for (const k of ['successRate', 'navigationScore', 'efficiency', 'completionTimeS', 'pathDeviation', 'collisionAvoidance', 'trackAdaptation', 'obstacleResponseS']) {
+    assert.ok(k in rep.final && k in rep.initial, k);
+  }
+  const f = rep.final.successRate;
+  assert.ok(f.lo <= f.value && f.value <= f.hi);
+  assert.equal(rep.final.trackAdaptation.value, rep.final.successRate.value); // success on held-out tracks
+  assert.equal(rep.seeds.length, 2);
+  assert.equal(rep.seeds[0].history.length, 3);
+  const md = fs.readFileSync(path.join(dir, 'report.md'), 'utf8');
+  assert.match(md, /\| Success rate \(Eq\. 16\) \(%\) \| 34\.2 \| [\d.]+ \[[\d.]+, [\d.]+\] \| 91\.7 \|/);
+  assert.match(fs.readFileSync(path.join(dir, 'convergence.svg'), 'utf8'), /^<svg [^>]*>[\s\S]*<polyline[\s\S]*<\/svg>\n$/);
+});

@@ -20,7 +20,7 @@ const { convergenceSvg } = require('./svgchart.js');
 const SPEC = [
   { name: 'seeds', type: 'int', def: 10, min: 1, help: 'training runs (seeds 1..N)' },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per training run' },
-  { name: 'train', type: 'string', def: `${nodeio.DEFAULT_CURRICULUM.join(',')},train:4`, help: 'training curriculum (names, gen-SEED, train:N)' },
+  { name: 'train', type: 'string', def: `${nodeio.DEFAULT_CURRICULUM.join(',')},train:8`, help: 'training curriculum (names, gen-SEED, train:N)' },
   { name: 'test', type: 'int', def: 30, min: 1, help: 'held-out circuits (test seed range) for the metrics' },
   { name: 'generations', type: 'int', def: 75, min: 1, help: 'generation cap' },
   { name: 'population', type: 'int', def: 150, min: 2, help: 'population size' },
@@ -60,6 +60,12 @@ function aggregate(evals, key) {
   }
   const b = stats.bootstrapMean(evals.map((e) => e.summary[key]), 7);
   return { value: b.mean, lo: b.lo, hi: b.hi, method: `bootstrap over ${evals.length} seeds` };
+}
+
+/** Percentile bootstrap over the seeds' own values of a final metric. */
+function bootstrapOver(runs, f) {
+  const b = stats.bootstrapMean(runs.map(f), 11);
+  return { value: b.mean, lo: b.lo, hi: b.hi, method: `bootstrap over ${runs.length} seeds` };
 }
 
 async function trainSeed(seed, a, roads, testRoads, progress) {
@@ -109,6 +115,8 @@ function markdown(rep) {
     L.push(`| ${p.label}${p.unit ? ` (${p.unit})` : ''} | ${p.initial === null ? '–' : p.initial} | ${cell(rep.initial[k], p.unit)} | ${p.final} | ${cell(rep.final[k], p.unit)} |`);
   }
   L.push(`| Routes finished (%) | – | ${cell(rep.initial.finishRate, '%')} | – | ${cell(rep.final.finishRate, '%')} |`, '');
+  L.push('Wilson intervals on pooled counts treat every checkpoint (or encounter) as an independent trial, so they leave out how much runs differ from seed to seed. The same final rates with a percentile bootstrap over the seeds\' own values instead:', '');
+  L.push(`success rate ${cell(rep.seedSpread.successRate, '%')} %, collision avoidance ${cell(rep.seedSpread.collisionAvoidance, '%')} %, routes finished ${cell(rep.seedSpread.finishRate, '%')} %.`, '');
   L.push('Outcomes of the final controllers on the held-out circuits (share of episodes):', '');
   const o = rep.finalOutcomes;
   L.push(`finished ${(100 * o.finished).toFixed(1)} %, crashed ${(100 * o.crashed).toFixed(1)} %, off-road ${(100 * o.offroad).toFixed(1)} %, timed out ${(100 * o.timeout).toFixed(1)} %.`, '');
@@ -132,7 +140,8 @@ async function main(argv) {
       const el = (Date.now() - t0) / 1000, done = k - 1 + tr.generation / a.generations, eta = (el / done) * (a.seeds - done);
       const line = `seed ${k}/${a.seeds}  generation ${tr.generation}  best ${tr.history[tr.history.length - 1].best.toFixed(1)}  elapsed ${cli.duration(el)}  ETA ≤${cli.duration(eta)}`;
       if (a.json) process.stdout.write(JSON.stringify({ seed: k, generation: tr.generation, elapsedS: el }) + '\n');
-      else process.stdout.write(process.stdout.isTTY ? `\r\x1b[2K${line}` : `${line}\n`);
+      else if (process.stdout.isTTY) process.stdout.write(`\r\x1b[2K${line}`);
+      else if (tr.generation % 10 === 0 || tr.stopped) process.stdout.write(`${line}\n`);
     });
     runs.push(r);
     if (!a.json) process.stdout.write(`${process.stdout.isTTY ? '\n' : ''}seed ${k}: ${r.generations} generations (${r.stopReason}); held-out success ${r.initial.summary.successRate.toFixed(1)} % → ${r.final.summary.successRate.toFixed(1)} %\n`);
@@ -146,6 +155,11 @@ async function main(argv) {
     options: { seeds: a.seeds, population: a.population, generations: a.generations, workers: a.workers },
     trainTracks: trainNames, testTracks: testNames, paper: PAPER,
     initial: agg('initial'), final: agg('final'),
+    seedSpread: {
+      successRate: bootstrapOver(runs, (r) => r.final.summary.successRate),
+      collisionAvoidance: bootstrapOver(runs, (r) => r.final.summary.collisionAvoidance),
+      finishRate: bootstrapOver(runs, (r) => r.final.summary.finishRate),
+    },
     finalOutcomes: Object.fromEntries(['finished', 'crashed', 'offroad', 'timeout'].map((k) => [k, finals.filter((m) => m.status === k).length / finals.length])),
     seeds: runs.map((r) => ({ seed: r.seed, generations: r.generations, stopReason: r.stopReason, convergenceGeneration: r.convergenceGeneration, history: r.history, initial: r.initial, final: r.final, finalGenome: r.finalGenome })),
   };

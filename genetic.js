@@ -80,6 +80,7 @@
    * ([0, 80, 90, 110, 112] for [8-10-2]); the pair (0, end) — a plain copy of b — is excluded.
    * Returns the cut points packed as c1 · 65536 + c2 (so tests can check them, no allocation). */
   function crossoverTwoPoint(pop, aOff, bOff, child, cOff, len, boundaries, rng) {
+    if (!boundaries || boundaries.length < 3) boundaries = everyIndex(len); // no blocks: any two cut points
     const nb = boundaries.length;
     let i, j;
     do {
@@ -89,6 +90,12 @@
     const c1 = boundaries[Math.min(i, j)], c2 = boundaries[Math.max(i, j)];
     for (let g = 0; g < len; g++) child[cOff + g] = g >= c1 && g < c2 ? pop[bOff + g] : pop[aOff + g];
     return c1 * 65536 + c2;
+  }
+
+  const everyIndexCache = new Map();
+  function everyIndex(len) {
+    if (!everyIndexCache.has(len)) everyIndexCache.set(len, Array.from({ length: len + 1 }, (_, k) => k));
+    return everyIndexCache.get(len);
   }
 
   /** Uniform crossover: each gene from either parent with probability 1/2. */
@@ -151,7 +158,7 @@
     const total = sum - n * fMin + n * (((sum - n * fMin) / n / 1e6) + 1e-12);
     const e = eliteCount(n, opts.eliteFraction);
     for (let k = 0; k < e; k++) out.set(pop.subarray(order[k] * len, order[k] * len + len), k * len); // step viii
-    const boundaries = o && o.boundaries ? o.boundaries : [0, len];
+    const boundaries = o && o.boundaries ? o.boundaries : null; // null: plain two-point crossover
     let crossovers = 0, mutatedGenes = 0;
     for (let c = e; c < n; c++) {
       const pick = () => (opts.selection === 'roulette' ? rouletteSelect(fitness, rng, fMin, total) : tournamentSelect(fitness, opts.tournamentSize, rng));

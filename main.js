@@ -330,7 +330,8 @@
   // it evolves whole generations and posts each one back; the page mirrors them. Built from a
   // Blob URL of the module factories already loaded, because new Worker('x.js') is refused on
   // file:// pages. Where no worker can be made, the task pump above trains on this thread.
-  const WORKER_MODULES = ['utils', 'grid', 'trackformat', 'road', 'sensor', 'car', 'traffic', 'network', 'simulation', 'fitness', 'genetic', 'trainer', 'trainworker'];
+  const WORKER_MODULES = ['utils', 'grid', 'trackformat', 'road', 'sensor', 'car', 'traffic', 'network', 'simulation', 'fitness', 'genetic',
+    'optGa', 'optSimpleGa', 'optOpenaiEs', 'optCmaEs', 'optRandom', 'optimizers', 'trainer', 'trainworker'];
   let workerUrl = null, worker = null, workerFailed = false, workerGenerations = 0, workerCarSteps = 0;
   function makeWorker() {
     if (!workerUrl) {

@@ -13,12 +13,16 @@ const genetic = require('./genetic.js');
 const trainer = require('./trainer.js');
 const os = require('os');
 const parallel = require('./parallel.js');
+const optimizers = require('./optimizers.js');
+const bc = require('./bc.js');
 
 const G = genetic.DEFAULTS;
 const SPEC = [
   { name: 'tracks', type: 'string', def: nodeio.DEFAULT_CURRICULUM.join(','), help: 'comma-separated track names, files (.js / .json), gen-SEED or train:N (N procedural circuits); fitness is the mean over them' },
+  { name: 'optimizer', type: 'string', def: 'ga', choices: optimizers.NAMES, help: 'the paper\'s GA, or a baseline: mutation-only GA, OpenAI-ES, CMA-ES, random search, behaviour cloning' },
   { name: 'generations', type: 'int', def: G.maxGenerations, min: 1, help: 'maximum generations T' },
-  { name: 'population', type: 'int', def: G.populationSize, min: 2, help: 'population size p' },
+  { name: 'population', type: 'int', def: G.populationSize, min: 2, help: 'population size p (CMA-ES uses its standard λ = 4 + ⌊3 ln n⌋)' },
+  { name: 'bc-epochs', type: 'int', def: bc.DEFAULTS.epochs, min: 1, help: 'behaviour cloning: passes over the expert\'s demonstrations' },
   { name: 'seed', type: 'int', def: 1, help: 'run seed: the same seed gives the same result, bit for bit' },
   { name: 'out', type: 'string', def: path.join('brains', 'best-brain.json'), help: 'where the best brain is written' },
   { name: 'shape', type: 'string', def: '8-10-2', help: 'network inputs-hidden-outputs (6-8-2, 8-10-2, 9-12-2 or any I-H-2)' },
@@ -53,6 +57,7 @@ function configFrom(a) {
     a.rays = shape[0]; // a shape given alone sets the ray count
   }
   return {
+    optimizer: a.optimizer, bcEpochs: a['bc-epochs'],
     seed: a.seed, shape, dropoutP: a.dropout, fitnessForm: a.fitness,
     populationSize: a.population, maxGenerations: a.generations, selection: a.selection, tournamentSize: a['tournament-size'],
     crossover: a.crossover, crossoverProbability: a['crossover-prob'], mutationRate: a['mutation-rate'], adaptiveMutation: !a['fixed-mutation'],
@@ -85,6 +90,7 @@ async function main(argv) {
   const config = configFrom(a);
   const trackNames = nodeio.expandTracks(a.tracks);
   const roads = trackNames.map((t) => nodeio.loadTrack(t));
+  if (config.optimizer === 'bc') return trainBc(a, config, trackNames, roads);
   const tr = trainer.createTrainer(roads, config);
   const tty = process.stdout.isTTY && !a.json;
   let interrupted = false;
@@ -92,7 +98,7 @@ async function main(argv) {
   process.on('SIGINT', onSigint);
   const t0 = Date.now();
   const pool = a.workers > 1 ? parallel.createPool(roads, config, a.workers) : null;
-  if (!a.json) process.stdout.write(`training [${config.shape.join('-')}] × ${config.populationSize} on ${trackNames.join(', ')} (seed ${config.seed}, ${a.workers} worker${a.workers > 1 ? 's' : ''}); writing ${a.out}\n`);
+  if (!a.json) process.stdout.write(`training [${config.shape.join('-')}] × ${tr.fitness.length} with ${config.optimizer} on ${trackNames.join(', ')} (seed ${config.seed}, ${a.workers} worker${a.workers > 1 ? 's' : ''}); writing ${a.out}\n`);
   let failure = null;
   while (!tr.stopped && !interrupted) {
     let r;
@@ -145,6 +151,30 @@ async function main(argv) {
     return 1;
   }
   return interrupted ? 130 : 0;
+}
+
+/** --optimizer bc: record the expert on the tracks, fit the network by backpropagation (Eq. 1),
+ * and save it like any other brain. */
+function trainBc(a, config, trackNames, roads) {
+  const t0 = Date.now();
+  const net = network.createNetwork(config.shape), sens = sensor.createSensor(config.sensor);
+  const data = bc.recordExpert(roads, { net, sensor: sens, seed: config.seed });
+  const genome = network.initGenome(net, require('./utils.js').createRng(require('./utils.js').deriveSeed(config.seed, 1)));
+  const losses = bc.train(net, genome, data, config.seed, { epochs: config.bcEpochs, dropoutP: config.dropoutP });
+  const metrics = trainer.evaluateBrain(net, genome, roads, { sensor: config.sensor, fitnessForm: config.fitnessForm });
+  const brain = network.toJSON(net, genome, {
+    sensor: sensor.sensorSettings(sens), seed: config.seed, tracks: trackNames, optimizer: 'bc', envSteps: data.envSteps,
+    demonstrations: data.count, finalLoss: losses[losses.length - 1], metrics, options: config, createdBy: 'train.js', createdAt: new Date().toISOString(),
+  });
+  nodeio.writeFileAtomic(a.out, JSON.stringify(brain, null, 1) + '\n');
+  const summary = { type: 'summary', optimizer: 'bc', demonstrations: data.count, envSteps: data.envSteps, losses, evaluation: metrics, out: a.out, elapsedS: (Date.now() - t0) / 1000 };
+  if (a.json) process.stdout.write(JSON.stringify(summary) + '\n');
+  else {
+    process.stdout.write(`behaviour cloning: ${data.count} expert samples (${data.envSteps} env steps) on ${trackNames.join(', ')}; loss ${losses[0].toFixed(4)} → ${losses[losses.length - 1].toFixed(4)} in ${losses.length} epochs\n`);
+    for (const t of metrics.perTrack) process.stdout.write(`  ${t.track.padEnd(10)} ${t.status.padEnd(9)} checkpoints ${t.checkpoints}/${t.totalCheckpoints}  fitness ${t.fitness.toFixed(1)}\n`);
+    process.stdout.write(`brain written to ${a.out}\n`);
+  }
+  return 0;
 }
 
 if (require.main === module) {

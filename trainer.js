@@ -11,12 +11,12 @@
  */
 (function (root, factory) {
   if (typeof module === 'object' && module.exports) {
-    module.exports = factory(require('./utils.js'), require('./network.js'), require('./sensor.js'), require('./car.js'), require('./simulation.js'), require('./fitness.js'), require('./genetic.js'));
+    module.exports = factory(require('./utils.js'), require('./network.js'), require('./sensor.js'), require('./car.js'), require('./simulation.js'), require('./fitness.js'), require('./genetic.js'), require('./optimizers.js'));
   } else {
-    root.trainer = factory(root.utils, root.network, root.sensor, root.car, root.simulation, root.fitness, root.genetic);
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'trainer', deps: ['utils', 'network', 'sensor', 'car', 'simulation', 'fitness', 'genetic'], factory }); // lets the page rebuild it in a Web Worker
+    root.trainer = factory(root.utils, root.network, root.sensor, root.car, root.simulation, root.fitness, root.genetic, root.optimizers);
+    (root.moduleFactories = root.moduleFactories || []).push({ name: 'trainer', deps: ['utils', 'network', 'sensor', 'car', 'simulation', 'fitness', 'genetic', 'optimizers'], factory }); // lets the page rebuild it in a Web Worker
   }
-})(typeof self !== 'undefined' ? self : this, function (utils, network, sensor, car, simulation, fitness, genetic) {
+})(typeof self !== 'undefined' ? self : this, function (utils, network, sensor, car, simulation, fitness, genetic, optimizers) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -24,6 +24,8 @@
     shape: '8-10-2', // network [inputs-hidden-outputs] (Table 2)
     dropoutP: 0.2, // hidden dropout while training (Section 3.B); evaluation of the best is without
     fitnessForm: 'weighted', // 'weighted' (Eq. 7) or 'points' (Eq. 12–13)
+    optimizer: 'ga', // 'ga' (the paper's, genetic.js) or a baseline of optimizers.js
+    optimizerOptions: undefined, // settings of a baseline optimizer
   });
 
   /** roads: built roads (road.buildRoad) of the curriculum, easiest first. options: DEFAULTS,
@@ -35,13 +37,16 @@
     const net = network.createNetwork(o.shape);
     const sens = sensor.createSensor(Object.assign({ rayCount: net.nIn }, o.sensor || {}));
     const spec = car.carSpec(o.car);
-    const n = ga.populationSize;
+    const n = optimizers.defaultPopSize(o.optimizer, network.createNetwork(o.shape).size, ga.populationSize);
     const episodes = roads.map((rd) => simulation.createEpisode(rd, Object.assign({}, o.sim || {}, { count: n, net, sensor: sens, car: spec, dropoutP: o.dropoutP })));
     const initRng = utils.createRng(utils.deriveSeed(o.seed, 1));
     const population = new Float64Array(n * net.size);
     for (let i = 0; i < n; i++) network.initGenome(net, initRng, population, i * net.size); // Algorithm 1, step i
+    // A baseline optimizer takes over breeding (ask/tell); the paper's GA stays on genetic.js directly.
+    const opt = o.optimizer === 'ga' ? null : optimizers.create(o.optimizer, { dim: net.size, popSize: n, seed: o.seed, init: population, options: o.optimizerOptions });
     return {
-      options: o, ga, net, sensor: sens, carSpec: spec, roads, episodes, population,
+      opt,
+      options: o, ga, net, sensor: sens, carSpec: spec, roads, episodes, population: opt ? opt.ask() : population,
       generation: 0, stagnant: 0, history: [], stopped: '',
       best: { fitness: -Infinity, genome: null, generation: -1 },
       fitness: new Float64Array(n), seeds: new Uint32Array(n),
@@ -53,7 +58,7 @@
   /** Per-car outcome of one track's episode: what finishGeneration needs, and what a worker
    * sends back (typed arrays, so they cross threads as plain copies). */
   function createResults(n) {
-    return { fitness: new Float64Array(n), status: new Uint8Array(n), checkpoints: new Int32Array(n), progress: new Float64Array(n) };
+    return { fitness: new Float64Array(n), status: new Uint8Array(n), checkpoints: new Int32Array(n), progress: new Float64Array(n), steps: new Int32Array(n) };
   }
 
   /** Resets track t's episode with the current population and its dropout streams. */
@@ -71,6 +76,7 @@
     r.status.set(ep.status);
     r.checkpoints.set(ep.checkpoints);
     r.progress.set(ep.progress);
+    r.steps.set(ep.steps);
   }
 
   /** Runs every car of the population on every track to the end and scores it (step iv). */
@@ -85,9 +91,10 @@
   function collect(tr) {
     const n = tr.fitness.length, T = tr.results.length, f = tr.fitness;
     f.fill(0);
-    let finished = 0, maxCheckpoints = 0, sumCheckpoints = 0, maxProgress = 0, crashed = 0;
+    let finished = 0, maxCheckpoints = 0, sumCheckpoints = 0, maxProgress = 0, crashed = 0, carSteps = 0;
     for (const r of tr.results) {
       for (let i = 0; i < n; i++) {
+        carSteps += r.steps[i];
         f[i] += r.fitness[i] / T;
         if (r.status[i] === simulation.STATUS.FINISHED) finished++;
         if (r.status[i] === simulation.STATUS.CRASHED || r.status[i] === simulation.STATUS.OFFROAD) crashed++;
@@ -96,7 +103,7 @@
         if (r.progress[i] > maxProgress) maxProgress = r.progress[i];
       }
     }
-    return { finished, crashed, maxCheckpoints, meanCheckpoints: sumCheckpoints / (n * T), maxProgressPx: maxProgress };
+    return { finished, crashed, maxCheckpoints, meanCheckpoints: sumCheckpoints / (n * T), maxProgressPx: maxProgress, carSteps };
   }
 
   /** Scores the evaluated generation, updates the best and the stagnation count (step ix),
@@ -121,6 +128,11 @@
   /** The next population from the last scored one (steps v–viii). finishGeneration calls it
    * unless the run stopped; a page that lets the user evolve past a stop calls it itself. */
   function breed(tr) {
+    if (tr.opt) {
+      tr.opt.tell(tr.fitness);
+      tr.population = tr.opt.ask();
+      return;
+    }
     const rng = utils.createRng(utils.deriveSeed(tr.options.seed, 2, tr.generation));
     const next = genetic.nextGeneration(tr.population, tr.fitness, tr.net.size, Object.assign({}, tr.ga, { boundaries: tr.net.boundaries }), rng);
     tr.population = next.population;

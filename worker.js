@@ -17,7 +17,7 @@ parentPort.on('message', (msg) => {
       throw new Error(`test failure requested at generation ${msg.generation}`); // lets the tests prove a failing worker ends the run cleanly
     }
     if (!tr || tr.fitness.length !== msg.count) {
-      tr = trainer.createTrainer(roads, Object.assign({}, workerData.options, { populationSize: msg.count }));
+      tr = trainer.createTrainer(roads, Object.assign({}, workerData.options, { populationSize: msg.count, optimizer: 'ga' })); // it only evaluates
     }
     for (const ep of tr.episodes) ep.dropoutP = msg.dropoutP; // 0 when the final candidates are re-run
     tr.population = new Float64Array(msg.genomes);

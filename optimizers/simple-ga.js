@@ -1,0 +1,44 @@
+/* optimizers/simple-ga.js — the mutation-only GA common in deep neuro-evolution (Such et al.
+ * 2017): truncation selection of the top fraction, elites copied unchanged, every other child a
+ * uniformly chosen parent plus Gaussian noise. No crossover. DOM-free.
+ */
+(function (root, factory) {
+  if (typeof module === 'object' && module.exports) module.exports = factory(require('../utils.js'), require('../genetic.js'));
+  else {
+    root.optSimpleGa = factory(root.utils, root.genetic);
+    (root.moduleFactories = root.moduleFactories || []).push({ name: 'optSimpleGa', deps: ['utils', 'genetic'], factory }); // lets the page rebuild it in a Web Worker
+  }
+})(typeof self !== 'undefined' ? self : this, function (utils, genetic) {
+  'use strict';
+
+  const DEFAULTS = Object.freeze({
+    truncation: 0.2, // the top 20 % may be parents
+    elites: 1, // copied unchanged
+    sigma: 0.1, // Gaussian noise on every gene
+  });
+
+  function create(dim, popSize, seed, init, options) {
+    const o = Object.assign({}, DEFAULTS, options || {});
+    let population = init, generation = 0;
+    return {
+      name: 'simple-ga', popSize, dim,
+      ask: () => population,
+      tell(fitness) {
+        generation++;
+        const rng = utils.createRng(utils.deriveSeed(seed, 12, generation));
+        const order = genetic.rank(fitness), T = Math.max(1, Math.round(popSize * o.truncation));
+        const next = new Float64Array(popSize * dim);
+        for (let c = 0; c < popSize; c++) {
+          const p = c < o.elites ? order[c] : order[utils.randInt(rng, T)];
+          for (let g = 0; g < dim; g++) {
+            const v = population[p * dim + g] + (c < o.elites ? 0 : o.sigma * utils.gaussian(rng));
+            next[c * dim + g] = utils.clamp(v, -1, 1);
+          }
+        }
+        population = next;
+      },
+    };
+  }
+
+  return { DEFAULTS, create };
+});

@@ -73,11 +73,13 @@
     const ep = S.episode;
     let alive = 0, finished = 0;
     for (let i = 0; i < ep.count; i++) { if (ep.status[i] === 0) alive++; else if (ep.status[i] === 1) finished++; }
-    $('mode-label').textContent = { train: 'training', watch: 'watching the brain', manual: 'you drive' }[S.mode] + (S.paused ? ' · paused' : '');
+    $('mode-label').textContent = { train: `training (${S.settings.optimizer})`, watch: 'watching the brain', manual: 'you drive', expert: 'the expert drives' }[S.mode] + (S.paused ? ' · paused' : '');
+    const demos = S.demos.targets.length / 2;
+    $('demo-count').textContent = demos ? `${demos} samples of your driving` : 'no driving recorded';
     $('pause').textContent = S.paused ? 'Resume' : 'Pause';
     $('view').textContent = camera.mode === 'whole' ? 'Follow car' : 'Whole track';
     document.querySelectorAll('.speed').forEach((b) => b.setAttribute('aria-pressed', String(Number(b.dataset.speed) === S.speedIndex)));
-    ['train', 'watch', 'manual'].forEach((m) => $(`mode-${m}`).setAttribute('aria-pressed', String(S.mode === m)));
+    ['train', 'watch', 'manual', 'expert'].forEach((m) => $(`mode-${m}`).setAttribute('aria-pressed', String(S.mode === m)));
     if (S.mode === 'train') {
       const tr = S.trainer, last = tr.history[tr.history.length - 1];
       $('stat-generation').textContent = String(tr.generation + 1);
@@ -166,6 +168,12 @@
       watch(b);
     },
     manual: () => { Session.setMode(S, 'manual'); camera.mode = 'follow'; },
+    expert: () => { Session.setMode(S, 'expert'); camera.mode = 'follow'; },
+    clone: () => {
+      const brain = Session.cloneDemos(S);
+      watch(brain);
+      notify(`Cloned ${brain.meta.demonstrations} samples of your driving (final loss ${brain.meta.finalLoss.toFixed(4)}); watching it. Save it to keep it.`, false, true);
+    },
     pause: () => { S.paused = !S.paused; if (!S.paused && $('notice').dataset.kind === 'hidden') notify(''); },
     step: () => { S.paused = true; Session.stepOnce(S); draw(); },
     restart: () => { Session.restart(S); watchEndedAt = 0; chartLength = -1; },
@@ -250,7 +258,7 @@
 
   // ---- buttons, track selector, files ---------------------------------------------------------
   const on = (id, fn) => $(id).addEventListener('click', guarded(fn));
-  on('mode-train', actions.train); on('mode-watch', actions.watchStored); on('mode-manual', actions.manual);
+  on('mode-train', actions.train); on('mode-watch', actions.watchStored); on('mode-manual', actions.manual); on('mode-expert', actions.expert); on('bc-clone', actions.clone);
   on('pause', actions.pause); on('step', actions.step); on('restart', actions.restart); on('view', actions.view);
   on('brain-save', actions.save); on('brain-load', actions.watchStored); on('brain-discard', actions.discard); on('brain-export', actions.exportBrain);
   on('pop-save', actions.popSave); on('pop-resume', actions.popResume); on('pop-discard', actions.popDiscard);
@@ -276,7 +284,7 @@
   window.addEventListener('drop', (e) => { e.preventDefault(); $('drop-hint').hidden = true; if (e.dataTransfer.files[0]) importFile(e.dataTransfer.files[0]); });
 
   // ---- keyboard and mouse ---------------------------------------------------------------------
-  const SHORTCUTS = { ' ': 'pause', '.': 'step', r: 'restart', v: 'view', t: 'train', b: 'watchStored', k: 'manual', 1: 0, 2: 1, 3: 2, 4: 3 };
+  const SHORTCUTS = { ' ': 'pause', '.': 'step', r: 'restart', v: 'view', t: 'train', b: 'watchStored', k: 'manual', e: 'expert', 1: 0, 2: 1, 3: 2, 4: 3 };
   window.addEventListener('keydown', (e) => {
     if (e.target.closest && e.target.closest('input, select, textarea')) return;
     if (S.mode === 'manual' && controls.setKey(S.keys, e.code, true)) { e.preventDefault(); return; }
@@ -363,7 +371,9 @@
   function stopWorker() {
     if (worker) { worker.terminate(); worker = null; }
   }
-  const workerTraining = () => fastForward() && S.mode === 'train' && !workerFailed && !window.app.noWorker; // app.noWorker: bench-page.js measures the fallback
+  // Only the paper's GA trains in the worker: a baseline's search state (ES mean, CMA covariance)
+  // lives in its optimizer object, which the worker does not carry; baselines fast-forward here.
+  const workerTraining = () => fastForward() && S.mode === 'train' && S.settings.optimizer === 'ga' && !workerFailed && !window.app.noWorker; // app.noWorker: bench-page.js measures the fallback
   window.app.worker = () => ({ running: !!worker, generations: workerGenerations, carSteps: workerCarSteps });
 
   function loop(now) {

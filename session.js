@@ -6,9 +6,9 @@
  */
 (function (root, factory) {
   if (typeof module === 'object' && module.exports) {
-    module.exports = factory(require('./road.js'), require('./network.js'), require('./sensor.js'), require('./simulation.js'), require('./genetic.js'), require('./trainer.js'), require('./controls.js'));
-  } else root.session = factory(root.road, root.network, root.sensor, root.simulation, root.genetic, root.trainer, root.controls);
-})(typeof self !== 'undefined' ? self : this, function (road, network, sensor, simulation, genetic, trainer, controls) {
+    module.exports = factory(require('./road.js'), require('./network.js'), require('./sensor.js'), require('./simulation.js'), require('./genetic.js'), require('./trainer.js'), require('./controls.js'), require('./bc.js'), require('./utils.js'));
+  } else root.session = factory(root.road, root.network, root.sensor, root.simulation, root.genetic, root.trainer, root.controls, root.bc, root.utils);
+})(typeof self !== 'undefined' ? self : this, function (road, network, sensor, simulation, genetic, trainer, controls, bc, utils) {
   'use strict';
 
   /** The page's settings, with the paper's defaults (Table 2, Section 3). */
@@ -26,7 +26,9 @@
     hiddenSize: 10,
     seed: 1,
     dropoutP: trainer.DEFAULTS.dropoutP,
+    optimizer: 'ga', // the paper's GA, or a baseline of optimizers.js
   });
+  const MAX_DEMOS = 30000; // samples kept from a person's driving, for behaviour cloning
 
   const SPEEDS = Object.freeze([1, 4, 16, Infinity]); // steps per frame; Infinity = fast-forward
 
@@ -44,7 +46,7 @@
       seed: settings.seed, shape: shapeOf(settings), dropoutP: settings.dropoutP, sensor: sensorOf(settings),
       populationSize: settings.populationSize, mutationRate: settings.mutationRate, tournamentSize: settings.tournamentSize,
       eliteFraction: settings.eliteFraction, crossoverProbability: settings.crossoverProbability,
-      crossover: settings.crossover, selection: settings.selection,
+      crossover: settings.crossover, selection: settings.selection, optimizer: settings.optimizer,
     };
   }
 
@@ -55,6 +57,7 @@
       tracks, trackName: o.track || 'oval', road: null, settings: Object.assign({}, DEFAULT_SETTINGS, o.settings || {}),
       mode: 'train', paused: false, speedIndex: 1, // 4×: lively, and every car still visible trainer: null, episode: null, generationStarted: false,
       watchBrain: null, keys: controls.createKeyState(), notice: '', focus: 0, stepsDone: 0,
+      demos: { inputs: [], targets: [] }, // (readings → controls) pairs of a person driving in manual mode
     };
     setTrack(s, s.trackName);
     return s;
@@ -81,7 +84,7 @@
       const sens = sensor.createSensor(s.mode === 'watch' && s.watchBrain.meta.sensor ? pickSensor(s.watchBrain.meta.sensor) : sensorOf(s.settings));
       s.episode = simulation.createEpisode(s.road, { count: 1, net, sensor: sens, dropoutP: 0 });
       simulation.resetEpisode(s.episode, s.mode === 'watch' ? s.watchBrain.genome : new Float64Array(net.size), [0]);
-      if (s.mode === 'manual') s.episode.overrideIndex = 0;
+      if (s.mode === 'manual' || s.mode === 'expert') s.episode.overrideIndex = 0;
     }
     s.focus = 0;
     s.stepsDone = 0;
@@ -91,7 +94,8 @@
     return { rayCount: m.rayCount, rayLengthPx: m.rayLengthPx, raySpreadRad: m.raySpreadRad };
   }
 
-  /** Switches mode: 'train', 'watch' (needs brain = network.fromJSON result) or 'manual'. */
+  /** Switches mode: 'train', 'watch' (needs brain = network.fromJSON result), 'manual' (a person
+   * drives; the driving is recorded for behaviour cloning) or 'expert' (bc.js's scripted driver). */
   function setMode(s, mode, brain) {
     if (mode === 'watch') {
       if (!brain) throw new Error('watch mode needs a brain');
@@ -115,7 +119,13 @@
   /** One simulation step of the current mode, with generation turnover when training. */
   function stepOnce(s) {
     const ep = s.episode;
-    if (s.mode === 'manual') controls.keysToControls(s.keys, ep.override, 0);
+    if (s.mode === 'manual') {
+      controls.keysToControls(s.keys, ep.override, 0);
+      if (ep.time > 0 && ep.running > 0 && s.demos.targets.length < 2 * MAX_DEMOS) { // what the person saw, and did
+        for (let k = 0; k < ep.sensor.rayCount; k++) s.demos.inputs.push(ep.readings[k]);
+        s.demos.targets.push(ep.override[0], ep.override[1]);
+      }
+    } else if (s.mode === 'expert') bc.expertControls(ep, 0, ep.override, 0);
     if (ep.running > 0 && ep.time < ep.maxSteps) {
       simulation.stepEpisode(ep);
       s.stepsDone += ep.running;
@@ -127,7 +137,7 @@
       trainer.finishGeneration(tr);
       if (tr.stopped) stoppedRun(s);
       s.episode = trainer.startEpisode(tr, 0);
-    } else if (s.mode === 'manual' && !s.paused) {
+    } else if ((s.mode === 'manual' || s.mode === 'expert') && !s.paused) {
       // a person's run ends where they crash; it starts again at once
       simulation.resetEpisode(ep, ep.genomes, [0]);
     }
@@ -196,6 +206,19 @@
     return steps;
   }
 
+  /** Behaviour cloning from the person's recorded driving (bc.js: backpropagation on Eq. 1 with
+   * dropout); returns a brain (network.fromJSON form) of the current shape, to watch or save. */
+  function cloneDemos(s, epochs) {
+    const net = network.createNetwork(shapeOf(s.settings)), count = s.demos.targets.length / 2;
+    if (count < 200) throw new Error(`Drive a little longer first: ${count} samples recorded, 200 needed.`);
+    if (s.demos.inputs.length !== count * net.nIn) throw new Error('The recorded driving used another sensor; drive again with the current settings.');
+    const data = { inputs: Float64Array.from(s.demos.inputs), targets: Float64Array.from(s.demos.targets), count };
+    const genome = network.initGenome(net, utils.createRng(utils.deriveSeed(s.settings.seed, 1)));
+    const losses = bc.train(net, genome, data, s.settings.seed, { epochs: epochs || bc.DEFAULTS.epochs, dropoutP: s.settings.dropoutP });
+    const sens = sensorOf(s.settings);
+    return network.fromJSON(network.toJSON(net, genome, { sensor: Object.assign({}, sens, { mu: sens.rayLengthPx / 2, sigma: sens.rayLengthPx / 2 }), optimizer: 'bc', demonstrations: count, finalLoss: losses[losses.length - 1], tracks: [s.trackName], createdBy: 'index.html' }), 'cloned brain');
+  }
+
   /** Continues a saved run (storage.populationRecord): same settings, track, counters, best,
    * history and population, so the next generations are those the run would have bred. */
   function resumePopulation(s, record) {
@@ -229,5 +252,5 @@
     });
   }
 
-  return { DEFAULT_SETTINGS, SPEEDS, shapeOf, sensorOf, trainerOptions, createSession, setTrack, restart, setMode, applySettings, stepOnce, frame, resumePopulation, bestBrain, workerStart, adoptGeneration };
+  return { DEFAULT_SETTINGS, SPEEDS, shapeOf, sensorOf, trainerOptions, createSession, setTrack, restart, setMode, applySettings, stepOnce, frame, resumePopulation, bestBrain, workerStart, adoptGeneration, cloneDemos };
 });

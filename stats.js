@@ -49,5 +49,20 @@
     return { mean: mean(v), lo: quantileSorted(means, 0.025), hi: quantileSorted(means, 0.975) };
   }
 
-  return { Z95, wilson, quantile, quantileSorted, mean, bootstrapMean };
+  /** Percentile bootstrap 95 % interval of mean(xs) − mean(ys), resampling each group. */
+  function bootstrapDiff(xs, ys, seed, resamples) {
+    const a = xs.filter(Number.isFinite), b = ys.filter(Number.isFinite);
+    if (!a.length || !b.length) return { diff: null, lo: null, hi: null };
+    const B = resamples || 4000, rng = utils.createRng(seed === undefined ? 1 : seed), d = new Float64Array(B);
+    for (let k = 0; k < B; k++) {
+      let sa = 0, sb = 0;
+      for (let i = 0; i < a.length; i++) sa += a[utils.randInt(rng, a.length)];
+      for (let i = 0; i < b.length; i++) sb += b[utils.randInt(rng, b.length)];
+      d[k] = sa / a.length - sb / b.length;
+    }
+    d.sort();
+    return { diff: mean(a) - mean(b), lo: quantileSorted(d, 0.025), hi: quantileSorted(d, 0.975) };
+  }
+
+  return { Z95, wilson, quantile, quantileSorted, mean, bootstrapMean, bootstrapDiff };
 });

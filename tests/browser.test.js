@@ -180,6 +180,35 @@ test('the page in headless Chromium', opts, async (t) => {
       assert.match(await c.eval("document.getElementById('hud').textContent"), /speed .*\ncheckpoints .*\ntime .*\nviolations/);
     });
 
+    await t.test('a person\'s driving is recorded and cloned into a brain; the expert can be watched', async () => {
+      assert.equal(await c.eval('app.session.mode'), 'manual');
+      await c.eval('app.session.demos.inputs.length = 0; app.session.demos.targets.length = 0; session.restart(app.session)');
+      await c.eval("document.getElementById('bc-clone').click()");
+      assert.match(await c.eval("document.getElementById('notice-text').textContent"), /^Drive a little longer first: \d+ samples recorded, 200 needed/);
+      await c.key('ArrowUp', 'ArrowUp', 'keyDown');
+      await c.waitFor('app.session.demos.targets.length >= 2 * 220', 20000);
+      await c.key('ArrowUp', 'ArrowUp', 'keyUp');
+      const demos = await c.eval('app.session.demos.targets.length / 2');
+      assert.ok((await c.eval('app.session.demos.inputs.length')) === demos * 8);
+      await c.eval("document.getElementById('bc-clone').click()");
+      await c.waitFor("app.session.mode === 'watch'", 20000);
+      assert.equal(await c.eval('app.session.watchBrain.meta.optimizer'), 'bc');
+      assert.match(await c.eval("document.getElementById('notice-text').textContent"), /^Cloned \d+ samples of your driving/);
+      await c.key('e', 'KeyE', 'keyDown'); await c.key('e', 'KeyE', 'keyUp');
+      assert.equal(await c.eval('app.session.mode'), 'expert');
+      await c.waitFor('app.session.episode.checkpoints[0] >= 3', 20000); // the expert drives round the oval
+    });
+
+    await t.test('a baseline optimizer can be chosen in the settings and trains', async () => {
+      await c.eval("(()=>{const f=document.getElementById('settings-form'); f.elements.optimizer.value='cma-es'; f.requestSubmit();})()");
+      assert.equal(await c.eval('app.session.trainer.fitness.length'), 18); // CMA-ES's standard λ for 112 genes
+      await c.eval("document.querySelector('.speed[data-speed=\"3\"]').click()");
+      await c.waitFor('app.session.trainer.generation >= 3', 30000);
+      assert.equal(await c.eval('app.worker().running'), false); // baselines fast-forward on the page's thread
+      await c.eval("document.getElementById('settings-reset').click()");
+      assert.equal(await c.eval('app.session.trainer.fitness.length'), 150);
+    });
+
     await t.test('a screenshot of the training page is not blank', async () => {
       await c.key('t', 'KeyT', 'keyDown'); await c.key('t', 'KeyT', 'keyUp');
       assert.equal(await c.eval('app.session.mode'), 'train');

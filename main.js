@@ -4,13 +4,13 @@
  */
 (function () {
   'use strict';
-  const { session: Session, storage, network, render, chart, netview, controls } = window;
+  const { session: Session, storage, network, render, chart, netview, controls } = window; // the modules index.html loaded
   const $ = (id) => document.getElementById(id);
   const store = (() => { try { return window.localStorage; } catch (e) { return null; } })();
 
   const S = Session.createSession(window.TRACKS, { track: 'oval' });
   const camera = { mode: 'whole', zoom: 1, panX: 0, panY: 0 }; // mode: 'follow' | 'whole'
-  const perf = { simMs: 0, drawMs: 0, steps: 0, workerSteps: 0, rateT0: performance.now(), rate: 0, frames: 0 };
+  const perf = { simMs: 0, drawMs: 0, steps: 0, rateT0: performance.now(), rate: 0, frames: 0 };
   let lastPanel = 0, chartLength = -1, watchEndedAt = 0;
   window.app = { session: S, camera, perf, draw: () => draw() }; // for the browser test, bench-page.js and the curious
 
@@ -100,7 +100,7 @@
   function updateHud() {
     const ep = S.episode, i = S.focus;
     if (S.mode === 'train') {
-      $('hud').textContent = worker ? 'fast-forward: training in a background worker\nthe picture waits; the panel and the chart follow each generation' : '';
+      $('hud').textContent = trainingWorker.running ? 'fast-forward: training in a background worker\nthe picture waits; the panel and the chart follow each generation' : '';
       $('readings').textContent = '';
       return;
     }
@@ -334,59 +334,23 @@
     pump.port2.postMessage(0);
   };
 
-  // Fast-forward *training* runs in a Web Worker (trainworker.js) so the page stays at 60 fps:
-  // it evolves whole generations and posts each one back; the page mirrors them. Built from a
-  // Blob URL of the module factories already loaded, because new Worker('x.js') is refused on
-  // file:// pages. Where no worker can be made, the task pump above trains on this thread.
-  const WORKER_MODULES = ['utils', 'grid', 'trackformat', 'road', 'sensor', 'car', 'traffic', 'network', 'simulation', 'fitness', 'genetic',
-    'optGa', 'optSimpleGa', 'optOpenaiEs', 'optCmaEs', 'optRandom', 'optimizers', 'trainer', 'trainworker'];
-  let workerUrl = null, worker = null, workerFailed = false, workerGenerations = 0, workerCarSteps = 0;
-  function makeWorker() {
-    if (!workerUrl) {
-      const parts = ["'use strict';"];
-      for (const name of WORKER_MODULES) {
-        const m = window.moduleFactories.find((f) => f.name === name);
-        parts.push(`self.${name} = (${m.factory.toString()})(${m.deps.map((d) => `self.${d}`).join(', ')});`);
-      }
-      parts.push('self.trainworker.attach(self);');
-      workerUrl = URL.createObjectURL(new Blob([parts.join('\n')], { type: 'text/javascript' }));
-    }
-    const w = new Worker(workerUrl), run = S.trainer;
-    w.run = run;
-    w.onmessage = (e) => {
-      if (w !== worker) return; // a stopped worker's last word
-      if (S.trainer !== run || !workerTraining()) { stopWorker(); return; } // another mode, speed or run by now
-      const m = e.data;
-      if (m.type === 'generation') {
-        workerGenerations++;
-        perf.workerSteps += m.carSteps;
-        workerCarSteps += m.carSteps;
-        Session.adoptGeneration(S, m);
-        if (S.paused) stopWorker();
-      } else if (m.type === 'error') { stopWorker(); notify(`Training worker: ${m.message}`, true); S.paused = true; }
-    };
-    w.onerror = (e) => { e.preventDefault(); stopWorker(); workerFailed = true; notify(`The training worker failed (${e.message}); fast-forward trains on the page instead.`, true); };
-    return w;
-  }
-  function stopWorker() {
-    if (worker) { worker.terminate(); worker = null; }
-  }
-  // Only the paper's GA trains in the worker: a baseline's search state (ES mean, CMA covariance)
-  // lives in its optimizer object, which the worker does not carry; baselines fast-forward here.
-  const workerTraining = () => fastForward() && S.mode === 'train' && S.settings.optimizer === 'ga' && !workerFailed && !window.app.noWorker; // app.noWorker: bench-page.js measures the fallback
-  window.app.worker = () => ({ running: !!worker, generations: workerGenerations, carSteps: workerCarSteps });
+  // Fast-forward *training* runs in a Web Worker (pageworker.js + trainworker.js) so the page
+  // stays at 60 fps; the page mirrors each generation it posts. Only the paper's GA trains there:
+  // a baseline's search state (ES mean, CMA covariance) lives in its optimizer object, which the
+  // worker does not carry, so baselines fast-forward on this thread (the task pump above).
+  const workerTraining = () => fastForward() && S.mode === 'train' && S.settings.optimizer === 'ga' && !trainingWorker.failed && !window.app.noWorker; // app.noWorker: bench-page.js measures the fallback
+  const trainingWorker = window.pageworker.create({ S, Session, wanted: () => workerTraining(), onError: (text) => notify(text, true) });
+  window.app.worker = () => trainingWorker.stats();
 
   function loop(now) {
     const t0 = performance.now();
     const before = S.stepsDone;
-    if (worker && worker.run !== S.trainer) stopWorker(); // restarted, new track or settings
+    if (trainingWorker.running && trainingWorker.run !== S.trainer) trainingWorker.stop(); // restarted, new track or settings
     if (workerTraining()) {
-      if (!worker) {
-        try { worker = makeWorker(); worker.postMessage(Session.workerStart(S)); } catch (e) { workerFailed = true; worker = null; }
-      }
+      trainingWorker.ensure();
     } else {
-      if (worker) {
-        stopWorker();
+      if (trainingWorker.running) {
+        trainingWorker.stop();
         if (S.mode === 'train') S.episode = window.trainer.startEpisode(S.trainer, 0); // go on from the last whole generation
       }
       if (fastForward()) {
@@ -402,8 +366,7 @@
     const t2 = performance.now();
     perf.simMs = perf.simMs * 0.9 + (pumping ? perf.sliceMs || 0 : t1 - t0) * 0.1;
     perf.drawMs = perf.drawMs * 0.9 + (t2 - t1) * 0.1;
-    perf.steps += (S.stepsDone >= before ? S.stepsDone - before : S.stepsDone) + perf.workerSteps;
-    perf.workerSteps = 0;
+    perf.steps += (S.stepsDone >= before ? S.stepsDone - before : S.stepsDone) + trainingWorker.takeSteps();
     perf.frames++;
     if (now - perf.rateT0 > 1000) { perf.rate = (perf.steps * 1000) / (now - perf.rateT0); perf.fps = (perf.frames * 1000) / (now - perf.rateT0); perf.steps = 0; perf.frames = 0; perf.rateT0 = now; }
     if (now - lastPanel > 150) { updatePanel(); lastPanel = now; }

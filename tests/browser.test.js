@@ -188,8 +188,8 @@ test('the page in headless Chromium', opts, async (t) => {
       await c.key('ArrowUp', 'ArrowUp', 'keyDown');
       await c.waitFor('app.session.demos.targets.length >= 2 * 220', 20000);
       await c.key('ArrowUp', 'ArrowUp', 'keyUp');
-      const demos = await c.eval('app.session.demos.targets.length / 2');
-      assert.ok((await c.eval('app.session.demos.inputs.length')) === demos * 8);
+      // one read of both (the page keeps recording between two reads): 8 readings per control pair
+      assert.ok(await c.eval('app.session.demos.inputs.length === app.session.demos.targets.length / 2 * 8'));
       await c.eval("document.getElementById('bc-clone').click()");
       await c.waitFor("app.session.mode === 'watch'", 20000);
       assert.equal(await c.eval('app.session.watchBrain.meta.optimizer'), 'bc');

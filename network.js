@@ -59,6 +59,7 @@
    * drawing from the per-car stream rngState[rngIndex]. Allocation-free. */
   function forward(net, genome, g, inputs, i, out, o, hidden, dropoutP, rngState, rngIndex) {
     const nIn = net.nIn, nH = net.nHidden, nOut = net.nOut;
+    if (nIn === 8 && nH === 10) return forward8x10(genome, g, inputs, i, out, o, hidden, dropoutP, rngState, rngIndex);
     const b1 = g + net.offsets.b1, w2 = g + net.offsets.w2, b2 = g + net.offsets.b2;
     const keep = dropoutP > 0 ? 1 / (1 - dropoutP) : 1;
     for (let j = 0; j < nH; j++) {
@@ -75,6 +76,29 @@
       for (let j = 0; j < nH; j++) sum += genome[row + j] * hidden[j];
       out[o + m] = Math.tanh(sum); // Eq. 4
     }
+  }
+
+  /** forward for the paper's [8-10-2], written out: the inputs in locals, the input loop unrolled
+   * and the output sums accumulated as each hidden unit is computed — the same additions in the
+   * same order as the general loop, so the same result bit for bit, in about half the time
+   * (V8 does not unroll loops whose bounds come from the shape). */
+  function forward8x10(genome, g, inputs, i, out, o, hidden, dropoutP, rngState, rngIndex) {
+    const x0 = inputs[i], x1 = inputs[i + 1], x2 = inputs[i + 2], x3 = inputs[i + 3];
+    const x4 = inputs[i + 4], x5 = inputs[i + 5], x6 = inputs[i + 6], x7 = inputs[i + 7];
+    const keep = dropoutP > 0 ? 1 / (1 - dropoutP) : 1;
+    let s0 = genome[g + 110], s1 = genome[g + 111];
+    for (let j = 0; j < 10; j++) {
+      const w = g + j * 8;
+      const sum = genome[g + 80 + j] + genome[w] * x0 + genome[w + 1] * x1 + genome[w + 2] * x2 + genome[w + 3] * x3 +
+        genome[w + 4] * x4 + genome[w + 5] * x5 + genome[w + 6] * x6 + genome[w + 7] * x7;
+      let h = sum > 0 ? sum : 0; // ReLU, Eq. 3
+      if (dropoutP > 0) h = utils.nextUniform(rngState, rngIndex) < dropoutP ? 0 : h * keep;
+      hidden[j] = h;
+      s0 += genome[g + 90 + j] * h;
+      s1 += genome[g + 100 + j] * h;
+    }
+    out[o] = Math.tanh(s0); // Eq. 4
+    out[o + 1] = Math.tanh(s1);
   }
 
   /** A brain file object: the genome, its shape, and whatever metadata the caller adds
@@ -113,5 +137,5 @@
     return { net, genome: Float64Array.from(obj.genome), meta: obj };
   }
 
-  return { BRAIN_FORMAT, BRAIN_VERSION, SHAPES, BrainError, createNetwork, initGenome, forward, toJSON, fromJSON };
+  return { BRAIN_FORMAT, BRAIN_VERSION, SHAPES, BrainError, createNetwork, initGenome, forward, forward8x10, toJSON, fromJSON };
 });

@@ -99,3 +99,30 @@ test('bad brains are rejected with the file and the field named', () => {
   assert.throws(() => network.fromJSON(good(), 'brain.json', '6-8-2'), /brain\.json: shape: this brain is \[8-10-2\] but \[6-8-2\] is needed/);
   assert.throws(() => network.fromJSON(null, 'brain.json'), /brain\.json: \(top level\)/);
 });
+
+test('the written-out [8-10-2] forward pass equals the general loop bit for bit, with and without dropout', () => {
+  const net = network.createNetwork('8-10-2');
+  const r = utils.createRng(17);
+  /** The general loop of Eq. 3–4, as forward runs it for any other shape. */
+  function reference(g, x, dropoutP, state) {
+    const h = new Float64Array(10), out = new Float64Array(2), keep = dropoutP > 0 ? 1 / (1 - dropoutP) : 1;
+    for (let j = 0; j < 10; j++) {
+      let s = g[80 + j];
+      for (let k = 0; k < 8; k++) s += g[j * 8 + k] * x[k];
+      let v = s > 0 ? s : 0;
+      if (dropoutP > 0) v = utils.nextUniform(state, 0) < dropoutP ? 0 : v * keep;
+      h[j] = v;
+    }
+    for (let m = 0; m < 2; m++) { let s = g[110 + m]; for (let j = 0; j < 10; j++) s += g[90 + m * 10 + j] * h[j]; out[m] = Math.tanh(s); }
+    return { h, out };
+  }
+  for (let trial = 0; trial < 300; trial++) {
+    const g = network.initGenome(net, r), x = Float64Array.from({ length: 8 }, () => r() * 2 - 1);
+    const p = trial % 2 ? 0.2 : 0, seed = Math.floor(r() * 1e9);
+    const want = reference(g, x, p, new Uint32Array([seed]));
+    const out = new Float64Array(2), h = new Float64Array(10);
+    network.forward(net, g, 0, x, 0, out, 0, h, p, new Uint32Array([seed]), 0);
+    assert.deepEqual(Array.from(out), Array.from(want.out));
+    assert.deepEqual(Array.from(h), Array.from(want.h));
+  }
+});

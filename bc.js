@@ -147,5 +147,14 @@
     return losses;
   }
 
-  return { DEFAULTS, expertControls, recordExpert, loss, accumulateGradient, train };
+  /** The whole baseline: record the expert on roads, then train a fresh network of net's shape
+   * (initialised per Eq. 10 from the seed) on the recording. Returns { genome, data, losses }. */
+  function cloneExpert(roads, net, sensorObj, seed, options) {
+    const data = recordExpert(roads, { net, sensor: sensorObj, seed });
+    const genome = network.initGenome(net, utils.createRng(utils.deriveSeed(seed, 1)));
+    const losses = train(net, genome, data, seed, options);
+    return { genome, data, losses };
+  }
+
+  return { DEFAULTS, expertControls, recordExpert, loss, accumulateGradient, train, cloneExpert };
 });

@@ -6,7 +6,6 @@
 'use strict';
 const network = require('./network.js');
 const sensor = require('./sensor.js');
-const utils = require('./utils.js');
 const trainer = require('./trainer.js');
 const parallel = require('./parallel.js');
 const bc = require('./bc.js');
@@ -30,9 +29,7 @@ async function run(roads, testRoads, options) {
   if (o.optimizer === 'bc') {
     const cfg = Object.assign({ shape: '8-10-2' }, o.trainer);
     const net = network.createNetwork(cfg.shape), sens = sensor.createSensor(Object.assign({ rayCount: net.nIn }, cfg.sensor));
-    const data = bc.recordExpert(roads, { net, sensor: sens, seed: o.seed });
-    const genome = network.initGenome(net, utils.createRng(utils.deriveSeed(o.seed, 1)));
-    bc.train(net, genome, data, o.seed, { epochs: o.bcEpochs || bc.DEFAULTS.epochs });
+    const { genome, data } = bc.cloneExpert(roads, net, sens, o.seed, { epochs: o.bcEpochs || bc.DEFAULTS.epochs });
     const ev = trainer.evaluateBrain(net, genome, roads);
     const success = (100 * ev.perTrack.reduce((s, p) => s + p.checkpoints / p.totalCheckpoints, 0)) / ev.perTrack.length;
     const seconds = elapsed();

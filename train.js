@@ -158,9 +158,7 @@ async function main(argv) {
 function trainBc(a, config, trackNames, roads) {
   const t0 = Date.now();
   const net = network.createNetwork(config.shape), sens = sensor.createSensor(config.sensor);
-  const data = bc.recordExpert(roads, { net, sensor: sens, seed: config.seed });
-  const genome = network.initGenome(net, require('./utils.js').createRng(require('./utils.js').deriveSeed(config.seed, 1)));
-  const losses = bc.train(net, genome, data, config.seed, { epochs: config.bcEpochs, dropoutP: config.dropoutP });
+  const { genome, data, losses } = bc.cloneExpert(roads, net, sens, config.seed, { epochs: config.bcEpochs, dropoutP: config.dropoutP });
   const metrics = trainer.evaluateBrain(net, genome, roads, { sensor: config.sensor, fitnessForm: config.fitnessForm });
   const brain = network.toJSON(net, genome, {
     sensor: sensor.sensorSettings(sens), seed: config.seed, tracks: trackNames, optimizer: 'bc', envSteps: data.envSteps,

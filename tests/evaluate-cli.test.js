@@ -55,3 +55,21 @@ test('reproduce.js writes a report of Table 3 with intervals, the convergence SV
   assert.match(md, /\| Success rate \(Eq\. 16\) \(%\) \| 34\.2 \| [\d.]+ \[[\d.]+, [\d.]+\] \| 91\.7 \|/);
   assert.match(fs.readFileSync(path.join(dir, 'convergence.svg'), 'utf8'), /^<svg [^>]*>[\s\S]*<polyline[\s\S]*<\/svg>\n$/);
 });
+
+test('compare.js and ablate.js run end to end on a small budget and write their reports', () => {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'cmp-'));
+  const c = run('compare.js', ['--seeds', '2', '--steps', '200000', '--seconds', '0', '--test', '2', '--optimizers', 'ga,cma-es,random,bc', '--workers', '1', '--tracks', 'oval', '--out', dir]);
+  assert.equal(c.status, 0, c.stderr);
+  const rep = JSON.parse(fs.readFileSync(path.join(dir, 'report.json'), 'utf8'));
+  assert.deepEqual(Object.keys(rep.budgets[0].groups), ['ga', 'cma-es', 'random', 'bc']);
+  for (const k of ['cma-es', 'random', 'bc']) { const p = rep.budgets[0].pGaBeats[k]; assert.ok(p >= 0 && p <= 1); }
+  assert.ok(rep.budgets[0].runs['cma-es'].every((r) => r.envSteps >= 200000));
+  assert.match(fs.readFileSync(path.join(dir, 'report.md'), 'utf8'), /\| cma-es \| [\d.]+ \[/);
+  assert.match(fs.readFileSync(path.join(dir, 'curves.svg'), 'utf8'), /<polyline/);
+  const dir2 = fs.mkdtempSync(path.join(os.tmpdir(), 'abl-'));
+  const b = run('ablate.js', ['--seeds', '2', '--steps', '100000', '--only', '2', '--test', '2', '--workers', '1', '--tracks', 'oval', '--out', dir2]);
+  assert.equal(b.status, 0, b.stderr);
+  const ab = JSON.parse(fs.readFileSync(path.join(dir2, 'report.json'), 'utf8'));
+  assert.deepEqual(ab.results.map((r) => r.label.split(' (')[0]), ['default', 'uniform crossover']);
+  assert.ok(ab.results[1].effect.lo <= ab.results[1].effect.diff && ab.results[1].effect.diff <= ab.results[1].effect.hi);
+});

@@ -137,5 +137,5 @@
     return { net, genome: Float64Array.from(obj.genome), meta: obj };
   }
 
-  return { BRAIN_FORMAT, BRAIN_VERSION, SHAPES, BrainError, createNetwork, initGenome, forward, forward8x10, toJSON, fromJSON };
+  return { BRAIN_FORMAT, BRAIN_VERSION, SHAPES, BrainError, createNetwork, initGenome, forward, toJSON, fromJSON };
 });

@@ -198,11 +198,10 @@
     const checkpointsPerLap = count;
     const totalCheckpoints = path.closed ? count * laps : count;
 
-    const sIdx = pointAt(path, s0, tmp, 0);
+    pointAt(path, s0, tmp, 0);
     const startLane = start.lane !== undefined ? start.lane : Math.floor(lanes / 2);
     const off = lanes > 1 ? laneOffset(startLane, tmp[4]) : 0;
     const startPose = { x: tmp[0] - tmp[3] * off, y: tmp[1] + tmp[2] * off, angleRad: headingOf(tmp[2], tmp[3]) };
-    void sIdx;
 
     const obstacles = (data.obstacles || []).map((o) => {
       let x = o.x, y = o.y, a = o.angleRad || 0;
@@ -223,7 +222,7 @@
     });
 
     const segs = Float64Array.from(segList);
-    const maxSteps = data.maxSteps || Math.ceil(2.5 * (totalCheckpoints * gap) / 3 + 300);
+    const maxSteps = data.maxSteps; // undefined: simulation.stepBudget derives one from the route and the car
     return {
       name: data.name, title: data.title || data.name, file, source: data,
       roads, path, lanes, laneOffset,

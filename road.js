@@ -1,18 +1,20 @@
 /* road.js — turns a track file (data) into the geometry the simulation uses.
  * Owns: centre-line smoothing, border offsetting, lane centres, the route with its ordered
  * checkpoint gates, obstacle polygons, traffic lanes, and the spatial index over everything
- * solid. Must not import anything but utils, grid and trackformat; never touches the browser.
+ * solid. A city track (a road graph) gets its borders, route centre line and barriers from
+ * cityroad.js; from the centre line on, both kinds are the same. Must not import anything but
+ * utils, grid, trackformat and cityroad; never touches the browser.
  *
  * Coordinates are canvas pixels, y down; heading angle 0 points up the screen (−y), as in the
  * classic course. "along" is arc length in px from the first point of the road.
  */
 (function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'), require('./grid.js'), require('./trackformat.js'));
+  if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'), require('./grid.js'), require('./trackformat.js'), require('./cityroad.js'));
   else {
-    root.road = factory(root.utils, root.grid, root.trackformat);
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'road', deps: ['utils', 'grid', 'trackformat'], factory }); // lets the page rebuild it in a Web Worker
+    root.road = factory(root.utils, root.grid, root.trackformat, root.cityroad);
+    (root.moduleFactories = root.moduleFactories || []).push({ name: 'road', deps: ['utils', 'grid', 'trackformat', 'cityroad'], factory }); // lets the page rebuild it in a Web Worker
   }
-})(typeof self !== 'undefined' ? self : this, function (utils, grid, trackformat) {
+})(typeof self !== 'undefined' ? self : this, function (utils, grid, trackformat, cityroad) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -144,13 +146,9 @@
     }
   }
 
-  /** Builds the road geometry of a validated track. */
-  function buildRoad(data, fileName) {
-    const file = fileName || `tracks/${data && data.name}.js`;
-    trackformat.validateTrack(data, file);
-    const segList = [], kindList = []; // kind 0 = border, 1 = obstacle edge
-    const addSeg = (x1, y1, x2, y2, kind) => { segList.push(x1, y1, x2, y2); kindList.push(kind); };
-    const roads = data.roads.map((r, ri) => {
+  /** Circuit tracks: each road's centre line, offset borders (checked) and end caps. */
+  function buildRoads(data, file, addSeg) {
+    return data.roads.map((r, ri) => {
       const path = expandRoad(r);
       const b = offsetBorders(path);
       const per = Math.max(1, r.smooth || 0);
@@ -167,56 +165,96 @@
       }
       return { path, borders: b, lanes: r.lanes || DEFAULTS.lanes };
     });
+  }
+
+  /** Evenly spaced gate positions (arc length) from s0 over span; a city route drops those inside
+   * junction zones (a car may cut a corner past them), keeping the first and the last. */
+  function gatePositions(path, s0, spacing, zones) {
+    const span = path.closed ? path.length : path.length - DEFAULTS.endGapPx - s0;
+    const count = Math.max(path.closed ? 3 : 1, Math.round(span / spacing));
+    const gap = span / count, gateCount = path.closed ? count : count + 1;
+    const at = [];
+    for (let g = 0; g < gateCount; g++) {
+      const s = s0 + g * gap;
+      if (zones && g > 0 && g < gateCount - 1 && zones.some(([a, b]) => s > a && s < b)) continue;
+      at.push(s);
+    }
+    return { at, gap, count: path.closed ? count : at.length - 1 };
+  }
+
+  /** Builds the road geometry of a validated track. */
+  function buildRoad(data, fileName) {
+    const file = fileName || `tracks/${data && data.name}.js`;
+    trackformat.validateTrack(data, file);
+    const segList = [], kindList = []; // kind 0 = border, 1 = obstacle edge, 2 = barrier (a street the route does not take)
+    const addSeg = (x1, y1, x2, y2, kind) => { segList.push(x1, y1, x2, y2); kindList.push(kind); };
+    const addFlat = (flat, kind) => { for (let i = 0; i < flat.length; i += 4) addSeg(flat[i], flat[i + 1], flat[i + 2], flat[i + 3], kind); };
+    let roads = [], city = null, path, lanes;
+    if (data.graph) {
+      city = cityroad.buildCity(data, file);
+      addFlat(city.borders, 0);
+      addFlat(city.barriers, 2);
+      path = makePath(city.centre.xs, city.centre.ys, city.centre.ws, false);
+      lanes = city.lanes;
+    } else {
+      roads = buildRoads(data, file, addSeg);
+      const main = roads[(data.route && data.route.road) || 0];
+      path = main.path; lanes = main.lanes;
+    }
 
     const routeSpec = data.route || {};
-    const main = roads[routeSpec.road || 0];
-    const path = main.path, lanes = main.lanes;
     const spacing = routeSpec.checkpointSpacingPx || DEFAULTS.checkpointSpacingPx;
-    const laps = routeSpec.laps || DEFAULTS.laps;
+    const laps = city ? 1 : routeSpec.laps || DEFAULTS.laps;
     const start = data.start || {};
-    const s0 = start.along || 0;
+    const s0 = start.along !== undefined ? start.along : city ? DEFAULTS.endGapPx : 0;
     if (!path.closed && s0 > path.length - DEFAULTS.endGapPx - spacing) {
-      throw new trackformat.TrackError(file, 'start.along', `must leave room for a checkpoint before the road ends (road length ${path.length.toFixed(0)} px)`);
+      throw new trackformat.TrackError(file, city ? 'route' : 'start.along', `must leave room for a checkpoint before the ${city ? 'route' : 'road'} ends (${city ? 'route' : 'road'} length ${path.length.toFixed(0)} px)`);
     }
     const laneOffset = (lane, width) => (lane + 0.5) * width / lanes - width / 2;
     const tmp = new Float64Array(5);
 
     // Gates: gate 0 is the start line; a closed route's last checkpoint is gate 0 again.
-    const span = path.closed ? path.length : path.length - DEFAULTS.endGapPx - s0;
-    const count = Math.max(path.closed ? 3 : 1, Math.round(span / spacing));
-    const gap = span / count;
-    const gateCount = path.closed ? count : count + 1;
+    const gp = gatePositions(path, s0, spacing, city && city.zones);
+    const gateCount = gp.at.length, gap = gp.gap;
     const gates = new Float64Array(gateCount * 4), gateX = new Float64Array(gateCount), gateY = new Float64Array(gateCount);
     const gateLen = new Float64Array(gateCount); // distance from this gate to the next
+    const gateAt = city ? new Float64Array(gateCount) : null; // route progress at each gate, when gates are not evenly spaced
     for (let g = 0; g < gateCount; g++) {
-      pointAt(path, s0 + g * gap, tmp, 0);
+      pointAt(path, gp.at[g], tmp, 0);
       const half = tmp[4] / 2, nx = -tmp[3], ny = tmp[2];
       gates[g * 4] = tmp[0] - nx * half; gates[g * 4 + 1] = tmp[1] - ny * half;
       gates[g * 4 + 2] = tmp[0] + nx * half; gates[g * 4 + 3] = tmp[1] + ny * half;
-      gateX[g] = tmp[0]; gateY[g] = tmp[1]; gateLen[g] = gap;
+      gateX[g] = tmp[0]; gateY[g] = tmp[1];
+      gateLen[g] = city ? (g + 1 < gateCount ? gp.at[g + 1] - gp.at[g] : 0) : gap;
+      if (gateAt) gateAt[g] = gp.at[g] - s0;
     }
-    const checkpointsPerLap = count;
-    const totalCheckpoints = path.closed ? count * laps : count;
+    const checkpointsPerLap = gp.count;
+    const totalCheckpoints = path.closed ? gp.count * laps : gp.count;
+    const routeLengthPx = city ? gp.at[gateCount - 1] - s0 : totalCheckpoints * gap;
 
     pointAt(path, s0, tmp, 0);
     const startLane = start.lane !== undefined ? start.lane : Math.floor(lanes / 2);
-    const off = lanes > 1 ? laneOffset(startLane, tmp[4]) : 0;
+    const off = city ? city.startOffsetPx : lanes > 1 ? laneOffset(startLane, tmp[4]) : 0;
     const startPose = { x: tmp[0] - tmp[3] * off, y: tmp[1] + tmp[2] * off, angleRad: headingOf(tmp[2], tmp[3]) };
 
     const obstacles = (data.obstacles || []).map((o) => {
-      let x = o.x, y = o.y, a = o.angleRad || 0;
+      let x = o.x, y = o.y, a = o.angleRad || 0, along = o.along;
       if (o.along !== undefined && o.x === undefined) {
         pointAt(path, o.along, tmp, 0);
         const d = o.offsetPx || 0;
         x = tmp[0] - tmp[3] * d; y = tmp[1] + tmp[2] * d; a = headingOf(tmp[2], tmp[3]) + (o.angleRad || 0);
-      }
+      } else along = city ? alongOf(path, x, y, Math.max(o.w, o.h)) : undefined;
       const poly = new Float64Array(8);
       utils.rectCorners(x, y, a, o.w, o.h, poly, 0);
       for (let k = 0; k < 8; k += 2) addSeg(poly[k], poly[k + 1], poly[(k + 2) % 8], poly[(k + 3) % 8], 1);
-      return { x, y, angleRad: a, w: o.w, h: o.h, poly };
+      return { x, y, angleRad: a, w: o.w, h: o.h, poly, along };
     });
 
-    const traffic = (data.traffic || []).map((t) => {
+    const traffic = (data.traffic || []).map((t, i) => {
+      if (city) {
+        const p = city.trafficPaths[i];
+        return { along: t.along, lane: 0, offsetPx: 0, speed: t.speed, path: makePath(p.xs, p.ys, p.ws, false), loop: true };
+      }
       pointAt(path, t.along, tmp, 0);
       return { along: t.along, lane: t.lane, offsetPx: laneOffset(t.lane, tmp[4]), speed: t.speed };
     });
@@ -225,13 +263,28 @@
     const maxSteps = data.maxSteps; // undefined: simulation.stepBudget derives one from the route and the car
     return {
       name: data.name, title: data.title || data.name, file, source: data,
-      roads, path, lanes, laneOffset,
+      roads, city, path, lanes, laneOffset,
       segs, segKind: Uint8Array.from(kindList), grid: grid.buildSegmentGrid(segs),
-      gates, gateX, gateY, gateLen, gateCount, checkpointsPerLap, totalCheckpoints, laps,
-      routeLengthPx: totalCheckpoints * gap, startAlong: s0,
+      gates, gateX, gateY, gateLen, gateAt, gateCount, checkpointsPerLap, totalCheckpoints, laps,
+      gateSkip: city ? 1 : 0, // a city car may also cross the gate after the next one (then both count)
+      routeLengthPx, startAlong: s0,
       start: startPose, obstacles, traffic, maxSteps,
     };
   }
 
-  return { DEFAULTS, buildRoad, expandRoad, makePath, pointAt, pointAtInPlace, headingOf, offsetBorders };
+  /** Route position (arc length) of the point of path nearest (x, y), or undefined when the point
+   * is farther from the centre line than half the road's width plus reachPx. */
+  function alongOf(path, x, y, reachPx) {
+    let best = Infinity, bestS = 0, bestW = 0;
+    for (let i = 0; i < path.segs; i++) {
+      const j = (i + 1) % path.n, ax = path.x[i], ay = path.y[i], vx = path.x[j] - ax, vy = path.y[j] - ay, l2 = vx * vx + vy * vy;
+      let t = l2 > 0 ? ((x - ax) * vx + (y - ay) * vy) / l2 : 0;
+      t = t < 0 ? 0 : t > 1 ? 1 : t;
+      const d = Math.hypot(ax + t * vx - x, ay + t * vy - y);
+      if (d < best) { best = d; bestS = path.cum[i] + t * (path.cum[i + 1] - path.cum[i]); bestW = path.w[i]; }
+    }
+    return best <= bestW / 2 + reachPx ? bestS : undefined;
+  }
+
+  return { DEFAULTS, buildRoad, expandRoad, makePath, pointAt, pointAtInPlace, headingOf, offsetBorders, alongOf };
 });

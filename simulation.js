@@ -102,10 +102,15 @@
     ep.odometer[i] += Math.abs(cars.speed[i]);
     const violating = cars.borderDist[i] < ep.spec.violationMarginPx;
     if (violating) ep.violations[i]++;
-    if (utils.edgesCross(mv, 0, 2, g, q, q + 2)) {
-      ep.checkpoints[i] = k + 1;
+    let passed = utils.edgesCross(mv, 0, 2, g, q, q + 2) ? 1 : 0;
+    if (!passed && rd.gateSkip && k + 2 <= rd.totalCheckpoints) { // a city car that cut past a gate
+      const q2 = ((k + 2) % G) * 4;
+      if (utils.edgesCross(mv, 0, 2, g, q2, q2 + 2)) passed = 2;
+    }
+    if (passed) {
+      ep.checkpoints[i] = k + passed;
       ep.sinceCheckpoint[i] = 0;
-      if (k + 1 >= rd.totalCheckpoints) {
+      if (k + passed >= rd.totalCheckpoints) {
         const gain = rd.routeLengthPx - ep.progress[i];
         if (!violating && gain > 0) ep.disciplined[i] += gain;
         ep.progress[i] = rd.routeLengthPx;
@@ -121,7 +126,7 @@
     const ax = rd.gateX[last], ay = rd.gateY[last], vx = rd.gateX[nx] - ax, vy = rd.gateY[nx] - ay;
     let t = ((x - ax) * vx + (y - ay) * vy) / (vx * vx + vy * vy);
     t = t < 0 ? 0 : t > 1 ? 1 : t;
-    const s = (kk + t) * rd.gateLen[last];
+    const s = rd.gateAt === null ? (kk + t) * rd.gateLen[last] : rd.gateAt[kk] + t * rd.gateLen[kk]; // gateAt: uneven gates (city routes, one lap)
     if (s > ep.progress[i]) {
       if (!violating) ep.disciplined[i] += s - ep.progress[i];
       ep.progress[i] = s;

@@ -43,7 +43,8 @@
     if (data.format !== FORMAT) fail('format', `expected "${FORMAT}", got ${show(data.format)}`);
     if (data.version !== VERSION) fail('version', `expected ${VERSION}, got ${show(data.version)}`);
     if (typeof data.name !== 'string' || !/^[a-z0-9][a-z0-9_-]*$/i.test(data.name)) fail('name', `expected a name of letters, digits, - or _, got ${show(data.name)}`);
-    if (!Array.isArray(data.roads) || data.roads.length === 0) fail('roads', `expected a non-empty array of roads, got ${show(data.roads)}`);
+    if (data.graph !== undefined) return validateCity(data, fail, num, int);
+    if (!Array.isArray(data.roads) || data.roads.length === 0) fail('roads', `expected a non-empty array of roads (or a road graph), got ${show(data.roads)}`);
     data.roads.forEach((road, r) => {
       const f = `roads[${r}]`;
       if (!road || typeof road !== 'object') fail(f, `expected a road object, got ${show(road)}`);
@@ -92,6 +93,75 @@
       int(t.lane, `${f}.lane`, 0, lanesOf - 1);
       num(t.speed, `${f}.speed`, 0, 20);
     });
+    if (data.maxSteps !== undefined) int(data.maxSteps, 'maxSteps', 10, 1e7);
+    return data;
+  }
+
+  const isPoint = (p) => Array.isArray(p) && p.length === 2 && isNum(p[0]) && isNum(p[1]);
+
+  /** A city track: a road graph (cityroad.js) with a route from node to node, obstacles placed by
+   * x, y, traffic on routes of its own, and buildings and attribution for drawing. */
+  function validateCity(data, fail, num, int) {
+    const g = data.graph;
+    if (data.roads !== undefined) fail('roads', 'a track has either roads or a graph, not both');
+    if (!g || typeof g !== 'object') fail('graph', `expected { nodes, edges }, got ${show(g)}`);
+    if (!Array.isArray(g.nodes) || g.nodes.length < 2) fail('graph.nodes', `expected an array of at least 2 [x, y] points, got ${show(g.nodes)}`);
+    g.nodes.forEach((p, i) => { if (!isPoint(p)) fail(`graph.nodes[${i}]`, `expected [x, y] with finite numbers, got ${show(p)}`); });
+    if (!Array.isArray(g.edges) || g.edges.length === 0) fail('graph.edges', `expected a non-empty array of edges, got ${show(g.edges)}`);
+    const N = g.nodes.length;
+    g.edges.forEach((e, i) => {
+      const f = `graph.edges[${i}]`;
+      if (!e || typeof e !== 'object') fail(f, `expected an edge object, got ${show(e)}`);
+      int(e.a, `${f}.a`, 0, N - 1);
+      int(e.b, `${f}.b`, 0, N - 1);
+      if (e.points !== undefined && !Array.isArray(e.points)) fail(`${f}.points`, `expected an array of [x, y] points, got ${show(e.points)}`);
+      const pts = [g.nodes[e.a]].concat(e.points || [], [g.nodes[e.b]]);
+      pts.forEach((p, k) => {
+        if (!isPoint(p)) fail(`${f}.points[${k - 1}]`, `expected [x, y] with finite numbers, got ${show(p)}`);
+        if (k > 0 && p[0] === pts[k - 1][0] && p[1] === pts[k - 1][1]) fail(`${f}.points`, `two consecutive points are the same (${show(p)}): a road segment of length 0`);
+      });
+      num(e.width, `${f}.width`, 20, 2000);
+      if (e.lanes !== undefined) int(e.lanes, `${f}.lanes`, 1, 16);
+      if (e.oneway !== undefined && typeof e.oneway !== 'boolean') fail(`${f}.oneway`, `expected true or false, got ${show(e.oneway)}`);
+      if (e.name !== undefined && (typeof e.name !== 'string' || e.name.length > 200)) fail(`${f}.name`, `expected a text of at most 200 characters, got ${show(e.name)}`);
+    });
+    const route = data.route;
+    if (!route || typeof route !== 'object') fail('route', `a city track needs { from, to } (node indices), got ${show(route)}`);
+    int(route.from, 'route.from', 0, N - 1);
+    int(route.to, 'route.to', 0, N - 1);
+    if (route.from === route.to) fail('route.to', 'the destination is the start node');
+    if (route.checkpointSpacingPx !== undefined) num(route.checkpointSpacingPx, 'route.checkpointSpacingPx', 10, 10000);
+    if (route.closeSideStreets !== undefined && typeof route.closeSideStreets !== 'boolean') fail('route.closeSideStreets', `expected true or false, got ${show(route.closeSideStreets)}`);
+    if (data.start !== undefined && (typeof data.start !== 'object' || data.start === null)) fail('start', `expected an object, got ${show(data.start)}`);
+    if (data.start && data.start.along !== undefined) num(data.start.along, 'start.along', 0);
+    if (data.obstacles !== undefined && !Array.isArray(data.obstacles)) fail('obstacles', `expected an array, got ${show(data.obstacles)}`);
+    (data.obstacles || []).forEach((o, i) => {
+      const f = `obstacles[${i}]`;
+      if (!o || typeof o !== 'object') fail(f, `expected an obstacle object, got ${show(o)}`);
+      if (o.x !== undefined || o.y !== undefined) { num(o.x, `${f}.x`); num(o.y, `${f}.y`); } else num(o.along, `${f}.along`, 0);
+      if (o.offsetPx !== undefined) num(o.offsetPx, `${f}.offsetPx`);
+      if (o.angleRad !== undefined) num(o.angleRad, `${f}.angleRad`);
+      num(o.w, `${f}.w`, 1, 1000);
+      num(o.h, `${f}.h`, 1, 1000);
+    });
+    if (data.traffic !== undefined && !Array.isArray(data.traffic)) fail('traffic', `expected an array, got ${show(data.traffic)}`);
+    (data.traffic || []).forEach((t, i) => {
+      const f = `traffic[${i}]`;
+      if (!t || typeof t !== 'object') fail(f, `expected a traffic object, got ${show(t)}`);
+      int(t.from, `${f}.from`, 0, N - 1);
+      int(t.to, `${f}.to`, 0, N - 1);
+      if (t.from === t.to) fail(`${f}.to`, 'the destination is the start node');
+      num(t.along, `${f}.along`, 0);
+      num(t.speed, `${f}.speed`, 0, 20);
+    });
+    if (data.buildings !== undefined) {
+      if (!Array.isArray(data.buildings)) fail('buildings', `expected an array of polygons, got ${show(data.buildings)}`);
+      data.buildings.forEach((b, i) => {
+        if (!Array.isArray(b) || b.length < 3) fail(`buildings[${i}]`, `expected a polygon of at least 3 [x, y] points, got ${show(b)}`);
+        b.forEach((p, k) => { if (!isPoint(p)) fail(`buildings[${i}][${k}]`, `expected [x, y] with finite numbers, got ${show(p)}`); });
+      });
+    }
+    if (data.attribution !== undefined && typeof data.attribution !== 'string') fail('attribution', `expected a text, got ${show(data.attribution)}`);
     if (data.maxSteps !== undefined) int(data.maxSteps, 'maxSteps', 10, 1e7);
     return data;
   }

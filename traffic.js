@@ -1,4 +1,5 @@
-/* traffic.js — DUMMY traffic: cars that keep their lane at constant speed along the route.
+/* traffic.js — DUMMY traffic: cars that keep their lane at constant speed along the route, or
+ * along a path of their own (city tracks: a route over the road graph, started again at its end).
  * Owns: traffic state in typed arrays, its step and its corners. Must not import anything but
  * road; never touches the browser. Traffic is shared by all cars of a population
  * (the evolving cars do not collide with each other, as in the classic course).
@@ -18,6 +19,7 @@
       count: n, widthPx: carSpec.widthPx, lengthPx: carSpec.lengthPx,
       radius: Math.hypot(carSpec.widthPx, carSpec.lengthPx) / 2,
       along: new Float64Array(n), speed: new Float64Array(n), offset: new Float64Array(n), hint: new Int32Array(n),
+      paths: rd.traffic.map((s) => s.path || rd.path), loop: Uint8Array.from(rd.traffic, (s) => (s.loop ? 1 : 0)),
       x: new Float64Array(n), y: new Float64Array(n), angle: new Float64Array(n), corners: new Float64Array(n * 8),
       tmp: new Float64Array(5),
     };
@@ -28,7 +30,7 @@
   function place(t, rd, k) {
     const tmp = t.tmp;
     tmp[0] = t.along[k];
-    t.hint[k] = road.pointAtInPlace(rd.path, tmp, t.hint[k]);
+    t.hint[k] = road.pointAtInPlace(t.paths[k], tmp, t.hint[k]);
     const off = t.offset[k];
     t.x[k] = tmp[0] - tmp[3] * off;
     t.y[k] = tmp[1] + tmp[2] * off;
@@ -52,11 +54,14 @@
   }
 
   /** One fixed timestep: each traffic car advances speed px along its lane (an open road's
-   * traffic stops at the road's end). */
+   * traffic stops at the road's end; a looping one starts its path again). */
   function stepTraffic(t, rd) {
     for (let k = 0; k < t.count; k++) {
+      const p = t.paths[k];
       t.along[k] += t.speed[k];
-      if (!rd.path.closed && t.along[k] > rd.path.length) t.along[k] = rd.path.length;
+      if (!p.closed && t.along[k] > p.length) {
+        if (t.loop[k]) { t.along[k] = 0; t.hint[k] = 0; } else t.along[k] = p.length;
+      }
       place(t, rd, k);
     }
   }

@@ -1,0 +1,133 @@
+/* cityroutes.js — routes on a city map: a start and a destination picked from a seed, the traffic
+ * that crosses them, and the split of the map into a training area and a held-out area.
+ * Owns: the seed pools (train / test routes in the training area, heldout routes in the held-out
+ * area), route lengths, the traffic generator, and route variants of a map track (same graph,
+ * obstacles and buildings; another route and traffic). DOM-free; must not import anything but
+ * utils and graph.
+ *
+ * Held-out area: the northern share of the map (by node count) — no training route enters it.
+ */
+(function (root, factory) {
+  if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'), require('./graph.js'));
+  else {
+    root.cityroutes = factory(root.utils, root.graph);
+    (root.moduleFactories = root.moduleFactories || []).push({ name: 'cityroutes', deps: ['utils', 'graph'], factory }); // lets the page rebuild it in a Web Worker
+  }
+})(typeof self !== 'undefined' ? self : this, function (utils, graphlib) {
+  'use strict';
+
+  const RANGES = Object.freeze({
+    train: [0, 1000000], // training routes, training area
+    test: [1000000, 2000000], // routes never trained on, training area
+    heldout: [2000000, 3000000], // routes in the held-out area of the map
+  });
+
+  const DEFAULTS = Object.freeze({
+    minRouteM: 250, // m: shortest route picked
+    maxRouteM: 600, // m: longest route picked
+    heldOutShare: 0.3, // share of the map's nodes (the northernmost) in the held-out area
+    traffic: 3, // traffic cars per route, on routes of their own that cross it
+    trafficSpeed: [1, 2], // px/step, drawn per car (the learner's top speed is 3)
+    trafficReachPx: 700, // px: a traffic route starts and ends this near a node of the route
+    trafficClearPx: 400, // px: no traffic car starts nearer than this to the route's start
+    pxPerMetre: 16, // when the map does not say (osm2track writes osm.pxPerMetre)
+    tries: 200, // start nodes tried before giving up
+  });
+
+  const cache = new WeakMap(); // graph data → { g, thresholdY }
+
+  function mapInfo(data) {
+    let m = cache.get(data.graph);
+    if (!m) {
+      const g = graphlib.createGraph(data.graph);
+      const ys = data.graph.nodes.map((p) => p[1]).sort((a, b) => a - b);
+      m = { g, thresholdY: ys[Math.floor(ys.length * DEFAULTS.heldOutShare)] };
+      cache.set(data.graph, m);
+    }
+    return m;
+  }
+
+  function poolOf(seed) {
+    for (const k of Object.keys(RANGES)) if (seed >= RANGES[k][0] && seed < RANGES[k][1]) return k;
+    throw new RangeError(`route seed ${seed} is outside every pool (0 … ${RANGES.heldout[1] - 1})`);
+  }
+
+  /** Is node v in the area that pool's routes use? */
+  function inArea(m, pool, v) {
+    const y = m.g.nodes[v][1];
+    return pool === 'heldout' ? y < m.thresholdY : y >= m.thresholdY;
+  }
+
+  /** { from, to, traffic } for route seed `seed` on map data (a city track). */
+  function pickRoute(data, seed, options) {
+    const o = Object.assign({}, DEFAULTS, options || {});
+    const m = mapInfo(data), g = m.g, pool = options && options.pool ? options.pool : poolOf(seed);
+    const ppm = (data.osm && data.osm.pxPerMetre) || o.pxPerMetre;
+    const rng = utils.createRng(utils.deriveSeed(seed, 71));
+    const allow = pool === 'all' ? null : (e) => inArea(m, pool, e.a) && inArea(m, pool, e.b);
+    const starts = [];
+    for (let v = 0; v < g.nodeCount; v++) if (g.out[v].length && (pool === 'all' || inArea(m, pool, v))) starts.push(v);
+    if (!starts.length) throw new Error(`${data.name}: no node of the ${pool} area has a street leaving it`);
+    for (let tries = 0; tries < o.tries; tries++) {
+      const from = starts[utils.randInt(rng, starts.length)];
+      const sp = graphlib.shortestPaths(g, from, { allow });
+      const ends = [];
+      for (let v = 0; v < g.nodeCount; v++) if (sp.dist[v] >= o.minRouteM * ppm && sp.dist[v] <= o.maxRouteM * ppm) ends.push(v);
+      if (!ends.length) continue;
+      const to = ends[utils.randInt(rng, ends.length)];
+      const route = graphlib.routeTo(sp, from, to);
+      return { from, to, lengthPx: route.lengthPx, traffic: pickTraffic(g, route, rng, o) };
+    }
+    throw new Error(`${data.name}: found no route of ${o.minRouteM}–${o.maxRouteM} m in the ${pool} area after ${o.tries} tries`);
+  }
+
+  /** Traffic on routes that pass near the route's nodes, started away from its start. */
+  function pickTraffic(g, route, rng, o) {
+    const out = [], start = g.nodes[route.nodes[0]];
+    for (let k = 0, tries = 0; k < o.traffic && tries < 40 * o.traffic; tries++) {
+      const v = g.nodes[route.nodes[utils.randInt(rng, route.nodes.length)]];
+      const near = [];
+      for (let u = 0; u < g.nodeCount; u++) if (Math.hypot(g.nodes[u][0] - v[0], g.nodes[u][1] - v[1]) <= o.trafficReachPx) near.push(u);
+      if (near.length < 2) continue;
+      const from = near[utils.randInt(rng, near.length)], to = near[utils.randInt(rng, near.length)];
+      if (from === to) continue;
+      const r = graphlib.shortestRoute(g, from, to);
+      if (!r || r.lengthPx < 300) continue;
+      const along = Math.round(rng() * r.lengthPx * 0.5);
+      const p = pointAlong(graphlib.routePolyline(g, r), along);
+      if (Math.hypot(p[0] - start[0], p[1] - start[1]) < o.trafficClearPx) continue;
+      const speed = Math.round((o.trafficSpeed[0] + (o.trafficSpeed[1] - o.trafficSpeed[0]) * rng()) * 100) / 100;
+      out.push({ from, to, along, speed });
+      k++;
+    }
+    return out;
+  }
+
+  function pointAlong(line, s) {
+    for (let i = 1; i < line.xs.length; i++) {
+      const l = Math.hypot(line.xs[i] - line.xs[i - 1], line.ys[i] - line.ys[i - 1]);
+      if (s <= l) return [line.xs[i - 1] + ((line.xs[i] - line.xs[i - 1]) * s) / l, line.ys[i - 1] + ((line.ys[i] - line.ys[i - 1]) * s) / l];
+      s -= l;
+    }
+    return [line.xs[line.xs.length - 1], line.ys[line.ys.length - 1]];
+  }
+
+  /** The map track with route `seed` (name MAP-rSEED): same graph object (so its borders are
+   * built once), obstacles and buildings. */
+  function variant(data, seed) {
+    const r = pickRoute(data, seed);
+    const route = Object.assign({}, data.route, { from: r.from, to: r.to });
+    return Object.assign({}, data, {
+      name: `${data.name}-r${seed}`, title: `${data.title || data.name} · route ${seed} (${poolOf(seed)})`,
+      route, traffic: r.traffic, start: undefined,
+    });
+  }
+
+  /** The first `count` route seeds of a pool. */
+  function seeds(pool, count) {
+    if (!RANGES[pool]) throw new Error(`unknown route pool "${pool}" (train, test or heldout)`);
+    return Array.from({ length: count }, (_, i) => RANGES[pool][0] + i);
+  }
+
+  return { RANGES, DEFAULTS, poolOf, pickRoute, variant, seeds, mapInfo, inArea };
+});

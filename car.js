@@ -117,14 +117,14 @@
       t = t < 0 ? 0 : t > 1 ? 1 : t;
       const ox = ax + t * vx - x, oy = ay + t * vy - y, d2 = ox * ox + oy * oy;
       if (d2 > R2) continue;
-      if (kind[cand[c]] === 0) {
+      if (kind[cand[c]] !== 1) { // borders and barriers (kind 0, 2); obstacles are not "the road's edge"
         for (let k = 0; k < 8; k += 2) { const e2 = cornerDist2(body, o + k, segs, p); if (e2 < clear2) clear2 = e2; }
       }
       if (hit === HIT.NONE && d2 <= r2) {
         for (let e = 0; e < 8; e += 2) {
           const f = (e + 2) & 7;
           if (utils.edgesCross(body, o + e, o + f, segs, p, p + 2)) {
-            hit = kind[cand[c]] === 0 ? HIT.BORDER : HIT.OBSTACLE;
+            hit = kind[cand[c]] === 1 ? HIT.OBSTACLE : HIT.BORDER;
             break;
           }
         }

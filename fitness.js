@@ -26,6 +26,9 @@
     checkpointPoints: 100, // points per checkpoint (Eq. 12)
     finishBonus: 500, // points for completing the route (Section 3.D)
     crashTimePenalty: 0.5, // time factor added on leaving the track or crashing (Section 3.D)
+    collisionFeedback: false, // Phase 2 (Fig. 8): also penalise crashes and near misses (trainer.js turns it on for city tracks)
+    crashPenalty: 150, // per-mille points taken from a car whose episode ends in a crash or off the road
+    nearMissWeight: 0.2, // weight of M = 1000 · near-miss steps / step budget
   });
 
   const K = 1000 / 0.7;
@@ -54,6 +57,12 @@
     return pts / timeFactor; // Eq. 13
   }
 
+  /** Collision feedback (Phase 2, Fig. 8), subtracted from Eq. 7 or Eq. 13:
+   * crashPenalty · [crashed or off-road] + nearMissWeight · 1000 · near-miss steps / budget. */
+  function feedback(crashed, nearMisses, maxSteps, opts) {
+    return (crashed ? opts.crashPenalty : 0) + (opts.nearMissWeight * 1000 * nearMisses) / maxSteps;
+  }
+
   /** Fitness of every car of a finished episode, written into out[o ..]. STATUS codes are those
    * of simulation.js (1 finished, 2 crashed, 3 off-road). */
   function scoreEpisode(ep, out, o, options) {
@@ -65,9 +74,10 @@
       } else {
         out[o + i] = weighted(terms(ep.checkpoints[i], rd.totalCheckpoints, ep.disciplined[i], rd.routeLengthPx, ep.steps[i], ep.violations[i], ep.maxSteps));
       }
+      if (opts.collisionFeedback) out[o + i] -= feedback(ep.status[i] === 2 || ep.status[i] === 3, ep.nearMisses[i], ep.maxSteps, opts);
     }
     return out;
   }
 
-  return { DEFAULTS, K, terms, weighted, points, scoreEpisode };
+  return { DEFAULTS, K, terms, weighted, points, feedback, scoreEpisode };
 });

@@ -10,6 +10,7 @@ const road = require('./road.js');
 const network = require('./network.js');
 const { TrackError } = require('./trackformat.js');
 const trackgen = require('./trackgen.js');
+const cityroutes = require('./cityroutes.js');
 
 const TRACK_DIR = path.join(__dirname, 'tracks');
 const DEFAULT_CURRICULUM = Object.freeze(['oval', 'scurves', 'hairpins', 'obstacles']); // Section 3.E: increasing complexity
@@ -19,17 +20,35 @@ function listTracks() {
   return fs.readdirSync(TRACK_DIR).filter((f) => f.endsWith('.js')).map((f) => f.slice(0, -3)).sort();
 }
 
-/** Reads a track given by shipped name, by `gen-SEED` (a procedural circuit, trackgen.js), or by
- * path (.js in the shipped wrapper, or .json) and builds its road. Throws one Error naming the file (and the field, for a malformed track). */
+/** Reads a track given by shipped name, by `gen-SEED` (a procedural circuit, trackgen.js), by
+ * `MAP-rSEED` (route SEED of a city map, cityroutes.js), or by path (.js in the shipped wrapper,
+ * or .json) and builds its road. Throws one Error naming the file (and the field, for a
+ * malformed track). */
 function loadTrack(nameOrPath) {
   const gen = /^gen-(\d+)$/.exec(nameOrPath);
   if (gen) return road.buildRoad(trackgen.generate(Number(gen[1])), nameOrPath);
+  const variant = /^(.+)-r(\d+)$/.exec(nameOrPath);
+  if (variant && !fs.existsSync(nameOrPath)) {
+    const base = readTrackData(variant[1]);
+    if (!base.data.graph) throw new Error(`${nameOrPath}: ${base.shown} is not a city map, so it has no route ${variant[2]} (routes: MAP-rSEED of a track with a road graph)`);
+    return road.buildRoad(cityroutes.variant(base.data, Number(variant[2])), nameOrPath);
+  }
+  const t = readTrackData(nameOrPath);
+  return road.buildRoad(t.data, t.shown);
+}
+
+const mapCache = new Map(); // file → { mtimeMs, data }: one graph object per city map, so its borders are built once
+
+/** The data of a shipped track or track file: { data, shown }. */
+function readTrackData(nameOrPath) {
   const shipped = /^[a-z0-9_-]+$/i.test(nameOrPath) && !fs.existsSync(nameOrPath);
   const file = shipped ? path.join(TRACK_DIR, `${nameOrPath}.js`) : path.resolve(nameOrPath);
   const shown = shipped ? `tracks/${nameOrPath}.js` : nameOrPath;
   if (!fs.existsSync(file)) {
     throw new Error(shipped ? `${shown}: no such track (shipped tracks: ${listTracks().join(', ')})` : `${shown}: no such file`);
   }
+  const mtimeMs = fs.statSync(file).mtimeMs, hit = mapCache.get(file);
+  if (hit && hit.mtimeMs === mtimeMs) return { data: hit.data, shown };
   let data;
   if (file.endsWith('.json')) {
     const text = fs.readFileSync(file, 'utf8');
@@ -37,16 +56,22 @@ function loadTrack(nameOrPath) {
   } else {
     try { delete require.cache[file]; data = require(file); } catch (e) { throw new TrackError(shown, '(file)', `could not be read as a track script: ${e.message}`); }
   }
-  return road.buildRoad(data, shown);
+  if (data && data.graph) mapCache.set(file, { mtimeMs, data });
+  return { data, shown };
 }
 
 /** Track names from a comma-separated list, where `train:N` / `test:N` stand for N procedural
- * circuits of that seed range (`gen-SEED` names one) and anything else is a shipped name or a file. */
+ * circuits of that seed range (`gen-SEED` names one), `MAP:train:N`, `MAP:test:N` and
+ * `MAP:heldout:N` for N routes of a city map (training routes, held-out routes in the training
+ * area, routes in the held-out area; `MAP-rSEED` names one), and anything else is a shipped name
+ * or a file. */
 function expandTracks(spec) {
   const out = [];
   for (const part of spec.split(',').map((x) => x.trim()).filter(Boolean)) {
     const m = /^(train|test):(\d+)$/.exec(part);
+    const c = /^([a-z0-9_-]+):(train|test|heldout):(\d+)$/i.exec(part);
     if (m) out.push(...trackgen.seeds(m[1], Number(m[2])).map((sd) => `gen-${sd}`));
+    else if (c) out.push(...cityroutes.seeds(c[2], Number(c[3])).map((sd) => `${c[1]}-r${sd}`));
     else out.push(part);
   }
   return out;

@@ -46,11 +46,12 @@
 
   /** Casts the fan of car i (pose from the cars arrays: x, y and the heading's sin / cos).
    * Writes normalised readings (Eq. 5) into out[o ..], and the raw hit distances into
-   * dist[o ..] when dist is given. world supplies the road (segs + grid), traffic corners and
+   * dist[o ..] when dist is given, and what each ray hit into kinds[o ..] when kinds is given
+   * (0 nothing, 1 a border or barrier, 2 an obstacle, 3 a traffic car). world supplies the road (segs + grid), traffic corners and
    * scratch (candidate list, box). Takes indices, not doubles: a double passed to a call that
    * is not inlined is boxed on the heap, and this loop must not allocate. Returns the number of
    * exact ray–segment tests it did. */
-  function castRays(s, world, cars, i, out, o, dist) {
+  function castRays(s, world, cars, i, out, o, dist, kinds) {
     const x = cars.x[i], y = cars.y[i], sn = cars.sin[i], cs = cars.cos[i];
     const L = s.rayLengthPx, n = s.rayCount, cosRel = s.cosRel, sinRel = s.sinRel;
     const segs = world.road.segs, cand = world.candidates, box = world.box;
@@ -95,7 +96,7 @@
       // Narrow phase: utils.segmentHit written out here, because a call that returns a double
       // boxes it on the heap when V8 does not inline it, and this is the hottest loop.
       const rx = ex - x, ry = ey - y;
-      let best = 1;
+      let best = 1, bestC = -1; // bestC: the candidate hit (−2: a traffic car)
       for (let c = 0; c < m; c++) {
         const p = cand[c] * 4;
         const sx = segs[p + 2] - segs[p], sy = segs[p + 3] - segs[p + 1];
@@ -103,7 +104,7 @@
         if (den === 0) continue;
         const qx = segs[p] - x, qy = segs[p + 1] - y;
         const t = (qx * sy - qy * sx) / den, u = (qx * ry - qy * rx) / den;
-        if (t >= 0 && t < best && u >= 0 && u <= 1) best = t;
+        if (t >= 0 && t < best && u >= 0 && u <= 1) { best = t; bestC = c; }
       }
       for (let q = 0; q < near; q++) {
         const b = nearList[q] * 8;
@@ -114,12 +115,13 @@
           if (den === 0) continue;
           const qx = tc[b + e] - x, qy = tc[b + e + 1] - y;
           const t = (qx * sy - qy * sx) / den, u = (qx * ry - qy * rx) / den;
-          if (t >= 0 && t < best && u >= 0 && u <= 1) best = t;
+          if (t >= 0 && t < best && u >= 0 && u <= 1) { best = t; bestC = -2; }
         }
       }
       const d = best * L;
       out[o + r] = (d - s.mu) / s.sigma; // Eq. 5
       if (dist) dist[o + r] = d;
+      if (kinds) kinds[o + r] = bestC === -1 ? 0 : bestC === -2 ? 3 : world.road.segKind[cand[bestC]] === 1 ? 2 : 1;
     }
     return n * (m + 4 * near); // exact ray–segment tests done (the profiler counts them)
   }

@@ -20,6 +20,7 @@
     budgetExtraSteps: 300, // steps added to every budget (5 s)
     dropoutP: 0, // hidden-unit dropout while driving (training sets 0.2, Section 3.B)
     respawn: false, // a car whose episode ends starts again at once (benchmarks use it)
+    nearMissPx: 12, // px: a step is a near miss when a ray finds an obstacle or traffic car this close to the body (Fig. 8)
   });
 
   /** Episode outcomes: terminated (finished, crashed, off-road) vs truncated (timed out). */
@@ -51,6 +52,9 @@
       disciplined: new Float64Array(count), // D: route progress gained on steps without a violation, px
       odometer: new Float64Array(count), // px actually driven
       readings: new Float64Array(count * sens.rayCount), dists: new Float64Array(count * sens.rayCount),
+      rayKinds: new Uint8Array(count * sens.rayCount), // what each ray hit (sensor.castRays)
+      nearMisses: new Int32Array(count), // steps with a near miss (DEFAULTS.nearMissPx)
+      nearMissPx: opts.nearMissPx, rayExtent: rayExtents(sens, spec), hazards: rd.obstacles.length + tr.count > 0,
       outputs: new Float64Array(count * 2), hidden: new Float64Array(net.nHidden),
       rng: new Uint32Array(count), hits: new Uint8Array(count), // hits: each car's collision this step (car.HIT)
       genomes: null, genomeStride: net.size,
@@ -65,12 +69,23 @@
     return ep;
   }
 
+  /** Distance from the car's centre to its body's edge along each ray (a ray's reading minus
+   * this is the clearance it sees). */
+  function rayExtents(sens, spec) {
+    const out = new Float64Array(sens.rayCount), hw = spec.widthPx / 2, hl = spec.lengthPx / 2;
+    for (let r = 0; r < sens.rayCount; r++) {
+      const c = Math.abs(sens.cosRel[r]), sn = Math.abs(sens.sinRel[r]);
+      out[r] = Math.min(c > 1e-12 ? hl / c : Infinity, sn > 1e-12 ? hw / sn : Infinity);
+    }
+    return out;
+  }
+
   function resetCar(ep, i) {
     const s = ep.road.start;
     car.placeCar(ep.cars, i, s.x, s.y, s.angleRad, ep.spec);
     ep.status[i] = STATUS.RUNNING;
     ep.checkpoints[i] = 0; ep.steps[i] = 0; ep.violations[i] = 0; ep.sinceCheckpoint[i] = 0;
-    ep.progress[i] = 0; ep.disciplined[i] = 0; ep.odometer[i] = 0;
+    ep.progress[i] = 0; ep.disciplined[i] = 0; ep.odometer[i] = 0; ep.nearMisses[i] = 0;
   }
 
   /** Starts the episode over with genomes (a Float64Array of count × net.size) and one seed per
@@ -102,6 +117,10 @@
     ep.odometer[i] += Math.abs(cars.speed[i]);
     const violating = cars.borderDist[i] < ep.spec.violationMarginPx;
     if (violating) ep.violations[i]++;
+    if (ep.hazards) { // near miss: a ray sees an obstacle or traffic car within nearMissPx of the body
+      const nr = ep.sensor.rayCount, o = i * nr, kinds = ep.rayKinds, dists = ep.dists, ext = ep.rayExtent;
+      for (let r = 0; r < nr; r++) if (kinds[o + r] >= 2 && dists[o + r] - ext[r] < ep.nearMissPx) { ep.nearMisses[i]++; break; }
+    }
     let passed = utils.edgesCross(mv, 0, 2, g, q, q + 2) ? 1 : 0;
     if (!passed && rd.gateSkip && k + 2 <= rd.totalCheckpoints) { // a city car that cut past a gate
       const q2 = ((k + 2) % G) * 4;
@@ -142,7 +161,7 @@
     const rd = ep.road, cars = ep.cars, sens = ep.sensor, net = ep.net, spec = ep.spec, world = ep.world, n = ep.count;
     const nr = sens.rayCount, readings = ep.readings, dists = ep.dists, outputs = ep.outputs, genomes = ep.genomes, status = ep.status, hits = ep.hits;
     traffic.stepTraffic(ep.traffic, rd);
-    for (let i = 0; i < n; i++) if (status[i] === STATUS.RUNNING) sensor.castRays(sens, world, cars, i, readings, i * nr, dists); // sense
+    for (let i = 0; i < n; i++) if (status[i] === STATUS.RUNNING) sensor.castRays(sens, world, cars, i, readings, i * nr, dists, ep.rayKinds); // sense
     for (let i = 0; i < n; i++) {
       if (status[i] !== STATUS.RUNNING) continue;
       if (i === ep.overrideIndex) { outputs[i * 2] = ep.override[0]; outputs[i * 2 + 1] = ep.override[1]; }

@@ -26,7 +26,13 @@
     fitnessForm: 'weighted', // 'weighted' (Eq. 7) or 'points' (Eq. 12–13)
     optimizer: 'ga', // 'ga' (the paper's, genetic.js) or a baseline of optimizers.js
     optimizerOptions: undefined, // settings of a baseline optimizer
+    collisionFeedback: 'auto', // crash and near-miss penalties (fitness.js): 'auto' = on city tracks (Phase 2), 'on', 'off'
   });
+
+  /** Does track rd's fitness include collision feedback under options o? */
+  function feedbackOn(o, rd) {
+    return o.collisionFeedback === 'on' || (o.collisionFeedback === 'auto' && !!rd.city);
+  }
 
   /** roads: built roads (road.buildRoad) of the curriculum, easiest first. options: DEFAULTS,
    * genetic.DEFAULTS, sensor settings under `sensor`, car settings under `car`, simulation
@@ -72,7 +78,7 @@
   /** Scores track t's finished episode into tr.results[t]. */
   function recordEpisode(tr, t) {
     const ep = tr.episodes[t], r = tr.results[t];
-    fitness.scoreEpisode(ep, r.fitness, 0, { form: tr.options.fitnessForm });
+    fitness.scoreEpisode(ep, r.fitness, 0, { form: tr.options.fitnessForm, collisionFeedback: feedbackOn(tr.options, ep.road) });
     r.status.set(ep.status);
     r.checkpoints.set(ep.checkpoints);
     r.progress.set(ep.progress);
@@ -154,7 +160,7 @@
       const ep = simulation.createEpisode(rd, Object.assign({}, tr.options.sim || {}, { count, net: tr.net, sensor: tr.sensor, car: tr.carSpec, dropoutP: 0 }));
       simulation.resetEpisode(ep, genomes, null);
       simulation.runEpisode(ep);
-      return fitness.scoreEpisode(ep, new Float64Array(count), 0, { form: tr.options.fitnessForm });
+      return fitness.scoreEpisode(ep, new Float64Array(count), 0, { form: tr.options.fitnessForm, collisionFeedback: feedbackOn(tr.options, rd) });
     });
     return chooseFinal(tr, genomes, perTrack);
   }
@@ -186,15 +192,15 @@
       const ep = simulation.createEpisode(rd, Object.assign({}, o.sim || {}, { count: 1, net, sensor: sens, car: spec, dropoutP: 0 }));
       simulation.resetEpisode(ep, genome, [0]);
       simulation.runEpisode(ep);
-      const fit = fitness.scoreEpisode(ep, new Float64Array(1), 0, { form: o.fitnessForm })[0];
+      const fit = fitness.scoreEpisode(ep, new Float64Array(1), 0, { form: o.fitnessForm, collisionFeedback: feedbackOn(o, rd) })[0];
       const statusName = Object.keys(simulation.STATUS).find((k) => simulation.STATUS[k] === ep.status[0]).toLowerCase();
       return {
         track: rd.name, fitness: fit, status: statusName, checkpoints: ep.checkpoints[0], totalCheckpoints: rd.totalCheckpoints,
-        steps: ep.steps[0], violations: ep.violations[0], progressPx: ep.progress[0], routeLengthPx: rd.routeLengthPx,
+        steps: ep.steps[0], violations: ep.violations[0], nearMisses: ep.nearMisses[0], progressPx: ep.progress[0], routeLengthPx: rd.routeLengthPx,
       };
     });
     return { perTrack, meanFitness: perTrack.reduce((s, r) => s + r.fitness, 0) / perTrack.length };
   }
 
-  return { DEFAULTS, createTrainer, createResults, startEpisode, recordEpisode, evaluate, collect, finishGeneration, breed, step, finalBest, finalCandidates, chooseFinal, evaluateBrain };
+  return { DEFAULTS, feedbackOn, createTrainer, createResults, startEpisode, recordEpisode, evaluate, collect, finishGeneration, breed, step, finalBest, finalCandidates, chooseFinal, evaluateBrain };
 });

@@ -20,7 +20,7 @@ function phasedStep(ep, t) {
   const n = ep.count, cars = ep.cars, nr = ep.sensor.rayCount, st = ep.status;
   let tests = 0, a = process.hrtime.bigint(), b;
   traffic.stepTraffic(ep.traffic, ep.road);
-  for (let i = 0; i < n; i++) if (st[i] === 0) tests += sensor.castRays(ep.sensor, ep.world, cars, i, ep.readings, i * nr, ep.dists);
+  for (let i = 0; i < n; i++) if (st[i] === 0) tests += sensor.castRays(ep.sensor, ep.world, cars, i, ep.readings, i * nr, ep.dists, ep.rayKinds);
   b = process.hrtime.bigint(); t[0] += Number(b - a); a = b;
   for (let i = 0; i < n; i++) if (st[i] === 0) network.forward(ep.net, ep.genomes, i * ep.genomeStride, ep.readings, i * nr, ep.outputs, i * 2, ep.hidden, ep.dropoutP, ep.rng, i);
   b = process.hrtime.bigint(); t[1] += Number(b - a); a = b;

@@ -65,7 +65,7 @@ test('a closed circuit has gates all round it, and its last checkpoint is the st
 
 test('every shipped track builds, starts on its road and inside its borders', () => {
   const names = nodeio.listTracks();
-  assert.deepEqual(names, ['hairpins', 'highway', 'obstacles', 'oval', 'scurves']);
+  assert.deepEqual(names, ['hairpins', 'helsinki', 'highway', 'kamppi', 'obstacles', 'oval', 'scurves']);
   for (const n of names) {
     const rd = nodeio.loadTrack(n);
     let min = Infinity;
@@ -123,7 +123,7 @@ test('a curve too tight for its width is rejected where it happens', () => {
 test('loadTrack names a missing track, bad JSON and a bad field by file', () => {
   const fs = require('fs'), os = require('os'), path = require('path');
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'track-'));
-  assert.throws(() => nodeio.loadTrack('nosuch'), /tracks\/nosuch\.js: no such track \(shipped tracks: hairpins, highway/);
+  assert.throws(() => nodeio.loadTrack('nosuch'), /tracks\/nosuch\.js: no such track \(shipped tracks: hairpins, helsinki, highway/);
   const bad = path.join(dir, 'bad.json');
   fs.writeFileSync(bad, '{"format": ');
   assert.throws(() => nodeio.loadTrack(bad), (e) => e.message.startsWith(`${bad}: (file): not valid JSON`));

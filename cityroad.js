@@ -118,5 +118,16 @@
     return { xs: X, ys: Y, ws: W };
   }
 
-  return { DEFAULTS, buildCity, mapOf, junctionZones };
+  /** Name of the street at arc length s of the route's centre line ('' when it has none). */
+  function streetAt(city, s) {
+    let acc = 0;
+    for (const arc of city.route.arcs) {
+      const e = city.g.edges[arc.edge];
+      acc += e.length;
+      if (s <= acc) return e.name;
+    }
+    return '';
+  }
+
+  return { DEFAULTS, buildCity, mapOf, junctionZones, streetAt };
 });

@@ -51,7 +51,7 @@
 
   function draw() {
     const { ctx, w, h } = fit($('scene'));
-    render.drawScene(ctx, w, h, currentView(w, h), { road: S.road, episode: S.episode, focus: S.focus });
+    render.drawScene(ctx, w, h, currentView(w, h), { road: S.road, episode: S.episode, focus: S.focus, heat: city.heat() });
     const ep = S.episode, f = S.focus, nr = ep.sensor.rayCount;
     const n = fit($('net'));
     netview.drawNetwork(n.ctx, n.w, n.h, ep.net, ep.genomes, f * ep.genomeStride, ep.readings, f * nr);
@@ -94,6 +94,7 @@
     $('stat-finished').textContent = String(finished);
     $('stat-rate').textContent = `${Math.round(perf.rate).toLocaleString('en-US')} car-steps/s`;
     $('stat-frame').textContent = `sim ${perf.simMs.toFixed(1)} ms · draw ${perf.drawMs.toFixed(1)} ms`;
+    city.update();
     updateHud();
   }
 
@@ -111,6 +112,7 @@
       `violations   ${ep.violations[i]}`,
       `status       ${statusText(ep.status[i])}`,
     ];
+    if (S.road.city) lines.push(`street       ${city.street(i) || '(unnamed)'}`, `near misses  ${ep.nearMisses[i]}`); // a street name is text, set by textContent
     $('hud').textContent = lines.join('\n');
     const nr = ep.sensor.rayCount;
     const rows = [];
@@ -271,20 +273,27 @@
     trackSelect.appendChild(opt);
   }
   trackSelect.value = S.trackName;
+  function afterTrackChange() {
+    camera.mode = S.road.path.closed && S.mode === 'train' ? 'whole' : 'follow';
+    camera.panX = camera.panY = 0; camera.zoom = 1;
+    chartLength = -1;
+  }
   trackSelect.addEventListener('change', guarded(() => {
     Session.setTrack(S, trackSelect.value);
-    camera.mode = S.road.path.closed && S.mode === 'train' ? 'whole' : 'follow';
-    camera.panX = camera.panY = 0;
-    chartLength = -1;
+    afterTrackChange();
     trackSelect.blur();
   }));
+  const city = window.cityui.attach({ S, Session, cityroutes: window.cityroutes, crashmap: window.crashmap, cityroad: window.cityroad, mapload: window.mapload, g: window, $, notify, guarded, afterTrackChange });
+  actions.newRoute = city.actions.newRoute;
+  actions.toggleHeat = city.actions.toggleHeat;
+  const openFile = (file) => (/\.(osm|xml)$/i.test(file.name) ? city.actions.importMap(file) : importFile(file));
   $('brain-import').addEventListener('change', (e) => { if (e.target.files[0]) importFile(e.target.files[0]); e.target.value = ''; });
   window.addEventListener('dragover', (e) => { e.preventDefault(); $('drop-hint').hidden = false; });
   window.addEventListener('dragleave', () => { $('drop-hint').hidden = true; });
-  window.addEventListener('drop', (e) => { e.preventDefault(); $('drop-hint').hidden = true; if (e.dataTransfer.files[0]) importFile(e.dataTransfer.files[0]); });
+  window.addEventListener('drop', (e) => { e.preventDefault(); $('drop-hint').hidden = true; if (e.dataTransfer.files[0]) openFile(e.dataTransfer.files[0]); });
 
   // ---- keyboard and mouse ---------------------------------------------------------------------
-  const SHORTCUTS = { ' ': 'pause', '.': 'step', r: 'restart', v: 'view', t: 'train', b: 'watchStored', k: 'manual', e: 'expert', 1: 0, 2: 1, 3: 2, 4: 3 };
+  const SHORTCUTS = { ' ': 'pause', '.': 'step', r: 'restart', v: 'view', t: 'train', b: 'watchStored', k: 'manual', e: 'expert', n: 'newRoute', h: 'toggleHeat', 1: 0, 2: 1, 3: 2, 4: 3 };
   window.addEventListener('keydown', (e) => {
     if (e.target.closest && e.target.closest('input, select, textarea')) return;
     if (S.mode === 'manual' && controls.setKey(S.keys, e.code, true)) { e.preventDefault(); return; }

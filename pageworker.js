@@ -10,18 +10,21 @@
 })(typeof self !== 'undefined' ? self : this, function () {
   'use strict';
 
-  const MODULES = ['utils', 'grid', 'trackformat', 'road', 'sensor', 'car', 'traffic', 'network', 'simulation', 'fitness', 'genetic',
+  const MODULES = ['utils', 'grid', 'trackformat', 'graph', 'envelope', 'cityroad', 'road', 'sensor', 'car', 'traffic', 'network', 'simulation', 'fitness', 'genetic',
     'optGa', 'optSimpleGa', 'optOpenaiEs', 'optCmaEs', 'optRandom', 'optimizers', 'trainer', 'trainworker'];
+  const IMPORT_MODULES = ['utils', 'trackformat', 'graph', 'cityroutes', 'osmxml', 'osm', 'importworker'];
 
-  /** The worker's source: every module factory, called with its dependencies, then attach. */
-  function source(factories) {
+  /** The worker's source: every module factory, called with its dependencies, then attach of
+   * the entry module (trainworker, or importworker for a big .osm file). */
+  function source(factories, entry) {
     const parts = ["'use strict';"];
-    for (const name of MODULES) {
+    const main = entry || 'trainworker';
+    for (const name of main === 'importworker' ? IMPORT_MODULES : MODULES) {
       const m = factories.find((f) => f.name === name);
       if (!m) throw new Error(`the page did not load ${name}`);
       parts.push(`self.${name} = (${m.factory.toString()})(${m.deps.map((d) => `self.${d}`).join(', ')});`);
     }
-    parts.push('self.trainworker.attach(self);');
+    parts.push(`self.${main}.attach(self);`);
     return parts.join('\n');
   }
 

@@ -13,13 +13,79 @@
     grass: '#2f3b2f', road: '#555a60', border: '#e8e8e8', lane: 'rgba(255,255,255,0.55)',
     gate: 'rgba(255,255,255,0.10)', nextGate: 'rgba(255,214,10,0.9)', obstacle: '#8b5a2b',
     traffic: '#d9534f', car: '#4aa3ff', focus: '#1e90ff', dead: '#8a8f96', ray: 'rgba(255,214,10,0.85)', hit: '#ff3b30',
+    building: '#3b4048', route: 'rgba(74,163,255,0.16)', barrier: '#ff6b5e',
   });
 
   const cache = new WeakMap(); // road → { fill: Path2D, borders: Path2D, lanes: Path2D, bounds }
 
+  /** A city map's drawing: the street surface as centre lines stroked at each street's width
+   * with round joins (the same union of envelopes the borders bound), buildings, borders,
+   * barriers and the route. */
+  function cityPaths(rd) {
+    const byWidth = new Map(), borders = new Path2D(), barriers = new Path2D(), buildings = new Path2D(), route = new Path2D();
+    for (const e of rd.city.g.edges) {
+      let p = byWidth.get(e.width);
+      if (!p) byWidth.set(e.width, (p = new Path2D()));
+      e.pts.forEach((q, k) => (k ? p.lineTo(q[0], q[1]) : p.moveTo(q[0], q[1])));
+    }
+    let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+    const segs = rd.segs;
+    for (let i = 0; i < rd.segKind.length; i++) {
+      const k = rd.segKind[i], o = i * 4;
+      if (k === 1) continue;
+      const target = k === 2 ? barriers : borders;
+      target.moveTo(segs[o], segs[o + 1]); target.lineTo(segs[o + 2], segs[o + 3]);
+      if (k === 0) for (const j of [o, o + 2]) { minX = Math.min(minX, segs[j]); maxX = Math.max(maxX, segs[j]); minY = Math.min(minY, segs[j + 1]); maxY = Math.max(maxY, segs[j + 1]); }
+    }
+    for (const b of rd.source.buildings || []) { b.forEach((q, k) => (k ? buildings.lineTo(q[0], q[1]) : buildings.moveTo(q[0], q[1]))); buildings.closePath(); }
+    for (let i = 0; i < rd.path.n; i++) (i ? route.lineTo(rd.path.x[i], rd.path.y[i]) : route.moveTo(rd.path.x[i], rd.path.y[i]));
+    return { city: true, surface: Array.from(byWidth, ([width, path]) => ({ width, path })), borders, barriers, buildings, route, bounds: { minX, minY, maxX, maxY } };
+  }
+
+  function drawCity(ctx, rd, paths, px) {
+    ctx.fillStyle = COLORS.building;
+    ctx.fill(paths.buildings);
+    ctx.strokeStyle = COLORS.road;
+    ctx.lineCap = 'round'; ctx.lineJoin = 'round';
+    for (const s of paths.surface) { ctx.lineWidth = s.width; ctx.stroke(s.path); }
+    ctx.lineCap = 'butt'; ctx.lineJoin = 'miter';
+    ctx.strokeStyle = COLORS.route;
+    ctx.lineWidth = Math.max(6 * px, 0.35 * rd.path.w[0]);
+    ctx.stroke(paths.route);
+    ctx.lineWidth = 2 * px;
+    ctx.strokeStyle = COLORS.border;
+    ctx.stroke(paths.borders);
+    ctx.setLineDash([10 * px, 6 * px]);
+    ctx.strokeStyle = COLORS.barrier;
+    ctx.lineWidth = 3 * px;
+    ctx.stroke(paths.barriers);
+    ctx.setLineDash([]);
+    const last = (rd.gateCount - 1) * 4, g = rd.gates; // the destination line, chequered
+    ctx.lineWidth = 8 * px;
+    ctx.strokeStyle = '#fff';
+    ctx.beginPath(); ctx.moveTo(g[last], g[last + 1]); ctx.lineTo(g[last + 2], g[last + 3]); ctx.stroke();
+    ctx.setLineDash([8 * px, 8 * px]);
+    ctx.strokeStyle = '#111';
+    ctx.stroke();
+    ctx.setLineDash([]);
+  }
+
+  /** The crash heat map (crashmap.heat) over the road: one translucent square per cell. */
+  function drawHeat(ctx, heat) {
+    if (!heat || !heat.max) return;
+    const c = heat.cellPx;
+    for (const [key, v] of heat.cells) {
+      const comma = key.indexOf(','), cx = Number(key.slice(0, comma)), cy = Number(key.slice(comma + 1));
+      const f = v / heat.max;
+      ctx.fillStyle = `rgba(255,${Math.round(200 * (1 - f))},0,${(0.25 + 0.6 * f).toFixed(3)})`;
+      ctx.fillRect(cx * c, cy * c, c, c);
+    }
+  }
+
   function roadPaths(rd) {
     let c = cache.get(rd);
     if (c) return c;
+    if (rd.city) { c = cityPaths(rd); cache.set(rd, c); return c; }
     const fill = new Path2D(), borders = new Path2D(), lanes = new Path2D();
     let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
     for (const r of rd.roads) {
@@ -78,7 +144,7 @@
     }
   }
 
-  /** Draws one frame. scene = { road, episode, focus }, view = { x, y, zoom }, w × h in CSS px. */
+  /** Draws one frame. scene = { road, episode, focus, heat? (crashmap.heat) }, view = { x, y, zoom }, w × h in CSS px. */
   function drawScene(ctx, w, h, view, scene) {
     const rd = scene.road, ep = scene.episode, focus = scene.focus, paths = roadPaths(rd);
     ctx.save();
@@ -88,15 +154,19 @@
     ctx.scale(view.zoom, view.zoom);
     ctx.translate(-view.x, -view.y);
     const px = 1 / view.zoom; // one screen pixel in world units
-    ctx.fillStyle = COLORS.road;
-    ctx.fill(paths.fill, 'evenodd');
-    ctx.lineWidth = 2 * px;
-    ctx.strokeStyle = COLORS.border;
-    ctx.stroke(paths.borders);
-    ctx.setLineDash([14, 12]);
-    ctx.strokeStyle = COLORS.lane;
-    ctx.stroke(paths.lanes);
-    ctx.setLineDash([]);
+    if (paths.city) drawCity(ctx, rd, paths, px);
+    else {
+      ctx.fillStyle = COLORS.road;
+      ctx.fill(paths.fill, 'evenodd');
+      ctx.lineWidth = 2 * px;
+      ctx.strokeStyle = COLORS.border;
+      ctx.stroke(paths.borders);
+      ctx.setLineDash([14, 12]);
+      ctx.strokeStyle = COLORS.lane;
+      ctx.stroke(paths.lanes);
+      ctx.setLineDash([]);
+    }
+    drawHeat(ctx, scene.heat);
     // checkpoint gates, the followed car's next one highlighted
     const g = rd.gates;
     ctx.strokeStyle = COLORS.gate;
@@ -161,5 +231,5 @@
     ctx.stroke();
   }
 
-  return { COLORS, roadPaths, fitView, toWorld, drawScene };
+  return { COLORS, roadPaths, fitView, toWorld, drawScene, drawHeat };
 });

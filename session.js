@@ -2,13 +2,14 @@
  * track, at some speed. DOM-free (main.js owns the page, render code only reads this state), so
  * it runs under node --test.
  * Owns: page settings and their defaults, the mode, the frame budget (1× / 4× / 16× /
- * fast-forward in time slices), generation turnover, and the car the camera follows.
+ * fast-forward in time slices), generation turnover, the car the camera follows, city routes
+ * (MAP-rSEED) and imported maps, and where each generation crashed (crashmap.js).
  */
 (function (root, factory) {
   if (typeof module === 'object' && module.exports) {
-    module.exports = factory(require('./road.js'), require('./network.js'), require('./sensor.js'), require('./simulation.js'), require('./genetic.js'), require('./trainer.js'), require('./controls.js'), require('./bc.js'), require('./utils.js'));
-  } else root.session = factory(root.road, root.network, root.sensor, root.simulation, root.genetic, root.trainer, root.controls, root.bc, root.utils);
-})(typeof self !== 'undefined' ? self : this, function (road, network, sensor, simulation, genetic, trainer, controls, bc, utils) {
+    module.exports = factory(require('./road.js'), require('./network.js'), require('./sensor.js'), require('./simulation.js'), require('./genetic.js'), require('./trainer.js'), require('./controls.js'), require('./bc.js'), require('./utils.js'), require('./cityroutes.js'), require('./crashmap.js'));
+  } else root.session = factory(root.road, root.network, root.sensor, root.simulation, root.genetic, root.trainer, root.controls, root.bc, root.utils, root.cityroutes, root.crashmap);
+})(typeof self !== 'undefined' ? self : this, function (road, network, sensor, simulation, genetic, trainer, controls, bc, utils, cityroutes, crashmap) {
   'use strict';
 
   /** The page's settings, with the paper's defaults (Table 2, Section 3). */
@@ -63,12 +64,46 @@
     return s;
   }
 
+  /** The data of track `name`: a registered track, or MAP-rSEED (route SEED of a city map),
+   * made and registered on first use. */
+  function trackData(s, name) {
+    if (s.tracks[name]) return s.tracks[name];
+    const v = /^(.+)-r(\d+)$/.exec(name);
+    if (v && s.tracks[v[1]] && s.tracks[v[1]].graph) return (s.tracks[name] = cityroutes.variant(s.tracks[v[1]], Number(v[2])));
+    return null;
+  }
+
   function setTrack(s, name) {
-    const data = s.tracks[name];
+    const data = trackData(s, name);
     if (!data) throw new Error(`no track named "${name}"`);
     s.road = road.buildRoad(data, `tracks/${name}.js`);
     s.trackName = name;
     restart(s);
+  }
+
+  /** The city map a track belongs to (its own name, or MAP of MAP-rSEED); null on a circuit. */
+  function mapName(s) {
+    if (!s.road.city) return null;
+    const v = /^(.+)-r(\d+)$/.exec(s.trackName);
+    return v && s.tracks[v[1]] ? v[1] : s.trackName;
+  }
+
+  /** Drives route `seed` of the current city map (cityroutes pools: train, test, heldout). */
+  function setRoute(s, seed) {
+    const map = mapName(s);
+    if (!map) throw new Error('This track is a circuit: routes belong to city maps.');
+    setTrack(s, `${map}-r${seed}`);
+  }
+
+  /** Registers an imported map (osm.toTrack result) and drives on it. A name already taken gets
+   * a suffix, so nothing loaded before is replaced. */
+  function addMap(s, track) {
+    let name = track.name, k = 2;
+    while (s.tracks[name]) name = `${track.name}-${k++}`;
+    const data = Object.assign({}, track, { name });
+    s.tracks[name] = data;
+    setTrack(s, name);
+    return name;
   }
 
   /** Starts the current mode over, running (training restarts from generation 0 with the settings). */
@@ -78,6 +113,7 @@
     if (s.mode === 'train') {
       s.trainer = trainer.createTrainer([s.road], trainerOptions(s.settings));
       s.episode = trainer.startEpisode(s.trainer, 0);
+      s.crashes = crashmap.createCrashMap();
     } else {
       const shape = s.mode === 'watch' ? s.watchBrain.net.shape : shapeOf(s.settings);
       const net = network.createNetwork(shape);
@@ -134,6 +170,7 @@
     if (s.mode === 'train') {
       const tr = s.trainer;
       trainer.recordEpisode(tr, 0);
+      crashmap.recordEpisode(s.crashes, tr.generation, ep);
       trainer.finishGeneration(tr);
       if (tr.stopped) stoppedRun(s);
       s.episode = trainer.startEpisode(tr, 0);
@@ -159,7 +196,7 @@
   function workerStart(s) {
     const tr = s.trainer;
     return {
-      type: 'start', options: trainerOptions(s.settings), track: s.tracks[s.trackName], trackFile: `tracks/${s.trackName}.js`,
+      type: 'start', options: trainerOptions(s.settings), track: trackData(s, s.trackName), trackFile: `tracks/${s.trackName}.js`,
       state: {
         population: tr.population.slice(), generation: tr.generation, stagnant: tr.stagnant, ga: Object.assign({}, tr.ga),
         best: tr.best.genome ? { fitness: tr.best.fitness, generation: tr.best.generation, genome: tr.best.genome.slice() } : null,
@@ -171,6 +208,7 @@
   function adoptGeneration(s, msg) {
     const tr = s.trainer;
     tr.history.push(msg.record);
+    if (msg.crashes) crashmap.recordPoints(s.crashes, msg.record.generation, msg.crashes.xs, msg.crashes.ys);
     tr.population = msg.population;
     tr.fitness.set(msg.fitness);
     tr.generation = msg.generation;
@@ -224,8 +262,9 @@
   function resumePopulation(s, record) {
     s.settings = Object.assign({}, DEFAULT_SETTINGS, record.settings);
     s.mode = 'train';
-    if (record.track && s.tracks[record.track]) s.road = road.buildRoad(s.tracks[record.track], `tracks/${record.track}.js`);
-    s.trackName = record.track && s.tracks[record.track] ? record.track : s.trackName;
+    const saved = record.track ? trackData(s, record.track) : null;
+    if (saved) s.road = road.buildRoad(saved, `tracks/${record.track}.js`);
+    s.trackName = saved ? record.track : s.trackName;
     restart(s);
     const tr = s.trainer;
     if (record.population.length !== tr.population.length) throw new Error(`the saved population has ${record.population.length / tr.net.size} genomes, the settings ask for ${tr.population.length / tr.net.size}`);
@@ -252,5 +291,5 @@
     });
   }
 
-  return { DEFAULT_SETTINGS, SPEEDS, shapeOf, sensorOf, trainerOptions, createSession, setTrack, restart, setMode, applySettings, stepOnce, frame, resumePopulation, bestBrain, workerStart, adoptGeneration, cloneDemos };
+  return { DEFAULT_SETTINGS, SPEEDS, shapeOf, sensorOf, trainerOptions, createSession, trackData, setTrack, mapName, setRoute, addMap, restart, setMode, applySettings, stepOnce, frame, resumePopulation, bestBrain, workerStart, adoptGeneration, cloneDemos };
 });

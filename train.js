@@ -45,6 +45,9 @@ const SPEC = [
   { name: 'rays', type: 'int', def: sensor.DEFAULTS.rayCount, min: 1, help: 'sensor rays (must equal the network inputs)' },
   { name: 'ray-length', type: 'number', def: sensor.DEFAULTS.rayLengthPx, min: 1, help: 'ray length, px' },
   { name: 'ray-spread', type: 'number', def: 180, min: 0, max: 360, help: 'angle between the outermost rays, degrees' },
+  { name: 'init', type: 'string', help: 'curriculum: start the population from this brain file (e.g. one trained on circuits) instead of random weights' },
+  { name: 'init-sigma', type: 'number', def: trainer.DEFAULTS.initSigma, min: 0, help: 'with --init: std. dev. of the perturbation of the other cars\' genes' },
+  { name: 'collision-feedback', type: 'string', def: trainer.DEFAULTS.collisionFeedback, choices: ['auto', 'on', 'off'], help: 'crash and near-miss penalties in the fitness (auto: on city tracks, Phase 2)' },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads evaluating the population (1 = this thread); the result is the same for any number' },
   { name: 'json', type: 'bool', help: 'print one JSON object per generation (and a final summary) instead of text' },
   { name: 'help', type: 'bool', help: 'show this help' },
@@ -64,6 +67,7 @@ function configFrom(a) {
     mutationSigma: a['mutation-sigma'], heavyTailProbability: a['heavy-tail-prob'], heavyTailScale: a['heavy-tail-scale'],
     eliteFraction: a['elite-fraction'], fitnessUpdate: !!a['fitness-update'], learningRate: a['learning-rate'],
     targetMeanFitness: a['target-mean'], stagnationLimit: a.stagnation,
+    collisionFeedback: a['collision-feedback'], initSigma: a['init-sigma'],
     sensor: { rayCount: a.rays, rayLengthPx: a['ray-length'], raySpreadRad: (a['ray-spread'] * Math.PI) / 180 },
   };
 }
@@ -71,7 +75,7 @@ function configFrom(a) {
 /** The brain file: genome + shape + sensor + seed + tracks + final metrics (network.fromJSON reads it). */
 async function brainFile(tr, trackNames, config, reason, pool) {
   const best = pool ? await pool.finalBest(tr) : trainer.finalBest(tr);
-  const final = trainer.evaluateBrain(tr.net, best.genome, tr.roads, { sensor: config.sensor, fitnessForm: config.fitnessForm });
+  const final = trainer.evaluateBrain(tr.net, best.genome, tr.roads, { sensor: config.sensor, fitnessForm: config.fitnessForm, collisionFeedback: config.collisionFeedback });
   return network.toJSON(tr.net, best.genome, {
     sensor: sensor.sensorSettings(tr.sensor),
     seed: config.seed, tracks: trackNames, generations: tr.generation,
@@ -80,7 +84,7 @@ async function brainFile(tr, trackNames, config, reason, pool) {
     generation: best.fromPopulation ? (tr.stopped ? tr.generation - 1 : tr.generation) : tr.best.generation,
     evaluationFitness: best.fitness, bestTrainingFitness: tr.best.fitness, bestTrainingGeneration: tr.best.generation, stopReason: reason,
     metrics: final,
-    options: config, createdBy: 'train.js', createdAt: new Date().toISOString(),
+    options: Object.assign({}, config, { initGenome: undefined }), createdBy: 'train.js', createdAt: new Date().toISOString(),
   });
 }
 
@@ -88,6 +92,11 @@ async function main(argv) {
   const a = cli.parse(SPEC, argv);
   if (a.help) { process.stdout.write(cli.help('train.js — evolve a driving brain with the paper\'s genetic algorithm', 'node train.js [options]', SPEC)); return 0; }
   const config = configFrom(a);
+  if (a.init) {
+    const start = nodeio.readBrain(a.init, config.shape.join('-'));
+    config.initGenome = Array.from(start.genome);
+    config.initFrom = a.init;
+  }
   const trackNames = nodeio.expandTracks(a.tracks);
   const roads = trackNames.map((t) => nodeio.loadTrack(t));
   if (config.optimizer === 'bc') return trainBc(a, config, trackNames, roads);

@@ -27,6 +27,8 @@
     optimizer: 'ga', // 'ga' (the paper's, genetic.js) or a baseline of optimizers.js
     optimizerOptions: undefined, // settings of a baseline optimizer
     collisionFeedback: 'auto', // crash and near-miss penalties (fitness.js): 'auto' = on city tracks (Phase 2), 'on', 'off'
+    initGenome: undefined, // curriculum: start from this brain (car 0 exactly, the others perturbed) instead of Eq. 10
+    initSigma: 0.05, // std. dev. of the Gaussian perturbation of the other cars' genes around initGenome
   });
 
   /** Does track rd's fitness include collision feedback under options o? */
@@ -47,7 +49,10 @@
     const episodes = roads.map((rd) => simulation.createEpisode(rd, Object.assign({}, o.sim || {}, { count: n, net, sensor: sens, car: spec, dropoutP: o.dropoutP })));
     const initRng = utils.createRng(utils.deriveSeed(o.seed, 1));
     const population = new Float64Array(n * net.size);
-    for (let i = 0; i < n; i++) network.initGenome(net, initRng, population, i * net.size); // Algorithm 1, step i
+    if (o.initGenome) {
+      if (o.initGenome.length !== net.size) throw new Error(`the starting brain has ${o.initGenome.length} genes, the network [${net.shape.join('-')}] needs ${net.size}`);
+      for (let i = 0; i < n; i++) for (let k = 0; k < net.size; k++) population[i * net.size + k] = o.initGenome[k] + (i === 0 ? 0 : o.initSigma * utils.gaussian(initRng));
+    } else for (let i = 0; i < n; i++) network.initGenome(net, initRng, population, i * net.size); // Algorithm 1, step i
     // A baseline optimizer takes over breeding (ask/tell); the paper's GA stays on genetic.js directly.
     const opt = o.optimizer === 'ga' ? null : optimizers.create(o.optimizer, { dim: net.size, popSize: n, seed: o.seed, init: population, options: o.optimizerOptions });
     return {

@@ -31,8 +31,10 @@
   function snapshot(tr, record) {
     let carSteps = 0;
     for (const ep of tr.episodes) for (let i = 0; i < ep.count; i++) carSteps += ep.steps[i];
+    const ep = tr.episodes[0], xs = [], ys = [];
+    for (let i = 0; i < ep.count; i++) if (ep.status[i] === 2 || ep.status[i] === 3) { xs.push(ep.cars.x[i]); ys.push(ep.cars.y[i]); } // where this generation crashed
     return {
-      type: 'generation', record, carSteps, stopped: tr.stopped, generation: tr.generation, stagnant: tr.stagnant,
+      type: 'generation', record, carSteps, crashes: { xs: Float32Array.from(xs), ys: Float32Array.from(ys) }, stopped: tr.stopped, generation: tr.generation, stagnant: tr.stagnant,
       population: tr.population.slice(), fitness: tr.fitness.slice(),
       best: { fitness: tr.best.fitness, generation: tr.best.generation, genome: tr.best.genome.slice() },
     };

@@ -53,13 +53,14 @@ function main(argv, out) {
   if (!/\.(js|json)$/.test(outFile)) throw new cli.UsageError(`OUT must end in .js (a track script) or .json, got "${outFile}"`);
   const name = opts.name || path.basename(outFile).replace(/\.(js|json)$/, '');
   if (!/^[a-z0-9][a-z0-9_-]*$/i.test(name)) throw new cli.UsageError(`--name: letters, digits, - or _ only, got "${name}"`);
+  const bbox = opts.bbox ? parseBbox(opts.bbox) : undefined;
   let stat;
   try { stat = fs.statSync(inFile); } catch (e) { throw new osmxml.OsmError(inFile, '(file)', e.code === 'ENOENT' ? 'no such file' : e.message); }
   if (stat.size > MAX_BYTES) throw new osmxml.OsmError(inFile, '(file)', `${(stat.size / 1048576).toFixed(0)} MB is more than ${MAX_BYTES / 1048576} MB: cut a smaller extract (osmium extract --bbox …)`);
   const t0 = Date.now();
   const data = osmxml.parseOsm(fs.readFileSync(inFile, 'utf8'), inFile);
   const { track, report } = osm.toTrack(data, {
-    file: inFile, name, title: opts.title, bbox: opts.bbox ? parseBbox(opts.bbox) : undefined, pxPerMetre: opts.scale,
+    file: inFile, name, title: opts.title, bbox, pxPerMetre: opts.scale,
     service: !!opts.service, missingNodes: opts.strict ? 'error' : 'skip', buildings: !opts['no-buildings'], parkedPerKm: opts['parked-per-km'], seed: opts.seed,
   });
   const rd = road.buildRoad(track, outFile); // the borders build: proves the track drives

@@ -100,3 +100,27 @@ test('bad settings are refused and change nothing', () => {
   session.applySettings(s, { rayCount: 6, hiddenSize: 8 });
   assert.deepEqual(s.trainer.net.shape, [6, 8, 2]);
 });
+
+test('city maps in the page: new routes from a pool, an imported map beside the shipped ones, and a crash map per generation', () => {
+  const tracks = Object.assign({}, TRACKS);
+  const s = session.createSession(tracks, { track: 'kamppi' });
+  assert.equal(session.mapName(s), 'kamppi');
+  session.setRoute(s, 2000003);
+  assert.equal(s.trackName, 'kamppi-r2000003');
+  assert.equal(s.road.source.graph, TRACKS.kamppi.graph, 'the route shares the map');
+  assert.equal(session.mapName(s), 'kamppi');
+  assert.equal(session.workerStart(s).track.name, 'kamppi-r2000003', 'the worker gets the route, not the map');
+  s.speedIndex = 3;
+  while (s.trainer.generation < 3) session.frame(s, 50, clock());
+  assert.deepEqual(s.crashes.generations.map((g) => g.generation), [0, 1, 2]);
+  const crashed = s.trainer.history.map((h) => h.crashed);
+  assert.deepEqual(s.crashes.generations.map((g) => g.xs.length), crashed, 'one point per car that crashed or left the road');
+  const heat = require('../crashmap.js').heat(s.crashes, 0, 2);
+  assert.equal(heat.total, crashed.reduce((a, b) => a + b, 0));
+  const name = session.addMap(s, Object.assign({}, TRACKS.kamppi, { title: 'imported' }));
+  assert.equal(name, 'kamppi-2', 'an imported map never replaces a loaded one');
+  assert.equal(tracks.kamppi, TRACKS.kamppi);
+  assert.equal(s.trackName, 'kamppi-2');
+  assert.equal(s.trainer.generation, 0);
+  assert.throws(() => { session.setTrack(s, 'oval'); session.setRoute(s, 1); }, /This track is a circuit/);
+});

@@ -32,6 +32,9 @@
     trafficClearPx: 400, // px: no traffic car starts nearer than this to the route's start
     pxPerMetre: 16, // when the map does not say (osm2track writes osm.pxPerMetre)
     tries: 200, // start nodes tried before giving up
+    blocks: 2, // road-works blocks on the route, in the lane the car drives in
+    blockSize: [40, 30], // px: across, along (the circuits' blocks)
+    blockMinWidthPx: 100, // only on streets at least this wide (the other half stays clear)
   });
 
   const cache = new WeakMap(); // graph data → { g, thresholdY }
@@ -76,7 +79,7 @@
       if (!ends.length) continue;
       const to = ends[utils.randInt(rng, ends.length)];
       const route = graphlib.routeTo(sp, from, to);
-      return { from, to, lengthPx: route.lengthPx, traffic: pickTraffic(g, route, rng, o) };
+      return { from, to, lengthPx: route.lengthPx, traffic: pickTraffic(g, route, rng, o), blocks: pickBlocks(g, route, rng, o, data.obstacles || []) };
     }
     throw new Error(`${data.name}: found no route of ${o.minRouteM}–${o.maxRouteM} m in the ${pool} area after ${o.tries} tries`);
   }
@@ -103,6 +106,35 @@
     return out;
   }
 
+  /** Blocks on the route's lane, away from its start, its end, every junction and every
+   * parked car: { x, y, angleRad, w, h } obstacles. */
+  function pickBlocks(g, route, rng, o, existing) {
+    const out = [], [bw, bh] = o.blockSize;
+    const pieces = []; // the route's straight pieces: [ax, ay, bx, by, s0, width, oneway]
+    let s = 0;
+    for (const arc of route.arcs) {
+      const e = g.edges[arc.edge], pts = arc.forward ? e.pts : e.pts.slice().reverse();
+      for (let k = 1; k < pts.length; k++) {
+        const l = Math.hypot(pts[k][0] - pts[k - 1][0], pts[k][1] - pts[k - 1][1]);
+        pieces.push([pts[k - 1][0], pts[k - 1][1], pts[k][0], pts[k][1], s, e.width, e.oneway, l]);
+        s += l;
+      }
+    }
+    const nodes = route.nodes.map((v) => g.nodes[v]);
+    for (let tries = 0; out.length < o.blocks && tries < 60; tries++) {
+      const at = 400 + rng() * (s - 650);
+      const p = pieces.find((q) => at >= q[4] && at < q[4] + q[7]);
+      if (!p || p[5] < o.blockMinWidthPx) continue;
+      const t = (at - p[4]) / p[7], tx = (p[2] - p[0]) / p[7], ty = (p[3] - p[1]) / p[7];
+      const side = p[6] ? (rng() < 0.5 ? -1 : 1) : 1, off = (side * p[5]) / 4; // right lane of a two-way street
+      const x = p[0] + (p[2] - p[0]) * t - ty * off, y = p[1] + (p[3] - p[1]) * t + tx * off;
+      if (nodes.some((q) => Math.hypot(q[0] - x, q[1] - y) < p[5] / 2 + 150)) continue;
+      if (existing.concat(out).some((q) => Math.hypot(q.x - x, q.y - y) < 150)) continue;
+      out.push({ x: Math.round(x * 10) / 10, y: Math.round(y * 10) / 10, angleRad: Math.round(Math.atan2(-tx, -ty) * 1e4) / 1e4, w: bw, h: bh });
+    }
+    return out;
+  }
+
   function pointAlong(line, s) {
     for (let i = 1; i < line.xs.length; i++) {
       const l = Math.hypot(line.xs[i] - line.xs[i - 1], line.ys[i] - line.ys[i - 1]);
@@ -119,7 +151,7 @@
     const route = Object.assign({}, data.route, { from: r.from, to: r.to });
     return Object.assign({}, data, {
       name: `${data.name}-r${seed}`, title: `${data.title || data.name} · route ${seed} (${poolOf(seed)})`,
-      route, traffic: r.traffic, start: undefined,
+      route, traffic: r.traffic, obstacles: (data.obstacles || []).filter((ob) => !ob.block).concat(r.blocks.map((b) => Object.assign({ block: true }, b))), start: undefined,
     });
   }
 

@@ -154,11 +154,12 @@
       const r = cityroutes.pickRoute(track, o.seed, { pool: 'all' });
       track.route = { from: r.from, to: r.to };
       track.traffic = r.traffic;
+      track.obstacles = track.obstacles.concat(r.blocks.map((b) => Object.assign({ block: true }, b))); // the route's road-works blocks
     } catch (e) {
       fail('(file)', `its ${edges.length} streets hold no route of ${cityroutes.DEFAULTS.minRouteM}–${cityroutes.DEFAULTS.maxRouteM} m to drive (${e.message})`);
     }
     trackformat.validateTrack(track, file);
-    return { track, report: { ways: data.ways.length, drivableWays: ways.length, nodes: nodes.length, edges: edges.length, buildings: (track.buildings || []).length, parked: track.obstacles.length, warnings } };
+    return { track, report: { ways: data.ways.length, drivableWays: ways.length, nodes: nodes.length, edges: edges.length, buildings: (track.buildings || []).length, parked: track.obstacles.filter((ob) => !ob.block).length, blocks: track.obstacles.filter((ob) => ob.block).length, warnings } };
   }
 
   const same = (p, q) => Math.abs(p[0] - q[0]) < 1e-9 && Math.abs(p[1] - q[1]) < 1e-9;

@@ -67,7 +67,7 @@ function main(argv, out) {
   const text = outFile.endsWith('.json') ? formatTrack(track) + '\n' : trackScript(track, `${track.title}: ${track.description}. ${track.attribution}`);
   nodeio.writeFileAtomic(outFile, text);
   for (const w of report.warnings) out.write(`warning: ${inFile}: ${w}\n`);
-  out.write(`${outFile}: ${report.edges} streets (${report.drivableWays} drivable of ${report.ways} ways), ${report.nodes} junctions and ends, ${rd.segs.length / 4} border segments, ${report.buildings} buildings, ${report.parked} parked cars; route ${(rd.routeLengthPx / track.osm.pxPerMetre).toFixed(0)} m; ${((Date.now() - t0) / 1000).toFixed(1)} s\n`);
+  out.write(`${outFile}: ${report.edges} streets (${report.drivableWays} drivable of ${report.ways} ways), ${report.nodes} junctions and ends, ${rd.segs.length / 4} border segments, ${report.buildings} buildings, ${report.parked} parked cars; route with ${report.blocks} road-works blocks, ${(rd.routeLengthPx / track.osm.pxPerMetre).toFixed(0)} m; ${((Date.now() - t0) / 1000).toFixed(1)} s\n`);
   out.write(`${track.attribution}\n`);
   return 0;
 }

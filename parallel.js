@@ -40,7 +40,7 @@ function createPool(roads, options, count) {
     const merged = await evaluateGenomes(tr.population, tr.fitness.length, tr.net.size, tr.generation, tr.options.dropoutP);
     merged.forEach((r, t) => {
       const out = tr.results[t];
-      out.fitness.set(r.fitness); out.status.set(r.status); out.checkpoints.set(r.checkpoints); out.progress.set(r.progress); out.steps.set(r.steps);
+      for (const key of Object.keys(out)) out[key].set(r[key]);
     });
   }
 
@@ -58,9 +58,9 @@ function createPool(roads, options, count) {
     for (const { k, results } of parts) {
       results.forEach((r, t) => {
         const out = merged[t];
-        for (let i = 0; i < r.fitness.length; i++) {
-          const g = k + i * N;
-          out.fitness[g] = r.fitness[i]; out.status[g] = r.status[i]; out.checkpoints[g] = r.checkpoints[i]; out.progress[g] = r.progress[i]; out.steps[g] = r.steps[i];
+        for (const key of Object.keys(out)) {
+          const src = r[key], dst = out[key];
+          for (let i = 0; i < src.length; i++) dst[k + i * N] = src[i];
         }
       });
     }

@@ -69,7 +69,10 @@
   /** Per-car outcome of one track's episode: what finishGeneration needs, and what a worker
    * sends back (typed arrays, so they cross threads as plain copies). */
   function createResults(n) {
-    return { fitness: new Float64Array(n), status: new Uint8Array(n), checkpoints: new Int32Array(n), progress: new Float64Array(n), steps: new Int32Array(n) };
+    return {
+      fitness: new Float64Array(n), status: new Uint8Array(n), checkpoints: new Int32Array(n), progress: new Float64Array(n), steps: new Int32Array(n),
+      x: new Float32Array(n), y: new Float32Array(n), // where each car's episode ended (crash maps)
+    };
   }
 
   /** Resets track t's episode with the current population and its dropout streams. */
@@ -88,6 +91,8 @@
     r.checkpoints.set(ep.checkpoints);
     r.progress.set(ep.progress);
     r.steps.set(ep.steps);
+    r.x.set(ep.cars.x);
+    r.y.set(ep.cars.y);
   }
 
   /** Runs every car of the population on every track to the end and scores it (step iv). */

@@ -1,0 +1,160 @@
+#!/usr/bin/env node
+/* city.js — `npm run city`: Phase 2 measured. For each seed: evolve a brain on the circuits
+ * (the default curriculum), go on with it on Helsinki training routes (curriculum), once with
+ * collision feedback (crash and near-miss penalties, Fig. 8) and once without; then Table 3's
+ * metrics of all three on held-out routes of the training area and on routes in the held-out
+ * north of the map, and where each generation crashed (do later generations avoid the zones
+ * where earlier ones crashed?). Writes report.md and report.json into --out. Node-only.
+ */
+'use strict';
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const cli = require('./cli.js');
+const nodeio = require('./nodeio.js');
+const trainer = require('./trainer.js');
+const parallel = require('./parallel.js');
+const stats = require('./stats.js');
+const crashmap = require('./crashmap.js');
+const { evaluateBrain } = require('./evaluate.js');
+const network = require('./network.js');
+
+const SPEC = [
+  { name: 'map', type: 'string', def: 'helsinki', help: 'the city map (a track with a road graph)' },
+  { name: 'seeds', type: 'int', def: 3, min: 1, help: 'runs (seeds 1..N)' },
+  { name: 'routes', type: 'int', def: 8, min: 1, help: 'training routes (MAP:train:N)' },
+  { name: 'test', type: 'int', def: 30, min: 1, help: 'held-out routes of each kind (MAP:test:N and MAP:heldout:N)' },
+  { name: 'generations', type: 'int', def: 75, min: 1, help: 'generation cap of each phase' },
+  { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
+  { name: 'out', type: 'string', def: path.join('reports', 'city'), help: 'folder for report.md and report.json' },
+  { name: 'help', type: 'bool', help: 'show this help' },
+];
+
+/** Evolves on roads (names) from an optional starting genome; returns { genome, history, crashes }. */
+async function evolve(names, options, workers, onGeneration) {
+  const roads = names.map((n) => nodeio.loadTrack(n));
+  const tr = trainer.createTrainer(roads, options);
+  const pool = workers > 1 ? parallel.createPool(roads, options, workers) : null;
+  const crashes = crashmap.createCrashMap({ cellPx: 64 });
+  try {
+    while (!tr.stopped) {
+      const r = pool ? await pool.step(tr) : trainer.step(tr);
+      const xs = [], ys = []; // the generation just scored: its results hold where each car ended
+      for (const res of tr.results) for (let i = 0; i < res.status.length; i++) if (res.status[i] === 2 || res.status[i] === 3) { xs.push(res.x[i]); ys.push(res.y[i]); }
+      crashmap.recordPoints(crashes, r.generation, xs, ys);
+      if (onGeneration) onGeneration(r);
+    }
+    const best = pool ? await pool.finalBest(tr) : trainer.finalBest(tr);
+    return { genome: best.genome, history: tr.history, crashes, net: tr.net };
+  } finally {
+    if (pool) await pool.close();
+  }
+}
+
+/** Share of a generation's crashes that fall in the cells where the first `early` generations
+ * crashed most (their top `top` cells): falls when later generations avoid old crash zones. */
+function oldZoneShare(crashes, early, top) {
+  const h = crashmap.heat(crashes, 0, early - 1);
+  const hot = new Set([...h.cells].sort((a, b) => b[1] - a[1]).slice(0, top).map(([k]) => k));
+  return crashes.generations.map((g) => {
+    let inside = 0;
+    for (let k = 0; k < g.xs.length; k++) if (hot.has(`${Math.floor(g.xs[k] / crashes.cellPx)},${Math.floor(g.ys[k] / crashes.cellPx)}`)) inside++;
+    return { generation: g.generation, crashes: g.xs.length, inOldZones: inside };
+  });
+}
+
+const pct = (v) => (v === null || v === undefined ? '–' : v.toFixed(1));
+
+function pooled(evals, key) {
+  const k = evals.reduce((s, e) => s + e.summary[key === 'success' ? 'checkpoints' : 'avoided'], 0);
+  const n = evals.reduce((s, e) => s + e.summary[key === 'success' ? 'totalCheckpoints' : 'encounters'], 0);
+  const w = stats.wilson(k, n);
+  return w.p === null ? null : { value: 100 * w.p, lo: 100 * w.lo, hi: 100 * w.hi, k, n };
+}
+
+function finishes(evals) {
+  const k = evals.reduce((s, e) => s + Math.round(e.summary.outcomes.finished * e.summary.episodes), 0), n = evals.reduce((s, e) => s + e.summary.episodes, 0);
+  const w = stats.wilson(k, n);
+  return { value: 100 * w.p, lo: 100 * w.lo, hi: 100 * w.hi, k, n };
+}
+
+async function main(argv) {
+  const a = cli.parse(SPEC, argv);
+  if (a.help) { process.stdout.write(cli.help('city.js — Phase 2: urban driving on a real map, measured', 'node city.js [options]', SPEC)); return 0; }
+  const t0 = Date.now();
+  const trainNames = nodeio.expandTracks(`${a.map}:train:${a.routes}`);
+  const tests = { test: nodeio.expandTracks(`${a.map}:test:${a.test}`), heldout: nodeio.expandTracks(`${a.map}:heldout:${a.test}`) };
+  const testRoads = { test: tests.test.map((n) => nodeio.loadTrack(n)), heldout: tests.heldout.map((n) => nodeio.loadTrack(n)) };
+  const base = { maxGenerations: a.generations };
+  const runs = [];
+  for (let seed = 1; seed <= a.seeds; seed++) {
+    const say = (what) => (r) => process.stdout.write(`\rseed ${seed}/${a.seeds}  ${what}  generation ${r.generation + 1}  best ${r.best.toFixed(1)}  crashed ${r.crashed}   ${cli.duration((Date.now() - t0) / 1000)}   `);
+    const circuits = await evolve(nodeio.DEFAULT_CURRICULUM.slice(), Object.assign({ seed }, base), a.workers, say('circuits'));
+    const fed = await evolve(trainNames, Object.assign({ seed, initGenome: circuits.genome }, base), a.workers, say('city, collision feedback'));
+    const plain = await evolve(trainNames, Object.assign({ seed, initGenome: circuits.genome, collisionFeedback: 'off' }, base), a.workers, say('city, Eq. 7 only'));
+    const brains = { circuits, city: fed, cityNoFeedback: plain };
+    const evals = {};
+    for (const [k, b] of Object.entries(brains)) {
+      const brain = { net: b.net, genome: b.genome, meta: {} };
+      evals[k] = { test: evaluateBrain(brain, testRoads.test), heldout: evaluateBrain(brain, testRoads.heldout) };
+    }
+    runs.push({ seed, evals, generations: { circuits: circuits.history.length, city: fed.history.length, cityNoFeedback: plain.history.length },
+      crashTrend: { city: oldZoneShare(fed.crashes, 5, 10), cityNoFeedback: oldZoneShare(plain.crashes, 5, 10) },
+      genomes: { city: Array.from(fed.genome) } });
+  }
+  process.stdout.write('\n');
+  const report = summarize(a, runs, trainNames, tests, (Date.now() - t0) / 1000);
+  fs.mkdirSync(a.out, { recursive: true });
+  nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(report.json, null, 1) + '\n');
+  nodeio.writeFileAtomic(path.join(a.out, 'report.md'), report.md);
+  const best = runs[0];
+  nodeio.writeFileAtomic(path.join(a.out, 'city-brain.json'), JSON.stringify(network.toJSON(network.createNetwork('8-10-2'), Float64Array.from(best.genomes.city), { sensor: require('./sensor.js').sensorSettings(require('./sensor.js').createSensor()), seed: best.seed, tracks: trainNames, createdBy: 'city.js', curriculum: 'circuits, then city routes with collision feedback' }), null, 1) + '\n');
+  process.stdout.write(report.md);
+  return 0;
+}
+
+function summarize(a, runs, trainNames, tests, elapsedS) {
+  const kinds = { circuits: 'circuits only', city: 'circuits → city, collision feedback', cityNoFeedback: 'circuits → city, Eq. 7 only' };
+  const rows = [], json = { map: a.map, seeds: a.seeds, generations: a.generations, trainRoutes: trainNames, testRoutes: tests, elapsedS, results: {} };
+  for (const [k, label] of Object.entries(kinds)) {
+    json.results[k] = {};
+    for (const where of ['test', 'heldout']) {
+      const evals = runs.map((r) => r.evals[k][where]);
+      const s = pooled(evals, 'success'), f = finishes(evals), av = pooled(evals, 'avoid');
+      const crashed = evals.reduce((t, e) => t + e.summary.outcomes.crashed + e.summary.outcomes.offroad, 0) / evals.length;
+      json.results[k][where] = { successRate: s, finishRate: f, collisionAvoidance: av, crashedOrOffroad: 100 * crashed, perSeed: evals.map((e) => e.summary) };
+      rows.push(`| ${label} | ${where === 'test' ? 'held-out routes, training area' : 'held-out north of the map'} | ${pct(s.value)} [${pct(s.lo)}, ${pct(s.hi)}] | ${pct(f.value)} [${pct(f.lo)}, ${pct(f.hi)}] | ${av ? `${pct(av.value)} (${av.k}/${av.n})` : '–'} | ${pct(100 * crashed)} |`);
+    }
+  }
+  const trend = (k) => {
+    const lists = runs.map((r) => r.crashTrend[k]);
+    const at = (g) => lists.map((l) => l[Math.min(g, l.length - 1)]);
+    const mean = (xs, f) => xs.reduce((s, x) => s + f(x), 0) / xs.length;
+    const first = at(0), fifth = at(4), last = lists.map((l) => l[l.length - 1]);
+    return `generation 1: ${mean(first, (x) => x.crashes).toFixed(0)} crashes (${pct(100 * mean(first, (x) => x.inOldZones / Math.max(1, x.crashes)))} % in the 10 hottest cells of generations 1–5); generation 5: ${mean(fifth, (x) => x.crashes).toFixed(0)} (${pct(100 * mean(fifth, (x) => x.inOldZones / Math.max(1, x.crashes)))} %); last generation: ${mean(last, (x) => x.crashes).toFixed(0)} (${pct(100 * mean(last, (x) => x.inOldZones / Math.max(1, x.crashes)))} %)`;
+  };
+  json.crashTrend = Object.fromEntries(runs.map((r) => [r.seed, r.crashTrend]));
+  const md = `# Phase 2: urban driving on ${a.map} — measured
+
+${new Date().toISOString().slice(0, 10)} · ${os.cpus()[0].model.trim()} (${os.cpus().length} cores) · Node ${process.version} · \`node city.js --seeds ${a.seeds} --routes ${a.routes} --test ${a.test} --generations ${a.generations}\` · ${cli.duration(elapsedS)}
+
+Each seed: a brain evolved on the circuits (${nodeio.DEFAULT_CURRICULUM.join(', ')}), then ${a.routes} training routes of ${a.map} (${trainNames[0]} …), starting from it, with and without collision feedback (crash ${require('./fitness.js').DEFAULTS.crashPenalty} points, near-miss weight ${require('./fitness.js').DEFAULTS.nearMissWeight}); ${a.generations}-generation cap, Table 2 defaults. Evaluated alone, without dropout, on ${a.test} routes never trained on in the training area (${tests.test[0]} …) and ${a.test} routes in the held-out north of the map (${tests.heldout[0]} …). Intervals: Wilson 95 % over pooled checkpoints / episodes / encounters.
+
+| brain | routes | success rate % (Eq. 16) | routes finished % | collision avoidance % | crashed or off-road % |
+| --- | --- | --- | --- | --- | --- |
+${rows.join('\n')}
+
+Where the population crashed while training on the city (mean over seeds):
+- with collision feedback: ${trend('city')}
+- Eq. 7 only: ${trend('cityNoFeedback')}
+
+Map data © OpenStreetMap contributors, ODbL 1.0.
+`;
+  return { md, json };
+}
+
+if (require.main === module) {
+  main(process.argv.slice(2)).then((code) => { process.exitCode = code; }, (e) => { process.stderr.write(`city.js: ${e.message}\n`); process.exitCode = e instanceof cli.UsageError ? 2 : 1; });
+}
+
+module.exports = { SPEC, main, oldZoneShare };

@@ -26,7 +26,7 @@ const SPEC = [
   { name: 'steps', type: 'int', def: 1000, min: 1, help: 'timed steps per run' },
   { name: 'warmup', type: 'int', def: 1000, min: 0, help: 'untimed steps first (lets the JIT settle)' },
   { name: 'runs', type: 'int', def: 5, min: 1, help: 'timed runs per scenario; the median is reported' },
-  { name: 'tracks', type: 'string', def: 'highway,oval,scurves,hairpins,obstacles', help: 'scenarios (track names or files)' },
+  { name: 'tracks', type: 'string', def: 'highway,oval,scurves,hairpins,obstacles,helsinki', help: 'scenarios (track names or files; helsinki is the city map, 5,000+ border segments)' },
   { name: 'workers', type: 'int', def: 2, min: 2, help: 'worker threads for the scaling and parallel protocol runs' },
   { name: 'generations', type: 'int', def: 75, min: 1, help: 'generations of the protocol run' },
   { name: 'seed', type: 'int', def: 1, help: 'seed of the random brains and of the protocol run' },
@@ -61,6 +61,12 @@ async function main(argv) {
         line += `   ${fmt(s.oneWorkerCarStepsPerSec).padStart(19)}  ${fmt(s.carStepsPerSec).padStart(20)}  ${s.ratio.toFixed(2)}×`;
       }
       say(a, line + '\n');
+    }
+    const rate = (name) => (out.throughput.find((r) => r.track === name) || {}).carStepsPerSec;
+    for (const r of out.throughput) {
+      if (r.track === 'highway' || !rate('highway') || r.borderSegments < 1000) continue; // the city scenarios
+      r.shareOfHighway = +(r.carStepsPerSec / rate('highway')).toFixed(3);
+      say(a, `${r.track}: ${r.borderSegments} segments at ${(100 * r.shareOfHighway).toFixed(0)} % of highway's car-steps/s (aim: at least 50 %)\n`);
     }
   }
 

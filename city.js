@@ -25,6 +25,9 @@ const SPEC = [
   { name: 'routes', type: 'int', def: 8, min: 1, help: 'training routes (MAP:train:N)' },
   { name: 'test', type: 'int', def: 30, min: 1, help: 'held-out routes of each kind (MAP:test:N and MAP:heldout:N)' },
   { name: 'generations', type: 'int', def: 75, min: 1, help: 'generation cap of each phase' },
+  { name: 'crash-penalty', type: 'number', def: trainer.DEFAULTS.crashPenalty, min: 0, help: 'collision feedback: points taken for a crash' },
+  { name: 'near-miss-weight', type: 'number', def: trainer.DEFAULTS.nearMissWeight, min: 0, help: 'collision feedback: weight of the near-miss term' },
+  { name: 'stall-is-crash', type: 'string', def: 'yes', choices: ['yes', 'no'], help: 'collision feedback: a car that stalls pays the crash penalty too' },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
   { name: 'out', type: 'string', def: path.join('reports', 'city'), help: 'folder for report.md and report.json' },
   { name: 'help', type: 'bool', help: 'show this help' },
@@ -85,7 +88,7 @@ async function main(argv) {
   const trainNames = nodeio.expandTracks(`${a.map}:train:${a.routes}`);
   const tests = { test: nodeio.expandTracks(`${a.map}:test:${a.test}`), heldout: nodeio.expandTracks(`${a.map}:heldout:${a.test}`) };
   const testRoads = { test: tests.test.map((n) => nodeio.loadTrack(n)), heldout: tests.heldout.map((n) => nodeio.loadTrack(n)) };
-  const base = { maxGenerations: a.generations };
+  const base = { maxGenerations: a.generations, crashPenalty: a['crash-penalty'], nearMissWeight: a['near-miss-weight'], stallIsCrash: a['stall-is-crash'] === 'yes' };
   const runs = [];
   for (let seed = 1; seed <= a.seeds; seed++) {
     const say = (what) => (r) => process.stdout.write(`\rseed ${seed}/${a.seeds}  ${what}  generation ${r.generation + 1}  best ${r.best.toFixed(1)}  crashed ${r.crashed}   ${cli.duration((Date.now() - t0) / 1000)}   `);
@@ -136,9 +139,9 @@ function summarize(a, runs, trainNames, tests, elapsedS) {
   json.crashTrend = Object.fromEntries(runs.map((r) => [r.seed, r.crashTrend]));
   const md = `# Phase 2: urban driving on ${a.map} — measured
 
-${new Date().toISOString().slice(0, 10)} · ${os.cpus()[0].model.trim()} (${os.cpus().length} cores) · Node ${process.version} · \`node city.js --seeds ${a.seeds} --routes ${a.routes} --test ${a.test} --generations ${a.generations}\` · ${cli.duration(elapsedS)}
+${new Date().toISOString().slice(0, 10)} · ${os.cpus()[0].model.trim()} (${os.cpus().length} cores) · Node ${process.version} · \`node city.js --seeds ${a.seeds} --routes ${a.routes} --test ${a.test} --generations ${a.generations} --crash-penalty ${a['crash-penalty']} --near-miss-weight ${a['near-miss-weight']}${a['stall-is-crash'] === 'no' ? ' --stall-is-crash no' : ''}\` · ${cli.duration(elapsedS)}
 
-Each seed: a brain evolved on the circuits (${nodeio.DEFAULT_CURRICULUM.join(', ')}), then ${a.routes} training routes of ${a.map} (${trainNames[0]} …), starting from it, with and without collision feedback (crash ${require('./fitness.js').DEFAULTS.crashPenalty} points, near-miss weight ${require('./fitness.js').DEFAULTS.nearMissWeight}); ${a.generations}-generation cap, Table 2 defaults. Evaluated alone, without dropout, on ${a.test} routes never trained on in the training area (${tests.test[0]} …) and ${a.test} routes in the held-out north of the map (${tests.heldout[0]} …). Intervals: Wilson 95 % over pooled checkpoints / episodes / encounters.
+Each seed: a brain evolved on the circuits (${nodeio.DEFAULT_CURRICULUM.join(', ')}), then ${a.routes} training routes of ${a.map} (${trainNames[0]} …), starting from it, with and without collision feedback (crash ${a['crash-penalty']} points${a['stall-is-crash'] === 'yes' ? ', also for a car that stalls' : ', not for a car that stalls'}, near-miss weight ${a['near-miss-weight']}); ${a.generations}-generation cap, Table 2 defaults. Evaluated alone, without dropout, on ${a.test} routes never trained on in the training area (${tests.test[0]} …) and ${a.test} routes in the held-out north of the map (${tests.heldout[0]} …). Intervals: Wilson 95 % over pooled checkpoints / episodes / encounters.
 
 | brain | routes | success rate % (Eq. 16) | routes finished % | collision avoidance % | crashed or off-road % |
 | --- | --- | --- | --- | --- | --- |

@@ -29,6 +29,7 @@
     collisionFeedback: false, // Phase 2 (Fig. 8): also penalise crashes and near misses (trainer.js turns it on for city tracks)
     crashPenalty: 150, // per-mille points taken from a car whose episode ends in a crash or off the road
     nearMissWeight: 0.2, // weight of M = 1000 · near-miss steps / step budget
+    stallIsCrash: true, // collision feedback: a car that stalled (timed out for lack of a new checkpoint) pays crashPenalty too (without it, cars learn to stop: README)
   });
 
   const K = 1000 / 0.7;
@@ -74,7 +75,10 @@
       } else {
         out[o + i] = weighted(terms(ep.checkpoints[i], rd.totalCheckpoints, ep.disciplined[i], rd.routeLengthPx, ep.steps[i], ep.violations[i], ep.maxSteps));
       }
-      if (opts.collisionFeedback) out[o + i] -= feedback(ep.status[i] === 2 || ep.status[i] === 3, ep.nearMisses[i], ep.maxSteps, opts);
+      if (opts.collisionFeedback) {
+        const failed = ep.status[i] === 2 || ep.status[i] === 3 || (opts.stallIsCrash && ep.status[i] === 4 && ep.sinceCheckpoint[i] >= ep.stallSteps);
+        out[o + i] -= feedback(failed, ep.nearMisses[i], ep.maxSteps, opts);
+      }
     }
     return out;
   }

@@ -34,6 +34,7 @@
       a0: new Float64Array(n * objects), t0: new Float64Array(n * objects), // controls at first sight
       respondedAt: new Int32Array(n * objects).fill(-1),
       contact: new Uint8Array(n * objects),
+      seenProgress: new Float64Array(n * objects), // the car's route progress when it first saw the object
     };
   }
 
@@ -47,9 +48,10 @@
   function objectRoutePos(rec, k) {
     const rd = rec.ep.road, no = rd.obstacles.length;
     if (k < no) {
-      const ob = rd.source.obstacles[k];
-      return ob.along !== undefined ? routePos(rd, ob.along) : null;
+      const along = rd.obstacles[k].along; // given on the route, or (city tracks) projected onto it
+      return along !== undefined ? routePos(rd, along) : null;
     }
+    if (rd.traffic[k - no].path) return null; // on a route of its own (city traffic): no position on this route
     return routePos(rd, rec.ep.traffic.along[k - no]);
   }
 
@@ -76,6 +78,7 @@
         const d = Math.hypot(pos[0] - x, pos[1] - y), slot = i * rec.objects + q;
         if (d <= reach + pos[2] && rec.seenAt[slot] < 0) {
           rec.seenAt[slot] = ep.steps[i];
+          rec.seenProgress[slot] = ep.progress[i];
           rec.a0[slot] = ep.outputs[i * 2]; rec.t0[slot] = ep.outputs[i * 2 + 1];
         } else if (rec.seenAt[slot] >= 0 && rec.respondedAt[slot] < 0) {
           if (Math.abs(ep.outputs[i * 2] - rec.a0[slot]) > rec.o.responseThreshold || Math.abs(ep.outputs[i * 2 + 1] - rec.t0[slot]) > rec.o.responseThreshold) rec.respondedAt[slot] = ep.steps[i];
@@ -95,7 +98,9 @@
       const slot = i * rec.objects + q;
       if (rec.seenAt[slot] < 0) continue;
       const rp = objectRoutePos(rec, q);
-      const passed = rp !== null && ep.progress[i] > rp + o.passMarginPx;
+      // an object without a route position (city traffic, or an obstacle off the route) counts as
+      // passed once the car drove a ray's reach and the margin beyond where it first saw it
+      const passed = rp !== null ? ep.progress[i] > rp + o.passMarginPx : ep.progress[i] > rec.seenProgress[slot] + ep.sensor.rayLengthPx + o.passMarginPx;
       if (rec.contact[slot]) encounters++;
       else if (passed) { encounters++; avoided++; }
       if (rec.respondedAt[slot] >= 0) { responses++; responseSum += (rec.respondedAt[slot] - rec.seenAt[slot]) * o.stepSeconds; }

@@ -75,16 +75,7 @@
     if (data.start !== undefined && (typeof data.start !== 'object' || data.start === null)) fail('start', `expected an object, got ${show(data.start)}`);
     if (start.along !== undefined) num(start.along, 'start.along', 0);
     if (start.lane !== undefined) int(start.lane, 'start.lane', 0, lanesOf - 1);
-    if (data.obstacles !== undefined && !Array.isArray(data.obstacles)) fail('obstacles', `expected an array, got ${show(data.obstacles)}`);
-    (data.obstacles || []).forEach((o, i) => {
-      const f = `obstacles[${i}]`;
-      if (!o || typeof o !== 'object') fail(f, `expected an obstacle object, got ${show(o)}`);
-      if (o.x !== undefined || o.y !== undefined) { num(o.x, `${f}.x`); num(o.y, `${f}.y`); } else num(o.along, `${f}.along`, 0);
-      if (o.offsetPx !== undefined) num(o.offsetPx, `${f}.offsetPx`);
-      if (o.angleRad !== undefined) num(o.angleRad, `${f}.angleRad`);
-      num(o.w, `${f}.w`, 1, 1000);
-      num(o.h, `${f}.h`, 1, 1000);
-    });
+    validateObstacles(data, fail, num);
     if (data.traffic !== undefined && !Array.isArray(data.traffic)) fail('traffic', `expected an array, got ${show(data.traffic)}`);
     (data.traffic || []).forEach((t, i) => {
       const f = `traffic[${i}]`;
@@ -95,6 +86,20 @@
     });
     if (data.maxSteps !== undefined) int(data.maxSteps, 'maxSteps', 10, 1e7);
     return data;
+  }
+
+  /** Obstacles (both kinds of track): placed by along / offsetPx on the route, or by x, y. */
+  function validateObstacles(data, fail, num) {
+    if (data.obstacles !== undefined && !Array.isArray(data.obstacles)) fail('obstacles', `expected an array, got ${show(data.obstacles)}`);
+    (data.obstacles || []).forEach((o, i) => {
+      const f = `obstacles[${i}]`;
+      if (!o || typeof o !== 'object') fail(f, `expected an obstacle object, got ${show(o)}`);
+      if (o.x !== undefined || o.y !== undefined) { num(o.x, `${f}.x`); num(o.y, `${f}.y`); } else num(o.along, `${f}.along`, 0);
+      if (o.offsetPx !== undefined) num(o.offsetPx, `${f}.offsetPx`);
+      if (o.angleRad !== undefined) num(o.angleRad, `${f}.angleRad`);
+      num(o.w, `${f}.w`, 1, 1000);
+      num(o.h, `${f}.h`, 1, 1000);
+    });
   }
 
   const isPoint = (p) => Array.isArray(p) && p.length === 2 && isNum(p[0]) && isNum(p[1]);
@@ -134,16 +139,7 @@
     if (route.closeSideStreets !== undefined && typeof route.closeSideStreets !== 'boolean') fail('route.closeSideStreets', `expected true or false, got ${show(route.closeSideStreets)}`);
     if (data.start !== undefined && (typeof data.start !== 'object' || data.start === null)) fail('start', `expected an object, got ${show(data.start)}`);
     if (data.start && data.start.along !== undefined) num(data.start.along, 'start.along', 0);
-    if (data.obstacles !== undefined && !Array.isArray(data.obstacles)) fail('obstacles', `expected an array, got ${show(data.obstacles)}`);
-    (data.obstacles || []).forEach((o, i) => {
-      const f = `obstacles[${i}]`;
-      if (!o || typeof o !== 'object') fail(f, `expected an obstacle object, got ${show(o)}`);
-      if (o.x !== undefined || o.y !== undefined) { num(o.x, `${f}.x`); num(o.y, `${f}.y`); } else num(o.along, `${f}.along`, 0);
-      if (o.offsetPx !== undefined) num(o.offsetPx, `${f}.offsetPx`);
-      if (o.angleRad !== undefined) num(o.angleRad, `${f}.angleRad`);
-      num(o.w, `${f}.w`, 1, 1000);
-      num(o.h, `${f}.h`, 1, 1000);
-    });
+    validateObstacles(data, fail, num);
     if (data.traffic !== undefined && !Array.isArray(data.traffic)) fail('traffic', `expected an array, got ${show(data.traffic)}`);
     (data.traffic || []).forEach((t, i) => {
       const f = `traffic[${i}]`;

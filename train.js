@@ -47,6 +47,9 @@ const SPEC = [
   { name: 'ray-spread', type: 'number', def: 180, min: 0, max: 360, help: 'angle between the outermost rays, degrees' },
   { name: 'init', type: 'string', help: 'curriculum: start the population from this brain file (e.g. one trained on circuits) instead of random weights' },
   { name: 'init-sigma', type: 'number', def: trainer.DEFAULTS.initSigma, min: 0, help: 'with --init: std. dev. of the perturbation of the other cars\' genes' },
+  { name: 'crash-penalty', type: 'number', def: trainer.DEFAULTS.crashPenalty, min: 0, help: 'collision feedback: points taken from a car that crashes or leaves the road' },
+  { name: 'near-miss-weight', type: 'number', def: trainer.DEFAULTS.nearMissWeight, min: 0, help: 'collision feedback: weight of 1000 · near-miss steps / budget' },
+  { name: 'stall-is-crash', type: 'string', def: 'yes', choices: ['yes', 'no'], help: 'collision feedback: a car that stalls (no new checkpoint for 5 s) pays the crash penalty too' },
   { name: 'collision-feedback', type: 'string', def: trainer.DEFAULTS.collisionFeedback, choices: ['auto', 'on', 'off'], help: 'crash and near-miss penalties in the fitness (auto: on city tracks, Phase 2)' },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads evaluating the population (1 = this thread); the result is the same for any number' },
   { name: 'json', type: 'bool', help: 'print one JSON object per generation (and a final summary) instead of text' },
@@ -67,7 +70,7 @@ function configFrom(a) {
     mutationSigma: a['mutation-sigma'], heavyTailProbability: a['heavy-tail-prob'], heavyTailScale: a['heavy-tail-scale'],
     eliteFraction: a['elite-fraction'], fitnessUpdate: !!a['fitness-update'], learningRate: a['learning-rate'],
     targetMeanFitness: a['target-mean'], stagnationLimit: a.stagnation,
-    collisionFeedback: a['collision-feedback'], initSigma: a['init-sigma'],
+    collisionFeedback: a['collision-feedback'], crashPenalty: a['crash-penalty'], nearMissWeight: a['near-miss-weight'], stallIsCrash: a['stall-is-crash'] === 'yes', initSigma: a['init-sigma'],
     sensor: { rayCount: a.rays, rayLengthPx: a['ray-length'], raySpreadRad: (a['ray-spread'] * Math.PI) / 180 },
   };
 }
@@ -75,7 +78,7 @@ function configFrom(a) {
 /** The brain file: genome + shape + sensor + seed + tracks + final metrics (network.fromJSON reads it). */
 async function brainFile(tr, trackNames, config, reason, pool) {
   const best = pool ? await pool.finalBest(tr) : trainer.finalBest(tr);
-  const final = trainer.evaluateBrain(tr.net, best.genome, tr.roads, { sensor: config.sensor, fitnessForm: config.fitnessForm, collisionFeedback: config.collisionFeedback });
+  const final = trainer.evaluateBrain(tr.net, best.genome, tr.roads, { sensor: config.sensor, fitnessForm: config.fitnessForm, collisionFeedback: config.collisionFeedback, crashPenalty: config.crashPenalty, nearMissWeight: config.nearMissWeight, stallIsCrash: config.stallIsCrash });
   return network.toJSON(tr.net, best.genome, {
     sensor: sensor.sensorSettings(tr.sensor),
     seed: config.seed, tracks: trackNames, generations: tr.generation,

@@ -27,6 +27,9 @@
     optimizer: 'ga', // 'ga' (the paper's, genetic.js) or a baseline of optimizers.js
     optimizerOptions: undefined, // settings of a baseline optimizer
     collisionFeedback: 'auto', // crash and near-miss penalties (fitness.js): 'auto' = on city tracks (Phase 2), 'on', 'off'
+    crashPenalty: fitness.DEFAULTS.crashPenalty, // collision feedback: points taken for a crash (fitness.js)
+    nearMissWeight: fitness.DEFAULTS.nearMissWeight, // collision feedback: weight of the near-miss term (fitness.js)
+    stallIsCrash: fitness.DEFAULTS.stallIsCrash, // collision feedback: a stalled car pays the crash penalty too (fitness.js)
     initGenome: undefined, // curriculum: start from this brain (car 0 exactly, the others perturbed) instead of Eq. 10
     initSigma: 0.05, // std. dev. of the Gaussian perturbation of the other cars' genes around initGenome
   });
@@ -34,6 +37,11 @@
   /** Does track rd's fitness include collision feedback under options o? */
   function feedbackOn(o, rd) {
     return o.collisionFeedback === 'on' || (o.collisionFeedback === 'auto' && !!rd.city);
+  }
+
+  /** The fitness options (fitness.scoreEpisode) of track rd under trainer options o. */
+  function scoring(o, rd) {
+    return { form: o.fitnessForm, collisionFeedback: feedbackOn(o, rd), crashPenalty: o.crashPenalty, nearMissWeight: o.nearMissWeight, stallIsCrash: o.stallIsCrash };
   }
 
   /** roads: built roads (road.buildRoad) of the curriculum, easiest first. options: DEFAULTS,
@@ -86,7 +94,7 @@
   /** Scores track t's finished episode into tr.results[t]. */
   function recordEpisode(tr, t) {
     const ep = tr.episodes[t], r = tr.results[t];
-    fitness.scoreEpisode(ep, r.fitness, 0, { form: tr.options.fitnessForm, collisionFeedback: feedbackOn(tr.options, ep.road) });
+    fitness.scoreEpisode(ep, r.fitness, 0, scoring(tr.options, ep.road));
     r.status.set(ep.status);
     r.checkpoints.set(ep.checkpoints);
     r.progress.set(ep.progress);
@@ -170,7 +178,7 @@
       const ep = simulation.createEpisode(rd, Object.assign({}, tr.options.sim || {}, { count, net: tr.net, sensor: tr.sensor, car: tr.carSpec, dropoutP: 0 }));
       simulation.resetEpisode(ep, genomes, null);
       simulation.runEpisode(ep);
-      return fitness.scoreEpisode(ep, new Float64Array(count), 0, { form: tr.options.fitnessForm, collisionFeedback: feedbackOn(tr.options, rd) });
+      return fitness.scoreEpisode(ep, new Float64Array(count), 0, scoring(tr.options, rd));
     });
     return chooseFinal(tr, genomes, perTrack);
   }
@@ -202,7 +210,7 @@
       const ep = simulation.createEpisode(rd, Object.assign({}, o.sim || {}, { count: 1, net, sensor: sens, car: spec, dropoutP: 0 }));
       simulation.resetEpisode(ep, genome, [0]);
       simulation.runEpisode(ep);
-      const fit = fitness.scoreEpisode(ep, new Float64Array(1), 0, { form: o.fitnessForm, collisionFeedback: feedbackOn(o, rd) })[0];
+      const fit = fitness.scoreEpisode(ep, new Float64Array(1), 0, scoring(o, rd))[0];
       const statusName = Object.keys(simulation.STATUS).find((k) => simulation.STATUS[k] === ep.status[0]).toLowerCase();
       return {
         track: rd.name, fitness: fit, status: statusName, checkpoints: ep.checkpoints[0], totalCheckpoints: rd.totalCheckpoints,

@@ -103,15 +103,19 @@ test('near misses count steps with an obstacle or traffic car within nearMissPx 
 });
 
 test('collision feedback takes crashPenalty from a crash and weighs near-miss steps per mille of the budget', () => {
-  const ep = { count: 3, road: { totalCheckpoints: 10, routeLengthPx: 1000 }, maxSteps: 1000,
-    checkpoints: [5, 5, 5], disciplined: [500, 500, 500], steps: [200, 200, 200], violations: [0, 0, 0],
-    status: [simulation.STATUS.TIMEOUT, simulation.STATUS.CRASHED, simulation.STATUS.TIMEOUT], nearMisses: [0, 0, 50] };
-  const plain = fitness.scoreEpisode(ep, new Float64Array(3), 0);
-  const fb = fitness.scoreEpisode(ep, new Float64Array(3), 0, { collisionFeedback: true });
+  const T = simulation.STATUS.TIMEOUT;
+  const ep = { count: 4, road: { totalCheckpoints: 10, routeLengthPx: 1000 }, maxSteps: 1000, stallSteps: 300,
+    checkpoints: [5, 5, 5, 5], disciplined: [500, 500, 500, 500], steps: [200, 200, 200, 200], violations: [0, 0, 0, 0],
+    status: [T, simulation.STATUS.CRASHED, T, T], nearMisses: [0, 0, 50, 0], sinceCheckpoint: [20, 0, 20, 300] };
+  const plain = fitness.scoreEpisode(ep, new Float64Array(4), 0);
+  const fb = fitness.scoreEpisode(ep, new Float64Array(4), 0, { collisionFeedback: true });
   assert.equal(plain[0], plain[1], 'Eq. 7 alone does not see the crash');
-  assert.equal(fb[0], plain[0]);
+  assert.equal(fb[0], plain[0], 'a car that ran out of budget while still scoring pays nothing');
   assert.ok(Math.abs(plain[1] - fb[1] - fitness.DEFAULTS.crashPenalty) < 1e-9);
   assert.ok(Math.abs(plain[2] - fb[2] - fitness.DEFAULTS.nearMissWeight * 1000 * 50 / 1000) < 1e-9);
+  assert.ok(Math.abs(plain[3] - fb[3] - fitness.DEFAULTS.crashPenalty) < 1e-9, 'a stalled car pays as a crash (stallIsCrash)');
+  const noStall = fitness.scoreEpisode(ep, new Float64Array(4), 0, { collisionFeedback: true, stallIsCrash: false });
+  assert.equal(noStall[3], plain[3]);
   const rd = road.buildRoad(plus(), 'plus.json');
   assert.equal(trainer.feedbackOn(trainer.DEFAULTS, rd), true, 'on for city tracks by default');
   assert.equal(trainer.feedbackOn(trainer.DEFAULTS, straightRoad()), false, 'off on circuits (Eq. 7 as written)');

@@ -30,7 +30,7 @@
     violationMarginPx: 10, // px: d_min, kept between the car's side and a border
   });
 
-  const HIT = Object.freeze({ NONE: 0, BORDER: 1, OBSTACLE: 2, TRAFFIC: 3 });
+  const HIT = Object.freeze({ NONE: 0, BORDER: 1, OBSTACLE: 2, TRAFFIC: 3, ADVERSARY: 4 });
 
   function carSpec(options) {
     const s = Object.assign({}, DEFAULTS, options || {});
@@ -137,6 +137,11 @@
     for (let k = 0; k < tn; k++) {
       const dx = tx[k] - x, dy = ty[k] - y;
       if (dx * dx + dy * dy <= reach2 && utils.polysIntersect(body, o, 8, tc, k * 8, 8)) return HIT.TRAFFIC;
+    }
+    const per = world.advPer, ax = world.advX, ay = world.advY, a0 = i * per; // this car's own adversaries
+    for (let j = 0; j < per; j++) {
+      const dx = ax[a0 + j] - x, dy = ay[a0 + j] - y;
+      if (dx * dx + dy * dy <= reach2 && utils.polysIntersect(body, o, 8, world.advCorners, (a0 + j) * 8, 8)) return HIT.ADVERSARY;
     }
     return HIT.NONE;
   }

@@ -42,8 +42,8 @@
   function buildCity(data, file) {
     const m = mapOf(data), g = m.g, spec = data.route || {};
     const close = spec.closeSideStreets !== undefined ? spec.closeSideStreets : DEFAULTS.closeSideStreets;
-    const route = graphlib.shortestRoute(g, spec.from, spec.to);
-    if (!route) throw new trackformat.TrackError(file, 'route', `there is no drivable route from node ${spec.from} to node ${spec.to} (one-way streets, or an unconnected part of the map)`);
+    const route = graphlib.routeThrough(g, [spec.from].concat(spec.via || [], [spec.to]));
+    if (!route) throw new trackformat.TrackError(file, 'route', `there is no drivable route from node ${spec.from}${spec.via && spec.via.length ? ` via ${spec.via.join(', ')}` : ''} to node ${spec.to} (one-way streets, or an unconnected part of the map)`);
     const centre = graphlib.routePolyline(g, route);
     const routeEdges = new Set(route.arcs.map((a) => a.edge));
     const barriers = close ? envelope.routeBarriers(m.pieces, routeEdges) : new Float64Array(0);
@@ -89,7 +89,7 @@
 
   /** A traffic car's lane: its shortest route from → to, offset to the right half of two-way streets. */
   function trafficPath(g, t, file, i) {
-    const r = graphlib.shortestRoute(g, t.from, t.to);
+    const r = graphlib.routeThrough(g, [t.from].concat(t.via || [], [t.to]));
     if (!r) throw new trackformat.TrackError(file, `traffic[${i}]`, `there is no drivable route from node ${t.from} to node ${t.to}`);
     const xs = [], ys = [], ws = [], offs = [];
     for (const arc of r.arcs) {

@@ -35,6 +35,9 @@
     blocks: 2, // road-works blocks on the route, in the lane the car drives in
     blockSize: [40, 30], // px: across, along (the circuits' blocks)
     blockMinWidthPx: 100, // only on streets at least this wide (the other half stays clear)
+    adversaries: 0, // adversary level (adversary.js) of the route's adversaries: 0 none, 1–3
+    adversaryCount: 2, // adversaries ahead on the route, in the car's lane, when the level is above 0
+    adversarySpeed: [1.2, 2], // px/step (slower than the car, so it catches them up)
   });
 
   const cache = new WeakMap(); // graph data → { g, thresholdY }
@@ -79,9 +82,33 @@
       if (!ends.length) continue;
       const to = ends[utils.randInt(rng, ends.length)];
       const route = graphlib.routeTo(sp, from, to);
-      return { from, to, lengthPx: route.lengthPx, traffic: pickTraffic(g, route, rng, o), blocks: pickBlocks(g, route, rng, o, data.obstacles || []) };
+      return Object.assign({ from, to, lengthPx: route.lengthPx }, extras(g, route, rng, o, data, { from, to }));
     }
     throw new Error(`${data.name}: found no route of ${o.minRouteM}–${o.maxRouteM} m in the ${pool} area after ${o.tries} tries`);
+  }
+
+  /** Traffic, blocks and (level > 0) adversaries of a route. */
+  function extras(g, route, rng, o, data, spec) {
+    const traffic = pickTraffic(g, route, rng, o);
+    const blocks = pickBlocks(g, route, rng, o, data.obstacles || []).map((b) => Object.assign({ block: true }, b));
+    if (o.adversaries > 0) {
+      const kinds = ['cut-in', 'brake', 'block', 'swerve'];
+      for (let k = 0; k < o.adversaryCount; k++) {
+        const along = Math.round(300 + (k + rng()) * Math.max(200, (route.lengthPx - 900) / o.adversaryCount));
+        const speed = Math.round((o.adversarySpeed[0] + (o.adversarySpeed[1] - o.adversarySpeed[0]) * rng()) * 100) / 100;
+        traffic.push({ from: spec.from, to: spec.to, via: spec.via && spec.via.length ? spec.via : undefined, along, speed, behaviour: kinds[utils.randInt(rng, kinds.length)], level: o.adversaries });
+      }
+    }
+    return { traffic, blocks };
+  }
+
+  /** Traffic, blocks and adversaries for a given route { from, to, via } of map data (race mode). */
+  function routeExtras(data, spec, seed, options) {
+    const o = Object.assign({}, DEFAULTS, options || {});
+    const g = mapInfo(data).g;
+    const route = graphlib.routeThrough(g, [spec.from].concat(spec.via || [], [spec.to]));
+    if (!route) throw new Error(`${data.name}: there is no drivable route from node ${spec.from} to node ${spec.to}`);
+    return extras(g, route, utils.createRng(utils.deriveSeed(seed, 73)), o, data, spec);
   }
 
   /** Traffic on routes that pass near the route's nodes, started away from its start. */
@@ -144,14 +171,16 @@
     return [line.xs[line.xs.length - 1], line.ys[line.ys.length - 1]];
   }
 
-  /** The map track with route `seed` (name MAP-rSEED): same graph object (so its borders are
-   * built once), obstacles and buildings. */
-  function variant(data, seed) {
-    const r = pickRoute(data, seed);
+  /** The map track with route `seed` (name MAP-rSEED, or MAP-rSEED-aL with adversaries of level
+   * L): same graph object (so its borders are built once), obstacles and buildings. The route,
+   * its traffic and blocks are the same with and without adversaries; these come on top. */
+  function variant(data, seed, adversaries) {
+    const level = adversaries || 0;
+    const r = pickRoute(data, seed, level ? { adversaries: level } : undefined);
     const route = Object.assign({}, data.route, { from: r.from, to: r.to });
     return Object.assign({}, data, {
-      name: `${data.name}-r${seed}`, title: `${data.title || data.name} · route ${seed} (${poolOf(seed)})`,
-      route, traffic: r.traffic, obstacles: (data.obstacles || []).filter((ob) => !ob.block).concat(r.blocks.map((b) => Object.assign({ block: true }, b))), start: undefined,
+      name: `${data.name}-r${seed}${level ? `-a${level}` : ''}`, title: `${data.title || data.name} · route ${seed} (${poolOf(seed)})${level ? `, adversaries level ${level}` : ''}`,
+      route, traffic: r.traffic, obstacles: (data.obstacles || []).filter((ob) => !ob.block).concat(r.blocks), start: undefined,
     });
   }
 
@@ -161,5 +190,5 @@
     return Array.from({ length: count }, (_, i) => RANGES[pool][0] + i);
   }
 
-  return { RANGES, DEFAULTS, poolOf, pickRoute, variant, seeds, mapInfo, inArea };
+  return { RANGES, DEFAULTS, poolOf, pickRoute, routeExtras, variant, seeds, mapInfo, inArea };
 });

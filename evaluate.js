@@ -39,6 +39,7 @@ function table(r) {
   rows.push('');
   rows.push(`over ${s.episodes} episodes: success rate ${f1(s.successRate)} % (finished ${f1(s.finishRate)} %), navigation score ${f1(s.navigationScore, 3)}, efficiency ${f1(s.efficiency)} %,`);
   rows.push(`completion time ${f1(s.completionTimeS)} s, path deviation ${f1(s.pathDeviation)} %, collision avoidance ${f1(s.collisionAvoidance)} % (${s.avoided}/${s.encounters}), obstacle response ${f1(s.obstacleResponseS, 2)} s`);
+  if (s.adversaryEncounters) rows.push(`adversarial vehicles (apart from the above): avoided ${f1(s.adversaryAvoidance)} % (${s.adversaryAvoided}/${s.adversaryEncounters})`);
   rows.push(`outcomes: ${Object.entries(s.outcomes).map(([k, v]) => `${k} ${f1(100 * v)} %`).join(', ')}`);
   return rows.join('\n') + '\n';
 }

@@ -61,6 +61,30 @@
     return routeTo({ dist, prevArc }, from, to);
   }
 
+  /** The shortest route through stops [from, via…, to] in order (each leg shortest), or null. */
+  function routeThrough(g, stops, opts) {
+    const out = { nodes: [stops[0]], arcs: [], lengthPx: 0 };
+    for (let k = 1; k < stops.length; k++) {
+      if (stops[k] === stops[k - 1]) continue;
+      const leg = shortestRoute(g, stops[k - 1], stops[k], opts);
+      if (!leg) return null;
+      out.nodes.push(...leg.nodes.slice(1));
+      out.arcs.push(...leg.arcs);
+      out.lengthPx += leg.lengthPx;
+    }
+    return out.arcs.length ? out : null;
+  }
+
+  /** The node nearest (x, y), and its distance: { node, distPx }. */
+  function nearestNode(g, x, y) {
+    let best = -1, d2 = Infinity;
+    for (let v = 0; v < g.nodeCount; v++) {
+      const dx = g.nodes[v][0] - x, dy = g.nodes[v][1] - y, d = dx * dx + dy * dy;
+      if (d < d2 && g.out[v].length + (g.degree[v] > 0 ? 1 : 0) > 0) { d2 = d; best = v; }
+    }
+    return { node: best, distPx: Math.sqrt(d2) };
+  }
+
   /** The route to `to` from a shortestPaths result (null if unreachable). */
   function routeTo(sp, from, to) {
     if (!Number.isFinite(sp.dist[to]) || from === to) return null;
@@ -106,5 +130,5 @@
     return top;
   }
 
-  return { createGraph, shortestPaths, shortestRoute, routeTo, routePolyline };
+  return { createGraph, shortestPaths, shortestRoute, routeThrough, nearestNode, routeTo, routePolyline };
 });

@@ -26,7 +26,7 @@
   /** A recorder for episode ep. Objects: the track's obstacles, then its traffic cars. */
   function createRecorder(ep, options) {
     const o = Object.assign({}, DEFAULTS, options || {});
-    const rd = ep.road, n = ep.count, objects = rd.obstacles.length + ep.traffic.count;
+    const rd = ep.road, n = ep.count, objects = rd.obstacles.length + ep.traffic.count + ep.adversaries.per; // obstacles, shared traffic, then each car's own adversaries
     return {
       ep, o, objects, n,
       lateralSum: new Float64Array(n), lateralSteps: new Int32Array(n), stepsSeen: new Int32Array(n),
@@ -38,12 +38,16 @@
     };
   }
 
-  function objectPos(rec, k, out) {
-    const rd = rec.ep.road, no = rd.obstacles.length;
+  /** Position and half-length of object k as car i sees it (out: x, y, half-length). */
+  function objectPos(rec, k, out, i) {
+    const rd = rec.ep.road, no = rd.obstacles.length, t = rec.ep.traffic, a = rec.ep.adversaries;
     if (k < no) { out[0] = rd.obstacles[k].x; out[1] = rd.obstacles[k].y; out[2] = rd.obstacles[k].h / 2; return; }
-    const t = rec.ep.traffic;
-    out[0] = t.x[k - no]; out[1] = t.y[k - no]; out[2] = t.lengthPx / 2;
+    if (k < no + t.count) { out[0] = t.x[k - no]; out[1] = t.y[k - no]; out[2] = t.lengthPx / 2; return; }
+    const j = i * a.per + k - no - t.count;
+    out[0] = a.x[j]; out[1] = a.y[j]; out[2] = a.lengthPx / 2;
   }
+
+  const isAdversary = (rec, k) => k >= rec.ep.road.obstacles.length + rec.ep.traffic.count;
 
   function objectRoutePos(rec, k) {
     const rd = rec.ep.road, no = rd.obstacles.length;
@@ -51,8 +55,10 @@
       const along = rd.obstacles[k].along; // given on the route, or (city tracks) projected onto it
       return along !== undefined ? routePos(rd, along) : null;
     }
-    if (rd.traffic[k - no].path) return null; // on a route of its own (city traffic): no position on this route
-    return routePos(rd, rec.ep.traffic.along[k - no]);
+    const t = rec.ep.traffic;
+    if (k - no >= t.count) return null; // an adversary: it moves with the car, so "passed" is by distance driven
+    if (t.specs[k - no].path) return null; // on a route of its own (city traffic): no position on this route
+    return routePos(rd, t.along[k - no]);
   }
 
   /** Call after every stepEpisode: updates each car that drove this step. */
@@ -74,7 +80,7 @@
       const hitObject = ep.status[i] === S.CRASHED;
       let nearest = -1, nearestD = Infinity;
       for (let q = 0; q < rec.objects; q++) {
-        objectPos(rec, q, pos);
+        objectPos(rec, q, pos, i);
         const d = Math.hypot(pos[0] - x, pos[1] - y), slot = i * rec.objects + q;
         if (d <= reach + pos[2] && rec.seenAt[slot] < 0) {
           rec.seenAt[slot] = ep.steps[i];
@@ -93,7 +99,7 @@
   function carMetrics(rec, i) {
     const ep = rec.ep, rd = ep.road, o = rec.o;
     const status = Object.keys(S).find((k) => S[k] === ep.status[i]).toLowerCase();
-    let encounters = 0, avoided = 0, responses = 0, responseSum = 0;
+    let encounters = 0, avoided = 0, responses = 0, responseSum = 0, advEncounters = 0, advAvoided = 0;
     for (let q = 0; q < rec.objects; q++) {
       const slot = i * rec.objects + q;
       if (rec.seenAt[slot] < 0) continue;
@@ -101,8 +107,9 @@
       // an object without a route position (city traffic, or an obstacle off the route) counts as
       // passed once the car drove a ray's reach and the margin beyond where it first saw it
       const passed = rp !== null ? ep.progress[i] > rp + o.passMarginPx : ep.progress[i] > rec.seenProgress[slot] + ep.sensor.rayLengthPx + o.passMarginPx;
-      if (rec.contact[slot]) encounters++;
-      else if (passed) { encounters++; avoided++; }
+      const adv = isAdversary(rec, q);
+      if (rec.contact[slot]) { if (adv) advEncounters++; else encounters++; }
+      else if (passed) { if (adv) { advEncounters++; advAvoided++; } else { encounters++; avoided++; } }
       if (rec.respondedAt[slot] >= 0) { responses++; responseSum += (rec.respondedAt[slot] - rec.seenAt[slot]) * o.stepSeconds; }
     }
     return {
@@ -112,7 +119,8 @@
       efficiency: ep.odometer[i] > 0 ? 100 * Math.min(1, ep.progress[i] / ep.odometer[i]) : 0, // Eq. 18: optimal / actual
       completionTimeS: ep.status[i] === S.FINISHED ? ep.steps[i] * o.stepSeconds : null,
       pathDeviation: rec.lateralSteps[i] > 0 ? (100 * rec.lateralSum[i]) / rec.lateralSteps[i] : 0, // % of half road width
-      encounters, avoided, // collision avoidance = avoided / encounters
+      encounters, avoided, // collision avoidance = avoided / encounters (obstacles and passive traffic)
+      advEncounters, advAvoided, // the same against adversarial vehicles (adversary.js), kept apart
       obstacleResponseS: responses > 0 ? responseSum / responses : null,
       steps: ep.steps[i], checkpoints: ep.checkpoints[i], totalCheckpoints: rd.totalCheckpoints, violations: ep.violations[i],
     };
@@ -132,6 +140,7 @@
   function summarize(list) {
     const mean = (f) => { const v = list.map(f).filter((x) => x !== null); return v.length ? v.reduce((s, x) => s + x, 0) / v.length : null; };
     const enc = list.reduce((s, m) => s + m.encounters, 0), av = list.reduce((s, m) => s + m.avoided, 0);
+    const aenc = list.reduce((s, m) => s + (m.advEncounters || 0), 0), aav = list.reduce((s, m) => s + (m.advAvoided || 0), 0);
     const outcomes = {};
     for (const k of ['finished', 'crashed', 'offroad', 'timeout']) outcomes[k] = list.filter((m) => m.status === k).length / list.length;
     return {
@@ -143,6 +152,7 @@
       completionTimeS: mean((m) => m.completionTimeS),
       pathDeviation: mean((m) => m.pathDeviation),
       collisionAvoidance: enc > 0 ? (100 * av) / enc : null, encounters: enc, avoided: av,
+      adversaryAvoidance: aenc > 0 ? (100 * aav) / aenc : null, adversaryEncounters: aenc, adversaryAvoided: aav,
       obstacleResponseS: mean((m) => m.obstacleResponseS),
       checkpoints: list.reduce((s, m) => s + m.checkpoints, 0), totalCheckpoints: list.reduce((s, m) => s + m.totalCheckpoints, 0),
       outcomes,

@@ -27,11 +27,11 @@ function listTracks() {
 function loadTrack(nameOrPath) {
   const gen = /^gen-(\d+)$/.exec(nameOrPath);
   if (gen) return road.buildRoad(trackgen.generate(Number(gen[1])), nameOrPath);
-  const variant = /^(.+)-r(\d+)$/.exec(nameOrPath);
+  const variant = /^(.+)-r(\d+)(?:-a([1-3]))?$/.exec(nameOrPath);
   if (variant && !fs.existsSync(nameOrPath)) {
     const base = readTrackData(variant[1]);
     if (!base.data.graph) throw new Error(`${nameOrPath}: ${base.shown} is not a city map, so it has no route ${variant[2]} (routes: MAP-rSEED of a track with a road graph)`);
-    return road.buildRoad(cityroutes.variant(base.data, Number(variant[2])), nameOrPath);
+    return road.buildRoad(cityroutes.variant(base.data, Number(variant[2]), variant[3] ? Number(variant[3]) : 0), nameOrPath);
   }
   const t = readTrackData(nameOrPath);
   return road.buildRoad(t.data, t.shown);
@@ -63,15 +63,15 @@ function readTrackData(nameOrPath) {
 /** Track names from a comma-separated list, where `train:N` / `test:N` stand for N procedural
  * circuits of that seed range (`gen-SEED` names one), `MAP:train:N`, `MAP:test:N` and
  * `MAP:heldout:N` for N routes of a city map (training routes, held-out routes in the training
- * area, routes in the held-out area; `MAP-rSEED` names one), and anything else is a shipped name
- * or a file. */
+ * area, routes in the held-out area; `MAP-rSEED` names one; `:aL` / `-aL` adds adversaries of
+ * level L), and anything else is a shipped name or a file. */
 function expandTracks(spec) {
   const out = [];
   for (const part of spec.split(',').map((x) => x.trim()).filter(Boolean)) {
     const m = /^(train|test):(\d+)$/.exec(part);
-    const c = /^([a-z0-9_-]+):(train|test|heldout):(\d+)$/i.exec(part);
+    const c = /^([a-z0-9_-]+):(train|test|heldout):(\d+)(?::a([1-3]))?$/i.exec(part);
     if (m) out.push(...trackgen.seeds(m[1], Number(m[2])).map((sd) => `gen-${sd}`));
-    else if (c) out.push(...cityroutes.seeds(c[2], Number(c[3])).map((sd) => `${c[1]}-r${sd}`));
+    else if (c) out.push(...cityroutes.seeds(c[2], Number(c[3])).map((sd) => `${c[1]}-r${sd}${c[4] ? `-a${c[4]}` : ''}`));
     else out.push(part);
   }
   return out;

@@ -154,7 +154,7 @@
       const r = cityroutes.pickRoute(track, o.seed, { pool: 'all' });
       track.route = { from: r.from, to: r.to };
       track.traffic = r.traffic;
-      track.obstacles = track.obstacles.concat(r.blocks.map((b) => Object.assign({ block: true }, b))); // the route's road-works blocks
+      track.obstacles = track.obstacles.concat(r.blocks); // the route's road-works blocks
     } catch (e) {
       fail('(file)', `its ${edges.length} streets hold no route of ${cityroutes.DEFAULTS.minRouteM}–${cityroutes.DEFAULTS.maxRouteM} m to drive (${e.message})`);
     }

@@ -10,7 +10,7 @@
 })(typeof self !== 'undefined' ? self : this, function () {
   'use strict';
 
-  const MODULES = ['utils', 'grid', 'trackformat', 'graph', 'envelope', 'cityroad', 'road', 'sensor', 'car', 'traffic', 'network', 'simulation', 'fitness', 'genetic',
+  const MODULES = ['utils', 'grid', 'trackformat', 'graph', 'envelope', 'cityroad', 'road', 'sensor', 'car', 'traffic', 'adversary', 'network', 'simulation', 'fitness', 'genetic',
     'optGa', 'optSimpleGa', 'optOpenaiEs', 'optCmaEs', 'optRandom', 'optimizers', 'trainer', 'trainworker'];
   const IMPORT_MODULES = ['utils', 'trackformat', 'graph', 'cityroutes', 'osmxml', 'osm', 'importworker'];
 

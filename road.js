@@ -251,12 +251,13 @@
     });
 
     const traffic = (data.traffic || []).map((t, i) => {
+      const adv = t.behaviour ? { behaviour: t.behaviour, level: t.level || 1 } : {}; // adversary.js drives these
       if (city) {
         const p = city.trafficPaths[i];
-        return { along: t.along, lane: 0, offsetPx: 0, speed: t.speed, path: makePath(p.xs, p.ys, p.ws, false), loop: true };
+        return Object.assign({ along: t.along, lane: 0, offsetPx: 0, speed: t.speed, path: makePath(p.xs, p.ys, p.ws, false), loop: true }, adv);
       }
       pointAt(path, t.along, tmp, 0);
-      return { along: t.along, lane: t.lane, offsetPx: laneOffset(t.lane, tmp[4]), speed: t.speed };
+      return Object.assign({ along: t.along, lane: t.lane, offsetPx: laneOffset(t.lane, tmp[4]), speed: t.speed }, adv);
     });
 
     const segs = Float64Array.from(segList);

@@ -90,6 +90,12 @@
       const dx = tx[k] - x, dy = ty[k] - y;
       if (dx * dx + dy * dy <= reach2) nearList[near++] = k;
     }
+    // This car's own adversaries (adversary.js), listed after the shared traffic as tn + j.
+    const per = world.advPer, ax = world.advX, ay = world.advY, ac = world.advCorners, a0 = i * per;
+    for (let j = 0; j < per; j++) {
+      const dx = ax[a0 + j] - x, dy = ay[a0 + j] - y;
+      if (dx * dx + dy * dy <= reach2) nearList[near++] = tn + j;
+    }
     for (let r = 0; r < n; r++) {
       // Ray direction: heading + relative angle, by the angle-sum identities (no trig here).
       const ex = x - (sn * cosRel[r] + cs * sinRel[r]) * L, ey = y - (cs * cosRel[r] - sn * sinRel[r]) * L;
@@ -107,13 +113,13 @@
         if (t >= 0 && t < best && u >= 0 && u <= 1) { best = t; bestC = c; }
       }
       for (let q = 0; q < near; q++) {
-        const b = nearList[q] * 8;
+        const id = nearList[q], cs8 = id < tn ? tc : ac, b = (id < tn ? id : a0 + id - tn) * 8;
         for (let e = 0; e < 8; e += 2) {
           const f = (e + 2) & 7;
-          const sx = tc[b + f] - tc[b + e], sy = tc[b + f + 1] - tc[b + e + 1];
+          const sx = cs8[b + f] - cs8[b + e], sy = cs8[b + f + 1] - cs8[b + e + 1];
           const den = rx * sy - ry * sx;
           if (den === 0) continue;
-          const qx = tc[b + e] - x, qy = tc[b + e + 1] - y;
+          const qx = cs8[b + e] - x, qy = cs8[b + e + 1] - y;
           const t = (qx * sy - qy * sx) / den, u = (qx * ry - qy * rx) / den;
           if (t >= 0 && t < best && u >= 0 && u <= 1) { best = t; bestC = -2; }
         }

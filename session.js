@@ -68,8 +68,8 @@
    * made and registered on first use. */
   function trackData(s, name) {
     if (s.tracks[name]) return s.tracks[name];
-    const v = /^(.+)-r(\d+)$/.exec(name);
-    if (v && s.tracks[v[1]] && s.tracks[v[1]].graph) return (s.tracks[name] = cityroutes.variant(s.tracks[v[1]], Number(v[2])));
+    const v = /^(.+)-r(\d+)(?:-a([1-3]))?$/.exec(name);
+    if (v && s.tracks[v[1]] && s.tracks[v[1]].graph) return (s.tracks[name] = cityroutes.variant(s.tracks[v[1]], Number(v[2]), v[3] ? Number(v[3]) : 0));
     return null;
   }
 
@@ -84,15 +84,15 @@
   /** The city map a track belongs to (its own name, or MAP of MAP-rSEED); null on a circuit. */
   function mapName(s) {
     if (!s.road.city) return null;
-    const v = /^(.+)-r(\d+)$/.exec(s.trackName);
+    const v = /^(.+)-r(\d+)(?:-a[1-3])?$/.exec(s.trackName);
     return v && s.tracks[v[1]] ? v[1] : s.trackName;
   }
 
   /** Drives route `seed` of the current city map (cityroutes pools: train, test, heldout). */
-  function setRoute(s, seed) {
+  function setRoute(s, seed, adversaries) {
     const map = mapName(s);
     if (!map) throw new Error('This track is a circuit: routes belong to city maps.');
-    setTrack(s, `${map}-r${seed}`);
+    setTrack(s, `${map}-r${seed}${adversaries ? `-a${adversaries}` : ''}`);
   }
 
   /** Registers an imported map (osm.toTrack result) and drives on it. A name already taken gets

@@ -6,12 +6,12 @@
  */
 (function (root, factory) {
   if (typeof module === 'object' && module.exports) {
-    module.exports = factory(require('./utils.js'), require('./sensor.js'), require('./car.js'), require('./network.js'), require('./traffic.js'));
+    module.exports = factory(require('./utils.js'), require('./sensor.js'), require('./car.js'), require('./network.js'), require('./traffic.js'), require('./adversary.js'));
   } else {
-    root.simulation = factory(root.utils, root.sensor, root.car, root.network, root.traffic);
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'simulation', deps: ['utils', 'sensor', 'car', 'network', 'traffic'], factory }); // lets the page rebuild it in a Web Worker
+    root.simulation = factory(root.utils, root.sensor, root.car, root.network, root.traffic, root.adversary);
+    (root.moduleFactories = root.moduleFactories || []).push({ name: 'simulation', deps: ['utils', 'sensor', 'car', 'network', 'traffic', 'adversary'], factory }); // lets the page rebuild it in a Web Worker
   }
-})(typeof self !== 'undefined' ? self : this, function (utils, sensor, car, network, traffic) {
+})(typeof self !== 'undefined' ? self : this, function (utils, sensor, car, network, traffic, adversary) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -41,8 +41,9 @@
     if (sens.rayCount !== net.nIn) throw new Error(`the sensor has ${sens.rayCount} rays but the network takes ${net.nIn} inputs`);
     const spec = opts.car || car.carSpec();
     const tr = traffic.createTraffic(rd, spec);
+    const adv = adversary.createAdversaries(rd, spec, count);
     const ep = {
-      road: rd, count, net, sensor: sens, spec, traffic: tr,
+      road: rd, count, net, sensor: sens, spec, traffic: tr, adversaries: adv,
       dropoutP: opts.dropoutP, stallSteps: opts.stallSteps, respawn: opts.respawn,
       maxSteps: opts.maxSteps || stepBudget(rd, spec, opts),
       cars: car.createCars(count),
@@ -54,7 +55,7 @@
       readings: new Float64Array(count * sens.rayCount), dists: new Float64Array(count * sens.rayCount),
       rayKinds: new Uint8Array(count * sens.rayCount), // what each ray hit (sensor.castRays)
       nearMisses: new Int32Array(count), // steps with a near miss (DEFAULTS.nearMissPx)
-      nearMissPx: opts.nearMissPx, rayExtent: rayExtents(sens, spec), hazards: rd.obstacles.length + tr.count > 0,
+      nearMissPx: opts.nearMissPx, rayExtent: rayExtents(sens, spec), hazards: rd.obstacles.length + tr.count + adv.per > 0,
       outputs: new Float64Array(count * 2), hidden: new Float64Array(net.nHidden),
       rng: new Uint32Array(count), hits: new Uint8Array(count), // hits: each car's collision this step (car.HIT)
       genomes: null, genomeStride: net.size,
@@ -62,8 +63,9 @@
       move: new Float64Array(4), // scratch: the segment a car drove this step
       time: 0, running: 0,
       world: {
-        road: rd, candidates: new Int32Array(rd.segs.length / 4 + 1), box: new Float64Array(4), nearTraffic: new Int32Array(tr.count + 1),
+        road: rd, candidates: new Int32Array(rd.segs.length / 4 + 1), box: new Float64Array(4), nearTraffic: new Int32Array(tr.count + adv.per + 1),
         trafficCount: tr.count, trafficX: tr.x, trafficY: tr.y, trafficCorners: tr.corners, trafficRadius: tr.radius,
+        advPer: adv.per, advX: adv.x, advY: adv.y, advCorners: adv.corners, // car i meets adversaries i·advPer …
       },
     };
     return ep;
@@ -98,6 +100,7 @@
       ep.rng[i] = seeds ? seeds[i] >>> 0 : i;
     }
     traffic.resetTraffic(ep.traffic, ep.road);
+    adversary.resetAdversaries(ep.adversaries);
     ep.time = 0;
     ep.running = ep.count;
   }
@@ -161,6 +164,7 @@
     const rd = ep.road, cars = ep.cars, sens = ep.sensor, net = ep.net, spec = ep.spec, world = ep.world, n = ep.count;
     const nr = sens.rayCount, readings = ep.readings, dists = ep.dists, outputs = ep.outputs, genomes = ep.genomes, status = ep.status, hits = ep.hits;
     traffic.stepTraffic(ep.traffic, rd);
+    if (ep.adversaries.per) adversary.stepAdversaries(ep.adversaries, cars, status);
     for (let i = 0; i < n; i++) if (status[i] === STATUS.RUNNING) sensor.castRays(sens, world, cars, i, readings, i * nr, dists, ep.rayKinds); // sense
     for (let i = 0; i < n; i++) {
       if (status[i] !== STATUS.RUNNING) continue;

@@ -13,6 +13,7 @@
   'use strict';
 
   const FORMAT = 'neuroevo-track';
+  const ADVERSARY_BEHAVIOURS = ['cut-in', 'brake', 'block', 'swerve']; // traffic.js
   const VERSION = 1;
 
   class TrackError extends utils.DataError {
@@ -83,6 +84,8 @@
       num(t.along, `${f}.along`, 0);
       int(t.lane, `${f}.lane`, 0, lanesOf - 1);
       num(t.speed, `${f}.speed`, 0, 20);
+      if (t.behaviour !== undefined && !ADVERSARY_BEHAVIOURS.includes(t.behaviour)) fail(`${f}.behaviour`, `expected one of ${ADVERSARY_BEHAVIOURS.join(', ')}, got ${show(t.behaviour)}`);
+      if (t.level !== undefined) int(t.level, `${f}.level`, 1, 3);
     });
     if (data.maxSteps !== undefined) int(data.maxSteps, 'maxSteps', 10, 1e7);
     return data;
@@ -134,7 +137,11 @@
     if (!route || typeof route !== 'object') fail('route', `a city track needs { from, to } (node indices), got ${show(route)}`);
     int(route.from, 'route.from', 0, N - 1);
     int(route.to, 'route.to', 0, N - 1);
-    if (route.from === route.to) fail('route.to', 'the destination is the start node');
+    if (route.via !== undefined) {
+      if (!Array.isArray(route.via) || route.via.length > 50) fail('route.via', `expected an array of at most 50 node indices, got ${show(route.via)}`);
+      route.via.forEach((v, k) => int(v, `route.via[${k}]`, 0, N - 1));
+    }
+    if (route.from === route.to && !(route.via && route.via.length)) fail('route.to', 'the destination is the start node');
     if (route.checkpointSpacingPx !== undefined) num(route.checkpointSpacingPx, 'route.checkpointSpacingPx', 10, 10000);
     if (route.closeSideStreets !== undefined && typeof route.closeSideStreets !== 'boolean') fail('route.closeSideStreets', `expected true or false, got ${show(route.closeSideStreets)}`);
     if (data.start !== undefined && (typeof data.start !== 'object' || data.start === null)) fail('start', `expected an object, got ${show(data.start)}`);
@@ -146,7 +153,10 @@
       if (!t || typeof t !== 'object') fail(f, `expected a traffic object, got ${show(t)}`);
       int(t.from, `${f}.from`, 0, N - 1);
       int(t.to, `${f}.to`, 0, N - 1);
-      if (t.from === t.to) fail(`${f}.to`, 'the destination is the start node');
+      if (t.from === t.to && !(t.via && t.via.length)) fail(`${f}.to`, 'the destination is the start node');
+      if (t.via !== undefined) (Array.isArray(t.via) ? t.via : fail(`${f}.via`, 'expected an array of node indices')).forEach((v, k) => int(v, `${f}.via[${k}]`, 0, N - 1));
+      if (t.behaviour !== undefined && !ADVERSARY_BEHAVIOURS.includes(t.behaviour)) fail(`${f}.behaviour`, `expected one of ${ADVERSARY_BEHAVIOURS.join(', ')}, got ${show(t.behaviour)}`);
+      if (t.level !== undefined) int(t.level, `${f}.level`, 1, 3);
       num(t.along, `${f}.along`, 0);
       num(t.speed, `${f}.speed`, 0, 20);
     });
@@ -162,5 +172,5 @@
     return data;
   }
 
-  return { FORMAT, VERSION, TrackError, validateTrack };
+  return { FORMAT, VERSION, ADVERSARY_BEHAVIOURS, TrackError, validateTrack };
 });

@@ -14,12 +14,14 @@
   'use strict';
 
   function createTraffic(rd, carSpec) {
-    const n = rd.traffic.length;
+    const specs = rd.traffic.filter((s) => !s.behaviour); // adversaries (adversary.js) are per car
+    const n = specs.length;
     const t = {
+      specs,
       count: n, widthPx: carSpec.widthPx, lengthPx: carSpec.lengthPx,
       radius: Math.hypot(carSpec.widthPx, carSpec.lengthPx) / 2,
       along: new Float64Array(n), speed: new Float64Array(n), offset: new Float64Array(n), hint: new Int32Array(n),
-      paths: rd.traffic.map((s) => s.path || rd.path), loop: Uint8Array.from(rd.traffic, (s) => (s.loop ? 1 : 0)),
+      paths: specs.map((s) => s.path || rd.path), loop: Uint8Array.from(specs, (s) => (s.loop ? 1 : 0)),
       x: new Float64Array(n), y: new Float64Array(n), angle: new Float64Array(n), corners: new Float64Array(n * 8),
       tmp: new Float64Array(5),
     };
@@ -47,7 +49,7 @@
 
   function resetTraffic(t, rd) {
     for (let k = 0; k < t.count; k++) {
-      const spec = rd.traffic[k];
+      const spec = t.specs[k];
       t.along[k] = spec.along; t.speed[k] = spec.speed; t.offset[k] = spec.offsetPx; t.hint[k] = 0;
       place(t, rd, k);
     }

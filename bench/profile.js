@@ -10,6 +10,7 @@ const network = require('../network.js');
 const car = require('../car.js');
 const simulation = require('../simulation.js');
 const traffic = require('../traffic.js');
+const adversary = require('../adversary.js');
 const utils = require('../utils.js');
 const { createScene, run } = require('./scene.js');
 
@@ -20,6 +21,7 @@ function phasedStep(ep, t) {
   const n = ep.count, cars = ep.cars, nr = ep.sensor.rayCount, st = ep.status;
   let tests = 0, a = process.hrtime.bigint(), b;
   traffic.stepTraffic(ep.traffic, ep.road);
+  if (ep.adversaries.per) adversary.stepAdversaries(ep.adversaries, cars, st);
   for (let i = 0; i < n; i++) if (st[i] === 0) tests += sensor.castRays(ep.sensor, ep.world, cars, i, ep.readings, i * nr, ep.dists, ep.rayKinds);
   b = process.hrtime.bigint(); t[0] += Number(b - a); a = b;
   for (let i = 0; i < n; i++) if (st[i] === 0) network.forward(ep.net, ep.genomes, i * ep.genomeStride, ep.readings, i * nr, ep.outputs, i * 2, ep.hidden, ep.dropoutP, ep.rng, i);

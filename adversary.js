@@ -1,0 +1,134 @@
+/* adversary.js — adversarial AI vehicles (Phase 3): traffic that reacts to the car it drives
+ * against — cutting in, braking suddenly, blocking the lane, swerving — at a difficulty level.
+ * Owns: per-car adversary state (every car of a population meets its own copy of each adversary,
+ * so what one car provokes never touches another, and results do not depend on how the cars are
+ * split over workers), the behaviours, and the corners the sensor and collision read. Must not
+ * import anything but road; never touches the browser. Deterministic: a behaviour is a
+ * function of the adversary's and its car's state (the route's seed chose the behaviours).
+ */
+(function (root, factory) {
+  if (typeof module === 'object' && module.exports) module.exports = factory(require('./road.js'));
+  else {
+    root.adversary = factory(root.road);
+    (root.moduleFactories = root.moduleFactories || []).push({ name: 'adversary', deps: ['road'], factory }); // lets the page rebuild it in a Web Worker
+  }
+})(typeof self !== 'undefined' ? self : this, function (road) {
+  'use strict';
+
+  const BEHAVIOURS = Object.freeze({ 'cut-in': 1, brake: 2, block: 3, swerve: 4 });
+
+  /** Per level (1, 2, 3): how near, how fast, how far. Units px and px/step. */
+  const DEFAULTS = Object.freeze({
+    cutInReachPx: [100, 150, 200], // cut-in: the car this near behind (or beside) and in another lane → swing into its path
+    cutInRatePx: [0.4, 0.8, 1.2], // lateral px per step of a cut-in or a block
+    brakeReachPx: [90, 120, 160], // brake: the car this near behind in the same lane → brake hard
+    brakeDecel: [0.08, 0.15, 0.25], // px/step² while braking
+    brakeHoldSteps: 60, // steps held at a stop before driving on
+    brakeCooldownSteps: 240, // steps before the next brake check
+    blockReachPx: [150, 220, 300], // block: keep in front of the car while it is this near behind
+    swerveAmplitudePx: [6, 12, 18], // swerve: lateral sway around the lane
+    swerveRadPerStep: [0.03, 0.05, 0.07],
+    recoverRate: 0.3, // px/step back to the lane (or px/step² back to speed) when not provoked
+  });
+
+  function createAdversaries(rd, carSpec, count) {
+    const specs = rd.traffic.filter((s) => s.behaviour);
+    const per = specs.length, n = count * per;
+    const a = {
+      per, count: n, cars: count, specs, widthPx: carSpec.widthPx, lengthPx: carSpec.lengthPx,
+      radius: Math.hypot(carSpec.widthPx, carSpec.lengthPx) / 2,
+      behaviour: Uint8Array.from(specs, (s) => BEHAVIOURS[s.behaviour]), level: Uint8Array.from(specs, (s) => s.level || 1),
+      paths: specs.map((s) => s.path || rd.path), loop: Uint8Array.from(specs, (s) => (s.loop ? 1 : 0)),
+      along: new Float64Array(n), speed: new Float64Array(n), offset: new Float64Array(n), hint: new Int32Array(n), timer: new Int32Array(n),
+      x: new Float64Array(n), y: new Float64Array(n), angle: new Float64Array(n), tx: new Float64Array(n), ty: new Float64Array(n), w: new Float64Array(n),
+      corners: new Float64Array(n * 8), triggered: new Uint8Array(n), // triggered: the behaviour fired at least once this episode
+      tmp: new Float64Array(5), time: 0,
+    };
+    resetAdversaries(a);
+    return a;
+  }
+
+  function place(a, k, j) {
+    const tmp = a.tmp;
+    tmp[0] = a.along[k];
+    a.hint[k] = road.pointAtInPlace(a.paths[j], tmp, a.hint[k]);
+    const off = a.offset[k], tx = tmp[2], ty = tmp[3];
+    a.x[k] = tmp[0] - ty * off; a.y[k] = tmp[1] + tx * off;
+    a.tx[k] = tx; a.ty[k] = ty; a.w[k] = tmp[4];
+    a.angle[k] = Math.atan2(-tx, -ty);
+    const fx = tx * a.lengthPx * 0.5, fy = ty * a.lengthPx * 0.5, rx = -ty * a.widthPx * 0.5, ry = tx * a.widthPx * 0.5;
+    const x = a.x[k], y = a.y[k], c = a.corners, o = k * 8;
+    c[o] = x + fx - rx; c[o + 1] = y + fy - ry;
+    c[o + 2] = x + fx + rx; c[o + 3] = y + fy + ry;
+    c[o + 4] = x - fx + rx; c[o + 5] = y - fy + ry;
+    c[o + 6] = x - fx - rx; c[o + 7] = y - fy - ry;
+  }
+
+  function resetAdversaries(a) {
+    a.time = 0;
+    for (let i = 0; i < a.cars; i++) {
+      for (let j = 0; j < a.per; j++) {
+        const k = i * a.per + j, s = a.specs[j];
+        a.along[k] = s.along; a.speed[k] = s.speed; a.offset[k] = s.offsetPx; a.hint[k] = 0; a.timer[k] = 0; a.triggered[k] = 0;
+        place(a, k, j);
+      }
+    }
+  }
+
+  const toward = (v, target, rate) => (v < target - rate ? v + rate : v > target + rate ? v - rate : target);
+
+  /** One behaviour step of adversary k (spec j) against the car at (cx, cy). */
+  function behave(a, k, j, cx, cy) {
+    const s = a.specs[j], L = a.level[j] - 1, D = DEFAULTS;
+    const dx = cx - a.x[k], dy = cy - a.y[k], tx = a.tx[k], ty = a.ty[k];
+    const behind = -(dx * tx + dy * ty); // > 0: the car is behind the adversary
+    const lateral = -dx * ty + dy * tx + a.offset[k]; // the car's offset from the adversary's lane centre (+ right)
+    const gap = lateral - a.offset[k];
+    switch (a.behaviour[j]) {
+      case 1: // cut-in: the car comes up in another lane → move across into its path
+        if (behind > -a.lengthPx && behind < D.cutInReachPx[L] && Math.abs(gap) > a.widthPx * 0.5) { a.offset[k] = toward(a.offset[k], lateral, D.cutInRatePx[L]); a.triggered[k] = 1; }
+        else a.offset[k] = toward(a.offset[k], s.offsetPx, D.recoverRate);
+        break;
+      case 2: // sudden braking: the car close behind in the same lane → brake to a stop, hold, go on
+        if (a.timer[k] > 0) {
+          a.timer[k]--;
+          a.speed[k] = a.timer[k] > D.brakeCooldownSteps ? Math.max(0, a.speed[k] - D.brakeDecel[L]) : toward(a.speed[k], s.speed, 0.05);
+        } else if (behind > 0 && behind < D.brakeReachPx[L] && Math.abs(gap) < a.widthPx) {
+          a.timer[k] = D.brakeCooldownSteps + D.brakeHoldSteps + Math.ceil(s.speed / D.brakeDecel[L]);
+          a.triggered[k] = 1;
+        }
+        break;
+      case 3: // blocking: while the car is behind, stay in front of it
+        if (behind > 0 && behind < D.blockReachPx[L]) { a.offset[k] = toward(a.offset[k], lateral, D.cutInRatePx[L] * 0.6); if (Math.abs(gap) > 4) a.triggered[k] = 1; }
+        else a.offset[k] = toward(a.offset[k], s.offsetPx, D.recoverRate);
+        break;
+      case 4: // swerving: sways across its lane all the time
+        a.offset[k] = s.offsetPx + D.swerveAmplitudePx[L] * Math.sin(D.swerveRadPerStep[L] * a.time + 1.7 * j);
+        a.triggered[k] = 1;
+        break;
+      default:
+    }
+    const lim = a.w[k] * 0.5; // stay on the road's width around the lane's path
+    if (a.offset[k] > lim) a.offset[k] = lim; else if (a.offset[k] < -lim) a.offset[k] = -lim;
+  }
+
+  /** One fixed timestep: each running car's adversaries react to it, advance and are placed. */
+  function stepAdversaries(a, cars, status) {
+    a.time++;
+    for (let i = 0; i < a.cars; i++) {
+      if (status[i] !== 0) continue; // the car's episode is over: its adversaries wait
+      const cx = cars.x[i], cy = cars.y[i];
+      for (let j = 0; j < a.per; j++) {
+        const k = i * a.per + j, p = a.paths[j];
+        behave(a, k, j, cx, cy);
+        a.along[k] += a.speed[k];
+        if (!p.closed && a.along[k] > p.length) {
+          if (a.loop[j]) { a.along[k] = 0; a.hint[k] = 0; } else a.along[k] = p.length;
+        }
+        place(a, k, j);
+      }
+    }
+  }
+
+  return { BEHAVIOURS, DEFAULTS, createAdversaries, resetAdversaries, stepAdversaries };
+});

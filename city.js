@@ -110,8 +110,10 @@ async function main(argv) {
   fs.mkdirSync(a.out, { recursive: true });
   nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(report.json, null, 1) + '\n');
   nodeio.writeFileAtomic(path.join(a.out, 'report.md'), report.md);
-  const best = runs[0];
-  nodeio.writeFileAtomic(path.join(a.out, 'city-brain.json'), JSON.stringify(network.toJSON(network.createNetwork('8-10-2'), Float64Array.from(best.genomes.city), { sensor: require('./sensor.js').sensorSettings(require('./sensor.js').createSensor()), seed: best.seed, tracks: trainNames, createdBy: 'city.js', curriculum: 'circuits, then city routes with collision feedback' }), null, 1) + '\n');
+  for (const run of runs) { // city-brain-SEED.json: the brains trained with collision feedback (the page's demo racers come from them)
+    const meta = { sensor: require('./sensor.js').sensorSettings(require('./sensor.js').createSensor()), seed: run.seed, tracks: trainNames, createdBy: 'city.js', curriculum: 'circuits, then city routes with collision feedback' };
+    nodeio.writeFileAtomic(path.join(a.out, `city-brain-${run.seed}.json`), JSON.stringify(network.toJSON(network.createNetwork('8-10-2'), Float64Array.from(run.genomes.city), meta), null, 1) + '\n');
+  }
   process.stdout.write(report.md);
   return 0;
 }

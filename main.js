@@ -51,7 +51,8 @@
 
   function draw() {
     const { ctx, w, h } = fit($('scene'));
-    render.drawScene(ctx, w, h, currentView(w, h), { road: S.road, episode: S.episode, focus: S.focus, heat: city.heat() });
+    const rs = racing.scene();
+    render.drawScene(ctx, w, h, currentView(w, h), { road: S.road, episode: S.episode, focus: S.focus, heat: city.heat(), marks: rs.marks, racers: rs.racers });
     const ep = S.episode, f = S.focus, nr = ep.sensor.rayCount;
     const n = fit($('net'));
     netview.drawNetwork(n.ctx, n.w, n.h, ep.net, ep.genomes, f * ep.genomeStride, ep.readings, f * nr);
@@ -73,7 +74,7 @@
     const ep = S.episode;
     let alive = 0, finished = 0;
     for (let i = 0; i < ep.count; i++) { if (ep.status[i] === 0) alive++; else if (ep.status[i] === 1) finished++; }
-    $('mode-label').textContent = { train: `training (${S.settings.optimizer})`, watch: 'watching the brain', manual: 'you drive', expert: 'the expert drives' }[S.mode] + (S.paused ? ' · paused' : '');
+    $('mode-label').textContent = { train: `training (${S.settings.optimizer})`, watch: 'watching the brain', manual: 'you drive', expert: 'the expert drives', race: 'race' }[S.mode] + (S.paused ? ' · paused' : '');
     const demos = S.demos.targets.length / 2;
     $('demo-count').textContent = demos ? `${demos} samples of your driving` : 'no driving recorded';
     $('pause').textContent = S.paused ? 'Resume' : 'Pause';
@@ -95,11 +96,13 @@
     $('stat-rate').textContent = `${Math.round(perf.rate).toLocaleString('en-US')} car-steps/s`;
     $('stat-frame').textContent = `sim ${perf.simMs.toFixed(1)} ms · draw ${perf.drawMs.toFixed(1)} ms`;
     city.update();
+    racing.update();
     updateHud();
   }
 
   function updateHud() {
     const ep = S.episode, i = S.focus;
+    if (S.mode === 'race') { $('hud').textContent = racing.hud(); $('readings').textContent = ''; return; }
     if (S.mode === 'train') {
       $('hud').textContent = trainingWorker.running ? 'fast-forward: training in a background worker\nthe picture waits; the panel and the chart follow each generation' : '';
       $('readings').textContent = '';
@@ -284,6 +287,9 @@
     trackSelect.blur();
   }));
   const city = window.cityui.attach({ S, Session, cityroutes: window.cityroutes, crashmap: window.crashmap, cityroad: window.cityroad, mapload: window.mapload, g: window, $, notify, guarded, afterTrackChange });
+  const racing = window.raceui.attach({ S, Session, race: window.race, graph: window.graph, storage, store, $, notify, guarded, demoBrains: window.DEMO_BRAINS,
+    onStart: () => { camera.mode = 'follow'; camera.panX = camera.panY = 0; chartLength = -1; } });
+  actions.startRace = racing.actions.start;
   actions.newRoute = city.actions.newRoute;
   actions.toggleHeat = city.actions.toggleHeat;
   const openFile = (file) => (/\.(osm|xml)$/i.test(file.name) ? city.actions.importMap(file) : importFile(file));
@@ -293,10 +299,10 @@
   window.addEventListener('drop', (e) => { e.preventDefault(); $('drop-hint').hidden = true; if (e.dataTransfer.files[0]) openFile(e.dataTransfer.files[0]); });
 
   // ---- keyboard and mouse ---------------------------------------------------------------------
-  const SHORTCUTS = { ' ': 'pause', '.': 'step', r: 'restart', v: 'view', t: 'train', b: 'watchStored', k: 'manual', e: 'expert', n: 'newRoute', h: 'toggleHeat', 1: 0, 2: 1, 3: 2, 4: 3 };
+  const SHORTCUTS = { ' ': 'pause', '.': 'step', r: 'restart', v: 'view', t: 'train', b: 'watchStored', k: 'manual', e: 'expert', n: 'newRoute', h: 'toggleHeat', g: 'startRace', c: 'camera3d', 1: 0, 2: 1, 3: 2, 4: 3 };
   window.addEventListener('keydown', (e) => {
     if (e.target.closest && e.target.closest('input, select, textarea')) return;
-    if (S.mode === 'manual' && controls.setKey(S.keys, e.code, true)) { e.preventDefault(); return; }
+    if ((S.mode === 'manual' || S.mode === 'race') && controls.setKey(S.keys, e.code, true)) { e.preventDefault(); return; }
     const a = SHORTCUTS[e.key.toLowerCase()];
     if (a === undefined || e.ctrlKey || e.metaKey || e.altKey) return;
     e.preventDefault();
@@ -309,15 +315,21 @@
     camera.zoom = Math.min(20, Math.max(0.05, camera.zoom * Math.exp(-e.deltaY * 0.0015)));
   }, { passive: false });
   let drag = null;
-  scene.addEventListener('pointerdown', (e) => { drag = { x: e.clientX, y: e.clientY }; scene.classList.add('dragging'); scene.setPointerCapture(e.pointerId); });
+  scene.addEventListener('pointerdown', (e) => { drag = { x: e.clientX, y: e.clientY, moved: 0 }; scene.classList.add('dragging'); scene.setPointerCapture(e.pointerId); });
   scene.addEventListener('pointermove', (e) => {
     if (!drag) return;
     const v = currentView(scene.clientWidth, scene.clientHeight);
     camera.panX -= (e.clientX - drag.x) / v.zoom;
     camera.panY -= (e.clientY - drag.y) / v.zoom;
-    drag = { x: e.clientX, y: e.clientY };
+    drag = { x: e.clientX, y: e.clientY, moved: drag.moved + Math.abs(e.clientX - drag.x) + Math.abs(e.clientY - drag.y) };
   });
-  scene.addEventListener('pointerup', () => { drag = null; scene.classList.remove('dragging'); });
+  scene.addEventListener('pointerup', (e) => {
+    const click = drag && drag.moved < 5;
+    drag = null; scene.classList.remove('dragging');
+    if (!click) return;
+    const r = scene.getBoundingClientRect(), p = render.toWorld(currentView(r.width, r.height), r.width, r.height, e.clientX - r.left, e.clientY - r.top);
+    guarded(() => racing.actions.click(p.x, p.y, e.shiftKey))(); // a click on a city map picks the race destination
+  });
 
   // ---- hidden tab: pause cleanly and say so ---------------------------------------------------
   document.addEventListener('visibilitychange', () => {

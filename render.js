@@ -13,7 +13,7 @@
     grass: '#2f3b2f', road: '#555a60', border: '#e8e8e8', lane: 'rgba(255,255,255,0.55)',
     gate: 'rgba(255,255,255,0.10)', nextGate: 'rgba(255,214,10,0.9)', obstacle: '#8b5a2b',
     traffic: '#d9534f', car: '#4aa3ff', focus: '#1e90ff', dead: '#8a8f96', ray: 'rgba(255,214,10,0.85)', hit: '#ff3b30',
-    building: '#3b4048', route: 'rgba(74,163,255,0.16)', barrier: '#ff6b5e',
+    building: '#3b4048', route: 'rgba(74,163,255,0.16)', barrier: '#ff6b5e', adversary: '#ff9f1c',
   });
 
   const cache = new WeakMap(); // road → { fill: Path2D, borders: Path2D, lanes: Path2D, bounds }
@@ -144,7 +144,7 @@
     }
   }
 
-  /** Draws one frame. scene = { road, episode, focus, heat? (crashmap.heat) }, view = { x, y, zoom }, w × h in CSS px. */
+  /** Draws one frame. scene = { road, episode, focus, heat? (crashmap.heat), marks?, racers? (race mode) }, view = { x, y, zoom }, w × h in CSS px. */
   function drawScene(ctx, w, h, view, scene) {
     const rd = scene.road, ep = scene.episode, focus = scene.focus, paths = roadPaths(rd);
     ctx.save();
@@ -194,6 +194,8 @@
       ctx.moveTo(c[o], c[o + 1]); ctx.lineTo(c[o + 2], c[o + 3]); ctx.lineTo(c[o + 4], c[o + 5]); ctx.lineTo(c[o + 6], c[o + 7]); ctx.closePath();
     }
     ctx.fill();
+    drawAdversaries(ctx, ep, focus);
+    if (scene.racers) { drawRacers(ctx, ep, scene.racers, focus, px); drawMarks(ctx, scene.marks, px); ctx.restore(); return; }
     // every car, faded: running ones blue, ended ones grey
     ctx.globalAlpha = 0.18;
     ctx.fillStyle = COLORS.dead;
@@ -205,10 +207,49 @@
     ctx.fill();
     ctx.globalAlpha = 1;
     if (focus >= 0) drawFocus(ctx, ep, focus, px);
+    drawMarks(ctx, scene.marks, px);
     ctx.restore();
   }
 
-  function drawFocus(ctx, ep, i, px) {
+  /** The followed car's own adversarial vehicles (adversary.js; each car meets its own). */
+  function drawAdversaries(ctx, ep, focus) {
+    const a = ep.adversaries;
+    if (!a || !a.per || focus < 0) return;
+    ctx.fillStyle = COLORS.adversary;
+    ctx.beginPath();
+    for (let j = 0; j < a.per; j++) {
+      const o = (focus * a.per + j) * 8, c = a.corners;
+      ctx.moveTo(c[o], c[o + 1]); ctx.lineTo(c[o + 2], c[o + 3]); ctx.lineTo(c[o + 4], c[o + 5]); ctx.lineTo(c[o + 6], c[o + 7]); ctx.closePath();
+    }
+    ctx.fill();
+  }
+
+  /** Race mode: every racer in its colour, the followed one with its rays. */
+  function drawRacers(ctx, ep, racers, focus, px) {
+    for (const r of racers) {
+      if (r.index === focus) continue;
+      ctx.globalAlpha = ep.status[r.index] === 0 || ep.status[r.index] === 1 ? 1 : 0.4;
+      ctx.fillStyle = r.color;
+      carsPath(ctx, ep, (k) => k === r.index);
+      ctx.fill();
+    }
+    ctx.globalAlpha = 1;
+    if (focus >= 0) drawFocus(ctx, ep, focus, px, racers[focus] && racers[focus].color);
+  }
+
+  /** Destination (chequered ring) and stops (rings) of a race. */
+  function drawMarks(ctx, marks, px) {
+    for (const m of marks || []) {
+      ctx.lineWidth = 6 * px;
+      ctx.strokeStyle = m.kind === 'destination' ? '#fff' : '#ffd60a';
+      ctx.beginPath(); ctx.arc(m.x, m.y, 24 * px + 20, 0, 2 * Math.PI); ctx.stroke();
+      if (m.kind === 'destination') {
+        ctx.setLineDash([8 * px, 8 * px]); ctx.strokeStyle = '#111'; ctx.stroke(); ctx.setLineDash([]);
+      }
+    }
+  }
+
+  function drawFocus(ctx, ep, i, px, color) {
     const s = ep.sensor, nr = s.rayCount, x = ep.cars.x[i], y = ep.cars.y[i], sn = ep.cars.sin[i], cs = ep.cars.cos[i];
     if (ep.status[i] === 0) {
       ctx.lineWidth = 1.5 * px;
@@ -223,7 +264,7 @@
         }
       }
     }
-    ctx.fillStyle = ep.status[i] === 0 || ep.status[i] === 1 ? COLORS.focus : COLORS.dead;
+    ctx.fillStyle = ep.status[i] === 0 || ep.status[i] === 1 ? color || COLORS.focus : COLORS.dead;
     carsPath(ctx, ep, (k) => k === i);
     ctx.fill();
     ctx.strokeStyle = '#fff';

@@ -7,9 +7,9 @@
  */
 (function (root, factory) {
   if (typeof module === 'object' && module.exports) {
-    module.exports = factory(require('./road.js'), require('./network.js'), require('./sensor.js'), require('./simulation.js'), require('./genetic.js'), require('./trainer.js'), require('./controls.js'), require('./bc.js'), require('./utils.js'), require('./cityroutes.js'), require('./crashmap.js'));
-  } else root.session = factory(root.road, root.network, root.sensor, root.simulation, root.genetic, root.trainer, root.controls, root.bc, root.utils, root.cityroutes, root.crashmap);
-})(typeof self !== 'undefined' ? self : this, function (road, network, sensor, simulation, genetic, trainer, controls, bc, utils, cityroutes, crashmap) {
+    module.exports = factory(require('./road.js'), require('./network.js'), require('./sensor.js'), require('./simulation.js'), require('./genetic.js'), require('./trainer.js'), require('./controls.js'), require('./bc.js'), require('./utils.js'), require('./cityroutes.js'), require('./crashmap.js'), require('./race.js'));
+  } else root.session = factory(root.road, root.network, root.sensor, root.simulation, root.genetic, root.trainer, root.controls, root.bc, root.utils, root.cityroutes, root.crashmap, root.race);
+})(typeof self !== 'undefined' ? self : this, function (road, network, sensor, simulation, genetic, trainer, controls, bc, utils, cityroutes, crashmap, race) {
   'use strict';
 
   /** The page's settings, with the paper's defaults (Table 2, Section 3). */
@@ -76,6 +76,7 @@
   function setTrack(s, name) {
     const data = trackData(s, name);
     if (!data) throw new Error(`no track named "${name}"`);
+    if (s.mode === 'race') { s.mode = 'train'; s.race = null; }
     s.road = road.buildRoad(data, `tracks/${name}.js`);
     s.trackName = name;
     restart(s);
@@ -106,10 +107,42 @@
     return name;
   }
 
+  /** Race mode (race.js): racers [{ name, genome | null for the person at the keys }] from the
+   * current route's start to node `to` (options.via: stops on the way; options.adversaries). */
+  function startRace(s, to, racers, options) {
+    const map = mapName(s);
+    if (!map) throw new Error('Races are run on city maps: pick Helsinki or open an .osm file.');
+    const from = s.road.city.route.nodes[0];
+    if (to === from && !(options && options.via && options.via.length)) throw new Error('The destination is the start: click somewhere else on the map.');
+    const r = race.createRace(s.tracks[map], from, to, racers, options);
+    enterRace(s, r);
+    return r;
+  }
+
+  function enterRace(s, r) {
+    s.race = r;
+    s.mode = 'race';
+    s.paused = false;
+    s.road = r.rd;
+    s.episode = r.ep;
+    s.focus = Math.max(0, r.ep.overrideIndex);
+    s.stepsDone = 0;
+  }
+
+  /** Runs the last race again, step for step, with the person's recorded driving. */
+  function replayRace(s) {
+    if (!s.race) throw new Error('No race to replay yet.');
+    enterRace(s, race.replay(s.race));
+  }
+
   /** Starts the current mode over, running (training restarts from generation 0 with the settings). */
   function restart(s) {
     s.notice = '';
     s.paused = false;
+    if (s.mode === 'race') {
+      enterRace(s, race.createRace(s.race.mapData, s.race.from, s.race.to, s.race.racers, s.race.options));
+      return;
+    }
     if (s.mode === 'train') {
       s.trainer = trainer.createTrainer([s.road], trainerOptions(s.settings));
       s.episode = trainer.startEpisode(s.trainer, 0);
@@ -137,6 +170,7 @@
       if (!brain) throw new Error('watch mode needs a brain');
       s.watchBrain = brain;
     }
+    if (s.mode === 'race' && mode !== 'race') s.road = road.buildRoad(trackData(s, s.trackName), `tracks/${s.trackName}.js`); // back to the route
     s.mode = mode;
     s.paused = false;
     restart(s);
@@ -155,6 +189,13 @@
   /** One simulation step of the current mode, with generation turnover when training. */
   function stepOnce(s) {
     const ep = s.episode;
+    if (s.mode === 'race') {
+      controls.keysToControls(s.keys, s.raceControls || (s.raceControls = new Float64Array(2)), 0);
+      const before = ep.running;
+      race.stepRace(s.race, s.raceControls);
+      s.stepsDone += s.race.countdown > 0 ? 0 : before;
+      return;
+    }
     if (s.mode === 'manual') {
       controls.keysToControls(s.keys, ep.override, 0);
       if (ep.time > 0 && ep.running > 0 && s.demos.targets.length < 2 * MAX_DEMOS) { // what the person saw, and did
@@ -229,7 +270,8 @@
    * Returns the number of steps taken. */
   function frame(s, budgetMs, now) {
     if (s.paused) return 0;
-    const speed = s.mode === 'manual' ? 1 : SPEEDS[s.speedIndex]; // a person drives in real time
+    const person = s.mode === 'manual' || (s.mode === 'race' && s.race.ep.overrideIndex >= 0 && !s.race.replayOf);
+    const speed = person ? 1 : SPEEDS[s.speedIndex]; // a person drives in real time
     let steps = 0;
     if (speed !== Infinity) {
       for (; steps < speed; steps++) stepOnce(s);
@@ -240,8 +282,14 @@
         steps += 8;
       } while (now() - t0 < budgetMs && !s.paused);
     }
-    s.focus = s.mode === 'train' ? simulation.leader(s.episode) : 0;
+    s.focus = s.mode === 'train' ? simulation.leader(s.episode) : s.mode === 'race' ? raceFocus(s) : 0;
     return steps;
+  }
+
+  /** The racer the camera follows: the person while they drive, else the leader. */
+  function raceFocus(s) {
+    const ep = s.race.ep, p = ep.overrideIndex;
+    return p >= 0 && ep.status[p] === simulation.STATUS.RUNNING ? p : race.standings(s.race)[0].index;
   }
 
   /** Behaviour cloning from the person's recorded driving (bc.js: backpropagation on Eq. 1 with
@@ -291,5 +339,5 @@
     });
   }
 
-  return { DEFAULT_SETTINGS, SPEEDS, shapeOf, sensorOf, trainerOptions, createSession, trackData, setTrack, mapName, setRoute, addMap, restart, setMode, applySettings, stepOnce, frame, resumePopulation, bestBrain, workerStart, adoptGeneration, cloneDemos };
+  return { DEFAULT_SETTINGS, SPEEDS, shapeOf, sensorOf, trainerOptions, createSession, trackData, setTrack, mapName, setRoute, addMap, startRace, replayRace, restart, setMode, applySettings, stepOnce, frame, resumePopulation, bestBrain, workerStart, adoptGeneration, cloneDemos };
 });

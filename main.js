@@ -49,10 +49,17 @@
     return { x: ep.cars.x[f] + camera.panX, y: ep.cars.y[f] + camera.panY, zoom: camera.zoom };
   }
 
+  let view3d = null, r3 = null; // 3D camera: null (2D), 'chase' or 'first'
   function draw() {
-    const { ctx, w, h } = fit($('scene'));
     const rs = racing.scene();
-    render.drawScene(ctx, w, h, currentView(w, h), { road: S.road, episode: S.episode, focus: S.focus, heat: city.heat(), marks: rs.marks, racers: rs.racers });
+    const sceneState = { road: S.road, episode: S.episode, focus: S.focus, heat: city.heat(), marks: rs.marks, racers: rs.racers };
+    if (view3d) {
+      const st = $('stage');
+      perf.triangles = r3.draw(st.clientWidth, st.clientHeight, sceneState, view3d).triangles;
+    } else {
+      const { ctx, w, h } = fit($('scene'));
+      render.drawScene(ctx, w, h, currentView(w, h), sceneState);
+    }
     const ep = S.episode, f = S.focus, nr = ep.sensor.rayCount;
     const n = fit($('net'));
     netview.drawNetwork(n.ctx, n.w, n.h, ep.net, ep.genomes, f * ep.genomeStride, ep.readings, f * nr);
@@ -183,6 +190,17 @@
     step: () => { S.paused = true; Session.stepOnce(S); draw(); },
     restart: () => { Session.restart(S); watchEndedAt = 0; chartLength = -1; },
     view: () => { camera.mode = camera.mode === 'whole' ? 'follow' : 'whole'; camera.panX = camera.panY = 0; camera.zoom = 1; },
+    camera3d: () => { // 2D → 3D chase → 3D first person → 2D
+      const next = { 2: 'chase', chase: 'first', first: null }[view3d || 2];
+      if (next && !r3) {
+        r3 = window.render3d.create($('scene3d'));
+        if (!r3.ok) { const why = r3.reason; r3 = null; throw new Error(`No 3D view: ${why}. The 2D view stays.`); }
+      }
+      view3d = next;
+      $('scene3d').hidden = !view3d;
+      $('scene').style.visibility = view3d ? 'hidden' : '';
+      $('view3d').textContent = { chase: '3D: first person', first: '2D view' }[view3d] || '3D view';
+    },
     speed: (k) => { S.speedIndex = k; },
     save: () => {
       const b = Session.bestBrain(S);
@@ -264,7 +282,8 @@
   // ---- buttons, track selector, files ---------------------------------------------------------
   const on = (id, fn) => $(id).addEventListener('click', guarded(fn));
   on('mode-train', actions.train); on('mode-watch', actions.watchStored); on('mode-manual', actions.manual); on('mode-expert', actions.expert); on('bc-clone', actions.clone);
-  on('pause', actions.pause); on('step', actions.step); on('restart', actions.restart); on('view', actions.view);
+  on('pause', actions.pause); on('step', actions.step); on('restart', actions.restart); on('view', actions.view); on('view3d', () => actions.camera3d());
+  window.app.view3d = () => view3d;
   on('brain-save', actions.save); on('brain-load', actions.watchStored); on('brain-discard', actions.discard); on('brain-export', actions.exportBrain);
   on('pop-save', actions.popSave); on('pop-resume', actions.popResume); on('pop-discard', actions.popDiscard);
   document.querySelectorAll('.speed').forEach((b) => b.addEventListener('click', guarded(() => actions.speed(Number(b.dataset.speed)))));

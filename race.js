@@ -22,12 +22,13 @@
     stallSteps: 900, // steps (15 s) without a checkpoint before a racer is out
     seed: 1, // traffic and adversaries of the race
     adversaries: 0, // adversary level on the route (cityroutes.js): 0 none, 1–3
+    extras: true, // the route's passive traffic and road-works blocks (cityroutes.js)
   });
 
   /** The race's track: map data with the route from → via… → to and its traffic. */
   function raceTrack(mapData, from, to, options) {
     const o = Object.assign({}, DEFAULTS, options || {});
-    const r = cityroutes.routeExtras(mapData, { from, to, via: o.via || [] }, o.seed, { adversaries: o.adversaries });
+    const r = cityroutes.routeExtras(mapData, { from, to, via: o.via || [] }, o.seed, Object.assign({ adversaries: o.adversaries }, o.extras ? {} : { traffic: 0, blocks: 0 }));
     return Object.assign({}, mapData, {
       name: `${mapData.name}-race`, title: `${mapData.title || mapData.name} · race`,
       route: Object.assign({}, mapData.route, { from, to, via: o.via || [] }),

@@ -7,7 +7,8 @@ const path = require('path');
 const { spawn, spawnSync } = require('child_process');
 
 const FLAGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-  '--disable-component-update', '--disable-sync', '--disable-default-apps', '--mute-audio', '--remote-debugging-port=0'];
+  '--disable-component-update', '--disable-sync', '--disable-default-apps', '--mute-audio', '--remote-debugging-port=0',
+  '--enable-unsafe-swiftshader']; // software WebGL for the 3D view (Chromium asks for this flag to use it without a GPU)
 
 /** The browser to use: CHROME_PATH, else chromium / google-chrome on the PATH, else null. */
 function findBrowser() {

@@ -1,10 +1,12 @@
 #!/usr/bin/env node
-/* city.js — `npm run city`: Phase 2 measured. For each seed: evolve a brain on the circuits
- * (the default curriculum), go on with it on Helsinki training routes (curriculum), once with
- * collision feedback (crash and near-miss penalties, Fig. 8) and once without; then Table 3's
- * metrics of all three on held-out routes of the training area and on routes in the held-out
- * north of the map, and where each generation crashed (do later generations avoid the zones
- * where earlier ones crashed?). Writes report.md and report.json into --out. Node-only.
+/* city.js — `npm run city`: Phases 2 and 3 measured. For each seed: evolve a brain on the
+ * circuits (the default curriculum), go on with it on Helsinki training routes (curriculum) with
+ * collision feedback (crash and near-miss penalties, Fig. 8), without it, and with adversarial
+ * vehicles on the routes; then Table 3's metrics of all four on held-out routes of the training
+ * area, on routes in the held-out north of the map, and on held-out routes with adversaries
+ * (their avoidance reported apart), and where each generation crashed (do later generations avoid
+ * the zones where earlier ones crashed?). Writes report.md, report.json and the brains into
+ * --out. Node-only.
  */
 'use strict';
 const fs = require('fs');
@@ -25,6 +27,7 @@ const SPEC = [
   { name: 'routes', type: 'int', def: 8, min: 1, help: 'training routes (MAP:train:N)' },
   { name: 'test', type: 'int', def: 30, min: 1, help: 'held-out routes of each kind (MAP:test:N and MAP:heldout:N)' },
   { name: 'generations', type: 'int', def: 75, min: 1, help: 'generation cap of each phase' },
+  { name: 'adversaries', type: 'int', def: 2, min: 1, max: 3, help: 'adversary level of the adversarial training and test routes (MAP:train:N:aL, MAP:test:N:aL)' },
   { name: 'crash-penalty', type: 'number', def: trainer.DEFAULTS.crashPenalty, min: 0, help: 'collision feedback: points taken for a crash' },
   { name: 'near-miss-weight', type: 'number', def: trainer.DEFAULTS.nearMissWeight, min: 0, help: 'collision feedback: weight of the near-miss term' },
   { name: 'stall-is-crash', type: 'string', def: 'yes', choices: ['yes', 'no'], help: 'collision feedback: a car that stalls pays the crash penalty too' },
@@ -75,6 +78,12 @@ function pooled(evals, key) {
   return w.p === null ? null : { value: 100 * w.p, lo: 100 * w.lo, hi: 100 * w.hi, k, n };
 }
 
+function pooledAdversaries(evals) {
+  const k = evals.reduce((s, e) => s + e.summary.adversaryAvoided, 0), n = evals.reduce((s, e) => s + e.summary.adversaryEncounters, 0);
+  const w = stats.wilson(k, n);
+  return w.p === null ? null : { value: 100 * w.p, lo: 100 * w.lo, hi: 100 * w.hi, k, n };
+}
+
 function finishes(evals) {
   const k = evals.reduce((s, e) => s + Math.round(e.summary.outcomes.finished * e.summary.episodes), 0), n = evals.reduce((s, e) => s + e.summary.episodes, 0);
   const w = stats.wilson(k, n);
@@ -86,8 +95,9 @@ async function main(argv) {
   if (a.help) { process.stdout.write(cli.help('city.js — Phase 2: urban driving on a real map, measured', 'node city.js [options]', SPEC)); return 0; }
   const t0 = Date.now();
   const trainNames = nodeio.expandTracks(`${a.map}:train:${a.routes}`);
-  const tests = { test: nodeio.expandTracks(`${a.map}:test:${a.test}`), heldout: nodeio.expandTracks(`${a.map}:heldout:${a.test}`) };
-  const testRoads = { test: tests.test.map((n) => nodeio.loadTrack(n)), heldout: tests.heldout.map((n) => nodeio.loadTrack(n)) };
+  const advNames = nodeio.expandTracks(`${a.map}:train:${a.routes}:a${a.adversaries}`);
+  const tests = { test: nodeio.expandTracks(`${a.map}:test:${a.test}`), heldout: nodeio.expandTracks(`${a.map}:heldout:${a.test}`), adversarial: nodeio.expandTracks(`${a.map}:test:${a.test}:a${a.adversaries}`) };
+  const testRoads = Object.fromEntries(Object.entries(tests).map(([k, names]) => [k, names.map((n) => nodeio.loadTrack(n))]));
   const base = { maxGenerations: a.generations, crashPenalty: a['crash-penalty'], nearMissWeight: a['near-miss-weight'], stallIsCrash: a['stall-is-crash'] === 'yes' };
   const runs = [];
   for (let seed = 1; seed <= a.seeds; seed++) {
@@ -95,11 +105,12 @@ async function main(argv) {
     const circuits = await evolve(nodeio.DEFAULT_CURRICULUM.slice(), Object.assign({ seed }, base), a.workers, say('circuits'));
     const fed = await evolve(trainNames, Object.assign({ seed, initGenome: circuits.genome }, base), a.workers, say('city, collision feedback'));
     const plain = await evolve(trainNames, Object.assign({ seed, initGenome: circuits.genome, collisionFeedback: 'off' }, base), a.workers, say('city, Eq. 7 only'));
-    const brains = { circuits, city: fed, cityNoFeedback: plain };
+    const adv = await evolve(advNames, Object.assign({ seed, initGenome: circuits.genome }, base), a.workers, say(`city with adversaries (level ${a.adversaries})`));
+    const brains = { circuits, city: fed, cityNoFeedback: plain, cityAdversarial: adv };
     const evals = {};
     for (const [k, b] of Object.entries(brains)) {
       const brain = { net: b.net, genome: b.genome, meta: {} };
-      evals[k] = { test: evaluateBrain(brain, testRoads.test), heldout: evaluateBrain(brain, testRoads.heldout) };
+      evals[k] = Object.fromEntries(Object.entries(testRoads).map(([where, roads]) => [where, evaluateBrain(brain, roads)]));
     }
     runs.push({ seed, evals, generations: { circuits: circuits.history.length, city: fed.history.length, cityNoFeedback: plain.history.length },
       crashTrend: { city: oldZoneShare(fed.crashes, 5, 10), cityNoFeedback: oldZoneShare(plain.crashes, 5, 10) },
@@ -119,16 +130,17 @@ async function main(argv) {
 }
 
 function summarize(a, runs, trainNames, tests, elapsedS) {
-  const kinds = { circuits: 'circuits only', city: 'circuits → city, collision feedback', cityNoFeedback: 'circuits → city, Eq. 7 only' };
+  const kinds = { circuits: 'circuits only', city: 'circuits → city, collision feedback', cityNoFeedback: 'circuits → city, Eq. 7 only', cityAdversarial: `circuits → city with adversaries (level ${a.adversaries}), feedback` };
+  const places = { test: 'held-out routes, training area', heldout: 'held-out north of the map', adversarial: `held-out routes with adversaries (level ${a.adversaries})` };
   const rows = [], json = { map: a.map, seeds: a.seeds, generations: a.generations, trainRoutes: trainNames, testRoutes: tests, elapsedS, results: {} };
   for (const [k, label] of Object.entries(kinds)) {
     json.results[k] = {};
-    for (const where of ['test', 'heldout']) {
+    for (const where of Object.keys(places)) {
       const evals = runs.map((r) => r.evals[k][where]);
-      const s = pooled(evals, 'success'), f = finishes(evals), av = pooled(evals, 'avoid');
+      const s = pooled(evals, 'success'), f = finishes(evals), av = pooled(evals, 'avoid'), adv = pooledAdversaries(evals);
       const crashed = evals.reduce((t, e) => t + e.summary.outcomes.crashed + e.summary.outcomes.offroad, 0) / evals.length;
-      json.results[k][where] = { successRate: s, finishRate: f, collisionAvoidance: av, crashedOrOffroad: 100 * crashed, perSeed: evals.map((e) => e.summary) };
-      rows.push(`| ${label} | ${where === 'test' ? 'held-out routes, training area' : 'held-out north of the map'} | ${pct(s.value)} [${pct(s.lo)}, ${pct(s.hi)}] | ${pct(f.value)} [${pct(f.lo)}, ${pct(f.hi)}] | ${av ? `${pct(av.value)} (${av.k}/${av.n})` : '–'} | ${pct(100 * crashed)} |`);
+      json.results[k][where] = { successRate: s, finishRate: f, collisionAvoidance: av, adversaryAvoidance: adv, crashedOrOffroad: 100 * crashed, perSeed: evals.map((e) => e.summary) };
+      rows.push(`| ${label} | ${places[where]} | ${pct(s.value)} [${pct(s.lo)}, ${pct(s.hi)}] | ${pct(f.value)} [${pct(f.lo)}, ${pct(f.hi)}] | ${av ? `${pct(av.value)} (${av.k}/${av.n})` : '–'} | ${adv ? `${pct(adv.value)} (${adv.k}/${adv.n})` : '–'} | ${pct(100 * crashed)} |`);
     }
   }
   const trend = (k) => {
@@ -145,8 +157,8 @@ ${new Date().toISOString().slice(0, 10)} · ${os.cpus()[0].model.trim()} (${os.c
 
 Each seed: a brain evolved on the circuits (${nodeio.DEFAULT_CURRICULUM.join(', ')}), then ${a.routes} training routes of ${a.map} (${trainNames[0]} …), starting from it, with and without collision feedback (crash ${a['crash-penalty']} points${a['stall-is-crash'] === 'yes' ? ', also for a car that stalls' : ', not for a car that stalls'}, near-miss weight ${a['near-miss-weight']}); ${a.generations}-generation cap, Table 2 defaults. Evaluated alone, without dropout, on ${a.test} routes never trained on in the training area (${tests.test[0]} …) and ${a.test} routes in the held-out north of the map (${tests.heldout[0]} …). Intervals: Wilson 95 % over pooled checkpoints / episodes / encounters.
 
-| brain | routes | success rate % (Eq. 16) | routes finished % | collision avoidance % | crashed or off-road % |
-| --- | --- | --- | --- | --- | --- |
+| brain | routes | success rate % (Eq. 16) | routes finished % | collision avoidance %, obstacles and traffic | adversaries avoided % | crashed or off-road % |
+| --- | --- | --- | --- | --- | --- | --- |
 ${rows.join('\n')}
 
 Where the population crashed while training on the city (mean over seeds):

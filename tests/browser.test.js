@@ -216,7 +216,7 @@ test('the page in headless Chromium', opts, async (t) => {
       const { nodeId } = await c.send('DOM.querySelector', { nodeId: root.nodeId, selector });
       await c.send('DOM.setFileInputFiles', { nodeId, files: [file] });
     };
-    const SHARED = path.join(__dirname, '..', '..', 'shared', 'osm');
+    const SHARED = path.join(__dirname, '..', 'data', 'osm'); // copies of ../shared/osm (data/osm/README.md)
     const osm = require('../osm.js'), osmxml = require('../osmxml.js');
 
     await t.test('both shared OSM files open in the page (DOMParser) into the very tracks Node makes, and drive at once', async () => {

@@ -10,7 +10,7 @@ const osm = require('../osm.js');
 const road = require('../road.js');
 const nodeio = require('../nodeio.js');
 
-const SHARED = path.join(__dirname, '..', '..', 'shared', 'osm');
+const SHARED = path.join(__dirname, '..', 'data', 'osm'); // copies of ../shared/osm (data/osm/README.md)
 const RAW = path.join(SHARED, 'helsinki-kamppi-raw.osm');
 const CENTRE = path.join(SHARED, 'helsinki-center.osm');
 const ROOT = path.join(__dirname, '..');

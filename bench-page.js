@@ -13,6 +13,7 @@ const cli = require('./cli.js');
 
 const SPEC = [
   { name: 'tracks', type: 'string', def: 'highway,oval', help: 'tracks to measure' },
+  { name: 'tracks3d', type: 'string', def: 'helsinki,kamppi,highway', help: 'tracks measured in the 3D chase view (empty: none)' },
   { name: 'seconds', type: 'number', def: 4, min: 1, help: 'seconds of fast-forward per track' },
   { name: 'frames', type: 'int', def: 300, min: 10, help: 'frames measured at 1×' },
   { name: 'json', type: 'bool', help: 'print one JSON line' },
@@ -74,11 +75,28 @@ async function main(argv) {
       const r = Object.assign({ track: t }, await c.eval(MEASURE(a.frames, a.seconds)));
       results.push(r);
     }
-    const out = { date: new Date().toISOString().slice(0, 10), browser, results };
+    const view3d = [];
+    for (const t of a.tracks3d.split(',').filter(Boolean)) {
+      await c.eval(`(() => { const s = document.getElementById('track'); s.value = ${JSON.stringify(t)}; s.dispatchEvent(new Event('change')); })()`);
+      await c.eval("app.session.episode.respawn = true; app.session.speedIndex = 0; if (app.view3d() !== 'chase') document.getElementById('view3d').click()");
+      await cdp.sleep(1000);
+      view3d.push(Object.assign({ track: t }, await c.eval(`new Promise((resolve) => {
+        const start = performance.now(), draw = []; let frames = 0;
+        const f = (now) => { frames++; draw.push(app.perf.drawMs); if (now - start < ${a.seconds * 1000}) requestAnimationFrame(f); else resolve({ fps: frames / ((performance.now() - start) / 1000), drawMs: draw.sort((x, y) => x - y)[draw.length >> 1], triangles: app.perf.triangles, cars: app.session.episode.count }); };
+        requestAnimationFrame(f);
+      })`)));
+      await c.eval("while (app.view3d()) document.getElementById('view3d').click()");
+    }
+    const out = { date: new Date().toISOString().slice(0, 10), browser, results, view3d };
     if (a.json) process.stdout.write(JSON.stringify(out) + '\n');
     else {
       process.stdout.write(`${out.date} · ${browser.match(/(HeadlessChrome|Chrome)\/[\d.]+/)[0]} headless · file://index.html\n\n`);
       process.stdout.write('track      1× sim ms/frame (p95)  1× draw ms/frame (p95)   fast-forward, this thread: car-steps/s  fps    in the worker: car-steps/s  fps   generations\n');
+      if (view3d.length) {
+        process.stdout.write(`\n3D chase view at 1× (150 cars drawn; the page's JavaScript per frame, and the frame rate the software GL of headless Chromium reaches)\n`);
+        for (const r of view3d) process.stdout.write(`${r.track.padEnd(9)} ${r.cars} cars  ${r.triangles} triangles  JavaScript ${r.drawMs.toFixed(2)} ms/frame  ${r.fps.toFixed(1)} fps\n`);
+        process.stdout.write('\n');
+      }
       for (const r of results) {
         process.stdout.write(`${r.track.padEnd(9)} ${r.simMsPerFrame.toFixed(2).padStart(8)} (${r.simMsP95.toFixed(2)})      ${r.drawMsPerFrame.toFixed(2).padStart(8)} (${r.drawMsP95.toFixed(2)})        ` +
           `${Math.round(r.pump.carStepsPerSec).toLocaleString('en-US').padStart(12)}  ${r.pump.fps.toFixed(1).padStart(5)}       ${Math.round(r.worker.carStepsPerSec).toLocaleString('en-US').padStart(12)}  ${r.worker.fps.toFixed(1).padStart(5)}  ${String(r.worker.generations).padStart(5)}\n`);

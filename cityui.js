@@ -25,7 +25,7 @@
     const actions = {
       newRoute: () => {
         const pool = $('route-pool').value, range = o.cityroutes.RANGES[pool];
-        Session.setRoute(S, range[0] + nextSeed[pool]++);
+        Session.setRoute(S, range[0] + nextSeed[pool]++, Number($('route-adv').value));
         o.afterTrackChange();
       },
       toggleHeat: () => { $('heat-on').checked = !$('heat-on').checked; },

@@ -15,13 +15,14 @@
   /** o: { S, Session, race (race.js), graph (graph.js), network, storage, store, $, notify, guarded, demoBrains, onStart () }. */
   function attach(o) {
     const { S, Session, $ } = o;
-    const pick = { to: -1, via: [] };
+    const pick = { to: -1, via: [], g: null }; // g: the map graph the nodes belong to
 
     function candidates() {
       const list = [{ id: 'you', name: 'You (arrow keys)', genome: null, on: true }];
       (o.demoBrains || []).forEach((b, k) => list.push({ id: `demo${k}`, name: b.name || `City brain ${k + 1}`, genome: Float64Array.from(b.genome), on: true }));
       const stored = o.store ? o.storage.readBrain(o.store) : { status: 'none' };
       if (stored.status === 'ok' && stored.brain.net.shape.join('-') === '8-10-2') list.push({ id: 'stored', name: 'Stored brain', genome: stored.brain.genome, on: false });
+      if (S.watchBrain && S.watchBrain.net.shape.join('-') === '8-10-2') list.push({ id: 'watched', name: 'The watched (imported) brain', genome: S.watchBrain.genome, on: false });
       if (S.trainer && S.trainer.best.genome && S.trainer.net.shape.join('-') === '8-10-2') list.push({ id: 'training', name: `Best of this training run (gen ${S.trainer.best.generation + 1})`, genome: S.trainer.best.genome, on: false });
       return list;
     }
@@ -45,7 +46,7 @@
 
     const actions = {
       start: () => {
-        if (pick.to < 0) throw new Error('Click a destination on the map first.');
+        if (pick.to < 0 || !S.road.city || pick.g !== S.road.city.g) throw new Error('Click a destination on the map first.');
         const list = fillRacers(), ticked = new Set([...$('race-racers').querySelectorAll('input:checked')].map((i) => i.value));
         const racers = list.filter((c) => ticked.has(c.id)).map((c) => ({ name: c.name, genome: c.genome }));
         if (!racers.length) throw new Error('Tick at least one racer.');
@@ -59,8 +60,10 @@
         if (!S.road.city || (S.mode === 'race' && S.race.state !== 'done')) return false;
         const g = S.road.city.g, near = o.graph.nearestNode(g, x, y);
         if (near.node < 0 || near.distPx > 400) { o.notify('Click nearer a street to choose a destination.'); return true; }
+        if (pick.g !== g) { pick.to = -1; pick.via = []; }
         if (shift && pick.to >= 0) { pick.via.push(pick.to); }
         pick.to = near.node;
+        pick.g = g;
         const name = g.edges.find((e) => e.a === near.node || e.b === near.node);
         o.notify(`Destination: ${name && name.name ? name.name : `node ${near.node}`}${pick.via.length ? ` (after ${pick.via.length} stop${pick.via.length > 1 ? 's' : ''})` : ''}. Start the race when ready.`);
         return true;
@@ -81,6 +84,7 @@
         void n;
         return { marks, racers: r.racers.map((rc, i) => ({ index: i, color: COLORS[i % COLORS.length], name: rc.name })) };
       }
+      if (city && pick.g !== city.g) { pick.to = -1; pick.via = []; pick.g = null; } // another map: its node numbers mean nothing here
       if (city && pick.to >= 0) {
         marks.push({ x: city.g.nodes[pick.to][0], y: city.g.nodes[pick.to][1], kind: 'destination' });
         for (const v of pick.via) marks.push({ x: city.g.nodes[v][0], y: city.g.nodes[v][1], kind: 'stop' });

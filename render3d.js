@@ -21,18 +21,21 @@
   const VS = `#version 300 es
   in vec3 aPos; in vec3 aNormal; in vec3 aColor;
   uniform mat4 uViewProj; uniform vec3 uEye;
-  out vec3 vColor; out float vFog;
+  out vec3 vColor; out vec3 vPos;
   void main() {
     vec3 light = normalize(vec3(0.4, 1.0, 0.3));
     float l = 0.45 + 0.55 * max(dot(normalize(aNormal), light), 0.0);
     vColor = aColor * l;
-    vFog = clamp((distance(aPos, uEye) - 1500.0) / 4500.0, 0.0, 1.0);
+    vPos = aPos;
     gl_Position = uViewProj * vec4(aPos, 1.0);
   }`;
   const FS = `#version 300 es
-  precision mediump float;
-  in vec3 vColor; in float vFog; uniform vec3 uSky; out vec4 outColor;
-  void main() { outColor = vec4(mix(vColor, uSky, vFog), 1.0); }`;
+  precision highp float;
+  in vec3 vColor; in vec3 vPos; uniform vec3 uSky; uniform vec3 uEye; out vec4 outColor;
+  void main() {
+    float fog = clamp((distance(vPos, uEye) - 2500.0) / 8000.0, 0.0, 0.85); // per fragment: the ground is one big quad
+    outColor = vec4(mix(vColor, uSky, fog), 1.0);
+  }`;
 
   const FLOATS = 9; // per vertex: position 3, normal 3, colour 3
 
@@ -211,7 +214,7 @@
       const x = cars.x[f], y = cars.y[f], fx = -cars.sin[f], fy = -cars.cos[f];
       const eye = mode === 'first' ? [x + fx * 8, 17, y + fy * 8] : [x - fx * 230, 120, y - fy * 230];
       const target = mode === 'first' ? [x + fx * 400, 12, y + fy * 400] : [x + fx * 160, 10, y + fy * 160];
-      const vp = mul(perspective((mode === 'first' ? 70 : 55) * Math.PI / 180, w / h, 2, 8000), lookAt(eye, target, UP));
+      const vp = mul(perspective((mode === 'first' ? 70 : 55) * Math.PI / 180, w / h, 2, 12000), lookAt(eye, target, UP)); // near 2 px, far 12,000 px
       gl.viewport(0, 0, canvas.width, canvas.height);
       gl.clearColor(C.sky[0], C.sky[1], C.sky[2], 1);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);

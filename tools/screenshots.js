@@ -2,7 +2,8 @@
 /* tools/screenshots.js — regenerates the README's screenshots of the page (headless Chromium,
  * file://index.html): training on the oval after a few generations, a brain being watched, and
  * (with reports/city/city-brain.json from `npm run city`) training on a Helsinki route with the
- * crash heat map, and the city brain driving a route in the held-out north of the map.
+ * crash heat map, the city brain driving a route in the held-out north of the map, and a race
+ * in 3D and 2D (reports/city/city-brain-1.json and demos/city-brains.js from `npm run city`).
  * Run: node --experimental-websocket tools/screenshots.js [--city-only]
  */
 'use strict';
@@ -11,6 +12,8 @@ const cdp = require('../tests/cdp.js');
 
 (async () => {
   const c = await cdp.launch('file://' + path.join(__dirname, '..', 'index.html'), { width: 1400, height: 860 });
+  c.on((method, p) => { if (method === 'Runtime.exceptionThrown') console.error('page:', p.exceptionDetails.exception ? p.exceptionDetails.exception.description : p.exceptionDetails.text); });
+  await c.send('Runtime.enable');
   try {
     await c.waitFor('window.app && window.app.session');
     if (!process.argv.includes('--city-only')) await circuits(c);
@@ -31,7 +34,7 @@ async function city(c) {
   await c.eval('app.camera.zoom = 0.45');
   await cdp.sleep(500);
   await c.screenshot(path.join(docs, 'city-train.png'));
-  const brain = path.join(__dirname, '..', 'reports', 'city', 'city-brain.json');
+  const brain = path.join(__dirname, '..', 'reports', 'city', 'city-brain-1.json');
   const { root } = await c.send('DOM.getDocument');
   const { nodeId } = await c.send('DOM.querySelector', { nodeId: root.nodeId, selector: '#brain-import' });
   await c.send('DOM.setFileInputFiles', { nodeId, files: [brain] });
@@ -40,6 +43,32 @@ async function city(c) {
   await c.eval("document.querySelector('.speed[data-speed=\"0\"]').click(); document.getElementById('notice-close').click(); app.camera.zoom = 0.8");
   await cdp.sleep(9000);
   await c.screenshot(path.join(docs, 'city-watch.png'));
+  // a race: you (standing still for the picture) and the three shipped city brains
+  await c.eval("(() => { const s = document.getElementById('track'); s.value = 'helsinki'; s.dispatchEvent(new Event('change')); })()");
+  await c.eval("if (app.camera.mode !== 'whole') document.getElementById('view').click()");
+  await cdp.sleep(300);
+  const at = await c.eval("(() => { const cv = document.getElementById('scene'), r = cv.getBoundingClientRect(), v = window.render.fitView(app.session.road, r.width, r.height), rd = app.session.road, p = rd.city.g.nodes[rd.city.route.nodes[rd.city.route.nodes.length - 1]]; return [r.left + r.width / 2 + (p[0] - v.x) * v.zoom, r.top + r.height / 2 + (p[1] - v.y) * v.zoom]; })()");
+  for (const type of ['mousePressed', 'mouseReleased']) await c.send('Input.dispatchMouseEvent', { type, x: at[0], y: at[1], button: 'left', clickCount: 1 });
+  await c.eval("document.getElementById('race-adv').value = '1'; document.getElementById('race-start').click(); document.getElementById('notice-close').click()");
+  await c.waitFor("app.session.race.state === 'racing'", 10000);
+  await c.key('ArrowUp', 'ArrowUp', 'keyDown');
+  await cdp.sleep(4000);
+  await c.key('ArrowUp', 'ArrowUp', 'keyUp');
+  await c.eval("document.getElementById('view3d').click()");
+  await cdp.sleep(1500);
+  await c.screenshot(path.join(docs, 'race-3d.png'));
+  await c.eval("while (app.view3d()) document.getElementById('view3d').click(); app.camera.zoom = 0.6");
+  await cdp.sleep(1500);
+  await c.screenshot(path.join(docs, 'race-2d.png'));
+  // Kamppi's extruded buildings, training, chase camera
+  await c.key('t', 'KeyT', 'keyDown'); await c.key('t', 'KeyT', 'keyUp');
+  await c.eval("(() => { const s = document.getElementById('track'); s.value = 'kamppi'; s.dispatchEvent(new Event('change')); })()");
+  await c.eval("document.querySelector('.speed[data-speed=\"0\"]').click()");
+  await cdp.sleep(5000);
+  await c.eval("document.getElementById('view3d').click()");
+  await cdp.sleep(1500);
+  await c.screenshot(path.join(docs, 'kamppi-3d.png'));
+  await c.eval("while (app.view3d()) document.getElementById('view3d').click()");
 }
 
 async function circuits(c) {

@@ -50,7 +50,9 @@
   }
 
   let view3d = null, r3 = null; // 3D camera: null (2D), 'chase' or 'first'
+  const editing = () => !!(trackEditor && trackEditor.active);
   function draw() {
+    if (editing()) { const { ctx, w, h } = fit($('scene')); trackEditor.draw(ctx, w, h); return; }
     const rs = racing.scene();
     const sceneState = { road: S.road, episode: S.episode, focus: S.focus, heat: city.heat(), marks: rs.marks, racers: rs.racers };
     if (view3d) {
@@ -104,6 +106,9 @@
     $('stat-frame').textContent = `sim ${perf.simMs.toFixed(1)} ms · draw ${perf.drawMs.toFixed(1)} ms`;
     city.update();
     racing.update();
+    trackEditor.update();
+    $('mode-edit').setAttribute('aria-pressed', String(editing()));
+    if (editing()) $('mode-label').textContent = 'editing a track';
     updateHud();
   }
 
@@ -282,6 +287,7 @@
   // ---- buttons, track selector, files ---------------------------------------------------------
   const on = (id, fn) => $(id).addEventListener('click', guarded(fn));
   on('mode-train', actions.train); on('mode-watch', actions.watchStored); on('mode-manual', actions.manual); on('mode-expert', actions.expert); on('bc-clone', actions.clone);
+  on('mode-edit', () => actions.edit());
   on('pause', actions.pause); on('step', actions.step); on('restart', actions.restart); on('view', actions.view); on('view3d', () => actions.camera3d());
   window.app.view3d = () => view3d;
   on('brain-save', actions.save); on('brain-load', actions.watchStored); on('brain-discard', actions.discard); on('brain-export', actions.exportBrain);
@@ -309,6 +315,19 @@
   const racing = window.raceui.attach({ S, Session, race: window.race, graph: window.graph, storage, store, $, notify, guarded, demoBrains: window.DEMO_BRAINS,
     onStart: () => { camera.mode = 'follow'; camera.panX = camera.panY = 0; chartLength = -1; } });
   actions.startRace = racing.actions.start;
+  var trackEditor = window.editui.attach({ S, Session, editor: window.editor, render, store, $, notify, guarded, // var: draw() may ask before this line ran
+    onTrain: (name) => {
+      if (![...trackSelect.options].some((o) => o.value === name)) { const opt = document.createElement('option'); opt.value = name; opt.textContent = S.tracks[name].title; trackSelect.appendChild(opt); }
+      Session.setMode(S, 'train');
+      Session.setTrack(S, name);
+      trackSelect.value = name;
+      afterTrackChange();
+      notify(`Training on ${S.tracks[name].title}. Edit track (Y) goes back to the drawing.`);
+    },
+    onExit: () => { S.paused = false; },
+  });
+  window.app.editor = trackEditor;
+  actions.edit = () => { if (editing()) { trackEditor.actions.exit(); return; } if (view3d) { view3d = 'first'; actions.camera3d(); } trackEditor.actions.enter(); };
   actions.newRoute = city.actions.newRoute;
   actions.toggleHeat = city.actions.toggleHeat;
   const openFile = (file) => (/\.(osm|xml)$/i.test(file.name) ? city.actions.importMap(file) : importFile(file));
@@ -318,9 +337,10 @@
   window.addEventListener('drop', (e) => { e.preventDefault(); $('drop-hint').hidden = true; if (e.dataTransfer.files[0]) openFile(e.dataTransfer.files[0]); });
 
   // ---- keyboard and mouse ---------------------------------------------------------------------
-  const SHORTCUTS = { ' ': 'pause', '.': 'step', r: 'restart', v: 'view', t: 'train', b: 'watchStored', k: 'manual', e: 'expert', n: 'newRoute', h: 'toggleHeat', g: 'startRace', c: 'camera3d', 1: 0, 2: 1, 3: 2, 4: 3 };
+  const SHORTCUTS = { ' ': 'pause', '.': 'step', r: 'restart', v: 'view', t: 'train', b: 'watchStored', k: 'manual', e: 'expert', n: 'newRoute', h: 'toggleHeat', g: 'startRace', c: 'camera3d', y: 'edit', 1: 0, 2: 1, 3: 2, 4: 3 };
   window.addEventListener('keydown', (e) => {
     if (e.target.closest && e.target.closest('input, select, textarea')) return;
+    if (editing() && e.key.toLowerCase() !== 'y') return; // the editor has its own keys
     if ((S.mode === 'manual' || S.mode === 'race') && controls.setKey(S.keys, e.code, true)) { e.preventDefault(); return; }
     const a = SHORTCUTS[e.key.toLowerCase()];
     if (a === undefined || e.ctrlKey || e.metaKey || e.altKey) return;
@@ -331,10 +351,11 @@
   const scene = $('scene');
   scene.addEventListener('wheel', (e) => {
     e.preventDefault();
+    if (editing()) return;
     camera.zoom = Math.min(20, Math.max(0.05, camera.zoom * Math.exp(-e.deltaY * 0.0015)));
   }, { passive: false });
   let drag = null;
-  scene.addEventListener('pointerdown', (e) => { drag = { x: e.clientX, y: e.clientY, moved: 0 }; scene.classList.add('dragging'); scene.setPointerCapture(e.pointerId); });
+  scene.addEventListener('pointerdown', (e) => { if (editing()) return; drag = { x: e.clientX, y: e.clientY, moved: 0 }; scene.classList.add('dragging'); scene.setPointerCapture(e.pointerId); });
   scene.addEventListener('pointermove', (e) => {
     if (!drag) return;
     const v = currentView(scene.clientWidth, scene.clientHeight);

@@ -144,6 +144,21 @@
     }
   }
 
+  /** The road alone (surface, borders, lanes or barriers), for the track editor. view as drawScene. */
+  function drawRoad(ctx, w, h, view, rd) {
+    const paths = roadPaths(rd), px = 1 / view.zoom;
+    ctx.save();
+    ctx.translate(w / 2, h / 2); ctx.scale(view.zoom, view.zoom); ctx.translate(-view.x, -view.y);
+    if (paths.city) drawCity(ctx, rd, paths, px);
+    else { ctx.fillStyle = COLORS.road; ctx.fill(paths.fill, 'evenodd'); ctx.lineWidth = 2 * px; ctx.strokeStyle = COLORS.border; ctx.stroke(paths.borders); }
+    const g = rd.gates;
+    ctx.strokeStyle = 'rgba(255,214,10,0.35)'; ctx.lineWidth = px;
+    ctx.beginPath();
+    for (let k = 0; k < rd.gateCount; k++) { ctx.moveTo(g[k * 4], g[k * 4 + 1]); ctx.lineTo(g[k * 4 + 2], g[k * 4 + 3]); }
+    ctx.stroke();
+    ctx.restore();
+  }
+
   /** Draws one frame. scene = { road, episode, focus, heat? (crashmap.heat), marks?, racers? (race mode) }, view = { x, y, zoom }, w × h in CSS px. */
   function drawScene(ctx, w, h, view, scene) {
     const rd = scene.road, ep = scene.episode, focus = scene.focus, paths = roadPaths(rd);
@@ -272,5 +287,5 @@
     ctx.stroke();
   }
 
-  return { COLORS, roadPaths, fitView, toWorld, drawScene, drawHeat };
+  return { COLORS, roadPaths, fitView, toWorld, drawScene, drawRoad, drawHeat };
 });

@@ -3,7 +3,8 @@
  * file://index.html): training on the oval after a few generations, a brain being watched, and
  * (with reports/city/city-brain.json from `npm run city`) training on a Helsinki route with the
  * crash heat map, the city brain driving a route in the held-out north of the map, and a race
- * in 3D and 2D (reports/city/city-brain-1.json and demos/city-brains.js from `npm run city`).
+ * in 3D and 2D (reports/city/city-brain-1.json and demos/city-brains.js from `npm run city`), and
+ * the track editor.
  * Run: node --experimental-websocket tools/screenshots.js [--city-only]
  */
 'use strict';
@@ -69,6 +70,16 @@ async function city(c) {
   await cdp.sleep(1500);
   await c.screenshot(path.join(docs, 'kamppi-3d.png'));
   await c.eval("while (app.view3d()) document.getElementById('view3d').click()");
+  // the track editor: a circuit with a curve, a block and one problem shown where it is
+  await c.key('y', 'KeyY', 'keyDown'); await c.key('y', 'KeyY', 'keyUp');
+  await c.eval(`(() => { const E = window.editor, ed = app.editor.ed; E.edit(ed, (d) => Object.assign(d, E.emptyDoc()));
+    const ids = [[0, 0], [700, 0], [900, 400], [500, 700], [-100, 500]].map(([x, y]) => E.addNode(ed, x, y));
+    ids.forEach((id, k) => E.connect(ed, id, ids[(k + 1) % ids.length]));
+    E.bendEdge(ed, 3, 140, 720); E.setEdge(ed, 1, { width: 160 }); E.addObstacle(ed, 340, 20); E.addObstacle(ed, 400, 340); E.setStart(ed, 0); })()`);
+  await c.eval("document.getElementById('editor-close').click(); document.getElementById('mode-edit').click()"); // re-enter: fits the view
+  await cdp.sleep(800);
+  await c.screenshot(path.join(docs, 'editor.png'));
+  await c.eval("document.getElementById('editor-close').click()");
 }
 
 async function circuits(c) {

@@ -96,7 +96,10 @@ async function main(argv) {
   if (a.help) { process.stdout.write(cli.help('train.js — evolve a driving brain with the paper\'s genetic algorithm', 'node train.js [options]', SPEC)); return 0; }
   const config = configFrom(a);
   if (a.init) {
-    const start = nodeio.readBrain(a.init, config.shape.join('-'));
+    let start;
+    try { start = nodeio.readBrain(a.init, config.shape.join('-')); } catch (e) {
+      throw new Error(`--init: ${e.message}${/no such file/.test(e.message) ? ' (npm run train makes brains/best-brain.json, the circuit brain npm run train:city starts from)' : ''}`);
+    }
     config.initGenome = Array.from(start.genome);
     config.initFrom = a.init;
   }

@@ -2,17 +2,18 @@
  * against — cutting in, braking suddenly, blocking the lane, swerving — at a difficulty level.
  * Owns: per-car adversary state (every car of a population meets its own copy of each adversary,
  * so what one car provokes never touches another, and results do not depend on how the cars are
- * split over workers), the behaviours, and the corners the sensor and collision read. Must not
- * import anything but road; never touches the browser. Deterministic: a behaviour is a
+ * split over workers), the behaviours, and the corners the sensor and collision read (placed on
+ * their lanes as traffic.js places its cars). Must not import anything but traffic; never
+ * touches the browser. Deterministic: a behaviour is a
  * function of the adversary's and its car's state (the route's seed chose the behaviours).
  */
 (function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory(require('./road.js'));
+  if (typeof module === 'object' && module.exports) module.exports = factory(require('./traffic.js'));
   else {
-    root.adversary = factory(root.road);
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'adversary', deps: ['road'], factory }); // lets the page rebuild it in a Web Worker
+    root.adversary = factory(root.traffic);
+    (root.moduleFactories = root.moduleFactories || []).push({ name: 'adversary', deps: ['traffic'], factory }); // lets the page rebuild it in a Web Worker
   }
-})(typeof self !== 'undefined' ? self : this, function (road) {
+})(typeof self !== 'undefined' ? self : this, function (traffic) {
   'use strict';
 
   const BEHAVIOURS = Object.freeze({ 'cut-in': 1, brake: 2, block: 3, swerve: 4 });
@@ -49,19 +50,7 @@
   }
 
   function place(a, k, j) {
-    const tmp = a.tmp;
-    tmp[0] = a.along[k];
-    a.hint[k] = road.pointAtInPlace(a.paths[j], tmp, a.hint[k]);
-    const off = a.offset[k], tx = tmp[2], ty = tmp[3];
-    a.x[k] = tmp[0] - ty * off; a.y[k] = tmp[1] + tx * off;
-    a.tx[k] = tx; a.ty[k] = ty; a.w[k] = tmp[4];
-    a.angle[k] = Math.atan2(-tx, -ty);
-    const fx = tx * a.lengthPx * 0.5, fy = ty * a.lengthPx * 0.5, rx = -ty * a.widthPx * 0.5, ry = tx * a.widthPx * 0.5;
-    const x = a.x[k], y = a.y[k], c = a.corners, o = k * 8;
-    c[o] = x + fx - rx; c[o + 1] = y + fy - ry;
-    c[o + 2] = x + fx + rx; c[o + 3] = y + fy + ry;
-    c[o + 4] = x - fx + rx; c[o + 5] = y - fy + ry;
-    c[o + 6] = x - fx - rx; c[o + 7] = y - fy - ry;
+    traffic.placeOnPath(a, k, a.paths[j]);
   }
 
   function resetAdversaries(a) {

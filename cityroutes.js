@@ -184,11 +184,17 @@
     });
   }
 
+  /** The parts of a route variant's name MAP-rSEED or MAP-rSEED-aL: { map, seed, level }, or null. */
+  function parseName(name) {
+    const m = /^(.+)-r(\d+)(?:-a([1-3]))?$/.exec(name);
+    return m ? { map: m[1], seed: Number(m[2]), level: m[3] ? Number(m[3]) : 0 } : null;
+  }
+
   /** The first `count` route seeds of a pool. */
   function seeds(pool, count) {
     if (!RANGES[pool]) throw new Error(`unknown route pool "${pool}" (train, test or heldout)`);
     return Array.from({ length: count }, (_, i) => RANGES[pool][0] + i);
   }
 
-  return { RANGES, DEFAULTS, poolOf, pickRoute, routeExtras, variant, seeds, mapInfo, inArea };
+  return { RANGES, DEFAULTS, poolOf, pickRoute, routeExtras, variant, parseName, seeds, mapInfo, inArea };
 });

@@ -2,15 +2,15 @@
  * width, lanes, one-way flag and an optional bend), the start, the destination or a lap, static
  * obstacles and traffic spawns; every edit undoable; the track file it makes; and the problems
  * of the current drawing, each placed where it is on the map. DOM-free (editui.js is the page's
- * side); must not import anything but road, trackformat, envelope and graph.
+ * side); must not import anything but utils, road, trackformat, envelope and graph.
  */
 (function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory(require('./road.js'), require('./trackformat.js'), require('./envelope.js'), require('./graph.js'));
+  if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'), require('./road.js'), require('./trackformat.js'), require('./envelope.js'), require('./graph.js'));
   else {
-    root.editor = factory(root.road, root.trackformat, root.envelope, root.graph);
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'editor', deps: ['road', 'trackformat', 'envelope', 'graph'], factory }); // lets the page rebuild it in a Web Worker
+    root.editor = factory(root.utils, root.road, root.trackformat, root.envelope, root.graph);
+    (root.moduleFactories = root.moduleFactories || []).push({ name: 'editor', deps: ['utils', 'road', 'trackformat', 'envelope', 'graph'], factory }); // lets the page rebuild it in a Web Worker
   }
-})(typeof self !== 'undefined' ? self : this, function (road, trackformat, envelope, graphlib) {
+})(typeof self !== 'undefined' ? self : this, function (utils, road, trackformat, envelope, graphlib) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -68,18 +68,11 @@
     doc.edges.forEach((e, i) => {
       const pts = edgePoints(doc, e);
       for (let k = 1; k < pts.length; k++) {
-        const q = segDist(x, y, pts[k - 1], pts[k]);
+        const q = utils.pointSegmentDistance(x, y, pts[k - 1][0], pts[k - 1][1], pts[k][0], pts[k][1]);
         if (q < d && q <= e.width / 2) { d = q; best = i; }
       }
     });
     return best;
-  }
-
-  function segDist(x, y, a, b) {
-    const vx = b[0] - a[0], vy = b[1] - a[1], l2 = vx * vx + vy * vy;
-    let t = l2 ? ((x - a[0]) * vx + (y - a[1]) * vy) / l2 : 0;
-    t = t < 0 ? 0 : t > 1 ? 1 : t;
-    return Math.hypot(a[0] + t * vx - x, a[1] + t * vy - y);
   }
 
   /** A segment's centre line: straight, or a quadratic Bézier through its bend handle. */

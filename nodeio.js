@@ -27,11 +27,11 @@ function listTracks() {
 function loadTrack(nameOrPath) {
   const gen = /^gen-(\d+)$/.exec(nameOrPath);
   if (gen) return road.buildRoad(trackgen.generate(Number(gen[1])), nameOrPath);
-  const variant = /^(.+)-r(\d+)(?:-a([1-3]))?$/.exec(nameOrPath);
+  const variant = cityroutes.parseName(nameOrPath);
   if (variant && !fs.existsSync(nameOrPath)) {
-    const base = readTrackData(variant[1]);
-    if (!base.data.graph) throw new Error(`${nameOrPath}: ${base.shown} is not a city map, so it has no route ${variant[2]} (routes: MAP-rSEED of a track with a road graph)`);
-    return road.buildRoad(cityroutes.variant(base.data, Number(variant[2]), variant[3] ? Number(variant[3]) : 0), nameOrPath);
+    const base = readTrackData(variant.map);
+    if (!base.data.graph) throw new Error(`${nameOrPath}: ${base.shown} is not a city map, so it has no route ${variant.seed} (routes: MAP-rSEED of a track with a road graph)`);
+    return road.buildRoad(cityroutes.variant(base.data, variant.seed, variant.level), nameOrPath);
   }
   const t = readTrackData(nameOrPath);
   return road.buildRoad(t.data, t.shown);

@@ -33,7 +33,6 @@
       name: `${mapData.name}-race`, title: `${mapData.title || mapData.name} · race`,
       route: Object.assign({}, mapData.route, { from, to, via: o.via || [] }),
       traffic: r.traffic, obstacles: (mapData.obstacles || []).filter((ob) => !ob.block).concat(r.blocks), start: undefined,
-      via: undefined,
     });
   }
 

@@ -78,10 +78,9 @@
       const city = S.road.city;
       const marks = [];
       if (S.mode === 'race') {
-        const r = S.race, n = r.rd.city.route.nodes;
+        const r = S.race;
         marks.push({ x: r.rd.path.x[r.rd.path.n - 1], y: r.rd.path.y[r.rd.path.n - 1], kind: 'destination' });
         for (const v of r.options.via || []) marks.push({ x: city.g.nodes[v][0], y: city.g.nodes[v][1], kind: 'stop' });
-        void n;
         return { marks, racers: r.racers.map((rc, i) => ({ index: i, color: COLORS[i % COLORS.length], name: rc.name })) };
       }
       if (city && pick.g !== city.g) { pick.to = -1; pick.via = []; pick.g = null; } // another map: its node numbers mean nothing here

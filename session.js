@@ -68,8 +68,8 @@
    * made and registered on first use. */
   function trackData(s, name) {
     if (s.tracks[name]) return s.tracks[name];
-    const v = /^(.+)-r(\d+)(?:-a([1-3]))?$/.exec(name);
-    if (v && s.tracks[v[1]] && s.tracks[v[1]].graph) return (s.tracks[name] = cityroutes.variant(s.tracks[v[1]], Number(v[2]), v[3] ? Number(v[3]) : 0));
+    const v = cityroutes.parseName(name);
+    if (v && s.tracks[v.map] && s.tracks[v.map].graph) return (s.tracks[name] = cityroutes.variant(s.tracks[v.map], v.seed, v.level));
     return null;
   }
 
@@ -85,8 +85,8 @@
   /** The city map a track belongs to (its own name, or MAP of MAP-rSEED); null on a circuit. */
   function mapName(s) {
     if (!s.road.city) return null;
-    const v = /^(.+)-r(\d+)(?:-a[1-3])?$/.exec(s.trackName);
-    return v && s.tracks[v[1]] ? v[1] : s.trackName;
+    const v = cityroutes.parseName(s.trackName);
+    return v && s.tracks[v.map] ? v.map : s.trackName;
   }
 
   /** Drives route `seed` of the current city map (cityroutes pools: train, test, heldout). */

@@ -13,7 +13,7 @@
   'use strict';
 
   const FORMAT = 'neuroevo-track';
-  const ADVERSARY_BEHAVIOURS = ['cut-in', 'brake', 'block', 'swerve']; // traffic.js
+  const ADVERSARY_BEHAVIOURS = ['cut-in', 'brake', 'block', 'swerve']; // adversary.js (which imports road, so it cannot be imported here)
   const VERSION = 1;
 
   class TrackError extends utils.DataError {

@@ -23,6 +23,7 @@
       along: new Float64Array(n), speed: new Float64Array(n), offset: new Float64Array(n), hint: new Int32Array(n),
       paths: specs.map((s) => s.path || rd.path), loop: Uint8Array.from(specs, (s) => (s.loop ? 1 : 0)),
       x: new Float64Array(n), y: new Float64Array(n), angle: new Float64Array(n), corners: new Float64Array(n * 8),
+      tx: new Float64Array(n), ty: new Float64Array(n), w: new Float64Array(n),
       tmp: new Float64Array(5),
     };
     resetTraffic(t, rd);
@@ -30,12 +31,20 @@
   }
 
   function place(t, rd, k) {
+    placeOnPath(t, k, t.paths[k]);
+  }
+
+  /** Puts vehicle k of state s (typed arrays along, hint, offset → x, y, angle, tx, ty, w,
+   * corners; scratch tmp; lengthPx, widthPx) at its arc length on path, offset to the right by
+   * its offset. Shared by the traffic and the adversaries (adversary.js). */
+  function placeOnPath(t, k, path) {
     const tmp = t.tmp;
     tmp[0] = t.along[k];
-    t.hint[k] = road.pointAtInPlace(t.paths[k], tmp, t.hint[k]);
+    t.hint[k] = road.pointAtInPlace(path, tmp, t.hint[k]);
     const off = t.offset[k];
     t.x[k] = tmp[0] - tmp[3] * off;
     t.y[k] = tmp[1] + tmp[2] * off;
+    t.tx[k] = tmp[2]; t.ty[k] = tmp[3]; t.w[k] = tmp[4]; // the lane's direction and the road's width here
     t.angle[k] = Math.atan2(-tmp[2], -tmp[3]); // road.headingOf, inline (no boxed return)
     // Corners as utils.rectCorners, from the lane tangent (forward) and its normal (right).
     const fx = tmp[2] * t.lengthPx * 0.5, fy = tmp[3] * t.lengthPx * 0.5;
@@ -68,5 +77,5 @@
     }
   }
 
-  return { createTraffic, resetTraffic, stepTraffic };
+  return { createTraffic, resetTraffic, stepTraffic, placeOnPath };
 });

@@ -28,7 +28,7 @@ pageTest('city maps in the page', async (t, page) => {
     }
     await c.eval("document.querySelector('.speed[data-speed=\"1\"]').click()");
     const steps = await c.eval('app.session.stepsDone');
-    await sleep(500);
+    await c.waitFor(`app.session.stepsDone > ${steps}`, 10000).catch(() => {}); // a busy machine may take a moment
     assert.ok((await c.eval('app.session.stepsDone')) > steps, `the cars drive on the imported map ${await c.eval("JSON.stringify({ paused: app.session.paused, mode: app.session.mode, w: app.worker(), notice: document.getElementById('notice-text').textContent })")}`);
     assert.ok(await c.eval("[...document.getElementById('track').options].some((o) => o.value === 'helsinki-center')"));
   });

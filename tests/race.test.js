@@ -2,7 +2,6 @@
 const test = require('node:test');
 const assert = require('node:assert/strict');
 const race = require('../race.js');
-const simulation = require('../simulation.js');
 
 /** A plus-shaped map (centre 0; arms north 1, east 2, south 3, west 4), 2 lanes, 120 px wide. */
 const MAP = {
@@ -45,5 +44,4 @@ test('a race goes through its stops in order along Dijkstra\'s route, and refuse
   assert.deepEqual(r.rd.city.route.nodes, [3, 0, 2, 0, 1]);
   assert.throws(() => race.createRace(MAP, 3, 1, [{ name: 'x', genome: null }, { name: 'y', genome: null }]), /only one person/);
   assert.throws(() => race.createRace(MAP, 3, 1, [{ name: 'x', genome: new Float64Array(10) }]), /x: a racer's brain must be \[8-10-2\]/);
-  void simulation;
 });

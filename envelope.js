@@ -67,7 +67,7 @@
       kept.forEach((a, k) => { poly[2 * k] = d.x + d.r * Math.cos(a); poly[2 * k + 1] = d.y + d.r * Math.sin(a); });
       pieces.push({ kind: 'disc', owners: d.owners, poly, sides: null, x: d.x, y: d.y, r: d.r });
     }
-    for (const p of pieces) p.box = polyBox(p.poly);
+    for (const p of pieces) { p.box = polyBox(p.poly); p.sign = orientation(p.poly); }
     return pieces;
   }
 
@@ -85,14 +85,19 @@
     return [x0, y0, x1, y1];
   }
 
-  /** The interval (t0, t1) of segment a→b strictly inside convex polygon poly (either
-   * orientation), or null. Cyrus–Beck: one half-plane per polygon edge. */
-  function insideInterval(poly, ax, ay, bx, by, eps) {
+  /** +1 or −1: the sign of a polygon's area (its orientation). */
+  function orientation(poly) {
     const m = poly.length / 2;
-    // orientation: sign of the polygon's area
     let area = 0;
     for (let k = 0; k < m; k++) { const j = (k + 1) % m; area += poly[2 * k] * poly[2 * j + 1] - poly[2 * j] * poly[2 * k + 1]; }
-    const s = area > 0 ? 1 : -1;
+    return area > 0 ? 1 : -1;
+  }
+
+  /** The interval (t0, t1) of segment a→b strictly inside convex polygon poly (of orientation
+   * sign, computed when not given), or null. Cyrus–Beck: one half-plane per polygon edge. */
+  function insideInterval(poly, ax, ay, bx, by, eps, sign) {
+    const m = poly.length / 2;
+    const s = sign || orientation(poly);
     let t0 = 0, t1 = 1;
     const dx = bx - ax, dy = by - ay;
     for (let k = 0; k < m; k++) {
@@ -139,7 +144,7 @@
       if (q === self || (accept && !accept(q))) continue;
       const b = pieces[q].box;
       if (b[0] > sx1 || b[2] < sx0 || b[1] > sy1 || b[3] < sy0) continue;
-      const iv = insideInterval(pieces[q].poly, ax, ay, bx, by, eps);
+      const iv = insideInterval(pieces[q].poly, ax, ay, bx, by, eps, pieces[q].sign);
       if (iv) cover.push(iv);
     }
     cover.sort((u, v) => u[0] - v[0]);
@@ -203,7 +208,7 @@
       const mx = (a[0] + b[0]) / 2, my = (a[1] + b[1]) / 2, l = Math.hypot(b[0] - a[0], b[1] - a[1]) || 1;
       const nx = (-(b[1] - a[1]) / l) * 1e-4, ny = ((b[0] - a[0]) / l) * 1e-4;
       const list = near(mx - 1, my - 1, mx + 1, my + 1);
-      const covered = (x, y) => { for (const q of list) if (insideInterval(pieces[q].poly, x, y, x, y, 0)) return true; return false; };
+      const covered = (x, y) => { for (const q of list) if (insideInterval(pieces[q].poly, x, y, x, y, 0, pieces[q].sign)) return true; return false; };
       return covered(mx + nx, my + ny) && covered(mx - nx, my - ny);
     };
   }
@@ -255,7 +260,7 @@
     for (const p of pieces) {
       const b = p.box;
       if (x < b[0] || x > b[2] || y < b[1] || y > b[3]) continue;
-      if (insideInterval(p.poly, x, y, x, y, 0)) return true;
+      if (insideInterval(p.poly, x, y, x, y, 0, p.sign)) return true;
     }
     return false;
   }

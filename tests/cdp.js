@@ -51,7 +51,7 @@ async function launch(url, { width = 1400, height = 900 } = {}) {
       const { resolve, reject } = pending.get(msg.id);
       pending.delete(msg.id);
       if (msg.error) reject(new Error(`${msg.error.message} ${msg.error.data || ''}`)); else resolve(msg.result);
-    } else if (msg.method) for (const l of listeners) l(msg.method, msg.params);
+    } else if (msg.method) for (const l of listeners.slice()) l(msg.method, msg.params);
   };
   const send = (method, params) => new Promise((resolve, reject) => {
     const id = nextId++;
@@ -60,12 +60,23 @@ async function launch(url, { width = 1400, height = 900 } = {}) {
   });
   const client = {
     send,
-    on: (fn) => listeners.push(fn),
+    /** Calls fn(method, params) for every event; returns a function that stops it. */
+    on: (fn) => { listeners.push(fn); return () => { const k = listeners.indexOf(fn); if (k >= 0) listeners.splice(k, 1); }; },
     /** Evaluates an expression in the page (awaiting promises) and returns its value. */
     async eval(expression) {
       const r = await send('Runtime.evaluate', { expression, awaitPromise: true, returnByValue: true });
       if (r.exceptionDetails) throw new Error(`in page: ${r.exceptionDetails.exception ? r.exceptionDetails.exception.description : r.exceptionDetails.text}`);
       return r.result.value;
+    },
+    /** Puts file into the file input matching selector, as a user choosing it would. The element is
+     * taken as a live object of the page's current document: a DOM nodeId from DOM.getDocument can
+     * belong to a document a late navigation has replaced (CI once failed with "Could not find node
+     * with given id"). */
+    async setFile(selector, file) {
+      const r = await send('Runtime.evaluate', { expression: `document.querySelector(${JSON.stringify(selector)})` });
+      if (!r.result || r.result.subtype !== 'node') throw new Error(`setFile: no element ${selector} in the page`);
+      await send('DOM.setFileInputFiles', { objectId: r.result.objectId, files: [file] });
+      await send('Runtime.releaseObject', { objectId: r.result.objectId });
     },
     async waitFor(expression, timeoutMs = 15000) {
       const t0 = Date.now();

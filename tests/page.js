@@ -34,12 +34,14 @@ function pageTest(name, body) {
     await c.send('DOM.enable');
     const page = {
       c, problems,
-      async reload() { await c.send('Page.reload', { ignoreCache: true }); await cdp.sleep(300); await c.waitFor('window.app && window.app.session'); },
-      async setFile(selector, file) {
-        const { root } = await c.send('DOM.getDocument');
-        const { nodeId } = await c.send('DOM.querySelector', { nodeId: root.nodeId, selector });
-        await c.send('DOM.setFileInputFiles', { nodeId, files: [file] });
+      async reload() {
+        // waits for this reload's own load event, so no later step talks to the document before it
+        const loaded = new Promise((res) => { const off = c.on((method) => { if (method === 'Page.loadEventFired') { off(); res(); } }); });
+        await c.send('Page.reload', { ignoreCache: true });
+        await Promise.race([loaded, cdp.sleep(20000)]);
+        await c.waitFor('window.app && window.app.session');
       },
+      setFile: (selector, file) => c.setFile(selector, file),
       async colours() {
         const png = decodePng(await c.screenshot(null));
         const set = new Set();
@@ -51,6 +53,7 @@ function pageTest(name, body) {
       },
     };
     try {
+      await c.waitFor("location.protocol === 'file:' && document.readyState === 'complete'", 30000); // the launch's own navigation first
       await page.reload();
       await body(t, page);
       await t.test('no console error or warning after all of it', () => {

@@ -36,9 +36,7 @@ async function city(c) {
   await cdp.sleep(500);
   await c.screenshot(path.join(docs, 'city-train.png'));
   const brain = path.join(__dirname, '..', 'reports', 'city', 'city-brain-1.json');
-  const { root } = await c.send('DOM.getDocument');
-  const { nodeId } = await c.send('DOM.querySelector', { nodeId: root.nodeId, selector: '#brain-import' });
-  await c.send('DOM.setFileInputFiles', { nodeId, files: [brain] });
+  await c.setFile('#brain-import', brain);
   await c.waitFor("app.session.mode === 'watch'");
   await c.eval("document.getElementById('route-pool').value = 'heldout'; document.getElementById('route-next').click()");
   await c.eval("document.querySelector('.speed[data-speed=\"0\"]').click(); document.getElementById('notice-close').click(); app.camera.zoom = 0.8");

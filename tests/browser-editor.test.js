@@ -46,9 +46,12 @@ pageTest('the track editor in the page', async (t, page) => {
     assert.equal(await c.eval('app.session.trackName'), 'edit-my-track');
     await c.eval("document.querySelector('.speed[data-speed=\"2\"]').click()");
     await c.waitFor('app.session.trainer.history.length >= 1', 60000);
-    const text = await c.eval('app.editor.actions.exportText()');
+    // Export, as the user clicks it: the browser's own download lands in dir
     const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'editor-')), file = path.join(dir, 'my-track.json');
-    fs.writeFileSync(file, text);
+    await c.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: dir });
+    await c.eval("document.getElementById('editor-export').click()");
+    for (let k = 0; k < 200 && !fs.existsSync(file); k++) await sleep(50);
+    assert.ok(fs.existsSync(file), `the Export button downloaded my-track.json (in ${dir}: ${fs.readdirSync(dir).join(', ')})`);
     const rd = nodeio.loadTrack(file);
     assert.equal(rd.obstacles.length, 1);
     const node = trainer.createTrainer([rd], { seed: 1 });

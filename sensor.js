@@ -68,7 +68,9 @@
     const found = grid.collectSegments(world.road.grid, box, cand);
     // Broad phase 2: keep only segments within reach of a ray — nearer than L to the car, and
     // (for a fan no wider than 180°) not wholly behind it. Cheaper than 8 exact ray tests each.
-    const fx = -sn, fy = -cs, L2 = L * L, cullBehind = s.raySpreadRad <= Math.PI;
+    // The survivors' coordinates relative to the car go into near (4 numbers each, in a row) so
+    // the 8 rays read them from one place instead of through the index list.
+    const fx = -sn, fy = -cs, L2 = L * L, cullBehind = s.raySpreadRad <= Math.PI, rel = world.nearSegs;
     let m = 0;
     for (let c = 0; c < found; c++) {
       const p = cand[c] * 4;
@@ -79,6 +81,8 @@
       t = t < 0 ? 0 : t > 1 ? 1 : t;
       const ox = ax + t * vx, oy = ay + t * vy;
       if (ox * ox + oy * oy > L2) continue;
+      const w = m * 4;
+      rel[w] = ax; rel[w + 1] = ay; rel[w + 2] = vx; rel[w + 3] = vy;
       cand[m++] = cand[c];
     }
     // Broad phase 3: traffic within reach of the rays.
@@ -103,12 +107,10 @@
       // boxes it on the heap when V8 does not inline it, and this is the hottest loop.
       const rx = ex - x, ry = ey - y;
       let best = 1, bestC = -1; // bestC: the candidate hit (−2: a traffic car)
-      for (let c = 0; c < m; c++) {
-        const p = cand[c] * 4;
-        const sx = segs[p + 2] - segs[p], sy = segs[p + 3] - segs[p + 1];
+      for (let c = 0, w = 0; c < m; c++, w += 4) {
+        const qx = rel[w], qy = rel[w + 1], sx = rel[w + 2], sy = rel[w + 3];
         const den = rx * sy - ry * sx;
         if (den === 0) continue;
-        const qx = segs[p] - x, qy = segs[p + 1] - y;
         const t = (qx * sy - qy * sx) / den, u = (qx * ry - qy * rx) / den;
         if (t >= 0 && t < best && u >= 0 && u <= 1) { best = t; bestC = c; }
       }

@@ -63,7 +63,7 @@
       move: new Float64Array(4), // scratch: the segment a car drove this step
       time: 0, running: 0,
       world: {
-        road: rd, candidates: new Int32Array(rd.segs.length / 4 + 1), box: new Float64Array(4), nearTraffic: new Int32Array(tr.count + adv.per + 1),
+        road: rd, candidates: new Int32Array(rd.segs.length / 4 + 1), nearSegs: new Float64Array(rd.segs.length + 4), box: new Float64Array(4), nearTraffic: new Int32Array(tr.count + adv.per + 1),
         trafficCount: tr.count, trafficX: tr.x, trafficY: tr.y, trafficCorners: tr.corners, trafficRadius: tr.radius,
         advPer: adv.per, advX: adv.x, advY: adv.y, advCorners: adv.corners, // car i meets adversaries i·advPer …
       },

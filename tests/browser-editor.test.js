@@ -31,16 +31,16 @@ pageTest('the track editor in the page', async (t, page) => {
     await clickAt(-100, 500); await clickAt(0, 0); // close the circuit
     await c.eval("document.querySelector('#editor-tools [data-tool=\"obstacle\"]').click()");
     await clickAt(340, 20);
-    await sleep(200);
+    await c.waitFor("document.getElementById('editor-status').textContent.startsWith('drivable')", 10000).catch(() => {});
     assert.match(await c.eval("document.getElementById('editor-status').textContent"), /^drivable: \d+ checkpoints, \d+ m, a closed circuit$/);
     assert.equal(await c.eval("document.getElementById('editor-problems').children.length"), 0);
     await c.eval("document.querySelector('#editor-tools [data-tool=\"obstacle\"]').click()");
     await clickAt(400, 350); // off the road: shown as a problem
-    await sleep(200);
+    await c.waitFor("document.getElementById('editor-problems').children.length > 0", 10000).catch(() => {});
     assert.equal(await c.eval("document.getElementById('editor-problems').textContent"), 'this obstacle is off the road');
     await c.send('Input.dispatchKeyEvent', { type: 'keyDown', key: 'z', code: 'KeyZ', modifiers: 2, windowsVirtualKeyCode: 90 });
     await c.send('Input.dispatchKeyEvent', { type: 'keyUp', key: 'z', code: 'KeyZ', modifiers: 2, windowsVirtualKeyCode: 90 });
-    await sleep(200);
+    await c.waitFor("document.getElementById('editor-problems').children.length === 0", 10000).catch(() => {});
     assert.equal(await c.eval("document.getElementById('editor-problems').children.length"), 0);
     await c.eval("document.getElementById('editor-train').click()");
     assert.equal(await c.eval('app.session.trackName'), 'edit-my-track');

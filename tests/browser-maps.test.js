@@ -10,7 +10,7 @@ const osm = require('../osm.js');
 const osmxml = require('../osmxml.js');
 
 const SHARED = path.join(__dirname, '..', 'data', 'osm'); // copies of ../shared/osm (data/osm/README.md)
-const { pageTest, sleep } = require('./page.js');
+const { pageTest } = require('./page.js');
 
 pageTest('city maps in the page', async (t, page) => {
   const { c } = page;
@@ -92,7 +92,7 @@ pageTest('city maps in the page', async (t, page) => {
     await page.setFile('#map-import', evil);
     await c.waitFor("app.session.trackName === 'evil'", 30000);
     await c.key('k', 'KeyK', 'keyDown'); await c.key('k', 'KeyK', 'keyUp'); // manual mode shows the street in the HUD
-    await sleep(400);
+    await c.waitFor("document.getElementById('hud').textContent.includes('bold')", 10000).catch(() => {});
     const hud = await c.eval("document.getElementById('hud').textContent");
     assert.ok(hud.includes('<img src=x onerror="window.__pwned=1">&<b>bold</b>'), hud);
     assert.equal(await c.eval("document.querySelectorAll('#hud *, #notice-text *, #panel img, #panel b').length"), 0);
@@ -116,7 +116,7 @@ pageTest('city maps in the page', async (t, page) => {
     const crashes = await c.eval('app.session.crashes.generations.slice(0, 3).map((g) => g.xs.length)');
     assert.deepEqual(crashes, node.map((r) => r[1]), 'one crash point per crashed car, from the worker');
     await c.eval("document.querySelector('.speed[data-speed=\"1\"]').click()");
-    await sleep(300);
+    await page.frames();
     assert.match(await c.eval("document.getElementById('heat-label').textContent"), /^generation \d+: \d+ crashes$/);
     assert.match(await c.eval("document.getElementById('crash-trend').textContent"), /^crashes per generation: \d+( → \d+)+/);
   });

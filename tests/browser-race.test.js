@@ -15,12 +15,13 @@ pageTest('race mode and the 3D view in the page', async (t, page) => {
     await c.eval('HTMLCanvasElement.prototype.getContext = window.__getContext');
     await c.key('c', 'KeyC', 'keyDown'); await c.key('c', 'KeyC', 'keyUp');
     assert.equal(await c.eval('app.view3d()'), 'chase');
-    await sleep(800);
+    await c.waitFor('app.perf.triangles > 5000', 15000).catch(() => {});
     assert.ok((await c.eval('app.perf.triangles')) > 5000, 'road, kerbs, buildings and cars are drawn');
+    await page.frames();
     assert.ok((await page.colours()) > 40, 'the chase view is not blank');
     await c.key('c', 'KeyC', 'keyDown'); await c.key('c', 'KeyC', 'keyUp');
     assert.equal(await c.eval('app.view3d()'), 'first');
-    await sleep(500);
+    await page.frames();
     assert.ok((await page.colours()) > 20, 'the first-person view is not blank');
     await c.key('c', 'KeyC', 'keyDown'); await c.key('c', 'KeyC', 'keyUp');
     assert.equal(await c.eval('app.view3d()'), null);
@@ -30,7 +31,7 @@ pageTest('race mode and the 3D view in the page', async (t, page) => {
   await t.test('a race on Helsinki: click a destination, race the evolved city brains and yourself, in 2D and 3D, and replay it', async () => {
     await c.eval("(()=>{const s=document.getElementById('track'); s.value='helsinki'; s.dispatchEvent(new Event('change'));})()");
     await c.eval("if (app.camera.mode !== 'whole') document.getElementById('view').click()");
-    await sleep(300);
+    await page.frames();
     const target = await c.eval('app.session.road.city.route.nodes[app.session.road.city.route.nodes.length - 1]');
     const at = await c.eval(`(() => { const cv = document.getElementById('scene'), r = cv.getBoundingClientRect(), v = window.render.fitView(app.session.road, r.width, r.height), p = app.session.road.city.g.nodes[${target}]; return [r.left + r.width / 2 + (p[0] - v.x) * v.zoom, r.top + r.height / 2 + (p[1] - v.y) * v.zoom]; })()`);
     await page.clickScreen(at[0], at[1]);
@@ -42,14 +43,15 @@ pageTest('race mode and the 3D view in the page', async (t, page) => {
     assert.equal(await c.eval("document.getElementById('countdown').textContent"), '3');
     await c.waitFor('app.session.race.state === "racing"', 10000);
     await c.key('ArrowUp', 'ArrowUp', 'keyDown');
-    await sleep(1500);
+    await sleep(1000);
+    await c.waitFor('app.session.race.ep.progress[0] > 0', 15000).catch(() => {}); // (a slow machine takes longer)
     await c.key('ArrowUp', 'ArrowUp', 'keyUp');
     const r = await c.eval('({ you: app.session.race.ep.progress[0], step: app.session.race.step, rows: document.querySelectorAll("#race-table tr").length, hud: document.getElementById("hud").textContent })');
     assert.ok(r.you > 0, 'the person drove with the arrow keys');
     assert.equal(r.rows, racers + 1);
     assert.equal(r.hud.split('\n').length, racers + 1);
     await c.key('c', 'KeyC', 'keyDown'); await c.key('c', 'KeyC', 'keyUp');
-    await sleep(600);
+    await page.frames();
     assert.ok((await page.colours()) > 40, 'the race in 3D is not blank');
     await c.key('c', 'KeyC', 'keyDown'); await c.key('c', 'KeyC', 'keyUp');
     await c.key('c', 'KeyC', 'keyDown'); await c.key('c', 'KeyC', 'keyUp');

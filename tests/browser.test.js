@@ -46,7 +46,7 @@ pageTest('the page in headless Chromium', async (t, page) => {
 
   await t.test('fast-forward advances the generation counter shown on the page', async () => {
     await c.eval("(()=>{const s=document.getElementById('track'); s.value='hairpins'; s.dispatchEvent(new Event('change'));})()");
-    await sleep(300);
+    await page.frames();
     const before = Number(await c.eval("document.getElementById('stat-generation').textContent"));
     const shown = "Number(document.getElementById('stat-generation').textContent)";
     await c.waitFor(`${shown} >= ${before + 2}`, 30000).catch(() => {}); // (how soon is the machine's business)
@@ -148,11 +148,11 @@ pageTest('the page in headless Chromium', async (t, page) => {
     assert.equal(p1.angle, p0.angle);
     await c.key('ArrowLeft', 'ArrowLeft', 'keyDown');
     await c.key('w', 'KeyW', 'keyDown');
-    await sleep(300);
+    await c.waitFor(`app.session.episode.cars.angle[0] > ${p1.angle}`, 10000).catch(() => {}); // held until it turns
     await c.key('w', 'KeyW', 'keyUp'); await c.key('ArrowLeft', 'ArrowLeft', 'keyUp');
     const p2 = await pose();
     assert.ok(p2.angle > p1.angle, `turned left: ${p1.angle} → ${p2.angle}`);
-    await sleep(200);
+    await page.frames();
     assert.match(await c.eval("document.getElementById('readings').textContent"), /^ray 1 .* reading/);
     assert.match(await c.eval("document.getElementById('hud').textContent"), /speed .*\ncheckpoints .*\ntime .*\nviolations/);
   });

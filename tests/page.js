@@ -15,7 +15,7 @@ if (why && process.env.REQUIRE_BROWSER === '1') throw new Error(`REQUIRE_BROWSER
 
 /** Registers test `name`: body(t, page) runs its subtests on one freshly loaded page, and a last
  * subtest asserts that none of it logged an error or warning. page: { c (cdp client), problems,
- * reload (), setFile (selector, file), colours () (distinct colours in a screenshot sample),
+ * reload (), setFile (selector, file), frames (k), colours () (distinct colours in a screenshot sample),
  * clickScreen (x, y) }. */
 function pageTest(name, body) {
   test(name, why ? { skip: why } : { timeout: 180000 }, async (t) => {
@@ -42,6 +42,8 @@ function pageTest(name, body) {
         await c.waitFor('window.app && window.app.session');
       },
       setFile: (selector, file) => c.setFile(selector, file),
+      /** Resolves after k more animation frames of the page (the page draws in each). */
+      frames: (k = 3) => c.eval(`new Promise((res) => { let n = 0; const f = () => (++n >= ${k} ? res(true) : requestAnimationFrame(f)); requestAnimationFrame(f); })`),
       async colours() {
         const png = decodePng(await c.screenshot(null));
         const set = new Set();

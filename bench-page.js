@@ -79,12 +79,19 @@ async function main(argv) {
     for (const t of a.tracks3d.split(',').filter(Boolean)) {
       await c.eval(`(() => { const s = document.getElementById('track'); s.value = ${JSON.stringify(t)}; s.dispatchEvent(new Event('change')); })()`);
       await c.eval("app.session.episode.respawn = true; app.session.speedIndex = 0; if (app.view3d() !== 'chase') document.getElementById('view3d').click()");
-      await cdp.sleep(1000);
-      view3d.push(Object.assign({ track: t }, await c.eval(`new Promise((resolve) => {
-        const start = performance.now(), draw = []; let frames = 0;
-        const f = (now) => { frames++; draw.push(app.perf.drawMs); if (now - start < ${a.seconds * 1000}) requestAnimationFrame(f); else resolve({ fps: frames / ((performance.now() - start) / 1000), drawMs: draw.sort((x, y) => x - y)[draw.length >> 1], triangles: app.perf.triangles, cars: app.session.episode.count }); };
+      const measure = () => c.eval(`new Promise((resolve) => {
+        const start = performance.now(), draw = [], scale = []; let frames = 0;
+        const f = (now) => { frames++; draw.push(app.perf.drawMs); scale.push(app.res3d.scale); if (now - start < ${a.seconds * 1000}) requestAnimationFrame(f); else resolve({ fps: frames / ((performance.now() - start) / 1000), drawMs: draw.sort((x, y) => x - y)[draw.length >> 1], scale: scale.sort((x, y) => x - y)[scale.length >> 1], triangles: app.perf.triangles, cars: app.session.episode.count }); };
         requestAnimationFrame(f);
-      })`)));
+      })`);
+      const auto = (on) => c.eval(`(() => { const b = document.getElementById('res3d-auto'); if (b.checked !== ${on}) b.click(); })()`);
+      await auto(false); // full resolution, after the first frames (mesh upload, shader compile)
+      await cdp.sleep(3000);
+      const full = await measure();
+      await auto(true); // dynamic resolution (resolution.js), given time to settle
+      await cdp.sleep(8000);
+      const dyn = await measure();
+      view3d.push(Object.assign({ track: t }, full, { auto: dyn }));
       await c.eval("while (app.view3d()) document.getElementById('view3d').click()");
     }
     const out = { date: new Date().toISOString().slice(0, 10), browser, results, view3d };
@@ -94,7 +101,7 @@ async function main(argv) {
       process.stdout.write('track      1× sim ms/frame (p95)  1× draw ms/frame (p95)   fast-forward, this thread: car-steps/s  fps    in the worker: car-steps/s  fps   generations\n');
       if (view3d.length) {
         process.stdout.write(`\n3D chase view at 1× (150 cars drawn; the page's JavaScript per frame, and the frame rate the software GL of headless Chromium reaches)\n`);
-        for (const r of view3d) process.stdout.write(`${r.track.padEnd(9)} ${r.cars} cars  ${r.triangles} triangles  JavaScript ${r.drawMs.toFixed(2)} ms/frame  ${r.fps.toFixed(1)} fps\n`);
+        for (const r of view3d) process.stdout.write(`${r.track.padEnd(9)} ${r.cars} cars  ${r.triangles} triangles  JavaScript ${r.drawMs.toFixed(2)} ms/frame  full resolution ${r.fps.toFixed(1)} fps · auto resolution ${r.auto.fps.toFixed(1)} fps at ${Math.round(r.auto.scale * 100)} %\n`);
         process.stdout.write('\n');
       }
       for (const r of results) {

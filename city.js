@@ -151,6 +151,15 @@ function summarize(a, runs, trainNames, tests, elapsedS) {
     return `generation 1: ${mean(first, (x) => x.crashes).toFixed(0)} crashes (${pct(100 * mean(first, (x) => x.inOldZones / Math.max(1, x.crashes)))} % in the 10 hottest cells of generations 1–5); generation 5: ${mean(fifth, (x) => x.crashes).toFixed(0)} (${pct(100 * mean(fifth, (x) => x.inOldZones / Math.max(1, x.crashes)))} %); last generation: ${mean(last, (x) => x.crashes).toFixed(0)} (${pct(100 * mean(last, (x) => x.inOldZones / Math.max(1, x.crashes)))} %)`;
   };
   json.crashTrend = Object.fromEntries(runs.map((r) => [r.seed, r.crashTrend]));
+  // the feedback question, seed by seed: pooled intervals treat checkpoints as independent and
+  // understate how much runs differ, so the comparison is paired over the seeds
+  json.feedbackPaired = {};
+  const pairedLines = Object.keys(places).map((where) => {
+    const p = pairedBySeed(runs.map((r) => r.evals.city[where].summary.successRate), runs.map((r) => r.evals.cityNoFeedback[where].summary.successRate));
+    json.feedbackPaired[where] = p;
+    const sign = (v) => (v === null ? '–' : `${v >= 0 ? '+' : '−'}${Math.abs(v).toFixed(1)}`);
+    return `- ${places[where]}: ${sign(p.diff)} points [${sign(p.lo)}, ${sign(p.hi)}], better on ${p.better} of ${p.n} seeds (per seed ${p.a.map(pct).join(' / ')} against ${p.b.map(pct).join(' / ')})`;
+  });
   const md = `# Phases 2 and 3: urban driving on ${a.map}, and adversaries — measured
 
 ${new Date().toISOString().slice(0, 10)} · ${os.cpus()[0].model.trim()} (${os.cpus().length} cores) · Node ${process.version} · \`node city.js --seeds ${a.seeds} --routes ${a.routes} --test ${a.test} --generations ${a.generations} --crash-penalty ${a['crash-penalty']} --near-miss-weight ${a['near-miss-weight']}${a['stall-is-crash'] === 'no' ? ' --stall-is-crash no' : ''}\` · ${cli.duration(elapsedS)}
@@ -161,6 +170,9 @@ Each seed: a brain evolved on the circuits (${nodeio.DEFAULT_CURRICULUM.join(', 
 | --- | --- | --- | --- | --- | --- | --- |
 ${rows.join('\n')}
 
+Collision feedback against Eq. 7 only, paired by seed (the same circuit brain continued both ways): success with feedback minus without, mean over seeds with a bootstrap 95 % interval over the seeds:
+${pairedLines.join('\n')}
+
 Where the population crashed while training on the city (mean over seeds):
 - with collision feedback: ${trend('city')}
 - Eq. 7 only: ${trend('cityNoFeedback')}
@@ -170,8 +182,15 @@ Map data © OpenStreetMap contributors, ODbL 1.0.
   return { md, json };
 }
 
+/** a[i] − b[i] over paired runs: the mean difference with a seeded bootstrap 95 % interval over
+ * the pairs, and on how many pairs a is the higher. */
+function pairedBySeed(a, b) {
+  const d = a.map((v, i) => v - b[i]), ci = stats.bootstrapMean(d, 1);
+  return { diff: ci.mean, lo: ci.lo, hi: ci.hi, better: d.filter((x) => x > 0).length, n: d.length, a, b };
+}
+
 if (require.main === module) {
   main(process.argv.slice(2)).then((code) => { process.exitCode = code; }, (e) => { process.stderr.write(`city.js: ${e.message}\n`); process.exitCode = e instanceof cli.UsageError ? 2 : 1; });
 }
 
-module.exports = { SPEC, main, oldZoneShare };
+module.exports = { SPEC, main, oldZoneShare, pairedBySeed };

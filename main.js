@@ -50,6 +50,7 @@
   }
 
   let view3d = null, r3 = null; // 3D camera: null (2D), 'chase' or 'first'
+  const res3d = window.resolution.createResolution(); // the 3D view's dynamic resolution
   const editing = () => !!(trackEditor && trackEditor.active);
   function draw() {
     if (editing()) { const { ctx, w, h } = fit($('scene')); trackEditor.draw(ctx, w, h); return; }
@@ -57,7 +58,8 @@
     const sceneState = { road: S.road, episode: S.episode, focus: S.focus, heat: city.heat(), marks: rs.marks, racers: rs.racers };
     if (view3d) {
       const st = $('stage');
-      perf.triangles = r3.draw(st.clientWidth, st.clientHeight, sceneState, view3d).triangles;
+      const r = r3.draw(st.clientWidth, st.clientHeight, sceneState, view3d, res3d.scale);
+      perf.triangles = r.triangles; perf.pixels3d = r.pixels; perf.scale3d = res3d.scale;
     } else {
       const { ctx, w, h } = fit($('scene'));
       render.drawScene(ctx, w, h, currentView(w, h), sceneState);
@@ -103,7 +105,7 @@
     $('stat-alive').textContent = `${alive} / ${ep.count}`;
     $('stat-finished').textContent = String(finished);
     $('stat-rate').textContent = `${Math.round(perf.rate).toLocaleString('en-US')} car-steps/s`;
-    $('stat-frame').textContent = `sim ${perf.simMs.toFixed(1)} ms · draw ${perf.drawMs.toFixed(1)} ms`;
+    $('stat-frame').textContent = `sim ${perf.simMs.toFixed(1)} ms · draw ${perf.drawMs.toFixed(1)} ms${view3d && perf.fps ? ` · 3D ${Math.round(perf.fps)} fps at ${Math.round(res3d.scale * 100)} % resolution` : ''}`;
     city.update();
     racing.update();
     trackEditor.update();
@@ -209,6 +211,8 @@
   on('mode-edit', () => actions.edit());
   on('pause', actions.pause); on('step', actions.step); on('restart', actions.restart); on('view', actions.view); on('view3d', () => actions.camera3d());
   window.app.view3d = () => view3d;
+  window.app.res3d = res3d;
+  $('res3d-auto').addEventListener('change', (e) => window.resolution.setEnabled(res3d, e.target.checked));
   on('brain-save', actions.save); on('brain-load', actions.watchStored); on('brain-discard', actions.discard); on('brain-export', actions.exportBrain);
   on('pop-save', actions.popSave); on('pop-resume', actions.popResume); on('pop-discard', actions.popDiscard);
   document.querySelectorAll('.speed').forEach((b) => b.addEventListener('click', guarded(() => actions.speed(Number(b.dataset.speed)))));
@@ -322,6 +326,7 @@
   const trainingWorker = window.pageworker.create({ S, Session, wanted: () => workerTraining(), onError: (text) => notify(text, true) });
   window.app.worker = () => trainingWorker.stats();
 
+  let lastFrameAt = 0;
   function loop(now) {
     const t0 = performance.now();
     const before = S.stepsDone;
@@ -344,6 +349,10 @@
     }
     draw();
     const t2 = performance.now();
+    // the 3D view's resolution follows the frame time drawing can change: the interval since the
+    // last frame minus this frame's simulation (a slow simulation is not the renderer's fault)
+    if (view3d && lastFrameAt) window.resolution.frame(res3d, now - lastFrameAt - (t1 - t0), now);
+    lastFrameAt = now;
     perf.simMs = perf.simMs * 0.9 + (pumping ? perf.sliceMs || 0 : t1 - t0) * 0.1;
     perf.drawMs = perf.drawMs * 0.9 + (t2 - t1) * 0.1;
     perf.steps += (S.stepsDone >= before ? S.stepsDone - before : S.stepsDone) + trainingWorker.takeSteps();

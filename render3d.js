@@ -186,9 +186,11 @@
     const dyn = { buf: gl.createBuffer(), vao: null, data: new Float32Array(0) };
     dyn.vao = vao(dyn.buf);
 
-    /** Draws the scene (render.js's { road, episode, focus, racers? }) from camera mode 'chase' or 'first'. */
-    function draw(w, h, scene, mode) {
-      const dpr = window.devicePixelRatio || 1;
+    /** Draws the scene (render.js's { road, episode, focus, racers? }) from camera mode 'chase' or
+     * 'first', on a backing store of scale × the CSS size × devicePixelRatio (resolution.js; the
+     * canvas is stretched to its CSS size, so a lower scale draws fewer, bigger pixels). */
+    function draw(w, h, scene, mode, scale) {
+      const dpr = (window.devicePixelRatio || 1) * (scale > 0 ? scale : 1);
       if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(h * dpr)) { canvas.width = Math.round(w * dpr); canvas.height = Math.round(h * dpr); }
       const rd = scene.road, ep = scene.episode, f = Math.max(0, scene.focus);
       if (stat.rd !== rd) {
@@ -226,7 +228,7 @@
       gl.bindVertexArray(stat.vao); gl.drawArrays(gl.TRIANGLES, 0, stat.count);
       gl.bindVertexArray(dyn.vao); gl.drawArrays(gl.TRIANGLES, 0, data.length / FLOATS);
       gl.bindVertexArray(null);
-      return { triangles: (stat.count + data.length / FLOATS) / 3 };
+      return { triangles: (stat.count + data.length / FLOATS) / 3, pixels: canvas.width * canvas.height };
     }
     return { ok: true, draw, gl };
   }

@@ -19,6 +19,20 @@ pageTest('race mode and the 3D view in the page', async (t, page) => {
     assert.ok((await c.eval('app.perf.triangles')) > 5000, 'road, kerbs, buildings and cars are drawn');
     await page.frames();
     assert.ok((await page.colours()) > 40, 'the chase view is not blank');
+    // dynamic resolution, wired: a controller told that every frame is slow lowers the backing
+    // store to its minimum; unticking "auto 3D resolution" draws full size again
+    const size = "(() => { const cv = document.getElementById('scene3d'); return [cv.width, Math.round(cv.clientWidth * devicePixelRatio)]; })()";
+    await c.eval('app.res3d.o = Object.assign({}, app.res3d.o, { slowMs: 0, fastMs: -1, windowFrames: 2, gapMs: Infinity })');
+    await c.waitFor(`app.res3d.scale === ${require('../resolution.js').DEFAULTS.minScale}`, 20000);
+    await page.frames();
+    const low = await c.eval(size);
+    assert.ok(Math.abs(low[0] - low[1] * 0.5) <= 1, `drawn at half the width: ${low}`);
+    await c.eval("document.getElementById('res3d-auto').click()");
+    await page.frames();
+    const full = await c.eval(size);
+    assert.equal(full[0], full[1], 'unticked: full resolution');
+    assert.equal(await c.eval('app.res3d.scale'), 1);
+    await c.eval("document.getElementById('res3d-auto').click(); app.res3d.o = window.resolution.DEFAULTS");
     await c.key('c', 'KeyC', 'keyDown'); await c.key('c', 'KeyC', 'keyUp');
     assert.equal(await c.eval('app.view3d()'), 'first');
     await page.frames();

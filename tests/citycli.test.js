@@ -1,0 +1,46 @@
+'use strict';
+// city.js (npm run city): the report, end to end on a tiny run, and the seed-by-seed comparison
+// of collision feedback against Eq. 7 that the README's conclusion rests on.
+const test = require('node:test');
+const assert = require('node:assert/strict');
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const city = require('../city.js');
+
+test('pairedBySeed: mean difference, bootstrap interval within the differences, seeds won', () => {
+  const p = city.pairedBySeed([70, 60, 80], [65, 62, 70]); // differences 5, −2, 10
+  assert.ok(Math.abs(p.diff - 13 / 3) < 1e-9);
+  assert.equal(p.better, 2);
+  assert.equal(p.n, 3);
+  assert.ok(p.lo >= -2 && p.lo < p.diff && p.hi > p.diff && p.hi <= 10, `[${p.lo}, ${p.hi}]`);
+  const same = city.pairedBySeed([50, 40], [50, 40]);
+  assert.deepEqual([same.diff, same.lo, same.hi, same.better], [0, 0, 0, 0]);
+});
+
+test('city.js writes a report with every brain, every place and the paired feedback comparison', async () => {
+  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'city-'));
+  const write = process.stdout.write;
+  process.stdout.write = () => true; // the run's progress and report
+  let code;
+  try {
+    code = await city.main(['--seeds', '2', '--routes', '1', '--test', '2', '--generations', '2', '--workers', '1', '--out', out]);
+  } finally {
+    process.stdout.write = write;
+  }
+  assert.equal(code, 0);
+  const json = JSON.parse(fs.readFileSync(path.join(out, 'report.json'), 'utf8'));
+  assert.deepEqual(Object.keys(json.results), ['circuits', 'city', 'cityNoFeedback', 'cityAdversarial']);
+  for (const where of ['test', 'heldout', 'adversarial']) {
+    const p = json.feedbackPaired[where], a = json.results.city[where].perSeed.map((s) => s.successRate), b = json.results.cityNoFeedback[where].perSeed.map((s) => s.successRate);
+    assert.equal(p.n, 2);
+    assert.deepEqual(p.a, a);
+    assert.deepEqual(p.b, b);
+    assert.ok(Math.abs(p.diff - ((a[0] - b[0]) + (a[1] - b[1])) / 2) < 1e-9);
+  }
+  const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
+  assert.match(md, /paired by seed/);
+  assert.match(md, /- held-out north of the map: [+−]\d+\.\d points \[/);
+  assert.match(md, /© OpenStreetMap contributors/);
+  for (const seed of [1, 2]) assert.ok(fs.existsSync(path.join(out, `city-brain-${seed}.json`)));
+});

@@ -17,6 +17,9 @@ const cdp = require('../tests/cdp.js');
   await c.send('Runtime.enable');
   try {
     await c.waitFor('window.app && window.app.session');
+    // pictures at full resolution: headless Chromium's software GL would otherwise lower the 3D
+    // view's (resolution.js) to keep its frame rate
+    await c.eval("document.getElementById('res3d-auto').click()");
     if (!process.argv.includes('--city-only')) await circuits(c);
     await city(c);
   } finally {

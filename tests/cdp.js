@@ -26,6 +26,7 @@ const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 async function launch(url, { width = 1400, height = 900 } = {}) {
   const exe = findBrowser();
   if (!exe) throw new Error('no browser');
+  if (typeof WebSocket === 'undefined') throw new Error('this Node has no WebSocket: run with node --experimental-websocket (npm test and npm run bench:page pass it)');
   const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'cdp-profile-'));
   const proc = spawn(exe, [...FLAGS, `--user-data-dir=${profile}`, `--window-size=${width},${height}`, url], { stdio: ['ignore', 'ignore', 'pipe'] });
   let stderr = '';

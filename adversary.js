@@ -7,13 +7,7 @@
  * touches the browser. Deterministic: a behaviour is a
  * function of the adversary's and its car's state (the route's seed chose the behaviours).
  */
-(function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory(require('./traffic.js'));
-  else {
-    root.adversary = factory(root.traffic);
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'adversary', deps: ['traffic'], factory }); // lets the page rebuild it in a Web Worker
-  }
-})(typeof self !== 'undefined' ? self : this, function (traffic) {
+(typeof module === 'object' ? require('./define.js')(module) : define)('adversary', ['traffic'], function (traffic) {
   'use strict';
 
   const BEHAVIOURS = Object.freeze({ 'cut-in': 1, brake: 2, block: 3, swerve: 4 });

@@ -10,13 +10,7 @@
  * A crash is real contact: the body polygon crosses a border (off-road), an obstacle or a
  * traffic car (collision); the car stops there and its episode ends.
  */
-(function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'), require('./grid.js'));
-  else {
-    root.car = factory(root.utils, root.grid);
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'car', deps: ['utils', 'grid'], factory }); // lets the page rebuild it in a Web Worker
-  }
-})(typeof self !== 'undefined' ? self : this, function (utils, grid) {
+(typeof module === 'object' ? require('./define.js')(module) : define)('car', ['utils', 'grid'], function (utils, grid) {
   'use strict';
 
   const DEFAULTS = Object.freeze({

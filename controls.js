@@ -6,10 +6,7 @@
  * Conventions: a = +1 full throttle, −1 full brake / reverse; θ = +1 full left, −1 full right
  * (the classic course turns left by increasing the heading angle).
  */
-(function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory();
-  else root.controls = factory();
-})(typeof self !== 'undefined' ? self : this, function () {
+(typeof module === 'object' ? require('./define.js')(module) : define)('controls', [], function () {
   'use strict';
 
   const CONTROL = Object.freeze({

@@ -12,13 +12,7 @@
  * [−300, 1000]; a clean finish in 40 % of the budget scores 920, so a population mean above the
  * paper's 850 stopping threshold means nearly every car finishes, cleanly and quickly.
  */
-(function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory();
-  else {
-    root.fitness = factory();
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'fitness', deps: [], factory }); // lets the page rebuild it in a Web Worker
-  }
-})(typeof self !== 'undefined' ? self : this, function () {
+(typeof module === 'object' ? require('./define.js')(module) : define)('fitness', [], function () {
   'use strict';
 
   const DEFAULTS = Object.freeze({

@@ -6,13 +6,7 @@
  *
  * A population is one Float64Array of size × genomeLength (genome i at i · genomeLength).
  */
-(function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'));
-  else {
-    root.genetic = factory(root.utils);
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'genetic', deps: ['utils'], factory }); // lets the page rebuild it in a Web Worker
-  }
-})(typeof self !== 'undefined' ? self : this, function (utils) {
+(typeof module === 'object' ? require('./define.js')(module) : define)('genetic', ['utils'], function (utils) {
   'use strict';
 
   const DEFAULTS = Object.freeze({

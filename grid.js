@@ -2,13 +2,7 @@
  * Owns: building the grid in compressed (CSR) form and collecting the segments near a box,
  * without allocating. Must not import anything but utils; never touches the browser.
  */
-(function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory();
-  else {
-    root.grid = factory();
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'grid', deps: [], factory }); // lets the page rebuild it in a Web Worker
-  }
-})(typeof self !== 'undefined' ? self : this, function () {
+(typeof module === 'object' ? require('./define.js')(module) : define)('grid', [], function () {
   'use strict';
 
   const DEFAULTS = Object.freeze({

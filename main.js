@@ -2,9 +2,8 @@
  * The one browser-only place that touches the DOM, localStorage and files; everything it shows
  * comes from session.js (state) through render.js, chart.js and netview.js (drawing).
  */
-(function () {
+(typeof module === 'object' ? require('./define.js')(module) : define)('main', ['page/session', 'page/storage', 'network', 'draw/render', 'draw/chart', 'draw/netview', 'controls', 'draw/resolution', 'draw/render3d', 'page/brainui', 'page/cityui', 'page/raceui', 'page/editui', 'page/pageworker', 'trainer', 'city/cityroutes', 'eval/crashmap', 'city/cityroad', 'page/mapload', 'city/race', 'city/graph', 'page/editor'], function (Session, storage, network, render, chart, netview, controls, resolution, render3d, brainui, cityui, raceui, editui, pageworker, trainer, cityroutes, crashmap, cityroad, mapload, race, graph, editor) {
   'use strict';
-  const { session: Session, storage, network, render, chart, netview, controls } = window; // the modules index.html loaded
   const $ = (id) => document.getElementById(id);
   const store = (() => { try { return window.localStorage; } catch (e) { return null; } })();
 
@@ -50,7 +49,7 @@
   }
 
   let view3d = null, r3 = null; // 3D camera: null (2D), 'chase' or 'first'
-  const res3d = window.resolution.createResolution(); // the 3D view's dynamic resolution
+  const res3d = resolution.createResolution(); // the 3D view's dynamic resolution
   const editing = () => !!(trackEditor && trackEditor.active);
   function draw() {
     if (editing()) { const { ctx, w, h } = fit($('scene')); trackEditor.draw(ctx, w, h); return; }
@@ -168,7 +167,7 @@
     camera3d: () => { // 2D → 3D chase → 3D first person → 2D
       const next = { 2: 'chase', chase: 'first', first: null }[view3d || 2];
       if (next && !r3) {
-        r3 = window.render3d.create($('scene3d'));
+        r3 = render3d.create($('scene3d'));
         if (!r3.ok) { const why = r3.reason; r3 = null; throw new Error(`No 3D view: ${why}. The 2D view stays.`); }
       }
       view3d = next;
@@ -178,7 +177,7 @@
     },
     speed: (k) => { S.speedIndex = k; },
   };
-  const brains = window.brainui.attach({ S, Session, storage, network, store, $, notify, guarded, watch: (b) => watch(b), fillSettings: () => fillSettings(),
+  const brains = brainui.attach({ S, Session, storage, network, store, $, notify, guarded, watch: (b) => watch(b), fillSettings: () => fillSettings(),
     onResume: () => { chartLength = -1; camera.mode = S.road.path.closed ? 'whole' : 'follow'; } });
   const refreshStored = brains.refreshStored, importFile = brains.importFile;
   Object.assign(actions, brains.actions);
@@ -212,7 +211,7 @@
   on('pause', actions.pause); on('step', actions.step); on('restart', actions.restart); on('view', actions.view); on('view3d', () => actions.camera3d());
   window.app.view3d = () => view3d;
   window.app.res3d = res3d;
-  $('res3d-auto').addEventListener('change', (e) => window.resolution.setEnabled(res3d, e.target.checked));
+  $('res3d-auto').addEventListener('change', (e) => resolution.setEnabled(res3d, e.target.checked));
   on('brain-save', actions.save); on('brain-load', actions.watchStored); on('brain-discard', actions.discard); on('brain-export', actions.exportBrain);
   on('pop-save', actions.popSave); on('pop-resume', actions.popResume); on('pop-discard', actions.popDiscard);
   document.querySelectorAll('.speed').forEach((b) => b.addEventListener('click', guarded(() => actions.speed(Number(b.dataset.speed)))));
@@ -234,11 +233,11 @@
     afterTrackChange();
     trackSelect.blur();
   }));
-  const city = window.cityui.attach({ S, Session, cityroutes: window.cityroutes, crashmap: window.crashmap, cityroad: window.cityroad, mapload: window.mapload, g: window, $, notify, guarded, afterTrackChange });
-  const racing = window.raceui.attach({ S, Session, race: window.race, graph: window.graph, storage, store, $, notify, guarded, demoBrains: window.DEMO_BRAINS,
+  const city = cityui.attach({ S, Session, cityroutes: cityroutes, crashmap: crashmap, cityroad: cityroad, mapload: mapload, $, notify, guarded, afterTrackChange });
+  const racing = raceui.attach({ S, Session, race: race, graph: graph, storage, store, $, notify, guarded, demoBrains: window.DEMO_BRAINS,
     onStart: () => { camera.mode = 'follow'; camera.panX = camera.panY = 0; chartLength = -1; } });
   actions.startRace = racing.actions.start;
-  var trackEditor = window.editui.attach({ S, Session, editor: window.editor, render, store, $, notify, guarded, // var: draw() may ask before this line ran
+  var trackEditor = editui.attach({ S, Session, editor: editor, render, store, $, notify, guarded, // var: draw() may ask before this line ran
     onTrain: (name) => {
       if (![...trackSelect.options].some((o) => o.value === name)) { const opt = document.createElement('option'); opt.value = name; opt.textContent = S.tracks[name].title; trackSelect.appendChild(opt); }
       Session.setMode(S, 'train');
@@ -323,7 +322,7 @@
   // a baseline's search state (ES mean, CMA covariance) lives in its optimizer object, which the
   // worker does not carry, so baselines fast-forward on this thread (the task pump above).
   const workerTraining = () => fastForward() && S.mode === 'train' && S.settings.optimizer === 'ga' && !trainingWorker.failed && !window.app.noWorker; // app.noWorker: bench-page.js measures the fallback
-  const trainingWorker = window.pageworker.create({ S, Session, wanted: () => workerTraining(), onError: (text) => notify(text, true) });
+  const trainingWorker = pageworker.create({ S, Session, wanted: () => workerTraining(), onError: (text) => notify(text, true) });
   window.app.worker = () => trainingWorker.stats();
 
   let lastFrameAt = 0;
@@ -336,7 +335,7 @@
     } else {
       if (trainingWorker.running) {
         trainingWorker.stop();
-        if (S.mode === 'train') S.episode = window.trainer.startEpisode(S.trainer, 0); // go on from the last whole generation
+        if (S.mode === 'train') S.episode = trainer.startEpisode(S.trainer, 0); // go on from the last whole generation
       }
       if (fastForward()) {
         if (!pumping) { pumping = true; pump.port2.postMessage(0); }
@@ -351,7 +350,7 @@
     const t2 = performance.now();
     // the 3D view's resolution follows the frame time drawing can change: the interval since the
     // last frame minus this frame's simulation (a slow simulation is not the renderer's fault)
-    if (view3d && lastFrameAt) window.resolution.frame(res3d, now - lastFrameAt - (t1 - t0), now);
+    if (view3d && lastFrameAt) resolution.frame(res3d, now - lastFrameAt - (t1 - t0), now);
     lastFrameAt = now;
     perf.simMs = perf.simMs * 0.9 + (pumping ? perf.sliceMs || 0 : t1 - t0) * 0.1;
     perf.drawMs = perf.drawMs * 0.9 + (t2 - t1) * 0.1;
@@ -366,4 +365,4 @@
   refreshStored();
   updatePanel();
   requestAnimationFrame(loop);
-})();
+});

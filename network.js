@@ -7,13 +7,7 @@
  *   [ W1 (nHidden × nIn, row-major: W1[j][i] at j·nIn + i) | b1 (nHidden) | W2 (nOut × nHidden) | b2 (nOut) ]
  * For [8-10-2]: W1 = 0..79, b1 = 80..89, W2 = 90..109, b2 = 110..111 — 112 numbers (Section 3.C.1).
  */
-(function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'));
-  else {
-    root.network = factory(root.utils);
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'network', deps: ['utils'], factory }); // lets the page rebuild it in a Web Worker
-  }
-})(typeof self !== 'undefined' ? self : this, function (utils) {
+(typeof module === 'object' ? require('./define.js')(module) : define)('network', ['utils'], function (utils) {
   'use strict';
 
   const BRAIN_FORMAT = 'neuroevo-brain';

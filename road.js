@@ -8,13 +8,7 @@
  * Coordinates are canvas pixels, y down; heading angle 0 points up the screen (−y), as in the
  * classic course. "along" is arc length in px from the first point of the road.
  */
-(function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'), require('./grid.js'), require('./trackformat.js'), require('./cityroad.js'));
-  else {
-    root.road = factory(root.utils, root.grid, root.trackformat, root.cityroad);
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'road', deps: ['utils', 'grid', 'trackformat', 'cityroad'], factory }); // lets the page rebuild it in a Web Worker
-  }
-})(typeof self !== 'undefined' ? self : this, function (utils, grid, trackformat, cityroad) {
+(typeof module === 'object' ? require('./define.js')(module) : define)('road', ['utils', 'grid', 'trackformat', 'city/cityroad'], function (utils, grid, trackformat, cityroad) {
   'use strict';
 
   const DEFAULTS = Object.freeze({

@@ -3,13 +3,7 @@
  * Owns: sensor settings, the ray fan, ray casting through the segment grid. Must not import
  * anything but grid; never touches the browser.
  */
-(function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory(require('./grid.js'));
-  else {
-    root.sensor = factory(root.grid);
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'sensor', deps: ['grid'], factory }); // lets the page rebuild it in a Web Worker
-  }
-})(typeof self !== 'undefined' ? self : this, function (grid) {
+(typeof module === 'object' ? require('./define.js')(module) : define)('sensor', ['grid'], function (grid) {
   'use strict';
 
   const DEFAULTS = Object.freeze({

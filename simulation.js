@@ -4,14 +4,7 @@
  * frames or drawing: a page calls stepEpisode once per frame (or many times to fast-forward),
  * Node calls runEpisode. Must not touch the browser.
  */
-(function (root, factory) {
-  if (typeof module === 'object' && module.exports) {
-    module.exports = factory(require('./utils.js'), require('./sensor.js'), require('./car.js'), require('./network.js'), require('./traffic.js'), require('./adversary.js'));
-  } else {
-    root.simulation = factory(root.utils, root.sensor, root.car, root.network, root.traffic, root.adversary);
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'simulation', deps: ['utils', 'sensor', 'car', 'network', 'traffic', 'adversary'], factory }); // lets the page rebuild it in a Web Worker
-  }
-})(typeof self !== 'undefined' ? self : this, function (utils, sensor, car, network, traffic, adversary) {
+(typeof module === 'object' ? require('./define.js')(module) : define)('simulation', ['utils', 'sensor', 'car', 'network', 'traffic', 'adversary'], function (utils, sensor, car, network, traffic, adversary) {
   'use strict';
 
   const DEFAULTS = Object.freeze({

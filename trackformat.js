@@ -3,13 +3,7 @@
  * what is wrong. Must not import anything but utils; never touches the browser. The format is described
  * in README.md ("Track format").
  */
-(function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory(require('./utils.js'));
-  else {
-    root.trackformat = factory(root.utils);
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'trackformat', deps: ['utils'], factory }); // lets the page rebuild it in a Web Worker
-  }
-})(typeof self !== 'undefined' ? self : this, function (utils) {
+(typeof module === 'object' ? require('./define.js')(module) : define)('trackformat', ['utils'], function (utils) {
   'use strict';
 
   const FORMAT = 'neuroevo-track';

@@ -4,13 +4,7 @@
  * road; never touches the browser. Traffic is shared by all cars of a population
  * (the evolving cars do not collide with each other, as in the classic course).
  */
-(function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory(require('./road.js'));
-  else {
-    root.traffic = factory(root.road);
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'traffic', deps: ['road'], factory }); // lets the page rebuild it in a Web Worker
-  }
-})(typeof self !== 'undefined' ? self : this, function (road) {
+(typeof module === 'object' ? require('./define.js')(module) : define)('traffic', ['road'], function (road) {
   'use strict';
 
   function createTraffic(rd, carSpec) {

@@ -9,14 +9,7 @@
  * dropout on track t in generation g from deriveSeed(seed, 3, g, t, i) — so a car's evaluation
  * never depends on the order in which cars or workers run.
  */
-(function (root, factory) {
-  if (typeof module === 'object' && module.exports) {
-    module.exports = factory(require('./utils.js'), require('./network.js'), require('./sensor.js'), require('./car.js'), require('./simulation.js'), require('./fitness.js'), require('./genetic.js'), require('./optimizers.js'));
-  } else {
-    root.trainer = factory(root.utils, root.network, root.sensor, root.car, root.simulation, root.fitness, root.genetic, root.optimizers);
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'trainer', deps: ['utils', 'network', 'sensor', 'car', 'simulation', 'fitness', 'genetic', 'optimizers'], factory }); // lets the page rebuild it in a Web Worker
-  }
-})(typeof self !== 'undefined' ? self : this, function (utils, network, sensor, car, simulation, fitness, genetic, optimizers) {
+(typeof module === 'object' ? require('./define.js')(module) : define)('trainer', ['utils', 'network', 'sensor', 'car', 'simulation', 'fitness', 'genetic', 'optimizers/index'], function (utils, network, sensor, car, simulation, fitness, genetic, optimizers) {
   'use strict';
 
   const DEFAULTS = Object.freeze({

@@ -3,13 +3,7 @@
  * and DataError (a file's bad field).
  * Must not import anything, and must not touch the browser: it runs unchanged in Node and in a page.
  */
-(function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory();
-  else {
-    root.utils = factory();
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'utils', deps: [], factory }); // lets the page rebuild it in a Web Worker
-  }
-})(typeof self !== 'undefined' ? self : this, function () {
+(typeof module === 'object' ? require('./define.js')(module) : define)('utils', [], function () {
   'use strict';
 
   /** Bad input in a file: one message naming the file, the field and what is wrong. Track and

@@ -10,7 +10,7 @@ const { spawnSync } = require('child_process');
 
 function protocol(workers, a) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'bench-protocol-'));
-  const args = [path.join(__dirname, '..', 'train.js'), '--generations', String(a.generations), '--population', '150', '--stagnation', '100000',
+  const args = [path.join(__dirname, '..', 'cli', 'train.js'), '--generations', String(a.generations), '--population', '150', '--stagnation', '100000',
     '--target-mean', '1e9', '--workers', String(workers), '--seed', String(a.seed), '--json', '--out', path.join(dir, 'b.json')];
   const t0 = process.hrtime.bigint();
   const r = spawnSync(process.execPath, args, { encoding: 'utf8', maxBuffer: 64 << 20 });

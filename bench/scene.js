@@ -2,7 +2,7 @@
  * track, respawning, so every car senses, thinks, moves and collides every step. Node-only.
  */
 'use strict';
-const nodeio = require('../nodeio.js');
+const nodeio = require('../cli/nodeio.js');
 const utils = require('../utils.js');
 const network = require('../network.js');
 const simulation = require('../simulation.js');

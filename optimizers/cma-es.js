@@ -4,13 +4,7 @@
  * eigendecomposition (cyclic Jacobi) refreshed every λ/(c1 + cμ)/n/10 evaluations. It searches
  * ℝ^n unconstrained (the GA's [−1, 1] box, Eq. 6, is part of the paper's method). DOM-free.
  */
-(function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory(require('../utils.js'));
-  else {
-    root.optCmaEs = factory(root.utils);
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'optCmaEs', deps: ['utils'], factory }); // lets the page rebuild it in a Web Worker
-  }
-})(typeof self !== 'undefined' ? self : this, function (utils) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('optimizers/cma-es', ['utils'], function (utils) {
   'use strict';
 
   const DEFAULTS = Object.freeze({ sigma0: 0.3 }); // initial step size (genes live around ±1)

@@ -1,13 +1,7 @@
 /* optimizers/ga.js — the paper's GA (genetic.js) behind the ask/tell interface. DOM-free.
  * Streams as trainer.js: breeding after generation g draws from deriveSeed(seed, 2, g).
  */
-(function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory(require('../utils.js'), require('../genetic.js'));
-  else {
-    root.optGa = factory(root.utils, root.genetic);
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'optGa', deps: ['utils', 'genetic'], factory }); // lets the page rebuild it in a Web Worker
-  }
-})(typeof self !== 'undefined' ? self : this, function (utils, genetic) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('optimizers/ga', ['utils', 'genetic'], function (utils, genetic) {
   'use strict';
 
   /** init: the first population (popSize × dim). options: genetic.DEFAULTS and `boundaries`. */

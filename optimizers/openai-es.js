@@ -2,13 +2,7 @@
  * around θ, antithetic pairs θ ± σε, centred-rank fitness shaping, and Adam on the estimated
  * gradient. σ = 0.02, learning rate 0.01, as in the paper. DOM-free.
  */
-(function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory(require('../utils.js'));
-  else {
-    root.optOpenaiEs = factory(root.utils);
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'optOpenaiEs', deps: ['utils'], factory }); // lets the page rebuild it in a Web Worker
-  }
-})(typeof self !== 'undefined' ? self : this, function (utils) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('optimizers/openai-es', ['utils'], function (utils) {
   'use strict';
 
   const DEFAULTS = Object.freeze({

@@ -1,13 +1,7 @@
 /* optimizers/random.js — random search: every generation is a fresh sample of genomes drawn
  * uniformly from [−1, 1]^n; the run keeps the best it has seen (the trainer does). DOM-free.
  */
-(function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory(require('../utils.js'));
-  else {
-    root.optRandom = factory(root.utils);
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'optRandom', deps: ['utils'], factory }); // lets the page rebuild it in a Web Worker
-  }
-})(typeof self !== 'undefined' ? self : this, function (utils) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('optimizers/random', ['utils'], function (utils) {
   'use strict';
 
   function create(dim, popSize, seed, init) {

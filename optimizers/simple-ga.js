@@ -2,13 +2,7 @@
  * 2017): truncation selection of the top fraction, elites copied unchanged, every other child a
  * uniformly chosen parent plus Gaussian noise. No crossover. DOM-free.
  */
-(function (root, factory) {
-  if (typeof module === 'object' && module.exports) module.exports = factory(require('../utils.js'), require('../genetic.js'));
-  else {
-    root.optSimpleGa = factory(root.utils, root.genetic);
-    (root.moduleFactories = root.moduleFactories || []).push({ name: 'optSimpleGa', deps: ['utils', 'genetic'], factory }); // lets the page rebuild it in a Web Worker
-  }
-})(typeof self !== 'undefined' ? self : this, function (utils, genetic) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('optimizers/simple-ga', ['utils', 'genetic'], function (utils, genetic) {
   'use strict';
 
   const DEFAULTS = Object.freeze({

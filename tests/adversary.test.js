@@ -3,8 +3,8 @@ const test = require('node:test');
 const assert = require('node:assert/strict');
 const simulation = require('../simulation.js');
 const adversary = require('../adversary.js');
-const metrics = require('../metrics.js');
-const nodeio = require('../nodeio.js');
+const metrics = require('../eval/metrics.js');
+const nodeio = require('../cli/nodeio.js');
 const { straightRoad } = require('./helpers.js');
 
 /** A 2-lane straight road (lanes at x = −30 and +30) with one adversary ahead in lane `advLane`;

@@ -4,7 +4,7 @@ const assert = require('node:assert/strict');
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
-const nodeio = require('../nodeio.js');
+const nodeio = require('../cli/nodeio.js');
 const trainer = require('../trainer.js');
 const { pageTest, sleep } = require('./page.js');
 

@@ -4,10 +4,10 @@ const assert = require('node:assert/strict');
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
-const nodeio = require('../nodeio.js');
+const nodeio = require('../cli/nodeio.js');
 const trainer = require('../trainer.js');
-const osm = require('../osm.js');
-const osmxml = require('../osmxml.js');
+const osm = require('../city/osm.js');
+const osmxml = require('../city/osmxml.js');
 
 const SHARED = path.join(__dirname, '..', 'data', 'osm'); // copies of ../shared/osm (data/osm/README.md)
 const { pageTest } = require('./page.js');
@@ -65,11 +65,11 @@ pageTest('city maps in the page', async (t, page) => {
     fs.writeFileSync(big, lines.join('\n'));
     assert.ok(fs.statSync(big).size > 18 * 1048576);
     // count what reads it: the page's DOMParser path (osmdom) must not, a worker must be started
-    await c.eval('window.__dom = 0; window.__workers = 0; window.__W = window.Worker; window.Worker = function (u, o) { window.__workers++; return new window.__W(u, o); }; window.__parse = osmdom.parseOsmText; osmdom.parseOsmText = function () { window.__dom++; return window.__parse.apply(this, arguments); };');
+    await c.eval('window.__dom = 0; window.__workers = 0; window.__W = window.Worker; window.Worker = function (u, o) { window.__workers++; return new window.__W(u, o); }; window.__parse = define.get("page/osmdom").parseOsmText; define.get("page/osmdom").parseOsmText = function () { window.__dom++; return window.__parse.apply(this, arguments); };');
     await c.eval('window.__frames = 0; window.__gap = 0; window.__count = true; window.__t0 = window.__last = performance.now(); (function f() { if (window.__count) { const now = performance.now(); window.__gap = Math.max(window.__gap, now - window.__last); window.__last = now; window.__frames++; requestAnimationFrame(f); } })();');
     await page.setFile('#map-import', big);
     await c.waitFor("app.session.trackName === 'big-city'", 60000);
-    const r = await c.eval('(() => { window.__count = false; window.Worker = window.__W; osmdom.parseOsmText = window.__parse; return { frames: window.__frames, gap: window.__gap, ms: performance.now() - window.__t0, dom: window.__dom, workers: window.__workers }; })()');
+    const r = await c.eval('(() => { window.__count = false; window.Worker = window.__W; define.get("page/osmdom").parseOsmText = window.__parse; return { frames: window.__frames, gap: window.__gap, ms: performance.now() - window.__t0, dom: window.__dom, workers: window.__workers }; })()');
     assert.equal(r.dom, 0, 'the 18 MB file did not go through DOMParser on the page');
     assert.ok(r.workers >= 1, 'a worker read it');
     // and the page kept drawing meanwhile (the frame rate itself is npm run bench:page's business)

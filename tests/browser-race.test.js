@@ -23,7 +23,7 @@ pageTest('race mode and the 3D view in the page', async (t, page) => {
     // store to its minimum; unticking "auto 3D resolution" draws full size again
     const size = "(() => { const cv = document.getElementById('scene3d'); return [cv.width, Math.round(cv.clientWidth * devicePixelRatio)]; })()";
     await c.eval('app.res3d.o = Object.assign({}, app.res3d.o, { slowMs: 0, fastMs: -1, windowFrames: 2, gapMs: Infinity })');
-    await c.waitFor(`app.res3d.scale === ${require('../resolution.js').DEFAULTS.minScale}`, 20000);
+    await c.waitFor(`app.res3d.scale === ${require('../draw/resolution.js').DEFAULTS.minScale}`, 20000);
     await page.frames();
     const low = await c.eval(size);
     assert.ok(Math.abs(low[0] - low[1] * 0.5) <= 1, `drawn at half the width: ${low}`);
@@ -32,7 +32,7 @@ pageTest('race mode and the 3D view in the page', async (t, page) => {
     const full = await c.eval(size);
     assert.equal(full[0], full[1], 'unticked: full resolution');
     assert.equal(await c.eval('app.res3d.scale'), 1);
-    await c.eval("document.getElementById('res3d-auto').click(); app.res3d.o = window.resolution.DEFAULTS");
+    await c.eval("document.getElementById('res3d-auto').click(); app.res3d.o = define.get('draw/resolution').DEFAULTS");
     await c.key('c', 'KeyC', 'keyDown'); await c.key('c', 'KeyC', 'keyUp');
     assert.equal(await c.eval('app.view3d()'), 'first');
     await page.frames();
@@ -47,7 +47,7 @@ pageTest('race mode and the 3D view in the page', async (t, page) => {
     await c.eval("if (app.camera.mode !== 'whole') document.getElementById('view').click()");
     await page.frames();
     const target = await c.eval('app.session.road.city.route.nodes[app.session.road.city.route.nodes.length - 1]');
-    const at = await c.eval(`(() => { const cv = document.getElementById('scene'), r = cv.getBoundingClientRect(), v = window.render.fitView(app.session.road, r.width, r.height), p = app.session.road.city.g.nodes[${target}]; return [r.left + r.width / 2 + (p[0] - v.x) * v.zoom, r.top + r.height / 2 + (p[1] - v.y) * v.zoom]; })()`);
+    const at = await c.eval(`(() => { const cv = document.getElementById('scene'), r = cv.getBoundingClientRect(), v = define.get('draw/render').fitView(app.session.road, r.width, r.height), p = app.session.road.city.g.nodes[${target}]; return [r.left + r.width / 2 + (p[0] - v.x) * v.zoom, r.top + r.height / 2 + (p[1] - v.y) * v.zoom]; })()`);
     await page.clickScreen(at[0], at[1]);
     await c.waitFor("document.getElementById('notice-text').textContent.startsWith('Destination:')");
     const racers = await c.eval("[...document.querySelectorAll('#race-racers input:checked')].length");

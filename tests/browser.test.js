@@ -4,7 +4,7 @@ const assert = require('node:assert/strict');
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
-const nodeio = require('../nodeio.js');
+const nodeio = require('../cli/nodeio.js');
 const network = require('../network.js');
 const trainer = require('../trainer.js');
 const { decodePng } = require('./png.js');
@@ -58,10 +58,10 @@ pageTest('the page in headless Chromium', async (t, page) => {
   await t.test('a saved brain survives a reload and is identical', async () => {
     await c.eval("document.getElementById('brain-discard').click()");
     await c.eval("document.getElementById('brain-save').click()");
-    saved = await c.eval(`localStorage.getItem(${JSON.stringify(require('../storage.js').KEYS.brain)})`);
+    saved = await c.eval(`localStorage.getItem(${JSON.stringify(require('../page/storage.js').KEYS.brain)})`);
     assert.ok(saved, 'stored');
     await page.reload();
-    const again = await c.eval(`localStorage.getItem(${JSON.stringify(require('../storage.js').KEYS.brain)})`);
+    const again = await c.eval(`localStorage.getItem(${JSON.stringify(require('../page/storage.js').KEYS.brain)})`);
     assert.equal(again, saved);
     assert.match(await c.eval("document.getElementById('brain-status').textContent"), /^Stored brain: \[8-10-2\], 8 rays × 150 px, generation \d+/);
     await c.eval("document.getElementById('brain-load').click()");
@@ -71,7 +71,7 @@ pageTest('the page in headless Chromium', async (t, page) => {
   });
 
   await t.test('a brain exported by the page is accepted by the Node tools', async () => {
-    const exported = await c.eval('JSON.stringify(session.bestBrain(app.session))');
+    const exported = await c.eval('JSON.stringify(define.get("page/session").bestBrain(app.session))');
     const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'page-brain-'));
     fs.writeFileSync(path.join(dir, 'b.json'), exported);
     const b = nodeio.readBrain(path.join(dir, 'b.json'), '8-10-2');
@@ -109,7 +109,7 @@ pageTest('the page in headless Chromium', async (t, page) => {
   });
 
   await t.test('a corrupt stored brain shows a notice and stays stored until discarded', async () => {
-    const key = JSON.stringify(require('../storage.js').KEYS.brain);
+    const key = JSON.stringify(require('../page/storage.js').KEYS.brain);
     await c.eval(`localStorage.setItem(${key}, '{"format":"neuroevo-brain","version":1,"shape":[8,10,2],"genome":[1,2]}')`);
     await page.reload();
     assert.match(await c.eval("document.getElementById('brain-status').textContent"), /unreadable .* genome: expected 112 numbers .* stays stored until you discard it/);
@@ -159,7 +159,7 @@ pageTest('the page in headless Chromium', async (t, page) => {
 
   await t.test('a person\'s driving is recorded and cloned into a brain; the expert can be watched', async () => {
     assert.equal(await c.eval('app.session.mode'), 'manual');
-    await c.eval('app.session.demos.inputs.length = 0; app.session.demos.targets.length = 0; session.restart(app.session)');
+    await c.eval('app.session.demos.inputs.length = 0; app.session.demos.targets.length = 0; define.get("page/session").restart(app.session)');
     await c.eval("document.getElementById('bc-clone').click()");
     assert.match(await c.eval("document.getElementById('notice-text').textContent"), /^Drive a little longer first: \d+ samples recorded, 200 needed/);
     await c.key('ArrowUp', 'ArrowUp', 'keyDown');

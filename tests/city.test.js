@@ -3,15 +3,15 @@ const test = require('node:test');
 const assert = require('node:assert/strict');
 const path = require('path');
 const { execFileSync } = require('child_process');
-const graphlib = require('../graph.js');
+const graphlib = require('../city/graph.js');
 const road = require('../road.js');
 const simulation = require('../simulation.js');
 const fitness = require('../fitness.js');
 const network = require('../network.js');
-const nodeio = require('../nodeio.js');
-const cityroutes = require('../cityroutes.js');
+const nodeio = require('../cli/nodeio.js');
+const cityroutes = require('../city/cityroutes.js');
 const trainer = require('../trainer.js');
-const metrics = require('../metrics.js');
+const metrics = require('../eval/metrics.js');
 const utils = require('../utils.js');
 const { straightRoad } = require('./helpers.js');
 
@@ -157,7 +157,7 @@ test('an urban evaluation: the metrics of Table 3 on held-out Helsinki routes, t
   const genome = network.initGenome(net, utils.createRng(5));
   const file = path.join(dir, 'brain.json');
   require('fs').writeFileSync(file, JSON.stringify(network.toJSON(net, genome, {})));
-  const out = JSON.parse(execFileSync(process.execPath, [path.join(__dirname, '..', 'evaluate.js'), '--brain', file, '--tracks', 'helsinki:test:2,helsinki:heldout:1', '--json'], { encoding: 'utf8' }));
+  const out = JSON.parse(execFileSync(process.execPath, [path.join(__dirname, '..', 'cli', 'evaluate.js'), '--brain', file, '--tracks', 'helsinki:test:2,helsinki:heldout:1', '--json'], { encoding: 'utf8' }));
   assert.deepEqual(out.perTrack.map((t) => t.track), ['helsinki-r1000000', 'helsinki-r1000001', 'helsinki-r2000000']);
   for (const t of out.perTrack) {
     assert.ok(t.totalCheckpoints > 10);

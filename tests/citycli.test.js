@@ -6,7 +6,7 @@ const assert = require('node:assert/strict');
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
-const city = require('../city.js');
+const city = require('../cli/city.js');
 
 test('pairedBySeed: mean difference, bootstrap interval within the differences, seeds won', () => {
   const p = city.pairedBySeed([70, 60, 80], [65, 62, 70]); // differences 5, −2, 10

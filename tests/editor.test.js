@@ -5,8 +5,8 @@ const fs = require('fs');
 const os = require('os');
 const path = require('path');
 const { execFileSync } = require('child_process');
-const editor = require('../editor.js');
-const nodeio = require('../nodeio.js');
+const editor = require('../page/editor.js');
+const nodeio = require('../cli/nodeio.js');
 
 /** A five-point closed circuit with a block on its first side, drawn through the editor's edits. */
 function circuit() {
@@ -31,9 +31,9 @@ test('a closed circuit drawn in the editor is one lap from the start, checks cle
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'editor-')), file = path.join(dir, 'my-track.json');
   fs.writeFileSync(file, JSON.stringify(editor.check(ed.doc).track));
   assert.ok(nodeio.loadTrack(file).totalCheckpoints > 15);
-  const out = execFileSync(process.execPath, [path.join(__dirname, '..', 'train.js'), '--tracks', file, '--generations', '2', '--workers', '1', '--out', path.join(dir, 'b.json')], { encoding: 'utf8' });
+  const out = execFileSync(process.execPath, [path.join(__dirname, '..', 'cli', 'train.js'), '--tracks', file, '--generations', '2', '--workers', '1', '--out', path.join(dir, 'b.json')], { encoding: 'utf8' });
   assert.match(out, /stopped: generations after 2 generations/);
-  const ev = JSON.parse(execFileSync(process.execPath, [path.join(__dirname, '..', 'evaluate.js'), '--brain', path.join(dir, 'b.json'), '--tracks', file, '--json'], { encoding: 'utf8' }));
+  const ev = JSON.parse(execFileSync(process.execPath, [path.join(__dirname, '..', 'cli', 'evaluate.js'), '--brain', path.join(dir, 'b.json'), '--tracks', file, '--json'], { encoding: 'utf8' }));
   assert.equal(ev.perTrack[0].track, 'my-track');
   assert.deepEqual(editor.toTrack(editor.fromTrack(editor.toTrack(ed.doc))), editor.toTrack(ed.doc), 'a file from the editor opens in it again unchanged');
 });

@@ -1,7 +1,7 @@
 'use strict';
 const test = require('node:test');
 const assert = require('node:assert/strict');
-const envelope = require('../envelope.js');
+const envelope = require('../city/envelope.js');
 const utils = require('../utils.js');
 
 const edge = (pts, width) => ({ xs: Float64Array.from(pts, (p) => p[0]), ys: Float64Array.from(pts, (p) => p[1]), halfWidth: width / 2 });

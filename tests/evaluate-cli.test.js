@@ -7,9 +7,9 @@ const path = require('path');
 const { spawnSync } = require('child_process');
 const network = require('../network.js');
 const trainer = require('../trainer.js');
-const nodeio = require('../nodeio.js');
+const nodeio = require('../cli/nodeio.js');
 
-const run = (script, args) => spawnSync(process.execPath, [path.join(__dirname, '..', script), ...args], { encoding: 'utf8' });
+const run = (script, args) => spawnSync(process.execPath, [path.join(__dirname, '..', 'cli', script), ...args], { encoding: 'utf8' });
 
 test('evaluate.js prints the metrics of a brain on held-out circuits, as a table and as JSON', () => {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'eval-'));

@@ -1,7 +1,7 @@
 'use strict';
 const test = require('node:test');
 const assert = require('node:assert/strict');
-const graphlib = require('../graph.js');
+const graphlib = require('../city/graph.js');
 const utils = require('../utils.js');
 
 /** A random connected-ish graph of n nodes: a chain plus random chords, some one-way. */

@@ -2,7 +2,7 @@
 const test = require('node:test');
 const assert = require('node:assert/strict');
 const simulation = require('../simulation.js');
-const metrics = require('../metrics.js');
+const metrics = require('../eval/metrics.js');
 const { straightRoad } = require('./helpers.js');
 
 /** One car on rd driven by a control function of the step (the KEYS override path). */

@@ -1,11 +1,11 @@
 'use strict';
 const test = require('node:test');
 const assert = require('node:assert/strict');
-const optimizers = require('../optimizers.js');
+const optimizers = require('../optimizers/index.js');
 const utils = require('../utils.js');
 const network = require('../network.js');
-const bc = require('../bc.js');
-const nodeio = require('../nodeio.js');
+const bc = require('../optimizers/bc.js');
+const nodeio = require('../cli/nodeio.js');
 
 /** Maximises −|g − target|² in dim dimensions for `gens` generations; returns [first, last] best. */
 function run(name, dim, gens, seed) {

@@ -5,10 +5,10 @@ const fs = require('fs');
 const os = require('os');
 const path = require('path');
 const { execFileSync, spawnSync } = require('child_process');
-const osmxml = require('../osmxml.js');
-const osm = require('../osm.js');
+const osmxml = require('../city/osmxml.js');
+const osm = require('../city/osm.js');
 const road = require('../road.js');
-const nodeio = require('../nodeio.js');
+const nodeio = require('../cli/nodeio.js');
 
 const SHARED = path.join(__dirname, '..', 'data', 'osm'); // copies of ../shared/osm (data/osm/README.md)
 const RAW = path.join(SHARED, 'helsinki-kamppi-raw.osm');
@@ -135,7 +135,7 @@ test('bad map files are refused with one message naming the file and the place',
 test('osm2track converts a file into a track that loads and drives, and fails with exit 1 and the file named', () => {
   const dir = tmp(), out = path.join(dir, 'grid.js'), src = path.join(dir, 'grid.osm');
   fs.writeFileSync(src, osmDoc(grid(7, 0.0012)));
-  const stdout = execFileSync(process.execPath, [path.join(ROOT, 'osm2track.js'), src, out, '--name', 'grid', '--title', 'A grid'], { encoding: 'utf8' });
+  const stdout = execFileSync(process.execPath, [path.join(ROOT, 'cli', 'osm2track.js'), src, out, '--name', 'grid', '--title', 'A grid'], { encoding: 'utf8' });
   assert.match(stdout, /14 drivable of 14 ways/);
   assert.match(stdout, /© OpenStreetMap contributors/);
   const rd = nodeio.loadTrack(out);
@@ -143,14 +143,14 @@ test('osm2track converts a file into a track that loads and drives, and fails wi
   assert.ok(rd.city && rd.totalCheckpoints > 5);
   const before = fs.readFileSync(out, 'utf8');
   fs.writeFileSync(src, '<osm version="0.6"><node id="1"');
-  const r = spawnSync(process.execPath, [path.join(ROOT, 'osm2track.js'), src, out], { encoding: 'utf8' });
+  const r = spawnSync(process.execPath, [path.join(ROOT, 'cli', 'osm2track.js'), src, out], { encoding: 'utf8' });
   assert.equal(r.status, 1);
   assert.match(r.stderr, /grid\.osm: line 1: the file ends inside <node>/);
   assert.equal(fs.readFileSync(out, 'utf8'), before, 'the earlier output is untouched');
-  const u = spawnSync(process.execPath, [path.join(ROOT, 'osm2track.js'), src], { encoding: 'utf8' });
+  const u = spawnSync(process.execPath, [path.join(ROOT, 'cli', 'osm2track.js'), src], { encoding: 'utf8' });
   assert.equal(u.status, 2);
   assert.match(u.stderr, /expected two files/);
-  const b = spawnSync(process.execPath, [path.join(ROOT, 'osm2track.js'), src, out, '--bbox', '1,2,3'], { encoding: 'utf8' });
+  const b = spawnSync(process.execPath, [path.join(ROOT, 'cli', 'osm2track.js'), src, out, '--bbox', '1,2,3'], { encoding: 'utf8' });
   assert.equal(b.status, 2);
   assert.match(b.stderr, /--bbox expects minLon,minLat,maxLon,maxLat/);
 });
@@ -163,7 +163,7 @@ test('a file of tens of megabytes is read, cropped with --bbox and converted', (
   fs.writeFileSync(src, osmDoc(grid(30, 0.0009) + '\n' + pois.join('\n')));
   const size = fs.statSync(src).size;
   assert.ok(size > 20 * 1048576, `${(size / 1048576).toFixed(1)} MB`);
-  const stdout = execFileSync(process.execPath, [path.join(ROOT, 'osm2track.js'), src, out, '--bbox', '24.94,60.17,24.965,60.182'], { encoding: 'utf8' });
+  const stdout = execFileSync(process.execPath, [path.join(ROOT, 'cli', 'osm2track.js'), src, out, '--bbox', '24.94,60.17,24.965,60.182'], { encoding: 'utf8' });
   assert.match(stdout, /big\.json: \d+ streets/);
   const track = JSON.parse(fs.readFileSync(out, 'utf8'));
   for (const p of track.graph.nodes) assert.ok(Math.abs(p[0]) < 1000 * 16 && Math.abs(p[1]) < 1000 * 16);

@@ -5,7 +5,7 @@
 const test = require('node:test');
 const assert = require('node:assert/strict');
 const path = require('path');
-const cdp = require('./cdp.js');
+const cdp = require('../tools/cdp.js');
 const { decodePng } = require('./png.js');
 
 const PAGE = 'file://' + path.join(__dirname, '..', 'index.html');

@@ -6,8 +6,8 @@ const fs = require('fs');
 const os = require('os');
 const { spawnSync } = require('child_process');
 const trainer = require('../trainer.js');
-const parallel = require('../parallel.js');
-const nodeio = require('../nodeio.js');
+const parallel = require('../cli/parallel.js');
+const nodeio = require('../cli/nodeio.js');
 
 test('the same seed gives identical populations with 1 thread, 2 workers and 3 workers', async () => {
   const roads = [nodeio.loadTrack('oval'), nodeio.loadTrack('obstacles')];
@@ -33,7 +33,7 @@ test('the same seed gives identical populations with 1 thread, 2 workers and 3 w
 test('a worker that throws ends train.js with its error, and the best brain so far is still written', () => {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'worker-fail-'));
   const out = path.join(dir, 'b.json');
-  const r = spawnSync(process.execPath, [path.join(__dirname, '..', 'train.js'), '--tracks', 'oval', '--population', '20', '--workers', '2', '--out', out],
+  const r = spawnSync(process.execPath, [path.join(__dirname, '..', 'cli', 'train.js'), '--tracks', 'oval', '--population', '20', '--workers', '2', '--out', out],
     { encoding: 'utf8', env: Object.assign({}, process.env, { NEUROEVO_TEST_WORKER_THROW: '2' }) });
   assert.equal(r.status, 1);
   assert.match(r.stderr, /^train\.js: worker: Error: test failure requested at generation 2/);

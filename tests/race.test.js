@@ -1,7 +1,7 @@
 'use strict';
 const test = require('node:test');
 const assert = require('node:assert/strict');
-const race = require('../race.js');
+const race = require('../city/race.js');
 
 /** A plus-shaped map (centre 0; arms north 1, east 2, south 3, west 4), 2 lanes, 120 px wide. */
 const MAP = {

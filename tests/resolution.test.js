@@ -3,7 +3,7 @@
 // room, no see-saw around a scale the renderer cannot hold, pauses ignored, off means full size.
 const test = require('node:test');
 const assert = require('node:assert/strict');
-const resolution = require('../resolution.js');
+const resolution = require('../draw/resolution.js');
 
 /** Feeds frames of frameMs(scale) ms each for ms milliseconds of clock; returns the scales seen. */
 function drive(r, ms, frameMs, clock) {

@@ -5,7 +5,7 @@ const road = require('../road.js');
 const grid = require('../grid.js');
 const utils = require('../utils.js');
 const { validateTrack, TrackError } = require('../trackformat.js');
-const nodeio = require('../nodeio.js');
+const nodeio = require('../cli/nodeio.js');
 
 const base = () => ({ format: 'neuroevo-track', version: 1, name: 't', roads: [{ points: [[0, 0], [0, -1000]], width: 100, lanes: 2 }] });
 

@@ -1,11 +1,11 @@
 'use strict';
 const test = require('node:test');
 const assert = require('node:assert/strict');
-const session = require('../session.js');
-const storage = require('../storage.js');
+const session = require('../page/session.js');
+const storage = require('../page/storage.js');
 const trainer = require('../trainer.js');
 const network = require('../network.js');
-const nodeio = require('../nodeio.js');
+const nodeio = require('../cli/nodeio.js');
 
 /** A fake clock that moves 1 ms each time it is read: a fast-forward frame of 5 ms is 40 steps. */
 const clock = () => { let t = 0; return () => (t += 1); };
@@ -115,7 +115,7 @@ test('city maps in the page: new routes from a pool, an imported map beside the 
   assert.deepEqual(s.crashes.generations.map((g) => g.generation), [0, 1, 2]);
   const crashed = s.trainer.history.map((h) => h.crashed);
   assert.deepEqual(s.crashes.generations.map((g) => g.xs.length), crashed, 'one point per car that crashed or left the road');
-  const heat = require('../crashmap.js').heat(s.crashes, 0, 2);
+  const heat = require('../eval/crashmap.js').heat(s.crashes, 0, 2);
   assert.equal(heat.total, crashed.reduce((a, b) => a + b, 0));
   const name = session.addMap(s, Object.assign({}, TRACKS.kamppi, { title: 'imported' }));
   assert.equal(name, 'kamppi-2', 'an imported map never replaces a loaded one');

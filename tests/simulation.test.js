@@ -4,7 +4,7 @@ const assert = require('node:assert/strict');
 const simulation = require('../simulation.js');
 const network = require('../network.js');
 const fitness = require('../fitness.js');
-const nodeio = require('../nodeio.js');
+const nodeio = require('../cli/nodeio.js');
 const utils = require('../utils.js');
 const { straightRoad } = require('./helpers.js');
 

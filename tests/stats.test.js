@@ -1,7 +1,7 @@
 'use strict';
 const test = require('node:test');
 const assert = require('node:assert/strict');
-const stats = require('../stats.js');
+const stats = require('../eval/stats.js');
 
 test('Wilson intervals match published values', () => {
   // 81 of 263 (Wilson 1927 worked example as given by Newcombe 1998): 0.2553 – 0.3662

@@ -1,10 +1,10 @@
 'use strict';
 const test = require('node:test');
 const assert = require('node:assert/strict');
-const storage = require('../storage.js');
+const storage = require('../page/storage.js');
 const network = require('../network.js');
 const trainer = require('../trainer.js');
-const nodeio = require('../nodeio.js');
+const nodeio = require('../cli/nodeio.js');
 const utils = require('../utils.js');
 
 function memoryStore() {

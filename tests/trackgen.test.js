@@ -1,9 +1,9 @@
 'use strict';
 const test = require('node:test');
 const assert = require('node:assert/strict');
-const trackgen = require('../trackgen.js');
+const trackgen = require('../eval/trackgen.js');
 const road = require('../road.js');
-const nodeio = require('../nodeio.js');
+const nodeio = require('../cli/nodeio.js');
 
 test('train and test seed ranges never overlap', () => {
   const [a0, a1] = trackgen.RANGES.train, [b0, b1] = trackgen.RANGES.test;

@@ -5,10 +5,10 @@ const fs = require('fs');
 const os = require('os');
 const path = require('path');
 const { spawn, spawnSync } = require('child_process');
-const nodeio = require('../nodeio.js');
+const nodeio = require('../cli/nodeio.js');
 const network = require('../network.js');
 
-const TRAIN = path.join(__dirname, '..', 'train.js');
+const TRAIN = path.join(__dirname, '..', 'cli', 'train.js');
 const tmp = () => fs.mkdtempSync(path.join(os.tmpdir(), 'train-'));
 const train = (args) => spawnSync(process.execPath, [TRAIN, ...args], { encoding: 'utf8' });
 
@@ -33,7 +33,7 @@ test('train.js --json prints one object per generation and writes a brain fromJS
 test('train.js --help documents every option', () => {
   const r = train(['--help']);
   assert.equal(r.status, 0);
-  for (const o of require('../train.js').SPEC) assert.ok(r.stdout.includes(`--${o.name}`), o.name);
+  for (const o of require('../cli/train.js').SPEC) assert.ok(r.stdout.includes(`--${o.name}`), o.name);
 });
 
 test('a malformed track file gives one clear message, a non-zero exit, and leaves the old brain alone', () => {

@@ -2,7 +2,7 @@
 const test = require('node:test');
 const assert = require('node:assert/strict');
 const trainer = require('../trainer.js');
-const nodeio = require('../nodeio.js');
+const nodeio = require('../cli/nodeio.js');
 
 const small = (seed) => ({ seed, populationSize: 30, maxGenerations: 3 });
 

@@ -6,7 +6,7 @@
 'use strict';
 const fs = require('fs');
 const path = require('path');
-const nodeio = require('../nodeio.js');
+const nodeio = require('../cli/nodeio.js');
 
 const dir = process.argv[2] || path.join(__dirname, '..', 'reports', 'city');
 const files = fs.readdirSync(dir).filter((f) => /^city-brain-\d+\.json$/.test(f)).sort();

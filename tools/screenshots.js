@@ -9,7 +9,7 @@
  */
 'use strict';
 const path = require('path');
-const cdp = require('../tests/cdp.js');
+const cdp = require('./cdp.js');
 
 (async () => {
   const c = await cdp.launch('file://' + path.join(__dirname, '..', 'index.html'), { width: 1400, height: 860 });
@@ -49,7 +49,7 @@ async function city(c) {
   await c.eval("(() => { const s = document.getElementById('track'); s.value = 'helsinki'; s.dispatchEvent(new Event('change')); })()");
   await c.eval("if (app.camera.mode !== 'whole') document.getElementById('view').click()");
   await cdp.sleep(300);
-  const at = await c.eval("(() => { const cv = document.getElementById('scene'), r = cv.getBoundingClientRect(), v = window.render.fitView(app.session.road, r.width, r.height), rd = app.session.road, p = rd.city.g.nodes[rd.city.route.nodes[rd.city.route.nodes.length - 1]]; return [r.left + r.width / 2 + (p[0] - v.x) * v.zoom, r.top + r.height / 2 + (p[1] - v.y) * v.zoom]; })()");
+  const at = await c.eval("(() => { const cv = document.getElementById('scene'), r = cv.getBoundingClientRect(), v = define.get('draw/render').fitView(app.session.road, r.width, r.height), rd = app.session.road, p = rd.city.g.nodes[rd.city.route.nodes[rd.city.route.nodes.length - 1]]; return [r.left + r.width / 2 + (p[0] - v.x) * v.zoom, r.top + r.height / 2 + (p[1] - v.y) * v.zoom]; })()");
   for (const type of ['mousePressed', 'mouseReleased']) await c.send('Input.dispatchMouseEvent', { type, x: at[0], y: at[1], button: 'left', clickCount: 1 });
   await c.eval("document.getElementById('race-adv').value = '1'; document.getElementById('race-start').click(); document.getElementById('notice-close').click()");
   await c.waitFor("app.session.race.state === 'racing'", 10000);
@@ -73,7 +73,7 @@ async function city(c) {
   await c.eval("while (app.view3d()) document.getElementById('view3d').click()");
   // the track editor: a circuit with a curve, a block and one problem shown where it is
   await c.key('y', 'KeyY', 'keyDown'); await c.key('y', 'KeyY', 'keyUp');
-  await c.eval(`(() => { const E = window.editor, ed = app.editor.ed; E.edit(ed, (d) => Object.assign(d, E.emptyDoc()));
+  await c.eval(`(() => { const E = define.get('page/editor'), ed = app.editor.ed; E.edit(ed, (d) => Object.assign(d, E.emptyDoc()));
     const ids = [[0, 0], [700, 0], [900, 400], [500, 700], [-100, 500]].map(([x, y]) => E.addNode(ed, x, y));
     ids.forEach((id, k) => E.connect(ed, id, ids[(k + 1) % ids.length]));
     E.bendEdge(ed, 3, 140, 720); E.setEdge(ed, 1, { width: 160 }); E.addObstacle(ed, 340, 20); E.addObstacle(ed, 400, 340); E.setStart(ed, 0); })()`);

@@ -1,0 +1,88 @@
+#!/usr/bin/env node
+/* cli/ablate.js — `npm run ablate`: the paper's GA with one switch changed at a time (Table 2's grid
+ * and each operator the paper credits), at a matched budget of environment steps, over several
+ * seeds; the effect of each switch on held-out success, with a bootstrap interval of the
+ * difference from the default. Writes report.md and report.json. Node-only.
+ */
+'use strict';
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const cli = require('./flags.js');
+const nodeio = require('./nodeio.js');
+const stats = require('../eval/stats.js');
+const experiment = require('./experiment.js');
+
+/** One switch each: [label, trainer options]. The first is the default (Table 2, Section 3.C). */
+const VARIANTS = [
+  ['default (tournament, two-point, p_c 0.7, adaptive μ, heavy tails, 3 elites, dropout, pop 150, [8-10-2])', {}],
+  ['roulette selection', { selection: 'roulette' }],
+  ['uniform crossover', { crossover: 'uniform' }],
+  ['crossover probability 0.5', { crossoverProbability: 0.5 }],
+  ['crossover probability 0.9', { crossoverProbability: 0.9 }],
+  ['fixed mutation rate (no Eq. 11)', { adaptiveMutation: false }],
+  ['no heavy-tailed jumps', { heavyTailProbability: 0 }],
+  ['no elitism', { eliteFraction: 0 }],
+  ['10 elites', { eliteFraction: 10 / 150 }],
+  ['no dropout', { dropoutP: 0 }],
+  ['with the Eq. 14–15 update', { fitnessUpdate: true }],
+  ['population 30', { populationSize: 30 }],
+  ['population 75', { populationSize: 75 }],
+  ['[6-8-2] (6 rays)', { shape: [6, 8, 2], sensor: { rayCount: 6 } }],
+  ['[9-12-2] (9 rays)', { shape: [9, 12, 2], sensor: { rayCount: 9 } }],
+];
+
+const SPEC = [
+  { name: 'seeds', type: 'int', def: 5, min: 2, help: 'runs per variant (seeds 1..N)' },
+  { name: 'steps', type: 'number', def: 6e6, min: 1e4, help: 'environment-step budget per run (car-steps)' },
+  { name: 'tracks', type: 'string', def: nodeio.DEFAULT_CURRICULUM.join(','), help: 'training tracks' },
+  { name: 'test', type: 'int', def: 10, min: 1, help: 'held-out circuits' },
+  { name: 'only', type: 'string', def: '', help: 'comma-separated variant numbers to run (0 = default; all when empty)' },
+  { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
+  { name: 'out', type: 'string', def: path.join('reports', 'ablate'), help: 'folder for the report' },
+  { name: 'help', type: 'bool', help: 'show this help' },
+];
+
+const f1 = (v, d = 1) => (v === null || v === undefined ? '–' : v.toFixed(d));
+
+async function main(argv) {
+  const a = cli.parse(SPEC, argv);
+  if (a.help) { process.stdout.write(cli.help('ablate.js — one switch of the GA at a time', 'node cli/ablate.js [options]', SPEC)); return 0; }
+  const pick = a.only ? a.only.split(',').map(Number) : VARIANTS.map((_, k) => k);
+  if (!pick.includes(0)) pick.unshift(0);
+  const trainNames = nodeio.expandTracks(a.tracks), testNames = nodeio.expandTracks(`test:${a.test}`);
+  const roads = trainNames.map((t) => nodeio.loadTrack(t)), testRoads = testNames.map((t) => nodeio.loadTrack(t));
+  const t0 = Date.now(), results = [];
+  for (const k of pick) {
+    const [label, opts] = VARIANTS[k], runs = [];
+    for (let seed = 1; seed <= a.seeds; seed++) {
+      const r = await experiment.run(roads, testRoads, { optimizer: 'ga', seed, budgetSteps: a.steps, workers: a.workers, trainer: opts });
+      runs.push({ heldOut: r.heldOut.successRate, finished: r.heldOut.outcomes.finished * 100, best: r.curve[r.curve.length - 1].best, reach90: (experiment.toReach(r.curve, 90) || {}).steps || null });
+      process.stdout.write(`${label} · seed ${seed}/${a.seeds}: held-out success ${r.heldOut.successRate.toFixed(1)} %  (elapsed ${cli.duration((Date.now() - t0) / 1000)})\n`);
+    }
+    results.push({ k, label, options: opts, runs });
+  }
+  const base = results[0].runs;
+  for (const r of results) {
+    r.heldOut = stats.bootstrapMean(r.runs.map((x) => x.heldOut), 5);
+    r.effect = stats.bootstrapDiff(r.runs.map((x) => x.heldOut), base.map((x) => x.heldOut), 9);
+    r.bestFitness = stats.quantile(r.runs.map((x) => x.best), 0.5);
+    const reached = r.runs.map((x) => x.reach90).filter((x) => x !== null);
+    r.reach90 = { reached: reached.length, medianSteps: reached.length ? stats.quantile(reached, 0.5) : null };
+  }
+  const rep = { date: new Date().toISOString().slice(0, 10), machine: `${os.cpus()[0].model.trim()} (${os.cpus().length} cores), Node ${process.version}`, command: `node cli/ablate.js ${argv.join(' ')}`.trim(), options: { seeds: a.seeds, steps: a.steps }, trainTracks: trainNames, testTracks: testNames, wallS: (Date.now() - t0) / 1000, results };
+  const L = [`# Ablations of the paper's GA — ${rep.date}`, '', `${a.seeds} seeds per variant, ${a.steps.toLocaleString('en-US')} environment steps per run, training on ${trainNames.join(', ')}, held-out success on ${testNames.length} circuits. Effect = mean held-out success minus the default's, with a 95 % bootstrap interval (seeds resampled in each group): an interval that excludes 0 is a real effect at this sample size. Machine: ${rep.machine}; wall time ${rep.wallS.toFixed(0)} s; \`${rep.command}\`.`, ''];
+  L.push('| variant | held-out success % (mean [95 %]) | effect vs default (points) | median best fitness | reached 90 % training success (runs, median steps) |', '|---|---:|---:|---:|---:|');
+  for (const r of results) L.push(`| ${r.label} | ${f1(r.heldOut.mean)} [${f1(r.heldOut.lo)}, ${f1(r.heldOut.hi)}] | ${r.k === 0 ? '–' : `${f1(r.effect.diff)} [${f1(r.effect.lo)}, ${f1(r.effect.hi)}]`} | ${f1(r.bestFitness)} | ${r.reach90.reached}/${a.seeds}${r.reach90.medianSteps ? `, ${Math.round(r.reach90.medianSteps).toLocaleString('en-US')}` : ''} |`);
+  fs.mkdirSync(a.out, { recursive: true });
+  nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(rep, null, 1) + '\n');
+  nodeio.writeFileAtomic(path.join(a.out, 'report.md'), L.join('\n') + '\n');
+  process.stdout.write(`\n${L.join('\n')}\n\nwritten to ${path.join(a.out, 'report.md')}, report.json\n`);
+  return 0;
+}
+
+if (require.main === module) {
+  main(process.argv.slice(2)).then((c) => { process.exitCode = c; }, (e) => { process.stderr.write(`ablate.js: ${e.message}\n`); process.exitCode = e instanceof cli.UsageError ? 2 : 1; });
+}
+
+module.exports = { VARIANTS };

@@ -1,0 +1,68 @@
+/* cli/flags.js — command-line options for the Node tools: one table per tool gives each option's
+ * name, type, default and help line; from it come parsing (with clear errors), --help text and
+ * the options object. Node-only.
+ */
+'use strict';
+
+class UsageError extends Error {}
+
+/** spec: [{ name: 'population', type: 'int'|'number'|'string'|'bool', def, help, choices }] */
+function parse(spec, argv) {
+  const out = {};
+  for (const o of spec) out[o.name] = o.def;
+  const byName = new Map(spec.map((o) => [o.name, o]));
+  for (let i = 0; i < argv.length; i++) {
+    const arg = argv[i];
+    if (!arg.startsWith('--')) throw new UsageError(`unexpected argument "${arg}" (options start with --; see --help)`);
+    let [name, value] = arg.slice(2).split(/=(.*)/s, 2);
+    const o = byName.get(name);
+    if (!o) throw new UsageError(`unknown option --${name} (see --help)`);
+    if (o.type === 'bool') {
+      if (value !== undefined) throw new UsageError(`--${name} takes no value`);
+      out[name] = true;
+      continue;
+    }
+    if (value === undefined) {
+      if (i + 1 >= argv.length) throw new UsageError(`--${name} needs a value`);
+      value = argv[++i];
+    }
+    out[name] = convert(o, value);
+  }
+  return out;
+}
+
+function convert(o, value) {
+  if (o.type === 'int') {
+    if (!/^-?\d+$/.test(value)) throw new UsageError(`--${o.name} expects a whole number, got "${value}"`);
+    const v = Number(value);
+    if (o.min !== undefined && v < o.min) throw new UsageError(`--${o.name} must be at least ${o.min}, got ${v}`);
+    return v;
+  }
+  if (o.type === 'number') {
+    const v = Number(value);
+    if (value.trim() === '' || !Number.isFinite(v)) throw new UsageError(`--${o.name} expects a number, got "${value}"`);
+    if (o.min !== undefined && v < o.min) throw new UsageError(`--${o.name} must be at least ${o.min}, got ${v}`);
+    if (o.max !== undefined && v > o.max) throw new UsageError(`--${o.name} must be at most ${o.max}, got ${v}`);
+    return v;
+  }
+  if (o.choices && !o.choices.includes(value)) throw new UsageError(`--${o.name} must be one of ${o.choices.join(', ')}, got "${value}"`);
+  return value;
+}
+
+function help(title, usage, spec) {
+  const rows = spec.map((o) => {
+    const left = `  --${o.name}${o.type === 'bool' ? '' : ` ${o.choices ? o.choices.join('|') : o.type === 'string' ? 'S' : 'N'}`}`;
+    const def = o.type === 'bool' || o.def === undefined ? '' : ` (default: ${o.def})`;
+    return `${left.padEnd(34)} ${o.help}${def}`;
+  });
+  return `${title}\n\nUsage: ${usage}\n\nOptions:\n${rows.join('\n')}\n`;
+}
+
+/** Formats seconds as 1m05s / 12.3s. */
+function duration(s) {
+  if (!Number.isFinite(s)) return '?';
+  if (s < 60) return `${s.toFixed(1)}s`;
+  return `${Math.floor(s / 60)}m${String(Math.round(s % 60)).padStart(2, '0')}s`;
+}
+
+module.exports = { UsageError, parse, help, duration };

@@ -1,0 +1,90 @@
+/* cli/parallel.js — evaluates a trainer's population on several worker_threads (worker.js), for
+ * train.js --workers and bench.js. Node-only. Results are merged by car index, so they are the
+ * same bit for bit for any number of workers.
+ */
+'use strict';
+const path = require('path');
+const { Worker } = require('worker_threads');
+const trainer = require('../trainer.js');
+
+/** Starts `count` workers for the roads (built by road.buildRoad, which keeps each track's data
+ * and file name) and the trainer options. */
+function createPool(roads, options, count) {
+  const tracks = roads.map((rd) => ({ data: rd.source, file: rd.file }));
+  const workers = [];
+  for (let k = 0; k < count; k++) workers.push(new Worker(path.join(__dirname, 'worker.js'), { workerData: { tracks, options } }));
+  let nextId = 1, failed = null;
+  const pending = new Map();
+  for (const w of workers) {
+    w.on('message', (m) => {
+      const p = pending.get(m.id);
+      if (!p) return;
+      pending.delete(m.id);
+      if (m.error) p.reject(new Error(`worker: ${m.error}`)); else p.resolve(m.results);
+    });
+    w.on('error', (e) => { failed = e; for (const p of pending.values()) p.reject(e); pending.clear(); });
+    w.on('exit', (code) => {
+      if (code !== 0 && !failed) { failed = new Error(`a worker exited with code ${code}`); for (const p of pending.values()) p.reject(failed); pending.clear(); }
+    });
+  }
+  const ask = (w, msg) => new Promise((resolve, reject) => {
+    if (failed) { reject(failed); return; }
+    const id = nextId++;
+    pending.set(id, { resolve, reject });
+    w.postMessage(Object.assign({ id }, msg));
+  });
+
+  /** Evaluates tr's population on every track in the workers and writes tr.results, as
+   * trainer.evaluate does in one thread. */
+  async function evaluate(tr) {
+    const merged = await evaluateGenomes(tr.population, tr.fitness.length, tr.net.size, tr.generation, tr.options.dropoutP);
+    merged.forEach((r, t) => {
+      const out = tr.results[t];
+      for (const key of Object.keys(out)) out[key].set(r[key]);
+    });
+  }
+
+  /** Per-track results (trainer.createResults) of n genomes, evaluated in the workers.
+   * Worker k takes cars k, k + N, k + 2N, …, so long-lived cars (the elites come first) spread out. */
+  async function evaluateGenomes(population, n, size, generation, dropoutP) {
+    const N = Math.min(workers.length, n), jobs = [];
+    for (let k = 0; k < N; k++) {
+      const count = Math.ceil((n - k) / N), genomes = new Float64Array(count * size);
+      for (let i = 0; i < count; i++) genomes.set(population.subarray((k + i * N) * size, (k + i * N + 1) * size), i * size);
+      jobs.push(ask(workers[k], { first: k, stride: N, count, generation, dropoutP, genomes: genomes.buffer }).then((results) => ({ k, results })));
+    }
+    const parts = await Promise.all(jobs);
+    const merged = roads.map(() => trainer.createResults(n));
+    for (const { k, results } of parts) {
+      results.forEach((r, t) => {
+        const out = merged[t];
+        for (const key of Object.keys(out)) {
+          const src = r[key], dst = out[key];
+          for (let i = 0; i < src.length; i++) dst[k + i * N] = src[i];
+        }
+      });
+    }
+    return merged;
+  }
+
+  /** trainer.finalBest with the candidates re-run in the workers (same choice, bit for bit). */
+  async function finalBest(tr) {
+    const genomes = trainer.finalCandidates(tr), count = genomes.length / tr.net.size;
+    const merged = await evaluateGenomes(genomes, count, tr.net.size, tr.generation, 0);
+    return trainer.chooseFinal(tr, genomes, merged.map((r) => r.fitness));
+  }
+
+  /** One generation with parallel evaluation (evaluate, score, breed). */
+  async function step(tr) {
+    await evaluate(tr);
+    return trainer.finishGeneration(tr);
+  }
+
+  function close() {
+    return Promise.all(workers.map((w) => w.terminate()));
+  }
+
+  return { size: count, evaluate, evaluateGenomes, step, finalBest, close };
+}
+
+module.exports = { createPool };

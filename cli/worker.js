@@ -1,0 +1,32 @@
+/* cli/worker.js — a worker_threads evaluator for train.js --workers: it rebuilds the curriculum from
+ * the track data it is sent, then evaluates slices of the population on request. Node-only.
+ * Each car draws from its own stream (seed, generation, track, global index), so a slice gives
+ * exactly what the same cars give in one thread.
+ */
+'use strict';
+const { parentPort, workerData } = require('worker_threads');
+const road = require('../road.js');
+const trainer = require('../trainer.js');
+
+const roads = workerData.tracks.map((t) => road.buildRoad(t.data, t.file));
+let tr = null;
+
+parentPort.on('message', (msg) => {
+  try {
+    if (process.env.NEUROEVO_TEST_WORKER_THROW !== undefined && Number(process.env.NEUROEVO_TEST_WORKER_THROW) === msg.generation) {
+      throw new Error(`test failure requested at generation ${msg.generation}`); // lets the tests prove a failing worker ends the run cleanly
+    }
+    if (!tr || tr.fitness.length !== msg.count) {
+      tr = trainer.createTrainer(roads, Object.assign({}, workerData.options, { populationSize: msg.count, optimizer: 'ga' })); // it only evaluates
+    }
+    for (const ep of tr.episodes) ep.dropoutP = msg.dropoutP; // 0 when the final candidates are re-run
+    tr.population = new Float64Array(msg.genomes);
+    tr.generation = msg.generation;
+    tr.indexOffset = msg.first;
+    tr.indexStride = msg.stride;
+    trainer.evaluate(tr);
+    parentPort.postMessage({ id: msg.id, results: tr.results });
+  } catch (e) {
+    parentPort.postMessage({ id: msg.id, error: e.stack || e.message });
+  }
+});

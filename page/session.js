@@ -1,0 +1,339 @@
+/* page/session.js — what the page is doing: training, watching a brain, or driving by hand, on one
+ * track, at some speed. DOM-free (main.js owns the page, render code only reads this state), so
+ * it runs under node --test.
+ * Owns: page settings and their defaults, the mode, the frame budget (1× / 4× / 16× /
+ * fast-forward in time slices), generation turnover, the car the camera follows, city routes
+ * (MAP-rSEED) and imported maps, and where each generation crashed (crashmap.js).
+ */
+(typeof module === 'object' ? require('../define.js')(module) : define)('page/session', ['road', 'network', 'sensor', 'simulation', 'genetic', 'trainer', 'controls', 'optimizers/bc', 'utils', 'city/cityroutes', 'eval/crashmap', 'city/race'], function (road, network, sensor, simulation, genetic, trainer, controls, bc, utils, cityroutes, crashmap, race) {
+  'use strict';
+
+  /** The page's settings, with the paper's defaults (Table 2, Section 3). */
+  const DEFAULT_SETTINGS = Object.freeze({
+    populationSize: genetic.DEFAULTS.populationSize,
+    mutationRate: genetic.DEFAULTS.mutationRate,
+    tournamentSize: genetic.DEFAULTS.tournamentSize,
+    eliteFraction: genetic.DEFAULTS.eliteFraction,
+    crossoverProbability: genetic.DEFAULTS.crossoverProbability,
+    crossover: genetic.DEFAULTS.crossover,
+    selection: genetic.DEFAULTS.selection,
+    rayCount: sensor.DEFAULTS.rayCount,
+    rayLengthPx: sensor.DEFAULTS.rayLengthPx,
+    raySpreadDeg: 180,
+    hiddenSize: 10,
+    seed: 1,
+    dropoutP: trainer.DEFAULTS.dropoutP,
+    optimizer: 'ga', // the paper's GA, or a baseline of optimizers.js
+  });
+  const MAX_DEMOS = 30000; // samples kept from a person's driving, for behaviour cloning
+
+  const SPEEDS = Object.freeze([1, 4, 16, Infinity]); // steps per frame; Infinity = fast-forward
+
+  function shapeOf(settings) {
+    return [settings.rayCount, settings.hiddenSize, 2];
+  }
+
+  function sensorOf(settings) {
+    return { rayCount: settings.rayCount, rayLengthPx: settings.rayLengthPx, raySpreadRad: (settings.raySpreadDeg * Math.PI) / 180 };
+  }
+
+  /** Trainer options from page settings (validated by the modules that own them). */
+  function trainerOptions(settings) {
+    return {
+      seed: settings.seed, shape: shapeOf(settings), dropoutP: settings.dropoutP, sensor: sensorOf(settings),
+      populationSize: settings.populationSize, mutationRate: settings.mutationRate, tournamentSize: settings.tournamentSize,
+      eliteFraction: settings.eliteFraction, crossoverProbability: settings.crossoverProbability,
+      crossover: settings.crossover, selection: settings.selection, optimizer: settings.optimizer,
+    };
+  }
+
+  /** tracks: name → track data (the page's TRACKS registry). */
+  function createSession(tracks, options) {
+    const o = options || {};
+    const s = {
+      tracks, trackName: o.track || 'oval', road: null, settings: Object.assign({}, DEFAULT_SETTINGS, o.settings || {}),
+      mode: 'train', paused: false, speedIndex: 1, // 4×: lively, and every car still visible trainer: null, episode: null, generationStarted: false,
+      watchBrain: null, keys: controls.createKeyState(), notice: '', focus: 0, stepsDone: 0,
+      demos: { inputs: [], targets: [] }, // (readings → controls) pairs of a person driving in manual mode
+    };
+    setTrack(s, s.trackName);
+    return s;
+  }
+
+  /** The data of track `name`: a registered track, or MAP-rSEED (route SEED of a city map),
+   * made and registered on first use. */
+  function trackData(s, name) {
+    if (s.tracks[name]) return s.tracks[name];
+    const v = cityroutes.parseName(name);
+    if (v && s.tracks[v.map] && s.tracks[v.map].graph) return (s.tracks[name] = cityroutes.variant(s.tracks[v.map], v.seed, v.level));
+    return null;
+  }
+
+  function setTrack(s, name) {
+    const data = trackData(s, name);
+    if (!data) throw new Error(`no track named "${name}"`);
+    if (s.mode === 'race') { s.mode = 'train'; s.race = null; }
+    s.road = road.buildRoad(data, `tracks/${name}.js`);
+    s.trackName = name;
+    restart(s);
+  }
+
+  /** The city map a track belongs to (its own name, or MAP of MAP-rSEED); null on a circuit. */
+  function mapName(s) {
+    if (!s.road.city) return null;
+    const v = cityroutes.parseName(s.trackName);
+    return v && s.tracks[v.map] ? v.map : s.trackName;
+  }
+
+  /** Drives route `seed` of the current city map (cityroutes pools: train, test, heldout). */
+  function setRoute(s, seed, adversaries) {
+    const map = mapName(s);
+    if (!map) throw new Error('This track is a circuit: routes belong to city maps.');
+    setTrack(s, `${map}-r${seed}${adversaries ? `-a${adversaries}` : ''}`);
+  }
+
+  /** Registers an imported map (osm.toTrack result) and drives on it. A name already taken gets
+   * a suffix, so nothing loaded before is replaced. */
+  function addMap(s, track) {
+    let name = track.name, k = 2;
+    while (s.tracks[name]) name = `${track.name}-${k++}`;
+    const data = Object.assign({}, track, { name });
+    s.tracks[name] = data;
+    setTrack(s, name);
+    return name;
+  }
+
+  /** Race mode (race.js): racers [{ name, genome | null for the person at the keys }] from the
+   * current route's start to node `to` (options.via: stops on the way; options.adversaries). */
+  function startRace(s, to, racers, options) {
+    const map = mapName(s);
+    if (!map) throw new Error('Races are run on city maps: pick Helsinki or open an .osm file.');
+    const from = s.road.city.route.nodes[0];
+    if (to === from && !(options && options.via && options.via.length)) throw new Error('The destination is the start: click somewhere else on the map.');
+    const r = race.createRace(s.tracks[map], from, to, racers, options);
+    enterRace(s, r);
+    return r;
+  }
+
+  function enterRace(s, r) {
+    s.race = r;
+    s.mode = 'race';
+    s.paused = false;
+    s.road = r.rd;
+    s.episode = r.ep;
+    s.focus = Math.max(0, r.ep.overrideIndex);
+    s.stepsDone = 0;
+  }
+
+  /** Runs the last race again, step for step, with the person's recorded driving. */
+  function replayRace(s) {
+    if (!s.race) throw new Error('No race to replay yet.');
+    enterRace(s, race.replay(s.race));
+  }
+
+  /** Starts the current mode over, running (training restarts from generation 0 with the settings). */
+  function restart(s) {
+    s.notice = '';
+    s.paused = false;
+    if (s.mode === 'race') {
+      enterRace(s, race.createRace(s.race.mapData, s.race.from, s.race.to, s.race.racers, s.race.options));
+      return;
+    }
+    if (s.mode === 'train') {
+      s.trainer = trainer.createTrainer([s.road], trainerOptions(s.settings));
+      s.episode = trainer.startEpisode(s.trainer, 0);
+      s.crashes = crashmap.createCrashMap();
+    } else {
+      const shape = s.mode === 'watch' ? s.watchBrain.net.shape : shapeOf(s.settings);
+      const net = network.createNetwork(shape);
+      const sens = sensor.createSensor(s.mode === 'watch' && s.watchBrain.meta.sensor ? pickSensor(s.watchBrain.meta.sensor) : sensorOf(s.settings));
+      s.episode = simulation.createEpisode(s.road, { count: 1, net, sensor: sens, dropoutP: 0 });
+      simulation.resetEpisode(s.episode, s.mode === 'watch' ? s.watchBrain.genome : new Float64Array(net.size), [0]);
+      if (s.mode === 'manual' || s.mode === 'expert') s.episode.overrideIndex = 0;
+    }
+    s.focus = 0;
+    s.stepsDone = 0;
+  }
+
+  function pickSensor(m) {
+    return { rayCount: m.rayCount, rayLengthPx: m.rayLengthPx, raySpreadRad: m.raySpreadRad };
+  }
+
+  /** Switches mode: 'train', 'watch' (needs brain = network.fromJSON result), 'manual' (a person
+   * drives; the driving is recorded for behaviour cloning) or 'expert' (bc.js's scripted driver). */
+  function setMode(s, mode, brain) {
+    if (mode === 'watch') {
+      if (!brain) throw new Error('watch mode needs a brain');
+      s.watchBrain = brain;
+    }
+    if (s.mode === 'race' && mode !== 'race') s.road = road.buildRoad(trackData(s, s.trackName), `tracks/${s.trackName}.js`); // back to the route
+    s.mode = mode;
+    s.paused = false;
+    restart(s);
+  }
+
+  function applySettings(s, settings) {
+    const next = Object.assign({}, s.settings, settings);
+    // Let the modules that own each setting refuse bad values before anything changes.
+    genetic.options(trainerOptions(next));
+    network.createNetwork(shapeOf(next));
+    sensor.createSensor(sensorOf(next));
+    s.settings = next;
+    if (s.mode === 'train') restart(s);
+  }
+
+  /** One simulation step of the current mode, with generation turnover when training. */
+  function stepOnce(s) {
+    const ep = s.episode;
+    if (s.mode === 'race') {
+      controls.keysToControls(s.keys, s.raceControls || (s.raceControls = new Float64Array(2)), 0);
+      const before = ep.running;
+      race.stepRace(s.race, s.raceControls);
+      s.stepsDone += s.race.countdown > 0 ? 0 : before;
+      return;
+    }
+    if (s.mode === 'manual') {
+      controls.keysToControls(s.keys, ep.override, 0);
+      if (ep.time > 0 && ep.running > 0 && s.demos.targets.length < 2 * MAX_DEMOS) { // what the person saw, and did
+        for (let k = 0; k < ep.sensor.rayCount; k++) s.demos.inputs.push(ep.readings[k]);
+        s.demos.targets.push(ep.override[0], ep.override[1]);
+      }
+    } else if (s.mode === 'expert') bc.expertControls(ep, 0, ep.override, 0);
+    if (ep.running > 0 && ep.time < ep.maxSteps) {
+      simulation.stepEpisode(ep);
+      s.stepsDone += ep.running;
+    }
+    if (ep.running > 0) return;
+    if (s.mode === 'train') {
+      const tr = s.trainer;
+      trainer.recordEpisode(tr, 0);
+      crashmap.recordEpisode(s.crashes, tr.generation, ep);
+      trainer.finishGeneration(tr);
+      if (tr.stopped) stoppedRun(s);
+      s.episode = trainer.startEpisode(tr, 0);
+    } else if ((s.mode === 'manual' || s.mode === 'expert') && !s.paused) {
+      // a person's run ends where they crash; it starts again at once
+      simulation.resetEpisode(ep, ep.genomes, [0]);
+    }
+  }
+
+  /** A stopping rule of Algorithm 1 was met: pause, say which, and get ready to evolve on
+   * (without the rule that stopped it) when the user resumes. */
+  function stoppedRun(s) {
+    const tr = s.trainer;
+    s.paused = true;
+    s.notice = `Evolution stopped (${stopText(tr.stopped)}) after ${tr.generation} generations. Resume to keep evolving.`;
+    tr.stopped = '';
+    tr.stagnant = 0;
+    tr.ga = Object.assign({}, tr.ga, { maxGenerations: Infinity });
+    trainer.breed(tr);
+  }
+
+  /** The message a worker (trainworker.js) needs to evolve this session's run further. */
+  function workerStart(s) {
+    const tr = s.trainer;
+    return {
+      type: 'start', options: trainerOptions(s.settings), track: trackData(s, s.trackName), trackFile: `tracks/${s.trackName}.js`,
+      state: {
+        population: tr.population.slice(), generation: tr.generation, stagnant: tr.stagnant, ga: Object.assign({}, tr.ga),
+        best: tr.best.genome ? { fitness: tr.best.fitness, generation: tr.best.generation, genome: tr.best.genome.slice() } : null,
+      },
+    };
+  }
+
+  /** Mirrors a generation finished in the worker, so the page shows it and can go on from it. */
+  function adoptGeneration(s, msg) {
+    const tr = s.trainer;
+    tr.history.push(msg.record);
+    if (msg.crashes) crashmap.recordPoints(s.crashes, msg.record.generation, msg.crashes.xs, msg.crashes.ys);
+    tr.population = msg.population;
+    tr.fitness.set(msg.fitness);
+    tr.generation = msg.generation;
+    tr.stagnant = msg.stagnant;
+    tr.best = { fitness: msg.best.fitness, generation: msg.best.generation, genome: msg.best.genome };
+    tr.stopped = msg.stopped;
+    if (tr.stopped) stoppedRun(s);
+    s.episode = trainer.startEpisode(tr, 0); // the page's own episode picks up from here
+  }
+
+  function stopText(reason) {
+    return { generations: 'the generation limit', target: 'the mean fitness passed the target', stagnation: `${genetic.DEFAULTS.stagnationLimit} generations without a new best` }[reason] || reason;
+  }
+
+  /** Advances one animation frame: 1, 4 or 16 steps (always 1 when a person drives), or
+   * (fast-forward) as many as fit in
+   * budgetMs by the clock now() — checked every few steps, so the page keeps drawing.
+   * Returns the number of steps taken. */
+  function frame(s, budgetMs, now) {
+    if (s.paused) return 0;
+    const person = s.mode === 'manual' || (s.mode === 'race' && s.race.ep.overrideIndex >= 0 && !s.race.replayOf);
+    const speed = person ? 1 : SPEEDS[s.speedIndex]; // a person drives in real time
+    let steps = 0;
+    if (speed !== Infinity) {
+      for (; steps < speed; steps++) stepOnce(s);
+    } else {
+      const t0 = now();
+      do {
+        for (let k = 0; k < 8; k++) stepOnce(s);
+        steps += 8;
+      } while (now() - t0 < budgetMs && !s.paused);
+    }
+    s.focus = s.mode === 'train' ? simulation.leader(s.episode) : s.mode === 'race' ? raceFocus(s) : 0;
+    return steps;
+  }
+
+  /** The racer the camera follows: the person while they drive, else the leader. */
+  function raceFocus(s) {
+    const ep = s.race.ep, p = ep.overrideIndex;
+    return p >= 0 && ep.status[p] === simulation.STATUS.RUNNING ? p : race.standings(s.race)[0].index;
+  }
+
+  /** Behaviour cloning from the person's recorded driving (bc.js: backpropagation on Eq. 1 with
+   * dropout); returns a brain (network.fromJSON form) of the current shape, to watch or save. */
+  function cloneDemos(s, epochs) {
+    const net = network.createNetwork(shapeOf(s.settings)), count = s.demos.targets.length / 2;
+    if (count < 200) throw new Error(`Drive a little longer first: ${count} samples recorded, 200 needed.`);
+    if (s.demos.inputs.length !== count * net.nIn) throw new Error('The recorded driving used another sensor; drive again with the current settings.');
+    const data = { inputs: Float64Array.from(s.demos.inputs), targets: Float64Array.from(s.demos.targets), count };
+    const genome = network.initGenome(net, utils.createRng(utils.deriveSeed(s.settings.seed, 1)));
+    const losses = bc.train(net, genome, data, s.settings.seed, { epochs: epochs || bc.DEFAULTS.epochs, dropoutP: s.settings.dropoutP });
+    const sens = sensorOf(s.settings);
+    return network.fromJSON(network.toJSON(net, genome, { sensor: Object.assign({}, sens, { mu: sens.rayLengthPx / 2, sigma: sens.rayLengthPx / 2 }), optimizer: 'bc', demonstrations: count, finalLoss: losses[losses.length - 1], tracks: [s.trackName], createdBy: 'index.html' }), 'cloned brain');
+  }
+
+  /** Continues a saved run (storage.populationRecord): same settings, track, counters, best,
+   * history and population, so the next generations are those the run would have bred. */
+  function resumePopulation(s, record) {
+    s.settings = Object.assign({}, DEFAULT_SETTINGS, record.settings);
+    s.mode = 'train';
+    const saved = record.track ? trackData(s, record.track) : null;
+    if (saved) s.road = road.buildRoad(saved, `tracks/${record.track}.js`);
+    s.trackName = saved ? record.track : s.trackName;
+    restart(s);
+    const tr = s.trainer;
+    if (record.population.length !== tr.population.length) throw new Error(`the saved population has ${record.population.length / tr.net.size} genomes, the settings ask for ${tr.population.length / tr.net.size}`);
+    tr.population = Float64Array.from(record.population);
+    tr.generation = record.generation;
+    tr.stagnant = record.stagnant || 0;
+    tr.history = record.history || [];
+    if (record.best) tr.best = { fitness: record.best.fitness, generation: record.best.generation, genome: Float64Array.from(record.best.genome) };
+    s.episode = trainer.startEpisode(tr, 0);
+  }
+
+  /** A brain file object of the best car: when training, the best of the current population and
+   * the best seen, re-run without dropout (as train.js saves); else the watched brain. */
+  function bestBrain(s) {
+    if (s.mode === 'watch') return network.toJSON(s.watchBrain.net, s.watchBrain.genome, s.watchBrain.meta);
+    const tr = s.trainer;
+    if (!tr.best.genome) return null;
+    const best = trainer.finalBest(tr); // as train.js saves: re-run without dropout, keep the best
+    return network.toJSON(tr.net, best.genome, {
+      sensor: sensor.sensorSettings(tr.sensor), seed: s.settings.seed, tracks: [s.trackName],
+      generation: best.fromPopulation ? tr.generation : tr.best.generation, evaluationFitness: best.fitness,
+      bestTrainingFitness: tr.best.fitness, bestTrainingGeneration: tr.best.generation, options: trainerOptions(s.settings),
+      createdBy: 'index.html',
+    });
+  }
+
+  return { DEFAULT_SETTINGS, SPEEDS, shapeOf, sensorOf, trainerOptions, createSession, trackData, setTrack, mapName, setRoute, addMap, startRace, replayRace, restart, setMode, applySettings, stepOnce, frame, resumePopulation, bestBrain, workerStart, adoptGeneration, cloneDemos };
+});

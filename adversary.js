@@ -28,16 +28,35 @@
 
   function createAdversaries(rd, carSpec, count) {
     const specs = rd.traffic.filter((s) => s.behaviour);
-    const per = specs.length, n = count * per;
+    const per = specs.length;
+    const n = count * per;
     const a = {
-      per, count: n, cars: count, specs, widthPx: carSpec.widthPx, lengthPx: carSpec.lengthPx,
+      per,
+      count: n,
+      cars: count,
+      specs,
+      widthPx: carSpec.widthPx,
+      lengthPx: carSpec.lengthPx,
       radius: Math.hypot(carSpec.widthPx, carSpec.lengthPx) / 2,
-      behaviour: Uint8Array.from(specs, (s) => BEHAVIOURS[s.behaviour]), level: Uint8Array.from(specs, (s) => s.level || 1),
-      paths: specs.map((s) => s.path || rd.path), loop: Uint8Array.from(specs, (s) => (s.loop ? 1 : 0)),
-      along: new Float64Array(n), speed: new Float64Array(n), offset: new Float64Array(n), hint: new Int32Array(n), timer: new Int32Array(n),
-      x: new Float64Array(n), y: new Float64Array(n), angle: new Float64Array(n), tx: new Float64Array(n), ty: new Float64Array(n), w: new Float64Array(n),
-      corners: new Float64Array(n * 8), triggered: new Uint8Array(n), // triggered: the behaviour fired at least once this episode
-      tmp: new Float64Array(5), time: 0,
+      behaviour: Uint8Array.from(specs, (s) => BEHAVIOURS[s.behaviour]),
+      level: Uint8Array.from(specs, (s) => s.level || 1),
+      paths: specs.map((s) => s.path || rd.path),
+      loop: Uint8Array.from(specs, (s) => (s.loop ? 1 : 0)),
+      along: new Float64Array(n),
+      speed: new Float64Array(n),
+      offset: new Float64Array(n),
+      hint: new Int32Array(n),
+      timer: new Int32Array(n),
+      x: new Float64Array(n),
+      y: new Float64Array(n),
+      angle: new Float64Array(n),
+      tx: new Float64Array(n),
+      ty: new Float64Array(n),
+      w: new Float64Array(n),
+      corners: new Float64Array(n * 8),
+      triggered: new Uint8Array(n), // triggered: the behaviour fired at least once this episode
+      tmp: new Float64Array(5),
+      time: 0,
     };
     resetAdversaries(a);
     return a;
@@ -51,8 +70,14 @@
     a.time = 0;
     for (let i = 0; i < a.cars; i++) {
       for (let j = 0; j < a.per; j++) {
-        const k = i * a.per + j, s = a.specs[j];
-        a.along[k] = s.along; a.speed[k] = s.speed; a.offset[k] = s.offsetPx; a.hint[k] = 0; a.timer[k] = 0; a.triggered[k] = 0;
+        const k = i * a.per + j;
+        const s = a.specs[j];
+        a.along[k] = s.along;
+        a.speed[k] = s.speed;
+        a.offset[k] = s.offsetPx;
+        a.hint[k] = 0;
+        a.timer[k] = 0;
+        a.triggered[k] = 0;
         place(a, k, j);
       }
     }
@@ -62,28 +87,40 @@
 
   /** One behaviour step of adversary k (spec j) against the car at (cx, cy). */
   function behave(a, k, j, cx, cy) {
-    const s = a.specs[j], L = a.level[j] - 1, D = DEFAULTS;
-    const dx = cx - a.x[k], dy = cy - a.y[k], tx = a.tx[k], ty = a.ty[k];
+    const s = a.specs[j];
+    const L = a.level[j] - 1;
+    const D = DEFAULTS;
+    const dx = cx - a.x[k];
+    const dy = cy - a.y[k];
+    const tx = a.tx[k];
+    const ty = a.ty[k];
     const behind = -(dx * tx + dy * ty); // > 0: the car is behind the adversary
     const lateral = -dx * ty + dy * tx + a.offset[k]; // the car's offset from the adversary's lane centre (+ right)
     const gap = lateral - a.offset[k];
     switch (a.behaviour[j]) {
       case 1: // cut-in: the car comes up in another lane → move across into its path
-        if (behind > -a.lengthPx && behind < D.cutInReachPx[L] && Math.abs(gap) > a.widthPx * 0.5) { a.offset[k] = toward(a.offset[k], lateral, D.cutInRatePx[L]); a.triggered[k] = 1; }
-        else a.offset[k] = toward(a.offset[k], s.offsetPx, D.recoverRate);
+        if (behind > -a.lengthPx && behind < D.cutInReachPx[L] && Math.abs(gap) > a.widthPx * 0.5) {
+          a.offset[k] = toward(a.offset[k], lateral, D.cutInRatePx[L]);
+          a.triggered[k] = 1;
+        } else a.offset[k] = toward(a.offset[k], s.offsetPx, D.recoverRate);
         break;
       case 2: // sudden braking: the car close behind in the same lane → brake to a stop, hold, go on
         if (a.timer[k] > 0) {
           a.timer[k]--;
-          a.speed[k] = a.timer[k] > D.brakeCooldownSteps ? Math.max(0, a.speed[k] - D.brakeDecel[L]) : toward(a.speed[k], s.speed, 0.05);
+          a.speed[k] =
+            a.timer[k] > D.brakeCooldownSteps
+              ? Math.max(0, a.speed[k] - D.brakeDecel[L])
+              : toward(a.speed[k], s.speed, 0.05);
         } else if (behind > 0 && behind < D.brakeReachPx[L] && Math.abs(gap) < a.widthPx) {
           a.timer[k] = D.brakeCooldownSteps + D.brakeHoldSteps + Math.ceil(s.speed / D.brakeDecel[L]);
           a.triggered[k] = 1;
         }
         break;
       case 3: // blocking: while the car is behind, stay in front of it
-        if (behind > 0 && behind < D.blockReachPx[L]) { a.offset[k] = toward(a.offset[k], lateral, D.cutInRatePx[L] * 0.6); if (Math.abs(gap) > 4) a.triggered[k] = 1; }
-        else a.offset[k] = toward(a.offset[k], s.offsetPx, D.recoverRate);
+        if (behind > 0 && behind < D.blockReachPx[L]) {
+          a.offset[k] = toward(a.offset[k], lateral, D.cutInRatePx[L] * 0.6);
+          if (Math.abs(gap) > 4) a.triggered[k] = 1;
+        } else a.offset[k] = toward(a.offset[k], s.offsetPx, D.recoverRate);
         break;
       case 4: // swerving: sways across its lane all the time
         a.offset[k] = s.offsetPx + D.swerveAmplitudePx[L] * Math.sin(D.swerveRadPerStep[L] * a.time + 1.7 * j);
@@ -92,7 +129,8 @@
       default:
     }
     const lim = a.w[k] * 0.5; // stay on the road's width around the lane's path
-    if (a.offset[k] > lim) a.offset[k] = lim; else if (a.offset[k] < -lim) a.offset[k] = -lim;
+    if (a.offset[k] > lim) a.offset[k] = lim;
+    else if (a.offset[k] < -lim) a.offset[k] = -lim;
   }
 
   /** One fixed timestep: each running car's adversaries react to it, advance and are placed. */
@@ -100,13 +138,18 @@
     a.time++;
     for (let i = 0; i < a.cars; i++) {
       if (status[i] !== 0) continue; // the car's episode is over: its adversaries wait
-      const cx = cars.x[i], cy = cars.y[i];
+      const cx = cars.x[i];
+      const cy = cars.y[i];
       for (let j = 0; j < a.per; j++) {
-        const k = i * a.per + j, p = a.paths[j];
+        const k = i * a.per + j;
+        const p = a.paths[j];
         behave(a, k, j, cx, cy);
         a.along[k] += a.speed[k];
         if (!p.closed && a.along[k] > p.length) {
-          if (a.loop[j]) { a.along[k] = 0; a.hint[k] = 0; } else a.along[k] = p.length;
+          if (a.loop[j]) {
+            a.along[k] = 0;
+            a.hint[k] = 0;
+          } else a.along[k] = p.length;
         }
         place(a, k, j);
       }

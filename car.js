@@ -10,7 +10,10 @@
  * A crash is real contact: the body polygon crosses a border (off-road), an obstacle or a
  * traffic car (collision); the car stops there and its episode ends.
  */
-(typeof module === 'object' ? require('./define.js')(module) : define)('car', ['utils', 'grid'], function (utils, grid) {
+(typeof module === 'object' ? require('./define.js')(module) : define)('car', [
+  'utils',
+  'grid',
+], function (utils, grid) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -35,16 +38,26 @@
   function createCars(n) {
     return {
       n,
-      x: new Float64Array(n), y: new Float64Array(n), px: new Float64Array(n), py: new Float64Array(n), angle: new Float64Array(n), speed: new Float64Array(n),
-      sin: new Float64Array(n), cos: new Float64Array(n), // of the heading, kept with it
+      x: new Float64Array(n),
+      y: new Float64Array(n),
+      px: new Float64Array(n),
+      py: new Float64Array(n),
+      angle: new Float64Array(n),
+      speed: new Float64Array(n),
+      sin: new Float64Array(n),
+      cos: new Float64Array(n), // of the heading, kept with it
       corners: new Float64Array(n * 8),
       borderDist: new Float64Array(n), // px from the body to the nearest border, capped at the violation margin
     };
   }
 
   function placeCar(cars, i, x, y, angleRad, spec) {
-    cars.x[i] = cars.px[i] = x; cars.y[i] = cars.py[i] = y; cars.angle[i] = angleRad; cars.speed[i] = 0;
-    cars.sin[i] = Math.sin(angleRad); cars.cos[i] = Math.cos(angleRad);
+    cars.x[i] = cars.px[i] = x;
+    cars.y[i] = cars.py[i] = y;
+    cars.angle[i] = angleRad;
+    cars.speed[i] = 0;
+    cars.sin[i] = Math.sin(angleRad);
+    cars.cos[i] = Math.cos(angleRad);
     utils.rectCorners(x, y, angleRad, spec.widthPx, spec.lengthPx, cars.corners, i * 8);
   }
 
@@ -54,10 +67,13 @@
    * θ·steerRate·(speed / max) (so a standing car cannot turn and reversing steers mirrored);
    * then the car moves speed px along its heading. */
   function moveCar(cars, i, controls, ci, spec) {
-    const a = controls[ci], theta = controls[ci + 1]; // read here: doubles passed as arguments are boxed
+    const a = controls[ci];
+    const theta = controls[ci + 1]; // read here: doubles passed as arguments are boxed
     let v = cars.speed[i] + a * spec.accelPerStep;
-    const max = spec.maxSpeedPx, min = -max * spec.reverseFactor;
-    if (v > max) v = max; else if (v < min) v = min;
+    const max = spec.maxSpeedPx;
+    const min = -max * spec.reverseFactor;
+    if (v > max) v = max;
+    else if (v < min) v = min;
     if (v > spec.frictionPerStep) v -= spec.frictionPerStep;
     else if (v < -spec.frictionPerStep) v += spec.frictionPerStep;
     else v = 0;
@@ -65,28 +81,50 @@
     if (theta !== 0 && v !== 0) {
       const ang = cars.angle[i] + theta * spec.steerRadPerStep * (v / max);
       cars.angle[i] = ang;
-      cars.sin[i] = Math.sin(ang); cars.cos[i] = Math.cos(ang);
+      cars.sin[i] = Math.sin(ang);
+      cars.cos[i] = Math.cos(ang);
     }
-    cars.px[i] = cars.x[i]; cars.py[i] = cars.y[i];
+    cars.px[i] = cars.x[i];
+    cars.py[i] = cars.y[i];
     cars.x[i] -= cars.sin[i] * v;
     cars.y[i] -= cars.cos[i] * v;
     // Body corners (front-left, front-right, back-right, back-left) from the kept sin / cos.
-    const s = cars.sin[i], c = cars.cos[i], hl = spec.lengthPx * 0.5, hw = spec.widthPx * 0.5;
-    const fx = -s * hl, fy = -c * hl, rx = c * hw, ry = -s * hw, x = cars.x[i], y = cars.y[i], o = i * 8, k = cars.corners;
-    k[o] = x + fx - rx; k[o + 1] = y + fy - ry;
-    k[o + 2] = x + fx + rx; k[o + 3] = y + fy + ry;
-    k[o + 4] = x - fx + rx; k[o + 5] = y - fy + ry;
-    k[o + 6] = x - fx - rx; k[o + 7] = y - fy - ry;
+    const s = cars.sin[i];
+    const c = cars.cos[i];
+    const hl = spec.lengthPx * 0.5;
+    const hw = spec.widthPx * 0.5;
+    const fx = -s * hl;
+    const fy = -c * hl;
+    const rx = c * hw;
+    const ry = -s * hw;
+    const x = cars.x[i];
+    const y = cars.y[i];
+    const o = i * 8;
+    const k = cars.corners;
+    k[o] = x + fx - rx;
+    k[o + 1] = y + fy - ry;
+    k[o + 2] = x + fx + rx;
+    k[o + 3] = y + fy + ry;
+    k[o + 4] = x - fx + rx;
+    k[o + 5] = y - fy + ry;
+    k[o + 6] = x - fx - rx;
+    k[o + 7] = y - fy - ry;
   }
 
   /** Squared distance from corner k of the body (at body[k], body[k + 1]) to segment p of segs.
    * Indices only: no double crosses a call boundary. */
   function cornerDist2(body, k, segs, p) {
-    const ax = segs[p], ay = segs[p + 1], vx = segs[p + 2] - ax, vy = segs[p + 3] - ay, len2 = vx * vx + vy * vy;
-    const x = body[k], y = body[k + 1];
+    const ax = segs[p];
+    const ay = segs[p + 1];
+    const vx = segs[p + 2] - ax;
+    const vy = segs[p + 3] - ay;
+    const len2 = vx * vx + vy * vy;
+    const x = body[k];
+    const y = body[k + 1];
     let t = len2 > 0 ? ((x - ax) * vx + (y - ay) * vy) / len2 : 0;
     t = t < 0 ? 0 : t > 1 ? 1 : t;
-    const ox = ax + t * vx - x, oy = ay + t * vy - y;
+    const ox = ax + t * vx - x;
+    const oy = ay + t * vy - y;
     return ox * ox + oy * oy;
   }
 
@@ -96,23 +134,46 @@
    * least distance from a corner to a border segment, capped at the margin — in
    * cars.borderDist[i]; below violationMarginPx the step is a boundary violation. Returns a HIT. */
   function collideCar(cars, i, world, spec) {
-    const x = cars.x[i], y = cars.y[i], margin = spec.violationMarginPx, R = spec.radius + margin;
-    const rd = world.road, segs = rd.segs, kind = rd.segKind, cand = world.candidates;
+    const x = cars.x[i];
+    const y = cars.y[i];
+    const margin = spec.violationMarginPx;
+    const R = spec.radius + margin;
+    const rd = world.road;
+    const segs = rd.segs;
+    const kind = rd.segKind;
+    const cand = world.candidates;
     const box = world.box;
-    box[0] = x - R; box[1] = y - R; box[2] = x + R; box[3] = y + R;
+    box[0] = x - R;
+    box[1] = y - R;
+    box[2] = x + R;
+    box[3] = y + R;
     const m = grid.collectSegments(rd.grid, box, cand);
-    const body = cars.corners, o = i * 8, r2 = spec.radius * spec.radius, R2 = R * R;
-    let clear2 = margin * margin, hit = HIT.NONE;
+    const body = cars.corners;
+    const o = i * 8;
+    const r2 = spec.radius * spec.radius;
+    const R2 = R * R;
+    let clear2 = margin * margin;
+    let hit = HIT.NONE;
     for (let c = 0; c < m; c++) {
       const p = cand[c] * 4;
       // utils.pointSegmentDist2 written out (a double returned from a call may be boxed).
-      const ax = segs[p], ay = segs[p + 1], vx = segs[p + 2] - ax, vy = segs[p + 3] - ay, len2 = vx * vx + vy * vy;
+      const ax = segs[p];
+      const ay = segs[p + 1];
+      const vx = segs[p + 2] - ax;
+      const vy = segs[p + 3] - ay;
+      const len2 = vx * vx + vy * vy;
       let t = len2 > 0 ? ((x - ax) * vx + (y - ay) * vy) / len2 : 0;
       t = t < 0 ? 0 : t > 1 ? 1 : t;
-      const ox = ax + t * vx - x, oy = ay + t * vy - y, d2 = ox * ox + oy * oy;
+      const ox = ax + t * vx - x;
+      const oy = ay + t * vy - y;
+      const d2 = ox * ox + oy * oy;
       if (d2 > R2) continue;
-      if (kind[cand[c]] !== 1) { // borders and barriers (kind 0, 2); obstacles are not "the road's edge"
-        for (let k = 0; k < 8; k += 2) { const e2 = cornerDist2(body, o + k, segs, p); if (e2 < clear2) clear2 = e2; }
+      if (kind[cand[c]] !== 1) {
+        // borders and barriers (kind 0, 2); obstacles are not "the road's edge"
+        for (let k = 0; k < 8; k += 2) {
+          const e2 = cornerDist2(body, o + k, segs, p);
+          if (e2 < clear2) clear2 = e2;
+        }
       }
       if (hit === HIT.NONE && d2 <= r2) {
         for (let e = 0; e < 8; e += 2) {
@@ -126,16 +187,26 @@
     }
     cars.borderDist[i] = Math.sqrt(clear2);
     if (hit !== HIT.NONE) return hit;
-    const tn = world.trafficCount, tx = world.trafficX, ty = world.trafficY, tc = world.trafficCorners;
-    const reach = spec.radius + world.trafficRadius, reach2 = reach * reach;
+    const tn = world.trafficCount;
+    const tx = world.trafficX;
+    const ty = world.trafficY;
+    const tc = world.trafficCorners;
+    const reach = spec.radius + world.trafficRadius;
+    const reach2 = reach * reach;
     for (let k = 0; k < tn; k++) {
-      const dx = tx[k] - x, dy = ty[k] - y;
+      const dx = tx[k] - x;
+      const dy = ty[k] - y;
       if (dx * dx + dy * dy <= reach2 && utils.polysIntersect(body, o, 8, tc, k * 8, 8)) return HIT.TRAFFIC;
     }
-    const per = world.advPer, ax = world.advX, ay = world.advY, a0 = i * per; // this car's own adversaries
+    const per = world.advPer;
+    const ax = world.advX;
+    const ay = world.advY;
+    const a0 = i * per; // this car's own adversaries
     for (let j = 0; j < per; j++) {
-      const dx = ax[a0 + j] - x, dy = ay[a0 + j] - y;
-      if (dx * dx + dy * dy <= reach2 && utils.polysIntersect(body, o, 8, world.advCorners, (a0 + j) * 8, 8)) return HIT.ADVERSARY;
+      const dx = ax[a0 + j] - x;
+      const dy = ay[a0 + j] - y;
+      if (dx * dx + dy * dy <= reach2 && utils.polysIntersect(body, o, 8, world.advCorners, (a0 + j) * 8, 8))
+        return HIT.ADVERSARY;
     }
     return HIT.NONE;
   }

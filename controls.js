@@ -16,10 +16,14 @@
   });
 
   const KEY_BINDINGS = Object.freeze({
-    ArrowUp: 'forward', KeyW: 'forward',
-    ArrowDown: 'reverse', KeyS: 'reverse',
-    ArrowLeft: 'left', KeyA: 'left',
-    ArrowRight: 'right', KeyD: 'right',
+    ArrowUp: 'forward',
+    KeyW: 'forward',
+    ArrowDown: 'reverse',
+    KeyS: 'reverse',
+    ArrowLeft: 'left',
+    KeyA: 'left',
+    ArrowRight: 'right',
+    KeyD: 'right',
   });
 
   function createKeyState() {

@@ -65,12 +65,33 @@
     const rd = ep.road;
     for (let i = 0; i < ep.count; i++) {
       if (opts.form === 'points') {
-        out[o + i] = points(ep.checkpoints[i], ep.status[i] === 1, ep.status[i] === 2 || ep.status[i] === 3, ep.steps[i], ep.violations[i], ep.maxSteps, opts);
+        out[o + i] = points(
+          ep.checkpoints[i],
+          ep.status[i] === 1,
+          ep.status[i] === 2 || ep.status[i] === 3,
+          ep.steps[i],
+          ep.violations[i],
+          ep.maxSteps,
+          opts,
+        );
       } else {
-        out[o + i] = weighted(terms(ep.checkpoints[i], rd.totalCheckpoints, ep.disciplined[i], rd.routeLengthPx, ep.steps[i], ep.violations[i], ep.maxSteps));
+        out[o + i] = weighted(
+          terms(
+            ep.checkpoints[i],
+            rd.totalCheckpoints,
+            ep.disciplined[i],
+            rd.routeLengthPx,
+            ep.steps[i],
+            ep.violations[i],
+            ep.maxSteps,
+          ),
+        );
       }
       if (opts.collisionFeedback) {
-        const failed = ep.status[i] === 2 || ep.status[i] === 3 || (opts.stallIsCrash && ep.status[i] === 4 && ep.sinceCheckpoint[i] >= ep.stallSteps);
+        const failed =
+          ep.status[i] === 2 ||
+          ep.status[i] === 3 ||
+          (opts.stallIsCrash && ep.status[i] === 4 && ep.sinceCheckpoint[i] >= ep.stallSteps);
         out[o + i] -= feedback(failed, ep.nearMisses[i], ep.maxSteps, opts);
       }
     }

@@ -32,10 +32,14 @@
 
   function options(o) {
     const opts = Object.assign({}, DEFAULTS, o || {});
-    if (!['tournament', 'roulette'].includes(opts.selection)) throw new Error(`selection must be "tournament" or "roulette", got ${JSON.stringify(opts.selection)}`);
-    if (!['two-point', 'uniform'].includes(opts.crossover)) throw new Error(`crossover must be "two-point" or "uniform", got ${JSON.stringify(opts.crossover)}`);
-    if (!(Number.isInteger(opts.populationSize) && opts.populationSize >= 2)) throw new Error(`populationSize must be a whole number ≥ 2, got ${opts.populationSize}`);
-    if (!(Number.isInteger(opts.tournamentSize) && opts.tournamentSize >= 1)) throw new Error(`tournamentSize must be a whole number ≥ 1, got ${opts.tournamentSize}`);
+    if (!['tournament', 'roulette'].includes(opts.selection))
+      throw new Error(`selection must be "tournament" or "roulette", got ${JSON.stringify(opts.selection)}`);
+    if (!['two-point', 'uniform'].includes(opts.crossover))
+      throw new Error(`crossover must be "two-point" or "uniform", got ${JSON.stringify(opts.crossover)}`);
+    if (!(Number.isInteger(opts.populationSize) && opts.populationSize >= 2))
+      throw new Error(`populationSize must be a whole number ≥ 2, got ${opts.populationSize}`);
+    if (!(Number.isInteger(opts.tournamentSize) && opts.tournamentSize >= 1))
+      throw new Error(`tournamentSize must be a whole number ≥ 1, got ${opts.tournamentSize}`);
     for (const k of ['crossoverProbability', 'mutationRate', 'eliteFraction', 'heavyTailProbability']) {
       if (!(opts[k] >= 0 && opts[k] <= 1)) throw new Error(`${k} must be within 0..1, got ${opts[k]}`);
     }
@@ -76,19 +80,25 @@
   function crossoverTwoPoint(pop, aOff, bOff, child, cOff, len, boundaries, rng) {
     if (!boundaries || boundaries.length < 3) boundaries = everyIndex(len); // no blocks: any two cut points
     const nb = boundaries.length;
-    let i, j;
+    let i;
+    let j;
     do {
       i = utils.randInt(rng, nb);
       j = utils.randInt(rng, nb);
     } while (i === j || (Math.min(i, j) === 0 && Math.max(i, j) === nb - 1));
-    const c1 = boundaries[Math.min(i, j)], c2 = boundaries[Math.max(i, j)];
+    const c1 = boundaries[Math.min(i, j)];
+    const c2 = boundaries[Math.max(i, j)];
     for (let g = 0; g < len; g++) child[cOff + g] = g >= c1 && g < c2 ? pop[bOff + g] : pop[aOff + g];
     return c1 * 65536 + c2;
   }
 
   const everyIndexCache = new Map();
   function everyIndex(len) {
-    if (!everyIndexCache.has(len)) everyIndexCache.set(len, Array.from({ length: len + 1 }, (_, k) => k));
+    if (!everyIndexCache.has(len))
+      everyIndexCache.set(
+        len,
+        Array.from({ length: len + 1 }, (_, k) => k),
+      );
     return everyIndexCache.get(len);
   }
 
@@ -112,7 +122,10 @@
     let changed = 0;
     for (let g = 0; g < len; g++) {
       if (rng() >= rate) continue;
-      const step = rng() < opts.heavyTailProbability ? utils.cauchy(rng) * opts.heavyTailScale : utils.gaussian(rng) * opts.mutationSigma;
+      const step =
+        rng() < opts.heavyTailProbability
+          ? utils.cauchy(rng) * opts.heavyTailScale
+          : utils.gaussian(rng) * opts.mutationSigma;
       genome[off + g] = utils.clamp(genome[off + g] + step, opts.geneMin, opts.geneMax);
       changed++;
     }
@@ -125,7 +138,8 @@
   function fitnessScaledUpdate(genome, off, len, f, mean, fMin, fMax, alpha, opts, rng) {
     const span = fMax - fMin;
     if (!(span > 0)) return;
-    const fx = (f - fMin) / span, p = (mean - fMin) / span;
+    const fx = (f - fMin) / span;
+    const p = (mean - fMin) / span;
     for (let g = 0; g < len; g++) {
       genome[off + g] = utils.clamp(genome[off + g] + alpha * fx * rng() * (p - fx), opts.geneMin, opts.geneMax);
     }
@@ -144,21 +158,35 @@
    * allocate (the per-step loop never calls it). */
   function nextGeneration(pop, fitness, len, o, rng) {
     const opts = options(o);
-    const n = fitness.length, out = new Float64Array(n * len);
+    const n = fitness.length;
+    const out = new Float64Array(n * len);
     const order = rank(fitness);
-    let fMin = Infinity, fMax = -Infinity, sum = 0;
-    for (let i = 0; i < n; i++) { const f = fitness[i]; if (f < fMin) fMin = f; if (f > fMax) fMax = f; sum += f; }
+    let fMin = Infinity;
+    let fMax = -Infinity;
+    let sum = 0;
+    for (let i = 0; i < n; i++) {
+      const f = fitness[i];
+      if (f < fMin) fMin = f;
+      if (f > fMax) fMax = f;
+      sum += f;
+    }
     const mean = sum / n;
-    const total = sum - n * fMin + n * (((sum - n * fMin) / n / 1e6) + 1e-12);
+    const total = sum - n * fMin + n * ((sum - n * fMin) / n / 1e6 + 1e-12);
     const e = eliteCount(n, opts.eliteFraction);
     for (let k = 0; k < e; k++) out.set(pop.subarray(order[k] * len, order[k] * len + len), k * len); // step viii
     const boundaries = o && o.boundaries ? o.boundaries : null; // null: plain two-point crossover
-    let crossovers = 0, mutatedGenes = 0;
+    let crossovers = 0;
+    let mutatedGenes = 0;
     for (let c = e; c < n; c++) {
-      const pick = () => (opts.selection === 'roulette' ? rouletteSelect(fitness, rng, fMin, total) : tournamentSelect(fitness, opts.tournamentSize, rng));
-      const a = pick(), b = pick(); // step v
+      const pick = () =>
+        opts.selection === 'roulette'
+          ? rouletteSelect(fitness, rng, fMin, total)
+          : tournamentSelect(fitness, opts.tournamentSize, rng);
+      const a = pick();
+      const b = pick(); // step v
       const cOff = c * len;
-      if (rng() < opts.crossoverProbability) { // step vi
+      if (rng() < opts.crossoverProbability) {
+        // step vi
         crossovers++;
         if (opts.crossover === 'uniform') crossoverUniform(pop, a * len, b * len, out, cOff, len, rng);
         else crossoverTwoPoint(pop, a * len, b * len, out, cOff, len, boundaries, rng);
@@ -166,9 +194,14 @@
       const fParent = Math.max(fitness[a], fitness[b]);
       const rate = opts.adaptiveMutation ? adaptiveRate(opts.mutationRate, fParent, fMin, fMax) : opts.mutationRate; // step vii, Eq. 11
       mutatedGenes += mutate(out, cOff, len, rate, opts, rng);
-      if (opts.fitnessUpdate) fitnessScaledUpdate(out, cOff, len, fParent, mean, fMin, fMax, opts.learningRate, opts, rng);
+      if (opts.fitnessUpdate)
+        fitnessScaledUpdate(out, cOff, len, fParent, mean, fMin, fMax, opts.learningRate, opts, rng);
     }
-    return { population: out, elites: order.slice(0, e), stats: { best: fMax, mean, worst: fMin, bestIndex: order[0], crossovers, mutatedGenes } };
+    return {
+      population: out,
+      elites: order.slice(0, e),
+      stats: { best: fMax, mean, worst: fMin, bestIndex: order[0], crossovers, mutatedGenes },
+    };
   }
 
   /** Algorithm 1's loop condition plus Section 3.C.2e's mean-fitness target. Returns the reason
@@ -182,7 +215,18 @@
   }
 
   return {
-    DEFAULTS, options, eliteCount, tournamentSelect, rouletteSelect, crossoverTwoPoint, crossoverUniform,
-    adaptiveRate, mutate, fitnessScaledUpdate, rank, nextGeneration, stopReason,
+    DEFAULTS,
+    options,
+    eliteCount,
+    tournamentSelect,
+    rouletteSelect,
+    crossoverTwoPoint,
+    crossoverUniform,
+    adaptiveRate,
+    mutate,
+    fitnessScaledUpdate,
+    rank,
+    nextGeneration,
+    stopReason,
   };
 });

@@ -25,13 +25,23 @@
   function createNetwork(shape) {
     const s = typeof shape === 'string' ? SHAPES[shape] || shape.split('-').map(Number) : shape;
     if (!Array.isArray(s) || s.length !== 3 || !s.every((v) => Number.isInteger(v) && v >= 1 && v <= 64)) {
-      throw new Error(`network shape must be [inputs, hidden, outputs] of whole numbers 1..64, got ${JSON.stringify(shape)}`);
+      throw new Error(
+        `network shape must be [inputs, hidden, outputs] of whole numbers 1..64, got ${JSON.stringify(shape)}`,
+      );
     }
     if (s[2] !== 2) throw new Error(`network shape must have 2 outputs (acceleration, steering), got ${s[2]}`);
     const [nIn, nHidden, nOut] = s;
-    const w1 = 0, b1 = nHidden * nIn, w2 = b1 + nHidden, b2 = w2 + nOut * nHidden, size = b2 + nOut;
+    const w1 = 0;
+    const b1 = nHidden * nIn;
+    const w2 = b1 + nHidden;
+    const b2 = w2 + nOut * nHidden;
+    const size = b2 + nOut;
     return {
-      shape: [nIn, nHidden, nOut], nIn, nHidden, nOut, size,
+      shape: [nIn, nHidden, nOut],
+      nIn,
+      nHidden,
+      nOut,
+      size,
       offsets: { w1, b1, w2, b2 },
       boundaries: [w1, b1, w2, b2, size], // where one weight matrix or bias vector ends and the next begins
     };
@@ -41,7 +51,8 @@
   function initGenome(net, rng, out, o) {
     const g = out || new Float64Array(net.size);
     const base = o || 0;
-    const r1 = 1 / Math.sqrt(net.nIn), r2 = 1 / Math.sqrt(net.nHidden);
+    const r1 = 1 / Math.sqrt(net.nIn);
+    const r2 = 1 / Math.sqrt(net.nHidden);
     for (let k = net.offsets.w1; k < net.offsets.w2; k++) g[base + k] = (rng() * 2 - 1) * r1; // W1 and b1
     for (let k = net.offsets.w2; k < net.size; k++) g[base + k] = (rng() * 2 - 1) * r2; // W2 and b2
     return g;
@@ -52,9 +63,13 @@
    * unit is dropped with probability p and the survivors scaled by 1/(1 − p) (inverted dropout),
    * drawing from the per-car stream rngState[rngIndex]. Allocation-free. */
   function forward(net, genome, g, inputs, i, out, o, hidden, dropoutP, rngState, rngIndex) {
-    const nIn = net.nIn, nH = net.nHidden, nOut = net.nOut;
+    const nIn = net.nIn;
+    const nH = net.nHidden;
+    const nOut = net.nOut;
     if (nIn === 8 && nH === 10) return forward8x10(genome, g, inputs, i, out, o, hidden, dropoutP, rngState, rngIndex);
-    const b1 = g + net.offsets.b1, w2 = g + net.offsets.w2, b2 = g + net.offsets.b2;
+    const b1 = g + net.offsets.b1;
+    const w2 = g + net.offsets.w2;
+    const b2 = g + net.offsets.b2;
     const keep = dropoutP > 0 ? 1 / (1 - dropoutP) : 1;
     for (let j = 0; j < nH; j++) {
       let sum = genome[b1 + j];
@@ -77,14 +92,29 @@
    * same order as the general loop, so the same result bit for bit, in about half the time
    * (V8 does not unroll loops whose bounds come from the shape). */
   function forward8x10(genome, g, inputs, i, out, o, hidden, dropoutP, rngState, rngIndex) {
-    const x0 = inputs[i], x1 = inputs[i + 1], x2 = inputs[i + 2], x3 = inputs[i + 3];
-    const x4 = inputs[i + 4], x5 = inputs[i + 5], x6 = inputs[i + 6], x7 = inputs[i + 7];
+    const x0 = inputs[i];
+    const x1 = inputs[i + 1];
+    const x2 = inputs[i + 2];
+    const x3 = inputs[i + 3];
+    const x4 = inputs[i + 4];
+    const x5 = inputs[i + 5];
+    const x6 = inputs[i + 6];
+    const x7 = inputs[i + 7];
     const keep = dropoutP > 0 ? 1 / (1 - dropoutP) : 1;
-    let s0 = genome[g + 110], s1 = genome[g + 111];
+    let s0 = genome[g + 110];
+    let s1 = genome[g + 111];
     for (let j = 0; j < 10; j++) {
       const w = g + j * 8;
-      const sum = genome[g + 80 + j] + genome[w] * x0 + genome[w + 1] * x1 + genome[w + 2] * x2 + genome[w + 3] * x3 +
-        genome[w + 4] * x4 + genome[w + 5] * x5 + genome[w + 6] * x6 + genome[w + 7] * x7;
+      const sum =
+        genome[g + 80 + j] +
+        genome[w] * x0 +
+        genome[w + 1] * x1 +
+        genome[w + 2] * x2 +
+        genome[w + 3] * x3 +
+        genome[w + 4] * x4 +
+        genome[w + 5] * x5 +
+        genome[w + 6] * x6 +
+        genome[w + 7] * x7;
       let h = sum > 0 ? sum : 0; // ReLU, Eq. 3
       if (dropoutP > 0) h = utils.nextUniform(rngState, rngIndex) < dropoutP ? 0 : h * keep;
       hidden[j] = h;
@@ -107,24 +137,34 @@
    * the file and the field. expectShape (optional) rejects a brain of another shape. */
   function fromJSON(obj, fileName, expectShape) {
     const file = fileName || 'brain';
-    const fail = (field, problem) => { throw new BrainError(file, field, problem); };
+    const fail = (field, problem) => {
+      throw new BrainError(file, field, problem);
+    };
     if (!obj || typeof obj !== 'object' || Array.isArray(obj)) fail('(top level)', 'expected a brain object');
     if (obj.format !== BRAIN_FORMAT) fail('format', `expected "${BRAIN_FORMAT}", got ${JSON.stringify(obj.format)}`);
     if (obj.version !== BRAIN_VERSION) fail('version', `expected ${BRAIN_VERSION}, got ${JSON.stringify(obj.version)}`);
     if (!Array.isArray(obj.shape)) fail('shape', 'missing: expected [inputs, hidden, outputs]');
     let net;
-    try { net = createNetwork(obj.shape); } catch (e) { fail('shape', e.message); }
+    try {
+      net = createNetwork(obj.shape);
+    } catch (e) {
+      fail('shape', e.message);
+    }
     if (expectShape) {
       const want = createNetwork(expectShape).shape;
-      if (want.join('-') !== net.shape.join('-')) fail('shape', `this brain is [${net.shape.join('-')}] but [${want.join('-')}] is needed`);
+      if (want.join('-') !== net.shape.join('-'))
+        fail('shape', `this brain is [${net.shape.join('-')}] but [${want.join('-')}] is needed`);
     }
     if (!Array.isArray(obj.genome)) fail('genome', 'missing: expected an array of numbers');
-    if (obj.genome.length !== net.size) fail('genome', `expected ${net.size} numbers for [${net.shape.join('-')}], got ${obj.genome.length}`);
+    if (obj.genome.length !== net.size)
+      fail('genome', `expected ${net.size} numbers for [${net.shape.join('-')}], got ${obj.genome.length}`);
     for (let k = 0; k < net.size; k++) {
       const v = obj.genome[k];
-      if (typeof v !== 'number' || !Number.isFinite(v)) fail(`genome[${k}]`, `expected a finite number, got ${JSON.stringify(v)}`);
+      if (typeof v !== 'number' || !Number.isFinite(v))
+        fail(`genome[${k}]`, `expected a finite number, got ${JSON.stringify(v)}`);
     }
-    if (obj.sensor !== undefined && (typeof obj.sensor !== 'object' || obj.sensor === null)) fail('sensor', 'expected an object of sensor settings');
+    if (obj.sensor !== undefined && (typeof obj.sensor !== 'object' || obj.sensor === null))
+      fail('sensor', 'expected an object of sensor settings');
     if (obj.sensor && obj.sensor.rayCount !== undefined && obj.sensor.rayCount !== net.nIn) {
       fail('sensor.rayCount', `${obj.sensor.rayCount} rays cannot feed a network with ${net.nIn} inputs`);
     }

@@ -8,7 +8,12 @@
  * Coordinates are canvas pixels, y down; heading angle 0 points up the screen (−y), as in the
  * classic course. "along" is arc length in px from the first point of the road.
  */
-(typeof module === 'object' ? require('./define.js')(module) : define)('road', ['utils', 'grid', 'trackformat', 'city/cityroad'], function (utils, grid, trackformat, cityroad) {
+(typeof module === 'object' ? require('./define.js')(module) : define)('road', [
+  'utils',
+  'grid',
+  'trackformat',
+  'city/cityroad',
+], function (utils, grid, trackformat, cityroad) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -22,38 +27,77 @@
 
   /** Catmull–Rom expansion of a road's control points; widths are interpolated linearly. */
   function expandRoad(road) {
-    const pts = road.points, n = pts.length, closed = !!road.closed;
+    const pts = road.points;
+    const n = pts.length;
+    const closed = !!road.closed;
     const widths = road.widths || pts.map(() => road.width);
     const sub = road.smooth || DEFAULTS.smooth;
-    const xs = [], ys = [], ws = [];
+    const xs = [];
+    const ys = [];
+    const ws = [];
     const at = (i) => (closed ? pts[(i + n) % n] : pts[Math.max(0, Math.min(n - 1, i))]);
     const segCount = closed ? n : n - 1;
     for (let i = 0; i < segCount; i++) {
-      const p0 = at(i - 1), p1 = at(i), p2 = at(i + 1), p3 = at(i + 2);
-      const w1 = widths[i], w2 = widths[(i + 1) % n];
+      const p0 = at(i - 1);
+      const p1 = at(i);
+      const p2 = at(i + 1);
+      const p3 = at(i + 2);
+      const w1 = widths[i];
+      const w2 = widths[(i + 1) % n];
       const steps = sub > 0 ? sub : 1;
       for (let k = 0; k < steps; k++) {
-        const t = k / steps, t2 = t * t, t3 = t2 * t;
+        const t = k / steps;
+        const t2 = t * t;
+        const t3 = t2 * t;
         if (sub > 0) {
-          xs.push(0.5 * (2 * p1[0] + (-p0[0] + p2[0]) * t + (2 * p0[0] - 5 * p1[0] + 4 * p2[0] - p3[0]) * t2 + (-p0[0] + 3 * p1[0] - 3 * p2[0] + p3[0]) * t3));
-          ys.push(0.5 * (2 * p1[1] + (-p0[1] + p2[1]) * t + (2 * p0[1] - 5 * p1[1] + 4 * p2[1] - p3[1]) * t2 + (-p0[1] + 3 * p1[1] - 3 * p2[1] + p3[1]) * t3));
-        } else { xs.push(p1[0]); ys.push(p1[1]); }
+          xs.push(
+            0.5 *
+              (2 * p1[0] +
+                (-p0[0] + p2[0]) * t +
+                (2 * p0[0] - 5 * p1[0] + 4 * p2[0] - p3[0]) * t2 +
+                (-p0[0] + 3 * p1[0] - 3 * p2[0] + p3[0]) * t3),
+          );
+          ys.push(
+            0.5 *
+              (2 * p1[1] +
+                (-p0[1] + p2[1]) * t +
+                (2 * p0[1] - 5 * p1[1] + 4 * p2[1] - p3[1]) * t2 +
+                (-p0[1] + 3 * p1[1] - 3 * p2[1] + p3[1]) * t3),
+          );
+        } else {
+          xs.push(p1[0]);
+          ys.push(p1[1]);
+        }
         ws.push(w1 + (w2 - w1) * t);
       }
     }
-    if (!closed) { xs.push(pts[n - 1][0]); ys.push(pts[n - 1][1]); ws.push(widths[n - 1]); }
+    if (!closed) {
+      xs.push(pts[n - 1][0]);
+      ys.push(pts[n - 1][1]);
+      ws.push(widths[n - 1]);
+    }
     return makePath(xs, ys, ws, closed);
   }
 
   /** A polyline with cumulative arc length; closed paths wrap from the last point to the first. */
   function makePath(xs, ys, ws, closed) {
-    const n = xs.length, segs = closed ? n : n - 1;
+    const n = xs.length;
+    const segs = closed ? n : n - 1;
     const cum = new Float64Array(segs + 1);
     for (let i = 0; i < segs; i++) {
       const j = (i + 1) % n;
       cum[i + 1] = cum[i] + Math.hypot(xs[j] - xs[i], ys[j] - ys[i]);
     }
-    return { x: Float64Array.from(xs), y: Float64Array.from(ys), w: Float64Array.from(ws), closed, n, segs, cum, length: cum[segs] };
+    return {
+      x: Float64Array.from(xs),
+      y: Float64Array.from(ys),
+      w: Float64Array.from(ws),
+      closed,
+      n,
+      segs,
+      cum,
+      length: cum[segs],
+    };
   }
 
   /** Point, unit tangent and width at arc length s on a path, written into out
@@ -68,14 +112,20 @@
    * call that is not inlined is boxed on the heap; one read from an array is not). */
   function pointAtInPlace(path, out, hint) {
     let s = out[0];
-    const L = path.length, cum = path.cum;
-    if (path.closed) { s %= L; if (s < 0) s += L; } else s = s < 0 ? 0 : s > L ? L : s;
+    const L = path.length;
+    const cum = path.cum;
+    if (path.closed) {
+      s %= L;
+      if (s < 0) s += L;
+    } else s = s < 0 ? 0 : s > L ? L : s;
     let i = hint > 0 && hint < path.segs ? hint : 0;
     while (i > 0 && cum[i] > s) i--;
     while (i < path.segs - 1 && cum[i + 1] < s) i++;
-    const j = (i + 1) % path.n, len = cum[i + 1] - cum[i];
+    const j = (i + 1) % path.n;
+    const len = cum[i + 1] - cum[i];
     const t = len > 0 ? (s - cum[i]) / len : 0;
-    const dx = path.x[j] - path.x[i], dy = path.y[j] - path.y[i];
+    const dx = path.x[j] - path.x[i];
+    const dy = path.y[j] - path.y[i];
     out[0] = path.x[i] + dx * t;
     out[1] = path.y[i] + dy * t;
     out[2] = len > 0 ? dx / len : 0;
@@ -91,22 +141,49 @@
 
   /** Left and right border polylines of a path (offset by ± width / 2 along the mitred normal). */
   function offsetBorders(path) {
-    const n = path.n, lx = new Float64Array(n), ly = new Float64Array(n), rx = new Float64Array(n), ry = new Float64Array(n);
+    const n = path.n;
+    const lx = new Float64Array(n);
+    const ly = new Float64Array(n);
+    const rx = new Float64Array(n);
+    const ry = new Float64Array(n);
     for (let i = 0; i < n; i++) {
-      const hasPrev = path.closed || i > 0, hasNext = path.closed || i < n - 1;
-      const p = (i - 1 + n) % n, q = (i + 1) % n;
-      let ax = 0, ay = 0, bx = 0, by = 0;
-      if (hasPrev) { const d = Math.hypot(path.x[i] - path.x[p], path.y[i] - path.y[p]); ax = -(path.y[i] - path.y[p]) / d; ay = (path.x[i] - path.x[p]) / d; }
-      if (hasNext) { const d = Math.hypot(path.x[q] - path.x[i], path.y[q] - path.y[i]); bx = -(path.y[q] - path.y[i]) / d; by = (path.x[q] - path.x[i]) / d; }
-      if (!hasPrev) { ax = bx; ay = by; }
-      if (!hasNext) { bx = ax; by = ay; }
-      let nx = ax + bx, ny = ay + by;
+      const hasPrev = path.closed || i > 0;
+      const hasNext = path.closed || i < n - 1;
+      const p = (i - 1 + n) % n;
+      const q = (i + 1) % n;
+      let ax = 0;
+      let ay = 0;
+      let bx = 0;
+      let by = 0;
+      if (hasPrev) {
+        const d = Math.hypot(path.x[i] - path.x[p], path.y[i] - path.y[p]);
+        ax = -(path.y[i] - path.y[p]) / d;
+        ay = (path.x[i] - path.x[p]) / d;
+      }
+      if (hasNext) {
+        const d = Math.hypot(path.x[q] - path.x[i], path.y[q] - path.y[i]);
+        bx = -(path.y[q] - path.y[i]) / d;
+        by = (path.x[q] - path.x[i]) / d;
+      }
+      if (!hasPrev) {
+        ax = bx;
+        ay = by;
+      }
+      if (!hasNext) {
+        bx = ax;
+        by = ay;
+      }
+      let nx = ax + bx;
+      let ny = ay + by;
       const nl = Math.hypot(nx, ny) || 1;
-      nx /= nl; ny /= nl;
+      nx /= nl;
+      ny /= nl;
       const cos = nx * bx + ny * by;
       const scale = Math.min(DEFAULTS.maxMiter, 1 / Math.max(cos, 1e-6)) * path.w[i] * 0.5;
-      rx[i] = path.x[i] + nx * scale; ry[i] = path.y[i] + ny * scale;
-      lx[i] = path.x[i] - nx * scale; ly[i] = path.y[i] - ny * scale;
+      rx[i] = path.x[i] + nx * scale;
+      ry[i] = path.y[i] + ny * scale;
+      lx[i] = path.x[i] - nx * scale;
+      ly[i] = path.y[i] - ny * scale;
     }
     return { lx, ly, rx, ry };
   }
@@ -114,8 +191,15 @@
   /** Throws a TrackError when a border polyline of path runs backwards against the centre line
    * or crosses itself: both mean a curve too tight for the road's width. */
   function checkBorder(path, xs, ys, fileName, field, pointsPerControl) {
-    const n = xs.length, closed = path.closed, segs = closed ? n : n - 1;
-    const tooTight = (i) => new trackformat.TrackError(fileName, field, `the road border crosses itself near point ${Math.floor(i / pointsPerControl)} (a curve too tight for the road width)`);
+    const n = xs.length;
+    const closed = path.closed;
+    const segs = closed ? n : n - 1;
+    const tooTight = (i) =>
+      new trackformat.TrackError(
+        fileName,
+        field,
+        `the road border crosses itself near point ${Math.floor(i / pointsPerControl)} (a curve too tight for the road width)`,
+      );
     const flat = new Float64Array(segs * 4);
     for (let i = 0; i < segs; i++) {
       const j = (i + 1) % n;
@@ -127,13 +211,29 @@
     const near = new Int32Array(segs);
     for (let i = 0; i < segs; i++) {
       const o = i * 4;
-      const box = [Math.min(flat[o], flat[o + 2]), Math.min(flat[o + 1], flat[o + 3]), Math.max(flat[o], flat[o + 2]), Math.max(flat[o + 1], flat[o + 3])];
+      const box = [
+        Math.min(flat[o], flat[o + 2]),
+        Math.min(flat[o + 1], flat[o + 3]),
+        Math.max(flat[o], flat[o + 2]),
+        Math.max(flat[o + 1], flat[o + 3]),
+      ];
       const k = grid.collectSegments(g, box, near);
       for (let a = 0; a < k; a++) {
         const j = near[a];
         if (j <= i + 1 || (closed && i === 0 && j === segs - 1)) continue;
         const p = j * 4;
-        if (utils.segmentHit(flat[o], flat[o + 1], flat[o + 2], flat[o + 3], flat[p], flat[p + 1], flat[p + 2], flat[p + 3]) >= 0) {
+        if (
+          utils.segmentHit(
+            flat[o],
+            flat[o + 1],
+            flat[o + 2],
+            flat[o + 3],
+            flat[p],
+            flat[p + 1],
+            flat[p + 2],
+            flat[p + 3],
+          ) >= 0
+        ) {
           throw tooTight(i);
         }
       }
@@ -153,7 +253,8 @@
         addSeg(b.lx[i], b.ly[i], b.lx[j], b.ly[j], 0);
         addSeg(b.rx[i], b.ry[i], b.rx[j], b.ry[j], 0);
       }
-      if (!path.closed) { // end caps keep cars on an open road
+      if (!path.closed) {
+        // end caps keep cars on an open road
         addSeg(b.lx[0], b.ly[0], b.rx[0], b.ry[0], 0);
         addSeg(b.lx[path.n - 1], b.ly[path.n - 1], b.rx[path.n - 1], b.ry[path.n - 1], 0);
       }
@@ -166,7 +267,8 @@
   function gatePositions(path, s0, spacing, zones) {
     const span = path.closed ? path.length : path.length - DEFAULTS.endGapPx - s0;
     const count = Math.max(path.closed ? 3 : 1, Math.round(span / spacing));
-    const gap = span / count, gateCount = path.closed ? count : count + 1;
+    const gap = span / count;
+    const gateCount = path.closed ? count : count + 1;
     const at = [];
     for (let g = 0; g < gateCount; g++) {
       const s = s0 + g * gap;
@@ -180,10 +282,19 @@
   function buildRoad(data, fileName) {
     const file = fileName || `tracks/${data && data.name}.js`;
     trackformat.validateTrack(data, file);
-    const segList = [], kindList = []; // kind 0 = border, 1 = obstacle edge, 2 = barrier (a street the route does not take)
-    const addSeg = (x1, y1, x2, y2, kind) => { segList.push(x1, y1, x2, y2); kindList.push(kind); };
-    const addFlat = (flat, kind) => { for (let i = 0; i < flat.length; i += 4) addSeg(flat[i], flat[i + 1], flat[i + 2], flat[i + 3], kind); };
-    let roads = [], city = null, path, lanes;
+    const segList = [];
+    const kindList = []; // kind 0 = border, 1 = obstacle edge, 2 = barrier (a street the route does not take)
+    const addSeg = (x1, y1, x2, y2, kind) => {
+      segList.push(x1, y1, x2, y2);
+      kindList.push(kind);
+    };
+    const addFlat = (flat, kind) => {
+      for (let i = 0; i < flat.length; i += 4) addSeg(flat[i], flat[i + 1], flat[i + 2], flat[i + 3], kind);
+    };
+    let roads = [];
+    let city = null;
+    let path;
+    let lanes;
     if (data.graph) {
       city = cityroad.buildCity(data, file);
       addFlat(city.borders, 0);
@@ -193,7 +304,8 @@
     } else {
       roads = buildRoads(data, file, addSeg);
       const main = roads[(data.route && data.route.road) || 0];
-      path = main.path; lanes = main.lanes;
+      path = main.path;
+      lanes = main.lanes;
     }
 
     const routeSpec = data.route || {};
@@ -202,23 +314,35 @@
     const start = data.start || {};
     const s0 = start.along !== undefined ? start.along : city ? DEFAULTS.endGapPx : 0;
     if (!path.closed && s0 > path.length - DEFAULTS.endGapPx - spacing) {
-      throw new trackformat.TrackError(file, city ? 'route' : 'start.along', `must leave room for a checkpoint before the ${city ? 'route' : 'road'} ends (${city ? 'route' : 'road'} length ${path.length.toFixed(0)} px)`);
+      throw new trackformat.TrackError(
+        file,
+        city ? 'route' : 'start.along',
+        `must leave room for a checkpoint before the ${city ? 'route' : 'road'} ends (${city ? 'route' : 'road'} length ${path.length.toFixed(0)} px)`,
+      );
     }
-    const laneOffset = (lane, width) => (lane + 0.5) * width / lanes - width / 2;
+    const laneOffset = (lane, width) => ((lane + 0.5) * width) / lanes - width / 2;
     const tmp = new Float64Array(5);
 
     // Gates: gate 0 is the start line; a closed route's last checkpoint is gate 0 again.
     const gp = gatePositions(path, s0, spacing, city && city.zones);
-    const gateCount = gp.at.length, gap = gp.gap;
-    const gates = new Float64Array(gateCount * 4), gateX = new Float64Array(gateCount), gateY = new Float64Array(gateCount);
+    const gateCount = gp.at.length;
+    const gap = gp.gap;
+    const gates = new Float64Array(gateCount * 4);
+    const gateX = new Float64Array(gateCount);
+    const gateY = new Float64Array(gateCount);
     const gateLen = new Float64Array(gateCount); // distance from this gate to the next
     const gateAt = city ? new Float64Array(gateCount) : null; // route progress at each gate, when gates are not evenly spaced
     for (let g = 0; g < gateCount; g++) {
       pointAt(path, gp.at[g], tmp, 0);
-      const half = tmp[4] / 2, nx = -tmp[3], ny = tmp[2];
-      gates[g * 4] = tmp[0] - nx * half; gates[g * 4 + 1] = tmp[1] - ny * half;
-      gates[g * 4 + 2] = tmp[0] + nx * half; gates[g * 4 + 3] = tmp[1] + ny * half;
-      gateX[g] = tmp[0]; gateY[g] = tmp[1];
+      const half = tmp[4] / 2;
+      const nx = -tmp[3];
+      const ny = tmp[2];
+      gates[g * 4] = tmp[0] - nx * half;
+      gates[g * 4 + 1] = tmp[1] - ny * half;
+      gates[g * 4 + 2] = tmp[0] + nx * half;
+      gates[g * 4 + 3] = tmp[1] + ny * half;
+      gateX[g] = tmp[0];
+      gateY[g] = tmp[1];
       gateLen[g] = city ? (g + 1 < gateCount ? gp.at[g + 1] - gp.at[g] : 0) : gap;
       if (gateAt) gateAt[g] = gp.at[g] - s0;
     }
@@ -232,11 +356,16 @@
     const startPose = { x: tmp[0] - tmp[3] * off, y: tmp[1] + tmp[2] * off, angleRad: headingOf(tmp[2], tmp[3]) };
 
     const obstacles = (data.obstacles || []).map((o) => {
-      let x = o.x, y = o.y, a = o.angleRad || 0, along = o.along;
+      let x = o.x;
+      let y = o.y;
+      let a = o.angleRad || 0;
+      let along = o.along;
       if (o.along !== undefined && o.x === undefined) {
         pointAt(path, o.along, tmp, 0);
         const d = o.offsetPx || 0;
-        x = tmp[0] - tmp[3] * d; y = tmp[1] + tmp[2] * d; a = headingOf(tmp[2], tmp[3]) + (o.angleRad || 0);
+        x = tmp[0] - tmp[3] * d;
+        y = tmp[1] + tmp[2] * d;
+        a = headingOf(tmp[2], tmp[3]) + (o.angleRad || 0);
       } else along = city ? alongOf(path, x, y, Math.max(o.w, o.h)) : undefined;
       const poly = new Float64Array(8);
       utils.rectCorners(x, y, a, o.w, o.h, poly, 0);
@@ -248,35 +377,80 @@
       const adv = t.behaviour ? { behaviour: t.behaviour, level: t.level || 1 } : {}; // adversary.js drives these
       if (city) {
         const p = city.trafficPaths[i];
-        return Object.assign({ along: t.along, lane: 0, offsetPx: 0, speed: t.speed, path: makePath(p.xs, p.ys, p.ws, false), loop: true }, adv);
+        return Object.assign(
+          {
+            along: t.along,
+            lane: 0,
+            offsetPx: 0,
+            speed: t.speed,
+            path: makePath(p.xs, p.ys, p.ws, false),
+            loop: true,
+          },
+          adv,
+        );
       }
       pointAt(path, t.along, tmp, 0);
-      return Object.assign({ along: t.along, lane: t.lane, offsetPx: laneOffset(t.lane, tmp[4]), speed: t.speed }, adv);
+      return Object.assign(
+        { along: t.along, lane: t.lane, offsetPx: laneOffset(t.lane, tmp[4]), speed: t.speed },
+        adv,
+      );
     });
 
     const segs = Float64Array.from(segList);
     const maxSteps = data.maxSteps; // undefined: simulation.stepBudget derives one from the route and the car
     return {
-      name: data.name, title: data.title || data.name, file, source: data,
-      roads, city, path, lanes, laneOffset,
-      segs, segKind: Uint8Array.from(kindList), grid: grid.buildSegmentGrid(segs),
-      gates, gateX, gateY, gateLen, gateAt, gateCount, checkpointsPerLap, totalCheckpoints, laps,
+      name: data.name,
+      title: data.title || data.name,
+      file,
+      source: data,
+      roads,
+      city,
+      path,
+      lanes,
+      laneOffset,
+      segs,
+      segKind: Uint8Array.from(kindList),
+      grid: grid.buildSegmentGrid(segs),
+      gates,
+      gateX,
+      gateY,
+      gateLen,
+      gateAt,
+      gateCount,
+      checkpointsPerLap,
+      totalCheckpoints,
+      laps,
       gateSkip: city ? 1 : 0, // a city car may also cross the gate after the next one (then both count)
-      routeLengthPx, startAlong: s0,
-      start: startPose, obstacles, traffic, maxSteps,
+      routeLengthPx,
+      startAlong: s0,
+      start: startPose,
+      obstacles,
+      traffic,
+      maxSteps,
     };
   }
 
   /** Route position (arc length) of the point of path nearest (x, y), or undefined when the point
    * is farther from the centre line than half the road's width plus reachPx. */
   function alongOf(path, x, y, reachPx) {
-    let best = Infinity, bestS = 0, bestW = 0;
+    let best = Infinity;
+    let bestS = 0;
+    let bestW = 0;
     for (let i = 0; i < path.segs; i++) {
-      const j = (i + 1) % path.n, ax = path.x[i], ay = path.y[i], vx = path.x[j] - ax, vy = path.y[j] - ay, l2 = vx * vx + vy * vy;
+      const j = (i + 1) % path.n;
+      const ax = path.x[i];
+      const ay = path.y[i];
+      const vx = path.x[j] - ax;
+      const vy = path.y[j] - ay;
+      const l2 = vx * vx + vy * vy;
       let t = l2 > 0 ? ((x - ax) * vx + (y - ay) * vy) / l2 : 0;
       t = t < 0 ? 0 : t > 1 ? 1 : t;
       const d = Math.hypot(ax + t * vx - x, ay + t * vy - y);
-      if (d < best) { best = d; bestS = path.cum[i] + t * (path.cum[i + 1] - path.cum[i]); bestW = path.w[i]; }
+      if (d < best) {
+        best = d;
+        bestS = path.cum[i] + t * (path.cum[i + 1] - path.cum[i]);
+        bestW = path.w[i];
+      }
     }
     return best <= bestW / 2 + reachPx ? bestS : undefined;
   }

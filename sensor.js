@@ -18,18 +18,27 @@
    * −1 (touching) to +1 (clear). */
   function createSensor(options) {
     const o = Object.assign({}, DEFAULTS, options || {});
-    if (!Number.isInteger(o.rayCount) || o.rayCount < 1 || o.rayCount > 64) throw new Error(`sensor.rayCount must be a whole number 1..64, got ${o.rayCount}`);
+    if (!Number.isInteger(o.rayCount) || o.rayCount < 1 || o.rayCount > 64)
+      throw new Error(`sensor.rayCount must be a whole number 1..64, got ${o.rayCount}`);
     if (!(o.rayLengthPx > 0)) throw new Error(`sensor.rayLengthPx must be positive, got ${o.rayLengthPx}`);
-    if (!(o.raySpreadRad >= 0 && o.raySpreadRad <= 2 * Math.PI)) throw new Error(`sensor.raySpreadRad must be within 0..2π, got ${o.raySpreadRad}`);
-    const n = o.rayCount, cosRel = new Float64Array(n), sinRel = new Float64Array(n);
+    if (!(o.raySpreadRad >= 0 && o.raySpreadRad <= 2 * Math.PI))
+      throw new Error(`sensor.raySpreadRad must be within 0..2π, got ${o.raySpreadRad}`);
+    const n = o.rayCount;
+    const cosRel = new Float64Array(n);
+    const sinRel = new Float64Array(n);
     for (let r = 0; r < n; r++) {
       const a = n === 1 ? 0 : o.raySpreadRad / 2 - (o.raySpreadRad * r) / (n - 1);
-      cosRel[r] = Math.cos(a); sinRel[r] = Math.sin(a);
+      cosRel[r] = Math.cos(a);
+      sinRel[r] = Math.sin(a);
     }
     return {
-      rayCount: n, rayLengthPx: o.rayLengthPx, raySpreadRad: o.raySpreadRad,
-      mu: o.rayLengthPx / 2, sigma: o.rayLengthPx / 2, // Eq. 5
-      cosRel, sinRel,
+      rayCount: n,
+      rayLengthPx: o.rayLengthPx,
+      raySpreadRad: o.raySpreadRad,
+      mu: o.rayLengthPx / 2,
+      sigma: o.rayLengthPx / 2, // Eq. 5
+      cosRel,
+      sinRel,
     };
   }
 
@@ -46,78 +55,132 @@
    * is not inlined is boxed on the heap, and this loop must not allocate. Returns the number of
    * exact ray–segment tests it did. */
   function castRays(s, world, cars, i, out, o, dist, kinds) {
-    const x = cars.x[i], y = cars.y[i], sn = cars.sin[i], cs = cars.cos[i];
-    const L = s.rayLengthPx, n = s.rayCount, cosRel = s.cosRel, sinRel = s.sinRel;
-    const segs = world.road.segs, cand = world.candidates, box = world.box;
+    const x = cars.x[i];
+    const y = cars.y[i];
+    const sn = cars.sin[i];
+    const cs = cars.cos[i];
+    const L = s.rayLengthPx;
+    const n = s.rayCount;
+    const cosRel = s.cosRel;
+    const sinRel = s.sinRel;
+    const segs = world.road.segs;
+    const cand = world.candidates;
+    const box = world.box;
     // Broad phase 1: the segments in the cells under the fan's bounding box.
-    let x0 = x, x1 = x, y0 = y, y1 = y;
+    let x0 = x;
+    let x1 = x;
+    let y0 = y;
+    let y1 = y;
     for (let r = 0; r < n; r++) {
-      const ex = x - (sn * cosRel[r] + cs * sinRel[r]) * L, ey = y - (cs * cosRel[r] - sn * sinRel[r]) * L;
+      const ex = x - (sn * cosRel[r] + cs * sinRel[r]) * L;
+      const ey = y - (cs * cosRel[r] - sn * sinRel[r]) * L;
       if (ex < x0) x0 = ex;
       if (ex > x1) x1 = ex;
       if (ey < y0) y0 = ey;
       if (ey > y1) y1 = ey;
     }
-    box[0] = x0; box[1] = y0; box[2] = x1; box[3] = y1;
+    box[0] = x0;
+    box[1] = y0;
+    box[2] = x1;
+    box[3] = y1;
     const found = grid.collectSegments(world.road.grid, box, cand);
     // Broad phase 2: keep only segments within reach of a ray — nearer than L to the car, and
     // (for a fan no wider than 180°) not wholly behind it. Cheaper than 8 exact ray tests each.
     // The survivors' coordinates relative to the car go into near (4 numbers each, in a row) so
     // the 8 rays read them from one place instead of through the index list.
-    const fx = -sn, fy = -cs, L2 = L * L, cullBehind = s.raySpreadRad <= Math.PI, rel = world.nearSegs;
+    const fx = -sn;
+    const fy = -cs;
+    const L2 = L * L;
+    const cullBehind = s.raySpreadRad <= Math.PI;
+    const rel = world.nearSegs;
     let m = 0;
     for (let c = 0; c < found; c++) {
       const p = cand[c] * 4;
-      const ax = segs[p] - x, ay = segs[p + 1] - y, vx = segs[p + 2] - segs[p], vy = segs[p + 3] - segs[p + 1];
+      const ax = segs[p] - x;
+      const ay = segs[p + 1] - y;
+      const vx = segs[p + 2] - segs[p];
+      const vy = segs[p + 3] - segs[p + 1];
       if (cullBehind && ax * fx + ay * fy < 0 && (ax + vx) * fx + (ay + vy) * fy < 0) continue;
       const len2 = vx * vx + vy * vy;
       let t = len2 > 0 ? -(ax * vx + ay * vy) / len2 : 0;
       t = t < 0 ? 0 : t > 1 ? 1 : t;
-      const ox = ax + t * vx, oy = ay + t * vy;
+      const ox = ax + t * vx;
+      const oy = ay + t * vy;
       if (ox * ox + oy * oy > L2) continue;
       const w = m * 4;
-      rel[w] = ax; rel[w + 1] = ay; rel[w + 2] = vx; rel[w + 3] = vy;
+      rel[w] = ax;
+      rel[w + 1] = ay;
+      rel[w + 2] = vx;
+      rel[w + 3] = vy;
       cand[m++] = cand[c];
     }
     // Broad phase 3: traffic within reach of the rays.
-    const tn = world.trafficCount, tx = world.trafficX, ty = world.trafficY, tc = world.trafficCorners;
-    const reach = L + world.trafficRadius, reach2 = reach * reach;
+    const tn = world.trafficCount;
+    const tx = world.trafficX;
+    const ty = world.trafficY;
+    const tc = world.trafficCorners;
+    const reach = L + world.trafficRadius;
+    const reach2 = reach * reach;
     let near = 0;
     const nearList = world.nearTraffic;
     for (let k = 0; k < tn; k++) {
-      const dx = tx[k] - x, dy = ty[k] - y;
+      const dx = tx[k] - x;
+      const dy = ty[k] - y;
       if (dx * dx + dy * dy <= reach2) nearList[near++] = k;
     }
     // This car's own adversaries (adversary.js), listed after the shared traffic as tn + j.
-    const per = world.advPer, ax = world.advX, ay = world.advY, ac = world.advCorners, a0 = i * per;
+    const per = world.advPer;
+    const ax = world.advX;
+    const ay = world.advY;
+    const ac = world.advCorners;
+    const a0 = i * per;
     for (let j = 0; j < per; j++) {
-      const dx = ax[a0 + j] - x, dy = ay[a0 + j] - y;
+      const dx = ax[a0 + j] - x;
+      const dy = ay[a0 + j] - y;
       if (dx * dx + dy * dy <= reach2) nearList[near++] = tn + j;
     }
     for (let r = 0; r < n; r++) {
       // Ray direction: heading + relative angle, by the angle-sum identities (no trig here).
-      const ex = x - (sn * cosRel[r] + cs * sinRel[r]) * L, ey = y - (cs * cosRel[r] - sn * sinRel[r]) * L;
+      const ex = x - (sn * cosRel[r] + cs * sinRel[r]) * L;
+      const ey = y - (cs * cosRel[r] - sn * sinRel[r]) * L;
       // Narrow phase: utils.segmentHit written out here, because a call that returns a double
       // boxes it on the heap when V8 does not inline it, and this is the hottest loop.
-      const rx = ex - x, ry = ey - y;
-      let best = 1, bestC = -1; // bestC: the candidate hit (−2: a traffic car)
+      const rx = ex - x;
+      const ry = ey - y;
+      let best = 1;
+      let bestC = -1; // bestC: the candidate hit (−2: a traffic car)
       for (let c = 0, w = 0; c < m; c++, w += 4) {
-        const qx = rel[w], qy = rel[w + 1], sx = rel[w + 2], sy = rel[w + 3];
+        const qx = rel[w];
+        const qy = rel[w + 1];
+        const sx = rel[w + 2];
+        const sy = rel[w + 3];
         const den = rx * sy - ry * sx;
         if (den === 0) continue;
-        const t = (qx * sy - qy * sx) / den, u = (qx * ry - qy * rx) / den;
-        if (t >= 0 && t < best && u >= 0 && u <= 1) { best = t; bestC = c; }
+        const t = (qx * sy - qy * sx) / den;
+        const u = (qx * ry - qy * rx) / den;
+        if (t >= 0 && t < best && u >= 0 && u <= 1) {
+          best = t;
+          bestC = c;
+        }
       }
       for (let q = 0; q < near; q++) {
-        const id = nearList[q], cs8 = id < tn ? tc : ac, b = (id < tn ? id : a0 + id - tn) * 8;
+        const id = nearList[q];
+        const cs8 = id < tn ? tc : ac;
+        const b = (id < tn ? id : a0 + id - tn) * 8;
         for (let e = 0; e < 8; e += 2) {
           const f = (e + 2) & 7;
-          const sx = cs8[b + f] - cs8[b + e], sy = cs8[b + f + 1] - cs8[b + e + 1];
+          const sx = cs8[b + f] - cs8[b + e];
+          const sy = cs8[b + f + 1] - cs8[b + e + 1];
           const den = rx * sy - ry * sx;
           if (den === 0) continue;
-          const qx = cs8[b + e] - x, qy = cs8[b + e + 1] - y;
-          const t = (qx * sy - qy * sx) / den, u = (qx * ry - qy * rx) / den;
-          if (t >= 0 && t < best && u >= 0 && u <= 1) { best = t; bestC = -2; }
+          const qx = cs8[b + e] - x;
+          const qy = cs8[b + e + 1] - y;
+          const t = (qx * sy - qy * sx) / den;
+          const u = (qx * ry - qy * rx) / den;
+          if (t >= 0 && t < best && u >= 0 && u <= 1) {
+            best = t;
+            bestC = -2;
+          }
         }
       }
       const d = best * L;

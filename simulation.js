@@ -4,7 +4,14 @@
  * frames or drawing: a page calls stepEpisode once per frame (or many times to fast-forward),
  * Node calls runEpisode. Must not touch the browser.
  */
-(typeof module === 'object' ? require('./define.js')(module) : define)('simulation', ['utils', 'sensor', 'car', 'network', 'traffic', 'adversary'], function (utils, sensor, car, network, traffic, adversary) {
+(typeof module === 'object' ? require('./define.js')(module) : define)('simulation', [
+  'utils',
+  'sensor',
+  'car',
+  'network',
+  'traffic',
+  'adversary',
+], function (utils, sensor, car, network, traffic, adversary) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -21,7 +28,7 @@
   const NOT_RUNNING = 255; // in ep.hits: the car was not driving this step
 
   function stepBudget(rd, spec, opts) {
-    return rd.maxSteps || Math.ceil(opts.budgetFactor * rd.routeLengthPx / spec.maxSpeedPx + opts.budgetExtraSteps);
+    return rd.maxSteps || Math.ceil((opts.budgetFactor * rd.routeLengthPx) / spec.maxSpeedPx + opts.budgetExtraSteps);
   }
 
   /** A reusable episode for `count` cars on road rd. options: net, sensor, car (spec), dropoutP,
@@ -31,34 +38,65 @@
     const count = opts.count;
     const net = opts.net || network.createNetwork('8-10-2');
     const sens = opts.sensor || sensor.createSensor();
-    if (sens.rayCount !== net.nIn) throw new Error(`the sensor has ${sens.rayCount} rays but the network takes ${net.nIn} inputs`);
+    if (sens.rayCount !== net.nIn)
+      throw new Error(`the sensor has ${sens.rayCount} rays but the network takes ${net.nIn} inputs`);
     const spec = opts.car || car.carSpec();
     const tr = traffic.createTraffic(rd, spec);
     const adv = adversary.createAdversaries(rd, spec, count);
     const ep = {
-      road: rd, count, net, sensor: sens, spec, traffic: tr, adversaries: adv,
-      dropoutP: opts.dropoutP, stallSteps: opts.stallSteps, respawn: opts.respawn,
+      road: rd,
+      count,
+      net,
+      sensor: sens,
+      spec,
+      traffic: tr,
+      adversaries: adv,
+      dropoutP: opts.dropoutP,
+      stallSteps: opts.stallSteps,
+      respawn: opts.respawn,
       maxSteps: opts.maxSteps || stepBudget(rd, spec, opts),
       cars: car.createCars(count),
-      status: new Uint8Array(count), checkpoints: new Int32Array(count), steps: new Int32Array(count),
-      violations: new Int32Array(count), sinceCheckpoint: new Int32Array(count),
+      status: new Uint8Array(count),
+      checkpoints: new Int32Array(count),
+      steps: new Int32Array(count),
+      violations: new Int32Array(count),
+      sinceCheckpoint: new Int32Array(count),
       progress: new Float64Array(count), // high-water mark of route progress, px
       disciplined: new Float64Array(count), // D: route progress gained on steps without a violation, px
       odometer: new Float64Array(count), // px actually driven
-      readings: new Float64Array(count * sens.rayCount), dists: new Float64Array(count * sens.rayCount),
+      readings: new Float64Array(count * sens.rayCount),
+      dists: new Float64Array(count * sens.rayCount),
       rayKinds: new Uint8Array(count * sens.rayCount), // what each ray hit (sensor.castRays)
       nearMisses: new Int32Array(count), // steps with a near miss (DEFAULTS.nearMissPx)
-      nearMissPx: opts.nearMissPx, rayExtent: rayExtents(sens, spec), hazards: rd.obstacles.length + tr.count + adv.per > 0,
-      outputs: new Float64Array(count * 2), hidden: new Float64Array(net.nHidden),
-      rng: new Uint32Array(count), hits: new Uint8Array(count), // hits: each car's collision this step (car.HIT)
-      genomes: null, genomeStride: net.size,
-      overrideIndex: -1, override: new Float64Array(2), // a car driven by KEYS instead of its brain
+      nearMissPx: opts.nearMissPx,
+      rayExtent: rayExtents(sens, spec),
+      hazards: rd.obstacles.length + tr.count + adv.per > 0,
+      outputs: new Float64Array(count * 2),
+      hidden: new Float64Array(net.nHidden),
+      rng: new Uint32Array(count),
+      hits: new Uint8Array(count), // hits: each car's collision this step (car.HIT)
+      genomes: null,
+      genomeStride: net.size,
+      overrideIndex: -1,
+      override: new Float64Array(2), // a car driven by KEYS instead of its brain
       move: new Float64Array(4), // scratch: the segment a car drove this step
-      time: 0, running: 0,
+      time: 0,
+      running: 0,
       world: {
-        road: rd, candidates: new Int32Array(rd.segs.length / 4 + 1), nearSegs: new Float64Array(rd.segs.length + 4), box: new Float64Array(4), nearTraffic: new Int32Array(tr.count + adv.per + 1),
-        trafficCount: tr.count, trafficX: tr.x, trafficY: tr.y, trafficCorners: tr.corners, trafficRadius: tr.radius,
-        advPer: adv.per, advX: adv.x, advY: adv.y, advCorners: adv.corners, // car i meets adversaries i·advPer …
+        road: rd,
+        candidates: new Int32Array(rd.segs.length / 4 + 1),
+        nearSegs: new Float64Array(rd.segs.length + 4),
+        box: new Float64Array(4),
+        nearTraffic: new Int32Array(tr.count + adv.per + 1),
+        trafficCount: tr.count,
+        trafficX: tr.x,
+        trafficY: tr.y,
+        trafficCorners: tr.corners,
+        trafficRadius: tr.radius,
+        advPer: adv.per,
+        advX: adv.x,
+        advY: adv.y,
+        advCorners: adv.corners, // car i meets adversaries i·advPer …
       },
     };
     return ep;
@@ -67,9 +105,12 @@
   /** Distance from the car's centre to its body's edge along each ray (a ray's reading minus
    * this is the clearance it sees). */
   function rayExtents(sens, spec) {
-    const out = new Float64Array(sens.rayCount), hw = spec.widthPx / 2, hl = spec.lengthPx / 2;
+    const out = new Float64Array(sens.rayCount);
+    const hw = spec.widthPx / 2;
+    const hl = spec.lengthPx / 2;
     for (let r = 0; r < sens.rayCount; r++) {
-      const c = Math.abs(sens.cosRel[r]), sn = Math.abs(sens.sinRel[r]);
+      const c = Math.abs(sens.cosRel[r]);
+      const sn = Math.abs(sens.sinRel[r]);
       out[r] = Math.min(c > 1e-12 ? hl / c : Infinity, sn > 1e-12 ? hw / sn : Infinity);
     }
     return out;
@@ -79,14 +120,21 @@
     const s = ep.road.start;
     car.placeCar(ep.cars, i, s.x, s.y, s.angleRad, ep.spec);
     ep.status[i] = STATUS.RUNNING;
-    ep.checkpoints[i] = 0; ep.steps[i] = 0; ep.violations[i] = 0; ep.sinceCheckpoint[i] = 0;
-    ep.progress[i] = 0; ep.disciplined[i] = 0; ep.odometer[i] = 0; ep.nearMisses[i] = 0;
+    ep.checkpoints[i] = 0;
+    ep.steps[i] = 0;
+    ep.violations[i] = 0;
+    ep.sinceCheckpoint[i] = 0;
+    ep.progress[i] = 0;
+    ep.disciplined[i] = 0;
+    ep.odometer[i] = 0;
+    ep.nearMisses[i] = 0;
   }
 
   /** Starts the episode over with genomes (a Float64Array of count × net.size) and one seed per
    * car for its dropout stream (seeds: array-like of count integers). */
   function resetEpisode(ep, genomes, seeds) {
-    if (genomes.length < ep.count * ep.net.size) throw new Error(`expected ${ep.count} genomes of ${ep.net.size} numbers, got ${genomes.length} numbers`);
+    if (genomes.length < ep.count * ep.net.size)
+      throw new Error(`expected ${ep.count} genomes of ${ep.net.size} numbers, got ${genomes.length} numbers`);
     ep.genomes = genomes;
     for (let i = 0; i < ep.count; i++) {
       resetCar(ep, i);
@@ -106,19 +154,40 @@
 
   /** Score bookkeeping after car i moved (from cars.px/py to cars.x/y): gate crossing, progress, D, V, stall. */
   function scoreCar(ep, i) {
-    const rd = ep.road, cars = ep.cars, x = cars.x[i], y = cars.y[i], mv = ep.move;
-    mv[0] = cars.px[i]; mv[1] = cars.py[i]; mv[2] = x; mv[3] = y;
-    const G = rd.gateCount, k = ep.checkpoints[i], next = (k + 1) % G, g = rd.gates, q = next * 4;
+    const rd = ep.road;
+    const cars = ep.cars;
+    const x = cars.x[i];
+    const y = cars.y[i];
+    const mv = ep.move;
+    mv[0] = cars.px[i];
+    mv[1] = cars.py[i];
+    mv[2] = x;
+    mv[3] = y;
+    const G = rd.gateCount;
+    const k = ep.checkpoints[i];
+    const next = (k + 1) % G;
+    const g = rd.gates;
+    const q = next * 4;
     ep.steps[i]++;
     ep.odometer[i] += Math.abs(cars.speed[i]);
     const violating = cars.borderDist[i] < ep.spec.violationMarginPx;
     if (violating) ep.violations[i]++;
-    if (ep.hazards) { // near miss: a ray sees an obstacle or traffic car within nearMissPx of the body
-      const nr = ep.sensor.rayCount, o = i * nr, kinds = ep.rayKinds, dists = ep.dists, ext = ep.rayExtent;
-      for (let r = 0; r < nr; r++) if (kinds[o + r] >= 2 && dists[o + r] - ext[r] < ep.nearMissPx) { ep.nearMisses[i]++; break; }
+    if (ep.hazards) {
+      // near miss: a ray sees an obstacle or traffic car within nearMissPx of the body
+      const nr = ep.sensor.rayCount;
+      const o = i * nr;
+      const kinds = ep.rayKinds;
+      const dists = ep.dists;
+      const ext = ep.rayExtent;
+      for (let r = 0; r < nr; r++)
+        if (kinds[o + r] >= 2 && dists[o + r] - ext[r] < ep.nearMissPx) {
+          ep.nearMisses[i]++;
+          break;
+        }
     }
     let passed = utils.edgesCross(mv, 0, 2, g, q, q + 2) ? 1 : 0;
-    if (!passed && rd.gateSkip && k + 2 <= rd.totalCheckpoints) { // a city car that cut past a gate
+    if (!passed && rd.gateSkip && k + 2 <= rd.totalCheckpoints) {
+      // a city car that cut past a gate
       const q2 = ((k + 2) % G) * 4;
       if (utils.edgesCross(mv, 0, 2, g, q2, q2 + 2)) passed = 2;
     }
@@ -137,8 +206,13 @@
       return;
     }
     // Route progress: checkpoints passed plus the projection on the chord to the next gate.
-    const kk = ep.checkpoints[i], last = kk % G, nx = (kk + 1) % G;
-    const ax = rd.gateX[last], ay = rd.gateY[last], vx = rd.gateX[nx] - ax, vy = rd.gateY[nx] - ay;
+    const kk = ep.checkpoints[i];
+    const last = kk % G;
+    const nx = (kk + 1) % G;
+    const ax = rd.gateX[last];
+    const ay = rd.gateY[last];
+    const vx = rd.gateX[nx] - ax;
+    const vy = rd.gateY[nx] - ay;
     let t = ((x - ax) * vx + (y - ay) * vy) / (vx * vx + vy * vy);
     t = t < 0 ? 0 : t > 1 ? 1 : t;
     const s = rd.gateAt === null ? (kk + t) * rd.gateLen[last] : rd.gateAt[kk] + t * rd.gateLen[kk]; // gateAt: uneven gates (city routes, one lap)
@@ -154,19 +228,49 @@
    * no car's status changes before the last phase) and runs faster: each loop stays small and
    * monomorphic (bench.js, profile section). */
   function stepEpisode(ep) {
-    const rd = ep.road, cars = ep.cars, sens = ep.sensor, net = ep.net, spec = ep.spec, world = ep.world, n = ep.count;
-    const nr = sens.rayCount, readings = ep.readings, dists = ep.dists, outputs = ep.outputs, genomes = ep.genomes, status = ep.status, hits = ep.hits;
+    const rd = ep.road;
+    const cars = ep.cars;
+    const sens = ep.sensor;
+    const net = ep.net;
+    const spec = ep.spec;
+    const world = ep.world;
+    const n = ep.count;
+    const nr = sens.rayCount;
+    const readings = ep.readings;
+    const dists = ep.dists;
+    const outputs = ep.outputs;
+    const genomes = ep.genomes;
+    const status = ep.status;
+    const hits = ep.hits;
     traffic.stepTraffic(ep.traffic, rd);
     if (ep.adversaries.per) adversary.stepAdversaries(ep.adversaries, cars, status);
-    for (let i = 0; i < n; i++) if (status[i] === STATUS.RUNNING) sensor.castRays(sens, world, cars, i, readings, i * nr, dists, ep.rayKinds); // sense
+    for (let i = 0; i < n; i++)
+      if (status[i] === STATUS.RUNNING) sensor.castRays(sens, world, cars, i, readings, i * nr, dists, ep.rayKinds); // sense
     for (let i = 0; i < n; i++) {
       if (status[i] !== STATUS.RUNNING) continue;
-      if (i === ep.overrideIndex) { outputs[i * 2] = ep.override[0]; outputs[i * 2 + 1] = ep.override[1]; }
-      else network.forward(net, genomes, i * ep.genomeStride, readings, i * nr, outputs, i * 2, ep.hidden, ep.dropoutP, ep.rng, i); // think
+      if (i === ep.overrideIndex) {
+        outputs[i * 2] = ep.override[0];
+        outputs[i * 2 + 1] = ep.override[1];
+      } else
+        network.forward(
+          net,
+          genomes,
+          i * ep.genomeStride,
+          readings,
+          i * nr,
+          outputs,
+          i * 2,
+          ep.hidden,
+          ep.dropoutP,
+          ep.rng,
+          i,
+        ); // think
     }
     for (let i = 0; i < n; i++) if (status[i] === STATUS.RUNNING) car.moveCar(cars, i, outputs, i * 2, spec); // act + move
-    for (let i = 0; i < n; i++) hits[i] = status[i] === STATUS.RUNNING ? car.collideCar(cars, i, world, spec) : NOT_RUNNING; // collide
-    for (let i = 0; i < n; i++) { // score
+    for (let i = 0; i < n; i++)
+      hits[i] = status[i] === STATUS.RUNNING ? car.collideCar(cars, i, world, spec) : NOT_RUNNING; // collide
+    for (let i = 0; i < n; i++) {
+      // score
       const hit = hits[i];
       if (hit === NOT_RUNNING) continue;
       if (hit !== car.HIT.NONE) {
@@ -176,7 +280,11 @@
     }
     ep.time++;
     if (ep.time >= ep.maxSteps) {
-      for (let i = 0; i < n; i++) if (status[i] === STATUS.RUNNING) { status[i] = STATUS.TIMEOUT; ep.running--; }
+      for (let i = 0; i < n; i++)
+        if (status[i] === STATUS.RUNNING) {
+          status[i] = STATUS.TIMEOUT;
+          ep.running--;
+        }
     }
     return ep.running;
   }
@@ -190,14 +298,29 @@
   /** Index of the car to follow: the running car with the most route progress; when none is
    * running, the car that got furthest (finished cars first). */
   function leader(ep) {
-    let best = 0, bestScore = -Infinity;
+    let best = 0;
+    let bestScore = -Infinity;
     for (let i = 0; i < ep.count; i++) {
       const st = ep.status[i];
       const sc = ep.progress[i] + (st === STATUS.RUNNING ? 2e9 : st === STATUS.FINISHED ? 1e9 : 0);
-      if (sc > bestScore) { bestScore = sc; best = i; }
+      if (sc > bestScore) {
+        bestScore = sc;
+        best = i;
+      }
     }
     return best;
   }
 
-  return { DEFAULTS, STATUS, stepBudget, createEpisode, resetEpisode, stepEpisode, runEpisode, leader, scoreCar, endCar }; // scoreCar, endCar: for bench/profile.js
+  return {
+    DEFAULTS,
+    STATUS,
+    stepBudget,
+    createEpisode,
+    resetEpisode,
+    stepEpisode,
+    runEpisode,
+    leader,
+    scoreCar,
+    endCar,
+  }; // scoreCar, endCar: for bench/profile.js
 });

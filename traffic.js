@@ -12,12 +12,23 @@
     const n = specs.length;
     const t = {
       specs,
-      count: n, widthPx: carSpec.widthPx, lengthPx: carSpec.lengthPx,
+      count: n,
+      widthPx: carSpec.widthPx,
+      lengthPx: carSpec.lengthPx,
       radius: Math.hypot(carSpec.widthPx, carSpec.lengthPx) / 2,
-      along: new Float64Array(n), speed: new Float64Array(n), offset: new Float64Array(n), hint: new Int32Array(n),
-      paths: specs.map((s) => s.path || rd.path), loop: Uint8Array.from(specs, (s) => (s.loop ? 1 : 0)),
-      x: new Float64Array(n), y: new Float64Array(n), angle: new Float64Array(n), corners: new Float64Array(n * 8),
-      tx: new Float64Array(n), ty: new Float64Array(n), w: new Float64Array(n),
+      along: new Float64Array(n),
+      speed: new Float64Array(n),
+      offset: new Float64Array(n),
+      hint: new Int32Array(n),
+      paths: specs.map((s) => s.path || rd.path),
+      loop: Uint8Array.from(specs, (s) => (s.loop ? 1 : 0)),
+      x: new Float64Array(n),
+      y: new Float64Array(n),
+      angle: new Float64Array(n),
+      corners: new Float64Array(n * 8),
+      tx: new Float64Array(n),
+      ty: new Float64Array(n),
+      w: new Float64Array(n),
       tmp: new Float64Array(5),
     };
     resetTraffic(t, rd);
@@ -38,22 +49,36 @@
     const off = t.offset[k];
     t.x[k] = tmp[0] - tmp[3] * off;
     t.y[k] = tmp[1] + tmp[2] * off;
-    t.tx[k] = tmp[2]; t.ty[k] = tmp[3]; t.w[k] = tmp[4]; // the lane's direction and the road's width here
+    t.tx[k] = tmp[2];
+    t.ty[k] = tmp[3];
+    t.w[k] = tmp[4]; // the lane's direction and the road's width here
     t.angle[k] = Math.atan2(-tmp[2], -tmp[3]); // road.headingOf, inline (no boxed return)
     // Corners as utils.rectCorners, from the lane tangent (forward) and its normal (right).
-    const fx = tmp[2] * t.lengthPx * 0.5, fy = tmp[3] * t.lengthPx * 0.5;
-    const rx = -tmp[3] * t.widthPx * 0.5, ry = tmp[2] * t.widthPx * 0.5;
-    const x = t.x[k], y = t.y[k], c = t.corners, o = k * 8;
-    c[o] = x + fx - rx; c[o + 1] = y + fy - ry;
-    c[o + 2] = x + fx + rx; c[o + 3] = y + fy + ry;
-    c[o + 4] = x - fx + rx; c[o + 5] = y - fy + ry;
-    c[o + 6] = x - fx - rx; c[o + 7] = y - fy - ry;
+    const fx = tmp[2] * t.lengthPx * 0.5;
+    const fy = tmp[3] * t.lengthPx * 0.5;
+    const rx = -tmp[3] * t.widthPx * 0.5;
+    const ry = tmp[2] * t.widthPx * 0.5;
+    const x = t.x[k];
+    const y = t.y[k];
+    const c = t.corners;
+    const o = k * 8;
+    c[o] = x + fx - rx;
+    c[o + 1] = y + fy - ry;
+    c[o + 2] = x + fx + rx;
+    c[o + 3] = y + fy + ry;
+    c[o + 4] = x - fx + rx;
+    c[o + 5] = y - fy + ry;
+    c[o + 6] = x - fx - rx;
+    c[o + 7] = y - fy - ry;
   }
 
   function resetTraffic(t, rd) {
     for (let k = 0; k < t.count; k++) {
       const spec = t.specs[k];
-      t.along[k] = spec.along; t.speed[k] = spec.speed; t.offset[k] = spec.offsetPx; t.hint[k] = 0;
+      t.along[k] = spec.along;
+      t.speed[k] = spec.speed;
+      t.offset[k] = spec.offsetPx;
+      t.hint[k] = 0;
       place(t, rd, k);
     }
   }
@@ -65,7 +90,10 @@
       const p = t.paths[k];
       t.along[k] += t.speed[k];
       if (!p.closed && t.along[k] > p.length) {
-        if (t.loop[k]) { t.along[k] = 0; t.hint[k] = 0; } else t.along[k] = p.length;
+        if (t.loop[k]) {
+          t.along[k] = 0;
+          t.hint[k] = 0;
+        } else t.along[k] = p.length;
       }
       place(t, rd, k);
     }

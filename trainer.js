@@ -9,7 +9,16 @@
  * dropout on track t in generation g from deriveSeed(seed, 3, g, t, i) — so a car's evaluation
  * never depends on the order in which cars or workers run.
  */
-(typeof module === 'object' ? require('./define.js')(module) : define)('trainer', ['utils', 'network', 'sensor', 'car', 'simulation', 'fitness', 'genetic', 'optimizers/index'], function (utils, network, sensor, car, simulation, fitness, genetic, optimizers) {
+(typeof module === 'object' ? require('./define.js')(module) : define)('trainer', [
+  'utils',
+  'network',
+  'sensor',
+  'car',
+  'simulation',
+  'fitness',
+  'genetic',
+  'optimizers/index',
+], function (utils, network, sensor, car, simulation, fitness, genetic, optimizers) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -34,7 +43,13 @@
 
   /** The fitness options (fitness.scoreEpisode) of track rd under trainer options o. */
   function scoring(o, rd) {
-    return { form: o.fitnessForm, collisionFeedback: feedbackOn(o, rd), crashPenalty: o.crashPenalty, nearMissWeight: o.nearMissWeight, stallIsCrash: o.stallIsCrash };
+    return {
+      form: o.fitnessForm,
+      collisionFeedback: feedbackOn(o, rd),
+      crashPenalty: o.crashPenalty,
+      nearMissWeight: o.nearMissWeight,
+      stallIsCrash: o.stallIsCrash,
+    };
   }
 
   /** roads: built roads (road.buildRoad) of the curriculum, easiest first. options: DEFAULTS,
@@ -47,23 +62,54 @@
     const sens = sensor.createSensor(Object.assign({ rayCount: net.nIn }, o.sensor || {}));
     const spec = car.carSpec(o.car);
     const n = optimizers.defaultPopSize(o.optimizer, network.createNetwork(o.shape).size, ga.populationSize);
-    const episodes = roads.map((rd) => simulation.createEpisode(rd, Object.assign({}, o.sim || {}, { count: n, net, sensor: sens, car: spec, dropoutP: o.dropoutP })));
+    const episodes = roads.map((rd) =>
+      simulation.createEpisode(
+        rd,
+        Object.assign({}, o.sim || {}, { count: n, net, sensor: sens, car: spec, dropoutP: o.dropoutP }),
+      ),
+    );
     const initRng = utils.createRng(utils.deriveSeed(o.seed, 1));
     const population = new Float64Array(n * net.size);
     if (o.initGenome) {
-      if (o.initGenome.length !== net.size) throw new Error(`the starting brain has ${o.initGenome.length} genes, the network [${net.shape.join('-')}] needs ${net.size}`);
-      for (let i = 0; i < n; i++) for (let k = 0; k < net.size; k++) population[i * net.size + k] = o.initGenome[k] + (i === 0 ? 0 : o.initSigma * utils.gaussian(initRng));
+      if (o.initGenome.length !== net.size)
+        throw new Error(
+          `the starting brain has ${o.initGenome.length} genes, the network [${net.shape.join('-')}] needs ${net.size}`,
+        );
+      for (let i = 0; i < n; i++)
+        for (let k = 0; k < net.size; k++)
+          population[i * net.size + k] = o.initGenome[k] + (i === 0 ? 0 : o.initSigma * utils.gaussian(initRng));
     } else for (let i = 0; i < n; i++) network.initGenome(net, initRng, population, i * net.size); // Algorithm 1, step i
     // A baseline optimizer takes over breeding (ask/tell); the paper's GA stays on genetic.js directly.
-    const opt = o.optimizer === 'ga' ? null : optimizers.create(o.optimizer, { dim: net.size, popSize: n, seed: o.seed, init: population, options: o.optimizerOptions });
+    const opt =
+      o.optimizer === 'ga'
+        ? null
+        : optimizers.create(o.optimizer, {
+            dim: net.size,
+            popSize: n,
+            seed: o.seed,
+            init: population,
+            options: o.optimizerOptions,
+          });
     return {
       opt,
-      options: o, ga, net, sensor: sens, carSpec: spec, roads, episodes, population: opt ? opt.ask() : population,
-      generation: 0, stagnant: 0, history: [], stopped: '',
+      options: o,
+      ga,
+      net,
+      sensor: sens,
+      carSpec: spec,
+      roads,
+      episodes,
+      population: opt ? opt.ask() : population,
+      generation: 0,
+      stagnant: 0,
+      history: [],
+      stopped: '',
       best: { fitness: -Infinity, genome: null, generation: -1 },
-      fitness: new Float64Array(n), seeds: new Uint32Array(n),
+      fitness: new Float64Array(n),
+      seeds: new Uint32Array(n),
       results: roads.map(() => createResults(n)), // per track: what each car scored and did
-      indexOffset: 0, indexStride: 1, // car i is car indexOffset + i·indexStride of the population (workers take every N-th car)
+      indexOffset: 0,
+      indexStride: 1, // car i is car indexOffset + i·indexStride of the population (workers take every N-th car)
     };
   }
 
@@ -71,22 +117,29 @@
    * sends back (typed arrays, so they cross threads as plain copies). */
   function createResults(n) {
     return {
-      fitness: new Float64Array(n), status: new Uint8Array(n), checkpoints: new Int32Array(n), progress: new Float64Array(n), steps: new Int32Array(n),
-      x: new Float32Array(n), y: new Float32Array(n), // where each car's episode ended (crash maps)
+      fitness: new Float64Array(n),
+      status: new Uint8Array(n),
+      checkpoints: new Int32Array(n),
+      progress: new Float64Array(n),
+      steps: new Int32Array(n),
+      x: new Float32Array(n),
+      y: new Float32Array(n), // where each car's episode ended (crash maps)
     };
   }
 
   /** Resets track t's episode with the current population and its dropout streams. */
   function startEpisode(tr, t) {
     const ep = tr.episodes[t];
-    for (let i = 0; i < tr.seeds.length; i++) tr.seeds[i] = utils.deriveSeed(tr.options.seed, 3, tr.generation, t, tr.indexOffset + i * tr.indexStride);
+    for (let i = 0; i < tr.seeds.length; i++)
+      tr.seeds[i] = utils.deriveSeed(tr.options.seed, 3, tr.generation, t, tr.indexOffset + i * tr.indexStride);
     simulation.resetEpisode(ep, tr.population, tr.seeds);
     return ep;
   }
 
   /** Scores track t's finished episode into tr.results[t]. */
   function recordEpisode(tr, t) {
-    const ep = tr.episodes[t], r = tr.results[t];
+    const ep = tr.episodes[t];
+    const r = tr.results[t];
     fitness.scoreEpisode(ep, r.fitness, 0, scoring(tr.options, ep.road));
     r.status.set(ep.status);
     r.checkpoints.set(ep.checkpoints);
@@ -106,9 +159,16 @@
 
   /** Summary of the scored generation: mean fitness over tracks per car, and counts. */
   function collect(tr) {
-    const n = tr.fitness.length, T = tr.results.length, f = tr.fitness;
+    const n = tr.fitness.length;
+    const T = tr.results.length;
+    const f = tr.fitness;
     f.fill(0);
-    let finished = 0, maxCheckpoints = 0, sumCheckpoints = 0, maxProgress = 0, crashed = 0, carSteps = 0;
+    let finished = 0;
+    let maxCheckpoints = 0;
+    let sumCheckpoints = 0;
+    let maxProgress = 0;
+    let crashed = 0;
+    let carSteps = 0;
     for (const r of tr.results) {
       for (let i = 0; i < n; i++) {
         carSteps += r.steps[i];
@@ -120,18 +180,35 @@
         if (r.progress[i] > maxProgress) maxProgress = r.progress[i];
       }
     }
-    return { finished, crashed, maxCheckpoints, meanCheckpoints: sumCheckpoints / (n * T), maxProgressPx: maxProgress, carSteps };
+    return {
+      finished,
+      crashed,
+      maxCheckpoints,
+      meanCheckpoints: sumCheckpoints / (n * T),
+      maxProgressPx: maxProgress,
+      carSteps,
+    };
   }
 
   /** Scores the evaluated generation, updates the best and the stagnation count (step ix),
    * decides whether to stop, and otherwise breeds the next population (steps v–viii). */
   function finishGeneration(tr) {
-    const c = collect(tr), f = tr.fitness, n = f.length;
-    let bestI = 0, sum = 0;
-    for (let i = 0; i < n; i++) { sum += f[i]; if (f[i] > f[bestI]) bestI = i; }
+    const c = collect(tr);
+    const f = tr.fitness;
+    const n = f.length;
+    let bestI = 0;
+    let sum = 0;
+    for (let i = 0; i < n; i++) {
+      sum += f[i];
+      if (f[i] > f[bestI]) bestI = i;
+    }
     const mean = sum / n;
     if (f[bestI] > tr.best.fitness) {
-      tr.best = { fitness: f[bestI], genome: tr.population.slice(bestI * tr.net.size, (bestI + 1) * tr.net.size), generation: tr.generation };
+      tr.best = {
+        fitness: f[bestI],
+        genome: tr.population.slice(bestI * tr.net.size, (bestI + 1) * tr.net.size),
+        generation: tr.generation,
+      };
       tr.stagnant = 0;
     } else tr.stagnant++;
     const record = Object.assign({ generation: tr.generation, best: f[bestI], mean, bestEver: tr.best.fitness }, c);
@@ -151,7 +228,13 @@
       return;
     }
     const rng = utils.createRng(utils.deriveSeed(tr.options.seed, 2, tr.generation));
-    const next = genetic.nextGeneration(tr.population, tr.fitness, tr.net.size, Object.assign({}, tr.ga, { boundaries: tr.net.boundaries }), rng);
+    const next = genetic.nextGeneration(
+      tr.population,
+      tr.fitness,
+      tr.net.size,
+      Object.assign({}, tr.ga, { boundaries: tr.net.boundaries }),
+      rng,
+    );
     tr.population = next.population;
   }
 
@@ -166,9 +249,19 @@
    * seen so far are re-run without dropout and the one with the highest mean fitness is kept.
    * Returns { genome, fitness, fromPopulation }. */
   function finalBest(tr) {
-    const genomes = finalCandidates(tr), count = genomes.length / tr.net.size;
+    const genomes = finalCandidates(tr);
+    const count = genomes.length / tr.net.size;
     const perTrack = tr.roads.map((rd) => {
-      const ep = simulation.createEpisode(rd, Object.assign({}, tr.options.sim || {}, { count, net: tr.net, sensor: tr.sensor, car: tr.carSpec, dropoutP: 0 }));
+      const ep = simulation.createEpisode(
+        rd,
+        Object.assign({}, tr.options.sim || {}, {
+          count,
+          net: tr.net,
+          sensor: tr.sensor,
+          car: tr.carSpec,
+          dropoutP: 0,
+        }),
+      );
       simulation.resetEpisode(ep, genomes, null);
       simulation.runEpisode(ep);
       return fitness.scoreEpisode(ep, new Float64Array(count), 0, scoring(tr.options, rd));
@@ -178,7 +271,8 @@
 
   /** The candidates of finalBest: the population, then the best genome seen. */
   function finalCandidates(tr) {
-    const n = tr.fitness.length, size = tr.net.size;
+    const n = tr.fitness.length;
+    const size = tr.net.size;
     const genomes = new Float64Array((n + 1) * size);
     genomes.set(tr.population.subarray(0, n * size));
     genomes.set(tr.best.genome, n * size);
@@ -187,7 +281,9 @@
 
   /** The candidate with the highest mean over the tracks' fitness arrays. */
   function chooseFinal(tr, genomes, perTrack) {
-    const size = tr.net.size, count = genomes.length / size, total = new Float64Array(count);
+    const size = tr.net.size;
+    const count = genomes.length / size;
+    const total = new Float64Array(count);
     for (const f of perTrack) for (let i = 0; i < count; i++) total[i] += f[i] / perTrack.length;
     let b = 0;
     for (let i = 1; i < count; i++) if (total[i] > total[b]) b = i;
@@ -197,21 +293,53 @@
   /** Evaluates one genome without dropout on each road: { perTrack: [...], meanFitness }. */
   function evaluateBrain(net, genome, roads, options) {
     const o = Object.assign({}, DEFAULTS, options || {});
-    const sens = options && options.sensorObj ? options.sensorObj : sensor.createSensor(Object.assign({ rayCount: net.nIn }, o.sensor || {}));
+    const sens =
+      options && options.sensorObj
+        ? options.sensorObj
+        : sensor.createSensor(Object.assign({ rayCount: net.nIn }, o.sensor || {}));
     const spec = car.carSpec(o.car);
     const perTrack = roads.map((rd) => {
-      const ep = simulation.createEpisode(rd, Object.assign({}, o.sim || {}, { count: 1, net, sensor: sens, car: spec, dropoutP: 0 }));
+      const ep = simulation.createEpisode(
+        rd,
+        Object.assign({}, o.sim || {}, { count: 1, net, sensor: sens, car: spec, dropoutP: 0 }),
+      );
       simulation.resetEpisode(ep, genome, [0]);
       simulation.runEpisode(ep);
       const fit = fitness.scoreEpisode(ep, new Float64Array(1), 0, scoring(o, rd))[0];
-      const statusName = Object.keys(simulation.STATUS).find((k) => simulation.STATUS[k] === ep.status[0]).toLowerCase();
+      const statusName = Object.keys(simulation.STATUS)
+        .find((k) => simulation.STATUS[k] === ep.status[0])
+        .toLowerCase();
       return {
-        track: rd.name, fitness: fit, status: statusName, checkpoints: ep.checkpoints[0], totalCheckpoints: rd.totalCheckpoints,
-        steps: ep.steps[0], violations: ep.violations[0], nearMisses: ep.nearMisses[0], progressPx: ep.progress[0], routeLengthPx: rd.routeLengthPx,
+        track: rd.name,
+        fitness: fit,
+        status: statusName,
+        checkpoints: ep.checkpoints[0],
+        totalCheckpoints: rd.totalCheckpoints,
+        steps: ep.steps[0],
+        violations: ep.violations[0],
+        nearMisses: ep.nearMisses[0],
+        progressPx: ep.progress[0],
+        routeLengthPx: rd.routeLengthPx,
       };
     });
     return { perTrack, meanFitness: perTrack.reduce((s, r) => s + r.fitness, 0) / perTrack.length };
   }
 
-  return { DEFAULTS, feedbackOn, createTrainer, createResults, startEpisode, recordEpisode, evaluate, collect, finishGeneration, breed, step, finalBest, finalCandidates, chooseFinal, evaluateBrain };
+  return {
+    DEFAULTS,
+    feedbackOn,
+    createTrainer,
+    createResults,
+    startEpisode,
+    recordEpisode,
+    evaluate,
+    collect,
+    finishGeneration,
+    breed,
+    step,
+    finalBest,
+    finalCandidates,
+    chooseFinal,
+    evaluateBrain,
+  };
 });

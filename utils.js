@@ -46,7 +46,9 @@
   function createRng(seed) {
     if (typeof seed !== 'number' || !Number.isFinite(seed)) throw new Error('createRng: seed must be a finite number');
     const state = new Uint32Array([seed >>> 0]);
-    const rng = function () { return nextUniform(state, 0); };
+    const rng = function () {
+      return nextUniform(state, 0);
+    };
     rng.state = state; // exposed so a run can be checkpointed and resumed
     return rng;
   }
@@ -76,10 +78,14 @@
    * do not meet (parallel segments never meet). Allocation-free; the caller multiplies t by
    * the length of A→B to get the hit distance along a ray. */
   function segmentHit(ax, ay, bx, by, cx, cy, dx, dy) {
-    const rx = bx - ax, ry = by - ay, sx = dx - cx, sy = dy - cy;
+    const rx = bx - ax;
+    const ry = by - ay;
+    const sx = dx - cx;
+    const sy = dy - cy;
     const den = rx * sy - ry * sx;
     if (den === 0) return -1;
-    const qx = cx - ax, qy = cy - ay;
+    const qx = cx - ax;
+    const qy = cy - ay;
     const t = (qx * sy - qy * sx) / den;
     if (t < 0 || t > 1) return -1;
     const u = (qx * ry - qy * rx) / den;
@@ -92,12 +98,20 @@
    * passed to or returned from a call that V8 does not inline are boxed on the heap; indices
    * and booleans are not. */
   function edgesCross(p, i, j, q, k, l) {
-    const ax = p[i], ay = p[i + 1], rx = p[j] - ax, ry = p[j + 1] - ay;
-    const cx = q[k], cy = q[k + 1], sx = q[l] - cx, sy = q[l + 1] - cy;
+    const ax = p[i];
+    const ay = p[i + 1];
+    const rx = p[j] - ax;
+    const ry = p[j + 1] - ay;
+    const cx = q[k];
+    const cy = q[k + 1];
+    const sx = q[l] - cx;
+    const sy = q[l + 1] - cy;
     const den = rx * sy - ry * sx;
     if (den === 0) return false;
-    const qx = cx - ax, qy = cy - ay;
-    const t = (qx * sy - qy * sx) / den, u = (qx * ry - qy * rx) / den;
+    const qx = cx - ax;
+    const qy = cy - ay;
+    const t = (qx * sy - qy * sx) / den;
+    const u = (qx * ry - qy * rx) / den;
     return t >= 0 && t <= 1 && u >= 0 && u <= 1;
   }
 
@@ -118,11 +132,13 @@
 
   /** Squared distance from point P to segment A→B (squared: no sqrt in hot loops). */
   function pointSegmentDist2(px, py, ax, ay, bx, by) {
-    const vx = bx - ax, vy = by - ay;
+    const vx = bx - ax;
+    const vy = by - ay;
     const len2 = vx * vx + vy * vy;
     let t = len2 > 0 ? ((px - ax) * vx + (py - ay) * vy) / len2 : 0;
     t = t < 0 ? 0 : t > 1 ? 1 : t;
-    const ex = ax + t * vx - px, ey = ay + t * vy - py;
+    const ex = ax + t * vx - px;
+    const ey = ay + t * vy - py;
     return ex * ex + ey * ey;
   }
 
@@ -135,17 +151,37 @@
    * (0 = up the screen, the classic course's convention), written into out[o .. o+7]:
    * front-left, front-right, back-right, back-left. */
   function rectCorners(x, y, angleRad, w, h, out, o) {
-    const s = Math.sin(angleRad), c = Math.cos(angleRad);
-    const fx = -s * h * 0.5, fy = -c * h * 0.5; // half forward vector
-    const rx = c * w * 0.5, ry = -s * w * 0.5; // half right vector
-    out[o] = x + fx - rx; out[o + 1] = y + fy - ry;
-    out[o + 2] = x + fx + rx; out[o + 3] = y + fy + ry;
-    out[o + 4] = x - fx + rx; out[o + 5] = y - fy + ry;
-    out[o + 6] = x - fx - rx; out[o + 7] = y - fy - ry;
+    const s = Math.sin(angleRad);
+    const c = Math.cos(angleRad);
+    const fx = -s * h * 0.5;
+    const fy = -c * h * 0.5; // half forward vector
+    const rx = c * w * 0.5;
+    const ry = -s * w * 0.5; // half right vector
+    out[o] = x + fx - rx;
+    out[o + 1] = y + fy - ry;
+    out[o + 2] = x + fx + rx;
+    out[o + 3] = y + fy + ry;
+    out[o + 4] = x - fx + rx;
+    out[o + 5] = y - fy + ry;
+    out[o + 6] = x - fx - rx;
+    out[o + 7] = y - fy - ry;
   }
 
   return {
-    DataError, mix32, deriveSeed, nextUniform, createRng, gaussian, cauchy, randInt, clamp,
-    segmentHit, edgesCross, polysIntersect, pointSegmentDist2, pointSegmentDistance, rectCorners,
+    DataError,
+    mix32,
+    deriveSeed,
+    nextUniform,
+    createRng,
+    gaussian,
+    cauchy,
+    randInt,
+    clamp,
+    segmentHit,
+    edgesCross,
+    polysIntersect,
+    pointSegmentDist2,
+    pointSegmentDistance,
+    rectCorners,
   };
 });

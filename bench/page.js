@@ -13,7 +13,12 @@ const cli = require('../cli/flags.js');
 
 const SPEC = [
   { name: 'tracks', type: 'string', def: 'highway,oval', help: 'tracks to measure' },
-  { name: 'tracks3d', type: 'string', def: 'helsinki,kamppi,highway', help: 'tracks measured in the 3D chase view (empty: none)' },
+  {
+    name: 'tracks3d',
+    type: 'string',
+    def: 'helsinki,kamppi,highway',
+    help: 'tracks measured in the 3D chase view (empty: none)',
+  },
   { name: 'seconds', type: 'number', def: 4, min: 1, help: 'seconds of fast-forward per track' },
   { name: 'frames', type: 'int', def: 300, min: 10, help: 'frames measured at 1×' },
   { name: 'json', type: 'bool', help: 'print one JSON line' },
@@ -64,27 +69,44 @@ const MEASURE = (frames, seconds) => `new Promise((resolve) => {
 
 async function main(argv) {
   const a = cli.parse(SPEC, argv);
-  if (a.help) { process.stdout.write(cli.help('bench-page.js — the page\'s speed in headless Chromium', 'node --experimental-websocket bench-page.js [options]', SPEC)); return 0; }
+  if (a.help) {
+    process.stdout.write(
+      cli.help(
+        "bench-page.js — the page's speed in headless Chromium",
+        'node --experimental-websocket bench-page.js [options]',
+        SPEC,
+      ),
+    );
+    return 0;
+  }
   const c = await cdp.launch('file://' + path.join(__dirname, '..', 'index.html'));
   const results = [];
   try {
     await c.waitFor('window.app && window.app.session');
     const browser = await c.eval('navigator.userAgent');
     for (const t of a.tracks.split(',')) {
-      await c.eval(`(() => { const s = document.getElementById('track'); s.value = ${JSON.stringify(t)}; s.dispatchEvent(new Event('change')); })()`);
+      await c.eval(
+        `(() => { const s = document.getElementById('track'); s.value = ${JSON.stringify(t)}; s.dispatchEvent(new Event('change')); })()`,
+      );
       const r = Object.assign({ track: t }, await c.eval(MEASURE(a.frames, a.seconds)));
       results.push(r);
     }
     const view3d = [];
     for (const t of a.tracks3d.split(',').filter(Boolean)) {
-      await c.eval(`(() => { const s = document.getElementById('track'); s.value = ${JSON.stringify(t)}; s.dispatchEvent(new Event('change')); })()`);
-      await c.eval("app.session.episode.respawn = true; app.session.speedIndex = 0; if (app.view3d() !== 'chase') document.getElementById('view3d').click()");
-      const measure = () => c.eval(`new Promise((resolve) => {
+      await c.eval(
+        `(() => { const s = document.getElementById('track'); s.value = ${JSON.stringify(t)}; s.dispatchEvent(new Event('change')); })()`,
+      );
+      await c.eval(
+        "app.session.episode.respawn = true; app.session.speedIndex = 0; if (app.view3d() !== 'chase') document.getElementById('view3d').click()",
+      );
+      const measure = () =>
+        c.eval(`new Promise((resolve) => {
         const start = performance.now(), draw = [], scale = []; let frames = 0;
         const f = (now) => { frames++; draw.push(app.perf.drawMs); scale.push(app.res3d.scale); if (now - start < ${a.seconds * 1000}) requestAnimationFrame(f); else resolve({ fps: frames / ((performance.now() - start) / 1000), drawMs: draw.sort((x, y) => x - y)[draw.length >> 1], scale: scale.sort((x, y) => x - y)[scale.length >> 1], triangles: app.perf.triangles, cars: app.session.episode.count }); };
         requestAnimationFrame(f);
       })`);
-      const auto = (on) => c.eval(`(() => { const b = document.getElementById('res3d-auto'); if (b.checked !== ${on}) b.click(); })()`);
+      const auto = (on) =>
+        c.eval(`(() => { const b = document.getElementById('res3d-auto'); if (b.checked !== ${on}) b.click(); })()`);
       await auto(false); // full resolution, after the first frames (mesh upload, shader compile)
       await cdp.sleep(3000);
       const full = await measure();
@@ -97,16 +119,27 @@ async function main(argv) {
     const out = { date: new Date().toISOString().slice(0, 10), browser, results, view3d };
     if (a.json) process.stdout.write(JSON.stringify(out) + '\n');
     else {
-      process.stdout.write(`${out.date} · ${browser.match(/(HeadlessChrome|Chrome)\/[\d.]+/)[0]} headless · file://index.html\n\n`);
-      process.stdout.write('track      1× sim ms/frame (p95)  1× draw ms/frame (p95)   fast-forward, this thread: car-steps/s  fps    in the worker: car-steps/s  fps   generations\n');
+      process.stdout.write(
+        `${out.date} · ${browser.match(/(HeadlessChrome|Chrome)\/[\d.]+/)[0]} headless · file://index.html\n\n`,
+      );
+      process.stdout.write(
+        'track      1× sim ms/frame (p95)  1× draw ms/frame (p95)   fast-forward, this thread: car-steps/s  fps    in the worker: car-steps/s  fps   generations\n',
+      );
       if (view3d.length) {
-        process.stdout.write(`\n3D chase view at 1× (150 cars drawn; the page's JavaScript per frame, and the frame rate the software GL of headless Chromium reaches)\n`);
-        for (const r of view3d) process.stdout.write(`${r.track.padEnd(9)} ${r.cars} cars  ${r.triangles} triangles  JavaScript ${r.drawMs.toFixed(2)} ms/frame  full resolution ${r.fps.toFixed(1)} fps · auto resolution ${r.auto.fps.toFixed(1)} fps at ${Math.round(r.auto.scale * 100)} %\n`);
+        process.stdout.write(
+          `\n3D chase view at 1× (150 cars drawn; the page's JavaScript per frame, and the frame rate the software GL of headless Chromium reaches)\n`,
+        );
+        for (const r of view3d)
+          process.stdout.write(
+            `${r.track.padEnd(9)} ${r.cars} cars  ${r.triangles} triangles  JavaScript ${r.drawMs.toFixed(2)} ms/frame  full resolution ${r.fps.toFixed(1)} fps · auto resolution ${r.auto.fps.toFixed(1)} fps at ${Math.round(r.auto.scale * 100)} %\n`,
+          );
         process.stdout.write('\n');
       }
       for (const r of results) {
-        process.stdout.write(`${r.track.padEnd(9)} ${r.simMsPerFrame.toFixed(2).padStart(8)} (${r.simMsP95.toFixed(2)})      ${r.drawMsPerFrame.toFixed(2).padStart(8)} (${r.drawMsP95.toFixed(2)})        ` +
-          `${Math.round(r.pump.carStepsPerSec).toLocaleString('en-US').padStart(12)}  ${r.pump.fps.toFixed(1).padStart(5)}       ${Math.round(r.worker.carStepsPerSec).toLocaleString('en-US').padStart(12)}  ${r.worker.fps.toFixed(1).padStart(5)}  ${String(r.worker.generations).padStart(5)}\n`);
+        process.stdout.write(
+          `${r.track.padEnd(9)} ${r.simMsPerFrame.toFixed(2).padStart(8)} (${r.simMsP95.toFixed(2)})      ${r.drawMsPerFrame.toFixed(2).padStart(8)} (${r.drawMsP95.toFixed(2)})        ` +
+            `${Math.round(r.pump.carStepsPerSec).toLocaleString('en-US').padStart(12)}  ${r.pump.fps.toFixed(1).padStart(5)}       ${Math.round(r.worker.carStepsPerSec).toLocaleString('en-US').padStart(12)}  ${r.worker.fps.toFixed(1).padStart(5)}  ${String(r.worker.generations).padStart(5)}\n`,
+        );
       }
     }
   } finally {
@@ -115,4 +148,12 @@ async function main(argv) {
   return 0;
 }
 
-main(process.argv.slice(2)).then((code) => { process.exitCode = code; }, (e) => { process.stderr.write(`bench-page.js: ${e.message}\n`); process.exitCode = 1; });
+main(process.argv.slice(2)).then(
+  (code) => {
+    process.exitCode = code;
+  },
+  (e) => {
+    process.stderr.write(`bench-page.js: ${e.message}\n`);
+    process.exitCode = 1;
+  },
+);

@@ -10,18 +10,40 @@ const { spawnSync } = require('child_process');
 
 function protocol(workers, a) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'bench-protocol-'));
-  const args = [path.join(__dirname, '..', 'cli', 'train.js'), '--generations', String(a.generations), '--population', '150', '--stagnation', '100000',
-    '--target-mean', '1e9', '--workers', String(workers), '--seed', String(a.seed), '--json', '--out', path.join(dir, 'b.json')];
+  const args = [
+    path.join(__dirname, '..', 'cli', 'train.js'),
+    '--generations',
+    String(a.generations),
+    '--population',
+    '150',
+    '--stagnation',
+    '100000',
+    '--target-mean',
+    '1e9',
+    '--workers',
+    String(workers),
+    '--seed',
+    String(a.seed),
+    '--json',
+    '--out',
+    path.join(dir, 'b.json'),
+  ];
   const t0 = process.hrtime.bigint();
   const r = spawnSync(process.execPath, args, { encoding: 'utf8', maxBuffer: 64 << 20 });
   const wallS = Number(process.hrtime.bigint() - t0) / 1e9;
   fs.rmSync(dir, { recursive: true, force: true });
   if (r.status !== 0) throw new Error(`train.js failed: ${r.stderr}`);
-  const lines = r.stdout.trim().split('\n').map((l) => JSON.parse(l));
+  const lines = r.stdout
+    .trim()
+    .split('\n')
+    .map((l) => JSON.parse(l));
   const summary = lines[lines.length - 1];
   const finished = summary.evaluation.perTrack.filter((t) => t.status === 'finished').length;
   return {
-    workers, generations: summary.generations, wallS: +wallS.toFixed(2), peakRssMB: Math.round(summary.peakRssMB),
+    workers,
+    generations: summary.generations,
+    wallS: +wallS.toFixed(2),
+    peakRssMB: Math.round(summary.peakRssMB),
     tracksFinishedByBrain: `${finished}/${summary.evaluation.perTrack.length}`,
   };
 }

@@ -35,9 +35,29 @@ async function oneRound(track, W, a) {
   const per = Math.ceil(a.cars / W);
   const workers = [];
   for (let k = 0; k < W; k++) {
-    workers.push(new Worker(__filename, { workerData: { benchScaling: true, track, cars: Math.min(per, a.cars - k * per), seed: a.seed, skip: k * per, warmup: a.warmup, steps: a.steps } }));
+    workers.push(
+      new Worker(__filename, {
+        workerData: {
+          benchScaling: true,
+          track,
+          cars: Math.min(per, a.cars - k * per),
+          seed: a.seed,
+          skip: k * per,
+          warmup: a.warmup,
+          steps: a.steps,
+        },
+      }),
+    );
   }
-  await Promise.all(workers.map((w) => new Promise((res, rej) => { w.once('message', res); w.once('error', rej); })));
+  await Promise.all(
+    workers.map(
+      (w) =>
+        new Promise((res, rej) => {
+          w.once('message', res);
+          w.once('error', rej);
+        }),
+    ),
+  );
   const rate = await round(workers, a);
   await Promise.all(workers.map((w) => w.terminate()));
   return rate;
@@ -45,11 +65,22 @@ async function oneRound(track, W, a) {
 
 /** Median car-steps/s on 1 and on W workers (each round in fresh isolates), and the ratio. */
 async function scaling(track, W, a) {
-  const one = [], many = [];
-  for (let r = 0; r < a.runs; r++) { one.push(await oneRound(track, 1, a)); many.push(await oneRound(track, W, a)); }
+  const one = [];
+  const many = [];
+  for (let r = 0; r < a.runs; r++) {
+    one.push(await oneRound(track, 1, a));
+    many.push(await oneRound(track, W, a));
+  }
   const median = (v) => v.sort((x, y) => x - y)[Math.floor(v.length / 2)];
-  const r1 = median(one), rw = median(many);
-  return { track, workers: W, oneWorkerCarStepsPerSec: Math.round(r1), carStepsPerSec: Math.round(rw), ratio: +(rw / r1).toFixed(2) };
+  const r1 = median(one);
+  const rw = median(many);
+  return {
+    track,
+    workers: W,
+    oneWorkerCarStepsPerSec: Math.round(r1),
+    carStepsPerSec: Math.round(rw),
+    ratio: +(rw / r1).toFixed(2),
+  };
 }
 
 module.exports = { scaling };

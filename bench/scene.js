@@ -24,7 +24,10 @@ function createScene(track, cars, seed, skip) {
 /** Steps the scene and returns the car-steps done (running cars summed over steps). */
 function run(scene, steps) {
   let carSteps = 0;
-  for (let k = 0; k < steps; k++) { carSteps += scene.ep.running; simulation.stepEpisode(scene.ep); }
+  for (let k = 0; k < steps; k++) {
+    carSteps += scene.ep.running;
+    simulation.stepEpisode(scene.ep);
+  }
   return carSteps;
 }
 

@@ -10,7 +10,9 @@ const { createScene, run } = require('./scene.js');
 v8.setFlagsFromString('--expose-gc');
 const gc = vm.runInNewContext('gc');
 const gcEntries = [];
-const observer = new PerformanceObserver((list) => { for (const e of list.getEntries()) gcEntries.push(e.startTime); });
+const observer = new PerformanceObserver((list) => {
+  for (const e of list.getEntries()) gcEntries.push(e.startTime);
+});
 const tick = () => new Promise((res) => setImmediate(res)); // lets the GC observer deliver its entries
 
 async function throughput(track, a) {
@@ -18,14 +20,18 @@ async function throughput(track, a) {
   const scene = createScene(track, a.cars, a.seed);
   run(scene, a.warmup); // JIT warm-up, untimed
   const rates = [];
-  let gcCount = 0, heapDelta = 0;
+  let gcCount = 0;
+  let heapDelta = 0;
   for (let r = 0; r < a.runs; r++) {
     scene.reset(); // every timed run is the same steps from the start
     gc();
     await tick();
-    const before = process.memoryUsage().heapUsed, p0 = performance.now(), t0 = process.hrtime.bigint();
+    const before = process.memoryUsage().heapUsed;
+    const p0 = performance.now();
+    const t0 = process.hrtime.bigint();
     const carSteps = run(scene, a.steps);
-    const ns = Number(process.hrtime.bigint() - t0), p1 = performance.now();
+    const ns = Number(process.hrtime.bigint() - t0);
+    const p1 = performance.now();
     heapDelta = process.memoryUsage().heapUsed - before; // the last run: earlier ones may include JIT tiering
     await tick();
     gcCount += gcEntries.filter((t) => t >= p0 && t <= p1).length;
@@ -34,9 +40,15 @@ async function throughput(track, a) {
   observer.disconnect();
   rates.sort((x, y) => x - y);
   return {
-    track, cars: a.cars, steps: a.steps, borderSegments: scene.rd.segs.length / 4, traffic: scene.rd.traffic.length,
-    carStepsPerSec: Math.round(rates[Math.floor(rates.length / 2)]), bestCarStepsPerSec: Math.round(rates[rates.length - 1]),
-    heapDeltaBytes: heapDelta, gcDuringTimedRuns: gcCount,
+    track,
+    cars: a.cars,
+    steps: a.steps,
+    borderSegments: scene.rd.segs.length / 4,
+    traffic: scene.rd.traffic.length,
+    carStepsPerSec: Math.round(rates[Math.floor(rates.length / 2)]),
+    bestCarStepsPerSec: Math.round(rates[rates.length - 1]),
+    heapDeltaBytes: heapDelta,
+    gcDuringTimedRuns: gcCount,
   };
 }
 

@@ -8,7 +8,11 @@
  * Right-hand traffic: on a two-way street the route's car and the traffic drive a quarter of the
  * width right of the centre line; on a one-way street, on the centre line.
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('city/cityroad', ['city/graph', 'city/envelope', 'trackformat'], function (graphlib, envelope, trackformat) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('city/cityroad', [
+  'city/graph',
+  'city/envelope',
+  'trackformat',
+], function (graphlib, envelope, trackformat) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -24,7 +28,13 @@
     let m = cache.get(data.graph);
     if (m) return m;
     const g = graphlib.createGraph(data.graph);
-    const pieces = envelope.buildPieces(g.edges.map((e) => ({ xs: Float64Array.from(e.pts, (p) => p[0]), ys: Float64Array.from(e.pts, (p) => p[1]), halfWidth: e.width / 2 })));
+    const pieces = envelope.buildPieces(
+      g.edges.map((e) => ({
+        xs: Float64Array.from(e.pts, (p) => p[0]),
+        ys: Float64Array.from(e.pts, (p) => p[1]),
+        halfWidth: e.width / 2,
+      })),
+    );
     m = { g, pieces, borders: envelope.unionBorders(pieces) };
     cache.set(data.graph, m);
     return m;
@@ -34,16 +44,28 @@
    * route, centre: { xs, ys, ws }, zones: [[s0, s1], …] along the centre line, startOffsetPx,
    * lanes, trafficPaths: [{ xs, ys, ws }] }. */
   function buildCity(data, file) {
-    const m = mapOf(data), g = m.g, spec = data.route || {};
+    const m = mapOf(data);
+    const g = m.g;
+    const spec = data.route || {};
     const close = spec.closeSideStreets !== undefined ? spec.closeSideStreets : DEFAULTS.closeSideStreets;
     const route = graphlib.routeThrough(g, [spec.from].concat(spec.via || [], [spec.to]));
-    if (!route) throw new trackformat.TrackError(file, 'route', `there is no drivable route from node ${spec.from}${spec.via && spec.via.length ? ` via ${spec.via.join(', ')}` : ''} to node ${spec.to} (one-way streets, or an unconnected part of the map)`);
+    if (!route)
+      throw new trackformat.TrackError(
+        file,
+        'route',
+        `there is no drivable route from node ${spec.from}${spec.via && spec.via.length ? ` via ${spec.via.join(', ')}` : ''} to node ${spec.to} (one-way streets, or an unconnected part of the map)`,
+      );
     const centre = graphlib.routePolyline(g, route);
     const routeEdges = new Set(route.arcs.map((a) => a.edge));
     const barriers = close ? envelope.routeBarriers(m.pieces, routeEdges) : new Float64Array(0);
     const first = g.edges[route.arcs[0].edge];
     return {
-      g, pieces: m.pieces, borders: m.borders, barriers, route, centre,
+      g,
+      pieces: m.pieces,
+      borders: m.borders,
+      barriers,
+      route,
+      centre,
       zones: junctionZones(g, route),
       startOffsetPx: first.oneway ? 0 : first.width / 4,
       lanes: first.lanes,
@@ -60,7 +82,8 @@
       s += g.edges[route.arcs[k].edge].length;
       if (k === route.arcs.length - 1) break;
       const v = route.nodes[k + 1];
-      const inE = g.edges[route.arcs[k].edge], outE = g.edges[route.arcs[k + 1].edge];
+      const inE = g.edges[route.arcs[k].edge];
+      const outE = g.edges[route.arcs[k + 1].edge];
       const turn = Math.abs(turnAngle(inE, route.arcs[k].forward, outE, route.arcs[k + 1].forward));
       if (g.degree[v] < 3 && turn < DEFAULTS.turnRad) continue;
       let r = 0;
@@ -71,10 +94,14 @@
   }
 
   function turnAngle(inE, inFwd, outE, outFwd) {
-    const p = inE.pts, q = outE.pts;
-    const a0 = inFwd ? p[p.length - 2] : p[1], a1 = inFwd ? p[p.length - 1] : p[0];
-    const b0 = outFwd ? q[0] : q[q.length - 1], b1 = outFwd ? q[1] : q[q.length - 2];
-    const h1 = Math.atan2(a1[1] - a0[1], a1[0] - a0[0]), h2 = Math.atan2(b1[1] - b0[1], b1[0] - b0[0]);
+    const p = inE.pts;
+    const q = outE.pts;
+    const a0 = inFwd ? p[p.length - 2] : p[1];
+    const a1 = inFwd ? p[p.length - 1] : p[0];
+    const b0 = outFwd ? q[0] : q[q.length - 1];
+    const b1 = outFwd ? q[1] : q[q.length - 2];
+    const h1 = Math.atan2(a1[1] - a0[1], a1[0] - a0[0]);
+    const h2 = Math.atan2(b1[1] - b0[1], b1[0] - b0[0]);
     let d = h2 - h1;
     while (d > Math.PI) d -= 2 * Math.PI;
     while (d < -Math.PI) d += 2 * Math.PI;
@@ -84,11 +111,25 @@
   /** A traffic car's lane: its shortest route from → to, offset to the right half of two-way streets. */
   function trafficPath(g, t, file, i) {
     const r = graphlib.routeThrough(g, [t.from].concat(t.via || [], [t.to]));
-    if (!r) throw new trackformat.TrackError(file, `traffic[${i}]`, `there is no drivable route from node ${t.from} to node ${t.to}`);
-    const xs = [], ys = [], ws = [], offs = [];
+    if (!r)
+      throw new trackformat.TrackError(
+        file,
+        `traffic[${i}]`,
+        `there is no drivable route from node ${t.from} to node ${t.to}`,
+      );
+    const xs = [];
+    const ys = [];
+    const ws = [];
+    const offs = [];
     for (const arc of r.arcs) {
-      const e = g.edges[arc.edge], pts = arc.forward ? e.pts : e.pts.slice().reverse();
-      for (let k = xs.length ? 1 : 0; k < pts.length; k++) { xs.push(pts[k][0]); ys.push(pts[k][1]); ws.push(e.width); offs.push(e.oneway ? 0 : e.width / 4); }
+      const e = g.edges[arc.edge];
+      const pts = arc.forward ? e.pts : e.pts.slice().reverse();
+      for (let k = xs.length ? 1 : 0; k < pts.length; k++) {
+        xs.push(pts[k][0]);
+        ys.push(pts[k][1]);
+        ws.push(e.width);
+        offs.push(e.oneway ? 0 : e.width / 4);
+      }
     }
     return offsetPolyline(xs, ys, ws, offs);
   }
@@ -96,19 +137,37 @@
   /** Shifts each point right (of the travel direction, y down) by offs[i], mitred at corners
    * (at most twice the offset) so straight stretches keep their lane exactly. */
   function offsetPolyline(xs, ys, ws, offs) {
-    const n = xs.length, ox = [], oy = [];
-    const normal = (a, b) => { const dx = xs[b] - xs[a], dy = ys[b] - ys[a], l = Math.hypot(dx, dy) || 1; return [-dy / l, dx / l]; };
+    const n = xs.length;
+    const ox = [];
+    const oy = [];
+    const normal = (a, b) => {
+      const dx = xs[b] - xs[a];
+      const dy = ys[b] - ys[a];
+      const l = Math.hypot(dx, dy) || 1;
+      return [-dy / l, dx / l];
+    };
     for (let i = 0; i < n; i++) {
-      const na = normal(Math.max(0, i - 1), Math.max(1, i)), nb = normal(Math.min(n - 2, i), Math.min(n - 1, i + 1));
-      let mx = na[0] + nb[0], my = na[1] + nb[1];
+      const na = normal(Math.max(0, i - 1), Math.max(1, i));
+      const nb = normal(Math.min(n - 2, i), Math.min(n - 1, i + 1));
+      let mx = na[0] + nb[0];
+      let my = na[1] + nb[1];
       const ml = Math.hypot(mx, my) || 1;
-      mx /= ml; my /= ml;
+      mx /= ml;
+      my /= ml;
       const scale = offs[i] * Math.min(2, 1 / Math.max(0.5, mx * nb[0] + my * nb[1]));
-      ox.push(xs[i] + mx * scale); oy.push(ys[i] + my * scale);
+      ox.push(xs[i] + mx * scale);
+      oy.push(ys[i] + my * scale);
     }
     // drop points the offset made coincide
-    const X = [ox[0]], Y = [oy[0]], W = [ws[0]];
-    for (let i = 1; i < n; i++) if (Math.hypot(ox[i] - X[X.length - 1], oy[i] - Y[Y.length - 1]) > 1e-6) { X.push(ox[i]); Y.push(oy[i]); W.push(ws[i]); }
+    const X = [ox[0]];
+    const Y = [oy[0]];
+    const W = [ws[0]];
+    for (let i = 1; i < n; i++)
+      if (Math.hypot(ox[i] - X[X.length - 1], oy[i] - Y[Y.length - 1]) > 1e-6) {
+        X.push(ox[i]);
+        Y.push(oy[i]);
+        W.push(ws[i]);
+      }
     return { xs: X, ys: Y, ws: W };
   }
 

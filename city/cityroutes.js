@@ -7,7 +7,10 @@
  *
  * Held-out area: the northern share of the map (by node count) — no training route enters it.
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('city/cityroutes', ['utils', 'city/graph'], function (utils, graphlib) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('city/cityroutes', [
+  'utils',
+  'city/graph',
+], function (utils, graphlib) {
   'use strict';
 
   const RANGES = Object.freeze({
@@ -61,24 +64,30 @@
   /** { from, to, traffic } for route seed `seed` on map data (a city track). */
   function pickRoute(data, seed, options) {
     const o = Object.assign({}, DEFAULTS, options || {});
-    const m = mapInfo(data), g = m.g, pool = options && options.pool ? options.pool : poolOf(seed);
+    const m = mapInfo(data);
+    const g = m.g;
+    const pool = options && options.pool ? options.pool : poolOf(seed);
     const ppm = (data.osm && data.osm.pxPerMetre) || o.pxPerMetre;
     const rng = utils.createRng(utils.deriveSeed(seed, 71));
     const allow = pool === 'all' ? null : (e) => inArea(m, pool, e.a) && inArea(m, pool, e.b);
     const starts = [];
-    for (let v = 0; v < g.nodeCount; v++) if (g.out[v].length && (pool === 'all' || inArea(m, pool, v))) starts.push(v);
+    for (let v = 0; v < g.nodeCount; v++)
+      if (g.out[v].length && (pool === 'all' || inArea(m, pool, v))) starts.push(v);
     if (!starts.length) throw new Error(`${data.name}: no node of the ${pool} area has a street leaving it`);
     for (let tries = 0; tries < o.tries; tries++) {
       const from = starts[utils.randInt(rng, starts.length)];
       const sp = graphlib.shortestPaths(g, from, { allow });
       const ends = [];
-      for (let v = 0; v < g.nodeCount; v++) if (sp.dist[v] >= o.minRouteM * ppm && sp.dist[v] <= o.maxRouteM * ppm) ends.push(v);
+      for (let v = 0; v < g.nodeCount; v++)
+        if (sp.dist[v] >= o.minRouteM * ppm && sp.dist[v] <= o.maxRouteM * ppm) ends.push(v);
       if (!ends.length) continue;
       const to = ends[utils.randInt(rng, ends.length)];
       const route = graphlib.routeTo(sp, from, to);
       return Object.assign({ from, to, lengthPx: route.lengthPx }, extras(g, route, rng, o, data, { from, to }));
     }
-    throw new Error(`${data.name}: found no route of ${o.minRouteM}–${o.maxRouteM} m in the ${pool} area after ${o.tries} tries`);
+    throw new Error(
+      `${data.name}: found no route of ${o.minRouteM}–${o.maxRouteM} m in the ${pool} area after ${o.tries} tries`,
+    );
   }
 
   /** Traffic, blocks and (level > 0) adversaries of a route. */
@@ -89,8 +98,17 @@
       const kinds = ['cut-in', 'brake', 'block', 'swerve'];
       for (let k = 0; k < o.adversaryCount; k++) {
         const along = Math.round(300 + (k + rng()) * Math.max(200, (route.lengthPx - 900) / o.adversaryCount));
-        const speed = Math.round((o.adversarySpeed[0] + (o.adversarySpeed[1] - o.adversarySpeed[0]) * rng()) * 100) / 100;
-        traffic.push({ from: spec.from, to: spec.to, via: spec.via && spec.via.length ? spec.via : undefined, along, speed, behaviour: kinds[utils.randInt(rng, kinds.length)], level: o.adversaries });
+        const speed =
+          Math.round((o.adversarySpeed[0] + (o.adversarySpeed[1] - o.adversarySpeed[0]) * rng()) * 100) / 100;
+        traffic.push({
+          from: spec.from,
+          to: spec.to,
+          via: spec.via && spec.via.length ? spec.via : undefined,
+          along,
+          speed,
+          behaviour: kinds[utils.randInt(rng, kinds.length)],
+          level: o.adversaries,
+        });
       }
     }
     return { traffic, blocks };
@@ -107,13 +125,16 @@
 
   /** Traffic on routes that pass near the route's nodes, started away from its start. */
   function pickTraffic(g, route, rng, o) {
-    const out = [], start = g.nodes[route.nodes[0]];
+    const out = [];
+    const start = g.nodes[route.nodes[0]];
     for (let k = 0, tries = 0; k < o.traffic && tries < 40 * o.traffic; tries++) {
       const v = g.nodes[route.nodes[utils.randInt(rng, route.nodes.length)]];
       const near = [];
-      for (let u = 0; u < g.nodeCount; u++) if (Math.hypot(g.nodes[u][0] - v[0], g.nodes[u][1] - v[1]) <= o.trafficReachPx) near.push(u);
+      for (let u = 0; u < g.nodeCount; u++)
+        if (Math.hypot(g.nodes[u][0] - v[0], g.nodes[u][1] - v[1]) <= o.trafficReachPx) near.push(u);
       if (near.length < 2) continue;
-      const from = near[utils.randInt(rng, near.length)], to = near[utils.randInt(rng, near.length)];
+      const from = near[utils.randInt(rng, near.length)];
+      const to = near[utils.randInt(rng, near.length)];
       if (from === to) continue;
       const r = graphlib.shortestRoute(g, from, to);
       if (!r || r.lengthPx < 300) continue;
@@ -130,11 +151,13 @@
   /** Blocks on the route's lane, away from its start, its end, every junction and every
    * parked car: { x, y, angleRad, w, h } obstacles. */
   function pickBlocks(g, route, rng, o, existing) {
-    const out = [], [bw, bh] = o.blockSize;
+    const out = [];
+    const [bw, bh] = o.blockSize;
     const pieces = []; // the route's straight pieces: [ax, ay, bx, by, s0, width, oneway]
     let s = 0;
     for (const arc of route.arcs) {
-      const e = g.edges[arc.edge], pts = arc.forward ? e.pts : e.pts.slice().reverse();
+      const e = g.edges[arc.edge];
+      const pts = arc.forward ? e.pts : e.pts.slice().reverse();
       for (let k = 1; k < pts.length; k++) {
         const l = Math.hypot(pts[k][0] - pts[k - 1][0], pts[k][1] - pts[k - 1][1]);
         pieces.push([pts[k - 1][0], pts[k - 1][1], pts[k][0], pts[k][1], s, e.width, e.oneway, l]);
@@ -146,12 +169,22 @@
       const at = 400 + rng() * (s - 650);
       const p = pieces.find((q) => at >= q[4] && at < q[4] + q[7]);
       if (!p || p[5] < o.blockMinWidthPx) continue;
-      const t = (at - p[4]) / p[7], tx = (p[2] - p[0]) / p[7], ty = (p[3] - p[1]) / p[7];
-      const side = p[6] ? (rng() < 0.5 ? -1 : 1) : 1, off = (side * p[5]) / 4; // right lane of a two-way street
-      const x = p[0] + (p[2] - p[0]) * t - ty * off, y = p[1] + (p[3] - p[1]) * t + tx * off;
+      const t = (at - p[4]) / p[7];
+      const tx = (p[2] - p[0]) / p[7];
+      const ty = (p[3] - p[1]) / p[7];
+      const side = p[6] ? (rng() < 0.5 ? -1 : 1) : 1;
+      const off = (side * p[5]) / 4; // right lane of a two-way street
+      const x = p[0] + (p[2] - p[0]) * t - ty * off;
+      const y = p[1] + (p[3] - p[1]) * t + tx * off;
       if (nodes.some((q) => Math.hypot(q[0] - x, q[1] - y) < p[5] / 2 + 150)) continue;
       if (existing.concat(out).some((q) => Math.hypot(q.x - x, q.y - y) < 150)) continue;
-      out.push({ x: Math.round(x * 10) / 10, y: Math.round(y * 10) / 10, angleRad: Math.round(Math.atan2(-tx, -ty) * 1e4) / 1e4, w: bw, h: bh });
+      out.push({
+        x: Math.round(x * 10) / 10,
+        y: Math.round(y * 10) / 10,
+        angleRad: Math.round(Math.atan2(-tx, -ty) * 1e4) / 1e4,
+        w: bw,
+        h: bh,
+      });
     }
     return out;
   }
@@ -159,7 +192,11 @@
   function pointAlong(line, s) {
     for (let i = 1; i < line.xs.length; i++) {
       const l = Math.hypot(line.xs[i] - line.xs[i - 1], line.ys[i] - line.ys[i - 1]);
-      if (s <= l) return [line.xs[i - 1] + ((line.xs[i] - line.xs[i - 1]) * s) / l, line.ys[i - 1] + ((line.ys[i] - line.ys[i - 1]) * s) / l];
+      if (s <= l)
+        return [
+          line.xs[i - 1] + ((line.xs[i] - line.xs[i - 1]) * s) / l,
+          line.ys[i - 1] + ((line.ys[i] - line.ys[i - 1]) * s) / l,
+        ];
       s -= l;
     }
     return [line.xs[line.xs.length - 1], line.ys[line.ys.length - 1]];
@@ -173,8 +210,12 @@
     const r = pickRoute(data, seed, level ? { adversaries: level } : undefined);
     const route = Object.assign({}, data.route, { from: r.from, to: r.to });
     return Object.assign({}, data, {
-      name: `${data.name}-r${seed}${level ? `-a${level}` : ''}`, title: `${data.title || data.name} · route ${seed} (${poolOf(seed)})${level ? `, adversaries level ${level}` : ''}`,
-      route, traffic: r.traffic, obstacles: (data.obstacles || []).filter((ob) => !ob.block).concat(r.blocks), start: undefined,
+      name: `${data.name}-r${seed}${level ? `-a${level}` : ''}`,
+      title: `${data.title || data.name} · route ${seed} (${poolOf(seed)})${level ? `, adversaries level ${level}` : ''}`,
+      route,
+      traffic: r.traffic,
+      obstacles: (data.obstacles || []).filter((ob) => !ob.block).concat(r.blocks),
+      start: undefined,
     });
   }
 

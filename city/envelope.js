@@ -31,19 +31,32 @@
     const addDisc = (x, y, r, e, angles) => {
       const key = `${x},${y},${r}`;
       let d = discs.get(key);
-      if (!d) { d = { x, y, r, owners: [], angles: [] }; discs.set(key, d); }
+      if (!d) {
+        d = { x, y, r, owners: [], angles: [] };
+        discs.set(key, d);
+      }
       if (!d.owners.includes(e)) d.owners.push(e);
       for (const a of angles) d.angles.push(a);
     };
     edges.forEach((ed, e) => {
-      const n = ed.xs.length, r = ed.halfWidth;
+      const n = ed.xs.length;
+      const r = ed.halfWidth;
       for (let i = 0; i + 1 < n; i++) {
-        const ax = ed.xs[i], ay = ed.ys[i], bx = ed.xs[i + 1], by = ed.ys[i + 1];
+        const ax = ed.xs[i];
+        const ay = ed.ys[i];
+        const bx = ed.xs[i + 1];
+        const by = ed.ys[i + 1];
         const len = Math.hypot(bx - ax, by - ay);
         if (len === 0) continue;
-        const nx = -(by - ay) / len * r, ny = (bx - ax) / len * r; // left normal × r
+        const nx = (-(by - ay) / len) * r;
+        const ny = ((bx - ax) / len) * r; // left normal × r
         // rectangle a+n, a−n, b−n, b+n: sides 1 (a−n → b−n) and 3 (b+n → a+n) are the outline
-        pieces.push({ kind: 'rect', owners: [e], poly: Float64Array.of(ax + nx, ay + ny, ax - nx, ay - ny, bx - nx, by - ny, bx + nx, by + ny), sides: [1, 3] });
+        pieces.push({
+          kind: 'rect',
+          owners: [e],
+          poly: Float64Array.of(ax + nx, ay + ny, ax - nx, ay - ny, bx - nx, by - ny, bx + nx, by + ny),
+          sides: [1, 3],
+        });
         const an = Math.atan2(ny, nx);
         addDisc(ax, ay, r, e, [an, an + Math.PI]);
         addDisc(bx, by, r, e, [an, an + Math.PI]);
@@ -58,10 +71,16 @@
       for (const a of angles) if (!kept.length || a - kept[kept.length - 1] > 1e-9) kept.push(a);
       if (kept.length > 1 && kept[0] + 2 * Math.PI - kept[kept.length - 1] <= 1e-9) kept.pop();
       const poly = new Float64Array(kept.length * 2);
-      kept.forEach((a, k) => { poly[2 * k] = d.x + d.r * Math.cos(a); poly[2 * k + 1] = d.y + d.r * Math.sin(a); });
+      kept.forEach((a, k) => {
+        poly[2 * k] = d.x + d.r * Math.cos(a);
+        poly[2 * k + 1] = d.y + d.r * Math.sin(a);
+      });
       pieces.push({ kind: 'disc', owners: d.owners, poly, sides: null, x: d.x, y: d.y, r: d.r });
     }
-    for (const p of pieces) { p.box = polyBox(p.poly); p.sign = orientation(p.poly); }
+    for (const p of pieces) {
+      p.box = polyBox(p.poly);
+      p.sign = orientation(p.poly);
+    }
     return pieces;
   }
 
@@ -71,10 +90,15 @@
   }
 
   function polyBox(poly) {
-    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    let x0 = Infinity;
+    let y0 = Infinity;
+    let x1 = -Infinity;
+    let y1 = -Infinity;
     for (let k = 0; k < poly.length; k += 2) {
-      if (poly[k] < x0) x0 = poly[k]; if (poly[k] > x1) x1 = poly[k];
-      if (poly[k + 1] < y0) y0 = poly[k + 1]; if (poly[k + 1] > y1) y1 = poly[k + 1];
+      if (poly[k] < x0) x0 = poly[k];
+      if (poly[k] > x1) x1 = poly[k];
+      if (poly[k + 1] < y0) y0 = poly[k + 1];
+      if (poly[k + 1] > y1) y1 = poly[k + 1];
     }
     return [x0, y0, x1, y1];
   }
@@ -83,7 +107,10 @@
   function orientation(poly) {
     const m = poly.length / 2;
     let area = 0;
-    for (let k = 0; k < m; k++) { const j = (k + 1) % m; area += poly[2 * k] * poly[2 * j + 1] - poly[2 * j] * poly[2 * k + 1]; }
+    for (let k = 0; k < m; k++) {
+      const j = (k + 1) % m;
+      area += poly[2 * k] * poly[2 * j + 1] - poly[2 * j] * poly[2 * k + 1];
+    }
     return area > 0 ? 1 : -1;
   }
 
@@ -92,18 +119,27 @@
   function insideInterval(poly, ax, ay, bx, by, eps, sign) {
     const m = poly.length / 2;
     const s = sign || orientation(poly);
-    let t0 = 0, t1 = 1;
-    const dx = bx - ax, dy = by - ay;
+    let t0 = 0;
+    let t1 = 1;
+    const dx = bx - ax;
+    const dy = by - ay;
     for (let k = 0; k < m; k++) {
-      const j = (k + 1) % m, ex = poly[2 * j] - poly[2 * k], ey = poly[2 * j + 1] - poly[2 * k + 1];
+      const j = (k + 1) % m;
+      const ex = poly[2 * j] - poly[2 * k];
+      const ey = poly[2 * j + 1] - poly[2 * k + 1];
       const el = Math.hypot(ex, ey);
       if (el === 0) continue;
       // inward distance of a point p from this edge: s · cross(e, p − q) / |e|; inside needs > eps
       const f0 = (s * (ex * (ay - poly[2 * k + 1]) - ey * (ax - poly[2 * k]))) / el - eps;
       const df = (s * (ex * dy - ey * dx)) / el;
-      if (df === 0) { if (f0 <= 0) return null; continue; }
+      if (df === 0) {
+        if (f0 <= 0) return null;
+        continue;
+      }
       const t = -f0 / df;
-      if (df > 0) { if (t > t0) t0 = t; } else if (t < t1) t1 = t;
+      if (df > 0) {
+        if (t > t0) t0 = t;
+      } else if (t < t1) t1 = t;
       if (t0 >= t1) return null;
     }
     return [t0, t1];
@@ -114,9 +150,13 @@
     const flat = new Float64Array(pieces.length * 4);
     pieces.forEach((p, i) => flat.set([p.box[0], p.box[1], p.box[2], p.box[3]], i * 4)); // the box's diagonal as a "segment"
     const g = grid.buildSegmentGrid(flat, { cellSizePx: 128 });
-    const out = new Int32Array(pieces.length + 1), box = new Float64Array(4);
+    const out = new Int32Array(pieces.length + 1);
+    const box = new Float64Array(4);
     return (x0, y0, x1, y1) => {
-      box[0] = x0; box[1] = y0; box[2] = x1; box[3] = y1;
+      box[0] = x0;
+      box[1] = y0;
+      box[2] = x1;
+      box[3] = y1;
       const k = grid.collectSegments(g, box, out);
       return out.subarray(0, k);
     };
@@ -124,16 +164,23 @@
 
   /** Calls fn(ax, ay, bx, by, pieceIndex) for every outline segment of a piece. */
   function forEachOutline(p, fn) {
-    const poly = p.poly, m = poly.length / 2;
+    const poly = p.poly;
+    const m = poly.length / 2;
     const sides = p.sides || Array.from({ length: m }, (_, k) => k);
-    for (const k of sides) { const j = (k + 1) % m; fn(poly[2 * k], poly[2 * k + 1], poly[2 * j], poly[2 * j + 1]); }
+    for (const k of sides) {
+      const j = (k + 1) % m;
+      fn(poly[2 * k], poly[2 * k + 1], poly[2 * j], poly[2 * j + 1]);
+    }
   }
 
   /** Splits segment a→b by the intervals covered by the pieces in `list` (indices) other than
    * `self`, and returns the uncovered parts as [t0, t1] pairs. */
   function uncovered(pieces, list, self, ax, ay, bx, by, eps, accept) {
     const cover = [];
-    const sx0 = Math.min(ax, bx), sx1 = Math.max(ax, bx), sy0 = Math.min(ay, by), sy1 = Math.max(ay, by);
+    const sx0 = Math.min(ax, bx);
+    const sx1 = Math.max(ax, bx);
+    const sy0 = Math.min(ay, by);
+    const sy1 = Math.max(ay, by);
     for (const q of list) {
       if (q === self || (accept && !accept(q))) continue;
       const b = pieces[q].box;
@@ -164,14 +211,19 @@
    * the border is a set of closed chains joined exactly. An outline two pieces share appears
    * twice: it is kept once, or dropped when inside(a, b) says the union lies on both sides. */
   function weld(flat, tol, inside) {
-    const cells = new Map(), inv = 1 / (tol * 4), out = [];
+    const cells = new Map();
+    const inv = 1 / (tol * 4);
+    const out = [];
     const snap = (x, y) => {
-      const cx = Math.floor(x * inv), cy = Math.floor(y * inv);
-      for (let dx = -1; dx <= 1; dx++) for (let dy = -1; dy <= 1; dy++) {
-        const list = cells.get((cx + dx) * 73856093 ^ (cy + dy) * 19349663);
-        if (list) for (const p of list) if (Math.abs(p[0] - x) <= tol && Math.abs(p[1] - y) <= tol) return p;
-      }
-      const p = [x, y], k = cx * 73856093 ^ cy * 19349663;
+      const cx = Math.floor(x * inv);
+      const cy = Math.floor(y * inv);
+      for (let dx = -1; dx <= 1; dx++)
+        for (let dy = -1; dy <= 1; dy++) {
+          const list = cells.get(((cx + dx) * 73856093) ^ ((cy + dy) * 19349663));
+          if (list) for (const p of list) if (Math.abs(p[0] - x) <= tol && Math.abs(p[1] - y) <= tol) return p;
+        }
+      const p = [x, y];
+      const k = (cx * 73856093) ^ (cy * 19349663);
       if (!cells.has(k)) cells.set(k, []);
       cells.get(k).push(p);
       return p;
@@ -179,7 +231,8 @@
     const seen = new Map(); // "a|b" of welded endpoints → count, to find outlines two pieces share
     const pairs = [];
     for (let i = 0; i < flat.length; i += 4) {
-      const a = snap(flat[i], flat[i + 1]), b = snap(flat[i + 2], flat[i + 3]);
+      const a = snap(flat[i], flat[i + 1]);
+      const b = snap(flat[i + 2], flat[i + 3]);
       if (a === b) continue;
       const key = a[0] < b[0] || (a[0] === b[0] && a[1] < b[1]) ? `${a}|${b}` : `${b}|${a}`;
       seen.set(key, (seen.get(key) || 0) + 1);
@@ -199,10 +252,16 @@
   /** Is the union on both sides of segment a–b (tested just off its midpoint)? */
   function bothSidesInside(pieces, near) {
     return (a, b) => {
-      const mx = (a[0] + b[0]) / 2, my = (a[1] + b[1]) / 2, l = Math.hypot(b[0] - a[0], b[1] - a[1]) || 1;
-      const nx = (-(b[1] - a[1]) / l) * 1e-4, ny = ((b[0] - a[0]) / l) * 1e-4;
+      const mx = (a[0] + b[0]) / 2;
+      const my = (a[1] + b[1]) / 2;
+      const l = Math.hypot(b[0] - a[0], b[1] - a[1]) || 1;
+      const nx = (-(b[1] - a[1]) / l) * 1e-4;
+      const ny = ((b[0] - a[0]) / l) * 1e-4;
       const list = near(mx - 1, my - 1, mx + 1, my + 1);
-      const covered = (x, y) => { for (const q of list) if (insideInterval(pieces[q].poly, x, y, x, y, 0, pieces[q].sign)) return true; return false; };
+      const covered = (x, y) => {
+        for (const q of list) if (insideInterval(pieces[q].poly, x, y, x, y, 0, pieces[q].sign)) return true;
+        return false;
+      };
       return covered(mx + nx, my + ny) && covered(mx - nx, my - ny);
     };
   }
@@ -210,7 +269,8 @@
   /** The border segments (flat x1, y1, x2, y2 …) of the union of all pieces. */
   function unionBorders(pieces, options) {
     const o = Object.assign({}, DEFAULTS, options || {});
-    const near = pieceIndex(pieces), out = [];
+    const near = pieceIndex(pieces);
+    const out = [];
     pieces.forEach((p, i) => {
       forEachOutline(p, (ax, ay, bx, by) => {
         const list = near(Math.min(ax, bx), Math.min(ay, by), Math.max(ax, bx), Math.max(ay, by));
@@ -225,7 +285,8 @@
    * street's envelope — junction mouths, and crossings without a shared node. */
   function routeBarriers(pieces, routeEdges, options) {
     const o = Object.assign({}, DEFAULTS, options || {});
-    const near = pieceIndex(pieces), out = [];
+    const near = pieceIndex(pieces);
+    const out = [];
     const onRoute = pieces.map((p) => p.owners.some((e) => routeEdges.has(e)));
     pieces.forEach((p, i) => {
       if (!onRoute[i]) return;
@@ -235,12 +296,18 @@
         const len = Math.hypot(bx - ax, by - ay);
         for (const [t0, t1] of free) {
           if ((t1 - t0) * len < o.minSegmentPx) continue;
-          const px = ax + (bx - ax) * t0, py = ay + (by - ay) * t0, qx = ax + (bx - ax) * t1, qy = ay + (by - ay) * t1;
+          const px = ax + (bx - ax) * t0;
+          const py = ay + (by - ay) * t0;
+          const qx = ax + (bx - ax) * t1;
+          const qy = ay + (by - ay) * t1;
           // of this piece of the route's boundary, keep what another street covers
           const inner = uncovered(pieces, list, i, px, py, qx, qy, o.insideEpsPx, (q) => !onRoute[q]);
           const covered = [];
           let t = 0;
-          for (const [f0, f1] of inner) { if (f0 > t) covered.push([t, f0]); t = f1; }
+          for (const [f0, f1] of inner) {
+            if (f0 > t) covered.push([t, f0]);
+            t = f1;
+          }
           if (t < 1) covered.push([t, 1]);
           emit(out, px, py, qx, qy, covered, o.minSegmentPx);
         }

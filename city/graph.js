@@ -16,7 +16,17 @@
       const pts = [data.nodes[e.a]].concat(e.points || [], [data.nodes[e.b]]);
       let length = 0;
       for (let k = 1; k < pts.length; k++) length += Math.hypot(pts[k][0] - pts[k - 1][0], pts[k][1] - pts[k - 1][1]);
-      return { index: i, a: e.a, b: e.b, pts, length, width: e.width, lanes: e.lanes || 1, oneway: !!e.oneway, name: e.name || '' };
+      return {
+        index: i,
+        a: e.a,
+        b: e.b,
+        pts,
+        length,
+        width: e.width,
+        lanes: e.lanes || 1,
+        oneway: !!e.oneway,
+        name: e.name || '',
+      };
     });
     const out = Array.from({ length: nodeCount }, () => []); // arcs leaving each node: { edge, to, forward }
     for (const e of edges) {
@@ -24,7 +34,10 @@
       if (!e.oneway) out[e.b].push({ edge: e.index, to: e.a, forward: false });
     }
     const degree = new Int32Array(nodeCount);
-    for (const e of edges) { degree[e.a]++; degree[e.b]++; }
+    for (const e of edges) {
+      degree[e.a]++;
+      degree[e.b]++;
+    }
     return { nodes: data.nodes, edges, out, degree, nodeCount };
   }
 
@@ -32,7 +45,9 @@
    * Returns { dist: Float64Array, prevArc: Array } (Infinity / null where unreachable). */
   function shortestPaths(g, from, opts) {
     const allow = opts && opts.allow;
-    const dist = new Float64Array(g.nodeCount).fill(Infinity), prevArc = new Array(g.nodeCount).fill(null), done = new Uint8Array(g.nodeCount);
+    const dist = new Float64Array(g.nodeCount).fill(Infinity);
+    const prevArc = new Array(g.nodeCount).fill(null);
+    const done = new Uint8Array(g.nodeCount);
     const heap = [[0, from]];
     dist[from] = 0;
     while (heap.length) {
@@ -43,7 +58,11 @@
         const e = g.edges[arc.edge];
         if (allow && !allow(e)) continue;
         const nd = d + e.length;
-        if (nd < dist[arc.to]) { dist[arc.to] = nd; prevArc[arc.to] = { edge: arc.edge, from: u, forward: arc.forward }; heapPush(heap, [nd, arc.to]); }
+        if (nd < dist[arc.to]) {
+          dist[arc.to] = nd;
+          prevArc[arc.to] = { edge: arc.edge, from: u, forward: arc.forward };
+          heapPush(heap, [nd, arc.to]);
+        }
       }
     }
     return { dist, prevArc };
@@ -71,10 +90,16 @@
 
   /** The node nearest (x, y), and its distance: { node, distPx }. */
   function nearestNode(g, x, y) {
-    let best = -1, d2 = Infinity;
+    let best = -1;
+    let d2 = Infinity;
     for (let v = 0; v < g.nodeCount; v++) {
-      const dx = g.nodes[v][0] - x, dy = g.nodes[v][1] - y, d = dx * dx + dy * dy;
-      if (d < d2 && g.out[v].length + (g.degree[v] > 0 ? 1 : 0) > 0) { d2 = d; best = v; }
+      const dx = g.nodes[v][0] - x;
+      const dy = g.nodes[v][1] - y;
+      const d = dx * dx + dy * dy;
+      if (d < d2 && g.out[v].length + (g.degree[v] > 0 ? 1 : 0) > 0) {
+        d2 = d;
+        best = v;
+      }
     }
     return { node: best, distPx: Math.sqrt(d2) };
   }
@@ -82,17 +107,30 @@
   /** The route to `to` from a shortestPaths result (null if unreachable). */
   function routeTo(sp, from, to) {
     if (!Number.isFinite(sp.dist[to]) || from === to) return null;
-    const arcs = [], nodes = [to];
-    for (let v = to; v !== from;) { const p = sp.prevArc[v]; arcs.push({ edge: p.edge, forward: p.forward }); v = p.from; nodes.push(v); }
+    const arcs = [];
+    const nodes = [to];
+    for (let v = to; v !== from;) {
+      const p = sp.prevArc[v];
+      arcs.push({ edge: p.edge, forward: p.forward });
+      v = p.from;
+      nodes.push(v);
+    }
     return { nodes: nodes.reverse(), arcs: arcs.reverse(), lengthPx: sp.dist[to] };
   }
 
   /** The route's centre line: xs, ys and per-point widths, junction points once. */
   function routePolyline(g, route) {
-    const xs = [], ys = [], ws = [];
+    const xs = [];
+    const ys = [];
+    const ws = [];
     for (const arc of route.arcs) {
-      const e = g.edges[arc.edge], pts = arc.forward ? e.pts : e.pts.slice().reverse();
-      for (let k = xs.length ? 1 : 0; k < pts.length; k++) { xs.push(pts[k][0]); ys.push(pts[k][1]); ws.push(e.width); }
+      const e = g.edges[arc.edge];
+      const pts = arc.forward ? e.pts : e.pts.slice().reverse();
+      for (let k = xs.length ? 1 : 0; k < pts.length; k++) {
+        xs.push(pts[k][0]);
+        ys.push(pts[k][1]);
+        ws.push(e.width);
+      }
     }
     return { xs, ys, ws };
   }
@@ -103,22 +141,26 @@
     while (i > 0) {
       const p = (i - 1) >> 1;
       if (h[p][0] <= h[i][0]) break;
-      [h[p], h[i]] = [h[i], h[p]]; i = p;
+      [h[p], h[i]] = [h[i], h[p]];
+      i = p;
     }
   }
 
   function heapPop(h) {
-    const top = h[0], last = h.pop();
+    const top = h[0];
+    const last = h.pop();
     if (h.length) {
       h[0] = last;
       let i = 0;
       for (;;) {
-        const l = 2 * i + 1, r = l + 1;
+        const l = 2 * i + 1;
+        const r = l + 1;
         let m = i;
         if (l < h.length && h[l][0] < h[m][0]) m = l;
         if (r < h.length && h[r][0] < h[m][0]) m = r;
         if (m === i) break;
-        [h[m], h[i]] = [h[i], h[m]]; i = m;
+        [h[m], h[i]] = [h[i], h[m]];
+        i = m;
       }
     }
     return top;

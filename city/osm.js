@@ -5,7 +5,12 @@
  * DOM-free; must not import anything but utils, osmxml (for its error), trackformat and
  * cityroutes.
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('city/osm', ['utils', 'city/osmxml', 'trackformat', 'city/cityroutes'], function (utils, osmxml, trackformat, cityroutes) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('city/osm', [
+  'utils',
+  'city/osmxml',
+  'trackformat',
+  'city/cityroutes',
+], function (utils, osmxml, trackformat, cityroutes) {
   'use strict';
 
   const ATTRIBUTION = 'Map data © OpenStreetMap contributors, ODbL 1.0 (https://www.openstreetmap.org/copyright)';
@@ -13,9 +18,20 @@
 
   /** Lanes of a way without a lanes tag: [two-way, one-way]. */
   const CLASS_LANES = Object.freeze({
-    motorway: [4, 2], trunk: [4, 2], primary: [4, 2], secondary: [2, 1], tertiary: [2, 1], unclassified: [2, 1],
-    residential: [2, 1], living_street: [2, 1], service: [1, 1],
-    motorway_link: [1, 1], trunk_link: [1, 1], primary_link: [1, 1], secondary_link: [1, 1], tertiary_link: [1, 1],
+    motorway: [4, 2],
+    trunk: [4, 2],
+    primary: [4, 2],
+    secondary: [2, 1],
+    tertiary: [2, 1],
+    unclassified: [2, 1],
+    residential: [2, 1],
+    living_street: [2, 1],
+    service: [1, 1],
+    motorway_link: [1, 1],
+    trunk_link: [1, 1],
+    primary_link: [1, 1],
+    secondary_link: [1, 1],
+    tertiary_link: [1, 1],
   });
 
   const DEFAULTS = Object.freeze({
@@ -39,11 +55,20 @@
     return h === 'service' ? o.service : Object.prototype.hasOwnProperty.call(CLASS_LANES, h);
   };
 
-  const firstNumber = (v) => { const m = /-?\d+(?:[.,]\d+)?/.exec(v || ''); return m ? Number(m[0].replace(',', '.')) : NaN; };
+  const firstNumber = (v) => {
+    const m = /-?\d+(?:[.,]\d+)?/.exec(v || '');
+    return m ? Number(m[0].replace(',', '.')) : NaN;
+  };
 
   /** Width (m), lanes and one-way direction of a drivable way, from its tags. */
   function wayShape(tags, o) {
-    const oneway = tags.oneway === 'yes' || tags.oneway === 'true' || tags.oneway === '1' || tags.oneway === '-1' || tags.junction === 'roundabout' || tags.highway === 'motorway';
+    const oneway =
+      tags.oneway === 'yes' ||
+      tags.oneway === 'true' ||
+      tags.oneway === '1' ||
+      tags.oneway === '-1' ||
+      tags.junction === 'roundabout' ||
+      tags.highway === 'motorway';
     const reverse = tags.oneway === '-1';
     const lanesTag = Math.round(firstNumber(tags.lanes));
     const lanes = lanesTag >= 1 && lanesTag <= 16 ? lanesTag : CLASS_LANES[tags.highway][oneway ? 1 : 0];
@@ -54,13 +79,16 @@
 
   /** Equirectangular projection around (lat0, lon0) to px, y down (north up). */
   function projector(lat0, lon0, pxPerMetre) {
-    const k = (Math.PI / 180) * EARTH_RADIUS_M * pxPerMetre, c = Math.cos((lat0 * Math.PI) / 180);
+    const k = (Math.PI / 180) * EARTH_RADIUS_M * pxPerMetre;
+    const c = Math.cos((lat0 * Math.PI) / 180);
     return (lat, lon) => [(lon - lon0) * c * k, -(lat - lat0) * k];
   }
 
   /** Great-circle distance in metres (haversine), to check the projection against. */
   function haversineM(lat1, lon1, lat2, lon2) {
-    const r = Math.PI / 180, dl = (lat2 - lat1) * r, dn = (lon2 - lon1) * r;
+    const r = Math.PI / 180;
+    const dl = (lat2 - lat1) * r;
+    const dn = (lon2 - lon1) * r;
     const h = Math.sin(dl / 2) ** 2 + Math.cos(lat1 * r) * Math.cos(lat2 * r) * Math.sin(dn / 2) ** 2;
     return 2 * EARTH_RADIUS_M * Math.asin(Math.sqrt(h));
   }
@@ -72,13 +100,26 @@
   function toTrack(data, options) {
     const o = Object.assign({}, DEFAULTS, options || {});
     const file = o.file || 'map.osm';
-    const fail = (field, problem) => { throw new osmxml.OsmError(file, field, problem); };
+    const fail = (field, problem) => {
+      throw new osmxml.OsmError(file, field, problem);
+    };
     const warnings = [];
-    const inBox = o.bbox ? (p) => p[1] >= o.bbox[0] && p[0] >= o.bbox[1] && p[1] <= o.bbox[2] && p[0] <= o.bbox[3] : () => true;
+    const inBox = o.bbox
+      ? (p) => p[1] >= o.bbox[0] && p[0] >= o.bbox[1] && p[1] <= o.bbox[2] && p[0] <= o.bbox[3]
+      : () => true;
     const ways = data.ways.filter((w) => drivable(w.tags, o));
-    if (!ways.length) fail('(file)', `no drivable roads: none of its ${data.ways.length} ways is a highway of the classes ${Object.keys(CLASS_LANES).filter((h) => h !== 'service').join(', ')}${o.service ? ', service' : ''}`);
+    if (!ways.length)
+      fail(
+        '(file)',
+        `no drivable roads: none of its ${data.ways.length} ways is a highway of the classes ${Object.keys(
+          CLASS_LANES,
+        )
+          .filter((h) => h !== 'service')
+          .join(', ')}${o.service ? ', service' : ''}`,
+      );
     // Runs of consecutive nodes that exist and lie in the box.
-    let missing = 0, firstMissing = null;
+    let missing = 0;
+    let firstMissing = null;
     const runs = [];
     for (const w of ways) {
       let run = [];
@@ -89,56 +130,121 @@
           if (!firstMissing) firstMissing = `way ${w.id} references node ${id}`;
           if (o.missingNodes === 'error') fail(`way ${w.id}`, `references node ${id}, which is not in the file`);
         }
-        if (p && inBox(p)) { if (run[run.length - 1] !== id) run.push(id); continue; }
+        if (p && inBox(p)) {
+          if (run[run.length - 1] !== id) run.push(id);
+          continue;
+        }
         if (run.length >= 2) runs.push({ way: w, ids: run });
         run = [];
       }
       if (run.length >= 2) runs.push({ way: w, ids: run });
     }
-    if (missing) warnings.push(`${missing} node references of drivable ways are not in the file (${firstMissing}, …): those parts were left out`);
-    if (!runs.length) fail('(file)', `no drivable roads left: the ${ways.length} drivable ways ${o.bbox ? 'lie outside the box, or ' : ''}reference nodes that are not in the file`);
+    if (missing)
+      warnings.push(
+        `${missing} node references of drivable ways are not in the file (${firstMissing}, …): those parts were left out`,
+      );
+    if (!runs.length)
+      fail(
+        '(file)',
+        `no drivable roads left: the ${ways.length} drivable ways ${o.bbox ? 'lie outside the box, or ' : ''}reference nodes that are not in the file`,
+      );
     const used = new Map();
-    for (const r of runs) r.ids.forEach((id, k) => used.set(id, (used.get(id) || 0) + (k === 0 || k === r.ids.length - 1 ? 2 : 1)));
-    if (used.size > o.maxNodes) fail('(file)', `${used.size} road nodes is more than this simulator drives on (${o.maxNodes}): crop it with a box (--bbox)`);
+    for (const r of runs)
+      r.ids.forEach((id, k) => used.set(id, (used.get(id) || 0) + (k === 0 || k === r.ids.length - 1 ? 2 : 1)));
+    if (used.size > o.maxNodes)
+      fail(
+        '(file)',
+        `${used.size} road nodes is more than this simulator drives on (${o.maxNodes}): crop it with a box (--bbox)`,
+      );
     // Centre: the box, the file's bounds, or the roads' extent.
-    let lat0, lon0;
-    if (o.bbox) { lon0 = (o.bbox[0] + o.bbox[2]) / 2; lat0 = (o.bbox[1] + o.bbox[3]) / 2; }
-    else if (data.bounds && Number.isFinite(data.bounds.minlat + data.bounds.maxlat + data.bounds.minlon + data.bounds.maxlon)) { lat0 = (data.bounds.minlat + data.bounds.maxlat) / 2; lon0 = (data.bounds.minlon + data.bounds.maxlon) / 2; }
-    else {
-      let a = Infinity, b = -Infinity, c = Infinity, d = -Infinity;
-      for (const id of used.keys()) { const p = data.nodes.get(id); a = Math.min(a, p[0]); b = Math.max(b, p[0]); c = Math.min(c, p[1]); d = Math.max(d, p[1]); }
-      lat0 = (a + b) / 2; lon0 = (c + d) / 2;
+    let lat0;
+    let lon0;
+    if (o.bbox) {
+      lon0 = (o.bbox[0] + o.bbox[2]) / 2;
+      lat0 = (o.bbox[1] + o.bbox[3]) / 2;
+    } else if (
+      data.bounds &&
+      Number.isFinite(data.bounds.minlat + data.bounds.maxlat + data.bounds.minlon + data.bounds.maxlon)
+    ) {
+      lat0 = (data.bounds.minlat + data.bounds.maxlat) / 2;
+      lon0 = (data.bounds.minlon + data.bounds.maxlon) / 2;
+    } else {
+      let a = Infinity;
+      let b = -Infinity;
+      let c = Infinity;
+      let d = -Infinity;
+      for (const id of used.keys()) {
+        const p = data.nodes.get(id);
+        a = Math.min(a, p[0]);
+        b = Math.max(b, p[0]);
+        c = Math.min(c, p[1]);
+        d = Math.max(d, p[1]);
+      }
+      lat0 = (a + b) / 2;
+      lon0 = (c + d) / 2;
     }
     const project = projector(lat0, lon0, o.pxPerMetre);
-    const xy = (id) => { const p = data.nodes.get(id), q = project(p[0], p[1]); return [round1(q[0]), round1(q[1])]; };
+    const xy = (id) => {
+      const p = data.nodes.get(id);
+      const q = project(p[0], p[1]);
+      return [round1(q[0]), round1(q[1])];
+    };
     // Graph nodes: ends of runs and nodes shared by runs (or met twice by one).
-    const index = new Map(), nodes = [];
-    const nodeOf = (id) => { if (!index.has(id)) { index.set(id, nodes.length); nodes.push(xy(id)); } return index.get(id); };
+    const index = new Map();
+    const nodes = [];
+    const nodeOf = (id) => {
+      if (!index.has(id)) {
+        index.set(id, nodes.length);
+        nodes.push(xy(id));
+      }
+      return index.get(id);
+    };
     const edges = [];
     for (const r of runs) {
-      const s = wayShape(r.way.tags, o), ids = s.reverse ? r.ids.slice().reverse() : r.ids;
-      let a = nodeOf(ids[0]), pts = [];
+      const s = wayShape(r.way.tags, o);
+      const ids = s.reverse ? r.ids.slice().reverse() : r.ids;
+      let a = nodeOf(ids[0]);
+      let pts = [];
       for (let k = 1; k < ids.length; k++) {
         const id = ids[k];
-        if (used.get(id) < 2 && k < ids.length - 1) { pushPoint(pts, xy(id), nodes[a]); continue; }
+        if (used.get(id) < 2 && k < ids.length - 1) {
+          pushPoint(pts, xy(id), nodes[a]);
+          continue;
+        }
         const b = nodeOf(id);
         while (pts.length && same(pts[pts.length - 1], nodes[b])) pts.pop();
         if (pts.length || !same(nodes[a], nodes[b])) {
-          const e = { a, b, width: round1(s.widthM * o.pxPerMetre), lanes: s.lanes, oneway: s.oneway, highway: r.way.tags.highway };
+          const e = {
+            a,
+            b,
+            width: round1(s.widthM * o.pxPerMetre),
+            lanes: s.lanes,
+            oneway: s.oneway,
+            highway: r.way.tags.highway,
+          };
           if (pts.length) e.points = pts;
           if (r.way.tags.name) e.name = String(r.way.tags.name).slice(0, 200);
           edges.push(e);
         }
-        a = b; pts = [];
+        a = b;
+        pts = [];
       }
     }
     if (!edges.length) fail('(file)', 'no drivable road is longer than a point');
     const track = {
-      format: trackformat.FORMAT, version: trackformat.VERSION,
-      name: o.name || 'osm-map', title: o.title || o.name || 'OpenStreetMap',
+      format: trackformat.FORMAT,
+      version: trackformat.VERSION,
+      name: o.name || 'osm-map',
+      title: o.title || o.name || 'OpenStreetMap',
       description: `${edges.length} streets imported from ${file.split(/[\\/]/).pop()}`,
       attribution: ATTRIBUTION,
-      osm: { file: file.split(/[\\/]/).pop(), centre: [lat0, lon0], pxPerMetre: o.pxPerMetre, bbox: o.bbox || null, projection: 'equirectangular' },
+      osm: {
+        file: file.split(/[\\/]/).pop(),
+        centre: [lat0, lon0],
+        pxPerMetre: o.pxPerMetre,
+        bbox: o.bbox || null,
+        projection: 'equirectangular',
+      },
       graph: { nodes, edges },
       route: { from: 0, to: 1 },
     };
@@ -150,14 +256,31 @@
       track.traffic = r.traffic;
       track.obstacles = track.obstacles.concat(r.blocks); // the route's road-works blocks
     } catch (e) {
-      fail('(file)', `its ${edges.length} streets hold no route of ${cityroutes.DEFAULTS.minRouteM}–${cityroutes.DEFAULTS.maxRouteM} m to drive (${e.message})`);
+      fail(
+        '(file)',
+        `its ${edges.length} streets hold no route of ${cityroutes.DEFAULTS.minRouteM}–${cityroutes.DEFAULTS.maxRouteM} m to drive (${e.message})`,
+      );
     }
     trackformat.validateTrack(track, file);
-    return { track, report: { ways: data.ways.length, drivableWays: ways.length, nodes: nodes.length, edges: edges.length, buildings: (track.buildings || []).length, parked: track.obstacles.filter((ob) => !ob.block).length, blocks: track.obstacles.filter((ob) => ob.block).length, warnings } };
+    return {
+      track,
+      report: {
+        ways: data.ways.length,
+        drivableWays: ways.length,
+        nodes: nodes.length,
+        edges: edges.length,
+        buildings: (track.buildings || []).length,
+        parked: track.obstacles.filter((ob) => !ob.block).length,
+        blocks: track.obstacles.filter((ob) => ob.block).length,
+        warnings,
+      },
+    };
   }
 
   const same = (p, q) => Math.abs(p[0] - q[0]) < 1e-9 && Math.abs(p[1] - q[1]) < 1e-9;
-  function pushPoint(pts, p, a) { if (!same(p, pts.length ? pts[pts.length - 1] : a)) pts.push(p); }
+  function pushPoint(pts, p, a) {
+    if (!same(p, pts.length ? pts[pts.length - 1] : a)) pts.push(p);
+  }
 
   function buildingsOf(data, project, inBox) {
     const out = [];
@@ -172,20 +295,33 @@
 
   /** Parked cars along the kerbs of wide streets (seeded), kept away from junctions. */
   function parkedCars(track, o) {
-    const rng = utils.createRng(utils.deriveSeed(o.seed, 91)), out = [], [pw, pl] = o.parkedSize;
+    const rng = utils.createRng(utils.deriveSeed(o.seed, 91));
+    const out = [];
+    const [pw, pl] = o.parkedSize;
     for (const e of track.graph.edges) {
       if (e.width < o.parkMinWidthM * o.pxPerMetre) continue;
       const pts = [track.graph.nodes[e.a]].concat(e.points || [], [track.graph.nodes[e.b]]);
       for (let i = 1; i < pts.length; i++) {
-        const [ax, ay] = pts[i - 1], [bx, by] = pts[i], len = Math.hypot(bx - ax, by - ay);
+        const [ax, ay] = pts[i - 1];
+        const [bx, by] = pts[i];
+        const len = Math.hypot(bx - ax, by - ay);
         if (len < 2 * 120 + pl) continue;
         for (const side of e.oneway ? [1] : [1, -1]) {
           const expected = (len / (1000 * o.pxPerMetre)) * o.parkedPerKm;
           if (rng() >= expected) continue; // at most one per straight piece and side
-          const s = 120 + pl / 2 + rng() * (len - 240 - pl), tx = (bx - ax) / len, ty = (by - ay) / len;
+          const s = 120 + pl / 2 + rng() * (len - 240 - pl);
+          const tx = (bx - ax) / len;
+          const ty = (by - ay) / len;
           const off = side * (e.width / 2 - pw / 2 - 3); // + = right of a → b
-          const dirX = side > 0 ? tx : -tx, dirY = side > 0 ? ty : -ty;
-          out.push({ x: round1(ax + tx * s - ty * off), y: round1(ay + ty * s + tx * off), angleRad: Math.round(Math.atan2(-dirX, -dirY) * 1e4) / 1e4, w: pw, h: pl });
+          const dirX = side > 0 ? tx : -tx;
+          const dirY = side > 0 ? ty : -ty;
+          out.push({
+            x: round1(ax + tx * s - ty * off),
+            y: round1(ay + ty * s + tx * off),
+            angleRad: Math.round(Math.atan2(-dirX, -dirY) * 1e4) / 1e4,
+            w: pw,
+            h: pl,
+          });
         }
       }
     }

@@ -43,22 +43,48 @@
     const file = fileName || 'map.osm';
     if (typeof text !== 'string') throw new OsmError(file, '(file)', 'expected the text of an .osm file');
     let pos = 0;
-    const fail = (problem, at) => { throw new OsmError(file, `line ${lineOf(text, at === undefined ? pos : at)}`, problem); };
+    const fail = (problem, at) => {
+      throw new OsmError(file, `line ${lineOf(text, at === undefined ? pos : at)}`, problem);
+    };
     const stack = [];
     const osm = { version: null, bounds: null, nodes: new Map(), ways: [] };
-    let sawRoot = false, rootClosed = false, node = null, way = null;
+    let sawRoot = false;
+    let rootClosed = false;
+    let node = null;
+    let way = null;
     const n = text.length;
     if (text.charCodeAt(0) === 0xfeff) pos = 1;
     while (pos < n) {
       const lt = text.indexOf('<', pos);
       const chunk = lt < 0 ? text.slice(pos) : text.slice(pos, lt);
-      if (/\S/.test(chunk) && stack.length === 0) fail(sawRoot ? 'text after the end of the <osm> element' : 'this is not XML (text before the first element)');
+      if (/\S/.test(chunk) && stack.length === 0)
+        fail(sawRoot ? 'text after the end of the <osm> element' : 'this is not XML (text before the first element)');
       if (lt < 0) break;
       pos = lt;
-      if (text.startsWith('<?', pos)) { const e = text.indexOf('?>', pos); if (e < 0) fail('unterminated <? … ?>'); pos = e + 2; continue; }
-      if (text.startsWith('<!--', pos)) { const e = text.indexOf('-->', pos); if (e < 0) fail('unterminated comment'); pos = e + 3; continue; }
-      if (text.startsWith('<![CDATA[', pos)) { const e = text.indexOf(']]>', pos); if (e < 0) fail('unterminated CDATA section'); pos = e + 3; continue; }
-      if (text.startsWith('<!', pos)) { const e = text.indexOf('>', pos); if (e < 0) fail('unterminated declaration'); pos = e + 1; continue; }
+      if (text.startsWith('<?', pos)) {
+        const e = text.indexOf('?>', pos);
+        if (e < 0) fail('unterminated <? … ?>');
+        pos = e + 2;
+        continue;
+      }
+      if (text.startsWith('<!--', pos)) {
+        const e = text.indexOf('-->', pos);
+        if (e < 0) fail('unterminated comment');
+        pos = e + 3;
+        continue;
+      }
+      if (text.startsWith('<![CDATA[', pos)) {
+        const e = text.indexOf(']]>', pos);
+        if (e < 0) fail('unterminated CDATA section');
+        pos = e + 3;
+        continue;
+      }
+      if (text.startsWith('<!', pos)) {
+        const e = text.indexOf('>', pos);
+        if (e < 0) fail('unterminated declaration');
+        pos = e + 1;
+        continue;
+      }
       if (text[pos + 1] === '/') {
         NAME.lastIndex = pos + 2;
         const m = NAME.exec(text);
@@ -68,7 +94,10 @@
         const open = stack.pop();
         if (open !== m[0]) fail(open ? `<${open}> is closed by </${m[0]}>` : `</${m[0]}> closes nothing`);
         if (m[0] === 'node') node = null;
-        if (m[0] === 'way') { osm.ways.push(way); way = null; }
+        if (m[0] === 'way') {
+          osm.ways.push(way);
+          way = null;
+        }
         if (stack.length === 0) rootClosed = true;
         pos = close + 1;
         continue;
@@ -76,8 +105,10 @@
       NAME.lastIndex = pos + 1;
       const m = NAME.exec(text);
       if (!m) fail('a "<" that does not start a tag (write &lt;)');
-      const name = m[0], attrs = {};
-      let p = NAME.lastIndex, selfClosing = false;
+      const name = m[0];
+      const attrs = {};
+      let p = NAME.lastIndex;
+      let selfClosing = false;
       for (;;) {
         ATTR.lastIndex = p;
         const a = ATTR.exec(text);
@@ -88,8 +119,15 @@
           continue;
         }
         while (p < n && /\s/.test(text[p])) p++;
-        if (text.startsWith('/>', p)) { selfClosing = true; p += 2; break; }
-        if (text[p] === '>') { p += 1; break; }
+        if (text.startsWith('/>', p)) {
+          selfClosing = true;
+          p += 2;
+          break;
+        }
+        if (text[p] === '>') {
+          p += 1;
+          break;
+        }
         fail(p >= n ? `the file ends inside <${name}>` : `malformed attribute in <${name}>`, p);
       }
       if (rootClosed) fail('a second root element after </osm>');
@@ -97,11 +135,16 @@
         if (name !== 'osm') fail(`the root element is <${name}>, not <osm>: not an OpenStreetMap file`);
         sawRoot = true;
         osm.version = attrs.version || null;
-        if (osm.version !== '0.6') fail(`expected OSM XML version 0.6, got ${attrs.version === undefined ? 'no version' : `version "${attrs.version}"`}`);
+        if (osm.version !== '0.6')
+          fail(
+            `expected OSM XML version 0.6, got ${attrs.version === undefined ? 'no version' : `version "${attrs.version}"`}`,
+          );
       } else element(name, attrs, stack[stack.length - 1]);
       if (!selfClosing) stack.push(name);
-      else if (name === 'way') { osm.ways.push(way); way = null; }
-      else if (name === 'node') node = null;
+      else if (name === 'way') {
+        osm.ways.push(way);
+        way = null;
+      } else if (name === 'node') node = null;
       else if (name === 'osm') rootClosed = true;
       pos = p;
     }
@@ -111,9 +154,11 @@
 
     function element(name, attrs, parent) {
       if (name === 'node' && parent === 'osm') {
-        const lat = Number(attrs.lat), lon = Number(attrs.lon);
+        const lat = Number(attrs.lat);
+        const lon = Number(attrs.lon);
         if (attrs.id === undefined) fail('a <node> without an id');
-        if (!(Math.abs(lat) <= 90) || !(Math.abs(lon) <= 180) || attrs.lat === '' || attrs.lon === '') fail(`node ${attrs.id}: lat/lon ${attrs.lat}, ${attrs.lon} are not WGS84 degrees`);
+        if (!(Math.abs(lat) <= 90) || !(Math.abs(lon) <= 180) || attrs.lat === '' || attrs.lon === '')
+          fail(`node ${attrs.id}: lat/lon ${attrs.lat}, ${attrs.lon} are not WGS84 degrees`);
         node = [lat, lon];
         osm.nodes.set(attrs.id, node);
       } else if (name === 'way' && parent === 'osm') {
@@ -126,7 +171,12 @@
         if (attrs.k === undefined || attrs.v === undefined) fail('a <tag> without k and v');
         if (parent === 'way') way.tags[attrs.k] = attrs.v;
       } else if (name === 'bounds' && parent === 'osm') {
-        osm.bounds = { minlat: Number(attrs.minlat), minlon: Number(attrs.minlon), maxlat: Number(attrs.maxlat), maxlon: Number(attrs.maxlon) };
+        osm.bounds = {
+          minlat: Number(attrs.minlat),
+          minlon: Number(attrs.minlon),
+          maxlat: Number(attrs.maxlat),
+          maxlon: Number(attrs.maxlon),
+        };
       }
     }
   }

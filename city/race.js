@@ -8,7 +8,12 @@
  * Racers are ghosts to one another (as the population is in training): they race the same
  * road, traffic and adversaries, and do not collide with each other.
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('city/race', ['road', 'network', 'simulation', 'city/cityroutes'], function (road, network, simulation, cityroutes) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('city/race', [
+  'road',
+  'network',
+  'simulation',
+  'city/cityroutes',
+], function (road, network, simulation, cityroutes) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -22,11 +27,19 @@
   /** The race's track: map data with the route from → via… → to and its traffic. */
   function raceTrack(mapData, from, to, options) {
     const o = Object.assign({}, DEFAULTS, options || {});
-    const r = cityroutes.routeExtras(mapData, { from, to, via: o.via || [] }, o.seed, Object.assign({ adversaries: o.adversaries }, o.extras ? {} : { traffic: 0, blocks: 0 }));
+    const r = cityroutes.routeExtras(
+      mapData,
+      { from, to, via: o.via || [] },
+      o.seed,
+      Object.assign({ adversaries: o.adversaries }, o.extras ? {} : { traffic: 0, blocks: 0 }),
+    );
     return Object.assign({}, mapData, {
-      name: `${mapData.name}-race`, title: `${mapData.title || mapData.name} · race`,
+      name: `${mapData.name}-race`,
+      title: `${mapData.title || mapData.name} · race`,
       route: Object.assign({}, mapData.route, { from, to, via: o.via || [] }),
-      traffic: r.traffic, obstacles: (mapData.obstacles || []).filter((ob) => !ob.block).concat(r.blocks), start: undefined,
+      traffic: r.traffic,
+      obstacles: (mapData.obstacles || []).filter((ob) => !ob.block).concat(r.blocks),
+      start: undefined,
     });
   }
 
@@ -42,49 +55,90 @@
     const genomes = new Float64Array(racers.length * net.size);
     racers.forEach((r, i) => {
       if (!r.genome) return;
-      if (r.genome.length !== net.size) throw new Error(`${r.name}: a racer's brain must be [8-10-2] (${net.size} numbers), got ${r.genome.length}`);
+      if (r.genome.length !== net.size)
+        throw new Error(`${r.name}: a racer's brain must be [8-10-2] (${net.size} numbers), got ${r.genome.length}`);
       genomes.set(r.genome, i * net.size);
     });
     const ep = simulation.createEpisode(rd, { count: racers.length, net, dropoutP: 0, stallSteps: o.stallSteps });
-    simulation.resetEpisode(ep, genomes, racers.map((_, i) => i));
+    simulation.resetEpisode(
+      ep,
+      genomes,
+      racers.map((_, i) => i),
+    );
     ep.overrideIndex = racers.findIndex((r) => !r.genome);
     return {
-      options: o, mapData, from, to, racers, rd, ep, data,
-      countdown: o.countdownSteps, finishStep: new Int32Array(racers.length).fill(-1), step: 0,
+      options: o,
+      mapData,
+      from,
+      to,
+      racers,
+      rd,
+      ep,
+      data,
+      countdown: o.countdownSteps,
+      finishStep: new Int32Array(racers.length).fill(-1),
+      step: 0,
       inputs: [], // the person's controls, two numbers a step
-      replayOf: null, state: 'countdown', // 'countdown' | 'racing' | 'done'
+      replayOf: null,
+      state: 'countdown', // 'countdown' | 'racing' | 'done'
     };
   }
 
   /** One fixed step. controls: the person's [a, θ] (ignored in a replay, which plays the record). */
   function stepRace(race, controls) {
     if (race.state === 'done') return race;
-    if (race.countdown > 0) { race.countdown--; if (race.countdown === 0) race.state = 'racing'; return race; }
+    if (race.countdown > 0) {
+      race.countdown--;
+      if (race.countdown === 0) race.state = 'racing';
+      return race;
+    }
     const ep = race.ep;
     if (ep.overrideIndex >= 0) {
       const k = race.step * 2;
-      if (race.replayOf) { ep.override[0] = race.replayOf[k] || 0; ep.override[1] = race.replayOf[k + 1] || 0; }
-      else { ep.override[0] = controls ? controls[0] : 0; ep.override[1] = controls ? controls[1] : 0; }
+      if (race.replayOf) {
+        ep.override[0] = race.replayOf[k] || 0;
+        ep.override[1] = race.replayOf[k + 1] || 0;
+      } else {
+        ep.override[0] = controls ? controls[0] : 0;
+        ep.override[1] = controls ? controls[1] : 0;
+      }
       race.inputs.push(ep.override[0], ep.override[1]);
     }
     simulation.stepEpisode(ep);
     race.step++;
-    for (let i = 0; i < ep.count; i++) if (race.finishStep[i] < 0 && ep.status[i] === simulation.STATUS.FINISHED) race.finishStep[i] = ep.steps[i];
+    for (let i = 0; i < ep.count; i++)
+      if (race.finishStep[i] < 0 && ep.status[i] === simulation.STATUS.FINISHED) race.finishStep[i] = ep.steps[i];
     if (ep.running === 0 || ep.time >= ep.maxSteps) race.state = 'done';
     return race;
   }
 
   /** Places, best first: finished racers by time, then the others by route progress. */
   function standings(race) {
-    const ep = race.ep, S = simulation.STATUS;
+    const ep = race.ep;
+    const S = simulation.STATUS;
     const rows = race.racers.map((r, i) => ({
-      index: i, name: r.name, person: !r.genome,
-      status: Object.keys(S).find((k) => S[k] === ep.status[i]).toLowerCase(),
-      progressPx: ep.progress[i], progressShare: ep.progress[i] / race.rd.routeLengthPx,
+      index: i,
+      name: r.name,
+      person: !r.genome,
+      status: Object.keys(S)
+        .find((k) => S[k] === ep.status[i])
+        .toLowerCase(),
+      progressPx: ep.progress[i],
+      progressShare: ep.progress[i] / race.rd.routeLengthPx,
       timeS: race.finishStep[i] >= 0 ? race.finishStep[i] / 60 : null,
     }));
-    rows.sort((a, b) => (a.timeS !== null || b.timeS !== null ? (a.timeS === null ? 1 : b.timeS === null ? -1 : a.timeS - b.timeS || a.index - b.index) : b.progressPx - a.progressPx || a.index - b.index));
-    rows.forEach((r, k) => { r.place = k + 1; });
+    rows.sort((a, b) =>
+      a.timeS !== null || b.timeS !== null
+        ? a.timeS === null
+          ? 1
+          : b.timeS === null
+            ? -1
+            : a.timeS - b.timeS || a.index - b.index
+        : b.progressPx - a.progressPx || a.index - b.index,
+    );
+    rows.forEach((r, k) => {
+      r.place = k + 1;
+    });
     return rows;
   }
 

@@ -37,7 +37,12 @@ const SPEC = [
   { name: 'steps', type: 'number', def: 6e6, min: 1e4, help: 'environment-step budget per run (car-steps)' },
   { name: 'tracks', type: 'string', def: nodeio.DEFAULT_CURRICULUM.join(','), help: 'training tracks' },
   { name: 'test', type: 'int', def: 10, min: 1, help: 'held-out circuits' },
-  { name: 'only', type: 'string', def: '', help: 'comma-separated variant numbers to run (0 = default; all when empty)' },
+  {
+    name: 'only',
+    type: 'string',
+    def: '',
+    help: 'comma-separated variant numbers to run (0 = default; all when empty)',
+  },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
   { name: 'out', type: 'string', def: path.join('reports', 'ablate'), help: 'folder for the report' },
   { name: 'help', type: 'bool', help: 'show this help' },
@@ -47,33 +52,83 @@ const f1 = (v, d = 1) => (v === null || v === undefined ? '–' : v.toFixed(d));
 
 async function main(argv) {
   const a = cli.parse(SPEC, argv);
-  if (a.help) { process.stdout.write(cli.help('ablate.js — one switch of the GA at a time', 'node cli/ablate.js [options]', SPEC)); return 0; }
+  if (a.help) {
+    process.stdout.write(cli.help('ablate.js — one switch of the GA at a time', 'node cli/ablate.js [options]', SPEC));
+    return 0;
+  }
   const pick = a.only ? a.only.split(',').map(Number) : VARIANTS.map((_, k) => k);
   if (!pick.includes(0)) pick.unshift(0);
-  const trainNames = nodeio.expandTracks(a.tracks), testNames = nodeio.expandTracks(`test:${a.test}`);
-  const roads = trainNames.map((t) => nodeio.loadTrack(t)), testRoads = testNames.map((t) => nodeio.loadTrack(t));
-  const t0 = Date.now(), results = [];
+  const trainNames = nodeio.expandTracks(a.tracks);
+  const testNames = nodeio.expandTracks(`test:${a.test}`);
+  const roads = trainNames.map((t) => nodeio.loadTrack(t));
+  const testRoads = testNames.map((t) => nodeio.loadTrack(t));
+  const t0 = Date.now();
+  const results = [];
   for (const k of pick) {
-    const [label, opts] = VARIANTS[k], runs = [];
+    const [label, opts] = VARIANTS[k];
+    const runs = [];
     for (let seed = 1; seed <= a.seeds; seed++) {
-      const r = await experiment.run(roads, testRoads, { optimizer: 'ga', seed, budgetSteps: a.steps, workers: a.workers, trainer: opts });
-      runs.push({ heldOut: r.heldOut.successRate, finished: r.heldOut.outcomes.finished * 100, best: r.curve[r.curve.length - 1].best, reach90: (experiment.toReach(r.curve, 90) || {}).steps || null });
-      process.stdout.write(`${label} · seed ${seed}/${a.seeds}: held-out success ${r.heldOut.successRate.toFixed(1)} %  (elapsed ${cli.duration((Date.now() - t0) / 1000)})\n`);
+      const r = await experiment.run(roads, testRoads, {
+        optimizer: 'ga',
+        seed,
+        budgetSteps: a.steps,
+        workers: a.workers,
+        trainer: opts,
+      });
+      runs.push({
+        heldOut: r.heldOut.successRate,
+        finished: r.heldOut.outcomes.finished * 100,
+        best: r.curve[r.curve.length - 1].best,
+        reach90: (experiment.toReach(r.curve, 90) || {}).steps || null,
+      });
+      process.stdout.write(
+        `${label} · seed ${seed}/${a.seeds}: held-out success ${r.heldOut.successRate.toFixed(1)} %  (elapsed ${cli.duration((Date.now() - t0) / 1000)})\n`,
+      );
     }
     results.push({ k, label, options: opts, runs });
   }
   const base = results[0].runs;
   for (const r of results) {
-    r.heldOut = stats.bootstrapMean(r.runs.map((x) => x.heldOut), 5);
-    r.effect = stats.bootstrapDiff(r.runs.map((x) => x.heldOut), base.map((x) => x.heldOut), 9);
-    r.bestFitness = stats.quantile(r.runs.map((x) => x.best), 0.5);
+    r.heldOut = stats.bootstrapMean(
+      r.runs.map((x) => x.heldOut),
+      5,
+    );
+    r.effect = stats.bootstrapDiff(
+      r.runs.map((x) => x.heldOut),
+      base.map((x) => x.heldOut),
+      9,
+    );
+    r.bestFitness = stats.quantile(
+      r.runs.map((x) => x.best),
+      0.5,
+    );
     const reached = r.runs.map((x) => x.reach90).filter((x) => x !== null);
     r.reach90 = { reached: reached.length, medianSteps: reached.length ? stats.quantile(reached, 0.5) : null };
   }
-  const rep = { date: new Date().toISOString().slice(0, 10), machine: `${os.cpus()[0].model.trim()} (${os.cpus().length} cores), Node ${process.version}`, command: `node cli/ablate.js ${argv.join(' ')}`.trim(), options: { seeds: a.seeds, steps: a.steps }, trainTracks: trainNames, testTracks: testNames, wallS: (Date.now() - t0) / 1000, results };
-  const L = [`# Ablations of the paper's GA — ${rep.date}`, '', `${a.seeds} seeds per variant, ${a.steps.toLocaleString('en-US')} environment steps per run, training on ${trainNames.join(', ')}, held-out success on ${testNames.length} circuits. Effect = mean held-out success minus the default's, with a 95 % bootstrap interval (seeds resampled in each group): an interval that excludes 0 is a real effect at this sample size. Machine: ${rep.machine}; wall time ${rep.wallS.toFixed(0)} s; \`${rep.command}\`.`, ''];
-  L.push('| variant | held-out success % (mean [95 %]) | effect vs default (points) | median best fitness | reached 90 % training success (runs, median steps) |', '|---|---:|---:|---:|---:|');
-  for (const r of results) L.push(`| ${r.label} | ${f1(r.heldOut.mean)} [${f1(r.heldOut.lo)}, ${f1(r.heldOut.hi)}] | ${r.k === 0 ? '–' : `${f1(r.effect.diff)} [${f1(r.effect.lo)}, ${f1(r.effect.hi)}]`} | ${f1(r.bestFitness)} | ${r.reach90.reached}/${a.seeds}${r.reach90.medianSteps ? `, ${Math.round(r.reach90.medianSteps).toLocaleString('en-US')}` : ''} |`);
+  const rep = {
+    date: new Date().toISOString().slice(0, 10),
+    machine: `${os.cpus()[0].model.trim()} (${os.cpus().length} cores), Node ${process.version}`,
+    command: `node cli/ablate.js ${argv.join(' ')}`.trim(),
+    options: { seeds: a.seeds, steps: a.steps },
+    trainTracks: trainNames,
+    testTracks: testNames,
+    wallS: (Date.now() - t0) / 1000,
+    results,
+  };
+  const L = [
+    `# Ablations of the paper's GA — ${rep.date}`,
+    '',
+    `${a.seeds} seeds per variant, ${a.steps.toLocaleString('en-US')} environment steps per run, training on ${trainNames.join(', ')}, held-out success on ${testNames.length} circuits. Effect = mean held-out success minus the default's, with a 95 % bootstrap interval (seeds resampled in each group): an interval that excludes 0 is a real effect at this sample size. Machine: ${rep.machine}; wall time ${rep.wallS.toFixed(0)} s; \`${rep.command}\`.`,
+    '',
+  ];
+  L.push(
+    '| variant | held-out success % (mean [95 %]) | effect vs default (points) | median best fitness | reached 90 % training success (runs, median steps) |',
+    '|---|---:|---:|---:|---:|',
+  );
+  for (const r of results)
+    L.push(
+      `| ${r.label} | ${f1(r.heldOut.mean)} [${f1(r.heldOut.lo)}, ${f1(r.heldOut.hi)}] | ${r.k === 0 ? '–' : `${f1(r.effect.diff)} [${f1(r.effect.lo)}, ${f1(r.effect.hi)}]`} | ${f1(r.bestFitness)} | ${r.reach90.reached}/${a.seeds}${r.reach90.medianSteps ? `, ${Math.round(r.reach90.medianSteps).toLocaleString('en-US')}` : ''} |`,
+    );
   fs.mkdirSync(a.out, { recursive: true });
   nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(rep, null, 1) + '\n');
   nodeio.writeFileAtomic(path.join(a.out, 'report.md'), L.join('\n') + '\n');
@@ -82,7 +137,15 @@ async function main(argv) {
 }
 
 if (require.main === module) {
-  main(process.argv.slice(2)).then((c) => { process.exitCode = c; }, (e) => { process.stderr.write(`ablate.js: ${e.message}\n`); process.exitCode = e instanceof cli.UsageError ? 2 : 1; });
+  main(process.argv.slice(2)).then(
+    (c) => {
+      process.exitCode = c;
+    },
+    (e) => {
+      process.stderr.write(`ablate.js: ${e.message}\n`);
+      process.exitCode = e instanceof cli.UsageError ? 2 : 1;
+    },
+  );
 }
 
 module.exports = { VARIANTS };

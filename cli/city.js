@@ -27,10 +27,35 @@ const SPEC = [
   { name: 'routes', type: 'int', def: 8, min: 1, help: 'training routes (MAP:train:N)' },
   { name: 'test', type: 'int', def: 30, min: 1, help: 'held-out routes of each kind (MAP:test:N and MAP:heldout:N)' },
   { name: 'generations', type: 'int', def: 75, min: 1, help: 'generation cap of each phase' },
-  { name: 'adversaries', type: 'int', def: 2, min: 1, max: 3, help: 'adversary level of the adversarial training and test routes (MAP:train:N:aL, MAP:test:N:aL)' },
-  { name: 'crash-penalty', type: 'number', def: trainer.DEFAULTS.crashPenalty, min: 0, help: 'collision feedback: points taken for a crash' },
-  { name: 'near-miss-weight', type: 'number', def: trainer.DEFAULTS.nearMissWeight, min: 0, help: 'collision feedback: weight of the near-miss term' },
-  { name: 'stall-is-crash', type: 'string', def: 'yes', choices: ['yes', 'no'], help: 'collision feedback: a car that stalls pays the crash penalty too' },
+  {
+    name: 'adversaries',
+    type: 'int',
+    def: 2,
+    min: 1,
+    max: 3,
+    help: 'adversary level of the adversarial training and test routes (MAP:train:N:aL, MAP:test:N:aL)',
+  },
+  {
+    name: 'crash-penalty',
+    type: 'number',
+    def: trainer.DEFAULTS.crashPenalty,
+    min: 0,
+    help: 'collision feedback: points taken for a crash',
+  },
+  {
+    name: 'near-miss-weight',
+    type: 'number',
+    def: trainer.DEFAULTS.nearMissWeight,
+    min: 0,
+    help: 'collision feedback: weight of the near-miss term',
+  },
+  {
+    name: 'stall-is-crash',
+    type: 'string',
+    def: 'yes',
+    choices: ['yes', 'no'],
+    help: 'collision feedback: a car that stalls pays the crash penalty too',
+  },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
   { name: 'out', type: 'string', def: path.join('reports', 'city'), help: 'folder for report.md and report.json' },
   { name: 'help', type: 'bool', help: 'show this help' },
@@ -45,8 +70,14 @@ async function evolve(names, options, workers, onGeneration) {
   try {
     while (!tr.stopped) {
       const r = pool ? await pool.step(tr) : trainer.step(tr);
-      const xs = [], ys = []; // the generation just scored: its results hold where each car ended
-      for (const res of tr.results) for (let i = 0; i < res.status.length; i++) if (res.status[i] === 2 || res.status[i] === 3) { xs.push(res.x[i]); ys.push(res.y[i]); }
+      const xs = [];
+      const ys = []; // the generation just scored: its results hold where each car ended
+      for (const res of tr.results)
+        for (let i = 0; i < res.status.length; i++)
+          if (res.status[i] === 2 || res.status[i] === 3) {
+            xs.push(res.x[i]);
+            ys.push(res.y[i]);
+          }
       crashmap.recordPoints(crashes, r.generation, xs, ys);
       if (onGeneration) onGeneration(r);
     }
@@ -61,10 +92,16 @@ async function evolve(names, options, workers, onGeneration) {
  * crashed most (their top `top` cells): falls when later generations avoid old crash zones. */
 function oldZoneShare(crashes, early, top) {
   const h = crashmap.heat(crashes, 0, early - 1);
-  const hot = new Set([...h.cells].sort((a, b) => b[1] - a[1]).slice(0, top).map(([k]) => k));
+  const hot = new Set(
+    [...h.cells]
+      .sort((a, b) => b[1] - a[1])
+      .slice(0, top)
+      .map(([k]) => k),
+  );
   return crashes.generations.map((g) => {
     let inside = 0;
-    for (let k = 0; k < g.xs.length; k++) if (hot.has(`${Math.floor(g.xs[k] / crashes.cellPx)},${Math.floor(g.ys[k] / crashes.cellPx)}`)) inside++;
+    for (let k = 0; k < g.xs.length; k++)
+      if (hot.has(`${Math.floor(g.xs[k] / crashes.cellPx)},${Math.floor(g.ys[k] / crashes.cellPx)}`)) inside++;
     return { generation: g.generation, crashes: g.xs.length, inOldZones: inside };
   });
 }
@@ -79,75 +116,173 @@ function pooled(evals, key) {
 }
 
 function pooledAdversaries(evals) {
-  const k = evals.reduce((s, e) => s + e.summary.adversaryAvoided, 0), n = evals.reduce((s, e) => s + e.summary.adversaryEncounters, 0);
+  const k = evals.reduce((s, e) => s + e.summary.adversaryAvoided, 0);
+  const n = evals.reduce((s, e) => s + e.summary.adversaryEncounters, 0);
   const w = stats.wilson(k, n);
   return w.p === null ? null : { value: 100 * w.p, lo: 100 * w.lo, hi: 100 * w.hi, k, n };
 }
 
 function finishes(evals) {
-  const k = evals.reduce((s, e) => s + Math.round(e.summary.outcomes.finished * e.summary.episodes), 0), n = evals.reduce((s, e) => s + e.summary.episodes, 0);
+  const k = evals.reduce((s, e) => s + Math.round(e.summary.outcomes.finished * e.summary.episodes), 0);
+  const n = evals.reduce((s, e) => s + e.summary.episodes, 0);
   const w = stats.wilson(k, n);
   return { value: 100 * w.p, lo: 100 * w.lo, hi: 100 * w.hi, k, n };
 }
 
 async function main(argv) {
   const a = cli.parse(SPEC, argv);
-  if (a.help) { process.stdout.write(cli.help('city.js — Phase 2: urban driving on a real map, measured', 'node cli/city.js [options]', SPEC)); return 0; }
+  if (a.help) {
+    process.stdout.write(
+      cli.help('city.js — Phase 2: urban driving on a real map, measured', 'node cli/city.js [options]', SPEC),
+    );
+    return 0;
+  }
   const t0 = Date.now();
   const trainNames = nodeio.expandTracks(`${a.map}:train:${a.routes}`);
   const advNames = nodeio.expandTracks(`${a.map}:train:${a.routes}:a${a.adversaries}`);
-  const tests = { test: nodeio.expandTracks(`${a.map}:test:${a.test}`), heldout: nodeio.expandTracks(`${a.map}:heldout:${a.test}`), adversarial: nodeio.expandTracks(`${a.map}:test:${a.test}:a${a.adversaries}`) };
-  const testRoads = Object.fromEntries(Object.entries(tests).map(([k, names]) => [k, names.map((n) => nodeio.loadTrack(n))]));
-  const base = { maxGenerations: a.generations, crashPenalty: a['crash-penalty'], nearMissWeight: a['near-miss-weight'], stallIsCrash: a['stall-is-crash'] === 'yes' };
+  const tests = {
+    test: nodeio.expandTracks(`${a.map}:test:${a.test}`),
+    heldout: nodeio.expandTracks(`${a.map}:heldout:${a.test}`),
+    adversarial: nodeio.expandTracks(`${a.map}:test:${a.test}:a${a.adversaries}`),
+  };
+  const testRoads = Object.fromEntries(
+    Object.entries(tests).map(([k, names]) => [k, names.map((n) => nodeio.loadTrack(n))]),
+  );
+  const base = {
+    maxGenerations: a.generations,
+    crashPenalty: a['crash-penalty'],
+    nearMissWeight: a['near-miss-weight'],
+    stallIsCrash: a['stall-is-crash'] === 'yes',
+  };
   const runs = [];
   for (let seed = 1; seed <= a.seeds; seed++) {
-    const say = (what) => (r) => process.stdout.write(`\rseed ${seed}/${a.seeds}  ${what}  generation ${r.generation + 1}  best ${r.best.toFixed(1)}  crashed ${r.crashed}   ${cli.duration((Date.now() - t0) / 1000)}   `);
-    const circuits = await evolve(nodeio.DEFAULT_CURRICULUM.slice(), Object.assign({ seed }, base), a.workers, say('circuits'));
-    const fed = await evolve(trainNames, Object.assign({ seed, initGenome: circuits.genome }, base), a.workers, say('city, collision feedback'));
-    const plain = await evolve(trainNames, Object.assign({ seed, initGenome: circuits.genome, collisionFeedback: 'off' }, base), a.workers, say('city, Eq. 7 only'));
-    const adv = await evolve(advNames, Object.assign({ seed, initGenome: circuits.genome }, base), a.workers, say(`city with adversaries (level ${a.adversaries})`));
+    const say = (what) => (r) =>
+      process.stdout.write(
+        `\rseed ${seed}/${a.seeds}  ${what}  generation ${r.generation + 1}  best ${r.best.toFixed(1)}  crashed ${r.crashed}   ${cli.duration((Date.now() - t0) / 1000)}   `,
+      );
+    const circuits = await evolve(
+      nodeio.DEFAULT_CURRICULUM.slice(),
+      Object.assign({ seed }, base),
+      a.workers,
+      say('circuits'),
+    );
+    const fed = await evolve(
+      trainNames,
+      Object.assign({ seed, initGenome: circuits.genome }, base),
+      a.workers,
+      say('city, collision feedback'),
+    );
+    const plain = await evolve(
+      trainNames,
+      Object.assign({ seed, initGenome: circuits.genome, collisionFeedback: 'off' }, base),
+      a.workers,
+      say('city, Eq. 7 only'),
+    );
+    const adv = await evolve(
+      advNames,
+      Object.assign({ seed, initGenome: circuits.genome }, base),
+      a.workers,
+      say(`city with adversaries (level ${a.adversaries})`),
+    );
     const brains = { circuits, city: fed, cityNoFeedback: plain, cityAdversarial: adv };
     const evals = {};
     for (const [k, b] of Object.entries(brains)) {
       const brain = { net: b.net, genome: b.genome, meta: {} };
-      evals[k] = Object.fromEntries(Object.entries(testRoads).map(([where, roads]) => [where, evaluateBrain(brain, roads)]));
+      evals[k] = Object.fromEntries(
+        Object.entries(testRoads).map(([where, roads]) => [where, evaluateBrain(brain, roads)]),
+      );
     }
-    runs.push({ seed, evals, generations: { circuits: circuits.history.length, city: fed.history.length, cityNoFeedback: plain.history.length },
+    runs.push({
+      seed,
+      evals,
+      generations: {
+        circuits: circuits.history.length,
+        city: fed.history.length,
+        cityNoFeedback: plain.history.length,
+      },
       crashTrend: { city: oldZoneShare(fed.crashes, 5, 10), cityNoFeedback: oldZoneShare(plain.crashes, 5, 10) },
-      genomes: { city: Array.from(fed.genome) } });
+      genomes: { city: Array.from(fed.genome) },
+    });
   }
   process.stdout.write('\n');
   const report = summarize(a, runs, trainNames, tests, (Date.now() - t0) / 1000);
   fs.mkdirSync(a.out, { recursive: true });
   nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(report.json, null, 1) + '\n');
   nodeio.writeFileAtomic(path.join(a.out, 'report.md'), report.md);
-  for (const run of runs) { // city-brain-SEED.json: the brains trained with collision feedback (the page's demo racers come from them)
-    const meta = { sensor: require('../sensor.js').sensorSettings(require('../sensor.js').createSensor()), seed: run.seed, tracks: trainNames, createdBy: 'city.js', curriculum: 'circuits, then city routes with collision feedback' };
-    nodeio.writeFileAtomic(path.join(a.out, `city-brain-${run.seed}.json`), JSON.stringify(network.toJSON(network.createNetwork('8-10-2'), Float64Array.from(run.genomes.city), meta), null, 1) + '\n');
+  for (const run of runs) {
+    // city-brain-SEED.json: the brains trained with collision feedback (the page's demo racers come from them)
+    const meta = {
+      sensor: require('../sensor.js').sensorSettings(require('../sensor.js').createSensor()),
+      seed: run.seed,
+      tracks: trainNames,
+      createdBy: 'city.js',
+      curriculum: 'circuits, then city routes with collision feedback',
+    };
+    nodeio.writeFileAtomic(
+      path.join(a.out, `city-brain-${run.seed}.json`),
+      JSON.stringify(
+        network.toJSON(network.createNetwork('8-10-2'), Float64Array.from(run.genomes.city), meta),
+        null,
+        1,
+      ) + '\n',
+    );
   }
   process.stdout.write(report.md);
   return 0;
 }
 
 function summarize(a, runs, trainNames, tests, elapsedS) {
-  const kinds = { circuits: 'circuits only', city: 'circuits → city, collision feedback', cityNoFeedback: 'circuits → city, Eq. 7 only', cityAdversarial: `circuits → city with adversaries (level ${a.adversaries}), feedback` };
-  const places = { test: 'held-out routes, training area', heldout: 'held-out north of the map', adversarial: `held-out routes with adversaries (level ${a.adversaries})` };
-  const rows = [], json = { map: a.map, seeds: a.seeds, generations: a.generations, trainRoutes: trainNames, testRoutes: tests, elapsedS, results: {} };
+  const kinds = {
+    circuits: 'circuits only',
+    city: 'circuits → city, collision feedback',
+    cityNoFeedback: 'circuits → city, Eq. 7 only',
+    cityAdversarial: `circuits → city with adversaries (level ${a.adversaries}), feedback`,
+  };
+  const places = {
+    test: 'held-out routes, training area',
+    heldout: 'held-out north of the map',
+    adversarial: `held-out routes with adversaries (level ${a.adversaries})`,
+  };
+  const rows = [];
+  const json = {
+    map: a.map,
+    seeds: a.seeds,
+    generations: a.generations,
+    trainRoutes: trainNames,
+    testRoutes: tests,
+    elapsedS,
+    results: {},
+  };
   for (const [k, label] of Object.entries(kinds)) {
     json.results[k] = {};
     for (const where of Object.keys(places)) {
       const evals = runs.map((r) => r.evals[k][where]);
-      const s = pooled(evals, 'success'), f = finishes(evals), av = pooled(evals, 'avoid'), adv = pooledAdversaries(evals);
-      const crashed = evals.reduce((t, e) => t + e.summary.outcomes.crashed + e.summary.outcomes.offroad, 0) / evals.length;
-      json.results[k][where] = { successRate: s, finishRate: f, collisionAvoidance: av, adversaryAvoidance: adv, crashedOrOffroad: 100 * crashed, perSeed: evals.map((e) => e.summary) };
-      rows.push(`| ${label} | ${places[where]} | ${pct(s.value)} [${pct(s.lo)}, ${pct(s.hi)}] | ${pct(f.value)} [${pct(f.lo)}, ${pct(f.hi)}] | ${av ? `${pct(av.value)} (${av.k}/${av.n})` : '–'} | ${adv ? `${pct(adv.value)} (${adv.k}/${adv.n})` : '–'} | ${pct(100 * crashed)} |`);
+      const s = pooled(evals, 'success');
+      const f = finishes(evals);
+      const av = pooled(evals, 'avoid');
+      const adv = pooledAdversaries(evals);
+      const crashed =
+        evals.reduce((t, e) => t + e.summary.outcomes.crashed + e.summary.outcomes.offroad, 0) / evals.length;
+      json.results[k][where] = {
+        successRate: s,
+        finishRate: f,
+        collisionAvoidance: av,
+        adversaryAvoidance: adv,
+        crashedOrOffroad: 100 * crashed,
+        perSeed: evals.map((e) => e.summary),
+      };
+      rows.push(
+        `| ${label} | ${places[where]} | ${pct(s.value)} [${pct(s.lo)}, ${pct(s.hi)}] | ${pct(f.value)} [${pct(f.lo)}, ${pct(f.hi)}] | ${av ? `${pct(av.value)} (${av.k}/${av.n})` : '–'} | ${adv ? `${pct(adv.value)} (${adv.k}/${adv.n})` : '–'} | ${pct(100 * crashed)} |`,
+      );
     }
   }
   const trend = (k) => {
     const lists = runs.map((r) => r.crashTrend[k]);
     const at = (g) => lists.map((l) => l[Math.min(g, l.length - 1)]);
     const mean = (xs, f) => xs.reduce((s, x) => s + f(x), 0) / xs.length;
-    const first = at(0), fifth = at(4), last = lists.map((l) => l[l.length - 1]);
+    const first = at(0);
+    const fifth = at(4);
+    const last = lists.map((l) => l[l.length - 1]);
     return `generation 1: ${mean(first, (x) => x.crashes).toFixed(0)} crashes (${pct(100 * mean(first, (x) => x.inOldZones / Math.max(1, x.crashes)))} % in the 10 hottest cells of generations 1–5); generation 5: ${mean(fifth, (x) => x.crashes).toFixed(0)} (${pct(100 * mean(fifth, (x) => x.inOldZones / Math.max(1, x.crashes)))} %); last generation: ${mean(last, (x) => x.crashes).toFixed(0)} (${pct(100 * mean(last, (x) => x.inOldZones / Math.max(1, x.crashes)))} %)`;
   };
   json.crashTrend = Object.fromEntries(runs.map((r) => [r.seed, r.crashTrend]));
@@ -155,7 +290,10 @@ function summarize(a, runs, trainNames, tests, elapsedS) {
   // understate how much runs differ, so the comparison is paired over the seeds
   json.feedbackPaired = {};
   const pairedLines = Object.keys(places).map((where) => {
-    const p = pairedBySeed(runs.map((r) => r.evals.city[where].summary.successRate), runs.map((r) => r.evals.cityNoFeedback[where].summary.successRate));
+    const p = pairedBySeed(
+      runs.map((r) => r.evals.city[where].summary.successRate),
+      runs.map((r) => r.evals.cityNoFeedback[where].summary.successRate),
+    );
     json.feedbackPaired[where] = p;
     const sign = (v) => (v === null ? '–' : `${v >= 0 ? '+' : '−'}${Math.abs(v).toFixed(1)}`);
     return `- ${places[where]}: ${sign(p.diff)} points [${sign(p.lo)}, ${sign(p.hi)}], better on ${p.better} of ${p.n} seeds (per seed ${p.a.map(pct).join(' / ')} against ${p.b.map(pct).join(' / ')})`;
@@ -185,12 +323,21 @@ Map data © OpenStreetMap contributors, ODbL 1.0.
 /** a[i] − b[i] over paired runs: the mean difference with a seeded bootstrap 95 % interval over
  * the pairs, and on how many pairs a is the higher. */
 function pairedBySeed(a, b) {
-  const d = a.map((v, i) => v - b[i]), ci = stats.bootstrapMean(d, 1);
+  const d = a.map((v, i) => v - b[i]);
+  const ci = stats.bootstrapMean(d, 1);
   return { diff: ci.mean, lo: ci.lo, hi: ci.hi, better: d.filter((x) => x > 0).length, n: d.length, a, b };
 }
 
 if (require.main === module) {
-  main(process.argv.slice(2)).then((code) => { process.exitCode = code; }, (e) => { process.stderr.write(`city.js: ${e.message}\n`); process.exitCode = e instanceof cli.UsageError ? 2 : 1; });
+  main(process.argv.slice(2)).then(
+    (code) => {
+      process.exitCode = code;
+    },
+    (e) => {
+      process.stderr.write(`city.js: ${e.message}\n`);
+      process.exitCode = e instanceof cli.UsageError ? 2 : 1;
+    },
+  );
 }
 
 module.exports = { SPEC, main, oldZoneShare, pairedBySeed };

@@ -14,7 +14,9 @@ const { evaluateBrain } = require('./evaluate.js');
 /** Training success of car i: the mean over tracks of its completed checkpoint share, × 100. */
 function carSuccess(tr, i) {
   let s = 0;
-  tr.results.forEach((r, t) => { s += r.checkpoints[i] / tr.roads[t].totalCheckpoints; });
+  tr.results.forEach((r, t) => {
+    s += r.checkpoints[i] / tr.roads[t].totalCheckpoints;
+  });
   return (100 * s) / tr.results.length;
 }
 
@@ -25,21 +27,42 @@ function asBrain(net, sens, genome) {
 /** options: { optimizer, seed, budgetSteps, budgetSeconds, workers, trainer: {…} }.
  * Returns { curve: [{ steps, seconds, generation, best, success }], genome, envSteps, seconds, heldOut }. */
 async function run(roads, testRoads, options) {
-  const o = options, t0 = process.hrtime.bigint(), elapsed = () => Number(process.hrtime.bigint() - t0) / 1e9;
+  const o = options;
+  const t0 = process.hrtime.bigint();
+  const elapsed = () => Number(process.hrtime.bigint() - t0) / 1e9;
   if (o.optimizer === 'bc') {
     const cfg = Object.assign({ shape: '8-10-2' }, o.trainer);
-    const net = network.createNetwork(cfg.shape), sens = sensor.createSensor(Object.assign({ rayCount: net.nIn }, cfg.sensor));
+    const net = network.createNetwork(cfg.shape);
+    const sens = sensor.createSensor(Object.assign({ rayCount: net.nIn }, cfg.sensor));
     const { genome, data } = bc.cloneExpert(roads, net, sens, o.seed, { epochs: o.bcEpochs || bc.DEFAULTS.epochs });
     const ev = trainer.evaluateBrain(net, genome, roads);
-    const success = (100 * ev.perTrack.reduce((s, p) => s + p.checkpoints / p.totalCheckpoints, 0)) / ev.perTrack.length;
+    const success =
+      (100 * ev.perTrack.reduce((s, p) => s + p.checkpoints / p.totalCheckpoints, 0)) / ev.perTrack.length;
     const seconds = elapsed();
-    return { curve: [{ steps: data.envSteps, seconds, generation: 0, best: ev.meanFitness, success }], genome, envSteps: data.envSteps, seconds, heldOut: evaluateBrain(asBrain(net, sens, genome), testRoads).summary };
+    return {
+      curve: [{ steps: data.envSteps, seconds, generation: 0, best: ev.meanFitness, success }],
+      genome,
+      envSteps: data.envSteps,
+      seconds,
+      heldOut: evaluateBrain(asBrain(net, sens, genome), testRoads).summary,
+    };
   }
-  const cfg = Object.assign({ seed: o.seed, optimizer: o.optimizer, maxGenerations: Infinity, targetMeanFitness: Infinity, stagnationLimit: Infinity }, o.trainer);
+  const cfg = Object.assign(
+    {
+      seed: o.seed,
+      optimizer: o.optimizer,
+      maxGenerations: Infinity,
+      targetMeanFitness: Infinity,
+      stagnationLimit: Infinity,
+    },
+    o.trainer,
+  );
   const tr = trainer.createTrainer(roads, cfg);
   const pool = o.workers > 1 ? parallel.createPool(roads, cfg, o.workers) : null;
   const curve = [];
-  let steps = 0, bestSuccess = 0, bestFitness = -Infinity;
+  let steps = 0;
+  let bestSuccess = 0;
+  let bestFitness = -Infinity;
   try {
     while (steps < (o.budgetSteps || Infinity) && elapsed() < (o.budgetSeconds || Infinity)) {
       const rec = pool ? await pool.step(tr) : trainer.step(tr);
@@ -53,7 +76,13 @@ async function run(roads, testRoads, options) {
     }
     const final = pool ? await pool.finalBest(tr) : trainer.finalBest(tr);
     const seconds = elapsed();
-    return { curve, genome: final.genome, envSteps: steps, seconds, heldOut: evaluateBrain(asBrain(tr.net, tr.sensor, final.genome), testRoads).summary };
+    return {
+      curve,
+      genome: final.genome,
+      envSteps: steps,
+      seconds,
+      heldOut: evaluateBrain(asBrain(tr.net, tr.sensor, final.genome), testRoads).summary,
+    };
   } finally {
     if (pool) await pool.close();
   }
@@ -75,7 +104,10 @@ function probabilityBeats(xs, ys) {
 /** A curve's value at budget point b (the last point at or before it; null before the first). */
 function valueAt(curve, key, axis, b) {
   let v = null;
-  for (const c of curve) { if (c[axis] <= b) v = c[key]; else break; }
+  for (const c of curve) {
+    if (c[axis] <= b) v = c[key];
+    else break;
+  }
   return v;
 }
 

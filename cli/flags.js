@@ -40,12 +40,14 @@ function convert(o, value) {
   }
   if (o.type === 'number') {
     const v = Number(value);
-    if (value.trim() === '' || !Number.isFinite(v)) throw new UsageError(`--${o.name} expects a number, got "${value}"`);
+    if (value.trim() === '' || !Number.isFinite(v))
+      throw new UsageError(`--${o.name} expects a number, got "${value}"`);
     if (o.min !== undefined && v < o.min) throw new UsageError(`--${o.name} must be at least ${o.min}, got ${v}`);
     if (o.max !== undefined && v > o.max) throw new UsageError(`--${o.name} must be at most ${o.max}, got ${v}`);
     return v;
   }
-  if (o.choices && !o.choices.includes(value)) throw new UsageError(`--${o.name} must be one of ${o.choices.join(', ')}, got "${value}"`);
+  if (o.choices && !o.choices.includes(value))
+    throw new UsageError(`--${o.name} must be one of ${o.choices.join(', ')}, got "${value}"`);
   return value;
 }
 

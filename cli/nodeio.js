@@ -17,7 +17,11 @@ const DEFAULT_CURRICULUM = Object.freeze(['oval', 'scurves', 'hairpins', 'obstac
 
 /** Names of the shipped tracks (tracks/*.js). */
 function listTracks() {
-  return fs.readdirSync(TRACK_DIR).filter((f) => f.endsWith('.js')).map((f) => f.slice(0, -3)).sort();
+  return fs
+    .readdirSync(TRACK_DIR)
+    .filter((f) => f.endsWith('.js'))
+    .map((f) => f.slice(0, -3))
+    .sort();
 }
 
 /** Reads a track given by shipped name, by `gen-SEED` (a procedural circuit, trackgen.js), by
@@ -30,7 +34,10 @@ function loadTrack(nameOrPath) {
   const variant = cityroutes.parseName(nameOrPath);
   if (variant && !fs.existsSync(nameOrPath)) {
     const base = readTrackData(variant.map);
-    if (!base.data.graph) throw new Error(`${nameOrPath}: ${base.shown} is not a city map, so it has no route ${variant.seed} (routes: MAP-rSEED of a track with a road graph)`);
+    if (!base.data.graph)
+      throw new Error(
+        `${nameOrPath}: ${base.shown} is not a city map, so it has no route ${variant.seed} (routes: MAP-rSEED of a track with a road graph)`,
+      );
     return road.buildRoad(cityroutes.variant(base.data, variant.seed, variant.level), nameOrPath);
   }
   const t = readTrackData(nameOrPath);
@@ -45,16 +52,28 @@ function readTrackData(nameOrPath) {
   const file = shipped ? path.join(TRACK_DIR, `${nameOrPath}.js`) : path.resolve(nameOrPath);
   const shown = shipped ? `tracks/${nameOrPath}.js` : nameOrPath;
   if (!fs.existsSync(file)) {
-    throw new Error(shipped ? `${shown}: no such track (shipped tracks: ${listTracks().join(', ')})` : `${shown}: no such file`);
+    throw new Error(
+      shipped ? `${shown}: no such track (shipped tracks: ${listTracks().join(', ')})` : `${shown}: no such file`,
+    );
   }
-  const mtimeMs = fs.statSync(file).mtimeMs, hit = mapCache.get(file);
+  const mtimeMs = fs.statSync(file).mtimeMs;
+  const hit = mapCache.get(file);
   if (hit && hit.mtimeMs === mtimeMs) return { data: hit.data, shown };
   let data;
   if (file.endsWith('.json')) {
     const text = fs.readFileSync(file, 'utf8');
-    try { data = JSON.parse(text); } catch (e) { throw new TrackError(shown, '(file)', `not valid JSON: ${e.message}`); }
+    try {
+      data = JSON.parse(text);
+    } catch (e) {
+      throw new TrackError(shown, '(file)', `not valid JSON: ${e.message}`);
+    }
   } else {
-    try { delete require.cache[file]; data = require(file); } catch (e) { throw new TrackError(shown, '(file)', `could not be read as a track script: ${e.message}`); }
+    try {
+      delete require.cache[file];
+      data = require(file);
+    } catch (e) {
+      throw new TrackError(shown, '(file)', `could not be read as a track script: ${e.message}`);
+    }
   }
   if (data && data.graph) mapCache.set(file, { mtimeMs, data });
   return { data, shown };
@@ -67,11 +86,15 @@ function readTrackData(nameOrPath) {
  * level L), and anything else is a shipped name or a file. */
 function expandTracks(spec) {
   const out = [];
-  for (const part of spec.split(',').map((x) => x.trim()).filter(Boolean)) {
+  for (const part of spec
+    .split(',')
+    .map((x) => x.trim())
+    .filter(Boolean)) {
     const m = /^(train|test):(\d+)$/.exec(part);
     const c = /^([a-z0-9_-]+):(train|test|heldout):(\d+)(?::a([1-3]))?$/i.exec(part);
     if (m) out.push(...trackgen.seeds(m[1], Number(m[2])).map((sd) => `gen-${sd}`));
-    else if (c) out.push(...cityroutes.seeds(c[2], Number(c[3])).map((sd) => `${c[1]}-r${sd}${c[4] ? `-a${c[4]}` : ''}`));
+    else if (c)
+      out.push(...cityroutes.seeds(c[2], Number(c[3])).map((sd) => `${c[1]}-r${sd}${c[4] ? `-a${c[4]}` : ''}`));
     else out.push(part);
   }
   return out;
@@ -80,9 +103,17 @@ function expandTracks(spec) {
 /** Reads and validates a brain file; expectShape (optional) rejects another network shape. */
 function readBrain(file, expectShape) {
   let text;
-  try { text = fs.readFileSync(file, 'utf8'); } catch (e) { throw new network.BrainError(file, '(file)', e.code === 'ENOENT' ? 'no such file' : e.message); }
+  try {
+    text = fs.readFileSync(file, 'utf8');
+  } catch (e) {
+    throw new network.BrainError(file, '(file)', e.code === 'ENOENT' ? 'no such file' : e.message);
+  }
   let obj;
-  try { obj = JSON.parse(text); } catch (e) { throw new network.BrainError(file, '(file)', `not valid JSON: ${e.message}`); }
+  try {
+    obj = JSON.parse(text);
+  } catch (e) {
+    throw new network.BrainError(file, '(file)', `not valid JSON: ${e.message}`);
+  }
   return network.fromJSON(obj, file, expectShape);
 }
 

@@ -12,32 +12,53 @@ const trainer = require('../trainer.js');
 function createPool(roads, options, count) {
   const tracks = roads.map((rd) => ({ data: rd.source, file: rd.file }));
   const workers = [];
-  for (let k = 0; k < count; k++) workers.push(new Worker(path.join(__dirname, 'worker.js'), { workerData: { tracks, options } }));
-  let nextId = 1, failed = null;
+  for (let k = 0; k < count; k++)
+    workers.push(new Worker(path.join(__dirname, 'worker.js'), { workerData: { tracks, options } }));
+  let nextId = 1;
+  let failed = null;
   const pending = new Map();
   for (const w of workers) {
     w.on('message', (m) => {
       const p = pending.get(m.id);
       if (!p) return;
       pending.delete(m.id);
-      if (m.error) p.reject(new Error(`worker: ${m.error}`)); else p.resolve(m.results);
+      if (m.error) p.reject(new Error(`worker: ${m.error}`));
+      else p.resolve(m.results);
     });
-    w.on('error', (e) => { failed = e; for (const p of pending.values()) p.reject(e); pending.clear(); });
+    w.on('error', (e) => {
+      failed = e;
+      for (const p of pending.values()) p.reject(e);
+      pending.clear();
+    });
     w.on('exit', (code) => {
-      if (code !== 0 && !failed) { failed = new Error(`a worker exited with code ${code}`); for (const p of pending.values()) p.reject(failed); pending.clear(); }
+      if (code !== 0 && !failed) {
+        failed = new Error(`a worker exited with code ${code}`);
+        for (const p of pending.values()) p.reject(failed);
+        pending.clear();
+      }
     });
   }
-  const ask = (w, msg) => new Promise((resolve, reject) => {
-    if (failed) { reject(failed); return; }
-    const id = nextId++;
-    pending.set(id, { resolve, reject });
-    w.postMessage(Object.assign({ id }, msg));
-  });
+  const ask = (w, msg) =>
+    new Promise((resolve, reject) => {
+      if (failed) {
+        reject(failed);
+        return;
+      }
+      const id = nextId++;
+      pending.set(id, { resolve, reject });
+      w.postMessage(Object.assign({ id }, msg));
+    });
 
   /** Evaluates tr's population on every track in the workers and writes tr.results, as
    * trainer.evaluate does in one thread. */
   async function evaluate(tr) {
-    const merged = await evaluateGenomes(tr.population, tr.fitness.length, tr.net.size, tr.generation, tr.options.dropoutP);
+    const merged = await evaluateGenomes(
+      tr.population,
+      tr.fitness.length,
+      tr.net.size,
+      tr.generation,
+      tr.options.dropoutP,
+    );
     merged.forEach((r, t) => {
       const out = tr.results[t];
       for (const key of Object.keys(out)) out[key].set(r[key]);
@@ -47,11 +68,18 @@ function createPool(roads, options, count) {
   /** Per-track results (trainer.createResults) of n genomes, evaluated in the workers.
    * Worker k takes cars k, k + N, k + 2N, …, so long-lived cars (the elites come first) spread out. */
   async function evaluateGenomes(population, n, size, generation, dropoutP) {
-    const N = Math.min(workers.length, n), jobs = [];
+    const N = Math.min(workers.length, n);
+    const jobs = [];
     for (let k = 0; k < N; k++) {
-      const count = Math.ceil((n - k) / N), genomes = new Float64Array(count * size);
-      for (let i = 0; i < count; i++) genomes.set(population.subarray((k + i * N) * size, (k + i * N + 1) * size), i * size);
-      jobs.push(ask(workers[k], { first: k, stride: N, count, generation, dropoutP, genomes: genomes.buffer }).then((results) => ({ k, results })));
+      const count = Math.ceil((n - k) / N);
+      const genomes = new Float64Array(count * size);
+      for (let i = 0; i < count; i++)
+        genomes.set(population.subarray((k + i * N) * size, (k + i * N + 1) * size), i * size);
+      jobs.push(
+        ask(workers[k], { first: k, stride: N, count, generation, dropoutP, genomes: genomes.buffer }).then(
+          (results) => ({ k, results }),
+        ),
+      );
     }
     const parts = await Promise.all(jobs);
     const merged = roads.map(() => trainer.createResults(n));
@@ -59,7 +87,8 @@ function createPool(roads, options, count) {
       results.forEach((r, t) => {
         const out = merged[t];
         for (const key of Object.keys(out)) {
-          const src = r[key], dst = out[key];
+          const src = r[key];
+          const dst = out[key];
           for (let i = 0; i < src.length; i++) dst[k + i * N] = src[i];
         }
       });
@@ -69,9 +98,14 @@ function createPool(roads, options, count) {
 
   /** trainer.finalBest with the candidates re-run in the workers (same choice, bit for bit). */
   async function finalBest(tr) {
-    const genomes = trainer.finalCandidates(tr), count = genomes.length / tr.net.size;
+    const genomes = trainer.finalCandidates(tr);
+    const count = genomes.length / tr.net.size;
     const merged = await evaluateGenomes(genomes, count, tr.net.size, tr.generation, 0);
-    return trainer.chooseFinal(tr, genomes, merged.map((r) => r.fitness));
+    return trainer.chooseFinal(
+      tr,
+      genomes,
+      merged.map((r) => r.fitness),
+    );
   }
 
   /** One generation with parallel evaluation (evaluate, score, breed). */

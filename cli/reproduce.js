@@ -20,11 +20,21 @@ const { convergenceSvg } = require('../eval/svgchart.js');
 const SPEC = [
   { name: 'seeds', type: 'int', def: 10, min: 1, help: 'training runs (seeds 1..N)' },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per training run' },
-  { name: 'train', type: 'string', def: `${nodeio.DEFAULT_CURRICULUM.join(',')},train:8`, help: 'training curriculum (names, gen-SEED, train:N)' },
+  {
+    name: 'train',
+    type: 'string',
+    def: `${nodeio.DEFAULT_CURRICULUM.join(',')},train:8`,
+    help: 'training curriculum (names, gen-SEED, train:N)',
+  },
   { name: 'test', type: 'int', def: 30, min: 1, help: 'held-out circuits (test seed range) for the metrics' },
   { name: 'generations', type: 'int', def: 75, min: 1, help: 'generation cap' },
   { name: 'population', type: 'int', def: 150, min: 2, help: 'population size' },
-  { name: 'out', type: 'string', def: path.join('reports', 'latest'), help: 'folder for report.md, report.json and convergence.svg' },
+  {
+    name: 'out',
+    type: 'string',
+    def: path.join('reports', 'latest'),
+    help: 'folder for report.md, report.json and convergence.svg',
+  },
   { name: 'json', type: 'bool', help: 'progress as JSON lines' },
   { name: 'help', type: 'bool', help: 'show this help' },
 ];
@@ -44,21 +54,32 @@ const PAPER = {
 /** Across-seed aggregate of one metric: Wilson (pooled counts) for rates, bootstrap for means. */
 function aggregate(evals, key) {
   if (key === 'successRate' || key === 'trackAdaptation') {
-    const k = evals.reduce((s, e) => s + e.summary.checkpoints, 0), n = evals.reduce((s, e) => s + e.summary.totalCheckpoints, 0);
+    const k = evals.reduce((s, e) => s + e.summary.checkpoints, 0);
+    const n = evals.reduce((s, e) => s + e.summary.totalCheckpoints, 0);
     const w = stats.wilson(k, n);
     return { value: 100 * w.p, lo: 100 * w.lo, hi: 100 * w.hi, method: `Wilson, ${k}/${n} checkpoints` };
   }
   if (key === 'collisionAvoidance') {
-    const k = evals.reduce((s, e) => s + e.summary.avoided, 0), n = evals.reduce((s, e) => s + e.summary.encounters, 0);
+    const k = evals.reduce((s, e) => s + e.summary.avoided, 0);
+    const n = evals.reduce((s, e) => s + e.summary.encounters, 0);
     const w = stats.wilson(k, n);
-    return { value: w.p === null ? null : 100 * w.p, lo: w.lo === null ? null : 100 * w.lo, hi: w.hi === null ? null : 100 * w.hi, method: `Wilson, ${k}/${n} encounters` };
+    return {
+      value: w.p === null ? null : 100 * w.p,
+      lo: w.lo === null ? null : 100 * w.lo,
+      hi: w.hi === null ? null : 100 * w.hi,
+      method: `Wilson, ${k}/${n} encounters`,
+    };
   }
   if (key === 'finishRate') {
-    const k = evals.reduce((s, e) => s + Math.round(e.summary.outcomes.finished * e.summary.episodes), 0), n = evals.reduce((s, e) => s + e.summary.episodes, 0);
+    const k = evals.reduce((s, e) => s + Math.round(e.summary.outcomes.finished * e.summary.episodes), 0);
+    const n = evals.reduce((s, e) => s + e.summary.episodes, 0);
     const w = stats.wilson(k, n);
     return { value: 100 * w.p, lo: 100 * w.lo, hi: 100 * w.hi, method: `Wilson, ${k}/${n} episodes` };
   }
-  const b = stats.bootstrapMean(evals.map((e) => e.summary[key]), 7);
+  const b = stats.bootstrapMean(
+    evals.map((e) => e.summary[key]),
+    7,
+  );
   return { value: b.mean, lo: b.lo, hi: b.hi, method: `bootstrap over ${evals.length} seeds` };
 }
 
@@ -76,8 +97,10 @@ async function trainSeed(seed, a, roads, testRoads, progress) {
   try {
     while (!tr.stopped) {
       const before = tr.generation === 0 ? tr.population.slice() : null;
-      if (pool) await pool.step(tr); else trainer.step(tr);
-      if (before) { // "initial": the best of generation 0, as the paper's Table 3 reports it
+      if (pool) await pool.step(tr);
+      else trainer.step(tr);
+      if (before) {
+        // "initial": the best of generation 0, as the paper's Table 3 reports it
         let b = 0;
         for (let i = 1; i < tr.fitness.length; i++) if (tr.fitness[i] > tr.fitness[b]) b = i;
         initial = before.slice(b * tr.net.size, (b + 1) * tr.net.size);
@@ -85,12 +108,21 @@ async function trainSeed(seed, a, roads, testRoads, progress) {
       progress(tr);
     }
     const best = pool ? await pool.finalBest(tr) : trainer.finalBest(tr);
-    const meta = { sensor: { rayCount: tr.sensor.rayCount, rayLengthPx: tr.sensor.rayLengthPx, raySpreadRad: tr.sensor.raySpreadRad } };
+    const meta = {
+      sensor: {
+        rayCount: tr.sensor.rayCount,
+        rayLengthPx: tr.sensor.rayLengthPx,
+        raySpreadRad: tr.sensor.raySpreadRad,
+      },
+    };
     const asBrain = (g) => network.fromJSON(network.toJSON(tr.net, g, meta), `seed ${seed}`);
     const finalBestFitness = tr.history.reduce((m, h) => Math.max(m, h.best), -Infinity);
     return {
-      seed, generations: tr.generation, stopReason: tr.stopped,
-      convergenceGeneration: tr.history.findIndex((h) => h.best >= finalBestFitness - 0.05 * Math.abs(finalBestFitness)) + 1,
+      seed,
+      generations: tr.generation,
+      stopReason: tr.stopped,
+      convergenceGeneration:
+        tr.history.findIndex((h) => h.best >= finalBestFitness - 0.05 * Math.abs(finalBestFitness)) + 1,
       history: tr.history.map((h) => ({ best: h.best, mean: h.mean, maxProgressPx: h.maxProgressPx })),
       initial: evaluateBrain(asBrain(initial), testRoads),
       final: evaluateBrain(asBrain(best.genome), testRoads),
@@ -101,82 +133,178 @@ async function trainSeed(seed, a, roads, testRoads, progress) {
   }
 }
 
-const fmt = (v, unit) => (v === null || v === undefined || Number.isNaN(v) ? '–' : unit === '' ? v.toFixed(3) : v.toFixed(1));
-const cell = (m, unit) => (m.value === null || m.value === undefined ? '–' : `${fmt(m.value, unit)} [${fmt(m.lo, unit)}, ${fmt(m.hi, unit)}]`);
+const fmt = (v, unit) =>
+  v === null || v === undefined || Number.isNaN(v) ? '–' : unit === '' ? v.toFixed(3) : v.toFixed(1);
+const cell = (m, unit) =>
+  m.value === null || m.value === undefined ? '–' : `${fmt(m.value, unit)} [${fmt(m.lo, unit)}, ${fmt(m.hi, unit)}]`;
 
 function markdown(rep) {
   const L = [];
   L.push(`# Reproduction of Table 3 — ${rep.date}`, '');
-  L.push(`${rep.seeds.length} training runs (seeds ${rep.seeds.map((s) => s.seed).join(', ')}), each ${rep.options.population} cars, at most ${rep.options.generations} generations, Table 2 defaults, on ${rep.trainTracks.join(', ')}.`);
-  L.push(`Metrics of each run's initial controller (the best of generation 1) and final controller (train.js's saved brain) on ${rep.testTracks.length} held-out procedural circuits (${rep.testTracks[0]} … ${rep.testTracks[rep.testTracks.length - 1]}, seeds never trained on). Mean and 95 % interval across seeds: Wilson score intervals on pooled counts for rates, percentile bootstrap over the seeds' means for the rest.`, '');
+  L.push(
+    `${rep.seeds.length} training runs (seeds ${rep.seeds.map((s) => s.seed).join(', ')}), each ${rep.options.population} cars, at most ${rep.options.generations} generations, Table 2 defaults, on ${rep.trainTracks.join(', ')}.`,
+  );
+  L.push(
+    `Metrics of each run's initial controller (the best of generation 1) and final controller (train.js's saved brain) on ${rep.testTracks.length} held-out procedural circuits (${rep.testTracks[0]} … ${rep.testTracks[rep.testTracks.length - 1]}, seeds never trained on). Mean and 95 % interval across seeds: Wilson score intervals on pooled counts for rates, percentile bootstrap over the seeds' means for the rest.`,
+    '',
+  );
   L.push(`Machine: ${rep.machine}. Wall time: ${rep.wallS.toFixed(0)} s. Command: \`${rep.command}\`.`, '');
   L.push('| metric | paper initial | ours initial | paper final | ours final |', '|---|---:|---:|---:|---:|');
   for (const [k, p] of Object.entries(PAPER)) {
-    L.push(`| ${p.label}${p.unit ? ` (${p.unit})` : ''} | ${p.initial === null ? '–' : p.initial} | ${cell(rep.initial[k], p.unit)} | ${p.final} | ${cell(rep.final[k], p.unit)} |`);
+    L.push(
+      `| ${p.label}${p.unit ? ` (${p.unit})` : ''} | ${p.initial === null ? '–' : p.initial} | ${cell(rep.initial[k], p.unit)} | ${p.final} | ${cell(rep.final[k], p.unit)} |`,
+    );
   }
-  L.push(`| Routes finished (%) | – | ${cell(rep.initial.finishRate, '%')} | – | ${cell(rep.final.finishRate, '%')} |`, '');
-  L.push('Wilson intervals on pooled counts treat every checkpoint (or encounter) as an independent trial, so they leave out how much runs differ from seed to seed. The same final rates with a percentile bootstrap over the seeds\' own values instead:', '');
-  L.push(`success rate ${cell(rep.seedSpread.successRate, '%')} %, collision avoidance ${cell(rep.seedSpread.collisionAvoidance, '%')} %, routes finished ${cell(rep.seedSpread.finishRate, '%')} %.`, '');
+  L.push(
+    `| Routes finished (%) | – | ${cell(rep.initial.finishRate, '%')} | – | ${cell(rep.final.finishRate, '%')} |`,
+    '',
+  );
+  L.push(
+    "Wilson intervals on pooled counts treat every checkpoint (or encounter) as an independent trial, so they leave out how much runs differ from seed to seed. The same final rates with a percentile bootstrap over the seeds' own values instead:",
+    '',
+  );
+  L.push(
+    `success rate ${cell(rep.seedSpread.successRate, '%')} %, collision avoidance ${cell(rep.seedSpread.collisionAvoidance, '%')} %, routes finished ${cell(rep.seedSpread.finishRate, '%')} %.`,
+    '',
+  );
   L.push('Outcomes of the final controllers on the held-out circuits (share of episodes):', '');
   const o = rep.finalOutcomes;
-  L.push(`finished ${(100 * o.finished).toFixed(1)} %, crashed ${(100 * o.crashed).toFixed(1)} %, off-road ${(100 * o.offroad).toFixed(1)} %, timed out ${(100 * o.timeout).toFixed(1)} %.`, '');
-  L.push('Generations to convergence (first generation whose best fitness is within 5 % of the run\'s final best):', '');
-  L.push('| seed | generations run | stop | converged at | final success % | final finished % |', '|---:|---:|---|---:|---:|---:|');
-  for (const s of rep.seeds) L.push(`| ${s.seed} | ${s.generations} | ${s.stopReason} | ${s.convergenceGeneration} | ${s.final.summary.successRate.toFixed(1)} | ${(100 * s.final.summary.outcomes.finished).toFixed(1)} |`);
-  L.push('', `Median generation of convergence: ${stats.quantile(rep.seeds.map((s) => s.convergenceGeneration), 0.5)} (the paper: "full convergence by the 47th generation").`, '');
+  L.push(
+    `finished ${(100 * o.finished).toFixed(1)} %, crashed ${(100 * o.crashed).toFixed(1)} %, off-road ${(100 * o.offroad).toFixed(1)} %, timed out ${(100 * o.timeout).toFixed(1)} %.`,
+    '',
+  );
+  L.push("Generations to convergence (first generation whose best fitness is within 5 % of the run's final best):", '');
+  L.push(
+    '| seed | generations run | stop | converged at | final success % | final finished % |',
+    '|---:|---:|---|---:|---:|---:|',
+  );
+  for (const s of rep.seeds)
+    L.push(
+      `| ${s.seed} | ${s.generations} | ${s.stopReason} | ${s.convergenceGeneration} | ${s.final.summary.successRate.toFixed(1)} | ${(100 * s.final.summary.outcomes.finished).toFixed(1)} |`,
+    );
+  L.push(
+    '',
+    `Median generation of convergence: ${stats.quantile(
+      rep.seeds.map((s) => s.convergenceGeneration),
+      0.5,
+    )} (the paper: "full convergence by the 47th generation").`,
+    '',
+  );
   L.push('![convergence](convergence.svg)', '');
   return L.join('\n') + '\n';
 }
 
 async function main(argv) {
   const a = cli.parse(SPEC, argv);
-  if (a.help) { process.stdout.write(cli.help('reproduce.js — Table 3 of the paper, measured', 'node cli/reproduce.js [options]', SPEC)); return 0; }
-  const trainNames = nodeio.expandTracks(a.train), testNames = nodeio.expandTracks(`test:${a.test}`);
+  if (a.help) {
+    process.stdout.write(
+      cli.help('reproduce.js — Table 3 of the paper, measured', 'node cli/reproduce.js [options]', SPEC),
+    );
+    return 0;
+  }
+  const trainNames = nodeio.expandTracks(a.train);
+  const testNames = nodeio.expandTracks(`test:${a.test}`);
   for (const t of trainNames) if (testNames.includes(t)) throw new Error(`${t} is both a training and a test track`);
-  const roads = trainNames.map((t) => nodeio.loadTrack(t)), testRoads = testNames.map((t) => nodeio.loadTrack(t));
-  const t0 = Date.now(), runs = [];
+  const roads = trainNames.map((t) => nodeio.loadTrack(t));
+  const testRoads = testNames.map((t) => nodeio.loadTrack(t));
+  const t0 = Date.now();
+  const runs = [];
   for (let k = 1; k <= a.seeds; k++) {
     const r = await trainSeed(k, a, roads, testRoads, (tr) => {
-      const el = (Date.now() - t0) / 1000, done = k - 1 + tr.generation / a.generations, eta = (el / done) * (a.seeds - done);
+      const el = (Date.now() - t0) / 1000;
+      const done = k - 1 + tr.generation / a.generations;
+      const eta = (el / done) * (a.seeds - done);
       const line = `seed ${k}/${a.seeds}  generation ${tr.generation}  best ${tr.history[tr.history.length - 1].best.toFixed(1)}  elapsed ${cli.duration(el)}  ETA ≤${cli.duration(eta)}`;
       if (a.json) process.stdout.write(JSON.stringify({ seed: k, generation: tr.generation, elapsedS: el }) + '\n');
       else if (process.stdout.isTTY) process.stdout.write(`\r\x1b[2K${line}`);
       else if (tr.generation % 10 === 0 || tr.stopped) process.stdout.write(`${line}\n`);
     });
     runs.push(r);
-    if (!a.json) process.stdout.write(`${process.stdout.isTTY ? '\n' : ''}seed ${k}: ${r.generations} generations (${r.stopReason}); held-out success ${r.initial.summary.successRate.toFixed(1)} % → ${r.final.summary.successRate.toFixed(1)} %\n`);
+    if (!a.json)
+      process.stdout.write(
+        `${process.stdout.isTTY ? '\n' : ''}seed ${k}: ${r.generations} generations (${r.stopReason}); held-out success ${r.initial.summary.successRate.toFixed(1)} % → ${r.final.summary.successRate.toFixed(1)} %\n`,
+      );
   }
   const keys = [...Object.keys(PAPER), 'finishRate'];
-  const agg = (which) => Object.fromEntries(keys.map((k) => [k, aggregate(runs.map((r) => r[which]), k === 'trackAdaptation' ? 'trackAdaptation' : k)]));
+  const agg = (which) =>
+    Object.fromEntries(
+      keys.map((k) => [
+        k,
+        aggregate(
+          runs.map((r) => r[which]),
+          k === 'trackAdaptation' ? 'trackAdaptation' : k,
+        ),
+      ]),
+    );
   const finals = runs.flatMap((r) => r.final.perTrack);
   const rep = {
-    date: new Date().toISOString().slice(0, 10), machine: `${os.cpus()[0].model.trim()} (${os.cpus().length} cores), Node ${process.version}`,
-    command: `node cli/reproduce.js ${argv.join(' ')}`.trim(), wallS: (Date.now() - t0) / 1000,
+    date: new Date().toISOString().slice(0, 10),
+    machine: `${os.cpus()[0].model.trim()} (${os.cpus().length} cores), Node ${process.version}`,
+    command: `node cli/reproduce.js ${argv.join(' ')}`.trim(),
+    wallS: (Date.now() - t0) / 1000,
     options: { seeds: a.seeds, population: a.population, generations: a.generations, workers: a.workers },
-    trainTracks: trainNames, testTracks: testNames, paper: PAPER,
-    initial: agg('initial'), final: agg('final'),
+    trainTracks: trainNames,
+    testTracks: testNames,
+    paper: PAPER,
+    initial: agg('initial'),
+    final: agg('final'),
     seedSpread: {
       successRate: bootstrapOver(runs, (r) => r.final.summary.successRate),
       collisionAvoidance: bootstrapOver(runs, (r) => r.final.summary.collisionAvoidance),
       finishRate: bootstrapOver(runs, (r) => r.final.summary.finishRate),
     },
-    finalOutcomes: Object.fromEntries(['finished', 'crashed', 'offroad', 'timeout'].map((k) => [k, finals.filter((m) => m.status === k).length / finals.length])),
-    seeds: runs.map((r) => ({ seed: r.seed, generations: r.generations, stopReason: r.stopReason, convergenceGeneration: r.convergenceGeneration, history: r.history, initial: r.initial, final: r.final, finalGenome: r.finalGenome })),
+    finalOutcomes: Object.fromEntries(
+      ['finished', 'crashed', 'offroad', 'timeout'].map((k) => [
+        k,
+        finals.filter((m) => m.status === k).length / finals.length,
+      ]),
+    ),
+    seeds: runs.map((r) => ({
+      seed: r.seed,
+      generations: r.generations,
+      stopReason: r.stopReason,
+      convergenceGeneration: r.convergenceGeneration,
+      history: r.history,
+      initial: r.initial,
+      final: r.final,
+      finalGenome: r.finalGenome,
+    })),
   };
   fs.mkdirSync(a.out, { recursive: true });
   nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(rep, null, 1) + '\n');
   nodeio.writeFileAtomic(path.join(a.out, 'report.md'), markdown(rep));
-  nodeio.writeFileAtomic(path.join(a.out, 'convergence.svg'), convergenceSvg([
-    { title: 'best fitness', color: '#2e9d4c', runs: runs.map((r) => r.history.map((h) => h.best)) },
-    { title: 'mean fitness', color: '#2f6fd0', runs: runs.map((r) => r.history.map((h) => h.mean)) },
-    { title: 'maximum distance (px)', color: '#e08a00', runs: runs.map((r) => r.history.map((h) => h.maxProgressPx)) },
-  ], `Convergence over ${runs.length} seeds (Fig. 11)`));
-  if (!a.json) process.stdout.write(`\n${markdown(rep)}\nwritten to ${path.join(a.out, 'report.md')}, report.json, convergence.svg\n`);
+  nodeio.writeFileAtomic(
+    path.join(a.out, 'convergence.svg'),
+    convergenceSvg(
+      [
+        { title: 'best fitness', color: '#2e9d4c', runs: runs.map((r) => r.history.map((h) => h.best)) },
+        { title: 'mean fitness', color: '#2f6fd0', runs: runs.map((r) => r.history.map((h) => h.mean)) },
+        {
+          title: 'maximum distance (px)',
+          color: '#e08a00',
+          runs: runs.map((r) => r.history.map((h) => h.maxProgressPx)),
+        },
+      ],
+      `Convergence over ${runs.length} seeds (Fig. 11)`,
+    ),
+  );
+  if (!a.json)
+    process.stdout.write(
+      `\n${markdown(rep)}\nwritten to ${path.join(a.out, 'report.md')}, report.json, convergence.svg\n`,
+    );
   return 0;
 }
 
 if (require.main === module) {
-  main(process.argv.slice(2)).then((c) => { process.exitCode = c; }, (e) => { process.stderr.write(`reproduce.js: ${e.message}\n`); process.exitCode = e instanceof cli.UsageError ? 2 : 1; });
+  main(process.argv.slice(2)).then(
+    (c) => {
+      process.exitCode = c;
+    },
+    (e) => {
+      process.stderr.write(`reproduce.js: ${e.message}\n`);
+      process.exitCode = e instanceof cli.UsageError ? 2 : 1;
+    },
+  );
 }
 
 module.exports = { PAPER, aggregate, markdown };

@@ -12,13 +12,17 @@ function formatTrack(track, indent) {
   const lines = ['{'];
   const keys = Object.keys(track).filter((k) => track[k] !== undefined);
   keys.forEach((k, i) => {
-    const v = track[k], comma = i < keys.length - 1 ? ',' : '';
+    const v = track[k];
+    const comma = i < keys.length - 1 ? ',' : '';
     if (k === 'graph') {
       lines.push(`${pad}  "graph": {`);
       const gk = Object.keys(v);
-      gk.forEach((g, j) => lines.push(`${pad}    ${JSON.stringify(g)}: ${list(v[g], `${pad}    `)}${j < gk.length - 1 ? ',' : ''}`));
+      gk.forEach((g, j) =>
+        lines.push(`${pad}    ${JSON.stringify(g)}: ${list(v[g], `${pad}    `)}${j < gk.length - 1 ? ',' : ''}`),
+      );
       lines.push(`${pad}  }${comma}`);
-    } else if (LISTS.has(k) && Array.isArray(v)) lines.push(`${pad}  ${JSON.stringify(k)}: ${list(v, `${pad}  `)}${comma}`);
+    } else if (LISTS.has(k) && Array.isArray(v))
+      lines.push(`${pad}  ${JSON.stringify(k)}: ${list(v, `${pad}  `)}${comma}`);
     else lines.push(`${pad}  ${JSON.stringify(k)}: ${JSON.stringify(v)}${comma}`);
   });
   lines.push(`${pad}}`);

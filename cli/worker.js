@@ -13,11 +13,17 @@ let tr = null;
 
 parentPort.on('message', (msg) => {
   try {
-    if (process.env.NEUROEVO_TEST_WORKER_THROW !== undefined && Number(process.env.NEUROEVO_TEST_WORKER_THROW) === msg.generation) {
+    if (
+      process.env.NEUROEVO_TEST_WORKER_THROW !== undefined &&
+      Number(process.env.NEUROEVO_TEST_WORKER_THROW) === msg.generation
+    ) {
       throw new Error(`test failure requested at generation ${msg.generation}`); // lets the tests prove a failing worker ends the run cleanly
     }
     if (!tr || tr.fitness.length !== msg.count) {
-      tr = trainer.createTrainer(roads, Object.assign({}, workerData.options, { populationSize: msg.count, optimizer: 'ga' })); // it only evaluates
+      tr = trainer.createTrainer(
+        roads,
+        Object.assign({}, workerData.options, { populationSize: msg.count, optimizer: 'ga' }),
+      ); // it only evaluates
     }
     for (const ep of tr.episodes) ep.dropoutP = msg.dropoutP; // 0 when the final candidates are re-run
     tr.population = new Float64Array(msg.genomes);

@@ -22,7 +22,12 @@
     ctx.save();
     ctx.fillStyle = '#15181c';
     ctx.fillRect(0, 0, w, h);
-    const left = 38, right = 44, top = 18, bottom = 20, pw = w - left - right, ph = h - top - bottom;
+    const left = 38;
+    const right = 44;
+    const top = 18;
+    const bottom = 20;
+    const pw = w - left - right;
+    const ph = h - top - bottom;
     ctx.font = '10px system-ui, sans-serif';
     ctx.fillStyle = '#9aa0a6';
     if (history.length === 0) {
@@ -30,9 +35,16 @@
       ctx.restore();
       return;
     }
-    let fMin = 0, fMax = 0, dMax = 0;
-    for (const r of history) { fMin = Math.min(fMin, r.mean, r.best); fMax = Math.max(fMax, r.best); dMax = Math.max(dMax, r.maxProgressPx); }
-    fMax = niceMax(fMax); dMax = niceMax(dMax);
+    let fMin = 0;
+    let fMax = 0;
+    let dMax = 0;
+    for (const r of history) {
+      fMin = Math.min(fMin, r.mean, r.best);
+      fMax = Math.max(fMax, r.best);
+      dMax = Math.max(dMax, r.maxProgressPx);
+    }
+    fMax = niceMax(fMax);
+    dMax = niceMax(dMax);
     const n = Math.max(2, history.length);
     const X = (g) => left + (pw * g) / (n - 1);
     const YL = (v) => top + ph - (ph * (v - fMin)) / (fMax - fMin || 1);
@@ -40,7 +52,11 @@
     ctx.strokeStyle = '#2c3136';
     ctx.lineWidth = 1;
     ctx.beginPath();
-    for (let k = 0; k <= 4; k++) { const y = top + (ph * k) / 4; ctx.moveTo(left, y); ctx.lineTo(left + pw, y); }
+    for (let k = 0; k <= 4; k++) {
+      const y = top + (ph * k) / 4;
+      ctx.moveTo(left, y);
+      ctx.lineTo(left + pw, y);
+    }
     ctx.stroke();
     ctx.textAlign = 'right';
     ctx.fillText(String(Math.round(fMax)), left - 4, top + 4);
@@ -57,7 +73,8 @@
       ctx.beginPath();
       history.forEach((r, g) => {
         const y = s.axis === 'left' ? YL(r[s.key]) : YR(r[s.key]);
-        if (g === 0) ctx.moveTo(X(g), y); else ctx.lineTo(X(g), y);
+        if (g === 0) ctx.moveTo(X(g), y);
+        else ctx.lineTo(X(g), y);
       });
       ctx.stroke();
     }

@@ -7,10 +7,23 @@
   'use strict';
 
   const COLORS = Object.freeze({
-    grass: '#2f3b2f', road: '#555a60', border: '#e8e8e8', lane: 'rgba(255,255,255,0.55)',
-    gate: 'rgba(255,255,255,0.10)', nextGate: 'rgba(255,214,10,0.9)', obstacle: '#8b5a2b',
-    traffic: '#d9534f', car: '#4aa3ff', focus: '#1e90ff', dead: '#8a8f96', ray: 'rgba(255,214,10,0.85)', hit: '#ff3b30',
-    building: '#3b4048', route: 'rgba(74,163,255,0.16)', barrier: '#ff6b5e', adversary: '#ff9f1c',
+    grass: '#2f3b2f',
+    road: '#555a60',
+    border: '#e8e8e8',
+    lane: 'rgba(255,255,255,0.55)',
+    gate: 'rgba(255,255,255,0.10)',
+    nextGate: 'rgba(255,214,10,0.9)',
+    obstacle: '#8b5a2b',
+    traffic: '#d9534f',
+    car: '#4aa3ff',
+    focus: '#1e90ff',
+    dead: '#8a8f96',
+    ray: 'rgba(255,214,10,0.85)',
+    hit: '#ff3b30',
+    building: '#3b4048',
+    route: 'rgba(74,163,255,0.16)',
+    barrier: '#ff6b5e',
+    adversary: '#ff9f1c',
   });
 
   const cache = new WeakMap(); // road → { fill: Path2D, borders: Path2D, lanes: Path2D, bounds }
@@ -19,33 +32,65 @@
    * with round joins (the same union of envelopes the borders bound), buildings, borders,
    * barriers and the route. */
   function cityPaths(rd) {
-    const byWidth = new Map(), borders = new Path2D(), barriers = new Path2D(), buildings = new Path2D(), route = new Path2D();
+    const byWidth = new Map();
+    const borders = new Path2D();
+    const barriers = new Path2D();
+    const buildings = new Path2D();
+    const route = new Path2D();
     for (const e of rd.city.g.edges) {
       let p = byWidth.get(e.width);
       if (!p) byWidth.set(e.width, (p = new Path2D()));
       e.pts.forEach((q, k) => (k ? p.lineTo(q[0], q[1]) : p.moveTo(q[0], q[1])));
     }
-    let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+    let minX = Infinity;
+    let minY = Infinity;
+    let maxX = -Infinity;
+    let maxY = -Infinity;
     const segs = rd.segs;
     for (let i = 0; i < rd.segKind.length; i++) {
-      const k = rd.segKind[i], o = i * 4;
+      const k = rd.segKind[i];
+      const o = i * 4;
       if (k === 1) continue;
       const target = k === 2 ? barriers : borders;
-      target.moveTo(segs[o], segs[o + 1]); target.lineTo(segs[o + 2], segs[o + 3]);
-      if (k === 0) for (const j of [o, o + 2]) { minX = Math.min(minX, segs[j]); maxX = Math.max(maxX, segs[j]); minY = Math.min(minY, segs[j + 1]); maxY = Math.max(maxY, segs[j + 1]); }
+      target.moveTo(segs[o], segs[o + 1]);
+      target.lineTo(segs[o + 2], segs[o + 3]);
+      if (k === 0)
+        for (const j of [o, o + 2]) {
+          minX = Math.min(minX, segs[j]);
+          maxX = Math.max(maxX, segs[j]);
+          minY = Math.min(minY, segs[j + 1]);
+          maxY = Math.max(maxY, segs[j + 1]);
+        }
     }
-    for (const b of rd.source.buildings || []) { b.forEach((q, k) => (k ? buildings.lineTo(q[0], q[1]) : buildings.moveTo(q[0], q[1]))); buildings.closePath(); }
-    for (let i = 0; i < rd.path.n; i++) (i ? route.lineTo(rd.path.x[i], rd.path.y[i]) : route.moveTo(rd.path.x[i], rd.path.y[i]));
-    return { city: true, surface: Array.from(byWidth, ([width, path]) => ({ width, path })), borders, barriers, buildings, route, bounds: { minX, minY, maxX, maxY } };
+    for (const b of rd.source.buildings || []) {
+      b.forEach((q, k) => (k ? buildings.lineTo(q[0], q[1]) : buildings.moveTo(q[0], q[1])));
+      buildings.closePath();
+    }
+    for (let i = 0; i < rd.path.n; i++)
+      i ? route.lineTo(rd.path.x[i], rd.path.y[i]) : route.moveTo(rd.path.x[i], rd.path.y[i]);
+    return {
+      city: true,
+      surface: Array.from(byWidth, ([width, path]) => ({ width, path })),
+      borders,
+      barriers,
+      buildings,
+      route,
+      bounds: { minX, minY, maxX, maxY },
+    };
   }
 
   function drawCity(ctx, rd, paths, px) {
     ctx.fillStyle = COLORS.building;
     ctx.fill(paths.buildings);
     ctx.strokeStyle = COLORS.road;
-    ctx.lineCap = 'round'; ctx.lineJoin = 'round';
-    for (const s of paths.surface) { ctx.lineWidth = s.width; ctx.stroke(s.path); }
-    ctx.lineCap = 'butt'; ctx.lineJoin = 'miter';
+    ctx.lineCap = 'round';
+    ctx.lineJoin = 'round';
+    for (const s of paths.surface) {
+      ctx.lineWidth = s.width;
+      ctx.stroke(s.path);
+    }
+    ctx.lineCap = 'butt';
+    ctx.lineJoin = 'miter';
     ctx.strokeStyle = COLORS.route;
     ctx.lineWidth = Math.max(6 * px, 0.35 * rd.path.w[0]);
     ctx.stroke(paths.route);
@@ -57,10 +102,14 @@
     ctx.lineWidth = 3 * px;
     ctx.stroke(paths.barriers);
     ctx.setLineDash([]);
-    const last = (rd.gateCount - 1) * 4, g = rd.gates; // the destination line, chequered
+    const last = (rd.gateCount - 1) * 4;
+    const g = rd.gates; // the destination line, chequered
     ctx.lineWidth = 8 * px;
     ctx.strokeStyle = '#fff';
-    ctx.beginPath(); ctx.moveTo(g[last], g[last + 1]); ctx.lineTo(g[last + 2], g[last + 3]); ctx.stroke();
+    ctx.beginPath();
+    ctx.moveTo(g[last], g[last + 1]);
+    ctx.lineTo(g[last + 2], g[last + 3]);
+    ctx.stroke();
     ctx.setLineDash([8 * px, 8 * px]);
     ctx.strokeStyle = '#111';
     ctx.stroke();
@@ -72,7 +121,9 @@
     if (!heat || !heat.max) return;
     const c = heat.cellPx;
     for (const [key, v] of heat.cells) {
-      const comma = key.indexOf(','), cx = Number(key.slice(0, comma)), cy = Number(key.slice(comma + 1));
+      const comma = key.indexOf(',');
+      const cx = Number(key.slice(0, comma));
+      const cy = Number(key.slice(comma + 1));
       const f = v / heat.max;
       ctx.fillStyle = `rgba(255,${Math.round(200 * (1 - f))},0,${(0.25 + 0.6 * f).toFixed(3)})`;
       ctx.fillRect(cx * c, cy * c, c, c);
@@ -82,34 +133,55 @@
   function roadPaths(rd) {
     let c = cache.get(rd);
     if (c) return c;
-    if (rd.city) { c = cityPaths(rd); cache.set(rd, c); return c; }
-    const fill = new Path2D(), borders = new Path2D(), lanes = new Path2D();
-    let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+    if (rd.city) {
+      c = cityPaths(rd);
+      cache.set(rd, c);
+      return c;
+    }
+    const fill = new Path2D();
+    const borders = new Path2D();
+    const lanes = new Path2D();
+    let minX = Infinity;
+    let minY = Infinity;
+    let maxX = -Infinity;
+    let maxY = -Infinity;
     for (const r of rd.roads) {
-      const b = r.borders, n = b.lx.length, closed = r.path.closed;
+      const b = r.borders;
+      const n = b.lx.length;
+      const closed = r.path.closed;
       const poly = (xs, ys, target, reverse) => {
         for (let k = 0; k < n; k++) {
           const i = reverse ? n - 1 - k : k;
-          if (k === 0) target.moveTo(xs[i], ys[i]); else target.lineTo(xs[i], ys[i]);
-          if (xs[i] < minX) minX = xs[i]; if (xs[i] > maxX) maxX = xs[i];
-          if (ys[i] < minY) minY = ys[i]; if (ys[i] > maxY) maxY = ys[i];
+          if (k === 0) target.moveTo(xs[i], ys[i]);
+          else target.lineTo(xs[i], ys[i]);
+          if (xs[i] < minX) minX = xs[i];
+          if (xs[i] > maxX) maxX = xs[i];
+          if (ys[i] < minY) minY = ys[i];
+          if (ys[i] > maxY) maxY = ys[i];
         }
       };
       if (closed) {
-        poly(b.lx, b.ly, fill, false); fill.closePath();
-        poly(b.rx, b.ry, fill, true); fill.closePath();
+        poly(b.lx, b.ly, fill, false);
+        fill.closePath();
+        poly(b.rx, b.ry, fill, true);
+        fill.closePath();
       } else {
         poly(b.lx, b.ly, fill, false);
         for (let k = n - 1; k >= 0; k--) fill.lineTo(b.rx[k], b.ry[k]);
         fill.closePath();
       }
-      poly(b.lx, b.ly, borders, false); if (closed) borders.closePath();
-      poly(b.rx, b.ry, borders, false); if (closed) borders.closePath();
+      poly(b.lx, b.ly, borders, false);
+      if (closed) borders.closePath();
+      poly(b.rx, b.ry, borders, false);
+      if (closed) borders.closePath();
       for (let lane = 1; lane < r.lanes; lane++) {
         const f = lane / r.lanes;
         for (let i = 0; i <= (closed ? n : n - 1); i++) {
-          const k = i % n, x = b.lx[k] + (b.rx[k] - b.lx[k]) * f, y = b.ly[k] + (b.ry[k] - b.ly[k]) * f;
-          if (i === 0) lanes.moveTo(x, y); else lanes.lineTo(x, y);
+          const k = i % n;
+          const x = b.lx[k] + (b.rx[k] - b.lx[k]) * f;
+          const y = b.ly[k] + (b.ry[k] - b.ly[k]) * f;
+          if (i === 0) lanes.moveTo(x, y);
+          else lanes.lineTo(x, y);
         }
       }
     }
@@ -120,7 +192,8 @@
 
   /** The whole-track view: centre and zoom that fit the road's bounds into w × h px. */
   function fitView(rd, w, h, marginPx) {
-    const b = roadPaths(rd).bounds, m = marginPx || 30;
+    const b = roadPaths(rd).bounds;
+    const m = marginPx || 30;
     const zoom = Math.min((w - 2 * m) / Math.max(1, b.maxX - b.minX), (h - 2 * m) / Math.max(1, b.maxY - b.minY));
     return { x: (b.minX + b.maxX) / 2, y: (b.minY + b.maxY) / 2, zoom };
   }
@@ -136,29 +209,48 @@
     for (let i = 0; i < ep.count; i++) {
       if (!pick(i)) continue;
       const o = i * 8;
-      ctx.moveTo(c[o], c[o + 1]); ctx.lineTo(c[o + 2], c[o + 3]); ctx.lineTo(c[o + 4], c[o + 5]); ctx.lineTo(c[o + 6], c[o + 7]);
+      ctx.moveTo(c[o], c[o + 1]);
+      ctx.lineTo(c[o + 2], c[o + 3]);
+      ctx.lineTo(c[o + 4], c[o + 5]);
+      ctx.lineTo(c[o + 6], c[o + 7]);
       ctx.closePath();
     }
   }
 
   /** The road alone (surface, borders, lanes or barriers), for the track editor. view as drawScene. */
   function drawRoad(ctx, w, h, view, rd) {
-    const paths = roadPaths(rd), px = 1 / view.zoom;
+    const paths = roadPaths(rd);
+    const px = 1 / view.zoom;
     ctx.save();
-    ctx.translate(w / 2, h / 2); ctx.scale(view.zoom, view.zoom); ctx.translate(-view.x, -view.y);
+    ctx.translate(w / 2, h / 2);
+    ctx.scale(view.zoom, view.zoom);
+    ctx.translate(-view.x, -view.y);
     if (paths.city) drawCity(ctx, rd, paths, px);
-    else { ctx.fillStyle = COLORS.road; ctx.fill(paths.fill, 'evenodd'); ctx.lineWidth = 2 * px; ctx.strokeStyle = COLORS.border; ctx.stroke(paths.borders); }
+    else {
+      ctx.fillStyle = COLORS.road;
+      ctx.fill(paths.fill, 'evenodd');
+      ctx.lineWidth = 2 * px;
+      ctx.strokeStyle = COLORS.border;
+      ctx.stroke(paths.borders);
+    }
     const g = rd.gates;
-    ctx.strokeStyle = 'rgba(255,214,10,0.35)'; ctx.lineWidth = px;
+    ctx.strokeStyle = 'rgba(255,214,10,0.35)';
+    ctx.lineWidth = px;
     ctx.beginPath();
-    for (let k = 0; k < rd.gateCount; k++) { ctx.moveTo(g[k * 4], g[k * 4 + 1]); ctx.lineTo(g[k * 4 + 2], g[k * 4 + 3]); }
+    for (let k = 0; k < rd.gateCount; k++) {
+      ctx.moveTo(g[k * 4], g[k * 4 + 1]);
+      ctx.lineTo(g[k * 4 + 2], g[k * 4 + 3]);
+    }
     ctx.stroke();
     ctx.restore();
   }
 
   /** Draws one frame. scene = { road, episode, focus, heat? (crashmap.heat), marks?, racers? (race mode) }, view = { x, y, zoom }, w × h in CSS px. */
   function drawScene(ctx, w, h, view, scene) {
-    const rd = scene.road, ep = scene.episode, focus = scene.focus, paths = roadPaths(rd);
+    const rd = scene.road;
+    const ep = scene.episode;
+    const focus = scene.focus;
+    const paths = roadPaths(rd);
     ctx.save();
     ctx.fillStyle = COLORS.grass;
     ctx.fillRect(0, 0, w, h);
@@ -184,30 +276,50 @@
     ctx.strokeStyle = COLORS.gate;
     ctx.lineWidth = 1 * px;
     ctx.beginPath();
-    for (let k = 0; k < rd.gateCount; k++) { ctx.moveTo(g[k * 4], g[k * 4 + 1]); ctx.lineTo(g[k * 4 + 2], g[k * 4 + 3]); }
+    for (let k = 0; k < rd.gateCount; k++) {
+      ctx.moveTo(g[k * 4], g[k * 4 + 1]);
+      ctx.lineTo(g[k * 4 + 2], g[k * 4 + 3]);
+    }
     ctx.stroke();
     if (focus >= 0 && ep.status[focus] === 0) {
       const nx = ((ep.checkpoints[focus] + 1) % rd.gateCount) * 4;
       ctx.strokeStyle = COLORS.nextGate;
       ctx.lineWidth = 3 * px;
-      ctx.beginPath(); ctx.moveTo(g[nx], g[nx + 1]); ctx.lineTo(g[nx + 2], g[nx + 3]); ctx.stroke();
+      ctx.beginPath();
+      ctx.moveTo(g[nx], g[nx + 1]);
+      ctx.lineTo(g[nx + 2], g[nx + 3]);
+      ctx.stroke();
     }
     ctx.fillStyle = COLORS.obstacle;
     for (const o of rd.obstacles) {
       ctx.beginPath();
-      ctx.moveTo(o.poly[0], o.poly[1]); ctx.lineTo(o.poly[2], o.poly[3]); ctx.lineTo(o.poly[4], o.poly[5]); ctx.lineTo(o.poly[6], o.poly[7]);
-      ctx.closePath(); ctx.fill();
+      ctx.moveTo(o.poly[0], o.poly[1]);
+      ctx.lineTo(o.poly[2], o.poly[3]);
+      ctx.lineTo(o.poly[4], o.poly[5]);
+      ctx.lineTo(o.poly[6], o.poly[7]);
+      ctx.closePath();
+      ctx.fill();
     }
     const t = ep.traffic;
     ctx.fillStyle = COLORS.traffic;
     ctx.beginPath();
     for (let k = 0; k < t.count; k++) {
-      const o = k * 8, c = t.corners;
-      ctx.moveTo(c[o], c[o + 1]); ctx.lineTo(c[o + 2], c[o + 3]); ctx.lineTo(c[o + 4], c[o + 5]); ctx.lineTo(c[o + 6], c[o + 7]); ctx.closePath();
+      const o = k * 8;
+      const c = t.corners;
+      ctx.moveTo(c[o], c[o + 1]);
+      ctx.lineTo(c[o + 2], c[o + 3]);
+      ctx.lineTo(c[o + 4], c[o + 5]);
+      ctx.lineTo(c[o + 6], c[o + 7]);
+      ctx.closePath();
     }
     ctx.fill();
     drawAdversaries(ctx, ep, focus);
-    if (scene.racers) { drawRacers(ctx, ep, scene.racers, focus, px); drawMarks(ctx, scene.marks, px); ctx.restore(); return; }
+    if (scene.racers) {
+      drawRacers(ctx, ep, scene.racers, focus, px);
+      drawMarks(ctx, scene.marks, px);
+      ctx.restore();
+      return;
+    }
     // every car, faded: running ones blue, ended ones grey
     ctx.globalAlpha = 0.18;
     ctx.fillStyle = COLORS.dead;
@@ -230,8 +342,13 @@
     ctx.fillStyle = COLORS.adversary;
     ctx.beginPath();
     for (let j = 0; j < a.per; j++) {
-      const o = (focus * a.per + j) * 8, c = a.corners;
-      ctx.moveTo(c[o], c[o + 1]); ctx.lineTo(c[o + 2], c[o + 3]); ctx.lineTo(c[o + 4], c[o + 5]); ctx.lineTo(c[o + 6], c[o + 7]); ctx.closePath();
+      const o = (focus * a.per + j) * 8;
+      const c = a.corners;
+      ctx.moveTo(c[o], c[o + 1]);
+      ctx.lineTo(c[o + 2], c[o + 3]);
+      ctx.lineTo(c[o + 4], c[o + 5]);
+      ctx.lineTo(c[o + 6], c[o + 7]);
+      ctx.closePath();
     }
     ctx.fill();
   }
@@ -254,25 +371,41 @@
     for (const m of marks || []) {
       ctx.lineWidth = 6 * px;
       ctx.strokeStyle = m.kind === 'destination' ? '#fff' : '#ffd60a';
-      ctx.beginPath(); ctx.arc(m.x, m.y, 24 * px + 20, 0, 2 * Math.PI); ctx.stroke();
+      ctx.beginPath();
+      ctx.arc(m.x, m.y, 24 * px + 20, 0, 2 * Math.PI);
+      ctx.stroke();
       if (m.kind === 'destination') {
-        ctx.setLineDash([8 * px, 8 * px]); ctx.strokeStyle = '#111'; ctx.stroke(); ctx.setLineDash([]);
+        ctx.setLineDash([8 * px, 8 * px]);
+        ctx.strokeStyle = '#111';
+        ctx.stroke();
+        ctx.setLineDash([]);
       }
     }
   }
 
   function drawFocus(ctx, ep, i, px, color) {
-    const s = ep.sensor, nr = s.rayCount, x = ep.cars.x[i], y = ep.cars.y[i], sn = ep.cars.sin[i], cs = ep.cars.cos[i];
+    const s = ep.sensor;
+    const nr = s.rayCount;
+    const x = ep.cars.x[i];
+    const y = ep.cars.y[i];
+    const sn = ep.cars.sin[i];
+    const cs = ep.cars.cos[i];
     if (ep.status[i] === 0) {
       ctx.lineWidth = 1.5 * px;
       for (let r = 0; r < nr; r++) {
         const d = ep.dists[i * nr + r];
-        const dx = -(sn * s.cosRel[r] + cs * s.sinRel[r]), dy = -(cs * s.cosRel[r] - sn * s.sinRel[r]);
+        const dx = -(sn * s.cosRel[r] + cs * s.sinRel[r]);
+        const dy = -(cs * s.cosRel[r] - sn * s.sinRel[r]);
         ctx.strokeStyle = COLORS.ray;
-        ctx.beginPath(); ctx.moveTo(x, y); ctx.lineTo(x + dx * d, y + dy * d); ctx.stroke();
+        ctx.beginPath();
+        ctx.moveTo(x, y);
+        ctx.lineTo(x + dx * d, y + dy * d);
+        ctx.stroke();
         if (d < s.rayLengthPx) {
           ctx.fillStyle = COLORS.hit;
-          ctx.beginPath(); ctx.arc(x + dx * d, y + dy * d, 4 * px, 0, 2 * Math.PI); ctx.fill();
+          ctx.beginPath();
+          ctx.arc(x + dx * d, y + dy * d, 4 * px, 0, 2 * Math.PI);
+          ctx.fill();
         }
       }
     }

@@ -22,24 +22,44 @@
   /** A controller; enabled false keeps the scale at 1. */
   function createResolution(options) {
     const o = Object.assign({}, DEFAULTS, options || {});
-    return { o, enabled: o.enabled !== false, scale: 1, n: 0, sum: 0, lastClimbAt: -Infinity, ceiling: 1, ceilingUntil: -Infinity, hold: o.holdMs };
+    return {
+      o,
+      enabled: o.enabled !== false,
+      scale: 1,
+      n: 0,
+      sum: 0,
+      lastClimbAt: -Infinity,
+      ceiling: 1,
+      ceilingUntil: -Infinity,
+      hold: o.holdMs,
+    };
   }
 
   /** Records one frame: frameMs is the time the frame took that drawing can change (the frame
    * interval minus the simulation's share), now the time in ms. Returns the scale to draw at. */
   function frame(r, frameMs, now) {
-    if (!r.enabled) { r.scale = 1; r.n = r.sum = 0; return 1; }
-    if (!(frameMs >= 0) || frameMs > r.o.gapMs) { r.n = r.sum = 0; return r.scale; }
+    if (!r.enabled) {
+      r.scale = 1;
+      r.n = r.sum = 0;
+      return 1;
+    }
+    if (!(frameMs >= 0) || frameMs > r.o.gapMs) {
+      r.n = r.sum = 0;
+      return r.scale;
+    }
     r.sum += frameMs;
     if (++r.n < r.o.windowFrames) return r.scale;
-    const mean = r.sum / r.n, o = r.o;
+    const mean = r.sum / r.n;
+    const o = r.o;
     r.n = r.sum = 0;
     const ceiling = now < r.ceilingUntil ? r.ceiling : 1;
     if (mean > o.slowMs && r.scale > o.minScale) {
       const lower = Math.max(o.minScale, round(r.scale - o.step));
-      if (now - r.lastClimbAt < o.undoWithinMs) { // the climb did not hold: stay below it a while
+      if (now - r.lastClimbAt < o.undoWithinMs) {
+        // the climb did not hold: stay below it a while
         r.hold = r.ceiling === lower ? Math.min(o.maxHoldMs, r.hold * 2) : o.holdMs;
-        r.ceiling = lower; r.ceilingUntil = now + r.hold;
+        r.ceiling = lower;
+        r.ceilingUntil = now + r.hold;
       }
       r.scale = lower;
     } else if (mean < o.fastMs && r.scale < ceiling) {

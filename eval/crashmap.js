@@ -18,8 +18,13 @@
   /** Records generation g's crash points: the x, y of every car of episode ep whose episode
    * ended crashed or off the road (simulation STATUS 2, 3). */
   function recordEpisode(map, g, ep) {
-    const xs = [], ys = [];
-    for (let i = 0; i < ep.count; i++) if (ep.status[i] === 2 || ep.status[i] === 3) { xs.push(ep.cars.x[i]); ys.push(ep.cars.y[i]); }
+    const xs = [];
+    const ys = [];
+    for (let i = 0; i < ep.count; i++)
+      if (ep.status[i] === 2 || ep.status[i] === 3) {
+        xs.push(ep.cars.x[i]);
+        ys.push(ep.cars.y[i]);
+      }
     recordPoints(map, g, Float32Array.from(xs), Float32Array.from(ys));
   }
 
@@ -32,8 +37,10 @@
 
   /** The heat grid of generations [g0, g1]: { cells: Map key → count, max, cellPx, total }. */
   function heat(map, g0, g1) {
-    const cells = new Map(), c = map.cellPx;
-    let max = 0, total = 0;
+    const cells = new Map();
+    const c = map.cellPx;
+    let max = 0;
+    let total = 0;
     for (const r of map.generations) {
       if (r.generation < g0 || r.generation > g1) continue;
       for (let k = 0; k < r.xs.length; k++) {

@@ -11,20 +11,28 @@
   function wilson(k, n, z) {
     const zz = z || Z95;
     if (!(n > 0)) return { p: null, lo: null, hi: null };
-    const p = k / n, z2 = zz * zz, den = 1 + z2 / n;
-    const centre = (p + z2 / (2 * n)) / den, half = (zz * Math.sqrt((p * (1 - p)) / n + z2 / (4 * n * n))) / den;
+    const p = k / n;
+    const z2 = zz * zz;
+    const den = 1 + z2 / n;
+    const centre = (p + z2 / (2 * n)) / den;
+    const half = (zz * Math.sqrt((p * (1 - p)) / n + z2 / (4 * n * n))) / den;
     return { p, lo: Math.max(0, centre - half), hi: Math.min(1, centre + half) };
   }
 
   /** Linear-interpolation quantile (type 7) of a sorted array. */
   function quantileSorted(s, q) {
     if (s.length === 0) return null;
-    const h = (s.length - 1) * q, lo = Math.floor(h), hi = Math.ceil(h);
+    const h = (s.length - 1) * q;
+    const lo = Math.floor(h);
+    const hi = Math.ceil(h);
     return s[lo] + (s[hi] - s[lo]) * (h - lo);
   }
 
   function quantile(values, q) {
-    return quantileSorted(values.slice().sort((a, b) => a - b), q);
+    return quantileSorted(
+      values.slice().sort((a, b) => a - b),
+      q,
+    );
   }
 
   function mean(values) {
@@ -36,7 +44,9 @@
   function bootstrapMean(values, seed, resamples) {
     const v = values.filter((x) => x !== null && Number.isFinite(x));
     if (v.length === 0) return { mean: null, lo: null, hi: null };
-    const B = resamples || 4000, rng = utils.createRng(seed === undefined ? 1 : seed), means = new Float64Array(B);
+    const B = resamples || 4000;
+    const rng = utils.createRng(seed === undefined ? 1 : seed);
+    const means = new Float64Array(B);
     for (let b = 0; b < B; b++) {
       let s = 0;
       for (let i = 0; i < v.length; i++) s += v[utils.randInt(rng, v.length)];
@@ -48,11 +58,15 @@
 
   /** Percentile bootstrap 95 % interval of mean(xs) − mean(ys), resampling each group. */
   function bootstrapDiff(xs, ys, seed, resamples) {
-    const a = xs.filter(Number.isFinite), b = ys.filter(Number.isFinite);
+    const a = xs.filter(Number.isFinite);
+    const b = ys.filter(Number.isFinite);
     if (!a.length || !b.length) return { diff: null, lo: null, hi: null };
-    const B = resamples || 4000, rng = utils.createRng(seed === undefined ? 1 : seed), d = new Float64Array(B);
+    const B = resamples || 4000;
+    const rng = utils.createRng(seed === undefined ? 1 : seed);
+    const d = new Float64Array(B);
     for (let k = 0; k < B; k++) {
-      let sa = 0, sb = 0;
+      let sa = 0;
+      let sb = 0;
       for (let i = 0; i < a.length; i++) sa += a[utils.randInt(rng, a.length)];
       for (let i = 0; i < b.length; i++) sb += b[utils.randInt(rng, b.length)];
       d[k] = sa / a.length - sb / b.length;

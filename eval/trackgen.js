@@ -8,7 +8,10 @@
  * the route in random lanes. A layout whose border crosses itself, or whose tightest bend is
  * sharper than the car can take, is redrawn from the next sub-seed (deterministically).
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('eval/trackgen', ['utils', 'road'], function (utils, road) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('eval/trackgen', [
+  'utils',
+  'road',
+], function (utils, road) {
   'use strict';
 
   const RANGES = Object.freeze({
@@ -33,9 +36,17 @@
   function tightestBend(path) {
     let min = Infinity;
     for (let i = 0; i < path.n; i++) {
-      const a = (i - 1 + path.n) % path.n, b = (i + 1) % path.n;
-      const ax = path.x[a], ay = path.y[a], bx = path.x[i], by = path.y[i], cx = path.x[b], cy = path.y[b];
-      const A = Math.hypot(bx - ax, by - ay), B = Math.hypot(cx - bx, cy - by), C = Math.hypot(cx - ax, cy - ay);
+      const a = (i - 1 + path.n) % path.n;
+      const b = (i + 1) % path.n;
+      const ax = path.x[a];
+      const ay = path.y[a];
+      const bx = path.x[i];
+      const by = path.y[i];
+      const cx = path.x[b];
+      const cy = path.y[b];
+      const A = Math.hypot(bx - ax, by - ay);
+      const B = Math.hypot(cx - bx, cy - by);
+      const C = Math.hypot(cx - ax, cy - ay);
       const cross = Math.abs((bx - ax) * (cy - ay) - (by - ay) * (cx - ax));
       if (cross > 1e-9) min = Math.min(min, (A * B * C) / (2 * cross));
     }
@@ -44,10 +55,15 @@
 
   function draw(seed, sub, o) {
     const rng = utils.createRng(utils.deriveSeed(seed, 71, sub));
-    const n = intBetween(rng, o.points), R = between(rng, o.radiusPx), amp = between(rng, o.bumpiness);
-    const phase = [rng() * 6.283, rng() * 6.283, rng() * 6.283], freq = [2, 3, 5].map((f) => f), wt = [rng(), rng() * 0.6, rng() * 0.3];
+    const n = intBetween(rng, o.points);
+    const R = between(rng, o.radiusPx);
+    const amp = between(rng, o.bumpiness);
+    const phase = [rng() * 6.283, rng() * 6.283, rng() * 6.283];
+    const freq = [2, 3, 5].map((f) => f);
+    const wt = [rng(), rng() * 0.6, rng() * 0.3];
     const aspect = 0.55 + 0.45 * rng();
-    const points = [], widths = [];
+    const points = [];
+    const widths = [];
     for (let k = 0; k < n; k++) {
       const th = (2 * Math.PI * (k + (rng() - 0.5) * 0.35)) / n;
       let r = 1;
@@ -56,20 +72,32 @@
       widths.push(Math.round(between(rng, o.widthPx)));
     }
     const track = {
-      format: 'neuroevo-track', version: 1, name: `gen-${seed}`, title: `Generated ${seed}`,
+      format: 'neuroevo-track',
+      version: 1,
+      name: `gen-${seed}`,
+      title: `Generated ${seed}`,
       description: `procedural circuit, seed ${seed}`,
       roads: [{ points, closed: true, smooth: 4, widths, lanes: o.lanes }],
-      route: { checkpointSpacingPx: 100, laps: 1 }, start: { along: 0, lane: 0 }, obstacles: [],
+      route: { checkpointSpacingPx: 100, laps: 1 },
+      start: { along: 0, lane: 0 },
+      obstacles: [],
     };
     const built = road.buildRoad(track, `generated seed ${seed}`); // throws if a border crosses itself
     if (tightestBend(built.path) < o.minBendRadiusPx) throw new Error('bend too tight');
-    const count = intBetween(rng, o.obstacles), L = built.path.length, tmp = new Float64Array(5);
+    const count = intBetween(rng, o.obstacles);
+    const L = built.path.length;
+    const tmp = new Float64Array(5);
     for (let k = 0; k < count; k++) {
       const along = Math.round(L * (0.12 + (0.85 * (k + rng() * 0.6)) / Math.max(1, count)));
       road.pointAt(built.path, along, tmp, 0);
       const lane = intBetween(rng, [0, o.lanes - 1]);
       const size = Math.round(between(rng, o.obstacleSizePx));
-      track.obstacles.push({ along, offsetPx: Math.round(built.laneOffset(lane, tmp[4])), w: size, h: Math.round(size * 0.8) });
+      track.obstacles.push({
+        along,
+        offsetPx: Math.round(built.laneOffset(lane, tmp[4])),
+        w: size,
+        h: Math.round(size * 0.8),
+      });
     }
     road.buildRoad(track, `generated seed ${seed}`);
     return track;
@@ -77,10 +105,15 @@
 
   /** The circuit of a seed (a track object). The same seed always gives the same track. */
   function generate(seed, options) {
-    if (!Number.isInteger(seed) || seed < 0) throw new Error(`trackgen: seed must be a whole number ≥ 0, got ${seed}`);
+    if (!Number.isInteger(seed) || seed < 0)
+      throw new Error(`trackgen: seed must be a whole number ≥ 0, got ${seed}`);
     const o = Object.assign({}, DEFAULTS, options || {});
     for (let sub = 0; sub < 200; sub++) {
-      try { return draw(seed, sub, o); } catch (e) { /* redraw from the next sub-seed */ }
+      try {
+        return draw(seed, sub, o);
+      } catch (e) {
+        /* redraw from the next sub-seed */
+      }
     }
     throw new Error(`trackgen: no valid circuit for seed ${seed} in 200 draws`);
   }
@@ -99,7 +132,11 @@
   }
 
   function splitOf(seed) {
-    return seed >= RANGES.test[0] && seed < RANGES.test[1] ? 'test' : seed >= RANGES.train[0] && seed < RANGES.train[1] ? 'train' : null;
+    return seed >= RANGES.test[0] && seed < RANGES.test[1]
+      ? 'test'
+      : seed >= RANGES.train[0] && seed < RANGES.train[1]
+        ? 'train'
+        : null;
   }
 
   return { RANGES, DEFAULTS, generate, seeds, splitOf, tightestBend };

@@ -4,7 +4,9 @@
  * eigendecomposition (cyclic Jacobi) refreshed every λ/(c1 + cμ)/n/10 evaluations. It searches
  * ℝ^n unconstrained (the GA's [−1, 1] box, Eq. 6, is part of the paper's method). DOM-free.
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('optimizers/cma-es', ['utils'], function (utils) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('optimizers/cma-es', [
+  'utils',
+], function (utils) {
   'use strict';
 
   const DEFAULTS = Object.freeze({ sigma0: 0.3 }); // initial step size (genes live around ±1)
@@ -19,8 +21,12 @@
     V.fill(0);
     for (let i = 0; i < n; i++) V[i * n + i] = 1;
     for (let sweep = 0; sweep < 50; sweep++) {
-      let off = 0, diag = 0;
-      for (let i = 0; i < n; i++) { diag += A[i * n + i] * A[i * n + i]; for (let j = i + 1; j < n; j++) off += A[i * n + j] * A[i * n + j]; }
+      let off = 0;
+      let diag = 0;
+      for (let i = 0; i < n; i++) {
+        diag += A[i * n + i] * A[i * n + i];
+        for (let j = i + 1; j < n; j++) off += A[i * n + j] * A[i * n + j];
+      }
       if (off <= 1e-22 * diag) break;
       for (let p = 0; p < n - 1; p++) {
         for (let q = p + 1; q < n; q++) {
@@ -28,18 +34,26 @@
           if (Math.abs(apq) < 1e-300) continue;
           const theta = (A[q * n + q] - A[p * n + p]) / (2 * apq);
           const t = Math.sign(theta || 1) / (Math.abs(theta) + Math.sqrt(theta * theta + 1));
-          const c = 1 / Math.sqrt(t * t + 1), s = t * c;
-          for (let k = 0; k < n; k++) { // A ← Jᵀ A J
-            const akp = A[k * n + p], akq = A[k * n + q];
-            A[k * n + p] = c * akp - s * akq; A[k * n + q] = s * akp + c * akq;
+          const c = 1 / Math.sqrt(t * t + 1);
+          const s = t * c;
+          for (let k = 0; k < n; k++) {
+            // A ← Jᵀ A J
+            const akp = A[k * n + p];
+            const akq = A[k * n + q];
+            A[k * n + p] = c * akp - s * akq;
+            A[k * n + q] = s * akp + c * akq;
           }
           for (let k = 0; k < n; k++) {
-            const apk = A[p * n + k], aqk = A[q * n + k];
-            A[p * n + k] = c * apk - s * aqk; A[q * n + k] = s * apk + c * aqk;
+            const apk = A[p * n + k];
+            const aqk = A[q * n + k];
+            A[p * n + k] = c * apk - s * aqk;
+            A[q * n + k] = s * apk + c * aqk;
           }
           for (let k = 0; k < n; k++) {
-            const vkp = V[k * n + p], vkq = V[k * n + q];
-            V[k * n + p] = c * vkp - s * vkq; V[k * n + q] = s * vkp + c * vkq;
+            const vkp = V[k * n + p];
+            const vkq = V[k * n + q];
+            V[k * n + p] = c * vkp - s * vkq;
+            V[k * n + q] = s * vkp + c * vkq;
           }
         }
       }
@@ -49,60 +63,103 @@
 
   function create(dim, popSize, seed, init, options) {
     const o = Object.assign({}, DEFAULTS, options || {});
-    const n = dim, lambda = popSize || standardLambda(n), mu = Math.floor(lambda / 2);
+    const n = dim;
+    const lambda = popSize || standardLambda(n);
+    const mu = Math.floor(lambda / 2);
     const w = new Float64Array(mu);
     let wsum = 0;
-    for (let i = 0; i < mu; i++) { w[i] = Math.log(mu + 0.5) - Math.log(i + 1); wsum += w[i]; }
+    for (let i = 0; i < mu; i++) {
+      w[i] = Math.log(mu + 0.5) - Math.log(i + 1);
+      wsum += w[i];
+    }
     let w2 = 0;
-    for (let i = 0; i < mu; i++) { w[i] /= wsum; w2 += w[i] * w[i]; }
+    for (let i = 0; i < mu; i++) {
+      w[i] /= wsum;
+      w2 += w[i] * w[i];
+    }
     const mueff = 1 / w2;
-    const cc = (4 + mueff / n) / (n + 4 + (2 * mueff) / n), cs = (mueff + 2) / (n + mueff + 5);
-    const c1 = 2 / ((n + 1.3) * (n + 1.3) + mueff), cmu = Math.min(1 - c1, (2 * (mueff - 2 + 1 / mueff)) / ((n + 2) * (n + 2) + mueff));
+    const cc = (4 + mueff / n) / (n + 4 + (2 * mueff) / n);
+    const cs = (mueff + 2) / (n + mueff + 5);
+    const c1 = 2 / ((n + 1.3) * (n + 1.3) + mueff);
+    const cmu = Math.min(1 - c1, (2 * (mueff - 2 + 1 / mueff)) / ((n + 2) * (n + 2) + mueff));
     const damps = 1 + 2 * Math.max(0, Math.sqrt((mueff - 1) / (n + 1)) - 1) + cs;
     const chiN = Math.sqrt(n) * (1 - 1 / (4 * n) + 1 / (21 * n * n));
-    const mean = init.slice(0, n), pc = new Float64Array(n), ps = new Float64Array(n);
-    const C = new Float64Array(n * n), B = new Float64Array(n * n), D = new Float64Array(n).fill(1), invsqrtC = new Float64Array(n * n), work = new Float64Array(n * n);
-    for (let i = 0; i < n; i++) { C[i * n + i] = 1; B[i * n + i] = 1; invsqrtC[i * n + i] = 1; }
-    let sigma = o.sigma0, counteval = 0, eigeneval = 0, t = 0, population = null;
-    const z = new Float64Array(n), y = new Float64Array(n);
+    const mean = init.slice(0, n);
+    const pc = new Float64Array(n);
+    const ps = new Float64Array(n);
+    const C = new Float64Array(n * n);
+    const B = new Float64Array(n * n);
+    const D = new Float64Array(n).fill(1);
+    const invsqrtC = new Float64Array(n * n);
+    const work = new Float64Array(n * n);
+    for (let i = 0; i < n; i++) {
+      C[i * n + i] = 1;
+      B[i * n + i] = 1;
+      invsqrtC[i * n + i] = 1;
+    }
+    let sigma = o.sigma0;
+    let counteval = 0;
+    let eigeneval = 0;
+    let t = 0;
+    let population = null;
+    const z = new Float64Array(n);
+    const y = new Float64Array(n);
     const sample = () => {
       const rng = utils.createRng(utils.deriveSeed(seed, 15, t));
       population = new Float64Array(lambda * n);
       for (let k = 0; k < lambda; k++) {
         for (let i = 0; i < n; i++) z[i] = D[i] * utils.gaussian(rng);
-        for (let i = 0; i < n; i++) { let s = 0; for (let j = 0; j < n; j++) s += B[i * n + j] * z[j]; y[i] = s; }
+        for (let i = 0; i < n; i++) {
+          let s = 0;
+          for (let j = 0; j < n; j++) s += B[i * n + j] * z[j];
+          y[i] = s;
+        }
         for (let i = 0; i < n; i++) population[k * n + i] = mean[i] + sigma * y[i];
       }
     };
     sample();
     return {
-      name: 'cma-es', popSize: lambda, dim,
+      name: 'cma-es',
+      popSize: lambda,
+      dim,
       state: () => ({ sigma, mean: mean.slice() }),
       ask: () => population,
       tell(fitness) {
         counteval += lambda;
         const order = Array.from(fitness, (_, i) => i).sort((a, b) => fitness[b] - fitness[a] || a - b); // maximise fitness
         const old = mean.slice();
-        for (let i = 0; i < n; i++) { let s = 0; for (let k = 0; k < mu; k++) s += w[k] * population[order[k] * n + i]; mean[i] = s; }
+        for (let i = 0; i < n; i++) {
+          let s = 0;
+          for (let k = 0; k < mu; k++) s += w[k] * population[order[k] * n + i];
+          mean[i] = s;
+        }
         const dm = new Float64Array(n);
         for (let i = 0; i < n; i++) dm[i] = (mean[i] - old[i]) / sigma;
         const csn = Math.sqrt(cs * (2 - cs) * mueff);
-        for (let i = 0; i < n; i++) { let s = 0; for (let j = 0; j < n; j++) s += invsqrtC[i * n + j] * dm[j]; ps[i] = (1 - cs) * ps[i] + csn * s; }
+        for (let i = 0; i < n; i++) {
+          let s = 0;
+          for (let j = 0; j < n; j++) s += invsqrtC[i * n + j] * dm[j];
+          ps[i] = (1 - cs) * ps[i] + csn * s;
+        }
         let psn = 0;
         for (let i = 0; i < n; i++) psn += ps[i] * ps[i];
         psn = Math.sqrt(psn);
-        const hsig = psn / Math.sqrt(1 - Math.pow(1 - cs, (2 * counteval) / lambda)) / chiN < 1.4 + 2 / (n + 1) ? 1 : 0;
+        const hsig =
+          psn / Math.sqrt(1 - Math.pow(1 - cs, (2 * counteval) / lambda)) / chiN < 1.4 + 2 / (n + 1) ? 1 : 0;
         const ccn = Math.sqrt(cc * (2 - cc) * mueff);
         for (let i = 0; i < n; i++) pc[i] = (1 - cc) * pc[i] + hsig * ccn * dm[i];
         const art = new Float64Array(mu * n);
-        for (let k = 0; k < mu; k++) for (let i = 0; i < n; i++) art[k * n + i] = (population[order[k] * n + i] - old[i]) / sigma;
-        const keep = 1 - c1 - cmu, fix = (1 - hsig) * cc * (2 - cc);
+        for (let k = 0; k < mu; k++)
+          for (let i = 0; i < n; i++) art[k * n + i] = (population[order[k] * n + i] - old[i]) / sigma;
+        const keep = 1 - c1 - cmu;
+        const fix = (1 - hsig) * cc * (2 - cc);
         for (let i = 0; i < n; i++) {
           for (let j = 0; j <= i; j++) {
             let r = 0;
             for (let k = 0; k < mu; k++) r += w[k] * art[k * n + i] * art[k * n + j];
             const v = keep * C[i * n + j] + c1 * (pc[i] * pc[j] + fix * C[i * n + j]) + cmu * r;
-            C[i * n + j] = v; C[j * n + i] = v;
+            C[i * n + j] = v;
+            C[j * n + i] = v;
           }
         }
         sigma *= Math.exp((cs / damps) * (psn / chiN - 1));
@@ -111,7 +168,12 @@
           work.set(C);
           jacobiEigen(work, n, D, B);
           for (let i = 0; i < n; i++) D[i] = Math.sqrt(Math.max(D[i], 1e-20));
-          for (let i = 0; i < n; i++) for (let j = 0; j < n; j++) { let s = 0; for (let k = 0; k < n; k++) s += (B[i * n + k] * B[j * n + k]) / D[k]; invsqrtC[i * n + j] = s; }
+          for (let i = 0; i < n; i++)
+            for (let j = 0; j < n; j++) {
+              let s = 0;
+              for (let k = 0; k < n; k++) s += (B[i * n + k] * B[j * n + k]) / D[k];
+              invsqrtC[i * n + j] = s;
+            }
         }
         t++;
         sample();

@@ -5,7 +5,13 @@
  * Every random draw comes from deriveSeed(seed, …). DOM-free. Behaviour cloning is not a
  * population method; it lives in bc.js.
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('optimizers/index', ['optimizers/ga', 'optimizers/simple-ga', 'optimizers/openai-es', 'optimizers/cma-es', 'optimizers/random'], function (ga, simpleGa, openaiEs, cmaEs, random) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('optimizers/index', [
+  'optimizers/ga',
+  'optimizers/simple-ga',
+  'optimizers/openai-es',
+  'optimizers/cma-es',
+  'optimizers/random',
+], function (ga, simpleGa, openaiEs, cmaEs, random) {
   'use strict';
 
   const REGISTRY = Object.freeze({ ga, 'simple-ga': simpleGa, 'openai-es': openaiEs, 'cma-es': cmaEs, random });

@@ -2,7 +2,10 @@
  * 2017): truncation selection of the top fraction, elites copied unchanged, every other child a
  * uniformly chosen parent plus Gaussian noise. No crossover. DOM-free.
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('optimizers/simple-ga', ['utils', 'genetic'], function (utils, genetic) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('optimizers/simple-ga', [
+  'utils',
+  'genetic',
+], function (utils, genetic) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -13,14 +16,18 @@
 
   function create(dim, popSize, seed, init, options) {
     const o = Object.assign({}, DEFAULTS, options || {});
-    let population = init, generation = 0;
+    let population = init;
+    let generation = 0;
     return {
-      name: 'simple-ga', popSize, dim,
+      name: 'simple-ga',
+      popSize,
+      dim,
       ask: () => population,
       tell(fitness) {
         generation++;
         const rng = utils.createRng(utils.deriveSeed(seed, 12, generation));
-        const order = genetic.rank(fitness), T = Math.max(1, Math.round(popSize * o.truncation));
+        const order = genetic.rank(fitness);
+        const T = Math.max(1, Math.round(popSize * o.truncation));
         const next = new Float64Array(popSize * dim);
         for (let c = 0; c < popSize; c++) {
           const p = c < o.elites ? order[c] : order[utils.randInt(rng, T)];

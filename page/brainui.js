@@ -12,7 +12,8 @@
     const { S, Session, storage, network, store, $, notify, guarded } = o;
 
     function brainSummary(b) {
-      const m = b.meta, s = m.sensor || {};
+      const m = b.meta;
+      const s = m.sensor || {};
       const parts = [`[${b.net.shape.join('-')}]`];
       if (s.rayCount) parts.push(`${s.rayCount} rays × ${s.rayLengthPx} px`);
       if (m.generation !== undefined) parts.push(`generation ${m.generation + 1}`);
@@ -22,26 +23,34 @@
 
     /** Reads the stored brain; says what it is, and disables Load when it cannot drive. */
     function refreshStored() {
-      if (!store) { $('brain-status').textContent = 'This browser gives the page no localStorage: saving is off.'; return null; }
+      if (!store) {
+        $('brain-status').textContent = 'This browser gives the page no localStorage: saving is off.';
+        return null;
+      }
       const r = storage.readBrain(store);
       let usable = null;
       if (r.status === 'none') $('brain-status').textContent = 'Stored brain: none';
-      else if (r.status === 'corrupt') $('brain-status').textContent = `Stored brain unreadable — ${r.error}. It stays stored until you discard it.`;
+      else if (r.status === 'corrupt')
+        $('brain-status').textContent = `Stored brain unreadable — ${r.error}. It stays stored until you discard it.`;
       else {
         const why = storage.incompatibility(r.brain, Session.shapeOf(S.settings), Session.sensorOf(S.settings));
-        $('brain-status').textContent = why ? `Stored brain ${brainSummary(r.brain)} cannot drive: ${why}. Change the settings back, or discard it.` : `Stored brain: ${brainSummary(r.brain)}`;
+        $('brain-status').textContent = why
+          ? `Stored brain ${brainSummary(r.brain)} cannot drive: ${why}. Change the settings back, or discard it.`
+          : `Stored brain: ${brainSummary(r.brain)}`;
         if (!why) usable = r.brain;
       }
       $('brain-load').disabled = !usable;
       $('mode-watch').disabled = !usable;
       const p = storage.readPopulation(store);
-      $('population-status').textContent = p.status === 'none' ? 'Stored population: none'
-        : p.status === 'corrupt' ? `Stored population unreadable — ${p.error}. It stays stored until you discard it.`
-          : `Stored population: generation ${p.record.generation + 1} on ${p.record.track}, ${p.record.population.length / network.createNetwork(p.record.shape).size} cars`;
+      $('population-status').textContent =
+        p.status === 'none'
+          ? 'Stored population: none'
+          : p.status === 'corrupt'
+            ? `Stored population unreadable — ${p.error}. It stays stored until you discard it.`
+            : `Stored population: generation ${p.record.generation + 1} on ${p.record.track}, ${p.record.population.length / network.createNetwork(p.record.shape).size} cars`;
       $('pop-resume').disabled = p.status !== 'ok';
       return usable;
     }
-
 
     const actions = {
       save: () => {
@@ -51,7 +60,11 @@
         refreshStored();
         notify('Best brain saved in this browser.');
       },
-      discard: () => { storage.discardBrain(store); refreshStored(); notify('Stored brain discarded.'); },
+      discard: () => {
+        storage.discardBrain(store);
+        refreshStored();
+        notify('Stored brain discarded.');
+      },
       exportBrain: () => {
         const b = Session.bestBrain(S);
         if (!b) throw new Error('No brain yet: the first generation has not finished.');
@@ -79,7 +92,10 @@
         o.onResume();
         notify(`Resumed at generation ${S.trainer.generation + 1}.`);
       },
-      popDiscard: () => { storage.discardPopulation(store); refreshStored(); },
+      popDiscard: () => {
+        storage.discardPopulation(store);
+        refreshStored();
+      },
     };
 
     /** A brain file chosen or dropped by the user: validated, checked against the settings, then
@@ -88,7 +104,11 @@
       const reader = new FileReader();
       reader.onload = guarded(() => {
         let obj;
-        try { obj = JSON.parse(reader.result); } catch (e) { throw new Error(`${file.name}: (file): not valid JSON: ${e.message}`); }
+        try {
+          obj = JSON.parse(reader.result);
+        } catch (e) {
+          throw new Error(`${file.name}: (file): not valid JSON: ${e.message}`);
+        }
         const brain = network.fromJSON(obj, file.name);
         const why = storage.incompatibility(brain, Session.shapeOf(S.settings), Session.sensorOf(S.settings));
         if (why) throw new Error(`${file.name}: ${why}.`);

@@ -2,7 +2,10 @@
  * answering while tens of megabytes are read (mapload.js starts it; DOMParser does not exist in
  * workers, so osmxml.js reads the text). DOM-free.
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('page/importworker', ['city/osmxml', 'city/osm'], function (osmxml, osm) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('page/importworker', [
+  'city/osmxml',
+  'city/osm',
+], function (osmxml, osm) {
   'use strict';
 
   /** { type: 'map', track, report } or { type: 'error', message } for one import request. */
@@ -17,7 +20,9 @@
   }
 
   function attach(scope) {
-    scope.onmessage = (e) => { if (e.data && e.data.type === 'import') scope.postMessage(convert(e.data)); };
+    scope.onmessage = (e) => {
+      if (e.data && e.data.type === 'import') scope.postMessage(convert(e.data));
+    };
   }
 
   return { convert, attach };

@@ -3,7 +3,10 @@
  * Web Worker built like the training worker (pageworker.js). Browser-only; no DOM writes —
  * main.js shows the result or the message.
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('page/mapload', ['page/osmdom', 'city/osm'], function (osmdom, osm) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('page/mapload', [
+  'page/osmdom',
+  'city/osm',
+], function (osmdom, osm) {
   'use strict';
 
   const LIMITS = Object.freeze({
@@ -16,8 +19,14 @@
 
   /** Resolves with { track, report } or rejects with an Error whose message names the file. */
   function load(file) {
-    const name = file.name || 'map.osm', opts = { name: trackName(name), title: name.replace(/\.osm$/i, ''), maxNodes: LIMITS.maxRoadNodes };
-    if (file.size > LIMITS.maxBytes) return Promise.reject(new Error(`${name}: (file): ${MB(file.size)} is more than the page reads (${MB(LIMITS.maxBytes)}); cut an extract with node cli/osm2track.js --bbox …`));
+    const name = file.name || 'map.osm';
+    const opts = { name: trackName(name), title: name.replace(/\.osm$/i, ''), maxNodes: LIMITS.maxRoadNodes };
+    if (file.size > LIMITS.maxBytes)
+      return Promise.reject(
+        new Error(
+          `${name}: (file): ${MB(file.size)} is more than the page reads (${MB(LIMITS.maxBytes)}); cut an extract with node cli/osm2track.js --bbox …`,
+        ),
+      );
     return file.text().then((text) => {
       if (file.size <= LIMITS.domParserBytes) {
         const data = osmdom.parseOsmText(text, name);
@@ -31,19 +40,30 @@
     return new Promise((resolve, reject) => {
       const url = URL.createObjectURL(new Blob([define.source('page/importworker')], { type: 'text/javascript' }));
       const w = new Worker(url);
-      const done = () => { w.terminate(); URL.revokeObjectURL(url); };
+      const done = () => {
+        w.terminate();
+        URL.revokeObjectURL(url);
+      };
       w.onmessage = (e) => {
         done();
         if (e.data.type === 'map') resolve({ track: e.data.track, report: e.data.report });
         else reject(new Error(e.data.message));
       };
-      w.onerror = (e) => { e.preventDefault(); done(); reject(new Error(`${msg.file}: the import worker failed (${e.message})`)); };
+      w.onerror = (e) => {
+        e.preventDefault();
+        done();
+        reject(new Error(`${msg.file}: the import worker failed (${e.message})`));
+      };
       w.postMessage(msg);
     });
   }
 
   function trackName(fileName) {
-    const base = fileName.replace(/\.[^.]*$/, '').toLowerCase().replace(/[^a-z0-9_-]+/g, '-').replace(/^[^a-z0-9]+/, '');
+    const base = fileName
+      .replace(/\.[^.]*$/, '')
+      .toLowerCase()
+      .replace(/[^a-z0-9_-]+/g, '-')
+      .replace(/^[^a-z0-9]+/, '');
     return base || 'osm-map';
   }
 

@@ -5,7 +5,20 @@
  * fast-forward in time slices), generation turnover, the car the camera follows, city routes
  * (MAP-rSEED) and imported maps, and where each generation crashed (crashmap.js).
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('page/session', ['road', 'network', 'sensor', 'simulation', 'genetic', 'trainer', 'controls', 'optimizers/bc', 'utils', 'city/cityroutes', 'eval/crashmap', 'city/race'], function (road, network, sensor, simulation, genetic, trainer, controls, bc, utils, cityroutes, crashmap, race) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('page/session', [
+  'road',
+  'network',
+  'sensor',
+  'simulation',
+  'genetic',
+  'trainer',
+  'controls',
+  'optimizers/bc',
+  'utils',
+  'city/cityroutes',
+  'eval/crashmap',
+  'city/race',
+], function (road, network, sensor, simulation, genetic, trainer, controls, bc, utils, cityroutes, crashmap, race) {
   'use strict';
 
   /** The page's settings, with the paper's defaults (Table 2, Section 3). */
@@ -34,16 +47,28 @@
   }
 
   function sensorOf(settings) {
-    return { rayCount: settings.rayCount, rayLengthPx: settings.rayLengthPx, raySpreadRad: (settings.raySpreadDeg * Math.PI) / 180 };
+    return {
+      rayCount: settings.rayCount,
+      rayLengthPx: settings.rayLengthPx,
+      raySpreadRad: (settings.raySpreadDeg * Math.PI) / 180,
+    };
   }
 
   /** Trainer options from page settings (validated by the modules that own them). */
   function trainerOptions(settings) {
     return {
-      seed: settings.seed, shape: shapeOf(settings), dropoutP: settings.dropoutP, sensor: sensorOf(settings),
-      populationSize: settings.populationSize, mutationRate: settings.mutationRate, tournamentSize: settings.tournamentSize,
-      eliteFraction: settings.eliteFraction, crossoverProbability: settings.crossoverProbability,
-      crossover: settings.crossover, selection: settings.selection, optimizer: settings.optimizer,
+      seed: settings.seed,
+      shape: shapeOf(settings),
+      dropoutP: settings.dropoutP,
+      sensor: sensorOf(settings),
+      populationSize: settings.populationSize,
+      mutationRate: settings.mutationRate,
+      tournamentSize: settings.tournamentSize,
+      eliteFraction: settings.eliteFraction,
+      crossoverProbability: settings.crossoverProbability,
+      crossover: settings.crossover,
+      selection: settings.selection,
+      optimizer: settings.optimizer,
     };
   }
 
@@ -51,9 +76,18 @@
   function createSession(tracks, options) {
     const o = options || {};
     const s = {
-      tracks, trackName: o.track || 'oval', road: null, settings: Object.assign({}, DEFAULT_SETTINGS, o.settings || {}),
-      mode: 'train', paused: false, speedIndex: 1, // 4×: lively, and every car still visible trainer: null, episode: null, generationStarted: false,
-      watchBrain: null, keys: controls.createKeyState(), notice: '', focus: 0, stepsDone: 0,
+      tracks,
+      trackName: o.track || 'oval',
+      road: null,
+      settings: Object.assign({}, DEFAULT_SETTINGS, o.settings || {}),
+      mode: 'train',
+      paused: false,
+      speedIndex: 1, // 4×: lively, and every car still visible trainer: null, episode: null, generationStarted: false,
+      watchBrain: null,
+      keys: controls.createKeyState(),
+      notice: '',
+      focus: 0,
+      stepsDone: 0,
       demos: { inputs: [], targets: [] }, // (readings → controls) pairs of a person driving in manual mode
     };
     setTrack(s, s.trackName);
@@ -65,14 +99,18 @@
   function trackData(s, name) {
     if (s.tracks[name]) return s.tracks[name];
     const v = cityroutes.parseName(name);
-    if (v && s.tracks[v.map] && s.tracks[v.map].graph) return (s.tracks[name] = cityroutes.variant(s.tracks[v.map], v.seed, v.level));
+    if (v && s.tracks[v.map] && s.tracks[v.map].graph)
+      return (s.tracks[name] = cityroutes.variant(s.tracks[v.map], v.seed, v.level));
     return null;
   }
 
   function setTrack(s, name) {
     const data = trackData(s, name);
     if (!data) throw new Error(`no track named "${name}"`);
-    if (s.mode === 'race') { s.mode = 'train'; s.race = null; }
+    if (s.mode === 'race') {
+      s.mode = 'train';
+      s.race = null;
+    }
     s.road = road.buildRoad(data, `tracks/${name}.js`);
     s.trackName = name;
     restart(s);
@@ -95,7 +133,8 @@
   /** Registers an imported map (osm.toTrack result) and drives on it. A name already taken gets
    * a suffix, so nothing loaded before is replaced. */
   function addMap(s, track) {
-    let name = track.name, k = 2;
+    let name = track.name;
+    let k = 2;
     while (s.tracks[name]) name = `${track.name}-${k++}`;
     const data = Object.assign({}, track, { name });
     s.tracks[name] = data;
@@ -109,7 +148,8 @@
     const map = mapName(s);
     if (!map) throw new Error('Races are run on city maps: pick Helsinki or open an .osm file.');
     const from = s.road.city.route.nodes[0];
-    if (to === from && !(options && options.via && options.via.length)) throw new Error('The destination is the start: click somewhere else on the map.');
+    if (to === from && !(options && options.via && options.via.length))
+      throw new Error('The destination is the start: click somewhere else on the map.');
     const r = race.createRace(s.tracks[map], from, to, racers, options);
     enterRace(s, r);
     return r;
@@ -146,7 +186,9 @@
     } else {
       const shape = s.mode === 'watch' ? s.watchBrain.net.shape : shapeOf(s.settings);
       const net = network.createNetwork(shape);
-      const sens = sensor.createSensor(s.mode === 'watch' && s.watchBrain.meta.sensor ? pickSensor(s.watchBrain.meta.sensor) : sensorOf(s.settings));
+      const sens = sensor.createSensor(
+        s.mode === 'watch' && s.watchBrain.meta.sensor ? pickSensor(s.watchBrain.meta.sensor) : sensorOf(s.settings),
+      );
       s.episode = simulation.createEpisode(s.road, { count: 1, net, sensor: sens, dropoutP: 0 });
       simulation.resetEpisode(s.episode, s.mode === 'watch' ? s.watchBrain.genome : new Float64Array(net.size), [0]);
       if (s.mode === 'manual' || s.mode === 'expert') s.episode.overrideIndex = 0;
@@ -166,7 +208,8 @@
       if (!brain) throw new Error('watch mode needs a brain');
       s.watchBrain = brain;
     }
-    if (s.mode === 'race' && mode !== 'race') s.road = road.buildRoad(trackData(s, s.trackName), `tracks/${s.trackName}.js`); // back to the route
+    if (s.mode === 'race' && mode !== 'race')
+      s.road = road.buildRoad(trackData(s, s.trackName), `tracks/${s.trackName}.js`); // back to the route
     s.mode = mode;
     s.paused = false;
     restart(s);
@@ -194,7 +237,8 @@
     }
     if (s.mode === 'manual') {
       controls.keysToControls(s.keys, ep.override, 0);
-      if (ep.time > 0 && ep.running > 0 && s.demos.targets.length < 2 * MAX_DEMOS) { // what the person saw, and did
+      if (ep.time > 0 && ep.running > 0 && s.demos.targets.length < 2 * MAX_DEMOS) {
+        // what the person saw, and did
         for (let k = 0; k < ep.sensor.rayCount; k++) s.demos.inputs.push(ep.readings[k]);
         s.demos.targets.push(ep.override[0], ep.override[1]);
       }
@@ -233,10 +277,18 @@
   function workerStart(s) {
     const tr = s.trainer;
     return {
-      type: 'start', options: trainerOptions(s.settings), track: trackData(s, s.trackName), trackFile: `tracks/${s.trackName}.js`,
+      type: 'start',
+      options: trainerOptions(s.settings),
+      track: trackData(s, s.trackName),
+      trackFile: `tracks/${s.trackName}.js`,
       state: {
-        population: tr.population.slice(), generation: tr.generation, stagnant: tr.stagnant, ga: Object.assign({}, tr.ga),
-        best: tr.best.genome ? { fitness: tr.best.fitness, generation: tr.best.generation, genome: tr.best.genome.slice() } : null,
+        population: tr.population.slice(),
+        generation: tr.generation,
+        stagnant: tr.stagnant,
+        ga: Object.assign({}, tr.ga),
+        best: tr.best.genome
+          ? { fitness: tr.best.fitness, generation: tr.best.generation, genome: tr.best.genome.slice() }
+          : null,
       },
     };
   }
@@ -257,7 +309,13 @@
   }
 
   function stopText(reason) {
-    return { generations: 'the generation limit', target: 'the mean fitness passed the target', stagnation: `${genetic.DEFAULTS.stagnationLimit} generations without a new best` }[reason] || reason;
+    return (
+      {
+        generations: 'the generation limit',
+        target: 'the mean fitness passed the target',
+        stagnation: `${genetic.DEFAULTS.stagnationLimit} generations without a new best`,
+      }[reason] || reason
+    );
   }
 
   /** Advances one animation frame: 1, 4 or 16 steps (always 1 when a person drives), or
@@ -284,21 +342,37 @@
 
   /** The racer the camera follows: the person while they drive, else the leader. */
   function raceFocus(s) {
-    const ep = s.race.ep, p = ep.overrideIndex;
+    const ep = s.race.ep;
+    const p = ep.overrideIndex;
     return p >= 0 && ep.status[p] === simulation.STATUS.RUNNING ? p : race.standings(s.race)[0].index;
   }
 
   /** Behaviour cloning from the person's recorded driving (bc.js: backpropagation on Eq. 1 with
    * dropout); returns a brain (network.fromJSON form) of the current shape, to watch or save. */
   function cloneDemos(s, epochs) {
-    const net = network.createNetwork(shapeOf(s.settings)), count = s.demos.targets.length / 2;
+    const net = network.createNetwork(shapeOf(s.settings));
+    const count = s.demos.targets.length / 2;
     if (count < 200) throw new Error(`Drive a little longer first: ${count} samples recorded, 200 needed.`);
-    if (s.demos.inputs.length !== count * net.nIn) throw new Error('The recorded driving used another sensor; drive again with the current settings.');
+    if (s.demos.inputs.length !== count * net.nIn)
+      throw new Error('The recorded driving used another sensor; drive again with the current settings.');
     const data = { inputs: Float64Array.from(s.demos.inputs), targets: Float64Array.from(s.demos.targets), count };
     const genome = network.initGenome(net, utils.createRng(utils.deriveSeed(s.settings.seed, 1)));
-    const losses = bc.train(net, genome, data, s.settings.seed, { epochs: epochs || bc.DEFAULTS.epochs, dropoutP: s.settings.dropoutP });
+    const losses = bc.train(net, genome, data, s.settings.seed, {
+      epochs: epochs || bc.DEFAULTS.epochs,
+      dropoutP: s.settings.dropoutP,
+    });
     const sens = sensorOf(s.settings);
-    return network.fromJSON(network.toJSON(net, genome, { sensor: Object.assign({}, sens, { mu: sens.rayLengthPx / 2, sigma: sens.rayLengthPx / 2 }), optimizer: 'bc', demonstrations: count, finalLoss: losses[losses.length - 1], tracks: [s.trackName], createdBy: 'index.html' }), 'cloned brain');
+    return network.fromJSON(
+      network.toJSON(net, genome, {
+        sensor: Object.assign({}, sens, { mu: sens.rayLengthPx / 2, sigma: sens.rayLengthPx / 2 }),
+        optimizer: 'bc',
+        demonstrations: count,
+        finalLoss: losses[losses.length - 1],
+        tracks: [s.trackName],
+        createdBy: 'index.html',
+      }),
+      'cloned brain',
+    );
   }
 
   /** Continues a saved run (storage.populationRecord): same settings, track, counters, best,
@@ -311,12 +385,20 @@
     s.trackName = saved ? record.track : s.trackName;
     restart(s);
     const tr = s.trainer;
-    if (record.population.length !== tr.population.length) throw new Error(`the saved population has ${record.population.length / tr.net.size} genomes, the settings ask for ${tr.population.length / tr.net.size}`);
+    if (record.population.length !== tr.population.length)
+      throw new Error(
+        `the saved population has ${record.population.length / tr.net.size} genomes, the settings ask for ${tr.population.length / tr.net.size}`,
+      );
     tr.population = Float64Array.from(record.population);
     tr.generation = record.generation;
     tr.stagnant = record.stagnant || 0;
     tr.history = record.history || [];
-    if (record.best) tr.best = { fitness: record.best.fitness, generation: record.best.generation, genome: Float64Array.from(record.best.genome) };
+    if (record.best)
+      tr.best = {
+        fitness: record.best.fitness,
+        generation: record.best.generation,
+        genome: Float64Array.from(record.best.genome),
+      };
     s.episode = trainer.startEpisode(tr, 0);
   }
 
@@ -328,12 +410,41 @@
     if (!tr.best.genome) return null;
     const best = trainer.finalBest(tr); // as train.js saves: re-run without dropout, keep the best
     return network.toJSON(tr.net, best.genome, {
-      sensor: sensor.sensorSettings(tr.sensor), seed: s.settings.seed, tracks: [s.trackName],
-      generation: best.fromPopulation ? tr.generation : tr.best.generation, evaluationFitness: best.fitness,
-      bestTrainingFitness: tr.best.fitness, bestTrainingGeneration: tr.best.generation, options: trainerOptions(s.settings),
+      sensor: sensor.sensorSettings(tr.sensor),
+      seed: s.settings.seed,
+      tracks: [s.trackName],
+      generation: best.fromPopulation ? tr.generation : tr.best.generation,
+      evaluationFitness: best.fitness,
+      bestTrainingFitness: tr.best.fitness,
+      bestTrainingGeneration: tr.best.generation,
+      options: trainerOptions(s.settings),
       createdBy: 'index.html',
     });
   }
 
-  return { DEFAULT_SETTINGS, SPEEDS, shapeOf, sensorOf, trainerOptions, createSession, trackData, setTrack, mapName, setRoute, addMap, startRace, replayRace, restart, setMode, applySettings, stepOnce, frame, resumePopulation, bestBrain, workerStart, adoptGeneration, cloneDemos };
+  return {
+    DEFAULT_SETTINGS,
+    SPEEDS,
+    shapeOf,
+    sensorOf,
+    trainerOptions,
+    createSession,
+    trackData,
+    setTrack,
+    mapName,
+    setRoute,
+    addMap,
+    startRace,
+    replayRace,
+    restart,
+    setMode,
+    applySettings,
+    stepOnce,
+    frame,
+    resumePopulation,
+    bestBrain,
+    workerStart,
+    adoptGeneration,
+    cloneDemos,
+  };
 });

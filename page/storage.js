@@ -4,7 +4,9 @@
  * Owns: the storage keys and versions, reading with validation, compatibility with the current
  * settings, and the rule that an unreadable entry is never silently replaced.
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('page/storage', ['network'], function (network) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('page/storage', [
+  'network',
+], function (network) {
   'use strict';
 
   const KEYS = Object.freeze({
@@ -18,20 +20,34 @@
    * { status: 'corrupt', error } (the entry is left where it is). */
   function readBrain(store) {
     let text;
-    try { text = store.getItem(KEYS.brain); } catch (e) { return { status: 'corrupt', error: `localStorage ${KEYS.brain}: cannot be read: ${e.message}` }; }
+    try {
+      text = store.getItem(KEYS.brain);
+    } catch (e) {
+      return { status: 'corrupt', error: `localStorage ${KEYS.brain}: cannot be read: ${e.message}` };
+    }
     if (text === null || text === undefined) return { status: 'none' };
     let obj;
-    try { obj = JSON.parse(text); } catch (e) { return { status: 'corrupt', error: `localStorage ${KEYS.brain}: (entry): not valid JSON: ${e.message}` }; }
-    try { return { status: 'ok', brain: network.fromJSON(obj, `localStorage ${KEYS.brain}`) }; } catch (e) { return { status: 'corrupt', error: e.message }; }
+    try {
+      obj = JSON.parse(text);
+    } catch (e) {
+      return { status: 'corrupt', error: `localStorage ${KEYS.brain}: (entry): not valid JSON: ${e.message}` };
+    }
+    try {
+      return { status: 'ok', brain: network.fromJSON(obj, `localStorage ${KEYS.brain}`) };
+    } catch (e) {
+      return { status: 'corrupt', error: e.message };
+    }
   }
 
   /** '' when a brain can drive with the current network shape and sensor, else why not. */
   function incompatibility(brain, shape, sensorSettings) {
-    const have = brain.net.shape.join('-'), want = shape.join('-');
+    const have = brain.net.shape.join('-');
+    const want = shape.join('-');
     if (have !== want) return `the brain is [${have}] but the current settings make [${want}]`;
     const s = brain.meta.sensor;
     if (s && sensorSettings) {
-      if (s.rayLengthPx !== undefined && s.rayLengthPx !== sensorSettings.rayLengthPx) return `the brain was trained with ${s.rayLengthPx} px rays, the current sensor has ${sensorSettings.rayLengthPx} px`;
+      if (s.rayLengthPx !== undefined && s.rayLengthPx !== sensorSettings.rayLengthPx)
+        return `the brain was trained with ${s.rayLengthPx} px rays, the current sensor has ${sensorSettings.rayLengthPx} px`;
       if (s.raySpreadRad !== undefined && Math.abs(s.raySpreadRad - sensorSettings.raySpreadRad) > 1e-9) {
         const deg = (r) => Math.round((r * 180) / Math.PI);
         return `the brain was trained with a ${deg(s.raySpreadRad)}° ray spread, the current sensor spreads ${deg(sensorSettings.raySpreadRad)}°`;
@@ -43,7 +59,8 @@
   /** Stores a brain object. Refuses (throws) when the stored entry is unreadable: the user
    * discards it first, so nothing unreadable is lost by accident. */
   function saveBrain(store, brainObject) {
-    if (readBrain(store).status === 'corrupt') throw new Error('the stored brain is unreadable; discard it before saving a new one');
+    if (readBrain(store).status === 'corrupt')
+      throw new Error('the stored brain is unreadable; discard it before saving a new one');
     network.fromJSON(brainObject, 'brain to save'); // never store what could not be read back
     store.setItem(KEYS.brain, JSON.stringify(brainObject));
   }
@@ -56,10 +73,19 @@
    * history and the population itself. */
   function populationRecord(tr, settings, trackName) {
     return {
-      format: POPULATION_FORMAT, version: POPULATION_VERSION, settings, track: trackName,
-      shape: tr.net.shape, generation: tr.generation, stagnant: tr.stagnant, history: tr.history,
-      best: tr.best.genome ? { fitness: tr.best.fitness, generation: tr.best.generation, genome: Array.from(tr.best.genome) } : null,
-      population: Array.from(tr.population), savedAt: new Date().toISOString(),
+      format: POPULATION_FORMAT,
+      version: POPULATION_VERSION,
+      settings,
+      track: trackName,
+      shape: tr.net.shape,
+      generation: tr.generation,
+      stagnant: tr.stagnant,
+      history: tr.history,
+      best: tr.best.genome
+        ? { fitness: tr.best.fitness, generation: tr.best.generation, genome: Array.from(tr.best.genome) }
+        : null,
+      population: Array.from(tr.population),
+      savedAt: new Date().toISOString(),
     };
   }
 
@@ -71,17 +97,31 @@
   function readPopulation(store) {
     const where = `localStorage ${KEYS.population}`;
     let text;
-    try { text = store.getItem(KEYS.population); } catch (e) { return { status: 'corrupt', error: `${where}: cannot be read: ${e.message}` }; }
+    try {
+      text = store.getItem(KEYS.population);
+    } catch (e) {
+      return { status: 'corrupt', error: `${where}: cannot be read: ${e.message}` };
+    }
     if (text === null || text === undefined) return { status: 'none' };
     let r;
-    try { r = JSON.parse(text); } catch (e) { return { status: 'corrupt', error: `${where}: (entry): not valid JSON: ${e.message}` }; }
+    try {
+      r = JSON.parse(text);
+    } catch (e) {
+      return { status: 'corrupt', error: `${where}: (entry): not valid JSON: ${e.message}` };
+    }
     const fail = (field, problem) => ({ status: 'corrupt', error: `${where}: ${field}: ${problem}` });
     if (!r || r.format !== POPULATION_FORMAT) return fail('format', `expected "${POPULATION_FORMAT}"`);
     if (r.version !== POPULATION_VERSION) return fail('version', `expected ${POPULATION_VERSION}`);
     let net;
-    try { net = network.createNetwork(r.shape); } catch (e) { return fail('shape', e.message); }
-    if (!Array.isArray(r.population) || r.population.length === 0 || r.population.length % net.size !== 0) return fail('population', `expected whole genomes of ${net.size} numbers`);
-    if (!r.population.every((v) => typeof v === 'number' && Number.isFinite(v))) return fail('population', 'every gene must be a finite number');
+    try {
+      net = network.createNetwork(r.shape);
+    } catch (e) {
+      return fail('shape', e.message);
+    }
+    if (!Array.isArray(r.population) || r.population.length === 0 || r.population.length % net.size !== 0)
+      return fail('population', `expected whole genomes of ${net.size} numbers`);
+    if (!r.population.every((v) => typeof v === 'number' && Number.isFinite(v)))
+      return fail('population', 'every gene must be a finite number');
     if (!Number.isInteger(r.generation) || r.generation < 0) return fail('generation', 'expected a whole number');
     if (!r.settings || typeof r.settings !== 'object') return fail('settings', 'missing');
     return { status: 'ok', record: r };
@@ -91,5 +131,15 @@
     store.removeItem(KEYS.population);
   }
 
-  return { KEYS, readBrain, incompatibility, saveBrain, discardBrain, populationRecord, savePopulation, readPopulation, discardPopulation };
+  return {
+    KEYS,
+    readBrain,
+    incompatibility,
+    saveBrain,
+    discardBrain,
+    populationRecord,
+    savePopulation,
+    readPopulation,
+    discardPopulation,
+  };
 });

@@ -5,7 +5,10 @@
  * generation after generation with trainer.js — the same code and seeds as the page's own loop
  * and train.js — and posts each finished generation's state back.
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('page/trainworker', ['road', 'trainer'], function (road, trainer) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('page/trainworker', [
+  'road',
+  'trainer',
+], function (road, trainer) {
   'use strict';
 
   /** A trainer on one track restored to a state the page sent (population, counters, best). */
@@ -17,7 +20,12 @@
     tr.generation = st.generation;
     tr.stagnant = st.stagnant;
     tr.ga = Object.assign({}, tr.ga, st.ga); // e.g. no generation cap once the user evolved past a stop
-    if (st.best) tr.best = { fitness: st.best.fitness, generation: st.best.generation, genome: new Float64Array(st.best.genome) };
+    if (st.best)
+      tr.best = {
+        fitness: st.best.fitness,
+        generation: st.best.generation,
+        genome: new Float64Array(st.best.genome),
+      };
     return tr;
   }
 
@@ -25,11 +33,24 @@
   function snapshot(tr, record) {
     let carSteps = 0;
     for (const ep of tr.episodes) for (let i = 0; i < ep.count; i++) carSteps += ep.steps[i];
-    const ep = tr.episodes[0], xs = [], ys = [];
-    for (let i = 0; i < ep.count; i++) if (ep.status[i] === 2 || ep.status[i] === 3) { xs.push(ep.cars.x[i]); ys.push(ep.cars.y[i]); } // where this generation crashed
+    const ep = tr.episodes[0];
+    const xs = [];
+    const ys = [];
+    for (let i = 0; i < ep.count; i++)
+      if (ep.status[i] === 2 || ep.status[i] === 3) {
+        xs.push(ep.cars.x[i]);
+        ys.push(ep.cars.y[i]);
+      } // where this generation crashed
     return {
-      type: 'generation', record, carSteps, crashes: { xs: Float32Array.from(xs), ys: Float32Array.from(ys) }, stopped: tr.stopped, generation: tr.generation, stagnant: tr.stagnant,
-      population: tr.population.slice(), fitness: tr.fitness.slice(),
+      type: 'generation',
+      record,
+      carSteps,
+      crashes: { xs: Float32Array.from(xs), ys: Float32Array.from(ys) },
+      stopped: tr.stopped,
+      generation: tr.generation,
+      stagnant: tr.stagnant,
+      population: tr.population.slice(),
+      fitness: tr.fitness.slice(),
       best: { fitness: tr.best.fitness, generation: tr.best.generation, genome: tr.best.genome.slice() },
     };
   }
@@ -37,13 +58,17 @@
   /** Sets up the worker scope: 'start' begins evolving (one generation per task, so a 'stop'
    * is read between generations); the loop ends when a stopping rule is met. */
   function attach(scope) {
-    let tr = null, running = false;
+    let tr = null;
+    let running = false;
     const next = () => {
       if (!running) return;
       try {
         const record = trainer.step(tr);
         scope.postMessage(snapshot(tr, record));
-        if (tr.stopped) { running = false; return; }
+        if (tr.stopped) {
+          running = false;
+          return;
+        }
         setTimeout(next, 0);
       } catch (e) {
         running = false;
@@ -53,7 +78,12 @@
     scope.onmessage = (e) => {
       const msg = e.data;
       if (msg.type === 'start') {
-        try { tr = restore(msg); } catch (err) { scope.postMessage({ type: 'error', message: err.message }); return; }
+        try {
+          tr = restore(msg);
+        } catch (err) {
+          scope.postMessage({ type: 'error', message: err.message });
+          return;
+        }
         running = true;
         next();
       } else if (msg.type === 'stop') running = false;

@@ -41,7 +41,11 @@ test('touching a border is an off-road crash; coming near it is a boundary viola
   assert.ok(Math.abs(ep.cars.borderDist[0] - 7) < 1e-9);
   car.placeCar(ep.cars, 0, 0, -500, 1.2, spec); // turned across the road: a corner comes within 10 px
   car.collideCar(ep.cars, 0, ep.world, spec);
-  const cornerX = Math.max(...Array.from(ep.cars.corners.subarray(0, 8)).filter((v, k) => k % 2 === 0).map(Math.abs));
+  const cornerX = Math.max(
+    ...Array.from(ep.cars.corners.subarray(0, 8))
+      .filter((v, k) => k % 2 === 0)
+      .map(Math.abs),
+  );
   assert.ok(Math.abs(ep.cars.borderDist[0] - Math.min(10, 50 - cornerX)) < 1e-9);
   car.placeCar(ep.cars, 0, 40, -500, 0, spec); // side at 55: over the border
   assert.equal(car.collideCar(ep.cars, 0, ep.world, spec), car.HIT.BORDER);

@@ -17,20 +17,46 @@ const { straightRoad } = require('./helpers.js');
 
 /** A plus: centre 0, arms north 1, east 2 (one-way out of the centre), south 3, west 4. */
 function plus(extra) {
-  return Object.assign({
-    format: 'neuroevo-track', version: 1, name: 'plus',
-    graph: {
-      nodes: [[0, 0], [0, -900], [900, 0], [0, 900], [-900, 0]],
-      edges: [{ a: 3, b: 0, width: 120, lanes: 2 }, { a: 0, b: 1, width: 120, lanes: 2 }, { a: 0, b: 2, width: 80, lanes: 1, oneway: true }, { a: 4, b: 0, width: 120, lanes: 2 }],
+  return Object.assign(
+    {
+      format: 'neuroevo-track',
+      version: 1,
+      name: 'plus',
+      graph: {
+        nodes: [
+          [0, 0],
+          [0, -900],
+          [900, 0],
+          [0, 900],
+          [-900, 0],
+        ],
+        edges: [
+          { a: 3, b: 0, width: 120, lanes: 2 },
+          { a: 0, b: 1, width: 120, lanes: 2 },
+          { a: 0, b: 2, width: 80, lanes: 1, oneway: true },
+          { a: 4, b: 0, width: 120, lanes: 2 },
+        ],
+      },
+      route: { from: 3, to: 1 },
     },
-    route: { from: 3, to: 1 },
-  }, extra || {});
+    extra || {},
+  );
 }
 
 test('Dijkstra finds the shortest route and keeps to one-way streets', () => {
   const g = graphlib.createGraph({
-    nodes: [[0, 0], [100, 0], [200, 0], [100, 100]],
-    edges: [{ a: 0, b: 1, width: 50 }, { a: 1, b: 2, width: 50 }, { a: 0, b: 3, width: 50 }, { a: 3, b: 2, width: 50, oneway: true }],
+    nodes: [
+      [0, 0],
+      [100, 0],
+      [200, 0],
+      [100, 100],
+    ],
+    edges: [
+      { a: 0, b: 1, width: 50 },
+      { a: 1, b: 2, width: 50 },
+      { a: 0, b: 3, width: 50 },
+      { a: 3, b: 2, width: 50, oneway: true },
+    ],
   });
   const r = graphlib.shortestRoute(g, 0, 2);
   assert.deepEqual(r.nodes, [0, 1, 2]);
@@ -41,17 +67,31 @@ test('Dijkstra finds the shortest route and keeps to one-way streets', () => {
   assert.deepEqual(line.xs, [200, 100, 0, 100]);
   const bad = plus({ route: { from: 1, to: 2 } });
   assert.ok(road.buildRoad(bad, 'plus.json').routeLengthPx > 0, 'into the one-way arm');
-  assert.throws(() => road.buildRoad(plus({ route: { from: 2, to: 3 } }), 'plus.json'), /plus\.json: route: there is no drivable route from node 2 to node 3/);
+  assert.throws(
+    () => road.buildRoad(plus({ route: { from: 2, to: 3 } }), 'plus.json'),
+    /plus\.json: route: there is no drivable route from node 2 to node 3/,
+  );
 });
 
 test('a city route starts on the right half of a two-way street, has no gate in a junction, and is walled off from the other arms', () => {
   const rd = road.buildRoad(plus(), 'plus.json');
   assert.equal(rd.start.x, 30, 'a quarter of 120 px right of the centre line, driving north');
-  for (const [a, b] of rd.city.zones) for (let g = 1; g < rd.gateCount - 1; g++) assert.ok(!(rd.gateAt[g] + rd.startAlong > a && rd.gateAt[g] + rd.startAlong < b), `gate ${g} is inside a junction zone`);
+  for (const [a, b] of rd.city.zones)
+    for (let g = 1; g < rd.gateCount - 1; g++)
+      assert.ok(
+        !(rd.gateAt[g] + rd.startAlong > a && rd.gateAt[g] + rd.startAlong < b),
+        `gate ${g} is inside a junction zone`,
+      );
   assert.equal(rd.city.zones.length, 1);
   assert.ok(Math.abs(rd.routeLengthPx - (1800 - 2 * road.DEFAULTS.endGapPx)) < 1e-9);
   const barrierCrossed = (x1, y1, x2, y2) => {
-    for (let i = 0; i < rd.segKind.length; i++) if (rd.segKind[i] === 2 && utils.segmentHit(x1, y1, x2, y2, rd.segs[i * 4], rd.segs[i * 4 + 1], rd.segs[i * 4 + 2], rd.segs[i * 4 + 3]) >= 0) return true;
+    for (let i = 0; i < rd.segKind.length; i++)
+      if (
+        rd.segKind[i] === 2 &&
+        utils.segmentHit(x1, y1, x2, y2, rd.segs[i * 4], rd.segs[i * 4 + 1], rd.segs[i * 4 + 2], rd.segs[i * 4 + 3]) >=
+          0
+      )
+        return true;
     return false;
   };
   assert.ok(barrierCrossed(0, 0, 400, 0) && barrierCrossed(0, 0, -400, 0), 'east and west are closed');
@@ -64,14 +104,21 @@ test('a city car that cuts past a gate is credited with both, and progress follo
   const rd = road.buildRoad(plus(), 'plus.json');
   const ep = simulation.createEpisode(rd, { count: 1 });
   simulation.resetEpisode(ep, new Float64Array(ep.net.size), [0]);
-  const k = 3, mid = (g) => [(rd.gates[g * 4] + rd.gates[g * 4 + 2]) / 2, (rd.gates[g * 4 + 1] + rd.gates[g * 4 + 3]) / 2];
+  const k = 3;
+  const mid = (g) => [(rd.gates[g * 4] + rd.gates[g * 4 + 2]) / 2, (rd.gates[g * 4 + 1] + rd.gates[g * 4 + 3]) / 2];
   ep.checkpoints[0] = k;
-  const [x1, y1] = mid(k + 1), [x2, y2] = mid(k + 2);
-  ep.cars.px[0] = x1; ep.cars.py[0] = y1 - 5; // beyond gate k + 1, which it went round …
-  ep.cars.x[0] = x2; ep.cars.y[0] = y2 - 5; // … to just past gate k + 2
+  const [x1, y1] = mid(k + 1);
+  const [x2, y2] = mid(k + 2);
+  ep.cars.px[0] = x1;
+  ep.cars.py[0] = y1 - 5; // beyond gate k + 1, which it went round …
+  ep.cars.x[0] = x2;
+  ep.cars.y[0] = y2 - 5; // … to just past gate k + 2
   simulation.scoreCar(ep, 0);
   assert.equal(ep.checkpoints[0], k + 2);
-  assert.ok(Math.abs(ep.progress[0] - (rd.gateAt[k + 2] + 5)) < 1e-6, `progress ${ep.progress[0]} at gate ${rd.gateAt[k + 2]}`);
+  assert.ok(
+    Math.abs(ep.progress[0] - (rd.gateAt[k + 2] + 5)) < 1e-6,
+    `progress ${ep.progress[0]} at gate ${rd.gateAt[k + 2]}`,
+  );
 });
 
 test('traffic on a city map follows a route of its own on the right half and starts it again at the end', () => {
@@ -88,14 +135,29 @@ test('traffic on a city map follows a route of its own on the right half and sta
 
 test('near misses count steps with an obstacle or traffic car within nearMissPx of the body along a ray', () => {
   const run = (offsetPx) => {
-    const rd = straightRoad({ roads: [{ points: [[0, 0], [0, -2000]], width: 200, lanes: 1 }], obstacles: [{ along: 500, offsetPx, w: 30, h: 30 }] });
+    const rd = straightRoad({
+      roads: [
+        {
+          points: [
+            [0, 0],
+            [0, -2000],
+          ],
+          width: 200,
+          lanes: 1,
+        },
+      ],
+      obstacles: [{ along: 500, offsetPx, w: 30, h: 30 }],
+    });
     const ep = simulation.createEpisode(rd, { count: 1, maxSteps: 200 });
     simulation.resetEpisode(ep, new Float64Array(ep.net.size), [0]);
-    ep.overrideIndex = 0; ep.override[0] = 1; ep.override[1] = 0; // straight ahead at full throttle
+    ep.overrideIndex = 0;
+    ep.override[0] = 1;
+    ep.override[1] = 0; // straight ahead at full throttle
     simulation.runEpisode(ep);
     return ep;
   };
-  const close = run(38), far = run(80);
+  const close = run(38);
+  const far = run(80);
   assert.equal(close.status[0], simulation.STATUS.TIMEOUT, 'it passes without touching');
   assert.ok(close.nearMisses[0] > 0, 'passing 8 px from an obstacle is a near miss');
   assert.equal(far.nearMisses[0], 0, 'passing 50 px away is not');
@@ -104,16 +166,29 @@ test('near misses count steps with an obstacle or traffic car within nearMissPx 
 
 test('collision feedback takes crashPenalty from a crash and weighs near-miss steps per mille of the budget', () => {
   const T = simulation.STATUS.TIMEOUT;
-  const ep = { count: 4, road: { totalCheckpoints: 10, routeLengthPx: 1000 }, maxSteps: 1000, stallSteps: 300,
-    checkpoints: [5, 5, 5, 5], disciplined: [500, 500, 500, 500], steps: [200, 200, 200, 200], violations: [0, 0, 0, 0],
-    status: [T, simulation.STATUS.CRASHED, T, T], nearMisses: [0, 0, 50, 0], sinceCheckpoint: [20, 0, 20, 300] };
+  const ep = {
+    count: 4,
+    road: { totalCheckpoints: 10, routeLengthPx: 1000 },
+    maxSteps: 1000,
+    stallSteps: 300,
+    checkpoints: [5, 5, 5, 5],
+    disciplined: [500, 500, 500, 500],
+    steps: [200, 200, 200, 200],
+    violations: [0, 0, 0, 0],
+    status: [T, simulation.STATUS.CRASHED, T, T],
+    nearMisses: [0, 0, 50, 0],
+    sinceCheckpoint: [20, 0, 20, 300],
+  };
   const plain = fitness.scoreEpisode(ep, new Float64Array(4), 0);
   const fb = fitness.scoreEpisode(ep, new Float64Array(4), 0, { collisionFeedback: true });
   assert.equal(plain[0], plain[1], 'Eq. 7 alone does not see the crash');
   assert.equal(fb[0], plain[0], 'a car that ran out of budget while still scoring pays nothing');
   assert.ok(Math.abs(plain[1] - fb[1] - fitness.DEFAULTS.crashPenalty) < 1e-9);
-  assert.ok(Math.abs(plain[2] - fb[2] - fitness.DEFAULTS.nearMissWeight * 1000 * 50 / 1000) < 1e-9);
-  assert.ok(Math.abs(plain[3] - fb[3] - fitness.DEFAULTS.crashPenalty) < 1e-9, 'a stalled car pays as a crash (stallIsCrash)');
+  assert.ok(Math.abs(plain[2] - fb[2] - (fitness.DEFAULTS.nearMissWeight * 1000 * 50) / 1000) < 1e-9);
+  assert.ok(
+    Math.abs(plain[3] - fb[3] - fitness.DEFAULTS.crashPenalty) < 1e-9,
+    'a stalled car pays as a crash (stallIsCrash)',
+  );
   const noStall = fitness.scoreEpisode(ep, new Float64Array(4), 0, { collisionFeedback: true, stallIsCrash: false });
   assert.equal(noStall[3], plain[3]);
   const rd = road.buildRoad(plus(), 'plus.json');
@@ -124,31 +199,67 @@ test('collision feedback takes crashPenalty from a crash and weighs near-miss st
 test('route pools: training and test routes stay out of the held-out north, held-out routes stay in it', () => {
   const data = require('../tracks/helsinki.js');
   const m = cityroutes.mapInfo(data);
-  const pools = { train: cityroutes.seeds('train', 5), test: cityroutes.seeds('test', 5), heldout: cityroutes.seeds('heldout', 5) };
+  const pools = {
+    train: cityroutes.seeds('train', 5),
+    test: cityroutes.seeds('test', 5),
+    heldout: cityroutes.seeds('heldout', 5),
+  };
   for (const [pool, seeds] of Object.entries(pools)) {
     for (const seed of seeds) {
       const v = cityroutes.variant(data, seed);
       const r = graphlib.shortestRoute(m.g, v.route.from, v.route.to);
-      for (const n of r.nodes) assert.equal(cityroutes.inArea(m, pool === 'heldout' ? 'heldout' : 'train', n), true, `${pool} route ${seed} leaves its area at node ${n}`);
+      for (const n of r.nodes)
+        assert.equal(
+          cityroutes.inArea(m, pool === 'heldout' ? 'heldout' : 'train', n),
+          true,
+          `${pool} route ${seed} leaves its area at node ${n}`,
+        );
       const metres = r.lengthPx / data.osm.pxPerMetre;
       assert.ok(metres >= cityroutes.DEFAULTS.minRouteM && metres <= cityroutes.DEFAULTS.maxRouteM, `${metres} m`);
-      assert.equal(v.graph, data.graph, 'a route shares its map\'s graph (its borders are built once)');
+      assert.equal(v.graph, data.graph, "a route shares its map's graph (its borders are built once)");
     }
   }
   assert.notDeepEqual(cityroutes.variant(data, 0).route, cityroutes.variant(data, 1000000).route);
-  assert.deepEqual(nodeio.expandTracks('helsinki:train:2,helsinki:heldout:1'), ['helsinki-r0', 'helsinki-r1', 'helsinki-r2000000']);
+  assert.deepEqual(nodeio.expandTracks('helsinki:train:2,helsinki:heldout:1'), [
+    'helsinki-r0',
+    'helsinki-r1',
+    'helsinki-r2000000',
+  ]);
   assert.throws(() => nodeio.loadTrack('oval-r3'), /oval-r3: tracks\/oval\.js is not a city map/);
 });
 
 test('a malformed road graph is refused naming the field', () => {
-  const bad = (mutate, re) => { const t = plus(); mutate(t); assert.throws(() => road.buildRoad(t, 'plus.json'), re); };
-  bad((t) => { t.graph.edges[1].b = 9; }, /plus\.json: graph\.edges\[1\]\.b: must be at most 4, got 9/);
-  bad((t) => { t.graph.edges[0].width = 5; }, /graph\.edges\[0\]\.width: must be at least 20/);
-  bad((t) => { t.graph.edges[0].points = [[0, 900]]; }, /graph\.edges\[0\]\.points: two consecutive points are the same/);
-  bad((t) => { t.route = { from: 3 }; }, /route\.to: expected a finite number/);
-  bad((t) => { t.roads = []; }, /roads: a track has either roads or a graph, not both/);
-  bad((t) => { t.traffic = [{ from: 0, to: 0, along: 0, speed: 1 }]; }, /traffic\[0\]\.to: the destination is the start node/);
-  bad((t) => { t.buildings = [[[0, 0], [1, 1]]]; }, /buildings\[0\]: expected a polygon of at least 3/);
+  const bad = (mutate, re) => {
+    const t = plus();
+    mutate(t);
+    assert.throws(() => road.buildRoad(t, 'plus.json'), re);
+  };
+  bad((t) => {
+    t.graph.edges[1].b = 9;
+  }, /plus\.json: graph\.edges\[1\]\.b: must be at most 4, got 9/);
+  bad((t) => {
+    t.graph.edges[0].width = 5;
+  }, /graph\.edges\[0\]\.width: must be at least 20/);
+  bad((t) => {
+    t.graph.edges[0].points = [[0, 900]];
+  }, /graph\.edges\[0\]\.points: two consecutive points are the same/);
+  bad((t) => {
+    t.route = { from: 3 };
+  }, /route\.to: expected a finite number/);
+  bad((t) => {
+    t.roads = [];
+  }, /roads: a track has either roads or a graph, not both/);
+  bad((t) => {
+    t.traffic = [{ from: 0, to: 0, along: 0, speed: 1 }];
+  }, /traffic\[0\]\.to: the destination is the start node/);
+  bad((t) => {
+    t.buildings = [
+      [
+        [0, 0],
+        [1, 1],
+      ],
+    ];
+  }, /buildings\[0\]: expected a polygon of at least 3/);
 });
 
 test('an urban evaluation: the metrics of Table 3 on held-out Helsinki routes, through evaluate.js', () => {
@@ -157,8 +268,24 @@ test('an urban evaluation: the metrics of Table 3 on held-out Helsinki routes, t
   const genome = network.initGenome(net, utils.createRng(5));
   const file = path.join(dir, 'brain.json');
   require('fs').writeFileSync(file, JSON.stringify(network.toJSON(net, genome, {})));
-  const out = JSON.parse(execFileSync(process.execPath, [path.join(__dirname, '..', 'cli', 'evaluate.js'), '--brain', file, '--tracks', 'helsinki:test:2,helsinki:heldout:1', '--json'], { encoding: 'utf8' }));
-  assert.deepEqual(out.perTrack.map((t) => t.track), ['helsinki-r1000000', 'helsinki-r1000001', 'helsinki-r2000000']);
+  const out = JSON.parse(
+    execFileSync(
+      process.execPath,
+      [
+        path.join(__dirname, '..', 'cli', 'evaluate.js'),
+        '--brain',
+        file,
+        '--tracks',
+        'helsinki:test:2,helsinki:heldout:1',
+        '--json',
+      ],
+      { encoding: 'utf8' },
+    ),
+  );
+  assert.deepEqual(
+    out.perTrack.map((t) => t.track),
+    ['helsinki-r1000000', 'helsinki-r1000001', 'helsinki-r2000000'],
+  );
   for (const t of out.perTrack) {
     assert.ok(t.totalCheckpoints > 10);
     assert.ok(t.successRate >= 0 && t.successRate <= 100);
@@ -175,7 +302,10 @@ test('cars learn to drive a Helsinki route from a brain evolved on the oval (cur
   const first = trainer.step(city);
   let last = first;
   while (!city.stopped) last = trainer.step(city);
-  assert.ok(first.maxCheckpoints < rd.totalCheckpoints / 2, `the oval brain alone gets ${first.maxCheckpoints} of ${rd.totalCheckpoints} checkpoints`);
+  assert.ok(
+    first.maxCheckpoints < rd.totalCheckpoints / 2,
+    `the oval brain alone gets ${first.maxCheckpoints} of ${rd.totalCheckpoints} checkpoints`,
+  );
   assert.equal(last.maxCheckpoints, rd.totalCheckpoints);
   assert.ok(last.finished >= 10, `${last.finished} cars finish the route in generation 12`);
   const ep = simulation.createEpisode(rd, { count: 1 });

@@ -24,7 +24,20 @@ test('city.js writes a report with every brain, every place and the paired feedb
   process.stdout.write = () => true; // the run's progress and report
   let code;
   try {
-    code = await city.main(['--seeds', '2', '--routes', '1', '--test', '2', '--generations', '2', '--workers', '1', '--out', out]);
+    code = await city.main([
+      '--seeds',
+      '2',
+      '--routes',
+      '1',
+      '--test',
+      '2',
+      '--generations',
+      '2',
+      '--workers',
+      '1',
+      '--out',
+      out,
+    ]);
   } finally {
     process.stdout.write = write;
   }
@@ -32,11 +45,13 @@ test('city.js writes a report with every brain, every place and the paired feedb
   const json = JSON.parse(fs.readFileSync(path.join(out, 'report.json'), 'utf8'));
   assert.deepEqual(Object.keys(json.results), ['circuits', 'city', 'cityNoFeedback', 'cityAdversarial']);
   for (const where of ['test', 'heldout', 'adversarial']) {
-    const p = json.feedbackPaired[where], a = json.results.city[where].perSeed.map((s) => s.successRate), b = json.results.cityNoFeedback[where].perSeed.map((s) => s.successRate);
+    const p = json.feedbackPaired[where];
+    const a = json.results.city[where].perSeed.map((s) => s.successRate);
+    const b = json.results.cityNoFeedback[where].perSeed.map((s) => s.successRate);
     assert.equal(p.n, 2);
     assert.deepEqual(p.a, a);
     assert.deepEqual(p.b, b);
-    assert.ok(Math.abs(p.diff - ((a[0] - b[0]) + (a[1] - b[1])) / 2) < 1e-9);
+    assert.ok(Math.abs(p.diff - (a[0] - b[0] + (a[1] - b[1])) / 2) < 1e-9);
   }
   const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
   assert.match(md, /paired by seed/);

@@ -4,25 +4,108 @@ const assert = require('node:assert/strict');
 const envelope = require('../city/envelope.js');
 const utils = require('../utils.js');
 
-const edge = (pts, width) => ({ xs: Float64Array.from(pts, (p) => p[0]), ys: Float64Array.from(pts, (p) => p[1]), halfWidth: width / 2 });
-const arm = (angleDeg, len) => [Math.round(Math.cos((angleDeg * Math.PI) / 180) * len * 1e6) / 1e6, Math.round(Math.sin((angleDeg * Math.PI) / 180) * len * 1e6) / 1e6];
+const edge = (pts, width) => ({
+  xs: Float64Array.from(pts, (p) => p[0]),
+  ys: Float64Array.from(pts, (p) => p[1]),
+  halfWidth: width / 2,
+});
+const arm = (angleDeg, len) => [
+  Math.round(Math.cos((angleDeg * Math.PI) / 180) * len * 1e6) / 1e6,
+  Math.round(Math.sin((angleDeg * Math.PI) / 180) * len * 1e6) / 1e6,
+];
 
 /** Junction layouts: every arm starts at the junction node (0, 0). */
 const LAYOUTS = {
-  T: [edge([[-400, 0], [0, 0]], 100), edge([[0, 0], [400, 0]], 100), edge([[0, 0], [0, 400]], 70)],
-  X: [edge([[0, 0], [0, -400]], 100), edge([[0, 0], [400, 0]], 80), edge([[0, 0], [0, 400]], 100), edge([[0, 0], [-400, 0]], 80)],
+  T: [
+    edge(
+      [
+        [-400, 0],
+        [0, 0],
+      ],
+      100,
+    ),
+    edge(
+      [
+        [0, 0],
+        [400, 0],
+      ],
+      100,
+    ),
+    edge(
+      [
+        [0, 0],
+        [0, 400],
+      ],
+      70,
+    ),
+  ],
+  X: [
+    edge(
+      [
+        [0, 0],
+        [0, -400],
+      ],
+      100,
+    ),
+    edge(
+      [
+        [0, 0],
+        [400, 0],
+      ],
+      80,
+    ),
+    edge(
+      [
+        [0, 0],
+        [0, 400],
+      ],
+      100,
+    ),
+    edge(
+      [
+        [0, 0],
+        [-400, 0],
+      ],
+      80,
+    ),
+  ],
   'five-way': [0, 72, 144, 216, 288].map((a, k) => edge([[0, 0], arm(a, 420)], 60 + 10 * k)),
   curved: [
-    edge([[0, 0], [120, -20], [230, -70], [320, -150], [380, -250]], 90), // a bending arm
-    edge([[0, 0], [-150, 30], [-280, 100], [-360, 200]], 90),
-    edge([[0, 0], [10, 200], [60, 380]], 60),
+    edge(
+      [
+        [0, 0],
+        [120, -20],
+        [230, -70],
+        [320, -150],
+        [380, -250],
+      ],
+      90,
+    ), // a bending arm
+    edge(
+      [
+        [0, 0],
+        [-150, 30],
+        [-280, 100],
+        [-360, 200],
+      ],
+      90,
+    ),
+    edge(
+      [
+        [0, 0],
+        [10, 200],
+        [60, 380],
+      ],
+      60,
+    ),
   ],
 };
 
 /** Distance from point (x, y) to an edge's centre line, minus its half-width (< 0: inside). */
 function signedClearance(e, x, y) {
   let d = Infinity;
-  for (let i = 0; i + 1 < e.xs.length; i++) d = Math.min(d, utils.pointSegmentDistance(x, y, e.xs[i], e.ys[i], e.xs[i + 1], e.ys[i + 1]));
+  for (let i = 0; i + 1 < e.xs.length; i++)
+    d = Math.min(d, utils.pointSegmentDistance(x, y, e.xs[i], e.ys[i], e.xs[i + 1], e.ys[i + 1]));
   return d - e.halfWidth;
 }
 
@@ -33,39 +116,79 @@ for (const [name, edges] of Object.entries(LAYOUTS)) {
     assert.ok(b.length / 4 > 10, 'there are borders');
     // closed: after welding, every endpoint is shared by exactly two segments
     const degree = new Map();
-    for (let i = 0; i < b.length; i += 2) { const k = `${b[i]},${b[i + 1]}`; degree.set(k, (degree.get(k) || 0) + 1); }
-    for (const [k, d] of degree) assert.equal(d, 2, `endpoint ${k} is on ${d} segments: a border is missing or doubled`);
+    for (let i = 0; i < b.length; i += 2) {
+      const k = `${b[i]},${b[i + 1]}`;
+      degree.set(k, (degree.get(k) || 0) + 1);
+    }
+    for (const [k, d] of degree)
+      assert.equal(d, 2, `endpoint ${k} is on ${d} segments: a border is missing or doubled`);
     // on the boundary: a border midpoint is outside every envelope (clearance ≥ 0, up to the
     // disc polygon's sagitta) and on one of them — never inside another road's envelope, which
     // is what a segment left across a junction mouth would be
     const sagitta = 1 - Math.cos(Math.PI / envelope.DEFAULTS.discSides);
     for (let i = 0; i < b.length; i += 4) {
-      const mx = (b[i] + b[i + 2]) / 2, my = (b[i + 1] + b[i + 3]) / 2;
-      let min = Infinity, minRel = Infinity;
-      for (const e of edges) { const c = signedClearance(e, mx, my); if (c < min) { min = c; minRel = c / e.halfWidth; } }
-      assert.ok(minRel > -sagitta - 1e-9, `${name}: border midpoint (${mx.toFixed(1)}, ${my.toFixed(1)}) lies ${(-min).toFixed(2)} px inside a road`);
-      assert.ok(min < 1e-6, `${name}: border midpoint (${mx.toFixed(1)}, ${my.toFixed(1)}) is ${min.toFixed(2)} px off every road`);
+      const mx = (b[i] + b[i + 2]) / 2;
+      const my = (b[i + 1] + b[i + 3]) / 2;
+      let min = Infinity;
+      let minRel = Infinity;
+      for (const e of edges) {
+        const c = signedClearance(e, mx, my);
+        if (c < min) {
+          min = c;
+          minRel = c / e.halfWidth;
+        }
+      }
+      assert.ok(
+        minRel > -sagitta - 1e-9,
+        `${name}: border midpoint (${mx.toFixed(1)}, ${my.toFixed(1)}) lies ${(-min).toFixed(2)} px inside a road`,
+      );
+      assert.ok(
+        min < 1e-6,
+        `${name}: border midpoint (${mx.toFixed(1)}, ${my.toFixed(1)}) is ${min.toFixed(2)} px off every road`,
+      );
     }
     // open mouths: driving along each arm's centre line from the junction crosses no border
     for (const e of edges) {
       for (let k = 0; k + 1 < e.xs.length; k++) {
         for (let s = 0; s + 4 <= b.length; s += 4) {
-          assert.ok(utils.segmentHit(e.xs[k], e.ys[k], e.xs[k + 1], e.ys[k + 1], b[s], b[s + 1], b[s + 2], b[s + 3]) < 0, `${name}: a border cuts an arm's centre line`);
+          assert.ok(
+            utils.segmentHit(e.xs[k], e.ys[k], e.xs[k + 1], e.ys[k + 1], b[s], b[s + 1], b[s + 2], b[s + 3]) < 0,
+            `${name}: a border cuts an arm's centre line`,
+          );
         }
       }
     }
     // walls present: from the middle of each arm's first segment, a sideways probe meets a border
     // at the road's half-width
     for (const e of edges) {
-      const ax = e.xs[0], ay = e.ys[0], bx = e.xs[1], by = e.ys[1], len = Math.hypot(bx - ax, by - ay);
-      const mx = ax + (bx - ax) * 0.8, my = ay + (by - ay) * 0.8, nx = -(by - ay) / len, ny = (bx - ax) / len;
+      const ax = e.xs[0];
+      const ay = e.ys[0];
+      const bx = e.xs[1];
+      const by = e.ys[1];
+      const len = Math.hypot(bx - ax, by - ay);
+      const mx = ax + (bx - ax) * 0.8;
+      const my = ay + (by - ay) * 0.8;
+      const nx = -(by - ay) / len;
+      const ny = (bx - ax) / len;
       for (const side of [1, -1]) {
         let best = Infinity;
         for (let s = 0; s < b.length; s += 4) {
-          const t = utils.segmentHit(mx, my, mx + side * nx * 1000, my + side * ny * 1000, b[s], b[s + 1], b[s + 2], b[s + 3]);
+          const t = utils.segmentHit(
+            mx,
+            my,
+            mx + side * nx * 1000,
+            my + side * ny * 1000,
+            b[s],
+            b[s + 1],
+            b[s + 2],
+            b[s + 3],
+          );
           if (t >= 0) best = Math.min(best, t * 1000);
         }
-        assert.ok(best <= e.halfWidth + 1e-6, `${name}: no wall beside an arm (nearest ${best.toFixed(1)} px, half-width ${e.halfWidth})`);
+        assert.ok(
+          best <= e.halfWidth + 1e-6,
+          `${name}: no wall beside an arm (nearest ${best.toFixed(1)} px, half-width ${e.halfWidth})`,
+        );
       }
     }
   });
@@ -76,34 +199,85 @@ test('a route through an X junction gets barriers across exactly the two arms it
   const pieces = envelope.buildPieces(edges);
   const bars = envelope.routeBarriers(pieces, new Set([0, 2]));
   assert.ok(bars.length > 0);
-  const crosses = (x1, y1, x2, y2) => { for (let s = 0; s < bars.length; s += 4) if (utils.segmentHit(x1, y1, x2, y2, bars[s], bars[s + 1], bars[s + 2], bars[s + 3]) >= 0) return true; return false; };
+  const crosses = (x1, y1, x2, y2) => {
+    for (let s = 0; s < bars.length; s += 4)
+      if (utils.segmentHit(x1, y1, x2, y2, bars[s], bars[s + 1], bars[s + 2], bars[s + 3]) >= 0) return true;
+    return false;
+  };
   assert.equal(crosses(0, 300, 0, -300), false, 'the route (south → north) is open');
   assert.equal(crosses(0, 0, 300, 0), true, 'the east arm is closed');
   assert.equal(crosses(0, 0, -300, 0), true, 'the west arm is closed');
-  for (let s = 0; s < bars.length; s += 4) { // flush with the route road's kerb lines (x = ±50)
-    assert.ok(Math.abs(Math.abs(bars[s]) - 50) < 1e-6 && Math.abs(Math.abs(bars[s + 2]) - 50) < 1e-6, `barrier at x ${bars[s].toFixed(2)}…${bars[s + 2].toFixed(2)}`);
+  for (let s = 0; s < bars.length; s += 4) {
+    // flush with the route road's kerb lines (x = ±50)
+    assert.ok(
+      Math.abs(Math.abs(bars[s]) - 50) < 1e-6 && Math.abs(Math.abs(bars[s + 2]) - 50) < 1e-6,
+      `barrier at x ${bars[s].toFixed(2)}…${bars[s + 2].toFixed(2)}`,
+    );
   }
   const turn = envelope.routeBarriers(pieces, new Set([2, 1])); // south → east
-  const crossesT = (x1, y1, x2, y2) => { for (let s = 0; s < turn.length; s += 4) if (utils.segmentHit(x1, y1, x2, y2, turn[s], turn[s + 1], turn[s + 2], turn[s + 3]) >= 0) return true; return false; };
+  const crossesT = (x1, y1, x2, y2) => {
+    for (let s = 0; s < turn.length; s += 4)
+      if (utils.segmentHit(x1, y1, x2, y2, turn[s], turn[s + 1], turn[s + 2], turn[s + 3]) >= 0) return true;
+    return false;
+  };
   assert.equal(crossesT(0, 300, 0, 0) || crossesT(0, 0, 300, 0), false, 'the turn is open');
   assert.equal(crossesT(0, 0, 0, -300), true, 'straight on is closed');
 });
 
 test('two roads that cross without a junction node make one open crossing, and a route past it closes the other', () => {
-  const edges = [edge([[0, 300], [0, -300]], 80), edge([[-300, 0], [300, 0]], 80)];
+  const edges = [
+    edge(
+      [
+        [0, 300],
+        [0, -300],
+      ],
+      80,
+    ),
+    edge(
+      [
+        [-300, 0],
+        [300, 0],
+      ],
+      80,
+    ),
+  ];
   const pieces = envelope.buildPieces(edges);
   const b = envelope.unionBorders(pieces);
-  for (let s = 0; s < b.length; s += 4) assert.ok(utils.segmentHit(0, 300, 0, -300, b[s], b[s + 1], b[s + 2], b[s + 3]) < 0, 'no border across the crossing');
+  for (let s = 0; s < b.length; s += 4)
+    assert.ok(
+      utils.segmentHit(0, 300, 0, -300, b[s], b[s + 1], b[s + 2], b[s + 3]) < 0,
+      'no border across the crossing',
+    );
   const bars = envelope.routeBarriers(pieces, new Set([0]));
   let closed = false;
-  for (let s = 0; s < bars.length; s += 4) if (utils.segmentHit(0, 0, 250, 0, bars[s], bars[s + 1], bars[s + 2], bars[s + 3]) >= 0) closed = true;
+  for (let s = 0; s < bars.length; s += 4)
+    if (utils.segmentHit(0, 0, 250, 0, bars[s], bars[s + 1], bars[s + 2], bars[s + 3]) >= 0) closed = true;
   assert.ok(closed);
 });
 
 test('a dead end is capped, and a width change is joined without a gap', () => {
-  const edges = [edge([[0, 0], [300, 0]], 120), edge([[300, 0], [600, 0]], 60)];
+  const edges = [
+    edge(
+      [
+        [0, 0],
+        [300, 0],
+      ],
+      120,
+    ),
+    edge(
+      [
+        [300, 0],
+        [600, 0],
+      ],
+      60,
+    ),
+  ];
   const b = envelope.unionBorders(envelope.buildPieces(edges));
-  const hits = (x1, y1, x2, y2) => { for (let s = 0; s < b.length; s += 4) if (utils.segmentHit(x1, y1, x2, y2, b[s], b[s + 1], b[s + 2], b[s + 3]) >= 0) return true; return false; };
+  const hits = (x1, y1, x2, y2) => {
+    for (let s = 0; s < b.length; s += 4)
+      if (utils.segmentHit(x1, y1, x2, y2, b[s], b[s + 1], b[s + 2], b[s + 3]) >= 0) return true;
+    return false;
+  };
   assert.ok(hits(550, 0, 700, 0), 'the narrow end is capped');
   assert.ok(hits(50, 0, -100, 0), 'the wide end is capped');
   assert.ok(!hits(10, 0, 590, 0), 'the road is open along its length');

@@ -9,21 +9,42 @@ const network = require('../network.js');
 const trainer = require('../trainer.js');
 const nodeio = require('../cli/nodeio.js');
 
-const run = (script, args) => spawnSync(process.execPath, [path.join(__dirname, '..', 'cli', script), ...args], { encoding: 'utf8' });
+const run = (script, args) =>
+  spawnSync(process.execPath, [path.join(__dirname, '..', 'cli', script), ...args], { encoding: 'utf8' });
 
 test('evaluate.js prints the metrics of a brain on held-out circuits, as a table and as JSON', () => {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'eval-'));
   const tr = trainer.createTrainer([nodeio.loadTrack('oval')], { seed: 1, populationSize: 40 });
   for (let g = 0; g < 5; g++) trainer.step(tr);
   const file = path.join(dir, 'b.json');
-  fs.writeFileSync(file, JSON.stringify(network.toJSON(tr.net, trainer.finalBest(tr).genome, { sensor: { rayCount: 8, rayLengthPx: 150, raySpreadRad: Math.PI } })));
+  fs.writeFileSync(
+    file,
+    JSON.stringify(
+      network.toJSON(tr.net, trainer.finalBest(tr).genome, {
+        sensor: { rayCount: 8, rayLengthPx: 150, raySpreadRad: Math.PI },
+      }),
+    ),
+  );
   const t = run('evaluate.js', ['--brain', file, '--episodes', '3']);
   assert.equal(t.status, 0, t.stderr);
   assert.match(t.stdout, /gen-1000000 .*\ngen-1000001 .*\ngen-1000002 /);
   assert.match(t.stdout, /over 3 episodes: success rate [\d.]+ %/);
   const j = JSON.parse(run('evaluate.js', ['--brain', file, '--tracks', 'oval,gen-1000005', '--json']).stdout);
-  assert.deepEqual(j.perTrack.map((p) => p.track), ['oval', 'gen-1000005']);
-  for (const k of ['successRate', 'navigationScore', 'efficiency', 'completionTimeS', 'pathDeviation', 'collisionAvoidance', 'obstacleResponseS', 'outcomes']) assert.ok(k in j.summary, k);
+  assert.deepEqual(
+    j.perTrack.map((p) => p.track),
+    ['oval', 'gen-1000005'],
+  );
+  for (const k of [
+    'successRate',
+    'navigationScore',
+    'efficiency',
+    'completionTimeS',
+    'pathDeviation',
+    'collisionAvoidance',
+    'obstacleResponseS',
+    'outcomes',
+  ])
+    assert.ok(k in j.summary, k);
   assert.equal(j.perTrack[0].status, 'finished'); // trained on the oval
 });
 
@@ -38,12 +59,36 @@ test('evaluate.js refuses a bad brain file with the file and the field named', (
 
 test('reproduce.js writes a report of Table 3 with intervals, the convergence SVG and per-seed curves', () => {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'repro-'));
-  const r = run('reproduce.js', ['--seeds', '2', '--test', '3', '--generations', '3', '--population', '20', '--workers', '1', '--train', 'oval,train:1', '--out', dir]);
+  const r = run('reproduce.js', [
+    '--seeds',
+    '2',
+    '--test',
+    '3',
+    '--generations',
+    '3',
+    '--population',
+    '20',
+    '--workers',
+    '1',
+    '--train',
+    'oval,train:1',
+    '--out',
+    dir,
+  ]);
   assert.equal(r.status, 0, r.stderr);
   const rep = JSON.parse(fs.readFileSync(path.join(dir, 'report.json'), 'utf8'));
   assert.deepEqual(rep.testTracks, ['gen-1000000', 'gen-1000001', 'gen-1000002']);
   assert.deepEqual(rep.trainTracks, ['oval', 'gen-0']);
-  for (const k of ['successRate', 'navigationScore', 'efficiency', 'completionTimeS', 'pathDeviation', 'collisionAvoidance', 'trackAdaptation', 'obstacleResponseS']) {
+  for (const k of [
+    'successRate',
+    'navigationScore',
+    'efficiency',
+    'completionTimeS',
+    'pathDeviation',
+    'collisionAvoidance',
+    'trackAdaptation',
+    'obstacleResponseS',
+  ]) {
     assert.ok(k in rep.final && k in rep.initial, k);
   }
   const f = rep.final.successRate;
@@ -53,23 +98,66 @@ test('reproduce.js writes a report of Table 3 with intervals, the convergence SV
   assert.equal(rep.seeds[0].history.length, 3);
   const md = fs.readFileSync(path.join(dir, 'report.md'), 'utf8');
   assert.match(md, /\| Success rate \(Eq\. 16\) \(%\) \| 34\.2 \| [\d.]+ \[[\d.]+, [\d.]+\] \| 91\.7 \|/);
-  assert.match(fs.readFileSync(path.join(dir, 'convergence.svg'), 'utf8'), /^<svg [^>]*>[\s\S]*<polyline[\s\S]*<\/svg>\n$/);
+  assert.match(
+    fs.readFileSync(path.join(dir, 'convergence.svg'), 'utf8'),
+    /^<svg [^>]*>[\s\S]*<polyline[\s\S]*<\/svg>\n$/,
+  );
 });
 
 test('compare.js and ablate.js run end to end on a small budget and write their reports', () => {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'cmp-'));
-  const c = run('compare.js', ['--seeds', '2', '--steps', '200000', '--seconds', '0', '--test', '2', '--optimizers', 'ga,cma-es,random,bc', '--workers', '1', '--tracks', 'oval', '--out', dir]);
+  const c = run('compare.js', [
+    '--seeds',
+    '2',
+    '--steps',
+    '200000',
+    '--seconds',
+    '0',
+    '--test',
+    '2',
+    '--optimizers',
+    'ga,cma-es,random,bc',
+    '--workers',
+    '1',
+    '--tracks',
+    'oval',
+    '--out',
+    dir,
+  ]);
   assert.equal(c.status, 0, c.stderr);
   const rep = JSON.parse(fs.readFileSync(path.join(dir, 'report.json'), 'utf8'));
   assert.deepEqual(Object.keys(rep.budgets[0].groups), ['ga', 'cma-es', 'random', 'bc']);
-  for (const k of ['cma-es', 'random', 'bc']) { const p = rep.budgets[0].pGaBeats[k]; assert.ok(p >= 0 && p <= 1); }
+  for (const k of ['cma-es', 'random', 'bc']) {
+    const p = rep.budgets[0].pGaBeats[k];
+    assert.ok(p >= 0 && p <= 1);
+  }
   assert.ok(rep.budgets[0].runs['cma-es'].every((r) => r.envSteps >= 200000));
   assert.match(fs.readFileSync(path.join(dir, 'report.md'), 'utf8'), /\| cma-es \| [\d.]+ \[/);
   assert.match(fs.readFileSync(path.join(dir, 'curves.svg'), 'utf8'), /<polyline/);
   const dir2 = fs.mkdtempSync(path.join(os.tmpdir(), 'abl-'));
-  const b = run('ablate.js', ['--seeds', '2', '--steps', '100000', '--only', '2', '--test', '2', '--workers', '1', '--tracks', 'oval', '--out', dir2]);
+  const b = run('ablate.js', [
+    '--seeds',
+    '2',
+    '--steps',
+    '100000',
+    '--only',
+    '2',
+    '--test',
+    '2',
+    '--workers',
+    '1',
+    '--tracks',
+    'oval',
+    '--out',
+    dir2,
+  ]);
   assert.equal(b.status, 0, b.stderr);
   const ab = JSON.parse(fs.readFileSync(path.join(dir2, 'report.json'), 'utf8'));
-  assert.deepEqual(ab.results.map((r) => r.label.split(' (')[0]), ['default', 'uniform crossover']);
-  assert.ok(ab.results[1].effect.lo <= ab.results[1].effect.diff && ab.results[1].effect.diff <= ab.results[1].effect.hi);
+  assert.deepEqual(
+    ab.results.map((r) => r.label.split(' (')[0]),
+    ['default', 'uniform crossover'],
+  );
+  assert.ok(
+    ab.results[1].effect.lo <= ab.results[1].effect.diff && ab.results[1].effect.diff <= ab.results[1].effect.hi,
+  );
 });

@@ -9,7 +9,10 @@ function randomGraph(seed, n, extra) {
   const rng = utils.createRng(seed);
   const nodes = Array.from({ length: n }, () => [Math.round(rng() * 1000), Math.round(rng() * 1000)]);
   const edges = [];
-  const add = (a, b) => { if (a !== b && (nodes[a][0] !== nodes[b][0] || nodes[a][1] !== nodes[b][1])) edges.push({ a, b, width: 40, oneway: rng() < 0.3 }); };
+  const add = (a, b) => {
+    if (a !== b && (nodes[a][0] !== nodes[b][0] || nodes[a][1] !== nodes[b][1]))
+      edges.push({ a, b, width: 40, oneway: rng() < 0.3 });
+  };
   for (let i = 1; i < n; i++) add(utils.randInt(rng, i), i);
   for (let k = 0; k < extra; k++) add(utils.randInt(rng, n), utils.randInt(rng, n));
   return graphlib.createGraph({ nodes, edges });
@@ -25,7 +28,10 @@ function bellmanFord(g, from) {
       if (!Number.isFinite(dist[u])) continue;
       for (const arc of g.out[u]) {
         const d = dist[u] + g.edges[arc.edge].length;
-        if (d < dist[arc.to] - 1e-9) { dist[arc.to] = d; changed = true; }
+        if (d < dist[arc.to] - 1e-9) {
+          dist[arc.to] = d;
+          changed = true;
+        }
       }
     }
     if (!changed) break;
@@ -37,9 +43,13 @@ test('Dijkstra gives the brute-force (Bellman–Ford) distance on random graphs 
   for (let seed = 1; seed <= 40; seed++) {
     const g = randomGraph(seed, 25 + (seed % 15), 30 + seed);
     const from = seed % g.nodeCount;
-    const sp = graphlib.shortestPaths(g, from), bf = bellmanFord(g, from);
+    const sp = graphlib.shortestPaths(g, from);
+    const bf = bellmanFord(g, from);
     for (let v = 0; v < g.nodeCount; v++) {
-      if (!Number.isFinite(bf[v])) { assert.equal(sp.dist[v], Infinity, `seed ${seed}: node ${v} should be unreachable`); continue; }
+      if (!Number.isFinite(bf[v])) {
+        assert.equal(sp.dist[v], Infinity, `seed ${seed}: node ${v} should be unreachable`);
+        continue;
+      }
       assert.ok(Math.abs(sp.dist[v] - bf[v]) < 1e-6, `seed ${seed}: node ${v}: ${sp.dist[v]} vs ${bf[v]}`);
       if (v === from) continue;
       const r = graphlib.routeTo(sp, from, v);
@@ -49,7 +59,11 @@ test('Dijkstra gives the brute-force (Bellman–Ford) distance on random graphs 
       r.arcs.forEach((arc, k) => {
         const e = g.edges[arc.edge];
         assert.ok(arc.forward || !e.oneway, 'a one-way edge is never driven backwards');
-        assert.deepEqual([arc.forward ? e.a : e.b, arc.forward ? e.b : e.a], [r.nodes[k], r.nodes[k + 1]], 'consecutive arcs join');
+        assert.deepEqual(
+          [arc.forward ? e.a : e.b, arc.forward ? e.b : e.a],
+          [r.nodes[k], r.nodes[k + 1]],
+          'consecutive arcs join',
+        );
         len += e.length;
       });
       assert.ok(Math.abs(len - bf[v]) < 1e-6);
@@ -62,13 +76,19 @@ test('hand-checked Helsinki routes: the Esplanadi one-way pair, and two-way stre
   const g = graphlib.createGraph(data.graph);
   const streets = (from, to) => {
     const r = graphlib.shortestRoute(g, from, to);
-    return { names: [...new Set(r.arcs.map((a) => g.edges[a.edge].name))], metres: Math.round(r.lengthPx / data.osm.pxPerMetre) };
+    return {
+      names: [...new Set(r.arcs.map((a) => g.edges[a.edge].name))],
+      metres: Math.round(r.lengthPx / data.osm.pxPerMetre),
+    };
   };
   // Eteläesplanadi is one-way eastbound: east along it is 510 m; back west goes round by
   // Pohjoisesplanadi (westbound) and Mannerheimintie.
   assert.deepEqual(streets(107, 117), { names: ['Eteläesplanadi'], metres: 510 });
   const back = streets(117, 107);
-  assert.ok(!back.names.includes('Eteläesplanadi') && back.names.includes('Pohjoisesplanadi') && back.metres === 773, JSON.stringify(back));
+  assert.ok(
+    !back.names.includes('Eteläesplanadi') && back.names.includes('Pohjoisesplanadi') && back.metres === 773,
+    JSON.stringify(back),
+  );
   assert.deepEqual(streets(261, 693), { names: ['Annankatu'], metres: 460 });
   assert.deepEqual(streets(693, 261), { names: ['Annankatu'], metres: 460 });
   assert.deepEqual(streets(430, 578), { names: ['Kasarmikatu'], metres: 335 });
@@ -76,8 +96,15 @@ test('hand-checked Helsinki routes: the Esplanadi one-way pair, and two-way stre
 
 test('the polyline of a route joins its edges once at each junction and follows their shapes', () => {
   const g = graphlib.createGraph({
-    nodes: [[0, 0], [100, 0], [100, 100]],
-    edges: [{ a: 0, b: 1, points: [[50, -20]], width: 40 }, { a: 2, b: 1, points: [[150, 50]], width: 60 }],
+    nodes: [
+      [0, 0],
+      [100, 0],
+      [100, 100],
+    ],
+    edges: [
+      { a: 0, b: 1, points: [[50, -20]], width: 40 },
+      { a: 2, b: 1, points: [[150, 50]], width: 60 },
+    ],
   });
   const r = graphlib.shortestRoute(g, 0, 2);
   const line = graphlib.routePolyline(g, r);

@@ -17,7 +17,8 @@ test('the forward pass matches a hand computation (ReLU hidden, tanh out; Eq. 3�
   const net = network.createNetwork([2, 2, 2]);
   // W1 = [[1, −1], [0.5, 0.5]], b1 = [0, −1], W2 = [[1, 2], [−1, 0]], b2 = [0.1, 0]
   const g = Float64Array.from([1, -1, 0.5, 0.5, 0, -1, 1, 2, -1, 0, 0.1, 0]);
-  const out = new Float64Array(2), hidden = new Float64Array(2);
+  const out = new Float64Array(2);
+  const hidden = new Float64Array(2);
   network.forward(net, g, 0, Float64Array.from([3, 1]), 0, out, 0, hidden, 0, null, 0);
   // h = ReLU([3 − 1 + 0, 1.5 + 0.5 − 1]) = [2, 1]; C = tanh([2 + 2 + 0.1, −2 + 0]) = tanh([4.1, −2])
   assert.deepEqual(Array.from(hidden), [2, 1]);
@@ -34,7 +35,9 @@ test('forward reads a genome and inputs at offsets and writes the outputs at an 
   network.initGenome(net, utils.createRng(2), pop, 112);
   const single = pop.slice(112, 224);
   const inputs = Float64Array.from({ length: 16 }, (_, k) => Math.sin(k));
-  const a = new Float64Array(4), b = new Float64Array(2), h = new Float64Array(10);
+  const a = new Float64Array(4);
+  const b = new Float64Array(2);
+  const h = new Float64Array(10);
   network.forward(net, pop, 112, inputs, 8, a, 2, h, 0, null, 0);
   network.forward(net, single, 0, inputs.slice(8), 0, b, 0, h, 0, null, 0);
   assert.deepEqual(Array.from(a.subarray(2)), Array.from(b));
@@ -43,7 +46,8 @@ test('forward reads a genome and inputs at offsets and writes the outputs at an 
 test('initialisation follows Eq. 10: uniform within ±1/√fan-in per layer', () => {
   const net = network.createNetwork('8-10-2');
   const r = utils.createRng(1);
-  let maxW1 = 0, maxW2 = 0;
+  let maxW1 = 0;
+  let maxW2 = 0;
   for (let k = 0; k < 200; k++) {
     const g = network.initGenome(net, r);
     for (let i = 0; i < 90; i++) maxW1 = Math.max(maxW1, Math.abs(g[i]));
@@ -56,13 +60,22 @@ test('initialisation follows Eq. 10: uniform within ±1/√fan-in per layer', ()
 test('inverted dropout zeroes about p of the hidden units and scales the rest by 1/(1 − p)', () => {
   const net = network.createNetwork([1, 10, 2]);
   const g = new Float64Array(net.size);
-  for (let j = 0; j < 10; j++) { g[j] = 1; g[10 + j] = 0; } // h_j = ReLU(1 · 1) = 1
+  for (let j = 0; j < 10; j++) {
+    g[j] = 1;
+    g[10 + j] = 0;
+  } // h_j = ReLU(1 · 1) = 1
   const state = new Uint32Array([123]);
-  const hidden = new Float64Array(10), out = new Float64Array(2);
-  let zeros = 0, total = 0;
+  const hidden = new Float64Array(10);
+  const out = new Float64Array(2);
+  let zeros = 0;
+  let total = 0;
   for (let k = 0; k < 5000; k++) {
     network.forward(net, g, 0, Float64Array.of(1), 0, out, 0, hidden, 0.2, state, 0);
-    for (const h of hidden) { total++; if (h === 0) zeros++; else assert.equal(h, 1.25); }
+    for (const h of hidden) {
+      total++;
+      if (h === 0) zeros++;
+      else assert.equal(h, 1.25);
+    }
   }
   assert.ok(Math.abs(zeros / total - 0.2) < 0.01, `dropped ${zeros / total}`);
 });
@@ -81,22 +94,74 @@ test('bad brains are rejected with the file and the field named', () => {
   const net = network.createNetwork('8-10-2');
   const good = () => network.toJSON(net, new Float64Array(112), { sensor: { rayCount: 8 } });
   const cases = [
-    [(b) => { b.format = 'x'; }, 'format'],
-    [(b) => { b.version = 9; }, 'version'],
-    [(b) => { delete b.shape; }, 'shape'],
-    [(b) => { b.shape = [8, 10, 3]; }, 'shape'],
-    [(b) => { delete b.genome; }, 'genome'],
-    [(b) => { b.genome.pop(); }, 'genome'],
-    [(b) => { b.genome[7] = null; }, 'genome[7]'], // what JSON makes of NaN
-    [(b) => { b.genome[3] = 'x'; }, 'genome[3]'],
-    [(b) => { b.sensor.rayCount = 5; }, 'sensor.rayCount'],
+    [
+      (b) => {
+        b.format = 'x';
+      },
+      'format',
+    ],
+    [
+      (b) => {
+        b.version = 9;
+      },
+      'version',
+    ],
+    [
+      (b) => {
+        delete b.shape;
+      },
+      'shape',
+    ],
+    [
+      (b) => {
+        b.shape = [8, 10, 3];
+      },
+      'shape',
+    ],
+    [
+      (b) => {
+        delete b.genome;
+      },
+      'genome',
+    ],
+    [
+      (b) => {
+        b.genome.pop();
+      },
+      'genome',
+    ],
+    [
+      (b) => {
+        b.genome[7] = null;
+      },
+      'genome[7]',
+    ], // what JSON makes of NaN
+    [
+      (b) => {
+        b.genome[3] = 'x';
+      },
+      'genome[3]',
+    ],
+    [
+      (b) => {
+        b.sensor.rayCount = 5;
+      },
+      'sensor.rayCount',
+    ],
   ];
   for (const [mutate, field] of cases) {
     const b = good();
     mutate(b);
-    assert.throws(() => network.fromJSON(b, 'brain.json'), (e) => e instanceof network.BrainError && e.field === field && e.message.startsWith(`brain.json: ${field}: `), field);
+    assert.throws(
+      () => network.fromJSON(b, 'brain.json'),
+      (e) => e instanceof network.BrainError && e.field === field && e.message.startsWith(`brain.json: ${field}: `),
+      field,
+    );
   }
-  assert.throws(() => network.fromJSON(good(), 'brain.json', '6-8-2'), /brain\.json: shape: this brain is \[8-10-2\] but \[6-8-2\] is needed/);
+  assert.throws(
+    () => network.fromJSON(good(), 'brain.json', '6-8-2'),
+    /brain\.json: shape: this brain is \[8-10-2\] but \[6-8-2\] is needed/,
+  );
   assert.throws(() => network.fromJSON(null, 'brain.json'), /brain\.json: \(top level\)/);
 });
 
@@ -105,7 +170,9 @@ test('the written-out [8-10-2] forward pass equals the general loop bit for bit,
   const r = utils.createRng(17);
   /** The general loop of Eq. 3–4, as forward runs it for any other shape. */
   function reference(g, x, dropoutP, state) {
-    const h = new Float64Array(10), out = new Float64Array(2), keep = dropoutP > 0 ? 1 / (1 - dropoutP) : 1;
+    const h = new Float64Array(10);
+    const out = new Float64Array(2);
+    const keep = dropoutP > 0 ? 1 / (1 - dropoutP) : 1;
     for (let j = 0; j < 10; j++) {
       let s = g[80 + j];
       for (let k = 0; k < 8; k++) s += g[j * 8 + k] * x[k];
@@ -113,14 +180,21 @@ test('the written-out [8-10-2] forward pass equals the general loop bit for bit,
       if (dropoutP > 0) v = utils.nextUniform(state, 0) < dropoutP ? 0 : v * keep;
       h[j] = v;
     }
-    for (let m = 0; m < 2; m++) { let s = g[110 + m]; for (let j = 0; j < 10; j++) s += g[90 + m * 10 + j] * h[j]; out[m] = Math.tanh(s); }
+    for (let m = 0; m < 2; m++) {
+      let s = g[110 + m];
+      for (let j = 0; j < 10; j++) s += g[90 + m * 10 + j] * h[j];
+      out[m] = Math.tanh(s);
+    }
     return { h, out };
   }
   for (let trial = 0; trial < 300; trial++) {
-    const g = network.initGenome(net, r), x = Float64Array.from({ length: 8 }, () => r() * 2 - 1);
-    const p = trial % 2 ? 0.2 : 0, seed = Math.floor(r() * 1e9);
+    const g = network.initGenome(net, r);
+    const x = Float64Array.from({ length: 8 }, () => r() * 2 - 1);
+    const p = trial % 2 ? 0.2 : 0;
+    const seed = Math.floor(r() * 1e9);
     const want = reference(g, x, p, new Uint32Array([seed]));
-    const out = new Float64Array(2), h = new Float64Array(10);
+    const out = new Float64Array(2);
+    const h = new Float64Array(10);
     network.forward(net, g, 0, x, 0, out, 0, h, p, new Uint32Array([seed]), 0);
     assert.deepEqual(Array.from(out), Array.from(want.out));
     assert.deepEqual(Array.from(h), Array.from(want.h));

@@ -21,7 +21,8 @@ test('the same seed gives identical populations with 1 thread, 2 workers and 3 w
       for (let g = 0; g < 4; g++) await pool.step(tr);
       assert.deepEqual(tr.history, inline.history, `${workers} workers`);
       assert.deepEqual(Array.from(tr.population), Array.from(inline.population), `${workers} workers`);
-      const a = await pool.finalBest(tr), b = trainer.finalBest(inline);
+      const a = await pool.finalBest(tr);
+      const b = trainer.finalBest(inline);
       assert.deepEqual(Array.from(a.genome), Array.from(b.genome));
       assert.ok(Object.is(a.fitness, b.fitness));
     } finally {
@@ -33,8 +34,21 @@ test('the same seed gives identical populations with 1 thread, 2 workers and 3 w
 test('a worker that throws ends train.js with its error, and the best brain so far is still written', () => {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'worker-fail-'));
   const out = path.join(dir, 'b.json');
-  const r = spawnSync(process.execPath, [path.join(__dirname, '..', 'cli', 'train.js'), '--tracks', 'oval', '--population', '20', '--workers', '2', '--out', out],
-    { encoding: 'utf8', env: Object.assign({}, process.env, { NEUROEVO_TEST_WORKER_THROW: '2' }) });
+  const r = spawnSync(
+    process.execPath,
+    [
+      path.join(__dirname, '..', 'cli', 'train.js'),
+      '--tracks',
+      'oval',
+      '--population',
+      '20',
+      '--workers',
+      '2',
+      '--out',
+      out,
+    ],
+    { encoding: 'utf8', env: Object.assign({}, process.env, { NEUROEVO_TEST_WORKER_THROW: '2' }) },
+  );
   assert.equal(r.status, 1);
   assert.match(r.stderr, /^train\.js: worker: Error: test failure requested at generation 2/);
   assert.match(r.stderr, /the best brain so far \(generation \d+\) was written to /);

@@ -5,18 +5,41 @@ const race = require('../city/race.js');
 
 /** A plus-shaped map (centre 0; arms north 1, east 2, south 3, west 4), 2 lanes, 120 px wide. */
 const MAP = {
-  format: 'neuroevo-track', version: 1, name: 'plus',
+  format: 'neuroevo-track',
+  version: 1,
+  name: 'plus',
   graph: {
-    nodes: [[0, 0], [0, -1500], [1500, 0], [0, 1500], [-1500, 0]],
-    edges: [{ a: 3, b: 0, width: 120, lanes: 2 }, { a: 0, b: 1, width: 120, lanes: 2 }, { a: 0, b: 2, width: 120, lanes: 2 }, { a: 4, b: 0, width: 120, lanes: 2 }],
+    nodes: [
+      [0, 0],
+      [0, -1500],
+      [1500, 0],
+      [0, 1500],
+      [-1500, 0],
+    ],
+    edges: [
+      { a: 3, b: 0, width: 120, lanes: 2 },
+      { a: 0, b: 1, width: 120, lanes: 2 },
+      { a: 0, b: 2, width: 120, lanes: 2 },
+      { a: 4, b: 0, width: 120, lanes: 2 },
+    ],
   },
   route: { from: 3, to: 1 },
 };
 /** An [8-10-2] brain that ignores its rays: throttle tanh(accel), steering tanh(steer). */
-const brain = (accel, steer) => { const g = new Float64Array(112); g[110] = accel; g[111] = steer || 0; return g; };
+const brain = (accel, steer) => {
+  const g = new Float64Array(112);
+  g[110] = accel;
+  g[111] = steer || 0;
+  return g;
+};
 
 test('race ordering and finish detection: faster first, then by progress; the record replays step for step', () => {
-  const racers = [{ name: 'slow', genome: brain(0.3) }, { name: 'fast', genome: brain(3) }, { name: 'wall', genome: brain(3, 1) }, { name: 'you', genome: null }];
+  const racers = [
+    { name: 'slow', genome: brain(0.3) },
+    { name: 'fast', genome: brain(3) },
+    { name: 'wall', genome: brain(3, 1) },
+    { name: 'you', genome: null },
+  ];
   const r = race.createRace(MAP, 3, 1, racers, { countdownSteps: 30, extras: false }); // no traffic or blocks: the brains ignore their rays
   assert.equal(r.rd.routeLengthPx, 3000 - 80);
   for (let k = 0; k < 30; k++) race.stepRace(r, [1, 0]);
@@ -25,8 +48,14 @@ test('race ordering and finish detection: faster first, then by progress; the re
   let k = 0;
   while (r.state !== 'done' && k++ < 20000) race.stepRace(r, k < 400 ? [1, 0] : [0, 0]); // the person drives 400 steps, then stops
   const st = race.standings(r);
-  assert.deepEqual(st.map((x) => x.name), ['fast', 'slow', 'you', 'wall']);
-  assert.deepEqual(st.map((x) => x.status), ['finished', 'finished', 'timeout', 'offroad']);
+  assert.deepEqual(
+    st.map((x) => x.name),
+    ['fast', 'slow', 'you', 'wall'],
+  );
+  assert.deepEqual(
+    st.map((x) => x.status),
+    ['finished', 'finished', 'timeout', 'offroad'],
+  );
   assert.ok(st[0].timeS < st[1].timeS);
   assert.equal(st[0].timeS, r.finishStep[1] / 60);
   assert.ok(st[2].progressPx > st[3].progressPx);
@@ -35,13 +64,26 @@ test('race ordering and finish detection: faster first, then by progress; the re
   const again = race.replay(r);
   let j = 0;
   while (again.state !== 'done' && j++ < 20000) race.stepRace(again, [0, 1]); // live controls are ignored in a replay
-  assert.deepEqual(race.standings(again).map((x) => [x.name, x.status, x.timeS, x.progressPx]), st.map((x) => [x.name, x.status, x.timeS, x.progressPx]));
+  assert.deepEqual(
+    race.standings(again).map((x) => [x.name, x.status, x.timeS, x.progressPx]),
+    st.map((x) => [x.name, x.status, x.timeS, x.progressPx]),
+  );
 });
 
-test('a race goes through its stops in order along Dijkstra\'s route, and refuses two people', () => {
+test("a race goes through its stops in order along Dijkstra's route, and refuses two people", () => {
   const r = race.createRace(MAP, 3, 1, [{ name: 'a', genome: brain(3) }], { via: [2], extras: false }); // south → east → back → north
   assert.equal(r.rd.routeLengthPx, 1500 + 1500 + 1500 + 1500 - 80);
   assert.deepEqual(r.rd.city.route.nodes, [3, 0, 2, 0, 1]);
-  assert.throws(() => race.createRace(MAP, 3, 1, [{ name: 'x', genome: null }, { name: 'y', genome: null }]), /only one person/);
-  assert.throws(() => race.createRace(MAP, 3, 1, [{ name: 'x', genome: new Float64Array(10) }]), /x: a racer's brain must be \[8-10-2\]/);
+  assert.throws(
+    () =>
+      race.createRace(MAP, 3, 1, [
+        { name: 'x', genome: null },
+        { name: 'y', genome: null },
+      ]),
+    /only one person/,
+  );
+  assert.throws(
+    () => race.createRace(MAP, 3, 1, [{ name: 'x', genome: new Float64Array(10) }]),
+    /x: a racer's brain must be \[8-10-2\]/,
+  );
 });

@@ -7,25 +7,46 @@ const utils = require('../utils.js');
 const { validateTrack, TrackError } = require('../trackformat.js');
 const nodeio = require('../cli/nodeio.js');
 
-const base = () => ({ format: 'neuroevo-track', version: 1, name: 't', roads: [{ points: [[0, 0], [0, -1000]], width: 100, lanes: 2 }] });
+const base = () => ({
+  format: 'neuroevo-track',
+  version: 1,
+  name: 't',
+  roads: [
+    {
+      points: [
+        [0, 0],
+        [0, -1000],
+      ],
+      width: 100,
+      lanes: 2,
+    },
+  ],
+});
 
 test('the segment grid returns every segment that touches a box, once, and none far away', () => {
   const r = utils.createRng(11);
   const segs = new Float64Array(400 * 4);
   for (let i = 0; i < segs.length; i += 4) {
-    segs[i] = r() * 1000; segs[i + 1] = r() * 1000;
-    segs[i + 2] = segs[i] + (r() - 0.5) * 200; segs[i + 3] = segs[i + 1] + (r() - 0.5) * 200;
+    segs[i] = r() * 1000;
+    segs[i + 1] = r() * 1000;
+    segs[i + 2] = segs[i] + (r() - 0.5) * 200;
+    segs[i + 3] = segs[i + 1] + (r() - 0.5) * 200;
   }
   const g = grid.buildSegmentGrid(segs, { cellSizePx: 50 });
   const out = new Int32Array(400);
   for (let q = 0; q < 200; q++) {
-    const x0 = r() * 1000, y0 = r() * 1000, box = [x0, y0, x0 + r() * 150, y0 + r() * 150];
+    const x0 = r() * 1000;
+    const y0 = r() * 1000;
+    const box = [x0, y0, x0 + r() * 150, y0 + r() * 150];
     const n = grid.collectSegments(g, box, out);
     const got = new Set(Array.from(out.subarray(0, n)));
     assert.equal(got.size, n, 'no duplicates');
     for (let s = 0; s < 400; s++) {
       const p = s * 4;
-      const bx0 = Math.min(segs[p], segs[p + 2]), bx1 = Math.max(segs[p], segs[p + 2]), by0 = Math.min(segs[p + 1], segs[p + 3]), by1 = Math.max(segs[p + 1], segs[p + 3]);
+      const bx0 = Math.min(segs[p], segs[p + 2]);
+      const bx1 = Math.max(segs[p], segs[p + 2]);
+      const by0 = Math.min(segs[p + 1], segs[p + 3]);
+      const by1 = Math.max(segs[p + 1], segs[p + 3]);
       const overlaps = bx0 <= box[2] && bx1 >= box[0] && by0 <= box[3] && by1 >= box[1];
       if (overlaps) assert.ok(got.has(s), `segment ${s} overlaps the box but was not returned`);
       const far = bx0 > box[2] + 100 || bx1 < box[0] - 100 || by0 > box[3] + 100 || by1 < box[1] - 100;
@@ -41,8 +62,14 @@ test('a straight open road has two borders at ± width / 2, end caps and evenly 
   const rd = road.buildRoad(t, 't.json');
   assert.equal(rd.segs.length / 4, 4); // left, right, two caps
   const xs = new Set();
-  for (let i = 0; i < 2; i++) { xs.add(rd.segs[i * 4]); xs.add(rd.segs[i * 4 + 2]); }
-  assert.deepEqual([...xs].sort((a, b) => a - b), [-50, 50]);
+  for (let i = 0; i < 2; i++) {
+    xs.add(rd.segs[i * 4]);
+    xs.add(rd.segs[i * 4 + 2]);
+  }
+  assert.deepEqual(
+    [...xs].sort((a, b) => a - b),
+    [-50, 50],
+  );
   assert.equal(rd.start.x, 25); // lane 1 of 2 is right of centre by a quarter width
   assert.equal(rd.start.y, -100);
   assert.equal(rd.start.angleRad + 0, 0); // heading up the screen
@@ -69,7 +96,11 @@ test('every shipped track builds, starts on its road and inside its borders', ()
   for (const n of names) {
     const rd = nodeio.loadTrack(n);
     let min = Infinity;
-    for (let s = 0; s < rd.segs.length; s += 4) min = Math.min(min, utils.pointSegmentDistance(rd.start.x, rd.start.y, rd.segs[s], rd.segs[s + 1], rd.segs[s + 2], rd.segs[s + 3]));
+    for (let s = 0; s < rd.segs.length; s += 4)
+      min = Math.min(
+        min,
+        utils.pointSegmentDistance(rd.start.x, rd.start.y, rd.segs[s], rd.segs[s + 1], rd.segs[s + 2], rd.segs[s + 3]),
+      );
     assert.ok(min > 30, `${n}: the start is ${min.toFixed(1)} px from the nearest solid edge`);
   }
   assert.equal(nodeio.loadTrack('highway').traffic.length, 7);
@@ -88,46 +119,134 @@ test('pointAt walks a path by arc length, with tangent and width', () => {
 function rejects(mutate, field, pattern) {
   const t = base();
   mutate(t);
-  assert.throws(() => validateTrack(t, 'my-track.json'), (e) => {
-    assert.ok(e instanceof TrackError);
-    assert.equal(e.field, field);
-    assert.ok(e.message.startsWith(`my-track.json: ${field}: `), e.message);
-    if (pattern) assert.match(e.message, pattern);
-    return true;
-  });
+  assert.throws(
+    () => validateTrack(t, 'my-track.json'),
+    (e) => {
+      assert.ok(e instanceof TrackError);
+      assert.equal(e.field, field);
+      assert.ok(e.message.startsWith(`my-track.json: ${field}: `), e.message);
+      if (pattern) assert.match(e.message, pattern);
+      return true;
+    },
+  );
 }
 
 test('a malformed track is rejected with one message naming the file and the field', () => {
-  rejects((t) => { t.format = 'other'; }, 'format');
-  rejects((t) => { t.version = 2; }, 'version');
-  rejects((t) => { delete t.name; }, 'name');
-  rejects((t) => { t.roads = []; }, 'roads');
-  rejects((t) => { t.roads[0].points = [[0, 0]]; }, 'roads[0].points', /at least 2/);
-  rejects((t) => { t.roads[0].points[1] = [0, 'x']; }, 'roads[0].points[1]', /finite numbers/);
-  rejects((t) => { t.roads[0].points.push([0, -1000]); }, 'roads[0].points[1]', /length 0/);
-  rejects((t) => { t.roads[0].width = -5; }, 'roads[0].width', /at least 20/);
-  rejects((t) => { t.roads[0].widths = [100]; }, 'roads[0].widths', /one width per point/);
-  rejects((t) => { t.roads[0].lanes = 1.5; }, 'roads[0].lanes', /whole number/);
-  rejects((t) => { t.route = { laps: 2 }; }, 'route.laps', /closed road/);
-  rejects((t) => { t.start = { lane: 5 }; }, 'start.lane');
-  rejects((t) => { t.obstacles = [{ along: 100, w: 10 }]; }, 'obstacles[0].h');
-  rejects((t) => { t.traffic = [{ along: 100, lane: 0, speed: NaN }]; }, 'traffic[0].speed');
-  rejects((t) => { t.traffic = {}; }, 'traffic');
+  rejects((t) => {
+    t.format = 'other';
+  }, 'format');
+  rejects((t) => {
+    t.version = 2;
+  }, 'version');
+  rejects((t) => {
+    delete t.name;
+  }, 'name');
+  rejects((t) => {
+    t.roads = [];
+  }, 'roads');
+  rejects(
+    (t) => {
+      t.roads[0].points = [[0, 0]];
+    },
+    'roads[0].points',
+    /at least 2/,
+  );
+  rejects(
+    (t) => {
+      t.roads[0].points[1] = [0, 'x'];
+    },
+    'roads[0].points[1]',
+    /finite numbers/,
+  );
+  rejects(
+    (t) => {
+      t.roads[0].points.push([0, -1000]);
+    },
+    'roads[0].points[1]',
+    /length 0/,
+  );
+  rejects(
+    (t) => {
+      t.roads[0].width = -5;
+    },
+    'roads[0].width',
+    /at least 20/,
+  );
+  rejects(
+    (t) => {
+      t.roads[0].widths = [100];
+    },
+    'roads[0].widths',
+    /one width per point/,
+  );
+  rejects(
+    (t) => {
+      t.roads[0].lanes = 1.5;
+    },
+    'roads[0].lanes',
+    /whole number/,
+  );
+  rejects(
+    (t) => {
+      t.route = { laps: 2 };
+    },
+    'route.laps',
+    /closed road/,
+  );
+  rejects((t) => {
+    t.start = { lane: 5 };
+  }, 'start.lane');
+  rejects((t) => {
+    t.obstacles = [{ along: 100, w: 10 }];
+  }, 'obstacles[0].h');
+  rejects((t) => {
+    t.traffic = [{ along: 100, lane: 0, speed: NaN }];
+  }, 'traffic[0].speed');
+  rejects((t) => {
+    t.traffic = {};
+  }, 'traffic');
 });
 
 test('a curve too tight for its width is rejected where it happens', () => {
-  const t = { format: 'neuroevo-track', version: 1, name: 'tight', roads: [{ points: [[0, 0], [60, 0], [60, 60], [0, 60]], closed: true, width: 100 }] };
+  const t = {
+    format: 'neuroevo-track',
+    version: 1,
+    name: 'tight',
+    roads: [
+      {
+        points: [
+          [0, 0],
+          [60, 0],
+          [60, 60],
+          [0, 60],
+        ],
+        closed: true,
+        width: 100,
+      },
+    ],
+  };
   assert.throws(() => road.buildRoad(t, 'tight.json'), /tight\.json: roads\[0\]: the road border crosses itself/);
 });
 
 test('loadTrack names a missing track, bad JSON and a bad field by file', () => {
-  const fs = require('fs'), os = require('os'), path = require('path');
+  const fs = require('fs');
+  const os = require('os');
+  const path = require('path');
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'track-'));
-  assert.throws(() => nodeio.loadTrack('nosuch'), /tracks\/nosuch\.js: no such track \(shipped tracks: hairpins, helsinki, highway/);
+  assert.throws(
+    () => nodeio.loadTrack('nosuch'),
+    /tracks\/nosuch\.js: no such track \(shipped tracks: hairpins, helsinki, highway/,
+  );
   const bad = path.join(dir, 'bad.json');
   fs.writeFileSync(bad, '{"format": ');
-  assert.throws(() => nodeio.loadTrack(bad), (e) => e.message.startsWith(`${bad}: (file): not valid JSON`));
+  assert.throws(
+    () => nodeio.loadTrack(bad),
+    (e) => e.message.startsWith(`${bad}: (file): not valid JSON`),
+  );
   const wrong = path.join(dir, 'wrong.json');
   fs.writeFileSync(wrong, JSON.stringify(Object.assign(base(), { start: { along: 'far' } })));
-  assert.throws(() => nodeio.loadTrack(wrong), (e) => e.message === `${wrong}: start.along: expected a finite number, got "far"`);
+  assert.throws(
+    () => nodeio.loadTrack(wrong),
+    (e) => e.message === `${wrong}: start.along: expected a finite number, got "far"`,
+  );
 });

@@ -8,9 +8,14 @@ const { straightRoad } = require('./helpers.js');
 
 function readingsAt(rd, x, y, angleRad, sensorOptions) {
   const s = sensor.createSensor(sensorOptions);
-  const ep = simulation.createEpisode(rd, { count: 1, sensor: s, net: require('../network.js').createNetwork([s.rayCount, 4, 2]) });
+  const ep = simulation.createEpisode(rd, {
+    count: 1,
+    sensor: s,
+    net: require('../network.js').createNetwork([s.rayCount, 4, 2]),
+  });
   car.placeCar(ep.cars, 0, x, y, angleRad, ep.spec);
-  const out = new Float64Array(s.rayCount), dist = new Float64Array(s.rayCount);
+  const out = new Float64Array(s.rayCount);
+  const dist = new Float64Array(s.rayCount);
   sensor.castRays(s, ep.world, ep.cars, 0, out, 0, dist);
   return { out, dist, s };
 }
@@ -48,7 +53,9 @@ test('rays see obstacles and traffic, nearest hit first', () => {
   const withTraffic = straightRoad({ traffic: [{ along: 620, lane: 0, speed: 0 }] }); // a 50 px car centred at y = −620
   const b = readingsAt(withTraffic, 0, -500, 0, { rayCount: 1 });
   assert.ok(Math.abs(b.dist[0] - 95) < 1e-9, `traffic at ${b.dist[0]}`);
-  const beyond = readingsAt(straightRoad({ traffic: [{ along: 900, lane: 0, speed: 0 }] }), 0, -500, 0, { rayCount: 1 });
+  const beyond = readingsAt(straightRoad({ traffic: [{ along: 900, lane: 0, speed: 0 }] }), 0, -500, 0, {
+    rayCount: 1,
+  });
   assert.equal(beyond.dist[0], 150);
 });
 

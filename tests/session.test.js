@@ -8,26 +8,47 @@ const network = require('../network.js');
 const nodeio = require('../cli/nodeio.js');
 
 /** A fake clock that moves 1 ms each time it is read: a fast-forward frame of 5 ms is 40 steps. */
-const clock = () => { let t = 0; return () => (t += 1); };
+const clock = () => {
+  let t = 0;
+  return () => (t += 1);
+};
 const TRACKS = {};
 for (const n of nodeio.listTracks()) TRACKS[n] = require(`../tracks/${n}.js`);
 
-test('the page defaults are the paper\'s', () => {
+test("the page defaults are the paper's", () => {
   const d = session.DEFAULT_SETTINGS;
-  assert.deepEqual([d.populationSize, d.mutationRate, d.tournamentSize, d.eliteFraction, d.crossoverProbability, d.crossover, d.selection, d.rayCount, d.hiddenSize],
-    [150, 0.04, 5, 0.02, 0.7, 'two-point', 'tournament', 8, 10]);
+  assert.deepEqual(
+    [
+      d.populationSize,
+      d.mutationRate,
+      d.tournamentSize,
+      d.eliteFraction,
+      d.crossoverProbability,
+      d.crossover,
+      d.selection,
+      d.rayCount,
+      d.hiddenSize,
+    ],
+    [150, 0.04, 5, 0.02, 0.7, 'two-point', 'tournament', 8, 10],
+  );
 });
 
 test('speeds: 1, 4 and 16 steps per frame; fast-forward fills the time budget', () => {
   const s = session.createSession(TRACKS, { track: 'highway' });
-  const steps = [0, 1, 2].map((k) => { s.speedIndex = k; return session.frame(s, 10, () => 0); });
+  const steps = [0, 1, 2].map((k) => {
+    s.speedIndex = k;
+    return session.frame(s, 10, () => 0);
+  });
   assert.deepEqual(steps, [1, 4, 16]);
   s.speedIndex = 3;
   let clock = 0;
   const n = session.frame(s, 10, () => (clock += 1)); // each look at the clock: 1 ms later
   assert.ok(n >= 8 && n <= 16 * 8, `${n} steps`);
   s.paused = true;
-  assert.equal(session.frame(s, 10, () => 0), 0);
+  assert.equal(
+    session.frame(s, 10, () => 0),
+    0,
+  );
 });
 
 test('training in the page runs generation after generation, exactly as trainer.step does', () => {
@@ -36,7 +57,10 @@ test('training in the page runs generation after generation, exactly as trainer.
   while (s.trainer.generation < 3) session.frame(s, 5, clock());
   const tr = trainer.createTrainer([nodeio.loadTrack('oval')], session.trainerOptions(s.settings));
   for (let g = 0; g < 3; g++) trainer.step(tr);
-  assert.deepEqual(s.trainer.history.slice(0, 3).map((h) => h.best), tr.history.map((h) => h.best));
+  assert.deepEqual(
+    s.trainer.history.slice(0, 3).map((h) => h.best),
+    tr.history.map((h) => h.best),
+  );
 });
 
 test('a run that meets a stopping rule pauses with a notice and can evolve on', () => {
@@ -63,14 +87,20 @@ test('a saved population resumes into exactly the run it left', () => {
   assert.equal(b.trackName, 'scurves');
   b.speedIndex = 3;
   while (b.trainer.generation < 4) session.frame(b, 5, clock());
-  assert.deepEqual(b.trainer.history.slice(0, 4).map((h) => h.best), a.trainer.history.slice(0, 4).map((h) => h.best));
+  assert.deepEqual(
+    b.trainer.history.slice(0, 4).map((h) => h.best),
+    a.trainer.history.slice(0, 4).map((h) => h.best),
+  );
 });
 
 test('watch mode drives a brain exactly as evaluateBrain does', () => {
   const tr = trainer.createTrainer([nodeio.loadTrack('oval')], { seed: 1, populationSize: 60 });
   for (let g = 0; g < 6; g++) trainer.step(tr);
   const best = trainer.finalBest(tr);
-  const brain = network.fromJSON(network.toJSON(tr.net, best.genome, { sensor: { rayCount: 8, rayLengthPx: 150, raySpreadRad: Math.PI } }), 'b');
+  const brain = network.fromJSON(
+    network.toJSON(tr.net, best.genome, { sensor: { rayCount: 8, rayLengthPx: 150, raySpreadRad: Math.PI } }),
+    'b',
+  );
   const s = session.createSession(TRACKS, { track: 'oval' });
   session.setMode(s, 'watch', brain);
   while (s.episode.running > 0) session.frame(s, 5, clock());
@@ -112,15 +142,28 @@ test('city maps in the page: new routes from a pool, an imported map beside the 
   assert.equal(session.workerStart(s).track.name, 'kamppi-r2000003', 'the worker gets the route, not the map');
   s.speedIndex = 3;
   while (s.trainer.generation < 3) session.frame(s, 50, clock());
-  assert.deepEqual(s.crashes.generations.map((g) => g.generation), [0, 1, 2]);
+  assert.deepEqual(
+    s.crashes.generations.map((g) => g.generation),
+    [0, 1, 2],
+  );
   const crashed = s.trainer.history.map((h) => h.crashed);
-  assert.deepEqual(s.crashes.generations.map((g) => g.xs.length), crashed, 'one point per car that crashed or left the road');
+  assert.deepEqual(
+    s.crashes.generations.map((g) => g.xs.length),
+    crashed,
+    'one point per car that crashed or left the road',
+  );
   const heat = require('../eval/crashmap.js').heat(s.crashes, 0, 2);
-  assert.equal(heat.total, crashed.reduce((a, b) => a + b, 0));
+  assert.equal(
+    heat.total,
+    crashed.reduce((a, b) => a + b, 0),
+  );
   const name = session.addMap(s, Object.assign({}, TRACKS.kamppi, { title: 'imported' }));
   assert.equal(name, 'kamppi-2', 'an imported map never replaces a loaded one');
   assert.equal(tracks.kamppi, TRACKS.kamppi);
   assert.equal(s.trackName, 'kamppi-2');
   assert.equal(s.trainer.generation, 0);
-  assert.throws(() => { session.setTrack(s, 'oval'); session.setRoute(s, 1); }, /This track is a circuit/);
+  assert.throws(() => {
+    session.setTrack(s, 'oval');
+    session.setRoute(s, 1);
+  }, /This track is a circuit/);
 });

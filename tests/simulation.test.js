@@ -15,7 +15,8 @@ function drive(rd, controls, options) {
   const ep = simulation.createEpisode(rd, Object.assign({ count: 1 }, options || {}));
   simulation.resetEpisode(ep, new Float64Array(ep.net.size), [1]);
   ep.overrideIndex = 0;
-  ep.override[0] = controls[0]; ep.override[1] = controls[1];
+  ep.override[0] = controls[0];
+  ep.override[1] = controls[1];
   simulation.runEpisode(ep);
   return ep;
 }
@@ -30,7 +31,7 @@ test('full throttle straight up a clear road passes every checkpoint in order an
   // 1760 px at 2.95 px/step after a short run-up
   assert.ok(ep.steps[0] > 1760 / 2.95 && ep.steps[0] < 1760 / 2.95 + 30, `${ep.steps[0]} steps`);
   const f = fitness.scoreEpisode(ep, new Float64Array(1), 0)[0];
-  assert.ok(Math.abs(f - (1000 - 0.2 * 1000 * ep.steps[0] / ep.maxSteps)) < 1e-9);
+  assert.ok(Math.abs(f - (1000 - (0.2 * 1000 * ep.steps[0]) / ep.maxSteps)) < 1e-9);
 });
 
 test('a car standing still is timed out after the stall limit, with nothing earned', () => {
@@ -70,7 +71,10 @@ test('a 2-lap route needs twice the checkpoints', () => {
 });
 
 test('the sensor count must match the network inputs', () => {
-  assert.throws(() => simulation.createEpisode(straightRoad(), { count: 1, net: network.createNetwork('6-8-2') }), /8 rays but the network takes 6 inputs/);
+  assert.throws(
+    () => simulation.createEpisode(straightRoad(), { count: 1, net: network.createNetwork('6-8-2') }),
+    /8 rays but the network takes 6 inputs/,
+  );
 });
 
 test('an episode is deterministic, and each car only depends on its own brain and seed', () => {
@@ -86,7 +90,8 @@ test('an episode is deterministic, and each car only depends on its own brain an
     simulation.runEpisode(ep);
     return Array.from({ length: count }, (_, i) => [ep.status[i], ep.steps[i], ep.progress[i], ep.cars.x[i]]);
   };
-  const a = run(genomes, seeds, 20), b = run(genomes, seeds, 20);
+  const a = run(genomes, seeds, 20);
+  const b = run(genomes, seeds, 20);
   assert.deepEqual(a, b);
   // car 7 alone gives the same result as car 7 among 20 (what parallel workers will rely on)
   const alone = run(genomes.slice(7 * net.size, 8 * net.size), [seeds[7]], 1);

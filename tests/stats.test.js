@@ -22,7 +22,8 @@ test('quantiles interpolate linearly', () => {
 test('the bootstrap interval brackets the mean, shrinks with more data, and is reproducible', () => {
   const small = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10];
   const big = Array.from({ length: 400 }, (_, i) => (i % 10) + 1);
-  const a = stats.bootstrapMean(small, 3), b = stats.bootstrapMean(big, 3);
+  const a = stats.bootstrapMean(small, 3);
+  const b = stats.bootstrapMean(big, 3);
   assert.equal(a.mean, 5.5);
   assert.ok(a.lo < 5.5 && a.hi > 5.5);
   assert.ok(b.hi - b.lo < (a.hi - a.lo) / 4);

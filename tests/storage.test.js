@@ -9,11 +9,19 @@ const utils = require('../utils.js');
 
 function memoryStore() {
   const m = new Map();
-  return { getItem: (k) => (m.has(k) ? m.get(k) : null), setItem: (k, v) => m.set(k, String(v)), removeItem: (k) => m.delete(k), map: m };
+  return {
+    getItem: (k) => (m.has(k) ? m.get(k) : null),
+    setItem: (k, v) => m.set(k, String(v)),
+    removeItem: (k) => m.delete(k),
+    map: m,
+  };
 }
 
 const net = network.createNetwork('8-10-2');
-const brain = () => network.toJSON(net, network.initGenome(net, utils.createRng(1)), { sensor: { rayCount: 8, rayLengthPx: 150, raySpreadRad: Math.PI } });
+const brain = () =>
+  network.toJSON(net, network.initGenome(net, utils.createRng(1)), {
+    sensor: { rayCount: 8, rayLengthPx: 150, raySpreadRad: Math.PI },
+  });
 
 test('a stored brain reads back identical', () => {
   const st = memoryStore();
@@ -43,7 +51,10 @@ test('an entry that parses but is not a valid brain names the field', () => {
   const b = brain();
   b.genome[9] = null;
   st.setItem(storage.KEYS.brain, JSON.stringify(b));
-  assert.equal(storage.readBrain(st).error, 'localStorage neuroevo-drive.brain.v1: genome[9]: expected a finite number, got null');
+  assert.equal(
+    storage.readBrain(st).error,
+    'localStorage neuroevo-drive.brain.v1: genome[9]: expected a finite number, got null',
+  );
   assert.throws(() => storage.saveBrain(memoryStore(), b), /genome\[9\]/); // never stores what could not be read back
 });
 
@@ -51,9 +62,18 @@ test('incompatibility names the shape or sensor mismatch, and is empty when they
   const b = network.fromJSON(brain(), 'b');
   const sensorNow = { rayCount: 8, rayLengthPx: 150, raySpreadRad: Math.PI };
   assert.equal(storage.incompatibility(b, [8, 10, 2], sensorNow), '');
-  assert.equal(storage.incompatibility(b, [6, 10, 2], sensorNow), 'the brain is [8-10-2] but the current settings make [6-10-2]');
-  assert.match(storage.incompatibility(b, [8, 10, 2], Object.assign({}, sensorNow, { rayLengthPx: 200 })), /150 px rays, the current sensor has 200 px/);
-  assert.match(storage.incompatibility(b, [8, 10, 2], Object.assign({}, sensorNow, { raySpreadRad: Math.PI / 2 })), /180° ray spread, the current sensor spreads 90°/);
+  assert.equal(
+    storage.incompatibility(b, [6, 10, 2], sensorNow),
+    'the brain is [8-10-2] but the current settings make [6-10-2]',
+  );
+  assert.match(
+    storage.incompatibility(b, [8, 10, 2], Object.assign({}, sensorNow, { rayLengthPx: 200 })),
+    /150 px rays, the current sensor has 200 px/,
+  );
+  assert.match(
+    storage.incompatibility(b, [8, 10, 2], Object.assign({}, sensorNow, { raySpreadRad: Math.PI / 2 })),
+    /180° ray spread, the current sensor spreads 90°/,
+  );
 });
 
 test('a population record round-trips and a damaged one is refused by field', () => {

@@ -6,9 +6,11 @@ const road = require('../road.js');
 const nodeio = require('../cli/nodeio.js');
 
 test('train and test seed ranges never overlap', () => {
-  const [a0, a1] = trackgen.RANGES.train, [b0, b1] = trackgen.RANGES.test;
+  const [a0, a1] = trackgen.RANGES.train;
+  const [b0, b1] = trackgen.RANGES.test;
   assert.ok(a1 <= b0 || b1 <= a0);
-  const train = new Set(trackgen.seeds('train', 50)), testSeeds = trackgen.seeds('test', 50);
+  const train = new Set(trackgen.seeds('train', 50));
+  const testSeeds = trackgen.seeds('test', 50);
   assert.ok(testSeeds.every((s) => !train.has(s) && trackgen.splitOf(s) === 'test'));
   assert.equal(trackgen.splitOf(5), 'train');
   assert.throws(() => trackgen.seeds('holdout', 1), /split/);
@@ -20,7 +22,8 @@ test('the same seed gives the same track, another seed another', () => {
 });
 
 test('generated circuits are valid, drivable and vary in length, width and obstacles', () => {
-  const lengths = new Set(), obstacles = new Set();
+  const lengths = new Set();
+  const obstacles = new Set();
   for (const s of [...trackgen.seeds('train', 10), ...trackgen.seeds('test', 10)]) {
     const t = trackgen.generate(s);
     const rd = road.buildRoad(t, `gen-${s}`); // validated, borders do not cross

@@ -13,11 +13,30 @@ const tmp = () => fs.mkdtempSync(path.join(os.tmpdir(), 'train-'));
 const train = (args) => spawnSync(process.execPath, [TRAIN, ...args], { encoding: 'utf8' });
 
 test('train.js --json prints one object per generation and writes a brain fromJSON reads back', () => {
-  const dir = tmp(), out = path.join(dir, 'b.json');
-  const r = train(['--tracks', 'oval', '--generations', '2', '--population', '20', '--seed', '9', '--out', out, '--json']);
+  const dir = tmp();
+  const out = path.join(dir, 'b.json');
+  const r = train([
+    '--tracks',
+    'oval',
+    '--generations',
+    '2',
+    '--population',
+    '20',
+    '--seed',
+    '9',
+    '--out',
+    out,
+    '--json',
+  ]);
   assert.equal(r.status, 0, r.stderr);
-  const lines = r.stdout.trim().split('\n').map((l) => JSON.parse(l));
-  assert.deepEqual(lines.map((l) => l.type), ['generation', 'generation', 'summary']);
+  const lines = r.stdout
+    .trim()
+    .split('\n')
+    .map((l) => JSON.parse(l));
+  assert.deepEqual(
+    lines.map((l) => l.type),
+    ['generation', 'generation', 'summary'],
+  );
   assert.deepEqual(lines.map((l) => l.generation).slice(0, 2), [0, 1]);
   for (const k of ['best', 'mean', 'maxCheckpoints', 'finished', 'elapsedS']) assert.ok(k in lines[0], k);
   const brain = nodeio.readBrain(out, '8-10-2');
@@ -37,9 +56,27 @@ test('train.js --help documents every option', () => {
 });
 
 test('a malformed track file gives one clear message, a non-zero exit, and leaves the old brain alone', () => {
-  const dir = tmp(), out = path.join(dir, 'keep.json'), bad = path.join(dir, 'bad.json');
+  const dir = tmp();
+  const out = path.join(dir, 'keep.json');
+  const bad = path.join(dir, 'bad.json');
   fs.writeFileSync(out, 'precious');
-  fs.writeFileSync(bad, JSON.stringify({ format: 'neuroevo-track', version: 1, name: 'bad', roads: [{ points: [[0, 0], [0, -500]], width: 'wide' }] }));
+  fs.writeFileSync(
+    bad,
+    JSON.stringify({
+      format: 'neuroevo-track',
+      version: 1,
+      name: 'bad',
+      roads: [
+        {
+          points: [
+            [0, 0],
+            [0, -500],
+          ],
+          width: 'wide',
+        },
+      ],
+    }),
+  );
   const r = train(['--tracks', bad, '--out', out]);
   assert.equal(r.status, 1);
   assert.equal(r.stderr, `train.js: ${bad}: roads[0].width: expected a finite number, got "wide"\n`);
@@ -55,8 +92,20 @@ test('bad options exit with status 2 and say which', () => {
 });
 
 test('Ctrl-C writes the best brain so far and exits 130', async () => {
-  const dir = tmp(), out = path.join(dir, 'b.json');
-  const child = spawn(process.execPath, [TRAIN, '--generations', '75', '--out', out, '--json', '--target-mean', '2000', '--stagnation', '75']);
+  const dir = tmp();
+  const out = path.join(dir, 'b.json');
+  const child = spawn(process.execPath, [
+    TRAIN,
+    '--generations',
+    '75',
+    '--out',
+    out,
+    '--json',
+    '--target-mean',
+    '2000',
+    '--stagnation',
+    '75',
+  ]);
   let stdout = '';
   await new Promise((resolve) => {
     child.stdout.on('data', (d) => {
@@ -84,7 +133,8 @@ test('readBrain names the file for a missing file, bad JSON and a bad field', ()
 });
 
 test('writeFileAtomic replaces a file whole and leaves no temporary file', () => {
-  const dir = tmp(), f = path.join(dir, 'a.json');
+  const dir = tmp();
+  const f = path.join(dir, 'a.json');
   fs.writeFileSync(f, 'old');
   nodeio.writeFileAtomic(f, 'new contents');
   assert.equal(fs.readFileSync(f, 'utf8'), 'new contents');

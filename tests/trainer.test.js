@@ -14,7 +14,9 @@ function run(roads, opts) {
 
 test('the same seed gives the same best fitness and population, bit for bit; another seed does not', () => {
   const roads = [nodeio.loadTrack('oval'), nodeio.loadTrack('obstacles')];
-  const a = run(roads, small(42)), b = run(roads, small(42)), c = run(roads, small(43));
+  const a = run(roads, small(42));
+  const b = run(roads, small(42));
+  const c = run(roads, small(43));
   assert.ok(Object.is(a.best.fitness, b.best.fitness));
   assert.deepEqual(a.history, b.history);
   assert.deepEqual(Array.from(a.population), Array.from(b.population));
@@ -23,7 +25,9 @@ test('the same seed gives the same best fitness and population, bit for bit; ano
 
 test('a generation never calls Math.random', () => {
   const saved = Math.random;
-  Math.random = () => { throw new Error('Math.random was called'); };
+  Math.random = () => {
+    throw new Error('Math.random was called');
+  };
   try {
     const tr = trainer.createTrainer([nodeio.loadTrack('highway')], small(1));
     trainer.step(tr);
@@ -67,7 +71,15 @@ test('fitness across several tracks is the mean of the per-track fitness', () =>
 
 test('the stagnation rule stops a run that cannot improve', () => {
   // A population of 2 with no mutation and no crossover can never beat its first best.
-  const tr = run([nodeio.loadTrack('oval')], { seed: 3, populationSize: 2, mutationRate: 0, crossoverProbability: 0, eliteFraction: 1, stagnationLimit: 4, dropoutP: 0 });
+  const tr = run([nodeio.loadTrack('oval')], {
+    seed: 3,
+    populationSize: 2,
+    mutationRate: 0,
+    crossoverProbability: 0,
+    eliteFraction: 1,
+    stagnationLimit: 4,
+    dropoutP: 0,
+  });
   assert.equal(tr.stopped, 'stagnation');
   assert.equal(tr.generation, 5);
 });

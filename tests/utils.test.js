@@ -10,8 +10,12 @@ test('createRng reproduces the published mulberry32 sequence for seed 1', () => 
 });
 
 test('the same seed gives the same stream and another seed another', () => {
-  const a = u.createRng(7), b = u.createRng(7), c = u.createRng(8);
-  const xa = Array.from({ length: 5 }, a), xb = Array.from({ length: 5 }, b), xc = Array.from({ length: 5 }, c);
+  const a = u.createRng(7);
+  const b = u.createRng(7);
+  const c = u.createRng(8);
+  const xa = Array.from({ length: 5 }, a);
+  const xb = Array.from({ length: 5 }, b);
+  const xc = Array.from({ length: 5 }, c);
   assert.deepEqual(xa, xb);
   assert.notDeepEqual(xa, xc);
 });
@@ -19,15 +23,24 @@ test('the same seed gives the same stream and another seed another', () => {
 test('uniform draws stay in [0, 1) and have mean 1/2', () => {
   const r = u.createRng(3);
   let sum = 0;
-  for (let i = 0; i < 20000; i++) { const v = r(); assert.ok(v >= 0 && v < 1); sum += v; }
+  for (let i = 0; i < 20000; i++) {
+    const v = r();
+    assert.ok(v >= 0 && v < 1);
+    sum += v;
+  }
   assert.ok(Math.abs(sum / 20000 - 0.5) < 0.01);
 });
 
 test('gaussian draws have mean 0 and variance 1', () => {
   const r = u.createRng(4);
-  let s = 0, s2 = 0;
+  let s = 0;
+  let s2 = 0;
   const n = 40000;
-  for (let i = 0; i < n; i++) { const v = u.gaussian(r); s += v; s2 += v * v; }
+  for (let i = 0; i < n; i++) {
+    const v = u.gaussian(r);
+    s += v;
+    s2 += v * v;
+  }
   assert.ok(Math.abs(s / n) < 0.02, `mean ${s / n}`);
   assert.ok(Math.abs(s2 / n - 1) < 0.03, `variance ${s2 / n}`);
 });
@@ -41,7 +54,13 @@ test('cauchy draws are heavy-tailed: median 0, quartiles ±1, far more extremes 
 });
 
 test('deriveSeed depends on every argument and on their order', () => {
-  const seen = new Set([u.deriveSeed(1, 2, 3), u.deriveSeed(1, 3, 2), u.deriveSeed(2, 2, 3), u.deriveSeed(1, 2, 4), u.deriveSeed(1, 2)]);
+  const seen = new Set([
+    u.deriveSeed(1, 2, 3),
+    u.deriveSeed(1, 3, 2),
+    u.deriveSeed(2, 2, 3),
+    u.deriveSeed(1, 2, 4),
+    u.deriveSeed(1, 2),
+  ]);
   assert.equal(seen.size, 5);
   assert.equal(u.deriveSeed(1, 2, 3), u.deriveSeed(1, 2, 3));
 });
@@ -64,7 +83,9 @@ test('edgesCross agrees with segmentHit', () => {
 });
 
 test('polysIntersect finds overlapping squares and not separate ones', () => {
-  const a = [0, 0, 10, 0, 10, 10, 0, 10], b = [5, 5, 15, 5, 15, 15, 5, 15], c = [20, 0, 30, 0, 30, 10, 20, 10];
+  const a = [0, 0, 10, 0, 10, 10, 0, 10];
+  const b = [5, 5, 15, 5, 15, 15, 5, 15];
+  const c = [20, 0, 30, 0, 30, 10, 20, 10];
   assert.equal(u.polysIntersect(a, 0, 8, b, 0, 8), true);
   assert.equal(u.polysIntersect(a, 0, 8, c, 0, 8), false);
   const both = a.concat(c);

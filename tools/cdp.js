@@ -6,9 +6,20 @@ const os = require('os');
 const path = require('path');
 const { spawn, spawnSync } = require('child_process');
 
-const FLAGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-  '--disable-component-update', '--disable-sync', '--disable-default-apps', '--mute-audio', '--remote-debugging-port=0',
-  '--enable-unsafe-swiftshader']; // software WebGL for the 3D view (Chromium asks for this flag to use it without a GPU)
+const FLAGS = [
+  '--headless',
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--disable-default-apps',
+  '--mute-audio',
+  '--remote-debugging-port=0',
+  '--enable-unsafe-swiftshader',
+]; // software WebGL for the 3D view (Chromium asks for this flag to use it without a GPU)
 
 /** The browser to use: CHROME_PATH, else chromium / google-chrome on the PATH, else null. */
 function findBrowser() {
@@ -26,14 +37,24 @@ const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 async function launch(url, { width = 1400, height = 900 } = {}) {
   const exe = findBrowser();
   if (!exe) throw new Error('no browser');
-  if (typeof WebSocket === 'undefined') throw new Error('this Node has no WebSocket: run with node --experimental-websocket (npm test and npm run bench:page pass it)');
+  if (typeof WebSocket === 'undefined')
+    throw new Error(
+      'this Node has no WebSocket: run with node --experimental-websocket (npm test and npm run bench:page pass it)',
+    );
   const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'cdp-profile-'));
-  const proc = spawn(exe, [...FLAGS, `--user-data-dir=${profile}`, `--window-size=${width},${height}`, url], { stdio: ['ignore', 'ignore', 'pipe'] });
+  const proc = spawn(exe, [...FLAGS, `--user-data-dir=${profile}`, `--window-size=${width},${height}`, url], {
+    stdio: ['ignore', 'ignore', 'pipe'],
+  });
   let stderr = '';
-  proc.stderr.on('data', (d) => { stderr += d; });
+  proc.stderr.on('data', (d) => {
+    stderr += d;
+  });
   const portFile = path.join(profile, 'DevToolsActivePort');
   for (let k = 0; k < 200 && !fs.existsSync(portFile); k++) await sleep(50);
-  if (!fs.existsSync(portFile)) { proc.kill('SIGKILL'); throw new Error(`the browser did not start: ${stderr.slice(-500)}`); }
+  if (!fs.existsSync(portFile)) {
+    proc.kill('SIGKILL');
+    throw new Error(`the browser did not start: ${stderr.slice(-500)}`);
+  }
   await sleep(100);
   const port = fs.readFileSync(portFile, 'utf8').split('\n')[0].trim();
   let page;
@@ -43,30 +64,45 @@ async function launch(url, { width = 1400, height = 900 } = {}) {
     if (!page) await sleep(50);
   }
   const ws = new WebSocket(page.webSocketDebuggerUrl);
-  await new Promise((res, rej) => { ws.onopen = res; ws.onerror = () => rej(new Error('cannot connect to the page')); });
+  await new Promise((res, rej) => {
+    ws.onopen = res;
+    ws.onerror = () => rej(new Error('cannot connect to the page'));
+  });
   let nextId = 1;
-  const pending = new Map(), listeners = [];
+  const pending = new Map();
+  const listeners = [];
   ws.onmessage = (m) => {
     const msg = JSON.parse(m.data);
     if (msg.id && pending.has(msg.id)) {
       const { resolve, reject } = pending.get(msg.id);
       pending.delete(msg.id);
-      if (msg.error) reject(new Error(`${msg.error.message} ${msg.error.data || ''}`)); else resolve(msg.result);
+      if (msg.error) reject(new Error(`${msg.error.message} ${msg.error.data || ''}`));
+      else resolve(msg.result);
     } else if (msg.method) for (const l of listeners.slice()) l(msg.method, msg.params);
   };
-  const send = (method, params) => new Promise((resolve, reject) => {
-    const id = nextId++;
-    pending.set(id, { resolve, reject });
-    ws.send(JSON.stringify({ id, method, params: params || {} }));
-  });
+  const send = (method, params) =>
+    new Promise((resolve, reject) => {
+      const id = nextId++;
+      pending.set(id, { resolve, reject });
+      ws.send(JSON.stringify({ id, method, params: params || {} }));
+    });
   const client = {
     send,
     /** Calls fn(method, params) for every event; returns a function that stops it. */
-    on: (fn) => { listeners.push(fn); return () => { const k = listeners.indexOf(fn); if (k >= 0) listeners.splice(k, 1); }; },
+    on: (fn) => {
+      listeners.push(fn);
+      return () => {
+        const k = listeners.indexOf(fn);
+        if (k >= 0) listeners.splice(k, 1);
+      };
+    },
     /** Evaluates an expression in the page (awaiting promises) and returns its value. */
     async eval(expression) {
       const r = await send('Runtime.evaluate', { expression, awaitPromise: true, returnByValue: true });
-      if (r.exceptionDetails) throw new Error(`in page: ${r.exceptionDetails.exception ? r.exceptionDetails.exception.description : r.exceptionDetails.text}`);
+      if (r.exceptionDetails)
+        throw new Error(
+          `in page: ${r.exceptionDetails.exception ? r.exceptionDetails.exception.description : r.exceptionDetails.text}`,
+        );
       return r.result.value;
     },
     /** Puts file into the file input matching selector, as a user choosing it would. The element is
@@ -88,8 +124,15 @@ async function launch(url, { width = 1400, height = 900 } = {}) {
       }
     },
     async key(key, code, type) {
-      const keyCode = { ArrowUp: 38, ArrowDown: 40, ArrowLeft: 37, ArrowRight: 39, ' ': 32 }[key] || key.toUpperCase().charCodeAt(0);
-      await send('Input.dispatchKeyEvent', { type, key, code, windowsVirtualKeyCode: keyCode, text: type === 'keyDown' && key.length === 1 ? key : undefined });
+      const keyCode =
+        { ArrowUp: 38, ArrowDown: 40, ArrowLeft: 37, ArrowRight: 39, ' ': 32 }[key] || key.toUpperCase().charCodeAt(0);
+      await send('Input.dispatchKeyEvent', {
+        type,
+        key,
+        code,
+        windowsVirtualKeyCode: keyCode,
+        text: type === 'keyDown' && key.length === 1 ? key : undefined,
+      });
     },
     async screenshot(file) {
       const r = await send('Page.captureScreenshot', { format: 'png' });
@@ -98,11 +141,28 @@ async function launch(url, { width = 1400, height = 900 } = {}) {
       return buf;
     },
     async close() {
-      try { ws.close(); } catch (e) { /* already closed */ }
+      try {
+        ws.close();
+      } catch (e) {
+        /* already closed */
+      }
       proc.kill('SIGTERM');
-      await new Promise((r) => { if (proc.exitCode !== null) r(); else { proc.once('exit', r); setTimeout(() => { proc.kill('SIGKILL'); r(); }, 3000); } });
+      await new Promise((r) => {
+        if (proc.exitCode !== null) r();
+        else {
+          proc.once('exit', r);
+          setTimeout(() => {
+            proc.kill('SIGKILL');
+            r();
+          }, 3000);
+        }
+      });
       // Chromium's helper processes may still be writing for a moment: retry, and never fail a test over it
-      try { fs.rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 100 }); } catch (e) { /* left in the temp folder */ }
+      try {
+        fs.rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 100 });
+      } catch (e) {
+        /* left in the temp folder */
+      }
     },
   };
   return client;

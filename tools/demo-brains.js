@@ -9,8 +9,14 @@ const path = require('path');
 const nodeio = require('../cli/nodeio.js');
 
 const dir = process.argv[2] || path.join(__dirname, '..', 'reports', 'city');
-const files = fs.readdirSync(dir).filter((f) => /^city-brain-\d+\.json$/.test(f)).sort();
-if (!files.length) { process.stderr.write(`demo-brains.js: ${dir}: no city-brain-SEED.json (run npm run city first)\n`); process.exit(1); }
+const files = fs
+  .readdirSync(dir)
+  .filter((f) => /^city-brain-\d+\.json$/.test(f))
+  .sort();
+if (!files.length) {
+  process.stderr.write(`demo-brains.js: ${dir}: no city-brain-SEED.json (run npm run city first)\n`);
+  process.exit(1);
+}
 const brains = files.map((f) => {
   const file = path.join(dir, f);
   nodeio.readBrain(file, '8-10-2'); // validates

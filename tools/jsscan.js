@@ -186,7 +186,8 @@ function isMethodStart(tokens, k) {
 
 function arrowName(tokens, k) {
   for (let j = k - 1; j >= 0 && j > k - 40; j--) {
-    if (tokens[j].v === '=' || tokens[j].v === ':') return tokens[j - 1] && tokens[j - 1].t === 'id' ? tokens[j - 1].v : '(arrow)';
+    if (tokens[j].v === '=' || tokens[j].v === ':')
+      return tokens[j - 1] && tokens[j - 1].t === 'id' ? tokens[j - 1].v : '(arrow)';
     if (tokens[j].v === ';' || tokens[j].v === '{' || tokens[j].v === '}') break;
   }
   return '(arrow)';
@@ -290,7 +291,8 @@ function main(argv) {
   inner.sort((a, b) => b.lines - a.lines);
   console.log(`${files.length} files: ${long} lines over 120 characters, ${dense} lines with more than one statement,`);
   console.log(`${multi} declarations of more than one name; longest functions (module factories left out):`);
-  for (const fn of inner.slice(0, 12)) console.log(`  ${String(fn.lines).padStart(4)}  ${fn.file}:${fn.start} ${fn.name}`);
+  for (const fn of inner.slice(0, 12))
+    console.log(`  ${String(fn.lines).padStart(4)}  ${fn.file}:${fn.start} ${fn.name}`);
 }
 
 if (require.main === module) main(process.argv.slice(2));

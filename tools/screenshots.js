@@ -13,7 +13,13 @@ const cdp = require('./cdp.js');
 
 (async () => {
   const c = await cdp.launch('file://' + path.join(__dirname, '..', 'index.html'), { width: 1400, height: 860 });
-  c.on((method, p) => { if (method === 'Runtime.exceptionThrown') console.error('page:', p.exceptionDetails.exception ? p.exceptionDetails.exception.description : p.exceptionDetails.text); });
+  c.on((method, p) => {
+    if (method === 'Runtime.exceptionThrown')
+      console.error(
+        'page:',
+        p.exceptionDetails.exception ? p.exceptionDetails.exception.description : p.exceptionDetails.text,
+      );
+  });
   await c.send('Runtime.enable');
   try {
     await c.waitFor('window.app && window.app.session');
@@ -25,15 +31,22 @@ const cdp = require('./cdp.js');
   } finally {
     await c.close();
   }
-})().catch((e) => { console.error(e); process.exit(1); });
+})().catch((e) => {
+  console.error(e);
+  process.exit(1);
+});
 
 async function city(c) {
   const docs = path.join(__dirname, '..', 'docs');
-  await c.eval("(() => { const s = document.getElementById('track'); s.value = 'helsinki'; s.dispatchEvent(new Event('change')); })()");
+  await c.eval(
+    "(() => { const s = document.getElementById('track'); s.value = 'helsinki'; s.dispatchEvent(new Event('change')); })()",
+  );
   await c.eval("document.getElementById('route-pool').value = 'train'; document.getElementById('route-next').click()");
-  await c.eval("document.querySelector('.speed[data-speed=\"3\"]').click()");
+  await c.eval('document.querySelector(\'.speed[data-speed="3"]\').click()');
   await c.waitFor('app.session.trainer.generation >= 10', 180000);
-  await c.eval("document.querySelector('.speed[data-speed=\"1\"]').click(); document.getElementById('heat-window').value = 'all'");
+  await c.eval(
+    "document.querySelector('.speed[data-speed=\"1\"]').click(); document.getElementById('heat-window').value = 'all'",
+  );
   await cdp.sleep(2500);
   await c.eval('app.camera.zoom = 0.45');
   await cdp.sleep(500);
@@ -41,17 +54,28 @@ async function city(c) {
   const brain = path.join(__dirname, '..', 'reports', 'city', 'city-brain-1.json');
   await c.setFile('#brain-import', brain);
   await c.waitFor("app.session.mode === 'watch'");
-  await c.eval("document.getElementById('route-pool').value = 'heldout'; document.getElementById('route-next').click()");
-  await c.eval("document.querySelector('.speed[data-speed=\"0\"]').click(); document.getElementById('notice-close').click(); app.camera.zoom = 0.8");
+  await c.eval(
+    "document.getElementById('route-pool').value = 'heldout'; document.getElementById('route-next').click()",
+  );
+  await c.eval(
+    "document.querySelector('.speed[data-speed=\"0\"]').click(); document.getElementById('notice-close').click(); app.camera.zoom = 0.8",
+  );
   await cdp.sleep(9000);
   await c.screenshot(path.join(docs, 'city-watch.png'));
   // a race: you (standing still for the picture) and the three shipped city brains
-  await c.eval("(() => { const s = document.getElementById('track'); s.value = 'helsinki'; s.dispatchEvent(new Event('change')); })()");
+  await c.eval(
+    "(() => { const s = document.getElementById('track'); s.value = 'helsinki'; s.dispatchEvent(new Event('change')); })()",
+  );
   await c.eval("if (app.camera.mode !== 'whole') document.getElementById('view').click()");
   await cdp.sleep(300);
-  const at = await c.eval("(() => { const cv = document.getElementById('scene'), r = cv.getBoundingClientRect(), v = define.get('draw/render').fitView(app.session.road, r.width, r.height), rd = app.session.road, p = rd.city.g.nodes[rd.city.route.nodes[rd.city.route.nodes.length - 1]]; return [r.left + r.width / 2 + (p[0] - v.x) * v.zoom, r.top + r.height / 2 + (p[1] - v.y) * v.zoom]; })()");
-  for (const type of ['mousePressed', 'mouseReleased']) await c.send('Input.dispatchMouseEvent', { type, x: at[0], y: at[1], button: 'left', clickCount: 1 });
-  await c.eval("document.getElementById('race-adv').value = '1'; document.getElementById('race-start').click(); document.getElementById('notice-close').click()");
+  const at = await c.eval(
+    "(() => { const cv = document.getElementById('scene'), r = cv.getBoundingClientRect(), v = define.get('draw/render').fitView(app.session.road, r.width, r.height), rd = app.session.road, p = rd.city.g.nodes[rd.city.route.nodes[rd.city.route.nodes.length - 1]]; return [r.left + r.width / 2 + (p[0] - v.x) * v.zoom, r.top + r.height / 2 + (p[1] - v.y) * v.zoom]; })()",
+  );
+  for (const type of ['mousePressed', 'mouseReleased'])
+    await c.send('Input.dispatchMouseEvent', { type, x: at[0], y: at[1], button: 'left', clickCount: 1 });
+  await c.eval(
+    "document.getElementById('race-adv').value = '1'; document.getElementById('race-start').click(); document.getElementById('notice-close').click()",
+  );
   await c.waitFor("app.session.race.state === 'racing'", 10000);
   await c.key('ArrowUp', 'ArrowUp', 'keyDown');
   await cdp.sleep(4000);
@@ -63,16 +87,20 @@ async function city(c) {
   await cdp.sleep(1500);
   await c.screenshot(path.join(docs, 'race-2d.png'));
   // Kamppi's extruded buildings, training, chase camera
-  await c.key('t', 'KeyT', 'keyDown'); await c.key('t', 'KeyT', 'keyUp');
-  await c.eval("(() => { const s = document.getElementById('track'); s.value = 'kamppi'; s.dispatchEvent(new Event('change')); })()");
-  await c.eval("document.querySelector('.speed[data-speed=\"0\"]').click()");
+  await c.key('t', 'KeyT', 'keyDown');
+  await c.key('t', 'KeyT', 'keyUp');
+  await c.eval(
+    "(() => { const s = document.getElementById('track'); s.value = 'kamppi'; s.dispatchEvent(new Event('change')); })()",
+  );
+  await c.eval('document.querySelector(\'.speed[data-speed="0"]\').click()');
   await cdp.sleep(5000);
   await c.eval("document.getElementById('view3d').click()");
   await cdp.sleep(1500);
   await c.screenshot(path.join(docs, 'kamppi-3d.png'));
   await c.eval("while (app.view3d()) document.getElementById('view3d').click()");
   // the track editor: a circuit with a curve, a block and one problem shown where it is
-  await c.key('y', 'KeyY', 'keyDown'); await c.key('y', 'KeyY', 'keyUp');
+  await c.key('y', 'KeyY', 'keyDown');
+  await c.key('y', 'KeyY', 'keyUp');
   await c.eval(`(() => { const E = define.get('page/editor'), ed = app.editor.ed; E.edit(ed, (d) => Object.assign(d, E.emptyDoc()));
     const ids = [[0, 0], [700, 0], [900, 400], [500, 700], [-100, 500]].map(([x, y]) => E.addNode(ed, x, y));
     ids.forEach((id, k) => E.connect(ed, id, ids[(k + 1) % ids.length]));
@@ -85,18 +113,20 @@ async function city(c) {
 
 async function circuits(c) {
   {
-    await c.eval("document.querySelector('.speed[data-speed=\"3\"]').click()");
+    await c.eval('document.querySelector(\'.speed[data-speed="3"]\').click()');
     await c.waitFor('app.session.trainer.generation >= 6', 60000);
-    await c.eval("document.querySelector('.speed[data-speed=\"0\"]').click()");
+    await c.eval('document.querySelector(\'.speed[data-speed="0"]\').click()');
     await cdp.sleep(2500); // the new generation is on its way round
     await c.screenshot(path.join(__dirname, '..', 'docs', 'training.png'));
     await c.eval("document.getElementById('brain-save').click()");
-    await c.eval("(() => { const s = document.getElementById('track'); s.value = 'obstacles'; s.dispatchEvent(new Event('change')); })()");
-    await c.eval("document.querySelector('.speed[data-speed=\"3\"]').click()");
+    await c.eval(
+      "(() => { const s = document.getElementById('track'); s.value = 'obstacles'; s.dispatchEvent(new Event('change')); })()",
+    );
+    await c.eval('document.querySelector(\'.speed[data-speed="3"]\').click()');
     await c.waitFor('app.session.trainer.generation >= 25', 120000);
     await c.eval("document.getElementById('brain-save').click()");
     await c.eval("document.getElementById('brain-load').click()");
-    await c.eval("document.querySelector('.speed[data-speed=\"0\"]').click()");
+    await c.eval('document.querySelector(\'.speed[data-speed="0"]\').click()');
     await cdp.sleep(6000);
     await c.screenshot(path.join(__dirname, '..', 'docs', 'watch.png'));
   }

@@ -238,6 +238,58 @@
     tr.population = next.population;
   }
 
+  /** The run's state as plain data, typed arrays copied: what a Web Worker or a stored population
+   * needs to go on exactly where this trainer is (restore puts it back). */
+  function snapshot(tr) {
+    const b = tr.best;
+    return {
+      population: tr.population.slice(),
+      fitness: tr.fitness.slice(),
+      generation: tr.generation,
+      stagnant: tr.stagnant,
+      stopped: tr.stopped,
+      ga: Object.assign({}, tr.ga),
+      best: b.genome ? { fitness: b.fitness, generation: b.generation, genome: b.genome.slice() } : null,
+    };
+  }
+
+  /** Puts the fields a state has (a snapshot, or part of one, with `history` if it has one) back
+   * into a trainer made with the same options. ga settings are merged into the trainer's (a page
+   * that evolves past a stop lifts the generation cap). */
+  function restore(tr, state) {
+    if (state.population) {
+      const n = state.population.length / tr.net.size;
+      if (n !== tr.fitness.length) throw new Error(`the state has ${n} genomes, this trainer ${tr.fitness.length}`);
+      tr.population = Float64Array.from(state.population);
+    }
+    if (state.fitness) tr.fitness.set(state.fitness);
+    if (state.generation !== undefined) tr.generation = state.generation;
+    if (state.stagnant !== undefined) tr.stagnant = state.stagnant;
+    if (state.stopped !== undefined) tr.stopped = state.stopped;
+    if (state.ga) tr.ga = Object.assign({}, tr.ga, state.ga);
+    if (state.history) tr.history = state.history;
+    if (state.best) {
+      const b = state.best;
+      tr.best = { fitness: b.fitness, generation: b.generation, genome: Float64Array.from(b.genome) };
+    }
+    return tr;
+  }
+
+  /** This trainer evaluates cars first, first + stride, … of a population (a worker's share). */
+  function takeSlice(tr, first, stride) {
+    tr.indexOffset = first;
+    tr.indexStride = stride;
+  }
+
+  /** A run a stopping rule ended goes on (the page's Resume): the rule is forgotten, stagnation
+   * counts from zero, there is no generation cap, and the next population is bred. */
+  function evolvePastStop(tr) {
+    tr.stopped = '';
+    tr.stagnant = 0;
+    tr.ga = Object.assign({}, tr.ga, { maxGenerations: Infinity });
+    breed(tr);
+  }
+
   /** One whole generation (evaluate, score, breed). Returns its record. */
   function step(tr) {
     evaluate(tr);
@@ -291,7 +343,7 @@
   }
 
   /** Evaluates one genome without dropout on each road: { perTrack: [...], meanFitness }. */
-  function evaluateBrain(net, genome, roads, options) {
+  function scoreBrain(net, genome, roads, options) {
     const o = Object.assign({}, DEFAULTS, options || {});
     const sens =
       options && options.sensorObj
@@ -336,10 +388,14 @@
     collect,
     finishGeneration,
     breed,
+    evolvePastStop,
     step,
+    snapshot,
+    restore,
+    takeSlice,
     finalBest,
     finalCandidates,
     chooseFinal,
-    evaluateBrain,
+    scoreBrain,
   };
 });

@@ -18,7 +18,7 @@ const trainer = require('../trainer.js');
 const parallel = require('./parallel.js');
 const stats = require('../eval/stats.js');
 const crashmap = require('../eval/crashmap.js');
-const { evaluateBrain } = require('./evaluate.js');
+const { measureBrain } = require('../eval/measure.js');
 const network = require('../network.js');
 
 const SPEC = [
@@ -189,7 +189,7 @@ async function main(argv) {
     for (const [k, b] of Object.entries(brains)) {
       const brain = { net: b.net, genome: b.genome, meta: {} };
       evals[k] = Object.fromEntries(
-        Object.entries(testRoads).map(([where, roads]) => [where, evaluateBrain(brain, roads)]),
+        Object.entries(testRoads).map(([where, roads]) => [where, measureBrain(brain, roads)]),
       );
     }
     runs.push({

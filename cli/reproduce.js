@@ -14,7 +14,7 @@ const network = require('../network.js');
 const trainer = require('../trainer.js');
 const parallel = require('./parallel.js');
 const stats = require('../eval/stats.js');
-const { evaluateBrain } = require('./evaluate.js');
+const { measureBrain } = require('../eval/measure.js');
 const { convergenceSvg } = require('../eval/svgchart.js');
 
 const SPEC = [
@@ -124,8 +124,8 @@ async function trainSeed(seed, a, roads, testRoads, progress) {
       convergenceGeneration:
         tr.history.findIndex((h) => h.best >= finalBestFitness - 0.05 * Math.abs(finalBestFitness)) + 1,
       history: tr.history.map((h) => ({ best: h.best, mean: h.mean, maxProgressPx: h.maxProgressPx })),
-      initial: evaluateBrain(asBrain(initial), testRoads),
-      final: evaluateBrain(asBrain(best.genome), testRoads),
+      initial: measureBrain(asBrain(initial), testRoads),
+      final: measureBrain(asBrain(best.genome), testRoads),
       finalGenome: Array.from(best.genome),
     };
   } finally {

@@ -237,7 +237,7 @@ function configFrom(a) {
 /** The brain file: genome + shape + sensor + seed + tracks + final metrics (network.fromJSON reads it). */
 async function brainFile(tr, trackNames, config, reason, pool) {
   const best = pool ? await pool.finalBest(tr) : trainer.finalBest(tr);
-  const final = trainer.evaluateBrain(tr.net, best.genome, tr.roads, {
+  const final = trainer.scoreBrain(tr.net, best.genome, tr.roads, {
     sensor: config.sensor,
     fitnessForm: config.fitnessForm,
     collisionFeedback: config.collisionFeedback,
@@ -393,7 +393,7 @@ function trainBc(a, config, trackNames, roads) {
     epochs: config.bcEpochs,
     dropoutP: config.dropoutP,
   });
-  const metrics = trainer.evaluateBrain(net, genome, roads, { sensor: config.sensor, fitnessForm: config.fitnessForm });
+  const metrics = trainer.scoreBrain(net, genome, roads, { sensor: config.sensor, fitnessForm: config.fitnessForm });
   const brain = network.toJSON(net, genome, {
     sensor: sensor.sensorSettings(sens),
     seed: config.seed,

@@ -26,10 +26,8 @@ parentPort.on('message', (msg) => {
       ); // it only evaluates
     }
     for (const ep of tr.episodes) ep.dropoutP = msg.dropoutP; // 0 when the final candidates are re-run
-    tr.population = new Float64Array(msg.genomes);
-    tr.generation = msg.generation;
-    tr.indexOffset = msg.first;
-    tr.indexStride = msg.stride;
+    trainer.restore(tr, { population: new Float64Array(msg.genomes), generation: msg.generation });
+    trainer.takeSlice(tr, msg.first, msg.stride);
     trainer.evaluate(tr);
     parentPort.postMessage({ id: msg.id, results: tr.results });
   } catch (e) {

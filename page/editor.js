@@ -138,12 +138,6 @@
     edit(ed, (d) => d.nodes.push({ x: snap(x), y: snap(y) }));
     return ed.doc.nodes.length - 1;
   }
-  function moveNode(ed, i, x, y) {
-    return edit(ed, (d) => {
-      d.nodes[i].x = snap(x);
-      d.nodes[i].y = snap(y);
-    });
-  }
   function deleteNode(ed, i) {
     return edit(ed, (d) => {
       d.edges = d.edges
@@ -181,21 +175,19 @@
       Object.assign(d.edges[i], props);
     });
   }
-  function bendEdge(ed, i, x, y) {
-    return edit(ed, (d) => {
-      d.edges[i].bend = [snap(x), snap(y)];
-    });
-  }
   function addObstacle(ed, x, y) {
     return edit(ed, (d) =>
       d.obstacles.push({ x: snap(x), y: snap(y), w: DEFAULTS.obstacle[0], h: DEFAULTS.obstacle[1], angleRad: 0 }),
     );
   }
-  function moveObstacle(ed, i, x, y) {
-    return edit(ed, (d) => {
-      d.obstacles[i].x = snap(x);
-      d.obstacles[i].y = snap(y);
-    });
+  /** Moves what a drag holds to (x, y), snapped: a node, an obstacle, or a segment's bend handle
+   * (grip: { node } | { obstacle } | { edge }). Not an undo step by itself: the drag is one edit,
+   * recorded by commit(ed, before) when it ends. */
+  function drag(ed, grip, x, y) {
+    const d = ed.doc;
+    if (grip.node >= 0) Object.assign(d.nodes[grip.node], { x: snap(x), y: snap(y) });
+    else if (grip.obstacle >= 0) Object.assign(d.obstacles[grip.obstacle], { x: snap(x), y: snap(y) });
+    else if (grip.edge >= 0) d.edges[grip.edge].bend = [snap(x), snap(y)];
   }
   function deleteObstacle(ed, i) {
     return edit(ed, (d) => {
@@ -419,14 +411,12 @@
     obstacleAt,
     edgePoints,
     addNode,
-    moveNode,
     deleteNode,
     connect,
     deleteEdge,
     setEdge,
-    bendEdge,
     addObstacle,
-    moveObstacle,
+    drag,
     deleteObstacle,
     setStart,
     setDestination,

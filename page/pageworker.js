@@ -1,13 +1,13 @@
 /* page/pageworker.js — the page's training Web Worker, seen from the page: it builds the worker
  * from a Blob URL of the modules page/trainworker.js needs, as the page loaded them
  * (define.source; new Worker('x.js') is refused on file:// pages, a Blob worker runs), starts it
- * on the session's run, and mirrors each generation it posts back. Browser-only, but no DOM: main.js wires
- * it to the loop and the notices.
+ * on the session's run, and mirrors each generation it posts back. Browser-only, but no DOM: page/loop.js
+ * decides when it runs.
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('page/pageworker', [], function () {
+(typeof module === 'object' ? require('../define.js')(module) : define)('page/pageworker', ['page/session'], function (session) {
   'use strict';
 
-  /** o: { S (the session state), Session (session.js), wanted () → bool, onError (text, fatal) }. */
+  /** o: { S (the session state), wanted () → bool, onError (text) }. */
   function create(o) {
     let url = null;
     let worker = null;
@@ -37,7 +37,7 @@
           generations++;
           carSteps += m.carSteps;
           pendingSteps += m.carSteps;
-          o.Session.adoptGeneration(o.S, m);
+          session.adoptGeneration(o.S, m);
           if (o.S.paused) stop();
         } else if (m.type === 'error') {
           stop();
@@ -52,7 +52,7 @@
         o.onError(`The training worker failed (${e.message}); fast-forward trains on the page instead.`);
       };
       worker = w;
-      w.postMessage(o.Session.workerStart(o.S));
+      w.postMessage(session.workerStart(o.S));
     }
     return {
       get running() {

@@ -267,30 +267,14 @@
     const tr = s.trainer;
     s.paused = true;
     s.notice = `Evolution stopped (${stopText(tr.stopped)}) after ${tr.generation} generations. Resume to keep evolving.`;
-    tr.stopped = '';
-    tr.stagnant = 0;
-    tr.ga = Object.assign({}, tr.ga, { maxGenerations: Infinity });
-    trainer.breed(tr);
+    trainer.evolvePastStop(tr);
   }
 
   /** The message a worker (trainworker.js) needs to evolve this session's run further. */
   function workerStart(s) {
-    const tr = s.trainer;
-    return {
-      type: 'start',
-      options: trainerOptions(s.settings),
-      track: trackData(s, s.trackName),
-      trackFile: `tracks/${s.trackName}.js`,
-      state: {
-        population: tr.population.slice(),
-        generation: tr.generation,
-        stagnant: tr.stagnant,
-        ga: Object.assign({}, tr.ga),
-        best: tr.best.genome
-          ? { fitness: tr.best.fitness, generation: tr.best.generation, genome: tr.best.genome.slice() }
-          : null,
-      },
-    };
+    const track = trackData(s, s.trackName);
+    const trackFile = `tracks/${s.trackName}.js`;
+    return { type: 'start', options: trainerOptions(s.settings), track, trackFile, state: trainer.snapshot(s.trainer) };
   }
 
   /** Mirrors a generation finished in the worker, so the page shows it and can go on from it. */
@@ -298,12 +282,7 @@
     const tr = s.trainer;
     tr.history.push(msg.record);
     if (msg.crashes) crashmap.recordPoints(s.crashes, msg.record.generation, msg.crashes.xs, msg.crashes.ys);
-    tr.population = msg.population;
-    tr.fitness.set(msg.fitness);
-    tr.generation = msg.generation;
-    tr.stagnant = msg.stagnant;
-    tr.best = { fitness: msg.best.fitness, generation: msg.best.generation, genome: msg.best.genome };
-    tr.stopped = msg.stopped;
+    trainer.restore(tr, msg.state);
     if (tr.stopped) stoppedRun(s);
     s.episode = trainer.startEpisode(tr, 0); // the page's own episode picks up from here
   }
@@ -385,20 +364,12 @@
     s.trackName = saved ? record.track : s.trackName;
     restart(s);
     const tr = s.trainer;
-    if (record.population.length !== tr.population.length)
-      throw new Error(
-        `the saved population has ${record.population.length / tr.net.size} genomes, the settings ask for ${tr.population.length / tr.net.size}`,
-      );
-    tr.population = Float64Array.from(record.population);
-    tr.generation = record.generation;
-    tr.stagnant = record.stagnant || 0;
-    tr.history = record.history || [];
-    if (record.best)
-      tr.best = {
-        fitness: record.best.fitness,
-        generation: record.best.generation,
-        genome: Float64Array.from(record.best.genome),
-      };
+    const stored = record.population.length / tr.net.size;
+    const asked = tr.fitness.length;
+    if (stored !== asked) throw new Error(`the saved population has ${stored} genomes, the settings ask for ${asked}`);
+    const history = record.history || [];
+    const state = { population: record.population, generation: record.generation, stagnant: record.stagnant || 0 };
+    trainer.restore(tr, Object.assign(state, { history, best: record.best }));
     s.episode = trainer.startEpisode(tr, 0);
   }
 

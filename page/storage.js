@@ -6,7 +6,8 @@
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('page/storage', [
   'network',
-], function (network) {
+  'trainer',
+], function (network, trainer) {
   'use strict';
 
   const KEYS = Object.freeze({
@@ -72,19 +73,18 @@
   /** Everything needed to resume a training run: settings, track, generation counters, best,
    * history and the population itself. */
   function populationRecord(tr, settings, trackName) {
+    const st = trainer.snapshot(tr);
     return {
       format: POPULATION_FORMAT,
       version: POPULATION_VERSION,
       settings,
       track: trackName,
       shape: tr.net.shape,
-      generation: tr.generation,
-      stagnant: tr.stagnant,
+      generation: st.generation,
+      stagnant: st.stagnant,
       history: tr.history,
-      best: tr.best.genome
-        ? { fitness: tr.best.fitness, generation: tr.best.generation, genome: Array.from(tr.best.genome) }
-        : null,
-      population: Array.from(tr.population),
+      best: st.best ? Object.assign(st.best, { genome: Array.from(st.best.genome) }) : null,
+      population: Array.from(st.population),
       savedAt: new Date().toISOString(),
     };
   }

@@ -110,7 +110,7 @@ pageTest('the page in headless Chromium', async (t, page) => {
           }),
         ),
       );
-      const nodeRun = trainer.evaluateBrain(net, best.genome, [nodeio.loadTrack('oval')]).perTrack[0];
+      const nodeRun = trainer.scoreBrain(net, best.genome, [nodeio.loadTrack('oval')]).perTrack[0];
       const input = (file) => page.setFile('#brain-import', file);
       await c.eval(
         "(()=>{const s=document.getElementById('track'); s.value='oval'; s.dispatchEvent(new Event('change'));})()",

@@ -81,7 +81,10 @@ test('every edit is undone and redone exactly, and a new edit clears the redo li
   const states = [JSON.stringify(ed.doc)];
   editor.setEdge(ed, 1, { width: 200, oneway: true });
   states.push(JSON.stringify(ed.doc));
-  editor.bendEdge(ed, 0, 350, -150);
+  const before = JSON.stringify(ed.doc);
+  editor.drag(ed, { edge: 0 }, 350, -150); // a drag of the curve handle: one edit when committed
+  editor.drag(ed, { edge: 0 }, 340, -160);
+  assert.equal(editor.commit(ed, before), true);
   states.push(JSON.stringify(ed.doc));
   editor.deleteNode(ed, 3);
   states.push(JSON.stringify(ed.doc));

@@ -1,0 +1,67 @@
+/* eval/measure.js — the paper's metrics (Section 3.F, Table 3) of one brain driving alone on
+ * each of a list of roads, and the table that shows them. DOM-free; cli/evaluate.js prints it,
+ * cli/reproduce.js, cli/compare.js (through cli/experiment.js) and cli/city.js report it.
+ */
+(typeof module === 'object' ? require('../define.js')(module) : define)('eval/measure', [
+  'sensor',
+  'simulation',
+  'eval/metrics',
+], function (sensor, simulation, metrics) {
+  'use strict';
+
+  /** The metrics of a brain ({ net, genome, meta }, network.fromJSON) driving alone, once per
+   * road: { perTrack: [metrics.carMetrics + track], summary: metrics.summarize }. */
+  function measureBrain(brain, roads) {
+    const m = brain.meta.sensor;
+    const settings = m ? { rayCount: m.rayCount, rayLengthPx: m.rayLengthPx, raySpreadRad: m.raySpreadRad } : null;
+    const sens = sensor.createSensor(settings || { rayCount: brain.net.nIn });
+    const perTrack = roads.map((rd) => {
+      const ep = simulation.createEpisode(rd, { count: 1, net: brain.net, sensor: sens, dropoutP: 0 });
+      simulation.resetEpisode(ep, brain.genome, [0]);
+      return Object.assign({ track: rd.name }, metrics.runAndMeasure(ep)[0]);
+    });
+    return { perTrack, summary: metrics.summarize(perTrack) };
+  }
+
+  const f1 = (v, d = 1) => (v === null || v === undefined ? '–' : v.toFixed(d));
+
+  /** measureBrain's result as a text table, a row per track, then the summary. */
+  function table(r) {
+    const rows = [
+      'track             outcome    success %  nav score  efficiency %  time s  deviation %  avoided  response s',
+    ];
+    for (const t of r.perTrack) rows.push(trackRow(t));
+    const s = r.summary;
+    rows.push('');
+    const nav = f1(s.navigationScore, 3);
+    const rates = `success rate ${f1(s.successRate)} % (finished ${f1(s.finishRate)} %)`;
+    rows.push(`over ${s.episodes} episodes: ${rates}, navigation score ${nav}, efficiency ${f1(s.efficiency)} %,`);
+    const avoidance = `collision avoidance ${f1(s.collisionAvoidance)} % (${s.avoided}/${s.encounters})`;
+    const times = `completion time ${f1(s.completionTimeS)} s, path deviation ${f1(s.pathDeviation)} %`;
+    rows.push(`${times}, ${avoidance}, obstacle response ${f1(s.obstacleResponseS, 2)} s`);
+    if (s.adversaryEncounters) {
+      const adv = `${f1(s.adversaryAvoidance)} % (${s.adversaryAvoided}/${s.adversaryEncounters})`;
+      rows.push(`adversarial vehicles (apart from the above): avoided ${adv}`);
+    }
+    const outcomes = Object.entries(s.outcomes).map(([k, v]) => `${k} ${f1(100 * v)} %`);
+    rows.push(`outcomes: ${outcomes.join(', ')}`);
+    return rows.join('\n') + '\n';
+  }
+
+  function trackRow(t) {
+    const cells = [
+      t.track.padEnd(17),
+      t.status.padEnd(9),
+      f1(t.successRate).padStart(9),
+      ` ${f1(t.navigationScore, 3).padStart(9)}`,
+      ` ${f1(t.efficiency).padStart(12)}`,
+      ` ${f1(t.completionTimeS).padStart(6)}`,
+      ` ${f1(t.pathDeviation).padStart(11)}`,
+      ` ${`${t.avoided}/${t.encounters}`.padStart(7)}`,
+      ` ${f1(t.obstacleResponseS, 2).padStart(10)}`,
+    ];
+    return cells.join(' ');
+  }
+
+  return { measureBrain, table };
+});

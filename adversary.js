@@ -3,18 +3,22 @@
  * Owns: per-car adversary state (every car of a population meets its own copy of each adversary,
  * so what one car provokes never touches another, and results do not depend on how the cars are
  * split over workers), the behaviours, and the corners the sensor and collision read (placed on
- * their lanes as traffic.js places its cars). Must not import anything but traffic; never
+ * their lanes as traffic.js places its cars). Must not import anything but traffic and car; never
  * touches the browser. Deterministic: a behaviour is a
  * function of the adversary's and its car's state (the route's seed chose the behaviours).
  */
-(typeof module === 'object' ? require('./define.js')(module) : define)('adversary', ['traffic'], function (traffic) {
+(typeof module === 'object' ? require('./define.js')(module) : define)('adversary', [
+  'traffic',
+  'car',
+], function (traffic, car) {
   'use strict';
 
   const BEHAVIOURS = Object.freeze({ 'cut-in': 1, brake: 2, block: 3, swerve: 4 });
 
   /** Per level (1, 2, 3): how near, how fast, how far. Units px and px/step. */
   const DEFAULTS = Object.freeze({
-    cutInReachPx: [100, 150, 200], // cut-in: the car this near behind (or beside) and in another lane → swing into its path
+    // cut-in: the car this near behind (or beside) and in another lane → swing into its path
+    cutInReachPx: [100, 150, 200],
     cutInRatePx: [0.4, 0.8, 1.2], // lateral px per step of a cut-in or a block
     brakeReachPx: [90, 120, 160], // brake: the car this near behind in the same lane → brake hard
     brakeDecel: [0.08, 0.15, 0.25], // px/step² while braking
@@ -137,7 +141,7 @@
   function stepAdversaries(a, cars, status) {
     a.time++;
     for (let i = 0; i < a.cars; i++) {
-      if (status[i] !== 0) continue; // the car's episode is over: its adversaries wait
+      if (status[i] !== car.STATUS.RUNNING) continue; // the car's episode is over: its adversaries wait
       const cx = cars.x[i];
       const cy = cars.y[i];
       for (let j = 0; j < a.per; j++) {

@@ -28,6 +28,8 @@
   });
 
   const HIT = Object.freeze({ NONE: 0, BORDER: 1, OBSTACLE: 2, TRAFFIC: 3, ADVERSARY: 4 });
+  /** How a car's episode stands: still driving, or how it ended (simulation.js sets it). */
+  const STATUS = Object.freeze({ RUNNING: 0, FINISHED: 1, CRASHED: 2, OFFROAD: 3, TIMEOUT: 4 });
 
   function carSpec(options) {
     const s = Object.assign({}, DEFAULTS, options || {});
@@ -211,5 +213,10 @@
     return HIT.NONE;
   }
 
-  return { DEFAULTS, HIT, carSpec, createCars, placeCar, moveCar, collideCar };
+  /** Did an episode that ended with this status end in contact (an obstacle, traffic, a border)? */
+  function crashed(status) {
+    return status === STATUS.CRASHED || status === STATUS.OFFROAD;
+  }
+
+  return { DEFAULTS, HIT, STATUS, crashed, carSpec, createCars, placeCar, moveCar, collideCar };
 });

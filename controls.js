@@ -1,19 +1,13 @@
-/* controls.js — where a car's two controls (a, θ ∈ [−1, 1]) come from.
- * Owns: the control sources (AI, DUMMY, KEYS), the key *state* and its mapping to controls.
- * The keyboard listener itself is attached by main.js, so this file stays DOM-free and runs
- * under node --test. Must not import anything.
+/* controls.js — a person's controls: the key *state* (arrow keys or WASD) and its mapping to a
+ * car's two controls (a, θ ∈ [−1, 1]). The network's controls come from network.js, traffic
+ * keeps its lane in traffic.js. The keyboard listener itself is attached by page/input.js, so
+ * this file stays DOM-free and runs under node --test. Must not import anything.
  *
  * Conventions: a = +1 full throttle, −1 full brake / reverse; θ = +1 full left, −1 full right
  * (the classic course turns left by increasing the heading angle).
  */
 (typeof module === 'object' ? require('./define.js')(module) : define)('controls', [], function () {
   'use strict';
-
-  const CONTROL = Object.freeze({
-    AI: 'ai', // the car's network maps sensor readings to (a, θ)
-    DUMMY: 'dummy', // traffic: keeps its lane at constant speed (traffic.js moves it along the lane)
-    KEYS: 'keys', // a person: arrow keys or WASD
-  });
 
   const KEY_BINDINGS = Object.freeze({
     ArrowUp: 'forward',
@@ -44,11 +38,5 @@
     out[o + 1] = (state.left ? 1 : 0) - (state.right ? 1 : 0);
   }
 
-  /** DUMMY controls: no throttle change and no steering; the lane is kept by following it. */
-  function dummyControls(out, o) {
-    out[o] = 0;
-    out[o + 1] = 0;
-  }
-
-  return { CONTROL, KEY_BINDINGS, createKeyState, setKey, keysToControls, dummyControls };
+  return { KEY_BINDINGS, createKeyState, setKey, keysToControls };
 });

@@ -1,5 +1,5 @@
 /* fitness.js — scores a finished episode (Eq. 7, or the points form of Eq. 12–13).
- * Owns: the units of C, D, T and V, and both fitness forms. Must not import anything; never
+ * Owns: the units of C, D, T and V, and both fitness forms. Must not import anything but car; never
  * touches the browser. Definitions are repeated in README.md ("Fitness").
  *
  * Eq. 7: F = 0.4·C + 0.3·D − 0.2·T − 0.1·V, with every term on a per-mille scale of the episode:
@@ -12,18 +12,23 @@
  * [−300, 1000]; a clean finish in 40 % of the budget scores 920, so a population mean above the
  * paper's 850 stopping threshold means nearly every car finishes, cleanly and quickly.
  */
-(typeof module === 'object' ? require('./define.js')(module) : define)('fitness', [], function () {
+(typeof module === 'object' ? require('./define.js')(module) : define)('fitness', ['car'], function (car) {
   'use strict';
+
+  const STATUS = car.STATUS;
 
   const DEFAULTS = Object.freeze({
     form: 'weighted', // 'weighted' (Eq. 7) or 'points' (Eq. 12–13)
     checkpointPoints: 100, // points per checkpoint (Eq. 12)
     finishBonus: 500, // points for completing the route (Section 3.D)
     crashTimePenalty: 0.5, // time factor added on leaving the track or crashing (Section 3.D)
-    collisionFeedback: false, // Phase 2 (Fig. 8): also penalise crashes and near misses (trainer.js turns it on for city tracks)
+    // Phase 2 (Fig. 8): also penalise crashes and near misses (trainer.js turns it on for city tracks)
+    collisionFeedback: false,
     crashPenalty: 150, // per-mille points taken from a car whose episode ends in a crash or off the road
     nearMissWeight: 0.2, // weight of M = 1000 · near-miss steps / step budget
-    stallIsCrash: true, // collision feedback: a car that stalled (timed out for lack of a new checkpoint) pays crashPenalty too (without it, cars learn to stop: README)
+    // collision feedback: a car that stalled (timed out for lack of a new checkpoint) pays crashPenalty too (without
+    // it, cars learn to stop: README)
+    stallIsCrash: true,
   });
 
   const K = 1000 / 0.7;
@@ -58,8 +63,7 @@
     return (crashed ? opts.crashPenalty : 0) + (opts.nearMissWeight * 1000 * nearMisses) / maxSteps;
   }
 
-  /** Fitness of every car of a finished episode, written into out[o ..]. STATUS codes are those
-   * of simulation.js (1 finished, 2 crashed, 3 off-road). */
+  /** Fitness of every car of a finished episode, written into out[o ..] (statuses: car.STATUS). */
   function scoreEpisode(ep, out, o, options) {
     const opts = Object.assign({}, DEFAULTS, options || {});
     const rd = ep.road;
@@ -67,8 +71,8 @@
       if (opts.form === 'points') {
         out[o + i] = points(
           ep.checkpoints[i],
-          ep.status[i] === 1,
-          ep.status[i] === 2 || ep.status[i] === 3,
+          ep.status[i] === STATUS.FINISHED,
+          car.crashed(ep.status[i]),
           ep.steps[i],
           ep.violations[i],
           ep.maxSteps,
@@ -88,10 +92,8 @@
         );
       }
       if (opts.collisionFeedback) {
-        const failed =
-          ep.status[i] === 2 ||
-          ep.status[i] === 3 ||
-          (opts.stallIsCrash && ep.status[i] === 4 && ep.sinceCheckpoint[i] >= ep.stallSteps);
+        const stalled = ep.status[i] === STATUS.TIMEOUT && ep.sinceCheckpoint[i] >= ep.stallSteps;
+        const failed = car.crashed(ep.status[i]) || (opts.stallIsCrash && stalled);
         out[o + i] -= feedback(failed, ep.nearMisses[i], ep.maxSteps, opts);
       }
     }

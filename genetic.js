@@ -192,7 +192,8 @@
         else crossoverTwoPoint(pop, a * len, b * len, out, cOff, len, boundaries, rng);
       } else out.set(pop.subarray(a * len, a * len + len), cOff);
       const fParent = Math.max(fitness[a], fitness[b]);
-      const rate = opts.adaptiveMutation ? adaptiveRate(opts.mutationRate, fParent, fMin, fMax) : opts.mutationRate; // step vii, Eq. 11
+      // step vii, Eq. 11
+      const rate = opts.adaptiveMutation ? adaptiveRate(opts.mutationRate, fParent, fMin, fMax) : opts.mutationRate;
       mutatedGenes += mutate(out, cOff, len, rate, opts, rng);
       if (opts.fitnessUpdate)
         fitnessScaledUpdate(out, cOff, len, fParent, mean, fMin, fMax, opts.learningRate, opts, rng);

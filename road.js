@@ -198,7 +198,8 @@
       new trackformat.TrackError(
         fileName,
         field,
-        `the road border crosses itself near point ${Math.floor(i / pointsPerControl)} (a curve too tight for the road width)`,
+        `the road border crosses itself near point ${Math.floor(i / pointsPerControl)} (a curve too tight for the ` +
+          `road width)`,
       );
     const flat = new Float64Array(segs * 4);
     for (let i = 0; i < segs; i++) {
@@ -317,7 +318,8 @@
       throw new trackformat.TrackError(
         file,
         city ? 'route' : 'start.along',
-        `must leave room for a checkpoint before the ${city ? 'route' : 'road'} ends (${city ? 'route' : 'road'} length ${path.length.toFixed(0)} px)`,
+        `must leave room for a checkpoint before the ${city ? 'route' : 'road'} ends (${city ? 'route' : 'road'} ` +
+          `length ${path.length.toFixed(0)} px)`,
       );
     }
     const laneOffset = (lane, width) => ((lane + 0.5) * width) / lanes - width / 2;
@@ -331,7 +333,8 @@
     const gateX = new Float64Array(gateCount);
     const gateY = new Float64Array(gateCount);
     const gateLen = new Float64Array(gateCount); // distance from this gate to the next
-    const gateAt = city ? new Float64Array(gateCount) : null; // route progress at each gate, when gates are not evenly spaced
+    // route progress at each gate, when gates are not evenly spaced
+    const gateAt = city ? new Float64Array(gateCount) : null;
     for (let g = 0; g < gateCount; g++) {
       pointAt(path, gp.at[g], tmp, 0);
       const half = tmp[4] / 2;

@@ -50,10 +50,10 @@
   /** Casts the fan of car i (pose from the cars arrays: x, y and the heading's sin / cos).
    * Writes normalised readings (Eq. 5) into out[o ..], and the raw hit distances into
    * dist[o ..] when dist is given, and what each ray hit into kinds[o ..] when kinds is given
-   * (0 nothing, 1 a border or barrier, 2 an obstacle, 3 a traffic car). world supplies the road (segs + grid), traffic corners and
-   * scratch (candidate list, box). Takes indices, not doubles: a double passed to a call that
-   * is not inlined is boxed on the heap, and this loop must not allocate. Returns the number of
-   * exact ray–segment tests it did. */
+   * (0 nothing, 1 a border or barrier, 2 an obstacle, 3 a traffic car). world supplies the road
+   * (segs + grid), traffic corners and scratch (candidate list, box). Takes indices, not doubles:
+   * a double passed to a call that is not inlined is boxed on the heap, and this loop must not
+   * allocate. Returns the number of exact ray–segment tests it did. */
   function castRays(s, world, cars, i, out, o, dist, kinds) {
     const x = cars.x[i];
     const y = cars.y[i];

@@ -20,11 +20,12 @@
     budgetExtraSteps: 300, // steps added to every budget (5 s)
     dropoutP: 0, // hidden-unit dropout while driving (training sets 0.2, Section 3.B)
     respawn: false, // a car whose episode ends starts again at once (benchmarks use it)
-    nearMissPx: 12, // px: a step is a near miss when a ray finds an obstacle or traffic car this close to the body (Fig. 8)
+    // px: a step is a near miss when a ray finds an obstacle or traffic car this close to the body (Fig. 8)
+    nearMissPx: 12,
   });
 
   /** Episode outcomes: terminated (finished, crashed, off-road) vs truncated (timed out). */
-  const STATUS = Object.freeze({ RUNNING: 0, FINISHED: 1, CRASHED: 2, OFFROAD: 3, TIMEOUT: 4 });
+  const STATUS = car.STATUS;
   const NOT_RUNNING = 255; // in ep.hits: the car was not driving this step
 
   function stepBudget(rd, spec, opts) {
@@ -215,7 +216,8 @@
     const vy = rd.gateY[nx] - ay;
     let t = ((x - ax) * vx + (y - ay) * vy) / (vx * vx + vy * vy);
     t = t < 0 ? 0 : t > 1 ? 1 : t;
-    const s = rd.gateAt === null ? (kk + t) * rd.gateLen[last] : rd.gateAt[kk] + t * rd.gateLen[kk]; // gateAt: uneven gates (city routes, one lap)
+    // gateAt: uneven gates (city routes, one lap)
+    const s = rd.gateAt === null ? (kk + t) * rd.gateLen[last] : rd.gateAt[kk] + t * rd.gateLen[kk];
     if (s > ep.progress[i]) {
       if (!violating) ep.disciplined[i] += s - ep.progress[i];
       ep.progress[i] = s;
@@ -245,7 +247,8 @@
     traffic.stepTraffic(ep.traffic, rd);
     if (ep.adversaries.per) adversary.stepAdversaries(ep.adversaries, cars, status);
     for (let i = 0; i < n; i++)
-      if (status[i] === STATUS.RUNNING) sensor.castRays(sens, world, cars, i, readings, i * nr, dists, ep.rayKinds); // sense
+      // sense
+      if (status[i] === STATUS.RUNNING) sensor.castRays(sens, world, cars, i, readings, i * nr, dists, ep.rayKinds);
     for (let i = 0; i < n; i++) {
       if (status[i] !== STATUS.RUNNING) continue;
       if (i === ep.overrideIndex) {
@@ -266,7 +269,8 @@
           i,
         ); // think
     }
-    for (let i = 0; i < n; i++) if (status[i] === STATUS.RUNNING) car.moveCar(cars, i, outputs, i * 2, spec); // act + move
+    // act + move
+    for (let i = 0; i < n; i++) if (status[i] === STATUS.RUNNING) car.moveCar(cars, i, outputs, i * 2, spec);
     for (let i = 0; i < n; i++)
       hits[i] = status[i] === STATUS.RUNNING ? car.collideCar(cars, i, world, spec) : NOT_RUNNING; // collide
     for (let i = 0; i < n; i++) {

@@ -7,7 +7,8 @@
   'use strict';
 
   const FORMAT = 'neuroevo-track';
-  const ADVERSARY_BEHAVIOURS = ['cut-in', 'brake', 'block', 'swerve']; // adversary.js (which imports road, so it cannot be imported here)
+  // adversary.js (which imports road, so it cannot be imported here)
+  const ADVERSARY_BEHAVIOURS = ['cut-in', 'brake', 'block', 'swerve'];
   const VERSION = 1;
 
   class TrackError extends utils.DataError {

@@ -28,10 +28,12 @@
     fitnessForm: 'weighted', // 'weighted' (Eq. 7) or 'points' (Eq. 12–13)
     optimizer: 'ga', // 'ga' (the paper's, genetic.js) or a baseline of optimizers.js
     optimizerOptions: undefined, // settings of a baseline optimizer
-    collisionFeedback: 'auto', // crash and near-miss penalties (fitness.js): 'auto' = on city tracks (Phase 2), 'on', 'off'
+    // crash and near-miss penalties (fitness.js): 'auto' = on city tracks (Phase 2), 'on', 'off'
+    collisionFeedback: 'auto',
     crashPenalty: fitness.DEFAULTS.crashPenalty, // collision feedback: points taken for a crash (fitness.js)
     nearMissWeight: fitness.DEFAULTS.nearMissWeight, // collision feedback: weight of the near-miss term (fitness.js)
-    stallIsCrash: fitness.DEFAULTS.stallIsCrash, // collision feedback: a stalled car pays the crash penalty too (fitness.js)
+    // collision feedback: a stalled car pays the crash penalty too (fitness.js)
+    stallIsCrash: fitness.DEFAULTS.stallIsCrash,
     initGenome: undefined, // curriculum: start from this brain (car 0 exactly, the others perturbed) instead of Eq. 10
     initSigma: 0.05, // std. dev. of the Gaussian perturbation of the other cars' genes around initGenome
   });
@@ -78,7 +80,8 @@
       for (let i = 0; i < n; i++)
         for (let k = 0; k < net.size; k++)
           population[i * net.size + k] = o.initGenome[k] + (i === 0 ? 0 : o.initSigma * utils.gaussian(initRng));
-    } else for (let i = 0; i < n; i++) network.initGenome(net, initRng, population, i * net.size); // Algorithm 1, step i
+    // Algorithm 1, step i
+    } else for (let i = 0; i < n; i++) network.initGenome(net, initRng, population, i * net.size);
     // A baseline optimizer takes over breeding (ask/tell); the paper's GA stays on genetic.js directly.
     const opt =
       o.optimizer === 'ga'

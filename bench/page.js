@@ -4,7 +4,8 @@
  * episode ends start again, so all 150 drive every frame), and fast-forward car-steps per second
  * on the page's own thread (the fallback: the same respawning scene in 8 ms slices between frames
  * that only draw), and fast-forward training from generation 0 in the Web Worker (car-steps the
- * worker reports per generation); each with the frame rate the page keeps meanwhile. Node-only driver; needs Chromium (CHROME_PATH or on the PATH).
+ * worker reports per generation); each with the frame rate the page keeps meanwhile. Node-only
+ * driver; needs Chromium (CHROME_PATH or on the PATH).
  */
 'use strict';
 const path = require('path');
@@ -53,99 +54,120 @@ const MEASURE = (frames, seconds) => `new Promise((resolve) => {
     app.noWorker = true; S.speedIndex = 3;          // fast-forward on this thread (the fallback), same respawning scene
     phase(() => S.stepsDone, (pump) => {
       app.noWorker = false; S.speedIndex = 0;
-      define.get('page/session').restart(S);                          // a real run from generation 0, trained in the Web Worker
-      Object.assign(S.trainer.ga, { targetMeanFitness: Infinity, stagnationLimit: Infinity, maxGenerations: Infinity }); // keep evolving
+      // a real run from generation 0, trained in the Web Worker
+      define.get('page/session').restart(S);
+      // keep evolving
+      Object.assign(S.trainer.ga, { targetMeanFitness: Infinity, stagnationLimit: Infinity, maxGenerations: Infinity });
       S.speedIndex = 3;
       const g0 = app.worker().generations;
       phase(() => app.worker().carSteps, (wk) => {
         S.speedIndex = 0;
-        resolve({ cars: S.episode.count, simMsPerFrame: median(sim), drawMsPerFrame: median(draw), simMsP95: p95(sim), drawMsP95: p95(draw),
-          pump, worker: Object.assign(wk, { generations: app.worker().generations - g0 }) });
+        const worker = Object.assign(wk, { generations: app.worker().generations - g0 });
+        resolve({ cars: S.episode.count, simMsPerFrame: median(sim), drawMsPerFrame: median(draw),
+          simMsP95: p95(sim), drawMsP95: p95(draw), pump, worker });
       });
     });
   }
   requestAnimationFrame(oneX);
 })`;
 
+/** The 3D view's frame rate, the page's JavaScript per frame and the resolution scale, medians
+ * over `seconds`. */
+const MEASURE_3D = (seconds) => `new Promise((resolve) => {
+  const start = performance.now(), draw = [], scale = [];
+  const median = (a) => a.sort((x, y) => x - y)[a.length >> 1];
+  let frames = 0;
+  const f = (now) => {
+    frames++;
+    draw.push(app.perf.drawMs);
+    scale.push(app.res3d.scale);
+    if (now - start < ${seconds * 1000}) { requestAnimationFrame(f); return; }
+    const fps = frames / ((performance.now() - start) / 1000);
+    resolve({ fps, drawMs: median(draw), scale: median(scale), triangles: app.perf.triangles,
+      cars: app.session.episode.count });
+  };
+  requestAnimationFrame(f);
+})`;
+
+const SELECT_TRACK = (t) => `(() => {
+  const s = document.getElementById('track');
+  s.value = ${JSON.stringify(t)};
+  s.dispatchEvent(new Event('change'));
+})()`;
+
+const CHASE_VIEW = `app.session.episode.respawn = true;
+app.session.speedIndex = 0;
+if (app.view3d() !== 'chase') document.getElementById('view3d').click();`;
+
 async function main(argv) {
   const a = cli.parse(SPEC, argv);
   if (a.help) {
-    process.stdout.write(
-      cli.help(
-        "bench-page.js — the page's speed in headless Chromium",
-        'node --experimental-websocket bench-page.js [options]',
-        SPEC,
-      ),
-    );
+    const usage = 'node --experimental-websocket bench/page.js [options]';
+    process.stdout.write(cli.help("bench-page.js — the page's speed in headless Chromium", usage, SPEC));
     return 0;
   }
   const c = await cdp.launch('file://' + path.join(__dirname, '..', 'index.html'));
-  const results = [];
   try {
     await c.waitFor('window.app && window.app.session');
     const browser = await c.eval('navigator.userAgent');
+    const results = [];
     for (const t of a.tracks.split(',')) {
-      await c.eval(
-        `(() => { const s = document.getElementById('track'); s.value = ${JSON.stringify(t)}; s.dispatchEvent(new Event('change')); })()`,
-      );
-      const r = Object.assign({ track: t }, await c.eval(MEASURE(a.frames, a.seconds)));
-      results.push(r);
+      await c.eval(SELECT_TRACK(t));
+      results.push(Object.assign({ track: t }, await c.eval(MEASURE(a.frames, a.seconds))));
     }
     const view3d = [];
-    for (const t of a.tracks3d.split(',').filter(Boolean)) {
-      await c.eval(
-        `(() => { const s = document.getElementById('track'); s.value = ${JSON.stringify(t)}; s.dispatchEvent(new Event('change')); })()`,
-      );
-      await c.eval(
-        "app.session.episode.respawn = true; app.session.speedIndex = 0; if (app.view3d() !== 'chase') document.getElementById('view3d').click()",
-      );
-      const measure = () =>
-        c.eval(`new Promise((resolve) => {
-        const start = performance.now(), draw = [], scale = []; let frames = 0;
-        const f = (now) => { frames++; draw.push(app.perf.drawMs); scale.push(app.res3d.scale); if (now - start < ${a.seconds * 1000}) requestAnimationFrame(f); else resolve({ fps: frames / ((performance.now() - start) / 1000), drawMs: draw.sort((x, y) => x - y)[draw.length >> 1], scale: scale.sort((x, y) => x - y)[scale.length >> 1], triangles: app.perf.triangles, cars: app.session.episode.count }); };
-        requestAnimationFrame(f);
-      })`);
-      const auto = (on) =>
-        c.eval(`(() => { const b = document.getElementById('res3d-auto'); if (b.checked !== ${on}) b.click(); })()`);
-      await auto(false); // full resolution, after the first frames (mesh upload, shader compile)
-      await cdp.sleep(3000);
-      const full = await measure();
-      await auto(true); // dynamic resolution (resolution.js), given time to settle
-      await cdp.sleep(8000);
-      const dyn = await measure();
-      view3d.push(Object.assign({ track: t }, full, { auto: dyn }));
-      await c.eval("while (app.view3d()) document.getElementById('view3d').click()");
-    }
+    for (const t of a.tracks3d.split(',').filter(Boolean)) view3d.push(await measure3d(c, t, a));
     const out = { date: new Date().toISOString().slice(0, 10), browser, results, view3d };
-    if (a.json) process.stdout.write(JSON.stringify(out) + '\n');
-    else {
-      process.stdout.write(
-        `${out.date} · ${browser.match(/(HeadlessChrome|Chrome)\/[\d.]+/)[0]} headless · file://index.html\n\n`,
-      );
-      process.stdout.write(
-        'track      1× sim ms/frame (p95)  1× draw ms/frame (p95)   fast-forward, this thread: car-steps/s  fps    in the worker: car-steps/s  fps   generations\n',
-      );
-      if (view3d.length) {
-        process.stdout.write(
-          `\n3D chase view at 1× (150 cars drawn; the page's JavaScript per frame, and the frame rate the software GL of headless Chromium reaches)\n`,
-        );
-        for (const r of view3d)
-          process.stdout.write(
-            `${r.track.padEnd(9)} ${r.cars} cars  ${r.triangles} triangles  JavaScript ${r.drawMs.toFixed(2)} ms/frame  full resolution ${r.fps.toFixed(1)} fps · auto resolution ${r.auto.fps.toFixed(1)} fps at ${Math.round(r.auto.scale * 100)} %\n`,
-          );
-        process.stdout.write('\n');
-      }
-      for (const r of results) {
-        process.stdout.write(
-          `${r.track.padEnd(9)} ${r.simMsPerFrame.toFixed(2).padStart(8)} (${r.simMsP95.toFixed(2)})      ${r.drawMsPerFrame.toFixed(2).padStart(8)} (${r.drawMsP95.toFixed(2)})        ` +
-            `${Math.round(r.pump.carStepsPerSec).toLocaleString('en-US').padStart(12)}  ${r.pump.fps.toFixed(1).padStart(5)}       ${Math.round(r.worker.carStepsPerSec).toLocaleString('en-US').padStart(12)}  ${r.worker.fps.toFixed(1).padStart(5)}  ${String(r.worker.generations).padStart(5)}\n`,
-        );
-      }
-    }
+    process.stdout.write(a.json ? JSON.stringify(out) + '\n' : report(out));
   } finally {
     await c.close();
   }
   return 0;
+}
+
+/** Track t in the 3D chase view: at full resolution, then with dynamic resolution settled. */
+async function measure3d(c, t, a) {
+  await c.eval(SELECT_TRACK(t));
+  await c.eval(CHASE_VIEW);
+  const auto = (on) => {
+    return c.eval(`(() => { const b = document.getElementById('res3d-auto'); if (b.checked !== ${on}) b.click(); })()`);
+  };
+  await auto(false); // full resolution, after the first frames (mesh upload, shader compile)
+  await cdp.sleep(3000);
+  const full = await c.eval(MEASURE_3D(a.seconds));
+  await auto(true); // dynamic resolution (draw/resolution.js), given time to settle
+  await cdp.sleep(8000);
+  const dyn = await c.eval(MEASURE_3D(a.seconds));
+  await c.eval("while (app.view3d()) document.getElementById('view3d').click()");
+  return Object.assign({ track: t }, full, { auto: dyn });
+}
+
+/** The tables bench:page prints. */
+function report(out) {
+  const browser = out.browser.match(/(HeadlessChrome|Chrome)\/[\d.]+/)[0];
+  const lines = [`${out.date} · ${browser} headless · file://index.html`, ''];
+  if (out.view3d.length) {
+    const what = "150 cars drawn; the page's JavaScript per frame, and the frame rate the software GL of headless";
+    lines.push(`3D chase view at 1× (${what} Chromium reaches)`);
+    for (const r of out.view3d) {
+      const cost = `${r.cars} cars  ${r.triangles} triangles  JavaScript ${r.drawMs.toFixed(2)} ms/frame`;
+      const auto = `auto resolution ${r.auto.fps.toFixed(1)} fps at ${Math.round(r.auto.scale * 100)} %`;
+      lines.push(`${r.track.padEnd(9)} ${cost}  full resolution ${r.fps.toFixed(1)} fps · ${auto}`);
+    }
+    lines.push('');
+  }
+  const ff = 'fast-forward, this thread: car-steps/s  fps    in the worker: car-steps/s  fps   generations';
+  lines.push(`track      1× sim ms/frame (p95)  1× draw ms/frame (p95)   ${ff}`);
+  const rate = (x) => Math.round(x).toLocaleString('en-US').padStart(12);
+  for (const r of out.results) {
+    const sim = `${r.simMsPerFrame.toFixed(2).padStart(8)} (${r.simMsP95.toFixed(2)})`;
+    const draw = `${r.drawMsPerFrame.toFixed(2).padStart(8)} (${r.drawMsP95.toFixed(2)})`;
+    const pump = `${rate(r.pump.carStepsPerSec)}  ${r.pump.fps.toFixed(1).padStart(5)}`;
+    const worker = `${rate(r.worker.carStepsPerSec)}  ${r.worker.fps.toFixed(1).padStart(5)}`;
+    const generations = String(r.worker.generations).padStart(5);
+    lines.push(`${r.track.padEnd(9)} ${sim}      ${draw}        ${pump}       ${worker}  ${generations}`);
+  }
+  return lines.join('\n') + '\n';
 }
 
 main(process.argv.slice(2)).then(

@@ -44,6 +44,9 @@ const say = (a, text) => {
   if (!a.json) process.stdout.write(text);
 };
 
+/** A row of right-aligned cells: [text, width] pairs, two spaces apart. */
+const row = (cells) => cells.map(([text, width]) => String(text).padStart(width)).join('  ');
+
 async function main(argv) {
   const a = cli.parse(SPEC, argv);
   if (a.help) {
@@ -51,8 +54,9 @@ async function main(argv) {
     return 0;
   }
   const only = a.only.split(',').map((s) => s.trim());
-  for (const s of only)
+  for (const s of only) {
     if (!SECTIONS.includes(s)) throw new cli.UsageError(`--only: unknown section "${s}" (${SECTIONS.join(', ')})`);
+  }
   const tracks = a.tracks.split(',').map((s) => s.trim());
   const machine = {
     date: new Date().toISOString().slice(0, 10),
@@ -62,90 +66,97 @@ async function main(argv) {
     platform: `${os.platform()} ${os.arch()}`,
   };
   const out = { machine, options: { cars: a.cars, steps: a.steps, runs: a.runs, seed: a.seed, workers: a.workers } };
-  say(
-    a,
-    `${machine.date} · ${machine.cpu} (${machine.cores} cores) · Node ${machine.node} · ${a.cars} cars × ${a.steps} steps, median of ${a.runs}\n`,
-  );
-
-  if (only.includes('throughput') || only.includes('scaling')) {
-    out.throughput = [];
-    if (only.includes('scaling')) out.scaling = [];
-    say(
-      a,
-      `\nscenario    segments  traffic  1 thread car-steps/s  heap Δ (bytes)  GCs${only.includes('scaling') ? `   1 worker car-steps/s  ${a.workers} workers car-steps/s  scaling` : ''}\n`,
-    );
-    for (const t of tracks) {
-      const r = await throughput(t, a);
-      out.throughput.push(r);
-      let line = `${r.track.padEnd(11)} ${String(r.borderSegments).padStart(8)}  ${String(r.traffic).padStart(7)}  ${fmt(r.carStepsPerSec).padStart(20)}  ${String(r.heapDeltaBytes).padStart(14)}  ${String(r.gcDuringTimedRuns).padStart(3)}`;
-      if (only.includes('scaling')) {
-        const s = await scaling(t, a.workers, a);
-        out.scaling.push(s);
-        line += `   ${fmt(s.oneWorkerCarStepsPerSec).padStart(19)}  ${fmt(s.carStepsPerSec).padStart(20)}  ${s.ratio.toFixed(2)}×`;
-      }
-      say(a, line + '\n');
-    }
-    const rate = (name) => (out.throughput.find((r) => r.track === name) || {}).carStepsPerSec;
-    for (const r of out.throughput) {
-      if (r.track === 'highway' || !rate('highway') || r.borderSegments < 1000) continue; // the city scenarios
-      r.shareOfHighway = +(r.carStepsPerSec / rate('highway')).toFixed(3);
-      say(
-        a,
-        `${r.track}: ${r.borderSegments} segments at ${(100 * r.shareOfHighway).toFixed(0)} % of highway's car-steps/s (aim: at least 50 %)\n`,
-      );
-    }
-  }
-
-  if (only.includes('protocol')) {
-    say(
-      a,
-      `\npaper protocol: 150 cars × ${a.generations} generations on oval, scurves, hairpins, obstacles (node cli/train.js --generations ${a.generations} --stagnation 100000 --target-mean 1e9)\n`,
-    );
-    out.protocol = [];
-    for (const w of [1, a.workers]) {
-      const r = protocol(w, a);
-      out.protocol.push(r);
-      say(
-        a,
-        `  ${String(w).padStart(2)} worker${w > 1 ? 's' : ' '}  wall ${r.wallS.toFixed(1).padStart(6)} s   peak RSS ${String(r.peakRssMB).padStart(4)} MB   generations ${r.generations}   the saved brain finishes ${r.tracksFinishedByBrain} tracks\n`,
-      );
-    }
-    out.protocol.speedup = +(out.protocol[0].wallS / out.protocol[1].wallS).toFixed(2);
-    say(a, `  speed-up ${out.protocol.speedup}×\n`);
-  }
-
-  if (only.includes('profile')) {
-    const ray = prof.machineRayTests();
-    const mac = prof.machineMacs();
-    out.machineRates = { rayTestsPerSec: Math.round(ray.testsPerSec), macsPerSec: Math.round(mac.macsPerSec) };
-    say(a, `\nwhere a car-step's time goes (ns per car-step; phases run one after another over all cars)\n`);
-    say(
-      a,
-      `scenario    total  ${prof.PHASES.map((p) => p.padStart(12)).join('')}   ray tests  MACs   limit car-steps/s  engine at\n`,
-    );
-    out.profile = [];
-    const rates = new Map((out.throughput || []).map((r) => [r.track, r.carStepsPerSec]));
-    for (const t of tracks) {
-      const p = prof.profile(t, a);
-      p.limitCarStepsPerSec = prof.limit(
-        p,
-        ray.testsPerSec ? { testsPerSec: ray.testsPerSec, macsPerSec: mac.macsPerSec } : null,
-      );
-      const actual = rates.get(t) || 1e9 / p.nsPerCarStep;
-      p.engineShareOfLimit = +(actual / p.limitCarStepsPerSec).toFixed(3);
-      out.profile.push(p);
-      say(
-        a,
-        `${t.padEnd(11)} ${p.nsPerCarStep.toFixed(0).padStart(5)}  ${prof.PHASES.map((ph) => `${p.phases[ph].nsPerCarStep.toFixed(0)} (${Math.round(p.phases[ph].share * 100)}%)`.padStart(12)).join('')}   ${p.rayTestsPerCarStep.toFixed(1).padStart(9)}  ${String(p.macsPerCarStep).padStart(4)}   ${fmt(p.limitCarStepsPerSec).padStart(17)}  ${(p.engineShareOfLimit * 100).toFixed(0).padStart(5)} %\n`,
-      );
-    }
-    say(
-      a,
-      `machine, tight typed-array loops: ${fmt(ray.testsPerSec)} ray–segment tests/s, ${fmt(mac.macsPerSec)} multiply-adds/s\n`,
-    );
-  }
+  const where = `${machine.date} · ${machine.cpu} (${machine.cores} cores) · Node ${machine.node}`;
+  say(a, `${where} · ${a.cars} cars × ${a.steps} steps, median of ${a.runs}\n`);
+  if (only.includes('throughput') || only.includes('scaling')) await throughputSection(a, tracks, only, out);
+  if (only.includes('protocol')) protocolSection(a, out);
+  if (only.includes('profile')) profileSection(a, tracks, out);
   if (a.json) process.stdout.write(JSON.stringify(out) + '\n');
   return 0;
+}
+
+/** Car-steps/s per scenario on one thread (and, with scaling, on 1 worker and on N at once). */
+async function throughputSection(a, tracks, only, out) {
+  const withScaling = only.includes('scaling');
+  out.throughput = [];
+  if (withScaling) out.scaling = [];
+  const scalingHead = `   1 worker car-steps/s  ${a.workers} workers car-steps/s  scaling`;
+  const head = '\nscenario    segments  traffic  1 thread car-steps/s  heap Δ (bytes)  GCs';
+  say(a, `${head}${withScaling ? scalingHead : ''}\n`);
+  for (const t of tracks) {
+    const r = await throughput(t, a);
+    out.throughput.push(r);
+    const cells = [
+      [r.borderSegments, 8],
+      [r.traffic, 7],
+      [fmt(r.carStepsPerSec), 20],
+      [r.heapDeltaBytes, 14],
+      [r.gcDuringTimedRuns, 3],
+    ];
+    let line = `${r.track.padEnd(11)} ${row(cells)}`;
+    if (withScaling) {
+      const s = await scaling(t, a.workers, a);
+      out.scaling.push(s);
+      line += `   ${row([[fmt(s.oneWorkerCarStepsPerSec), 19], [fmt(s.carStepsPerSec), 20]])}  ${s.ratio.toFixed(2)}×`;
+    }
+    say(a, line + '\n');
+  }
+  const rate = (name) => (out.throughput.find((r) => r.track === name) || {}).carStepsPerSec;
+  for (const r of out.throughput) {
+    if (r.track === 'highway' || !rate('highway') || r.borderSegments < 1000) continue; // the city scenarios
+    r.shareOfHighway = +(r.carStepsPerSec / rate('highway')).toFixed(3);
+    const share = `${(100 * r.shareOfHighway).toFixed(0)} % of highway's car-steps/s`;
+    say(a, `${r.track}: ${r.borderSegments} segments at ${share} (aim: at least 50 %)\n`);
+  }
+}
+
+/** The paper protocol through cli/train.js on 1 worker and on N: wall time and peak RSS. */
+function protocolSection(a, out) {
+  const command = `node cli/train.js --generations ${a.generations} --stagnation 100000 --target-mean 1e9`;
+  const what = `150 cars × ${a.generations} generations on oval, scurves, hairpins, obstacles`;
+  say(a, `\npaper protocol: ${what} (${command})\n`);
+  out.protocol = [];
+  for (const w of [1, a.workers]) {
+    const r = protocol(w, a);
+    out.protocol.push(r);
+    const workers = `${String(w).padStart(2)} worker${w > 1 ? 's' : ' '}`;
+    const cost = `wall ${r.wallS.toFixed(1).padStart(6)} s   peak RSS ${String(r.peakRssMB).padStart(4)} MB`;
+    const result = `generations ${r.generations}   the saved brain finishes ${r.tracksFinishedByBrain} tracks`;
+    say(a, `  ${workers}  ${cost}   ${result}\n`);
+  }
+  out.protocol.speedup = +(out.protocol[0].wallS / out.protocol[1].wallS).toFixed(2);
+  say(a, `  speed-up ${out.protocol.speedup}×\n`);
+}
+
+/** Where a car-step's time goes, phase by phase, and how far the engine is from its limit. */
+function profileSection(a, tracks, out) {
+  const ray = prof.machineRayTests();
+  const mac = prof.machineMacs();
+  out.machineRates = { rayTestsPerSec: Math.round(ray.testsPerSec), macsPerSec: Math.round(mac.macsPerSec) };
+  say(a, `\nwhere a car-step's time goes (ns per car-step; phases run one after another over all cars)\n`);
+  const phases = prof.PHASES.map((p) => p.padStart(12)).join('');
+  say(a, `scenario    total  ${phases}   ray tests  MACs   limit car-steps/s  engine at\n`);
+  out.profile = [];
+  const rates = new Map((out.throughput || []).map((r) => [r.track, r.carStepsPerSec]));
+  const machineRates = ray.testsPerSec ? { testsPerSec: ray.testsPerSec, macsPerSec: mac.macsPerSec } : null;
+  for (const t of tracks) {
+    const p = prof.profile(t, a);
+    p.limitCarStepsPerSec = prof.limit(p, machineRates);
+    const actual = rates.get(t) || 1e9 / p.nsPerCarStep;
+    p.engineShareOfLimit = +(actual / p.limitCarStepsPerSec).toFixed(3);
+    out.profile.push(p);
+    const share = (ph) => `${p.phases[ph].nsPerCarStep.toFixed(0)} (${Math.round(p.phases[ph].share * 100)}%)`;
+    const perPhase = prof.PHASES.map((ph) => share(ph).padStart(12)).join('');
+    const tail = [
+      [p.rayTestsPerCarStep.toFixed(1), 9],
+      [p.macsPerCarStep, 4],
+      [` ${fmt(p.limitCarStepsPerSec)}`, 18],
+      [(p.engineShareOfLimit * 100).toFixed(0), 5],
+    ];
+    say(a, `${t.padEnd(11)} ${p.nsPerCarStep.toFixed(0).padStart(5)}  ${perPhase}   ${row(tail)} %\n`);
+  }
+  const machineLine = `${fmt(ray.testsPerSec)} ray–segment tests/s, ${fmt(mac.macsPerSec)} multiply-adds/s`;
+  say(a, `machine, tight typed-array loops: ${machineLine}\n`);
 }
 
 if (require.main === module) {

@@ -12,7 +12,7 @@
   'city/graph',
   'city/envelope',
   'trackformat',
-], function (graphlib, envelope, trackformat) {
+], function (graph, envelope, trackformat) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -27,7 +27,7 @@
   function mapOf(data) {
     let m = cache.get(data.graph);
     if (m) return m;
-    const g = graphlib.createGraph(data.graph);
+    const g = graph.createGraph(data.graph);
     const pieces = envelope.buildPieces(
       g.edges.map((e) => ({
         xs: Float64Array.from(e.pts, (p) => p[0]),
@@ -48,14 +48,16 @@
     const g = m.g;
     const spec = data.route || {};
     const close = spec.closeSideStreets !== undefined ? spec.closeSideStreets : DEFAULTS.closeSideStreets;
-    const route = graphlib.routeThrough(g, [spec.from].concat(spec.via || [], [spec.to]));
+    const route = graph.routeThrough(g, [spec.from].concat(spec.via || [], [spec.to]));
     if (!route)
       throw new trackformat.TrackError(
         file,
         'route',
-        `there is no drivable route from node ${spec.from}${spec.via && spec.via.length ? ` via ${spec.via.join(', ')}` : ''} to node ${spec.to} (one-way streets, or an unconnected part of the map)`,
+        `there is no drivable route from node ` +
+          `${spec.from}${spec.via && spec.via.length ? ` via ${spec.via.join(', ')}` : ''} to node ${spec.to} ` +
+          `(one-way streets, or an unconnected part of the map)`,
       );
-    const centre = graphlib.routePolyline(g, route);
+    const centre = graph.routePolyline(g, route);
     const routeEdges = new Set(route.arcs.map((a) => a.edge));
     const barriers = close ? envelope.routeBarriers(m.pieces, routeEdges) : new Float64Array(0);
     const first = g.edges[route.arcs[0].edge];
@@ -110,7 +112,7 @@
 
   /** A traffic car's lane: its shortest route from → to, offset to the right half of two-way streets. */
   function trafficPath(g, t, file, i) {
-    const r = graphlib.routeThrough(g, [t.from].concat(t.via || [], [t.to]));
+    const r = graph.routeThrough(g, [t.from].concat(t.via || [], [t.to]));
     if (!r)
       throw new trackformat.TrackError(
         file,

@@ -10,7 +10,7 @@
 (typeof module === 'object' ? require('../define.js')(module) : define)('city/cityroutes', [
   'utils',
   'city/graph',
-], function (utils, graphlib) {
+], function (utils, graph) {
   'use strict';
 
   const RANGES = Object.freeze({
@@ -42,7 +42,7 @@
   function mapInfo(data) {
     let m = cache.get(data.graph);
     if (!m) {
-      const g = graphlib.createGraph(data.graph);
+      const g = graph.createGraph(data.graph);
       const ys = data.graph.nodes.map((p) => p[1]).sort((a, b) => a - b);
       m = { g, thresholdY: ys[Math.floor(ys.length * DEFAULTS.heldOutShare)] };
       cache.set(data.graph, m);
@@ -76,13 +76,13 @@
     if (!starts.length) throw new Error(`${data.name}: no node of the ${pool} area has a street leaving it`);
     for (let tries = 0; tries < o.tries; tries++) {
       const from = starts[utils.randInt(rng, starts.length)];
-      const sp = graphlib.shortestPaths(g, from, { allow });
+      const sp = graph.shortestPaths(g, from, { allow });
       const ends = [];
       for (let v = 0; v < g.nodeCount; v++)
         if (sp.dist[v] >= o.minRouteM * ppm && sp.dist[v] <= o.maxRouteM * ppm) ends.push(v);
       if (!ends.length) continue;
       const to = ends[utils.randInt(rng, ends.length)];
-      const route = graphlib.routeTo(sp, from, to);
+      const route = graph.routeTo(sp, from, to);
       return Object.assign({ from, to, lengthPx: route.lengthPx }, extras(g, route, rng, o, data, { from, to }));
     }
     throw new Error(
@@ -118,7 +118,7 @@
   function routeExtras(data, spec, seed, options) {
     const o = Object.assign({}, DEFAULTS, options || {});
     const g = mapInfo(data).g;
-    const route = graphlib.routeThrough(g, [spec.from].concat(spec.via || [], [spec.to]));
+    const route = graph.routeThrough(g, [spec.from].concat(spec.via || [], [spec.to]));
     if (!route) throw new Error(`${data.name}: there is no drivable route from node ${spec.from} to node ${spec.to}`);
     return extras(g, route, utils.createRng(utils.deriveSeed(seed, 73)), o, data, spec);
   }
@@ -136,10 +136,10 @@
       const from = near[utils.randInt(rng, near.length)];
       const to = near[utils.randInt(rng, near.length)];
       if (from === to) continue;
-      const r = graphlib.shortestRoute(g, from, to);
+      const r = graph.shortestRoute(g, from, to);
       if (!r || r.lengthPx < 300) continue;
       const along = Math.round(rng() * r.lengthPx * 0.5);
-      const p = pointAlong(graphlib.routePolyline(g, r), along);
+      const p = pointAlong(graph.routePolyline(g, r), along);
       if (Math.hypot(p[0] - start[0], p[1] - start[1]) < o.trafficClearPx) continue;
       const speed = Math.round((o.trafficSpeed[0] + (o.trafficSpeed[1] - o.trafficSpeed[0]) * rng()) * 100) / 100;
       out.push({ from, to, along, speed });
@@ -202,6 +202,8 @@
     return [line.xs[line.xs.length - 1], line.ys[line.ys.length - 1]];
   }
 
+  const adversaryText = (level) => (level ? `, adversaries level ${level}` : '');
+
   /** The map track with route `seed` (name MAP-rSEED, or MAP-rSEED-aL with adversaries of level
    * L): same graph object (so its borders are built once), obstacles and buildings. The route,
    * its traffic and blocks are the same with and without adversaries; these come on top. */
@@ -211,7 +213,7 @@
     const route = Object.assign({}, data.route, { from: r.from, to: r.to });
     return Object.assign({}, data, {
       name: `${data.name}-r${seed}${level ? `-a${level}` : ''}`,
-      title: `${data.title || data.name} · route ${seed} (${poolOf(seed)})${level ? `, adversaries level ${level}` : ''}`,
+      title: `${data.title || data.name} · route ${seed} (${poolOf(seed)})${adversaryText(level)}`,
       route,
       traffic: r.traffic,
       obstacles: (data.obstacles || []).filter((ob) => !ob.block).concat(r.blocks),

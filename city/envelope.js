@@ -18,7 +18,8 @@
     discSides: 16, // sides of the polygon that stands for a vertex disc (plus the vertices where segment sides end)
     insideEpsPx: 1e-7, // px: a point must be this far inside a piece to be covered (touching is not)
     minSegmentPx: 1e-6, // px: shorter border pieces are dropped
-    weldPx: 0.01, // px: endpoints this close are made one (clipping two outlines at their crossing gives two roundings of one point)
+    // px: endpoints this close are made one (clipping two outlines at their crossing gives two roundings of one point)
+    weldPx: 0.01,
   });
 
   /** Edge polylines: edges[e] = { xs, ys, halfWidth } (Float64Array points, travel order). Returns
@@ -148,7 +149,8 @@
   /** A grid over piece boxes, for "which pieces may touch this box". */
   function pieceIndex(pieces) {
     const flat = new Float64Array(pieces.length * 4);
-    pieces.forEach((p, i) => flat.set([p.box[0], p.box[1], p.box[2], p.box[3]], i * 4)); // the box's diagonal as a "segment"
+    // the box's diagonal as a "segment"
+    pieces.forEach((p, i) => flat.set([p.box[0], p.box[1], p.box[2], p.box[3]], i * 4));
     const g = grid.buildSegmentGrid(flat, { cellSizePx: 128 });
     const out = new Int32Array(pieces.length + 1);
     const box = new Float64Array(4);
@@ -241,7 +243,8 @@
     const kept = new Set();
     for (const [a, b, key] of pairs) {
       if (seen.get(key) > 1) {
-        if (kept.has(key) || (inside && inside(a, b))) continue; // shared outline: once if it bounds the union, never if the union is on both sides
+        // shared outline: once if it bounds the union, never if the union is on both sides
+        if (kept.has(key) || (inside && inside(a, b))) continue;
         kept.add(key);
       }
       out.push(a[0], a[1], b[0], b[1]);

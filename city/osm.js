@@ -40,7 +40,8 @@
     kerbM: 1, // m added to lanes × lane width (both kerbs)
     minWidthM: 4.5, // m: no street narrower (the car is 1.9 m wide)
     service: false, // keep highway=service too
-    missingNodes: 'skip', // 'skip': drop the parts of ways whose nodes are not in the file (a bbox export has them), with a warning; 'error'
+    // 'skip': drop the parts of ways whose nodes are not in the file (a bbox export has them), with a warning; 'error'
+    missingNodes: 'skip',
     buildings: true, // keep building outlines for drawing
     parkedPerKm: 6, // parked cars per km of each side of a street at least parkMinWidthM wide
     parkMinWidthM: 7, // m
@@ -73,7 +74,8 @@
     const lanesTag = Math.round(firstNumber(tags.lanes));
     const lanes = lanesTag >= 1 && lanesTag <= 16 ? lanesTag : CLASS_LANES[tags.highway][oneway ? 1 : 0];
     let widthM = firstNumber(tags.width);
-    if (!(widthM > 0) || /ft|'/.test(tags.width)) widthM = lanes * o.laneWidthM + o.kerbM; // feet are rare enough to fall back
+    // no width, or one in feet (rare enough to fall back): the lanes' width and the kerbs
+    if (!(widthM > 0) || /ft|'/.test(tags.width)) widthM = lanes * o.laneWidthM + o.kerbM;
     return { widthM: Math.max(o.minWidthM, widthM), lanes, oneway, reverse };
   }
 
@@ -141,12 +143,14 @@
     }
     if (missing)
       warnings.push(
-        `${missing} node references of drivable ways are not in the file (${firstMissing}, …): those parts were left out`,
+        `${missing} node references of drivable ways are not in the file (${firstMissing}, …): ` +
+          'those parts were left out',
       );
     if (!runs.length)
       fail(
         '(file)',
-        `no drivable roads left: the ${ways.length} drivable ways ${o.bbox ? 'lie outside the box, or ' : ''}reference nodes that are not in the file`,
+        `no drivable roads left: the ${ways.length} drivable ways ` +
+          `${o.bbox ? 'lie outside the box, or ' : ''}reference nodes that are not in the file`,
       );
     const used = new Map();
     for (const r of runs)
@@ -258,7 +262,8 @@
     } catch (e) {
       fail(
         '(file)',
-        `its ${edges.length} streets hold no route of ${cityroutes.DEFAULTS.minRouteM}–${cityroutes.DEFAULTS.maxRouteM} m to drive (${e.message})`,
+        `its ${edges.length} streets hold no route of ` +
+          `${cityroutes.DEFAULTS.minRouteM}–${cityroutes.DEFAULTS.maxRouteM} m to drive (${e.message})`,
       );
     }
     trackformat.validateTrack(track, file);

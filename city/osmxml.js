@@ -38,6 +38,8 @@
     });
   }
 
+  const versionText = (v) => (v === undefined ? 'no version' : `version "${v}"`);
+
   /** Parses OSM XML text. Throws an OsmError naming the file and the line. */
   function parseOsm(text, fileName) {
     const file = fileName || 'map.osm';
@@ -136,9 +138,7 @@
         sawRoot = true;
         osm.version = attrs.version || null;
         if (osm.version !== '0.6')
-          fail(
-            `expected OSM XML version 0.6, got ${attrs.version === undefined ? 'no version' : `version "${attrs.version}"`}`,
-          );
+          fail(`expected OSM XML version 0.6, got ${versionText(attrs.version)}`);
       } else element(name, attrs, stack[stack.length - 1]);
       if (!selfClosing) stack.push(name);
       else if (name === 'way') {

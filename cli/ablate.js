@@ -53,7 +53,8 @@ const f1 = (v, d = 1) => (v === null || v === undefined ? '–' : v.toFixed(d));
 async function main(argv) {
   const a = cli.parse(SPEC, argv);
   if (a.help) {
-    process.stdout.write(cli.help('ablate.js — one switch of the GA at a time', 'node cli/ablate.js [options]', SPEC));
+    const usage = 'node cli/ablate.js [options]';
+    process.stdout.write(cli.help('ablate.js — one switch of the GA at a time', usage, SPEC));
     return 0;
   }
   const pick = a.only ? a.only.split(',').map(Number) : VARIANTS.map((_, k) => k);
@@ -81,9 +82,9 @@ async function main(argv) {
         best: r.curve[r.curve.length - 1].best,
         reach90: (experiment.toReach(r.curve, 90) || {}).steps || null,
       });
-      process.stdout.write(
-        `${label} · seed ${seed}/${a.seeds}: held-out success ${r.heldOut.successRate.toFixed(1)} %  (elapsed ${cli.duration((Date.now() - t0) / 1000)})\n`,
-      );
+      const elapsed = cli.duration((Date.now() - t0) / 1000);
+      const result = `held-out success ${r.heldOut.successRate.toFixed(1)} %`;
+      process.stdout.write(`${label} · seed ${seed}/${a.seeds}: ${result}  (elapsed ${elapsed})\n`);
     }
     results.push({ k, label, options: opts, runs });
   }
@@ -118,17 +119,24 @@ async function main(argv) {
   const L = [
     `# Ablations of the paper's GA — ${rep.date}`,
     '',
-    `${a.seeds} seeds per variant, ${a.steps.toLocaleString('en-US')} environment steps per run, training on ${trainNames.join(', ')}, held-out success on ${testNames.length} circuits. Effect = mean held-out success minus the default's, with a 95 % bootstrap interval (seeds resampled in each group): an interval that excludes 0 is a real effect at this sample size. Machine: ${rep.machine}; wall time ${rep.wallS.toFixed(0)} s; \`${rep.command}\`.`,
+    `${a.seeds} seeds per variant, ${a.steps.toLocaleString('en-US')} environment steps per run, training on ` +
+      `${trainNames.join(', ')}, held-out success on ${testNames.length} circuits. Effect = mean held-out success ` +
+      `minus the default's, with a 95 % bootstrap interval (seeds resampled in each group): an interval that ` +
+      `excludes 0 is a real effect at this sample size. Machine: ${rep.machine}; wall time ${rep.wallS.toFixed(0)} ` +
+      `s; \`${rep.command}\`.`,
     '',
   ];
   L.push(
-    '| variant | held-out success % (mean [95 %]) | effect vs default (points) | median best fitness | reached 90 % training success (runs, median steps) |',
+    '| variant | held-out success % (mean [95 %]) | effect vs default (points) | median best fitness | reached 90 % ' +
+      'training success (runs, median steps) |',
     '|---|---:|---:|---:|---:|',
   );
-  for (const r of results)
-    L.push(
-      `| ${r.label} | ${f1(r.heldOut.mean)} [${f1(r.heldOut.lo)}, ${f1(r.heldOut.hi)}] | ${r.k === 0 ? '–' : `${f1(r.effect.diff)} [${f1(r.effect.lo)}, ${f1(r.effect.hi)}]`} | ${f1(r.bestFitness)} | ${r.reach90.reached}/${a.seeds}${r.reach90.medianSteps ? `, ${Math.round(r.reach90.medianSteps).toLocaleString('en-US')}` : ''} |`,
-    );
+  for (const r of results) {
+    const held = `${f1(r.heldOut.mean)} [${f1(r.heldOut.lo)}, ${f1(r.heldOut.hi)}]`;
+    const effect = r.k === 0 ? '–' : `${f1(r.effect.diff)} [${f1(r.effect.lo)}, ${f1(r.effect.hi)}]`;
+    const steps = r.reach90.medianSteps ? `, ${Math.round(r.reach90.medianSteps).toLocaleString('en-US')}` : '';
+    L.push(`| ${r.label} | ${held} | ${effect} | ${f1(r.bestFitness)} | ${r.reach90.reached}/${a.seeds}${steps} |`);
+  }
   fs.mkdirSync(a.out, { recursive: true });
   nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(rep, null, 1) + '\n');
   nodeio.writeFileAtomic(path.join(a.out, 'report.md'), L.join('\n') + '\n');

@@ -72,12 +72,11 @@ async function evolve(names, options, workers, onGeneration) {
       const r = pool ? await pool.step(tr) : trainer.step(tr);
       const xs = [];
       const ys = []; // the generation just scored: its results hold where each car ended
-      for (const res of tr.results)
-        for (let i = 0; i < res.status.length; i++)
-          if (res.status[i] === 2 || res.status[i] === 3) {
-            xs.push(res.x[i]);
-            ys.push(res.y[i]);
-          }
+      for (const res of tr.results) {
+        const p = crashmap.crashPoints(res.status, res.x, res.y);
+        xs.push(...p.xs);
+        ys.push(...p.ys);
+      }
       crashmap.recordPoints(crashes, r.generation, xs, ys);
       if (onGeneration) onGeneration(r);
     }
@@ -158,7 +157,8 @@ async function main(argv) {
   for (let seed = 1; seed <= a.seeds; seed++) {
     const say = (what) => (r) =>
       process.stdout.write(
-        `\rseed ${seed}/${a.seeds}  ${what}  generation ${r.generation + 1}  best ${r.best.toFixed(1)}  crashed ${r.crashed}   ${cli.duration((Date.now() - t0) / 1000)}   `,
+        `\rseed ${seed}/${a.seeds}  ${what}  generation ${r.generation + 1}  best ${r.best.toFixed(1)}  crashed ` +
+          `${r.crashed}   ${cli.duration((Date.now() - t0) / 1000)}   `,
       );
     const circuits = await evolve(
       nodeio.DEFAULT_CURRICULUM.slice(),
@@ -272,7 +272,9 @@ function summarize(a, runs, trainNames, tests, elapsedS) {
         perSeed: evals.map((e) => e.summary),
       };
       rows.push(
-        `| ${label} | ${places[where]} | ${pct(s.value)} [${pct(s.lo)}, ${pct(s.hi)}] | ${pct(f.value)} [${pct(f.lo)}, ${pct(f.hi)}] | ${av ? `${pct(av.value)} (${av.k}/${av.n})` : '–'} | ${adv ? `${pct(adv.value)} (${adv.k}/${adv.n})` : '–'} | ${pct(100 * crashed)} |`,
+        `| ${label} | ${places[where]} | ${pct(s.value)} [${pct(s.lo)}, ${pct(s.hi)}] | ${pct(f.value)} ` +
+          `[${pct(f.lo)}, ${pct(f.hi)}] | ${av ? `${pct(av.value)} (${av.k}/${av.n})` : '–'} | ` +
+          `${adv ? `${pct(adv.value)} (${adv.k}/${adv.n})` : '–'} | ${pct(100 * crashed)} |`,
       );
     }
   }
@@ -283,7 +285,12 @@ function summarize(a, runs, trainNames, tests, elapsedS) {
     const first = at(0);
     const fifth = at(4);
     const last = lists.map((l) => l[l.length - 1]);
-    return `generation 1: ${mean(first, (x) => x.crashes).toFixed(0)} crashes (${pct(100 * mean(first, (x) => x.inOldZones / Math.max(1, x.crashes)))} % in the 10 hottest cells of generations 1–5); generation 5: ${mean(fifth, (x) => x.crashes).toFixed(0)} (${pct(100 * mean(fifth, (x) => x.inOldZones / Math.max(1, x.crashes)))} %); last generation: ${mean(last, (x) => x.crashes).toFixed(0)} (${pct(100 * mean(last, (x) => x.inOldZones / Math.max(1, x.crashes)))} %)`;
+    return `generation 1: ${mean(first, (x) => x.crashes).toFixed(0)} crashes ` +
+      `(${pct(100 * mean(first, (x) => x.inOldZones / Math.max(1, x.crashes)))} % in the 10 hottest cells of ` +
+      `generations 1–5); generation 5: ${mean(fifth, (x) => x.crashes).toFixed(0)} ` +
+      `(${pct(100 * mean(fifth, (x) => x.inOldZones / Math.max(1, x.crashes)))} %); last generation: ` +
+      `${mean(last, (x) => x.crashes).toFixed(0)} ` +
+      `(${pct(100 * mean(last, (x) => x.inOldZones / Math.max(1, x.crashes)))} %)`;
   };
   json.crashTrend = Object.fromEntries(runs.map((r) => [r.seed, r.crashTrend]));
   // the feedback question, seed by seed: pooled intervals treat checkpoints as independent and
@@ -296,27 +303,59 @@ function summarize(a, runs, trainNames, tests, elapsedS) {
     );
     json.feedbackPaired[where] = p;
     const sign = (v) => (v === null ? '–' : `${v >= 0 ? '+' : '−'}${Math.abs(v).toFixed(1)}`);
-    return `- ${places[where]}: ${sign(p.diff)} points [${sign(p.lo)}, ${sign(p.hi)}], better on ${p.better} of ${p.n} seeds (per seed ${p.a.map(pct).join(' / ')} against ${p.b.map(pct).join(' / ')})`;
+    return `- ${places[where]}: ${sign(p.diff)} points [${sign(p.lo)}, ${sign(p.hi)}], better on ${p.better} of ` +
+      `${p.n} seeds (per seed ${p.a.map(pct).join(' / ')} against ${p.b.map(pct).join(' / ')})`;
   });
-  const md = `# Phases 2 and 3: urban driving on ${a.map}, and adversaries — measured
-
-${new Date().toISOString().slice(0, 10)} · ${os.cpus()[0].model.trim()} (${os.cpus().length} cores) · Node ${process.version} · \`node cli/city.js --seeds ${a.seeds} --routes ${a.routes} --test ${a.test} --generations ${a.generations} --crash-penalty ${a['crash-penalty']} --near-miss-weight ${a['near-miss-weight']}${a['stall-is-crash'] === 'no' ? ' --stall-is-crash no' : ''}\` · ${cli.duration(elapsedS)}
-
-Each seed: a brain evolved on the circuits (${nodeio.DEFAULT_CURRICULUM.join(', ')}), then ${a.routes} training routes of ${a.map} (${trainNames[0]} …), starting from it, with and without collision feedback (crash ${a['crash-penalty']} points${a['stall-is-crash'] === 'yes' ? ', also for a car that stalls' : ', not for a car that stalls'}, near-miss weight ${a['near-miss-weight']}), and with feedback on the same routes with adversaries of level ${a.adversaries}; ${a.generations}-generation cap, Table 2 defaults. Evaluated alone, without dropout, on ${a.test} routes never trained on in the training area (${tests.test[0]} …) ${a.test} routes in the held-out north of the map (${tests.heldout[0]} …) and ${a.test} held-out routes with adversaries (${tests.adversarial[0]} …; their avoidance apart). Intervals: Wilson 95 % over pooled checkpoints / episodes / encounters.
-
-| brain | routes | success rate % (Eq. 16) | routes finished % | collision avoidance %, obstacles and traffic | adversaries avoided % | crashed or off-road % |
-| --- | --- | --- | --- | --- | --- | --- |
-${rows.join('\n')}
-
-Collision feedback against Eq. 7 only, paired by seed (the same circuit brain continued both ways): success with feedback minus without, mean over seeds with a bootstrap 95 % interval over the seeds:
-${pairedLines.join('\n')}
-
-Where the population crashed while training on the city (mean over seeds):
-- with collision feedback: ${trend('city')}
-- Eq. 7 only: ${trend('cityNoFeedback')}
-
-Map data © OpenStreetMap contributors, ODbL 1.0.
-`;
+  const stall = a['stall-is-crash'] === 'no' ? ' --stall-is-crash no' : '';
+  const flags = `--crash-penalty ${a['crash-penalty']} --near-miss-weight ${a['near-miss-weight']}${stall}`;
+  const size = `--seeds ${a.seeds} --routes ${a.routes} --test ${a.test} --generations ${a.generations}`;
+  const command = `node cli/city.js ${size} ${flags}`;
+  const machine = `${os.cpus()[0].model.trim()} (${os.cpus().length} cores) · Node ${process.version}`;
+  const stalls = a['stall-is-crash'] === 'yes' ? ', also for a car that stalls' : ', not for a car that stalls';
+  const feedback = `crash ${a['crash-penalty']} points${stalls}, near-miss weight ${a['near-miss-weight']}`;
+  const places3 = [
+    `${a.test} routes never trained on in the training area (${tests.test[0]} …)`,
+    `${a.test} routes in the held-out north of the map (${tests.heldout[0]} …)`,
+    `${a.test} held-out routes with adversaries (${tests.adversarial[0]} …; their avoidance apart)`,
+  ];
+  const setup = [
+    `Each seed: a brain evolved on the circuits (${nodeio.DEFAULT_CURRICULUM.join(', ')}), then ${a.routes} training`,
+    `routes of ${a.map} (${trainNames[0]} …), starting from it, with and without collision feedback (${feedback}),`,
+    `and with feedback on the same routes with adversaries of level ${a.adversaries}; ${a.generations}-generation`,
+    `cap, Table 2 defaults. Evaluated alone, without dropout, on ${places3[0]} ${places3[1]} and ${places3[2]}.`,
+    'Intervals: Wilson 95 % over pooled checkpoints / episodes / encounters.',
+  ];
+  const columns = [
+    'brain',
+    'routes',
+    'success rate % (Eq. 16)',
+    'routes finished %',
+    'collision avoidance %, obstacles and traffic',
+    'adversaries avoided %',
+    'crashed or off-road %',
+  ];
+  const md = [
+    `# Phases 2 and 3: urban driving on ${a.map}, and adversaries — measured`,
+    '',
+    `${new Date().toISOString().slice(0, 10)} · ${machine} · \`${command}\` · ${cli.duration(elapsedS)}`,
+    '',
+    setup.join(' '),
+    '',
+    `| ${columns.join(' | ')} |`,
+    '| --- | --- | --- | --- | --- | --- | --- |',
+    ...rows,
+    '',
+    'Collision feedback against Eq. 7 only, paired by seed (the same circuit brain continued both ways): success ' +
+      'with feedback minus without, mean over seeds with a bootstrap 95 % interval over the seeds:',
+    ...pairedLines,
+    '',
+    'Where the population crashed while training on the city (mean over seeds):',
+    `- with collision feedback: ${trend('city')}`,
+    `- Eq. 7 only: ${trend('cityNoFeedback')}`,
+    '',
+    'Map data © OpenStreetMap contributors, ODbL 1.0.',
+    '',
+  ].join('\n');
   return { md, json };
 }
 

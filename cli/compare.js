@@ -97,38 +97,50 @@ function summarizeGroup(runs) {
 
 function markdown(rep) {
   const L = [`# Does the GA converge faster? — ${rep.date}`, ''];
-  L.push(
-    `${rep.options.seeds} seeds per optimizer, the [8-10-2] network, training on ${rep.trainTracks.join(', ')}, final metrics on ${rep.testTracks.length} held-out circuits (${rep.testTracks[0]} …). Machine: ${rep.machine}; ${rep.options.workers} workers per run; wall time ${rep.wallS.toFixed(0)} s; \`${rep.command}\`.`,
-    '',
-  );
+  const held = `final metrics on ${rep.testTracks.length} held-out circuits (${rep.testTracks[0]} …)`;
+  const trainOn = rep.trainTracks.join(', ');
+  const setup = `${rep.options.seeds} seeds per optimizer, the [8-10-2] network, training on ${trainOn}`;
+  const cost = `${rep.options.workers} workers per run; wall time ${rep.wallS.toFixed(0)} s; \`${rep.command}\``;
+  L.push(`${setup}, ${held}. Machine: ${rep.machine}; ${cost}.`, '');
   for (const b of rep.budgets) {
     L.push(`## Budget: ${b.label}`, '');
     L.push(
-      '| optimizer | held-out success % (Wilson) | over seeds (bootstrap) | routes finished % | collision avoidance % | reached 50 % training success: runs, median steps, s | reached 90 % | P(GA beats it) on held-out success |',
+      '| optimizer | held-out success % (Wilson) | over seeds (bootstrap) | routes finished % | collision avoidance ' +
+        '% | reached 50 % training success: runs, median steps, s | reached 90 % | P(GA beats it) on held-out ' +
+        'success |',
     );
     L.push('|---|---:|---:|---:|---:|---:|---:|---:|');
-    for (const [name, g] of Object.entries(b.groups)) {
-      const w = (x) => (x.p === null ? '–' : `${f1(100 * x.p)} [${f1(100 * x.lo)}, ${f1(100 * x.hi)}]`);
-      const r = (x) =>
-        `${x.reached}/${x.of}${x.reached ? `, ${Math.round(x.medianSteps).toLocaleString('en-US')}, ${f1(x.medianSeconds)}` : ''}`;
-      L.push(
-        `| ${name} | ${w(g.success)} | ${f1(g.successSeeds.mean)} [${f1(g.successSeeds.lo)}, ${f1(g.successSeeds.hi)}] | ${w(g.finished)} | ${w(g.avoidance)} | ${r(g.reach50)} | ${r(g.reach90)} | ${name === 'ga' ? '–' : f1(b.pGaBeats[name], 2)} |`,
-      );
-    }
+    for (const [name, g] of Object.entries(b.groups)) L.push(groupRow(name, g, b));
     L.push('');
   }
   L.push(
-    "Training success = the mean over the training tracks of the share of checkpoints passed by the generation's best car (so random search, which keeps its best, can still reach a threshold). Behaviour cloning spends environment steps only on recording the expert; its training is backpropagation on those samples.",
+    "Training success = the mean over the training tracks of the share of checkpoints passed by the generation's " +
+      'best car (so random search, which keeps its best, can still reach a threshold). Behaviour cloning spends ' +
+      'environment steps only on recording the expert; its training is backpropagation on those samples.',
     '',
   );
   L.push('![curves](curves.svg)', '');
   return L.join('\n') + '\n';
 }
 
+/** One optimizer's row of a budget's table. */
+function groupRow(name, g, b) {
+  const w = (x) => (x.p === null ? '–' : `${f1(100 * x.p)} [${f1(100 * x.lo)}, ${f1(100 * x.hi)}]`);
+  const r = (x) => {
+    const when = `, ${Math.round(x.medianSteps).toLocaleString('en-US')}, ${f1(x.medianSeconds)}`;
+    return `${x.reached}/${x.of}${x.reached ? when : ''}`;
+  };
+  const seeds = `${f1(g.successSeeds.mean)} [${f1(g.successSeeds.lo)}, ${f1(g.successSeeds.hi)}]`;
+  const beats = name === 'ga' ? '–' : f1(b.pGaBeats[name], 2);
+  const cells = [name, w(g.success), seeds, w(g.finished), w(g.avoidance), r(g.reach50), r(g.reach90), beats];
+  return `| ${cells.join(' | ')} |`;
+}
+
 async function main(argv) {
   const a = cli.parse(SPEC, argv);
   if (a.help) {
-    process.stdout.write(cli.help('compare.js — the GA against the baselines', 'node cli/compare.js [options]', SPEC));
+    const usage = 'node cli/compare.js [options]';
+    process.stdout.write(cli.help('compare.js — the GA against the baselines', usage, SPEC));
     return 0;
   }
   const names = a.optimizers.split(',').map((x) => x.trim());
@@ -140,11 +152,10 @@ async function main(argv) {
   const budgets = [
     { key: 'steps', label: `${a.steps.toLocaleString('en-US')} environment steps per run`, budgetSteps: a.steps },
   ];
-  if (a.seconds > 0)
+  if (a.seconds > 0) {
     budgets.push({ key: 'seconds', label: `${a.seconds} s of wall-clock time per run`, budgetSeconds: a.seconds });
-  const t0 = Date.now();
-  const total = budgets.length * names.length * a.seeds;
-  let done = 0;
+  }
+  const progress = { t0: Date.now(), done: 0, total: budgets.length * names.length * a.seeds };
   const out = {
     date: new Date().toISOString().slice(0, 10),
     machine: `${os.cpus()[0].model.trim()} (${os.cpus().length} cores), Node ${process.version}`,
@@ -155,59 +166,61 @@ async function main(argv) {
     budgets: [],
   };
   for (const b of budgets) {
-    const runs = {};
-    for (const nm of names) {
-      runs[nm] = [];
-      for (let seed = 1; seed <= a.seeds; seed++) {
-        const r = await experiment.run(roads, testRoads, {
-          optimizer: nm,
-          seed,
-          budgetSteps: b.budgetSteps,
-          budgetSeconds: b.budgetSeconds,
-          workers: a.workers,
-        });
-        runs[nm].push(r);
-        done++;
-        const el = (Date.now() - t0) / 1000;
-        process.stdout.write(
-          `${b.key} budget · ${nm} seed ${seed}/${a.seeds}: held-out success ${r.heldOut.successRate.toFixed(1)} %, ${r.envSteps.toLocaleString('en-US')} steps, ${r.seconds.toFixed(1)} s  (${done}/${total}, elapsed ${cli.duration(el)}, ETA ≤${cli.duration((el / done) * (total - done))})\n`,
-        );
-      }
-    }
-    const groups = {};
-    const pGaBeats = {};
-    for (const nm of names) groups[nm] = summarizeGroup(runs[nm]);
-    if (runs.ga)
-      for (const nm of names)
-        if (nm !== 'ga')
-          pGaBeats[nm] = experiment.probabilityBeats(
-            runs.ga.map((r) => r.heldOut.successRate),
-            runs[nm].map((r) => r.heldOut.successRate),
-          );
-    out.budgets.push({
-      key: b.key,
-      label: b.label,
-      groups,
-      pGaBeats,
-      runs: Object.fromEntries(
-        Object.entries(runs).map(([k, v]) => [
-          k,
-          v.map((r) => ({
-            curve: r.curve,
-            envSteps: r.envSteps,
-            seconds: r.seconds,
-            heldOut: r.heldOut,
-            genome: Array.from(r.genome),
-          })),
-        ]),
-      ),
-    });
+    const runs = await runBudget(b, names, a, roads, testRoads, progress);
+    out.budgets.push(budgetResult(b, names, runs));
   }
-  out.wallS = (Date.now() - t0) / 1000;
+  out.wallS = (Date.now() - progress.t0) / 1000;
   fs.mkdirSync(a.out, { recursive: true });
   nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(out) + '\n');
   nodeio.writeFileAtomic(path.join(a.out, 'report.md'), markdown(out));
-  const sb = out.budgets[0];
+  nodeio.writeFileAtomic(path.join(a.out, 'curves.svg'), curves(out.budgets[0], names, a));
+  process.stdout.write(`\n${markdown(out)}\nwritten to ${path.join(a.out, 'report.md')}, report.json, curves.svg\n`);
+  return 0;
+}
+
+/** Every optimizer, every seed, on one budget: { name: [experiment.run result] }. */
+async function runBudget(b, names, a, roads, testRoads, progress) {
+  const runs = {};
+  for (const nm of names) {
+    runs[nm] = [];
+    for (let seed = 1; seed <= a.seeds; seed++) {
+      const options = { optimizer: nm, seed, budgetSteps: b.budgetSteps, budgetSeconds: b.budgetSeconds };
+      const r = await experiment.run(roads, testRoads, Object.assign(options, { workers: a.workers }));
+      runs[nm].push(r);
+      progress.done++;
+      const el = (Date.now() - progress.t0) / 1000;
+      const eta = (el / progress.done) * (progress.total - progress.done);
+      const result = `held-out success ${r.heldOut.successRate.toFixed(1)} %`;
+      const cost = `${r.envSteps.toLocaleString('en-US')} steps, ${r.seconds.toFixed(1)} s`;
+      const time = `(${progress.done}/${progress.total}, elapsed ${cli.duration(el)}, ETA ≤${cli.duration(eta)})`;
+      process.stdout.write(`${b.key} budget · ${nm} seed ${seed}/${a.seeds}: ${result}, ${cost}  ${time}\n`);
+    }
+  }
+  return runs;
+}
+
+/** A budget's summary per optimizer, P(GA beats it), and every run's curve and genome. */
+function budgetResult(b, names, runs) {
+  const groups = {};
+  const pGaBeats = {};
+  for (const nm of names) groups[nm] = summarizeGroup(runs[nm]);
+  const success = (nm) => runs[nm].map((r) => r.heldOut.successRate);
+  for (const nm of names) {
+    if (runs.ga && nm !== 'ga') pGaBeats[nm] = experiment.probabilityBeats(success('ga'), success(nm));
+  }
+  const kept = (r) => ({
+    curve: r.curve,
+    envSteps: r.envSteps,
+    seconds: r.seconds,
+    heldOut: r.heldOut,
+    genome: Array.from(r.genome),
+  });
+  const perRun = Object.fromEntries(Object.entries(runs).map(([k, v]) => [k, v.map(kept)]));
+  return { key: b.key, label: b.label, groups, pGaBeats, runs: perRun };
+}
+
+/** curves.svg: best fitness and training success against environment steps, per optimizer. */
+function curves(sb, names, a) {
   const grid = Array.from({ length: 41 }, (_, k) => (a.steps * k) / 40);
   const series = (key) =>
     names.map((nm) => ({
@@ -215,20 +228,12 @@ async function main(argv) {
       color: COLORS[nm],
       runs: sb.runs[nm].map((r) => grid.map((x) => experiment.valueAt(r.curve, key, 'steps', x))),
     }));
-  nodeio.writeFileAtomic(
-    path.join(a.out, 'curves.svg'),
-    seriesSvg(
-      [
-        { title: 'best fitness so far', series: series('best') },
-        { title: 'training success of the best car so far (%)', series: series('success') },
-      ],
-      grid.map((x) => `${(x / 1e6).toFixed(1)}M`),
-      'environment steps (car-steps)',
-      `Convergence against environment steps, median and interquartile band over ${a.seeds} seeds`,
-    ),
-  );
-  process.stdout.write(`\n${markdown(out)}\nwritten to ${path.join(a.out, 'report.md')}, report.json, curves.svg\n`);
-  return 0;
+  const panels = [
+    { title: 'best fitness so far', series: series('best') },
+    { title: 'training success of the best car so far (%)', series: series('success') },
+  ];
+  const caption = `Convergence against environment steps, median and interquartile band over ${a.seeds} seeds`;
+  return seriesSvg(panels, grid.map((x) => `${(x / 1e6).toFixed(1)}M`), 'environment steps (car-steps)', caption);
 }
 
 if (require.main === module) {

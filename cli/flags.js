@@ -53,7 +53,8 @@ function convert(o, value) {
 
 function help(title, usage, spec) {
   const rows = spec.map((o) => {
-    const left = `  --${o.name}${o.type === 'bool' ? '' : ` ${o.choices ? o.choices.join('|') : o.type === 'string' ? 'S' : 'N'}`}`;
+    const value = o.choices ? o.choices.join('|') : o.type === 'string' ? 'S' : 'N';
+    const left = `  --${o.name}${o.type === 'bool' ? '' : ` ${value}`}`;
     const def = o.type === 'bool' || o.def === undefined ? '' : ` (default: ${o.def})`;
     return `${left.padEnd(34)} ${o.help}${def}`;
   });

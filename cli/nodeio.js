@@ -13,7 +13,8 @@ const trackgen = require('../eval/trackgen.js');
 const cityroutes = require('../city/cityroutes.js');
 
 const TRACK_DIR = path.join(__dirname, '..', 'tracks');
-const DEFAULT_CURRICULUM = Object.freeze(['oval', 'scurves', 'hairpins', 'obstacles']); // Section 3.E: increasing complexity
+// Section 3.E: increasing complexity
+const DEFAULT_CURRICULUM = Object.freeze(['oval', 'scurves', 'hairpins', 'obstacles']);
 
 /** Names of the shipped tracks (tracks/*.js). */
 function listTracks() {
@@ -36,7 +37,8 @@ function loadTrack(nameOrPath) {
     const base = readTrackData(variant.map);
     if (!base.data.graph)
       throw new Error(
-        `${nameOrPath}: ${base.shown} is not a city map, so it has no route ${variant.seed} (routes: MAP-rSEED of a track with a road graph)`,
+        `${nameOrPath}: ${base.shown} is not a city map, so it has no route ${variant.seed} (routes: MAP-rSEED of a ` +
+          `track with a road graph)`,
       );
     return road.buildRoad(cityroutes.variant(base.data, variant.seed, variant.level), nameOrPath);
   }

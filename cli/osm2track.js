@@ -92,7 +92,8 @@ function main(argv, out) {
     throw new osmxml.OsmError(
       inFile,
       '(file)',
-      `${(stat.size / 1048576).toFixed(0)} MB is more than ${MAX_BYTES / 1048576} MB: cut a smaller extract (osmium extract --bbox …)`,
+      `${(stat.size / 1048576).toFixed(0)} MB is more than ${MAX_BYTES / 1048576} MB: cut a smaller extract (osmium ` +
+        `extract --bbox …)`,
     );
   const t0 = Date.now();
   const data = osmxml.parseOsm(fs.readFileSync(inFile, 'utf8'), inFile);
@@ -115,7 +116,10 @@ function main(argv, out) {
   nodeio.writeFileAtomic(outFile, text);
   for (const w of report.warnings) out.write(`warning: ${inFile}: ${w}\n`);
   out.write(
-    `${outFile}: ${report.edges} streets (${report.drivableWays} drivable of ${report.ways} ways), ${report.nodes} junctions and ends, ${rd.segs.length / 4} border segments, ${report.buildings} buildings, ${report.parked} parked cars; route with ${report.blocks} road-works blocks, ${(rd.routeLengthPx / track.osm.pxPerMetre).toFixed(0)} m; ${((Date.now() - t0) / 1000).toFixed(1)} s\n`,
+    `${outFile}: ${report.edges} streets (${report.drivableWays} drivable of ${report.ways} ways), ${report.nodes} ` +
+      `junctions and ends, ${rd.segs.length / 4} border segments, ${report.buildings} buildings, ${report.parked} ` +
+      `parked cars; route with ${report.blocks} road-works blocks, ` +
+      `${(rd.routeLengthPx / track.osm.pxPerMetre).toFixed(0)} m; ${((Date.now() - t0) / 1000).toFixed(1)} s\n`,
   );
   out.write(`${track.attribution}\n`);
   return 0;

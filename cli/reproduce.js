@@ -141,18 +141,22 @@ const cell = (m, unit) =>
 function markdown(rep) {
   const L = [];
   L.push(`# Reproduction of Table 3 — ${rep.date}`, '');
+  const seeds = rep.seeds.map((s) => s.seed).join(', ');
+  const each = `each ${rep.options.population} cars, at most ${rep.options.generations} generations, Table 2 defaults`;
+  L.push(`${rep.seeds.length} training runs (seeds ${seeds}), ${each}, on ${rep.trainTracks.join(', ')}.`);
   L.push(
-    `${rep.seeds.length} training runs (seeds ${rep.seeds.map((s) => s.seed).join(', ')}), each ${rep.options.population} cars, at most ${rep.options.generations} generations, Table 2 defaults, on ${rep.trainTracks.join(', ')}.`,
-  );
-  L.push(
-    `Metrics of each run's initial controller (the best of generation 1) and final controller (train.js's saved brain) on ${rep.testTracks.length} held-out procedural circuits (${rep.testTracks[0]} … ${rep.testTracks[rep.testTracks.length - 1]}, seeds never trained on). Mean and 95 % interval across seeds: Wilson score intervals on pooled counts for rates, percentile bootstrap over the seeds' means for the rest.`,
+    `Metrics of each run's initial controller (the best of generation 1) and final controller (train.js's saved ` +
+      `brain) on ${rep.testTracks.length} held-out procedural circuits (${rep.testTracks[0]} … ` +
+      `${rep.testTracks[rep.testTracks.length - 1]}, seeds never trained on). Mean and 95 % interval across seeds: ` +
+      `Wilson score intervals on pooled counts for rates, percentile bootstrap over the seeds' means for the rest.`,
     '',
   );
   L.push(`Machine: ${rep.machine}. Wall time: ${rep.wallS.toFixed(0)} s. Command: \`${rep.command}\`.`, '');
   L.push('| metric | paper initial | ours initial | paper final | ours final |', '|---|---:|---:|---:|---:|');
   for (const [k, p] of Object.entries(PAPER)) {
     L.push(
-      `| ${p.label}${p.unit ? ` (${p.unit})` : ''} | ${p.initial === null ? '–' : p.initial} | ${cell(rep.initial[k], p.unit)} | ${p.final} | ${cell(rep.final[k], p.unit)} |`,
+      `| ${p.label}${p.unit ? ` (${p.unit})` : ''} | ${p.initial === null ? '–' : p.initial} | ` +
+        `${cell(rep.initial[k], p.unit)} | ${p.final} | ${cell(rep.final[k], p.unit)} |`,
     );
   }
   L.push(
@@ -160,17 +164,21 @@ function markdown(rep) {
     '',
   );
   L.push(
-    "Wilson intervals on pooled counts treat every checkpoint (or encounter) as an independent trial, so they leave out how much runs differ from seed to seed. The same final rates with a percentile bootstrap over the seeds' own values instead:",
+    "Wilson intervals on pooled counts treat every checkpoint (or encounter) as an independent trial, so they leave " +
+      "out how much runs differ from seed to seed. The same final rates with a percentile bootstrap over the seeds' " +
+      "own values instead:",
     '',
   );
   L.push(
-    `success rate ${cell(rep.seedSpread.successRate, '%')} %, collision avoidance ${cell(rep.seedSpread.collisionAvoidance, '%')} %, routes finished ${cell(rep.seedSpread.finishRate, '%')} %.`,
+    `success rate ${cell(rep.seedSpread.successRate, '%')} %, collision avoidance ` +
+      `${cell(rep.seedSpread.collisionAvoidance, '%')} %, routes finished ${cell(rep.seedSpread.finishRate, '%')} %.`,
     '',
   );
   L.push('Outcomes of the final controllers on the held-out circuits (share of episodes):', '');
   const o = rep.finalOutcomes;
   L.push(
-    `finished ${(100 * o.finished).toFixed(1)} %, crashed ${(100 * o.crashed).toFixed(1)} %, off-road ${(100 * o.offroad).toFixed(1)} %, timed out ${(100 * o.timeout).toFixed(1)} %.`,
+    `finished ${(100 * o.finished).toFixed(1)} %, crashed ${(100 * o.crashed).toFixed(1)} %, off-road ` +
+      `${(100 * o.offroad).toFixed(1)} %, timed out ${(100 * o.timeout).toFixed(1)} %.`,
     '',
   );
   L.push("Generations to convergence (first generation whose best fitness is within 5 % of the run's final best):", '');
@@ -180,7 +188,8 @@ function markdown(rep) {
   );
   for (const s of rep.seeds)
     L.push(
-      `| ${s.seed} | ${s.generations} | ${s.stopReason} | ${s.convergenceGeneration} | ${s.final.summary.successRate.toFixed(1)} | ${(100 * s.final.summary.outcomes.finished).toFixed(1)} |`,
+      `| ${s.seed} | ${s.generations} | ${s.stopReason} | ${s.convergenceGeneration} | ` +
+        `${s.final.summary.successRate.toFixed(1)} | ${(100 * s.final.summary.outcomes.finished).toFixed(1)} |`,
     );
   L.push(
     '',
@@ -214,7 +223,9 @@ async function main(argv) {
       const el = (Date.now() - t0) / 1000;
       const done = k - 1 + tr.generation / a.generations;
       const eta = (el / done) * (a.seeds - done);
-      const line = `seed ${k}/${a.seeds}  generation ${tr.generation}  best ${tr.history[tr.history.length - 1].best.toFixed(1)}  elapsed ${cli.duration(el)}  ETA ≤${cli.duration(eta)}`;
+      const best = tr.history[tr.history.length - 1].best.toFixed(1);
+      const time = `elapsed ${cli.duration(el)}  ETA ≤${cli.duration(eta)}`;
+      const line = `seed ${k}/${a.seeds}  generation ${tr.generation}  best ${best}  ${time}`;
       if (a.json) process.stdout.write(JSON.stringify({ seed: k, generation: tr.generation, elapsedS: el }) + '\n');
       else if (process.stdout.isTTY) process.stdout.write(`\r\x1b[2K${line}`);
       else if (tr.generation % 10 === 0 || tr.stopped) process.stdout.write(`${line}\n`);
@@ -222,7 +233,8 @@ async function main(argv) {
     runs.push(r);
     if (!a.json)
       process.stdout.write(
-        `${process.stdout.isTTY ? '\n' : ''}seed ${k}: ${r.generations} generations (${r.stopReason}); held-out success ${r.initial.summary.successRate.toFixed(1)} % → ${r.final.summary.successRate.toFixed(1)} %\n`,
+        `${process.stdout.isTTY ? '\n' : ''}seed ${k}: ${r.generations} generations (${r.stopReason}); held-out ` +
+          `success ${r.initial.summary.successRate.toFixed(1)} % → ${r.final.summary.successRate.toFixed(1)} %\n`,
       );
   }
   const keys = [...Object.keys(PAPER), 'finishRate'];

@@ -22,7 +22,8 @@ const SPEC = [
     name: 'tracks',
     type: 'string',
     def: nodeio.DEFAULT_CURRICULUM.join(','),
-    help: 'comma-separated track names, files (.js / .json), gen-SEED or train:N (N procedural circuits); fitness is the mean over them',
+    help: 'comma-separated track names, files (.js / .json), gen-SEED or train:N (N procedural circuits); fitness is ' +
+      'the mean over them',
   },
   {
     name: 'optimizer',
@@ -147,7 +148,9 @@ const SPEC = [
   {
     name: 'init',
     type: 'string',
-    help: 'curriculum: start the population from this brain file (e.g. one trained on circuits) instead of random weights',
+    help:
+      'curriculum: start the population from this brain file (e.g. one trained on circuits) instead of ' +
+      'random weights',
   },
   {
     name: 'init-sigma',
@@ -264,89 +267,109 @@ async function brainFile(tr, trackNames, config, reason, pool) {
   });
 }
 
+const NO_INIT_HINT = ' (npm run train makes brains/best-brain.json, the circuit brain npm run train:city starts from)';
+
 async function main(argv) {
   const a = cli.parse(SPEC, argv);
   if (a.help) {
-    process.stdout.write(
-      cli.help(
-        "train.js — evolve a driving brain with the paper's genetic algorithm",
-        'node cli/train.js [options]',
-        SPEC,
-      ),
-    );
+    const title = "train.js — evolve a driving brain with the paper's genetic algorithm";
+    process.stdout.write(cli.help(title, 'node cli/train.js [options]', SPEC));
     return 0;
   }
   const config = configFrom(a);
-  if (a.init) {
-    let start;
-    try {
-      start = nodeio.readBrain(a.init, config.shape.join('-'));
-    } catch (e) {
-      throw new Error(
-        `--init: ${e.message}${/no such file/.test(e.message) ? ' (npm run train makes brains/best-brain.json, the circuit brain npm run train:city starts from)' : ''}`,
-      );
-    }
-    config.initGenome = Array.from(start.genome);
-    config.initFrom = a.init;
-  }
+  if (a.init) startFrom(config, a.init);
   const trackNames = nodeio.expandTracks(a.tracks);
   const roads = trackNames.map((t) => nodeio.loadTrack(t));
   if (config.optimizer === 'bc') return trainBc(a, config, trackNames, roads);
   const tr = trainer.createTrainer(roads, config);
-  const tty = process.stdout.isTTY && !a.json;
-  let interrupted = false;
-  const onSigint = () => {
-    interrupted = true;
-  };
-  process.on('SIGINT', onSigint);
   const t0 = Date.now();
   const pool = a.workers > 1 ? parallel.createPool(roads, config, a.workers) : null;
-  if (!a.json)
-    process.stdout.write(
-      `training [${config.shape.join('-')}] × ${tr.fitness.length} with ${config.optimizer} on ${trackNames.join(', ')} (seed ${config.seed}, ${a.workers} worker${a.workers > 1 ? 's' : ''}); writing ${a.out}\n`,
-    );
-  let failure = null;
-  while (!tr.stopped && !interrupted) {
+  if (!a.json) {
+    const workers = `${a.workers} worker${a.workers > 1 ? 's' : ''}`;
+    const net = `[${config.shape.join('-')}] × ${tr.fitness.length}`;
+    const what = `${net} with ${config.optimizer} on ${trackNames.join(', ')}`;
+    process.stdout.write(`training ${what} (seed ${config.seed}, ${workers}); writing ${a.out}\n`);
+  }
+  const run = await evolve(tr, pool, a, config, t0);
+  const reason = run.failure ? 'failed' : run.interrupted ? 'interrupted' : tr.stopped;
+  if (!tr.best.genome) {
+    if (pool) await pool.close();
+    const why = `${run.failure ? run.failure.message + '\n' : ''}${reason}`;
+    process.stderr.write(`train.js: ${why} before the first generation was scored; no brain written\n`);
+    return run.failure ? 1 : 130;
+  }
+  let brain;
+  try {
+    brain = await brainFile(tr, trackNames, config, reason, run.failure ? null : pool);
+  } finally {
+    if (pool) await pool.close();
+  }
+  nodeio.writeFileAtomic(a.out, JSON.stringify(brain, null, 1) + '\n');
+  report(a, tr, brain, reason, (Date.now() - t0) / 1000);
+  if (run.failure) {
+    const saved = `the best brain so far (generation ${brain.generation + 1}) was written to ${a.out}`;
+    process.stderr.write(`train.js: ${run.failure.message}\n${saved}\n`);
+    return 1;
+  }
+  return run.interrupted ? 130 : 0;
+}
+
+/** --init: the population starts from this brain file (curriculum learning). */
+function startFrom(config, file) {
+  let start;
+  try {
+    start = nodeio.readBrain(file, config.shape.join('-'));
+  } catch (e) {
+    throw new Error(`--init: ${e.message}${/no such file/.test(e.message) ? NO_INIT_HINT : ''}`);
+  }
+  config.initGenome = Array.from(start.genome);
+  config.initFrom = file;
+}
+
+/** Generations until a stopping rule, Ctrl-C or a failing worker: { failure, interrupted }. */
+async function evolve(tr, pool, a, config, t0) {
+  const tty = process.stdout.isTTY && !a.json;
+  const run = { failure: null, interrupted: false };
+  const onSigint = () => {
+    run.interrupted = true;
+  };
+  process.on('SIGINT', onSigint);
+  while (!tr.stopped && !run.interrupted) {
     let r;
     try {
       r = pool ? await pool.step(tr) : trainer.step(tr);
     } catch (e) {
-      failure = e; // a worker threw: end the run with its error, but keep the best brain so far
+      run.failure = e; // a worker threw: end the run with its error, but keep the best brain so far
       break;
     }
     const elapsed = (Date.now() - t0) / 1000;
-    const eta = (elapsed / tr.generation) * (config.maxGenerations - tr.generation);
     if (a.json) {
-      process.stdout.write(
-        JSON.stringify(Object.assign({ type: 'generation', elapsedS: +elapsed.toFixed(3) }, r)) + '\n',
-      );
+      const record = Object.assign({ type: 'generation', elapsedS: +elapsed.toFixed(3) }, r);
+      process.stdout.write(JSON.stringify(record) + '\n');
     } else {
-      const cars = config.populationSize * roads.length;
-      const line =
-        `gen ${String(r.generation + 1).padStart(3)}/${config.maxGenerations}  best ${r.best.toFixed(1).padStart(6)}  mean ${r.mean.toFixed(1).padStart(6)}  ` +
-        `checkpoints max ${r.maxCheckpoints} mean ${r.meanCheckpoints.toFixed(1)}  finished ${r.finished}/${cars}  ` +
-        `elapsed ${cli.duration(elapsed)}  ETA ≤${cli.duration(eta)}`;
+      const line = progressLine(r, tr, config, elapsed);
       process.stdout.write(tty ? `\r\x1b[2K${line}` : `${line}\n`);
     }
     await new Promise((res) => setImmediate(res)); // lets Ctrl-C through between generations
   }
   process.removeListener('SIGINT', onSigint);
   if (tty) process.stdout.write('\n');
-  const reason = failure ? 'failed' : interrupted ? 'interrupted' : tr.stopped;
-  if (!tr.best.genome) {
-    if (pool) await pool.close();
-    process.stderr.write(
-      `train.js: ${failure ? failure.message + '\n' : ''}${reason} before the first generation was scored; no brain written\n`,
-    );
-    return failure ? 1 : 130;
-  }
-  let brain;
-  try {
-    brain = await brainFile(tr, trackNames, config, reason, failure ? null : pool);
-  } finally {
-    if (pool) await pool.close();
-  }
-  nodeio.writeFileAtomic(a.out, JSON.stringify(brain, null, 1) + '\n');
+  return run;
+}
+
+/** One generation's line: best and mean fitness, checkpoints, finishers, time and ETA. */
+function progressLine(r, tr, config, elapsed) {
+  const eta = (elapsed / tr.generation) * (config.maxGenerations - tr.generation);
+  const cars = config.populationSize * tr.roads.length;
+  const fitness = `best ${r.best.toFixed(1).padStart(6)}  mean ${r.mean.toFixed(1).padStart(6)}`;
+  const checkpoints = `checkpoints max ${r.maxCheckpoints} mean ${r.meanCheckpoints.toFixed(1)}`;
+  const progress = `${checkpoints}  finished ${r.finished}/${cars}`;
+  const time = `elapsed ${cli.duration(elapsed)}  ETA ≤${cli.duration(eta)}`;
+  return `gen ${String(r.generation + 1).padStart(3)}/${config.maxGenerations}  ${fitness}  ${progress}  ${time}`;
+}
+
+/** The run's end: a JSON summary, or what stopped it and how the saved brain drives. */
+function report(a, tr, brain, reason, elapsedS) {
   const summary = {
     type: 'summary',
     stopReason: reason,
@@ -356,31 +379,23 @@ async function main(argv) {
     bestTrainingFitness: tr.best.fitness,
     evaluation: brain.metrics,
     out: a.out,
-    elapsedS: (Date.now() - t0) / 1000,
+    elapsedS,
     peakRssMB: process.resourceUsage().maxRSS / 1024,
   };
-  if (a.json) process.stdout.write(JSON.stringify(summary) + '\n');
-  else {
-    process.stdout.write(
-      `stopped: ${reason} after ${tr.generation} generations (${cli.duration(summary.elapsedS)}); best training fitness ${tr.best.fitness.toFixed(1)} in generation ${tr.best.generation + 1}\n`,
-    );
-    process.stdout.write(
-      `saved brain (generation ${brain.generation + 1}, the best of the final population and the best seen, re-run without dropout):\n`,
-    );
-    for (const t of brain.metrics.perTrack) {
-      process.stdout.write(
-        `  ${t.track.padEnd(10)} ${t.status.padEnd(9)} checkpoints ${t.checkpoints}/${t.totalCheckpoints}  fitness ${t.fitness.toFixed(1)}  steps ${t.steps}  violations ${t.violations}\n`,
-      );
-    }
-    process.stdout.write(`best brain written to ${a.out}\n`);
+  if (a.json) {
+    process.stdout.write(JSON.stringify(summary) + '\n');
+    return;
   }
-  if (failure) {
-    process.stderr.write(
-      `train.js: ${failure.message}\nthe best brain so far (generation ${brain.generation + 1}) was written to ${a.out}\n`,
-    );
-    return 1;
+  const best = `best training fitness ${tr.best.fitness.toFixed(1)} in generation ${tr.best.generation + 1}`;
+  process.stdout.write(`stopped: ${reason} after ${tr.generation} generations (${cli.duration(elapsedS)}); ${best}\n`);
+  const which = 'the best of the final population and the best seen, re-run without dropout';
+  process.stdout.write(`saved brain (generation ${brain.generation + 1}, ${which}):\n`);
+  for (const t of brain.metrics.perTrack) {
+    const cps = `checkpoints ${t.checkpoints}/${t.totalCheckpoints}`;
+    const rest = `fitness ${t.fitness.toFixed(1)}  steps ${t.steps}  violations ${t.violations}`;
+    process.stdout.write(`  ${t.track.padEnd(10)} ${t.status.padEnd(9)} ${cps}  ${rest}\n`);
   }
-  return interrupted ? 130 : 0;
+  process.stdout.write(`best brain written to ${a.out}\n`);
 }
 
 /** --optimizer bc: record the expert on the tracks, fit the network by backpropagation (Eq. 1),
@@ -421,12 +436,13 @@ function trainBc(a, config, trackNames, roads) {
   if (a.json) process.stdout.write(JSON.stringify(summary) + '\n');
   else {
     process.stdout.write(
-      `behaviour cloning: ${data.count} expert samples (${data.envSteps} env steps) on ${trackNames.join(', ')}; loss ${losses[0].toFixed(4)} → ${losses[losses.length - 1].toFixed(4)} in ${losses.length} epochs\n`,
+      `behaviour cloning: ${data.count} expert samples (${data.envSteps} env steps) on ${trackNames.join(', ')}; ` +
+        `loss ${losses[0].toFixed(4)} → ${losses[losses.length - 1].toFixed(4)} in ${losses.length} epochs\n`,
     );
-    for (const t of metrics.perTrack)
-      process.stdout.write(
-        `  ${t.track.padEnd(10)} ${t.status.padEnd(9)} checkpoints ${t.checkpoints}/${t.totalCheckpoints}  fitness ${t.fitness.toFixed(1)}\n`,
-      );
+    for (const t of metrics.perTrack) {
+      const cps = `checkpoints ${t.checkpoints}/${t.totalCheckpoints}`;
+      process.stdout.write(`  ${t.track.padEnd(10)} ${t.status.padEnd(9)} ${cps}  fitness ${t.fitness.toFixed(1)}\n`);
+    }
     process.stdout.write(`brain written to ${a.out}\n`);
   }
   return 0;
@@ -438,7 +454,7 @@ if (require.main === module) {
       process.exitCode = code;
     },
     (e) => {
-      process.stderr.write(`train.js: ${e instanceof cli.UsageError ? e.message : e.message}\n`);
+      process.stderr.write(`train.js: ${e.message}\n`);
       process.exitCode = e instanceof cli.UsageError ? 2 : 1;
     },
   );

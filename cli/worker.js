@@ -17,7 +17,8 @@ parentPort.on('message', (msg) => {
       process.env.NEUROEVO_TEST_WORKER_THROW !== undefined &&
       Number(process.env.NEUROEVO_TEST_WORKER_THROW) === msg.generation
     ) {
-      throw new Error(`test failure requested at generation ${msg.generation}`); // lets the tests prove a failing worker ends the run cleanly
+      // lets the tests prove a failing worker ends the run cleanly
+      throw new Error(`test failure requested at generation ${msg.generation}`);
     }
     if (!tr || tr.fitness.length !== msg.count) {
       tr = trainer.createTrainer(

@@ -1,12 +1,12 @@
 /* draw/editview.js — draws the track editor's drawing: the road it builds (when it builds), then
  * segments, curve handles, one-way arrows, obstacles, traffic spawns, points, the start and
- * destination, and each problem where it is. Reads the editing state (page/edittools.js) and the
- * check result (page/editor.js check); changes neither. Browser-only (a 2D canvas context).
+ * destination, and each problem where it is. Reads the editing state (page/edittools.js), the
+ * check result and each segment's centre line (page/editor.js); changes none of them.
+ * Browser-only (a 2D canvas context).
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('draw/editview', [
   'draw/render',
-  'page/editor',
-], function (render, editor) {
+], function (render) {
   'use strict';
 
   const COLORS = Object.freeze({
@@ -23,8 +23,9 @@
     problemText: '#ff6b5e',
   });
 
-  /** es: the editing state; result: editor.check of its drawing ({ rd, problems }). */
-  function drawEditor(ctx, w, h, es, result) {
+  /** es: the editing state; result: editor.check of its drawing ({ rd, problems }); lines: each
+   * segment's centre line ([[x, y], …], editor.edgePoints). */
+  function drawEditor(ctx, w, h, es, result, lines) {
     const view = es.view;
     const px = 1 / view.zoom;
     ctx.fillStyle = COLORS.ground;
@@ -34,17 +35,16 @@
     ctx.translate(w / 2, h / 2);
     ctx.scale(view.zoom, view.zoom);
     ctx.translate(-view.x, -view.y);
-    drawSegments(ctx, es, !!result.rd, px);
+    drawSegments(ctx, es, lines, !!result.rd, px);
     drawObjects(ctx, es.ed.doc, px);
     drawPoints(ctx, es, px);
     drawProblems(ctx, result.problems, px);
     ctx.restore();
   }
 
-  function drawSegments(ctx, es, drivable, px) {
-    const d = es.ed.doc;
-    d.edges.forEach((e, i) => {
-      const pts = editor.edgePoints(d, e);
+  function drawSegments(ctx, es, lines, drivable, px) {
+    es.ed.doc.edges.forEach((e, i) => {
+      const pts = lines[i];
       const selected = i === es.selEdge;
       ctx.strokeStyle = selected ? COLORS.selected : drivable ? COLORS.segmentOverRoad : COLORS.segment;
       ctx.lineWidth = (selected ? 4 : 2) * px;

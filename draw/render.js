@@ -3,8 +3,10 @@
  * Owns: the camera transform and the cached road geometry for drawing. Only reads simulation
  * state; browser-only (it needs a CanvasRenderingContext2D), loaded by the page alone.
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('draw/render', [], function () {
+(typeof module === 'object' ? require('../define.js')(module) : define)('draw/render', ['car'], function (car) {
   'use strict';
+
+  const RUNNING = car.STATUS.RUNNING;
 
   const COLORS = Object.freeze({
     grass: '#2f3b2f',
@@ -245,7 +247,8 @@
     ctx.restore();
   }
 
-  /** Draws one frame. scene = { road, episode, focus, heat? (crashmap.heat), marks?, racers? (race mode) }, view = { x, y, zoom }, w × h in CSS px. */
+  /** Draws one frame. scene = { road, episode, focus, heat? (crashmap.heat), marks?, racers? (race
+   * mode) }, view = { x, y, zoom }, w × h in CSS px. */
   function drawScene(ctx, w, h, view, scene) {
     const rd = scene.road;
     const ep = scene.episode;
@@ -281,7 +284,7 @@
       ctx.lineTo(g[k * 4 + 2], g[k * 4 + 3]);
     }
     ctx.stroke();
-    if (focus >= 0 && ep.status[focus] === 0) {
+    if (focus >= 0 && ep.status[focus] === RUNNING) {
       const nx = ((ep.checkpoints[focus] + 1) % rd.gateCount) * 4;
       ctx.strokeStyle = COLORS.nextGate;
       ctx.lineWidth = 3 * px;
@@ -323,11 +326,11 @@
     // every car, faded: running ones blue, ended ones grey
     ctx.globalAlpha = 0.18;
     ctx.fillStyle = COLORS.dead;
-    carsPath(ctx, ep, (i) => i !== focus && ep.status[i] !== 0);
+    carsPath(ctx, ep, (i) => i !== focus && ep.status[i] !== RUNNING);
     ctx.fill();
     ctx.globalAlpha = 0.3;
     ctx.fillStyle = COLORS.car;
-    carsPath(ctx, ep, (i) => i !== focus && ep.status[i] === 0);
+    carsPath(ctx, ep, (i) => i !== focus && ep.status[i] === RUNNING);
     ctx.fill();
     ctx.globalAlpha = 1;
     if (focus >= 0) drawFocus(ctx, ep, focus, px);
@@ -390,7 +393,7 @@
     const y = ep.cars.y[i];
     const sn = ep.cars.sin[i];
     const cs = ep.cars.cos[i];
-    if (ep.status[i] === 0) {
+    if (ep.status[i] === RUNNING) {
       ctx.lineWidth = 1.5 * px;
       for (let r = 0; r < nr; r++) {
         const d = ep.dists[i * nr + r];
@@ -409,7 +412,8 @@
         }
       }
     }
-    ctx.fillStyle = ep.status[i] === 0 || ep.status[i] === 1 ? color || COLORS.focus : COLORS.dead;
+    const driven = ep.status[i] === RUNNING || ep.status[i] === car.STATUS.FINISHED;
+    ctx.fillStyle = driven ? color || COLORS.focus : COLORS.dead;
     carsPath(ctx, ep, (k) => k === i);
     ctx.fill();
     ctx.strokeStyle = '#fff';

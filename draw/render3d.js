@@ -5,8 +5,10 @@
  *
  * World px (x, y down the screen) map to GL as X = x, Z = y, Y = height (px; 16 px = 1 m on maps).
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('draw/render3d', [], function () {
+(typeof module === 'object' ? require('../define.js')(module) : define)('draw/render3d', ['car'], function (car) {
   'use strict';
+
+  const RUNNING = car.STATUS.RUNNING;
 
   const C = Object.freeze({
     grass: [0.2, 0.27, 0.2],
@@ -390,11 +392,12 @@
             parseInt(c.slice(5, 7), 16) / 255,
           ];
         }
-        return i === f ? C.focus : ep.status[i] === 0 ? C.car : C.dead;
+        return i === f ? C.focus : ep.status[i] === RUNNING ? C.car : C.dead;
       };
       for (let i = 0; i < ep.count; i++) {
-        if (mode === 'first' && (i === f || !scene.racers)) continue; // first person: no own bonnet, and the population's ghosts would fill the view
-        if (i === f || ep.status[i] === 0 || scene.racers) box(m, cars.corners, i * 8, H.car, colorOf(i));
+        // first person: no own bonnet, and the population's ghosts would fill the view
+        if (mode === 'first' && (i === f || !scene.racers)) continue;
+        if (i === f || ep.status[i] === RUNNING || scene.racers) box(m, cars.corners, i * 8, H.car, colorOf(i));
       }
       for (let k = 0; k < t.count; k++) box(m, t.corners, k * 8, H.car, C.traffic);
       if (a && a.per) for (let j = 0; j < a.per; j++) box(m, a.corners, (f * a.per + j) * 8, H.car, C.adversary);

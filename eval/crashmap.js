@@ -1,9 +1,9 @@
 /* eval/crashmap.js — where the population crashed, generation by generation (Fig. 8): crash points
  * per generation, and a heat grid over any range of generations for drawing. DOM-free; must
- * not import anything. The page records each generation's crashes and draws the grid under
+ * not import anything but car. The page records each generation's crashes and draws the grid under
  * the cars, so one sees earlier crash zones cool down as the controllers learn to avoid them.
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('eval/crashmap', [], function () {
+(typeof module === 'object' ? require('../define.js')(module) : define)('eval/crashmap', ['car'], function (car) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -15,17 +15,23 @@
     return Object.assign({ generations: [] }, DEFAULTS, options || {}); // generations: [{ generation, xs, ys }]
   }
 
-  /** Records generation g's crash points: the x, y of every car of episode ep whose episode
-   * ended crashed or off the road (simulation STATUS 2, 3). */
-  function recordEpisode(map, g, ep) {
+  /** Where the cars whose episodes ended in a crash or off the road stopped: { xs, ys } of the
+   * cars' final positions x[i], y[i] for every i with car.crashed(status[i]). */
+  function crashPoints(status, x, y) {
     const xs = [];
     const ys = [];
-    for (let i = 0; i < ep.count; i++)
-      if (ep.status[i] === 2 || ep.status[i] === 3) {
-        xs.push(ep.cars.x[i]);
-        ys.push(ep.cars.y[i]);
-      }
-    recordPoints(map, g, Float32Array.from(xs), Float32Array.from(ys));
+    for (let i = 0; i < status.length; i++) {
+      if (!car.crashed(status[i])) continue;
+      xs.push(x[i]);
+      ys.push(y[i]);
+    }
+    return { xs: Float32Array.from(xs), ys: Float32Array.from(ys) };
+  }
+
+  /** Records generation g's crash points from a finished episode ep. */
+  function recordEpisode(map, g, ep) {
+    const p = crashPoints(ep.status, ep.cars.x, ep.cars.y);
+    recordPoints(map, g, p.xs, p.ys);
   }
 
   /** Records crash points given as arrays (e.g. from a worker's generation message). */
@@ -59,5 +65,5 @@
     return map.generations.map((r) => ({ generation: r.generation, crashes: r.xs.length }));
   }
 
-  return { DEFAULTS, createCrashMap, recordEpisode, recordPoints, heat, perGeneration };
+  return { DEFAULTS, createCrashMap, crashPoints, recordEpisode, recordPoints, heat, perGeneration };
 });

@@ -27,7 +27,8 @@
     const o = Object.assign({}, DEFAULTS, options || {});
     const rd = ep.road;
     const n = ep.count;
-    const objects = rd.obstacles.length + ep.traffic.count + ep.adversaries.per; // obstacles, shared traffic, then each car's own adversaries
+    // obstacles, shared traffic, then each car's own adversaries
+    const objects = rd.obstacles.length + ep.traffic.count + ep.adversaries.per;
     return {
       ep,
       o,
@@ -185,9 +186,11 @@
       status,
       successRate: (100 * ep.checkpoints[i]) / rd.totalCheckpoints, // Eq. 16
       navigationScore: ep.steps[i] > 0 ? 1 - ep.violations[i] / ep.steps[i] : 1, // Eq. 17, as a fraction
-      efficiency: ep.odometer[i] > 0 ? 100 * Math.min(1, ep.progress[i] / ep.odometer[i]) : 0, // Eq. 18: optimal / actual
+      // Eq. 18: optimal / actual
+      efficiency: ep.odometer[i] > 0 ? 100 * Math.min(1, ep.progress[i] / ep.odometer[i]) : 0,
       completionTimeS: ep.status[i] === S.FINISHED ? ep.steps[i] * o.stepSeconds : null,
-      pathDeviation: rec.lateralSteps[i] > 0 ? (100 * rec.lateralSum[i]) / rec.lateralSteps[i] : 0, // % of half road width
+      // % of half road width
+      pathDeviation: rec.lateralSteps[i] > 0 ? (100 * rec.lateralSum[i]) / rec.lateralSteps[i] : 0,
       encounters,
       avoided, // collision avoidance = avoided / encounters (obstacles and passive traffic)
       advEncounters,

@@ -126,7 +126,8 @@
       ask: () => population,
       tell(fitness) {
         counteval += lambda;
-        const order = Array.from(fitness, (_, i) => i).sort((a, b) => fitness[b] - fitness[a] || a - b); // maximise fitness
+        // maximise fitness
+        const order = Array.from(fitness, (_, i) => i).sort((a, b) => fitness[b] - fitness[a] || a - b);
         const old = mean.slice();
         for (let i = 0; i < n; i++) {
           let s = 0;

@@ -64,7 +64,8 @@
         }
         t++;
         for (let g = 0; g < dim; g++) {
-          const gr = -grad[g] / (lambda * o.sigma) + o.weightDecay * theta[g]; // ascent on fitness = descent on −fitness
+          // ascent on fitness = descent on −fitness
+          const gr = -grad[g] / (lambda * o.sigma) + o.weightDecay * theta[g];
           m[g] = o.beta1 * m[g] + (1 - o.beta1) * gr;
           v[g] = o.beta2 * v[g] + (1 - o.beta2) * gr * gr;
           const mh = m[g] / (1 - Math.pow(o.beta1, t));

@@ -94,7 +94,9 @@
 
   function populationText(p) {
     if (p.status === 'none') return 'Stored population: none';
-    if (p.status === 'corrupt') return `Stored population unreadable — ${p.error}. It stays stored until you discard it.`;
+    if (p.status === 'corrupt') {
+      return `Stored population unreadable — ${p.error}. It stays stored until you discard it.`;
+    }
     const cars = p.record.population.length / network.createNetwork(p.record.shape).size;
     return `Stored population: generation ${p.record.generation + 1} on ${p.record.track}, ${cars} cars`;
   }

@@ -2,7 +2,9 @@
  * the user's zoom and pan on top. DOM-free state and arithmetic; page/input.js moves it,
  * page/picture.js draws through it.
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('page/camera', ['draw/render'], function (render) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('page/camera', [
+  'draw/render',
+], function (render) {
   'use strict';
 
   const ZOOM = Object.freeze({ min: 0.05, max: 20, perWheelPx: 0.0015 }); // zoom factor e^(−Δy · perWheelPx)

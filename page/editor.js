@@ -10,7 +10,7 @@
   'trackformat',
   'city/envelope',
   'city/graph',
-], function (utils, road, trackformat, envelope, graphlib) {
+], function (utils, road, trackformat, envelope, graph) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -267,12 +267,13 @@
       if (pts.length > 2) out.points = pts.slice(1, -1);
       return out;
     });
+    const segments = `${doc.edges.length} road segments${lap ? ', a closed circuit' : ''}`;
     return {
       format: trackformat.FORMAT,
       version: trackformat.VERSION,
       name: doc.name,
       title: doc.title,
-      description: `drawn in the track editor: ${doc.nodes.length} nodes, ${doc.edges.length} road segments${lap ? ', a closed circuit' : ''}`,
+      description: `drawn in the track editor: ${doc.nodes.length} nodes, ${segments}`,
       graph: { nodes: doc.nodes.map((p) => [p.x, p.y]), edges },
       route,
       obstacles: doc.obstacles.map((o) => ({ x: o.x, y: o.y, angleRad: o.angleRad, w: o.w, h: o.h })),
@@ -367,7 +368,7 @@
         'graph',
         'the editor opens graph tracks (its own, or an OSM import)',
       );
-    const g = graphlib.createGraph(track.graph);
+    const g = graph.createGraph(track.graph);
     const doc = emptyDoc();
     doc.name = track.name;
     doc.title = track.title || track.name;

@@ -38,7 +38,7 @@
     bindPanel(ui, actions);
     return {
       actions,
-      draw: (ctx, w, h) => editview.drawEditor(ctx, w, h, es, result(es)),
+      draw: (ctx, w, h) => draw(es, ctx, w, h),
       update: () => update(es),
       view: es.view,
       get active() {
@@ -74,6 +74,11 @@
     const key = JSON.stringify(es.ed.doc);
     if (es.cache.key !== key) es.cache = { key, result: editor.check(es.ed.doc) };
     return es.cache.result;
+  }
+
+  function draw(es, ctx, w, h) {
+    const d = es.ed.doc;
+    editview.drawEditor(ctx, w, h, es, result(es), d.edges.map((e) => editor.edgePoints(d, e)));
   }
 
   function bindPanel(ui, actions) {

@@ -13,7 +13,8 @@
 
   const CLICK_PX = 5; // pointer travel below which a press on the scene is a click, not a pan
   const HIDDEN_NOTICE =
-    'Paused because the tab was hidden (browsers stop animation frames in hidden tabs). Press Space or Resume to go on.';
+    'Paused because the tab was hidden (browsers stop animation frames in hidden tabs). ' +
+    'Press Space or Resume to go on.';
 
   /** parts: { cam, actions, editor, racing, brains, city }. */
   function attach(S, parts, notices) {

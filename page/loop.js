@@ -37,7 +37,8 @@
     const lp = { S, pic, pnl, perf, pumping: false, lastPanel: 0, lastFrameAt: 0, ended: null, noWorker: false };
     lp.workerTraining = () =>
       fastForward(S) && S.mode === 'train' && S.settings.optimizer === 'ga' && !lp.worker.failed && !lp.noWorker;
-    lp.worker = pageworker.create({ S, wanted: () => lp.workerTraining(), onError: (text) => notices.notify(text, true) });
+    const onError = (text) => notices.notify(text, true);
+    lp.worker = pageworker.create({ S, wanted: () => lp.workerTraining(), onError });
     lp.pump = new MessageChannel();
     lp.pump.port1.onmessage = () => slice(lp);
     requestAnimationFrame((now) => frame(lp, now));

@@ -6,7 +6,8 @@
 (typeof module === 'object' ? require('../define.js')(module) : define)('page/mapload', [
   'page/osmdom',
   'city/osm',
-], function (osmdom, osm) {
+  'page/importworker', // runs in the worker: define.source reads its code and its dependencies
+], function (osmdom, osm, importworker) {
   'use strict';
 
   const LIMITS = Object.freeze({
@@ -24,7 +25,8 @@
     if (file.size > LIMITS.maxBytes)
       return Promise.reject(
         new Error(
-          `${name}: (file): ${MB(file.size)} is more than the page reads (${MB(LIMITS.maxBytes)}); cut an extract with node cli/osm2track.js --bbox …`,
+          `${name}: (file): ${MB(file.size)} is more than the page reads (${MB(LIMITS.maxBytes)}); cut an extract ` +
+            `with node cli/osm2track.js --bbox …`,
         ),
       );
     return file.text().then((text) => {

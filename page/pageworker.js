@@ -4,7 +4,10 @@
  * on the session's run, and mirrors each generation it posts back. Browser-only, but no DOM: page/loop.js
  * decides when it runs.
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('page/pageworker', ['page/session'], function (session) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('page/pageworker', [
+  'page/session',
+  'page/trainworker', // runs in the worker: define.source reads its code and its dependencies
+], function (session, trainworker) {
   'use strict';
 
   /** o: { S (the session state), wanted () → bool, onError (text) }. */

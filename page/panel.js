@@ -85,7 +85,8 @@
     $('stat-rate').textContent = `${Math.round(perf.rate).toLocaleString('en-US')} car-steps/s`;
     const pic = parts.pic;
     const fps3d = pic.mode3d && perf.fps;
-    const frame3d = fps3d ? ` · 3D ${Math.round(perf.fps)} fps at ${Math.round(pic.res3d.scale * 100)} % resolution` : '';
+    const at3d = ` · 3D ${Math.round(perf.fps)} fps at ${Math.round(pic.res3d.scale * 100)} % resolution`;
+    const frame3d = fps3d ? at3d : '';
     $('stat-frame').textContent = `sim ${perf.simMs.toFixed(1)} ms · draw ${perf.drawMs.toFixed(1)} ms${frame3d}`;
   }
 

@@ -43,7 +43,8 @@
     const S = ui.S;
     const list = [{ id: 'you', name: 'You (arrow keys)', genome: null, on: true }];
     ui.demoBrains.forEach((b, k) => {
-      list.push({ id: `demo${k}`, name: b.name || `City brain ${k + 1}`, genome: Float64Array.from(b.genome), on: true });
+      const name = b.name || `City brain ${k + 1}`;
+      list.push({ id: `demo${k}`, name, genome: Float64Array.from(b.genome), on: true });
     });
     const stored = ui.store ? storage.readBrain(ui.store) : { status: 'none' };
     if (stored.status === 'ok' && stored.brain.net.shape.join('-') === RACING_SHAPE) {
@@ -83,7 +84,8 @@
 
   function start(ui) {
     const { S, pick } = ui;
-    if (pick.to < 0 || !S.road.city || pick.g !== S.road.city.g) throw new Error('Click a destination on the map first.');
+    const picked = pick.to >= 0 && S.road.city && pick.g === S.road.city.g;
+    if (!picked) throw new Error('Click a destination on the map first.');
     const list = fillRacers(ui);
     const ticked = new Set([...$('race-racers').querySelectorAll('input:checked')].map((i) => i.value));
     const racers = list.filter((c) => ticked.has(c.id)).map((c) => ({ name: c.name, genome: c.genome }));

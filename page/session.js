@@ -82,7 +82,12 @@
       settings: Object.assign({}, DEFAULT_SETTINGS, o.settings || {}),
       mode: 'train',
       paused: false,
-      speedIndex: 1, // 4×: lively, and every car still visible trainer: null, episode: null, generationStarted: false,
+      speedIndex: 1, // 4×: lively, and every car still visible
+      trainer: null, // training: the run (trainer.js); set by restart
+      episode: null, // the episode on screen (simulation.js); set by restart
+      crashes: null, // training: where each generation crashed (eval/crashmap.js)
+      race: null, // race mode: the race (city/race.js)
+      raceControls: new Float64Array(2), // race mode: the person's controls, from the keys
       watchBrain: null,
       keys: controls.createKeyState(),
       notice: '',
@@ -229,7 +234,7 @@
   function stepOnce(s) {
     const ep = s.episode;
     if (s.mode === 'race') {
-      controls.keysToControls(s.keys, s.raceControls || (s.raceControls = new Float64Array(2)), 0);
+      controls.keysToControls(s.keys, s.raceControls, 0);
       const before = ep.running;
       race.stepRace(s.race, s.raceControls);
       s.stepsDone += s.race.countdown > 0 ? 0 : before;
@@ -266,7 +271,8 @@
   function stoppedRun(s) {
     const tr = s.trainer;
     s.paused = true;
-    s.notice = `Evolution stopped (${stopText(tr.stopped)}) after ${tr.generation} generations. Resume to keep evolving.`;
+    const after = `after ${tr.generation} generations`;
+    s.notice = `Evolution stopped (${stopText(tr.stopped)}) ${after}. Resume to keep evolving.`;
     trainer.evolvePastStop(tr);
   }
 

@@ -48,10 +48,12 @@
     const s = brain.meta.sensor;
     if (s && sensorSettings) {
       if (s.rayLengthPx !== undefined && s.rayLengthPx !== sensorSettings.rayLengthPx)
-        return `the brain was trained with ${s.rayLengthPx} px rays, the current sensor has ${sensorSettings.rayLengthPx} px`;
+        return `the brain was trained with ${s.rayLengthPx} px rays, the current sensor has ` +
+          `${sensorSettings.rayLengthPx} px`;
       if (s.raySpreadRad !== undefined && Math.abs(s.raySpreadRad - sensorSettings.raySpreadRad) > 1e-9) {
         const deg = (r) => Math.round((r * 180) / Math.PI);
-        return `the brain was trained with a ${deg(s.raySpreadRad)}° ray spread, the current sensor spreads ${deg(sensorSettings.raySpreadRad)}°`;
+        const now = deg(sensorSettings.raySpreadRad);
+        return `the brain was trained with a ${deg(s.raySpreadRad)}° ray spread, the current sensor spreads ${now}°`;
       }
     }
     return '';

@@ -8,11 +8,9 @@
 (typeof module === 'object' ? require('../define.js')(module) : define)('page/trainworker', [
   'road',
   'trainer',
-  'simulation',
-], function (road, trainer, simulation) {
+  'eval/crashmap',
+], function (road, trainer, crashmap) {
   'use strict';
-
-  const STATUS = simulation.STATUS;
 
   /** A trainer on one track, restored to the state the page sent (trainer.snapshot). */
   function restore(msg) {
@@ -26,14 +24,7 @@
     let carSteps = 0;
     for (const ep of tr.episodes) for (let i = 0; i < ep.count; i++) carSteps += ep.steps[i];
     const ep = tr.episodes[0];
-    const xs = [];
-    const ys = [];
-    for (let i = 0; i < ep.count; i++) {
-      if (ep.status[i] !== STATUS.CRASHED && ep.status[i] !== STATUS.OFFROAD) continue;
-      xs.push(ep.cars.x[i]); // where this generation crashed
-      ys.push(ep.cars.y[i]);
-    }
-    const crashes = { xs: Float32Array.from(xs), ys: Float32Array.from(ys) };
+    const crashes = crashmap.crashPoints(ep.status, ep.cars.x, ep.cars.y); // where this generation crashed
     return { type: 'generation', record, carSteps, crashes, state: trainer.snapshot(tr) };
   }
 

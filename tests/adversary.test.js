@@ -42,7 +42,10 @@ function run(behaviour, level, advLane, carLane, steps, throttle) {
   return { ep, trace, a: ep.adversaries };
 }
 
-test('sudden braking: an adversary brakes to a stop when the car comes up behind it in its lane, not when it stays back', () => {
+test(
+  'sudden braking: an adversary brakes to a stop when the car comes up behind it in its lane, not when ' +
+    'it stays back',
+  () => {
   const near = run('brake', 2, 0, 0, 200);
   assert.equal(near.a.triggered[0], 1);
   assert.ok(

@@ -1,5 +1,6 @@
 'use strict';
-// The track editor in a real browser (tests/page.js): a circuit built through the editor's own input events, trained on, exported and read in Node.
+// The track editor in a real browser (tests/page.js): a circuit built through the editor's own input events, trained
+// on, exported and read in Node.
 const assert = require('node:assert/strict');
 const fs = require('fs');
 const os = require('os');
@@ -11,17 +12,21 @@ const { pageTest, sleep } = require('./page.js');
 pageTest('the track editor in the page', async (t, page) => {
   const { c } = page;
   await t.test(
-    'the track editor: a circuit drawn with the mouse, undo, an obstacle, a generation trained on it, and the exported file valid in Node',
+    'the track editor: a circuit drawn with the mouse, undo, an obstacle, a generation trained on it, and the ' +
+      'exported file valid in Node',
     async () => {
       await c.key('y', 'KeyY', 'keyDown');
       await c.key('y', 'KeyY', 'keyUp');
       assert.equal(await c.eval('app.editor.active'), true);
       await c.eval(
-        "document.getElementById('editor-new').click(); document.querySelector('#editor-tools [data-tool=\"road\"]').click()",
+        "document.getElementById('editor-new').click(); " +
+          'document.querySelector(\'#editor-tools [data-tool="road"]\').click()',
       );
       const clickAt = async (x, y) => {
         const p = await c.eval(
-          `(() => { const cv = document.getElementById('scene'), r = cv.getBoundingClientRect(), v = app.editor.view; return [r.left + r.width / 2 + (${x} - v.x) * v.zoom, r.top + r.height / 2 + (${y} - v.y) * v.zoom]; })()`,
+          `(() => { const cv = document.getElementById('scene'), r = cv.getBoundingClientRect(), v = ` +
+            `app.editor.view; return [r.left + r.width / 2 + (${x} - v.x) * v.zoom, r.top + r.height / 2 + (${y} - ` +
+            `v.y) * v.zoom]; })()`,
         );
         await page.clickScreen(p[0], p[1]);
         await sleep(40);

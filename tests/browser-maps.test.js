@@ -1,5 +1,6 @@
 'use strict';
-// City maps in a real browser (tests/page.js): both shared OSM files opened as Node reads them, bad and big map files, names as text, training on a Helsinki route with the crash heat map.
+// City maps in a real browser (tests/page.js): both shared OSM files opened as Node reads them, bad and big map files,
+// names as text, training on a Helsinki route with the crash heat map.
 const assert = require('node:assert/strict');
 const fs = require('fs');
 const os = require('os');
@@ -11,6 +12,12 @@ const osmxml = require('../city/osmxml.js');
 
 const SHARED = path.join(__dirname, '..', 'data', 'osm'); // copies of ../shared/osm (data/osm/README.md)
 const { pageTest } = require('./page.js');
+
+// what the page was doing, for the message of a failing assertion
+const PAGE_STATE =
+  "JSON.stringify({ paused: app.session.paused, mode: app.session.mode, w: app.worker(), " +
+  "notice: document.getElementById('notice-text').textContent })";
+const osmNode = (id, lat, lon) => `<node id="${id}" lat="${lat.toFixed(7)}" lon="${lon.toFixed(7)}"/>`;
 
 pageTest('city maps in the page', async (t, page) => {
   const { c } = page;
@@ -46,7 +53,7 @@ pageTest('city maps in the page', async (t, page) => {
       await c.waitFor(`app.session.stepsDone > ${steps}`, 10000).catch(() => {}); // a busy machine may take a moment
       assert.ok(
         (await c.eval('app.session.stepsDone')) > steps,
-        `the cars drive on the imported map ${await c.eval("JSON.stringify({ paused: app.session.paused, mode: app.session.mode, w: app.worker(), notice: document.getElementById('notice-text').textContent })")}`,
+        `the cars drive on the imported map ${await c.eval(PAGE_STATE)}`,
       );
       assert.ok(
         await c.eval("[...document.getElementById('track').options].some((o) => o.value === 'helsinki-center')"),
@@ -64,7 +71,8 @@ pageTest('city maps in the page', async (t, page) => {
     );
     await page.setFile('#map-import', bad);
     await c.waitFor(
-      "document.getElementById('notice').classList.contains('error') && document.getElementById('notice-text').textContent.startsWith('broken.osm')",
+      "document.getElementById('notice').classList.contains('error') && " +
+        "document.getElementById('notice-text').textContent.startsWith('broken.osm')",
     );
     assert.match(
       await c.eval("document.getElementById('notice-text').textContent"),
@@ -73,7 +81,8 @@ pageTest('city maps in the page', async (t, page) => {
     const empty = path.join(dir, 'paths.osm');
     fs.writeFileSync(
       empty,
-      '<osm version="0.6"><node id="1" lat="60" lon="24"/><node id="2" lat="60.001" lon="24"/><way id="3"><nd ref="1"/><nd ref="2"/><tag k="highway" v="footway"/></way></osm>',
+      '<osm version="0.6"><node id="1" lat="60" lon="24"/><node id="2" lat="60.001" lon="24"/><way id="3"><nd ' +
+        'ref="1"/><nd ref="2"/><tag k="highway" v="footway"/></way></osm>',
     );
     await page.setFile('#map-import', empty);
     await c.waitFor("document.getElementById('notice-text').textContent.startsWith('paths.osm')");
@@ -95,19 +104,22 @@ pageTest('city maps in the page', async (t, page) => {
     for (let i = 0; i < n; i++)
       for (let j = 0; j < n; j++)
         lines.push(
-          `<node id="${1 + i * n + j}" lat="${(60.17 + i * 0.0009).toFixed(7)}" lon="${(24.94 + j * 0.0018).toFixed(7)}"/>`,
+          osmNode(1 + i * n + j, 60.17 + i * 0.0009, 24.94 + j * 0.0018),
         );
     for (let k = 0; k < 220000; k++)
       lines.push(
-        `<node id="${100000 + k}" lat="${(60.17 + (k % 300) * 0.00006).toFixed(7)}" lon="${(24.94 + Math.floor(k / 300) * 0.00005).toFixed(7)}"><tag k="amenity" v="bench"/></node>`,
+        `<node id="${100000 + k}" lat="${(60.17 + (k % 300) * 0.00006).toFixed(7)}" ` +
+          `lon="${(24.94 + Math.floor(k / 300) * 0.00005).toFixed(7)}"><tag k="amenity" v="bench"/></node>`,
       );
     let w = 1;
     for (let i = 0; i < n; i++) {
       lines.push(
-        `<way id="${w++}">${Array.from({ length: n }, (_, j) => `<nd ref="${1 + i * n + j}"/>`).join('')}<tag k="highway" v="residential"/></way>`,
+        `<way id="${w++}">${Array.from({ length: n }, (_, j) => `<nd ref="${1 + i * n + j}"/>`).join('')}<tag ` +
+          `k="highway" v="residential"/></way>`,
       );
       lines.push(
-        `<way id="${w++}">${Array.from({ length: n }, (_, j) => `<nd ref="${1 + j * n + i}"/>`).join('')}<tag k="highway" v="residential"/></way>`,
+        `<way id="${w++}">${Array.from({ length: n }, (_, j) => `<nd ref="${1 + j * n + i}"/>`).join('')}<tag ` +
+          `k="highway" v="residential"/></way>`,
       );
     }
     lines.push('</osm>');
@@ -115,15 +127,23 @@ pageTest('city maps in the page', async (t, page) => {
     assert.ok(fs.statSync(big).size > 18 * 1048576);
     // count what reads it: the page's DOMParser path (osmdom) must not, a worker must be started
     await c.eval(
-      'window.__dom = 0; window.__workers = 0; window.__W = window.Worker; window.Worker = function (u, o) { window.__workers++; return new window.__W(u, o); }; window.__parse = define.get("page/osmdom").parseOsmText; define.get("page/osmdom").parseOsmText = function () { window.__dom++; return window.__parse.apply(this, arguments); };',
+      'window.__dom = 0; window.__workers = 0; window.__W = window.Worker; window.Worker = function (u, o) { ' +
+        'window.__workers++; return new window.__W(u, o); }; window.__parse = ' +
+        'define.get("page/osmdom").parseOsmText; define.get("page/osmdom").parseOsmText = function () { ' +
+        'window.__dom++; return window.__parse.apply(this, arguments); };',
     );
     await c.eval(
-      'window.__frames = 0; window.__gap = 0; window.__count = true; window.__t0 = window.__last = performance.now(); (function f() { if (window.__count) { const now = performance.now(); window.__gap = Math.max(window.__gap, now - window.__last); window.__last = now; window.__frames++; requestAnimationFrame(f); } })();',
+      'window.__frames = 0; window.__gap = 0; window.__count = true; window.__t0 = window.__last = ' +
+        'performance.now(); (function f() { if (window.__count) { const now = performance.now(); window.__gap = ' +
+        'Math.max(window.__gap, now - window.__last); window.__last = now; window.__frames++; ' +
+        'requestAnimationFrame(f); } })();',
     );
     await page.setFile('#map-import', big);
     await c.waitFor("app.session.trackName === 'big-city'", 60000);
     const r = await c.eval(
-      '(() => { window.__count = false; window.Worker = window.__W; define.get("page/osmdom").parseOsmText = window.__parse; return { frames: window.__frames, gap: window.__gap, ms: performance.now() - window.__t0, dom: window.__dom, workers: window.__workers }; })()',
+      '(() => { window.__count = false; window.Worker = window.__W; define.get("page/osmdom").parseOsmText = ' +
+        'window.__parse; return { frames: window.__frames, gap: window.__gap, ms: performance.now() - window.__t0, ' +
+        'dom: window.__dom, workers: window.__workers }; })()',
     );
     assert.equal(r.dom, 0, 'the 18 MB file did not go through DOMParser on the page');
     assert.ok(r.workers >= 1, 'a worker read it');
@@ -147,22 +167,15 @@ pageTest('city maps in the page', async (t, page) => {
     for (let i = 0; i < n; i++)
       for (let j = 0; j < n; j++)
         nodes.push(
-          `<node id="${1 + i * n + j}" lat="${(60.17 + i * 0.0012).toFixed(7)}" lon="${(24.94 + j * 0.0024).toFixed(7)}"/>`,
+          osmNode(1 + i * n + j, 60.17 + i * 0.0012, 24.94 + j * 0.0024),
         );
     const ways = [];
     for (let i = 0; i < n; i++) {
-      ways.push(
-        `<way id="${2 * i + 1}">${Array.from({ length: n }, (_, j) => `<nd ref="${1 + i * n + j}"/>`).join('')}<tag k="highway" v="residential"/><tag k="name" v="${name
-          .replace(/&(?!amp;)/g, '&amp;')
-          .replace(/</g, '&lt;')
-          .replace(/"/g, '&quot;')}"/></way>`,
-      );
-      ways.push(
-        `<way id="${2 * i + 2}">${Array.from({ length: n }, (_, j) => `<nd ref="${1 + j * n + i}"/>`).join('')}<tag k="highway" v="residential"/><tag k="name" v="${name
-          .replace(/&(?!amp;)/g, '&amp;')
-          .replace(/</g, '&lt;')
-          .replace(/"/g, '&quot;')}"/></way>`,
-      );
+      const escaped = name.replace(/&(?!amp;)/g, '&amp;').replace(/</g, '&lt;').replace(/"/g, '&quot;');
+      const tags = `<tag k="highway" v="residential"/><tag k="name" v="${escaped}"/>`;
+      const refs = (ref) => Array.from({ length: n }, (_, j) => `<nd ref="${ref(j)}"/>`).join('');
+      ways.push(`<way id="${2 * i + 1}">${refs((j) => 1 + i * n + j)}${tags}</way>`);
+      ways.push(`<way id="${2 * i + 2}">${refs((j) => 1 + j * n + i)}${tags}</way>`);
     }
     fs.writeFileSync(evil, `<osm version="0.6">${nodes.join('')}${ways.join('')}</osm>`);
     await page.setFile('#map-import', evil);
@@ -192,7 +205,7 @@ pageTest('city maps in the page', async (t, page) => {
       await c.waitFor('app.session.trainer.history.length >= 3', 90000);
       assert.ok(
         (await c.eval('app.worker().generations')) >= workerBefore + 2,
-        `generations came from the worker ${await c.eval("JSON.stringify({ paused: app.session.paused, w: app.worker(), notice: document.getElementById('notice-text').textContent })")}`,
+        `generations came from the worker ${await c.eval(PAGE_STATE)}`,
       );
       const inPage = await c.eval('app.session.trainer.history.slice(0, 3).map((h) => [h.best, h.crashed])');
       const tr = trainer.createTrainer([nodeio.loadTrack('helsinki-r0')], { seed: 1 });

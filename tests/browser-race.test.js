@@ -1,18 +1,21 @@
 'use strict';
-// Race mode and the 3D view in a real browser (tests/page.js): WebGL 2 missing and present, a race clicked on Helsinki, driven, drawn in 3D and replayed.
+// Race mode and the 3D view in a real browser (tests/page.js): WebGL 2 missing and present, a race clicked on Helsinki,
+// driven, drawn in 3D and replayed.
 const assert = require('node:assert/strict');
 const { pageTest, sleep } = require('./page.js');
 
 pageTest('race mode and the 3D view in the page', async (t, page) => {
   const { c } = page;
   await t.test(
-    'the 3D view: without WebGL 2 a clear notice and the 2D view stays; with it, chase and first-person frames are drawn',
+    'the 3D view: without WebGL 2 a clear notice and the 2D view stays; with it, chase and first-person ' +
+      'frames are drawn',
     async () => {
       await c.eval(
         "(()=>{const s=document.getElementById('track'); s.value='kamppi'; s.dispatchEvent(new Event('change'));})()",
       );
       await c.eval(
-        "window.__getContext = HTMLCanvasElement.prototype.getContext; HTMLCanvasElement.prototype.getContext = function (k, o) { return k === 'webgl2' ? null : window.__getContext.call(this, k, o); }",
+        "window.__getContext = HTMLCanvasElement.prototype.getContext; HTMLCanvasElement.prototype.getContext = " +
+          "function (k, o) { return k === 'webgl2' ? null : window.__getContext.call(this, k, o); }",
       );
       await c.eval("document.getElementById('view3d').click()");
       assert.match(
@@ -32,7 +35,8 @@ pageTest('race mode and the 3D view in the page', async (t, page) => {
       // dynamic resolution, wired: a controller told that every frame is slow lowers the backing
       // store to its minimum; unticking "auto 3D resolution" draws full size again
       const size =
-        "(() => { const cv = document.getElementById('scene3d'); return [cv.width, Math.round(cv.clientWidth * devicePixelRatio)]; })()";
+        "(() => { const cv = document.getElementById('scene3d'); return [cv.width, Math.round(cv.clientWidth * " +
+          "devicePixelRatio)]; })()";
       await c.eval(
         'app.res3d.o = Object.assign({}, app.res3d.o, { slowMs: 0, fastMs: -1, windowFrames: 2, gapMs: Infinity })',
       );
@@ -70,7 +74,10 @@ pageTest('race mode and the 3D view in the page', async (t, page) => {
       await page.frames();
       const target = await c.eval('app.session.road.city.route.nodes[app.session.road.city.route.nodes.length - 1]');
       const at = await c.eval(
-        `(() => { const cv = document.getElementById('scene'), r = cv.getBoundingClientRect(), v = define.get('draw/render').fitView(app.session.road, r.width, r.height), p = app.session.road.city.g.nodes[${target}]; return [r.left + r.width / 2 + (p[0] - v.x) * v.zoom, r.top + r.height / 2 + (p[1] - v.y) * v.zoom]; })()`,
+        `(() => { const cv = document.getElementById('scene'), r = cv.getBoundingClientRect(), v = ` +
+          `define.get('draw/render').fitView(app.session.road, r.width, r.height), p = ` +
+          `app.session.road.city.g.nodes[${target}]; return [r.left + r.width / 2 + (p[0] - v.x) * v.zoom, r.top + ` +
+          `r.height / 2 + (p[1] - v.y) * v.zoom]; })()`,
       );
       await page.clickScreen(at[0], at[1]);
       await c.waitFor("document.getElementById('notice-text').textContent.startsWith('Destination:')");
@@ -89,7 +96,8 @@ pageTest('race mode and the 3D view in the page', async (t, page) => {
       await c.waitFor('app.session.race.ep.progress[0] > 0', 15000).catch(() => {}); // (a slow machine takes longer)
       await c.key('ArrowUp', 'ArrowUp', 'keyUp');
       const r = await c.eval(
-        '({ you: app.session.race.ep.progress[0], step: app.session.race.step, rows: document.querySelectorAll("#race-table tr").length, hud: document.getElementById("hud").textContent })',
+        '({ you: app.session.race.ep.progress[0], step: app.session.race.step, rows: ' +
+          'document.querySelectorAll("#race-table tr").length, hud: document.getElementById("hud").textContent })',
       );
       assert.ok(r.you > 0, 'the person drove with the arrow keys');
       assert.equal(r.rows, racers + 1);

@@ -1,5 +1,6 @@
 'use strict';
-// The page in a real browser (tests/page.js): loading from file://, training in the page and in its worker, brains stored, exported and imported, manual driving, cloning, baselines.
+// The page in a real browser (tests/page.js): loading from file://, training in the page and in its worker, brains
+// stored, exported and imported, manual driving, cloning, baselines.
 const assert = require('node:assert/strict');
 const fs = require('fs');
 const os = require('os');
@@ -37,7 +38,9 @@ pageTest('the page in headless Chromium', async (t, page) => {
       // (a generation on the main thread would; the frame rate itself is measured by npm run bench:page,
       // not asserted here, since a loaded test machine sets it)
       const r = await c.eval(
-        'new Promise((res) => { let n = 0, gap = 0, last = performance.now(); const t0 = last; const f = () => { const now = performance.now(); n++; gap = Math.max(gap, now - last); last = now; if (now - t0 < 1500) requestAnimationFrame(f); else res({ n, gap, fps: n * 1000 / (now - t0) }); }; requestAnimationFrame(f); })',
+        'new Promise((res) => { let n = 0, gap = 0, last = performance.now(); const t0 = last; const f = () => { ' +
+          'const now = performance.now(); n++; gap = Math.max(gap, now - last); last = now; if (now - t0 < 1500) ' +
+          'requestAnimationFrame(f); else res({ n, gap, fps: n * 1000 / (now - t0) }); }; requestAnimationFrame(f); })',
       );
       assert.ok(
         r.n >= 10 && r.gap < 500,
@@ -120,7 +123,8 @@ pageTest('the page in headless Chromium', async (t, page) => {
       assert.match(await c.eval("document.getElementById('notice-text').textContent"), /^Imported good\.json/);
       await c.waitFor('app.session.episode.running === 0', 60000);
       const pageRun = await c.eval(
-        '({ steps: app.session.episode.steps[0], checkpoints: app.session.episode.checkpoints[0], status: app.session.episode.status[0] })',
+        '({ steps: app.session.episode.steps[0], checkpoints: app.session.episode.checkpoints[0], status: ' +
+          'app.session.episode.status[0] })',
       );
       assert.equal(pageRun.steps, nodeRun.steps);
       assert.equal(pageRun.checkpoints, nodeRun.checkpoints);
@@ -208,7 +212,8 @@ pageTest('the page in headless Chromium', async (t, page) => {
   await t.test("a person's driving is recorded and cloned into a brain; the expert can be watched", async () => {
     assert.equal(await c.eval('app.session.mode'), 'manual');
     await c.eval(
-      'app.session.demos.inputs.length = 0; app.session.demos.targets.length = 0; define.get("page/session").restart(app.session)',
+      'app.session.demos.inputs.length = 0; app.session.demos.targets.length = 0; ' +
+        'define.get("page/session").restart(app.session)',
     );
     await c.eval("document.getElementById('bc-clone').click()");
     assert.match(
@@ -235,7 +240,8 @@ pageTest('the page in headless Chromium', async (t, page) => {
 
   await t.test('a baseline optimizer can be chosen in the settings and trains', async () => {
     await c.eval(
-      "(()=>{const f=document.getElementById('settings-form'); f.elements.optimizer.value='cma-es'; f.requestSubmit();})()",
+      "(() => { const f = document.getElementById('settings-form'); f.elements.optimizer.value = 'cma-es'; " +
+        'f.requestSubmit(); })()',
     );
     assert.equal(await c.eval('app.session.trainer.fitness.length'), 18); // CMA-ES's standard λ for 112 genes
     await c.eval('document.querySelector(\'.speed[data-speed="3"]\').click()');

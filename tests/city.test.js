@@ -73,7 +73,8 @@ test('Dijkstra finds the shortest route and keeps to one-way streets', () => {
   );
 });
 
-test('a city route starts on the right half of a two-way street, has no gate in a junction, and is walled off from the other arms', () => {
+test('a city route starts on the right half of a two-way street, has no gate in a junction, and is walled off from ' +
+  'the other arms', () => {
   const rd = road.buildRoad(plus(), 'plus.json');
   assert.equal(rd.start.x, 30, 'a quarter of 120 px right of the centre line, driving north');
   for (const [a, b] of rd.city.zones)

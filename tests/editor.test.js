@@ -23,7 +23,8 @@ function circuit() {
   return ed;
 }
 
-test('a closed circuit drawn in the editor is one lap from the start, checks clean, and its file trains and evaluates with the Node tools', () => {
+test('a closed circuit drawn in the editor is one lap from the start, checks clean, and its file trains and ' +
+  'evaluates with the Node tools', () => {
   const ed = circuit();
   assert.deepEqual(editor.lapOf(ed.doc), [0, 1, 2, 3, 4]);
   const r = editor.check(ed.doc);
@@ -106,7 +107,10 @@ test('every edit is undone and redone exactly, and a new edit clears the redo li
   );
 });
 
-test('problems are placed where they are: a point on no road, an obstacle off the road, an unreachable destination', () => {
+test(
+  'problems are placed where they are: a point on no road, an obstacle off the road, an unreachable ' +
+    'destination',
+  () => {
   const ed = circuit();
   editor.addNode(ed, 2000, 2000);
   editor.addObstacle(ed, 400, 350);

@@ -224,7 +224,10 @@ test('a route through an X junction gets barriers across exactly the two arms it
   assert.equal(crossesT(0, 0, 0, -300), true, 'straight on is closed');
 });
 
-test('two roads that cross without a junction node make one open crossing, and a route past it closes the other', () => {
+test(
+  'two roads that cross without a junction node make one open crossing, and a route past it closes the ' +
+    'other',
+  () => {
   const edges = [
     edge(
       [

@@ -152,7 +152,7 @@ test('the elites survive unchanged and the next population has the same size', (
   assert.ok(Math.abs(next.stats.crossovers / (n - 3) - 0.7) < 0.12, `${next.stats.crossovers}`);
 });
 
-test('the fitness-scaled update (Eq. 14–15) moves weak controllers towards the mean and leaves the best still', () => {
+test('the fitness-scaled update (Eq. 14–15) moves weak controllers to the mean and leaves the best still', () => {
   const opts = genetic.options();
   const g = new Float64Array(L).fill(0.5);
   const r = utils.createRng(13);

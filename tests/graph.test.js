@@ -1,7 +1,7 @@
 'use strict';
 const test = require('node:test');
 const assert = require('node:assert/strict');
-const graphlib = require('../city/graph.js');
+const graph = require('../city/graph.js');
 const utils = require('../utils.js');
 
 /** A random connected-ish graph of n nodes: a chain plus random chords, some one-way. */
@@ -15,7 +15,7 @@ function randomGraph(seed, n, extra) {
   };
   for (let i = 1; i < n; i++) add(utils.randInt(rng, i), i);
   for (let k = 0; k < extra; k++) add(utils.randInt(rng, n), utils.randInt(rng, n));
-  return graphlib.createGraph({ nodes, edges });
+  return graph.createGraph({ nodes, edges });
 }
 
 /** Bellman–Ford: the brute-force check. */
@@ -39,11 +39,12 @@ function bellmanFord(g, from) {
   return dist;
 }
 
-test('Dijkstra gives the brute-force (Bellman–Ford) distance on random graphs with one-way edges, and a route that drives it', () => {
+test('Dijkstra gives the brute-force (Bellman–Ford) distance on random graphs with one-way edges, and a route that ' +
+  'drives it', () => {
   for (let seed = 1; seed <= 40; seed++) {
     const g = randomGraph(seed, 25 + (seed % 15), 30 + seed);
     const from = seed % g.nodeCount;
-    const sp = graphlib.shortestPaths(g, from);
+    const sp = graph.shortestPaths(g, from);
     const bf = bellmanFord(g, from);
     for (let v = 0; v < g.nodeCount; v++) {
       if (!Number.isFinite(bf[v])) {
@@ -52,7 +53,7 @@ test('Dijkstra gives the brute-force (Bellman–Ford) distance on random graphs 
       }
       assert.ok(Math.abs(sp.dist[v] - bf[v]) < 1e-6, `seed ${seed}: node ${v}: ${sp.dist[v]} vs ${bf[v]}`);
       if (v === from) continue;
-      const r = graphlib.routeTo(sp, from, v);
+      const r = graph.routeTo(sp, from, v);
       assert.equal(r.nodes[0], from);
       assert.equal(r.nodes[r.nodes.length - 1], v);
       let len = 0;
@@ -73,9 +74,9 @@ test('Dijkstra gives the brute-force (Bellman–Ford) distance on random graphs 
 
 test('hand-checked Helsinki routes: the Esplanadi one-way pair, and two-way streets driven straight along', () => {
   const data = require('../tracks/helsinki.js');
-  const g = graphlib.createGraph(data.graph);
+  const g = graph.createGraph(data.graph);
   const streets = (from, to) => {
-    const r = graphlib.shortestRoute(g, from, to);
+    const r = graph.shortestRoute(g, from, to);
     return {
       names: [...new Set(r.arcs.map((a) => g.edges[a.edge].name))],
       metres: Math.round(r.lengthPx / data.osm.pxPerMetre),
@@ -95,7 +96,7 @@ test('hand-checked Helsinki routes: the Esplanadi one-way pair, and two-way stre
 });
 
 test('the polyline of a route joins its edges once at each junction and follows their shapes', () => {
-  const g = graphlib.createGraph({
+  const g = graph.createGraph({
     nodes: [
       [0, 0],
       [100, 0],
@@ -106,8 +107,8 @@ test('the polyline of a route joins its edges once at each junction and follows 
       { a: 2, b: 1, points: [[150, 50]], width: 60 },
     ],
   });
-  const r = graphlib.shortestRoute(g, 0, 2);
-  const line = graphlib.routePolyline(g, r);
+  const r = graph.shortestRoute(g, 0, 2);
+  const line = graph.routePolyline(g, r);
   assert.deepEqual(line.xs, [0, 50, 100, 150, 100]);
   assert.deepEqual(line.ys, [0, -20, 0, 50, 100]);
   assert.deepEqual(line.ws, [40, 40, 40, 60, 60]);

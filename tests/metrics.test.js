@@ -27,7 +27,8 @@ test('a car that drives the route straight and clean: 100 % success, navigation 
   assert.equal(m.status, 'finished');
   assert.equal(m.successRate, 100); // Eq. 16
   assert.equal(m.navigationScore, 1); // Eq. 17: no violation
-  assert.ok(Math.abs(m.efficiency - 100) < 0.05, `${m.efficiency}`); // Eq. 18: every px driven advanced the route (the last step overshoots the finish)
+  // Eq. 18: every px driven advanced the route (the last step overshoots the finish)
+  assert.ok(Math.abs(m.efficiency - 100) < 0.05, `${m.efficiency}`);
   assert.ok(Math.abs(m.completionTimeS - ep.steps[0] / 60) < 1e-12);
   assert.ok(m.pathDeviation < 1e-9, `${m.pathDeviation}`); // on the lane centre (1 lane: the centre line)
   assert.equal(m.encounters, 0);
@@ -51,7 +52,10 @@ test('a car that drives 25 px right of the centre deviates by half of the half-w
   assert.ok(Math.abs(m.pathDeviation - 50) < 1e-9, `${m.pathDeviation}`);
 });
 
-test('a car that crashes into an obstacle at a known step: partial success, a failed encounter, its response time', () => {
+test(
+  'a car that crashes into an obstacle at a known step: partial success, a failed encounter, its ' +
+    'response time',
+  () => {
   const rd = straightRoad({ obstacles: [{ along: 600, w: 40, h: 20 }] }); // near face 390 px ahead of the start
   // full throttle; at step 120 (the block in sight since about step 90) steer left, too late to clear it
   const { ep, m } = drive(rd, (t) => (t < 120 ? [1, 0] : [1, 0.3]));

@@ -138,16 +138,15 @@ const grid = (n, spacing, extraTags) => {
   for (let i = 0; i < n; i++)
     for (let j = 0; j < n; j++)
       nodes.push(
-        `<node id="${id(i, j)}" lat="${(60.17 + i * spacing).toFixed(7)}" lon="${(24.94 + 2 * j * spacing).toFixed(7)}"/>`,
+        `<node id="${id(i, j)}" lat="${(60.17 + i * spacing).toFixed(7)}" ` +
+          `lon="${(24.94 + 2 * j * spacing).toFixed(7)}"/>`,
       );
   let w = 1;
   for (let i = 0; i < n; i++) {
-    ways.push(
-      `<way id="${w++}">${Array.from({ length: n }, (_, j) => `<nd ref="${id(i, j)}"/>`).join('')}<tag k="highway" v="residential"/>${extraTags || ''}</way>`,
-    );
-    ways.push(
-      `<way id="${w++}">${Array.from({ length: n }, (_, j) => `<nd ref="${id(j, i)}"/>`).join('')}<tag k="highway" v="residential"/></way>`,
-    );
+    const refs = (ref) => Array.from({ length: n }, (_, j) => `<nd ref="${ref(j)}"/>`).join('');
+    const road = '<tag k="highway" v="residential"/>';
+    ways.push(`<way id="${w++}">${refs((j) => id(i, j))}${road}${extraTags || ''}</way>`);
+    ways.push(`<way id="${w++}">${refs((j) => id(j, i))}${road}</way>`);
   }
   return nodes.concat(ways).join('\n');
 };
@@ -181,7 +180,8 @@ test('bad map files are refused with one message naming the file and the place',
   bad('<html><body>Not found</body></html>', /the root element is <html>, not <osm>/);
   bad(
     osmDoc(
-      '<node id="1" lat="60" lon="24"/><node id="2" lat="60.001" lon="24"/><way id="3"><nd ref="1"/><nd ref="2"/><tag k="highway" v="footway"/></way>',
+      '<node id="1" lat="60" lon="24"/><node id="2" lat="60.001" lon="24"/><way id="3"><nd ref="1"/><nd ' +
+        'ref="2"/><tag k="highway" v="footway"/></way>',
     ),
     /no drivable roads: none of its 1 ways is a highway/,
   );
@@ -247,7 +247,8 @@ test('a file of tens of megabytes is read, cropped with --bbox and converted', (
   const pois = [];
   for (let k = 0; k < 250000; k++)
     pois.push(
-      `<node id="${9000000 + k}" lat="${(60.17 + (k % 400) * 0.00007).toFixed(7)}" lon="${(24.94 + Math.floor(k / 400) * 0.00011).toFixed(7)}"><tag k="amenity" v="bench"/></node>`,
+      `<node id="${9000000 + k}" lat="${(60.17 + (k % 400) * 0.00007).toFixed(7)}" ` +
+        `lon="${(24.94 + Math.floor(k / 400) * 0.00011).toFixed(7)}"><tag k="amenity" v="bench"/></node>`,
     );
   fs.writeFileSync(src, osmDoc(grid(30, 0.0009) + '\n' + pois.join('\n')));
   const size = fs.statSync(src).size;

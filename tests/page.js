@@ -8,6 +8,7 @@ const path = require('path');
 const cdp = require('../tools/cdp.js');
 const { decodePng } = require('./png.js');
 
+const exceptionText = (d) => (d.exception ? d.exception.description : d.text);
 const PAGE = 'file://' + path.join(__dirname, '..', 'index.html');
 const browser = cdp.findBrowser();
 const why = !browser
@@ -29,9 +30,7 @@ function pageTest(name, body) {
       if (method === 'Runtime.consoleAPICalled' && ['error', 'warning', 'assert'].includes(p.type))
         problems.push(`console.${p.type}: ${p.args.map((a) => a.value || a.description).join(' ')}`);
       if (method === 'Runtime.exceptionThrown')
-        problems.push(
-          `exception: ${p.exceptionDetails.exception ? p.exceptionDetails.exception.description : p.exceptionDetails.text}`,
-        );
+        problems.push(`exception: ${exceptionText(p.exceptionDetails)}`);
       // (the test's own screenshots of the software-GL 3D canvas make Chromium log "GPU stall due to
       // ReadPixels" performance notes: not the page's doing, so they are not counted)
       if (
@@ -66,7 +65,8 @@ function pageTest(name, body) {
       /** Resolves after k more animation frames of the page (the page draws in each). */
       frames: (k = 3) =>
         c.eval(
-          `new Promise((res) => { let n = 0; const f = () => (++n >= ${k} ? res(true) : requestAnimationFrame(f)); requestAnimationFrame(f); })`,
+          `new Promise((res) => { let n = 0; const f = () => (++n >= ${k} ? res(true) : requestAnimationFrame(f)); ` +
+            `requestAnimationFrame(f); })`,
         ),
       async colours() {
         const png = decodePng(await c.screenshot(null));
@@ -81,7 +81,8 @@ function pageTest(name, body) {
       },
     };
     try {
-      await c.waitFor("location.protocol === 'file:' && document.readyState === 'complete'", 30000); // the launch's own navigation first
+      // the launch's own navigation first
+      await c.waitFor("location.protocol === 'file:' && document.readyState === 'complete'", 30000);
       await page.reload();
       await body(t, page);
       await t.test('no console error or warning after all of it', () => {

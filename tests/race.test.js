@@ -40,13 +40,15 @@ test('race ordering and finish detection: faster first, then by progress; the re
     { name: 'wall', genome: brain(3, 1) },
     { name: 'you', genome: null },
   ];
-  const r = race.createRace(MAP, 3, 1, racers, { countdownSteps: 30, extras: false }); // no traffic or blocks: the brains ignore their rays
+  // no traffic or blocks: the brains ignore their rays
+  const r = race.createRace(MAP, 3, 1, racers, { countdownSteps: 30, extras: false });
   assert.equal(r.rd.routeLengthPx, 3000 - 80);
   for (let k = 0; k < 30; k++) race.stepRace(r, [1, 0]);
   assert.equal(r.state, 'racing');
   assert.equal(r.ep.time, 0, 'nobody moves during the countdown');
   let k = 0;
-  while (r.state !== 'done' && k++ < 20000) race.stepRace(r, k < 400 ? [1, 0] : [0, 0]); // the person drives 400 steps, then stops
+  // the person drives 400 steps, then stops
+  while (r.state !== 'done' && k++ < 20000) race.stepRace(r, k < 400 ? [1, 0] : [0, 0]);
   const st = race.standings(r);
   assert.deepEqual(
     st.map((x) => x.name),
@@ -71,7 +73,8 @@ test('race ordering and finish detection: faster first, then by progress; the re
 });
 
 test("a race goes through its stops in order along Dijkstra's route, and refuses two people", () => {
-  const r = race.createRace(MAP, 3, 1, [{ name: 'a', genome: brain(3) }], { via: [2], extras: false }); // south → east → back → north
+  // south → east → back → north
+  const r = race.createRace(MAP, 3, 1, [{ name: 'a', genome: brain(3) }], { via: [2], extras: false });
   assert.equal(r.rd.routeLengthPx, 1500 + 1500 + 1500 + 1500 - 80);
   assert.deepEqual(r.rd.city.route.nodes, [3, 0, 2, 0, 1]);
   assert.throws(

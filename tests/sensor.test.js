@@ -47,10 +47,12 @@ test('a diagonal ray reads the border at its slant distance', () => {
 });
 
 test('rays see obstacles and traffic, nearest hit first', () => {
-  const withObstacle = straightRoad({ obstacles: [{ along: 600, w: 40, h: 20 }] }); // centre y = −600, near face at −590
+  // centre y = −600, near face at −590
+  const withObstacle = straightRoad({ obstacles: [{ along: 600, w: 40, h: 20 }] });
   const a = readingsAt(withObstacle, 0, -500, 0, { rayCount: 1 });
   assert.ok(Math.abs(a.dist[0] - 90) < 1e-9, `obstacle at ${a.dist[0]}`);
-  const withTraffic = straightRoad({ traffic: [{ along: 620, lane: 0, speed: 0 }] }); // a 50 px car centred at y = −620
+  // a 50 px car centred at y = −620
+  const withTraffic = straightRoad({ traffic: [{ along: 620, lane: 0, speed: 0 }] });
   const b = readingsAt(withTraffic, 0, -500, 0, { rayCount: 1 });
   assert.ok(Math.abs(b.dist[0] - 95) < 1e-9, `traffic at ${b.dist[0]}`);
   const beyond = readingsAt(straightRoad({ traffic: [{ along: 900, lane: 0, speed: 0 }] }), 0, -500, 0, {

@@ -131,7 +131,10 @@ test('bad settings are refused and change nothing', () => {
   assert.deepEqual(s.trainer.net.shape, [6, 8, 2]);
 });
 
-test('city maps in the page: new routes from a pool, an imported map beside the shipped ones, and a crash map per generation', () => {
+test(
+  'city maps in the page: new routes from a pool, an imported map beside the shipped ones, and a crash ' +
+    'map per generation',
+  () => {
   const tracks = Object.assign({}, TRACKS);
   const s = session.createSession(tracks, { track: 'kamppi' });
   assert.equal(session.mapName(s), 'kamppi');

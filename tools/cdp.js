@@ -99,10 +99,10 @@ async function launch(url, { width = 1400, height = 900 } = {}) {
     /** Evaluates an expression in the page (awaiting promises) and returns its value. */
     async eval(expression) {
       const r = await send('Runtime.evaluate', { expression, awaitPromise: true, returnByValue: true });
-      if (r.exceptionDetails)
-        throw new Error(
-          `in page: ${r.exceptionDetails.exception ? r.exceptionDetails.exception.description : r.exceptionDetails.text}`,
-        );
+      if (r.exceptionDetails) {
+        const d = r.exceptionDetails;
+        throw new Error(`in page: ${d.exception ? d.exception.description : d.text}`);
+      }
       return r.result.value;
     },
     /** Puts file into the file input matching selector, as a user choosing it would. The element is

@@ -23,8 +23,8 @@ const brains = files.map((f) => {
   const obj = JSON.parse(fs.readFileSync(file, 'utf8'));
   return Object.assign(obj, { name: `City brain ${obj.seed}` });
 });
-const text = `/* demos/city-brains.js — ${brains.length} brains evolved by \`npm run city\` (circuits, then Helsinki routes with
- * collision feedback), offered in the page's race mode as evolved racers. Written by
+const text = `/* demos/city-brains.js — ${brains.length} brains evolved by \`npm run city\` (circuits, then Helsinki
+ * routes with collision feedback), offered in the page's race mode as evolved racers. Written by
  * tools/demo-brains.js; each is an ordinary brain file (README, "Brain files").
  */
 (function (root, brains) {

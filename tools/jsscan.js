@@ -26,7 +26,8 @@ const KEYWORDS_BEFORE_REGEX = new Set([
 ]);
 const NOT_METHODS = new Set(['if', 'for', 'while', 'switch', 'catch', 'function', 'with', 'return', 'typeof']);
 
-/** Tokens of `text`: { t: 'id' | 'num' | 'str' | 'tpl' | 're' | 'p' (punctuator), v, line }.
+/** Tokens of `text`: { t: 'id' | 'num' | 'str' | 'tpl' | 're' | 'p' (punctuator), v, line }; a
+ * string's v is its raw text between the quotes.
  * Comments are dropped; a template literal is one token of the line it starts on, its ${…}
  * parts scanned as code. */
 function tokenize(text) {
@@ -79,10 +80,10 @@ function tokenize(text) {
       i = stop;
     } else if (c === '"' || c === "'") {
       const at = line;
-      i++;
+      const from = ++i;
       while (i < n && text[i] !== c && text[i] !== '\n') i += text[i] === '\\' ? 2 : 1;
+      push('str', text.slice(from, i), at); // the raw text between the quotes
       i++;
-      push('str', '', at);
     } else if (c === '`') {
       const at = line;
       i++;

@@ -39,7 +39,8 @@ const cdp = require('./cdp.js');
 async function city(c) {
   const docs = path.join(__dirname, '..', 'docs');
   await c.eval(
-    "(() => { const s = document.getElementById('track'); s.value = 'helsinki'; s.dispatchEvent(new Event('change')); })()",
+    "(() => { const s = document.getElementById('track'); s.value = 'helsinki'; s.dispatchEvent(new " +
+      "Event('change')); })()",
   );
   await c.eval("document.getElementById('route-pool').value = 'train'; document.getElementById('route-next').click()");
   await c.eval('document.querySelector(\'.speed[data-speed="3"]\').click()');
@@ -58,23 +59,29 @@ async function city(c) {
     "document.getElementById('route-pool').value = 'heldout'; document.getElementById('route-next').click()",
   );
   await c.eval(
-    "document.querySelector('.speed[data-speed=\"0\"]').click(); document.getElementById('notice-close').click(); app.camera.zoom = 0.8",
+    "document.querySelector('.speed[data-speed=\"0\"]').click(); document.getElementById('notice-close').click(); " +
+      "app.camera.zoom = 0.8",
   );
   await cdp.sleep(9000);
   await c.screenshot(path.join(docs, 'city-watch.png'));
   // a race: you (standing still for the picture) and the three shipped city brains
   await c.eval(
-    "(() => { const s = document.getElementById('track'); s.value = 'helsinki'; s.dispatchEvent(new Event('change')); })()",
+    "(() => { const s = document.getElementById('track'); s.value = 'helsinki'; s.dispatchEvent(new " +
+      "Event('change')); })()",
   );
   await c.eval("if (app.camera.mode !== 'whole') document.getElementById('view').click()");
   await cdp.sleep(300);
   const at = await c.eval(
-    "(() => { const cv = document.getElementById('scene'), r = cv.getBoundingClientRect(), v = define.get('draw/render').fitView(app.session.road, r.width, r.height), rd = app.session.road, p = rd.city.g.nodes[rd.city.route.nodes[rd.city.route.nodes.length - 1]]; return [r.left + r.width / 2 + (p[0] - v.x) * v.zoom, r.top + r.height / 2 + (p[1] - v.y) * v.zoom]; })()",
+    "(() => { const cv = document.getElementById('scene'), r = cv.getBoundingClientRect(), v = " +
+      "define.get('draw/render').fitView(app.session.road, r.width, r.height), rd = app.session.road, p = " +
+      "rd.city.g.nodes[rd.city.route.nodes[rd.city.route.nodes.length - 1]]; return [r.left + r.width / 2 + (p[0] - " +
+      "v.x) * v.zoom, r.top + r.height / 2 + (p[1] - v.y) * v.zoom]; })()",
   );
   for (const type of ['mousePressed', 'mouseReleased'])
     await c.send('Input.dispatchMouseEvent', { type, x: at[0], y: at[1], button: 'left', clickCount: 1 });
   await c.eval(
-    "document.getElementById('race-adv').value = '1'; document.getElementById('race-start').click(); document.getElementById('notice-close').click()",
+    "document.getElementById('race-adv').value = '1'; document.getElementById('race-start').click(); " +
+      "document.getElementById('notice-close').click()",
   );
   await c.waitFor("app.session.race.state === 'racing'", 10000);
   await c.key('ArrowUp', 'ArrowUp', 'keyDown');
@@ -89,9 +96,11 @@ async function city(c) {
   // Kamppi's extruded buildings, training, chase camera
   await c.key('t', 'KeyT', 'keyDown');
   await c.key('t', 'KeyT', 'keyUp');
-  await c.eval(
-    "(() => { const s = document.getElementById('track'); s.value = 'kamppi'; s.dispatchEvent(new Event('change')); })()",
-  );
+  await c.eval(`(() => {
+    const s = document.getElementById('track');
+    s.value = 'kamppi';
+    s.dispatchEvent(new Event('change'));
+  })()`);
   await c.eval('document.querySelector(\'.speed[data-speed="0"]\').click()');
   await cdp.sleep(5000);
   await c.eval("document.getElementById('view3d').click()");
@@ -101,11 +110,22 @@ async function city(c) {
   // the track editor: a circuit with a curve, a block and one problem shown where it is
   await c.key('y', 'KeyY', 'keyDown');
   await c.key('y', 'KeyY', 'keyUp');
-  await c.eval(`(() => { const E = define.get('page/editor'), ed = app.editor.ed; E.edit(ed, (d) => Object.assign(d, E.emptyDoc()));
+  await c.eval(`(() => {
+    const E = define.get('page/editor');
+    const ed = app.editor.ed;
+    E.edit(ed, (d) => Object.assign(d, E.emptyDoc()));
     const ids = [[0, 0], [700, 0], [900, 400], [500, 700], [-100, 500]].map(([x, y]) => E.addNode(ed, x, y));
     ids.forEach((id, k) => E.connect(ed, id, ids[(k + 1) % ids.length]));
-    E.bendEdge(ed, 3, 140, 720); E.setEdge(ed, 1, { width: 160 }); E.addObstacle(ed, 340, 20); E.addObstacle(ed, 400, 340); E.setStart(ed, 0); })()`);
-  await c.eval("document.getElementById('editor-close').click(); document.getElementById('mode-edit').click()"); // re-enter: fits the view
+    const before = JSON.stringify(ed.doc);
+    E.drag(ed, { edge: 3 }, 140, 720);
+    E.commit(ed, before);
+    E.setEdge(ed, 1, { width: 160 });
+    E.addObstacle(ed, 340, 20);
+    E.addObstacle(ed, 400, 340);
+    E.setStart(ed, 0);
+  })()`);
+  // re-enter: fits the view
+  await c.eval("document.getElementById('editor-close').click(); document.getElementById('mode-edit').click()");
   await cdp.sleep(800);
   await c.screenshot(path.join(docs, 'editor.png'));
   await c.eval("document.getElementById('editor-close').click()");
@@ -120,7 +140,8 @@ async function circuits(c) {
     await c.screenshot(path.join(__dirname, '..', 'docs', 'training.png'));
     await c.eval("document.getElementById('brain-save').click()");
     await c.eval(
-      "(() => { const s = document.getElementById('track'); s.value = 'obstacles'; s.dispatchEvent(new Event('change')); })()",
+      "(() => { const s = document.getElementById('track'); s.value = 'obstacles'; s.dispatchEvent(new " +
+        "Event('change')); })()",
     );
     await c.eval('document.querySelector(\'.speed[data-speed="3"]\').click()');
     await c.waitFor('app.session.trainer.generation >= 25', 120000);

@@ -308,32 +308,61 @@
       path = main.path;
       lanes = main.lanes;
     }
+    const laneOffset = (lane, width) => ((lane + 0.5) * width) / lanes - width / 2;
+    const route = buildRoute(data, file, path, lanes, city, laneOffset);
+    const obstacles = (data.obstacles || []).map((o) => placeObstacle(o, path, city, addSeg));
+    const traffic = (data.traffic || []).map((t, i) => placeTraffic(t, i, path, city, laneOffset));
+    const segs = Float64Array.from(segList);
+    const maxSteps = data.maxSteps; // undefined: simulation.stepBudget derives one from the route and the car
+    const geometry = { roads, city, path, lanes, laneOffset, segs, segKind: Uint8Array.from(kindList) };
+    geometry.grid = grid.buildSegmentGrid(segs);
+    const objects = { obstacles, traffic, maxSteps };
+    const about = { name: data.name, title: data.title || data.name, file, source: data };
+    return Object.assign(about, geometry, route, objects);
+  }
 
+  /** The route along the path: gates (gate 0 is the start line; a closed route's last checkpoint
+   * is gate 0 again), checkpoints, laps, its length and the start pose. */
+  function buildRoute(data, file, path, lanes, city, laneOffset) {
     const routeSpec = data.route || {};
     const spacing = routeSpec.checkpointSpacingPx || DEFAULTS.checkpointSpacingPx;
     const laps = city ? 1 : routeSpec.laps || DEFAULTS.laps;
     const start = data.start || {};
     const s0 = start.along !== undefined ? start.along : city ? DEFAULTS.endGapPx : 0;
     if (!path.closed && s0 > path.length - DEFAULTS.endGapPx - spacing) {
-      throw new trackformat.TrackError(
-        file,
-        city ? 'route' : 'start.along',
-        `must leave room for a checkpoint before the ${city ? 'route' : 'road'} ends (${city ? 'route' : 'road'} ` +
-          `length ${path.length.toFixed(0)} px)`,
-      );
+      const what = city ? 'route' : 'road';
+      const length = `${what} length ${path.length.toFixed(0)} px`;
+      const problem = `must leave room for a checkpoint before the ${what} ends (${length})`;
+      throw new trackformat.TrackError(file, city ? 'route' : 'start.along', problem);
     }
-    const laneOffset = (lane, width) => ((lane + 0.5) * width) / lanes - width / 2;
     const tmp = new Float64Array(5);
-
-    // Gates: gate 0 is the start line; a closed route's last checkpoint is gate 0 again.
     const gp = gatePositions(path, s0, spacing, city && city.zones);
+    const gates = buildGates(path, gp, s0, city, tmp);
+    const totalCheckpoints = path.closed ? gp.count * laps : gp.count;
+    const routeLengthPx = city ? gp.at[gates.gateCount - 1] - s0 : totalCheckpoints * gp.gap;
+    pointAt(path, s0, tmp, 0);
+    const startLane = start.lane !== undefined ? start.lane : Math.floor(lanes / 2);
+    const off = city ? city.startOffsetPx : lanes > 1 ? laneOffset(startLane, tmp[4]) : 0;
+    const startPose = { x: tmp[0] - tmp[3] * off, y: tmp[1] + tmp[2] * off, angleRad: headingOf(tmp[2], tmp[3]) };
+    return Object.assign(gates, {
+      checkpointsPerLap: gp.count,
+      totalCheckpoints,
+      laps,
+      gateSkip: city ? 1 : 0, // a city car may also cross the gate after the next one (then both count)
+      routeLengthPx,
+      startAlong: s0,
+      start: startPose,
+    });
+  }
+
+  /** The gate lines across the road at gp.at, their centres, lengths to the next gate, and (on a
+   * city route, where gates are not evenly spaced) the route progress at each. */
+  function buildGates(path, gp, s0, city, tmp) {
     const gateCount = gp.at.length;
-    const gap = gp.gap;
     const gates = new Float64Array(gateCount * 4);
     const gateX = new Float64Array(gateCount);
     const gateY = new Float64Array(gateCount);
     const gateLen = new Float64Array(gateCount); // distance from this gate to the next
-    // route progress at each gate, when gates are not evenly spaced
     const gateAt = city ? new Float64Array(gateCount) : null;
     for (let g = 0; g < gateCount; g++) {
       pointAt(path, gp.at[g], tmp, 0);
@@ -346,91 +375,43 @@
       gates[g * 4 + 3] = tmp[1] + ny * half;
       gateX[g] = tmp[0];
       gateY[g] = tmp[1];
-      gateLen[g] = city ? (g + 1 < gateCount ? gp.at[g + 1] - gp.at[g] : 0) : gap;
+      gateLen[g] = city ? (g + 1 < gateCount ? gp.at[g + 1] - gp.at[g] : 0) : gp.gap;
       if (gateAt) gateAt[g] = gp.at[g] - s0;
     }
-    const checkpointsPerLap = gp.count;
-    const totalCheckpoints = path.closed ? gp.count * laps : gp.count;
-    const routeLengthPx = city ? gp.at[gateCount - 1] - s0 : totalCheckpoints * gap;
+    return { gates, gateX, gateY, gateLen, gateAt, gateCount };
+  }
 
-    pointAt(path, s0, tmp, 0);
-    const startLane = start.lane !== undefined ? start.lane : Math.floor(lanes / 2);
-    const off = city ? city.startOffsetPx : lanes > 1 ? laneOffset(startLane, tmp[4]) : 0;
-    const startPose = { x: tmp[0] - tmp[3] * off, y: tmp[1] + tmp[2] * off, angleRad: headingOf(tmp[2], tmp[3]) };
+  /** An obstacle placed at (x, y) or along the route, its corners added to the segments as kind 1. */
+  function placeObstacle(o, path, city, addSeg) {
+    const tmp = new Float64Array(5);
+    let x = o.x;
+    let y = o.y;
+    let a = o.angleRad || 0;
+    let along = o.along;
+    if (o.along !== undefined && o.x === undefined) {
+      pointAt(path, o.along, tmp, 0);
+      const d = o.offsetPx || 0;
+      x = tmp[0] - tmp[3] * d;
+      y = tmp[1] + tmp[2] * d;
+      a = headingOf(tmp[2], tmp[3]) + (o.angleRad || 0);
+    } else along = city ? alongOf(path, x, y, Math.max(o.w, o.h)) : undefined;
+    const poly = new Float64Array(8);
+    utils.rectCorners(x, y, a, o.w, o.h, poly, 0);
+    for (let k = 0; k < 8; k += 2) addSeg(poly[k], poly[k + 1], poly[(k + 2) % 8], poly[(k + 3) % 8], 1);
+    return { x, y, angleRad: a, w: o.w, h: o.h, poly, along };
+  }
 
-    const obstacles = (data.obstacles || []).map((o) => {
-      let x = o.x;
-      let y = o.y;
-      let a = o.angleRad || 0;
-      let along = o.along;
-      if (o.along !== undefined && o.x === undefined) {
-        pointAt(path, o.along, tmp, 0);
-        const d = o.offsetPx || 0;
-        x = tmp[0] - tmp[3] * d;
-        y = tmp[1] + tmp[2] * d;
-        a = headingOf(tmp[2], tmp[3]) + (o.angleRad || 0);
-      } else along = city ? alongOf(path, x, y, Math.max(o.w, o.h)) : undefined;
-      const poly = new Float64Array(8);
-      utils.rectCorners(x, y, a, o.w, o.h, poly, 0);
-      for (let k = 0; k < 8; k += 2) addSeg(poly[k], poly[k + 1], poly[(k + 2) % 8], poly[(k + 3) % 8], 1);
-      return { x, y, angleRad: a, w: o.w, h: o.h, poly, along };
-    });
-
-    const traffic = (data.traffic || []).map((t, i) => {
-      const adv = t.behaviour ? { behaviour: t.behaviour, level: t.level || 1 } : {}; // adversary.js drives these
-      if (city) {
-        const p = city.trafficPaths[i];
-        return Object.assign(
-          {
-            along: t.along,
-            lane: 0,
-            offsetPx: 0,
-            speed: t.speed,
-            path: makePath(p.xs, p.ys, p.ws, false),
-            loop: true,
-          },
-          adv,
-        );
-      }
-      pointAt(path, t.along, tmp, 0);
-      return Object.assign(
-        { along: t.along, lane: t.lane, offsetPx: laneOffset(t.lane, tmp[4]), speed: t.speed },
-        adv,
-      );
-    });
-
-    const segs = Float64Array.from(segList);
-    const maxSteps = data.maxSteps; // undefined: simulation.stepBudget derives one from the route and the car
-    return {
-      name: data.name,
-      title: data.title || data.name,
-      file,
-      source: data,
-      roads,
-      city,
-      path,
-      lanes,
-      laneOffset,
-      segs,
-      segKind: Uint8Array.from(kindList),
-      grid: grid.buildSegmentGrid(segs),
-      gates,
-      gateX,
-      gateY,
-      gateLen,
-      gateAt,
-      gateCount,
-      checkpointsPerLap,
-      totalCheckpoints,
-      laps,
-      gateSkip: city ? 1 : 0, // a city car may also cross the gate after the next one (then both count)
-      routeLengthPx,
-      startAlong: s0,
-      start: startPose,
-      obstacles,
-      traffic,
-      maxSteps,
-    };
+  /** Traffic car i: on a lane of the route, or (city) on a path of its own through the graph. */
+  function placeTraffic(t, i, path, city, laneOffset) {
+    const adv = t.behaviour ? { behaviour: t.behaviour, level: t.level || 1 } : {}; // adversary.js drives these
+    if (city) {
+      const p = city.trafficPaths[i];
+      const own = { along: t.along, lane: 0, offsetPx: 0, speed: t.speed, path: makePath(p.xs, p.ys, p.ws, false) };
+      return Object.assign(own, { loop: true }, adv);
+    }
+    const tmp = new Float64Array(5);
+    pointAt(path, t.along, tmp, 0);
+    return Object.assign({ along: t.along, lane: t.lane, offsetPx: laneOffset(t.lane, tmp[4]), speed: t.speed }, adv);
   }
 
   /** Route position (arc length) of the point of path nearest (x, y), or undefined when the point

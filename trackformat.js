@@ -28,6 +28,8 @@
     }
   };
 
+  /** Checks a track object field by field; throws a TrackError naming the file and the first bad
+   * field, else returns the object. */
   function validateTrack(data, fileName) {
     const file = fileName || 'track';
     const fail = (field, problem) => {
@@ -42,78 +44,106 @@
       num(v, field, min, max);
       if (!Number.isInteger(v)) fail(field, `expected a whole number, got ${v}`);
     };
-    if (!data || typeof data !== 'object' || Array.isArray(data))
+    const v = { fail, num, int };
+    if (!data || typeof data !== 'object' || Array.isArray(data)) {
       fail('(top level)', `expected a track object, got ${show(data)}`);
+    }
     if (data.format !== FORMAT) fail('format', `expected "${FORMAT}", got ${show(data.format)}`);
     if (data.version !== VERSION) fail('version', `expected ${VERSION}, got ${show(data.version)}`);
-    if (typeof data.name !== 'string' || !/^[a-z0-9][a-z0-9_-]*$/i.test(data.name))
+    if (typeof data.name !== 'string' || !/^[a-z0-9][a-z0-9_-]*$/i.test(data.name)) {
       fail('name', `expected a name of letters, digits, - or _, got ${show(data.name)}`);
-    if (data.graph !== undefined) return validateCity(data, fail, num, int);
-    if (!Array.isArray(data.roads) || data.roads.length === 0)
+    }
+    if (data.graph !== undefined) return validateCity(data, v);
+    if (!Array.isArray(data.roads) || data.roads.length === 0) {
       fail('roads', `expected a non-empty array of roads (or a road graph), got ${show(data.roads)}`);
-    data.roads.forEach((road, r) => {
-      const f = `roads[${r}]`;
-      if (!road || typeof road !== 'object') fail(f, `expected a road object, got ${show(road)}`);
-      if (!Array.isArray(road.points))
-        fail(`${f}.points`, `expected an array of [x, y] points, got ${show(road.points)}`);
-      const minPts = road.closed ? 3 : 2;
-      if (road.points.length < minPts)
-        fail(
-          `${f}.points`,
-          `a ${road.closed ? 'closed' : 'open'} road needs at least ${minPts} points, got ${road.points.length}`,
-        );
-      road.points.forEach((p, i) => {
-        if (!Array.isArray(p) || p.length !== 2 || !isNum(p[0]) || !isNum(p[1]))
-          fail(`${f}.points[${i}]`, `expected [x, y] with finite numbers, got ${show(p)}`);
-        const q = road.points[(i + 1) % road.points.length];
-        if ((road.closed || i + 1 < road.points.length) && Array.isArray(q) && q[0] === p[0] && q[1] === p[1])
-          fail(`${f}.points[${i}]`, 'repeats the next point (a road segment of length 0)');
-      });
-      if (road.closed !== undefined && typeof road.closed !== 'boolean')
-        fail(`${f}.closed`, `expected true or false, got ${show(road.closed)}`);
-      if (road.widths !== undefined) {
-        if (!Array.isArray(road.widths) || road.widths.length !== road.points.length)
-          fail(`${f}.widths`, `expected one width per point (${road.points.length}), got ${show(road.widths)}`);
-        road.widths.forEach((w, i) => num(w, `${f}.widths[${i}]`, 20, 2000));
-      } else num(road.width, `${f}.width`, 20, 2000);
-      if (road.lanes !== undefined) int(road.lanes, `${f}.lanes`, 1, 16);
-      if (road.smooth !== undefined) int(road.smooth, `${f}.smooth`, 0, 64);
-    });
+    }
+    data.roads.forEach((road, r) => validateRoad(road, `roads[${r}]`, v));
     const route = data.route || {};
-    if (data.route !== undefined && (typeof data.route !== 'object' || data.route === null))
+    if (data.route !== undefined && (typeof data.route !== 'object' || data.route === null)) {
       fail('route', `expected an object, got ${show(data.route)}`);
+    }
     if (route.road !== undefined) int(route.road, 'route.road', 0, data.roads.length - 1);
-    if (route.checkpointSpacingPx !== undefined) num(route.checkpointSpacingPx, 'route.checkpointSpacingPx', 10, 10000);
+    const spacing = route.checkpointSpacingPx;
+    if (spacing !== undefined) num(spacing, 'route.checkpointSpacingPx', 10, 10000);
     if (route.laps !== undefined) int(route.laps, 'route.laps', 1, 100);
-    if (route.laps !== undefined && route.laps > 1 && !data.roads[route.road || 0].closed)
+    if (route.laps !== undefined && route.laps > 1 && !data.roads[route.road || 0].closed) {
       fail('route.laps', 'more than one lap needs a closed road');
+    }
     const lanesOf = data.roads[route.road || 0].lanes || 1;
-    const start = data.start || {};
-    if (data.start !== undefined && (typeof data.start !== 'object' || data.start === null))
-      fail('start', `expected an object, got ${show(data.start)}`);
-    if (start.along !== undefined) num(start.along, 'start.along', 0);
-    if (start.lane !== undefined) int(start.lane, 'start.lane', 0, lanesOf - 1);
+    validateStart(data, v);
+    if (data.start && data.start.lane !== undefined) int(data.start.lane, 'start.lane', 0, lanesOf - 1);
     validateObstacles(data, fail, num);
-    if (data.traffic !== undefined && !Array.isArray(data.traffic))
-      fail('traffic', `expected an array, got ${show(data.traffic)}`);
-    (data.traffic || []).forEach((t, i) => {
-      const f = `traffic[${i}]`;
-      if (!t || typeof t !== 'object') fail(f, `expected a traffic object, got ${show(t)}`);
+    validateTraffic(data, v, (t, f) => {
       num(t.along, `${f}.along`, 0);
       int(t.lane, `${f}.lane`, 0, lanesOf - 1);
       num(t.speed, `${f}.speed`, 0, 20);
-      if (t.behaviour !== undefined && !ADVERSARY_BEHAVIOURS.includes(t.behaviour))
-        fail(`${f}.behaviour`, `expected one of ${ADVERSARY_BEHAVIOURS.join(', ')}, got ${show(t.behaviour)}`);
-      if (t.level !== undefined) int(t.level, `${f}.level`, 1, 3);
     });
     if (data.maxSteps !== undefined) int(data.maxSteps, 'maxSteps', 10, 1e7);
     return data;
   }
 
+  /** One road of a circuit track: its points (no repeats), closed flag, widths, lanes, smoothing. */
+  function validateRoad(road, f, v) {
+    const { fail, num, int } = v;
+    if (!road || typeof road !== 'object') fail(f, `expected a road object, got ${show(road)}`);
+    if (!Array.isArray(road.points)) {
+      fail(`${f}.points`, `expected an array of [x, y] points, got ${show(road.points)}`);
+    }
+    const minPts = road.closed ? 3 : 2;
+    if (road.points.length < minPts) {
+      const kind = road.closed ? 'closed' : 'open';
+      fail(`${f}.points`, `a ${kind} road needs at least ${minPts} points, got ${road.points.length}`);
+    }
+    road.points.forEach((p, i) => {
+      if (!isPoint(p)) fail(`${f}.points[${i}]`, `expected [x, y] with finite numbers, got ${show(p)}`);
+      const q = road.points[(i + 1) % road.points.length];
+      if ((road.closed || i + 1 < road.points.length) && Array.isArray(q) && q[0] === p[0] && q[1] === p[1]) {
+        fail(`${f}.points[${i}]`, 'repeats the next point (a road segment of length 0)');
+      }
+    });
+    if (road.closed !== undefined && typeof road.closed !== 'boolean') {
+      fail(`${f}.closed`, `expected true or false, got ${show(road.closed)}`);
+    }
+    if (road.widths !== undefined) {
+      if (!Array.isArray(road.widths) || road.widths.length !== road.points.length) {
+        fail(`${f}.widths`, `expected one width per point (${road.points.length}), got ${show(road.widths)}`);
+      }
+      road.widths.forEach((w, i) => num(w, `${f}.widths[${i}]`, 20, 2000));
+    } else num(road.width, `${f}.width`, 20, 2000);
+    if (road.lanes !== undefined) int(road.lanes, `${f}.lanes`, 1, 16);
+    if (road.smooth !== undefined) int(road.smooth, `${f}.smooth`, 0, 64);
+  }
+
+  function validateStart(data, v) {
+    if (data.start !== undefined && (typeof data.start !== 'object' || data.start === null)) {
+      v.fail('start', `expected an object, got ${show(data.start)}`);
+    }
+    if (data.start && data.start.along !== undefined) v.num(data.start.along, 'start.along', 0);
+  }
+
+  /** The traffic list: objects, each checked by place (t, field) — lane or route — then its
+   * adversary behaviour and level, then by after (t, field) when given. */
+  function validateTraffic(data, v, place, after) {
+    if (data.traffic !== undefined && !Array.isArray(data.traffic)) {
+      v.fail('traffic', `expected an array, got ${show(data.traffic)}`);
+    }
+    (data.traffic || []).forEach((t, i) => {
+      const f = `traffic[${i}]`;
+      if (!t || typeof t !== 'object') v.fail(f, `expected a traffic object, got ${show(t)}`);
+      place(t, f);
+      if (t.behaviour !== undefined && !ADVERSARY_BEHAVIOURS.includes(t.behaviour)) {
+        v.fail(`${f}.behaviour`, `expected one of ${ADVERSARY_BEHAVIOURS.join(', ')}, got ${show(t.behaviour)}`);
+      }
+      if (t.level !== undefined) v.int(t.level, `${f}.level`, 1, 3);
+      if (after) after(t, f);
+    });
+  }
+
   /** Obstacles (both kinds of track): placed by along / offsetPx on the route, or by x, y. */
   function validateObstacles(data, fail, num) {
-    if (data.obstacles !== undefined && !Array.isArray(data.obstacles))
+    if (data.obstacles !== undefined && !Array.isArray(data.obstacles)) {
       fail('obstacles', `expected an array, got ${show(data.obstacles)}`);
+    }
     (data.obstacles || []).forEach((o, i) => {
       const f = `obstacles[${i}]`;
       if (!o || typeof o !== 'object') fail(f, `expected an obstacle object, got ${show(o)}`);
@@ -130,92 +160,113 @@
 
   const isPoint = (p) => Array.isArray(p) && p.length === 2 && isNum(p[0]) && isNum(p[1]);
 
-  /** A city track: a road graph (cityroad.js) with a route from node to node, obstacles placed by
-   * x, y, traffic on routes of its own, and buildings and attribution for drawing. */
-  function validateCity(data, fail, num, int) {
-    const g = data.graph;
+  /** A city track: a road graph (city/cityroad.js) with a route from node to node, obstacles placed
+   * by x, y, traffic on routes of its own, and buildings and attribution for drawing. */
+  function validateCity(data, v) {
+    const { fail, num, int } = v;
     if (data.roads !== undefined) fail('roads', 'a track has either roads or a graph, not both');
+    validateGraph(data.graph, v);
+    const N = data.graph.nodes.length;
+    validateCityRoute(data.route, N, v);
+    validateStart(data, v);
+    validateObstacles(data, fail, num);
+    validateTraffic(data, v, (t, f) => {
+      int(t.from, `${f}.from`, 0, N - 1);
+      int(t.to, `${f}.to`, 0, N - 1);
+      if (t.from === t.to && !(t.via && t.via.length)) fail(`${f}.to`, 'the destination is the start node');
+      if (t.via !== undefined) {
+        if (!Array.isArray(t.via)) fail(`${f}.via`, 'expected an array of node indices');
+        t.via.forEach((n, k) => int(n, `${f}.via[${k}]`, 0, N - 1));
+      }
+    }, (t, f) => {
+      num(t.along, `${f}.along`, 0);
+      num(t.speed, `${f}.speed`, 0, 20);
+    });
+    validateBuildings(data, v);
+    if (data.attribution !== undefined && typeof data.attribution !== 'string') {
+      fail('attribution', `expected a text, got ${show(data.attribution)}`);
+    }
+    if (data.maxSteps !== undefined) int(data.maxSteps, 'maxSteps', 10, 1e7);
+    return data;
+  }
+
+  /** The road graph: at least two nodes, and edges between them with points, width, lanes,
+   * one-way flag and name. */
+  function validateGraph(g, v) {
+    const { fail, num, int } = v;
     if (!g || typeof g !== 'object') fail('graph', `expected { nodes, edges }, got ${show(g)}`);
-    if (!Array.isArray(g.nodes) || g.nodes.length < 2)
+    if (!Array.isArray(g.nodes) || g.nodes.length < 2) {
       fail('graph.nodes', `expected an array of at least 2 [x, y] points, got ${show(g.nodes)}`);
+    }
     g.nodes.forEach((p, i) => {
       if (!isPoint(p)) fail(`graph.nodes[${i}]`, `expected [x, y] with finite numbers, got ${show(p)}`);
     });
-    if (!Array.isArray(g.edges) || g.edges.length === 0)
+    if (!Array.isArray(g.edges) || g.edges.length === 0) {
       fail('graph.edges', `expected a non-empty array of edges, got ${show(g.edges)}`);
+    }
     const N = g.nodes.length;
     g.edges.forEach((e, i) => {
       const f = `graph.edges[${i}]`;
       if (!e || typeof e !== 'object') fail(f, `expected an edge object, got ${show(e)}`);
       int(e.a, `${f}.a`, 0, N - 1);
       int(e.b, `${f}.b`, 0, N - 1);
-      if (e.points !== undefined && !Array.isArray(e.points))
+      if (e.points !== undefined && !Array.isArray(e.points)) {
         fail(`${f}.points`, `expected an array of [x, y] points, got ${show(e.points)}`);
+      }
       const pts = [g.nodes[e.a]].concat(e.points || [], [g.nodes[e.b]]);
       pts.forEach((p, k) => {
         if (!isPoint(p)) fail(`${f}.points[${k - 1}]`, `expected [x, y] with finite numbers, got ${show(p)}`);
-        if (k > 0 && p[0] === pts[k - 1][0] && p[1] === pts[k - 1][1])
+        if (k > 0 && p[0] === pts[k - 1][0] && p[1] === pts[k - 1][1]) {
           fail(`${f}.points`, `two consecutive points are the same (${show(p)}): a road segment of length 0`);
+        }
       });
       num(e.width, `${f}.width`, 20, 2000);
       if (e.lanes !== undefined) int(e.lanes, `${f}.lanes`, 1, 16);
-      if (e.oneway !== undefined && typeof e.oneway !== 'boolean')
+      if (e.oneway !== undefined && typeof e.oneway !== 'boolean') {
         fail(`${f}.oneway`, `expected true or false, got ${show(e.oneway)}`);
-      if (e.name !== undefined && (typeof e.name !== 'string' || e.name.length > 200))
+      }
+      if (e.name !== undefined && (typeof e.name !== 'string' || e.name.length > 200)) {
         fail(`${f}.name`, `expected a text of at most 200 characters, got ${show(e.name)}`);
+      }
     });
-    const route = data.route;
-    if (!route || typeof route !== 'object')
+  }
+
+  /** A city route: from and to (and stops on the way) as node indices. */
+  function validateCityRoute(route, N, v) {
+    const { fail, num, int } = v;
+    if (!route || typeof route !== 'object') {
       fail('route', `a city track needs { from, to } (node indices), got ${show(route)}`);
+    }
     int(route.from, 'route.from', 0, N - 1);
     int(route.to, 'route.to', 0, N - 1);
     if (route.via !== undefined) {
-      if (!Array.isArray(route.via) || route.via.length > 50)
+      if (!Array.isArray(route.via) || route.via.length > 50) {
         fail('route.via', `expected an array of at most 50 node indices, got ${show(route.via)}`);
-      route.via.forEach((v, k) => int(v, `route.via[${k}]`, 0, N - 1));
+      }
+      route.via.forEach((n, k) => int(n, `route.via[${k}]`, 0, N - 1));
     }
-    if (route.from === route.to && !(route.via && route.via.length))
-      fail('route.to', 'the destination is the start node');
-    if (route.checkpointSpacingPx !== undefined) num(route.checkpointSpacingPx, 'route.checkpointSpacingPx', 10, 10000);
-    if (route.closeSideStreets !== undefined && typeof route.closeSideStreets !== 'boolean')
+    const stops = route.via && route.via.length;
+    if (route.from === route.to && !stops) fail('route.to', 'the destination is the start node');
+    const spacing = route.checkpointSpacingPx;
+    if (spacing !== undefined) num(spacing, 'route.checkpointSpacingPx', 10, 10000);
+    if (route.closeSideStreets !== undefined && typeof route.closeSideStreets !== 'boolean') {
       fail('route.closeSideStreets', `expected true or false, got ${show(route.closeSideStreets)}`);
-    if (data.start !== undefined && (typeof data.start !== 'object' || data.start === null))
-      fail('start', `expected an object, got ${show(data.start)}`);
-    if (data.start && data.start.along !== undefined) num(data.start.along, 'start.along', 0);
-    validateObstacles(data, fail, num);
-    if (data.traffic !== undefined && !Array.isArray(data.traffic))
-      fail('traffic', `expected an array, got ${show(data.traffic)}`);
-    (data.traffic || []).forEach((t, i) => {
-      const f = `traffic[${i}]`;
-      if (!t || typeof t !== 'object') fail(f, `expected a traffic object, got ${show(t)}`);
-      int(t.from, `${f}.from`, 0, N - 1);
-      int(t.to, `${f}.to`, 0, N - 1);
-      if (t.from === t.to && !(t.via && t.via.length)) fail(`${f}.to`, 'the destination is the start node');
-      if (t.via !== undefined)
-        (Array.isArray(t.via) ? t.via : fail(`${f}.via`, 'expected an array of node indices')).forEach((v, k) =>
-          int(v, `${f}.via[${k}]`, 0, N - 1),
-        );
-      if (t.behaviour !== undefined && !ADVERSARY_BEHAVIOURS.includes(t.behaviour))
-        fail(`${f}.behaviour`, `expected one of ${ADVERSARY_BEHAVIOURS.join(', ')}, got ${show(t.behaviour)}`);
-      if (t.level !== undefined) int(t.level, `${f}.level`, 1, 3);
-      num(t.along, `${f}.along`, 0);
-      num(t.speed, `${f}.speed`, 0, 20);
-    });
-    if (data.buildings !== undefined) {
-      if (!Array.isArray(data.buildings))
-        fail('buildings', `expected an array of polygons, got ${show(data.buildings)}`);
-      data.buildings.forEach((b, i) => {
-        if (!Array.isArray(b) || b.length < 3)
-          fail(`buildings[${i}]`, `expected a polygon of at least 3 [x, y] points, got ${show(b)}`);
-        b.forEach((p, k) => {
-          if (!isPoint(p)) fail(`buildings[${i}][${k}]`, `expected [x, y] with finite numbers, got ${show(p)}`);
-        });
-      });
     }
-    if (data.attribution !== undefined && typeof data.attribution !== 'string')
-      fail('attribution', `expected a text, got ${show(data.attribution)}`);
-    if (data.maxSteps !== undefined) int(data.maxSteps, 'maxSteps', 10, 1e7);
-    return data;
+  }
+
+  function validateBuildings(data, v) {
+    if (data.buildings === undefined) return;
+    if (!Array.isArray(data.buildings)) {
+      v.fail('buildings', `expected an array of polygons, got ${show(data.buildings)}`);
+    }
+    data.buildings.forEach((b, i) => {
+      if (!Array.isArray(b) || b.length < 3) {
+        v.fail(`buildings[${i}]`, `expected a polygon of at least 3 [x, y] points, got ${show(b)}`);
+      }
+      b.forEach((p, k) => {
+        if (!isPoint(p)) v.fail(`buildings[${i}][${k}]`, `expected [x, y] with finite numbers, got ${show(p)}`);
+      });
+    });
   }
 
   return { FORMAT, VERSION, ADVERSARY_BEHAVIOURS, TrackError, validateTrack };

@@ -110,16 +110,56 @@
       ? (p) => p[1] >= o.bbox[0] && p[0] >= o.bbox[1] && p[1] <= o.bbox[2] && p[0] <= o.bbox[3]
       : () => true;
     const ways = data.ways.filter((w) => drivable(w.tags, o));
-    if (!ways.length)
-      fail(
-        '(file)',
-        `no drivable roads: none of its ${data.ways.length} ways is a highway of the classes ${Object.keys(
-          CLASS_LANES,
-        )
-          .filter((h) => h !== 'service')
-          .join(', ')}${o.service ? ', service' : ''}`,
-      );
-    // Runs of consecutive nodes that exist and lie in the box.
+    if (!ways.length) {
+      const classes = Object.keys(CLASS_LANES).filter((h) => h !== 'service');
+      const which = `${classes.join(', ')}${o.service ? ', service' : ''}`;
+      fail('(file)', `no drivable roads: none of its ${data.ways.length} ways is a highway of the classes ${which}`);
+    }
+    const runs = roadRuns(data, ways, inBox, o, fail, warnings);
+    const used = new Map();
+    for (const r of runs) {
+      r.ids.forEach((id, k) => used.set(id, (used.get(id) || 0) + (k === 0 || k === r.ids.length - 1 ? 2 : 1)));
+    }
+    if (used.size > o.maxNodes) {
+      const why = `${used.size} road nodes is more than this simulator drives on (${o.maxNodes})`;
+      fail('(file)', `${why}: crop it with a box (--bbox)`);
+    }
+    const [lat0, lon0] = centreOf(data, used, o);
+    const project = projector(lat0, lon0, o.pxPerMetre);
+    const { nodes, edges } = graphOf(data, runs, used, project, o);
+    if (!edges.length) fail('(file)', 'no drivable road is longer than a point');
+    const name = file.split(/[\\/]/).pop();
+    const track = {
+      format: trackformat.FORMAT,
+      version: trackformat.VERSION,
+      name: o.name || 'osm-map',
+      title: o.title || o.name || 'OpenStreetMap',
+      description: `${edges.length} streets imported from ${name}`,
+      attribution: ATTRIBUTION,
+      osm: { file: name, centre: [lat0, lon0], pxPerMetre: o.pxPerMetre, bbox: o.bbox || null },
+      graph: { nodes, edges },
+      route: { from: 0, to: 1 },
+    };
+    track.osm.projection = 'equirectangular';
+    if (o.buildings) track.buildings = buildingsOf(data, project, inBox);
+    track.obstacles = parkedCars(track, o);
+    addRoute(track, o, fail);
+    trackformat.validateTrack(track, file);
+    const report = {
+      ways: data.ways.length,
+      drivableWays: ways.length,
+      nodes: nodes.length,
+      edges: edges.length,
+      buildings: (track.buildings || []).length,
+      parked: track.obstacles.filter((ob) => !ob.block).length,
+      blocks: track.obstacles.filter((ob) => ob.block).length,
+      warnings,
+    };
+    return { track, report };
+  }
+
+  /** Runs of consecutive nodes of the drivable ways that exist and lie in the box: [{ way, ids }]. */
+  function roadRuns(data, ways, inBox, o, fail, warnings) {
     let missing = 0;
     let firstMissing = null;
     const runs = [];
@@ -141,59 +181,46 @@
       }
       if (run.length >= 2) runs.push({ way: w, ids: run });
     }
-    if (missing)
-      warnings.push(
-        `${missing} node references of drivable ways are not in the file (${firstMissing}, …): ` +
-          'those parts were left out',
-      );
-    if (!runs.length)
-      fail(
-        '(file)',
-        `no drivable roads left: the ${ways.length} drivable ways ` +
-          `${o.bbox ? 'lie outside the box, or ' : ''}reference nodes that are not in the file`,
-      );
-    const used = new Map();
-    for (const r of runs)
-      r.ids.forEach((id, k) => used.set(id, (used.get(id) || 0) + (k === 0 || k === r.ids.length - 1 ? 2 : 1)));
-    if (used.size > o.maxNodes)
-      fail(
-        '(file)',
-        `${used.size} road nodes is more than this simulator drives on (${o.maxNodes}): crop it with a box (--bbox)`,
-      );
-    // Centre: the box, the file's bounds, or the roads' extent.
-    let lat0;
-    let lon0;
-    if (o.bbox) {
-      lon0 = (o.bbox[0] + o.bbox[2]) / 2;
-      lat0 = (o.bbox[1] + o.bbox[3]) / 2;
-    } else if (
-      data.bounds &&
-      Number.isFinite(data.bounds.minlat + data.bounds.maxlat + data.bounds.minlon + data.bounds.maxlon)
-    ) {
-      lat0 = (data.bounds.minlat + data.bounds.maxlat) / 2;
-      lon0 = (data.bounds.minlon + data.bounds.maxlon) / 2;
-    } else {
-      let a = Infinity;
-      let b = -Infinity;
-      let c = Infinity;
-      let d = -Infinity;
-      for (const id of used.keys()) {
-        const p = data.nodes.get(id);
-        a = Math.min(a, p[0]);
-        b = Math.max(b, p[0]);
-        c = Math.min(c, p[1]);
-        d = Math.max(d, p[1]);
-      }
-      lat0 = (a + b) / 2;
-      lon0 = (c + d) / 2;
+    if (missing) {
+      const where = `${missing} node references of drivable ways are not in the file (${firstMissing}, …)`;
+      warnings.push(`${where}: those parts were left out`);
     }
-    const project = projector(lat0, lon0, o.pxPerMetre);
+    if (!runs.length) {
+      const why = `${o.bbox ? 'lie outside the box, or ' : ''}reference nodes that are not in the file`;
+      fail('(file)', `no drivable roads left: the ${ways.length} drivable ways ${why}`);
+    }
+    return runs;
+  }
+
+  /** The projection's centre [lat, lon]: the box, the file's bounds, or the roads' extent. */
+  function centreOf(data, used, o) {
+    if (o.bbox) return [(o.bbox[1] + o.bbox[3]) / 2, (o.bbox[0] + o.bbox[2]) / 2];
+    const b = data.bounds;
+    if (b && Number.isFinite(b.minlat + b.maxlat + b.minlon + b.maxlon)) {
+      return [(b.minlat + b.maxlat) / 2, (b.minlon + b.maxlon) / 2];
+    }
+    let a = Infinity;
+    let z = -Infinity;
+    let c = Infinity;
+    let d = -Infinity;
+    for (const id of used.keys()) {
+      const p = data.nodes.get(id);
+      a = Math.min(a, p[0]);
+      z = Math.max(z, p[0]);
+      c = Math.min(c, p[1]);
+      d = Math.max(d, p[1]);
+    }
+    return [(a + z) / 2, (c + d) / 2];
+  }
+
+  /** The road graph: nodes at the ends of runs and where runs meet (or one meets itself), an edge
+   * per stretch between them with the way's width, lanes, one-way flag and name. */
+  function graphOf(data, runs, used, project, o) {
     const xy = (id) => {
       const p = data.nodes.get(id);
       const q = project(p[0], p[1]);
       return [round1(q[0]), round1(q[1])];
     };
-    // Graph nodes: ends of runs and nodes shared by runs (or met twice by one).
     const index = new Map();
     const nodes = [];
     const nodeOf = (id) => {
@@ -217,69 +244,33 @@
         }
         const b = nodeOf(id);
         while (pts.length && same(pts[pts.length - 1], nodes[b])) pts.pop();
-        if (pts.length || !same(nodes[a], nodes[b])) {
-          const e = {
-            a,
-            b,
-            width: round1(s.widthM * o.pxPerMetre),
-            lanes: s.lanes,
-            oneway: s.oneway,
-            highway: r.way.tags.highway,
-          };
-          if (pts.length) e.points = pts;
-          if (r.way.tags.name) e.name = String(r.way.tags.name).slice(0, 200);
-          edges.push(e);
-        }
+        if (pts.length || !same(nodes[a], nodes[b])) edges.push(edgeOf(a, b, pts, s, r.way.tags, o));
         a = b;
         pts = [];
       }
     }
-    if (!edges.length) fail('(file)', 'no drivable road is longer than a point');
-    const track = {
-      format: trackformat.FORMAT,
-      version: trackformat.VERSION,
-      name: o.name || 'osm-map',
-      title: o.title || o.name || 'OpenStreetMap',
-      description: `${edges.length} streets imported from ${file.split(/[\\/]/).pop()}`,
-      attribution: ATTRIBUTION,
-      osm: {
-        file: file.split(/[\\/]/).pop(),
-        centre: [lat0, lon0],
-        pxPerMetre: o.pxPerMetre,
-        bbox: o.bbox || null,
-        projection: 'equirectangular',
-      },
-      graph: { nodes, edges },
-      route: { from: 0, to: 1 },
-    };
-    if (o.buildings) track.buildings = buildingsOf(data, project, inBox);
-    track.obstacles = parkedCars(track, o);
+    return { nodes, edges };
+  }
+
+  function edgeOf(a, b, pts, shape, tags, o) {
+    const e = { a, b, width: round1(shape.widthM * o.pxPerMetre), lanes: shape.lanes, oneway: shape.oneway };
+    e.highway = tags.highway;
+    if (pts.length) e.points = pts;
+    if (tags.name) e.name = String(tags.name).slice(0, 200);
+    return e;
+  }
+
+  /** The map's first route (cityroutes.pickRoute), its traffic and its road-works blocks. */
+  function addRoute(track, o, fail) {
     try {
       const r = cityroutes.pickRoute(track, o.seed, { pool: 'all' });
       track.route = { from: r.from, to: r.to };
       track.traffic = r.traffic;
       track.obstacles = track.obstacles.concat(r.blocks); // the route's road-works blocks
     } catch (e) {
-      fail(
-        '(file)',
-        `its ${edges.length} streets hold no route of ` +
-          `${cityroutes.DEFAULTS.minRouteM}–${cityroutes.DEFAULTS.maxRouteM} m to drive (${e.message})`,
-      );
+      const length = `${cityroutes.DEFAULTS.minRouteM}–${cityroutes.DEFAULTS.maxRouteM} m`;
+      fail('(file)', `its ${track.graph.edges.length} streets hold no route of ${length} to drive (${e.message})`);
     }
-    trackformat.validateTrack(track, file);
-    return {
-      track,
-      report: {
-        ways: data.ways.length,
-        drivableWays: ways.length,
-        nodes: nodes.length,
-        edges: edges.length,
-        buildings: (track.buildings || []).length,
-        parked: track.obstacles.filter((ob) => !ob.block).length,
-        blocks: track.obstacles.filter((ob) => ob.block).length,
-        warnings,
-      },
-    };
   }
 
   const same = (p, q) => Math.abs(p[0] - q[0]) < 1e-9 && Math.abs(p[1] - q[1]) < 1e-9;

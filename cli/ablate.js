@@ -65,47 +65,8 @@ async function main(argv) {
   const testRoads = testNames.map((t) => nodeio.loadTrack(t));
   const t0 = Date.now();
   const results = [];
-  for (const k of pick) {
-    const [label, opts] = VARIANTS[k];
-    const runs = [];
-    for (let seed = 1; seed <= a.seeds; seed++) {
-      const r = await experiment.run(roads, testRoads, {
-        optimizer: 'ga',
-        seed,
-        budgetSteps: a.steps,
-        workers: a.workers,
-        trainer: opts,
-      });
-      runs.push({
-        heldOut: r.heldOut.successRate,
-        finished: r.heldOut.outcomes.finished * 100,
-        best: r.curve[r.curve.length - 1].best,
-        reach90: (experiment.toReach(r.curve, 90) || {}).steps || null,
-      });
-      const elapsed = cli.duration((Date.now() - t0) / 1000);
-      const result = `held-out success ${r.heldOut.successRate.toFixed(1)} %`;
-      process.stdout.write(`${label} · seed ${seed}/${a.seeds}: ${result}  (elapsed ${elapsed})\n`);
-    }
-    results.push({ k, label, options: opts, runs });
-  }
-  const base = results[0].runs;
-  for (const r of results) {
-    r.heldOut = stats.bootstrapMean(
-      r.runs.map((x) => x.heldOut),
-      5,
-    );
-    r.effect = stats.bootstrapDiff(
-      r.runs.map((x) => x.heldOut),
-      base.map((x) => x.heldOut),
-      9,
-    );
-    r.bestFitness = stats.quantile(
-      r.runs.map((x) => x.best),
-      0.5,
-    );
-    const reached = r.runs.map((x) => x.reach90).filter((x) => x !== null);
-    r.reach90 = { reached: reached.length, medianSteps: reached.length ? stats.quantile(reached, 0.5) : null };
-  }
+  for (const k of pick) results.push(await runVariant(k, a, roads, testRoads, t0));
+  compareToDefault(results);
   const rep = {
     date: new Date().toISOString().slice(0, 10),
     machine: `${os.cpus()[0].model.trim()} (${os.cpus().length} cores), Node ${process.version}`,
@@ -116,14 +77,57 @@ async function main(argv) {
     wallS: (Date.now() - t0) / 1000,
     results,
   };
+  const md = markdown(rep, a);
+  fs.mkdirSync(a.out, { recursive: true });
+  nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(rep, null, 1) + '\n');
+  nodeio.writeFileAtomic(path.join(a.out, 'report.md'), md);
+  process.stdout.write(`\n${md}\nwritten to ${path.join(a.out, 'report.md')}, report.json\n`);
+  return 0;
+}
+
+/** Variant k on every seed: held-out success, finishes, best fitness, steps to 90 % training success. */
+async function runVariant(k, a, roads, testRoads, t0) {
+  const [label, opts] = VARIANTS[k];
+  const runs = [];
+  for (let seed = 1; seed <= a.seeds; seed++) {
+    const options = { optimizer: 'ga', seed, budgetSteps: a.steps, workers: a.workers, trainer: opts };
+    const r = await experiment.run(roads, testRoads, options);
+    runs.push({
+      heldOut: r.heldOut.successRate,
+      finished: r.heldOut.outcomes.finished * 100,
+      best: r.curve[r.curve.length - 1].best,
+      reach90: (experiment.toReach(r.curve, 90) || {}).steps || null,
+    });
+    const elapsed = cli.duration((Date.now() - t0) / 1000);
+    const result = `held-out success ${r.heldOut.successRate.toFixed(1)} %`;
+    process.stdout.write(`${label} · seed ${seed}/${a.seeds}: ${result}  (elapsed ${elapsed})\n`);
+  }
+  return { k, label, options: opts, runs };
+}
+
+/** Each variant's mean held-out success, its effect against the default (variant 0), the median
+ * best fitness and how many runs reached 90 % training success. */
+function compareToDefault(results) {
+  const base = results[0].runs;
+  for (const r of results) {
+    const held = r.runs.map((x) => x.heldOut);
+    r.heldOut = stats.bootstrapMean(held, 5);
+    r.effect = stats.bootstrapDiff(held, base.map((x) => x.heldOut), 9);
+    r.bestFitness = stats.quantile(r.runs.map((x) => x.best), 0.5);
+    const reached = r.runs.map((x) => x.reach90).filter((x) => x !== null);
+    r.reach90 = { reached: reached.length, medianSteps: reached.length ? stats.quantile(reached, 0.5) : null };
+  }
+}
+
+function markdown(rep, a) {
   const L = [
     `# Ablations of the paper's GA — ${rep.date}`,
     '',
     `${a.seeds} seeds per variant, ${a.steps.toLocaleString('en-US')} environment steps per run, training on ` +
-      `${trainNames.join(', ')}, held-out success on ${testNames.length} circuits. Effect = mean held-out success ` +
-      `minus the default's, with a 95 % bootstrap interval (seeds resampled in each group): an interval that ` +
-      `excludes 0 is a real effect at this sample size. Machine: ${rep.machine}; wall time ${rep.wallS.toFixed(0)} ` +
-      `s; \`${rep.command}\`.`,
+      `${rep.trainTracks.join(', ')}, held-out success on ${rep.testTracks.length} circuits. Effect = mean held-out ` +
+      `success minus the default's, with a 95 % bootstrap interval (seeds resampled in each group): an interval ` +
+      `that excludes 0 is a real effect at this sample size. Machine: ${rep.machine}; wall time ` +
+      `${rep.wallS.toFixed(0)} s; \`${rep.command}\`.`,
     '',
   ];
   L.push(
@@ -131,17 +135,13 @@ async function main(argv) {
       'training success (runs, median steps) |',
     '|---|---:|---:|---:|---:|',
   );
-  for (const r of results) {
+  for (const r of rep.results) {
     const held = `${f1(r.heldOut.mean)} [${f1(r.heldOut.lo)}, ${f1(r.heldOut.hi)}]`;
     const effect = r.k === 0 ? '–' : `${f1(r.effect.diff)} [${f1(r.effect.lo)}, ${f1(r.effect.hi)}]`;
     const steps = r.reach90.medianSteps ? `, ${Math.round(r.reach90.medianSteps).toLocaleString('en-US')}` : '';
     L.push(`| ${r.label} | ${held} | ${effect} | ${f1(r.bestFitness)} | ${r.reach90.reached}/${a.seeds}${steps} |`);
   }
-  fs.mkdirSync(a.out, { recursive: true });
-  nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(rep, null, 1) + '\n');
-  nodeio.writeFileAtomic(path.join(a.out, 'report.md'), L.join('\n') + '\n');
-  process.stdout.write(`\n${L.join('\n')}\n\nwritten to ${path.join(a.out, 'report.md')}, report.json\n`);
-  return 0;
+  return L.join('\n') + '\n';
 }
 
 if (require.main === module) {

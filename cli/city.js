@@ -20,6 +20,7 @@ const stats = require('../eval/stats.js');
 const crashmap = require('../eval/crashmap.js');
 const { measureBrain } = require('../eval/measure.js');
 const network = require('../network.js');
+const sensor = require('../sensor.js');
 
 const SPEC = [
   { name: 'map', type: 'string', def: 'helsinki', help: 'the city map (a track with a road graph)' },
@@ -128,17 +129,27 @@ function finishes(evals) {
   return { value: 100 * w.p, lo: 100 * w.lo, hi: 100 * w.hi, k, n };
 }
 
+const KINDS = (a) => ({
+  circuits: 'circuits only',
+  city: 'circuits → city, collision feedback',
+  cityNoFeedback: 'circuits → city, Eq. 7 only',
+  cityAdversarial: `circuits → city with adversaries (level ${a.adversaries}), feedback`,
+});
+const PLACES = (a) => ({
+  test: 'held-out routes, training area',
+  heldout: 'held-out north of the map',
+  adversarial: `held-out routes with adversaries (level ${a.adversaries})`,
+});
+
 async function main(argv) {
   const a = cli.parse(SPEC, argv);
   if (a.help) {
-    process.stdout.write(
-      cli.help('city.js — Phase 2: urban driving on a real map, measured', 'node cli/city.js [options]', SPEC),
-    );
+    const usage = 'node cli/city.js [options]';
+    process.stdout.write(cli.help('city.js — Phase 2: urban driving on a real map, measured', usage, SPEC));
     return 0;
   }
   const t0 = Date.now();
   const trainNames = nodeio.expandTracks(`${a.map}:train:${a.routes}`);
-  const advNames = nodeio.expandTracks(`${a.map}:train:${a.routes}:a${a.adversaries}`);
   const tests = {
     test: nodeio.expandTracks(`${a.map}:test:${a.test}`),
     heldout: nodeio.expandTracks(`${a.map}:heldout:${a.test}`),
@@ -147,103 +158,73 @@ async function main(argv) {
   const testRoads = Object.fromEntries(
     Object.entries(tests).map(([k, names]) => [k, names.map((n) => nodeio.loadTrack(n))]),
   );
-  const base = {
-    maxGenerations: a.generations,
-    crashPenalty: a['crash-penalty'],
-    nearMissWeight: a['near-miss-weight'],
-    stallIsCrash: a['stall-is-crash'] === 'yes',
-  };
   const runs = [];
-  for (let seed = 1; seed <= a.seeds; seed++) {
-    const say = (what) => (r) =>
-      process.stdout.write(
-        `\rseed ${seed}/${a.seeds}  ${what}  generation ${r.generation + 1}  best ${r.best.toFixed(1)}  crashed ` +
-          `${r.crashed}   ${cli.duration((Date.now() - t0) / 1000)}   `,
-      );
-    const circuits = await evolve(
-      nodeio.DEFAULT_CURRICULUM.slice(),
-      Object.assign({ seed }, base),
-      a.workers,
-      say('circuits'),
-    );
-    const fed = await evolve(
-      trainNames,
-      Object.assign({ seed, initGenome: circuits.genome }, base),
-      a.workers,
-      say('city, collision feedback'),
-    );
-    const plain = await evolve(
-      trainNames,
-      Object.assign({ seed, initGenome: circuits.genome, collisionFeedback: 'off' }, base),
-      a.workers,
-      say('city, Eq. 7 only'),
-    );
-    const adv = await evolve(
-      advNames,
-      Object.assign({ seed, initGenome: circuits.genome }, base),
-      a.workers,
-      say(`city with adversaries (level ${a.adversaries})`),
-    );
-    const brains = { circuits, city: fed, cityNoFeedback: plain, cityAdversarial: adv };
-    const evals = {};
-    for (const [k, b] of Object.entries(brains)) {
-      const brain = { net: b.net, genome: b.genome, meta: {} };
-      evals[k] = Object.fromEntries(
-        Object.entries(testRoads).map(([where, roads]) => [where, measureBrain(brain, roads)]),
-      );
-    }
-    runs.push({
-      seed,
-      evals,
-      generations: {
-        circuits: circuits.history.length,
-        city: fed.history.length,
-        cityNoFeedback: plain.history.length,
-      },
-      crashTrend: { city: oldZoneShare(fed.crashes, 5, 10), cityNoFeedback: oldZoneShare(plain.crashes, 5, 10) },
-      genomes: { city: Array.from(fed.genome) },
-    });
-  }
+  for (let seed = 1; seed <= a.seeds; seed++) runs.push(await runSeed(seed, a, trainNames, testRoads, t0));
   process.stdout.write('\n');
   const report = summarize(a, runs, trainNames, tests, (Date.now() - t0) / 1000);
   fs.mkdirSync(a.out, { recursive: true });
   nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(report.json, null, 1) + '\n');
   nodeio.writeFileAtomic(path.join(a.out, 'report.md'), report.md);
-  for (const run of runs) {
-    // city-brain-SEED.json: the brains trained with collision feedback (the page's demo racers come from them)
-    const meta = {
-      sensor: require('../sensor.js').sensorSettings(require('../sensor.js').createSensor()),
-      seed: run.seed,
-      tracks: trainNames,
-      createdBy: 'city.js',
-      curriculum: 'circuits, then city routes with collision feedback',
-    };
-    nodeio.writeFileAtomic(
-      path.join(a.out, `city-brain-${run.seed}.json`),
-      JSON.stringify(
-        network.toJSON(network.createNetwork('8-10-2'), Float64Array.from(run.genomes.city), meta),
-        null,
-        1,
-      ) + '\n',
-    );
-  }
+  for (const run of runs) writeBrain(a.out, run, trainNames);
   process.stdout.write(report.md);
   return 0;
 }
 
+/** One seed: the circuit brain, the three city brains grown from it, and their metrics. */
+async function runSeed(seed, a, trainNames, testRoads, t0) {
+  const advNames = nodeio.expandTracks(`${a.map}:train:${a.routes}:a${a.adversaries}`);
+  const base = {
+    seed,
+    maxGenerations: a.generations,
+    crashPenalty: a['crash-penalty'],
+    nearMissWeight: a['near-miss-weight'],
+    stallIsCrash: a['stall-is-crash'] === 'yes',
+  };
+  const say = (what) => (r) => {
+    const where = `seed ${seed}/${a.seeds}  ${what}  generation ${r.generation + 1}`;
+    const how = `best ${r.best.toFixed(1)}  crashed ${r.crashed}   ${cli.duration((Date.now() - t0) / 1000)}   `;
+    process.stdout.write(`\r${where}  ${how}`);
+  };
+  const from = (options) => Object.assign({}, base, options);
+  const circuits = await evolve(nodeio.DEFAULT_CURRICULUM.slice(), from({}), a.workers, say('circuits'));
+  const init = { initGenome: circuits.genome };
+  const fed = await evolve(trainNames, from(init), a.workers, say('city, collision feedback'));
+  const noFeedback = Object.assign({ collisionFeedback: 'off' }, init);
+  const plain = await evolve(trainNames, from(noFeedback), a.workers, say('city, Eq. 7 only'));
+  const adversaries = say(`city with adversaries (level ${a.adversaries})`);
+  const adv = await evolve(advNames, from(init), a.workers, adversaries);
+  const brains = { circuits, city: fed, cityNoFeedback: plain, cityAdversarial: adv };
+  const evals = {};
+  for (const [k, b] of Object.entries(brains)) {
+    const brain = { net: b.net, genome: b.genome, meta: {} };
+    evals[k] = Object.fromEntries(
+      Object.entries(testRoads).map(([where, roads]) => [where, measureBrain(brain, roads)]),
+    );
+  }
+  const generations = {
+    circuits: circuits.history.length,
+    city: fed.history.length,
+    cityNoFeedback: plain.history.length,
+  };
+  const crashTrend = { city: oldZoneShare(fed.crashes, 5, 10), cityNoFeedback: oldZoneShare(plain.crashes, 5, 10) };
+  return { seed, evals, generations, crashTrend, genomes: { city: Array.from(fed.genome) } };
+}
+
+/** city-brain-SEED.json: the brain trained with collision feedback (the page's demo racers come
+ * from them). */
+function writeBrain(out, run, trainNames) {
+  const meta = {
+    sensor: sensor.sensorSettings(sensor.createSensor()),
+    seed: run.seed,
+    tracks: trainNames,
+    createdBy: 'city.js',
+    curriculum: 'circuits, then city routes with collision feedback',
+  };
+  const brain = network.toJSON(network.createNetwork('8-10-2'), Float64Array.from(run.genomes.city), meta);
+  nodeio.writeFileAtomic(path.join(out, `city-brain-${run.seed}.json`), JSON.stringify(brain, null, 1) + '\n');
+}
+
 function summarize(a, runs, trainNames, tests, elapsedS) {
-  const kinds = {
-    circuits: 'circuits only',
-    city: 'circuits → city, collision feedback',
-    cityNoFeedback: 'circuits → city, Eq. 7 only',
-    cityAdversarial: `circuits → city with adversaries (level ${a.adversaries}), feedback`,
-  };
-  const places = {
-    test: 'held-out routes, training area',
-    heldout: 'held-out north of the map',
-    adversarial: `held-out routes with adversaries (level ${a.adversaries})`,
-  };
-  const rows = [];
   const json = {
     map: a.map,
     seeds: a.seeds,
@@ -253,7 +234,31 @@ function summarize(a, runs, trainNames, tests, elapsedS) {
     elapsedS,
     results: {},
   };
-  for (const [k, label] of Object.entries(kinds)) {
+  const rows = results(a, runs, json);
+  json.crashTrend = Object.fromEntries(runs.map((r) => [r.seed, r.crashTrend]));
+  // the feedback question, seed by seed: pooled intervals treat checkpoints as independent and
+  // understate how much runs differ, so the comparison is paired over the seeds
+  json.feedbackPaired = {};
+  const places = PLACES(a);
+  const pairedLines = Object.keys(places).map((where) => {
+    const p = pairedBySeed(
+      runs.map((r) => r.evals.city[where].summary.successRate),
+      runs.map((r) => r.evals.cityNoFeedback[where].summary.successRate),
+    );
+    json.feedbackPaired[where] = p;
+    const sign = (v) => (v === null ? '–' : `${v >= 0 ? '+' : '−'}${Math.abs(v).toFixed(1)}`);
+    const perSeed = `per seed ${p.a.map(pct).join(' / ')} against ${p.b.map(pct).join(' / ')}`;
+    const diff = `${sign(p.diff)} points [${sign(p.lo)}, ${sign(p.hi)}]`;
+    return `- ${places[where]}: ${diff}, better on ${p.better} of ${p.n} seeds (${perSeed})`;
+  });
+  return { md: markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines), json };
+}
+
+/** Each brain at each place, pooled over the seeds: the table's rows (json.results gets the numbers). */
+function results(a, runs, json) {
+  const places = PLACES(a);
+  const rows = [];
+  for (const [k, label] of Object.entries(KINDS(a))) {
     json.results[k] = {};
     for (const where of Object.keys(places)) {
       const evals = runs.map((r) => r.evals[k][where]);
@@ -261,8 +266,8 @@ function summarize(a, runs, trainNames, tests, elapsedS) {
       const f = finishes(evals);
       const av = pooled(evals, 'avoid');
       const adv = pooledAdversaries(evals);
-      const crashed =
-        evals.reduce((t, e) => t + e.summary.outcomes.crashed + e.summary.outcomes.offroad, 0) / evals.length;
+      const crashes = evals.reduce((t, e) => t + e.summary.outcomes.crashed + e.summary.outcomes.offroad, 0);
+      const crashed = crashes / evals.length;
       json.results[k][where] = {
         successRate: s,
         finishRate: f,
@@ -271,41 +276,31 @@ function summarize(a, runs, trainNames, tests, elapsedS) {
         crashedOrOffroad: 100 * crashed,
         perSeed: evals.map((e) => e.summary),
       };
-      rows.push(
-        `| ${label} | ${places[where]} | ${pct(s.value)} [${pct(s.lo)}, ${pct(s.hi)}] | ${pct(f.value)} ` +
-          `[${pct(f.lo)}, ${pct(f.hi)}] | ${av ? `${pct(av.value)} (${av.k}/${av.n})` : '–'} | ` +
-          `${adv ? `${pct(adv.value)} (${adv.k}/${adv.n})` : '–'} | ${pct(100 * crashed)} |`,
-      );
+      const ci = (x) => `${pct(x.value)} [${pct(x.lo)}, ${pct(x.hi)}]`;
+      const count = (x) => (x ? `${pct(x.value)} (${x.k}/${x.n})` : '–');
+      const cells = [label, places[where], ci(s), ci(f), count(av), count(adv), pct(100 * crashed)];
+      rows.push(`| ${cells.join(' | ')} |`);
     }
   }
-  const trend = (k) => {
-    const lists = runs.map((r) => r.crashTrend[k]);
-    const at = (g) => lists.map((l) => l[Math.min(g, l.length - 1)]);
-    const mean = (xs, f) => xs.reduce((s, x) => s + f(x), 0) / xs.length;
-    const first = at(0);
-    const fifth = at(4);
-    const last = lists.map((l) => l[l.length - 1]);
-    return `generation 1: ${mean(first, (x) => x.crashes).toFixed(0)} crashes ` +
-      `(${pct(100 * mean(first, (x) => x.inOldZones / Math.max(1, x.crashes)))} % in the 10 hottest cells of ` +
-      `generations 1–5); generation 5: ${mean(fifth, (x) => x.crashes).toFixed(0)} ` +
-      `(${pct(100 * mean(fifth, (x) => x.inOldZones / Math.max(1, x.crashes)))} %); last generation: ` +
-      `${mean(last, (x) => x.crashes).toFixed(0)} ` +
-      `(${pct(100 * mean(last, (x) => x.inOldZones / Math.max(1, x.crashes)))} %)`;
-  };
-  json.crashTrend = Object.fromEntries(runs.map((r) => [r.seed, r.crashTrend]));
-  // the feedback question, seed by seed: pooled intervals treat checkpoints as independent and
-  // understate how much runs differ, so the comparison is paired over the seeds
-  json.feedbackPaired = {};
-  const pairedLines = Object.keys(places).map((where) => {
-    const p = pairedBySeed(
-      runs.map((r) => r.evals.city[where].summary.successRate),
-      runs.map((r) => r.evals.cityNoFeedback[where].summary.successRate),
-    );
-    json.feedbackPaired[where] = p;
-    const sign = (v) => (v === null ? '–' : `${v >= 0 ? '+' : '−'}${Math.abs(v).toFixed(1)}`);
-    return `- ${places[where]}: ${sign(p.diff)} points [${sign(p.lo)}, ${sign(p.hi)}], better on ${p.better} of ` +
-      `${p.n} seeds (per seed ${p.a.map(pct).join(' / ')} against ${p.b.map(pct).join(' / ')})`;
-  });
+  return rows;
+}
+
+/** Crashes of generations 1, 5 and the last, and their share in the early crash zones. */
+function trendText(runs, k) {
+  const lists = runs.map((r) => r.crashTrend[k]);
+  const at = (g) => lists.map((l) => l[Math.min(g, l.length - 1)]);
+  const mean = (xs, f) => xs.reduce((s, x) => s + f(x), 0) / xs.length;
+  const count = (xs) => mean(xs, (x) => x.crashes).toFixed(0);
+  const share = (xs) => pct(100 * mean(xs, (x) => x.inOldZones / Math.max(1, x.crashes)));
+  const first = at(0);
+  const fifth = at(4);
+  const last = lists.map((l) => l[l.length - 1]);
+  const start = `generation 1: ${count(first)} crashes (${share(first)} % in the 10 hottest cells of generations 1–5)`;
+  const end = `last generation: ${count(last)} (${share(last)} %)`;
+  return `${start}; generation 5: ${count(fifth)} (${share(fifth)} %); ${end}`;
+}
+
+function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
   const stall = a['stall-is-crash'] === 'no' ? ' --stall-is-crash no' : '';
   const flags = `--crash-penalty ${a['crash-penalty']} --near-miss-weight ${a['near-miss-weight']}${stall}`;
   const size = `--seeds ${a.seeds} --routes ${a.routes} --test ${a.test} --generations ${a.generations}`;
@@ -334,7 +329,7 @@ function summarize(a, runs, trainNames, tests, elapsedS) {
     'adversaries avoided %',
     'crashed or off-road %',
   ];
-  const md = [
+  return [
     `# Phases 2 and 3: urban driving on ${a.map}, and adversaries — measured`,
     '',
     `${new Date().toISOString().slice(0, 10)} · ${machine} · \`${command}\` · ${cli.duration(elapsedS)}`,
@@ -350,13 +345,12 @@ function summarize(a, runs, trainNames, tests, elapsedS) {
     ...pairedLines,
     '',
     'Where the population crashed while training on the city (mean over seeds):',
-    `- with collision feedback: ${trend('city')}`,
-    `- Eq. 7 only: ${trend('cityNoFeedback')}`,
+    `- with collision feedback: ${trendText(runs, 'city')}`,
+    `- Eq. 7 only: ${trendText(runs, 'cityNoFeedback')}`,
     '',
     'Map data © OpenStreetMap contributors, ODbL 1.0.',
     '',
   ].join('\n');
-  return { md, json };
 }
 
 /** a[i] − b[i] over paired runs: the mean difference with a seeded bootstrap 95 % interval over

@@ -206,9 +206,8 @@ function markdown(rep) {
 async function main(argv) {
   const a = cli.parse(SPEC, argv);
   if (a.help) {
-    process.stdout.write(
-      cli.help('reproduce.js — Table 3 of the paper, measured', 'node cli/reproduce.js [options]', SPEC),
-    );
+    const usage = 'node cli/reproduce.js [options]';
+    process.stdout.write(cli.help('reproduce.js — Table 3 of the paper, measured', usage, SPEC));
     return 0;
   }
   const trainNames = nodeio.expandTracks(a.train);
@@ -219,41 +218,58 @@ async function main(argv) {
   const t0 = Date.now();
   const runs = [];
   for (let k = 1; k <= a.seeds; k++) {
-    const r = await trainSeed(k, a, roads, testRoads, (tr) => {
-      const el = (Date.now() - t0) / 1000;
-      const done = k - 1 + tr.generation / a.generations;
-      const eta = (el / done) * (a.seeds - done);
-      const best = tr.history[tr.history.length - 1].best.toFixed(1);
-      const time = `elapsed ${cli.duration(el)}  ETA ≤${cli.duration(eta)}`;
-      const line = `seed ${k}/${a.seeds}  generation ${tr.generation}  best ${best}  ${time}`;
-      if (a.json) process.stdout.write(JSON.stringify({ seed: k, generation: tr.generation, elapsedS: el }) + '\n');
-      else if (process.stdout.isTTY) process.stdout.write(`\r\x1b[2K${line}`);
-      else if (tr.generation % 10 === 0 || tr.stopped) process.stdout.write(`${line}\n`);
-    });
+    const r = await trainSeed(k, a, roads, testRoads, (tr) => progress(a, k, tr, (Date.now() - t0) / 1000));
     runs.push(r);
-    if (!a.json)
-      process.stdout.write(
-        `${process.stdout.isTTY ? '\n' : ''}seed ${k}: ${r.generations} generations (${r.stopReason}); held-out ` +
-          `success ${r.initial.summary.successRate.toFixed(1)} % → ${r.final.summary.successRate.toFixed(1)} %\n`,
-      );
+    if (a.json) continue;
+    const success = `${r.initial.summary.successRate.toFixed(1)} % → ${r.final.summary.successRate.toFixed(1)} %`;
+    const seed = `seed ${k}: ${r.generations} generations (${r.stopReason})`;
+    process.stdout.write(`${process.stdout.isTTY ? '\n' : ''}${seed}; held-out success ${success}\n`);
   }
+  const rep = report(a, argv, runs, trainNames, testNames, (Date.now() - t0) / 1000);
+  fs.mkdirSync(a.out, { recursive: true });
+  nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(rep, null, 1) + '\n');
+  nodeio.writeFileAtomic(path.join(a.out, 'report.md'), markdown(rep));
+  const series = (key) => runs.map((r) => r.history.map((h) => h[key]));
+  const panels = [
+    { title: 'best fitness', color: '#2e9d4c', runs: series('best') },
+    { title: 'mean fitness', color: '#2f6fd0', runs: series('mean') },
+    { title: 'maximum distance (px)', color: '#e08a00', runs: series('maxProgressPx') },
+  ];
+  const svg = convergenceSvg(panels, `Convergence over ${runs.length} seeds (Fig. 11)`);
+  nodeio.writeFileAtomic(path.join(a.out, 'convergence.svg'), svg);
+  if (!a.json) {
+    const written = `written to ${path.join(a.out, 'report.md')}, report.json, convergence.svg`;
+    process.stdout.write(`\n${markdown(rep)}\n${written}\n`);
+  }
+  return 0;
+}
+
+/** The progress of seed k: a JSON line, a line redrawn on a terminal, or every 10th generation. */
+function progress(a, k, tr, el) {
+  const done = k - 1 + tr.generation / a.generations;
+  const eta = (el / done) * (a.seeds - done);
+  const best = tr.history[tr.history.length - 1].best.toFixed(1);
+  const time = `elapsed ${cli.duration(el)}  ETA ≤${cli.duration(eta)}`;
+  const line = `seed ${k}/${a.seeds}  generation ${tr.generation}  best ${best}  ${time}`;
+  if (a.json) process.stdout.write(JSON.stringify({ seed: k, generation: tr.generation, elapsedS: el }) + '\n');
+  else if (process.stdout.isTTY) process.stdout.write(`\r\x1b[2K${line}`);
+  else if (tr.generation % 10 === 0 || tr.stopped) process.stdout.write(`${line}\n`);
+}
+
+/** report.json: the table's aggregates, the spread over seeds, outcomes, and every seed's run. */
+function report(a, argv, runs, trainNames, testNames, wallS) {
   const keys = [...Object.keys(PAPER), 'finishRate'];
-  const agg = (which) =>
-    Object.fromEntries(
-      keys.map((k) => [
-        k,
-        aggregate(
-          runs.map((r) => r[which]),
-          k === 'trackAdaptation' ? 'trackAdaptation' : k,
-        ),
-      ]),
-    );
+  const agg = (which) => {
+    const of = (k) => aggregate(runs.map((r) => r[which]), k === 'trackAdaptation' ? 'trackAdaptation' : k);
+    return Object.fromEntries(keys.map((k) => [k, of(k)]));
+  };
   const finals = runs.flatMap((r) => r.final.perTrack);
-  const rep = {
+  const share = (k) => finals.filter((m) => m.status === k).length / finals.length;
+  return {
     date: new Date().toISOString().slice(0, 10),
     machine: `${os.cpus()[0].model.trim()} (${os.cpus().length} cores), Node ${process.version}`,
     command: `node cli/reproduce.js ${argv.join(' ')}`.trim(),
-    wallS: (Date.now() - t0) / 1000,
+    wallS,
     options: { seeds: a.seeds, population: a.population, generations: a.generations, workers: a.workers },
     trainTracks: trainNames,
     testTracks: testNames,
@@ -265,12 +281,7 @@ async function main(argv) {
       collisionAvoidance: bootstrapOver(runs, (r) => r.final.summary.collisionAvoidance),
       finishRate: bootstrapOver(runs, (r) => r.final.summary.finishRate),
     },
-    finalOutcomes: Object.fromEntries(
-      ['finished', 'crashed', 'offroad', 'timeout'].map((k) => [
-        k,
-        finals.filter((m) => m.status === k).length / finals.length,
-      ]),
-    ),
+    finalOutcomes: Object.fromEntries(['finished', 'crashed', 'offroad', 'timeout'].map((k) => [k, share(k)])),
     seeds: runs.map((r) => ({
       seed: r.seed,
       generations: r.generations,
@@ -282,29 +293,6 @@ async function main(argv) {
       finalGenome: r.finalGenome,
     })),
   };
-  fs.mkdirSync(a.out, { recursive: true });
-  nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(rep, null, 1) + '\n');
-  nodeio.writeFileAtomic(path.join(a.out, 'report.md'), markdown(rep));
-  nodeio.writeFileAtomic(
-    path.join(a.out, 'convergence.svg'),
-    convergenceSvg(
-      [
-        { title: 'best fitness', color: '#2e9d4c', runs: runs.map((r) => r.history.map((h) => h.best)) },
-        { title: 'mean fitness', color: '#2f6fd0', runs: runs.map((r) => r.history.map((h) => h.mean)) },
-        {
-          title: 'maximum distance (px)',
-          color: '#e08a00',
-          runs: runs.map((r) => r.history.map((h) => h.maxProgressPx)),
-        },
-      ],
-      `Convergence over ${runs.length} seeds (Fig. 11)`,
-    ),
-  );
-  if (!a.json)
-    process.stdout.write(
-      `\n${markdown(rep)}\nwritten to ${path.join(a.out, 'report.md')}, report.json, convergence.svg\n`,
-    );
-  return 0;
 }
 
 if (require.main === module) {

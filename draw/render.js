@@ -253,7 +253,6 @@
     const rd = scene.road;
     const ep = scene.episode;
     const focus = scene.focus;
-    const paths = roadPaths(rd);
     ctx.save();
     ctx.fillStyle = COLORS.grass;
     ctx.fillRect(0, 0, w, h);
@@ -261,20 +260,50 @@
     ctx.scale(view.zoom, view.zoom);
     ctx.translate(-view.x, -view.y);
     const px = 1 / view.zoom; // one screen pixel in world units
-    if (paths.city) drawCity(ctx, rd, paths, px);
-    else {
-      ctx.fillStyle = COLORS.road;
-      ctx.fill(paths.fill, 'evenodd');
-      ctx.lineWidth = 2 * px;
-      ctx.strokeStyle = COLORS.border;
-      ctx.stroke(paths.borders);
-      ctx.setLineDash([14, 12]);
-      ctx.strokeStyle = COLORS.lane;
-      ctx.stroke(paths.lanes);
-      ctx.setLineDash([]);
-    }
+    drawSurface(ctx, rd, px);
     drawHeat(ctx, scene.heat);
-    // checkpoint gates, the followed car's next one highlighted
+    drawGates(ctx, rd, ep, focus, px);
+    drawObstacles(ctx, rd);
+    drawTraffic(ctx, ep.traffic);
+    drawAdversaries(ctx, ep, focus);
+    if (scene.racers) drawRacers(ctx, ep, scene.racers, focus, px);
+    else {
+      // every car, faded: running ones blue, ended ones grey
+      ctx.globalAlpha = 0.18;
+      ctx.fillStyle = COLORS.dead;
+      carsPath(ctx, ep, (i) => i !== focus && ep.status[i] !== RUNNING);
+      ctx.fill();
+      ctx.globalAlpha = 0.3;
+      ctx.fillStyle = COLORS.car;
+      carsPath(ctx, ep, (i) => i !== focus && ep.status[i] === RUNNING);
+      ctx.fill();
+      ctx.globalAlpha = 1;
+      if (focus >= 0) drawFocus(ctx, ep, focus, px);
+    }
+    drawMarks(ctx, scene.marks, px);
+    ctx.restore();
+  }
+
+  /** The road: a city's surface, or a circuit's surface, borders and dashed lanes. */
+  function drawSurface(ctx, rd, px) {
+    const paths = roadPaths(rd);
+    if (paths.city) {
+      drawCity(ctx, rd, paths, px);
+      return;
+    }
+    ctx.fillStyle = COLORS.road;
+    ctx.fill(paths.fill, 'evenodd');
+    ctx.lineWidth = 2 * px;
+    ctx.strokeStyle = COLORS.border;
+    ctx.stroke(paths.borders);
+    ctx.setLineDash([14, 12]);
+    ctx.strokeStyle = COLORS.lane;
+    ctx.stroke(paths.lanes);
+    ctx.setLineDash([]);
+  }
+
+  /** Checkpoint gates, the followed car's next one highlighted. */
+  function drawGates(ctx, rd, ep, focus, px) {
     const g = rd.gates;
     ctx.strokeStyle = COLORS.gate;
     ctx.lineWidth = 1 * px;
@@ -284,15 +313,17 @@
       ctx.lineTo(g[k * 4 + 2], g[k * 4 + 3]);
     }
     ctx.stroke();
-    if (focus >= 0 && ep.status[focus] === RUNNING) {
-      const nx = ((ep.checkpoints[focus] + 1) % rd.gateCount) * 4;
-      ctx.strokeStyle = COLORS.nextGate;
-      ctx.lineWidth = 3 * px;
-      ctx.beginPath();
-      ctx.moveTo(g[nx], g[nx + 1]);
-      ctx.lineTo(g[nx + 2], g[nx + 3]);
-      ctx.stroke();
-    }
+    if (focus < 0 || ep.status[focus] !== RUNNING) return;
+    const nx = ((ep.checkpoints[focus] + 1) % rd.gateCount) * 4;
+    ctx.strokeStyle = COLORS.nextGate;
+    ctx.lineWidth = 3 * px;
+    ctx.beginPath();
+    ctx.moveTo(g[nx], g[nx + 1]);
+    ctx.lineTo(g[nx + 2], g[nx + 3]);
+    ctx.stroke();
+  }
+
+  function drawObstacles(ctx, rd) {
     ctx.fillStyle = COLORS.obstacle;
     for (const o of rd.obstacles) {
       ctx.beginPath();
@@ -303,7 +334,9 @@
       ctx.closePath();
       ctx.fill();
     }
-    const t = ep.traffic;
+  }
+
+  function drawTraffic(ctx, t) {
     ctx.fillStyle = COLORS.traffic;
     ctx.beginPath();
     for (let k = 0; k < t.count; k++) {
@@ -316,26 +349,6 @@
       ctx.closePath();
     }
     ctx.fill();
-    drawAdversaries(ctx, ep, focus);
-    if (scene.racers) {
-      drawRacers(ctx, ep, scene.racers, focus, px);
-      drawMarks(ctx, scene.marks, px);
-      ctx.restore();
-      return;
-    }
-    // every car, faded: running ones blue, ended ones grey
-    ctx.globalAlpha = 0.18;
-    ctx.fillStyle = COLORS.dead;
-    carsPath(ctx, ep, (i) => i !== focus && ep.status[i] !== RUNNING);
-    ctx.fill();
-    ctx.globalAlpha = 0.3;
-    ctx.fillStyle = COLORS.car;
-    carsPath(ctx, ep, (i) => i !== focus && ep.status[i] === RUNNING);
-    ctx.fill();
-    ctx.globalAlpha = 1;
-    if (focus >= 0) drawFocus(ctx, ep, focus, px);
-    drawMarks(ctx, scene.marks, px);
-    ctx.restore();
   }
 
   /** The followed car's own adversarial vehicles (adversary.js; each car meets its own). */

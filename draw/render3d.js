@@ -136,6 +136,27 @@
   /** The static scene of a road: ground, surface, lane marks, kerbs, barriers, obstacles, buildings. */
   function staticMesh(rd) {
     const m = mesh();
+    ground(m, rd);
+    if (rd.city) {
+      for (const p of rd.city.pieces) flat(m, p.poly, H.road, C.road);
+      for (const e of rd.city.g.edges) {
+        if (!e.oneway) dashes(m, e.pts.map((q) => q[0]), e.pts.map((q) => q[1]), 3, 30, 40);
+      }
+      buildings(m, rd.source.buildings || []);
+    } else for (const r of rd.roads) circuit(m, r);
+    for (let i = 0; i < rd.segKind.length; i++) {
+      const k = rd.segKind[i];
+      const o = i * 4;
+      if (k === 1) continue;
+      const s = rd.segs;
+      wall(m, s[o], s[o + 1], s[o + 2], s[o + 3], 0, k === 2 ? H.barrier : H.kerb, k === 2 ? C.barrier : C.kerb);
+    }
+    for (const ob of rd.obstacles) box(m, ob.poly, 0, H.obstacle, C.obstacle);
+    return Float32Array.from(m.a);
+  }
+
+  /** Grass under the whole road, 3000 px beyond its segments. */
+  function ground(m, rd) {
     let x0 = Infinity;
     let y0 = Infinity;
     let x1 = -Infinity;
@@ -148,113 +169,73 @@
     }
     const g = 3000;
     m.quad([x0 - g, 0, y0 - g], [x1 + g, 0, y0 - g], [x1 + g, 0, y1 + g], [x0 - g, 0, y1 + g], UP, C.grass);
-    if (rd.city) {
-      for (const p of rd.city.pieces) flat(m, p.poly, H.road, C.road);
-      for (const e of rd.city.g.edges)
-        if (!e.oneway)
-          dashes(
-            m,
-            e.pts.map((q) => q[0]),
-            e.pts.map((q) => q[1]),
-            3,
-            30,
-            40,
-          );
-      let k = 0;
-      for (const b of rd.source.buildings || []) {
-        const h = H.building[0] + (((k++ * 2654435761) % 1000) / 1000) * (H.building[1] - H.building[0]);
-        for (let i = 0; i < b.length; i++) {
-          const p = b[i];
-          const q = b[(i + 1) % b.length];
-          wall(m, p[0], p[1], q[0], q[1], 0, h, C.building);
-        }
-        const t = earClip(b);
-        for (let i = 0; i < t.length; i += 3)
-          m.tri(
-            [b[t[i]][0], h, b[t[i]][1]],
-            [b[t[i + 1]][0], h, b[t[i + 1]][1]],
-            [b[t[i + 2]][0], h, b[t[i + 2]][1]],
-            UP,
-            C.roof,
-          );
-      }
-    } else {
-      for (const r of rd.roads) {
-        const b = r.borders;
-        const n = b.lx.length;
-        const segs = r.path.closed ? n : n - 1;
-        for (let i = 0; i < segs; i++) {
-          const j = (i + 1) % n;
-          m.quad(
-            [b.lx[i], H.road, b.ly[i]],
-            [b.rx[i], H.road, b.ry[i]],
-            [b.rx[j], H.road, b.ry[j]],
-            [b.lx[j], H.road, b.ly[j]],
-            UP,
-            C.road,
-          );
-        }
-        for (let lane = 1; lane < r.lanes; lane++) {
-          const f = lane / r.lanes;
-          const xs = [];
-          const ys = [];
-          for (let i = 0; i <= segs; i++) {
-            const k = i % n;
-            xs.push(b.lx[k] + (b.rx[k] - b.lx[k]) * f);
-            ys.push(b.ly[k] + (b.ry[k] - b.ly[k]) * f);
-          }
-          dashes(m, xs, ys, 3, 14, 12);
-        }
-      }
-    }
-    for (let i = 0; i < rd.segKind.length; i++) {
-      const k = rd.segKind[i];
-      const o = i * 4;
-      if (k === 1) continue;
-      wall(
-        m,
-        rd.segs[o],
-        rd.segs[o + 1],
-        rd.segs[o + 2],
-        rd.segs[o + 3],
-        0,
-        k === 2 ? H.barrier : H.kerb,
-        k === 2 ? C.barrier : C.kerb,
-      );
-    }
-    for (const ob of rd.obstacles) box(m, ob.poly, 0, H.obstacle, C.obstacle);
-    return Float32Array.from(m.a);
+  }
 
-    function dashes(mm, xs, ys, width, dash, gap) {
-      let phase = 0;
-      for (let i = 0; i + 1 < xs.length; i++) {
-        const dx = xs[i + 1] - xs[i];
-        const dy = ys[i + 1] - ys[i];
-        const l = Math.hypot(dx, dy);
-        if (!l) continue;
-        const ux = dx / l;
-        const uy = dy / l;
-        const nx = (-uy * width) / 2;
-        const ny = (ux * width) / 2;
-        for (let s = -phase; s < l; s += dash + gap) {
-          const a = Math.max(0, s);
-          const e = Math.min(l, s + dash);
-          if (e <= a) continue;
-          const ax = xs[i] + ux * a;
-          const ay = ys[i] + uy * a;
-          const ex = xs[i] + ux * e;
-          const ey = ys[i] + uy * e;
-          mm.quad(
-            [ax - nx, H.lane, ay - ny],
-            [ax + nx, H.lane, ay + ny],
-            [ex + nx, H.lane, ey + ny],
-            [ex - nx, H.lane, ey - ny],
-            UP,
-            C.lane,
-          );
-        }
-        phase = (phase + l) % (dash + gap);
+  /** Extruded buildings (a height of their own each) with flat roofs. */
+  function buildings(m, list) {
+    let k = 0;
+    for (const b of list) {
+      const h = H.building[0] + (((k++ * 2654435761) % 1000) / 1000) * (H.building[1] - H.building[0]);
+      for (let i = 0; i < b.length; i++) {
+        const p = b[i];
+        const q = b[(i + 1) % b.length];
+        wall(m, p[0], p[1], q[0], q[1], 0, h, C.building);
       }
+      const t = earClip(b);
+      const roof = (v) => [b[v][0], h, b[v][1]];
+      for (let i = 0; i < t.length; i += 3) m.tri(roof(t[i]), roof(t[i + 1]), roof(t[i + 2]), UP, C.roof);
+    }
+  }
+
+  /** A circuit road's surface between its borders, and dashed lines between its lanes. */
+  function circuit(m, r) {
+    const b = r.borders;
+    const n = b.lx.length;
+    const segs = r.path.closed ? n : n - 1;
+    for (let i = 0; i < segs; i++) {
+      const j = (i + 1) % n;
+      const l = (k) => [b.lx[k], H.road, b.ly[k]];
+      const rt = (k) => [b.rx[k], H.road, b.ry[k]];
+      m.quad(l(i), rt(i), rt(j), l(j), UP, C.road);
+    }
+    for (let lane = 1; lane < r.lanes; lane++) {
+      const f = lane / r.lanes;
+      const xs = [];
+      const ys = [];
+      for (let i = 0; i <= segs; i++) {
+        const k = i % n;
+        xs.push(b.lx[k] + (b.rx[k] - b.lx[k]) * f);
+        ys.push(b.ly[k] + (b.ry[k] - b.ly[k]) * f);
+      }
+      dashes(m, xs, ys, 3, 14, 12);
+    }
+  }
+
+  /** A dashed lane mark along the polyline xs, ys: width, dash and gap in px. */
+  function dashes(m, xs, ys, width, dash, gap) {
+    let phase = 0;
+    for (let i = 0; i + 1 < xs.length; i++) {
+      const dx = xs[i + 1] - xs[i];
+      const dy = ys[i + 1] - ys[i];
+      const l = Math.hypot(dx, dy);
+      if (!l) continue;
+      const ux = dx / l;
+      const uy = dy / l;
+      const nx = (-uy * width) / 2;
+      const ny = (ux * width) / 2;
+      for (let s = -phase; s < l; s += dash + gap) {
+        const a = Math.max(0, s);
+        const e = Math.min(l, s + dash);
+        if (e <= a) continue;
+        const ax = xs[i] + ux * a;
+        const ay = ys[i] + uy * a;
+        const ex = xs[i] + ux * e;
+        const ey = ys[i] + uy * e;
+        const p1 = [ax - nx, H.lane, ay - ny];
+        const p2 = [ax + nx, H.lane, ay + ny];
+        m.quad(p1, p2, [ex + nx, H.lane, ey + ny], [ex - nx, H.lane, ey - ny], UP, C.lane);
+      }
+      phase = (phase + l) % (dash + gap);
     }
   }
 
@@ -314,11 +295,32 @@
 
   /** Sets up WebGL 2 on canvas: { ok: true, draw } or { ok: false, reason }. */
   function create(canvas) {
-    const gl = canvas.getContext('webgl2', {
-      antialias: !/HeadlessChrome/.test(navigator.userAgent),
-      preserveDrawingBuffer: false,
-    }); // MSAA in software GL (headless) costs more than it shows
+    // MSAA in software GL (headless) costs more than it shows
+    const antialias = !/HeadlessChrome/.test(navigator.userAgent);
+    const gl = canvas.getContext('webgl2', { antialias, preserveDrawingBuffer: false });
     if (!gl) return { ok: false, reason: 'the 3D view needs WebGL 2, which this browser does not offer here' };
+    const prog = program(gl);
+    if (!gl.getProgramParameter(prog, gl.LINK_STATUS)) {
+      return { ok: false, reason: `the 3D view could not start: ${gl.getProgramInfoLog(prog)}` };
+    }
+    const loc = {
+      pos: gl.getAttribLocation(prog, 'aPos'),
+      normal: gl.getAttribLocation(prog, 'aNormal'),
+      color: gl.getAttribLocation(prog, 'aColor'),
+      vp: gl.getUniformLocation(prog, 'uViewProj'),
+      eye: gl.getUniformLocation(prog, 'uEye'),
+      sky: gl.getUniformLocation(prog, 'uSky'),
+    };
+    const r = { canvas, gl, prog, loc };
+    r.stat = { rd: null, buf: gl.createBuffer(), vao: null, count: 0 };
+    r.stat.vao = vertexArray(gl, loc, r.stat.buf);
+    r.dyn = { buf: gl.createBuffer(), vao: null, data: new Float32Array(0) };
+    r.dyn.vao = vertexArray(gl, loc, r.dyn.buf);
+    return { ok: true, draw: (w, h, scene, mode, scale) => draw(r, w, h, scene, mode, scale), gl };
+  }
+
+  /** The linked shader program (its link status is for the caller to check). */
+  function program(gl) {
     const sh = (type, src) => {
       const s = gl.createShader(type);
       gl.shaderSource(s, src);
@@ -330,110 +332,102 @@
     gl.attachShader(prog, sh(gl.VERTEX_SHADER, VS));
     gl.attachShader(prog, sh(gl.FRAGMENT_SHADER, FS));
     gl.linkProgram(prog);
-    if (!gl.getProgramParameter(prog, gl.LINK_STATUS))
-      return { ok: false, reason: `the 3D view could not start: ${gl.getProgramInfoLog(prog)}` };
-    const loc = {
-      pos: gl.getAttribLocation(prog, 'aPos'),
-      normal: gl.getAttribLocation(prog, 'aNormal'),
-      color: gl.getAttribLocation(prog, 'aColor'),
-      vp: gl.getUniformLocation(prog, 'uViewProj'),
-      eye: gl.getUniformLocation(prog, 'uEye'),
-      sky: gl.getUniformLocation(prog, 'uSky'),
-    };
-    const vao = (buf) => {
-      const v = gl.createVertexArray();
-      gl.bindVertexArray(v);
-      gl.bindBuffer(gl.ARRAY_BUFFER, buf);
-      [
-        [loc.pos, 0],
-        [loc.normal, 3],
-        [loc.color, 6],
-      ].forEach(([l, off]) => {
-        gl.enableVertexAttribArray(l);
-        gl.vertexAttribPointer(l, 3, gl.FLOAT, false, FLOATS * 4, off * 4);
-      });
-      gl.bindVertexArray(null);
-      return v;
-    };
-    const stat = { rd: null, buf: gl.createBuffer(), vao: null, count: 0 };
-    stat.vao = vao(stat.buf);
-    const dyn = { buf: gl.createBuffer(), vao: null, data: new Float32Array(0) };
-    dyn.vao = vao(dyn.buf);
+    return prog;
+  }
 
-    /** Draws the scene (render.js's { road, episode, focus, racers? }) from camera mode 'chase' or
-     * 'first', on a backing store of scale × the CSS size × devicePixelRatio (resolution.js; the
-     * canvas is stretched to its CSS size, so a lower scale draws fewer, bigger pixels). */
-    function draw(w, h, scene, mode, scale) {
-      const dpr = (window.devicePixelRatio || 1) * (scale > 0 ? scale : 1);
-      if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(h * dpr)) {
-        canvas.width = Math.round(w * dpr);
-        canvas.height = Math.round(h * dpr);
-      }
-      const rd = scene.road;
-      const ep = scene.episode;
-      const f = Math.max(0, scene.focus);
-      if (stat.rd !== rd) {
-        const data = staticMesh(rd);
-        gl.bindBuffer(gl.ARRAY_BUFFER, stat.buf);
-        gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);
-        stat.count = data.length / FLOATS;
-        stat.rd = rd;
-      }
-      const m = mesh();
-      const cars = ep.cars;
-      const t = ep.traffic;
-      const a = ep.adversaries;
-      const colorOf = (i) => {
-        if (scene.racers && scene.racers[i]) {
-          const c = scene.racers[i].color;
-          return [
-            parseInt(c.slice(1, 3), 16) / 255,
-            parseInt(c.slice(3, 5), 16) / 255,
-            parseInt(c.slice(5, 7), 16) / 255,
-          ];
-        }
-        return i === f ? C.focus : ep.status[i] === RUNNING ? C.car : C.dead;
-      };
-      for (let i = 0; i < ep.count; i++) {
-        // first person: no own bonnet, and the population's ghosts would fill the view
-        if (mode === 'first' && (i === f || !scene.racers)) continue;
-        if (i === f || ep.status[i] === RUNNING || scene.racers) box(m, cars.corners, i * 8, H.car, colorOf(i));
-      }
-      for (let k = 0; k < t.count; k++) box(m, t.corners, k * 8, H.car, C.traffic);
-      if (a && a.per) for (let j = 0; j < a.per; j++) box(m, a.corners, (f * a.per + j) * 8, H.car, C.adversary);
-      const data = Float32Array.from(m.a);
-      gl.bindBuffer(gl.ARRAY_BUFFER, dyn.buf);
-      if (data.length > dyn.data.length) {
-        gl.bufferData(gl.ARRAY_BUFFER, data.length * 4 * 2, gl.DYNAMIC_DRAW);
-        dyn.data = new Float32Array(data.length * 2);
-      }
-      gl.bufferSubData(gl.ARRAY_BUFFER, 0, data);
-      const x = cars.x[f];
-      const y = cars.y[f];
-      const fx = -cars.sin[f];
-      const fy = -cars.cos[f];
-      const eye = mode === 'first' ? [x + fx * 8, 17, y + fy * 8] : [x - fx * 230, 120, y - fy * 230];
-      const target = mode === 'first' ? [x + fx * 400, 12, y + fy * 400] : [x + fx * 160, 10, y + fy * 160];
-      const vp = mul(
-        perspective(((mode === 'first' ? 70 : 55) * Math.PI) / 180, w / h, 2, 12000),
-        lookAt(eye, target, UP),
-      ); // near 2 px, far 12,000 px
-      gl.viewport(0, 0, canvas.width, canvas.height);
-      gl.clearColor(C.sky[0], C.sky[1], C.sky[2], 1);
-      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-      gl.enable(gl.DEPTH_TEST);
-      gl.useProgram(prog);
-      gl.uniformMatrix4fv(loc.vp, false, vp);
-      gl.uniform3fv(loc.eye, eye);
-      gl.uniform3fv(loc.sky, C.sky);
-      gl.bindVertexArray(stat.vao);
-      gl.drawArrays(gl.TRIANGLES, 0, stat.count);
-      gl.bindVertexArray(dyn.vao);
-      gl.drawArrays(gl.TRIANGLES, 0, data.length / FLOATS);
-      gl.bindVertexArray(null);
-      return { triangles: (stat.count + data.length / FLOATS) / 3, pixels: canvas.width * canvas.height };
+  /** A vertex array reading position, normal and colour (FLOATS per vertex) from buf. */
+  function vertexArray(gl, loc, buf) {
+    const v = gl.createVertexArray();
+    gl.bindVertexArray(v);
+    gl.bindBuffer(gl.ARRAY_BUFFER, buf);
+    for (const [l, off] of [[loc.pos, 0], [loc.normal, 3], [loc.color, 6]]) {
+      gl.enableVertexAttribArray(l);
+      gl.vertexAttribPointer(l, 3, gl.FLOAT, false, FLOATS * 4, off * 4);
     }
-    return { ok: true, draw, gl };
+    gl.bindVertexArray(null);
+    return v;
+  }
+
+  /** Draws the scene (draw/render.js's { road, episode, focus, racers? }) from camera mode 'chase'
+   * or 'first', on a backing store of scale × the CSS size × devicePixelRatio (draw/resolution.js;
+   * the canvas is stretched to its CSS size, so a lower scale draws fewer, bigger pixels). */
+  function draw(r, w, h, scene, mode, scale) {
+    const { canvas, gl, loc, stat, dyn } = r;
+    const dpr = (window.devicePixelRatio || 1) * (scale > 0 ? scale : 1);
+    if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(h * dpr)) {
+      canvas.width = Math.round(w * dpr);
+      canvas.height = Math.round(h * dpr);
+    }
+    if (stat.rd !== scene.road) {
+      const data = staticMesh(scene.road);
+      gl.bindBuffer(gl.ARRAY_BUFFER, stat.buf);
+      gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);
+      stat.count = data.length / FLOATS;
+      stat.rd = scene.road;
+    }
+    const data = carsMesh(scene, mode);
+    gl.bindBuffer(gl.ARRAY_BUFFER, dyn.buf);
+    if (data.length > dyn.data.length) {
+      gl.bufferData(gl.ARRAY_BUFFER, data.length * 4 * 2, gl.DYNAMIC_DRAW);
+      dyn.data = new Float32Array(data.length * 2);
+    }
+    gl.bufferSubData(gl.ARRAY_BUFFER, 0, data);
+    const cam = cameraOf(scene, mode, w, h);
+    gl.viewport(0, 0, canvas.width, canvas.height);
+    gl.clearColor(C.sky[0], C.sky[1], C.sky[2], 1);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    gl.enable(gl.DEPTH_TEST);
+    gl.useProgram(r.prog);
+    gl.uniformMatrix4fv(loc.vp, false, cam.vp);
+    gl.uniform3fv(loc.eye, cam.eye);
+    gl.uniform3fv(loc.sky, C.sky);
+    gl.bindVertexArray(stat.vao);
+    gl.drawArrays(gl.TRIANGLES, 0, stat.count);
+    gl.bindVertexArray(dyn.vao);
+    gl.drawArrays(gl.TRIANGLES, 0, data.length / FLOATS);
+    gl.bindVertexArray(null);
+    return { triangles: (stat.count + data.length / FLOATS) / 3, pixels: canvas.width * canvas.height };
+  }
+
+  /** This frame's cars, traffic and the focused car's adversaries, as triangles. */
+  function carsMesh(scene, mode) {
+    const ep = scene.episode;
+    const f = Math.max(0, scene.focus);
+    const m = mesh();
+    const cars = ep.cars;
+    const t = ep.traffic;
+    const a = ep.adversaries;
+    const colorOf = (i) => {
+      if (scene.racers && scene.racers[i]) {
+        const c = scene.racers[i].color;
+        return [1, 3, 5].map((k) => parseInt(c.slice(k, k + 2), 16) / 255);
+      }
+      return i === f ? C.focus : ep.status[i] === RUNNING ? C.car : C.dead;
+    };
+    for (let i = 0; i < ep.count; i++) {
+      // first person: no own bonnet, and the population's ghosts would fill the view
+      if (mode === 'first' && (i === f || !scene.racers)) continue;
+      if (i === f || ep.status[i] === RUNNING || scene.racers) box(m, cars.corners, i * 8, H.car, colorOf(i));
+    }
+    for (let k = 0; k < t.count; k++) box(m, t.corners, k * 8, H.car, C.traffic);
+    if (a && a.per) for (let j = 0; j < a.per; j++) box(m, a.corners, (f * a.per + j) * 8, H.car, C.adversary);
+    return Float32Array.from(m.a);
+  }
+
+  /** The eye and the view-projection matrix: behind and above the focused car, or at its wheel. */
+  function cameraOf(scene, mode, w, h) {
+    const cars = scene.episode.cars;
+    const f = Math.max(0, scene.focus);
+    const x = cars.x[f];
+    const y = cars.y[f];
+    const fx = -cars.sin[f];
+    const fy = -cars.cos[f];
+    const first = mode === 'first';
+    const eye = first ? [x + fx * 8, 17, y + fy * 8] : [x - fx * 230, 120, y - fy * 230];
+    const target = first ? [x + fx * 400, 12, y + fy * 400] : [x + fx * 160, 10, y + fy * 160];
+    const fov = ((first ? 70 : 55) * Math.PI) / 180;
+    const vp = mul(perspective(fov, w / h, 2, 12000), lookAt(eye, target, UP)); // near 2 px, far 12,000 px
+    return { eye, vp };
   }
 
   return { create, earClip, staticMesh };

@@ -61,10 +61,9 @@
     for (let i = 0; i < n; i++) d[i] = A[i * n + i];
   }
 
-  function create(dim, popSize, seed, init, options) {
-    const o = Object.assign({}, DEFAULTS, options || {});
-    const n = dim;
-    const lambda = popSize || standardLambda(n);
+  /** The strategy parameters of Hansen's tutorial for dimension n and λ offspring: recombination
+   * weights, μ_eff, learning rates cc, cs, c1, cμ, the damping and E‖N(0, I)‖. */
+  function strategy(n, lambda) {
     const mu = Math.floor(lambda / 2);
     const w = new Float64Array(mu);
     let wsum = 0;
@@ -84,102 +83,124 @@
     const cmu = Math.min(1 - c1, (2 * (mueff - 2 + 1 / mueff)) / ((n + 2) * (n + 2) + mueff));
     const damps = 1 + 2 * Math.max(0, Math.sqrt((mueff - 1) / (n + 1)) - 1) + cs;
     const chiN = Math.sqrt(n) * (1 - 1 / (4 * n) + 1 / (21 * n * n));
-    const mean = init.slice(0, n);
-    const pc = new Float64Array(n);
-    const ps = new Float64Array(n);
-    const C = new Float64Array(n * n);
-    const B = new Float64Array(n * n);
-    const D = new Float64Array(n).fill(1);
-    const invsqrtC = new Float64Array(n * n);
-    const work = new Float64Array(n * n);
+    return { n, lambda, mu, w, mueff, cc, cs, c1, cmu, damps, chiN };
+  }
+
+  function create(dim, popSize, seed, init, options) {
+    const o = Object.assign({}, DEFAULTS, options || {});
+    const n = dim;
+    const es = strategy(n, popSize || standardLambda(n));
+    Object.assign(es, { seed, mean: init.slice(0, n), sigma: o.sigma0, counteval: 0, eigeneval: 0, t: 0 });
+    Object.assign(es, { pc: new Float64Array(n), ps: new Float64Array(n), D: new Float64Array(n).fill(1) });
+    for (const m of ['C', 'B', 'invsqrtC', 'work']) es[m] = new Float64Array(n * n);
     for (let i = 0; i < n; i++) {
-      C[i * n + i] = 1;
-      B[i * n + i] = 1;
-      invsqrtC[i * n + i] = 1;
+      es.C[i * n + i] = 1;
+      es.B[i * n + i] = 1;
+      es.invsqrtC[i * n + i] = 1;
     }
-    let sigma = o.sigma0;
-    let counteval = 0;
-    let eigeneval = 0;
-    let t = 0;
-    let population = null;
-    const z = new Float64Array(n);
-    const y = new Float64Array(n);
-    const sample = () => {
-      const rng = utils.createRng(utils.deriveSeed(seed, 15, t));
-      population = new Float64Array(lambda * n);
-      for (let k = 0; k < lambda; k++) {
-        for (let i = 0; i < n; i++) z[i] = D[i] * utils.gaussian(rng);
-        for (let i = 0; i < n; i++) {
-          let s = 0;
-          for (let j = 0; j < n; j++) s += B[i * n + j] * z[j];
-          y[i] = s;
-        }
-        for (let i = 0; i < n; i++) population[k * n + i] = mean[i] + sigma * y[i];
-      }
-    };
-    sample();
+    es.z = new Float64Array(n);
+    es.y = new Float64Array(n);
+    sample(es);
     return {
       name: 'cma-es',
-      popSize: lambda,
+      popSize: es.lambda,
       dim,
-      state: () => ({ sigma, mean: mean.slice() }),
-      ask: () => population,
-      tell(fitness) {
-        counteval += lambda;
-        // maximise fitness
-        const order = Array.from(fitness, (_, i) => i).sort((a, b) => fitness[b] - fitness[a] || a - b);
-        const old = mean.slice();
-        for (let i = 0; i < n; i++) {
-          let s = 0;
-          for (let k = 0; k < mu; k++) s += w[k] * population[order[k] * n + i];
-          mean[i] = s;
-        }
-        const dm = new Float64Array(n);
-        for (let i = 0; i < n; i++) dm[i] = (mean[i] - old[i]) / sigma;
-        const csn = Math.sqrt(cs * (2 - cs) * mueff);
-        for (let i = 0; i < n; i++) {
-          let s = 0;
-          for (let j = 0; j < n; j++) s += invsqrtC[i * n + j] * dm[j];
-          ps[i] = (1 - cs) * ps[i] + csn * s;
-        }
-        let psn = 0;
-        for (let i = 0; i < n; i++) psn += ps[i] * ps[i];
-        psn = Math.sqrt(psn);
-        const hsig =
-          psn / Math.sqrt(1 - Math.pow(1 - cs, (2 * counteval) / lambda)) / chiN < 1.4 + 2 / (n + 1) ? 1 : 0;
-        const ccn = Math.sqrt(cc * (2 - cc) * mueff);
-        for (let i = 0; i < n; i++) pc[i] = (1 - cc) * pc[i] + hsig * ccn * dm[i];
-        const art = new Float64Array(mu * n);
-        for (let k = 0; k < mu; k++)
-          for (let i = 0; i < n; i++) art[k * n + i] = (population[order[k] * n + i] - old[i]) / sigma;
-        const keep = 1 - c1 - cmu;
-        const fix = (1 - hsig) * cc * (2 - cc);
-        for (let i = 0; i < n; i++) {
-          for (let j = 0; j <= i; j++) {
-            let r = 0;
-            for (let k = 0; k < mu; k++) r += w[k] * art[k * n + i] * art[k * n + j];
-            const v = keep * C[i * n + j] + c1 * (pc[i] * pc[j] + fix * C[i * n + j]) + cmu * r;
-            C[i * n + j] = v;
-            C[j * n + i] = v;
-          }
-        }
-        sigma *= Math.exp((cs / damps) * (psn / chiN - 1));
-        if (counteval - eigeneval > lambda / (c1 + cmu) / n / 10) {
-          eigeneval = counteval;
-          work.set(C);
-          jacobiEigen(work, n, D, B);
-          for (let i = 0; i < n; i++) D[i] = Math.sqrt(Math.max(D[i], 1e-20));
-          for (let i = 0; i < n; i++)
-            for (let j = 0; j < n; j++) {
-              let s = 0;
-              for (let k = 0; k < n; k++) s += (B[i * n + k] * B[j * n + k]) / D[k];
-              invsqrtC[i * n + j] = s;
-            }
-        }
-        t++;
-        sample();
-      },
+      state: () => ({ sigma: es.sigma, mean: es.mean.slice() }),
+      ask: () => es.population,
+      tell: (fitness) => tell(es, fitness),
     };
+  }
+
+  /** λ offspring mean + σ·B·D·z, z ~ N(0, I), from generation t's stream. */
+  function sample(es) {
+    const { n, lambda, D, B, z, y, mean } = es;
+    const rng = utils.createRng(utils.deriveSeed(es.seed, 15, es.t));
+    es.population = new Float64Array(lambda * n);
+    for (let k = 0; k < lambda; k++) {
+      for (let i = 0; i < n; i++) z[i] = D[i] * utils.gaussian(rng);
+      for (let i = 0; i < n; i++) {
+        let s = 0;
+        for (let j = 0; j < n; j++) s += B[i * n + j] * z[j];
+        y[i] = s;
+      }
+      for (let i = 0; i < n; i++) es.population[k * n + i] = mean[i] + es.sigma * y[i];
+    }
+  }
+
+  /** One generation's update from the offspring's fitness (maximised), then the next sample. */
+  function tell(es, fitness) {
+    const { n, lambda, mu, w, population, mean } = es;
+    es.counteval += lambda;
+    const order = Array.from(fitness, (_, i) => i).sort((a, b) => fitness[b] - fitness[a] || a - b);
+    const old = mean.slice();
+    for (let i = 0; i < n; i++) {
+      let s = 0;
+      for (let k = 0; k < mu; k++) s += w[k] * population[order[k] * n + i];
+      mean[i] = s;
+    }
+    const dm = new Float64Array(n);
+    for (let i = 0; i < n; i++) dm[i] = (mean[i] - old[i]) / es.sigma;
+    const { psn, hsig } = updatePaths(es, dm);
+    updateCovariance(es, order, old, hsig);
+    es.sigma *= Math.exp((es.cs / es.damps) * (psn / es.chiN - 1));
+    if (es.counteval - es.eigeneval > lambda / (es.c1 + es.cmu) / n / 10) decompose(es);
+    es.t++;
+    sample(es);
+  }
+
+  /** The evolution paths p_σ and p_c; returns ‖p_σ‖ and the stall indicator h_σ. */
+  function updatePaths(es, dm) {
+    const { n, cs, cc, mueff, ps, pc, invsqrtC } = es;
+    const csn = Math.sqrt(cs * (2 - cs) * mueff);
+    for (let i = 0; i < n; i++) {
+      let s = 0;
+      for (let j = 0; j < n; j++) s += invsqrtC[i * n + j] * dm[j];
+      ps[i] = (1 - cs) * ps[i] + csn * s;
+    }
+    let psn = 0;
+    for (let i = 0; i < n; i++) psn += ps[i] * ps[i];
+    psn = Math.sqrt(psn);
+    const hsig =
+      psn / Math.sqrt(1 - Math.pow(1 - cs, (2 * es.counteval) / es.lambda)) / es.chiN < 1.4 + 2 / (n + 1) ? 1 : 0;
+    const ccn = Math.sqrt(cc * (2 - cc) * mueff);
+    for (let i = 0; i < n; i++) pc[i] = (1 - cc) * pc[i] + hsig * ccn * dm[i];
+    return { psn, hsig };
+  }
+
+  /** C ← (1 − c1 − cμ) C + c1 (p_c p_cᵀ + δ(h_σ) C) + cμ Σ w_k y_k y_kᵀ. */
+  function updateCovariance(es, order, old, hsig) {
+    const { n, mu, w, population, pc, C, c1, cmu, cc } = es;
+    const art = new Float64Array(mu * n);
+    for (let k = 0; k < mu; k++) {
+      for (let i = 0; i < n; i++) art[k * n + i] = (population[order[k] * n + i] - old[i]) / es.sigma;
+    }
+    const keep = 1 - c1 - cmu;
+    const fix = (1 - hsig) * cc * (2 - cc);
+    for (let i = 0; i < n; i++) {
+      for (let j = 0; j <= i; j++) {
+        let r = 0;
+        for (let k = 0; k < mu; k++) r += w[k] * art[k * n + i] * art[k * n + j];
+        const v = keep * C[i * n + j] + c1 * (pc[i] * pc[j] + fix * C[i * n + j]) + cmu * r;
+        C[i * n + j] = v;
+        C[j * n + i] = v;
+      }
+    }
+  }
+
+  /** B and D from C's eigendecomposition, and C^(−1/2) = B D⁻¹ Bᵀ. */
+  function decompose(es) {
+    const { n, work, D, B, invsqrtC } = es;
+    es.eigeneval = es.counteval;
+    work.set(es.C);
+    jacobiEigen(work, n, D, B);
+    for (let i = 0; i < n; i++) D[i] = Math.sqrt(Math.max(D[i], 1e-20));
+    for (let i = 0; i < n; i++) {
+      for (let j = 0; j < n; j++) {
+        let s = 0;
+        for (let k = 0; k < n; k++) s += (B[i * n + k] * B[j * n + k]) / D[k];
+        invsqrtC[i * n + j] = s;
+      }
+    }
   }
 
   return { DEFAULTS, standardLambda, jacobiEigen, create };

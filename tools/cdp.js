@@ -1,6 +1,8 @@
+/* tools/cdp.js — a zero-dependency driver for headless Chromium over the DevTools protocol: Node
+ * 20's WebSocket (behind --experimental-websocket, which `npm test` passes) and fetch, nothing
+ * else. The browser tests, bench/page.js and tools/screenshots.js drive the page through it.
+ */
 'use strict';
-// A zero-dependency driver for headless Chromium over the DevTools protocol: Node 20's
-// WebSocket (behind --experimental-websocket, which `npm test` passes) and fetch, nothing else.
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
@@ -37,26 +39,18 @@ const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 async function launch(url, { width = 1400, height = 900 } = {}) {
   const exe = findBrowser();
   if (!exe) throw new Error('no browser');
-  if (typeof WebSocket === 'undefined')
-    throw new Error(
-      'this Node has no WebSocket: run with node --experimental-websocket (npm test and npm run bench:page pass it)',
-    );
+  if (typeof WebSocket === 'undefined') {
+    const how = 'run with node --experimental-websocket (npm test and npm run bench:page pass it)';
+    throw new Error(`this Node has no WebSocket: ${how}`);
+  }
   const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'cdp-profile-'));
-  const proc = spawn(exe, [...FLAGS, `--user-data-dir=${profile}`, `--window-size=${width},${height}`, url], {
-    stdio: ['ignore', 'ignore', 'pipe'],
-  });
+  const args = [...FLAGS, `--user-data-dir=${profile}`, `--window-size=${width},${height}`, url];
+  const proc = spawn(exe, args, { stdio: ['ignore', 'ignore', 'pipe'] });
   let stderr = '';
   proc.stderr.on('data', (d) => {
     stderr += d;
   });
-  const portFile = path.join(profile, 'DevToolsActivePort');
-  for (let k = 0; k < 200 && !fs.existsSync(portFile); k++) await sleep(50);
-  if (!fs.existsSync(portFile)) {
-    proc.kill('SIGKILL');
-    throw new Error(`the browser did not start: ${stderr.slice(-500)}`);
-  }
-  await sleep(100);
-  const port = fs.readFileSync(portFile, 'utf8').split('\n')[0].trim();
+  const port = await devToolsPort(profile, proc, () => stderr);
   let page;
   for (let k = 0; k < 100 && !page; k++) {
     const list = await (await fetch(`http://127.0.0.1:${port}/json/list`)).json();
@@ -68,32 +62,51 @@ async function launch(url, { width = 1400, height = 900 } = {}) {
     ws.onopen = res;
     ws.onerror = () => rej(new Error('cannot connect to the page'));
   });
-  let nextId = 1;
-  const pending = new Map();
-  const listeners = [];
-  ws.onmessage = (m) => {
-    const msg = JSON.parse(m.data);
-    if (msg.id && pending.has(msg.id)) {
-      const { resolve, reject } = pending.get(msg.id);
-      pending.delete(msg.id);
-      if (msg.error) reject(new Error(`${msg.error.message} ${msg.error.data || ''}`));
-      else resolve(msg.result);
-    } else if (msg.method) for (const l of listeners.slice()) l(msg.method, msg.params);
-  };
+  const conn = { ws, nextId: 1, pending: new Map(), listeners: [] };
+  ws.onmessage = (m) => receive(conn, JSON.parse(m.data));
+  return client(conn, proc, profile);
+}
+
+/** The port the browser's DevTools listen on, once it wrote it into the profile. */
+async function devToolsPort(profile, proc, stderr) {
+  const portFile = path.join(profile, 'DevToolsActivePort');
+  for (let k = 0; k < 200 && !fs.existsSync(portFile); k++) await sleep(50);
+  if (!fs.existsSync(portFile)) {
+    proc.kill('SIGKILL');
+    throw new Error(`the browser did not start: ${stderr().slice(-500)}`);
+  }
+  await sleep(100);
+  return fs.readFileSync(portFile, 'utf8').split('\n')[0].trim();
+}
+
+/** A protocol message: the answer to a request, or an event for the listeners. */
+function receive(conn, msg) {
+  if (msg.id && conn.pending.has(msg.id)) {
+    const { resolve, reject } = conn.pending.get(msg.id);
+    conn.pending.delete(msg.id);
+    if (msg.error) reject(new Error(`${msg.error.message} ${msg.error.data || ''}`));
+    else resolve(msg.result);
+  } else if (msg.method) for (const l of conn.listeners.slice()) l(msg.method, msg.params);
+}
+
+const KEY_CODES = { ArrowUp: 38, ArrowDown: 40, ArrowLeft: 37, ArrowRight: 39, ' ': 32 };
+
+/** What the tests and tools call: protocol requests, events, and the helpers built on them. */
+function client(conn, proc, profile) {
   const send = (method, params) =>
     new Promise((resolve, reject) => {
-      const id = nextId++;
-      pending.set(id, { resolve, reject });
-      ws.send(JSON.stringify({ id, method, params: params || {} }));
+      const id = conn.nextId++;
+      conn.pending.set(id, { resolve, reject });
+      conn.ws.send(JSON.stringify({ id, method, params: params || {} }));
     });
-  const client = {
+  const c = {
     send,
     /** Calls fn(method, params) for every event; returns a function that stops it. */
     on: (fn) => {
-      listeners.push(fn);
+      conn.listeners.push(fn);
       return () => {
-        const k = listeners.indexOf(fn);
-        if (k >= 0) listeners.splice(k, 1);
+        const k = conn.listeners.indexOf(fn);
+        if (k >= 0) conn.listeners.splice(k, 1);
       };
     },
     /** Evaluates an expression in the page (awaiting promises) and returns its value. */
@@ -118,21 +131,15 @@ async function launch(url, { width = 1400, height = 900 } = {}) {
     async waitFor(expression, timeoutMs = 15000) {
       const t0 = Date.now();
       for (;;) {
-        if (await client.eval(`!!(${expression})`)) return;
+        if (await c.eval(`!!(${expression})`)) return;
         if (Date.now() - t0 > timeoutMs) throw new Error(`timed out waiting for ${expression}`);
         await sleep(50);
       }
     },
     async key(key, code, type) {
-      const keyCode =
-        { ArrowUp: 38, ArrowDown: 40, ArrowLeft: 37, ArrowRight: 39, ' ': 32 }[key] || key.toUpperCase().charCodeAt(0);
-      await send('Input.dispatchKeyEvent', {
-        type,
-        key,
-        code,
-        windowsVirtualKeyCode: keyCode,
-        text: type === 'keyDown' && key.length === 1 ? key : undefined,
-      });
+      const windowsVirtualKeyCode = KEY_CODES[key] || key.toUpperCase().charCodeAt(0);
+      const text = type === 'keyDown' && key.length === 1 ? key : undefined;
+      await send('Input.dispatchKeyEvent', { type, key, code, windowsVirtualKeyCode, text });
     },
     async screenshot(file) {
       const r = await send('Page.captureScreenshot', { format: 'png' });
@@ -140,32 +147,35 @@ async function launch(url, { width = 1400, height = 900 } = {}) {
       if (file) fs.writeFileSync(file, buf);
       return buf;
     },
-    async close() {
-      try {
-        ws.close();
-      } catch (e) {
-        /* already closed */
-      }
-      proc.kill('SIGTERM');
-      await new Promise((r) => {
-        if (proc.exitCode !== null) r();
-        else {
-          proc.once('exit', r);
-          setTimeout(() => {
-            proc.kill('SIGKILL');
-            r();
-          }, 3000);
-        }
-      });
-      // Chromium's helper processes may still be writing for a moment: retry, and never fail a test over it
-      try {
-        fs.rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 100 });
-      } catch (e) {
-        /* left in the temp folder */
-      }
-    },
+    close: () => close(conn, proc, profile),
   };
-  return client;
+  return c;
+}
+
+/** Closes the connection, ends the browser (killed after 3 s) and removes its profile. */
+async function close(conn, proc, profile) {
+  try {
+    conn.ws.close();
+  } catch (e) {
+    /* already closed */
+  }
+  proc.kill('SIGTERM');
+  await new Promise((r) => {
+    if (proc.exitCode !== null) r();
+    else {
+      proc.once('exit', r);
+      setTimeout(() => {
+        proc.kill('SIGKILL');
+        r();
+      }, 3000);
+    }
+  });
+  // Chromium's helper processes may still be writing for a moment: retry, and never fail a test over it
+  try {
+    fs.rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 100 });
+  } catch (e) {
+    /* left in the temp folder */
+  }
 }
 
 module.exports = { findBrowser, launch, sleep };

@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-/* tools/screenshots.js — regenerates the README's screenshots of the page (headless Chromium,
+/* tools/screenshots.js — regenerates the screenshots in docs/ of the page (headless Chromium,
  * file://index.html): training on the oval after a few generations, a brain being watched, and
  * (with reports/city/city-brain.json from `npm run city`) training on a Helsinki route with the
  * crash heat map, the city brain driving a route in the held-out north of the map, and a race
@@ -14,11 +14,9 @@ const cdp = require('./cdp.js');
 (async () => {
   const c = await cdp.launch('file://' + path.join(__dirname, '..', 'index.html'), { width: 1400, height: 860 });
   c.on((method, p) => {
-    if (method === 'Runtime.exceptionThrown')
-      console.error(
-        'page:',
-        p.exceptionDetails.exception ? p.exceptionDetails.exception.description : p.exceptionDetails.text,
-      );
+    if (method !== 'Runtime.exceptionThrown') return;
+    const d = p.exceptionDetails;
+    console.error('page:', d.exception ? d.exception.description : d.text);
   });
   await c.send('Runtime.enable');
   try {
@@ -36,13 +34,27 @@ const cdp = require('./cdp.js');
   process.exit(1);
 });
 
+const DOCS = path.join(__dirname, '..', 'docs');
+const selectTrack = (name) => `(() => {
+  const s = document.getElementById('track');
+  s.value = ${JSON.stringify(name)};
+  s.dispatchEvent(new Event('change'));
+})()`;
+
+const routePool = (name) =>
+  `document.getElementById('route-pool').value = '${name}'; document.getElementById('route-next').click()`;
+
 async function city(c) {
-  const docs = path.join(__dirname, '..', 'docs');
-  await c.eval(
-    "(() => { const s = document.getElementById('track'); s.value = 'helsinki'; s.dispatchEvent(new " +
-      "Event('change')); })()",
-  );
-  await c.eval("document.getElementById('route-pool').value = 'train'; document.getElementById('route-next').click()");
+  await cityTraining(c);
+  await race(c);
+  await kamppi(c);
+  await editor(c);
+}
+
+/** Training on a Helsinki route with the crash heat map; the city brain on a held-out route. */
+async function cityTraining(c) {
+  await c.eval(selectTrack('helsinki'));
+  await c.eval(routePool('train'));
   await c.eval('document.querySelector(\'.speed[data-speed="3"]\').click()');
   await c.waitFor('app.session.trainer.generation >= 10', 180000);
   await c.eval(
@@ -51,34 +63,35 @@ async function city(c) {
   await cdp.sleep(2500);
   await c.eval('app.camera.zoom = 0.45');
   await cdp.sleep(500);
-  await c.screenshot(path.join(docs, 'city-train.png'));
+  await c.screenshot(path.join(DOCS, 'city-train.png'));
   const brain = path.join(__dirname, '..', 'reports', 'city', 'city-brain-1.json');
   await c.setFile('#brain-import', brain);
   await c.waitFor("app.session.mode === 'watch'");
-  await c.eval(
-    "document.getElementById('route-pool').value = 'heldout'; document.getElementById('route-next').click()",
-  );
+  await c.eval(routePool('heldout'));
   await c.eval(
     "document.querySelector('.speed[data-speed=\"0\"]').click(); document.getElementById('notice-close').click(); " +
-      "app.camera.zoom = 0.8",
+      'app.camera.zoom = 0.8',
   );
   await cdp.sleep(9000);
-  await c.screenshot(path.join(docs, 'city-watch.png'));
-  // a race: you (standing still for the picture) and the three shipped city brains
-  await c.eval(
-    "(() => { const s = document.getElementById('track'); s.value = 'helsinki'; s.dispatchEvent(new " +
-      "Event('change')); })()",
-  );
+  await c.screenshot(path.join(DOCS, 'city-watch.png'));
+}
+
+/** A race: you (standing still for the picture) and the three shipped city brains, in 3D and 2D. */
+async function race(c) {
+  await c.eval(selectTrack('helsinki'));
   await c.eval("if (app.camera.mode !== 'whole') document.getElementById('view').click()");
   await cdp.sleep(300);
-  const at = await c.eval(
-    "(() => { const cv = document.getElementById('scene'), r = cv.getBoundingClientRect(), v = " +
-      "define.get('draw/render').fitView(app.session.road, r.width, r.height), rd = app.session.road, p = " +
-      "rd.city.g.nodes[rd.city.route.nodes[rd.city.route.nodes.length - 1]]; return [r.left + r.width / 2 + (p[0] - " +
-      "v.x) * v.zoom, r.top + r.height / 2 + (p[1] - v.y) * v.zoom]; })()",
-  );
-  for (const type of ['mousePressed', 'mouseReleased'])
+  const at = await c.eval(`(() => {
+    const cv = document.getElementById('scene');
+    const r = cv.getBoundingClientRect();
+    const v = define.get('draw/render').fitView(app.session.road, r.width, r.height);
+    const rd = app.session.road;
+    const p = rd.city.g.nodes[rd.city.route.nodes[rd.city.route.nodes.length - 1]];
+    return [r.left + r.width / 2 + (p[0] - v.x) * v.zoom, r.top + r.height / 2 + (p[1] - v.y) * v.zoom];
+  })()`);
+  for (const type of ['mousePressed', 'mouseReleased']) {
     await c.send('Input.dispatchMouseEvent', { type, x: at[0], y: at[1], button: 'left', clickCount: 1 });
+  }
   await c.eval(
     "document.getElementById('race-adv').value = '1'; document.getElementById('race-start').click(); " +
       "document.getElementById('notice-close').click()",
@@ -89,25 +102,27 @@ async function city(c) {
   await c.key('ArrowUp', 'ArrowUp', 'keyUp');
   await c.eval("document.getElementById('view3d').click()");
   await cdp.sleep(1500);
-  await c.screenshot(path.join(docs, 'race-3d.png'));
+  await c.screenshot(path.join(DOCS, 'race-3d.png'));
   await c.eval("while (app.view3d()) document.getElementById('view3d').click(); app.camera.zoom = 0.6");
   await cdp.sleep(1500);
-  await c.screenshot(path.join(docs, 'race-2d.png'));
-  // Kamppi's extruded buildings, training, chase camera
+  await c.screenshot(path.join(DOCS, 'race-2d.png'));
+}
+
+/** Kamppi's extruded buildings, training, chase camera. */
+async function kamppi(c) {
   await c.key('t', 'KeyT', 'keyDown');
   await c.key('t', 'KeyT', 'keyUp');
-  await c.eval(`(() => {
-    const s = document.getElementById('track');
-    s.value = 'kamppi';
-    s.dispatchEvent(new Event('change'));
-  })()`);
+  await c.eval(selectTrack('kamppi'));
   await c.eval('document.querySelector(\'.speed[data-speed="0"]\').click()');
   await cdp.sleep(5000);
   await c.eval("document.getElementById('view3d').click()");
   await cdp.sleep(1500);
-  await c.screenshot(path.join(docs, 'kamppi-3d.png'));
+  await c.screenshot(path.join(DOCS, 'kamppi-3d.png'));
   await c.eval("while (app.view3d()) document.getElementById('view3d').click()");
-  // the track editor: a circuit with a curve, a block and one problem shown where it is
+}
+
+/** The track editor: a circuit with a curve, a block and one problem shown where it is. */
+async function editor(c) {
   await c.key('y', 'KeyY', 'keyDown');
   await c.key('y', 'KeyY', 'keyUp');
   await c.eval(`(() => {
@@ -127,7 +142,7 @@ async function city(c) {
   // re-enter: fits the view
   await c.eval("document.getElementById('editor-close').click(); document.getElementById('mode-edit').click()");
   await cdp.sleep(800);
-  await c.screenshot(path.join(docs, 'editor.png'));
+  await c.screenshot(path.join(DOCS, 'editor.png'));
   await c.eval("document.getElementById('editor-close').click()");
 }
 

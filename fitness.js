@@ -1,6 +1,6 @@
 /* fitness.js — scores a finished episode (Eq. 7, or the points form of Eq. 12–13).
  * Owns: the units of C, D, T and V, and both fitness forms. Must not import anything but car; never
- * touches the browser. Definitions are repeated in README.md ("Fitness").
+ * touches the browser. Definitions are repeated in docs/algorithm.md ("Fitness").
  *
  * Eq. 7: F = 0.4·C + 0.3·D − 0.2·T − 0.1·V, with every term on a per-mille scale of the episode:
  *   C = K · checkpoints passed / checkpoints of the route
@@ -27,7 +27,7 @@
     crashPenalty: 150, // per-mille points taken from a car whose episode ends in a crash or off the road
     nearMissWeight: 0.2, // weight of M = 1000 · near-miss steps / step budget
     // collision feedback: a car that stalled (timed out for lack of a new checkpoint) pays crashPenalty too (without
-    // it, cars learn to stop: README)
+    // it, cars learn to stop: docs/city.md)
     stallIsCrash: true,
   });
 

@@ -313,12 +313,39 @@
     const obstacles = (data.obstacles || []).map((o) => placeObstacle(o, path, city, addSeg));
     const traffic = (data.traffic || []).map((t, i) => placeTraffic(t, i, path, city, laneOffset));
     const segs = Float64Array.from(segList);
-    const maxSteps = data.maxSteps; // undefined: simulation.stepBudget derives one from the route and the car
-    const geometry = { roads, city, path, lanes, laneOffset, segs, segKind: Uint8Array.from(kindList) };
-    geometry.grid = grid.buildSegmentGrid(segs);
-    const objects = { obstacles, traffic, maxSteps };
-    const about = { name: data.name, title: data.title || data.name, file, source: data };
-    return Object.assign(about, geometry, route, objects);
+    const r = route;
+    // one literal with every field, always in this order: the step reads the road in its hot loop,
+    // and an object built in one go keeps its fields in-object, under one shape
+    return {
+      name: data.name,
+      title: data.title || data.name,
+      file,
+      source: data,
+      roads,
+      city,
+      path,
+      lanes,
+      laneOffset,
+      segs,
+      segKind: Uint8Array.from(kindList),
+      grid: grid.buildSegmentGrid(segs),
+      gates: r.gates,
+      gateX: r.gateX,
+      gateY: r.gateY,
+      gateLen: r.gateLen,
+      gateAt: r.gateAt,
+      gateCount: r.gateCount,
+      checkpointsPerLap: r.checkpointsPerLap,
+      totalCheckpoints: r.totalCheckpoints,
+      laps: r.laps,
+      gateSkip: r.gateSkip,
+      routeLengthPx: r.routeLengthPx,
+      startAlong: r.startAlong,
+      start: r.start,
+      obstacles,
+      traffic,
+      maxSteps: data.maxSteps, // undefined: simulation.stepBudget derives one from the route and the car
+    };
   }
 
   /** The route along the path: gates (gate 0 is the start line; a closed route's last checkpoint

@@ -16,7 +16,8 @@
   'use strict';
 
   const DEFAULTS = Object.freeze({
-    closeSideStreets: true, // barriers across the streets a route does not take (an [8-10-2] car sees no route, README)
+    // barriers across the streets a route does not take (an [8-10-2] car sees no route: docs/city.md)
+    closeSideStreets: true,
     zoneMarginPx: 12, // px added to a junction's largest half-width: no checkpoint gate inside that zone
     turnRad: 0.5, // rad: a route node where the direction turns more than this is a junction zone too
   });

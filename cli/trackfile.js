@@ -38,7 +38,7 @@ function list(arr, pad) {
 function trackScript(track, header) {
   return `/* tracks/${track.name}.js — ${header || track.title}
  * A track is data: this wrapper registers it as TRACKS['${track.name}'] in a page (loaded by <script>,
- * since file:// pages cannot fetch JSON) and exports it in Node. Format: README.md, "Track format".
+ * since file:// pages cannot fetch JSON) and exports it in Node. Format: docs/formats.md.
  */
 (function (root, track) {
   if (typeof module === 'object' && module.exports) module.exports = track;

@@ -1,6 +1,6 @@
 /* demos/city-brains.js — 3 brains evolved by `npm run city` (circuits, then Helsinki routes with
  * collision feedback), offered in the page's race mode as evolved racers. Written by
- * tools/demo-brains.js; each is an ordinary brain file (README, "Brain files").
+ * tools/demo-brains.js; each is an ordinary brain file (docs/formats.md).
  */
 (function (root, brains) {
   if (typeof module === 'object' && module.exports) module.exports = brains;

@@ -2,7 +2,7 @@
  * budget, the 3D canvas is drawn with fewer pixels (the page stretches it to the same size), and
  * it climbs back when there is room. A software rasteriser or a weak GPU then keeps the view
  * fluid instead of dropping to 30 fps at full size.
- * Owns the decision only: DOM-free, fed frame times by main.js, read by render3d.js's draw.
+ * Owns the decision only: DOM-free, fed frame times by page/loop.js, read by draw/render3d.js.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('draw/resolution', [], function () {
   'use strict';

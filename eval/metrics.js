@@ -1,7 +1,7 @@
 /* eval/metrics.js — what the paper measures (Section 3.F, Table 3), computed by watching episodes.
  * Owns: a recorder that observes an episode after every step (lane deviation, encounters with
  * obstacles and traffic, control changes) and the per-car metrics at the end. Evaluation only:
- * the training step never calls it. DOM-free; definitions are repeated in README.md ("Metrics").
+ * the training step never calls it. DOM-free; definitions are repeated in docs/results.md.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('eval/metrics', [
   'simulation',

@@ -1,7 +1,7 @@
 /* page/mapload.js — an .osm file the user picked or dropped → a city track, without freezing the
  * page: small files through DOMParser (osmdom.js) on the page, big ones through osmxml.js in a
  * Web Worker built like the training worker (pageworker.js). Browser-only; no DOM writes —
- * main.js shows the result or the message.
+ * page/cityui.js shows the result or the message.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('page/mapload', [
   'page/osmdom',

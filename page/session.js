@@ -1,5 +1,5 @@
 /* page/session.js — what the page is doing: training, watching a brain, or driving by hand, on one
- * track, at some speed. DOM-free (main.js owns the page, render code only reads this state), so
+ * track, at some speed. DOM-free (page/ wires it to the page, draw/ only reads this state), so
  * it runs under node --test.
  * Owns: page settings and their defaults, the mode, the frame budget (1× / 4× / 16× /
  * fast-forward in time slices), generation turnover, the car the camera follows, city routes

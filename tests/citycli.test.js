@@ -1,6 +1,6 @@
 'use strict';
 // city.js (npm run city): the report, end to end on a tiny run, and the seed-by-seed comparison
-// of collision feedback against Eq. 7 that the README's conclusion rests on.
+// of collision feedback against Eq. 7 that docs/city.md's conclusion rests on.
 const test = require('node:test');
 const assert = require('node:assert/strict');
 const fs = require('fs');

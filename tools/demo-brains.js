@@ -25,7 +25,7 @@ const brains = files.map((f) => {
 });
 const text = `/* demos/city-brains.js — ${brains.length} brains evolved by \`npm run city\` (circuits, then Helsinki
  * routes with collision feedback), offered in the page's race mode as evolved racers. Written by
- * tools/demo-brains.js; each is an ordinary brain file (README, "Brain files").
+ * tools/demo-brains.js; each is an ordinary brain file (docs/formats.md).
  */
 (function (root, brains) {
   if (typeof module === 'object' && module.exports) module.exports = brains;

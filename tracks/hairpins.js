@@ -1,6 +1,6 @@
 /* tracks/hairpins.js — Hairpins: three hairpins and a chicane on a road that narrows from 130 to 85 px
  * A track is data: this wrapper registers it as TRACKS['hairpins'] in a page (loaded by <script>,
- * since file:// pages cannot fetch JSON) and exports it in Node. Format: README.md, "Track format".
+ * since file:// pages cannot fetch JSON) and exports it in Node. Format: docs/formats.md.
  */
 (function (root, track) {
   if (typeof module === 'object' && module.exports) module.exports = track;

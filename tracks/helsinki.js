@@ -1,6 +1,6 @@
 /* tracks/helsinki.js — Helsinki centre: 774 streets imported from helsinki-center.osm. Map data © OpenStreetMap contributors, ODbL 1.0 (https://www.openstreetmap.org/copyright)
  * A track is data: this wrapper registers it as TRACKS['helsinki'] in a page (loaded by <script>,
- * since file:// pages cannot fetch JSON) and exports it in Node. Format: README.md, "Track format".
+ * since file:// pages cannot fetch JSON) and exports it in Node. Format: docs/formats.md.
  */
 (function (root, track) {
   if (typeof module === 'object' && module.exports) module.exports = track;

@@ -1,6 +1,6 @@
 /* tracks/highway.js — Highway: the classic Phase 1 scene, a straight 3-lane road 180 px wide with 7 slow traffic cars ahead
  * A track is data: this wrapper registers it as TRACKS['highway'] in a page (loaded by <script>,
- * since file:// pages cannot fetch JSON) and exports it in Node. Format: README.md, "Track format".
+ * since file:// pages cannot fetch JSON) and exports it in Node. Format: docs/formats.md.
  */
 (function (root, track) {
   if (typeof module === 'object' && module.exports) module.exports = track;

@@ -1,6 +1,6 @@
 /* tracks/kamppi.js — Helsinki, Kamppi: 88 streets imported from helsinki-kamppi-raw.osm. Map data © OpenStreetMap contributors, ODbL 1.0 (https://www.openstreetmap.org/copyright)
  * A track is data: this wrapper registers it as TRACKS['kamppi'] in a page (loaded by <script>,
- * since file:// pages cannot fetch JSON) and exports it in Node. Format: README.md, "Track format".
+ * since file:// pages cannot fetch JSON) and exports it in Node. Format: docs/formats.md.
  */
 (function (root, track) {
   if (typeof module === 'object' && module.exports) module.exports = track;

@@ -1,6 +1,6 @@
 /* tracks/obstacles.js — Obstacles: a 3-lane loop, 170 px wide, with seven blocks to weave around
  * A track is data: this wrapper registers it as TRACKS['obstacles'] in a page (loaded by <script>,
- * since file:// pages cannot fetch JSON) and exports it in Node. Format: README.md, "Track format".
+ * since file:// pages cannot fetch JSON) and exports it in Node. Format: docs/formats.md.
  */
 (function (root, track) {
   if (typeof module === 'object' && module.exports) module.exports = track;

@@ -1,6 +1,6 @@
 /* tracks/oval.js — Oval: an ellipse 900 × 520 px, 140 px wide, the easiest circuit
  * A track is data: this wrapper registers it as TRACKS['oval'] in a page (loaded by <script>,
- * since file:// pages cannot fetch JSON) and exports it in Node. Format: README.md, "Track format".
+ * since file:// pages cannot fetch JSON) and exports it in Node. Format: docs/formats.md.
  */
 (function (root, track) {
   if (typeof module === 'object' && module.exports) module.exports = track;

@@ -1,6 +1,6 @@
 /* tracks/scurves.js — S-curves: a loop with an S-bend on each straight, 120 px wide
  * A track is data: this wrapper registers it as TRACKS['scurves'] in a page (loaded by <script>,
- * since file:// pages cannot fetch JSON) and exports it in Node. Format: README.md, "Track format".
+ * since file:// pages cannot fetch JSON) and exports it in Node. Format: docs/formats.md.
  */
 (function (root, track) {
   if (typeof module === 'object' && module.exports) module.exports = track;

@@ -15,12 +15,12 @@
   'page/editui',
   'page/picture',
   'page/actions',
-  'page/settings',
+  'page/settingsform',
   'page/panel',
   'page/input',
   'page/loop',
-], function (dom, notice, session, camera, trackpicker, brainui, cityui, raceui, editui, picture, actions, settings,
-  panel, input, loop) {
+], function (dom, notice, session, camera, trackpicker, brainui, cityui, raceui, editui, picture, actions,
+  settingsform, panel, input, loop) {
   'use strict';
 
   const S = session.createSession(window.TRACKS, { track: 'oval' }); // what runs: mode, track, trainer, episode
@@ -66,7 +66,7 @@
   });
   parts.pic = picture.createPicture(S, cam, perf, { editor: parts.editor, race: parts.racing, city: parts.city });
   parts.actions = actions.createActions(S, cam, parts.pic, parts, notices); // buttons and shortcuts
-  parts.settings = settings.attach(S, notices, {
+  parts.settings = settingsform.attach(S, notices, {
     afterApply: () => {
       if (S.mode !== 'train') parts.actions.train();
       picture.redrawChart(parts.pic);

@@ -1,10 +1,10 @@
 /* traffic.js — DUMMY traffic: cars that keep their lane at constant speed along the route, or
  * along a path of their own (city tracks: a route over the road graph, started again at its end).
  * Owns: traffic state in typed arrays, its step and its corners. Must not import anything but
- * road; never touches the browser. Traffic is shared by all cars of a population
+ * roadpath; never touches the browser. Traffic is shared by all cars of a population
  * (the evolving cars do not collide with each other, as in the classic course).
  */
-(typeof module === 'object' ? require('./define.js')(module) : define)('traffic', ['road'], function (road) {
+(typeof module === 'object' ? require('./define.js')(module) : define)('traffic', ['roadpath'], function (roadpath) {
   'use strict';
 
   function createTraffic(rd, carSpec) {
@@ -45,14 +45,14 @@
   function placeOnPath(t, k, path) {
     const tmp = t.tmp;
     tmp[0] = t.along[k];
-    t.hint[k] = road.pointAtInPlace(path, tmp, t.hint[k]);
+    t.hint[k] = roadpath.pointAtInPlace(path, tmp, t.hint[k]);
     const off = t.offset[k];
     t.x[k] = tmp[0] - tmp[3] * off;
     t.y[k] = tmp[1] + tmp[2] * off;
     t.tx[k] = tmp[2];
     t.ty[k] = tmp[3];
     t.w[k] = tmp[4]; // the lane's direction and the road's width here
-    t.angle[k] = Math.atan2(-tmp[2], -tmp[3]); // road.headingOf, inline (no boxed return)
+    t.angle[k] = Math.atan2(-tmp[2], -tmp[3]); // roadpath.headingOf, inline (no boxed return)
     // Corners as utils.rectCorners, from the lane tangent (forward) and its normal (right).
     const fx = tmp[2] * t.lengthPx * 0.5;
     const fy = tmp[3] * t.lengthPx * 0.5;

@@ -1,7 +1,7 @@
 /* draw/editview.js — draws the track editor's drawing: the road it builds (when it builds), then
  * segments, curve handles, one-way arrows, obstacles, traffic spawns, points, the start and
  * destination, and each problem where it is. Reads the editing state (page/edittools.js), the
- * check result and each segment's centre line (page/editor.js); changes none of them.
+ * check result (page/edittrack.js) and each segment's centre line; changes none of them.
  * Browser-only (a 2D canvas context).
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('draw/editview', [
@@ -23,7 +23,7 @@
     problemText: '#ff6b5e',
   });
 
-  /** es: the editing state; result: editor.check of its drawing ({ rd, problems }); lines: each
+  /** es: the editing state; result: edittrack.check of its drawing ({ rd, problems }); lines: each
    * segment's centre line ([[x, y], …], editor.edgePoints). */
   function drawEditor(ctx, w, h, es, result, lines) {
     const view = es.view;

@@ -3,7 +3,10 @@
  * Owns: the camera transform and the cached road geometry for drawing. Only reads simulation
  * state; browser-only (it needs a CanvasRenderingContext2D), loaded by the page alone.
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('draw/render', ['car'], function (car) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('draw/render', [
+  'car',
+  'draw/citymap',
+], function (car, citymap) {
   'use strict';
 
   const RUNNING = car.STATUS.RUNNING;
@@ -30,94 +33,6 @@
 
   const cache = new WeakMap(); // road → { fill: Path2D, borders: Path2D, lanes: Path2D, bounds }
 
-  /** A city map's drawing: the street surface as centre lines stroked at each street's width
-   * with round joins (the same union of envelopes the borders bound), buildings, borders,
-   * barriers and the route. */
-  function cityPaths(rd) {
-    const byWidth = new Map();
-    const borders = new Path2D();
-    const barriers = new Path2D();
-    const buildings = new Path2D();
-    const route = new Path2D();
-    for (const e of rd.city.g.edges) {
-      let p = byWidth.get(e.width);
-      if (!p) byWidth.set(e.width, (p = new Path2D()));
-      e.pts.forEach((q, k) => (k ? p.lineTo(q[0], q[1]) : p.moveTo(q[0], q[1])));
-    }
-    let minX = Infinity;
-    let minY = Infinity;
-    let maxX = -Infinity;
-    let maxY = -Infinity;
-    const segs = rd.segs;
-    for (let i = 0; i < rd.segKind.length; i++) {
-      const k = rd.segKind[i];
-      const o = i * 4;
-      if (k === 1) continue;
-      const target = k === 2 ? barriers : borders;
-      target.moveTo(segs[o], segs[o + 1]);
-      target.lineTo(segs[o + 2], segs[o + 3]);
-      if (k === 0)
-        for (const j of [o, o + 2]) {
-          minX = Math.min(minX, segs[j]);
-          maxX = Math.max(maxX, segs[j]);
-          minY = Math.min(minY, segs[j + 1]);
-          maxY = Math.max(maxY, segs[j + 1]);
-        }
-    }
-    for (const b of rd.source.buildings || []) {
-      b.forEach((q, k) => (k ? buildings.lineTo(q[0], q[1]) : buildings.moveTo(q[0], q[1])));
-      buildings.closePath();
-    }
-    for (let i = 0; i < rd.path.n; i++)
-      i ? route.lineTo(rd.path.x[i], rd.path.y[i]) : route.moveTo(rd.path.x[i], rd.path.y[i]);
-    return {
-      city: true,
-      surface: Array.from(byWidth, ([width, path]) => ({ width, path })),
-      borders,
-      barriers,
-      buildings,
-      route,
-      bounds: { minX, minY, maxX, maxY },
-    };
-  }
-
-  function drawCity(ctx, rd, paths, px) {
-    ctx.fillStyle = COLORS.building;
-    ctx.fill(paths.buildings);
-    ctx.strokeStyle = COLORS.road;
-    ctx.lineCap = 'round';
-    ctx.lineJoin = 'round';
-    for (const s of paths.surface) {
-      ctx.lineWidth = s.width;
-      ctx.stroke(s.path);
-    }
-    ctx.lineCap = 'butt';
-    ctx.lineJoin = 'miter';
-    ctx.strokeStyle = COLORS.route;
-    ctx.lineWidth = Math.max(6 * px, 0.35 * rd.path.w[0]);
-    ctx.stroke(paths.route);
-    ctx.lineWidth = 2 * px;
-    ctx.strokeStyle = COLORS.border;
-    ctx.stroke(paths.borders);
-    ctx.setLineDash([10 * px, 6 * px]);
-    ctx.strokeStyle = COLORS.barrier;
-    ctx.lineWidth = 3 * px;
-    ctx.stroke(paths.barriers);
-    ctx.setLineDash([]);
-    const last = (rd.gateCount - 1) * 4;
-    const g = rd.gates; // the destination line, chequered
-    ctx.lineWidth = 8 * px;
-    ctx.strokeStyle = '#fff';
-    ctx.beginPath();
-    ctx.moveTo(g[last], g[last + 1]);
-    ctx.lineTo(g[last + 2], g[last + 3]);
-    ctx.stroke();
-    ctx.setLineDash([8 * px, 8 * px]);
-    ctx.strokeStyle = '#111';
-    ctx.stroke();
-    ctx.setLineDash([]);
-  }
-
   /** The crash heat map (crashmap.heat) over the road: one translucent square per cell. */
   function drawHeat(ctx, heat) {
     if (!heat || !heat.max) return;
@@ -136,7 +51,7 @@
     let c = cache.get(rd);
     if (c) return c;
     if (rd.city) {
-      c = cityPaths(rd);
+      c = citymap.cityPaths(rd);
       cache.set(rd, c);
       return c;
     }
@@ -221,20 +136,12 @@
 
   /** The road alone (surface, borders, lanes or barriers), for the track editor. view as drawScene. */
   function drawRoad(ctx, w, h, view, rd) {
-    const paths = roadPaths(rd);
     const px = 1 / view.zoom;
     ctx.save();
     ctx.translate(w / 2, h / 2);
     ctx.scale(view.zoom, view.zoom);
     ctx.translate(-view.x, -view.y);
-    if (paths.city) drawCity(ctx, rd, paths, px);
-    else {
-      ctx.fillStyle = COLORS.road;
-      ctx.fill(paths.fill, 'evenodd');
-      ctx.lineWidth = 2 * px;
-      ctx.strokeStyle = COLORS.border;
-      ctx.stroke(paths.borders);
-    }
+    drawSurface(ctx, rd, px, false);
     const g = rd.gates;
     ctx.strokeStyle = 'rgba(255,214,10,0.35)';
     ctx.lineWidth = px;
@@ -260,7 +167,7 @@
     ctx.scale(view.zoom, view.zoom);
     ctx.translate(-view.x, -view.y);
     const px = 1 / view.zoom; // one screen pixel in world units
-    drawSurface(ctx, rd, px);
+    drawSurface(ctx, rd, px, true);
     drawHeat(ctx, scene.heat);
     drawGates(ctx, rd, ep, focus, px);
     drawObstacles(ctx, rd);
@@ -284,11 +191,11 @@
     ctx.restore();
   }
 
-  /** The road: a city's surface, or a circuit's surface, borders and dashed lanes. */
-  function drawSurface(ctx, rd, px) {
+  /** The road: a city's surface, or a circuit's surface, borders and (with lanes) dashed lanes. */
+  function drawSurface(ctx, rd, px, lanes) {
     const paths = roadPaths(rd);
     if (paths.city) {
-      drawCity(ctx, rd, paths, px);
+      citymap.drawCity(ctx, rd, paths, px, COLORS);
       return;
     }
     ctx.fillStyle = COLORS.road;
@@ -296,6 +203,7 @@
     ctx.lineWidth = 2 * px;
     ctx.strokeStyle = COLORS.border;
     ctx.stroke(paths.borders);
+    if (!lanes) return;
     ctx.setLineDash([14, 12]);
     ctx.strokeStyle = COLORS.lane;
     ctx.stroke(paths.lanes);

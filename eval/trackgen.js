@@ -11,7 +11,8 @@
 (typeof module === 'object' ? require('../define.js')(module) : define)('eval/trackgen', [
   'utils',
   'road',
-], function (utils, road) {
+  'roadpath',
+], function (utils, road, roadpath) {
   'use strict';
 
   const RANGES = Object.freeze({
@@ -89,7 +90,7 @@
     const tmp = new Float64Array(5);
     for (let k = 0; k < count; k++) {
       const along = Math.round(L * (0.12 + (0.85 * (k + rng() * 0.6)) / Math.max(1, count)));
-      road.pointAt(built.path, along, tmp, 0);
+      roadpath.pointAt(built.path, along, tmp, 0);
       const lane = intBetween(rng, [0, o.lanes - 1]);
       const size = Math.round(between(rng, o.obstacleSizePx));
       track.obstacles.push({

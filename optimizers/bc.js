@@ -5,10 +5,10 @@
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('optimizers/bc', [
   'utils',
-  'road',
+  'roadpath',
   'network',
   'simulation',
-], function (utils, road, network, simulation) {
+], function (utils, roadpath, network, simulation) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -34,7 +34,7 @@
     const cars = ep.cars;
     const tmp = new Float64Array(5);
     const s = rd.startAlong + (ep.progress[i] % (rd.path.closed ? rd.path.length : Infinity));
-    road.pointAt(rd.path, s, tmp, 0);
+    roadpath.pointAt(rd.path, s, tmp, 0);
     const w = tmp[4];
     const lanes = rd.lanes;
     const lateral = (cars.x[i] - tmp[0]) * -tmp[3] + (cars.y[i] - tmp[1]) * tmp[2];
@@ -57,7 +57,7 @@
         lane = l;
       }
     }
-    road.pointAt(rd.path, s + opt.lookaheadPx, tmp, 0);
+    roadpath.pointAt(rd.path, s + opt.lookaheadPx, tmp, 0);
     const off = lanes > 1 ? rd.laneOffset(lane, tmp[4]) : 0;
     const tx = tmp[0] - tmp[3] * off;
     const ty = tmp[1] + tmp[2] * off;

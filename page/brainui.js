@@ -6,9 +6,10 @@
 (typeof module === 'object' ? require('../define.js')(module) : define)('page/brainui', [
   'page/dom',
   'page/session',
+  'page/settings',
   'page/storage',
   'network',
-], function (dom, session, storage, network) {
+], function (dom, session, settings, storage, network) {
   'use strict';
 
   const $ = dom.$;
@@ -78,7 +79,7 @@
     else if (r.status === 'corrupt') {
       $('brain-status').textContent = `Stored brain unreadable — ${r.error}. It stays stored until you discard it.`;
     } else {
-      const why = storage.incompatibility(r.brain, session.shapeOf(S.settings), session.sensorOf(S.settings));
+      const why = storage.incompatibility(r.brain, settings.shapeOf(S.settings), settings.sensorOf(S.settings));
       $('brain-status').textContent = why
         ? `Stored brain ${brainSummary(r.brain)} cannot drive: ${why}. Change the settings back, or discard it.`
         : `Stored brain: ${brainSummary(r.brain)}`;
@@ -151,7 +152,7 @@
         throw new Error(`${file.name}: (file): not valid JSON: ${e.message}`);
       }
       const brain = network.fromJSON(obj, file.name);
-      const why = storage.incompatibility(brain, session.shapeOf(S.settings), session.sensorOf(S.settings));
+      const why = storage.incompatibility(brain, settings.shapeOf(S.settings), settings.sensorOf(S.settings));
       if (why) throw new Error(`${file.name}: ${why}.`);
       ui.hooks.watch(brain);
       ui.notices.notify(`Imported ${file.name}: ${brainSummary(brain)}. Save it to keep it.`, false, true);

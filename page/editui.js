@@ -6,9 +6,10 @@
 (typeof module === 'object' ? require('../define.js')(module) : define)('page/editui', [
   'page/dom',
   'page/editor',
+  'page/edittrack',
   'page/edittools',
   'draw/editview',
-], function (dom, editor, edittools, editview) {
+], function (dom, editor, edittrack, edittools, editview) {
   'use strict';
 
   const $ = dom.$;
@@ -69,10 +70,10 @@
     }
   }
 
-  /** editor.check of the drawing, computed again only when the drawing changed. */
+  /** edittrack.check of the drawing, computed again only when the drawing changed. */
   function result(es) {
     const key = JSON.stringify(es.ed.doc);
-    if (es.cache.key !== key) es.cache = { key, result: editor.check(es.ed.doc) };
+    if (es.cache.key !== key) es.cache = { key, result: edittrack.check(es.ed.doc) };
     return es.cache.result;
   }
 
@@ -145,7 +146,7 @@
     } catch (e) {
       throw new Error(`${name}: (file): not valid JSON: ${e.message}`);
     }
-    const doc = editor.fromTrack(obj);
+    const doc = edittrack.fromTrack(obj);
     editor.edit(ui.es.ed, (d) => Object.assign(d, doc));
     ui.es.last = -1;
     ui.es.selEdge = -1;
@@ -204,7 +205,7 @@
   }
 
   function statusText(rd, doc) {
-    const lap = editor.lapOf(doc) ? ', a closed circuit' : '';
+    const lap = edittrack.lapOf(doc) ? ', a closed circuit' : '';
     return `drivable: ${rd.totalCheckpoints} checkpoints, ${(rd.routeLengthPx / PX_PER_M).toFixed(0)} m${lap}`;
   }
 

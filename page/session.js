@@ -18,59 +18,29 @@
   'city/cityroutes',
   'eval/crashmap',
   'city/race',
-], function (road, network, sensor, simulation, genetic, trainer, controls, bc, utils, cityroutes, crashmap, race) {
+  'page/settings',
+], function (
+  road,
+  network,
+  sensor,
+  simulation,
+  genetic,
+  trainer,
+  controls,
+  bc,
+  utils,
+  cityroutes,
+  crashmap,
+  race,
+  settings,
+) {
   'use strict';
 
-  /** The page's settings, with the paper's defaults (Table 2, Section 3). */
-  const DEFAULT_SETTINGS = Object.freeze({
-    populationSize: genetic.DEFAULTS.populationSize,
-    mutationRate: genetic.DEFAULTS.mutationRate,
-    tournamentSize: genetic.DEFAULTS.tournamentSize,
-    eliteFraction: genetic.DEFAULTS.eliteFraction,
-    crossoverProbability: genetic.DEFAULTS.crossoverProbability,
-    crossover: genetic.DEFAULTS.crossover,
-    selection: genetic.DEFAULTS.selection,
-    rayCount: sensor.DEFAULTS.rayCount,
-    rayLengthPx: sensor.DEFAULTS.rayLengthPx,
-    raySpreadDeg: 180,
-    hiddenSize: 10,
-    seed: 1,
-    dropoutP: trainer.DEFAULTS.dropoutP,
-    optimizer: 'ga', // the paper's GA, or a baseline of optimizers.js
-  });
   const MAX_DEMOS = 30000; // samples kept from a person's driving, for behaviour cloning
 
   const SPEEDS = Object.freeze([1, 4, 16, Infinity]); // steps per frame; Infinity = fast-forward
 
-  function shapeOf(settings) {
-    return [settings.rayCount, settings.hiddenSize, 2];
-  }
-
-  function sensorOf(settings) {
-    return {
-      rayCount: settings.rayCount,
-      rayLengthPx: settings.rayLengthPx,
-      raySpreadRad: (settings.raySpreadDeg * Math.PI) / 180,
-    };
-  }
-
-  /** Trainer options from page settings (validated by the modules that own them). */
-  function trainerOptions(settings) {
-    return {
-      seed: settings.seed,
-      shape: shapeOf(settings),
-      dropoutP: settings.dropoutP,
-      sensor: sensorOf(settings),
-      populationSize: settings.populationSize,
-      mutationRate: settings.mutationRate,
-      tournamentSize: settings.tournamentSize,
-      eliteFraction: settings.eliteFraction,
-      crossoverProbability: settings.crossoverProbability,
-      crossover: settings.crossover,
-      selection: settings.selection,
-      optimizer: settings.optimizer,
-    };
-  }
+  const { DEFAULT_SETTINGS, shapeOf, sensorOf, trainerOptions } = settings;
 
   /** tracks: name → track data (the page's TRACKS registry). */
   function createSession(tracks, options) {
@@ -400,11 +370,7 @@
   }
 
   return {
-    DEFAULT_SETTINGS,
     SPEEDS,
-    shapeOf,
-    sensorOf,
-    trainerOptions,
     createSession,
     trackData,
     setTrack,

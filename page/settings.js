@@ -1,48 +1,60 @@
-/* page/settings.js — the Settings form: the paper's defaults (Table 2, page/session.js), applied
- * with a restart of training, or reset. A value the owning module refuses changes nothing and
- * says why. Browser-only.
+/* page/settings.js — the page's settings: the paper's defaults (Table 2, Section 3) and what a set
+ * of settings makes — the network's shape, the sensor, the trainer's options. DOM-free; the
+ * modules that own each setting (genetic.js, network.js, sensor.js) validate it.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('page/settings', [
-  'page/dom',
-  'page/session',
-], function (dom, session) {
+  'genetic',
+  'sensor',
+  'trainer',
+], function (genetic, sensor, trainer) {
   'use strict';
 
-  /** hooks: afterApply () and afterReset () — the settings changed (training restarted; the
-   * stored brain may no longer fit them). */
-  function attach(S, notices, hooks) {
-    const form = dom.$('settings-form');
-    const fill = () => fillForm(S, form);
-    form.addEventListener('submit', notices.guarded((e) => {
-      e.preventDefault();
-      session.applySettings(S, readForm(form));
-      hooks.afterApply();
-    }));
-    dom.on('settings-reset', 'click', notices.guarded(() => {
-      session.applySettings(S, session.DEFAULT_SETTINGS);
-      fill();
-      hooks.afterReset();
-    }));
-    return { fill };
+  /** The page's settings, with the paper's defaults (Table 2, Section 3). */
+  const DEFAULT_SETTINGS = Object.freeze({
+    populationSize: genetic.DEFAULTS.populationSize,
+    mutationRate: genetic.DEFAULTS.mutationRate,
+    tournamentSize: genetic.DEFAULTS.tournamentSize,
+    eliteFraction: genetic.DEFAULTS.eliteFraction,
+    crossoverProbability: genetic.DEFAULTS.crossoverProbability,
+    crossover: genetic.DEFAULTS.crossover,
+    selection: genetic.DEFAULTS.selection,
+    rayCount: sensor.DEFAULTS.rayCount,
+    rayLengthPx: sensor.DEFAULTS.rayLengthPx,
+    raySpreadDeg: 180,
+    hiddenSize: 10,
+    seed: 1,
+    dropoutP: trainer.DEFAULTS.dropoutP,
+    optimizer: 'ga', // the paper's GA, or a baseline of optimizers.js
+  });
+  function shapeOf(settings) {
+    return [settings.rayCount, settings.hiddenSize, 2];
   }
 
-  function fillForm(S, form) {
-    for (const [k, v] of Object.entries(S.settings)) if (form.elements[k]) form.elements[k].value = String(v);
+  function sensorOf(settings) {
+    return {
+      rayCount: settings.rayCount,
+      rayLengthPx: settings.rayLengthPx,
+      raySpreadRad: (settings.raySpreadDeg * Math.PI) / 180,
+    };
   }
 
-  /** The form's settings, numbers where the defaults are numbers; a field that is not one throws. */
-  function readForm(form) {
-    const next = {};
-    for (const k of Object.keys(session.DEFAULT_SETTINGS)) {
-      const el = form.elements[k];
-      if (!el) continue;
-      next[k] = typeof session.DEFAULT_SETTINGS[k] === 'number' ? Number(el.value) : el.value;
-      if (typeof next[k] === 'number' && !Number.isFinite(next[k])) {
-        throw new Error(`Setting "${k}": expected a number, got "${el.value}"`);
-      }
-    }
-    return next;
+  /** Trainer options from page settings (validated by the modules that own them). */
+  function trainerOptions(settings) {
+    return {
+      seed: settings.seed,
+      shape: shapeOf(settings),
+      dropoutP: settings.dropoutP,
+      sensor: sensorOf(settings),
+      populationSize: settings.populationSize,
+      mutationRate: settings.mutationRate,
+      tournamentSize: settings.tournamentSize,
+      eliteFraction: settings.eliteFraction,
+      crossoverProbability: settings.crossoverProbability,
+      crossover: settings.crossover,
+      selection: settings.selection,
+      optimizer: settings.optimizer,
+    };
   }
 
-  return { attach };
+  return { DEFAULT_SETTINGS, shapeOf, sensorOf, trainerOptions };
 });

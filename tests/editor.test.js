@@ -6,6 +6,7 @@ const os = require('os');
 const path = require('path');
 const { execFileSync } = require('child_process');
 const editor = require('../page/editor.js');
+const edittrack = require('../page/edittrack.js');
 const nodeio = require('../cli/nodeio.js');
 
 /** A five-point closed circuit with a block on its first side, drawn through the editor's edits. */
@@ -26,18 +27,18 @@ function circuit() {
 test('a closed circuit drawn in the editor is one lap from the start, checks clean, and its file trains and ' +
   'evaluates with the Node tools', () => {
   const ed = circuit();
-  assert.deepEqual(editor.lapOf(ed.doc), [0, 1, 2, 3, 4]);
-  const r = editor.check(ed.doc);
+  assert.deepEqual(edittrack.lapOf(ed.doc), [0, 1, 2, 3, 4]);
+  const r = edittrack.check(ed.doc);
   assert.deepEqual(r.problems, []);
   assert.deepEqual(r.track.route, { from: 0, to: 0, via: [1, 2, 3, 4], closeSideStreets: true });
   assert.ok(r.rd.totalCheckpoints > 15);
   editor.setStart(ed, 0);
-  assert.deepEqual(editor.lapOf(ed.doc), [0, 1, 2, 3, 4]);
+  assert.deepEqual(edittrack.lapOf(ed.doc), [0, 1, 2, 3, 4]);
   editor.setStart(ed, 0); // again: the other way round
-  assert.deepEqual(editor.lapOf(ed.doc), [0, 4, 3, 2, 1]);
+  assert.deepEqual(edittrack.lapOf(ed.doc), [0, 4, 3, 2, 1]);
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'editor-'));
   const file = path.join(dir, 'my-track.json');
-  fs.writeFileSync(file, JSON.stringify(editor.check(ed.doc).track));
+  fs.writeFileSync(file, JSON.stringify(edittrack.check(ed.doc).track));
   assert.ok(nodeio.loadTrack(file).totalCheckpoints > 15);
   const out = execFileSync(
     process.execPath,
@@ -71,8 +72,8 @@ test('a closed circuit drawn in the editor is one lap from the start, checks cle
   );
   assert.equal(ev.perTrack[0].track, 'my-track');
   assert.deepEqual(
-    editor.toTrack(editor.fromTrack(editor.toTrack(ed.doc))),
-    editor.toTrack(ed.doc),
+    edittrack.toTrack(edittrack.fromTrack(edittrack.toTrack(ed.doc))),
+    edittrack.toTrack(ed.doc),
     'a file from the editor opens in it again unchanged',
   );
 });
@@ -114,7 +115,7 @@ test(
   const ed = circuit();
   editor.addNode(ed, 2000, 2000);
   editor.addObstacle(ed, 400, 350);
-  let r = editor.check(ed.doc);
+  let r = edittrack.check(ed.doc);
   assert.deepEqual(
     r.problems.map((p) => [p.x, p.y, p.message]),
     [
@@ -131,14 +132,14 @@ test(
   editor.connect(open, a, b, { oneway: true });
   editor.connect(open, c, b, { oneway: true });
   editor.setDestination(open, c);
-  r = editor.check(open.doc);
+  r = edittrack.check(open.doc);
   assert.equal(r.rd, null);
   assert.deepEqual(
     r.problems.map((p) => [p.x, p.y]),
     [[1200, 0]],
   );
   assert.match(r.problems[0].message, /cannot be reached from the start/);
-  assert.match(editor.check(editor.emptyDoc()).problems[0].message, /^Draw a road/);
+  assert.match(edittrack.check(editor.emptyDoc()).problems[0].message, /^Draw a road/);
 });
 
 test('points snap to the grid and to nearby points; a segment is not drawn twice', () => {

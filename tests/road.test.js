@@ -2,6 +2,7 @@
 const test = require('node:test');
 const assert = require('node:assert/strict');
 const road = require('../road.js');
+const roadpath = require('../roadpath.js');
 const grid = require('../grid.js');
 const utils = require('../utils.js');
 const { validateTrack, TrackError } = require('../trackformat.js');
@@ -108,11 +109,11 @@ test('every shipped track builds, starts on its road and inside its borders', ()
 });
 
 test('pointAt walks a path by arc length, with tangent and width', () => {
-  const p = road.makePath([0, 100, 100], [0, 0, 100], [10, 20, 30], false);
+  const p = roadpath.makePath([0, 100, 100], [0, 0, 100], [10, 20, 30], false);
   const out = new Float64Array(5);
-  road.pointAt(p, 150, out, 0);
+  roadpath.pointAt(p, 150, out, 0);
   assert.deepEqual(Array.from(out), [100, 50, 0, 1, 25]);
-  road.pointAt(p, 50, out, 1);
+  roadpath.pointAt(p, 50, out, 1);
   assert.deepEqual(Array.from(out), [50, 0, 1, 0, 15]);
 });
 

@@ -2,6 +2,7 @@
 const test = require('node:test');
 const assert = require('node:assert/strict');
 const session = require('../page/session.js');
+const settings = require('../page/settings.js');
 const storage = require('../page/storage.js');
 const trainer = require('../trainer.js');
 const network = require('../network.js');
@@ -16,7 +17,7 @@ const TRACKS = {};
 for (const n of nodeio.listTracks()) TRACKS[n] = require(`../tracks/${n}.js`);
 
 test("the page defaults are the paper's", () => {
-  const d = session.DEFAULT_SETTINGS;
+  const d = settings.DEFAULT_SETTINGS;
   assert.deepEqual(
     [
       d.populationSize,
@@ -55,7 +56,7 @@ test('training in the page runs generation after generation, exactly as trainer.
   const s = session.createSession(TRACKS, { track: 'oval', settings: { populationSize: 20, seed: 7 } });
   s.speedIndex = 3;
   while (s.trainer.generation < 3) session.frame(s, 5, clock());
-  const tr = trainer.createTrainer([nodeio.loadTrack('oval')], session.trainerOptions(s.settings));
+  const tr = trainer.createTrainer([nodeio.loadTrack('oval')], settings.trainerOptions(s.settings));
   for (let g = 0; g < 3; g++) trainer.step(tr);
   assert.deepEqual(
     s.trainer.history.slice(0, 3).map((h) => h.best),

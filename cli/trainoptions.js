@@ -1,0 +1,237 @@
+/* cli/trainoptions.js — the options of cli/train.js: every flag with its default and help (the
+ * paper's defaults, Table 2), and the trainer configuration they make. Node-only.
+ */
+'use strict';
+const os = require('os');
+const path = require('path');
+const cli = require('./flags.js');
+const nodeio = require('./nodeio.js');
+const network = require('../network.js');
+const sensor = require('../sensor.js');
+const genetic = require('../genetic.js');
+const trainer = require('../trainer.js');
+const optimizers = require('../optimizers/index.js');
+const bc = require('../optimizers/bc.js');
+
+const G = genetic.DEFAULTS;
+const SPEC = [
+  {
+    name: 'tracks',
+    type: 'string',
+    def: nodeio.DEFAULT_CURRICULUM.join(','),
+    help: 'comma-separated track names, files (.js / .json), gen-SEED or train:N (N procedural circuits); fitness is ' +
+      'the mean over them',
+  },
+  {
+    name: 'optimizer',
+    type: 'string',
+    def: 'ga',
+    choices: optimizers.NAMES,
+    help: "the paper's GA, or a baseline: mutation-only GA, OpenAI-ES, CMA-ES, random search, behaviour cloning",
+  },
+  { name: 'generations', type: 'int', def: G.maxGenerations, min: 1, help: 'maximum generations T' },
+  {
+    name: 'population',
+    type: 'int',
+    def: G.populationSize,
+    min: 2,
+    help: 'population size p (CMA-ES uses its standard λ = 4 + ⌊3 ln n⌋)',
+  },
+  {
+    name: 'bc-epochs',
+    type: 'int',
+    def: bc.DEFAULTS.epochs,
+    min: 1,
+    help: "behaviour cloning: passes over the expert's demonstrations",
+  },
+  { name: 'seed', type: 'int', def: 1, help: 'run seed: the same seed gives the same result, bit for bit' },
+  { name: 'out', type: 'string', def: path.join('brains', 'best-brain.json'), help: 'where the best brain is written' },
+  {
+    name: 'shape',
+    type: 'string',
+    def: '8-10-2',
+    help: 'network inputs-hidden-outputs (6-8-2, 8-10-2, 9-12-2 or any I-H-2)',
+  },
+  {
+    name: 'selection',
+    type: 'string',
+    def: G.selection,
+    choices: ['tournament', 'roulette'],
+    help: 'parent selection',
+  },
+  { name: 'tournament-size', type: 'int', def: G.tournamentSize, min: 1, help: 'tournament size k' },
+  {
+    name: 'crossover',
+    type: 'string',
+    def: G.crossover,
+    choices: ['two-point', 'uniform'],
+    help: 'crossover: two-point at matrix boundaries, or uniform',
+  },
+  {
+    name: 'crossover-prob',
+    type: 'number',
+    def: G.crossoverProbability,
+    min: 0,
+    max: 1,
+    help: 'crossover probability',
+  },
+  {
+    name: 'mutation-rate',
+    type: 'number',
+    def: G.mutationRate,
+    min: 0,
+    max: 1,
+    help: 'base mutation rate μ (per-gene probability)',
+  },
+  { name: 'fixed-mutation', type: 'bool', help: 'keep μ fixed instead of Eq. 11 adaptive mutation' },
+  {
+    name: 'mutation-sigma',
+    type: 'number',
+    def: G.mutationSigma,
+    min: 0,
+    help: 'std. dev. of a Gaussian perturbation',
+  },
+  {
+    name: 'heavy-tail-prob',
+    type: 'number',
+    def: G.heavyTailProbability,
+    min: 0,
+    max: 1,
+    help: 'share of perturbations that are Cauchy jumps',
+  },
+  { name: 'heavy-tail-scale', type: 'number', def: G.heavyTailScale, min: 0, help: 'Cauchy scale of a jump' },
+  {
+    name: 'elite-fraction',
+    type: 'number',
+    def: G.eliteFraction,
+    min: 0,
+    max: 1,
+    help: 'elitism rate ε (0.02 keeps 3 of 150)',
+  },
+  { name: 'fitness-update', type: 'bool', help: 'also apply the fitness-scaled update of Eq. 14–15' },
+  { name: 'learning-rate', type: 'number', def: G.learningRate, min: 0, help: 'α of Eq. 14' },
+  { name: 'target-mean', type: 'number', def: G.targetMeanFitness, help: 'stop when mean fitness exceeds this' },
+  {
+    name: 'stagnation',
+    type: 'int',
+    def: G.stagnationLimit,
+    min: 1,
+    help: 'stop after this many generations without a new best',
+  },
+  {
+    name: 'dropout',
+    type: 'number',
+    def: trainer.DEFAULTS.dropoutP,
+    min: 0,
+    max: 0.95,
+    help: 'hidden dropout p while training',
+  },
+  {
+    name: 'fitness',
+    type: 'string',
+    def: 'weighted',
+    choices: ['weighted', 'points'],
+    help: 'fitness: Eq. 7 weighted, or Eq. 12-13 points',
+  },
+  {
+    name: 'rays',
+    type: 'int',
+    def: sensor.DEFAULTS.rayCount,
+    min: 1,
+    help: 'sensor rays (must equal the network inputs)',
+  },
+  { name: 'ray-length', type: 'number', def: sensor.DEFAULTS.rayLengthPx, min: 1, help: 'ray length, px' },
+  { name: 'ray-spread', type: 'number', def: 180, min: 0, max: 360, help: 'angle between the outermost rays, degrees' },
+  {
+    name: 'init',
+    type: 'string',
+    help:
+      'curriculum: start the population from this brain file (e.g. one trained on circuits) instead of ' +
+      'random weights',
+  },
+  {
+    name: 'init-sigma',
+    type: 'number',
+    def: trainer.DEFAULTS.initSigma,
+    min: 0,
+    help: "with --init: std. dev. of the perturbation of the other cars' genes",
+  },
+  {
+    name: 'crash-penalty',
+    type: 'number',
+    def: trainer.DEFAULTS.crashPenalty,
+    min: 0,
+    help: 'collision feedback: points taken from a car that crashes or leaves the road',
+  },
+  {
+    name: 'near-miss-weight',
+    type: 'number',
+    def: trainer.DEFAULTS.nearMissWeight,
+    min: 0,
+    help: 'collision feedback: weight of 1000 · near-miss steps / budget',
+  },
+  {
+    name: 'stall-is-crash',
+    type: 'string',
+    def: 'yes',
+    choices: ['yes', 'no'],
+    help: 'collision feedback: a car that stalls (no new checkpoint for 5 s) pays the crash penalty too',
+  },
+  {
+    name: 'collision-feedback',
+    type: 'string',
+    def: trainer.DEFAULTS.collisionFeedback,
+    choices: ['auto', 'on', 'off'],
+    help: 'crash and near-miss penalties in the fitness (auto: on city tracks, Phase 2)',
+  },
+  {
+    name: 'workers',
+    type: 'int',
+    def: os.cpus().length,
+    min: 1,
+    help: 'worker threads evaluating the population (1 = this thread); the result is the same for any number',
+  },
+  { name: 'json', type: 'bool', help: 'print one JSON object per generation (and a final summary) instead of text' },
+  { name: 'help', type: 'bool', help: 'show this help' },
+];
+
+function configFrom(a) {
+  const shape = network.createNetwork(a.shape).shape;
+  if (a.rays !== shape[0]) {
+    if (a.rays !== sensor.DEFAULTS.rayCount)
+      throw new cli.UsageError(`--rays ${a.rays} does not match the network's ${shape[0]} inputs (--shape ${a.shape})`);
+    a.rays = shape[0]; // a shape given alone sets the ray count
+  }
+  return {
+    optimizer: a.optimizer,
+    bcEpochs: a['bc-epochs'],
+    seed: a.seed,
+    shape,
+    dropoutP: a.dropout,
+    fitnessForm: a.fitness,
+    populationSize: a.population,
+    maxGenerations: a.generations,
+    selection: a.selection,
+    tournamentSize: a['tournament-size'],
+    crossover: a.crossover,
+    crossoverProbability: a['crossover-prob'],
+    mutationRate: a['mutation-rate'],
+    adaptiveMutation: !a['fixed-mutation'],
+    mutationSigma: a['mutation-sigma'],
+    heavyTailProbability: a['heavy-tail-prob'],
+    heavyTailScale: a['heavy-tail-scale'],
+    eliteFraction: a['elite-fraction'],
+    fitnessUpdate: !!a['fitness-update'],
+    learningRate: a['learning-rate'],
+    targetMeanFitness: a['target-mean'],
+    stagnationLimit: a.stagnation,
+    collisionFeedback: a['collision-feedback'],
+    crashPenalty: a['crash-penalty'],
+    nearMissWeight: a['near-miss-weight'],
+    stallIsCrash: a['stall-is-crash'] === 'yes',
+    initSigma: a['init-sigma'],
+    sensor: { rayCount: a.rays, rayLengthPx: a['ray-length'], raySpreadRad: (a['ray-spread'] * Math.PI) / 180 },
+  };
+}
+
+module.exports = { SPEC, configFrom };

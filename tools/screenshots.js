@@ -53,6 +53,7 @@ async function city(c) {
 
 /** Training on a Helsinki route with the crash heat map; the city brain on a held-out route. */
 async function cityTraining(c) {
+  await c.eval("document.getElementById('mode-train').click()"); // the circuit pictures end watching a brain
   await c.eval(selectTrack('helsinki'));
   await c.eval(routePool('train'));
   await c.eval('document.querySelector(\'.speed[data-speed="3"]\').click()');

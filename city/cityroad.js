@@ -120,21 +120,9 @@
         `traffic[${i}]`,
         `there is no drivable route from node ${t.from} to node ${t.to}`,
       );
-    const xs = [];
-    const ys = [];
-    const ws = [];
-    const offs = [];
-    for (const arc of r.arcs) {
-      const e = g.edges[arc.edge];
-      const pts = arc.forward ? e.pts : e.pts.slice().reverse();
-      for (let k = xs.length ? 1 : 0; k < pts.length; k++) {
-        xs.push(pts[k][0]);
-        ys.push(pts[k][1]);
-        ws.push(e.width);
-        offs.push(e.oneway ? 0 : e.width / 4);
-      }
-    }
-    return offsetPolyline(xs, ys, ws, offs);
+    const line = graph.routePolyline(g, r);
+    const offs = line.es.map((k) => (g.edges[k].oneway ? 0 : g.edges[k].width / 4)); // right-hand traffic
+    return offsetPolyline(line.xs, line.ys, line.ws, offs);
   }
 
   /** Shifts each point right (of the travel direction, y down) by offs[i], mitred at corners

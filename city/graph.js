@@ -118,11 +118,13 @@
     return { nodes: nodes.reverse(), arcs: arcs.reverse(), lengthPx: sp.dist[to] };
   }
 
-  /** The route's centre line: xs, ys and per-point widths, junction points once. */
+  /** The route's centre line: xs, ys, per-point widths and the edge each point is on (es),
+   * junction points once. */
   function routePolyline(g, route) {
     const xs = [];
     const ys = [];
     const ws = [];
+    const es = [];
     for (const arc of route.arcs) {
       const e = g.edges[arc.edge];
       const pts = arc.forward ? e.pts : e.pts.slice().reverse();
@@ -130,9 +132,10 @@
         xs.push(pts[k][0]);
         ys.push(pts[k][1]);
         ws.push(e.width);
+        es.push(arc.edge);
       }
     }
-    return { xs, ys, ws };
+    return { xs, ys, ws, es };
   }
 
   function heapPush(h, item) {

@@ -123,15 +123,7 @@
   function carsPath(ctx, ep, pick) {
     const c = ep.cars.corners;
     ctx.beginPath();
-    for (let i = 0; i < ep.count; i++) {
-      if (!pick(i)) continue;
-      const o = i * 8;
-      ctx.moveTo(c[o], c[o + 1]);
-      ctx.lineTo(c[o + 2], c[o + 3]);
-      ctx.lineTo(c[o + 4], c[o + 5]);
-      ctx.lineTo(c[o + 6], c[o + 7]);
-      ctx.closePath();
-    }
+    for (let i = 0; i < ep.count; i++) if (pick(i)) quad(ctx, c, i * 8);
   }
 
   /** The road alone (surface, borders, lanes or barriers), for the track editor. view as drawScene. */
@@ -235,11 +227,7 @@
     ctx.fillStyle = COLORS.obstacle;
     for (const o of rd.obstacles) {
       ctx.beginPath();
-      ctx.moveTo(o.poly[0], o.poly[1]);
-      ctx.lineTo(o.poly[2], o.poly[3]);
-      ctx.lineTo(o.poly[4], o.poly[5]);
-      ctx.lineTo(o.poly[6], o.poly[7]);
-      ctx.closePath();
+      quad(ctx, o.poly, 0);
       ctx.fill();
     }
   }
@@ -247,16 +235,17 @@
   function drawTraffic(ctx, t) {
     ctx.fillStyle = COLORS.traffic;
     ctx.beginPath();
-    for (let k = 0; k < t.count; k++) {
-      const o = k * 8;
-      const c = t.corners;
-      ctx.moveTo(c[o], c[o + 1]);
-      ctx.lineTo(c[o + 2], c[o + 3]);
-      ctx.lineTo(c[o + 4], c[o + 5]);
-      ctx.lineTo(c[o + 6], c[o + 7]);
-      ctx.closePath();
-    }
+    for (let k = 0; k < t.count; k++) quad(ctx, t.corners, k * 8);
     ctx.fill();
+  }
+
+  /** Adds the quadrilateral of 4 corners (x, y each) at c[o ..] to the current path. */
+  function quad(ctx, c, o) {
+    ctx.moveTo(c[o], c[o + 1]);
+    ctx.lineTo(c[o + 2], c[o + 3]);
+    ctx.lineTo(c[o + 4], c[o + 5]);
+    ctx.lineTo(c[o + 6], c[o + 7]);
+    ctx.closePath();
   }
 
   /** The followed car's own adversarial vehicles (adversary.js; each car meets its own). */
@@ -265,15 +254,7 @@
     if (!a || !a.per || focus < 0) return;
     ctx.fillStyle = COLORS.adversary;
     ctx.beginPath();
-    for (let j = 0; j < a.per; j++) {
-      const o = (focus * a.per + j) * 8;
-      const c = a.corners;
-      ctx.moveTo(c[o], c[o + 1]);
-      ctx.lineTo(c[o + 2], c[o + 3]);
-      ctx.lineTo(c[o + 4], c[o + 5]);
-      ctx.lineTo(c[o + 6], c[o + 7]);
-      ctx.closePath();
-    }
+    for (let j = 0; j < a.per; j++) quad(ctx, a.corners, (focus * a.per + j) * 8);
     ctx.fill();
   }
 

@@ -295,7 +295,8 @@ function trendText(runs, k) {
   const first = at(0);
   const fifth = at(4);
   const last = lists.map((l) => l[l.length - 1]);
-  const start = `generation 1: ${count(first)} crashes (${share(first)} % in the 10 hottest cells of generations 1–5)`;
+  const zones = 'in the 10 hottest cells of generations 1–5';
+  const start = `generation 1: ${count(first)} crashes (${share(first)} % ${zones})`;
   const end = `last generation: ${count(last)} (${share(last)} %)`;
   return `${start}; generation 5: ${count(fifth)} (${share(fifth)} %); ${end}`;
 }

@@ -213,10 +213,18 @@
     return HIT.NONE;
   }
 
+  /** The status's name as the metrics and brain files write it: 'running', 'finished', 'crashed',
+   * 'offroad' or 'timeout'. */
+  function statusName(status) {
+    return Object.keys(STATUS)
+      .find((k) => STATUS[k] === status)
+      .toLowerCase();
+  }
+
   /** Did an episode that ended with this status end in contact (an obstacle, traffic, a border)? */
   function crashed(status) {
     return status === STATUS.CRASHED || status === STATUS.OFFROAD;
   }
 
-  return { DEFAULTS, HIT, STATUS, crashed, carSpec, createCars, placeCar, moveCar, collideCar };
+  return { DEFAULTS, HIT, STATUS, statusName, crashed, carSpec, createCars, placeCar, moveCar, collideCar };
 });

@@ -177,7 +177,7 @@
         carSteps += r.steps[i];
         f[i] += r.fitness[i] / T;
         if (r.status[i] === simulation.STATUS.FINISHED) finished++;
-        if (r.status[i] === simulation.STATUS.CRASHED || r.status[i] === simulation.STATUS.OFFROAD) crashed++;
+        if (car.crashed(r.status[i])) crashed++;
         sumCheckpoints += r.checkpoints[i];
         if (r.checkpoints[i] > maxCheckpoints) maxCheckpoints = r.checkpoints[i];
         if (r.progress[i] > maxProgress) maxProgress = r.progress[i];
@@ -345,44 +345,10 @@
     return { genome: genomes.slice(b * size, (b + 1) * size), fitness: total[b], fromPopulation: b < count - 1 };
   }
 
-  /** Evaluates one genome without dropout on each road: { perTrack: [...], meanFitness }. */
-  function scoreBrain(net, genome, roads, options) {
-    const o = Object.assign({}, DEFAULTS, options || {});
-    const sens =
-      options && options.sensorObj
-        ? options.sensorObj
-        : sensor.createSensor(Object.assign({ rayCount: net.nIn }, o.sensor || {}));
-    const spec = car.carSpec(o.car);
-    const perTrack = roads.map((rd) => {
-      const ep = simulation.createEpisode(
-        rd,
-        Object.assign({}, o.sim || {}, { count: 1, net, sensor: sens, car: spec, dropoutP: 0 }),
-      );
-      simulation.resetEpisode(ep, genome, [0]);
-      simulation.runEpisode(ep);
-      const fit = fitness.scoreEpisode(ep, new Float64Array(1), 0, scoring(o, rd))[0];
-      const statusName = Object.keys(simulation.STATUS)
-        .find((k) => simulation.STATUS[k] === ep.status[0])
-        .toLowerCase();
-      return {
-        track: rd.name,
-        fitness: fit,
-        status: statusName,
-        checkpoints: ep.checkpoints[0],
-        totalCheckpoints: rd.totalCheckpoints,
-        steps: ep.steps[0],
-        violations: ep.violations[0],
-        nearMisses: ep.nearMisses[0],
-        progressPx: ep.progress[0],
-        routeLengthPx: rd.routeLengthPx,
-      };
-    });
-    return { perTrack, meanFitness: perTrack.reduce((s, r) => s + r.fitness, 0) / perTrack.length };
-  }
-
   return {
     DEFAULTS,
     feedbackOn,
+    scoring,
     createTrainer,
     createResults,
     startEpisode,
@@ -399,6 +365,5 @@
     finalBest,
     finalCandidates,
     chooseFinal,
-    scoreBrain,
   };
 });

@@ -9,7 +9,7 @@ const sensor = require('../sensor.js');
 const trainer = require('../trainer.js');
 const parallel = require('./parallel.js');
 const bc = require('../optimizers/bc.js');
-const { measureBrain } = require('../eval/measure.js');
+const measure = require('../eval/measure.js');
 
 /** Training success of car i: the mean over tracks of its completed checkpoint share, × 100. */
 function carSuccess(tr, i) {
@@ -35,7 +35,7 @@ async function run(roads, testRoads, options) {
     const net = network.createNetwork(cfg.shape);
     const sens = sensor.createSensor(Object.assign({ rayCount: net.nIn }, cfg.sensor));
     const { genome, data } = bc.cloneExpert(roads, net, sens, o.seed, { epochs: o.bcEpochs || bc.DEFAULTS.epochs });
-    const ev = trainer.scoreBrain(net, genome, roads);
+    const ev = measure.scoreBrain(net, genome, roads);
     const success =
       (100 * ev.perTrack.reduce((s, p) => s + p.checkpoints / p.totalCheckpoints, 0)) / ev.perTrack.length;
     const seconds = elapsed();
@@ -44,7 +44,7 @@ async function run(roads, testRoads, options) {
       genome,
       envSteps: data.envSteps,
       seconds,
-      heldOut: measureBrain(asBrain(net, sens, genome), testRoads).summary,
+      heldOut: measure.measureBrain(asBrain(net, sens, genome), testRoads).summary,
     };
   }
   const cfg = Object.assign(
@@ -81,7 +81,7 @@ async function run(roads, testRoads, options) {
       genome: final.genome,
       envSteps: steps,
       seconds,
-      heldOut: measureBrain(asBrain(tr.net, tr.sensor, final.genome), testRoads).summary,
+      heldOut: measure.measureBrain(asBrain(tr.net, tr.sensor, final.genome), testRoads).summary,
     };
   } finally {
     if (pool) await pool.close();

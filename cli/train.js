@@ -10,6 +10,7 @@ const nodeio = require('./nodeio.js');
 const network = require('../network.js');
 const sensor = require('../sensor.js');
 const trainer = require('../trainer.js');
+const measure = require('../eval/measure.js');
 const parallel = require('./parallel.js');
 const bc = require('../optimizers/bc.js');
 const { SPEC, configFrom } = require('./trainoptions.js');
@@ -17,7 +18,7 @@ const { SPEC, configFrom } = require('./trainoptions.js');
 /** The brain file: genome + shape + sensor + seed + tracks + final metrics (network.fromJSON reads it). */
 async function brainFile(tr, trackNames, config, reason, pool) {
   const best = pool ? await pool.finalBest(tr) : trainer.finalBest(tr);
-  const final = trainer.scoreBrain(tr.net, best.genome, tr.roads, {
+  const final = measure.scoreBrain(tr.net, best.genome, tr.roads, {
     sensor: config.sensor,
     fitnessForm: config.fitnessForm,
     collisionFeedback: config.collisionFeedback,
@@ -185,7 +186,7 @@ function trainBc(a, config, trackNames, roads) {
     epochs: config.bcEpochs,
     dropoutP: config.dropoutP,
   });
-  const metrics = trainer.scoreBrain(net, genome, roads, { sensor: config.sensor, fitnessForm: config.fitnessForm });
+  const metrics = measure.scoreBrain(net, genome, roads, { sensor: config.sensor, fitnessForm: config.fitnessForm });
   const brain = network.toJSON(net, genome, {
     sensor: sensor.sensorSettings(sens),
     seed: config.seed,

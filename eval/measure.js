@@ -1,13 +1,51 @@
-/* eval/measure.js — the paper's metrics (Section 3.F, Table 3) of one brain driving alone on
- * each of a list of roads, and the table that shows them. DOM-free; cli/evaluate.js prints it,
- * cli/reproduce.js, cli/compare.js (through cli/experiment.js) and cli/city.js report it.
+/* eval/measure.js — how one brain does driving alone, without dropout, on each of a list of
+ * roads: its fitness as the trainer scores it (scoreBrain), and the paper's metrics (Section
+ * 3.F, Table 3; measureBrain) with the table that shows them. DOM-free; cli/evaluate.js prints
+ * them, cli/train.js, cli/reproduce.js, cli/experiment.js and cli/city.js report them.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('eval/measure', [
   'sensor',
+  'car',
   'simulation',
+  'fitness',
+  'trainer',
   'eval/metrics',
-], function (sensor, simulation, metrics) {
+], function (sensor, car, simulation, fitness, trainer, metrics) {
   'use strict';
+
+  /** The fitness (Eq. 7, as the trainer scores it) of one genome driving alone without dropout on
+   * each road: { perTrack: [{ track, fitness, status, checkpoints, … }], meanFitness }. options:
+   * trainer options (sensor, car, sim, the fitness form and collision feedback). */
+  function scoreBrain(net, genome, roads, options) {
+    const o = Object.assign({}, trainer.DEFAULTS, options || {});
+    const sens =
+      options && options.sensorObj
+        ? options.sensorObj
+        : sensor.createSensor(Object.assign({ rayCount: net.nIn }, o.sensor || {}));
+    const spec = car.carSpec(o.car);
+    const perTrack = roads.map((rd) => {
+      const ep = simulation.createEpisode(
+        rd,
+        Object.assign({}, o.sim || {}, { count: 1, net, sensor: sens, car: spec, dropoutP: 0 }),
+      );
+      simulation.resetEpisode(ep, genome, [0]);
+      simulation.runEpisode(ep);
+      const fit = fitness.scoreEpisode(ep, new Float64Array(1), 0, trainer.scoring(o, rd))[0];
+      return {
+        track: rd.name,
+        fitness: fit,
+        status: car.statusName(ep.status[0]),
+        checkpoints: ep.checkpoints[0],
+        totalCheckpoints: rd.totalCheckpoints,
+        steps: ep.steps[0],
+        violations: ep.violations[0],
+        nearMisses: ep.nearMisses[0],
+        progressPx: ep.progress[0],
+        routeLengthPx: rd.routeLengthPx,
+      };
+    });
+    return { perTrack, meanFitness: perTrack.reduce((s, r) => s + r.fitness, 0) / perTrack.length };
+  }
 
   /** The metrics of a brain ({ net, genome, meta }, network.fromJSON) driving alone, once per
    * road: { perTrack: [metrics.carMetrics + track], summary: metrics.summarize }. */
@@ -63,5 +101,5 @@
     return cells.join(' ');
   }
 
-  return { measureBrain, table };
+  return { scoreBrain, measureBrain, table };
 });

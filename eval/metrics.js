@@ -5,7 +5,8 @@
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('eval/metrics', [
   'simulation',
-], function (simulation) {
+  'car',
+], function (simulation, car) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -145,9 +146,7 @@
     const ep = rec.ep;
     const rd = ep.road;
     const o = rec.o;
-    const status = Object.keys(S)
-      .find((k) => S[k] === ep.status[i])
-      .toLowerCase();
+    const status = car.statusName(ep.status[i]);
     let encounters = 0;
     let avoided = 0;
     let responses = 0;

@@ -8,6 +8,7 @@ const path = require('path');
 const nodeio = require('../cli/nodeio.js');
 const network = require('../network.js');
 const trainer = require('../trainer.js');
+const measure = require('../eval/measure.js');
 const { decodePng } = require('./png.js');
 const { pageTest, sleep } = require('./page.js');
 
@@ -113,7 +114,7 @@ pageTest('the page in headless Chromium', async (t, page) => {
           }),
         ),
       );
-      const nodeRun = trainer.scoreBrain(net, best.genome, [nodeio.loadTrack('oval')]).perTrack[0];
+      const nodeRun = measure.scoreBrain(net, best.genome, [nodeio.loadTrack('oval')]).perTrack[0];
       const input = (file) => page.setFile('#brain-import', file);
       await c.eval(
         "(()=>{const s=document.getElementById('track'); s.value='oval'; s.dispatchEvent(new Event('change'));})()",

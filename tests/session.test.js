@@ -5,6 +5,7 @@ const session = require('../page/session.js');
 const settings = require('../page/settings.js');
 const storage = require('../page/storage.js');
 const trainer = require('../trainer.js');
+const measure = require('../eval/measure.js');
 const network = require('../network.js');
 const nodeio = require('../cli/nodeio.js');
 
@@ -94,7 +95,7 @@ test('a saved population resumes into exactly the run it left', () => {
   );
 });
 
-test('watch mode drives a brain exactly as trainer.scoreBrain does', () => {
+test('watch mode drives a brain exactly as measure.scoreBrain does', () => {
   const tr = trainer.createTrainer([nodeio.loadTrack('oval')], { seed: 1, populationSize: 60 });
   for (let g = 0; g < 6; g++) trainer.step(tr);
   const best = trainer.finalBest(tr);
@@ -105,7 +106,7 @@ test('watch mode drives a brain exactly as trainer.scoreBrain does', () => {
   const s = session.createSession(TRACKS, { track: 'oval' });
   session.setMode(s, 'watch', brain);
   while (s.episode.running > 0) session.frame(s, 5, clock());
-  const ev = trainer.scoreBrain(tr.net, best.genome, [nodeio.loadTrack('oval')]).perTrack[0];
+  const ev = measure.scoreBrain(tr.net, best.genome, [nodeio.loadTrack('oval')]).perTrack[0];
   assert.equal(s.episode.steps[0], ev.steps);
   assert.equal(s.episode.checkpoints[0], ev.checkpoints);
 });

@@ -14,6 +14,20 @@
   const medianLine = (points, color) =>
     `<polyline points="${points.join(' ')}" fill="none" stroke="${color}" stroke-width="2"/>`;
 
+  /** A panel's title, its box and five labelled grid lines from lo to hi (Y maps a value). */
+  function frame(parts, f) {
+    const { left, right, W, top, ph, lo, hi, Y } = f;
+    parts.push(`<text x="${left}" y="${f.titleY}" font-weight="bold">${esc(f.title)}</text>`);
+    parts.push(`<rect x="${left}" y="${top}" width="${W - left - right}" height="${ph}" fill="none" stroke="#999"/>`);
+    for (let t = 0; t <= 4; t++) {
+      const v = lo + ((hi - lo) * t) / 4;
+      parts.push(
+        `<line x1="${left}" x2="${W - right}" y1="${Y(v)}" y2="${Y(v)}" stroke="#eee"/><text x="${left - 6}" ` +
+          `y="${Y(v) + 4}" text-anchor="end">${Math.round(v)}</text>`,
+      );
+    }
+  }
+
   /** panels: [{ title, runs: [[value per generation], …], color }]; returns SVG text. */
   function convergenceSvg(panels, caption) {
     const W = 900;
@@ -48,15 +62,7 @@
       if (!(hi > lo)) hi = lo + 1;
       const X = (g) => left + ((W - left - right) * g) / Math.max(1, G - 1);
       const Y = (v) => top + ph - (ph * (v - lo)) / (hi - lo);
-      parts.push(`<text x="${left}" y="${top - 6}" font-weight="bold">${esc(p.title)}</text>`);
-      parts.push(`<rect x="${left}" y="${top}" width="${W - left - right}" height="${ph}" fill="none" stroke="#999"/>`);
-      for (let t = 0; t <= 4; t++) {
-        const v = lo + ((hi - lo) * t) / 4;
-        parts.push(
-          `<line x1="${left}" x2="${W - right}" y1="${Y(v)}" y2="${Y(v)}" stroke="#eee"/><text x="${left - 6}" ` +
-            `y="${Y(v) + 4}" text-anchor="end">${Math.round(v)}</text>`,
-        );
-      }
+      frame(parts, { title: p.title, titleY: top - 6, left, right, W, top, ph, lo, hi, Y });
       for (let g = 0; g < G; g += Math.max(1, Math.round(G / 10)))
         parts.push(`<text x="${X(g)}" y="${top + ph + 16}" text-anchor="middle">${g + 1}</text>`);
       const band = per
@@ -112,15 +118,7 @@
       let hi = Math.max(...all, 1);
       if (!(hi > lo)) hi = lo + 1;
       const Y = (v) => top + ph - (ph * (v - lo)) / (hi - lo);
-      parts.push(`<text x="${left}" y="${top - 8}" font-weight="bold">${esc(p.title)}</text>`);
-      parts.push(`<rect x="${left}" y="${top}" width="${W - left - right}" height="${ph}" fill="none" stroke="#999"/>`);
-      for (let t = 0; t <= 4; t++) {
-        const v = lo + ((hi - lo) * t) / 4;
-        parts.push(
-          `<line x1="${left}" x2="${W - right}" y1="${Y(v)}" y2="${Y(v)}" stroke="#eee"/><text x="${left - 6}" ` +
-            `y="${Y(v) + 4}" text-anchor="end">${Math.round(v)}</text>`,
-        );
-      }
+      frame(parts, { title: p.title, titleY: top - 8, left, right, W, top, ph, lo, hi, Y });
       for (let k = 0; k < xs.length; k += Math.max(1, Math.round(xs.length / 6)))
         parts.push(`<text x="${X(k)}" y="${top + ph + 16}" text-anchor="middle">${esc(xs[k])}</text>`);
       parts.push(

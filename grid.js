@@ -9,8 +9,14 @@
     cellSizePx: 64, // px; about half a ray, so a sensor circle touches 4 × 4 to 6 × 6 cells
   });
 
-  /** Builds a grid over segs (Float64Array, 4 numbers a segment: x1, y1, x2, y2).
-   * Each segment is listed in every cell its bounding box overlaps (conservative). */
+  // Past this many cells in the box around the segments, the grid is sparse: only the cells a
+  // segment crosses are stored, in a hash table, so memory grows with the roads' length and not
+  // with the empty space between them (two towns 100 km apart). Every shipped map is dense.
+  const MAX_DENSE_CELLS = 1 << 22;
+
+  /** Builds a grid over segs (Float64Array, 4 numbers a segment: x1, y1, x2, y2). Dense: each
+   * segment is listed in every cell its bounding box overlaps (conservative). Sparse (a box of
+   * more than MAX_DENSE_CELLS cells, or options.sparse): in every cell the segment crosses. */
   function buildSegmentGrid(segs, options) {
     const cell = (options && options.cellSizePx) || DEFAULTS.cellSizePx;
     const m = segs.length / 4;
@@ -30,6 +36,30 @@
     }
     const cols = Math.max(1, Math.ceil((maxX - minX) / cell) + 1);
     const rows = Math.max(1, Math.ceil((maxY - minY) / cell) + 1);
+    const g = {
+      segs,
+      cellSizePx: cell,
+      invCell: 1 / cell,
+      minX,
+      minY,
+      cols,
+      rows,
+      cellStart: null,
+      items: null,
+      // sparse only: cell (r, c) is slot h of the hash table when keyRow[h] === r and keyCol[h] === c
+      keyRow: null,
+      keyCol: null,
+      mask: 0,
+      stamp: new Uint32Array(m), // last query that saw each segment (dedupe without allocation)
+      query: 0,
+    };
+    if (cols * rows <= MAX_DENSE_CELLS && !(options && options.sparse)) fillDense(g, segs, m);
+    else fillSparse(g, segs, m);
+    return g;
+  }
+
+  function fillDense(g, segs, m) {
+    const { cols, rows, minX, minY, cellSizePx: cell } = g;
     const counts = new Int32Array(cols * rows + 1);
     const forEachCell = (s, fn) => {
       const c0 = Math.floor((Math.min(segs[s], segs[s + 2]) - minX) / cell);
@@ -43,26 +73,80 @@
         counts[k + 1]++;
       });
     for (let k = 0; k < cols * rows; k++) counts[k + 1] += counts[k];
-    const start = counts.slice();
-    const items = new Int32Array(counts[cols * rows]);
+    g.cellStart = counts.slice();
+    g.items = new Int32Array(counts[cols * rows]);
     const fill = counts.slice(0, cols * rows);
     for (let i = 0; i < m; i++)
       forEachCell(i * 4, (k) => {
-        items[fill[k]++] = i;
+        g.items[fill[k]++] = i;
       });
-    return {
-      segs,
-      cellSizePx: cell,
-      invCell: 1 / cell,
-      minX,
-      minY,
-      cols,
-      rows,
-      cellStart: start,
-      items,
-      stamp: new Uint32Array(m), // last query that saw each segment (dedupe without allocation)
-      query: 0,
+  }
+
+  /** Calls fn(r, c) for every cell segment s crosses: row by row, the columns of the part of the
+   * segment inside that row's band (exact, so a long diagonal costs its length, not its box). */
+  function forEachCrossedCell(g, segs, s, fn) {
+    const x1 = (segs[s] - g.minX) * g.invCell;
+    const y1 = (segs[s + 1] - g.minY) * g.invCell;
+    const x2 = (segs[s + 2] - g.minX) * g.invCell;
+    const y2 = (segs[s + 3] - g.minY) * g.invCell;
+    const r0 = Math.floor(Math.min(y1, y2));
+    const r1 = Math.floor(Math.max(y1, y2));
+    for (let r = r0; r <= r1; r++) {
+      let xa = x1;
+      let xb = x2;
+      if (r0 !== r1) {
+        const ya = Math.max(r, Math.min(y1, y2));
+        const yb = Math.min(r + 1, Math.max(y1, y2));
+        xa = x1 + ((x2 - x1) * (ya - y1)) / (y2 - y1);
+        xb = x1 + ((x2 - x1) * (yb - y1)) / (y2 - y1);
+      }
+      const c0 = Math.floor(Math.min(xa, xb) - 1e-9); // rounding never drops a cell the segment touches
+      const c1 = Math.floor(Math.max(xa, xb) + 1e-9);
+      for (let c = c0; c <= c1; c++) fn(r, c);
+    }
+  }
+
+  const hashOf = (r, c, mask) => (Math.imul(r, 0x9e3779b1) ^ Math.imul(c, 0x85ebca6b)) & mask;
+
+  /** The slot of cell (r, c) in the sparse table, or -1. */
+  function slotOf(g, r, c) {
+    for (let h = hashOf(r, c, g.mask); ; h = (h + 1) & g.mask) {
+      if (g.keyRow[h] === -1) return -1;
+      if (g.keyRow[h] === r && g.keyCol[h] === c) return h;
+    }
+  }
+
+  function fillSparse(g, segs, m) {
+    let crossed = 0;
+    for (let i = 0; i < m; i++)
+      forEachCrossedCell(g, segs, i * 4, () => {
+        crossed++;
+      });
+    let size = 16;
+    while (size < crossed * 2) size *= 2;
+    g.mask = size - 1;
+    g.keyRow = new Int32Array(size).fill(-1);
+    g.keyCol = new Int32Array(size);
+    const counts = new Int32Array(size + 1);
+    const slot = (r, c) => {
+      let h = hashOf(r, c, g.mask);
+      while (g.keyRow[h] !== -1 && (g.keyRow[h] !== r || g.keyCol[h] !== c)) h = (h + 1) & g.mask;
+      g.keyRow[h] = r;
+      g.keyCol[h] = c;
+      return h;
     };
+    for (let i = 0; i < m; i++)
+      forEachCrossedCell(g, segs, i * 4, (r, c) => {
+        counts[slot(r, c) + 1]++;
+      });
+    for (let k = 0; k < size; k++) counts[k + 1] += counts[k];
+    g.cellStart = counts.slice();
+    g.items = new Int32Array(counts[size]);
+    const fill = counts.slice(0, size);
+    for (let i = 0; i < m; i++)
+      forEachCrossedCell(g, segs, i * 4, (r, c) => {
+        g.items[fill[slotOf(g, r, c)]++] = i;
+      });
   }
 
   /** Writes the indices of the segments whose cells overlap the box [x0, x1] × [y0, y1], given
@@ -83,9 +167,11 @@
     const stamp = g.stamp;
     const items = g.items;
     const cellStart = g.cellStart;
+    const sparse = g.keyRow !== null;
     for (let r = r0; r <= r1; r++) {
       for (let c = c0; c <= c1; c++) {
-        const k = r * g.cols + c;
+        const k = sparse ? slotOf(g, r, c) : r * g.cols + c;
+        if (k < 0) continue;
         for (let p = cellStart[k], e = cellStart[k + 1]; p < e; p++) {
           const s = items[p];
           if (stamp[s] !== q) {
@@ -98,5 +184,5 @@
     return n;
   }
 
-  return { DEFAULTS, buildSegmentGrid, collectSegments };
+  return { DEFAULTS, MAX_DENSE_CELLS, buildSegmentGrid, collectSegments };
 });

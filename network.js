@@ -161,14 +161,44 @@
     for (let k = 0; k < net.size; k++) {
       const v = obj.genome[k];
       if (typeof v !== 'number' || !Number.isFinite(v))
-        fail(`genome[${k}]`, `expected a finite number, got ${JSON.stringify(v)}`);
+        fail(`genome[${k}]`, `expected a finite number, got ${shown(v)}`);
     }
-    if (obj.sensor !== undefined && (typeof obj.sensor !== 'object' || obj.sensor === null))
-      fail('sensor', 'expected an object of sensor settings');
-    if (obj.sensor && obj.sensor.rayCount !== undefined && obj.sensor.rayCount !== net.nIn) {
-      fail('sensor.rayCount', `${obj.sensor.rayCount} rays cannot feed a network with ${net.nIn} inputs`);
-    }
+    checkSensor(obj.sensor, net, fail);
+    checkMeta(obj, fail);
     return { net, genome: Float64Array.from(obj.genome), meta: obj };
+  }
+
+  /** A value as a message shows it: numbers as numbers (Infinity, not JSON's null). */
+  function shown(v) {
+    return typeof v === 'number' ? String(v) : JSON.stringify(v);
+  }
+
+  /** The brain's sensor settings, each optional, each checked as sensor.createSensor would. */
+  function checkSensor(s, net, fail) {
+    if (s === undefined) return;
+    if (typeof s !== 'object' || s === null || Array.isArray(s))
+      fail('sensor', 'expected an object of sensor settings');
+    if (s.rayCount !== undefined && s.rayCount !== net.nIn)
+      fail('sensor.rayCount', `${shown(s.rayCount)} rays cannot feed a network with ${net.nIn} inputs`);
+    if (s.rayLengthPx !== undefined && !(typeof s.rayLengthPx === 'number' && s.rayLengthPx > 0 && s.rayLengthPx < 1e6))
+      fail('sensor.rayLengthPx', `expected a length in px above 0 and below 1e6, got ${shown(s.rayLengthPx)}`);
+    const spread = s.raySpreadRad;
+    if (spread !== undefined && !(typeof spread === 'number' && spread >= 0 && spread <= 2 * Math.PI))
+      fail('sensor.raySpreadRad', `expected an angle within 0..2π radians, got ${shown(spread)}`);
+  }
+
+  /** The metadata fields the page and the tools read (summaries, file names, --init). */
+  function checkMeta(obj, fail) {
+    const tracks = obj.tracks;
+    if (tracks !== undefined && !(Array.isArray(tracks) && tracks.every((t) => typeof t === 'string')))
+      fail('tracks', `expected a list of track names, got ${shown(tracks)}`);
+    for (const k of ['generation', 'generations']) {
+      const v = obj[k];
+      if (v !== undefined && !(Number.isInteger(v) && v >= 0))
+        fail(k, `expected a whole number ≥ 0, got ${shown(v)}`);
+    }
+    if (obj.seed !== undefined && !Number.isInteger(obj.seed))
+      fail('seed', `expected a whole number, got ${shown(obj.seed)}`);
   }
 
   return { BRAIN_FORMAT, BRAIN_VERSION, SHAPES, BrainError, createNetwork, initGenome, forward, toJSON, fromJSON };

@@ -138,7 +138,12 @@
     const spacing = routeSpec.checkpointSpacingPx || DEFAULTS.checkpointSpacingPx;
     const laps = city ? 1 : routeSpec.laps || DEFAULTS.laps;
     const start = data.start || {};
-    const s0 = start.along !== undefined ? start.along : city ? DEFAULTS.endGapPx : 0;
+    // an open road's car starts clear of its end cap: unset, endGapPx; set nearer, refused
+    const s0 = start.along !== undefined ? start.along : city || !path.closed ? DEFAULTS.endGapPx : 0;
+    if (!path.closed && !city && s0 < DEFAULTS.endGapPx) {
+      const problem = `${s0} px puts the car on the open road's end cap: start at least ${DEFAULTS.endGapPx} px along`;
+      throw new trackformat.TrackError(file, 'start.along', problem);
+    }
     if (!path.closed && s0 > path.length - DEFAULTS.endGapPx - spacing) {
       const what = city ? 'route' : 'road';
       const length = `${what} length ${path.length.toFixed(0)} px`;

@@ -17,7 +17,8 @@
    * distance in px (the ray length when nothing is hit), μ = σ = rayLength / 2, so s' runs from
    * −1 (touching) to +1 (clear). */
   function createSensor(options) {
-    const o = Object.assign({}, DEFAULTS, options || {});
+    const o = Object.assign({}, DEFAULTS);
+    for (const k of Object.keys(options || {})) if (options[k] !== undefined) o[k] = options[k]; // unset: the default
     if (!Number.isInteger(o.rayCount) || o.rayCount < 1 || o.rayCount > 64)
       throw new Error(`sensor.rayCount must be a whole number 1..64, got ${o.rayCount}`);
     if (!(o.rayLengthPx > 0)) throw new Error(`sensor.rayLengthPx must be positive, got ${o.rayLengthPx}`);

@@ -95,7 +95,7 @@
       fail(`${f}.points`, `a ${kind} road needs at least ${minPts} points, got ${road.points.length}`);
     }
     road.points.forEach((p, i) => {
-      if (!isPoint(p)) fail(`${f}.points[${i}]`, `expected [x, y] with finite numbers, got ${show(p)}`);
+      if (!isPoint(p)) fail(`${f}.points[${i}]`, `${NOT_POINT} ${show(p)}`);
       const q = road.points[(i + 1) % road.points.length];
       if ((road.closed || i + 1 < road.points.length) && Array.isArray(q) && q[0] === p[0] && q[1] === p[1]) {
         fail(`${f}.points[${i}]`, 'repeats the next point (a road segment of length 0)');
@@ -148,8 +148,8 @@
       const f = `obstacles[${i}]`;
       if (!o || typeof o !== 'object') fail(f, `expected an obstacle object, got ${show(o)}`);
       if (o.x !== undefined || o.y !== undefined) {
-        num(o.x, `${f}.x`);
-        num(o.y, `${f}.y`);
+        num(o.x, `${f}.x`, -MAX_COORD, MAX_COORD);
+        num(o.y, `${f}.y`, -MAX_COORD, MAX_COORD);
       } else num(o.along, `${f}.along`, 0);
       if (o.offsetPx !== undefined) num(o.offsetPx, `${f}.offsetPx`);
       if (o.angleRad !== undefined) num(o.angleRad, `${f}.angleRad`);
@@ -158,7 +158,11 @@
     });
   }
 
-  const isPoint = (p) => Array.isArray(p) && p.length === 2 && isNum(p[0]) && isNum(p[1]);
+  // |x|, |y| of any point, px: 625 km at a city map's 16 px/m; past it a number is a typo (1e308)
+  const MAX_COORD = 1e7;
+  const isCoord = (v) => isNum(v) && Math.abs(v) <= MAX_COORD;
+  const isPoint = (p) => Array.isArray(p) && p.length === 2 && isCoord(p[0]) && isCoord(p[1]);
+  const NOT_POINT = 'expected [x, y] with finite numbers within ±1e7 px, got';
 
   /** A city track: a road graph (city/cityroad.js) with a route from node to node, obstacles placed
    * by x, y, traffic on routes of its own, and buildings and attribution for drawing. */
@@ -199,7 +203,7 @@
       fail('graph.nodes', `expected an array of at least 2 [x, y] points, got ${show(g.nodes)}`);
     }
     g.nodes.forEach((p, i) => {
-      if (!isPoint(p)) fail(`graph.nodes[${i}]`, `expected [x, y] with finite numbers, got ${show(p)}`);
+      if (!isPoint(p)) fail(`graph.nodes[${i}]`, `${NOT_POINT} ${show(p)}`);
     });
     if (!Array.isArray(g.edges) || g.edges.length === 0) {
       fail('graph.edges', `expected a non-empty array of edges, got ${show(g.edges)}`);
@@ -215,7 +219,7 @@
       }
       const pts = [g.nodes[e.a]].concat(e.points || [], [g.nodes[e.b]]);
       pts.forEach((p, k) => {
-        if (!isPoint(p)) fail(`${f}.points[${k - 1}]`, `expected [x, y] with finite numbers, got ${show(p)}`);
+        if (!isPoint(p)) fail(`${f}.points[${k - 1}]`, `${NOT_POINT} ${show(p)}`);
         if (k > 0 && p[0] === pts[k - 1][0] && p[1] === pts[k - 1][1]) {
           fail(`${f}.points`, `two consecutive points are the same (${show(p)}): a road segment of length 0`);
         }
@@ -264,7 +268,7 @@
         v.fail(`buildings[${i}]`, `expected a polygon of at least 3 [x, y] points, got ${show(b)}`);
       }
       b.forEach((p, k) => {
-        if (!isPoint(p)) v.fail(`buildings[${i}][${k}]`, `expected [x, y] with finite numbers, got ${show(p)}`);
+        if (!isPoint(p)) v.fail(`buildings[${i}][${k}]`, `${NOT_POINT} ${show(p)}`);
       });
     });
   }

@@ -1,4 +1,4 @@
-/* city/osm.js — an OpenStreetMap extract (the object osmxml.js or osmdom.js reads) → a city track.
+/* city/osm.js — an OpenStreetMap extract (the object osmxml.js reads) → a city track.
  * Owns: the drivable-highway filter, widths from width / lanes / class, one-way rules, the
  * equirectangular projection around the map centre, cropping to a box, joining ways into a
  * graph at shared nodes, buildings for drawing, parked cars, and the ODbL attribution.
@@ -124,7 +124,8 @@
       const why = `${used.size} road nodes is more than this simulator drives on (${o.maxNodes})`;
       fail('(file)', `${why}: crop it with a box (--bbox)`);
     }
-    const [lat0, lon0] = centreOf(data, used, o);
+    checkSpan(data, used, o, fail);
+    const [lat0, lon0] = centreOf(data, used, o, warnings);
     const project = projector(lat0, lon0, o.pxPerMetre);
     const { nodes, edges } = graphOf(data, runs, used, project, o);
     if (!edges.length) fail('(file)', 'no drivable road is longer than a point');
@@ -186,19 +187,36 @@
       warnings.push(`${where}: those parts were left out`);
     }
     if (!runs.length) {
-      const why = `${o.bbox ? 'lie outside the box, or ' : ''}reference nodes that are not in the file`;
+      const reasons = [];
+      if (ways.every((w) => new Set(w.refs).size < 2)) reasons.push('have fewer than two distinct nodes each');
+      else {
+        if (o.bbox) reasons.push('lie outside the box');
+        if (missing) reasons.push('reference nodes that are not in the file');
+      }
+      const why = reasons.join(', or ') || 'have no two consecutive nodes in the file';
       fail('(file)', `no drivable roads left: the ${ways.length} drivable ways ${why}`);
     }
     return runs;
   }
 
-  /** The projection's centre [lat, lon]: the box, the file's bounds, or the roads' extent. */
-  function centreOf(data, used, o) {
+  /** The projection's centre [lat, lon]: the box, the file's bounds (unless they miss the roads,
+   * with a warning), or the roads' extent. */
+  function centreOf(data, used, o, warnings) {
     if (o.bbox) return [(o.bbox[1] + o.bbox[3]) / 2, (o.bbox[0] + o.bbox[2]) / 2];
     const b = data.bounds;
+    const roads = extentOf(data, used);
     if (b && Number.isFinite(b.minlat + b.maxlat + b.minlon + b.maxlon)) {
-      return [(b.minlat + b.maxlat) / 2, (b.minlon + b.maxlon) / 2];
+      const centre = [(b.minlat + b.maxlat) / 2, (b.minlon + b.maxlon) / 2];
+      const misses = b.maxlat < roads[0] || b.minlat > roads[2] || b.maxlon < roads[1] || b.minlon > roads[3];
+      if (!misses) return centre;
+      const box = `${b.minlat},${b.minlon} – ${b.maxlat},${b.maxlon}`;
+      warnings.push(`<bounds> ${box} does not contain the roads: the map is centred on the roads instead`);
     }
+    return [(roads[0] + roads[2]) / 2, (roads[1] + roads[3]) / 2];
+  }
+
+  /** [minLat, minLon, maxLat, maxLon] of the road nodes. */
+  function extentOf(data, used) {
     let a = Infinity;
     let z = -Infinity;
     let c = Infinity;
@@ -210,7 +228,31 @@
       c = Math.min(c, p[1]);
       d = Math.max(d, p[1]);
     }
-    return [(a + z) / 2, (c + d) / 2];
+    return [a, c, z, d];
+  }
+
+  /** Refuses a map whose road nodes reach past what a track holds (trackformat: ±1e7 px), naming
+   * the node farthest from the median of them all: one stray node at (0, 0) is found at once. */
+  function checkSpan(data, used, o, fail) {
+    const ids = Array.from(used.keys());
+    const median = (k) => ids.map((id) => data.nodes.get(id)[k]).sort((x, y) => x - y)[ids.length >> 1];
+    const lat = median(0);
+    const lon = median(1);
+    let far = ids[0];
+    let farM = -1;
+    for (const id of ids) {
+      const p = data.nodes.get(id);
+      const m = haversineM(lat, lon, p[0], p[1]);
+      if (m > farM) {
+        far = id;
+        farM = m;
+      }
+    }
+    const limitKm = 0.5e7 / o.pxPerMetre / 1000;
+    if (farM / 1000 <= limitKm) return;
+    const p = data.nodes.get(far);
+    const where = `at ${p[0]}, ${p[1]} lies ${(farM / 1000).toFixed(0)} km from the middle of the roads`;
+    fail(`node ${far}`, `${where}; a map reaches at most ${limitKm.toFixed(0)} km from it (fix the node, or --bbox)`);
   }
 
   /** The road graph: nodes at the ends of runs and where runs meet (or one meets itself), an edge

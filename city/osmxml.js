@@ -1,8 +1,8 @@
-/* city/osmxml.js — a small, strict reader of OpenStreetMap XML 0.6, for Node and for a Web Worker
- * (where there is no DOMParser). Owns: well-formedness checks with line numbers, XML entities,
- * and the OSM object both readers produce: { version, bounds, nodes: Map id → [lat, lon],
+/* city/osmxml.js — a small, strict reader of OpenStreetMap XML 0.6, for Node, the page and its Web
+ * Worker: one reader, so one file gets one verdict. Owns: well-formedness checks with line numbers,
+ * XML entities, duplicate ids, and the OSM object it produces: { version, bounds, nodes: Map id → [lat, lon],
  * ways: [{ id, refs: [id, …], tags: {} }] }. Relations are skipped. Must not import anything
- * but utils; never touches the browser. (The page reads small files with DOMParser, osmdom.js.)
+ * but utils; never touches the browser.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('city/osmxml', ['utils'], function (utils) {
   'use strict';
@@ -82,6 +82,8 @@
         continue;
       }
       if (text.startsWith('<!', pos)) {
+        if (/^<!DOCTYPE[^>]*\[/i.test(text.slice(pos, pos + 4096)))
+          fail('a DOCTYPE with declarations ([ … ]) is not read: entities could change the data (remove it)');
         const e = text.indexOf('>', pos);
         if (e < 0) fail('unterminated declaration');
         pos = e + 1;
@@ -157,8 +159,10 @@
         const lat = Number(attrs.lat);
         const lon = Number(attrs.lon);
         if (attrs.id === undefined) fail('a <node> without an id');
-        if (!(Math.abs(lat) <= 90) || !(Math.abs(lon) <= 180) || attrs.lat === '' || attrs.lon === '')
-          fail(`node ${attrs.id}: lat/lon ${attrs.lat}, ${attrs.lon} are not WGS84 degrees`);
+        const blank = (v) => v === undefined || v.trim() === '';
+        if (!(Math.abs(lat) <= 90) || !(Math.abs(lon) <= 180) || blank(attrs.lat) || blank(attrs.lon))
+          fail(`node ${attrs.id}: lat/lon "${attrs.lat}", "${attrs.lon}" are not WGS84 degrees`);
+        if (osm.nodes.has(attrs.id)) fail(`node ${attrs.id} appears twice: which position is it?`);
         node = [lat, lon];
         osm.nodes.set(attrs.id, node);
       } else if (name === 'way' && parent === 'osm') {

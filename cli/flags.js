@@ -6,9 +6,12 @@
 
 class UsageError extends Error {}
 
-/** spec: [{ name: 'population', type: 'int'|'number'|'string'|'bool', def, help, choices }] */
+/** spec: [{ name: 'population', type: 'int'|'number'|'string'|'bool', def, help, choices }]. The result
+ * holds each option's value, and (not enumerable) `given`: the Set of options the user wrote. */
 function parse(spec, argv) {
   const out = {};
+  const given = new Set(); // the options on the command line, as opposed to defaults
+  Object.defineProperty(out, 'given', { value: given });
   for (const o of spec) out[o.name] = o.def;
   const byName = new Map(spec.map((o) => [o.name, o]));
   for (let i = 0; i < argv.length; i++) {
@@ -17,6 +20,7 @@ function parse(spec, argv) {
     let [name, value] = arg.slice(2).split(/=(.*)/s, 2);
     const o = byName.get(name);
     if (!o) throw new UsageError(`unknown option --${name} (see --help)`);
+    given.add(name);
     if (o.type === 'bool') {
       if (value !== undefined) throw new UsageError(`--${name} takes no value`);
       out[name] = true;
@@ -36,6 +40,7 @@ function convert(o, value) {
     if (!/^-?\d+$/.test(value)) throw new UsageError(`--${o.name} expects a whole number, got "${value}"`);
     const v = Number(value);
     if (o.min !== undefined && v < o.min) throw new UsageError(`--${o.name} must be at least ${o.min}, got ${v}`);
+    if (o.max !== undefined && v > o.max) throw new UsageError(`--${o.name} must be at most ${o.max}, got ${v}`);
     return v;
   }
   if (o.type === 'number') {

@@ -8,7 +8,9 @@ const fs = require('fs');
 const path = require('path');
 const road = require('../road.js');
 const network = require('../network.js');
+const datafile = require('../datafile.js');
 const { TrackError } = require('../trackformat.js');
+const { UsageError } = require('./flags.js');
 const trackgen = require('../eval/trackgen.js');
 const cityroutes = require('../city/cityroutes.js');
 
@@ -58,17 +60,20 @@ function readTrackData(nameOrPath) {
       shipped ? `${shown}: no such track (shipped tracks: ${listTracks().join(', ')})` : `${shown}: no such file`,
     );
   }
-  const mtimeMs = fs.statSync(file).mtimeMs;
+  const stat = fs.statSync(file);
+  if (stat.isDirectory()) throw new TrackError(shown, '(file)', 'is a folder, not a track file');
+  if (/\.osm$/i.test(file)) {
+    const convert = `convert it first: node cli/osm2track.js ${shown} tracks/NAME.js`;
+    throw new TrackError(shown, '(file)', `an OpenStreetMap file, not a track: ${convert}`);
+  }
+  if (!/\.(js|json)$/i.test(file))
+    throw new TrackError(shown, '(file)', 'expected a track file ending in .js (the shipped wrapper) or .json');
+  const mtimeMs = stat.mtimeMs;
   const hit = mapCache.get(file);
   if (hit && hit.mtimeMs === mtimeMs) return { data: hit.data, shown };
   let data;
   if (file.endsWith('.json')) {
-    const text = fs.readFileSync(file, 'utf8');
-    try {
-      data = JSON.parse(text);
-    } catch (e) {
-      throw new TrackError(shown, '(file)', `not valid JSON: ${e.message}`);
-    }
+    data = datafile.parseJSON(datafile.decodeText(fs.readFileSync(file), shown, TrackError), shown, TrackError);
   } else {
     try {
       delete require.cache[file];
@@ -81,58 +86,145 @@ function readTrackData(nameOrPath) {
   return { data, shown };
 }
 
+// the most tracks one `train:N` / `MAP:test:N` part may name: a pool is loaded into memory whole
+const MAX_POOL = 10000;
+
 /** Track names from a comma-separated list, where `train:N` / `test:N` stand for N procedural
  * circuits of that seed range (`gen-SEED` names one), `MAP:train:N`, `MAP:test:N` and
- * `MAP:heldout:N` for N routes of a city map (training routes, held-out routes in the training
- * area, routes in the held-out area; `MAP-rSEED` names one; `:aL` / `-aL` adds adversaries of
- * level L), and anything else is a shipped name or a file. */
-function expandTracks(spec) {
+ * `MAP:heldout:N` for N routes of a city map, shipped or given by path (training routes, held-out
+ * routes in the training area, routes in the held-out area; `MAP-rSEED` names one; `:aL` / `-aL`
+ * adds adversaries of level L), and anything else is a shipped name or a file. A list that names
+ * no track, a pool larger than MAX_POOL or an unknown adversary level is a UsageError naming flag. */
+function expandTracks(spec, flag) {
+  const option = flag || '--tracks';
   const out = [];
-  for (const part of spec
-    .split(',')
-    .map((x) => x.trim())
-    .filter(Boolean)) {
+  for (const part of String(spec).split(',').map((x) => x.trim()).filter(Boolean)) {
     const m = /^(train|test):(\d+)$/.exec(part);
-    const c = /^([a-z0-9_-]+):(train|test|heldout):(\d+)(?::a([1-3]))?$/i.exec(part);
-    if (m) out.push(...trackgen.seeds(m[1], Number(m[2])).map((sd) => `gen-${sd}`));
-    else if (c)
-      out.push(...cityroutes.seeds(c[2], Number(c[3])).map((sd) => `${c[1]}-r${sd}${c[4] ? `-a${c[4]}` : ''}`));
+    const c = /^(.+):(train|test|heldout):(\d+)(?::a(\d+))?$/i.exec(part);
+    const count = m ? Number(m[2]) : c ? Number(c[3]) : 0;
+    if (count > MAX_POOL) {
+      const why = `names ${count} tracks; one pool holds at most ${MAX_POOL}`;
+      throw new UsageError(`${option} ${part}: ${why} (a pool is loaded into memory whole)`);
+    }
+    if (c && c[4] !== undefined && !/^[1-3]$/.test(c[4]))
+      throw new UsageError(`${option} ${part}: the adversary level must be 1, 2 or 3, got ${c[4]}`);
+    if (m) out.push(...trackgen.seeds(m[1], count).map((sd) => `gen-${sd}`));
+    else if (c) out.push(...cityroutes.seeds(c[2], count).map((sd) => `${c[1]}-r${sd}${c[4] ? `-a${c[4]}` : ''}`));
     else out.push(part);
   }
+  if (!out.length) throw new UsageError(`${option} ${JSON.stringify(String(spec))}: names no track`);
   return out;
 }
 
 /** Reads and validates a brain file; expectShape (optional) rejects another network shape. */
 function readBrain(file, expectShape) {
-  let text;
+  let bytes;
   try {
-    text = fs.readFileSync(file, 'utf8');
+    bytes = fs.readFileSync(file);
   } catch (e) {
-    throw new network.BrainError(file, '(file)', e.code === 'ENOENT' ? 'no such file' : e.message);
+    const folder = e.code === 'EISDIR' ? 'is a folder, not a brain file' : e.message;
+    const why = e.code === 'ENOENT' ? 'no such file' : folder;
+    throw new network.BrainError(file, '(file)', why);
   }
-  let obj;
-  try {
-    obj = JSON.parse(text);
-  } catch (e) {
-    throw new network.BrainError(file, '(file)', `not valid JSON: ${e.message}`);
-  }
-  return network.fromJSON(obj, file, expectShape);
+  const text = datafile.decodeText(bytes, file, network.BrainError);
+  return network.fromJSON(datafile.parseJSON(text, file, network.BrainError), file, expectShape);
 }
 
-/** Writes text to file atomically: a temporary file in the same folder, flushed, then renamed
- * over the target, so a reader sees the old file or the new one, never half of one. */
+/** Writes text to file so that nothing is lost and no path's target is replaced: a regular file
+ * (or none yet) is replaced atomically — a temporary file in the same folder, flushed, then renamed
+ * over it, so a reader sees the old file or the new one, never half of one; a symlink is followed
+ * and its target written the same way; a FIFO or a device is written through. A directory, a
+ * socket or a folder that cannot be written is refused with an Error naming `file`, and no
+ * temporary file is left behind. */
 function writeFileAtomic(file, text) {
-  const dir = path.dirname(path.resolve(file));
-  fs.mkdirSync(dir, { recursive: true });
-  const tmp = path.join(dir, `.${path.basename(file)}.${process.pid}.tmp`);
-  const fd = fs.openSync(tmp, 'w');
-  try {
-    fs.writeSync(fd, text);
-    fs.fsyncSync(fd);
-  } finally {
-    fs.closeSync(fd);
+  const target = outputTarget(file);
+  if (target.special) {
+    writeThrough(file, target.path, text);
+    return;
   }
-  fs.renameSync(tmp, file);
+  const tmp = tempName(target.path);
+  try {
+    const fd = fs.openSync(tmp, 'wx');
+    try {
+      fs.writeFileSync(fd, text);
+      fs.fsyncSync(fd);
+    } finally {
+      fs.closeSync(fd);
+    }
+    fs.renameSync(tmp, target.path);
+  } catch (e) {
+    fs.rmSync(tmp, { force: true });
+    throw new Error(`${file}: cannot be written: ${e.code || e.message}`);
+  }
 }
 
-module.exports = { TRACK_DIR, DEFAULT_CURRICULUM, listTracks, loadTrack, expandTracks, readBrain, writeFileAtomic };
+/** Checks before a long run that writeFileAtomic(file) can succeed (creating missing folders and
+ * a trial temporary file, removed again); throws the same Error it would. */
+function checkWritable(file) {
+  const target = outputTarget(file);
+  if (target.special) return;
+  const tmp = tempName(target.path);
+  try {
+    fs.closeSync(fs.openSync(tmp, 'wx'));
+  } catch (e) {
+    throw new Error(`${file}: cannot be written: ${e.code || e.message}`);
+  } finally {
+    fs.rmSync(tmp, { force: true });
+  }
+}
+
+/** Where a write to `file` lands: { path, special } — symlinks followed; special for a FIFO or a
+ * device, which are written through. */
+function outputTarget(file) {
+  let real = path.resolve(file);
+  let st = null;
+  try {
+    real = fs.realpathSync(real);
+    st = fs.statSync(real);
+  } catch (e) {
+    if (e.code !== 'ENOENT') throw new Error(`${file}: cannot be written: ${e.code || e.message}`);
+    // a dangling symlink: write where it points
+    const link = fs.lstatSync(real, { throwIfNoEntry: false });
+    if (link && link.isSymbolicLink()) real = path.resolve(path.dirname(real), fs.readlinkSync(real));
+  }
+  if (st && st.isDirectory()) throw new Error(`${file}: cannot be written: it is a folder`);
+  if (st && st.isSocket()) throw new Error(`${file}: cannot be written: it is a socket`);
+  const special = !!st && (st.isFIFO() || st.isCharacterDevice() || st.isBlockDevice());
+  if (!special) {
+    try {
+      fs.mkdirSync(path.dirname(real), { recursive: true });
+    } catch (e) {
+      throw new Error(`${file}: cannot be written: its folder cannot be made (${e.code || e.message})`);
+    }
+  }
+  return { path: real, special };
+}
+
+function tempName(real) {
+  return path.join(path.dirname(real), `.${path.basename(real)}.${process.pid}.tmp`);
+}
+
+function writeThrough(file, real, text) {
+  try {
+    const fd = fs.openSync(real, 'w');
+    try {
+      fs.writeFileSync(fd, text);
+    } finally {
+      fs.closeSync(fd);
+    }
+  } catch (e) {
+    throw new Error(`${file}: cannot be written: ${e.code || e.message}`);
+  }
+}
+
+module.exports = {
+  TRACK_DIR,
+  DEFAULT_CURRICULUM,
+  MAX_POOL,
+  listTracks,
+  loadTrack,
+  expandTracks,
+  readBrain,
+  writeFileAtomic,
+  checkWritable,
+};

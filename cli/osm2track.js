@@ -9,6 +9,7 @@ const fs = require('fs');
 const path = require('path');
 const cli = require('./flags.js');
 const osmxml = require('../city/osmxml.js');
+const datafile = require('../datafile.js');
 const osm = require('../city/osm.js');
 const nodeio = require('./nodeio.js');
 const road = require('../road.js');
@@ -88,6 +89,7 @@ function main(argv, out) {
   } catch (e) {
     throw new osmxml.OsmError(inFile, '(file)', e.code === 'ENOENT' ? 'no such file' : e.message);
   }
+  if (stat.isDirectory()) throw new osmxml.OsmError(inFile, '(file)', 'is a folder, not an .osm file');
   if (stat.size > MAX_BYTES)
     throw new osmxml.OsmError(
       inFile,
@@ -96,7 +98,8 @@ function main(argv, out) {
         `extract --bbox …)`,
     );
   const t0 = Date.now();
-  const data = osmxml.parseOsm(fs.readFileSync(inFile, 'utf8'), inFile);
+  const xml = datafile.decodeText(fs.readFileSync(inFile), inFile, osmxml.OsmError);
+  const data = osmxml.parseOsm(xml, inFile);
   const { track, report } = osm.toTrack(data, {
     file: inFile,
     name,

@@ -34,10 +34,19 @@ function list(arr, pad) {
   return `[\n${arr.map((x) => `${pad}  ${JSON.stringify(x)}`).join(',\n')}\n${pad}]`;
 }
 
-/** The text of tracks/NAME.js for track (with a header naming what it is and where it is from). */
+/** Text that can sit in a block comment and only be read: no comment end, no line break. */
+function commentText(text) {
+  return String(text)
+    .replace(/\*\//g, '*\\/')
+    .replace(/[\r\n\u2028\u2029]+/g, ' ');
+}
+
+/** The text of tracks/NAME.js for track (with a header naming what it is and where it is from).
+ * The track itself is JSON; the header is comment text (commentText), so no title runs as code. */
 function trackScript(track, header) {
-  return `/* tracks/${track.name}.js — ${header || track.title}
- * A track is data: this wrapper registers it as TRACKS['${track.name}'] in a page (loaded by <script>,
+  const name = commentText(track.name);
+  return `/* tracks/${name}.js — ${commentText(header || track.title)}
+ * A track is data: this wrapper registers it as TRACKS['${name}'] in a page (loaded by <script>,
  * since file:// pages cannot fetch JSON) and exports it in Node. Format: docs/formats.md.
  */
 (function (root, track) {

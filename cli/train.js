@@ -55,9 +55,10 @@ async function main(argv) {
     return 0;
   }
   const config = configFrom(a);
-  if (a.init) startFrom(config, a.init);
+  if (a.init) startFrom(config, a.init, a.given);
   const trackNames = nodeio.expandTracks(a.tracks);
   const roads = trackNames.map((t) => nodeio.loadTrack(t));
+  nodeio.checkWritable(a.out); // before the run, not after it
   if (config.optimizer === 'bc') return trainBc(a, config, trackNames, roads);
   const tr = trainer.createTrainer(roads, config);
   const t0 = Date.now();
@@ -76,13 +77,26 @@ async function main(argv) {
     process.stderr.write(`train.js: ${why} before the first generation was scored; no brain written\n`);
     return run.failure ? 1 : 130;
   }
+  const late = lateInterrupt(run.interrupted);
   let brain;
   try {
-    brain = await brainFile(tr, trackNames, config, reason, run.failure ? null : pool);
+    const job = brainFile(tr, trackNames, config, reason, run.failure ? null : pool);
+    job.catch(() => {}); // abandoned by a second Ctrl-C: its workers are closed under it
+    brain = await Promise.race([job, late.signalled]);
   } finally {
     if (pool) await pool.close();
   }
+  if (brain === LATE) {
+    brain = bestSeenBrain(tr, trackNames, config);
+    nodeio.writeFileAtomic(a.out, JSON.stringify(brain, null, 1) + '\n');
+    late.dispose();
+    const which = `generation ${brain.generation + 1}, training fitness ${tr.best.fitness.toFixed(1)}`;
+    const what = `the best genome seen in training (${which}), not re-evaluated,`;
+    process.stderr.write(`train.js: interrupted again: ${what} was written to ${a.out}\n`);
+    return 130;
+  }
   nodeio.writeFileAtomic(a.out, JSON.stringify(brain, null, 1) + '\n');
+  late.dispose();
   report(a, tr, brain, reason, (Date.now() - t0) / 1000);
   if (run.failure) {
     const saved = `the best brain so far (generation ${brain.generation + 1}) was written to ${a.out}`;
@@ -92,13 +106,62 @@ async function main(argv) {
   return run.interrupted ? 130 : 0;
 }
 
-/** --init: the population starts from this brain file (curriculum learning). */
-function startFrom(config, file) {
+const LATE = Symbol('interrupted during the final evaluation');
+
+/** While the final candidates are re-evaluated, Ctrl-C (again) resolves `signalled` with LATE so
+ * that the best genome seen is saved at once instead of the run dying with nothing written. */
+function lateInterrupt(already) {
+  let onSigint;
+  const signalled = new Promise((resolve) => {
+    onSigint = () => resolve(LATE);
+  });
+  process.on('SIGINT', onSigint);
+  if (already) {
+    const hint = 'Ctrl-C again saves the best genome seen in training at once';
+    process.stderr.write(`train.js: interrupted: re-evaluating the best candidates without dropout (${hint})\n`);
+  }
+  return { signalled, dispose: () => process.removeListener('SIGINT', onSigint) };
+}
+
+/** The brain file of the best genome seen in training, without the final re-evaluation. */
+function bestSeenBrain(tr, trackNames, config) {
+  return network.toJSON(tr.net, tr.best.genome, {
+    sensor: sensor.sensorSettings(tr.sensor),
+    seed: config.seed,
+    tracks: trackNames,
+    generations: tr.generation,
+    generation: tr.best.generation,
+    bestTrainingFitness: tr.best.fitness,
+    bestTrainingGeneration: tr.best.generation,
+    stopReason: 'interrupted during the final evaluation',
+    options: Object.assign({}, config, { initGenome: undefined }),
+    createdBy: 'train.js',
+    createdAt: new Date().toISOString(),
+  });
+}
+
+/** --init: the population starts from this brain file (curriculum learning), with the brain's
+ * sensor; a sensor flag given on the command line that contradicts the brain is refused. */
+function startFrom(config, file, given) {
   let start;
   try {
     start = nodeio.readBrain(file, config.shape.join('-'));
   } catch (e) {
     throw new Error(`--init: ${e.message}${/no such file/.test(e.message) ? NO_INIT_HINT : ''}`);
+  }
+  const s = start.meta.sensor || {};
+  const flags = [
+    ['rayLengthPx', 'ray-length', (v) => v, 'px'],
+    ['raySpreadRad', 'ray-spread', (v) => (v * 180) / Math.PI, '°'],
+  ];
+  for (const [key, flag, shown, unit] of flags) {
+    if (s[key] === undefined || Math.abs(s[key] - config.sensor[key]) < 1e-9) continue;
+    if (given && given.has(flag)) {
+      const brain = `${file} was trained with ${+shown(s[key]).toFixed(6)} ${unit} (sensor.${key})`;
+      const asked = `--${flag} asks for ${+shown(config.sensor[key]).toFixed(6)} ${unit}`;
+      throw new cli.UsageError(`--init: ${brain}, but ${asked}`);
+    }
+    config.sensor[key] = s[key]; // the brain's sensor, not the default
   }
   config.initGenome = Array.from(start.genome);
   config.initFrom = file;

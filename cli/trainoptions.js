@@ -196,7 +196,12 @@ const SPEC = [
 ];
 
 function configFrom(a) {
-  const shape = network.createNetwork(a.shape).shape;
+  let shape;
+  try {
+    shape = network.createNetwork(a.shape).shape;
+  } catch (e) {
+    throw new cli.UsageError(`--shape ${a.shape}: ${e.message}`);
+  }
   if (a.rays !== shape[0]) {
     if (a.rays !== sensor.DEFAULTS.rayCount)
       throw new cli.UsageError(`--rays ${a.rays} does not match the network's ${shape[0]} inputs (--shape ${a.shape})`);

@@ -4,12 +4,13 @@
  * checks are page/storage.js and network.js, and a bad file or entry changes nothing and says why.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('page/brainui', [
+  'datafile',
   'page/dom',
   'page/session',
   'page/settings',
   'page/storage',
   'network',
-], function (dom, session, settings, storage, network) {
+], function (datafile, dom, session, settings, storage, network) {
   'use strict';
 
   const $ = dom.$;
@@ -143,22 +144,16 @@
    * watched. A bad file changes nothing and says why. */
   function importBrain(ui, file) {
     const S = ui.S;
-    const reader = new FileReader();
-    reader.onload = ui.notices.guarded(() => {
-      let obj;
-      try {
-        obj = JSON.parse(reader.result);
-      } catch (e) {
-        throw new Error(`${file.name}: (file): not valid JSON: ${e.message}`);
-      }
-      const brain = network.fromJSON(obj, file.name);
+    const adopt = ui.notices.guarded((text) => {
+      const brain = network.fromJSON(datafile.parseJSON(text, file.name, network.BrainError), file.name);
       const why = storage.incompatibility(brain, settings.shapeOf(S.settings), settings.sensorOf(S.settings));
       if (why) throw new Error(`${file.name}: ${why}.`);
+      const summary = brainSummary(brain); // everything that can fail comes before the switch
       ui.hooks.watch(brain);
-      ui.notices.notify(`Imported ${file.name}: ${brainSummary(brain)}. Save it to keep it.`, false, true);
+      ui.notices.notify(`Imported ${file.name}: ${summary}. Save it to keep it.`, false, true);
     });
-    reader.onerror = () => ui.notices.notify(`${file.name}: could not be read`, true);
-    reader.readAsText(file);
+    const failed = (e) => ui.notices.notify(e.fileName ? e.message : `${file.name}: could not be read`, true);
+    dom.readText(file, network.BrainError).then(adopt, failed);
   }
 
   return { attach, brainSummary };

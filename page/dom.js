@@ -1,9 +1,9 @@
 /* page/dom.js — the few things every part of the page does with the document: find an element,
  * listen to it, size a canvas to its box, offer a file for download, add an option to a select,
- * reach localStorage. Browser-only; no state of its own. Text is always set as text, never as
+ * reach localStorage, read a file's text. Browser-only; no state of its own. Text is always set as text, never as
  * HTML (names from map and brain files reach the page).
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('page/dom', [], function () {
+(typeof module === 'object' ? require('../define.js')(module) : define)('page/dom', ['datafile'], function (datafile) {
   'use strict';
 
   /** The element with this id; a page without it is a broken page, so say which id. */
@@ -67,5 +67,11 @@
     return !!(e.target.closest && e.target.closest('input, select, textarea'));
   }
 
-  return { $, on, fit, download, addOption, localStore, typing };
+  /** A chosen or dropped file's text, decoded as Node decodes it (datafile.decodeText): resolves
+   * with the text, or rejects with an error naming the file (ErrorClass, if given). */
+  function readText(file, ErrorClass) {
+    return file.arrayBuffer().then((buf) => datafile.decodeText(new Uint8Array(buf), file.name, ErrorClass));
+  }
+
+  return { $, on, fit, download, addOption, localStore, typing, readText };
 });

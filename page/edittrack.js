@@ -146,12 +146,14 @@
     return { rd, track, problems };
   }
 
-  /** An editor document from a track file the editor made (or any graph track). */
-  function fromTrack(track) {
-    trackformat.validateTrack(track, `${track.name}.json`);
+  /** An editor document from a track file the editor made (or any graph track); errors name
+   * fileName (default: the track's name + .json). */
+  function fromTrack(track, fileName) {
+    const file = fileName || `${track && track.name}.json`;
+    trackformat.validateTrack(track, file);
     if (!track.graph)
       throw new trackformat.TrackError(
-        `${track.name}.json`,
+        file,
         'graph',
         'the editor opens graph tracks (its own, or an OSM import)',
       );

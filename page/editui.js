@@ -4,12 +4,13 @@
  * and the drawing of draw/editview.js. The model is page/editor.js. Browser-only.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('page/editui', [
+  'datafile',
   'page/dom',
   'page/editor',
   'page/edittrack',
   'page/edittools',
   'draw/editview',
-], function (dom, editor, edittrack, edittools, editview) {
+], function (datafile, dom, editor, edittrack, edittools, editview) {
   'use strict';
 
   const $ = dom.$;
@@ -109,8 +110,10 @@
       const f = e.target.files[0];
       e.target.value = '';
       if (!f) return;
-      const failed = (err) => notices.notify(`${f.name}: could not be read (${err.message})`, true);
-      f.text().then(notices.guarded((text) => actions.importText(text, f.name)), failed);
+      const failed = (err) => {
+        notices.notify(err.fileName ? err.message : `${f.name}: could not be read (${err.message})`, true);
+      };
+      dom.readText(f).then(notices.guarded((text) => actions.importText(text, f.name)), failed);
     });
   }
 
@@ -140,13 +143,7 @@
   }
 
   function importText(ui, text, name) {
-    let obj;
-    try {
-      obj = JSON.parse(text);
-    } catch (e) {
-      throw new Error(`${name}: (file): not valid JSON: ${e.message}`);
-    }
-    const doc = edittrack.fromTrack(obj);
+    const doc = edittrack.fromTrack(datafile.parseJSON(text, name), name);
     editor.edit(ui.es.ed, (d) => Object.assign(d, doc));
     ui.es.last = -1;
     ui.es.selEdge = -1;

@@ -1,17 +1,18 @@
 /* page/mapload.js — an .osm file the user picked or dropped → a city track, without freezing the
- * page: small files through DOMParser (osmdom.js) on the page, big ones through osmxml.js in a
- * Web Worker built like the training worker (pageworker.js). Browser-only; no DOM writes —
+ * page: read by osmxml.js, the reader Node uses (one file, one verdict), small files on the page,
+ * big ones in a Web Worker built like the training worker (pageworker.js). Browser-only; no DOM writes —
  * page/cityui.js shows the result or the message.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('page/mapload', [
-  'page/osmdom',
+  'page/dom',
+  'city/osmxml',
   'city/osm',
   'page/importworker', // runs in the worker: define.source reads its code and its dependencies
-], function (osmdom, osm, importworker) {
+], function (dom, osmxml, osm, importworker) {
   'use strict';
 
   const LIMITS = Object.freeze({
-    domParserBytes: 4 * 1024 * 1024, // bigger files are read in the worker
+    mainThreadBytes: 4 * 1024 * 1024, // bigger files are read in the worker
     maxBytes: 256 * 1024 * 1024, // refused before reading
     maxRoadNodes: 20000, // drivable nodes the page drives on (node cli/osm2track.js --bbox crops bigger maps)
   });
@@ -29,9 +30,9 @@
             `with node cli/osm2track.js --bbox …`,
         ),
       );
-    return file.text().then((text) => {
-      if (file.size <= LIMITS.domParserBytes) {
-        const data = osmdom.parseOsmText(text, name);
+    return dom.readText(file, osmxml.OsmError).then((text) => {
+      if (file.size <= LIMITS.mainThreadBytes) {
+        const data = osmxml.parseOsm(text, name);
         return osm.toTrack(data, Object.assign({ file: name }, opts));
       }
       return inWorker({ type: 'import', text, file: name, options: opts });

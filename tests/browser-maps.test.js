@@ -125,11 +125,11 @@ pageTest('city maps in the page', async (t, page) => {
     lines.push('</osm>');
     fs.writeFileSync(big, lines.join('\n'));
     assert.ok(fs.statSync(big).size > 18 * 1048576);
-    // count what reads it: the page's DOMParser path (osmdom) must not, a worker must be started
+    // count what reads it: the page's main thread (osmxml) must not, a worker must be started
     await c.eval(
       'window.__dom = 0; window.__workers = 0; window.__W = window.Worker; window.Worker = function (u, o) { ' +
         'window.__workers++; return new window.__W(u, o); }; window.__parse = ' +
-        'define.get("page/osmdom").parseOsmText; define.get("page/osmdom").parseOsmText = function () { ' +
+        'define.get("city/osmxml").parseOsm; define.get("city/osmxml").parseOsm = function () { ' +
         'window.__dom++; return window.__parse.apply(this, arguments); };',
     );
     await c.eval(
@@ -141,11 +141,11 @@ pageTest('city maps in the page', async (t, page) => {
     await page.setFile('#map-import', big);
     await c.waitFor("app.session.trackName === 'big-city'", 60000);
     const r = await c.eval(
-      '(() => { window.__count = false; window.Worker = window.__W; define.get("page/osmdom").parseOsmText = ' +
+      '(() => { window.__count = false; window.Worker = window.__W; define.get("city/osmxml").parseOsm = ' +
         'window.__parse; return { frames: window.__frames, gap: window.__gap, ms: performance.now() - window.__t0, ' +
         'dom: window.__dom, workers: window.__workers }; })()',
     );
-    assert.equal(r.dom, 0, 'the 18 MB file did not go through DOMParser on the page');
+    assert.equal(r.dom, 0, 'the 18 MB file was not read on the page\'s main thread');
     assert.ok(r.workers >= 1, 'a worker read it');
     // and the page kept drawing meanwhile (the frame rate itself is npm run bench:page's business)
     assert.ok(

@@ -175,7 +175,7 @@ test('bad map files are refused with one message naming the file and the place',
     /bad\.osm: line 5: <way> is closed by <\/osm>/,
   );
   bad('{"not": "xml"}', /this is not XML/);
-  bad(osmDoc('<node id="1" lat="6O.1" lon="24"/>'), /node 1: lat\/lon 6O\.1, 24 are not WGS84 degrees/);
+  bad(osmDoc('<node id="1" lat="6O.1" lon="24"/>'), /node 1: lat\/lon "6O\.1", "24" are not WGS84 degrees/);
   bad(osmDoc('<way id="5"><nd ref="1"/><tag k="name" v="a & b"/></way>'), /line 3: a bare "&"/);
   bad('<html><body>Not found</body></html>', /the root element is <html>, not <osm>/);
   bad(

@@ -25,7 +25,8 @@
 
   const S = session.createSession(window.TRACKS, { track: 'oval' }); // what runs: mode, track, trainer, episode
   const store = dom.localStore(); // the browser's localStorage, or null: then nothing is saved
-  const notices = notice.createNotices(); // the notice bar; every action runs guarded by it
+  // the notice bar; every action runs guarded by it; a notice goes when the track, mode or settings change
+  const notices = notice.createNotices(() => [S.trackName, S.mode, S.settings, S.watchBrain]);
   const cam = camera.createCamera(); // where the 2D view looks
   const perf = loop.createPerf(); // frame times and speed, for the panel
   const parts = { cam, perf }; // the UI parts, as they are made; the hooks below reach them late
@@ -37,10 +38,14 @@
 
   parts.tracks = trackpicker.attach(S, notices, followTrack); // the Track selector
   parts.brains = brainui.attach(S, store, notices, {
-    watch: (brain) => parts.actions.watch(brain),
+    watch: (brain, source) => parts.actions.watch(brain, source),
     onResume: () => {
       parts.tracks.show(S.trackName);
       parts.settings.fill();
+      camera.aim(cam, S);
+      picture.redrawChart(parts.pic);
+    },
+    onTrainFrom: () => {
       camera.aim(cam, S);
       picture.redrawChart(parts.pic);
     },

@@ -285,11 +285,12 @@
   }
 
   /** A run a stopping rule ended goes on (the page's Resume): the rule is forgotten, stagnation
-   * counts from zero, there is no generation cap, and the next population is bred. */
+   * counts from zero, there is no generation cap and no mean-fitness target (a mean above it
+   * would stop the very next generation again), and the next population is bred. */
   function evolvePastStop(tr) {
     tr.stopped = '';
     tr.stagnant = 0;
-    tr.ga = Object.assign({}, tr.ga, { maxGenerations: Infinity });
+    tr.ga = Object.assign({}, tr.ga, { maxGenerations: Infinity, targetMeanFitness: Infinity });
     breed(tr);
   }
 

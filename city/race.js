@@ -112,7 +112,9 @@
     return race;
   }
 
-  /** Places, best first: finished racers by time, then the others by route progress. */
+  /** Places, best first: finished racers by time, then racers still driving (or out of time) by
+   * route progress, then crashed or off-road racers by progress: a crashed racer is behind every
+   * racer that did not crash. */
   function standings(race) {
     const ep = race.ep;
     const S = simulation.STATUS;
@@ -127,15 +129,13 @@
       progressShare: ep.progress[i] / race.rd.routeLengthPx,
       timeS: race.finishStep[i] >= 0 ? race.finishStep[i] / 60 : null,
     }));
-    rows.sort((a, b) =>
-      a.timeS !== null || b.timeS !== null
-        ? a.timeS === null
-          ? 1
-          : b.timeS === null
-            ? -1
-            : a.timeS - b.timeS || a.index - b.index
-        : b.progressPx - a.progressPx || a.index - b.index,
-    );
+    const group = (r) => (r.timeS !== null ? 0 : r.status === 'crashed' || r.status === 'offroad' ? 2 : 1);
+    rows.sort((a, b) => {
+      const g = group(a) - group(b);
+      if (g) return g;
+      if (group(a) === 0) return a.timeS - b.timeS || a.index - b.index;
+      return b.progressPx - a.progressPx || a.index - b.index;
+    });
     rows.forEach((r, k) => {
       r.place = k + 1;
     });

@@ -183,7 +183,8 @@ async function runSeed(seed, a, trainNames, testRoads, t0) {
   const say = (what) => (r) => {
     const where = `seed ${seed}/${a.seeds}  ${what}  generation ${r.generation + 1}`;
     const how = `best ${r.best.toFixed(1)}  crashed ${r.crashed}   ${cli.duration((Date.now() - t0) / 1000)}   `;
-    process.stdout.write(`\r${where}  ${how}`);
+    if (process.stdout.isTTY) process.stdout.write(`\r${where}  ${how}`);
+    else process.stdout.write(`${where}  ${how.trimEnd()}\n`); // a log file gets lines
   };
   const from = (options) => Object.assign({}, base, options);
   const circuits = await evolve(nodeio.DEFAULT_CURRICULUM.slice(), from({}), a.workers, say('circuits'));

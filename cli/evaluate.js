@@ -27,7 +27,7 @@ function main(argv) {
     process.stdout.write(
       cli.help(
         "evaluate.js — the paper's metrics for one brain",
-        'node cli/evaluate.js --brain FILE [--tracks test|NAME,…] [--episodes N]',
+        'node cli/evaluate.js [--brain FILE] [--tracks test|NAME,…] [--episodes N]',
         SPEC,
       ),
     );

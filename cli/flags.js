@@ -61,7 +61,8 @@ function help(title, usage, spec) {
     const value = o.choices ? o.choices.join('|') : o.type === 'string' ? 'S' : 'N';
     const left = `  --${o.name}${o.type === 'bool' ? '' : ` ${value}`}`;
     const def = o.type === 'bool' || o.def === undefined ? '' : ` (default: ${o.def})`;
-    return `${left.padEnd(34)} ${o.help}${def}`;
+    const gap = left.length < 34 ? left.padEnd(34) : `${left}\n${' '.repeat(34)}`; // long choices: help below
+    return `${gap} ${o.help}${def}`;
   });
   return `${title}\n\nUsage: ${usage}\n\nOptions:\n${rows.join('\n')}\n`;
 }

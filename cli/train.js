@@ -228,13 +228,20 @@ function report(a, tr, brain, reason, elapsedS) {
     return;
   }
   const best = `best training fitness ${tr.best.fitness.toFixed(1)} in generation ${tr.best.generation + 1}`;
-  process.stdout.write(`stopped: ${reason} after ${tr.generation} generations (${cli.duration(elapsedS)}); ${best}\n`);
+  const why = {
+    generations: `the generation limit (${a.generations})`,
+    target: `the mean fitness passed the target (${a['target-mean']})`,
+    stagnation: `${a.stagnation} generations without a new best`,
+  }[reason];
+  const stopped = `stopped after ${tr.generation} generations: ${why || reason}`;
+  process.stdout.write(`${stopped} (${cli.duration(elapsedS)}); ${best}\n`);
   const which = 'the best of the final population and the best seen, re-run without dropout';
   process.stdout.write(`saved brain (generation ${brain.generation + 1}, ${which}):\n`);
   for (const t of brain.metrics.perTrack) {
     const cps = `checkpoints ${t.checkpoints}/${t.totalCheckpoints}`;
     const rest = `fitness ${t.fitness.toFixed(1)}  steps ${t.steps}  violations ${t.violations}`;
-    process.stdout.write(`  ${t.track.padEnd(10)} ${t.status.padEnd(9)} ${cps}  ${rest}\n`);
+    const status = t.status === 'offroad' ? 'off-road' : t.status; // the file keeps the name, people read words
+    process.stdout.write(`  ${t.track.padEnd(10)} ${status.padEnd(9)} ${cps}  ${rest}\n`);
   }
   process.stdout.write(`best brain written to ${a.out}\n`);
 }

@@ -17,8 +17,9 @@
     return Math.ceil(v / p) * p;
   }
 
-  /** Draws history (records with generation, best, mean, maxProgressPx) into w × h CSS px. */
-  function drawChart(ctx, w, h, history) {
+  /** Draws history (records with generation, best, mean, maxProgressPx) into w × h CSS px;
+   * emptyText: what an empty chart says (default: it fills in as generations finish). */
+  function drawChart(ctx, w, h, history, emptyText) {
     ctx.save();
     ctx.fillStyle = '#15181c';
     ctx.fillRect(0, 0, w, h);
@@ -31,7 +32,7 @@
     ctx.font = '10px system-ui, sans-serif';
     ctx.fillStyle = '#9aa0a6';
     if (history.length === 0) {
-      ctx.fillText('the chart fills in as generations finish', left, top + ph / 2);
+      ctx.fillText(emptyText || 'the chart fills in as generations finish', left, top + ph / 2);
       ctx.restore();
       return;
     }

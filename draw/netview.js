@@ -19,7 +19,7 @@
     ctx.save();
     ctx.fillStyle = '#15181c';
     ctx.fillRect(0, 0, w, h);
-    const cols = [34, w / 2, w - 60];
+    const cols = [72, w / 2, w - 60]; // room left of the inputs for "ray 8 −0.55"
     const top = 8;
     const height = h - 16;
     const sizes = [net.nIn, net.nHidden, net.nOut];
@@ -56,7 +56,7 @@
         ctx.fillStyle = '#c8ccd0';
         if (layer === 0) {
           ctx.textAlign = 'right';
-          ctx.fillText(v.toFixed(2), cols[0] - 10, y + 3);
+          ctx.fillText(`ray ${k + 1} ${v.toFixed(2)}`, cols[0] - 10, y + 3); // which input is which ray
         }
         if (layer === 2) {
           ctx.textAlign = 'left';

@@ -147,7 +147,7 @@
   }
 
   /** Draws one frame. scene = { road, episode, focus, heat? (crashmap.heat), marks?, racers? (race
-   * mode) }, view = { x, y, zoom }, w × h in CSS px. */
+   * mode), preview? (a planned route: xs, ys) }, view = { x, y, zoom }, w × h in CSS px. */
   function drawScene(ctx, w, h, view, scene) {
     const rd = scene.road;
     const ep = scene.episode;
@@ -179,6 +179,7 @@
       ctx.globalAlpha = 1;
       if (focus >= 0) drawFocus(ctx, ep, focus, px);
     }
+    drawPreview(ctx, scene.preview, px);
     drawMarks(ctx, scene.marks, px);
     ctx.restore();
   }
@@ -272,6 +273,18 @@
   }
 
   /** Destination (chequered ring) and stops (rings) of a race. */
+  /** A planned route ({ xs, ys }): a dashed line, wide enough to see from the whole map. */
+  function drawPreview(ctx, line, px) {
+    if (!line || !line.xs.length) return;
+    ctx.beginPath();
+    for (let i = 0; i < line.xs.length; i++) ctx.lineTo(line.xs[i], line.ys[i]);
+    ctx.lineWidth = 5 * px;
+    ctx.strokeStyle = '#ffd60a';
+    ctx.setLineDash([14 * px, 10 * px]);
+    ctx.stroke();
+    ctx.setLineDash([]);
+  }
+
   function drawMarks(ctx, marks, px) {
     for (const m of marks || []) {
       ctx.lineWidth = 6 * px;

@@ -62,6 +62,7 @@
   }
 
   const f1 = (v, d = 1) => (v === null || v === undefined ? '–' : v.toFixed(d));
+  const words = (status) => (status === 'offroad' ? 'off-road' : status); // files keep the name, tables words
 
   /** measureBrain's result as a text table, a row per track, then the summary. */
   function table(r) {
@@ -81,7 +82,7 @@
       const adv = `${f1(s.adversaryAvoidance)} % (${s.adversaryAvoided}/${s.adversaryEncounters})`;
       rows.push(`adversarial vehicles (apart from the above): avoided ${adv}`);
     }
-    const outcomes = Object.entries(s.outcomes).map(([k, v]) => `${k} ${f1(100 * v)} %`);
+    const outcomes = Object.entries(s.outcomes).map(([k, v]) => `${words(k)} ${f1(100 * v)} %`);
     rows.push(`outcomes: ${outcomes.join(', ')}`);
     return rows.join('\n') + '\n';
   }
@@ -89,7 +90,7 @@
   function trackRow(t) {
     const cells = [
       t.track.padEnd(17),
-      t.status.padEnd(9),
+      words(t.status).padEnd(9),
       f1(t.successRate).padStart(9),
       ` ${f1(t.navigationScore, 3).padStart(9)}`,
       ` ${f1(t.efficiency).padStart(12)}`,

@@ -40,11 +40,13 @@
     };
     const actions = {
       train: () => {
+        S.initFrom = null; // from random weights (Train from brain starts from one)
         session.setMode(S, 'train');
         camera.aim(cam, S);
       },
-      watch: (brain) => {
+      watch: (brain, source) => {
         session.setMode(S, 'watch', brain);
+        S.watchSource = source || 'a brain';
         cam.mode = 'follow';
       },
       manual: () => mode('manual', 'follow'),
@@ -67,6 +69,8 @@
       camera3d: () => picture.next3d(pic),
       speed: (k) => {
         S.speedIndex = k;
+        if (S.mode === 'manual') notices.notify('You drive in real time; the speed applies when the brains drive.');
+        else if (S.paused) notices.notify('Paused: Resume (P) to run at this speed.');
       },
       edit: () => edit(pic, parts.editor),
       watchStored: () => parts.brains.actions.watchStored(),
@@ -81,7 +85,7 @@
   /** Behaviour cloning of the person's recorded driving, then watching the clone. */
   function clone(S, actions, notices) {
     const brain = session.cloneDemos(S);
-    actions.watch(brain);
+    actions.watch(brain, 'your cloned driving');
     const loss = brain.meta.finalLoss.toFixed(4);
     const text = `Cloned ${brain.meta.demonstrations} samples of your driving (final loss ${loss}); watching it.`;
     notices.notify(`${text} Save it to keep it.`, false, true);

@@ -17,7 +17,8 @@
   const NO_BRAIN = 'No brain yet: the first generation has not finished.';
 
   /** store: localStorage or null. hooks: watch (brain) — drive it alone; onResume () — after a
-   * stored population took over (settings form, track, camera and chart follow). */
+   * stored population took over (settings form, track, camera and chart follow); onTrainFrom () —
+   * after training from a brain began (camera and chart follow). */
   function attach(S, store, notices, hooks) {
     const ui = { S, store, notices, hooks };
     const actions = {
@@ -29,6 +30,7 @@
         notices.notify('Stored brain discarded.');
       },
       exportBrain: () => exportBrain(S),
+      trainFrom: () => trainFrom(ui),
       popSave: () => popSave(ui),
       popResume: () => popResume(ui),
       popDiscard: () => {
@@ -42,6 +44,7 @@
       'brain-save': actions.save,
       'brain-discard': actions.discard,
       'brain-export': actions.exportBrain,
+      'brain-train': actions.trainFrom,
       'pop-save': actions.popSave,
       'pop-resume': actions.popResume,
       'pop-discard': actions.popDiscard,
@@ -107,7 +110,21 @@
   function watchStored(ui) {
     const b = refreshStored(ui);
     if (!b) throw new Error($('brain-status').textContent);
-    ui.hooks.watch(b);
+    ui.hooks.watch(b, 'stored');
+  }
+
+  /** Training from a brain: the one being watched (stored or imported), else the stored one. */
+  function trainFrom(ui) {
+    const S = ui.S;
+    const brain = S.mode === 'watch' ? S.watchBrain : refreshStored(ui);
+    if (!brain) throw new Error(`No brain to train from: ${$('brain-status').textContent}`);
+    const why = storage.incompatibility(brain, settings.shapeOf(S.settings), settings.sensorOf(S.settings));
+    if (why) throw new Error(`This brain cannot be trained with the current settings: ${why}.`);
+    const label = brainSummary(brain);
+    session.trainFrom(S, brain, label);
+    ui.hooks.onTrainFrom();
+    const how = 'car 0 drives it unchanged, the other cars are perturbed copies';
+    ui.notices.notify(`Training from the brain ${label}: ${how}. Train starts from random weights again.`);
   }
 
   function save(ui) {
@@ -149,7 +166,7 @@
       const why = storage.incompatibility(brain, settings.shapeOf(S.settings), settings.sensorOf(S.settings));
       if (why) throw new Error(`${file.name}: ${why}.`);
       const summary = brainSummary(brain); // everything that can fail comes before the switch
-      ui.hooks.watch(brain);
+      ui.hooks.watch(brain, file.name);
       ui.notices.notify(`Imported ${file.name}: ${summary}. Save it to keep it.`, false, true);
     });
     const failed = (e) => ui.notices.notify(e.fileName ? e.message : `${file.name}: could not be read`, true);

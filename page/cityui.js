@@ -18,12 +18,15 @@
   /** picker: the track selector (page/trackpicker.js), which lists each map opened.
    * onTrackChange (): after the session drives another route or map (camera and chart follow). */
   function attach(S, notices, picker, onTrackChange) {
-    const ui = { S, notices, picker, onTrackChange, heatCache: null, followLatest: true };
+    // heatChosen: the person set the heat map on or off; until then it is on for city maps only
+    // (on a circuit its squares look like obstacles)
+    const ui = { S, notices, picker, onTrackChange, heatCache: null, followLatest: true, heatChosen: false };
     ui.nextSeed = { train: 0, test: 0, heldout: 0 }; // per pool: the next route New route draws
     const actions = {
       newRoute: () => newRoute(ui),
       toggleHeat: () => {
         $('heat-on').checked = !$('heat-on').checked;
+        ui.heatChosen = true;
       },
       importMap: (file) => importMap(ui, file),
     };
@@ -32,10 +35,23 @@
       if (e.target.files[0]) actions.importMap(e.target.files[0]);
       e.target.value = '';
     });
+    dom.on('route-adv', 'change', notices.guarded(() => setAdversaries(ui)));
+    dom.on('heat-on', 'change', () => {
+      ui.heatChosen = true;
+    });
     dom.on('heat-gen', 'input', () => {
       ui.followLatest = Number($('heat-gen').value) >= Number($('heat-gen').max);
     });
     return { actions, heat: () => heat(ui), update: () => update(ui), street: (i) => street(S, i) };
+  }
+
+  /** The adversary level chosen applies to the route driven now (the same route, rebuilt). */
+  function setAdversaries(ui) {
+    const level = Number($('route-adv').value);
+    const v = cityroutes.parseName(ui.S.trackName);
+    if (v) session.setRoute(ui.S, v.seed, level);
+    else newRoute(ui); // the map's own route has no seed: a route of the chosen pool, with them
+    ui.onTrackChange();
   }
 
   /** The next route of the chosen pool on this map (N). */
@@ -89,6 +105,9 @@
     const S = ui.S;
     const rd = S.road;
     const city = !!rd.city;
+    if (!ui.heatChosen) $('heat-on').checked = city;
+    const route = cityroutes.parseName(S.trackName); // the level shown is the route's own: nothing carries over
+    if (S.mode !== 'race') $('route-adv').value = String(route ? route.level : 0);
     $('city-row').hidden = !city;
     const attribution = rd.source.attribution || '';
     $('attribution').hidden = !attribution;

@@ -22,6 +22,44 @@
     return { doc: doc || emptyDoc(), undo: [], redo: [] };
   }
 
+  /** Throws an Error naming the first field of a stored drawing the editor could not work with
+   * (`where`: what it came from); returns the drawing. Checked before anything adopts it. */
+  function checkDoc(doc, where) {
+    const fail = (field, problem) => {
+      throw new Error(`${where}: ${field}: ${problem}`);
+    };
+    const num = (v) => typeof v === 'number' && Number.isFinite(v);
+    const index = (v, n) => Number.isInteger(v) && v >= -1 && v < n;
+    const list = (field) => {
+      if (!Array.isArray(doc[field])) fail(field, 'expected a list');
+      return doc[field];
+    };
+    if (!doc || typeof doc !== 'object' || Array.isArray(doc)) fail('(top level)', 'expected a drawing object');
+    for (const k of ['name', 'title']) if (typeof doc[k] !== 'string') fail(k, 'expected text');
+    const nodes = list('nodes');
+    nodes.forEach((p, i) => {
+      if (!p || !num(p.x) || !num(p.y)) fail(`nodes[${i}]`, 'expected { x, y } with numbers');
+    });
+    list('edges').forEach((e, i) => {
+      const ends = e && Number.isInteger(e.a) && Number.isInteger(e.b) && index(e.a, nodes.length) && e.a >= 0;
+      if (!ends || !index(e.b, nodes.length) || e.b < 0) fail(`edges[${i}]`, 'expected { a, b } naming two nodes');
+      if (!num(e.width) || e.width <= 0 || !Number.isInteger(e.lanes) || e.lanes < 1)
+        fail(`edges[${i}]`, 'expected a positive width and a whole number of lanes');
+      if (e.bend !== null && e.bend !== undefined && !(Array.isArray(e.bend) && num(e.bend[0]) && num(e.bend[1])))
+        fail(`edges[${i}].bend`, 'expected null or [x, y]');
+    });
+    for (const k of ['start', 'destination']) if (!index(doc[k], nodes.length)) fail(k, 'expected a node index or -1');
+    if (typeof doc.reverse !== 'boolean') fail('reverse', 'expected true or false');
+    list('obstacles').forEach((o, i) => {
+      if (!o || !num(o.x) || !num(o.y) || !num(o.w) || !num(o.h)) fail(`obstacles[${i}]`, 'expected { x, y, w, h }');
+    });
+    list('traffic').forEach((t, i) => {
+      if (!t || !index(t.from, nodes.length) || !index(t.to, nodes.length) || !num(t.speed))
+        fail(`traffic[${i}]`, 'expected { from, to, speed }');
+    });
+    return doc;
+  }
+
   function emptyDoc() {
     return {
       name: 'my-track',
@@ -223,6 +261,7 @@
   return {
     DEFAULTS,
     createEditor,
+    checkDoc,
     emptyDoc,
     edit,
     commit,

@@ -6,11 +6,12 @@
 (typeof module === 'object' ? require('../define.js')(module) : define)('page/editui', [
   'datafile',
   'page/dom',
+  'page/session',
   'page/editor',
   'page/edittrack',
   'page/edittools',
   'draw/editview',
-], function (datafile, dom, editor, edittrack, edittools, editview) {
+], function (datafile, dom, session, editor, edittrack, edittools, editview) {
   'use strict';
 
   const $ = dom.$;
@@ -61,9 +62,8 @@
     const text = store ? store.getItem(KEY) : null;
     if (!text) return editor.createEditor();
     try {
-      const ed = editor.createEditor(JSON.parse(text));
-      if (!Array.isArray(ed.doc.nodes)) throw new Error('no nodes');
-      return ed;
+      const doc = editor.checkDoc(datafile.parseJSON(text, `localStorage ${KEY}`), `localStorage ${KEY}`);
+      return editor.createEditor(doc);
     } catch (e) {
       const why = `The saved drawing could not be read (${e.message}); it stays stored until you save over it.`;
       notices.notify(why, true);
@@ -161,6 +161,7 @@
 
   function enter(ui) {
     const es = ui.es;
+    if (ui.S.mode === 'race') session.setMode(ui.S, 'train'); // no race HUD or standings over the drawing
     es.active = true;
     ui.S.paused = true;
     $('editor-section').hidden = false;
@@ -178,6 +179,7 @@
   /** The panel: the selected segment's fields, the name, undo / redo, problems and status. */
   function update(es) {
     if (!es.active) return;
+    $('race-section').hidden = true; // the editor's panel, not the race's
     const r = result(es);
     const d = es.ed.doc;
     const e = d.edges[es.selEdge];

@@ -37,16 +37,20 @@
       S.notice = '';
     }
     const training = S.mode === 'train' ? `training (${S.settings.optimizer})` : '';
-    $('mode-label').textContent = (training || MODE_TEXT[S.mode]) + (S.paused ? ' · paused' : '');
+    const watched = S.mode === 'watch' && S.watchSource !== 'stored' ? ` (${S.watchSource})` : '';
+    const from = training && S.initFrom ? ' from a brain' : '';
+    $('mode-label').textContent = (training || MODE_TEXT[S.mode]) + from + watched + (S.paused ? ' · paused' : '');
     const demos = S.demos.targets.length / 2;
     $('demo-count').textContent = demos ? `${demos} samples of your driving` : 'no driving recorded';
     $('pause').textContent = S.paused ? 'Resume' : 'Pause';
     $('view').textContent = parts.cam.mode === 'whole' ? 'Follow car' : 'Whole track';
     document.querySelectorAll('.speed').forEach((b) => {
-      b.setAttribute('aria-pressed', String(Number(b.dataset.speed) === S.speedIndex));
+      const realTime = S.mode === 'manual'; // a person drives at 1×, whatever is chosen
+      b.setAttribute('aria-pressed', String(Number(b.dataset.speed) === (realTime ? 0 : S.speedIndex)));
     });
     for (const m of ['train', 'watch', 'manual', 'expert']) {
-      $(`mode-${m}`).setAttribute('aria-pressed', String(S.mode === m));
+      const pressed = S.mode === m && (m !== 'watch' || S.watchSource === 'stored'); // Watch *stored* brain
+      $(`mode-${m}`).setAttribute('aria-pressed', String(pressed));
     }
     updateStats(S, parts);
     parts.city.update();
@@ -106,7 +110,7 @@
     const ep = S.episode;
     const i = S.focus;
     const lines = [
-      `speed        ${(ep.cars.speed[i] * STEPS_PER_S).toFixed(0)} px/s`,
+      `speed        ${(ep.status[i] === 0 ? ep.cars.speed[i] * STEPS_PER_S : 0).toFixed(0)} px/s`, // 0: stopped
       `checkpoints  ${ep.checkpoints[i]} / ${S.road.totalCheckpoints}`,
       `time         ${(ep.steps[i] / STEPS_PER_S).toFixed(1)} s`,
       `violations   ${ep.violations[i]}`,

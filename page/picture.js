@@ -40,6 +40,7 @@
       heat: layers.city.heat(),
       marks: rs.marks,
       racers: rs.racers,
+      preview: rs.preview || null,
     };
     if (pic.mode3d) draw3d(pic, state);
     else {
@@ -50,7 +51,7 @@
     const history = S.mode === 'train' ? S.trainer.history : [];
     if (history.length !== pic.chartLength || S.mode !== 'train') {
       const c = dom.fit(dom.$('chart'));
-      chart.drawChart(c.ctx, c.w, c.h, history);
+      chart.drawChart(c.ctx, c.w, c.h, history, S.mode === 'train' ? '' : 'the fitness chart follows training (T)');
       pic.chartLength = history.length;
     }
   }

@@ -23,6 +23,9 @@
   function attach(S, store, notices, demoBrains, onStart) {
     const ui = { S, store, notices, demoBrains: demoBrains || [], onStart, shown: '' };
     ui.pick = { to: -1, via: [], g: null }; // g: the map graph the picked nodes belong to
+    ui.previewKey = ''; // the stops previewLine (the route shown before the race) was found for
+    ui.previewG = null;
+    ui.previewLine = null;
     const actions = {
       start: () => start(ui),
       replay: () => {
@@ -143,22 +146,40 @@
       node(pick.to, 'destination');
       for (const v of pick.via) node(v, 'stop');
     }
-    return { marks, racers: null };
+    return { marks, racers: null, preview: city && pick.to >= 0 ? preview(ui, city) : null };
+  }
+
+  /** The race's route before it starts: Dijkstra from the route's start through the stops to the
+   * picked destination, as the race will build it ({ xs, ys }, or null when unreachable). */
+  function preview(ui, city) {
+    const pick = ui.pick;
+    const stops = [city.route.nodes[0]].concat(pick.via, [pick.to]);
+    const key = stops.join(',');
+    if (ui.previewKey === key && ui.previewG === city.g) return ui.previewLine;
+    const route = graph.routeThrough(city.g, stops);
+    ui.previewKey = key;
+    ui.previewG = city.g;
+    ui.previewLine = route ? graph.routePolyline(city.g, route) : null;
+    return ui.previewLine;
   }
 
   /** One racer's time, progress or outcome, as the HUD and the table show it. */
   function standing(row, withStatus) {
     if (row.timeS !== null) return `${row.timeS.toFixed(2)} s`;
     const share = `${(100 * row.progressShare).toFixed(0)} %`;
-    if (withStatus) return `${share} · ${row.status}`;
-    return row.status === 'running' ? share : row.status;
+    const status = row.status === 'offroad' ? 'off-road' : row.status;
+    if (withStatus) return `${share} · ${status}`;
+    return row.status === 'running' ? share : status;
   }
 
   /** The HUD text in a race: countdown, then places. */
   function hud(S) {
     const r = S.race;
-    const lines = [r.replayOf ? 'replay' : r.state === 'done' ? 'finished' : 'race'];
-    for (const row of race.standings(r)) {
+    const rows = race.standings(r);
+    const anyFinished = rows.some((row) => row.timeS !== null);
+    const over = anyFinished ? 'race over' : 'race over: nobody reached the finish';
+    const lines = [r.replayOf ? 'replay' : r.state === 'done' ? over : 'race'];
+    for (const row of rows) {
       lines.push(`${String(row.place).padStart(2)}. ${row.name.slice(0, 28).padEnd(28)} ${standing(row, false)}`);
     }
     return lines.join('\n');

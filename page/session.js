@@ -19,6 +19,7 @@
   'eval/crashmap',
   'city/race',
   'page/settings',
+  'car',
 ], function (
   road,
   network,
@@ -33,12 +34,14 @@
   crashmap,
   race,
   settings,
+  car,
 ) {
   'use strict';
 
   const MAX_DEMOS = 30000; // samples kept from a person's driving, for behaviour cloning
 
   const SPEEDS = Object.freeze([1, 4, 16, Infinity]); // steps per frame; Infinity = fast-forward
+  const HOLD_STEPS = 60; // a person's crash stays in view for 1 s before the run starts again
 
   const { DEFAULT_SETTINGS, shapeOf, sensorOf, trainerOptions } = settings;
 
@@ -59,6 +62,9 @@
       race: null, // race mode: the race (city/race.js)
       raceControls: new Float64Array(2), // race mode: the person's controls, from the keys
       watchBrain: null,
+      initFrom: null, // { genome, label }: training starts from this brain (trainFrom)
+      watchSource: '', // which brain is watched: 'stored', a file name, 'your cloned driving'
+      holdSteps: 0, // steps a person's ended run has stayed in view (HOLD_STEPS, then a new run)
       keys: controls.createKeyState(),
       notice: '',
       focus: 0,
@@ -82,11 +88,12 @@
   function setTrack(s, name) {
     const data = trackData(s, name);
     if (!data) throw new Error(`no track named "${name}"`);
+    const built = road.buildRoad(data, `tracks/${name}.js`); // a track that does not build changes nothing
     if (s.mode === 'race') {
       s.mode = 'train';
       s.race = null;
     }
-    s.road = road.buildRoad(data, `tracks/${name}.js`);
+    s.road = built;
     s.trackName = name;
     restart(s);
   }
@@ -113,7 +120,12 @@
     while (s.tracks[name]) name = `${track.name}-${k++}`;
     const data = Object.assign({}, track, { name });
     s.tracks[name] = data;
-    setTrack(s, name);
+    try {
+      setTrack(s, name);
+    } catch (e) {
+      delete s.tracks[name]; // a map that does not build is not offered
+      throw e;
+    }
     return name;
   }
 
@@ -150,12 +162,14 @@
   function restart(s) {
     s.notice = '';
     s.paused = false;
+    s.holdSteps = 0;
     if (s.mode === 'race') {
       enterRace(s, race.createRace(s.race.mapData, s.race.from, s.race.to, s.race.racers, s.race.options));
       return;
     }
     if (s.mode === 'train') {
-      s.trainer = trainer.createTrainer([s.road], trainerOptions(s.settings));
+      const from = s.initFrom ? { initGenome: s.initFrom.genome } : {}; // train.js --init
+      s.trainer = trainer.createTrainer([s.road], Object.assign(trainerOptions(s.settings), from));
       s.episode = trainer.startEpisode(s.trainer, 0);
       s.crashes = crashmap.createCrashMap();
     } else {
@@ -188,6 +202,14 @@
     s.mode = mode;
     s.paused = false;
     restart(s);
+  }
+
+  /** Training that starts from a brain (as train.js --init): car 0 drives it unchanged, the others
+   * are perturbed copies. The brain must fit the settings (storage.incompatibility); Restart keeps
+   * starting from it, the Train button starts from random weights again. */
+  function trainFrom(s, brain, label) {
+    s.initFrom = { genome: Array.from(brain.genome), label };
+    setMode(s, 'train');
   }
 
   function applySettings(s, settings) {
@@ -231,9 +253,19 @@
       if (tr.stopped) stoppedRun(s);
       s.episode = trainer.startEpisode(tr, 0);
     } else if ((s.mode === 'manual' || s.mode === 'expert') && !s.paused) {
-      // a person's run ends where they crash; it starts again at once
+      // a person's run ends where they crash: the crash stays in view a moment, then a new run starts
+      if (s.holdSteps++ === 0) s.notice = `${runEnd(ep)}; starting again.`;
+      if (s.holdSteps < HOLD_STEPS) return;
+      s.holdSteps = 0;
       simulation.resetEpisode(ep, ep.genomes, [0]);
     }
+  }
+
+  /** How a driven run ended, in words. */
+  function runEnd(ep) {
+    const how = { finished: 'Finished', crashed: 'Crashed', offroad: 'Off the road', timeout: 'Out of time' };
+    const name = car.statusName(ep.status[0]);
+    return `${how[name] || name} after ${(ep.steps[0] / 60).toFixed(1)} s, ${ep.checkpoints[0]} checkpoints`;
   }
 
   /** A stopping rule of Algorithm 1 was met: pause, say which, and get ready to evolve on
@@ -333,16 +365,18 @@
   /** Continues a saved run (storage.populationRecord): same settings, track, counters, best,
    * history and population, so the next generations are those the run would have bred. */
   function resumePopulation(s, record) {
-    s.settings = Object.assign({}, DEFAULT_SETTINGS, record.settings);
+    const next = settings.check(Object.assign({}, DEFAULT_SETTINGS, record.settings), 'the stored population');
+    const stored = record.population.length / network.createNetwork(shapeOf(next)).size;
+    if (stored !== next.populationSize)
+      throw new Error(`the saved population has ${stored} genomes, its settings ask for ${next.populationSize}`);
+    s.settings = next; // nothing changed before this line
+    s.initFrom = null;
     s.mode = 'train';
     const saved = record.track ? trackData(s, record.track) : null;
     if (saved) s.road = road.buildRoad(saved, `tracks/${record.track}.js`);
     s.trackName = saved ? record.track : s.trackName;
     restart(s);
     const tr = s.trainer;
-    const stored = record.population.length / tr.net.size;
-    const asked = tr.fitness.length;
-    if (stored !== asked) throw new Error(`the saved population has ${stored} genomes, the settings ask for ${asked}`);
     const history = record.history || [];
     const state = { population: record.population, generation: record.generation, stagnant: record.stagnant || 0 };
     trainer.restore(tr, Object.assign(state, { history, best: record.best }));
@@ -381,6 +415,7 @@
     replayRace,
     restart,
     setMode,
+    trainFrom,
     applySettings,
     stepOnce,
     frame,

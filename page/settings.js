@@ -4,9 +4,11 @@
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('page/settings', [
   'genetic',
+  'network',
   'sensor',
   'trainer',
-], function (genetic, sensor, trainer) {
+  'optimizers/index',
+], function (genetic, network, sensor, trainer, optimizers) {
   'use strict';
 
   /** The page's settings, with the paper's defaults (Table 2, Section 3). */
@@ -56,5 +58,28 @@
     };
   }
 
-  return { DEFAULT_SETTINGS, shapeOf, sensorOf, trainerOptions };
+  /** Throws an Error naming the first bad setting (`where`: what the settings came from), before
+   * anyone adopts them: each field of the defaults' type, then the owners' own checks. */
+  function check(settings, where) {
+    const at = where ? `${where}: ` : '';
+    if (!settings || typeof settings !== 'object' || Array.isArray(settings))
+      throw new Error(`${at}settings: expected an object`);
+    for (const [k, def] of Object.entries(DEFAULT_SETTINGS)) {
+      const v = settings[k];
+      const ok = typeof def === 'number' ? typeof v === 'number' && Number.isFinite(v) : typeof v === typeof def;
+      if (!ok) throw new Error(`${at}settings.${k}: expected a ${typeof def}, got ${JSON.stringify(v)}`);
+    }
+    if (!optimizers.NAMES.includes(settings.optimizer))
+      throw new Error(`${at}settings.optimizer: expected one of ${optimizers.NAMES.join(', ')}`);
+    try {
+      genetic.options(trainerOptions(settings));
+      network.createNetwork(shapeOf(settings));
+      sensor.createSensor(sensorOf(settings));
+    } catch (e) {
+      throw new Error(`${at}settings: ${e.message}`);
+    }
+    return settings;
+  }
+
+  return { DEFAULT_SETTINGS, shapeOf, sensorOf, trainerOptions, check };
 });

@@ -7,7 +7,8 @@
 (typeof module === 'object' ? require('../define.js')(module) : define)('page/storage', [
   'network',
   'trainer',
-], function (network, trainer) {
+  'page/settings',
+], function (network, trainer, settings) {
   'use strict';
 
   const KEYS = Object.freeze({
@@ -125,8 +126,36 @@
     if (!r.population.every((v) => typeof v === 'number' && Number.isFinite(v)))
       return fail('population', 'every gene must be a finite number');
     if (!Number.isInteger(r.generation) || r.generation < 0) return fail('generation', 'expected a whole number');
-    if (!r.settings || typeof r.settings !== 'object') return fail('settings', 'missing');
+    const why = recordProblem(r, net);
+    if (why) return fail(why[0], why[1]);
     return { status: 'ok', record: r };
+  }
+
+  const isNum = (v) => typeof v === 'number' && Number.isFinite(v);
+  const isCount = (v) => Number.isInteger(v) && v >= 0;
+
+  /** [field, problem] for the first part of a population record that cannot be resumed, or null:
+   * settings, track, stagnation count, the best genome and the history the chart draws. */
+  function recordProblem(r, net) {
+    try {
+      settings.check(Object.assign({}, settings.DEFAULT_SETTINGS, r.settings));
+    } catch (e) {
+      return ['settings', e.message];
+    }
+    if (typeof r.settings !== 'object') return ['settings', 'missing'];
+    if (r.track !== undefined && typeof r.track !== 'string') return ['track', 'expected a track name'];
+    if (r.stagnant !== undefined && !isCount(r.stagnant)) return ['stagnant', 'expected a whole number'];
+    const b = r.best;
+    if (b !== null && b !== undefined) {
+      if (typeof b !== 'object' || !isNum(b.fitness) || !isCount(b.generation))
+        return ['best', 'expected { fitness, generation, genome }'];
+      if (!Array.isArray(b.genome) || b.genome.length !== net.size || !b.genome.every(isNum))
+        return ['best.genome', `expected ${net.size} finite numbers`];
+    }
+    if (r.history !== undefined && !Array.isArray(r.history)) return ['history', 'expected a list of generations'];
+    const bad = (r.history || []).findIndex((h) => !h || !isCount(h.generation) || !isNum(h.best) || !isNum(h.mean));
+    if (bad >= 0) return [`history[${bad}]`, 'expected { generation, best, mean, … } with numbers'];
+    return null;
   }
 
   function discardPopulation(store) {

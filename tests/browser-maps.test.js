@@ -74,10 +74,14 @@ pageTest('city maps in the page', async (t, page) => {
       "document.getElementById('notice').classList.contains('error') && " +
         "document.getElementById('notice-text').textContent.startsWith('broken.osm')",
     );
-    assert.match(
-      await c.eval("document.getElementById('notice-text').textContent"),
-      /^broken\.osm: line 4: not well-formed XML/,
-    );
+    let nodeVerdict = '';
+    try {
+      osmxml.parseOsm(fs.readFileSync(bad, 'utf8'), 'broken.osm');
+    } catch (e) {
+      nodeVerdict = e.message;
+    }
+    assert.match(nodeVerdict, /^broken\.osm: line 4: <node> is closed by <\/way>$/);
+    assert.equal(await c.eval("document.getElementById('notice-text').textContent"), nodeVerdict, 'one verdict');
     const empty = path.join(dir, 'paths.osm');
     fs.writeFileSync(
       empty,

@@ -55,7 +55,7 @@ test('a closed circuit drawn in the editor is one lap from the start, checks cle
     ],
     { encoding: 'utf8' },
   );
-  assert.match(out, /stopped: generations after 2 generations/);
+  assert.match(out, /stopped after 2 generations: the generation limit \(2\)/);
   const ev = JSON.parse(
     execFileSync(
       process.execPath,

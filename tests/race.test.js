@@ -90,3 +90,23 @@ test("a race goes through its stops in order along Dijkstra's route, and refuses
     /x: a racer's brain must be \[8-10-2\]/,
   );
 });
+
+test('a racer that crashed is placed behind a racer still driving, even with more progress', () => {
+  const racers = [
+    { name: 'crawler', genome: brain(0.05) },
+    { name: 'wall', genome: brain(3, 1) },
+  ];
+  const r = race.createRace(MAP, 3, 1, racers, { countdownSteps: 0, extras: false });
+  let k = 0;
+  while (r.ep.status[1] === 0 && k++ < 2000) race.stepRace(r, [0, 0]);
+  for (let j = 0; j < 5; j++) race.stepRace(r, [0, 0]);
+  assert.equal(r.ep.status[0], 0, 'the crawler is still driving');
+  assert.ok(r.ep.progress[1] > r.ep.progress[0], 'the crashed racer got further first');
+  assert.deepEqual(
+    race.standings(r).map((x) => [x.name, x.status]),
+    [
+      ['crawler', 'running'],
+      ['wall', 'offroad'],
+    ],
+  );
+});

@@ -172,3 +172,30 @@ test(
     session.setRoute(s, 1);
   }, /This track is a circuit/);
 });
+
+test('a map that fails to build is not added to the track list, and the session keeps its track', () => {
+  const s = session.createSession(TRACKS, { track: 'oval' });
+  const before = Object.keys(s.tracks).length;
+  const roads = [{ points: [[0, 0], [0, 1e9]], width: 100 }];
+  const bad = { format: 'neuroevo-track', version: 1, name: 'bad', roads };
+  assert.throws(() => session.addMap(s, bad), /tracks\/bad\.js: roads\[0\]\.points\[1\]/);
+  assert.equal(Object.keys(s.tracks).length, before);
+  assert.equal(s.trackName, 'oval');
+});
+
+test('a crash while driving yourself stays in view for a second, says so, then the run starts again', () => {
+  const s = session.createSession(TRACKS, { track: 'oval' });
+  session.setMode(s, 'manual');
+  s.keys.forward = true;
+  s.keys.left = true; // straight into the border
+  let k = 0;
+  while (s.episode.running > 0 && k++ < 3000) session.frame(s, 5, clock());
+  assert.equal(s.episode.running, 0, 'the car crashed');
+  const x = s.episode.cars.x[0];
+  for (let j = 0; j < 30; j++) session.frame(s, 5, clock());
+  assert.equal(s.episode.running, 0, 'half a second later the crash is still shown');
+  assert.equal(s.episode.cars.x[0], x);
+  assert.match(s.notice, /^(Crashed|Off the road) after \d+\.\d s, \d+ checkpoints; starting again\.$/);
+  for (let j = 0; j < 40; j++) session.frame(s, 5, clock());
+  assert.equal(s.episode.running, 1, 'then a new run');
+});

@@ -6,6 +6,8 @@ const network = require('../network.js');
 const trainer = require('../trainer.js');
 const nodeio = require('../cli/nodeio.js');
 const utils = require('../utils.js');
+const settings = require('../page/settings.js');
+const editor = require('../page/editor.js');
 
 function memoryStore() {
   const m = new Map();
@@ -89,4 +91,44 @@ test('a population record round-trips and a damaged one is refused by field', ()
   rec.population.pop();
   st.setItem(storage.KEYS.population, JSON.stringify(rec));
   assert.match(storage.readPopulation(st).error, /population: expected whole genomes of 112 numbers/);
+});
+
+test('a stored population whose history, best or settings are damaged is refused by field, not resumed', () => {
+  const tr = trainer.createTrainer([nodeio.loadTrack('oval')], { seed: 4, populationSize: 10 });
+  trainer.step(tr);
+  const st = memoryStore();
+  const pageSettings = Object.assign({}, settings.DEFAULT_SETTINGS, { populationSize: 10 });
+  const good = storage.populationRecord(tr, pageSettings, 'oval');
+  const damaged = [
+    ['history', 'x', /population\.v1: history: expected a list/],
+    ['history', [null], /history\[0\]: expected \{ generation, best, mean/],
+    ['settings', { populationSize: 'many' }, /settings: .*settings\.populationSize: expected a number/],
+    ['settings', { mutationRate: 7 }, /settings: /],
+    ['best', { fitness: 1, generation: 0, genome: [1] }, /best\.genome: expected 112 finite numbers/],
+    ['stagnant', -2, /stagnant: expected a whole number/],
+  ];
+  for (const [field, value, message] of damaged) {
+    storage.savePopulation(st, Object.assign({}, JSON.parse(JSON.stringify(good)), { [field]: value }));
+    const r = storage.readPopulation(st);
+    assert.equal(r.status, 'corrupt', `${field} = ${JSON.stringify(value)}`);
+    assert.match(r.error, message);
+  }
+});
+
+test('a stored editor drawing is checked field by field before the editor adopts it', () => {
+  const ed = editor.createEditor();
+  const a = editor.addNode(ed, 0, 0);
+  const b = editor.addNode(ed, 400, 0);
+  editor.connect(ed, a, b);
+  editor.addObstacle(ed, 200, 0);
+  assert.doesNotThrow(() => editor.checkDoc(JSON.parse(JSON.stringify(ed.doc)), 'd'), 'a real drawing passes');
+  const bad = [
+    [{ nodes: [null] }, /d: name: expected text/],
+    [Object.assign(editor.emptyDoc(), { nodes: [null] }), /d: nodes\[0\]: expected \{ x, y \}/],
+    [Object.assign(JSON.parse(JSON.stringify(ed.doc)), { start: 9 }), /d: start: expected a node index/],
+  ];
+  const e2 = JSON.parse(JSON.stringify(ed.doc));
+  e2.edges[0].b = 7;
+  bad.push([e2, /d: edges\[0\]: expected \{ a, b \} naming two nodes/]);
+  for (const [doc, message] of bad) assert.throws(() => editor.checkDoc(doc, 'd'), message);
 });

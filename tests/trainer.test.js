@@ -84,3 +84,14 @@ test('the stagnation rule stops a run that cannot improve', () => {
   assert.equal(tr.stopped, 'stagnation');
   assert.equal(tr.generation, 5);
 });
+
+test('a run resumed past the mean-fitness target does not stop at the next generation again', () => {
+  const options = { seed: 3, populationSize: 10, targetMeanFitness: -1e9 };
+  const tr = trainer.createTrainer([nodeio.loadTrack('oval')], options);
+  trainer.step(tr);
+  assert.equal(tr.stopped, 'target');
+  trainer.evolvePastStop(tr); // the page's Resume
+  for (let k = 0; k < 3; k++) trainer.step(tr);
+  assert.equal(tr.stopped, '', 'resumed runs go on until Pause, not one generation at a time');
+  assert.equal(tr.generation, 4);
+});

@@ -84,7 +84,7 @@
   });
   dom.on('res3d-auto', 'change', (e) => picture.setAutoResolution(parts.pic, e.target.checked));
   input.attach(S, parts, notices); // keys, zoom and pan, map clicks, dropped files, hidden tab
-  const pnl = panel.createPanel(S, parts, notices);
+  const pnl = panel.createPanel(S, parts, notices, store);
   notices.afterEach(() => panel.update(pnl));
 
   parts.settings.fill();

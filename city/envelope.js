@@ -20,6 +20,9 @@
     minSegmentPx: 1e-6, // px: shorter border pieces are dropped
     // px: endpoints this close are made one (clipping two outlines at their crossing gives two roundings of one point)
     weldPx: 0.01,
+    // px: a hole in the union smaller than this across is a sliver between pieces, not a place (a car
+    // is 50 px long); it is removed (dropSlivers)
+    maxSliverPx: 60,
   });
 
   /** Edge polylines: edges[e] = { xs, ys, halfWidth } (Float64Array points, travel order). Returns
@@ -280,7 +283,66 @@
         emit(out, ax, ay, bx, by, uncovered(pieces, list, i, ax, ay, bx, by, o.insideEpsPx), o.minSegmentPx);
       });
     });
-    return weld(out, o.weldPx, bothSidesInside(pieces, near));
+    return dropSlivers(weld(out, o.weldPx, bothSidesInside(pieces, near)), pieces, o.maxSliverPx);
+  }
+
+  /** Removes the holes in the union smaller than maxPx across: where three or more pieces meet
+   * inside a junction, their polygonal outlines can leave a tiny uncovered triangle in the middle
+   * of the carriageway, and a car touching it would crash. A closed chain of borders is such a
+   * sliver when it is that small and the road lies all round it (just outside its box, on all
+   * four sides); a small road of its own (the road inside the chain) is kept. */
+  function dropSlivers(flat, pieces, maxPx) {
+    const comps = chains(flat);
+    const drop = new Uint8Array(flat.length / 4);
+    for (const c of comps) {
+      const size = Math.hypot(c.box[2] - c.box[0], c.box[3] - c.box[1]);
+      if (size >= maxPx) continue;
+      const cx = (c.box[0] + c.box[2]) / 2;
+      const cy = (c.box[1] + c.box[3]) / 2;
+      const r = size / 2 + 1;
+      const around = [cx - r, cy, cx + r, cy, cx, cy - r, cx, cy + r];
+      let covered = true;
+      for (let k = 0; k < 8 && covered; k += 2) covered = containsPoint(pieces, around[k], around[k + 1]);
+      if (covered) for (const s of c.segs) drop[s] = 1;
+    }
+    const out = [];
+    for (let s = 0; s < drop.length; s++) {
+      if (!drop[s]) out.push(flat[4 * s], flat[4 * s + 1], flat[4 * s + 2], flat[4 * s + 3]);
+    }
+    return Float64Array.from(out);
+  }
+
+  /** The connected chains of welded segments (shared endpoints): [{ segs, box }]. */
+  function chains(flat) {
+    const n = flat.length / 4;
+    const parent = Int32Array.from({ length: n }, (_, i) => i);
+    const find = (i) => {
+      while (parent[i] !== i) i = parent[i] = parent[parent[i]];
+      return i;
+    };
+    const byPoint = new Map();
+    for (let s = 0; s < n; s++) {
+      for (const k of [0, 2]) {
+        const key = `${flat[4 * s + k]},${flat[4 * s + k + 1]}`;
+        const t = byPoint.get(key);
+        if (t === undefined) byPoint.set(key, s);
+        else parent[find(s)] = find(t);
+      }
+    }
+    const comps = new Map();
+    for (let s = 0; s < n; s++) {
+      const r = find(s);
+      if (!comps.has(r)) comps.set(r, { segs: [], box: [Infinity, Infinity, -Infinity, -Infinity] });
+      const c = comps.get(r);
+      c.segs.push(s);
+      for (const k of [0, 2]) {
+        c.box[0] = Math.min(c.box[0], flat[4 * s + k]);
+        c.box[1] = Math.min(c.box[1], flat[4 * s + k + 1]);
+        c.box[2] = Math.max(c.box[2], flat[4 * s + k]);
+        c.box[3] = Math.max(c.box[3], flat[4 * s + k + 1]);
+      }
+    }
+    return Array.from(comps.values());
   }
 
   /** Barriers that close every street a route does not take: the parts of the route's own

@@ -42,6 +42,7 @@
       'mode-watch': actions.watchStored,
       'brain-load': actions.watchStored,
       'brain-save': actions.save,
+      'quick-save': actions.save,
       'brain-discard': actions.discard,
       'brain-export': actions.exportBrain,
       'brain-train': actions.trainFrom,

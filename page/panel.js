@@ -25,9 +25,32 @@
   });
   const STEPS_PER_S = 60; // the simulation's fixed timestep
 
-  /** parts: { cam, perf, pic, worker, city, racing, editor }; notices shows the session's news. */
-  function createPanel(S, parts, notices) {
+  const SEEN_KEY = 'neuroevo-drive.seen.v1'; // localStorage: the start-here line was dismissed
+
+  /** parts: { cam, perf, pic, worker, city, racing, editor }; notices shows the session's news;
+   * store (localStorage or null) remembers that the first visit's start-here line was hidden. */
+  function createPanel(S, parts, notices, store) {
+    startHere(store);
     return { S, parts, notices };
+  }
+
+  /** The first visit's one line on what is happening and what to try first, until hidden. */
+  function startHere(store) {
+    let seen = false;
+    try {
+      seen = !!(store && store.getItem(SEEN_KEY));
+    } catch (e) {
+      seen = false; // a store that cannot be read: show the line
+    }
+    $('start-here').hidden = seen;
+    dom.on('start-close', 'click', () => {
+      $('start-here').hidden = true;
+      try {
+        if (store) store.setItem(SEEN_KEY, '1');
+      } catch (e) {
+        // a full or refused store: the line is hidden for this visit only
+      }
+    });
   }
 
   function update(panel) {

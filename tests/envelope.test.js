@@ -286,3 +286,52 @@ test('a dead end is capped, and a width change is joined without a gap', () => {
   assert.ok(!hits(10, 0, 590, 0), 'the road is open along its length');
   assert.ok(hits(320, 0, 320, 100) && hits(320, 0, 320, -100), 'the narrow part has walls on both sides');
 });
+
+test('no solid sliver inside a junction of the shipped maps: every small closed border is a road of its own', () => {
+  const cityroad = require('../city/cityroad.js');
+  const nodeio = require('../cli/nodeio.js');
+  for (const name of ['helsinki', 'kamppi']) {
+    const m = cityroad.buildCity(require(`../tracks/${name}.js`), name);
+    const b = m.borders;
+    // closed chains of border segments, by shared endpoints
+    const n = b.length / 4;
+    const parent = Array.from({ length: n }, (_, i) => i);
+    const find = (i) => (parent[i] === i ? i : (parent[i] = find(parent[i])));
+    const at = new Map();
+    for (let s = 0; s < n; s++) {
+      for (const k of [0, 2]) {
+        const key = `${b[4 * s + k]},${b[4 * s + k + 1]}`;
+        if (at.has(key)) parent[find(s)] = find(at.get(key));
+        else at.set(key, s);
+      }
+    }
+    const boxes = new Map();
+    for (let s = 0; s < n; s++) {
+      const r = find(s);
+      const box = boxes.get(r) || [Infinity, Infinity, -Infinity, -Infinity];
+      for (const k of [0, 2]) {
+        box[0] = Math.min(box[0], b[4 * s + k]);
+        box[1] = Math.min(box[1], b[4 * s + k + 1]);
+        box[2] = Math.max(box[2], b[4 * s + k]);
+        box[3] = Math.max(box[3], b[4 * s + k + 1]);
+      }
+      boxes.set(r, box);
+    }
+    for (const box of boxes.values()) {
+      const size = Math.hypot(box[2] - box[0], box[3] - box[1]);
+      if (size >= 60) continue; // smaller than a car's length is no place a car can be
+      const cx = (box[0] + box[2]) / 2;
+      const cy = (box[1] + box[3]) / 2;
+      const r = size / 2 + 1;
+      const ring = [
+        [cx - r, cy],
+        [cx + r, cy],
+        [cx, cy - r],
+        [cx, cy + r],
+      ];
+      const roadAllRound = ring.every(([x, y]) => envelope.containsPoint(m.pieces, x, y));
+      assert.ok(!roadAllRound, `${name}: a ${size.toFixed(1)} px border in the carriageway at (${cx | 0}, ${cy | 0})`);
+    }
+    assert.ok(nodeio.loadTrack(name).segs.length > 0);
+  }
+});

@@ -39,6 +39,7 @@
   }
 
   const versionText = (v) => (v === undefined ? 'no version' : `version "${v}"`);
+  const quoted = (v) => (v === undefined ? '(missing)' : `"${v}"`);
 
   /** Parses OSM XML text. Throws an OsmError naming the file and the line. */
   function parseOsm(text, fileName) {
@@ -161,7 +162,7 @@
         if (attrs.id === undefined) fail('a <node> without an id');
         const blank = (v) => v === undefined || v.trim() === '';
         if (!(Math.abs(lat) <= 90) || !(Math.abs(lon) <= 180) || blank(attrs.lat) || blank(attrs.lon))
-          fail(`node ${attrs.id}: lat/lon "${attrs.lat}", "${attrs.lon}" are not WGS84 degrees`);
+          fail(`node ${attrs.id}: lat/lon ${quoted(attrs.lat)}, ${quoted(attrs.lon)} are not WGS84 degrees`);
         if (osm.nodes.has(attrs.id)) fail(`node ${attrs.id} appears twice: which position is it?`);
         node = [lat, lon];
         osm.nodes.set(attrs.id, node);

@@ -168,6 +168,7 @@
     const items = g.items;
     const cellStart = g.cellStart;
     const sparse = g.keyRow !== null;
+    if (sparse && (r1 - r0 + 1) * (c1 - c0 + 1) > g.keyRow.length) return collectBySlot(g, r0, c0, r1, c1, out, q);
     for (let r = r0; r <= r1; r++) {
       for (let c = c0; c <= c1; c++) {
         const k = sparse ? slotOf(g, r, c) : r * g.cols + c;
@@ -178,6 +179,26 @@
             stamp[s] = q;
             out[n++] = s;
           }
+        }
+      }
+    }
+    return n;
+  }
+
+  /** collectSegments on a sparse grid for a box with more cells than the table has slots: each
+   * stored cell inside the box, so a query costs at most the roads' length, never the box's area. */
+  function collectBySlot(g, r0, c0, r1, c1, out, q) {
+    let n = 0;
+    const stamp = g.stamp;
+    for (let h = 0; h < g.keyRow.length; h++) {
+      const r = g.keyRow[h];
+      const c = g.keyCol[h];
+      if (r < r0 || r > r1 || c < c0 || c > c1) continue;
+      for (let p = g.cellStart[h], e = g.cellStart[h + 1]; p < e; p++) {
+        const s = g.items[p];
+        if (stamp[s] !== q) {
+          stamp[s] = q;
+          out[n++] = s;
         }
       }
     }

@@ -7,6 +7,7 @@
  *   protocol    the paper protocol, 150 cars × 75 generations on the default curriculum, through
  *               train.js with 1 and with 2 workers: wall time and peak RSS
  *   profile     a car-step's time by phase, and the limit estimate
+ *   sparse      two maps that are mostly empty space: build and drive time, peak RSS (sparse.js)
  * A car-step = sense (8 rays), think (forward pass), move and collide for one car; cars whose
  * episode ends start again at once, so all cars work every step. Node-only; speed lives here,
  * never in a test.
@@ -18,8 +19,9 @@ const { throughput } = require('./throughput.js');
 const { scaling } = require('./scaling.js');
 const { protocol } = require('./protocol.js');
 const prof = require('./profile.js');
+const { sparseMaps } = require('./sparse.js');
 
-const SECTIONS = ['throughput', 'scaling', 'protocol', 'profile'];
+const SECTIONS = ['throughput', 'scaling', 'protocol', 'profile', 'sparse'];
 const SPEC = [
   { name: 'only', type: 'string', def: SECTIONS.join(','), help: `sections to run (${SECTIONS.join(', ')})` },
   { name: 'cars', type: 'int', def: 150, min: 1, help: 'cars per scenario' },
@@ -71,6 +73,7 @@ async function main(argv) {
   if (only.includes('throughput') || only.includes('scaling')) await throughputSection(a, tracks, only, out);
   if (only.includes('protocol')) protocolSection(a, out);
   if (only.includes('profile')) profileSection(a, tracks, out);
+  if (only.includes('sparse')) sparseSection(a, out);
   if (a.json) process.stdout.write(JSON.stringify(out) + '\n');
   return 0;
 }
@@ -157,6 +160,23 @@ function profileSection(a, tracks, out) {
   }
   const machineLine = `${fmt(ray.testsPerSec)} ray–segment tests/s, ${fmt(mac.macsPerSec)} multiply-adds/s`;
   say(a, `machine, tight typed-array loops: ${machineLine}\n`);
+}
+
+/** Maps of empty space: memory follows the roads, not the box around them. */
+function sparseSection(a, out) {
+  say(a, '\nmaps that are mostly empty space (each in a fresh process; 150 cars × 300 steps)\n');
+  say(a, 'map          box cells  stored cells  build s  drive s  peak RSS MB\n');
+  out.sparse = sparseMaps();
+  for (const r of out.sparse) {
+    const cells = [
+      [fmt(r.boxCells), 10],
+      [fmt(r.storedCells), 12],
+      [r.buildS.toFixed(2), 7],
+      [r.driveS.toFixed(2), 7],
+      [r.peakRssMB, 11],
+    ];
+    say(a, `${r.kind.padEnd(11)} ${row(cells)}\n`);
+  }
 }
 
 if (require.main === module) {

@@ -77,6 +77,12 @@
     ctx.lineWidth = 2 * px;
     ctx.strokeStyle = COLORS.border;
     ctx.stroke(paths.borders);
+    if (0.35 * rd.path.w[0] < 6 * px) {
+      // the whole map: streets are a few pixels wide, so the route goes over the borders, solid
+      ctx.strokeStyle = COLORS.routeFar;
+      ctx.lineWidth = 5 * px;
+      ctx.stroke(paths.route);
+    }
     ctx.setLineDash([10 * px, 6 * px]);
     ctx.strokeStyle = COLORS.barrier;
     ctx.lineWidth = 3 * px;

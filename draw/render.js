@@ -27,6 +27,7 @@
     hit: '#ff3b30',
     building: '#3b4048',
     route: 'rgba(74,163,255,0.16)',
+    routeFar: 'rgba(74,163,255,0.9)', // the route seen from far away (the whole map)
     barrier: '#ff6b5e',
     adversary: '#ff9f1c',
   });

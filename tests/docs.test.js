@@ -18,7 +18,8 @@ const read = (f) => fs.readFileSync(path.join(ROOT, f), 'utf8');
 const PATH_LIKE = /^[\w.-]+(\/[\w.*-]+)*(\.(js|json|md|html|css|osm|png|svg)|\/)$/;
 const OUTPUTS = /^brains\//; // written by npm run train and train:city
 // files a reader makes, and names used as examples in the text
-const EXAMPLES = new Set(['my-track.json', 'my.json', 'b.json', 'x.js', 'file.js', 'index.js']);
+const EXAMPLES = new Set(['my-track.json', 'my-town.js', 'town.osm', 'my.json', 'b.json', 'x.js', 'file.js']);
+EXAMPLES.add('index.js');
 
 /** Repository paths a page mentions in backticks, with the line they are on and the folders
  * (`city/`) the line names, where a bare file name may be. */

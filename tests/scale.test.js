@@ -79,4 +79,10 @@ test('memory grows with the roads\' length, not their bounding box', () => {
   const out = new Int32Array(rd.segs.length / 4);
   const box = Float64Array.from([400000 - 50, 400000 - 50, 400000 + 50, 400000 + 50]);
   assert.ok(grid.collectSegments(g, box, out) >= 2, 'both borders are found half way along');
+  // a box with more cells than the table has slots is answered slot by slot, with the same result
+  const all = Float64Array.from([-1000, -1000, 900000, 900000]);
+  assert.equal(grid.collectSegments(g, all, out), rd.segs.length / 4, 'every segment, once');
+  const half = Float64Array.from([-1000, -1000, 400000, 400000]);
+  const n = grid.collectSegments(g, half, out);
+  assert.ok(n >= 2 && n < rd.segs.length / 4, `${n} of ${rd.segs.length / 4} segments in the first half`);
 });

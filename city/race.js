@@ -142,6 +142,15 @@
     return rows;
   }
 
+  /** The HUD's first line: 'replay', 'race' while it runs, and at the end 'race over' — or, when
+   * every racer crashed or ran out of time, that nobody reached the finish. */
+  function headline(race, rows) {
+    if (race.replayOf) return 'replay';
+    if (race.state !== 'done') return 'race';
+    const someoneFinished = (rows || standings(race)).some((row) => row.timeS !== null);
+    return someoneFinished ? 'race over' : 'race over: nobody reached the finish';
+  }
+
   /** A new race that replays this one step for step (same route, racers, traffic; the person's
    * recorded controls). */
   function replay(race) {
@@ -150,5 +159,5 @@
     return again;
   }
 
-  return { DEFAULTS, raceTrack, createRace, stepRace, standings, replay };
+  return { DEFAULTS, raceTrack, createRace, stepRace, standings, headline, replay };
 });

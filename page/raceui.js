@@ -176,9 +176,7 @@
   function hud(S) {
     const r = S.race;
     const rows = race.standings(r);
-    const anyFinished = rows.some((row) => row.timeS !== null);
-    const over = anyFinished ? 'race over' : 'race over: nobody reached the finish';
-    const lines = [r.replayOf ? 'replay' : r.state === 'done' ? over : 'race'];
+    const lines = [race.headline(r, rows)];
     for (const row of rows) {
       lines.push(`${String(row.place).padStart(2)}. ${row.name.slice(0, 28).padEnd(28)} ${standing(row, false)}`);
     }

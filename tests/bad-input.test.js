@@ -155,3 +155,11 @@ test('a converted city map given by path works wherever a shipped map does', () 
   assert.deepEqual(names, [`${map}-r2000000`, `${map}-r2000001`, `${map}-r1000000-a2`]);
   for (const n of names) assert.ok(nodeio.loadTrack(n).segs.length > 0);
 });
+
+test("the editor's import names the chosen file, not the track's own name", () => {
+  const edittrack = require('../page/edittrack.js');
+  const t = { format: 'neuroevo-track', version: 1, name: 'inner', graph: { nodes: [[0, 0]], edges: [] } };
+  assert.throws(() => edittrack.fromTrack(t, 'chosen.json'), /^TrackError: chosen\.json: graph\.nodes: /);
+  const circuit = { format: 'neuroevo-track', version: 1, name: 'inner', roads: [{ points: [[0, 0], [0, -500]] }] };
+  assert.throws(() => edittrack.fromTrack(circuit, 'chosen.json'), /chosen\.json: /);
+});

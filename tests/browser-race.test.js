@@ -126,4 +126,29 @@ pageTest('race mode and the 3D view in the page', async (t, page) => {
       assert.equal(await c.eval('app.session.mode'), 'train');
     },
   );
+
+  await t.test('the editor leaves the race behind; the adversary level and the heat map follow the route', async () => {
+    await c.eval("document.getElementById('race-start').click()"); // the destination picked above
+    assert.equal(await c.eval('app.session.mode'), 'race');
+    await c.eval("document.getElementById('mode-edit').click()");
+    assert.equal(await c.eval('app.session.mode'), 'train', 'no race under the drawing');
+    await page.frames();
+    assert.equal(await c.eval("document.getElementById('race-section').hidden"), true);
+    await c.eval("document.getElementById('editor-close').click()");
+    assert.equal(await c.eval("document.getElementById('heat-on').checked"), true, 'heat map on for a city map');
+    await c.eval("(() => { const s = document.getElementById('route-adv'); s.value = '2'; " +
+      "s.dispatchEvent(new Event('change')); })()");
+    assert.match(await c.eval('app.session.trackName'), /^helsinki-r\d+-a2$/, 'the level applies at once');
+    assert.ok((await c.eval('app.session.episode.adversaries.per')) > 0, 'adversaries on the route driven now');
+    await c.eval(
+      "(()=>{const s=document.getElementById('track'); s.value='kamppi'; s.dispatchEvent(new Event('change'));})()",
+    );
+    await page.frames();
+    assert.equal(await c.eval("document.getElementById('route-adv').value"), '0', 'no level carried to another map');
+    await c.eval(
+      "(()=>{const s=document.getElementById('track'); s.value='oval'; s.dispatchEvent(new Event('change'));})()",
+    );
+    await page.frames();
+    assert.equal(await c.eval("document.getElementById('heat-on').checked"), false, 'off on a circuit');
+  });
 });

@@ -109,4 +109,17 @@ test('a racer that crashed is placed behind a racer still driving, even with mor
       ['wall', 'offroad'],
     ],
   );
+  assert.equal(race.headline(r), 'race');
+});
+
+test('a race that every racer crashed ends with "nobody reached the finish", not "finished"', () => {
+  const r = race.createRace(MAP, 3, 1, [{ name: 'wall', genome: brain(3, 1) }], { countdownSteps: 0, extras: false });
+  let k = 0;
+  while (r.state !== 'done' && k++ < 5000) race.stepRace(r, [0, 0]);
+  assert.equal(r.state, 'done');
+  assert.equal(race.headline(r), 'race over: nobody reached the finish');
+  const won = race.createRace(MAP, 3, 1, [{ name: 'fast', genome: brain(3) }], { countdownSteps: 0, extras: false });
+  k = 0;
+  while (won.state !== 'done' && k++ < 20000) race.stepRace(won, [0, 0]);
+  assert.equal(race.headline(won), 'race over');
 });

@@ -25,6 +25,7 @@ const cdp = require('./cdp.js');
     // view's (resolution.js) to keep its frame rate
     await c.eval("document.getElementById('res3d-auto').click()");
     if (!process.argv.includes('--city-only')) await circuits(c);
+    else await c.eval("document.getElementById('start-close').click()");
     await city(c);
   } finally {
     await c.close();
@@ -153,7 +154,8 @@ async function circuits(c) {
     await c.waitFor('app.session.trainer.generation >= 6', 60000);
     await c.eval('document.querySelector(\'.speed[data-speed="0"]\').click()');
     await cdp.sleep(2500); // the new generation is on its way round
-    await c.screenshot(path.join(__dirname, '..', 'docs', 'training.png'));
+    await c.screenshot(path.join(__dirname, '..', 'docs', 'training.png')); // a first visit, with its line
+    await c.eval("document.getElementById('start-close').click()"); // the other pictures without it
     await c.eval("document.getElementById('brain-save').click()");
     await c.eval(
       "(() => { const s = document.getElementById('track'); s.value = 'obstacles'; s.dispatchEvent(new " +

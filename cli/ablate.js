@@ -61,6 +61,7 @@ async function main(argv) {
   if (!pick.includes(0)) pick.unshift(0);
   const trainNames = nodeio.expandTracks(a.tracks);
   const testNames = nodeio.expandTracks(`test:${a.test}`);
+  nodeio.checkWritable(path.join(a.out, 'report.json')); // before the run, not after it
   const roads = trainNames.map((t) => nodeio.loadTrack(t));
   const testRoads = testNames.map((t) => nodeio.loadTrack(t));
   const t0 = Date.now();

@@ -148,6 +148,7 @@ async function main(argv) {
     process.stdout.write(cli.help('city.js — Phase 2: urban driving on a real map, measured', usage, SPEC));
     return 0;
   }
+  nodeio.checkWritable(path.join(a.out, 'report.json')); // before the run, not after it
   const t0 = Date.now();
   const trainNames = nodeio.expandTracks(`${a.map}:train:${a.routes}`);
   const tests = {

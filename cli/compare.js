@@ -147,6 +147,7 @@ async function main(argv) {
   for (const nm of names) if (!optimizers.NAMES.includes(nm)) throw new cli.UsageError(`--optimizers: unknown "${nm}"`);
   const trainNames = nodeio.expandTracks(a.tracks);
   const testNames = nodeio.expandTracks(`test:${a.test}`);
+  nodeio.checkWritable(path.join(a.out, 'report.json')); // before the run, not after it
   const roads = trainNames.map((t) => nodeio.loadTrack(t));
   const testRoads = testNames.map((t) => nodeio.loadTrack(t));
   const budgets = [

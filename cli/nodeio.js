@@ -192,12 +192,26 @@ function outputTarget(file) {
   const special = !!st && (st.isFIFO() || st.isCharacterDevice() || st.isBlockDevice());
   if (!special) {
     try {
-      fs.mkdirSync(path.dirname(real), { recursive: true });
+      makeFolders(path.dirname(real));
     } catch (e) {
       throw new Error(`${file}: cannot be written: its folder cannot be made (${e.code || e.message})`);
     }
   }
   return { path: real, special };
+}
+
+/** mkdir -p, one level at a time (Node's recursive mkdir never returns on a file system that
+ * answers ENOENT to every mkdir, such as /proc). */
+function makeFolders(dir) {
+  const missing = [];
+  let d = dir;
+  while (!fs.existsSync(d)) {
+    missing.push(d);
+    const up = path.dirname(d);
+    if (up === d) break;
+    d = up;
+  }
+  for (const m of missing.reverse()) fs.mkdirSync(m);
 }
 
 function tempName(real) {

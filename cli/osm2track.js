@@ -90,6 +90,7 @@ function main(argv, out) {
     throw new osmxml.OsmError(inFile, '(file)', e.code === 'ENOENT' ? 'no such file' : e.message);
   }
   if (stat.isDirectory()) throw new osmxml.OsmError(inFile, '(file)', 'is a folder, not an .osm file');
+  nodeio.checkWritable(outFile);
   if (stat.size > MAX_BYTES)
     throw new osmxml.OsmError(
       inFile,

@@ -213,6 +213,7 @@ async function main(argv) {
   const trainNames = nodeio.expandTracks(a.train);
   const testNames = nodeio.expandTracks(`test:${a.test}`);
   for (const t of trainNames) if (testNames.includes(t)) throw new Error(`${t} is both a training and a test track`);
+  nodeio.checkWritable(path.join(a.out, 'report.json')); // before the run, not after it
   const roads = trainNames.map((t) => nodeio.loadTrack(t));
   const testRoads = testNames.map((t) => nodeio.loadTrack(t));
   const t0 = Date.now();

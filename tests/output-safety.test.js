@@ -151,3 +151,21 @@ test('text written into a generated .js track is only data, whatever the title',
   assert.equal(fs.existsSync(pwned), false, 'the title ran as code');
   assert.equal(loaded.title, track.title);
 });
+
+test('the report commands and osm2track refuse an unwritable output before their run', () => {
+  for (const script of ['reproduce', 'compare', 'ablate', 'city']) {
+    const t0 = Date.now();
+    const r = spawnSync(process.execPath, [path.join(__dirname, '..', 'cli', `${script}.js`), '--out', '/proc/nowhere'], {
+      encoding: 'utf8',
+    });
+    assert.equal(r.status, 1, `${script}: ${r.stderr}`);
+    assert.match(r.stderr, /\/proc\/nowhere\/report\.json: cannot be written/, script);
+    assert.ok(Date.now() - t0 < 20000, `${script} stopped at once`);
+  }
+  const osm = path.join(__dirname, '..', 'data', 'osm', 'helsinki-center.osm');
+  const r = spawnSync(process.execPath, [path.join(__dirname, '..', 'cli', 'osm2track.js'), osm, '/proc/x.js'], {
+    encoding: 'utf8',
+  });
+  assert.equal(r.status, 1, r.stderr);
+  assert.match(r.stderr, /\/proc\/x\.js: cannot be written/);
+});

@@ -155,9 +155,8 @@ test('text written into a generated .js track is only data, whatever the title',
 test('the report commands and osm2track refuse an unwritable output before their run', () => {
   for (const script of ['reproduce', 'compare', 'ablate', 'city']) {
     const t0 = Date.now();
-    const r = spawnSync(process.execPath, [path.join(__dirname, '..', 'cli', `${script}.js`), '--out', '/proc/nowhere'], {
-      encoding: 'utf8',
-    });
+    const cmd = [path.join(__dirname, '..', 'cli', `${script}.js`), '--out', '/proc/nowhere'];
+    const r = spawnSync(process.execPath, cmd, { encoding: 'utf8' });
     assert.equal(r.status, 1, `${script}: ${r.stderr}`);
     assert.match(r.stderr, /\/proc\/nowhere\/report\.json: cannot be written/, script);
     assert.ok(Date.now() - t0 < 20000, `${script} stopped at once`);

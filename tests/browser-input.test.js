@@ -161,6 +161,15 @@ pageTest(TITLE, async (t, page) => {
     assert.equal(await c.eval('app.session.initFrom'), null, 'Train starts from random weights again');
   });
 
+  await t.test('a person drives in real time, and the speed buttons say so', async () => {
+    await c.eval('document.querySelector(\'.speed[data-speed="1"]\').click()');
+    await c.eval("document.getElementById('mode-manual').click()");
+    await page.frames(20); // the panel's next update
+    const pressed = await c.eval("[...document.querySelectorAll('.speed')].map((b) => b.getAttribute('aria-pressed'))");
+    assert.deepEqual(pressed, ['true', 'false', 'false', 'false']);
+    await c.eval("document.getElementById('mode-train').click()");
+  });
+
   await t.test('the first visit says what to try, and the line stays hidden once closed', async () => {
     assert.equal(await c.eval("document.getElementById('start-here').hidden"), false);
     await c.eval("document.getElementById('start-close').click()");

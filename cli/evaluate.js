@@ -6,7 +6,8 @@
 'use strict';
 const cli = require('./flags.js');
 const nodeio = require('./nodeio.js');
-const { measureBrain, table } = require('../eval/measure.js');
+const { measureBrain, table, beside } = require('../eval/measure.js');
+const references = require('../eval/references.js');
 
 const SPEC = [
   { name: 'brain', type: 'string', def: 'brains/best-brain.json', help: 'the brain file to evaluate' },
@@ -17,6 +18,13 @@ const SPEC = [
     help: '"test" (held-out procedural circuits), or comma-separated names, files, gen-SEED, train:N, test:N',
   },
   { name: 'episodes', type: 'int', def: 20, min: 1, help: 'held-out circuits used by --tracks test' },
+  {
+    name: 'references',
+    type: 'string',
+    def: 'yes',
+    choices: ['yes', 'no'],
+    help: 'also drive the reference controllers (parked, random, blind lane follower, expert) on the same tracks',
+  },
   { name: 'json', type: 'bool', help: 'print one JSON object instead of the table' },
   { name: 'help', type: 'bool', help: 'show this help' },
 ];
@@ -35,15 +43,22 @@ function main(argv) {
   }
   const brain = nodeio.readBrain(a.brain);
   const names = a.tracks === 'test' ? nodeio.expandTracks(`test:${a.episodes}`) : nodeio.expandTracks(a.tracks);
-  const r = measureBrain(
-    brain,
-    names.map((n) => nodeio.loadTrack(n)),
-  );
-  process.stdout.write(
-    a.json
-      ? JSON.stringify(Object.assign({ brain: a.brain }, r)) + '\n'
-      : `${a.brain} on ${a.tracks === 'test' ? `${a.episodes} held-out circuits` : names.join(', ')}\n\n${table(r)}`,
-  );
+  const roads = names.map((n) => nodeio.loadTrack(n));
+  const r = measureBrain(brain, roads);
+  const refs = a.references === 'yes' ? references.measureAll(roads, { seed: 1, sensor: brain.meta.sensor }) : null;
+  if (a.json) {
+    const out = Object.assign({ brain: a.brain }, r);
+    if (refs) out.references = Object.fromEntries(Object.entries(refs).map(([k, v]) => [k, v.summary]));
+    process.stdout.write(JSON.stringify(out) + '\n');
+    return 0;
+  }
+  const where = a.tracks === 'test' ? `${a.episodes} held-out circuits` : names.join(', ');
+  process.stdout.write(`${a.brain} on ${where}\n\n${table(r)}`);
+  if (refs) {
+    const rows = [{ label: `the brain (${a.brain})`, summary: r.summary }];
+    for (const n of references.NAMES) rows.push({ label: references.TITLES[n], summary: refs[n].summary });
+    process.stdout.write(`\nthe same tracks, beside its floor and ceiling (eval/references.js)\n${beside(rows)}`);
+  }
   return 0;
 }
 

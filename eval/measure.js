@@ -102,5 +102,27 @@
     return cells.join(' ');
   }
 
-  return { scoreBrain, measureBrain, table };
+  /** One summary row per controller, the brain's first, so every figure stands beside its floor
+   * and its ceiling: rows = [{ label, summary }]. */
+  function beside(rows) {
+    const head =
+      'controller                         finished %  success %  nav score  efficiency %  avoided %  response s';
+    const out = [head];
+    for (const { label, summary: s } of rows) {
+      const avoided = s.encounters ? `${f1(s.collisionAvoidance)} (${s.avoided}/${s.encounters})` : '–';
+      const cells = [
+        label.slice(0, 34).padEnd(34),
+        f1(s.finishRate).padStart(10),
+        f1(s.successRate).padStart(10),
+        f1(s.navigationScore, 3).padStart(10),
+        f1(s.efficiency).padStart(13),
+        avoided.padStart(10),
+        f1(s.obstacleResponseS, 2).padStart(11),
+      ];
+      out.push(cells.join(' '));
+    }
+    return out.join('\n') + '\n';
+  }
+
+  return { scoreBrain, measureBrain, table, beside };
 });

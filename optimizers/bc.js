@@ -27,7 +27,9 @@
 
   /** The expert's controls for car i of ep, written into out[o], out[o + 1]. It is privileged: it
    * knows the route and the obstacles. It follows the centre of the nearest lane that is clear of
-   * obstacles ahead (pure pursuit), and brakes when the rays straight ahead see something close. */
+   * obstacles ahead (pure pursuit), and brakes when the rays straight ahead see something close.
+   * options.blind: the same lane follower blind to obstacles and traffic — it keeps the lane it is
+   * nearest and never brakes (a reference controller: eval/references.js). */
   function expertControls(ep, i, out, o, options) {
     const opt = Object.assign({}, DEFAULTS, options || {});
     const rd = ep.road;
@@ -39,7 +41,7 @@
     const lanes = rd.lanes;
     const lateral = (cars.x[i] - tmp[0]) * -tmp[3] + (cars.y[i] - tmp[1]) * tmp[2];
     const blocked = new Array(lanes).fill(false);
-    for (const ob of rd.obstacles) {
+    for (const ob of opt.blind ? [] : rd.obstacles) {
       const dx = ob.x - tmp[0];
       const dy = ob.y - tmp[1];
       const ahead = dx * tmp[2] + dy * tmp[3];
@@ -67,7 +69,7 @@
     const nr = ep.sensor.rayCount;
     const mid = Math.floor(nr / 2);
     const ahead = Math.min(ep.readings[i * nr + mid - 1] || 1, ep.readings[i * nr + mid] || 1);
-    out[o] = ahead < opt.brakeReading ? -0.6 : Math.abs(err) > 0.6 ? 0.3 : 1;
+    out[o] = ahead < opt.brakeReading && !opt.blind ? -0.6 : Math.abs(err) > 0.6 ? 0.3 : 1;
   }
 
   /** Drives the expert once on each road and records every step's readings and controls.

@@ -20,7 +20,10 @@ const FOLDERS = Object.freeze({
   '': { rule: "the paper's simulation step: sense, think, act, move, collide, score", may: ['', 'city', 'optimizers'] },
   city: { rule: 'road graph, junction borders, routes, OSM reading, races; DOM-free', may: ['', 'city'] },
   optimizers: { rule: 'the ask/tell optimizers and behaviour cloning; DOM-free', may: ['', 'optimizers'] },
-  eval: { rule: 'metrics, statistics, the track generator, reports; DOM-free', may: ['', 'city', 'eval'] },
+  eval: {
+    rule: 'metrics, reference controllers, statistics, the track generator, reports; DOM-free',
+    may: ['', 'city', 'optimizers', 'eval'],
+  },
   draw: { rule: 'drawing: reads state, never changes it', may: ['', 'city', 'eval', 'draw'] },
   page: { rule: "the page's state, UI parts and Web Workers; only main.js loads it", may: [...ENGINE, 'draw'] },
   cli: { rule: 'the commands, arguments, Node file I/O, the worker pool; Node only', may: [...ENGINE, 'cli'] },

@@ -1,0 +1,57 @@
+/* eval/references.js — the controllers every learning result is shown beside, on the same routes:
+ * its floor and its ceiling. parked (zero controls), random (a brain of random weights, Eq. 10,
+ * one per route from the seed), blind (the scripted lane follower of optimizers/bc.js, blind to
+ * obstacles and traffic: it keeps its lane and never brakes) and expert (the same follower with
+ * the privilege of knowing where the obstacles are: it changes lane and brakes). DOM-free.
+ */
+(typeof module === 'object' ? require('../define.js')(module) : define)('eval/references', [
+  'utils',
+  'network',
+  'sensor',
+  'simulation',
+  'optimizers/bc',
+  'eval/metrics',
+], function (utils, network, sensor, simulation, bc, metrics) {
+  'use strict';
+
+  const NAMES = Object.freeze(['parked', 'random', 'blind', 'expert']);
+  const TITLES = Object.freeze({
+    parked: 'parked car (zero controls)',
+    random: 'random brain (Eq. 10 weights)',
+    blind: 'lane follower blind to obstacles',
+    expert: 'privileged expert',
+  });
+
+  /** The metrics of reference `name` driving alone once per road: { perTrack, summary } as
+   * eval/measure.js's measureBrain gives for a brain. options: { seed, sensor (settings) }. */
+  function measureReference(name, roads, options) {
+    if (!NAMES.includes(name)) throw new Error(`unknown reference controller "${name}" (${NAMES.join(', ')})`);
+    const o = options || {};
+    const net = network.createNetwork('8-10-2');
+    const sens = sensor.createSensor(o.sensor || {});
+    const perTrack = roads.map((rd, k) => {
+      const ep = simulation.createEpisode(rd, { count: 1, net, sensor: sens, dropoutP: 0 });
+      const genome = new Float64Array(net.size);
+      if (name === 'random') network.initGenome(net, utils.createRng(utils.deriveSeed(o.seed || 1, 29, k)), genome, 0);
+      simulation.resetEpisode(ep, genome, [0]);
+      const scripted = name === 'blind' || name === 'expert';
+      if (scripted) ep.overrideIndex = 0; // the script drives, not the brain
+      const rec = metrics.createRecorder(ep);
+      const blind = { blind: name === 'blind' };
+      while (ep.running > 0 && ep.time < ep.maxSteps) {
+        if (scripted) bc.expertControls(ep, 0, ep.override, 0, blind);
+        simulation.stepEpisode(ep);
+        metrics.observe(rec);
+      }
+      return Object.assign({ track: rd.name }, metrics.carMetrics(rec, 0));
+    });
+    return { perTrack, summary: metrics.summarize(perTrack) };
+  }
+
+  /** Every reference on the same roads: { parked: { perTrack, summary }, … }. */
+  function measureAll(roads, options) {
+    return Object.fromEntries(NAMES.map((n) => [n, measureReference(n, roads, options)]));
+  }
+
+  return { NAMES, TITLES, measureReference, measureAll };
+});

@@ -17,7 +17,13 @@ const SPEC = [
     def: 'test',
     help: '"test" (held-out procedural circuits), or comma-separated names, files, gen-SEED, train:N, test:N',
   },
-  { name: 'episodes', type: 'int', def: 20, min: 1, help: 'held-out circuits used by --tracks test' },
+  {
+    name: 'episodes',
+    type: 'int',
+    def: 20,
+    min: 1,
+    help: 'held-out circuits used by --tracks test, and obstacle-dense circuits for track adaptation',
+  },
   {
     name: 'references',
     type: 'string',
@@ -44,8 +50,15 @@ function main(argv) {
   const brain = nodeio.readBrain(a.brain);
   const names = a.tracks === 'test' ? nodeio.expandTracks(`test:${a.episodes}`) : nodeio.expandTracks(a.tracks);
   const roads = names.map((n) => nodeio.loadTrack(n));
+  // track adaptation: success on a layout family never trained on (obstacle-dense circuits)
+  const unseen = nodeio.expandTracks(`dense:${a.episodes}`).map((n) => nodeio.loadTrack(n));
   const r = measureBrain(brain, roads);
+  r.summary.trackAdaptation = measureBrain(brain, unseen).summary.successRate;
   const refs = a.references === 'yes' ? references.measureAll(roads, { seed: 1, sensor: brain.meta.sensor }) : null;
+  if (refs) {
+    const again = references.measureAll(unseen, { seed: 1, sensor: brain.meta.sensor });
+    for (const n of references.NAMES) refs[n].summary.trackAdaptation = again[n].summary.successRate;
+  }
   if (a.json) {
     const out = Object.assign({ brain: a.brain }, r);
     if (refs) out.references = Object.fromEntries(Object.entries(refs).map(([k, v]) => [k, v.summary]));

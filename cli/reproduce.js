@@ -15,6 +15,7 @@ const trainer = require('../trainer.js');
 const parallel = require('./parallel.js');
 const stats = require('../eval/stats.js');
 const { measureBrain } = require('../eval/measure.js');
+const references = require('../eval/references.js');
 const { convergenceSvg } = require('../eval/svgchart.js');
 
 const SPEC = [
@@ -26,7 +27,14 @@ const SPEC = [
     def: `${nodeio.DEFAULT_CURRICULUM.join(',')},train:8`,
     help: 'training curriculum (names, gen-SEED, train:N)',
   },
-  { name: 'test', type: 'int', def: 30, min: 1, help: 'held-out circuits (test seed range) for the metrics' },
+  { name: 'test', type: 'int', def: 30, min: 1, help: 'held-out circuits for the metrics (and as many dense ones)' },
+  {
+    name: 'pool',
+    type: 'string',
+    def: 'test',
+    choices: ['test', 'validation'],
+    help: 'the held-out pool measured: validation for design choices, test only for the final report',
+  },
   { name: 'generations', type: 'int', def: 75, min: 1, help: 'generation cap' },
   { name: 'population', type: 'int', def: 150, min: 2, help: 'population size' },
   {
@@ -51,45 +59,37 @@ const PAPER = {
   obstacleResponseS: { label: 'Average obstacle response', unit: 's', initial: null, final: 0.42 },
 };
 
-/** Across-seed aggregate of one metric: Wilson (pooled counts) for rates, bootstrap for means. */
+/** Across-seed aggregate of one metric, the headline: the mean of the seeds' own values with a
+ * percentile bootstrap over the seeds (seeds, not checkpoints, are the independent trials). For
+ * rates, `pooled`: a Wilson interval on the counts pooled over the seeds, kept as a second figure. */
 function aggregate(evals, key) {
-  if (key === 'successRate' || key === 'trackAdaptation') {
-    const k = evals.reduce((s, e) => s + e.summary.checkpoints, 0);
-    const n = evals.reduce((s, e) => s + e.summary.totalCheckpoints, 0);
+  const values = evals.map((e) => e.summary[key]).filter((v) => v !== null && v !== undefined);
+  const b = values.length ? stats.bootstrapMean(values, 7) : { mean: null, lo: null, hi: null };
+  const out = { value: b.mean, lo: b.lo, hi: b.hi, method: `bootstrap over ${values.length} seeds` };
+  const counts = {
+    successRate: (s) => [s.checkpoints, s.totalCheckpoints],
+    collisionAvoidance: (s) => [s.avoided, s.encounters],
+    finishRate: (s) => [Math.round(s.outcomes.finished * s.episodes), s.episodes],
+  }[key];
+  if (counts) {
+    const k = evals.reduce((t, e) => t + counts(e.summary)[0], 0);
+    const n = evals.reduce((t, e) => t + counts(e.summary)[1], 0);
     const w = stats.wilson(k, n);
-    return { value: 100 * w.p, lo: 100 * w.lo, hi: 100 * w.hi, method: `Wilson, ${k}/${n} checkpoints` };
+    const pct = (v) => (v === null ? null : 100 * v);
+    const what = { successRate: 'checkpoints', collisionAvoidance: 'encounters', finishRate: 'episodes' }[key];
+    out.pooled = { value: pct(w.p), lo: pct(w.lo), hi: pct(w.hi), method: `Wilson, ${k}/${n} ${what}` };
   }
-  if (key === 'collisionAvoidance') {
-    const k = evals.reduce((s, e) => s + e.summary.avoided, 0);
-    const n = evals.reduce((s, e) => s + e.summary.encounters, 0);
-    const w = stats.wilson(k, n);
-    return {
-      value: w.p === null ? null : 100 * w.p,
-      lo: w.lo === null ? null : 100 * w.lo,
-      hi: w.hi === null ? null : 100 * w.hi,
-      method: `Wilson, ${k}/${n} encounters`,
-    };
-  }
-  if (key === 'finishRate') {
-    const k = evals.reduce((s, e) => s + Math.round(e.summary.outcomes.finished * e.summary.episodes), 0);
-    const n = evals.reduce((s, e) => s + e.summary.episodes, 0);
-    const w = stats.wilson(k, n);
-    return { value: 100 * w.p, lo: 100 * w.lo, hi: 100 * w.hi, method: `Wilson, ${k}/${n} episodes` };
-  }
-  const b = stats.bootstrapMean(
-    evals.map((e) => e.summary[key]),
-    7,
-  );
-  return { value: b.mean, lo: b.lo, hi: b.hi, method: `bootstrap over ${evals.length} seeds` };
+  return out;
 }
 
-/** Percentile bootstrap over the seeds' own values of a final metric. */
-function bootstrapOver(runs, f) {
-  const b = stats.bootstrapMean(runs.map(f), 11);
-  return { value: b.mean, lo: b.lo, hi: b.hi, method: `bootstrap over ${runs.length} seeds` };
+/** measureBrain on the test roads, with track adaptation: success on the unseen family. */
+function measureWithAdaptation(brain, testRoads, adaptRoads) {
+  const r = measureBrain(brain, testRoads);
+  r.summary.trackAdaptation = measureBrain(brain, adaptRoads).summary.successRate;
+  return r;
 }
 
-async function trainSeed(seed, a, roads, testRoads, progress) {
+async function trainSeed(seed, a, roads, testRoads, adaptRoads, progress) {
   const opts = { seed, populationSize: a.population, maxGenerations: a.generations };
   const tr = trainer.createTrainer(roads, opts);
   const pool = a.workers > 1 ? parallel.createPool(roads, opts, a.workers) : null;
@@ -124,8 +124,8 @@ async function trainSeed(seed, a, roads, testRoads, progress) {
       convergenceGeneration:
         tr.history.findIndex((h) => h.best >= finalBestFitness - 0.05 * Math.abs(finalBestFitness)) + 1,
       history: tr.history.map((h) => ({ best: h.best, mean: h.mean, maxProgressPx: h.maxProgressPx })),
-      initial: measureBrain(asBrain(initial), testRoads),
-      final: measureBrain(asBrain(best.genome), testRoads),
+      initial: measureWithAdaptation(asBrain(initial), testRoads, adaptRoads),
+      final: measureWithAdaptation(asBrain(best.genome), testRoads, adaptRoads),
       finalGenome: Array.from(best.genome),
     };
   } finally {
@@ -148,30 +148,34 @@ function markdown(rep) {
     `Metrics of each run's initial controller (the best of generation 1) and final controller (train.js's saved ` +
       `brain) on ${rep.testTracks.length} held-out procedural circuits (${rep.testTracks[0]} … ` +
       `${rep.testTracks[rep.testTracks.length - 1]}, seeds never trained on). Mean and 95 % interval across seeds: ` +
-      `Wilson score intervals on pooled counts for rates, percentile bootstrap over the seeds' means for the rest.`,
+      `a percentile bootstrap over the seeds' own values, for every metric (docs/results.md defines each).`,
     '',
   );
   L.push(`Machine: ${rep.machine}. Wall time: ${rep.wallS.toFixed(0)} s. Command: \`${rep.command}\`.`, '');
-  L.push('| metric | paper initial | ours initial | paper final | ours final |', '|---|---:|---:|---:|---:|');
+  const refs = rep.references || {};
+  const names = Object.keys(refs);
+  const head = `| metric | paper initial | ours initial | paper final | ours final | ${names.join(' | ')} |`;
+  L.push(head, `|---|---:|---:|---:|---:|${names.map(() => '---:|').join('')}`);
+  const refCells = (k, unit) => names.map((n) => fmt(refs[n][k], unit)).join(' | ');
   for (const [k, p] of Object.entries(PAPER)) {
     L.push(
       `| ${p.label}${p.unit ? ` (${p.unit})` : ''} | ${p.initial === null ? '–' : p.initial} | ` +
-        `${cell(rep.initial[k], p.unit)} | ${p.final} | ${cell(rep.final[k], p.unit)} |`,
+        `${cell(rep.initial[k], p.unit)} | ${p.final} | ${cell(rep.final[k], p.unit)} | ${refCells(k, p.unit)} |`,
     );
   }
+  const finished = `${cell(rep.initial.finishRate, '%')} | – | ${cell(rep.final.finishRate, '%')}`;
+  L.push(`| Routes finished (%) | – | ${finished} | ${refCells('finishRate', '%')} |`, '');
   L.push(
-    `| Routes finished (%) | – | ${cell(rep.initial.finishRate, '%')} | – | ${cell(rep.final.finishRate, '%')} |`,
+    'The last columns are the reference controllers on the same circuits (eval/references.js): a parked car, a ' +
+      'random brain, a lane follower blind to obstacles, the privileged expert. Track adaptation is the success ' +
+      'rate on as many obstacle-dense circuits (a generator setting never trained on). The same final rates on ' +
+      'counts pooled over the seeds (Wilson intervals, which treat every checkpoint or encounter as independent):',
     '',
   );
+  const pooled = (k) => cell(rep.final[k].pooled || {}, '%');
   L.push(
-    "Wilson intervals on pooled counts treat every checkpoint (or encounter) as an independent trial, so they leave " +
-      "out how much runs differ from seed to seed. The same final rates with a percentile bootstrap over the seeds' " +
-      "own values instead:",
-    '',
-  );
-  L.push(
-    `success rate ${cell(rep.seedSpread.successRate, '%')} %, collision avoidance ` +
-      `${cell(rep.seedSpread.collisionAvoidance, '%')} %, routes finished ${cell(rep.seedSpread.finishRate, '%')} %.`,
+    `success rate ${pooled('successRate')} %, collision avoidance ${pooled('collisionAvoidance')} %, routes ` +
+      `finished ${pooled('finishRate')} %.`,
     '',
   );
   L.push('Outcomes of the final controllers on the held-out circuits (share of episodes):', '');
@@ -211,15 +215,18 @@ async function main(argv) {
     return 0;
   }
   const trainNames = nodeio.expandTracks(a.train);
-  const testNames = nodeio.expandTracks(`test:${a.test}`);
+  const testNames = nodeio.expandTracks(`${a.pool}:${a.test}`);
   for (const t of trainNames) if (testNames.includes(t)) throw new Error(`${t} is both a training and a test track`);
   nodeio.checkWritable(path.join(a.out, 'report.json')); // before the run, not after it
   const roads = trainNames.map((t) => nodeio.loadTrack(t));
   const testRoads = testNames.map((t) => nodeio.loadTrack(t));
+  const adaptRoads = nodeio.expandTracks(`dense:${a.test}`).map((t) => nodeio.loadTrack(t));
+  const refs = referenceRows(testRoads, adaptRoads);
   const t0 = Date.now();
   const runs = [];
   for (let k = 1; k <= a.seeds; k++) {
-    const r = await trainSeed(k, a, roads, testRoads, (tr) => progress(a, k, tr, (Date.now() - t0) / 1000));
+    const tick = (tr) => progress(a, k, tr, (Date.now() - t0) / 1000);
+    const r = await trainSeed(k, a, roads, testRoads, adaptRoads, tick);
     runs.push(r);
     if (a.json) continue;
     const success = `${r.initial.summary.successRate.toFixed(1)} % → ${r.final.summary.successRate.toFixed(1)} %`;
@@ -227,6 +234,7 @@ async function main(argv) {
     process.stdout.write(`${process.stdout.isTTY ? '\n' : ''}${seed}; held-out success ${success}\n`);
   }
   const rep = report(a, argv, runs, trainNames, testNames, (Date.now() - t0) / 1000);
+  rep.references = refs;
   fs.mkdirSync(a.out, { recursive: true });
   nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(rep, null, 1) + '\n');
   nodeio.writeFileAtomic(path.join(a.out, 'report.md'), markdown(rep));
@@ -243,6 +251,16 @@ async function main(argv) {
     process.stdout.write(`\n${markdown(rep)}\n${written}\n`);
   }
   return 0;
+}
+
+/** The reference controllers' summaries on the same roads (eval/references.js), each with its
+ * track adaptation: { parked: summary, random, blind, expert }. */
+function referenceRows(testRoads, adaptRoads) {
+  const on = references.measureAll(testRoads, { seed: 1 });
+  const unseen = references.measureAll(adaptRoads, { seed: 1 });
+  return Object.fromEntries(
+    references.NAMES.map((n) => [n, Object.assign(on[n].summary, { trackAdaptation: unseen[n].summary.successRate })]),
+  );
 }
 
 /** The progress of seed k: a JSON line, a line redrawn on a terminal, or every 10th generation. */
@@ -277,11 +295,6 @@ function report(a, argv, runs, trainNames, testNames, wallS) {
     paper: PAPER,
     initial: agg('initial'),
     final: agg('final'),
-    seedSpread: {
-      successRate: bootstrapOver(runs, (r) => r.final.summary.successRate),
-      collisionAvoidance: bootstrapOver(runs, (r) => r.final.summary.collisionAvoidance),
-      finishRate: bootstrapOver(runs, (r) => r.final.summary.finishRate),
-    },
     finalOutcomes: Object.fromEntries(['finished', 'crashed', 'offroad', 'timeout'].map((k) => [k, share(k)])),
     seeds: runs.map((r) => ({
       seed: r.seed,

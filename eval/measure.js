@@ -77,7 +77,11 @@
     rows.push(`over ${s.episodes} episodes: ${rates}, navigation score ${nav}, efficiency ${f1(s.efficiency)} %,`);
     const avoidance = `collision avoidance ${f1(s.collisionAvoidance)} % (${s.avoided}/${s.encounters})`;
     const times = `completion time ${f1(s.completionTimeS)} s, path deviation ${f1(s.pathDeviation)} %`;
-    rows.push(`${times}, ${avoidance}, obstacle response ${f1(s.obstacleResponseS, 2)} s`);
+    const unanswered = s.unanswered ? ` (${s.unanswered} not answered)` : '';
+    rows.push(`${times}, ${avoidance}, obstacle response ${f1(s.obstacleResponseS, 2)} s${unanswered}`);
+    if (s.trackAdaptation !== undefined) {
+      rows.push(`track adaptation ${f1(s.trackAdaptation)} % (success on obstacle-dense circuits, never trained on)`);
+    }
     if (s.adversaryEncounters) {
       const adv = `${f1(s.adversaryAvoidance)} % (${s.adversaryAvoided}/${s.adversaryEncounters})`;
       rows.push(`adversarial vehicles (apart from the above): avoided ${adv}`);
@@ -106,7 +110,8 @@
    * and its ceiling: rows = [{ label, summary }]. */
   function beside(rows) {
     const head =
-      'controller                         finished %  success %  nav score  efficiency %  avoided %  response s';
+      'controller                         finished %  success %  nav score  efficiency %  avoided %  response s' +
+      '  adaptation %';
     const out = [head];
     for (const { label, summary: s } of rows) {
       const avoided = s.encounters ? `${f1(s.collisionAvoidance)} (${s.avoided}/${s.encounters})` : '–';
@@ -118,6 +123,7 @@
         f1(s.efficiency).padStart(13),
         avoided.padStart(10),
         f1(s.obstacleResponseS, 2).padStart(11),
+        f1(s.trackAdaptation).padStart(13),
       ];
       out.push(cells.join(' '));
     }

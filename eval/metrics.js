@@ -6,12 +6,15 @@
 (typeof module === 'object' ? require('../define.js')(module) : define)('eval/metrics', [
   'simulation',
   'car',
-], function (simulation, car) {
+  'roadpath',
+], function (simulation, car, roadpath) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
     stepSeconds: 1 / 60, // one simulation step
-    responseThreshold: 0.2, // a control (a or θ) that moves this far from its value at first sight is a response
+    responseThreshold: 0.2, // throttle eased this far below its value at sight: a response (braking)
+    awayPx: 5, // px: the lateral gap to the object grown this much since sight: a response (turning away)
+    sightSlackPx: 30, // px: a ray's hit within this of an object's distance (± its half-length) is that object
     passMarginPx: 40, // an object is passed once the car's route progress is this far beyond it
   });
 
@@ -38,37 +41,45 @@
       lateralSum: new Float64Array(n),
       lateralSteps: new Int32Array(n),
       stepsSeen: new Int32Array(n),
-      seenAt: new Int32Array(n * objects).fill(-1), // step an object first came within sensor range
-      a0: new Float64Array(n * objects),
-      t0: new Float64Array(n * objects), // controls at first sight
+      seenAt: new Int32Array(n * objects).fill(-1), // step a ray first saw the object in the car's way
+      a0: new Float64Array(n * objects), // throttle at sight
+      t0: new Float64Array(n * objects), // lateral separation from the object at sight, px
       respondedAt: new Int32Array(n * objects).fill(-1),
       contact: new Uint8Array(n * objects),
       seenProgress: new Float64Array(n * objects), // the car's route progress when it first saw the object
+      objLat: new Float64Array(n * objects), // the object's lateral position at sight (+ = right)
+      pos: new Float64Array(4), // scratch: an object's x, y, half-length, half-width
+      tmp: new Float64Array(5), // scratch: a point of the route
+      tmp2: new Float64Array(5),
     };
   }
 
-  /** Position and half-length of object k as car i sees it (out: x, y, half-length). */
+  /** Position and size of object k as car i sees it (out: x, y, half-length, half-width). */
   function objectPos(rec, k, out, i) {
     const rd = rec.ep.road;
     const no = rd.obstacles.length;
     const t = rec.ep.traffic;
     const a = rec.ep.adversaries;
     if (k < no) {
-      out[0] = rd.obstacles[k].x;
-      out[1] = rd.obstacles[k].y;
-      out[2] = rd.obstacles[k].h / 2;
+      const ob = rd.obstacles[k];
+      out[0] = ob.x;
+      out[1] = ob.y;
+      out[2] = ob.h / 2;
+      out[3] = Math.hypot(ob.w, ob.h) / 2; // half its diagonal: it blocks at any angle
       return;
     }
     if (k < no + t.count) {
       out[0] = t.x[k - no];
       out[1] = t.y[k - no];
       out[2] = t.lengthPx / 2;
+      out[3] = t.widthPx / 2;
       return;
     }
     const j = i * a.per + k - no - t.count;
     out[0] = a.x[j];
     out[1] = a.y[j];
     out[2] = a.lengthPx / 2;
+    out[3] = a.widthPx / 2;
   }
 
   const isAdversary = (rec, k) => k >= rec.ep.road.obstacles.length + rec.ep.traffic.count;
@@ -89,112 +100,187 @@
   /** Call after every stepEpisode: updates each car that drove this step. */
   function observe(rec) {
     const ep = rec.ep;
-    const rd = ep.road;
-    const cars = ep.cars;
-    const reach = ep.sensor.rayLengthPx;
-    const pos = new Float64Array(3);
     for (let i = 0; i < rec.n; i++) {
       if (ep.steps[i] === rec.stepsSeen[i]) continue; // did not drive this step
       rec.stepsSeen[i] = ep.steps[i];
-      const x = cars.x[i];
-      const y = cars.y[i];
-      // lateral distance to the nearest lane centre, from the chord between the car's gates
-      const G = rd.gateCount;
-      const k = ep.checkpoints[i] % G;
-      const nx = (k + 1) % G;
-      const ax = rd.gateX[k];
-      const ay = rd.gateY[k];
-      const vx = rd.gateX[nx] - ax;
-      const vy = rd.gateY[nx] - ay;
-      const len = Math.hypot(vx, vy) || 1;
-      const lateral = ((x - ax) * -vy + (y - ay) * vx) / len; // + = right of the centre line, as lane offsets
-      const w = Math.hypot(rd.gates[k * 4 + 2] - rd.gates[k * 4], rd.gates[k * 4 + 3] - rd.gates[k * 4 + 1]);
-      let best = Infinity;
-      for (let lane = 0; lane < rd.lanes; lane++) best = Math.min(best, Math.abs(lateral - rd.laneOffset(lane, w)));
-      rec.lateralSum[i] += best / (w / 2);
-      rec.lateralSteps[i]++;
-      const hitObject = ep.status[i] === S.CRASHED;
-      let nearest = -1;
-      let nearestD = Infinity;
-      for (let q = 0; q < rec.objects; q++) {
-        objectPos(rec, q, pos, i);
-        const d = Math.hypot(pos[0] - x, pos[1] - y);
-        const slot = i * rec.objects + q;
-        if (d <= reach + pos[2] && rec.seenAt[slot] < 0) {
-          rec.seenAt[slot] = ep.steps[i];
-          rec.seenProgress[slot] = ep.progress[i];
-          rec.a0[slot] = ep.outputs[i * 2];
-          rec.t0[slot] = ep.outputs[i * 2 + 1];
-        } else if (rec.seenAt[slot] >= 0 && rec.respondedAt[slot] < 0) {
-          if (
-            Math.abs(ep.outputs[i * 2] - rec.a0[slot]) > rec.o.responseThreshold ||
-            Math.abs(ep.outputs[i * 2 + 1] - rec.t0[slot]) > rec.o.responseThreshold
-          )
-            rec.respondedAt[slot] = ep.steps[i];
-        }
-        if (hitObject && d < nearestD) {
-          nearestD = d;
-          nearest = q;
-        }
-      }
-      if (nearest >= 0) rec.contact[i * rec.objects + nearest] = 1; // the crash was into the nearest object
+      const busy = observeObjects(rec, i);
+      if (!busy) deviation(rec, i); // a lane change around a blocking object is no deviation
     }
   }
 
-  /** The metrics of car i at the end of the episode (Section 3.F, Table 3). */
+  /** Path deviation this step: distance to the nearest lane centre, from the chord between the
+   * car's gates, as a fraction of half the road width. */
+  function deviation(rec, i) {
+    const ep = rec.ep;
+    const rd = ep.road;
+    const G = rd.gateCount;
+    const k = ep.checkpoints[i] % G;
+    const nx = (k + 1) % G;
+    const ax = rd.gateX[k];
+    const ay = rd.gateY[k];
+    const vx = rd.gateX[nx] - ax;
+    const vy = rd.gateY[nx] - ay;
+    const len = Math.hypot(vx, vy) || 1;
+    const lateral = ((ep.cars.x[i] - ax) * -vy + (ep.cars.y[i] - ay) * vx) / len; // + = right of the centre
+    const w = Math.hypot(rd.gates[k * 4 + 2] - rd.gates[k * 4], rd.gates[k * 4 + 3] - rd.gates[k * 4 + 1]);
+    let best = Infinity;
+    for (let lane = 0; lane < rd.lanes; lane++) best = Math.min(best, Math.abs(lateral - rd.laneOffset(lane, w)));
+    rec.lateralSum[i] += best / (w / 2);
+    rec.lateralSteps[i]++;
+  }
+
+  /** The car's frame on the route this step: rec.frame = [x, y, tx, ty] of the centre line. */
+  function routeFrame(rec, i) {
+    const rd = rec.ep.road;
+    const along = rd.startAlong + rec.ep.progress[i];
+    roadpath.pointAt(rd.path, rd.path.closed ? along % rd.path.length : along, rec.tmp, 0);
+    return rec.tmp;
+  }
+
+  /** Encounters of car i this step: an object is *met* on the first step a ray of the car hits it
+   * while it blocks the car's own line (the car would hit it by holding its lateral position), and
+   * is then answered by the first step the car brakes or moves away from it. A crash is charged to
+   * the nearest object. Returns whether an encounter is open (met, not yet passed or hit). */
+  function observeObjects(rec, i) {
+    const ep = rec.ep;
+    const cars = ep.cars;
+    const x = cars.x[i];
+    const y = cars.y[i];
+    const pos = rec.pos;
+    const reach = ep.sensor.rayLengthPx;
+    const carHalf = ep.spec.widthPx / 2;
+    let open = false;
+    let frame = null;
+    let nearest = -1;
+    let nearestD = Infinity;
+    for (let q = 0; q < rec.objects; q++) {
+      objectPos(rec, q, pos, i);
+      const d = Math.hypot(pos[0] - x, pos[1] - y);
+      const slot = i * rec.objects + q;
+      if (ep.status[i] === S.CRASHED && d < nearestD) {
+        nearestD = d;
+        nearest = q;
+      }
+      if (rec.seenAt[slot] < 0) {
+        if (d > reach + pos[2] || !rayHits(rec, i, q, d, pos[2])) continue;
+        frame = frame || routeFrame(rec, i);
+        const ahead = (pos[0] - x) * frame[2] + (pos[1] - y) * frame[3];
+        const objLat = (pos[0] - frame[0]) * -frame[3] + (pos[1] - frame[1]) * frame[2];
+        const carLat = (x - frame[0]) * -frame[3] + (y - frame[1]) * frame[2];
+        if (ahead <= 0 || !inTheWay(rec, q, frame, carLat - carHalf, carLat + carHalf, objLat, pos[3])) continue;
+        rec.seenAt[slot] = ep.steps[i];
+        rec.seenProgress[slot] = ep.progress[i];
+        rec.a0[slot] = ep.outputs[i * 2];
+        rec.t0[slot] = Math.abs(objLat - carLat); // lateral separation at sight
+        rec.objLat[slot] = objLat;
+      } else if (!resolved(rec, i, q, slot)) {
+        open = true;
+        if (rec.respondedAt[slot] < 0) {
+          frame = frame || routeFrame(rec, i);
+          const carLat = (x - frame[0]) * -frame[3] + (y - frame[1]) * frame[2];
+          const away = Math.abs(rec.objLat[slot] - carLat) - rec.t0[slot] > rec.o.awayPx;
+          const brakes = rec.a0[slot] - ep.outputs[i * 2] > rec.o.responseThreshold;
+          if (away || brakes) rec.respondedAt[slot] = ep.steps[i];
+        }
+      }
+    }
+    if (nearest >= 0) rec.contact[i * rec.objects + nearest] = 1; // the crash was into the nearest object
+    return open;
+  }
+
+  /** Does object q reach across the car's lateral band [lo, hi] (+ = right of the centre line)?
+   * A car by its half-width around objLat; an obstacle by its corners, measured across the route
+   * where the obstacle stands (its own place on the route, when it has one: bends do not fool it). */
+  function inTheWay(rec, q, frame, lo, hi, objLat, halfWidth) {
+    const rd = rec.ep.road;
+    const obstacles = rd.obstacles;
+    if (q >= obstacles.length) return objLat + halfWidth > lo && objLat - halfWidth < hi;
+    const poly = obstacles[q].poly;
+    if (obstacles[q].along !== undefined) {
+      const along = obstacles[q].along;
+      roadpath.pointAt(rd.path, rd.path.closed ? along % rd.path.length : along, rec.tmp2, 0);
+      frame = rec.tmp2;
+    }
+    let min = Infinity;
+    let max = -Infinity;
+    for (let c = 0; c < poly.length; c += 2) {
+      const lat = (poly[c] - frame[0]) * -frame[3] + (poly[c + 1] - frame[1]) * frame[2];
+      if (lat < min) min = lat;
+      if (lat > max) max = lat;
+    }
+    return max > lo && min < hi;
+  }
+
+  /** Does a ray of car i report object q (its kind, at about its distance d)? */
+  function rayHits(rec, i, q, d, half) {
+    const ep = rec.ep;
+    const nr = ep.sensor.rayCount;
+    const kind = q < ep.road.obstacles.length ? 2 : 3;
+    for (let r = 0; r < nr; r++) {
+      const k = ep.rayKinds[i * nr + r];
+      if (k === kind || (kind === 3 && k > 3)) {
+        if (Math.abs(ep.dists[i * nr + r] - d) <= half + rec.o.sightSlackPx) return true;
+      }
+    }
+    return false;
+  }
+
+  /** Has car i passed object q, or hit it? */
+  function resolved(rec, i, q, slot) {
+    const ep = rec.ep;
+    if (rec.contact[slot]) return true;
+    const rp = objectRoutePos(rec, q);
+    return rp !== null
+      ? ep.progress[i] > rp + rec.o.passMarginPx
+      : ep.progress[i] > rec.seenProgress[slot] + ep.sensor.rayLengthPx + rec.o.passMarginPx;
+  }
+
+  /** The metrics of car i at the end of the episode (Section 3.F, Table 3; docs/results.md). */
   function carMetrics(rec, i) {
     const ep = rec.ep;
     const rd = ep.road;
     const o = rec.o;
     const status = car.statusName(ep.status[i]);
-    let encounters = 0;
-    let avoided = 0;
-    let responses = 0;
-    let responseSum = 0;
-    let advEncounters = 0;
-    let advAvoided = 0;
+    const e = { encounters: 0, avoided: 0, responses: 0, responseSum: 0, unanswered: 0, adv: 0, advAvoided: 0 };
     for (let q = 0; q < rec.objects; q++) {
       const slot = i * rec.objects + q;
-      if (rec.seenAt[slot] < 0) continue;
-      const rp = objectRoutePos(rec, q);
-      // an object without a route position (city traffic, or an obstacle off the route) counts as
-      // passed once the car drove a ray's reach and the margin beyond where it first saw it
-      const passed =
-        rp !== null
-          ? ep.progress[i] > rp + o.passMarginPx
-          : ep.progress[i] > rec.seenProgress[slot] + ep.sensor.rayLengthPx + o.passMarginPx;
+      if (rec.seenAt[slot] < 0 || !resolved(rec, i, q, slot)) continue; // never met, or never reached
       const adv = isAdversary(rec, q);
-      if (rec.contact[slot]) {
-        if (adv) advEncounters++;
-        else encounters++;
-      } else if (passed) {
-        if (adv) {
-          advEncounters++;
-          advAvoided++;
-        } else {
-          encounters++;
-          avoided++;
-        }
+      if (adv) e.adv++;
+      else e.encounters++;
+      if (!rec.contact[slot]) {
+        if (adv) e.advAvoided++;
+        else e.avoided++;
       }
+      if (adv) continue;
       if (rec.respondedAt[slot] >= 0) {
-        responses++;
-        responseSum += (rec.respondedAt[slot] - rec.seenAt[slot]) * o.stepSeconds;
-      }
+        e.responses++;
+        e.responseSum += (rec.respondedAt[slot] - rec.seenAt[slot]) * o.stepSeconds;
+      } else e.unanswered++;
     }
+    const share = Math.min(1, Math.max(0, ep.progress[i]) / rd.routeLengthPx); // of the route driven
+    const clean = ep.steps[i] > 0 ? 1 - ep.violations[i] / ep.steps[i] : 0;
+    const finished = ep.status[i] === S.FINISHED;
+    const optimalSteps = rd.routeLengthPx / ep.spec.maxSpeedPx;
     return {
       status,
       successRate: (100 * ep.checkpoints[i]) / rd.totalCheckpoints, // Eq. 16
-      navigationScore: ep.steps[i] > 0 ? 1 - ep.violations[i] / ep.steps[i] : 1, // Eq. 17, as a fraction
-      // Eq. 18: optimal / actual
-      efficiency: ep.odometer[i] > 0 ? 100 * Math.min(1, ep.progress[i] / ep.odometer[i]) : 0,
-      completionTimeS: ep.status[i] === S.FINISHED ? ep.steps[i] * o.stepSeconds : null,
-      // % of half road width
+      // Eq. 17 with teeth: the clean share of the steps driven, times the share of the route driven
+      // (what a parked car or an early crash did not drive counts against it)
+      navigationScore: share * clean,
+      // Eq. 18 with teeth: the quickest possible time over the time taken, for a finished route
+      efficiency: finished ? 100 * Math.min(1, optimalSteps / ep.steps[i]) : 0,
+      // Eq. 18 as the paper writes it, actual / optimal distance, for a finished route
+      distanceRatio: finished && ep.progress[i] > 0 ? ep.odometer[i] / ep.progress[i] : null,
+      completionTimeS: finished ? ep.steps[i] * o.stepSeconds : null,
+      // % of half the road width, steps around a blocking object left out
       pathDeviation: rec.lateralSteps[i] > 0 ? (100 * rec.lateralSum[i]) / rec.lateralSteps[i] : 0,
-      encounters,
-      avoided, // collision avoidance = avoided / encounters (obstacles and passive traffic)
-      advEncounters,
-      advAvoided, // the same against adversarial vehicles (adversary.js), kept apart
-      obstacleResponseS: responses > 0 ? responseSum / responses : null,
+      encounters: e.encounters,
+      avoided: e.avoided, // collision avoidance = avoided / encounters (obstacles and passive traffic)
+      unanswered: e.unanswered, // encounters without a response
+      advEncounters: e.adv,
+      advAvoided: e.advAvoided, // the same against adversarial vehicles (adversary.js), kept apart
+      obstacleResponseS: e.responses > 0 ? e.responseSum / e.responses : null,
       steps: ep.steps[i],
       checkpoints: ep.checkpoints[i],
       totalCheckpoints: rd.totalCheckpoints,
@@ -231,11 +317,13 @@
       finishRate: 100 * outcomes.finished,
       navigationScore: mean((m) => m.navigationScore),
       efficiency: mean((m) => m.efficiency),
+      distanceRatio: mean((m) => (m.distanceRatio === undefined ? null : m.distanceRatio)),
       completionTimeS: mean((m) => m.completionTimeS),
       pathDeviation: mean((m) => m.pathDeviation),
       collisionAvoidance: enc > 0 ? (100 * av) / enc : null,
       encounters: enc,
       avoided: av,
+      unanswered: list.reduce((s, m) => s + (m.unanswered || 0), 0),
       adversaryAvoidance: aenc > 0 ? (100 * aav) / aenc : null,
       adversaryEncounters: aenc,
       adversaryAvoided: aav,

@@ -18,6 +18,7 @@
   const RANGES = Object.freeze({
     train: [0, 1000000], // seeds a training curriculum may use
     test: [1000000, 2000000], // seeds only evaluation uses: no test track is ever trained on
+    validation: [2000000, 3000000], // seeds design choices are measured on, so the test pool stays untouched
   });
 
   const DEFAULTS = Object.freeze({
@@ -29,6 +30,12 @@
     obstacleSizePx: [26, 40],
     minBendRadiusPx: 95, // tightest centre-line bend accepted (the car turns on a 60 px radius)
     lanes: 2,
+  });
+
+  // layout families never used in training, for track adaptation (Table 3): the generator with
+  // another setting. dense: two to three times the obstacles on narrower roads.
+  const FAMILIES = Object.freeze({
+    dense: Object.freeze({ obstacles: [8, 12], widthPx: [110, 140], name: 'dense' }),
   });
 
   const between = (rng, [lo, hi]) => lo + (hi - lo) * rng();
@@ -75,8 +82,8 @@
     const track = {
       format: 'neuroevo-track',
       version: 1,
-      name: `gen-${seed}`,
-      title: `Generated ${seed}`,
+      name: `${o.name || 'gen'}-${seed}`,
+      title: `Generated ${seed}${o.name ? ` (${o.name})` : ''}`,
       description: `procedural circuit, seed ${seed}`,
       roads: [{ points, closed: true, smooth: 4, widths, lanes: o.lanes }],
       route: { checkpointSpacingPx: 100, laps: 1 },
@@ -122,7 +129,7 @@
   /** `count` seeds of a split ('train' or 'test'), from its start (plus offset). */
   function seeds(split, count, offset) {
     const r = RANGES[split];
-    if (!r) throw new Error(`trackgen: split must be "train" or "test", got ${JSON.stringify(split)}`);
+    if (!r) throw new Error(`trackgen: split must be train, test or validation, got ${JSON.stringify(split)}`);
     const out = [];
     for (let k = 0; k < count; k++) {
       const s = r[0] + (offset || 0) + k;
@@ -133,12 +140,9 @@
   }
 
   function splitOf(seed) {
-    return seed >= RANGES.test[0] && seed < RANGES.test[1]
-      ? 'test'
-      : seed >= RANGES.train[0] && seed < RANGES.train[1]
-        ? 'train'
-        : null;
+    for (const [split, [lo, hi]] of Object.entries(RANGES)) if (seed >= lo && seed < hi) return split;
+    return null;
   }
 
-  return { RANGES, DEFAULTS, generate, seeds, splitOf, tightestBend };
+  return { RANGES, DEFAULTS, FAMILIES, generate, seeds, splitOf, tightestBend };
 });

@@ -93,11 +93,21 @@ test('reproduce.js writes a report of Table 3 with intervals, the convergence SV
   }
   const f = rep.final.successRate;
   assert.ok(f.lo <= f.value && f.value <= f.hi);
-  assert.equal(rep.final.trackAdaptation.value, rep.final.successRate.value); // success on held-out tracks
+  assert.match(f.method, /^bootstrap over 2 seeds$/, 'the headline interval is across seeds');
+  assert.match(f.pooled.method, /^Wilson, \d+\/\d+ checkpoints$/, 'pooled counts as a second figure');
+  // track adaptation is measured on another family of circuits, not copied from the success rate
+  const perSeed = rep.seeds.map((s) => s.final.summary.trackAdaptation);
+  assert.ok(perSeed.every((v) => typeof v === 'number'));
+  assert.equal(rep.final.trackAdaptation.value, (perSeed[0] + perSeed[1]) / 2);
+  assert.deepEqual(Object.keys(rep.references), ['parked', 'random', 'blind', 'expert']);
+  assert.equal(rep.references.parked.successRate, 0);
+  assert.ok(rep.references.parked.navigationScore < 0.001, 'a parked car drives no part of the route');
   assert.equal(rep.seeds.length, 2);
   assert.equal(rep.seeds[0].history.length, 3);
   const md = fs.readFileSync(path.join(dir, 'report.md'), 'utf8');
   assert.match(md, /\| Success rate \(Eq\. 16\) \(%\) \| 34\.2 \| [\d.]+ \[[\d.]+, [\d.]+\] \| 91\.7 \|/);
+  const head = /\| metric \| paper initial \| ours initial \| paper final \| ours final \| parked \| random \| blind/;
+  assert.match(md, head);
   assert.match(
     fs.readFileSync(path.join(dir, 'convergence.svg'), 'utf8'),
     /^<svg [^>]*>[\s\S]*<polyline[\s\S]*<\/svg>\n$/,

@@ -21,14 +21,19 @@ function drive(rd, controlAt, options) {
   return { ep, m: metrics.carMetrics(rec, 0) };
 }
 
-test('a car that drives the route straight and clean: 100 % success, navigation 1, efficiency 100 %', () => {
+test('a car that drives the route straight and clean: 100 % success, navigation 1, efficiency near 100 %', () => {
   const rd = straightRoad();
   const { ep, m } = drive(rd, () => [1, 0]);
   assert.equal(m.status, 'finished');
   assert.equal(m.successRate, 100); // Eq. 16
-  assert.equal(m.navigationScore, 1); // Eq. 17: no violation
-  // Eq. 18: every px driven advanced the route (the last step overshoots the finish)
-  assert.ok(Math.abs(m.efficiency - 100) < 0.05, `${m.efficiency}`);
+  assert.equal(m.navigationScore, 1); // Eq. 17 with teeth: the whole route, no violation
+  // Eq. 18 with teeth: the quickest possible time (route / top speed) over the time taken; only
+  // the start from standstill costs anything
+  const optimal = rd.routeLengthPx / ep.spec.maxSpeedPx;
+  assert.ok(Math.abs(m.efficiency - (100 * optimal) / ep.steps[0]) < 1e-9, `${m.efficiency}`);
+  assert.ok(m.efficiency > 95 && m.efficiency < 100, `${m.efficiency}`);
+  // the paper's actual / optimal distance: 1 when every px driven advanced the route
+  assert.ok(Math.abs(m.distanceRatio - 1) < 0.01, `${m.distanceRatio}`);
   assert.ok(Math.abs(m.completionTimeS - ep.steps[0] / 60) < 1e-12);
   assert.ok(m.pathDeviation < 1e-9, `${m.pathDeviation}`); // on the lane centre (1 lane: the centre line)
   assert.equal(m.encounters, 0);
@@ -57,20 +62,41 @@ test(
     'response time',
   () => {
   const rd = straightRoad({ obstacles: [{ along: 600, w: 40, h: 20 }] }); // near face 390 px ahead of the start
-  // full throttle; at step 120 (the block in sight since about step 90) steer left, too late to clear it
-  const { ep, m } = drive(rd, (t) => (t < 120 ? [1, 0] : [1, 0.3]));
+  // full throttle; at step 120 (a ray has seen the block since about step 113) ease off: too late
+  const { ep, m } = drive(rd, (t) => (t < 120 ? [1, 0] : [0.5, 0]));
   assert.equal(m.status, 'crashed');
   assert.equal(m.successRate, (100 * ep.checkpoints[0]) / rd.totalCheckpoints);
   assert.ok(m.successRate > 0 && m.successRate < 100);
   assert.equal(m.encounters, 1);
   assert.equal(m.avoided, 0);
-  // the block came within 150 px + half its length at step s; θ changed on the car's 121st step
+  // the crash step and the steps not driven count against navigation: it drove part of the route
+  assert.ok(m.navigationScore > 0 && m.navigationScore < 0.5, `${m.navigationScore}`);
+  assert.equal(m.efficiency, 0, 'an unfinished route is not efficient');
+  // a ray saw the block in the car's lane at step s; the throttle eased by 0.5 on the car's 121st
+  // step: the response (braking away from it)
   const seenStep = rec2SeenStep(rd);
   assert.ok(seenStep > 60 && seenStep < 120, `seen at ${seenStep}`);
-  assert.ok(
-    Math.abs(m.obstacleResponseS - (121 - seenStep) / 60) < 1e-9,
-    `${m.obstacleResponseS} vs ${(121 - seenStep) / 60}`,
-  );
+  assert.ok(Math.abs(m.obstacleResponseS - (121 - seenStep) / 60) < 1e-9, `${m.obstacleResponseS}`);
+  assert.equal(m.unanswered, 0);
+});
+
+test('holding the lane into a block: a failed encounter without a response; braking for it: a response', () => {
+  const rd = straightRoad({ obstacles: [{ along: 600, w: 40, h: 20 }] });
+  const blind = drive(rd, () => [1, 0]).m;
+  assert.equal(blind.status, 'crashed');
+  assert.deepEqual([blind.encounters, blind.avoided, blind.unanswered], [1, 0, 1]);
+  assert.equal(blind.obstacleResponseS, null);
+  // brake once the block is close, and stop short of it: met, answered, never passed (left out)
+  const careful = drive(rd, (t, ep) => (ep.cars.y[0] < -380 ? [-1, 0] : [1, 0]), { maxSteps: 600 });
+  assert.notEqual(careful.m.status, 'crashed');
+  assert.equal(careful.m.encounters, 0, 'stopped short: not passed, so not counted');
+});
+
+test('parked for the whole budget: no progress, navigation 0, efficiency 0', () => {
+  const rd = straightRoad();
+  const { m } = drive(rd, () => [0, 0]);
+  assert.equal(m.status, 'timeout');
+  assert.deepEqual([m.successRate, m.navigationScore, m.efficiency, m.distanceRatio], [0, 0, 0, null]);
 });
 
 /** The step at which the block first came within range, replayed the same way. */
@@ -79,20 +105,35 @@ function rec2SeenStep(rd) {
   simulation.resetEpisode(ep, new Float64Array(ep.net.size), [0]);
   ep.overrideIndex = 0;
   ep.override[0] = 1;
+  const rec = metrics.createRecorder(ep);
   for (;;) {
     simulation.stepEpisode(ep);
-    if (Math.abs(ep.cars.y[0] - -600) <= 150 + 10) return ep.steps[0];
+    metrics.observe(rec);
+    if (rec.seenAt[0] >= 0) return rec.seenAt[0];
   }
 }
 
-test('driving past an obstacle in the other lane counts as an avoided encounter', () => {
+test('driving past an obstacle in the other lane is no encounter: it never blocked the car', () => {
   const { m } = drive(road2(), () => [1, 0]);
   assert.equal(m.status, 'finished');
-  assert.equal(m.encounters, 1, JSON.stringify(m));
-  assert.equal(m.avoided, 1);
+  assert.equal(m.encounters, 0, JSON.stringify(m));
+  assert.equal(m.avoided, 0);
 });
 
-function road2() {
+test('changing lane around a block in its own lane: an avoided encounter, answered, and no deviation', () => {
+  const rd = road2({ offsetPx: -50 }); // the block in the car's own lane
+  // hold the left lane (x = −50) until a ray has seen the block ahead (180 px before it), then the right one
+  const { m } = drive(rd, (t, ep) => {
+    const target = ep.cars.y[0] > -520 ? -50 : 50;
+    return [1, Math.max(-1, Math.min(1, 0.03 * (ep.cars.x[0] - target) - 2 * ep.cars.angle[0]))];
+  });
+  assert.equal(m.status, 'finished', JSON.stringify(m));
+  assert.deepEqual([m.encounters, m.avoided], [1, 1]);
+  assert.ok(m.obstacleResponseS !== null && m.obstacleResponseS < 1, `${m.obstacleResponseS}`);
+  assert.ok(m.pathDeviation < 25, `the lane change is not counted as deviation: ${m.pathDeviation}`);
+});
+
+function road2(block) {
   return require('../road.js').buildRoad(
     {
       format: 'neuroevo-track',
@@ -109,13 +150,13 @@ function road2() {
         },
       ],
       start: { along: 200, lane: 0 },
-      obstacles: [{ along: 700, offsetPx: 50, w: 40, h: 20 }], // the block in the other lane
+      obstacles: [Object.assign({ along: 700, offsetPx: 50, w: 40, h: 20 }, block)], // the other lane by default
     },
     'wide.json',
   );
 }
 
-test('brushing the border k steps in a row: navigation score 1 − k / steps (Eq. 17)', () => {
+test('brushing the border k steps in a row: (1 − k / steps) × the share of the route driven (Eq. 17)', () => {
   const rd = straightRoad();
   const ep = simulation.createEpisode(rd, { count: 1 });
   simulation.resetEpisode(ep, new Float64Array(ep.net.size), [0]);
@@ -135,7 +176,9 @@ test('brushing the border k steps in a row: navigation score 1 − k / steps (Eq
   }
   const m = metrics.carMetrics(rec, 0);
   assert.equal(m.violations, 50);
-  assert.equal(m.navigationScore, 1 - 50 / 100);
+  const share = ep.progress[0] / rd.routeLengthPx;
+  assert.ok(share > 0 && share < 1);
+  assert.ok(Math.abs(m.navigationScore - (1 - 50 / 100) * share) < 1e-12, `${m.navigationScore}`);
 });
 
 test('summaries: rates over episodes and outcome shares that sum to 1', () => {

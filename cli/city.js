@@ -19,6 +19,7 @@ const parallel = require('./parallel.js');
 const stats = require('../eval/stats.js');
 const crashmap = require('../eval/crashmap.js');
 const { measureBrain } = require('../eval/measure.js');
+const references = require('../eval/references.js');
 const network = require('../network.js');
 const sensor = require('../sensor.js');
 
@@ -162,7 +163,10 @@ async function main(argv) {
   const runs = [];
   for (let seed = 1; seed <= a.seeds; seed++) runs.push(await runSeed(seed, a, trainNames, testRoads, t0));
   process.stdout.write('\n');
-  const report = summarize(a, runs, trainNames, tests, (Date.now() - t0) / 1000);
+  const refs = Object.fromEntries(
+    Object.entries(testRoads).map(([where, roads]) => [where, references.measureAll(roads, { seed: 1 })]),
+  );
+  const report = summarize(a, runs, trainNames, tests, (Date.now() - t0) / 1000, refs);
   fs.mkdirSync(a.out, { recursive: true });
   nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(report.json, null, 1) + '\n');
   nodeio.writeFileAtomic(path.join(a.out, 'report.md'), report.md);
@@ -226,7 +230,7 @@ function writeBrain(out, run, trainNames) {
   nodeio.writeFileAtomic(path.join(out, `city-brain-${run.seed}.json`), JSON.stringify(brain, null, 1) + '\n');
 }
 
-function summarize(a, runs, trainNames, tests, elapsedS) {
+function summarize(a, runs, trainNames, tests, elapsedS, refs) {
   const json = {
     map: a.map,
     seeds: a.seeds,
@@ -236,7 +240,7 @@ function summarize(a, runs, trainNames, tests, elapsedS) {
     elapsedS,
     results: {},
   };
-  const rows = results(a, runs, json);
+  const rows = results(a, runs, json).concat(referenceRows(a, refs, json));
   json.crashTrend = Object.fromEntries(runs.map((r) => [r.seed, r.crashTrend]));
   // the feedback question, seed by seed: pooled intervals treat checkpoints as independent and
   // understate how much runs differ, so the comparison is paired over the seeds
@@ -282,6 +286,27 @@ function results(a, runs, json) {
       const count = (x) => (x ? `${pct(x.value)} (${x.k}/${x.n})` : '–');
       const cells = [label, places[where], ci(s), ci(f), count(av), count(adv), pct(100 * crashed)];
       rows.push(`| ${cells.join(' | ')} |`);
+    }
+  }
+  return rows;
+}
+
+/** The reference controllers at each place (eval/references.js): the floor and the ceiling. */
+function referenceRows(a, refs, json) {
+  const places = PLACES(a);
+  const rows = [];
+  json.references = {};
+  for (const name of references.NAMES) {
+    json.references[name] = {};
+    for (const where of Object.keys(places)) {
+      const s = refs[where][name].summary;
+      json.references[name][where] = s;
+      const avoid = s.encounters ? `${pct(s.collisionAvoidance)} (${s.avoided}/${s.encounters})` : '–';
+      const advCount = `(${s.adversaryAvoided}/${s.adversaryEncounters})`;
+      const adv = s.adversaryEncounters ? `${pct(s.adversaryAvoidance)} ${advCount}` : '–';
+      const crashed = 100 * (s.outcomes.crashed + s.outcomes.offroad);
+      const cells = [`*${references.TITLES[name]}*`, places[where], pct(s.successRate), pct(s.finishRate), avoid, adv];
+      rows.push(`| ${cells.concat(pct(crashed)).join(' | ')} |`);
     }
   }
   return rows;

@@ -13,6 +13,7 @@ const nodeio = require('./nodeio.js');
 const stats = require('../eval/stats.js');
 const optimizers = require('../optimizers/index.js');
 const experiment = require('./experiment.js');
+const references = require('../eval/references.js');
 const { seriesSvg } = require('../eval/svgchart.js');
 
 const SPEC = [
@@ -111,6 +112,7 @@ function markdown(rep) {
     );
     L.push('|---|---:|---:|---:|---:|---:|---:|---:|');
     for (const [name, g] of Object.entries(b.groups)) L.push(groupRow(name, g, b));
+    for (const [name, s] of Object.entries(rep.references || {})) L.push(referenceRow(name, s));
     L.push('');
   }
   L.push(
@@ -121,6 +123,20 @@ function markdown(rep) {
   );
   L.push('![curves](curves.svg)', '');
   return L.join('\n') + '\n';
+}
+
+/** The reference controllers on the held-out circuits: { parked, random, blind, expert } summaries. */
+function referenceSummaries(testRoads) {
+  const all = references.measureAll(testRoads, { seed: 1 });
+  return Object.fromEntries(references.NAMES.map((n) => [n, all[n].summary]));
+}
+
+/** The reference controllers' row of a budget's table: held-out success, finished, avoidance. */
+function referenceRow(name, s) {
+  const avoid = s.collisionAvoidance === null ? '–' : f1(s.collisionAvoidance);
+  const title = `*${references.TITLES[name]}*`;
+  const cells = [title, f1(s.successRate), '–', f1(s.finishRate), avoid, '–', '–', '–'];
+  return `| ${cells.join(' | ')} |`;
 }
 
 /** One optimizer's row of a budget's table. */
@@ -165,6 +181,8 @@ async function main(argv) {
     trainTracks: trainNames,
     testTracks: testNames,
     budgets: [],
+    // the floor and the ceiling on the same held-out circuits (eval/references.js)
+    references: referenceSummaries(testRoads),
   };
   for (const b of budgets) {
     const runs = await runBudget(b, names, a, roads, testRoads, progress);

@@ -172,6 +172,11 @@ function markdown(rep) {
       'counts pooled over the seeds (Wilson intervals, which treat every checkpoint or encounter as independent):',
     '',
   );
+  const sr = rep.final.successRate;
+  const half = (sr.hi - sr.lo) / 2;
+  const need = Math.ceil(rep.seeds.length * (half / 3) ** 2);
+  const enough = half <= 3 ? 'within the aim of ±3 points' : `short of ±3 points, which needs about ${need} seeds`;
+  L.push(`The final success interval is ±${half.toFixed(1)} points over ${rep.seeds.length} seeds: ${enough}.`, '');
   const pooled = (k) => cell(rep.final[k].pooled || {}, '%');
   L.push(
     `success rate ${pooled('successRate')} %, collision avoidance ${pooled('collisionAvoidance')} %, routes ` +

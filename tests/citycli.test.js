@@ -57,5 +57,8 @@ test('city.js writes a report with every brain, every place and the paired feedb
   assert.match(md, /paired by seed/);
   assert.match(md, /- held-out north of the map: [+−]\d+\.\d points \[/);
   assert.match(md, /© OpenStreetMap contributors/);
+  assert.deepEqual(Object.keys(json.references), ['parked', 'random', 'blind', 'expert']);
+  assert.equal(json.references.parked.heldout.successRate, 0, 'the floor, at every place');
+  assert.match(md, /\| \*privileged expert\* \| held-out north of the map \| [\d.]+ \|/);
   for (const seed of [1, 2]) assert.ok(fs.existsSync(path.join(out, `city-brain-${seed}.json`)));
 });

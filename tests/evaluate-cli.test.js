@@ -143,6 +143,9 @@ test('compare.js and ablate.js run end to end on a small budget and write their 
   }
   assert.ok(rep.budgets[0].runs['cma-es'].every((r) => r.envSteps >= 200000));
   assert.match(fs.readFileSync(path.join(dir, 'report.md'), 'utf8'), /\| cma-es \| [\d.]+ \[/);
+  assert.deepEqual(Object.keys(rep.references), ['parked', 'random', 'blind', 'expert']);
+  const blindRow = /\| \*lane follower blind to obstacles\* \| [\d.]+ \|/;
+  assert.match(fs.readFileSync(path.join(dir, 'report.md'), 'utf8'), blindRow);
   assert.match(fs.readFileSync(path.join(dir, 'curves.svg'), 'utf8'), /<polyline/);
   const dir2 = fs.mkdtempSync(path.join(os.tmpdir(), 'abl-'));
   const b = run('ablate.js', [

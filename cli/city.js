@@ -5,8 +5,8 @@
  * vehicles on the routes; then Table 3's metrics of all four on held-out routes of the training
  * area, on routes in the held-out north of the map, and on held-out routes with adversaries
  * (their avoidance reported apart), and where each generation crashed (do later generations avoid
- * the zones where earlier ones crashed?). Writes report.md, report.json and the brains into
- * --out. Node-only.
+ * the zones where earlier ones crashed?). Writes report.md, report.json (cli/cityreport.js) and
+ * the brains into --out. Node-only.
  */
 'use strict';
 const fs = require('fs');
@@ -16,10 +16,10 @@ const cli = require('./flags.js');
 const nodeio = require('./nodeio.js');
 const trainer = require('../trainer.js');
 const parallel = require('./parallel.js');
-const stats = require('../eval/stats.js');
 const crashmap = require('../eval/crashmap.js');
 const { measureBrain } = require('../eval/measure.js');
 const references = require('../eval/references.js');
+const cityreport = require('./cityreport.js');
 const network = require('../network.js');
 const sensor = require('../sensor.js');
 
@@ -107,41 +107,6 @@ function oldZoneShare(crashes, early, top) {
   });
 }
 
-const pct = (v) => (v === null || v === undefined ? '–' : v.toFixed(1));
-
-function pooled(evals, key) {
-  const k = evals.reduce((s, e) => s + e.summary[key === 'success' ? 'checkpoints' : 'avoided'], 0);
-  const n = evals.reduce((s, e) => s + e.summary[key === 'success' ? 'totalCheckpoints' : 'encounters'], 0);
-  const w = stats.wilson(k, n);
-  return w.p === null ? null : { value: 100 * w.p, lo: 100 * w.lo, hi: 100 * w.hi, k, n };
-}
-
-function pooledAdversaries(evals) {
-  const k = evals.reduce((s, e) => s + e.summary.adversaryAvoided, 0);
-  const n = evals.reduce((s, e) => s + e.summary.adversaryEncounters, 0);
-  const w = stats.wilson(k, n);
-  return w.p === null ? null : { value: 100 * w.p, lo: 100 * w.lo, hi: 100 * w.hi, k, n };
-}
-
-function finishes(evals) {
-  const k = evals.reduce((s, e) => s + Math.round(e.summary.outcomes.finished * e.summary.episodes), 0);
-  const n = evals.reduce((s, e) => s + e.summary.episodes, 0);
-  const w = stats.wilson(k, n);
-  return { value: 100 * w.p, lo: 100 * w.lo, hi: 100 * w.hi, k, n };
-}
-
-const KINDS = (a) => ({
-  circuits: 'circuits only',
-  city: 'circuits → city, collision feedback',
-  cityNoFeedback: 'circuits → city, Eq. 7 only',
-  cityAdversarial: `circuits → city with adversaries (level ${a.adversaries}), feedback`,
-});
-const PLACES = (a) => ({
-  test: 'held-out routes, training area',
-  heldout: 'held-out north of the map',
-  adversarial: `held-out routes with adversaries (level ${a.adversaries})`,
-});
-
 async function main(argv) {
   const a = cli.parse(SPEC, argv);
   if (a.help) {
@@ -166,7 +131,7 @@ async function main(argv) {
   const refs = Object.fromEntries(
     Object.entries(testRoads).map(([where, roads]) => [where, references.measureAll(roads, { seed: 1 })]),
   );
-  const report = summarize(a, runs, trainNames, tests, (Date.now() - t0) / 1000, refs);
+  const report = cityreport.summarize(a, runs, trainNames, tests, (Date.now() - t0) / 1000, refs);
   fs.mkdirSync(a.out, { recursive: true });
   nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(report.json, null, 1) + '\n');
   nodeio.writeFileAtomic(path.join(a.out, 'report.md'), report.md);
@@ -230,165 +195,6 @@ function writeBrain(out, run, trainNames) {
   nodeio.writeFileAtomic(path.join(out, `city-brain-${run.seed}.json`), JSON.stringify(brain, null, 1) + '\n');
 }
 
-function summarize(a, runs, trainNames, tests, elapsedS, refs) {
-  const json = {
-    map: a.map,
-    seeds: a.seeds,
-    generations: a.generations,
-    trainRoutes: trainNames,
-    testRoutes: tests,
-    elapsedS,
-    results: {},
-  };
-  const rows = results(a, runs, json).concat(referenceRows(a, refs, json));
-  json.crashTrend = Object.fromEntries(runs.map((r) => [r.seed, r.crashTrend]));
-  // the feedback question, seed by seed: pooled intervals treat checkpoints as independent and
-  // understate how much runs differ, so the comparison is paired over the seeds
-  json.feedbackPaired = {};
-  const places = PLACES(a);
-  const pairedLines = Object.keys(places).map((where) => {
-    const p = pairedBySeed(
-      runs.map((r) => r.evals.city[where].summary.successRate),
-      runs.map((r) => r.evals.cityNoFeedback[where].summary.successRate),
-    );
-    json.feedbackPaired[where] = p;
-    const sign = (v) => (v === null ? '–' : `${v >= 0 ? '+' : '−'}${Math.abs(v).toFixed(1)}`);
-    const perSeed = `per seed ${p.a.map(pct).join(' / ')} against ${p.b.map(pct).join(' / ')}`;
-    const diff = `${sign(p.diff)} points [${sign(p.lo)}, ${sign(p.hi)}]`;
-    return `- ${places[where]}: ${diff}, better on ${p.better} of ${p.n} seeds (${perSeed})`;
-  });
-  return { md: markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines), json };
-}
-
-/** Each brain at each place, pooled over the seeds: the table's rows (json.results gets the numbers). */
-function results(a, runs, json) {
-  const places = PLACES(a);
-  const rows = [];
-  for (const [k, label] of Object.entries(KINDS(a))) {
-    json.results[k] = {};
-    for (const where of Object.keys(places)) {
-      const evals = runs.map((r) => r.evals[k][where]);
-      const s = pooled(evals, 'success');
-      const f = finishes(evals);
-      const av = pooled(evals, 'avoid');
-      const adv = pooledAdversaries(evals);
-      const crashes = evals.reduce((t, e) => t + e.summary.outcomes.crashed + e.summary.outcomes.offroad, 0);
-      const crashed = crashes / evals.length;
-      json.results[k][where] = {
-        successRate: s,
-        finishRate: f,
-        collisionAvoidance: av,
-        adversaryAvoidance: adv,
-        crashedOrOffroad: 100 * crashed,
-        perSeed: evals.map((e) => e.summary),
-      };
-      const ci = (x) => `${pct(x.value)} [${pct(x.lo)}, ${pct(x.hi)}]`;
-      const count = (x) => (x ? `${pct(x.value)} (${x.k}/${x.n})` : '–');
-      const cells = [label, places[where], ci(s), ci(f), count(av), count(adv), pct(100 * crashed)];
-      rows.push(`| ${cells.join(' | ')} |`);
-    }
-  }
-  return rows;
-}
-
-/** The reference controllers at each place (eval/references.js): the floor and the ceiling. */
-function referenceRows(a, refs, json) {
-  const places = PLACES(a);
-  const rows = [];
-  json.references = {};
-  for (const name of references.NAMES) {
-    json.references[name] = {};
-    for (const where of Object.keys(places)) {
-      const s = refs[where][name].summary;
-      json.references[name][where] = s;
-      const avoid = s.encounters ? `${pct(s.collisionAvoidance)} (${s.avoided}/${s.encounters})` : '–';
-      const advCount = `(${s.adversaryAvoided}/${s.adversaryEncounters})`;
-      const adv = s.adversaryEncounters ? `${pct(s.adversaryAvoidance)} ${advCount}` : '–';
-      const crashed = 100 * (s.outcomes.crashed + s.outcomes.offroad);
-      const cells = [`*${references.TITLES[name]}*`, places[where], pct(s.successRate), pct(s.finishRate), avoid, adv];
-      rows.push(`| ${cells.concat(pct(crashed)).join(' | ')} |`);
-    }
-  }
-  return rows;
-}
-
-/** Crashes of generations 1, 5 and the last, and their share in the early crash zones. */
-function trendText(runs, k) {
-  const lists = runs.map((r) => r.crashTrend[k]);
-  const at = (g) => lists.map((l) => l[Math.min(g, l.length - 1)]);
-  const mean = (xs, f) => xs.reduce((s, x) => s + f(x), 0) / xs.length;
-  const count = (xs) => mean(xs, (x) => x.crashes).toFixed(0);
-  const share = (xs) => pct(100 * mean(xs, (x) => x.inOldZones / Math.max(1, x.crashes)));
-  const first = at(0);
-  const fifth = at(4);
-  const last = lists.map((l) => l[l.length - 1]);
-  const zones = 'in the 10 hottest cells of generations 1–5';
-  const start = `generation 1: ${count(first)} crashes (${share(first)} % ${zones})`;
-  const end = `last generation: ${count(last)} (${share(last)} %)`;
-  return `${start}; generation 5: ${count(fifth)} (${share(fifth)} %); ${end}`;
-}
-
-function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
-  const stall = a['stall-is-crash'] === 'no' ? ' --stall-is-crash no' : '';
-  const flags = `--crash-penalty ${a['crash-penalty']} --near-miss-weight ${a['near-miss-weight']}${stall}`;
-  const size = `--seeds ${a.seeds} --routes ${a.routes} --test ${a.test} --generations ${a.generations}`;
-  const command = `node cli/city.js ${size} ${flags}`;
-  const machine = `${os.cpus()[0].model.trim()} (${os.cpus().length} cores) · Node ${process.version}`;
-  const stalls = a['stall-is-crash'] === 'yes' ? ', also for a car that stalls' : ', not for a car that stalls';
-  const feedback = `crash ${a['crash-penalty']} points${stalls}, near-miss weight ${a['near-miss-weight']}`;
-  const places3 = [
-    `${a.test} routes never trained on in the training area (${tests.test[0]} …)`,
-    `${a.test} routes in the held-out north of the map (${tests.heldout[0]} …)`,
-    `${a.test} held-out routes with adversaries (${tests.adversarial[0]} …; their avoidance apart)`,
-  ];
-  const setup = [
-    `Each seed: a brain evolved on the circuits (${nodeio.DEFAULT_CURRICULUM.join(', ')}), then ${a.routes} training`,
-    `routes of ${a.map} (${trainNames[0]} …), starting from it, with and without collision feedback (${feedback}),`,
-    `and with feedback on the same routes with adversaries of level ${a.adversaries}; ${a.generations}-generation`,
-    `cap, Table 2 defaults. Evaluated alone, without dropout, on ${places3[0]} ${places3[1]} and ${places3[2]}.`,
-    'Intervals: Wilson 95 % over pooled checkpoints / episodes / encounters.',
-  ];
-  const columns = [
-    'brain',
-    'routes',
-    'success rate % (Eq. 16)',
-    'routes finished %',
-    'collision avoidance %, obstacles and traffic',
-    'adversaries avoided %',
-    'crashed or off-road %',
-  ];
-  return [
-    `# Phases 2 and 3: urban driving on ${a.map}, and adversaries — measured`,
-    '',
-    `${new Date().toISOString().slice(0, 10)} · ${machine} · \`${command}\` · ${cli.duration(elapsedS)}`,
-    '',
-    setup.join(' '),
-    '',
-    `| ${columns.join(' | ')} |`,
-    '| --- | --- | --- | --- | --- | --- | --- |',
-    ...rows,
-    '',
-    'Collision feedback against Eq. 7 only, paired by seed (the same circuit brain continued both ways): success ' +
-      'with feedback minus without, mean over seeds with a bootstrap 95 % interval over the seeds:',
-    ...pairedLines,
-    '',
-    'Where the population crashed while training on the city (mean over seeds):',
-    `- with collision feedback: ${trendText(runs, 'city')}`,
-    `- Eq. 7 only: ${trendText(runs, 'cityNoFeedback')}`,
-    '',
-    'Map data © OpenStreetMap contributors, ODbL 1.0.',
-    '',
-  ].join('\n');
-}
-
-/** a[i] − b[i] over paired runs: the mean difference with a seeded bootstrap 95 % interval over
- * the pairs, and on how many pairs a is the higher. */
-function pairedBySeed(a, b) {
-  const d = a.map((v, i) => v - b[i]);
-  const ci = stats.bootstrapMean(d, 1);
-  return { diff: ci.mean, lo: ci.lo, hi: ci.hi, better: d.filter((x) => x > 0).length, n: d.length, a, b };
-}
-
 if (require.main === module) {
   main(process.argv.slice(2)).then(
     (code) => {
@@ -401,4 +207,4 @@ if (require.main === module) {
   );
 }
 
-module.exports = { SPEC, main, oldZoneShare, pairedBySeed };
+module.exports = { SPEC, main, oldZoneShare, pairedBySeed: cityreport.pairedBySeed };

@@ -6,9 +6,10 @@
 (typeof module === 'object' ? require('../define.js')(module) : define)('page/actions', [
   'page/dom',
   'page/session',
+  'page/sessionbrains',
   'page/camera',
   'page/picture',
-], function (dom, session, camera, picture) {
+], function (dom, session, sessionbrains, camera, picture) {
   'use strict';
 
   /** key (lower case) → action name, or a speed index for the number keys. */
@@ -84,7 +85,7 @@
 
   /** Behaviour cloning of the person's recorded driving, then watching the clone. */
   function clone(S, actions, notices) {
-    const brain = session.cloneDemos(S);
+    const brain = sessionbrains.cloneDemos(S);
     actions.watch(brain, 'your cloned driving');
     const loss = brain.meta.finalLoss.toFixed(4);
     const text = `Cloned ${brain.meta.demonstrations} samples of your driving (final loss ${loss}); watching it.`;

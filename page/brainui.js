@@ -7,10 +7,11 @@
   'datafile',
   'page/dom',
   'page/session',
+  'page/sessionbrains',
   'page/settings',
   'page/storage',
   'network',
-], function (datafile, dom, session, settings, storage, network) {
+], function (datafile, dom, session, sessionbrains, settings, storage, network) {
   'use strict';
 
   const $ = dom.$;
@@ -122,14 +123,14 @@
     const why = storage.incompatibility(brain, settings.shapeOf(S.settings), settings.sensorOf(S.settings));
     if (why) throw new Error(`This brain cannot be trained with the current settings: ${why}.`);
     const label = brainSummary(brain);
-    session.trainFrom(S, brain, label);
+    sessionbrains.trainFrom(S, brain, label);
     ui.hooks.onTrainFrom();
     const how = 'car 0 drives it unchanged, the other cars are perturbed copies';
     ui.notices.notify(`Training from the brain ${label}: ${how}. Train starts from random weights again.`);
   }
 
   function save(ui) {
-    const b = session.bestBrain(ui.S);
+    const b = sessionbrains.bestBrain(ui.S);
     if (!b) throw new Error(NO_BRAIN);
     storage.saveBrain(ui.store, Object.assign(b, { savedAt: new Date().toISOString(), track: ui.S.trackName }));
     refreshStored(ui);
@@ -137,7 +138,7 @@
   }
 
   function exportBrain(S) {
-    const b = session.bestBrain(S);
+    const b = sessionbrains.bestBrain(S);
     if (!b) throw new Error(NO_BRAIN);
     dom.download(`brain-${S.trackName}-gen${(b.generation || 0) + 1}.json`, JSON.stringify(b, null, 1));
   }
@@ -153,7 +154,7 @@
   function popResume(ui) {
     const p = storage.readPopulation(ui.store);
     if (p.status !== 'ok') throw new Error(p.error || 'No stored population.');
-    session.resumePopulation(ui.S, p.record);
+    sessionbrains.resumePopulation(ui.S, p.record);
     ui.hooks.onResume();
     ui.notices.notify(`Resumed at generation ${ui.S.trainer.generation + 1}.`);
   }

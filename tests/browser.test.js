@@ -88,7 +88,7 @@ pageTest('the page in headless Chromium', async (t, page) => {
   });
 
   await t.test('a brain exported by the page is accepted by the Node tools', async () => {
-    const exported = await c.eval('JSON.stringify(define.get("page/session").bestBrain(app.session))');
+    const exported = await c.eval('JSON.stringify(define.get("page/sessionbrains").bestBrain(app.session))');
     const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'page-brain-'));
     fs.writeFileSync(path.join(dir, 'b.json'), exported);
     const b = nodeio.readBrain(path.join(dir, 'b.json'), '8-10-2');

@@ -2,6 +2,7 @@
 const test = require('node:test');
 const assert = require('node:assert/strict');
 const session = require('../page/session.js');
+const sessionbrains = require('../page/sessionbrains.js');
 const settings = require('../page/settings.js');
 const storage = require('../page/storage.js');
 const trainer = require('../trainer.js');
@@ -85,7 +86,7 @@ test('a saved population resumes into exactly the run it left', () => {
   const record = JSON.parse(JSON.stringify(storage.populationRecord(a.trainer, a.settings, a.trackName)));
   while (a.trainer.generation < 4) session.frame(a, 5, clock());
   const b = session.createSession(TRACKS, { track: 'oval' });
-  session.resumePopulation(b, record);
+  sessionbrains.resumePopulation(b, record);
   assert.equal(b.trackName, 'scurves');
   b.speedIndex = 3;
   while (b.trainer.generation < 4) session.frame(b, 5, clock());

@@ -9,6 +9,18 @@ const network = require('../network.js');
 const trainer = require('../trainer.js');
 const nodeio = require('../cli/nodeio.js');
 
+// Table 3's eight metrics, as evaluate --json and reproduce's report give them
+const TABLE3 = [
+  'successRate',
+  'navigationScore',
+  'efficiency',
+  'completionTimeS',
+  'pathDeviation',
+  'collisionAvoidance',
+  'trackAdaptation',
+  'obstacleResponseS',
+];
+
 const run = (script, args) =>
   spawnSync(process.execPath, [path.join(__dirname, '..', 'cli', script), ...args], { encoding: 'utf8' });
 
@@ -34,17 +46,11 @@ test('evaluate.js prints the metrics of a brain on held-out circuits, as a table
     j.perTrack.map((p) => p.track),
     ['oval', 'gen-1000005'],
   );
-  for (const k of [
-    'successRate',
-    'navigationScore',
-    'efficiency',
-    'completionTimeS',
-    'pathDeviation',
-    'collisionAvoidance',
-    'obstacleResponseS',
-    'outcomes',
-  ])
-    assert.ok(k in j.summary, k);
+  for (const k of [...TABLE3, 'outcomes']) assert.ok(k in j.summary, k);
+  assert.equal(typeof j.summary.trackAdaptation, 'number', 'measured, on the obstacle-dense circuits');
+  for (const ref of ['parked', 'random', 'blind', 'expert']) {
+    for (const k of TABLE3) assert.ok(k in j.references[ref], `${ref}.${k}`);
+  }
   assert.equal(j.perTrack[0].status, 'finished'); // trained on the oval
 });
 
@@ -79,16 +85,7 @@ test('reproduce.js writes a report of Table 3 with intervals, the convergence SV
   const rep = JSON.parse(fs.readFileSync(path.join(dir, 'report.json'), 'utf8'));
   assert.deepEqual(rep.testTracks, ['gen-1000000', 'gen-1000001', 'gen-1000002']);
   assert.deepEqual(rep.trainTracks, ['oval', 'gen-0']);
-  for (const k of [
-    'successRate',
-    'navigationScore',
-    'efficiency',
-    'completionTimeS',
-    'pathDeviation',
-    'collisionAvoidance',
-    'trackAdaptation',
-    'obstacleResponseS',
-  ]) {
+  for (const k of TABLE3) {
     assert.ok(k in rep.final && k in rep.initial, k);
   }
   const f = rep.final.successRate;

@@ -116,6 +116,20 @@
     };
   }
 
+  /** Puts a new curriculum in place (fresh draws, eval/curriculum.js): the episodes of roads the
+   * trainer already has are kept, the others are made. Called between generations, never in a step. */
+  function setRoads(tr, roads) {
+    const n = tr.fitness.length;
+    const o = tr.options;
+    const old = new Map(tr.roads.map((rd, t) => [rd, tr.episodes[t]]));
+    const settings = { count: n, net: tr.net, sensor: tr.sensor, car: tr.carSpec, dropoutP: o.dropoutP };
+    const make = (rd) => simulation.createEpisode(rd, Object.assign({}, o.sim || {}, settings));
+    tr.episodes = roads.map((rd) => old.get(rd) || make(rd));
+    tr.results = roads.map((rd, t) => (old.has(rd) ? tr.results[tr.roads.indexOf(rd)] : createResults(n)));
+    tr.roads = roads;
+    return tr;
+  }
+
   /** Per-car outcome of one track's episode: what finishGeneration needs, and what a worker
    * sends back (typed arrays, so they cross threads as plain copies). */
   function createResults(n) {
@@ -352,6 +366,7 @@
     scoring,
     createTrainer,
     createResults,
+    setRoads,
     startEpisode,
     recordEpisode,
     evaluate,

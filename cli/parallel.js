@@ -22,6 +22,7 @@ function createPool(roads, options, count) {
     evaluate: (tr) => evaluate(pool, tr),
     evaluateGenomes: (population, n, size, generation, dropoutP) =>
       evaluateGenomes(pool, population, n, size, generation, dropoutP),
+    setRoads: (roads) => setRoads(pool, roads),
     step: (tr) => step(pool, tr),
     finalBest: (tr) => finalBest(pool, tr),
     close: () => Promise.all(workers.map((w) => w.terminate())),
@@ -114,10 +115,25 @@ async function finalBest(pool, tr) {
   );
 }
 
+/** A new curriculum for every worker (fresh draws, eval/curriculum.js); resolves once all have it. */
+async function setRoads(pool, roads) {
+  if (roads === pool.roads) return;
+  const tracks = roads.map((rd) => ({ data: rd.source, file: rd.file }));
+  await Promise.all(pool.workers.map((w) => ask(pool, w, { type: 'roads', tracks })));
+  pool.roads = roads;
+}
+
 /** One generation with parallel evaluation (evaluate, score, breed). */
 async function step(pool, tr) {
   await evaluate(pool, tr);
   return trainer.finishGeneration(tr);
 }
 
-module.exports = { createPool };
+/** Judges tr (and the pool's workers, if any) on roads from the next generation on. */
+async function useRoads(tr, pool, roads) {
+  if (roads === tr.roads) return;
+  trainer.setRoads(tr, roads);
+  if (pool) await pool.setRoads(roads);
+}
+
+module.exports = { createPool, useRoads };

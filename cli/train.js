@@ -13,10 +13,12 @@ const trainer = require('../trainer.js');
 const measure = require('../eval/measure.js');
 const parallel = require('./parallel.js');
 const bc = require('../optimizers/bc.js');
+const curriculum = require('../eval/curriculum.js');
 const { SPEC, configFrom } = require('./trainoptions.js');
 
 /** The brain file: genome + shape + sensor + seed + tracks + final metrics (network.fromJSON reads it). */
-async function brainFile(tr, trackNames, config, reason, pool) {
+async function brainFile(tr, trackNames, config, reason, pool, schedule) {
+  await parallel.useRoads(tr, pool, schedule.selectionRoads()); // fresh draws: chosen on a fixed set
   const best = pool ? await pool.finalBest(tr) : trainer.finalBest(tr);
   const final = measure.scoreBrain(tr.net, best.genome, tr.roads, {
     sensor: config.sensor,
@@ -69,7 +71,8 @@ async function main(argv) {
     const what = `${net} with ${config.optimizer} on ${trackNames.join(', ')}`;
     process.stdout.write(`training ${what} (seed ${config.seed}, ${workers}); writing ${a.out}\n`);
   }
-  const run = await evolve(tr, pool, a, config, t0);
+  const schedule = curriculum.createSchedule(roads, { fresh: config.fresh, select: config.select, seed: config.seed });
+  const run = await evolve(tr, pool, a, config, t0, schedule);
   const reason = run.failure ? 'failed' : run.interrupted ? 'interrupted' : tr.stopped;
   if (!tr.best.genome) {
     if (pool) await pool.close();
@@ -80,7 +83,7 @@ async function main(argv) {
   const late = lateInterrupt(run.interrupted);
   let brain;
   try {
-    const job = brainFile(tr, trackNames, config, reason, run.failure ? null : pool);
+    const job = brainFile(tr, trackNames, config, reason, run.failure ? null : pool, schedule);
     job.catch(() => {}); // abandoned by a second Ctrl-C: its workers are closed under it
     brain = await Promise.race([job, late.signalled]);
   } finally {
@@ -168,7 +171,7 @@ function startFrom(config, file, given) {
 }
 
 /** Generations until a stopping rule, Ctrl-C or a failing worker: { failure, interrupted }. */
-async function evolve(tr, pool, a, config, t0) {
+async function evolve(tr, pool, a, config, t0, schedule) {
   const tty = process.stdout.isTTY && !a.json;
   const run = { failure: null, interrupted: false };
   const onSigint = () => {
@@ -178,6 +181,7 @@ async function evolve(tr, pool, a, config, t0) {
   while (!tr.stopped && !run.interrupted) {
     let r;
     try {
+      await parallel.useRoads(tr, pool, schedule.roadsFor(tr.generation));
       r = pool ? await pool.step(tr) : trainer.step(tr);
     } catch (e) {
       run.failure = e; // a worker threw: end the run with its error, but keep the best brain so far

@@ -12,6 +12,7 @@ const genetic = require('../genetic.js');
 const trainer = require('../trainer.js');
 const optimizers = require('../optimizers/index.js');
 const bc = require('../optimizers/bc.js');
+const curriculum = require('../eval/curriculum.js');
 
 const G = genetic.DEFAULTS;
 const SPEC = [
@@ -21,6 +22,22 @@ const SPEC = [
     def: nodeio.DEFAULT_CURRICULUM.join(','),
     help: 'comma-separated track names, files (.js / .json), gen-SEED or train:N (N procedural circuits); fitness is ' +
       'the mean over them',
+  },
+  {
+    name: 'fresh',
+    type: 'int',
+    def: 0,
+    min: 0,
+    max: 1000,
+    help: 'beyond the paper: also N procedural circuits drawn afresh every generation (eval/curriculum.js)',
+  },
+  {
+    name: 'select',
+    type: 'int',
+    def: curriculum.DEFAULTS.select,
+    min: 1,
+    max: 1000,
+    help: 'with --fresh: training-range circuits (beside --tracks) the saved brain is chosen on',
   },
   {
     name: 'optimizer',
@@ -209,6 +226,8 @@ function configFrom(a) {
   }
   return {
     optimizer: a.optimizer,
+    fresh: a.fresh,
+    select: a.select,
     bcEpochs: a['bc-epochs'],
     seed: a.seed,
     shape,

@@ -8,7 +8,8 @@ const { parentPort, workerData } = require('worker_threads');
 const road = require('../road.js');
 const trainer = require('../trainer.js');
 
-const roads = workerData.tracks.map((t) => road.buildRoad(t.data, t.file));
+const build = (tracks) => tracks.map((t) => road.buildRoad(t.data, t.file));
+let roads = build(workerData.tracks);
 let tr = null;
 
 parentPort.on('message', (msg) => {
@@ -19,6 +20,13 @@ parentPort.on('message', (msg) => {
     ) {
       // lets the tests prove a failing worker ends the run cleanly
       throw new Error(`test failure requested at generation ${msg.generation}`);
+    }
+    if (msg.type === 'roads') {
+      // fresh draws: the next generations' curriculum (eval/curriculum.js)
+      roads = build(msg.tracks);
+      if (tr) trainer.setRoads(tr, roads);
+      parentPort.postMessage({ id: msg.id, results: null });
+      return;
     }
     if (!tr || tr.fitness.length !== msg.count) {
       tr = trainer.createTrainer(

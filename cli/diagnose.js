@@ -1,0 +1,89 @@
+#!/usr/bin/env node
+/* cli/diagnose.js — `npm run diagnose`: why brains fail off their training tracks. Drives each
+ * brain alone on held-out circuits (or named tracks) and prints, per failure class, how many
+ * episodes ended that way, then one row per failure: where on the route, the speed at the end,
+ * the bend there, and for a crash the object, when a ray first saw it and whether the car
+ * answered (eval/diagnose.js). Node-only.
+ */
+'use strict';
+const cli = require('./flags.js');
+const nodeio = require('./nodeio.js');
+const diagnose = require('../eval/diagnose.js');
+
+const SPEC = [
+  { name: 'brain', type: 'string', def: 'brains/best-brain.json', help: 'brain files, comma-separated' },
+  {
+    name: 'tracks',
+    type: 'string',
+    def: 'validation:30',
+    help: 'the tracks (names, files, gen-SEED, validation:N, test:N, dense:N, MAP:heldout:N …)',
+  },
+  { name: 'rows', type: 'string', def: 'yes', choices: ['yes', 'no'], help: 'print a row per failure' },
+  { name: 'json', type: 'bool', help: 'print one JSON object instead of the tables' },
+  { name: 'help', type: 'bool', help: 'show this help' },
+];
+
+const pct = (k, n) => `${((100 * k) / n).toFixed(1)} %`;
+const f = (v, d) => (v === null || v === undefined ? '–' : v === Infinity ? '∞' : v.toFixed(d));
+
+function failureRow(file, r) {
+  const h = r.hit || {};
+  const cells = [
+    file.padEnd(22).slice(0, 22),
+    r.track.padEnd(18).slice(0, 18),
+    r.cause.padEnd(40),
+    `${(100 * r.routeShare).toFixed(0)} %`.padStart(6),
+    f(r.endSpeed, 2).padStart(6),
+    f(r.endSteer, 2).padStart(6),
+    f(r.bendPx, 0).padStart(6),
+    (r.side || '–').padStart(6),
+    h.seen ? `ray ${h.ray} at ${f(h.seenDistPx, 0)} px, ${h.stepsFromSight} steps` : '–',
+  ];
+  return cells.join(' ');
+}
+
+function main(argv) {
+  const a = cli.parse(SPEC, argv);
+  if (a.help) {
+    process.stdout.write(
+      cli.help('diagnose.js — where and how brains fail', 'node cli/diagnose.js [--brain A,B] [--tracks …]', SPEC),
+    );
+    return 0;
+  }
+  const files = a.brain.split(',').map((s) => s.trim()).filter(Boolean);
+  if (!files.length) throw new cli.UsageError('--brain names no file');
+  const brains = files.map((file) => ({ file, brain: nodeio.readBrain(file) }));
+  const roads = nodeio.expandTracks(a.tracks, '--tracks').map((n) => nodeio.loadTrack(n));
+  const all = brains.map(({ file, brain }) => Object.assign({ file }, diagnose.diagnoseBrain(brain, roads)));
+  if (a.json) {
+    process.stdout.write(JSON.stringify({ tracks: a.tracks, brains: all }) + '\n');
+    return 0;
+  }
+  const counts = {};
+  let episodes = 0;
+  for (const d of all) {
+    episodes += d.episodes;
+    for (const [k, v] of Object.entries(d.counts)) counts[k] = (counts[k] || 0) + v;
+  }
+  const out = [`${files.length} brain(s) × ${roads.length} tracks (${a.tracks}): ${episodes} episodes`, ''];
+  for (const [k, v] of Object.entries(counts).sort((x, y) => y[1] - x[1]))
+    out.push(`${k.padEnd(42)} ${String(v).padStart(5)}  ${pct(v, episodes).padStart(8)}`);
+  if (a.rows === 'yes') {
+    out.push('', 'brain                  track              cause                                    ' +
+      'route  speed  steer  bend   side  first sight');
+    for (const d of all) for (const r of d.runs) if (r.cause !== 'finished') out.push(failureRow(d.file, r));
+  }
+  process.stdout.write(out.join('\n') + '\n');
+  return 0;
+}
+
+if (require.main === module) {
+  try {
+    process.exitCode = main(process.argv.slice(2));
+  } catch (e) {
+    process.stderr.write(`diagnose: ${e.message}\n`);
+    process.exitCode = e instanceof cli.UsageError ? 2 : 1;
+  }
+}
+
+module.exports = { main, SPEC };

@@ -1,0 +1,159 @@
+/* eval/diagnose.js — why a brain fails: every episode it does not finish, with where and how.
+ * Owns: the failure record (what ended the episode, where on the route, the speed and controls at
+ * the end, the bend there, the object it hit and when a ray first saw it, the side it left the
+ * road) and the failure classes a report counts. DOM-free; cli/diagnose.js prints it, and the
+ * findings are written down in docs/generalise.md.
+ */
+(typeof module === 'object' ? require('../define.js')(module) : define)('eval/diagnose', [
+  'sensor',
+  'car',
+  'simulation',
+  'roadpath',
+  'eval/metrics',
+], function (sensor, car, simulation, roadpath, metrics) {
+  'use strict';
+
+  const DEFAULTS = Object.freeze({
+    bendSpanPx: 60, // px either side of the failure point for the bend radius of the centre line
+    tightBendPx: 160, // a failure where the centre line bends tighter than this is "in a bend"
+    lateSightPx: 90, // an object first seen in the way closer than this was seen too late to steer round
+    recentPx: 250, // route px: an obstacle passed or hit this recently makes an off-road "after an obstacle"
+  });
+
+  const S = simulation.STATUS;
+
+  /** Radius (px) of the circle through the centre line at along − span, along, along + span. */
+  function bendRadius(path, along, span) {
+    const p = new Float64Array(5);
+    const pts = [];
+    for (const d of [-span, 0, span]) {
+      let s = along + d;
+      if (path.closed) s = ((s % path.length) + path.length) % path.length;
+      else s = Math.max(0, Math.min(path.length, s));
+      roadpath.pointAt(path, s, p, 0);
+      pts.push(p[0], p[1]);
+    }
+    const [ax, ay, bx, by, cx, cy] = pts;
+    const cross = Math.abs((bx - ax) * (cy - ay) - (by - ay) * (cx - ax));
+    if (cross < 1e-9) return Infinity;
+    return (Math.hypot(bx - ax, by - ay) * Math.hypot(cx - bx, cy - by) * Math.hypot(cx - ax, cy - ay)) / (2 * cross);
+  }
+
+  /** Lateral offset (px, + = right) of the car from the centre line at its route position. */
+  function lateralAt(rd, along, x, y) {
+    const p = new Float64Array(5);
+    roadpath.pointAt(rd.path, rd.path.closed ? along % rd.path.length : along, p, 0);
+    return { lat: (x - p[0]) * -p[3] + (y - p[1]) * p[2], width: p[4] };
+  }
+
+  /** Runs brain ({ net, genome, meta }) alone on road rd and returns its outcome record. */
+  function diagnoseRun(brain, rd, options) {
+    const o = Object.assign({}, DEFAULTS, options || {});
+    const m = brain.meta.sensor;
+    const sens = sensor.createSensor(m ? { rayCount: m.rayCount, rayLengthPx: m.rayLengthPx,
+      raySpreadRad: m.raySpreadRad } : { rayCount: brain.net.nIn });
+    const ep = simulation.createEpisode(rd, { count: 1, net: brain.net, sensor: sens, dropoutP: 0 });
+    simulation.resetEpisode(ep, brain.genome, [0]);
+    const rec = metrics.createRecorder(ep);
+    const nObj = rec.objects;
+    const sight = Array.from({ length: nObj }, () => null); // first sighting in the way: ray, distance
+    let speedSum = 0;
+    let last = { speed: 0, steer: 0, throttle: 0 };
+    while (ep.running > 0 && ep.time < ep.maxSteps) {
+      const before = { speed: ep.cars.speed[0], steer: ep.outputs[1], throttle: ep.outputs[0] };
+      simulation.stepEpisode(ep);
+      metrics.observe(rec);
+      speedSum += Math.abs(ep.cars.speed[0]);
+      last = before;
+      for (let q = 0; q < nObj; q++) if (!sight[q] && rec.seenAt[q] >= 0) sight[q] = firstRay(ep, rec, q);
+    }
+    const status = ep.status[0];
+    const along = rd.startAlong + ep.progress[0];
+    const out = {
+      track: rd.name,
+      status: car.statusName(status),
+      routeShare: ep.progress[0] / rd.routeLengthPx,
+      steps: ep.steps[0],
+      meanSpeed: ep.steps[0] ? speedSum / ep.steps[0] / ep.spec.maxSpeedPx : 0, // share of top speed
+      endSpeed: last.speed / ep.spec.maxSpeedPx,
+      endSteer: last.steer,
+      endThrottle: last.throttle,
+      bendPx: bendRadius(rd.path, along, o.bendSpanPx),
+      side: null,
+      hit: null,
+      recentObstacle: false,
+    };
+    if (status === S.OFFROAD) {
+      const l = lateralAt(rd, along, ep.cars.x[0], ep.cars.y[0]);
+      out.side = l.lat > 0 ? 'right' : 'left';
+      out.recentObstacle = rd.obstacles.some((ob) => {
+        const behind = ob.along === undefined ? Infinity : ep.progress[0] - routeOf(rd, ob.along);
+        return behind > -60 && behind < o.recentPx; // from just ahead of the car to recentPx behind it
+      });
+    }
+    if (status === S.CRASHED) out.hit = hitRecord(ep, rec, sight, o);
+    out.cause = classify(out, o);
+    return out;
+  }
+
+  function routeOf(rd, along) {
+    const s = along - rd.startAlong;
+    return rd.path.closed ? ((s % rd.path.length) + rd.path.length) % rd.path.length : s;
+  }
+
+  /** The ray that first saw object q in the car's way (the shortest reading of its kind). */
+  function firstRay(ep, rec, q) {
+    const nr = ep.sensor.rayCount;
+    const kind = q < ep.road.obstacles.length ? 2 : 3;
+    let best = -1;
+    for (let r = 0; r < nr; r++) {
+      if (ep.rayKinds[r] !== kind && !(kind === 3 && ep.rayKinds[r] > 3)) continue;
+      if (best < 0 || ep.dists[r] < ep.dists[best]) best = r;
+    }
+    return { step: rec.seenAt[q], ray: best, distPx: best >= 0 ? ep.dists[best] : null,
+      speed: ep.cars.speed[0] / ep.spec.maxSpeedPx };
+  }
+
+  /** What the crashed car hit: the nearest object, and when and how it was first seen. */
+  function hitRecord(ep, rec, sight, o) {
+    let q = -1;
+    for (let k = 0; k < rec.objects; k++) if (rec.contact[k]) q = k;
+    if (q < 0) return { object: null };
+    const s = sight[q];
+    return {
+      object: q < ep.road.obstacles.length ? 'obstacle' : 'vehicle',
+      seen: !!s,
+      ray: s ? s.ray : null,
+      seenDistPx: s ? s.distPx : null,
+      seenSpeed: s ? s.speed : null,
+      stepsFromSight: s ? ep.steps[0] - s.step : null,
+      answered: rec.respondedAt[q] >= 0,
+      late: !!s && s.distPx !== null && s.distPx < o.lateSightPx,
+    };
+  }
+
+  /** One failure class per episode. */
+  function classify(r, o) {
+    if (r.status === 'finished') return 'finished';
+    if (r.status === 'timeout') return r.endSpeed < 0.05 ? 'stalled' : 'too slow';
+    if (r.status === 'crashed') {
+      const h = r.hit;
+      if (!h || !h.object) return 'crash: unknown object';
+      if (!h.seen) return `crash: ${h.object} never seen in the way`;
+      if (h.late) return `crash: ${h.object} seen late`;
+      return h.answered ? `crash: ${h.object} seen, answered too little` : `crash: ${h.object} seen, not answered`;
+    }
+    if (r.recentObstacle) return 'off-road: round an obstacle';
+    return r.bendPx < o.tightBendPx ? 'off-road: in a bend' : 'off-road: on a straight';
+  }
+
+  /** Runs brain on every road: { runs, counts: { cause: n }, episodes }. */
+  function diagnoseBrain(brain, roads, options) {
+    const runs = roads.map((rd) => diagnoseRun(brain, rd, options));
+    const counts = {};
+    for (const r of runs) counts[r.cause] = (counts[r.cause] || 0) + 1;
+    return { runs, counts, episodes: runs.length };
+  }
+
+  return { DEFAULTS, bendRadius, diagnoseRun, diagnoseBrain, classify };
+});

@@ -1,0 +1,130 @@
+'use strict';
+// Issue 16: fresh draws per generation (eval/curriculum.js, trainer.setRoads, the worker pool) and
+// the failure diagnosis (eval/diagnose.js).
+const test = require('node:test');
+const assert = require('node:assert/strict');
+const network = require('../network.js');
+const road = require('../road.js');
+const trainer = require('../trainer.js');
+const trackgen = require('../eval/trackgen.js');
+const curriculum = require('../eval/curriculum.js');
+const diagnose = require('../eval/diagnose.js');
+const parallel = require('../cli/parallel.js');
+const { straightRoad } = require('./helpers.js');
+
+/** A brain whose outputs are constant: tanh(throttle bias), tanh(steer bias). */
+function constantBrain(throttleBias, steerBias) {
+  const net = network.createNetwork('8-10-2');
+  const genome = new Float64Array(net.size);
+  genome[net.offsets.b2] = throttleBias;
+  genome[net.offsets.b2 + 1] = steerBias;
+  return { net, genome, meta: {} };
+}
+
+test('fresh draws: the same run seed and generation give the same circuits, from the training range only', () => {
+  const a = curriculum.freshSeeds(7, 3, 6);
+  assert.deepEqual(curriculum.freshSeeds(7, 3, 6), a);
+  assert.notDeepEqual(curriculum.freshSeeds(7, 4, 6), a, 'another generation draws other circuits');
+  assert.notDeepEqual(curriculum.freshSeeds(8, 3, 6), a, 'another run seed draws other circuits');
+  for (let g = 0; g < 50; g++)
+    for (const s of curriculum.freshSeeds(1, g, 8)) assert.equal(trackgen.splitOf(s), 'train', `seed ${s}`);
+});
+
+test('a schedule keeps the fixed roads first, draws per generation, and chooses on one fixed selection set', () => {
+  const fixed = [straightRoad()];
+  const none = curriculum.createSchedule(fixed, { seed: 1 });
+  assert.equal(none.roadsFor(0), fixed, 'fresh 0: the fixed list itself (the paper protocol)');
+  assert.equal(none.selectionRoads(), fixed);
+  const s = curriculum.createSchedule(fixed, { seed: 1, fresh: 3, select: 4 });
+  const g0 = s.roadsFor(0);
+  assert.equal(g0.length, 4);
+  assert.equal(g0[0], fixed[0]);
+  const names = (rs) => rs.slice(1).map((rd) => rd.name);
+  assert.deepEqual(names(g0), curriculum.freshSeeds(1, 0, 3).map((sd) => `gen-${sd}`));
+  assert.notDeepEqual(names(s.roadsFor(1)), names(g0));
+  assert.equal(s.selectionRoads().length, 5);
+  assert.equal(s.selectionRoads(), s.selectionRoads(), 'built once');
+  assert.throws(() => curriculum.createSchedule(fixed, { fresh: -1 }), /fresh must be/);
+});
+
+test('setRoads: a trainer moved to new roads scores its cars exactly as a trainer made on them', () => {
+  const a = road.buildRoad(trackgen.generate(11), 'gen-11');
+  const b = road.buildRoad(trackgen.generate(12), 'gen-12');
+  const opts = { seed: 5, populationSize: 12 };
+  const moved = trainer.createTrainer([a], opts);
+  trainer.setRoads(moved, [a, b]);
+  assert.equal(moved.episodes.length, 2);
+  trainer.evaluate(moved);
+  const made = trainer.createTrainer([a, b], opts);
+  trainer.evaluate(made);
+  for (let t = 0; t < 2; t++) assert.deepEqual(Array.from(moved.results[t].fitness), Array.from(made.results[t].fitness));
+});
+
+test('fresh draws give the same genome bit for bit with one thread and with two workers', async () => {
+  const fixed = [road.buildRoad(trackgen.generate(3), 'gen-3')];
+  const opts = { seed: 2, populationSize: 16, maxGenerations: 3 };
+  const schedule = curriculum.createSchedule(fixed, { seed: 2, fresh: 2, select: 2 });
+  const one = trainer.createTrainer(fixed, opts);
+  while (!one.stopped) {
+    await parallel.useRoads(one, null, schedule.roadsFor(one.generation));
+    trainer.step(one);
+  }
+  const two = trainer.createTrainer(fixed, opts);
+  const pool = parallel.createPool(fixed, opts, 2);
+  try {
+    while (!two.stopped) {
+      await parallel.useRoads(two, pool, schedule.roadsFor(two.generation));
+      await pool.step(two);
+    }
+  } finally {
+    await pool.close();
+  }
+  assert.deepEqual(Array.from(two.population), Array.from(one.population));
+  assert.deepEqual(two.history.map((h) => h.best), one.history.map((h) => h.best));
+});
+
+test('diagnose: a car that holds full throttle into a block in its lane crashes into an obstacle it saw', () => {
+  const rd = straightRoad({ obstacles: [{ along: 600, w: 80, h: 20 }] });
+  const r = diagnose.diagnoseRun(constantBrain(3, 0), rd);
+  assert.equal(r.status, 'crashed');
+  assert.equal(r.cause, 'crash: obstacle seen, not answered');
+  assert.equal(r.hit.object, 'obstacle');
+  assert.ok(r.hit.seen && r.hit.seenDistPx > 0 && r.hit.seenDistPx <= 150, JSON.stringify(r.hit));
+  assert.ok(r.hit.stepsFromSight > 0);
+  assert.ok(r.endSpeed > 0.9, `at ${r.endSpeed} of top speed`);
+  assert.ok(r.routeShare > 0 && r.routeShare < 0.5);
+  assert.equal(r.bendPx, Infinity, 'a straight road has no bend');
+});
+
+test('diagnose: a narrow block dead ahead falls between the two middle rays and is seen late', () => {
+  // 8 rays over 180°: the middle two are ±12.9° off the heading, 40 px apart 89 px ahead
+  const rd = straightRoad({ obstacles: [{ along: 600, w: 40, h: 20 }] });
+  const r = diagnose.diagnoseRun(constantBrain(3, 0), rd);
+  assert.equal(r.cause, 'crash: obstacle seen late');
+  assert.ok([3, 4].includes(r.hit.ray), `ray ${r.hit.ray}`);
+  assert.ok(Math.abs(r.hit.seenDistPx - 20 / Math.tan((Math.PI / 7) / 2)) < 5, `${r.hit.seenDistPx}`);
+});
+
+test('diagnose: a parked car stalls; one steering hard leaves the road on that side', () => {
+  const rd = straightRoad();
+  assert.equal(diagnose.diagnoseRun(constantBrain(0, 0), rd).cause, 'stalled');
+  const right = diagnose.diagnoseRun(constantBrain(3, 3), rd);
+  const left = diagnose.diagnoseRun(constantBrain(3, -3), rd);
+  assert.equal(right.cause, 'off-road: on a straight');
+  assert.equal(left.cause, 'off-road: on a straight');
+  assert.notEqual(right.side, left.side);
+  const d = diagnose.diagnoseBrain(constantBrain(0, 0), [rd, rd]);
+  assert.deepEqual(d.counts, { stalled: 2 });
+});
+
+test('diagnose: the bend radius of a circle is its radius', () => {
+  const R = 400;
+  const pts = [];
+  for (let k = 0; k < 64; k++) pts.push([R * Math.cos((2 * Math.PI * k) / 64), R * Math.sin((2 * Math.PI * k) / 64)]);
+  const rd = road.buildRoad(
+    { format: 'neuroevo-track', version: 1, name: 'circle', roads: [{ points: pts, closed: true, smooth: 4, width: 120 }] },
+    'circle.json',
+  );
+  const r = diagnose.bendRadius(rd.path, 300, 60);
+  assert.ok(Math.abs(r - R) < 5, `${r}`);
+});

@@ -178,8 +178,12 @@
     if (s === undefined) return;
     if (typeof s !== 'object' || s === null || Array.isArray(s))
       fail('sensor', 'expected an object of sensor settings');
-    if (s.rayCount !== undefined && s.rayCount !== net.nIn)
-      fail('sensor.rayCount', `${shown(s.rayCount)} rays cannot feed a network with ${net.nIn} inputs`);
+    if (s.split !== undefined && typeof s.split !== 'boolean') fail('sensor.split', `expected true or false, got ${shown(s.split)}`);
+    const perRay = s.split ? 2 : 1;
+    if (s.rayCount !== undefined && s.rayCount * perRay !== net.nIn) {
+      const rays = `${shown(s.rayCount)} ${s.split ? 'split rays (two readings each)' : 'rays'}`;
+      fail('sensor.rayCount', `${rays} cannot feed a network with ${net.nIn} inputs`);
+    }
     if (s.rayLengthPx !== undefined && !(typeof s.rayLengthPx === 'number' && s.rayLengthPx > 0 && s.rayLengthPx < 1e6))
       fail('sensor.rayLengthPx', `expected a length in px above 0 and below 1e6, got ${shown(s.rayLengthPx)}`);
     const spread = s.raySpreadRad;

@@ -10,6 +10,9 @@
     rayCount: 8, // rays (Section 3.A: S = {s1 … s8})
     rayLengthPx: 150, // px, the classic course's reach
     raySpreadRad: Math.PI, // rad between the outermost rays, centred on the heading
+    // beyond the paper (opt-in): each ray gives two readings, the nearest border and the nearest
+    // obstacle or vehicle, so a network of 2 × rayCount inputs can tell a bend's wall from a block
+    split: false,
   });
 
   /** Sensor settings plus the precomputed fan (cos / sin of each ray's angle to the heading;
@@ -24,6 +27,7 @@
     if (!(o.rayLengthPx > 0)) throw new Error(`sensor.rayLengthPx must be positive, got ${o.rayLengthPx}`);
     if (!(o.raySpreadRad >= 0 && o.raySpreadRad <= 2 * Math.PI))
       throw new Error(`sensor.raySpreadRad must be within 0..2π, got ${o.raySpreadRad}`);
+    if (typeof o.split !== 'boolean') throw new Error(`sensor.split must be true or false, got ${o.split}`);
     const n = o.rayCount;
     const cosRel = new Float64Array(n);
     const sinRel = new Float64Array(n);
@@ -34,6 +38,8 @@
     }
     return {
       rayCount: n,
+      split: o.split,
+      inputs: o.split ? 2 * n : n, // the network's inputs: readings per car
       rayLengthPx: o.rayLengthPx,
       raySpreadRad: o.raySpreadRad,
       mu: o.rayLengthPx / 2,
@@ -45,7 +51,17 @@
 
   /** The settings a brain file stores, and that must match to drive with it. */
   function sensorSettings(s) {
-    return { rayCount: s.rayCount, rayLengthPx: s.rayLengthPx, raySpreadRad: s.raySpreadRad, mu: s.mu, sigma: s.sigma };
+    const out = { rayCount: s.rayCount, rayLengthPx: s.rayLengthPx, raySpreadRad: s.raySpreadRad, mu: s.mu, sigma: s.sigma };
+    if (s.split) out.split = true; // written only when on: the paper's brains keep their files
+    return out;
+  }
+
+  /** The sensor settings of a brain file's `sensor` (network.fromJSON checked them), or of a
+   * network of nIn inputs when the file has none. */
+  function settingsOf(meta, nIn) {
+    if (!meta) return { rayCount: nIn };
+    const split = meta.split === true;
+    return { rayCount: meta.rayCount, rayLengthPx: meta.rayLengthPx, raySpreadRad: meta.raySpreadRad, split };
   }
 
   /** Casts the fan of car i (pose from the cars arrays: x, y and the heading's sin / cos).
@@ -54,7 +70,8 @@
    * (0 nothing, 1 a border or barrier, 2 an obstacle, 3 a traffic car). world supplies the road
    * (segs + grid), traffic corners and scratch (candidate list, box). Takes indices, not doubles:
    * a double passed to a call that is not inlined is boxed on the heap, and this loop must not
-   * allocate. Returns the number of exact ray–segment tests it did. */
+   * allocate. Returns the number of exact ray–segment tests it did. A split sensor writes its
+   * readings at out[2o ..]: rayCount border readings, then rayCount obstacle-and-vehicle readings. */
   function castRays(s, world, cars, i, out, o, dist, kinds) {
     const x = cars.x[i];
     const y = cars.y[i];
@@ -140,6 +157,7 @@
       const dy = ay[a0 + j] - y;
       if (dx * dx + dy * dy <= reach2) nearList[near++] = tn + j;
     }
+    if (s.split) return castSplit(s, world, cars, i, out, o, dist, kinds, m, near);
     for (let r = 0; r < n; r++) {
       // Ray direction: heading + relative angle, by the angle-sum identities (no trig here).
       const ex = x - (sn * cosRel[r] + cs * sinRel[r]) * L;
@@ -192,5 +210,69 @@
     return n * (m + 4 * near); // exact ray–segment tests done (the profiler counts them)
   }
 
-  return { DEFAULTS, createSensor, sensorSettings, castRays };
+  /** The narrow phase of a split sensor (castRays did the broad phases: m segments in
+   * world.nearSegs, `near` vehicles in world.nearTraffic): per ray the nearest border and the
+   * nearest obstacle or vehicle, each normalised as Eq. 5; dist and kinds get the nearest of all. */
+  function castSplit(s, world, cars, i, out, o, dist, kinds, m, near) {
+    const x = cars.x[i];
+    const y = cars.y[i];
+    const sn = cars.sin[i];
+    const cs = cars.cos[i];
+    const L = s.rayLengthPx;
+    const n = s.rayCount;
+    const rel = world.nearSegs;
+    const cand = world.candidates;
+    const segKind = world.road.segKind;
+    const tn = world.trafficCount;
+    const a0 = i * world.advPer;
+    const nearList = world.nearTraffic;
+    for (let r = 0; r < n; r++) {
+      const rx = -(sn * s.cosRel[r] + cs * s.sinRel[r]) * L;
+      const ry = -(cs * s.cosRel[r] - sn * s.sinRel[r]) * L;
+      let wall = 1;
+      let thing = 1;
+      let thingKind = 0;
+      for (let c = 0, w = 0; c < m; c++, w += 4) {
+        const t = rayT(rx, ry, rel[w], rel[w + 1], rel[w + 2], rel[w + 3]);
+        if (t < 0) continue;
+        if (segKind[cand[c]] === 1) {
+          if (t < thing) {
+            thing = t;
+            thingKind = 2;
+          }
+        } else if (t < wall) wall = t;
+      }
+      for (let q = 0; q < near; q++) {
+        const id = nearList[q];
+        const cs8 = id < tn ? world.trafficCorners : world.advCorners;
+        const b = (id < tn ? id : a0 + id - tn) * 8;
+        for (let e = 0; e < 8; e += 2) {
+          const f = (e + 2) & 7;
+          const t = rayT(rx, ry, cs8[b + e] - x, cs8[b + e + 1] - y, cs8[b + f] - cs8[b + e], cs8[b + f + 1] - cs8[b + e + 1]);
+          if (t >= 0 && t < thing) {
+            thing = t;
+            thingKind = 3;
+          }
+        }
+      }
+      out[2 * o + r] = (wall * L - s.mu) / s.sigma; // Eq. 5, borders
+      out[2 * o + n + r] = (thing * L - s.mu) / s.sigma; // Eq. 5, obstacles and vehicles
+      const nearest = thing < wall ? thing : wall;
+      if (dist) dist[o + r] = nearest * L;
+      if (kinds) kinds[o + r] = thing < wall ? thingKind : wall < 1 ? 1 : 0;
+    }
+    return n * (m + 4 * near);
+  }
+
+  /** Where along ray (rx, ry) from the car the segment q + u·v (u in 0..1, relative to the car)
+   * is crossed, as a share of the ray in [0, 1), or −1 when it is not. */
+  function rayT(rx, ry, qx, qy, vx, vy) {
+    const den = rx * vy - ry * vx;
+    if (den === 0) return -1;
+    const t = (qx * vy - qy * vx) / den;
+    const u = (qx * ry - qy * rx) / den;
+    return t >= 0 && t < 1 && u >= 0 && u <= 1 ? t : -1;
+  }
+
+  return { DEFAULTS, createSensor, sensorSettings, settingsOf, castRays };
 });

@@ -39,8 +39,10 @@
     const count = opts.count;
     const net = opts.net || network.createNetwork('8-10-2');
     const sens = opts.sensor || sensor.createSensor();
-    if (sens.rayCount !== net.nIn)
-      throw new Error(`the sensor has ${sens.rayCount} rays but the network takes ${net.nIn} inputs`);
+    if (sens.inputs !== net.nIn) {
+      const what = sens.split ? `${sens.rayCount} split rays (${sens.inputs} readings)` : `${sens.rayCount} rays`;
+      throw new Error(`the sensor has ${what} but the network takes ${net.nIn} inputs`);
+    }
     const spec = opts.car || car.carSpec();
     const tr = traffic.createTraffic(rd, spec);
     const adv = adversary.createAdversaries(rd, spec, count);
@@ -65,7 +67,7 @@
       progress: new Float64Array(count), // high-water mark of route progress, px
       disciplined: new Float64Array(count), // D: route progress gained on steps without a violation, px
       odometer: new Float64Array(count), // px actually driven
-      readings: new Float64Array(count * sens.rayCount),
+      readings: new Float64Array(count * sens.inputs),
       dists: new Float64Array(count * sens.rayCount),
       rayKinds: new Uint8Array(count * sens.rayCount), // what each ray hit (sensor.castRays)
       nearMisses: new Int32Array(count), // steps with a near miss (DEFAULTS.nearMissPx)
@@ -238,6 +240,7 @@
     const world = ep.world;
     const n = ep.count;
     const nr = sens.rayCount;
+    const nIn = sens.inputs;
     const readings = ep.readings;
     const dists = ep.dists;
     const outputs = ep.outputs;
@@ -260,7 +263,7 @@
           genomes,
           i * ep.genomeStride,
           readings,
-          i * nr,
+          i * nIn,
           outputs,
           i * 2,
           ep.hidden,

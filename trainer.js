@@ -61,7 +61,8 @@
     const o = Object.assign({}, DEFAULTS, options || {});
     const ga = genetic.options(Object.assign({}, o));
     const net = network.createNetwork(o.shape);
-    const sens = sensor.createSensor(Object.assign({ rayCount: net.nIn }, o.sensor || {}));
+    const split = !!(o.sensor && o.sensor.split);
+    const sens = sensor.createSensor(Object.assign({ rayCount: split ? net.nIn / 2 : net.nIn }, o.sensor || {}));
     const spec = car.carSpec(o.car);
     const n = optimizers.defaultPopSize(o.optimizer, network.createNetwork(o.shape).size, ga.populationSize);
     const episodes = roads.map((rd) =>

@@ -20,13 +20,24 @@ const crashmap = require('../eval/crashmap.js');
 const { measureBrain } = require('../eval/measure.js');
 const references = require('../eval/references.js');
 const cityreport = require('./cityreport.js');
+const curriculum = require('../eval/curriculum.js');
+const diagnose = require('../eval/diagnose.js');
+const races = require('../eval/races.js');
 const network = require('../network.js');
 const sensor = require('../sensor.js');
 
 const SPEC = [
   { name: 'map', type: 'string', def: 'helsinki', help: 'the city map (a track with a road graph)' },
   { name: 'seeds', type: 'int', def: 3, min: 1, help: 'runs (seeds 1..N)' },
-  { name: 'routes', type: 'int', def: 8, min: 1, help: 'training routes (MAP:train:N)' },
+  { name: 'routes', type: 'int', def: 8, min: 1, help: 'training routes (MAP:train:N), with --fresh 0' },
+  {
+    name: 'fresh',
+    type: 'int',
+    def: 8,
+    min: 0,
+    max: 1000,
+    help: 'circuits (phase 1) and training routes (city phases) drawn afresh every generation; 0: fixed lists',
+  },
   { name: 'test', type: 'int', def: 30, min: 1, help: 'held-out routes of each kind (MAP:test:N and MAP:heldout:N)' },
   { name: 'generations', type: 'int', def: 75, min: 1, help: 'generation cap of each phase' },
   {
@@ -58,19 +69,26 @@ const SPEC = [
     choices: ['yes', 'no'],
     help: 'collision feedback: a car that stalls pays the crash penalty too',
   },
+  { name: 'races', type: 'int', def: 10, min: 1, max: 1000, help: 'race-mode races per pool, all seeds racing' },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
   { name: 'out', type: 'string', def: path.join('reports', 'city'), help: 'folder for report.md and report.json' },
   { name: 'help', type: 'bool', help: 'show this help' },
 ];
 
-/** Evolves on roads (names) from an optional starting genome; returns { genome, history, crashes }. */
-async function evolve(names, options, workers, onGeneration) {
-  const roads = names.map((n) => nodeio.loadTrack(n));
+/** Evolves on roads (names) from an optional starting genome, with `fresh` draws per generation
+ * (of circuits, or of the map's training routes when draw.map is given; eval/curriculum.js);
+ * returns { genome, history, crashes }. */
+async function evolve(names, options, workers, onGeneration, draw) {
+  const fixed = names.map((n) => nodeio.loadTrack(n));
+  const d = draw || {};
+  const schedule = curriculum.createSchedule(fixed, { fresh: d.fresh || 0, map: d.map, seed: options.seed });
+  const roads = schedule.roadsFor(0);
   const tr = trainer.createTrainer(roads, options);
   const pool = workers > 1 ? parallel.createPool(roads, options, workers) : null;
   const crashes = crashmap.createCrashMap({ cellPx: 64 });
   try {
     while (!tr.stopped) {
+      await parallel.useRoads(tr, pool, schedule.roadsFor(tr.generation));
       const r = pool ? await pool.step(tr) : trainer.step(tr);
       const xs = [];
       const ys = []; // the generation just scored: its results hold where each car ended
@@ -82,6 +100,7 @@ async function evolve(names, options, workers, onGeneration) {
       crashmap.recordPoints(crashes, r.generation, xs, ys);
       if (onGeneration) onGeneration(r);
     }
+    await parallel.useRoads(tr, pool, schedule.selectionRoads());
     const best = pool ? await pool.finalBest(tr) : trainer.finalBest(tr);
     return { genome: best.genome, history: tr.history, crashes, net: tr.net };
   } finally {
@@ -131,13 +150,37 @@ async function main(argv) {
   const refs = Object.fromEntries(
     Object.entries(testRoads).map(([where, roads]) => [where, references.measureAll(roads, { seed: 1 })]),
   );
-  const report = cityreport.summarize(a, runs, trainNames, tests, (Date.now() - t0) / 1000, refs);
+  const extra = afterTraining(a, runs, testRoads);
+  const report = cityreport.summarize(a, runs, trainNames, tests, (Date.now() - t0) / 1000, refs, extra);
   fs.mkdirSync(a.out, { recursive: true });
   nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(report.json, null, 1) + '\n');
   nodeio.writeFileAtomic(path.join(a.out, 'report.md'), report.md);
   for (const run of runs) writeBrain(a.out, run, trainNames);
   process.stdout.write(report.md);
   return 0;
+}
+
+/** What the city brains (collision feedback) do wrong, and race mode: the failure causes of each
+ * seed's brain on every test place (eval/diagnose.js), and the seeds' brains raced together, as the
+ * page races them, on fresh routes of the training area and of the held-out area (eval/races.js). */
+function afterTraining(a, runs, testRoads) {
+  const brains = runs.map((r) => ({ net: network.createNetwork('8-10-2'), genome: Float64Array.from(r.genomes.city),
+    meta: {} }));
+  const causes = {};
+  for (const [where, roads] of Object.entries(testRoads)) {
+    causes[where] = {};
+    for (const b of brains)
+      for (const [c, v] of Object.entries(diagnose.diagnoseBrain(b, roads).counts))
+        causes[where][c] = (causes[where][c] || 0) + v;
+  }
+  const racers = runs.map((r, k) => ({ name: `city brain ${r.seed}`, genome: brains[k].genome }));
+  const data = nodeio.loadMap(a.map).data;
+  const raceRuns = {};
+  for (const pool of ['test', 'heldout']) {
+    const r = races.raceCheck(data, racers, { races: a.races, pool });
+    raceRuns[pool] = { finished: r.finished, runs: r.runs, byRacer: r.byRacer, races: r.races.length };
+  }
+  return { causes, races: raceRuns };
 }
 
 /** One seed: the circuit brain, the three city brains grown from it, and their metrics. */
@@ -157,13 +200,19 @@ async function runSeed(seed, a, trainNames, testRoads, t0) {
     else process.stdout.write(`${where}  ${how.trimEnd()}\n`); // a log file gets lines
   };
   const from = (options) => Object.assign({}, base, options);
-  const circuits = await evolve(nodeio.DEFAULT_CURRICULUM.slice(), from({}), a.workers, say('circuits'));
+  const fresh = a.fresh;
+  const circuitDraw = { fresh };
+  const circuits = await evolve(nodeio.DEFAULT_CURRICULUM.slice(), from({}), a.workers, say('circuits'), circuitDraw);
   const init = { initGenome: circuits.genome };
-  const fed = await evolve(trainNames, from(init), a.workers, say('city, collision feedback'));
+  // fresh draws: every generation drives `fresh` new routes of the training range instead of the fixed list
+  const routes = (level) => (fresh ? { fresh, map: nodeio.loadMap(a.map, level) } : null);
+  const cityNames = fresh ? [] : trainNames;
+  const fed = await evolve(cityNames, from(init), a.workers, say('city, collision feedback'), routes(0));
   const noFeedback = Object.assign({ collisionFeedback: 'off' }, init);
-  const plain = await evolve(trainNames, from(noFeedback), a.workers, say('city, Eq. 7 only'));
+  const plain = await evolve(cityNames, from(noFeedback), a.workers, say('city, Eq. 7 only'), routes(0));
   const adversaries = say(`city with adversaries (level ${a.adversaries})`);
-  const adv = await evolve(advNames, from(init), a.workers, adversaries);
+  const advFixed = fresh ? [] : advNames;
+  const adv = await evolve(advFixed, from(init), a.workers, adversaries, routes(a.adversaries));
   const brains = { circuits, city: fed, cityNoFeedback: plain, cityAdversarial: adv };
   const evals = {};
   for (const [k, b] of Object.entries(brains)) {

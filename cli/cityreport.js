@@ -44,7 +44,7 @@ const PLACES = (a) => ({
   adversarial: `held-out routes with adversaries (level ${a.adversaries})`,
 });
 
-function summarize(a, runs, trainNames, tests, elapsedS, refs) {
+function summarize(a, runs, trainNames, tests, elapsedS, refs, extra) {
   const json = {
     map: a.map,
     seeds: a.seeds,
@@ -71,7 +71,35 @@ function summarize(a, runs, trainNames, tests, elapsedS, refs) {
     const diff = `${sign(p.diff)} points [${sign(p.lo)}, ${sign(p.hi)}]`;
     return `- ${places[where]}: ${diff}, better on ${p.better} of ${p.n} seeds (${perSeed})`;
   });
-  return { md: markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines), json };
+  json.causes = extra.causes;
+  json.races = extra.races;
+  const md = markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines).replace(
+    'Map data ©',
+    `${extraText(a, extra)}\nMap data ©`,
+  );
+  return { md, json };
+}
+
+/** The failure causes of the collision-feedback brains, and race mode's finishes. */
+function extraText(a, extra) {
+  const places = PLACES(a);
+  const L = ['How the collision-feedback brains failed (all seeds; eval/diagnose.js):', ''];
+  for (const [where, c] of Object.entries(extra.causes)) {
+    const n = Object.values(c).reduce((s, v) => s + v, 0);
+    const parts = Object.entries(c)
+      .sort((x, y) => y[1] - x[1])
+      .map(([k, v]) => `${k} ${((100 * v) / n).toFixed(1)} %`);
+    L.push(`- ${places[where]}: ${parts.join(', ')}`);
+  }
+  L.push('', `Race mode (city/race.js, as the page races): the ${a.seeds} seeds' brains raced together, routes never`);
+  L.push('trained on, with their traffic and road-works blocks:', '');
+  const pools = { test: 'training area', heldout: 'held-out north' };
+  for (const [pool, r] of Object.entries(extra.races)) {
+    const w = stats.wilson(r.finished, r.runs);
+    const ci = `[${pct(100 * w.lo)}, ${pct(100 * w.hi)}]`;
+    L.push(`- ${pools[pool]}: ${r.races} races, ${r.finished} of ${r.runs} racer runs finished (${pct(100 * w.p)} % ${ci})`);
+  }
+  return L.join('\n') + '\n';
 }
 
 /** Each brain at each place, pooled over the seeds: the table's rows (json.results gets the numbers). */
@@ -145,7 +173,8 @@ function trendText(runs, k) {
 function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
   const stall = a['stall-is-crash'] === 'no' ? ' --stall-is-crash no' : '';
   const flags = `--crash-penalty ${a['crash-penalty']} --near-miss-weight ${a['near-miss-weight']}${stall}`;
-  const size = `--seeds ${a.seeds} --routes ${a.routes} --test ${a.test} --generations ${a.generations}`;
+  const size =
+    `--seeds ${a.seeds} --fresh ${a.fresh} --routes ${a.routes} --test ${a.test} --generations ${a.generations}`;
   const command = `node cli/city.js ${size} ${flags}`;
   const machine = `${os.cpus()[0].model.trim()} (${os.cpus().length} cores) · Node ${process.version}`;
   const stalls = a['stall-is-crash'] === 'yes' ? ', also for a car that stalls' : ', not for a car that stalls';
@@ -155,10 +184,15 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
     `${a.test} routes in the held-out north of the map (${tests.heldout[0]} …)`,
     `${a.test} held-out routes with adversaries (${tests.adversarial[0]} …; their avoidance apart)`,
   ];
+  const drawn = `plus ${a.fresh} circuits drawn afresh every generation`;
+  const circuits = `${nodeio.DEFAULT_CURRICULUM.join(', ')}${a.fresh ? `, ${drawn}` : ''}`;
+  const routes = a.fresh
+    ? `${a.fresh} routes of ${a.map}'s training range drawn afresh every generation (the final brain chosen on 20 more)`
+    : `${a.routes} training routes of ${a.map} (${trainNames[0]} …)`;
   const setup = [
-    `Each seed: a brain evolved on the circuits (${nodeio.DEFAULT_CURRICULUM.join(', ')}), then ${a.routes} training`,
-    `routes of ${a.map} (${trainNames[0]} …), starting from it, with and without collision feedback (${feedback}),`,
-    `and with feedback on the same routes with adversaries of level ${a.adversaries}; ${a.generations}-generation`,
+    `Each seed: a brain evolved on the circuits (${circuits}), then ${routes},`,
+    `starting from it, with and without collision feedback (${feedback}),`,
+    `and with feedback on such routes with adversaries of level ${a.adversaries}; ${a.generations}-generation`,
     `cap, Table 2 defaults. Evaluated alone, without dropout, on ${places3[0]} ${places3[1]} and ${places3[2]}.`,
     'Intervals: Wilson 95 % over pooled checkpoints / episodes / encounters.',
   ];

@@ -32,7 +32,7 @@ function listTracks() {
  * or .json) and builds its road. Throws one Error naming the file (and the field, for a
  * malformed track). */
 function loadTrack(nameOrPath) {
-  const gen = /^(gen|dense)-(\d+)$/.exec(nameOrPath);
+  const gen = /^(gen|dense|busy)-(\d+)$/.exec(nameOrPath);
   if (gen) return road.buildRoad(trackgen.generate(Number(gen[2]), trackgen.FAMILIES[gen[1]]), nameOrPath);
   const variant = cityroutes.parseName(nameOrPath);
   if (variant && !fs.existsSync(nameOrPath)) {
@@ -46,6 +46,14 @@ function loadTrack(nameOrPath) {
   }
   const t = readTrackData(nameOrPath);
   return road.buildRoad(t.data, t.shown);
+}
+
+/** A city map for fresh route draws (eval/curriculum.js): { data, name } with name as given, so
+ * that loadTrack(`${name}-rSEED`) builds the same route. */
+function loadMap(nameOrPath, level) {
+  const t = readTrackData(nameOrPath);
+  if (!t.data || !t.data.graph) throw new Error(`${t.shown} is not a city map (a track with a road graph)`);
+  return { data: t.data, name: nameOrPath, level: level || 0 };
 }
 
 const mapCache = new Map(); // file → { mtimeMs, data }: one graph object per city map, so its borders are built once
@@ -239,6 +247,7 @@ module.exports = {
   MAX_POOL,
   listTracks,
   loadTrack,
+  loadMap,
   expandTracks,
   readBrain,
   writeFileAtomic,

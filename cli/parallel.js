@@ -7,10 +7,18 @@ const path = require('path');
 const { Worker } = require('worker_threads');
 const trainer = require('../trainer.js');
 
+const DRAWN = /^((gen|dense|busy)-\d+|[a-z0-9_-]+-r\d+(-a[1-3])?)$/i; // a circuit or a shipped map's route, by name
+
+/** What a worker needs to build road rd: its name when cli/nodeio.js loads it by name (a drawn
+ * circuit or route: the worker keeps its own copy of the map), else its data and file name. */
+function trackMessage(rd) {
+  return DRAWN.test(rd.file) ? { name: rd.file } : { data: rd.source, file: rd.file };
+}
+
 /** Starts `count` workers for the roads (built by road.buildRoad, which keeps each track's data
  * and file name) and the trainer options. */
 function createPool(roads, options, count) {
-  const tracks = roads.map((rd) => ({ data: rd.source, file: rd.file }));
+  const tracks = roads.map(trackMessage);
   const workers = [];
   for (let k = 0; k < count; k++) {
     workers.push(new Worker(path.join(__dirname, 'worker.js'), { workerData: { tracks, options } }));
@@ -118,7 +126,7 @@ async function finalBest(pool, tr) {
 /** A new curriculum for every worker (fresh draws, eval/curriculum.js); resolves once all have it. */
 async function setRoads(pool, roads) {
   if (roads === pool.roads) return;
-  const tracks = roads.map((rd) => ({ data: rd.source, file: rd.file }));
+  const tracks = roads.map(trackMessage);
   await Promise.all(pool.workers.map((w) => ask(pool, w, { type: 'roads', tracks })));
   pool.roads = roads;
 }

@@ -10,9 +10,7 @@ const os = require('os');
 const path = require('path');
 const cli = require('./flags.js');
 const nodeio = require('./nodeio.js');
-const network = require('../network.js');
-const trainer = require('../trainer.js');
-const parallel = require('./parallel.js');
+const { trainToStop } = require('./trainrun.js');
 const stats = require('../eval/stats.js');
 const { measureBrain } = require('../eval/measure.js');
 const references = require('../eval/references.js');
@@ -26,6 +24,14 @@ const SPEC = [
     type: 'string',
     def: `${nodeio.DEFAULT_CURRICULUM.join(',')},train:8`,
     help: 'training curriculum (names, gen-SEED, train:N)',
+  },
+  {
+    name: 'fresh',
+    type: 'int',
+    def: 0,
+    min: 0,
+    max: 1000,
+    help: 'beyond the paper: also N training circuits drawn afresh every generation (eval/curriculum.js)',
   },
   { name: 'test', type: 'int', def: 30, min: 1, help: 'held-out circuits for the metrics (and as many dense ones)' },
   {
@@ -90,47 +96,20 @@ function measureWithAdaptation(brain, testRoads, adaptRoads) {
 }
 
 async function trainSeed(seed, a, roads, testRoads, adaptRoads, progress) {
-  const opts = { seed, populationSize: a.population, maxGenerations: a.generations };
-  const tr = trainer.createTrainer(roads, opts);
-  const pool = a.workers > 1 ? parallel.createPool(roads, opts, a.workers) : null;
-  let initial = null;
-  try {
-    while (!tr.stopped) {
-      const before = tr.generation === 0 ? tr.population.slice() : null;
-      if (pool) await pool.step(tr);
-      else trainer.step(tr);
-      if (before) {
-        // "initial": the best of generation 0, as the paper's Table 3 reports it
-        let b = 0;
-        for (let i = 1; i < tr.fitness.length; i++) if (tr.fitness[i] > tr.fitness[b]) b = i;
-        initial = before.slice(b * tr.net.size, (b + 1) * tr.net.size);
-      }
-      progress(tr);
-    }
-    const best = pool ? await pool.finalBest(tr) : trainer.finalBest(tr);
-    const meta = {
-      sensor: {
-        rayCount: tr.sensor.rayCount,
-        rayLengthPx: tr.sensor.rayLengthPx,
-        raySpreadRad: tr.sensor.raySpreadRad,
-      },
-    };
-    const asBrain = (g) => network.fromJSON(network.toJSON(tr.net, g, meta), `seed ${seed}`);
-    const finalBestFitness = tr.history.reduce((m, h) => Math.max(m, h.best), -Infinity);
-    return {
-      seed,
-      generations: tr.generation,
-      stopReason: tr.stopped,
-      convergenceGeneration:
-        tr.history.findIndex((h) => h.best >= finalBestFitness - 0.05 * Math.abs(finalBestFitness)) + 1,
-      history: tr.history.map((h) => ({ best: h.best, mean: h.mean, maxProgressPx: h.maxProgressPx })),
-      initial: measureWithAdaptation(asBrain(initial), testRoads, adaptRoads),
-      final: measureWithAdaptation(asBrain(best.genome), testRoads, adaptRoads),
-      finalGenome: Array.from(best.genome),
-    };
-  } finally {
-    if (pool) await pool.close();
-  }
+  const opts = { seed, populationSize: a.population, maxGenerations: a.generations, fresh: a.fresh };
+  const { tr, best, initial, brain } = await trainToStop(roads, opts, a.workers, progress);
+  const finalBestFitness = tr.history.reduce((m, h) => Math.max(m, h.best), -Infinity);
+  return {
+    seed,
+    generations: tr.generation,
+    stopReason: tr.stopped,
+    convergenceGeneration:
+      tr.history.findIndex((h) => h.best >= finalBestFitness - 0.05 * Math.abs(finalBestFitness)) + 1,
+    history: tr.history.map((h) => ({ best: h.best, mean: h.mean, maxProgressPx: h.maxProgressPx })),
+    initial: measureWithAdaptation(brain(initial), testRoads, adaptRoads),
+    final: measureWithAdaptation(brain(best.genome), testRoads, adaptRoads),
+    finalGenome: Array.from(best.genome),
+  };
 }
 
 const fmt = (v, unit) =>
@@ -143,7 +122,8 @@ function markdown(rep) {
   L.push(`# Reproduction of Table 3 — ${rep.date}`, '');
   const seeds = rep.seeds.map((s) => s.seed).join(', ');
   const each = `each ${rep.options.population} cars, at most ${rep.options.generations} generations, Table 2 defaults`;
-  L.push(`${rep.seeds.length} training runs (seeds ${seeds}), ${each}, on ${rep.trainTracks.join(', ')}.`);
+  const fresh = rep.options.fresh ? `, plus ${rep.options.fresh} circuits drawn afresh every generation` : '';
+  L.push(`${rep.seeds.length} training runs (seeds ${seeds}), ${each}, on ${rep.trainTracks.join(', ')}${fresh}.`);
   L.push(
     `Metrics of each run's initial controller (the best of generation 1) and final controller (train.js's saved ` +
       `brain) on ${rep.testTracks.length} held-out procedural circuits (${rep.testTracks[0]} … ` +
@@ -294,7 +274,13 @@ function report(a, argv, runs, trainNames, testNames, wallS) {
     machine: `${os.cpus()[0].model.trim()} (${os.cpus().length} cores), Node ${process.version}`,
     command: `node cli/reproduce.js ${argv.join(' ')}`.trim(),
     wallS,
-    options: { seeds: a.seeds, population: a.population, generations: a.generations, workers: a.workers },
+    options: {
+      seeds: a.seeds,
+      population: a.population,
+      generations: a.generations,
+      workers: a.workers,
+      fresh: a.fresh,
+    },
     trainTracks: trainNames,
     testTracks: testNames,
     paper: PAPER,

@@ -61,6 +61,8 @@ async function main(argv) {
   const trackNames = nodeio.expandTracks(a.tracks);
   const roads = trackNames.map((t) => nodeio.loadTrack(t));
   nodeio.checkWritable(a.out); // before the run, not after it
+  const draws = Object.assign({ fresh: config.fresh, select: config.select, seed: config.seed }, drawsFrom(a['fresh-from']));
+  const schedule = curriculum.createSchedule(roads, draws);
   if (config.optimizer === 'bc') return trainBc(a, config, trackNames, roads);
   const tr = trainer.createTrainer(roads, config);
   const t0 = Date.now();
@@ -71,7 +73,6 @@ async function main(argv) {
     const what = `${net} with ${config.optimizer} on ${trackNames.join(', ')}`;
     process.stdout.write(`training ${what} (seed ${config.seed}, ${workers}); writing ${a.out}\n`);
   }
-  const schedule = curriculum.createSchedule(roads, { fresh: config.fresh, select: config.select, seed: config.seed });
   const run = await evolve(tr, pool, a, config, t0, schedule);
   const reason = run.failure ? 'failed' : run.interrupted ? 'interrupted' : tr.stopped;
   if (!tr.best.genome) {
@@ -141,6 +142,14 @@ function bestSeenBrain(tr, trackNames, config) {
     createdBy: 'train.js',
     createdAt: new Date().toISOString(),
   });
+}
+
+/** --fresh-from: circuits of trackgen's default layouts, of its busy family, or routes of a city map. */
+function drawsFrom(from) {
+  if (from === 'circuits') return {};
+  if (from === 'dense') throw new cli.UsageError('--fresh-from dense: the dense family is held out (track adaptation)');
+  if (from === 'busy') return { family: 'busy' };
+  return { map: nodeio.loadMap(from) };
 }
 
 /** --init: the population starts from this brain file (curriculum learning), with the brain's

@@ -32,6 +32,12 @@ const SPEC = [
     help: 'beyond the paper: also N procedural circuits drawn afresh every generation (eval/curriculum.js)',
   },
   {
+    name: 'fresh-from',
+    type: 'string',
+    def: 'circuits',
+    help: 'with --fresh: draw circuits, busy circuits (3-9 obstacles) or routes of this city map (helsinki, a file)',
+  },
+  {
     name: 'select',
     type: 'int',
     def: curriculum.DEFAULTS.select,
@@ -157,6 +163,11 @@ const SPEC = [
     min: 1,
     help: 'sensor rays (must equal the network inputs)',
   },
+  {
+    name: 'split-rays',
+    type: 'bool',
+    help: 'beyond the paper: each ray reads borders and obstacles/vehicles apart (2 × rays inputs; alone: 16-10-2)',
+  },
   { name: 'ray-length', type: 'number', def: sensor.DEFAULTS.rayLengthPx, min: 1, help: 'ray length, px' },
   { name: 'ray-spread', type: 'number', def: 180, min: 0, max: 360, help: 'angle between the outermost rays, degrees' },
   {
@@ -214,12 +225,19 @@ const SPEC = [
 
 function configFrom(a) {
   let shape;
+  const split = !!a['split-rays'];
+  if (split && !(a.given && a.given.has('shape'))) a.shape = `${2 * a.rays}-10-2`; // the paper's hidden layer
   try {
     shape = network.createNetwork(a.shape).shape;
   } catch (e) {
     throw new cli.UsageError(`--shape ${a.shape}: ${e.message}`);
   }
-  if (a.rays !== shape[0]) {
+  if (split) {
+    if (shape[0] % 2) throw new cli.UsageError(`--split-rays needs an even number of inputs, --shape ${a.shape} has ${shape[0]}`);
+    if (a.given && a.given.has('rays') && a.rays * 2 !== shape[0])
+      throw new cli.UsageError(`--split-rays: --rays ${a.rays} makes ${2 * a.rays} inputs, --shape ${a.shape} takes ${shape[0]}`);
+    a.rays = shape[0] / 2;
+  } else if (a.rays !== shape[0]) {
     if (a.rays !== sensor.DEFAULTS.rayCount)
       throw new cli.UsageError(`--rays ${a.rays} does not match the network's ${shape[0]} inputs (--shape ${a.shape})`);
     a.rays = shape[0]; // a shape given alone sets the ray count
@@ -227,6 +245,7 @@ function configFrom(a) {
   return {
     optimizer: a.optimizer,
     fresh: a.fresh,
+    freshFrom: a['fresh-from'],
     select: a.select,
     bcEpochs: a['bc-epochs'],
     seed: a.seed,
@@ -254,7 +273,12 @@ function configFrom(a) {
     nearMissWeight: a['near-miss-weight'],
     stallIsCrash: a['stall-is-crash'] === 'yes',
     initSigma: a['init-sigma'],
-    sensor: { rayCount: a.rays, rayLengthPx: a['ray-length'], raySpreadRad: (a['ray-spread'] * Math.PI) / 180 },
+    sensor: {
+      rayCount: a.rays,
+      rayLengthPx: a['ray-length'],
+      raySpreadRad: (a['ray-spread'] * Math.PI) / 180,
+      split,
+    },
   };
 }
 

@@ -6,9 +6,10 @@
 'use strict';
 const { parentPort, workerData } = require('worker_threads');
 const road = require('../road.js');
+const nodeio = require('./nodeio.js');
 const trainer = require('../trainer.js');
 
-const build = (tracks) => tracks.map((t) => road.buildRoad(t.data, t.file));
+const build = (tracks) => tracks.map((t) => (t.name ? nodeio.loadTrack(t.name) : road.buildRoad(t.data, t.file)));
 let roads = build(workerData.tracks);
 let tr = null;
 

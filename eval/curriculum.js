@@ -7,13 +7,15 @@
  * A schedule = the fixed roads (the --tracks list) + `fresh` circuits from trackgen's train range,
  * seed deriveSeed(runSeed, 9, g, k) mod the range. The final choice (trainer.finalBest) is made
  * on the fixed roads + `select` circuits of the train range drawn for generation −1, never on a
- * validation or test seed.
+ * validation or test seed. On a city map (option map) the draws are routes of its training range
+ * (city/cityroutes.js), with the map's adversary level.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('eval/curriculum', [
   'utils',
   'road',
+  'city/cityroutes',
   'eval/trackgen',
-], function (utils, road, trackgen) {
+], function (utils, road, cityroutes, trackgen) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -23,25 +25,40 @@
 
   const SELECTION = 0x7fffffff; // the "generation" whose draw is the selection set
 
-  /** The training-range seeds generation g draws (count of them). */
-  function freshSeeds(runSeed, generation, count) {
-    const [lo, hi] = trackgen.RANGES.train;
+  /** The training-range seeds generation g draws (count of them); range: [lo, hi) of the seeds
+   * (trackgen's train range unless given: a city map's is cityroutes.RANGES.train). */
+  function freshSeeds(runSeed, generation, count, range) {
+    const [lo, hi] = range || trackgen.RANGES.train;
     const out = [];
     for (let k = 0; k < count; k++) out.push(lo + (utils.deriveSeed(runSeed, 9, generation, k) % (hi - lo)));
     return out;
   }
 
-  /** A built road for circuit `seed` of the training range. */
-  function circuit(seed) {
-    return road.buildRoad(trackgen.generate(seed), `gen-${seed}`);
+  /** A built road for circuit `seed` of the training range, of trackgen's default layouts or of
+   * one of its families (named FAMILY-SEED, as cli/nodeio.js loads it). */
+  function circuit(seed, family) {
+    const f = family ? trackgen.FAMILIES[family] : null;
+    if (family && !f) throw new Error(`no circuit family ${JSON.stringify(family)}`);
+    return road.buildRoad(trackgen.generate(seed, f), `${family || 'gen'}-${seed}`);
   }
 
-  /** fixed: built roads (road.buildRoad) always in the curriculum; options: DEFAULTS + seed. */
+  /** The draw of a city map: route `seed` of map { data, name, level } (name MAP-rSEED[-aL], as
+   * cli/nodeio.js loads it). */
+  function route(map, seed) {
+    const level = map.level || 0;
+    const name = `${map.name}-r${seed}${level ? `-a${level}` : ''}`;
+    return road.buildRoad(cityroutes.variant(map.data, seed, level), name);
+  }
+
+  /** fixed: built roads (road.buildRoad) always in the curriculum; options: DEFAULTS + seed, and
+   * map ({ data, name, level }) to draw routes of a city map's training range instead of circuits. */
   function createSchedule(fixed, options) {
     const o = Object.assign({}, DEFAULTS, options || {});
-    if (!Number.isInteger(o.fresh) || o.fresh < 0) throw new Error(`fresh must be a whole number ≥ 0, got ${o.fresh}`);
-    if (!Number.isInteger(o.select) || o.select < 0) throw new Error(`select must be a whole number ≥ 0, got ${o.select}`);
+    for (const k of ['fresh', 'select'])
+      if (!Number.isInteger(o[k]) || o[k] < 0) throw new Error(`${k} must be a whole number ≥ 0, got ${o[k]}`);
     let selection = null;
+    const range = o.map ? cityroutes.RANGES.train : trackgen.RANGES.train;
+    const draw = o.map ? (sd) => route(o.map, sd) : (sd) => circuit(sd, o.family);
     return {
       fresh: o.fresh,
       select: o.select,
@@ -49,12 +66,12 @@
       /** The roads generation g is judged on (fixed first). */
       roadsFor(generation) {
         if (!o.fresh) return fixed;
-        return fixed.concat(freshSeeds(o.seed, generation, o.fresh).map(circuit));
+        return fixed.concat(freshSeeds(o.seed, generation, o.fresh, range).map(draw));
       },
       /** The roads the final brain is chosen on. */
       selectionRoads() {
         if (!o.fresh) return fixed;
-        if (!selection) selection = fixed.concat(freshSeeds(o.seed, SELECTION, o.select).map(circuit));
+        if (!selection) selection = fixed.concat(freshSeeds(o.seed, SELECTION, o.select, range).map(draw));
         return selection;
       },
     };

@@ -18,6 +18,7 @@
     tightBendPx: 160, // a failure where the centre line bends tighter than this is "in a bend"
     lateSightPx: 90, // an object first seen in the way closer than this was seen too late to steer round
     recentPx: 250, // route px: an obstacle passed or hit this recently makes an off-road "after an obstacle"
+    junctionPx: 60, // px: a failure this near a junction zone of a city route (city/cityroad.js) is "at a junction"
   });
 
   const S = simulation.STATUS;
@@ -49,9 +50,7 @@
   /** Runs brain ({ net, genome, meta }) alone on road rd and returns its outcome record. */
   function diagnoseRun(brain, rd, options) {
     const o = Object.assign({}, DEFAULTS, options || {});
-    const m = brain.meta.sensor;
-    const sens = sensor.createSensor(m ? { rayCount: m.rayCount, rayLengthPx: m.rayLengthPx,
-      raySpreadRad: m.raySpreadRad } : { rayCount: brain.net.nIn });
+    const sens = sensor.createSensor(sensor.settingsOf(brain.meta.sensor, brain.net.nIn));
     const ep = simulation.createEpisode(rd, { count: 1, net: brain.net, sensor: sens, dropoutP: 0 });
     simulation.resetEpisode(ep, brain.genome, [0]);
     const rec = metrics.createRecorder(ep);
@@ -82,6 +81,7 @@
       side: null,
       hit: null,
       recentObstacle: false,
+      atJunction: atJunction(rd, along, o.junctionPx),
     };
     if (status === S.OFFROAD) {
       const l = lateralAt(rd, along, ep.cars.x[0], ep.cars.y[0]);
@@ -94,6 +94,12 @@
     if (status === S.CRASHED) out.hit = hitRecord(ep, rec, sight, o);
     out.cause = classify(out, o);
     return out;
+  }
+
+  /** Is arc length `along` of a city route's centre line within margin px of a junction zone? */
+  function atJunction(rd, along, margin) {
+    if (!rd.city) return false;
+    return rd.city.zones.some(([a, b]) => along >= a - margin && along <= b + margin);
   }
 
   function routeOf(rd, along) {
@@ -144,6 +150,7 @@
       return h.answered ? `crash: ${h.object} seen, answered too little` : `crash: ${h.object} seen, not answered`;
     }
     if (r.recentObstacle) return 'off-road: round an obstacle';
+    if (r.atJunction) return 'off-road: at a junction';
     return r.bendPx < o.tightBendPx ? 'off-road: in a bend' : 'off-road: on a straight';
   }
 

@@ -21,7 +21,7 @@
     const sens =
       options && options.sensorObj
         ? options.sensorObj
-        : sensor.createSensor(Object.assign({ rayCount: net.nIn }, o.sensor || {}));
+        : sensor.createSensor(Object.assign({ rayCount: o.sensor && o.sensor.split ? net.nIn / 2 : net.nIn }, o.sensor || {}));
     const spec = car.carSpec(o.car);
     const perTrack = roads.map((rd) => {
       const ep = simulation.createEpisode(
@@ -50,9 +50,7 @@
   /** The metrics of a brain ({ net, genome, meta }, network.fromJSON) driving alone, once per
    * road: { perTrack: [metrics.carMetrics + track], summary: metrics.summarize }. */
   function measureBrain(brain, roads) {
-    const m = brain.meta.sensor;
-    const settings = m ? { rayCount: m.rayCount, rayLengthPx: m.rayLengthPx, raySpreadRad: m.raySpreadRad } : null;
-    const sens = sensor.createSensor(settings || { rayCount: brain.net.nIn });
+    const sens = sensor.createSensor(sensor.settingsOf(brain.meta.sensor, brain.net.nIn));
     const perTrack = roads.map((rd) => {
       const ep = simulation.createEpisode(rd, { count: 1, net: brain.net, sensor: sens, dropoutP: 0 });
       simulation.resetEpisode(ep, brain.genome, [0]);

@@ -27,8 +27,9 @@
   function measureReference(name, roads, options) {
     if (!NAMES.includes(name)) throw new Error(`unknown reference controller "${name}" (${NAMES.join(', ')})`);
     const o = options || {};
-    const net = network.createNetwork('8-10-2');
-    const sens = sensor.createSensor(o.sensor || {});
+    // the brain's sensor (ray count, length, spread, split), so that "a ray saw it" means the same
+    const sens = sensor.createSensor(o.sensor ? sensor.settingsOf(o.sensor, sensor.DEFAULTS.rayCount) : {});
+    const net = network.createNetwork([sens.inputs, 10, 2]);
     const perTrack = roads.map((rd, k) => {
       const ep = simulation.createEpisode(rd, { count: 1, net, sensor: sens, dropoutP: 0 });
       const genome = new Float64Array(net.size);

@@ -32,10 +32,12 @@
     lanes: 2,
   });
 
-  // layout families never used in training, for track adaptation (Table 3): the generator with
-  // another setting. dense: two to three times the obstacles on narrower roads.
+  // layout families: the generator with another setting. dense: two to three times the obstacles
+  // on narrower roads, never used in training (track adaptation, Table 3); busy: the default roads
+  // with 3–9 obstacles, a training family for fresh draws (eval/curriculum.js).
   const FAMILIES = Object.freeze({
     dense: Object.freeze({ obstacles: [8, 12], widthPx: [110, 140], name: 'dense' }),
+    busy: Object.freeze({ obstacles: [3, 9], name: 'busy' }),
   });
 
   const between = (rng, [lo, hi]) => lo + (hi - lo) * rng();

@@ -148,7 +148,8 @@
     const rows = [];
     for (let r = 0; r < nr; r++) {
       const d = ep.dists[i * nr + r].toFixed(0).padStart(4);
-      rows.push(`ray ${r + 1}  ${d} px  reading ${ep.readings[i * nr + r].toFixed(2).padStart(5)}`);
+      const reading = ep.readings[i * ep.sensor.inputs + r]; // a split sensor: the border reading
+      rows.push(`ray ${r + 1}  ${d} px  reading ${reading.toFixed(2).padStart(5)}`);
     }
     $('readings').textContent = rows.join('\n');
   }

@@ -68,7 +68,7 @@
   function drawNetwork(S) {
     const ep = S.episode;
     const n = dom.fit(dom.$('net'));
-    const readingsAt = S.focus * ep.sensor.rayCount;
+    const readingsAt = S.focus * ep.sensor.inputs;
     netview.drawNetwork(n.ctx, n.w, n.h, ep.net, ep.genomes, S.focus * ep.genomeStride, ep.readings, readingsAt);
   }
 

@@ -227,7 +227,7 @@
       controls.keysToControls(s.keys, ep.override, 0);
       if (ep.time > 0 && ep.running > 0 && s.demos.targets.length < 2 * MAX_DEMOS) {
         // what the person saw, and did
-        for (let k = 0; k < ep.sensor.rayCount; k++) s.demos.inputs.push(ep.readings[k]);
+        for (let k = 0; k < ep.sensor.inputs; k++) s.demos.inputs.push(ep.readings[k]);
         s.demos.targets.push(ep.override[0], ep.override[1]);
       }
     } else if (s.mode === 'expert') bc.expertControls(ep, 0, ep.override, 0);

@@ -57,7 +57,8 @@ test('setRoads: a trainer moved to new roads scores its cars exactly as a traine
   trainer.evaluate(moved);
   const made = trainer.createTrainer([a, b], opts);
   trainer.evaluate(made);
-  for (let t = 0; t < 2; t++) assert.deepEqual(Array.from(moved.results[t].fitness), Array.from(made.results[t].fitness));
+  for (let t = 0; t < 2; t++)
+    assert.deepEqual(Array.from(moved.results[t].fitness), Array.from(made.results[t].fitness), `track ${t}`);
 });
 
 test('fresh draws give the same genome bit for bit with one thread and with two workers', async () => {
@@ -122,9 +123,30 @@ test('diagnose: the bend radius of a circle is its radius', () => {
   const pts = [];
   for (let k = 0; k < 64; k++) pts.push([R * Math.cos((2 * Math.PI * k) / 64), R * Math.sin((2 * Math.PI * k) / 64)]);
   const rd = road.buildRoad(
-    { format: 'neuroevo-track', version: 1, name: 'circle', roads: [{ points: pts, closed: true, smooth: 4, width: 120 }] },
+    {
+      format: 'neuroevo-track',
+      version: 1,
+      name: 'circle',
+      roads: [{ points: pts, closed: true, smooth: 4, width: 120 }],
+    },
     'circle.json',
   );
   const r = diagnose.bendRadius(rd.path, 300, 60);
   assert.ok(Math.abs(r - R) < 5, `${r}`);
+});
+
+test('race check: every racer of every race is counted, a parked racer never finishes, the same seed gives the same races', () => {
+  const races = require('../eval/races.js');
+  const nodeio = require('../cli/nodeio.js');
+  const data = nodeio.loadMap('kamppi').data;
+  const parked = { name: 'parked', genome: constantBrain(0, 0).genome };
+  const racers = [parked, { name: 'straight', genome: constantBrain(3, 0).genome }];
+  const r = races.raceCheck(data, racers, { races: 2, maxSteps: 3000 });
+  assert.equal(r.runs, 4);
+  assert.equal(r.races.length, 2);
+  assert.equal(r.byRacer.parked, 0);
+  assert.equal(r.finished, r.byRacer.parked + r.byRacer.straight);
+  for (const race of r.races) assert.equal(race.rows.length, 2);
+  const again = races.raceCheck(data, racers, { races: 2, maxSteps: 3000 });
+  assert.deepEqual(again.races.map((x) => [x.from, x.to]), r.races.map((x) => [x.from, x.to]));
 });

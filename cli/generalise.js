@@ -1,0 +1,247 @@
+#!/usr/bin/env node
+/* cli/generalise.js — `npm run generalise`: do the drivers drive where they were never trained?
+ * Trains each configuration (the paper's fixed list, fresh draws, the beyond-the-paper preset, …)
+ * for N seeds with the paper's GA (150 cars, at most 75 generations, Table 2), then measures every
+ * saved brain on held-out circuits and obstacle-dense circuits, diagnoses each failure
+ * (eval/diagnose.js), and drives the reference controllers on the same circuits. Intervals are a
+ * bootstrap over the seeds. Writes report.md, report.json and the brains into the folder it names.
+ * Node-only.
+ */
+'use strict';
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const cli = require('./flags.js');
+const nodeio = require('./nodeio.js');
+const network = require('../network.js');
+const stats = require('../eval/stats.js');
+const diagnose = require('../eval/diagnose.js');
+const references = require('../eval/references.js');
+const { measureBrain } = require('../eval/measure.js');
+const { trainToStop } = require('./trainrun.js');
+
+const FIXED = 'oval,scurves,hairpins,obstacles,train:8'; // npm run reproduce's list: the paper protocol
+const CONFIGS = Object.freeze({
+  fixed: { label: "paper's [8-10-2], a fixed list of 12 tracks (before)", shape: '8-10-2', tracks: FIXED, fresh: 0 },
+  fresh: {
+    label: "paper's [8-10-2], 4 tracks + 8 circuits drawn afresh each generation (after)",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+  'fresh-feedback': {
+    label: 'fresh draws, with the crash penalty of collision feedback on circuits too',
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    collisionFeedback: 'on',
+  },
+  'wide-fresh': {
+    label: 'beyond the paper: [9-12-2], a ninth ray straight ahead, fresh draws',
+    shape: '9-12-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+});
+
+const SPEC = [
+  { name: 'seeds', type: 'int', def: 10, min: 1, max: 1000, help: 'training runs per configuration (seeds 1..N)' },
+  {
+    name: 'configs',
+    type: 'string',
+    def: Object.keys(CONFIGS).join(','),
+    help: `configurations, comma-separated: ${Object.keys(CONFIGS).join(', ')}`,
+  },
+  { name: 'test', type: 'int', def: 30, min: 1, max: 10000, help: 'held-out circuits (and as many dense ones)' },
+  {
+    name: 'pool',
+    type: 'string',
+    def: 'test',
+    choices: ['test', 'validation'],
+    help: 'the held-out pool: validation for design choices, test only for the final report',
+  },
+  { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per training run' },
+  { name: 'out', type: 'string', def: path.join('reports', 'generalise'), help: 'folder for the report and brains' },
+  { name: 'json', type: 'bool', help: 'progress as JSON lines' },
+  { name: 'help', type: 'bool', help: 'show this help' },
+];
+
+/** Trains config c with seed k and measures the saved brain. */
+async function runSeed(c, k, pools) {
+  const roads = nodeio.expandTracks(c.tracks).map((t) => nodeio.loadTrack(t));
+  const opts = { seed: k, shape: c.shape, fresh: c.fresh, collisionFeedback: c.collisionFeedback || 'auto' };
+  const t0 = Date.now();
+  const { tr, best, brain } = await trainToStop(roads, opts, pools.workers);
+  const seconds = (Date.now() - t0) / 1000;
+  const b = brain(best.genome);
+  const test = measureBrain(b, pools.test).summary;
+  const dense = measureBrain(b, pools.dense).summary;
+  const diag = diagnose.diagnoseBrain(b, pools.test);
+  return {
+    seed: k,
+    generations: tr.generation,
+    stopReason: tr.stopped,
+    seconds,
+    carSteps: tr.history.reduce((s, h) => s + h.carSteps, 0),
+    test,
+    dense,
+    causes: diag.counts,
+    failures: diag.runs.filter((r) => r.cause !== 'finished'),
+    brain: network.toJSON(b.net, b.genome, { sensor: b.meta.sensor, seed: k, options: opts, createdBy: 'generalise' }),
+  };
+}
+
+const KEYS = ['finishRate', 'collisionAvoidance', 'successRate', 'navigationScore', 'efficiency'];
+
+/** Per configuration: every key's bootstrap over the seeds (test pool), the dense finish rate,
+ * the failure causes summed over the seeds. */
+function aggregate(runs) {
+  const agg = {};
+  for (const k of KEYS) agg[k] = stats.bootstrapMean(runs.map((r) => r.test[k] || 0), 7);
+  agg.denseFinish = stats.bootstrapMean(runs.map((r) => r.dense.finishRate), 7);
+  agg.minFinish = Math.min(...runs.map((r) => r.test.finishRate));
+  agg.causes = {};
+  for (const r of runs) for (const [c, v] of Object.entries(r.causes)) agg.causes[c] = (agg.causes[c] || 0) + v;
+  agg.seconds = stats.mean(runs.map((r) => r.seconds));
+  agg.carSteps = stats.mean(runs.map((r) => r.carSteps));
+  return agg;
+}
+
+const f = (v, d = 1) => (v === null || v === undefined ? '–' : v.toFixed(d));
+const ci = (b, d = 1) => `${f(b.mean, d)} [${f(b.lo, d)}, ${f(b.hi, d)}]`;
+
+function markdown(rep) {
+  const L = [`# Driving where it never trained — ${rep.date}`, ''];
+  L.push(
+    `${rep.seeds} seeds per configuration, 150 cars, at most 75 generations, Table 2 defaults; each saved brain ` +
+      `driven alone on ${rep.testTracks.length} held-out circuits of the ${rep.pool} pool ` +
+      `(${rep.testTracks[0]} … ${rep.testTracks[rep.testTracks.length - 1]}) and as many obstacle-dense ones. ` +
+      'Mean and 95 % interval across seeds (percentile bootstrap over the seeds).',
+    '',
+    `Machine: ${rep.machine}. Wall time: ${f(rep.wallS, 0)} s. Command: \`${rep.command}\`.`,
+    '',
+    '| configuration | finished % | collision avoidance % | success % | nav score | efficiency % | ' +
+      'dense finished % | worst seed finished % | s per run |',
+    '|---|---:|---:|---:|---:|---:|---:|---:|---:|',
+  );
+  for (const [name, a] of Object.entries(rep.aggregates)) {
+    const c = rep.configs[name];
+    L.push(
+      `| ${c.label} | ${ci(a.finishRate)} | ${ci(a.collisionAvoidance)} | ${ci(a.successRate)} | ` +
+        `${ci(a.navigationScore, 3)} | ${ci(a.efficiency)} | ${ci(a.denseFinish)} | ${f(a.minFinish)} | ` +
+        `${f(a.seconds, 0)} |`,
+    );
+  }
+  for (const [n, s] of Object.entries(rep.references)) {
+    L.push(
+      `| reference: ${references.TITLES[n]} | ${f(s.finishRate)} | ${f(s.collisionAvoidance)} | ` +
+        `${f(s.successRate)} | ` +
+        `${f(s.navigationScore, 3)} | ${f(s.efficiency)} | ${f(s.denseFinish)} | – | – |`,
+    );
+  }
+  L.push('', 'How the episodes ended (all seeds, held-out circuits; eval/diagnose.js defines each cause):', '');
+  const causes = [...new Set(Object.values(rep.aggregates).flatMap((a) => Object.keys(a.causes)))].sort();
+  const names = Object.keys(rep.aggregates);
+  L.push(`| cause | ${names.join(' | ')} |`, `|---|${names.map(() => '---:|').join('')}`);
+  for (const cause of causes) {
+    const counts = names.map((n) => rep.aggregates[n].causes[cause] || 0);
+    L.push(`| ${cause} | ${counts.join(' | ')} |`);
+  }
+  L.push('', 'Per seed (finished % on the held-out circuits):', '');
+  L.push(`| seed | ${names.join(' | ')} |`, `|---:|${names.map(() => '---:|').join('')}`);
+  for (let k = 0; k < rep.seeds; k++) {
+    const cells = names.map((n) => {
+      const r = rep.runs[n][k];
+      return `${f(r.test.finishRate)} (${r.generations} gen, ${r.stopReason})`;
+    });
+    L.push(`| ${k + 1} | ${cells.join(' | ')} |`);
+  }
+  return L.join('\n') + '\n';
+}
+
+function referenceRows(test, dense) {
+  const on = references.measureAll(test, { seed: 1 });
+  const unseen = references.measureAll(dense, { seed: 1 });
+  const out = {};
+  for (const n of references.NAMES)
+    out[n] = Object.assign({}, on[n].summary, { denseFinish: unseen[n].summary.finishRate });
+  return out;
+}
+
+async function main(argv) {
+  const a = cli.parse(SPEC, argv);
+  if (a.help) {
+    const usage = 'node cli/generalise.js [--seeds N] [--configs fixed,fresh,…] [--pool test|validation]';
+    process.stdout.write(cli.help('generalise.js — how the drivers do where they never trained', usage, SPEC));
+    return 0;
+  }
+  const names = a.configs.split(',').map((s) => s.trim()).filter(Boolean);
+  if (!names.length) throw new cli.UsageError('--configs names no configuration');
+  for (const n of names) if (!CONFIGS[n]) throw new cli.UsageError(`--configs: no configuration ${JSON.stringify(n)}`);
+  nodeio.checkWritable(path.join(a.out, 'report.json'));
+  const testNames = nodeio.expandTracks(`${a.pool}:${a.test}`);
+  const denseNames = testNames.map((t) => t.replace(/^gen-/, 'dense-'));
+  const pools = {
+    workers: a.workers,
+    test: testNames.map((t) => nodeio.loadTrack(t)),
+    dense: denseNames.map((t) => nodeio.loadTrack(t)),
+  };
+  const t0 = Date.now();
+  const runs = {};
+  for (const n of names) {
+    runs[n] = [];
+    for (let k = 1; k <= a.seeds; k++) {
+      const r = await runSeed(CONFIGS[n], k, pools);
+      runs[n].push(r);
+      const line = { config: n, seed: k, finished: r.test.finishRate, avoidance: r.test.collisionAvoidance };
+      const text = `${n} seed ${k}: finished ${f(r.test.finishRate)} %, avoidance ${f(r.test.collisionAvoidance)} %`;
+      process.stdout.write(a.json ? JSON.stringify(line) + '\n' : `${text} (${f(r.seconds, 0)} s)\n`);
+    }
+  }
+  const rep = {
+    date: new Date().toISOString().slice(0, 10),
+    machine: `${os.cpus()[0].model.trim()} (${os.cpus().length} cores), Node ${process.version}`,
+    command: `npm run generalise${argv.length ? ' -- ' + argv.join(' ') : ''}`,
+    wallS: (Date.now() - t0) / 1000,
+    seeds: a.seeds,
+    pool: a.pool,
+    testTracks: testNames,
+    denseTracks: denseNames,
+    configs: Object.fromEntries(names.map((n) => [n, CONFIGS[n]])),
+    aggregates: Object.fromEntries(names.map((n) => [n, aggregate(runs[n])])),
+    references: referenceRows(pools.test, pools.dense),
+    runs,
+  };
+  writeReport(a.out, rep);
+  if (!a.json) process.stdout.write(`\n${markdown(rep)}\nwritten to ${path.join(a.out, 'report.md')}\n`);
+  return 0;
+}
+
+/** report.md, report.json (without the brains) and brains/CONFIG-seedK.json. */
+function writeReport(out, rep) {
+  fs.mkdirSync(path.join(out, 'brains'), { recursive: true });
+  for (const [n, list] of Object.entries(rep.runs))
+    for (const r of list) {
+      const file = path.join(out, 'brains', `${n}-seed${r.seed}.json`);
+      nodeio.writeFileAtomic(file, JSON.stringify(r.brain) + '\n');
+    }
+  const withoutBrain = (r) => Object.assign({}, r, { brain: undefined });
+  const runs = Object.fromEntries(Object.entries(rep.runs).map(([n, l]) => [n, l.map(withoutBrain)]));
+  const slim = Object.assign({}, rep, { runs });
+  nodeio.writeFileAtomic(path.join(out, 'report.json'), JSON.stringify(slim, null, 1) + '\n');
+  nodeio.writeFileAtomic(path.join(out, 'report.md'), markdown(rep));
+}
+
+if (require.main === module) {
+  main(process.argv.slice(2)).then(
+    (c) => {
+      process.exitCode = c;
+    },
+    (e) => {
+      process.stderr.write(`generalise.js: ${e.message}\n`);
+      process.exitCode = e instanceof cli.UsageError ? 2 : 1;
+    },
+  );
+}
+
+module.exports = { CONFIGS, SPEC, aggregate, markdown, main };

@@ -1,0 +1,52 @@
+/* eval/races.js — race mode measured: the page's races (city/race.js) run headless on fresh
+ * routes, so "do the shipped racers finish?" is a number, not an impression. Owns: the races of
+ * a check (route seeds of a city map's test or held-out pool, the route's traffic and blocks, an
+ * optional adversary level), the racers' outcomes and their summary. DOM-free.
+ */
+(typeof module === 'object' ? require('../define.js')(module) : define)('eval/races', [
+  'city/race',
+  'city/cityroutes',
+], function (race, cityroutes) {
+  'use strict';
+
+  const DEFAULTS = Object.freeze({
+    races: 10, // races per check
+    pool: 'test', // route seeds: 'test' (training area, never trained on) or 'heldout' (held-out area)
+    adversaries: 0, // adversary level of the races (0: the page's default)
+    maxSteps: 20000, // a race that has not ended by then is stopped (every racer still out counts as not finished)
+  });
+
+  /** Runs one race to its end: from → to on mapData with racers [{ name, genome }]. */
+  function runRace(mapData, from, to, racers, options) {
+    const r = race.createRace(mapData, from, to, racers, options);
+    r.countdown = 0;
+    r.state = 'racing';
+    while (r.state !== 'done' && r.step < options.maxSteps) race.stepRace(r, null);
+    return race.standings(r);
+  }
+
+  /** Races every racer together on `races` routes of the pool: { races: [{ seed, rows }], finished,
+   * runs, byRacer: { name: finished } }. */
+  function raceCheck(mapData, racers, options) {
+    const o = Object.assign({}, DEFAULTS, options || {});
+    const first = cityroutes.RANGES[o.pool][0];
+    const out = { races: [], finished: 0, runs: 0, byRacer: {} };
+    for (const rc of racers) out.byRacer[rc.name] = 0;
+    for (let k = 0; k < o.races; k++) {
+      const seed = first + 500000 + k; // routes of the pool that the metrics' first routes do not use
+      const pick = cityroutes.pickRoute(mapData, seed);
+      const rows = runRace(mapData, pick.from, pick.to, racers, { seed, adversaries: o.adversaries, maxSteps: o.maxSteps });
+      out.races.push({ seed, from: pick.from, to: pick.to, rows });
+      for (const row of rows) {
+        out.runs++;
+        if (row.timeS !== null) {
+          out.finished++;
+          out.byRacer[row.name]++;
+        }
+      }
+    }
+    return out;
+  }
+
+  return { DEFAULTS, runRace, raceCheck };
+});

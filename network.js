@@ -178,7 +178,8 @@
     if (s === undefined) return;
     if (typeof s !== 'object' || s === null || Array.isArray(s))
       fail('sensor', 'expected an object of sensor settings');
-    if (s.split !== undefined && typeof s.split !== 'boolean') fail('sensor.split', `expected true or false, got ${shown(s.split)}`);
+    if (s.split !== undefined && typeof s.split !== 'boolean')
+      fail('sensor.split', `expected true or false, got ${shown(s.split)}`);
     const perRay = s.split ? 2 : 1;
     if (s.rayCount !== undefined && s.rayCount * perRay !== net.nIn) {
       const rays = `${shown(s.rayCount)} ${s.split ? 'split rays (two readings each)' : 'rays'}`;

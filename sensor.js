@@ -51,7 +51,9 @@
 
   /** The settings a brain file stores, and that must match to drive with it. */
   function sensorSettings(s) {
-    const out = { rayCount: s.rayCount, rayLengthPx: s.rayLengthPx, raySpreadRad: s.raySpreadRad, mu: s.mu, sigma: s.sigma };
+    const out = { rayCount: s.rayCount, rayLengthPx: s.rayLengthPx, raySpreadRad: s.raySpreadRad };
+    out.mu = s.mu;
+    out.sigma = s.sigma;
     if (s.split) out.split = true; // written only when on: the paper's brains keep their files
     return out;
   }
@@ -248,7 +250,9 @@
         const b = (id < tn ? id : a0 + id - tn) * 8;
         for (let e = 0; e < 8; e += 2) {
           const f = (e + 2) & 7;
-          const t = rayT(rx, ry, cs8[b + e] - x, cs8[b + e + 1] - y, cs8[b + f] - cs8[b + e], cs8[b + f + 1] - cs8[b + e + 1]);
+          const qx = cs8[b + e] - x;
+          const qy = cs8[b + e + 1] - y;
+          const t = rayT(rx, ry, qx, qy, cs8[b + f] - cs8[b + e], cs8[b + f + 1] - cs8[b + e + 1]);
           if (t >= 0 && t < thing) {
             thing = t;
             thingKind = 3;

@@ -36,6 +36,9 @@
     stallIsCrash: fitness.DEFAULTS.stallIsCrash,
     initGenome: undefined, // curriculum: start from this brain (car 0 exactly, the others perturbed) instead of Eq. 10
     initSigma: 0.05, // std. dev. of the Gaussian perturbation of the other cars' genes around initGenome
+    // fresh draws (eval/curriculum.js): the best of every generation is a final candidate too, since
+    // a generation's fitness is on its own tracks and the best seen may be the best of an easy draw
+    keepGenerationBests: false,
   });
 
   /** Does track rd's fitness include collision feedback under options o? */
@@ -109,6 +112,7 @@
       history: [],
       stopped: '',
       best: { fitness: -Infinity, genome: null, generation: -1 },
+      generationBests: [], // with keepGenerationBests: the best genome of each generation
       fitness: new Float64Array(n),
       seeds: new Uint32Array(n),
       results: roads.map(() => createResults(n)), // per track: what each car scored and did
@@ -221,6 +225,8 @@
       if (f[i] > f[bestI]) bestI = i;
     }
     const mean = sum / n;
+    if (tr.options.keepGenerationBests)
+      tr.generationBests.push(tr.population.slice(bestI * tr.net.size, (bestI + 1) * tr.net.size));
     if (f[bestI] > tr.best.fitness) {
       tr.best = {
         fitness: f[bestI],
@@ -318,7 +324,7 @@
   /** Algorithm 1, step xi: the best-performing vehicle of the final population. Training
    * fitness is measured with dropout, so it is noisy; the final population and the best genome
    * seen so far are re-run without dropout and the one with the highest mean fitness is kept.
-   * Returns { genome, fitness, fromPopulation }. */
+   * Returns { genome, fitness, fromPopulation, bestOf (the generation it was the best of, or null) }. */
   function finalBest(tr) {
     const genomes = finalCandidates(tr);
     const count = genomes.length / tr.net.size;
@@ -340,13 +346,16 @@
     return chooseFinal(tr, genomes, perTrack);
   }
 
-  /** The candidates of finalBest: the population, then the best genome seen. */
+  /** The candidates of finalBest: the population, then (keepGenerationBests) the best of each
+   * generation, then the best genome seen (chooseFinal says which one it chose). */
   function finalCandidates(tr) {
     const n = tr.fitness.length;
     const size = tr.net.size;
-    const genomes = new Float64Array((n + 1) * size);
+    const extra = tr.generationBests;
+    const genomes = new Float64Array((n + extra.length + 1) * size);
     genomes.set(tr.population.subarray(0, n * size));
-    genomes.set(tr.best.genome, n * size);
+    extra.forEach((g, k) => genomes.set(g, (n + k) * size));
+    genomes.set(tr.best.genome, (n + extra.length) * size);
     return genomes;
   }
 
@@ -358,7 +367,10 @@
     for (const f of perTrack) for (let i = 0; i < count; i++) total[i] += f[i] / perTrack.length;
     let b = 0;
     for (let i = 1; i < count; i++) if (total[i] > total[b]) b = i;
-    return { genome: genomes.slice(b * size, (b + 1) * size), fitness: total[b], fromPopulation: b < count - 1 };
+    const n = tr.fitness.length;
+    // where the choice came from: the population, a generation's best, or the best seen
+    const bestOf = b < n ? null : b < count - 1 ? b - n : tr.best.generation;
+    return { genome: genomes.slice(b * size, (b + 1) * size), fitness: total[b], fromPopulation: b < n, bestOf };
   }
 
   return {

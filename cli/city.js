@@ -83,8 +83,9 @@ async function evolve(names, options, workers, onGeneration, draw) {
   const d = draw || {};
   const schedule = curriculum.createSchedule(fixed, { fresh: d.fresh || 0, map: d.map, seed: options.seed });
   const roads = schedule.roadsFor(0);
-  const tr = trainer.createTrainer(roads, options);
-  const pool = workers > 1 ? parallel.createPool(roads, options, workers) : null;
+  const opts = Object.assign(curriculum.trainerOptions(d.fresh || 0), options);
+  const tr = trainer.createTrainer(roads, opts);
+  const pool = workers > 1 ? parallel.createPool(roads, opts, workers) : null;
   const crashes = crashmap.createCrashMap({ cellPx: 64 });
   try {
     while (!tr.stopped) {

@@ -97,7 +97,8 @@ function extraText(a, extra) {
   for (const [pool, r] of Object.entries(extra.races)) {
     const w = stats.wilson(r.finished, r.runs);
     const ci = `[${pct(100 * w.lo)}, ${pct(100 * w.hi)}]`;
-    L.push(`- ${pools[pool]}: ${r.races} races, ${r.finished} of ${r.runs} racer runs finished (${pct(100 * w.p)} % ${ci})`);
+    const share = `${pct(100 * w.p)} % ${ci}`;
+    L.push(`- ${pools[pool]}: ${r.races} races, ${r.finished} of ${r.runs} racer runs finished (${share})`);
   }
   return L.join('\n') + '\n';
 }

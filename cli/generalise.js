@@ -29,6 +29,13 @@ const CONFIGS = Object.freeze({
     tracks: nodeio.DEFAULT_CURRICULUM.join(','),
     fresh: 8,
   },
+  'busy-fresh': {
+    label: "paper's [8-10-2], fresh draws of busy circuits (3–9 obstacles)",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    family: 'busy',
+  },
   'fresh-feedback': {
     label: 'fresh draws, with the crash penalty of collision feedback on circuits too',
     shape: '8-10-2',
@@ -42,16 +49,25 @@ const CONFIGS = Object.freeze({
     tracks: nodeio.DEFAULT_CURRICULUM.join(','),
     fresh: 8,
   },
+  'split-fresh': {
+    label: 'beyond the paper: split rays [16-10-2], borders and objects read apart, fresh draws',
+    shape: '16-10-2',
+    split: true,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
 });
+const DEFAULT_CONFIGS = 'fixed,fresh,split-fresh'; // the others: see docs/generalise.md
 
 const SPEC = [
   { name: 'seeds', type: 'int', def: 10, min: 1, max: 1000, help: 'training runs per configuration (seeds 1..N)' },
   {
     name: 'configs',
     type: 'string',
-    def: Object.keys(CONFIGS).join(','),
+    def: DEFAULT_CONFIGS,
     help: `configurations, comma-separated: ${Object.keys(CONFIGS).join(', ')}`,
   },
+  { name: 'generations', type: 'int', def: 75, min: 1, max: 1000, help: "generation cap (the paper's 75)" },
   { name: 'test', type: 'int', def: 30, min: 1, max: 10000, help: 'held-out circuits (and as many dense ones)' },
   {
     name: 'pool',
@@ -67,14 +83,17 @@ const SPEC = [
 ];
 
 /** Trains config c with seed k and measures the saved brain. */
-async function runSeed(c, k, pools) {
+async function runSeed(c, k, pools, generations) {
   const roads = nodeio.expandTracks(c.tracks).map((t) => nodeio.loadTrack(t));
-  const opts = { seed: k, shape: c.shape, fresh: c.fresh, collisionFeedback: c.collisionFeedback || 'auto' };
+  const opts = { seed: k, shape: c.shape, fresh: c.fresh, family: c.family, maxGenerations: generations };
+  opts.collisionFeedback = c.collisionFeedback || 'auto';
+  if (c.split) opts.sensor = { rayCount: 8, split: true };
   const t0 = Date.now();
   const { tr, best, brain } = await trainToStop(roads, opts, pools.workers);
   const seconds = (Date.now() - t0) / 1000;
   const b = brain(best.genome);
-  const test = measureBrain(b, pools.test).summary;
+  const measured = measureBrain(b, pools.test);
+  const test = measured.summary;
   const dense = measureBrain(b, pools.dense).summary;
   const diag = diagnose.diagnoseBrain(b, pools.test);
   return {
@@ -84,6 +103,7 @@ async function runSeed(c, k, pools) {
     seconds,
     carSteps: tr.history.reduce((s, h) => s + h.carSteps, 0),
     test,
+    statuses: measured.perTrack.map((t) => t.status), // per held-out circuit, in order
     dense,
     causes: diag.counts,
     failures: diag.runs.filter((r) => r.cause !== 'finished'),
@@ -97,7 +117,8 @@ const KEYS = ['finishRate', 'collisionAvoidance', 'successRate', 'navigationScor
  * the failure causes summed over the seeds. */
 function aggregate(runs) {
   const agg = {};
-  for (const k of KEYS) agg[k] = stats.bootstrapMean(runs.map((r) => r.test[k] || 0), 7);
+  const present = (v) => v !== null && v !== undefined; // a seed that met no block has no avoidance
+  for (const k of KEYS) agg[k] = stats.bootstrapMean(runs.map((r) => r.test[k]).filter(present), 7);
   agg.denseFinish = stats.bootstrapMean(runs.map((r) => r.dense.finishRate), 7);
   agg.minFinish = Math.min(...runs.map((r) => r.test.finishRate));
   agg.causes = {};
@@ -113,7 +134,8 @@ const ci = (b, d = 1) => `${f(b.mean, d)} [${f(b.lo, d)}, ${f(b.hi, d)}]`;
 function markdown(rep) {
   const L = [`# Driving where it never trained — ${rep.date}`, ''];
   L.push(
-    `${rep.seeds} seeds per configuration, 150 cars, at most 75 generations, Table 2 defaults; each saved brain ` +
+    `${rep.seeds} seeds per configuration, 150 cars, at most ${rep.generations} generations, Table 2 defaults; ` +
+      'each saved brain ' +
       `driven alone on ${rep.testTracks.length} held-out circuits of the ${rep.pool} pool ` +
       `(${rep.testTracks[0]} … ${rep.testTracks[rep.testTracks.length - 1]}) and as many obstacle-dense ones. ` +
       'Mean and 95 % interval across seeds (percentile bootstrap over the seeds).',
@@ -137,6 +159,16 @@ function markdown(rep) {
       `| reference: ${references.TITLES[n]} | ${f(s.finishRate)} | ${f(s.collisionAvoidance)} | ` +
         `${f(s.successRate)} | ` +
         `${f(s.navigationScore, 3)} | ${f(s.efficiency)} | ${f(s.denseFinish)} | – | – |`,
+    );
+  }
+  const first = rep.runs.fresh && rep.runs.fresh[0];
+  if (first && first.seed === 1) {
+    const st = first.statuses.slice(0, 20);
+    const done = st.filter((s) => s === 'finished').length;
+    L.push(
+      '',
+      `The brain \`npm run train\` writes is configuration fresh, seed 1 (its defaults): it finished ${done} of the ` +
+        `first ${st.length} held-out circuits (${f((100 * done) / st.length)} %).`,
     );
   }
   L.push('', 'How the episodes ended (all seeds, held-out circuits; eval/diagnose.js defines each cause):', '');
@@ -191,7 +223,7 @@ async function main(argv) {
   for (const n of names) {
     runs[n] = [];
     for (let k = 1; k <= a.seeds; k++) {
-      const r = await runSeed(CONFIGS[n], k, pools);
+      const r = await runSeed(CONFIGS[n], k, pools, a.generations);
       runs[n].push(r);
       const line = { config: n, seed: k, finished: r.test.finishRate, avoidance: r.test.collisionAvoidance };
       const text = `${n} seed ${k}: finished ${f(r.test.finishRate)} %, avoidance ${f(r.test.collisionAvoidance)} %`;
@@ -204,6 +236,7 @@ async function main(argv) {
     command: `npm run generalise${argv.length ? ' -- ' + argv.join(' ') : ''}`,
     wallS: (Date.now() - t0) / 1000,
     seeds: a.seeds,
+    generations: a.generations,
     pool: a.pool,
     testTracks: testNames,
     denseTracks: denseNames,

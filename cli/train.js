@@ -35,7 +35,7 @@ async function brainFile(tr, trackNames, config, reason, pool, schedule) {
     generations: tr.generation,
     // the saved genome's generation: the last population (evaluated if the run stopped, just bred
     // if it was interrupted) or the one where the best training fitness was seen
-    generation: best.fromPopulation ? (tr.stopped ? tr.generation - 1 : tr.generation) : tr.best.generation,
+    generation: best.fromPopulation ? (tr.stopped ? tr.generation - 1 : tr.generation) : best.bestOf,
     evaluationFitness: best.fitness,
     bestTrainingFitness: tr.best.fitness,
     bestTrainingGeneration: tr.best.generation,
@@ -61,7 +61,10 @@ async function main(argv) {
   const trackNames = nodeio.expandTracks(a.tracks);
   const roads = trackNames.map((t) => nodeio.loadTrack(t));
   nodeio.checkWritable(a.out); // before the run, not after it
-  const draws = Object.assign({ fresh: config.fresh, select: config.select, seed: config.seed }, drawsFrom(a['fresh-from']));
+  const draws = Object.assign(
+    { fresh: config.fresh, select: config.select, seed: config.seed },
+    drawsFrom(a['fresh-from']),
+  );
   const schedule = curriculum.createSchedule(roads, draws);
   if (config.optimizer === 'bc') return trainBc(a, config, trackNames, roads);
   const tr = trainer.createTrainer(roads, config);

@@ -26,10 +26,12 @@ const SPEC = [
   {
     name: 'fresh',
     type: 'int',
-    def: 0,
+    def: 8,
     min: 0,
     max: 1000,
-    help: 'beyond the paper: also N procedural circuits drawn afresh every generation (eval/curriculum.js)',
+    help:
+      'also N procedural circuits drawn afresh every generation (eval/curriculum.js; 0: the fixed --tracks ' +
+      'list alone, as the paper trains)',
   },
   {
     name: 'fresh-from',
@@ -233,9 +235,12 @@ function configFrom(a) {
     throw new cli.UsageError(`--shape ${a.shape}: ${e.message}`);
   }
   if (split) {
-    if (shape[0] % 2) throw new cli.UsageError(`--split-rays needs an even number of inputs, --shape ${a.shape} has ${shape[0]}`);
+    if (shape[0] % 2)
+      throw new cli.UsageError(`--split-rays needs an even number of inputs, --shape ${a.shape} has ${shape[0]}`);
     if (a.given && a.given.has('rays') && a.rays * 2 !== shape[0])
-      throw new cli.UsageError(`--split-rays: --rays ${a.rays} makes ${2 * a.rays} inputs, --shape ${a.shape} takes ${shape[0]}`);
+      throw new cli.UsageError(
+        `--split-rays: --rays ${a.rays} makes ${2 * a.rays} inputs, --shape ${a.shape} takes ${shape[0]}`,
+      );
     a.rays = shape[0] / 2;
   } else if (a.rays !== shape[0]) {
     if (a.rays !== sensor.DEFAULTS.rayCount)
@@ -267,7 +272,9 @@ function configFrom(a) {
     fitnessUpdate: !!a['fitness-update'],
     learningRate: a['learning-rate'],
     targetMeanFitness: a['target-mean'],
-    stagnationLimit: a.stagnation,
+    // fresh draws: no stagnation rule unless asked for (eval/curriculum.js trainerOptions)
+    stagnationLimit: a.fresh > 0 && !(a.given && a.given.has('stagnation')) ? Infinity : a.stagnation,
+    keepGenerationBests: a.fresh > 0,
     collisionFeedback: a['collision-feedback'],
     crashPenalty: a['crash-penalty'],
     nearMissWeight: a['near-miss-weight'],

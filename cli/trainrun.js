@@ -4,6 +4,7 @@
  */
 'use strict';
 const network = require('../network.js');
+const sensor = require('../sensor.js');
 const trainer = require('../trainer.js');
 const curriculum = require('../eval/curriculum.js');
 const parallel = require('./parallel.js');
@@ -12,8 +13,10 @@ const parallel = require('./parallel.js');
  * onGeneration(tr) after each generation. Returns { tr, best, initial, brain(genome) }: the trainer
  * at its stop, the final choice (trainer.finalBest), the best genome of generation 1. */
 async function trainToStop(roads, opts, workers, onGeneration) {
+  opts = Object.assign(curriculum.trainerOptions(opts.fresh || 0), opts);
   const tr = trainer.createTrainer(roads, opts);
-  const schedule = curriculum.createSchedule(roads, { fresh: opts.fresh || 0, select: opts.select, seed: opts.seed });
+  const draws = { fresh: opts.fresh || 0, select: opts.select, seed: opts.seed, family: opts.family };
+  const schedule = curriculum.createSchedule(roads, draws);
   const pool = workers > 1 ? parallel.createPool(roads, opts, workers) : null;
   let initial = null;
   try {
@@ -27,8 +30,7 @@ async function trainToStop(roads, opts, workers, onGeneration) {
     }
     await parallel.useRoads(tr, pool, schedule.selectionRoads());
     const best = pool ? await pool.finalBest(tr) : trainer.finalBest(tr);
-    const meta = { sensor: { rayCount: tr.sensor.rayCount, rayLengthPx: tr.sensor.rayLengthPx,
-      raySpreadRad: tr.sensor.raySpreadRad } };
+    const meta = { sensor: sensor.sensorSettings(tr.sensor) };
     const brain = (g, extra) => network.fromJSON(network.toJSON(tr.net, g, Object.assign({}, meta, extra)), 'run');
     return { tr, best, initial, brain };
   } finally {

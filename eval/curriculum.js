@@ -53,7 +53,8 @@
   /** fixed: built roads (road.buildRoad) always in the curriculum; options: DEFAULTS + seed, and
    * map ({ data, name, level }) to draw routes of a city map's training range instead of circuits. */
   function createSchedule(fixed, options) {
-    const o = Object.assign({}, DEFAULTS, options || {});
+    const o = Object.assign({}, DEFAULTS);
+    for (const [k, v] of Object.entries(options || {})) if (v !== undefined) o[k] = v; // unset: the default
     for (const k of ['fresh', 'select'])
       if (!Number.isInteger(o[k]) || o[k] < 0) throw new Error(`${k} must be a whole number ≥ 0, got ${o[k]}`);
     let selection = null;
@@ -77,5 +78,13 @@
     };
   }
 
-  return { DEFAULTS, freshSeeds, createSchedule };
+  /** What fresh draws change in the trainer (trainer.js options): a generation's fitness is on its
+   * own tracks, so "no new best for 15 generations" compares draws, not drivers — the stagnation
+   * rule is off (the paper's cap and mean-fitness target stay) — and the best of every generation
+   * is a final candidate. Options given explicitly win (cli/train.js --stagnation). */
+  function trainerOptions(fresh) {
+    return fresh > 0 ? { stagnationLimit: Infinity, keepGenerationBests: true } : {};
+  }
+
+  return { DEFAULTS, freshSeeds, createSchedule, trainerOptions };
 });

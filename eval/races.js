@@ -35,7 +35,8 @@
     for (let k = 0; k < o.races; k++) {
       const seed = first + 500000 + k; // routes of the pool that the metrics' first routes do not use
       const pick = cityroutes.pickRoute(mapData, seed);
-      const rows = runRace(mapData, pick.from, pick.to, racers, { seed, adversaries: o.adversaries, maxSteps: o.maxSteps });
+      const settings = { seed, adversaries: o.adversaries, maxSteps: o.maxSteps };
+      const rows = runRace(mapData, pick.from, pick.to, racers, settings);
       out.races.push({ seed, from: pick.from, to: pick.to, rows });
       for (const row of rows) {
         out.runs++;

@@ -186,7 +186,7 @@
   }
 
   function pickSensor(m) {
-    return { rayCount: m.rayCount, rayLengthPx: m.rayLengthPx, raySpreadRad: m.raySpreadRad };
+    return sensor.settingsOf(m);
   }
 
   /** Switches mode: 'train', 'watch' (needs brain = network.fromJSON result), 'manual' (a person

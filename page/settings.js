@@ -23,13 +23,16 @@
     rayCount: sensor.DEFAULTS.rayCount,
     rayLengthPx: sensor.DEFAULTS.rayLengthPx,
     raySpreadDeg: 180,
+    // 'paper': one reading per ray; 'split' (beyond the paper): borders and obstacles/vehicles apart,
+    // two readings per ray (sensor.js split)
+    sensorKind: 'paper',
     hiddenSize: 10,
     seed: 1,
     dropoutP: trainer.DEFAULTS.dropoutP,
     optimizer: 'ga', // the paper's GA, or a baseline of optimizers.js
   });
   function shapeOf(settings) {
-    return [settings.rayCount, settings.hiddenSize, 2];
+    return [settings.rayCount * (settings.sensorKind === 'split' ? 2 : 1), settings.hiddenSize, 2];
   }
 
   function sensorOf(settings) {
@@ -37,6 +40,7 @@
       rayCount: settings.rayCount,
       rayLengthPx: settings.rayLengthPx,
       raySpreadRad: (settings.raySpreadDeg * Math.PI) / 180,
+      split: settings.sensorKind === 'split',
     };
   }
 
@@ -69,6 +73,10 @@
       const ok = typeof def === 'number' ? typeof v === 'number' && Number.isFinite(v) : typeof v === typeof def;
       if (!ok) throw new Error(`${at}settings.${k}: expected a ${typeof def}, got ${JSON.stringify(v)}`);
     }
+    if (!['paper', 'split'].includes(settings.sensorKind))
+      throw new Error(
+        `${at}settings.sensorKind: expected "paper" or "split", got ${JSON.stringify(settings.sensorKind)}`,
+      );
     if (!optimizers.NAMES.includes(settings.optimizer))
       throw new Error(`${at}settings.optimizer: expected one of ${optimizers.NAMES.join(', ')}`);
     try {

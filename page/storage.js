@@ -51,6 +51,10 @@
       if (s.rayLengthPx !== undefined && s.rayLengthPx !== sensorSettings.rayLengthPx)
         return `the brain was trained with ${s.rayLengthPx} px rays, the current sensor has ` +
           `${sensorSettings.rayLengthPx} px`;
+      if (!!s.split !== !!sensorSettings.split)
+        return s.split
+          ? 'the brain reads borders and obstacles apart (split rays), the current sensor does not'
+          : 'the brain has one reading per ray, the current sensor reads borders and obstacles apart';
       if (s.raySpreadRad !== undefined && Math.abs(s.raySpreadRad - sensorSettings.raySpreadRad) > 1e-9) {
         const deg = (r) => Math.round((r * 180) / Math.PI);
         const now = deg(sensorSettings.raySpreadRad);

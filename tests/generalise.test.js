@@ -135,7 +135,7 @@ test('diagnose: the bend radius of a circle is its radius', () => {
   assert.ok(Math.abs(r - R) < 5, `${r}`);
 });
 
-test('race check: every racer of every race is counted, a parked racer never finishes, the same seed gives the same races', () => {
+test('race check: every racer of every race counts, a parked racer never finishes, races repeat', () => {
   const races = require('../eval/races.js');
   const nodeio = require('../cli/nodeio.js');
   const data = nodeio.loadMap('kamppi').data;
@@ -149,4 +149,69 @@ test('race check: every racer of every race is counted, a parked racer never fin
   for (const race of r.races) assert.equal(race.rows.length, 2);
   const again = races.raceCheck(data, racers, { races: 2, maxSteps: 3000 });
   assert.deepEqual(again.races.map((x) => [x.from, x.to]), r.races.map((x) => [x.from, x.to]));
+});
+
+test('fresh draws turn the stagnation rule off and make every generation\'s best a final candidate', () => {
+  assert.deepEqual(curriculum.trainerOptions(0), {}, 'the paper protocol is unchanged');
+  const o = curriculum.trainerOptions(8);
+  assert.equal(o.stagnationLimit, Infinity);
+  assert.equal(o.keepGenerationBests, true);
+  const rd = road.buildRoad(trackgen.generate(21), 'gen-21');
+  const tr = trainer.createTrainer([rd], Object.assign({ seed: 4, populationSize: 10, maxGenerations: 3 }, o));
+  while (!tr.stopped) trainer.step(tr);
+  assert.equal(tr.stopped, 'generations');
+  assert.equal(tr.generationBests.length, 3);
+  const size = tr.net.size;
+  const cands = trainer.finalCandidates(tr);
+  assert.equal(cands.length, (10 + 3 + 1) * size);
+  assert.deepEqual(Array.from(cands.subarray(10 * size, 11 * size)), Array.from(tr.generationBests[0]));
+  // a choice among them says which generation's best it was
+  const pick = (k) => {
+    const scores = new Float64Array(14);
+    scores[k] = 1;
+    return trainer.chooseFinal(tr, cands, [scores]);
+  };
+  assert.deepEqual([pick(2).fromPopulation, pick(2).bestOf], [true, null]);
+  assert.deepEqual([pick(11).fromPopulation, pick(11).bestOf], [false, 1]);
+  assert.deepEqual([pick(13).fromPopulation, pick(13).bestOf], [false, tr.best.generation]);
+  const plain = trainer.createTrainer([rd], { seed: 4, populationSize: 10, maxGenerations: 2 });
+  while (!plain.stopped) trainer.step(plain);
+  assert.equal(plain.generationBests.length, 0, 'off by default');
+});
+
+test('npm run diagnose and npm run generalise end to end: counts that add up, a report with every configuration', () => {
+  const { spawnSync } = require('child_process');
+  const fs = require('fs');
+  const os = require('os');
+  const path = require('path');
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'generalise-'));
+  const b = constantBrain(3, 0);
+  const file = path.join(dir, 'straight.json');
+  fs.writeFileSync(file, JSON.stringify(network.toJSON(b.net, b.genome, {})));
+  const root = path.join(__dirname, '..');
+  const run = (args) => spawnSync(process.execPath, args, { cwd: root, encoding: 'utf8' });
+  const d = run(['cli/diagnose.js', '--brain', file, '--tracks', 'validation:4', '--json']);
+  assert.equal(d.status, 0, d.stderr);
+  const out = JSON.parse(d.stdout);
+  const counts = out.brains[0].counts;
+  assert.equal(Object.values(counts).reduce((s, v) => s + v, 0), 4);
+  assert.equal(counts.finished, undefined, 'a car that never steers finishes no circuit');
+  const bad = run(['cli/diagnose.js', '--brain', ' , ']);
+  assert.equal(bad.status, 2);
+  assert.match(bad.stderr, /--brain names no file/);
+  const out2 = path.join(dir, 'report');
+  const g = run(['cli/generalise.js', '--seeds', '1', '--configs', 'fixed,split-fresh', '--generations', '1',
+    '--test', '2', '--workers', '1', '--pool', 'validation', '--out', out2]);
+  assert.equal(g.status, 0, g.stderr);
+  const rep = JSON.parse(fs.readFileSync(path.join(out2, 'report.json'), 'utf8'));
+  assert.deepEqual(Object.keys(rep.aggregates), ['fixed', 'split-fresh']);
+  assert.deepEqual(rep.testTracks, ['gen-2000000', 'gen-2000001']);
+  assert.deepEqual(rep.denseTracks, ['dense-2000000', 'dense-2000001']);
+  const md = fs.readFileSync(path.join(out2, 'report.md'), 'utf8');
+  for (const label of ['a fixed list', 'split rays', 'reference: parked car']) assert.ok(md.includes(label), label);
+  const brain = JSON.parse(fs.readFileSync(path.join(out2, 'brains', 'split-fresh-seed1.json'), 'utf8'));
+  assert.deepEqual([brain.shape, brain.sensor.split], [[16, 10, 2], true]);
+  const unknown = run(['cli/generalise.js', '--configs', 'nope', '--out', out2]);
+  assert.equal(unknown.status, 2);
+  assert.match(unknown.stderr, /no configuration "nope"/);
 });

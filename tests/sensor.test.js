@@ -65,3 +65,45 @@ test('bad sensor settings are refused with the setting named', () => {
   assert.throws(() => sensor.createSensor({ rayCount: 0 }), /sensor\.rayCount/);
   assert.throws(() => sensor.createSensor({ rayLengthPx: -1 }), /sensor\.rayLengthPx/);
 });
+
+test('a split sensor reads borders and obstacles apart: the nearest of the two is the plain reading', () => {
+  // a block 40 px wide straight ahead, 100 px from the car's centre; borders 50 px either side
+  const rd = straightRoad({ obstacles: [{ along: 610, w: 40, h: 20 }] });
+  const plain = readingsAt(rd, 0, -500, 0, { rayCount: 3 });
+  const s = sensor.createSensor({ rayCount: 3, split: true });
+  assert.equal(s.inputs, 6);
+  const net = require('../network.js').createNetwork([6, 4, 2]);
+  const ep = simulation.createEpisode(rd, { count: 1, sensor: s, net });
+  car.placeCar(ep.cars, 0, 0, -500, 0, ep.spec);
+  const out = new Float64Array(6);
+  const dist = new Float64Array(3);
+  const kinds = new Uint8Array(3);
+  sensor.castRays(s, ep.world, ep.cars, 0, out, 0, dist, kinds);
+  const toPx = (v) => v * 75 + 75; // Eq. 5 undone
+  // left and right rays: the borders at 50 px; they see no obstacle
+  for (const r of [0, 2]) {
+    assert.ok(Math.abs(toPx(out[r]) - 50) < 1e-9, `ray ${r} border ${toPx(out[r])}`);
+    assert.equal(out[3 + r], 1, `ray ${r} sees no obstacle`);
+  }
+  // the middle ray: no border within reach, the block's near face at 100 px
+  assert.equal(out[1], 1);
+  assert.ok(Math.abs(toPx(out[4]) - 100) < 1e-9, `${toPx(out[4])}`);
+  assert.deepEqual(Array.from(kinds), [1, 2, 1]);
+  for (let r = 0; r < 3; r++) assert.ok(Math.abs(dist[r] - plain.dist[r]) < 1e-9, `ray ${r}: the nearest of the two`);
+});
+
+test('a split sensor needs a network of two inputs per ray, and a brain file says so', () => {
+  const network = require('../network.js');
+  const rd = straightRoad();
+  const s = sensor.createSensor({ split: true });
+  assert.throws(() => simulation.createEpisode(rd, { count: 1, sensor: s, net: network.createNetwork('8-10-2') }),
+    /8 split rays \(16 readings\)/);
+  assert.deepEqual(sensor.sensorSettings(s).split, true);
+  assert.equal(sensor.sensorSettings(sensor.createSensor()).split, undefined, "the paper's sensor writes no split");
+  const net = network.createNetwork('16-10-2');
+  const file = network.toJSON(net, new Float64Array(net.size), { sensor: sensor.sensorSettings(s) });
+  assert.equal(network.fromJSON(file, 'split.json').meta.sensor.split, true);
+  const wrong = Object.assign({}, file, { sensor: Object.assign({}, file.sensor, { split: false }) });
+  assert.throws(() => network.fromJSON(wrong, 'wrong.json'), /sensor\.rayCount/);
+  assert.throws(() => sensor.createSensor({ split: 'yes' }), /split must be true or false/);
+});

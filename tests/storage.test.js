@@ -132,3 +132,24 @@ test('a stored editor drawing is checked field by field before the editor adopts
   bad.push([e2, /d: edges\[0\]: expected \{ a, b \} naming two nodes/]);
   for (const [doc, message] of bad) assert.throws(() => editor.checkDoc(doc, 'd'), message);
 });
+
+test('the page\'s split-rays setting makes the [16-10-2] network and a split sensor; a split brain fits only it', () => {
+  const split = Object.assign({}, settings.DEFAULT_SETTINGS, { sensorKind: 'split' });
+  assert.deepEqual(settings.shapeOf(split), [16, 10, 2]);
+  assert.equal(settings.sensorOf(split).split, true);
+  assert.equal(settings.sensorOf(settings.DEFAULT_SETTINGS).split, false);
+  const opts = settings.trainerOptions(split);
+  const tr = trainer.createTrainer([nodeio.loadTrack('oval')], Object.assign(opts, { populationSize: 4 }));
+  assert.equal(tr.sensor.inputs, 16);
+  const file = network.toJSON(tr.net, tr.population.subarray(0, tr.net.size), {
+    sensor: require('../sensor.js').sensorSettings(tr.sensor),
+  });
+  const b = network.fromJSON(file, 'split.json');
+  assert.equal(storage.incompatibility(b, [16, 10, 2], settings.sensorOf(split)), '');
+  assert.match(storage.incompatibility(b, [16, 10, 2], settings.sensorOf(settings.DEFAULT_SETTINGS)), /split rays/);
+  assert.throws(() => settings.check(Object.assign({}, split, { sensorKind: 'both' })), /settings\.sensorKind/);
+  // settings stored before the setting existed still load (the default fills it in)
+  const old = Object.assign({}, settings.DEFAULT_SETTINGS);
+  delete old.sensorKind;
+  assert.equal(settings.check(Object.assign({}, settings.DEFAULT_SETTINGS, old)).sensorKind, 'paper');
+});

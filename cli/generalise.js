@@ -78,6 +78,12 @@ const SPEC = [
   },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per training run' },
   { name: 'out', type: 'string', def: path.join('reports', 'generalise'), help: 'folder for the report and brains' },
+  {
+    name: 'city',
+    type: 'string',
+    def: path.join('reports', 'city', 'report.json'),
+    help: "npm run city's report.json, whose city rows the report repeats with intervals across seeds ('' for none)",
+  },
   { name: 'json', type: 'bool', help: 'progress as JSON lines' },
   { name: 'help', type: 'bool', help: 'show this help' },
 ];
@@ -188,7 +194,60 @@ function markdown(rep) {
     });
     L.push(`| ${k + 1} | ${cells.join(' | ')} |`);
   }
+  L.push(...cityText(rep.city));
   return L.join('\n') + '\n';
+}
+
+const CITY_BRAINS = {
+  circuits: 'circuits only',
+  city: 'circuits → city routes, collision feedback (the shipped racers)',
+  cityNoFeedback: 'circuits → city routes, Eq. 7 only',
+  cityAdversarial: 'circuits → city routes with adversaries',
+};
+const CITY_PLACES = { test: 'training area', heldout: 'held-out north', adversarial: 'with adversaries (level 2)' };
+
+/** The city section: npm run city's rows with intervals across its seeds, and race mode. */
+function cityText(city) {
+  if (!city) return [];
+  if (city.error) return ['', `City: ${city.file}: ${city.error}.`];
+  const L = ['', `## City routes (${city.map}, from \`${city.file}\`, ${city.seeds} seeds)`, ''];
+  L.push('Held-out routes, each brain alone; mean over the seeds and a bootstrap 95 % interval over the seeds:', '');
+  L.push('| brain | where | finished % | success % |', '|---|---|---:|---:|');
+  for (const r of city.rows) {
+    const what = `${CITY_BRAINS[r.brain] || r.brain} | ${CITY_PLACES[r.where] || r.where}`;
+    L.push(`| ${what} | ${ci(r.finished)} | ${ci(r.success)} |`);
+  }
+  if (city.races) {
+    L.push('', "Race mode (eval/races.js): every seed's city brain raced together on routes never trained on:", '');
+    for (const [pool, r] of Object.entries(city.races))
+      L.push(`- ${CITY_PLACES[pool] || pool}: ${r.finished} of ${r.runs} racer runs finished in ${r.races} races`);
+  }
+  return L;
+}
+
+/** The city rows of npm run city's report.json: per brain and place, the finished and success
+ * rates as means over the seeds with a bootstrap interval over the seeds; and race mode. */
+function cityRows(file) {
+  let rep;
+  try {
+    rep = JSON.parse(fs.readFileSync(file, 'utf8'));
+  } catch (e) {
+    return { file, error: e.code === 'ENOENT' ? 'no such file (run npm run city first)' : e.message };
+  }
+  const rows = [];
+  for (const [brain, places] of Object.entries(rep.results || {}))
+    for (const [where, r] of Object.entries(places)) {
+      if (!r.perSeed) continue;
+      const seeds = r.perSeed;
+      rows.push({
+        brain,
+        where,
+        seeds: seeds.length,
+        finished: stats.bootstrapMean(seeds.map((s) => s.finishRate), 7),
+        success: stats.bootstrapMean(seeds.map((s) => s.successRate), 7),
+      });
+    }
+  return { file, map: rep.map, seeds: rep.seeds, rows, races: rep.races || null, causes: rep.causes || null };
 }
 
 function referenceRows(test, dense) {
@@ -243,6 +302,7 @@ async function main(argv) {
     configs: Object.fromEntries(names.map((n) => [n, CONFIGS[n]])),
     aggregates: Object.fromEntries(names.map((n) => [n, aggregate(runs[n])])),
     references: referenceRows(pools.test, pools.dense),
+    city: a.city ? cityRows(a.city) : null,
     runs,
   };
   writeReport(a.out, rep);

@@ -35,6 +35,10 @@ test('city.js writes a report with every brain, every place and the paired feedb
       '2',
       '--workers',
       '1',
+      '--races',
+      '2',
+      '--fresh',
+      '2',
       '--out',
       out,
     ]);
@@ -61,4 +65,11 @@ test('city.js writes a report with every brain, every place and the paired feedb
   assert.equal(json.references.parked.heldout.successRate, 0, 'the floor, at every place');
   assert.match(md, /\| \*privileged expert\* \| held-out north of the map \| [\d.]+ \|/);
   for (const seed of [1, 2]) assert.ok(fs.existsSync(path.join(out, `city-brain-${seed}.json`)));
+  // issue 16: the failure causes of the city brains add up to every episode, and race mode is counted
+  for (const where of ['test', 'heldout', 'adversarial'])
+    assert.equal(Object.values(json.causes[where]).reduce((t, v) => t + v, 0), 2 * 2, where);
+  for (const pool of ['test', 'heldout']) assert.deepEqual([json.races[pool].races, json.races[pool].runs], [2, 4]);
+  assert.match(md, /Race mode \(city\/race\.js/);
+  assert.match(md, /plus 2 circuits drawn afresh every generation/);
+  assert.match(md, /2 routes of helsinki's training range drawn afresh every generation/);
 });

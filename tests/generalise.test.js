@@ -179,7 +179,7 @@ test('fresh draws turn the stagnation rule off and make every generation\'s best
   assert.equal(plain.generationBests.length, 0, 'off by default');
 });
 
-test('npm run diagnose and npm run generalise end to end: counts that add up, a report with every configuration', () => {
+test('npm run diagnose and npm run generalise end to end: counts add up, the report has every configuration', () => {
   const { spawnSync } = require('child_process');
   const fs = require('fs');
   const os = require('os');

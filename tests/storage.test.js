@@ -133,7 +133,7 @@ test('a stored editor drawing is checked field by field before the editor adopts
   for (const [doc, message] of bad) assert.throws(() => editor.checkDoc(doc, 'd'), message);
 });
 
-test('the page\'s split-rays setting makes the [16-10-2] network and a split sensor; a split brain fits only it', () => {
+test('the page\'s split-rays setting makes a [16-10-2] network and a split sensor; a split brain fits only it', () => {
   const split = Object.assign({}, settings.DEFAULT_SETTINGS, { sensorKind: 'split' });
   assert.deepEqual(settings.shapeOf(split), [16, 10, 2]);
   assert.equal(settings.sensorOf(split).split, true);

@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 /* tools/demo-brains.js — writes demos/city-brains.js, the evolved city brains the page offers as
  * racers (so a newcomer can race three evolved cars without training first), from the brain
- * files `npm run city` wrote: node tools/demo-brains.js [reports/city]. Node-only.
+ * files `npm run city` wrote (seeds 1–3): node tools/demo-brains.js [reports/city]. Node-only.
  */
 'use strict';
 const fs = require('fs');
@@ -9,10 +9,13 @@ const path = require('path');
 const nodeio = require('../cli/nodeio.js');
 
 const dir = process.argv[2] || path.join(__dirname, '..', 'reports', 'city');
+const COUNT = 3; // the page races seeds 1–3: the first three, not the three that measured best
+const seedOf = (f) => Number(/^city-brain-(\d+)\.json$/.exec(f)[1]);
 const files = fs
   .readdirSync(dir)
   .filter((f) => /^city-brain-\d+\.json$/.test(f))
-  .sort();
+  .sort((a, b) => seedOf(a) - seedOf(b))
+  .slice(0, COUNT);
 if (!files.length) {
   process.stderr.write(`demo-brains.js: ${dir}: no city-brain-SEED.json (run npm run city first)\n`);
   process.exit(1);
@@ -24,7 +27,8 @@ const brains = files.map((f) => {
   return Object.assign(obj, { name: `City brain ${obj.seed}` });
 });
 const text = `/* demos/city-brains.js — ${brains.length} brains evolved by \`npm run city\` (circuits, then Helsinki
- * routes with collision feedback), offered in the page's race mode as evolved racers. Written by
+ * routes drawn afresh each generation, with collision feedback), offered in the page's race mode as
+ * evolved racers (seeds 1–3). Written by
  * tools/demo-brains.js; each is an ordinary brain file (docs/formats.md).
  */
 (function (root, brains) {

@@ -73,7 +73,9 @@ async function main(argv) {
   if (!a.json) {
     const workers = `${a.workers} worker${a.workers > 1 ? 's' : ''}`;
     const net = `[${config.shape.join('-')}] × ${tr.fitness.length}`;
-    const what = `${net} with ${config.optimizer} on ${trackNames.join(', ')}`;
+    const kind = a['fresh-from'] === 'circuits' ? 'circuits' : `${a['fresh-from']} draws`;
+    const drawn = config.fresh ? ` + ${config.fresh} ${kind} drawn afresh each generation` : '';
+    const what = `${net} with ${config.optimizer} on ${trackNames.join(', ')}${drawn}`;
     process.stdout.write(`training ${what} (seed ${config.seed}, ${workers}); writing ${a.out}\n`);
   }
   const run = await evolve(tr, pool, a, config, t0, schedule);

@@ -58,6 +58,13 @@
     return out;
   }
 
+  /** The sensor for a network of nIn inputs with these settings (any may be unset): rayCount
+   * defaults to nIn, or nIn / 2 for a split sensor. */
+  function forInputs(nIn, settings) {
+    const split = !!(settings && settings.split);
+    return createSensor(Object.assign({ rayCount: split ? nIn / 2 : nIn }, settings || {}));
+  }
+
   /** The sensor settings of a brain file's `sensor` (network.fromJSON checked them), or of a
    * network of nIn inputs when the file has none. */
   function settingsOf(meta, nIn) {
@@ -278,5 +285,5 @@
     return t >= 0 && t < 1 && u >= 0 && u <= 1 ? t : -1;
   }
 
-  return { DEFAULTS, createSensor, sensorSettings, settingsOf, castRays };
+  return { DEFAULTS, createSensor, forInputs, sensorSettings, settingsOf, castRays };
 });

@@ -64,16 +64,10 @@
     const o = Object.assign({}, DEFAULTS, options || {});
     const ga = genetic.options(Object.assign({}, o));
     const net = network.createNetwork(o.shape);
-    const split = !!(o.sensor && o.sensor.split);
-    const sens = sensor.createSensor(Object.assign({ rayCount: split ? net.nIn / 2 : net.nIn }, o.sensor || {}));
+    const sens = sensor.forInputs(net.nIn, o.sensor);
     const spec = car.carSpec(o.car);
     const n = optimizers.defaultPopSize(o.optimizer, network.createNetwork(o.shape).size, ga.populationSize);
-    const episodes = roads.map((rd) =>
-      simulation.createEpisode(
-        rd,
-        Object.assign({}, o.sim || {}, { count: n, net, sensor: sens, car: spec, dropoutP: o.dropoutP }),
-      ),
-    );
+    const episodes = roads.map((rd) => newEpisode(rd, o, n, net, sens, spec));
     const initRng = utils.createRng(utils.deriveSeed(o.seed, 1));
     const population = new Float64Array(n * net.size);
     if (o.initGenome) {
@@ -121,16 +115,22 @@
     };
   }
 
+  /** A training episode of n cars on road rd under trainer options o. */
+  function newEpisode(rd, o, n, net, sens, spec) {
+    const settings = { count: n, net, sensor: sens, car: spec, dropoutP: o.dropoutP };
+    return simulation.createEpisode(rd, Object.assign({}, o.sim || {}, settings));
+  }
+
   /** Puts a new curriculum in place (fresh draws, eval/curriculum.js): the episodes of roads the
    * trainer already has are kept, the others are made. Called between generations, never in a step. */
   function setRoads(tr, roads) {
     const n = tr.fitness.length;
-    const o = tr.options;
-    const old = new Map(tr.roads.map((rd, t) => [rd, tr.episodes[t]]));
-    const settings = { count: n, net: tr.net, sensor: tr.sensor, car: tr.carSpec, dropoutP: o.dropoutP };
-    const make = (rd) => simulation.createEpisode(rd, Object.assign({}, o.sim || {}, settings));
-    tr.episodes = roads.map((rd) => old.get(rd) || make(rd));
-    tr.results = roads.map((rd, t) => (old.has(rd) ? tr.results[tr.roads.indexOf(rd)] : createResults(n)));
+    const index = new Map(tr.roads.map((rd, t) => [rd, t]));
+    const kept = (rd) => index.get(rd);
+    tr.episodes = roads.map((rd) =>
+      index.has(rd) ? tr.episodes[kept(rd)] : newEpisode(rd, tr.options, n, tr.net, tr.sensor, tr.carSpec),
+    );
+    tr.results = roads.map((rd) => (index.has(rd) ? tr.results[kept(rd)] : createResults(n)));
     tr.roads = roads;
     return tr;
   }

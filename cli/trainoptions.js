@@ -225,6 +225,13 @@ const SPEC = [
   { name: 'help', type: 'bool', help: 'show this help' },
 ];
 
+/** What fresh draws change in the trainer (eval/curriculum.js), an explicit --stagnation kept. */
+function freshOptions(a) {
+  const o = curriculum.trainerOptions(a.fresh);
+  if (a.given && a.given.has('stagnation')) delete o.stagnationLimit;
+  return o;
+}
+
 function configFrom(a) {
   let shape;
   const split = !!a['split-rays'];
@@ -272,9 +279,8 @@ function configFrom(a) {
     fitnessUpdate: !!a['fitness-update'],
     learningRate: a['learning-rate'],
     targetMeanFitness: a['target-mean'],
-    // fresh draws: no stagnation rule unless asked for (eval/curriculum.js trainerOptions)
-    stagnationLimit: a.fresh > 0 && !(a.given && a.given.has('stagnation')) ? Infinity : a.stagnation,
-    keepGenerationBests: a.fresh > 0,
+    stagnationLimit: a.stagnation,
+    ...freshOptions(a),
     collisionFeedback: a['collision-feedback'],
     crashPenalty: a['crash-penalty'],
     nearMissWeight: a['near-miss-weight'],

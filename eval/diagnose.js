@@ -57,13 +57,10 @@
     const nObj = rec.objects;
     const sight = Array.from({ length: nObj }, () => null); // first sighting in the way: ray, distance
     let speedSum = 0;
-    let last = { speed: 0, steer: 0, throttle: 0 };
     while (ep.running > 0 && ep.time < ep.maxSteps) {
-      const before = { speed: ep.cars.speed[0], steer: ep.outputs[1], throttle: ep.outputs[0] };
       simulation.stepEpisode(ep);
       metrics.observe(rec);
       speedSum += Math.abs(ep.cars.speed[0]);
-      last = before;
       for (let q = 0; q < nObj; q++) if (!sight[q] && rec.seenAt[q] >= 0) sight[q] = firstRay(ep, rec, q);
     }
     const status = ep.status[0];
@@ -74,9 +71,10 @@
       routeShare: ep.progress[0] / rd.routeLengthPx,
       steps: ep.steps[0],
       meanSpeed: ep.steps[0] ? speedSum / ep.steps[0] / ep.spec.maxSpeedPx : 0, // share of top speed
-      endSpeed: last.speed / ep.spec.maxSpeedPx,
-      endSteer: last.steer,
-      endThrottle: last.throttle,
+      // the car's last step: the speed it ended with (a crash does not zero it), the controls it drove
+      endSpeed: ep.cars.speed[0] / ep.spec.maxSpeedPx,
+      endSteer: ep.outputs[1],
+      endThrottle: ep.outputs[0],
       bendPx: bendRadius(rd.path, along, o.bendSpanPx),
       side: null,
       hit: null,

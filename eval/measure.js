@@ -21,9 +21,7 @@
     const sens =
       options && options.sensorObj
         ? options.sensorObj
-        : sensor.createSensor(
-            Object.assign({ rayCount: o.sensor && o.sensor.split ? net.nIn / 2 : net.nIn }, o.sensor || {}),
-          );
+        : sensor.forInputs(net.nIn, o.sensor);
     const spec = car.carSpec(o.car);
     const perTrack = roads.map((rd) => {
       const ep = simulation.createEpisode(

@@ -142,3 +142,29 @@ test('writeFileAtomic replaces a file whole and leaves no temporary file', () =>
   nodeio.writeFileAtomic(path.join(dir, 'sub', 'b.json'), 'x'); // makes the folder
   assert.equal(fs.readFileSync(path.join(dir, 'sub', 'b.json'), 'utf8'), 'x');
 });
+
+test('fresh draws, split rays: a held-out family, a shape that cannot split, a bad sensor.split are refused', () => {
+  const dir = tmp();
+  const out = path.join(dir, 'b.json');
+  fs.writeFileSync(out, 'the old brain');
+  const cases = [
+    [['--fresh-from', 'dense'], /--fresh-from dense: the dense family is held out/],
+    [['--split-rays', '--shape', '9-10-2'], /--split-rays needs an even number of inputs, --shape 9-10-2 has 9/],
+    [['--split-rays', '--rays', '6', '--shape', '16-10-2'], /--rays 6 makes 12 inputs, --shape 16-10-2 takes 16/],
+  ];
+  for (const [args, message] of cases) {
+    const r = train(['--generations', '1', '--population', '4', '--out', out, ...args]);
+    assert.equal(r.status, 2, `${args.join(' ')}: ${r.stderr}`);
+    assert.match(r.stderr, message);
+    assert.equal(fs.readFileSync(out, 'utf8'), 'the old brain', 'nothing written');
+  }
+  const net = network.createNetwork('16-10-2');
+  const file = network.toJSON(net, new Float64Array(net.size), { sensor: { rayCount: 8, split: 'yes' } });
+  assert.throws(() => network.fromJSON(file, 'b.json'), /b\.json: sensor\.split: expected true or false, got "yes"/);
+  // --split-rays alone: the paper's hidden layer on twice the rays' inputs, and the brain says so
+  const r = train(['--split-rays', '--tracks', 'oval', '--fresh', '0', '--generations', '1', '--population', '4',
+    '--out', out]);
+  assert.equal(r.status, 0, r.stderr);
+  const b = nodeio.readBrain(out);
+  assert.deepEqual([b.net.shape, b.meta.sensor.split], [[16, 10, 2], true]);
+});

@@ -2,7 +2,7 @@
 /* cli/generalise.js — `npm run generalise`: do the drivers drive where they were never trained?
  * Trains each configuration (the paper's fixed list, fresh draws, the beyond-the-paper preset, …)
  * for N seeds with the paper's GA (150 cars, at most 75 generations, Table 2), then measures every
- * saved brain on held-out circuits and obstacle-dense circuits, diagnoses each failure
+ * saved brain on held-out circuits and on held-out circuits of other families (FAMILIES), diagnoses each failure
  * (eval/diagnose.js), and drives the reference controllers on the same circuits. Intervals are a
  * bootstrap over the seeds. Writes report.md, report.json and the brains into the folder it names.
  * Node-only.
@@ -36,6 +36,42 @@ const CONFIGS = Object.freeze({
     fresh: 8,
     family: 'busy',
   },
+  'mixed-fresh': {
+    label: "paper's [8-10-2], fresh draws half 2-lane, half 3-lane circuits",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    family: 'mixed',
+  },
+  'mixed-notarget': {
+    label: "paper's [8-10-2], fresh draws half 2-lane, half 3-lane, no mean-fitness target (75 generations)",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    family: 'mixed',
+    targetMeanFitness: Infinity,
+  },
+  'mixed16-fresh': {
+    label: "paper's [8-10-2], 16 fresh draws, half 2-lane, half 3-lane circuits",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 16,
+    family: 'mixed',
+  },
+  'wide-mixed': {
+    label: 'beyond the paper: [8-16-2], 16 hidden units, fresh draws half 2-lane, half 3-lane',
+    shape: '8-16-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    family: 'mixed',
+  },
+  'fresh-then-mixed': {
+    label: "paper's [8-10-2], two stages: fresh 2-lane draws, then from that brain half 2-lane, half 3-lane",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    then: { family: 'mixed' }, // stage 2: the same, these fields changed, from stage 1's saved brain
+  },
   'fresh-feedback': {
     label: 'fresh draws, with the crash penalty of collision feedback on circuits too',
     shape: '8-10-2',
@@ -57,7 +93,10 @@ const CONFIGS = Object.freeze({
     fresh: 8,
   },
 });
-const DEFAULT_CONFIGS = 'fixed,fresh,split-fresh'; // the others: see docs/generalise.md
+const DEFAULT_CONFIGS = 'fixed,fresh,split-fresh,mixed-fresh'; // the others: see docs/generalise.md
+// held-out circuit families, each on the pool's seeds (trackgen.FAMILIES): name → column title
+const FAMILIES = Object.freeze({ dense: 'dense', three: '3-lane', traffic: 'traffic' });
+const SHIPPED = ['oval', 'scurves', 'hairpins', 'obstacles', 'highway']; // each seed's brain on each: finished?
 
 const SPEC = [
   { name: 'seeds', type: 'int', def: 10, min: 1, max: 1000, help: 'training runs per configuration (seeds 1..N)' },
@@ -68,7 +107,7 @@ const SPEC = [
     help: `configurations, comma-separated: ${Object.keys(CONFIGS).join(', ')}`,
   },
   { name: 'generations', type: 'int', def: 75, min: 1, max: 1000, help: "generation cap (the paper's 75)" },
-  { name: 'test', type: 'int', def: 30, min: 1, max: 10000, help: 'held-out circuits (and as many dense ones)' },
+  { name: 'test', type: 'int', def: 30, min: 1, max: 10000, help: 'held-out circuits (and as many of each family)' },
   {
     name: 'pool',
     type: 'string',
@@ -93,39 +132,53 @@ async function runSeed(c, k, pools, generations) {
   const roads = nodeio.expandTracks(c.tracks).map((t) => nodeio.loadTrack(t));
   const opts = { seed: k, shape: c.shape, fresh: c.fresh, family: c.family, maxGenerations: generations };
   opts.collisionFeedback = c.collisionFeedback || 'auto';
+  if (c.targetMeanFitness !== undefined) opts.targetMeanFitness = c.targetMeanFitness;
   if (c.split) opts.sensor = { rayCount: 8, split: true };
   const t0 = Date.now();
-  const { tr, best, brain } = await trainToStop(roads, opts, pools.workers);
+  let { tr, best, brain } = await trainToStop(roads, opts, pools.workers);
+  let stages = tr.generation;
+  if (c.then) {
+    const next = Object.assign({}, opts, c.then, { initGenome: Array.from(best.genome) });
+    ({ tr, best, brain } = await trainToStop(roads, next, pools.workers));
+    stages += tr.generation;
+  }
   const seconds = (Date.now() - t0) / 1000;
+  const last = c.then ? Object.assign({}, opts, c.then) : opts; // the options of the stage that made the brain
   const b = brain(best.genome);
   const measured = measureBrain(b, pools.test);
   const test = measured.summary;
-  const dense = measureBrain(b, pools.dense).summary;
+  const families = {};
+  for (const fam of Object.keys(FAMILIES)) families[fam] = measureBrain(b, pools.families[fam]).summary;
+  const shipped = measureBrain(b, pools.shipped).perTrack.map((t) => t.status);
   const diag = diagnose.diagnoseBrain(b, pools.test);
   return {
     seed: k,
-    generations: tr.generation,
+    generations: stages, // both stages' generations for a two-stage configuration
     stopReason: tr.stopped,
     seconds,
     carSteps: tr.history.reduce((s, h) => s + h.carSteps, 0),
     test,
     statuses: measured.perTrack.map((t) => t.status), // per held-out circuit, in order
-    dense,
+    families, // per held-out family: its summary
+    shipped, // per shipped track (SHIPPED), in order
     causes: diag.counts,
     failures: diag.runs.filter((r) => r.cause !== 'finished'),
-    brain: network.toJSON(b.net, b.genome, { sensor: b.meta.sensor, seed: k, options: opts, createdBy: 'generalise' }),
+    brain: network.toJSON(b.net, b.genome, { sensor: b.meta.sensor, seed: k, options: last, createdBy: 'generalise' }),
   };
 }
 
 const KEYS = ['finishRate', 'collisionAvoidance', 'successRate', 'navigationScore', 'efficiency'];
 
-/** Per configuration: every key's bootstrap over the seeds (test pool), the dense finish rate,
+/** Per configuration: every key's bootstrap over the seeds (test pool), each family's finish rate,
  * the failure causes summed over the seeds. */
 function aggregate(runs) {
   const agg = {};
   const present = (v) => v !== null && v !== undefined; // a seed that met no block has no avoidance
   for (const k of KEYS) agg[k] = stats.bootstrapMean(runs.map((r) => r.test[k]).filter(present), 7);
-  agg.denseFinish = stats.bootstrapMean(runs.map((r) => r.dense.finishRate), 7);
+  agg.familyFinish = {};
+  for (const fam of Object.keys(FAMILIES))
+    agg.familyFinish[fam] = stats.bootstrapMean(runs.map((r) => r.families[fam].finishRate), 7);
+  agg.shippedFinished = SHIPPED.map((t, i) => runs.filter((r) => r.shipped && r.shipped[i] === 'finished').length);
   agg.minFinish = Math.min(...runs.map((r) => r.test.finishRate));
   agg.causes = {};
   for (const r of runs) for (const [c, v] of Object.entries(r.causes)) agg.causes[c] = (agg.causes[c] || 0) + v;
@@ -134,6 +187,8 @@ function aggregate(runs) {
   return agg;
 }
 
+/** The family columns of a row: cell(value) per family, in FAMILIES' order. */
+const famCells = (finish, cell) => Object.keys(FAMILIES).map((fam) => cell(finish[fam])).join(' | ');
 const f = (v, d = 1) => (v === null || v === undefined ? '–' : v.toFixed(d));
 const ci = (b, d = 1) => `${f(b.mean, d)} [${f(b.lo, d)}, ${f(b.hi, d)}]`;
 
@@ -143,20 +198,22 @@ function markdown(rep) {
     `${rep.seeds} seeds per configuration, 150 cars, at most ${rep.generations} generations, Table 2 defaults; ` +
       'each saved brain ' +
       `driven alone on ${rep.testTracks.length} held-out circuits of the ${rep.pool} pool ` +
-      `(${rep.testTracks[0]} … ${rep.testTracks[rep.testTracks.length - 1]}) and as many obstacle-dense ones. ` +
+      `(${rep.testTracks[0]} … ${rep.testTracks[rep.testTracks.length - 1]}) and as many of each other family ` +
+      '(obstacle-dense, 3-lane, with traffic: trackgen.FAMILIES, the same seeds). ' +
       'Mean and 95 % interval across seeds (percentile bootstrap over the seeds).',
     '',
     `Machine: ${rep.machine}. Wall time: ${f(rep.wallS, 0)} s. Command: \`${rep.command}\`.`,
     '',
     '| configuration | finished % | collision avoidance % | success % | nav score | efficiency % | ' +
-      'dense finished % | worst seed finished % | s per run |',
-    '|---|---:|---:|---:|---:|---:|---:|---:|---:|',
+      `${Object.values(FAMILIES).map((t) => `${t} finished %`).join(' | ')} | worst seed finished % | s per run |`,
+    `|---|---:|---:|---:|---:|---:|${Object.keys(FAMILIES).map(() => '---:|').join('')}---:|---:|`,
   );
   for (const [name, a] of Object.entries(rep.aggregates)) {
     const c = rep.configs[name];
     L.push(
       `| ${c.label} | ${ci(a.finishRate)} | ${ci(a.collisionAvoidance)} | ${ci(a.successRate)} | ` +
-        `${ci(a.navigationScore, 3)} | ${ci(a.efficiency)} | ${ci(a.denseFinish)} | ${f(a.minFinish)} | ` +
+        `${ci(a.navigationScore, 3)} | ${ci(a.efficiency)} | ${famCells(a.familyFinish, ci)} | ` +
+        `${f(a.minFinish)} | ` +
         `${f(a.seconds, 0)} |`,
     );
   }
@@ -164,7 +221,7 @@ function markdown(rep) {
     L.push(
       `| reference: ${references.TITLES[n]} | ${f(s.finishRate)} | ${f(s.collisionAvoidance)} | ` +
         `${f(s.successRate)} | ` +
-        `${f(s.navigationScore, 3)} | ${f(s.efficiency)} | ${f(s.denseFinish)} | – | – |`,
+        `${f(s.navigationScore, 3)} | ${f(s.efficiency)} | ${famCells(s.familyFinish, f)} | – | – |`,
     );
   }
   const first = rep.runs.fresh && rep.runs.fresh[0];
@@ -177,6 +234,11 @@ function markdown(rep) {
         `first ${st.length} held-out circuits (${f((100 * done) / st.length)} %).`,
     );
   }
+  L.push('', 'Shipped tracks (trained on or not), seeds whose saved brain finishes each:', '');
+  const shipped = rep.shippedTracks || [];
+  L.push(`| configuration | ${shipped.join(' | ')} |`, `|---|${shipped.map(() => '---:|').join('')}`);
+  for (const [name, a] of Object.entries(rep.aggregates))
+    L.push(`| ${name} | ${(a.shippedFinished || []).map((v) => `${v} of ${rep.seeds}`).join(' | ')} |`);
   L.push('', 'How the episodes ended (all seeds, held-out circuits; eval/diagnose.js defines each cause):', '');
   const causes = [...new Set(Object.values(rep.aggregates).flatMap((a) => Object.keys(a.causes)))].sort();
   const names = Object.keys(rep.aggregates);
@@ -250,12 +312,16 @@ function cityRows(file) {
   return { file, map: rep.map, seeds: rep.seeds, rows, races: rep.races || null, causes: rep.causes || null };
 }
 
-function referenceRows(test, dense) {
+function referenceRows(test, families) {
   const on = references.measureAll(test, { seed: 1 });
-  const unseen = references.measureAll(dense, { seed: 1 });
+  const off = {};
+  for (const fam of Object.keys(FAMILIES)) off[fam] = references.measureAll(families[fam], { seed: 1 });
   const out = {};
-  for (const n of references.NAMES)
-    out[n] = Object.assign({}, on[n].summary, { denseFinish: unseen[n].summary.finishRate });
+  for (const n of references.NAMES) {
+    const familyFinish = {};
+    for (const fam of Object.keys(FAMILIES)) familyFinish[fam] = off[fam][n].summary.finishRate;
+    out[n] = Object.assign({}, on[n].summary, { familyFinish });
+  }
   return out;
 }
 
@@ -271,12 +337,15 @@ async function main(argv) {
   for (const n of names) if (!CONFIGS[n]) throw new cli.UsageError(`--configs: no configuration ${JSON.stringify(n)}`);
   nodeio.checkWritable(path.join(a.out, 'report.json'));
   const testNames = nodeio.expandTracks(`${a.pool}:${a.test}`);
-  const denseNames = testNames.map((t) => t.replace(/^gen-/, 'dense-'));
+  const familyNames = {};
+  for (const fam of Object.keys(FAMILIES)) familyNames[fam] = testNames.map((t) => t.replace(/^gen-/, `${fam}-`));
   const pools = {
     workers: a.workers,
     test: testNames.map((t) => nodeio.loadTrack(t)),
-    dense: denseNames.map((t) => nodeio.loadTrack(t)),
+    families: {},
+    shipped: SHIPPED.map((t) => nodeio.loadTrack(t)),
   };
+  for (const fam of Object.keys(FAMILIES)) pools.families[fam] = familyNames[fam].map((t) => nodeio.loadTrack(t));
   const t0 = Date.now();
   const runs = {};
   for (const n of names) {
@@ -298,10 +367,11 @@ async function main(argv) {
     generations: a.generations,
     pool: a.pool,
     testTracks: testNames,
-    denseTracks: denseNames,
+    familyTracks: familyNames,
+    shippedTracks: SHIPPED,
     configs: Object.fromEntries(names.map((n) => [n, CONFIGS[n]])),
     aggregates: Object.fromEntries(names.map((n) => [n, aggregate(runs[n])])),
-    references: referenceRows(pools.test, pools.dense),
+    references: referenceRows(pools.test, pools.families),
     city: a.city ? cityRows(a.city) : null,
     runs,
   };

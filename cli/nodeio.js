@@ -32,7 +32,7 @@ function listTracks() {
  * or .json) and builds its road. Throws one Error naming the file (and the field, for a
  * malformed track). */
 function loadTrack(nameOrPath) {
-  const gen = /^(gen|dense|busy)-(\d+)$/.exec(nameOrPath);
+  const gen = /^(gen|dense|busy|three|traffic)-(\d+)$/.exec(nameOrPath);
   if (gen) return road.buildRoad(trackgen.generate(Number(gen[2]), trackgen.FAMILIES[gen[1]]), nameOrPath);
   const variant = cityroutes.parseName(nameOrPath);
   if (variant && !fs.existsSync(nameOrPath)) {
@@ -98,8 +98,9 @@ function readTrackData(nameOrPath) {
 const MAX_POOL = 10000;
 
 /** Track names from a comma-separated list, where `train:N` / `test:N` stand for N procedural
- * circuits of that seed range (`gen-SEED` names one), `dense:N` for N held-out circuits of the
- * obstacle-dense family (`dense-SEED`; trackgen.FAMILIES, never trained on), `MAP:train:N`, `MAP:test:N` and
+ * circuits of that seed range (`gen-SEED` names one), `dense:N` / `three:N` / `traffic:N` for N held-out
+ * circuits of the obstacle-dense, 3-lane or traffic family (`dense-SEED` …; trackgen.FAMILIES, test seeds),
+ * `MAP:train:N`, `MAP:test:N` and
  * `MAP:heldout:N` for N routes of a city map, shipped or given by path (training routes, held-out
  * routes in the training area, routes in the held-out area; `MAP-rSEED` names one; `:aL` / `-aL`
  * adds adversaries of level L), and anything else is a shipped name or a file. A list that names
@@ -108,7 +109,7 @@ function expandTracks(spec, flag) {
   const option = flag || '--tracks';
   const out = [];
   for (const part of String(spec).split(',').map((x) => x.trim()).filter(Boolean)) {
-    const m = /^(train|test|validation|dense):(\d+)$/.exec(part);
+    const m = /^(train|test|validation|dense|three|traffic):(\d+)$/.exec(part);
     const c = /^(.+):(train|test|heldout):(\d+)(?::a(\d+))?$/i.exec(part);
     const count = m ? Number(m[2]) : c ? Number(c[3]) : 0;
     if (count > MAX_POOL) {
@@ -117,7 +118,7 @@ function expandTracks(spec, flag) {
     }
     if (c && c[4] !== undefined && !/^[1-3]$/.test(c[4]))
       throw new UsageError(`${option} ${part}: the adversary level must be 1, 2 or 3, got ${c[4]}`);
-    if (m && m[1] === 'dense') out.push(...trackgen.seeds('test', count).map((sd) => `dense-${sd}`));
+    if (m && trackgen.FAMILIES[m[1]]) out.push(...trackgen.seeds('test', count).map((sd) => `${m[1]}-${sd}`));
     else if (m) out.push(...trackgen.seeds(m[1], count).map((sd) => `gen-${sd}`));
     else if (c) out.push(...cityroutes.seeds(c[2], count).map((sd) => `${c[1]}-r${sd}${c[4] ? `-a${c[4]}` : ''}`));
     else out.push(part);

@@ -7,7 +7,8 @@ const path = require('path');
 const { Worker } = require('worker_threads');
 const trainer = require('../trainer.js');
 
-const DRAWN = /^((gen|dense|busy)-\d+|[a-z0-9_-]+-r\d+(-a[1-3])?)$/i; // a circuit or a shipped map's route, by name
+// a circuit or a shipped map's route, by name
+const DRAWN = /^((gen|dense|busy|three|traffic)-\d+|[a-z0-9_-]+-r\d+(-a[1-3])?)$/i;
 
 /** What a worker needs to build road rd: its name when cli/nodeio.js loads it by name (a drawn
  * circuit or route: the worker keeps its own copy of the map), else its data and file name. */

@@ -149,12 +149,18 @@ function bestSeenBrain(tr, trackNames, config) {
   });
 }
 
-/** --fresh-from: circuits of trackgen's default layouts, of its busy family, or routes of a city map. */
+/** --fresh-from: circuits of trackgen's default layouts, of its busy or 3-lane family, half 2-lane and
+ * half 3-lane (mixed), or routes of a city map. */
 function drawsFrom(from) {
   if (from === 'circuits') return {};
   if (from === 'dense') throw new cli.UsageError('--fresh-from dense: the dense family is held out (track adaptation)');
-  if (from === 'busy') return { family: 'busy' };
-  return { map: nodeio.loadMap(from) };
+  if (from === 'busy' || from === 'three' || from === 'mixed') return { family: from };
+  try {
+    return { map: nodeio.loadMap(from) };
+  } catch (e) {
+    const choices = 'circuits, busy, three, mixed or a city map';
+    throw new cli.UsageError(`--fresh-from ${from}: ${e.message} (choices: ${choices})`);
+  }
 }
 
 /** --init: the population starts from this brain file (curriculum learning), with the brain's

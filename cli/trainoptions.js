@@ -37,7 +37,9 @@ const SPEC = [
     name: 'fresh-from',
     type: 'string',
     def: 'circuits',
-    help: 'with --fresh: draw circuits, busy circuits (3-9 obstacles) or routes of this city map (helsinki, a file)',
+    help:
+      'with --fresh: draw circuits, busy circuits (3-9 obstacles), three (3-lane circuits), mixed (half 2-lane, ' +
+      'half 3-lane) or routes of this city map (helsinki, a file)',
   },
   {
     name: 'select',

@@ -5,9 +5,10 @@
  * Beyond the paper (which trains on a fixed list): opt-in with fresh > 0. DOM-free.
  *
  * A schedule = the fixed roads (the --tracks list) + `fresh` circuits from trackgen's train range,
- * seed deriveSeed(runSeed, 9, g, k) mod the range. The final choice (trainer.finalBest) is made
- * on the fixed roads + `select` circuits of the train range drawn for generation −1, never on a
- * validation or test seed. On a city map (option map) the draws are routes of its training range
+ * seed deriveSeed(runSeed, 9, g, k) mod the range, of one family or alternating (MIXES). The final
+ * choice (trainer.finalBest) is made on the fixed roads + `select` circuits of the train range,
+ * drawn as for generation SELECTION, never on a validation or test seed. On a city map (option
+ * map) the draws are routes of its training range
  * (city/cityroutes.js), with the map's adversary level.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('eval/curriculum', [
@@ -32,6 +33,16 @@
     const out = [];
     for (let k = 0; k < count; k++) out.push(lo + (utils.deriveSeed(runSeed, 9, generation, k) % (hi - lo)));
     return out;
+  }
+
+  // draws that alternate families: draw k of a generation is of family list[k % length] (null: the
+  // default 2-lane layouts). mixed: half 2-lane circuits, half 3-lane ones (trackgen's three).
+  const MIXES = Object.freeze({ mixed: Object.freeze([null, 'three']) });
+
+  /** The family of draw k under option family (a trackgen family, a mix, or none). */
+  function familyOf(family, k) {
+    const mix = family && MIXES[family];
+    return mix ? mix[k % mix.length] : family;
   }
 
   /** A built road for circuit `seed` of the training range, of trackgen's default layouts or of
@@ -59,7 +70,9 @@
       if (!Number.isInteger(o[k]) || o[k] < 0) throw new Error(`${k} must be a whole number ≥ 0, got ${o[k]}`);
     let selection = null;
     const range = o.map ? cityroutes.RANGES.train : trackgen.RANGES.train;
-    const draw = o.map ? (sd) => route(o.map, sd) : (sd) => circuit(sd, o.family);
+    if (o.family && !MIXES[o.family] && !trackgen.FAMILIES[o.family])
+      throw new Error(`no circuit family ${JSON.stringify(o.family)}`);
+    const draw = o.map ? (sd) => route(o.map, sd) : (sd, k) => circuit(sd, familyOf(o.family, k));
     return {
       fresh: o.fresh,
       select: o.select,
@@ -86,5 +99,5 @@
     return fresh > 0 ? { stagnationLimit: Infinity, keepGenerationBests: true } : {};
   }
 
-  return { DEFAULTS, freshSeeds, createSchedule, trainerOptions };
+  return { DEFAULTS, MIXES, freshSeeds, familyOf, createSchedule, trainerOptions };
 });

@@ -30,14 +30,21 @@
     obstacleSizePx: [26, 40],
     minBendRadiusPx: 95, // tightest centre-line bend accepted (the car turns on a 60 px radius)
     lanes: 2,
+    traffic: [0, 0], // slow cars keeping their lane round the circuit (drawn last: none, no draw)
+    trafficSpeedPx: [1, 2], // px/step, as a city route's traffic (the learner's top speed is 3)
   });
 
   // layout families: the generator with another setting. dense: two to three times the obstacles
   // on narrower roads, never used in training (track adaptation, Table 3); busy: the default roads
-  // with 3–9 obstacles, a training family for fresh draws (eval/curriculum.js).
+  // with 3–9 obstacles, a training family for fresh draws (eval/curriculum.js); three: 3-lane roads
+  // (50–63 px lanes, as the shipped obstacles track's 57) with 1–7 blocks in any lane, the middle
+  // one too, so a block can have road on both sides; traffic: 2–5 slow cars in random lanes (and
+  // 0–3 blocks), to overtake or follow, as on the highway and in the city.
   const FAMILIES = Object.freeze({
     dense: Object.freeze({ obstacles: [8, 12], widthPx: [110, 140], name: 'dense' }),
     busy: Object.freeze({ obstacles: [3, 9], name: 'busy' }),
+    three: Object.freeze({ lanes: 3, widthPx: [150, 190], obstacles: [1, 7], name: 'three' }),
+    traffic: Object.freeze({ obstacles: [0, 3], traffic: [2, 5], name: 'traffic' }),
   });
 
   const between = (rng, [lo, hi]) => lo + (hi - lo) * rng();
@@ -109,8 +116,21 @@
         h: Math.round(size * 0.8),
       });
     }
+    if (o.traffic[1] > 0) track.traffic = drawTraffic(rng, o, L);
     road.buildRoad(track, `generated seed ${seed}`);
     return track;
+  }
+
+  /** Slow cars spread over the lap from 150 px ahead of the start, each in a random lane. */
+  function drawTraffic(rng, o, L) {
+    const count = intBetween(rng, o.traffic);
+    const out = [];
+    for (let k = 0; k < count; k++) {
+      const along = Math.round(150 + ((L - 300) * (k + rng() * 0.6)) / count);
+      const lane = intBetween(rng, [0, o.lanes - 1]);
+      out.push({ along, lane, speed: Math.round(between(rng, o.trafficSpeedPx) * 100) / 100 });
+    }
+    return out;
   }
 
   /** The circuit of a seed (a track object). The same seed always gives the same track. */

@@ -10,6 +10,7 @@ const trackgen = require('../eval/trackgen.js');
 const curriculum = require('../eval/curriculum.js');
 const diagnose = require('../eval/diagnose.js');
 const parallel = require('../cli/parallel.js');
+const nodeio = require('../cli/nodeio.js');
 const { straightRoad } = require('./helpers.js');
 
 /** A brain whose outputs are constant: tanh(throttle bias), tanh(steer bias). */
@@ -47,6 +48,46 @@ test('a schedule keeps the fixed roads first, draws per generation, and chooses 
   assert.throws(() => curriculum.createSchedule(fixed, { fresh: -1 }), /fresh must be/);
 });
 
+test('3-lane circuits: three lanes, blocks in the middle lane with road on both sides, the same per seed', () => {
+  const three = trackgen.FAMILIES.three;
+  let middle = 0;
+  for (let sd = 0; sd < 30; sd++) {
+    const t = trackgen.generate(sd, three);
+    assert.equal(t.roads[0].lanes, 3);
+    assert.equal(t.name, `three-${sd}`);
+    middle += t.obstacles.filter((o) => Math.abs(o.offsetPx) < 5).length;
+  }
+  assert.ok(middle >= 10, `${middle} blocks in the middle lane over 30 circuits`);
+  assert.deepEqual(trackgen.generate(4, three), trackgen.generate(4, three));
+  assert.equal(trackgen.generate(4).roads[0].lanes, 2, 'the default family keeps two lanes');
+  const names = nodeio.expandTracks('three:3');
+  assert.deepEqual(names, trackgen.seeds('test', 3).map((sd) => `three-${sd}`), 'held out: test seeds');
+  assert.equal(nodeio.loadTrack('three-4').lanes, 3);
+});
+
+test('traffic circuits: 2–5 slow cars ahead in the lanes, the traffic the highway and city routes have', () => {
+  for (let sd = 0; sd < 20; sd++) {
+    const rd = nodeio.loadTrack(`traffic-${2000000 + sd}`);
+    const spec = rd.source.traffic;
+    assert.ok(spec.length >= 2 && spec.length <= 5, `${spec.length} cars`);
+    for (const t of spec) {
+      assert.ok(t.speed >= 1 && t.speed <= 2 && t.along >= 150 && t.along < rd.path.length, JSON.stringify(t));
+      assert.ok(t.lane === 0 || t.lane === 1);
+    }
+    assert.equal(rd.traffic.length, spec.length, 'placed on the road');
+  }
+  assert.equal(trackgen.generate(7).traffic, undefined, 'the default family has none');
+});
+
+test('a mixed schedule alternates 2-lane and 3-lane draws; an unknown family is refused', () => {
+  const s = curriculum.createSchedule([], { seed: 3, fresh: 4, select: 2, family: 'mixed' });
+  const seeds = curriculum.freshSeeds(3, 5, 4);
+  assert.deepEqual(s.roadsFor(5).map((rd) => rd.name), seeds.map((sd, k) => `${k % 2 ? 'three' : 'gen'}-${sd}`));
+  assert.deepEqual(s.roadsFor(5).map((rd) => rd.lanes), [2, 3, 2, 3]);
+  assert.deepEqual(s.selectionRoads().map((rd) => rd.lanes), [2, 3]);
+  assert.throws(() => curriculum.createSchedule([], { fresh: 1, family: 'nope' }), /no circuit family "nope"/);
+});
+
 test('setRoads: a trainer moved to new roads scores its cars exactly as a trainer made on them', () => {
   const a = road.buildRoad(trackgen.generate(11), 'gen-11');
   const b = road.buildRoad(trackgen.generate(12), 'gen-12');
@@ -64,7 +105,7 @@ test('setRoads: a trainer moved to new roads scores its cars exactly as a traine
 test('fresh draws give the same genome bit for bit with one thread and with two workers', async () => {
   const fixed = [road.buildRoad(trackgen.generate(3), 'gen-3')];
   const opts = { seed: 2, populationSize: 16, maxGenerations: 3 };
-  const schedule = curriculum.createSchedule(fixed, { seed: 2, fresh: 2, select: 2 });
+  const schedule = curriculum.createSchedule(fixed, { seed: 2, fresh: 2, select: 2, family: 'mixed' }); // gen-, three-
   const one = trainer.createTrainer(fixed, opts);
   while (!one.stopped) {
     await parallel.useRoads(one, null, schedule.roadsFor(one.generation));
@@ -206,9 +247,15 @@ test('npm run diagnose and npm run generalise end to end: counts add up, the rep
   const rep = JSON.parse(fs.readFileSync(path.join(out2, 'report.json'), 'utf8'));
   assert.deepEqual(Object.keys(rep.aggregates), ['fixed', 'split-fresh']);
   assert.deepEqual(rep.testTracks, ['gen-2000000', 'gen-2000001']);
-  assert.deepEqual(rep.denseTracks, ['dense-2000000', 'dense-2000001']);
+  assert.deepEqual(rep.familyTracks.dense, ['dense-2000000', 'dense-2000001']);
+  assert.deepEqual(rep.familyTracks.three, ['three-2000000', 'three-2000001'], '3-lane circuits on the same seeds');
+  assert.deepEqual(Object.keys(rep.aggregates.fixed.familyFinish), ['dense', 'three', 'traffic']);
+  const shipped = rep.aggregates.fixed.shippedFinished;
+  assert.equal(shipped.length, rep.shippedTracks.length);
+  assert.deepEqual(shipped, rep.shippedTracks.map((t, i) => (rep.runs.fixed[0].shipped[i] === 'finished' ? 1 : 0)));
   const md = fs.readFileSync(path.join(out2, 'report.md'), 'utf8');
-  for (const label of ['a fixed list', 'split rays', 'reference: parked car']) assert.ok(md.includes(label), label);
+  for (const label of ['a fixed list', 'split rays', 'reference: parked car', '3-lane finished %', '| obstacles |'])
+    assert.ok(md.includes(label), label);
   const brain = JSON.parse(fs.readFileSync(path.join(out2, 'brains', 'split-fresh-seed1.json'), 'utf8'));
   assert.deepEqual([brain.shape, brain.sensor.split], [[16, 10, 2], true]);
   const unknown = run(['cli/generalise.js', '--configs', 'nope', '--out', out2]);

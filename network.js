@@ -180,10 +180,14 @@
       fail('sensor', 'expected an object of sensor settings');
     if (s.split !== undefined && typeof s.split !== 'boolean')
       fail('sensor.split', `expected true or false, got ${shown(s.split)}`);
+    if (s.route !== undefined && typeof s.route !== 'boolean')
+      fail('sensor.route', `expected true or false, got ${shown(s.route)}`);
     const perRay = s.split ? 2 : 1;
-    if (s.rayCount !== undefined && s.rayCount * perRay !== net.nIn) {
+    const routeInputs = s.route ? 2 : 0; // sensor.ROUTE_AHEAD_PX: network.js imports no sensor
+    if (s.rayCount !== undefined && s.rayCount * perRay + routeInputs !== net.nIn) {
       const rays = `${shown(s.rayCount)} ${s.split ? 'split rays (two readings each)' : 'rays'}`;
-      fail('sensor.rayCount', `${rays} cannot feed a network with ${net.nIn} inputs`);
+      const plus = s.route ? ' and 2 route readings' : '';
+      fail('sensor.rayCount', `${rays}${plus} cannot feed a network with ${net.nIn} inputs`);
     }
     if (s.rayLengthPx !== undefined && !(typeof s.rayLengthPx === 'number' && s.rayLengthPx > 0 && s.rayLengthPx < 1e6))
       fail('sensor.rayLengthPx', `expected a length in px above 0 and below 1e6, got ${shown(s.rayLengthPx)}`);

@@ -13,7 +13,12 @@
     // beyond the paper (opt-in): each ray gives two readings, the nearest border and the nearest
     // obstacle or vehicle, so a network of 2 × rayCount inputs can tell a bend's wall from a block
     split: false,
+    // beyond the paper (opt-in): two more inputs after the rays, the bearings of the route ahead
+    // (simulation.js routeReadings), so the car knows which way the route turns before it sees it
+    route: false,
   });
+
+  const ROUTE_AHEAD_PX = Object.freeze([60, 180]); // px ahead of the car's route progress, one input each
 
   /** Sensor settings plus the precomputed fan (cos / sin of each ray's angle to the heading;
    * ray 0 is the leftmost, as in the classic course). Eq. 5: s' = (s − μ)/σ with s the hit
@@ -28,6 +33,7 @@
     if (!(o.raySpreadRad >= 0 && o.raySpreadRad <= 2 * Math.PI))
       throw new Error(`sensor.raySpreadRad must be within 0..2π, got ${o.raySpreadRad}`);
     if (typeof o.split !== 'boolean') throw new Error(`sensor.split must be true or false, got ${o.split}`);
+    if (typeof o.route !== 'boolean') throw new Error(`sensor.route must be true or false, got ${o.route}`);
     const n = o.rayCount;
     const cosRel = new Float64Array(n);
     const sinRel = new Float64Array(n);
@@ -36,17 +42,23 @@
       cosRel[r] = Math.cos(a);
       sinRel[r] = Math.sin(a);
     }
-    return {
+    const rayInputs = o.split ? 2 * n : n;
+    const s = {
       rayCount: n,
       split: o.split,
-      inputs: o.split ? 2 * n : n, // the network's inputs: readings per car
+      route: o.route,
+      routeBase: rayInputs, // where a car's route readings start among its inputs
+      inputs: rayInputs + (o.route ? ROUTE_AHEAD_PX.length : 0), // the network's inputs: readings per car
       rayLengthPx: o.rayLengthPx,
       raySpreadRad: o.raySpreadRad,
       mu: o.rayLengthPx / 2,
       sigma: o.rayLengthPx / 2, // Eq. 5
       cosRel,
       sinRel,
+      names: null, // a label per input, for the network view (filled below: it reads the fields above)
     };
+    s.names = inputNames(s);
+    return s;
   }
 
   /** The settings a brain file stores, and that must match to drive with it. */
@@ -55,14 +67,25 @@
     out.mu = s.mu;
     out.sigma = s.sigma;
     if (s.split) out.split = true; // written only when on: the paper's brains keep their files
+    if (s.route) out.route = true;
     return out;
   }
 
   /** The sensor for a network of nIn inputs with these settings (any may be unset): rayCount
-   * defaults to nIn, or nIn / 2 for a split sensor. */
+   * defaults to the inputs the rays get (nIn, less the route readings), halved for a split sensor. */
   function forInputs(nIn, settings) {
     const split = !!(settings && settings.split);
-    return createSensor(Object.assign({ rayCount: split ? nIn / 2 : nIn }, settings || {}));
+    const rays = nIn - (settings && settings.route ? ROUTE_AHEAD_PX.length : 0);
+    return createSensor(Object.assign({ rayCount: split ? rays / 2 : rays }, settings || {}));
+  }
+
+  /** A short name per input of sensor s, in the network's order (the network view labels them). */
+  function inputNames(s) {
+    const out = [];
+    for (let r = 0; r < s.rayCount; r++) out.push(s.split ? `wall ${r + 1}` : `ray ${r + 1}`);
+    if (s.split) for (let r = 0; r < s.rayCount; r++) out.push(`object ${r + 1}`);
+    if (s.route) for (const d of ROUTE_AHEAD_PX) out.push(`route ${d}`);
+    return out;
   }
 
   /** The sensor settings of a brain file's `sensor` (network.fromJSON checked them), or of a
@@ -70,7 +93,8 @@
   function settingsOf(meta, nIn) {
     if (!meta) return { rayCount: nIn };
     const split = meta.split === true;
-    return { rayCount: meta.rayCount, rayLengthPx: meta.rayLengthPx, raySpreadRad: meta.raySpreadRad, split };
+    const route = meta.route === true;
+    return { rayCount: meta.rayCount, rayLengthPx: meta.rayLengthPx, raySpreadRad: meta.raySpreadRad, split, route };
   }
 
   /** Casts the fan of car i (pose from the cars arrays: x, y and the heading's sin / cos).
@@ -79,8 +103,9 @@
    * (0 nothing, 1 a border or barrier, 2 an obstacle, 3 a traffic car). world supplies the road
    * (segs + grid), traffic corners and scratch (candidate list, box). Takes indices, not doubles:
    * a double passed to a call that is not inlined is boxed on the heap, and this loop must not
-   * allocate. Returns the number of exact ray–segment tests it did. A split sensor writes its
-   * readings at out[2o ..]: rayCount border readings, then rayCount obstacle-and-vehicle readings. */
+   * allocate. Returns the number of exact ray–segment tests it did. o is car i's first ray (i ×
+   * rayCount); its readings go to out[i × inputs ..] (the same place for the paper's sensor; a split
+   * sensor writes rayCount border readings, then rayCount obstacle-and-vehicle readings). */
   function castRays(s, world, cars, i, out, o, dist, kinds) {
     const x = cars.x[i];
     const y = cars.y[i];
@@ -167,6 +192,7 @@
       if (dx * dx + dy * dy <= reach2) nearList[near++] = tn + j;
     }
     if (s.split) return castSplit(s, world, cars, i, out, o, dist, kinds, m, near);
+    const w = i * s.inputs;
     for (let r = 0; r < n; r++) {
       // Ray direction: heading + relative angle, by the angle-sum identities (no trig here).
       const ex = x - (sn * cosRel[r] + cs * sinRel[r]) * L;
@@ -212,7 +238,7 @@
         }
       }
       const d = best * L;
-      out[o + r] = (d - s.mu) / s.sigma; // Eq. 5
+      out[w + r] = (d - s.mu) / s.sigma; // Eq. 5
       if (dist) dist[o + r] = d;
       if (kinds) kinds[o + r] = bestC === -1 ? 0 : bestC === -2 ? 3 : world.road.segKind[cand[bestC]] === 1 ? 2 : 1;
     }
@@ -235,6 +261,7 @@
     const tn = world.trafficCount;
     const a0 = i * world.advPer;
     const nearList = world.nearTraffic;
+    const w = i * s.inputs;
     for (let r = 0; r < n; r++) {
       const rx = -(sn * s.cosRel[r] + cs * s.sinRel[r]) * L;
       const ry = -(cs * s.cosRel[r] - sn * s.sinRel[r]) * L;
@@ -266,8 +293,8 @@
           }
         }
       }
-      out[2 * o + r] = (wall * L - s.mu) / s.sigma; // Eq. 5, borders
-      out[2 * o + n + r] = (thing * L - s.mu) / s.sigma; // Eq. 5, obstacles and vehicles
+      out[w + r] = (wall * L - s.mu) / s.sigma; // Eq. 5, borders
+      out[w + n + r] = (thing * L - s.mu) / s.sigma; // Eq. 5, obstacles and vehicles
       const nearest = thing < wall ? thing : wall;
       if (dist) dist[o + r] = nearest * L;
       if (kinds) kinds[o + r] = thing < wall ? thingKind : wall < 1 ? 1 : 0;
@@ -285,5 +312,5 @@
     return t >= 0 && t < 1 && u >= 0 && u <= 1 ? t : -1;
   }
 
-  return { DEFAULTS, createSensor, forInputs, sensorSettings, settingsOf, castRays };
+  return { DEFAULTS, ROUTE_AHEAD_PX, createSensor, forInputs, sensorSettings, settingsOf, inputNames, castRays };
 });

@@ -6,12 +6,13 @@
  */
 (typeof module === 'object' ? require('./define.js')(module) : define)('simulation', [
   'utils',
+  'roadpath',
   'sensor',
   'car',
   'network',
   'traffic',
   'adversary',
-], function (utils, sensor, car, network, traffic, adversary) {
+], function (utils, roadpath, sensor, car, network, traffic, adversary) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -40,7 +41,9 @@
     const net = opts.net || network.createNetwork('8-10-2');
     const sens = opts.sensor || sensor.createSensor();
     if (sens.inputs !== net.nIn) {
-      const what = sens.split ? `${sens.rayCount} split rays (${sens.inputs} readings)` : `${sens.rayCount} rays`;
+      const rays = sens.split ? `${sens.rayCount} split rays` : `${sens.rayCount} rays`;
+      const plus = sens.route ? ' + the route' : '';
+      const what = sens.split || sens.route ? `${rays}${plus} (${sens.inputs} readings)` : rays;
       throw new Error(`the sensor has ${what} but the network takes ${net.nIn} inputs`);
     }
     const spec = opts.car || car.carSpec();
@@ -70,6 +73,8 @@
       readings: new Float64Array(count * sens.inputs),
       dists: new Float64Array(count * sens.rayCount),
       rayKinds: new Uint8Array(count * sens.rayCount), // what each ray hit (sensor.castRays)
+      routeHint: new Int32Array(count * sensor.ROUTE_AHEAD_PX.length), // path segment of each look-ahead
+      routePoint: new Float64Array(5), // scratch: a look-ahead point (roadpath.pointAtInPlace)
       nearMisses: new Int32Array(count), // steps with a near miss (DEFAULTS.nearMissPx)
       nearMissPx: opts.nearMissPx,
       rayExtent: rayExtents(sens, spec),
@@ -128,6 +133,7 @@
     ep.violations[i] = 0;
     ep.sinceCheckpoint[i] = 0;
     ep.progress[i] = 0;
+    for (let k = 0; k < sensor.ROUTE_AHEAD_PX.length; k++) ep.routeHint[i * sensor.ROUTE_AHEAD_PX.length + k] = 0;
     ep.disciplined[i] = 0;
     ep.odometer[i] = 0;
     ep.nearMisses[i] = 0;
@@ -226,6 +232,31 @@
     }
   }
 
+  /** Beyond the paper (sensor.route): car i's route readings, after its rays — per look-ahead
+   * distance D of sensor.ROUTE_AHEAD_PX, the bearing of the route's centre line D px beyond the
+   * car's route progress, relative to its heading, over π: 0 straight ahead, +0.5 a right angle
+   * to the side of ray 0 (the left), ±1 behind. On a city route the centre line is the planned
+   * (Dijkstra) route, so the readings say which way it turns at the coming junction. */
+  function routeReadings(ep, i) {
+    const rd = ep.road;
+    const cars = ep.cars;
+    const p = ep.routePoint;
+    const ahead = sensor.ROUTE_AHEAD_PX;
+    const x = cars.x[i];
+    const y = cars.y[i];
+    const fx = -cars.sin[i]; // the heading (0 = up, as car.js)
+    const fy = -cars.cos[i];
+    const o = i * ep.sensor.inputs + ep.sensor.routeBase;
+    for (let k = 0; k < ahead.length; k++) {
+      const h = i * ahead.length + k;
+      p[0] = rd.startAlong + ep.progress[i] + ahead[k];
+      ep.routeHint[h] = roadpath.pointAtInPlace(rd.path, p, ep.routeHint[h]);
+      const dx = p[0] - x;
+      const dy = p[1] - y;
+      ep.readings[o + k] = Math.atan2(dx * fy - dy * fx, dx * fx + dy * fy) / Math.PI;
+    }
+  }
+
   /** One fixed timestep for every running car. Returns how many are still running.
    * The phases run one after another over all cars — sense every car, then think, move,
    * collide, score — which gives the same result as car by car (the cars do not interact, and
@@ -251,7 +282,10 @@
     if (ep.adversaries.per) adversary.stepAdversaries(ep.adversaries, cars, status);
     for (let i = 0; i < n; i++)
       // sense
-      if (status[i] === STATUS.RUNNING) sensor.castRays(sens, world, cars, i, readings, i * nr, dists, ep.rayKinds);
+      if (status[i] === STATUS.RUNNING) {
+        sensor.castRays(sens, world, cars, i, readings, i * nr, dists, ep.rayKinds);
+        if (sens.route) routeReadings(ep, i);
+      }
     for (let i = 0; i < n; i++) {
       if (status[i] !== STATUS.RUNNING) continue;
       if (i === ep.overrideIndex) {

@@ -1,7 +1,7 @@
 /* city/cityroutes.js — routes on a city map: a start and a destination picked from a seed, the traffic
  * that crosses them, and the split of the map into a training area and a held-out area.
  * Owns: the seed pools (train / test routes in the training area, heldout routes in the held-out
- * area), route lengths, the traffic generator, and route variants of a map track (same graph,
+ * area, and a validation pool in each area for design choices), route lengths, the traffic generator, and route variants of a map track (same graph,
  * obstacles and buildings; another route and traffic). DOM-free; must not import anything but
  * utils and graph.
  *
@@ -17,7 +17,10 @@
     train: [0, 1000000], // training routes, training area
     test: [1000000, 2000000], // routes never trained on, training area
     heldout: [2000000, 3000000], // routes in the held-out area of the map
+    validation: [3000000, 4000000], // design choices: routes of the training area, never trained on or reported
+    'validation-north': [4000000, 5000000], // design choices: routes in the held-out area
   });
+  const NORTH = Object.freeze(['heldout', 'validation-north']); // the pools of the held-out area
 
   const DEFAULTS = Object.freeze({
     minRouteM: 250, // m: shortest route picked
@@ -52,13 +55,13 @@
 
   function poolOf(seed) {
     for (const k of Object.keys(RANGES)) if (seed >= RANGES[k][0] && seed < RANGES[k][1]) return k;
-    throw new RangeError(`route seed ${seed} is outside every pool (0 … ${RANGES.heldout[1] - 1})`);
+    throw new RangeError(`route seed ${seed} is outside every pool (0 … ${RANGES['validation-north'][1] - 1})`);
   }
 
   /** Is node v in the area that pool's routes use? */
   function inArea(m, pool, v) {
     const y = m.g.nodes[v][1];
-    return pool === 'heldout' ? y < m.thresholdY : y >= m.thresholdY;
+    return NORTH.includes(pool) ? y < m.thresholdY : y >= m.thresholdY;
   }
 
   /** { from, to, traffic } for route seed `seed` on map data (a city track). */
@@ -229,7 +232,7 @@
 
   /** The first `count` route seeds of a pool. */
   function seeds(pool, count) {
-    if (!RANGES[pool]) throw new Error(`unknown route pool "${pool}" (train, test or heldout)`);
+    if (!RANGES[pool]) throw new Error(`unknown route pool "${pool}" (${Object.keys(RANGES).join(', ')})`);
     return Array.from({ length: count }, (_, i) => RANGES[pool][0] + i);
   }
 

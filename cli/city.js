@@ -39,6 +39,18 @@ const SPEC = [
     help: 'circuits (phase 1) and training routes (city phases) drawn afresh every generation; 0: fixed lists',
   },
   { name: 'test', type: 'int', def: 30, min: 1, help: 'held-out routes of each kind (MAP:test:N and MAP:heldout:N)' },
+  {
+    name: 'pool',
+    type: 'string',
+    def: 'test',
+    choices: ['test', 'validation'],
+    help: 'held-out routes: validation (MAP:validation:N, MAP:validation-north:N) for design choices, test to report',
+  },
+  {
+    name: 'route-inputs',
+    type: 'bool',
+    help: 'beyond the paper: [10-10-2] brains that also read the bearings of the route ahead (sensor.js route)',
+  },
   { name: 'generations', type: 'int', def: 75, min: 1, help: 'generation cap of each phase' },
   {
     name: 'adversaries',
@@ -74,6 +86,14 @@ const SPEC = [
   { name: 'out', type: 'string', def: path.join('reports', 'city'), help: 'folder for report.md and report.json' },
   { name: 'help', type: 'bool', help: 'show this help' },
 ];
+
+// per --pool: the route pools of the training area and of the held-out north (city/cityroutes.js)
+const POOLS = Object.freeze({ test: ['test', 'heldout'], validation: ['validation', 'validation-north'] });
+
+/** The brains' network and sensor: the paper's [8-10-2], or with --route-inputs two inputs more. */
+const brainShape = (a) => (a['route-inputs'] ? [10, 10, 2] : [8, 10, 2]);
+const sensorOf = (a) => ({ rayCount: 8, route: !!a['route-inputs'] });
+const sensorMeta = (a) => sensor.sensorSettings(sensor.createSensor(sensorOf(a)));
 
 /** Evolves on roads (names) from an optional starting genome, with `fresh` draws per generation
  * (of circuits, or of the map's training routes when draw.map is given; eval/curriculum.js);
@@ -137,10 +157,11 @@ async function main(argv) {
   nodeio.checkWritable(path.join(a.out, 'report.json')); // before the run, not after it
   const t0 = Date.now();
   const trainNames = nodeio.expandTracks(`${a.map}:train:${a.routes}`);
+  const [near, north] = POOLS[a.pool];
   const tests = {
-    test: nodeio.expandTracks(`${a.map}:test:${a.test}`),
-    heldout: nodeio.expandTracks(`${a.map}:heldout:${a.test}`),
-    adversarial: nodeio.expandTracks(`${a.map}:test:${a.test}:a${a.adversaries}`),
+    test: nodeio.expandTracks(`${a.map}:${near}:${a.test}`),
+    heldout: nodeio.expandTracks(`${a.map}:${north}:${a.test}`),
+    adversarial: nodeio.expandTracks(`${a.map}:${near}:${a.test}:a${a.adversaries}`),
   };
   const testRoads = Object.fromEntries(
     Object.entries(tests).map(([k, names]) => [k, names.map((n) => nodeio.loadTrack(n))]),
@@ -156,7 +177,7 @@ async function main(argv) {
   fs.mkdirSync(a.out, { recursive: true });
   nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(report.json, null, 1) + '\n');
   nodeio.writeFileAtomic(path.join(a.out, 'report.md'), report.md);
-  for (const run of runs) writeBrain(a.out, run, trainNames);
+  for (const run of runs) writeBrain(a.out, run, trainNames, a);
   process.stdout.write(report.md);
   return 0;
 }
@@ -165,8 +186,8 @@ async function main(argv) {
  * seed's brain on every test place (eval/diagnose.js), and the seeds' brains raced together, as the
  * page races them, on fresh routes of the training area and of the held-out area (eval/races.js). */
 function afterTraining(a, runs, testRoads) {
-  const brains = runs.map((r) => ({ net: network.createNetwork('8-10-2'), genome: Float64Array.from(r.genomes.city),
-    meta: {} }));
+  const net = network.createNetwork(brainShape(a));
+  const brains = runs.map((r) => ({ net, genome: Float64Array.from(r.genomes.city), meta: { sensor: sensorMeta(a) } }));
   const causes = {};
   for (const [where, roads] of Object.entries(testRoads)) {
     causes[where] = {};
@@ -177,10 +198,12 @@ function afterTraining(a, runs, testRoads) {
   const racers = runs.map((r, k) => ({ name: `city brain ${r.seed}`, genome: brains[k].genome }));
   const data = nodeio.loadMap(a.map).data;
   const raceRuns = {};
-  for (const pool of ['test', 'heldout']) {
+  if (a['route-inputs']) return { causes, races: null }; // race mode drives [8-10-2] racers (city/race.js)
+  POOLS[a.pool].forEach((pool, k) => {
     const r = races.raceCheck(data, racers, { races: a.races, pool });
-    raceRuns[pool] = { finished: r.finished, runs: r.runs, byRacer: r.byRacer, races: r.races.length };
-  }
+    const place = ['test', 'heldout'][k];
+    raceRuns[place] = { finished: r.finished, runs: r.runs, byRacer: r.byRacer, races: r.races.length };
+  });
   return { causes, races: raceRuns };
 }
 
@@ -189,6 +212,8 @@ async function runSeed(seed, a, trainNames, testRoads, t0) {
   const advNames = nodeio.expandTracks(`${a.map}:train:${a.routes}:a${a.adversaries}`);
   const base = {
     seed,
+    shape: brainShape(a),
+    sensor: sensorOf(a),
     maxGenerations: a.generations,
     crashPenalty: a['crash-penalty'],
     nearMissWeight: a['near-miss-weight'],
@@ -217,7 +242,7 @@ async function runSeed(seed, a, trainNames, testRoads, t0) {
   const brains = { circuits, city: fed, cityNoFeedback: plain, cityAdversarial: adv };
   const evals = {};
   for (const [k, b] of Object.entries(brains)) {
-    const brain = { net: b.net, genome: b.genome, meta: {} };
+    const brain = { net: b.net, genome: b.genome, meta: { sensor: sensorMeta(a) } };
     evals[k] = Object.fromEntries(
       Object.entries(testRoads).map(([where, roads]) => [where, measureBrain(brain, roads)]),
     );
@@ -233,15 +258,15 @@ async function runSeed(seed, a, trainNames, testRoads, t0) {
 
 /** city-brain-SEED.json: the brain trained with collision feedback (the page's demo racers come
  * from them). */
-function writeBrain(out, run, trainNames) {
+function writeBrain(out, run, trainNames, a) {
   const meta = {
-    sensor: sensor.sensorSettings(sensor.createSensor()),
+    sensor: sensorMeta(a),
     seed: run.seed,
     tracks: trainNames,
     createdBy: 'city.js',
     curriculum: 'circuits, then city routes with collision feedback',
   };
-  const brain = network.toJSON(network.createNetwork('8-10-2'), Float64Array.from(run.genomes.city), meta);
+  const brain = network.toJSON(network.createNetwork(brainShape(a)), Float64Array.from(run.genomes.city), meta);
   nodeio.writeFileAtomic(path.join(out, `city-brain-${run.seed}.json`), JSON.stringify(brain, null, 1) + '\n');
 }
 

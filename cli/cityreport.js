@@ -38,11 +38,18 @@ const KINDS = (a) => ({
   cityNoFeedback: 'circuits → city, Eq. 7 only',
   cityAdversarial: `circuits → city with adversaries (level ${a.adversaries}), feedback`,
 });
-const PLACES = (a) => ({
-  test: 'held-out routes, training area',
-  heldout: 'held-out north of the map',
-  adversarial: `held-out routes with adversaries (level ${a.adversaries})`,
-});
+const PLACES = (a) =>
+  a.pool === 'validation'
+    ? {
+        test: 'validation routes, training area',
+        heldout: 'validation routes, north of the map',
+        adversarial: `validation routes with adversaries (level ${a.adversaries})`,
+      }
+    : {
+        test: 'held-out routes, training area',
+        heldout: 'held-out north of the map',
+        adversarial: `held-out routes with adversaries (level ${a.adversaries})`,
+      };
 
 function summarize(a, runs, trainNames, tests, elapsedS, refs, extra) {
   const json = {
@@ -90,6 +97,10 @@ function extraText(a, extra) {
       .sort((x, y) => y[1] - x[1])
       .map(([k, v]) => `${k} ${((100 * v) / n).toFixed(1)} %`);
     L.push(`- ${places[where]}: ${parts.join(', ')}`);
+  }
+  if (!extra.races) {
+    L.push('', 'Race mode: not run (its racers are [8-10-2] brains; these read the route too).');
+    return L.join('\n') + '\n';
   }
   L.push('', `Race mode (city/race.js, as the page races): the ${a.seeds} seeds' brains raced together, routes never`);
   L.push('trained on, with their traffic and road-works blocks:', '');
@@ -176,7 +187,8 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
   const flags = `--crash-penalty ${a['crash-penalty']} --near-miss-weight ${a['near-miss-weight']}${stall}`;
   const size =
     `--seeds ${a.seeds} --fresh ${a.fresh} --routes ${a.routes} --test ${a.test} --generations ${a.generations}`;
-  const command = `node cli/city.js ${size} ${flags}`;
+  const extras = `${a.pool === 'validation' ? ' --pool validation' : ''}${a['route-inputs'] ? ' --route-inputs' : ''}`;
+  const command = `node cli/city.js ${size} ${flags}${extras}`;
   const machine = `${os.cpus()[0].model.trim()} (${os.cpus().length} cores) · Node ${process.version}`;
   const stalls = a['stall-is-crash'] === 'yes' ? ', also for a car that stalls' : ', not for a car that stalls';
   const feedback = `crash ${a['crash-penalty']} points${stalls}, near-miss weight ${a['near-miss-weight']}`;

@@ -101,7 +101,8 @@ const MAX_POOL = 10000;
  * circuits of that seed range (`gen-SEED` names one), `dense:N` / `three:N` / `traffic:N` for N held-out
  * circuits of the obstacle-dense, 3-lane or traffic family (`dense-SEED` …; trackgen.FAMILIES, test seeds),
  * `MAP:train:N`, `MAP:test:N` and
- * `MAP:heldout:N` for N routes of a city map, shipped or given by path (training routes, held-out
+ * `MAP:heldout:N` (and `MAP:validation:N`, `MAP:validation-north:N` for design choices) for N routes
+ * of a city map, shipped or given by path (training routes, held-out
  * routes in the training area, routes in the held-out area; `MAP-rSEED` names one; `:aL` / `-aL`
  * adds adversaries of level L), and anything else is a shipped name or a file. A list that names
  * no track, a pool larger than MAX_POOL or an unknown adversary level is a UsageError naming flag. */
@@ -110,7 +111,7 @@ function expandTracks(spec, flag) {
   const out = [];
   for (const part of String(spec).split(',').map((x) => x.trim()).filter(Boolean)) {
     const m = /^(train|test|validation|dense|three|traffic):(\d+)$/.exec(part);
-    const c = /^(.+):(train|test|heldout):(\d+)(?::a(\d+))?$/i.exec(part);
+    const c = /^(.+):(train|test|heldout|validation|validation-north):(\d+)(?::a(\d+))?$/i.exec(part);
     const count = m ? Number(m[2]) : c ? Number(c[3]) : 0;
     if (count > MAX_POOL) {
       const why = `names ${count} tracks; one pool holds at most ${MAX_POOL}`;

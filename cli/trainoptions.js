@@ -172,6 +172,11 @@ const SPEC = [
     type: 'bool',
     help: 'beyond the paper: each ray reads borders and obstacles/vehicles apart (2 × rays inputs; alone: 16-10-2)',
   },
+  {
+    name: 'route-inputs',
+    type: 'bool',
+    help: 'beyond the paper: 2 more inputs, the bearings of the route 60 and 180 px ahead (alone: 10-10-2)',
+  },
   { name: 'ray-length', type: 'number', def: sensor.DEFAULTS.rayLengthPx, min: 1, help: 'ray length, px' },
   { name: 'ray-spread', type: 'number', def: 180, min: 0, max: 360, help: 'angle between the outermost rays, degrees' },
   {
@@ -234,28 +239,38 @@ function freshOptions(a) {
   return o;
 }
 
-function configFrom(a) {
-  let shape;
+/** The network shape and ray count from --shape, --rays and the presets (--split-rays,
+ * --route-inputs): a preset given without --shape keeps the paper's hidden layer. */
+function shapeFrom(a) {
   const split = !!a['split-rays'];
-  if (split && !(a.given && a.given.has('shape'))) a.shape = `${2 * a.rays}-10-2`; // the paper's hidden layer
+  const route = a['route-inputs'] ? sensor.ROUTE_AHEAD_PX.length : 0;
+  const perRay = split ? 2 : 1;
+  const given = (k) => a.given && a.given.has(k);
+  if ((split || route) && !given('shape')) a.shape = `${perRay * a.rays + route}-10-2`;
+  let shape;
   try {
     shape = network.createNetwork(a.shape).shape;
   } catch (e) {
     throw new cli.UsageError(`--shape ${a.shape}: ${e.message}`);
   }
-  if (split) {
-    if (shape[0] % 2)
-      throw new cli.UsageError(`--split-rays needs an even number of inputs, --shape ${a.shape} has ${shape[0]}`);
-    if (a.given && a.given.has('rays') && a.rays * 2 !== shape[0])
-      throw new cli.UsageError(
-        `--split-rays: --rays ${a.rays} makes ${2 * a.rays} inputs, --shape ${a.shape} takes ${shape[0]}`,
-      );
-    a.rays = shape[0] / 2;
-  } else if (a.rays !== shape[0]) {
-    if (a.rays !== sensor.DEFAULTS.rayCount)
-      throw new cli.UsageError(`--rays ${a.rays} does not match the network's ${shape[0]} inputs (--shape ${a.shape})`);
-    a.rays = shape[0]; // a shape given alone sets the ray count
+  const rayInputs = shape[0] - route;
+  const presets = [split && '--split-rays', route && '--route-inputs'].filter(Boolean).join(' ');
+  if (rayInputs < perRay || rayInputs % perRay) {
+    const why = split ? `an even number of ray inputs` : 'at least one ray input';
+    throw new cli.UsageError(`${presets} needs ${why}, --shape ${a.shape} has ${rayInputs}`);
   }
+  if (presets && given('rays') && a.rays * perRay + route !== shape[0])
+    throw new cli.UsageError(
+      `${presets}: --rays ${a.rays} makes ${a.rays * perRay + route} inputs, --shape ${a.shape} takes ${shape[0]}`,
+    );
+  if (!presets && a.rays !== shape[0] && a.rays !== sensor.DEFAULTS.rayCount)
+    throw new cli.UsageError(`--rays ${a.rays} does not match the network's ${shape[0]} inputs (--shape ${a.shape})`);
+  a.rays = rayInputs / perRay; // a shape given alone sets the ray count
+  return { shape, split, route: route > 0 };
+}
+
+function configFrom(a) {
+  const { shape, split, route } = shapeFrom(a);
   return {
     optimizer: a.optimizer,
     fresh: a.fresh,
@@ -293,6 +308,7 @@ function configFrom(a) {
       rayLengthPx: a['ray-length'],
       raySpreadRad: (a['ray-spread'] * Math.PI) / 180,
       split,
+      route,
     },
   };
 }

@@ -13,13 +13,14 @@
     return top + ((k + 0.5) * height) / count;
   }
 
-  /** Draws net with genome[g ..] fed the readings inputs[i ..], into w × h CSS px. */
-  function drawNetwork(ctx, w, h, net, genome, g, inputs, i) {
+  /** Draws net with genome[g ..] fed the readings inputs[i ..], into w × h CSS px; names: a label
+   * per input (sensor.inputNames; "ray k" when not given). */
+  function drawNetwork(ctx, w, h, net, genome, g, inputs, i, names) {
     network.forward(net, genome, g, inputs, i, scratch.out, 0, scratch.hidden, 0, null, 0);
     ctx.save();
     ctx.fillStyle = '#15181c';
     ctx.fillRect(0, 0, w, h);
-    const cols = [72, w / 2, w - 60]; // room left of the inputs for "ray 8 −0.55"
+    const cols = [84, w / 2, w - 60]; // room left of the inputs for "route 180 −0.55"
     const top = 8;
     const height = h - 16;
     const sizes = [net.nIn, net.nHidden, net.nOut];
@@ -56,7 +57,8 @@
         ctx.fillStyle = '#c8ccd0';
         if (layer === 0) {
           ctx.textAlign = 'right';
-          ctx.fillText(`ray ${k + 1} ${v.toFixed(2)}`, cols[0] - 10, y + 3); // which input is which ray
+          const name = names && names[k] ? names[k] : `ray ${k + 1}`;
+          ctx.fillText(`${name} ${v.toFixed(2)}`, cols[0] - 10, y + 3); // which input is which ray
         }
         if (layer === 2) {
           ctx.textAlign = 'left';

@@ -66,6 +66,7 @@
     const s = m.sensor || {};
     const parts = [`[${b.net.shape.join('-')}]`];
     if (s.rayCount) parts.push(`${s.rayCount}${s.split ? ' split' : ''} rays × ${s.rayLengthPx} px`);
+    if (s.route) parts.push('+ the route ahead');
     if (m.generation !== undefined) parts.push(`generation ${m.generation + 1}`);
     if (m.tracks) parts.push(`trained on ${m.tracks.join(', ')}`);
     return parts.join(', ');

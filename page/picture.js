@@ -69,7 +69,8 @@
     const ep = S.episode;
     const n = dom.fit(dom.$('net'));
     const readingsAt = S.focus * ep.sensor.inputs;
-    netview.drawNetwork(n.ctx, n.w, n.h, ep.net, ep.genomes, S.focus * ep.genomeStride, ep.readings, readingsAt);
+    const g = S.focus * ep.genomeStride;
+    netview.drawNetwork(n.ctx, n.w, n.h, ep.net, ep.genomes, g, ep.readings, readingsAt, ep.sensor.names);
   }
 
   /** 2D → 3D chase → 3D first person → 2D. Throws (and stays in 2D) without WebGL 2. */

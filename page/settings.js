@@ -23,16 +23,22 @@
     rayCount: sensor.DEFAULTS.rayCount,
     rayLengthPx: sensor.DEFAULTS.rayLengthPx,
     raySpreadDeg: 180,
-    // 'paper': one reading per ray; 'split' (beyond the paper): borders and obstacles/vehicles apart,
-    // two readings per ray (sensor.js split)
+    // 'paper': one reading per ray; beyond the paper: 'split', borders and obstacles/vehicles apart,
+    // two readings per ray (sensor.js split); 'route', the rays and the bearings of the route ahead
+    // (sensor.js route); 'split-route', both
     sensorKind: 'paper',
     hiddenSize: 10,
     seed: 1,
     dropoutP: trainer.DEFAULTS.dropoutP,
     optimizer: 'ga', // the paper's GA, or a baseline of optimizers.js
   });
+  const SENSOR_KINDS = Object.freeze(['paper', 'split', 'route', 'split-route']);
+  const isSplit = (settings) => settings.sensorKind === 'split' || settings.sensorKind === 'split-route';
+  const isRoute = (settings) => settings.sensorKind === 'route' || settings.sensorKind === 'split-route';
+
   function shapeOf(settings) {
-    return [settings.rayCount * (settings.sensorKind === 'split' ? 2 : 1), settings.hiddenSize, 2];
+    const route = isRoute(settings) ? sensor.ROUTE_AHEAD_PX.length : 0;
+    return [settings.rayCount * (isSplit(settings) ? 2 : 1) + route, settings.hiddenSize, 2];
   }
 
   function sensorOf(settings) {
@@ -40,7 +46,8 @@
       rayCount: settings.rayCount,
       rayLengthPx: settings.rayLengthPx,
       raySpreadRad: (settings.raySpreadDeg * Math.PI) / 180,
-      split: settings.sensorKind === 'split',
+      split: isSplit(settings),
+      route: isRoute(settings),
     };
   }
 
@@ -73,10 +80,10 @@
       const ok = typeof def === 'number' ? typeof v === 'number' && Number.isFinite(v) : typeof v === typeof def;
       if (!ok) throw new Error(`${at}settings.${k}: expected a ${typeof def}, got ${JSON.stringify(v)}`);
     }
-    if (!['paper', 'split'].includes(settings.sensorKind))
-      throw new Error(
-        `${at}settings.sensorKind: expected "paper" or "split", got ${JSON.stringify(settings.sensorKind)}`,
-      );
+    if (!SENSOR_KINDS.includes(settings.sensorKind)) {
+      const kinds = SENSOR_KINDS.map((k) => JSON.stringify(k)).join(', ');
+      throw new Error(`${at}settings.sensorKind: expected one of ${kinds}, got ${JSON.stringify(settings.sensorKind)}`);
+    }
     if (!optimizers.NAMES.includes(settings.optimizer))
       throw new Error(`${at}settings.optimizer: expected one of ${optimizers.NAMES.join(', ')}`);
     try {
@@ -89,5 +96,5 @@
     return settings;
   }
 
-  return { DEFAULT_SETTINGS, shapeOf, sensorOf, trainerOptions, check };
+  return { DEFAULT_SETTINGS, SENSOR_KINDS, shapeOf, sensorOf, trainerOptions, check };
 });

@@ -55,6 +55,10 @@
         return s.split
           ? 'the brain reads borders and obstacles apart (split rays), the current sensor does not'
           : 'the brain has one reading per ray, the current sensor reads borders and obstacles apart';
+      if (!!s.route !== !!sensorSettings.route)
+        return s.route
+          ? 'the brain also reads the route ahead (route inputs), the current sensor does not'
+          : 'the brain reads no route, the current sensor gives it the route ahead';
       if (s.raySpreadRad !== undefined && Math.abs(s.raySpreadRad - sensorSettings.raySpreadRad) > 1e-9) {
         const deg = (r) => Math.round((r * 180) / Math.PI);
         const now = deg(sensorSettings.raySpreadRad);

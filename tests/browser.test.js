@@ -8,6 +8,7 @@ const path = require('path');
 const nodeio = require('../cli/nodeio.js');
 const network = require('../network.js');
 const trainer = require('../trainer.js');
+const pageSettings = require('../page/settings.js');
 const measure = require('../eval/measure.js');
 const { decodePng } = require('./png.js');
 const { pageTest, sleep } = require('./page.js');
@@ -250,6 +251,24 @@ pageTest('the page in headless Chromium', async (t, page) => {
     assert.equal(await c.eval('app.worker().running'), false); // baselines fast-forward on the page's thread
     await c.eval("document.getElementById('settings-reset').click()");
     assert.equal(await c.eval('app.session.trainer.fitness.length'), 150);
+  });
+
+  await t.test('route inputs (beyond the paper) chosen in the settings train as in Node', async () => {
+    await c.eval(
+      "(() => { const f = document.getElementById('settings-form'); f.elements.sensorKind.value = 'route'; " +
+        'f.requestSubmit(); })()',
+    );
+    assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [10, 10, 2]);
+    assert.equal(await c.eval('app.session.trainer.sensor.route'), true);
+    await c.eval('document.querySelector(\'.speed[data-speed="2"]\').click()'); // the page's own loop
+    await c.waitFor('app.session.trainer.history.length >= 1', 60000);
+    const inPage = await c.eval('app.session.trainer.history[0].best');
+    const route = Object.assign({}, pageSettings.DEFAULT_SETTINGS, { sensorKind: 'route' });
+    const tr = trainer.createTrainer([nodeio.loadTrack('oval')], pageSettings.trainerOptions(route));
+    const node = trainer.step(tr).best;
+    assert.ok(Object.is(inPage, node), `page ${inPage} vs node ${node}`);
+    await c.eval("document.getElementById('settings-reset').click()");
+    assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [8, 10, 2]);
   });
 
   await t.test('a screenshot of the training page is not blank', async () => {

@@ -153,3 +153,23 @@ test('the page\'s split-rays setting makes a [16-10-2] network and a split senso
   delete old.sensorKind;
   assert.equal(settings.check(Object.assign({}, settings.DEFAULT_SETTINGS, old)).sensorKind, 'paper');
 });
+
+test('the page\'s route setting makes a [10-10-2] network with route inputs; a route brain fits only it', () => {
+  const route = Object.assign({}, settings.DEFAULT_SETTINGS, { sensorKind: 'route' });
+  const both = Object.assign({}, settings.DEFAULT_SETTINGS, { sensorKind: 'split-route' });
+  assert.deepEqual([settings.shapeOf(route), settings.shapeOf(both)], [[10, 10, 2], [18, 10, 2]]);
+  assert.deepEqual([settings.sensorOf(route).route, settings.sensorOf(route).split], [true, false]);
+  assert.deepEqual([settings.sensorOf(both).route, settings.sensorOf(both).split], [true, true]);
+  const tr = trainer.createTrainer([nodeio.loadTrack('oval')], Object.assign(settings.trainerOptions(route),
+    { populationSize: 4 }));
+  assert.deepEqual([tr.sensor.inputs, tr.sensor.names.slice(-2)], [10, ['route 60', 'route 180']]);
+  const file = network.toJSON(tr.net, tr.population.subarray(0, tr.net.size), {
+    sensor: require('../sensor.js').sensorSettings(tr.sensor),
+  });
+  const b = network.fromJSON(file, 'route.json');
+  assert.equal(storage.incompatibility(b, [10, 10, 2], settings.sensorOf(route)), '');
+  // the same shape from 10 plain rays: the brain cannot drive it, and the page says why
+  const tenRays = Object.assign({}, settings.DEFAULT_SETTINGS, { rayCount: 10 });
+  assert.match(storage.incompatibility(b, [10, 10, 2], settings.sensorOf(tenRays)), /also reads the route ahead/);
+  assert.throws(() => settings.check(Object.assign({}, route, { sensorKind: 'routes' })), /expected one of "paper"/);
+});

@@ -151,7 +151,7 @@ test('fresh draws, split rays: a held-out family, a shape that cannot split, a b
     [['--fresh-from', 'dense'], /--fresh-from dense: the dense family is held out/],
     [['--fresh-from', 'nope'], /--fresh-from nope: tracks\/nope\.js: no such track .*choices: circuits, busy, three/],
     [['--fresh-from', 'oval'], /--fresh-from oval: tracks\/oval\.js is not a city map/],
-    [['--split-rays', '--shape', '9-10-2'], /--split-rays needs an even number of inputs, --shape 9-10-2 has 9/],
+    [['--split-rays', '--shape', '9-10-2'], /--split-rays needs an even number of ray inputs, --shape 9-10-2 has 9/],
     [['--split-rays', '--rays', '6', '--shape', '16-10-2'], /--rays 6 makes 12 inputs, --shape 16-10-2 takes 16/],
   ];
   for (const [args, message] of cases) {

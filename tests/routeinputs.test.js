@@ -1,0 +1,127 @@
+'use strict';
+// Beyond the paper: route inputs (sensor.js route, simulation.js routeReadings) — the bearings of
+// the route 60 and 180 px ahead, after the rays; the brain file, the CLI and city.js carry them.
+const test = require('node:test');
+const assert = require('node:assert/strict');
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const { spawnSync } = require('child_process');
+const road = require('../road.js');
+const car = require('../car.js');
+const sensor = require('../sensor.js');
+const network = require('../network.js');
+const simulation = require('../simulation.js');
+const trainer = require('../trainer.js');
+const parallel = require('../cli/parallel.js');
+const nodeio = require('../cli/nodeio.js');
+const { straightRoad } = require('./helpers.js');
+
+/** A road up from (0, 0) for 400 px, then a right angle to the right (+x) for 600 px. */
+function cornerRoad() {
+  const data = {
+    format: 'neuroevo-track',
+    version: 1,
+    name: 'corner',
+    roads: [{ points: [[0, 0], [0, -400], [600, -400]], width: 100, lanes: 1 }],
+    start: { along: 100 },
+  };
+  return road.buildRoad(data, 'corner.json');
+}
+
+/** The two route readings of one car placed at (x, y) heading angleRad, after its route
+ * progress was set to `progress` px (the step's sense phase reads it). */
+function routeAt(rd, x, y, angleRad, progress) {
+  const s = sensor.createSensor({ route: true });
+  const net = network.createNetwork([s.inputs, 4, 2]);
+  const ep = simulation.createEpisode(rd, { count: 1, sensor: s, net });
+  simulation.resetEpisode(ep, new Float64Array(net.size)); // a parked brain: outputs 0
+  car.placeCar(ep.cars, 0, x, y, angleRad, ep.spec);
+  ep.progress[0] = progress;
+  simulation.stepEpisode(ep);
+  return Array.from(ep.readings.slice(s.routeBase, s.routeBase + 2));
+}
+
+const close = (a, b, what) => assert.ok(Math.abs(a - b) < 1e-9, `${what}: ${a} against ${b}`);
+
+test('route readings: 0 along a straight route, ±0.5 across it, the left of the heading positive', () => {
+  const rd = straightRoad();
+  const along = routeAt(rd, 0, -200, 0, 0); // on the centre line, heading up the road
+  close(along[0], 0, 'near, heading along');
+  close(along[1], 0, 'far, heading along');
+  const right = routeAt(rd, 0, -200, -Math.PI / 2, 0); // heading right (+x): the route is to its left
+  close(right[0], 0.5, 'heading right');
+  const left = routeAt(rd, 0, -200, Math.PI / 2, 0);
+  close(left[0], -0.5, 'heading left');
+  // 20 px right of the centre line, heading up: the point 60 px ahead is atan(20 / 60) to the left
+  const off = routeAt(rd, 20, -200, 0, 0);
+  close(off[0], Math.atan2(20, 60) / Math.PI, 'near, off the line');
+  close(off[1], Math.atan2(20, 180) / Math.PI, 'far, off the line');
+});
+
+test('route readings: before a right-angle turn the far reading turns first, hand-computed', () => {
+  const rd = cornerRoad();
+  assert.equal(rd.startAlong, 100);
+  // the car at (0, −250) heading up, progress 150: near point 310 px along the road (0, −310),
+  // far point 430 px along — 30 px into the right-hand leg, at (30, −400)
+  const r = routeAt(rd, 0, -250, 0, 150);
+  close(r[0], 0, 'near point still straight ahead');
+  close(r[1], -Math.atan2(30, 150) / Math.PI, 'far point to the right');
+});
+
+test('the route sensor: 8 rays + 2 readings into [10-…]; a brain file says so and is checked', () => {
+  const s = sensor.createSensor({ route: true });
+  assert.deepEqual([s.inputs, s.routeBase], [10, 8]);
+  assert.deepEqual([sensor.createSensor({ route: true, split: true }).inputs], [18]);
+  assert.equal(sensor.forInputs(10, { route: true }).rayCount, 8);
+  assert.throws(() => sensor.createSensor({ route: 1 }), /sensor\.route must be true or false/);
+  assert.throws(
+    () => simulation.createEpisode(straightRoad(), { count: 1, sensor: s, net: network.createNetwork('8-10-2') }),
+    /8 rays \+ the route \(10 readings\) but the network takes 8 inputs/,
+  );
+  const net = network.createNetwork('10-10-2');
+  const file = network.toJSON(net, new Float64Array(net.size), { sensor: sensor.sensorSettings(s) });
+  assert.equal(file.sensor.route, true);
+  assert.equal(sensor.sensorSettings(sensor.createSensor()).route, undefined, "the paper's sensor writes no route");
+  const back = network.fromJSON(file, 'route.json');
+  assert.deepEqual(sensor.settingsOf(back.meta.sensor, 10).route, true);
+  const noRoute = Object.assign({}, file, { sensor: Object.assign({}, file.sensor, { route: false }) });
+  const refused = /b\.json: sensor\.rayCount: 8 rays cannot feed .* 10 inputs/;
+  assert.throws(() => network.fromJSON(noRoute, 'b.json'), refused);
+  const bad = Object.assign({}, file, { sensor: Object.assign({}, file.sensor, { route: 'yes' }) });
+  assert.throws(() => network.fromJSON(bad, 'c.json'), /c\.json: sensor\.route: expected true or false, got "yes"/);
+});
+
+test('route inputs train the same genome with one thread and with two workers', async () => {
+  const roads = [nodeio.loadTrack('oval'), nodeio.loadTrack('helsinki-r1')];
+  const opts = { seed: 4, populationSize: 12, maxGenerations: 2, shape: [10, 10, 2], sensor: { route: true } };
+  const one = trainer.createTrainer(roads, opts);
+  while (!one.stopped) trainer.step(one);
+  const two = trainer.createTrainer(roads, opts);
+  const pool = parallel.createPool(roads, opts, 2);
+  try {
+    while (!two.stopped) await pool.step(two);
+  } finally {
+    await pool.close();
+  }
+  assert.deepEqual(Array.from(two.population), Array.from(one.population));
+});
+
+test('train.js --route-inputs writes a [10-10-2] brain evaluate.js drives; a shape too small is refused', () => {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'route-'));
+  const out = path.join(dir, 'b.json');
+  const root = path.join(__dirname, '..');
+  const run = (args) => spawnSync(process.execPath, args, { cwd: root, encoding: 'utf8' });
+  const r = run(['cli/train.js', '--route-inputs', '--tracks', 'oval', '--fresh', '0', '--generations', '1',
+    '--population', '4', '--workers', '1', '--out', out]);
+  assert.equal(r.status, 0, r.stderr);
+  const b = nodeio.readBrain(out);
+  assert.deepEqual([b.net.shape, b.meta.sensor.route, b.meta.sensor.rayCount], [[10, 10, 2], true, 8]);
+  const e = run(['cli/evaluate.js', '--brain', out, '--tracks', 'test:2', '--json']);
+  assert.equal(e.status, 0, e.stderr);
+  fs.writeFileSync(out, 'the old brain');
+  const bad = run(['cli/train.js', '--route-inputs', '--shape', '2-10-2', '--generations', '1', '--out', out]);
+  assert.equal(bad.status, 2);
+  assert.match(bad.stderr, /--route-inputs needs at least one ray input, --shape 2-10-2 has 0/);
+  assert.equal(fs.readFileSync(out, 'utf8'), 'the old brain', 'nothing written');
+});

@@ -47,6 +47,13 @@ const SPEC = [
     help: 'held-out routes: validation (MAP:validation:N, MAP:validation-north:N) for design choices, test to report',
   },
   {
+    name: 'circuits-from',
+    type: 'string',
+    def: 'circuits',
+    choices: ['circuits', 'busy', 'three', 'mixed', 'follow', 'following'],
+    help: "phase 1's fresh draws: trackgen's default circuits, a family of it, or a mix (eval/curriculum.js)",
+  },
+  {
     name: 'route-inputs',
     type: 'bool',
     help: 'beyond the paper: [10-10-2] brains that also read the bearings of the route ahead (sensor.js route)',
@@ -101,7 +108,8 @@ const sensorMeta = (a) => sensor.sensorSettings(sensor.createSensor(sensorOf(a))
 async function evolve(names, options, workers, onGeneration, draw) {
   const fixed = names.map((n) => nodeio.loadTrack(n));
   const d = draw || {};
-  const schedule = curriculum.createSchedule(fixed, { fresh: d.fresh || 0, map: d.map, seed: options.seed });
+  const draws = { fresh: d.fresh || 0, map: d.map, family: d.family, seed: options.seed };
+  const schedule = curriculum.createSchedule(fixed, draws);
   const roads = schedule.roadsFor(0);
   const opts = Object.assign(curriculum.trainerOptions(d.fresh || 0), options);
   const tr = trainer.createTrainer(roads, opts);
@@ -227,7 +235,7 @@ async function runSeed(seed, a, trainNames, testRoads, t0) {
   };
   const from = (options) => Object.assign({}, base, options);
   const fresh = a.fresh;
-  const circuitDraw = { fresh };
+  const circuitDraw = { fresh, family: a['circuits-from'] === 'circuits' ? undefined : a['circuits-from'] };
   const circuits = await evolve(nodeio.DEFAULT_CURRICULUM.slice(), from({}), a.workers, say('circuits'), circuitDraw);
   const init = { initGenome: circuits.genome };
   // fresh draws: every generation drives `fresh` new routes of the training range instead of the fixed list

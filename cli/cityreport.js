@@ -187,7 +187,9 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
   const flags = `--crash-penalty ${a['crash-penalty']} --near-miss-weight ${a['near-miss-weight']}${stall}`;
   const size =
     `--seeds ${a.seeds} --fresh ${a.fresh} --routes ${a.routes} --test ${a.test} --generations ${a.generations}`;
-  const extras = `${a.pool === 'validation' ? ' --pool validation' : ''}${a['route-inputs'] ? ' --route-inputs' : ''}`;
+  const from = a['circuits-from'] && a['circuits-from'] !== 'circuits' ? ` --circuits-from ${a['circuits-from']}` : '';
+  const pool = a.pool === 'validation' ? ' --pool validation' : '';
+  const extras = `${pool}${a['route-inputs'] ? ' --route-inputs' : ''}${from}`;
   const command = `node cli/city.js ${size} ${flags}${extras}`;
   const machine = `${os.cpus()[0].model.trim()} (${os.cpus().length} cores) · Node ${process.version}`;
   const stalls = a['stall-is-crash'] === 'yes' ? ', also for a car that stalls' : ', not for a car that stalls';
@@ -197,7 +199,8 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
     `${a.test} routes in the held-out north of the map (${tests.heldout[0]} …)`,
     `${a.test} held-out routes with adversaries (${tests.adversarial[0]} …; their avoidance apart)`,
   ];
-  const drawn = `plus ${a.fresh} circuits drawn afresh every generation`;
+  const family = a['circuits-from'] && a['circuits-from'] !== 'circuits' ? ` (${a['circuits-from']})` : '';
+  const drawn = `plus ${a.fresh} circuits${family} drawn afresh every generation`;
   const circuits = `${nodeio.DEFAULT_CURRICULUM.join(', ')}${a.fresh ? `, ${drawn}` : ''}`;
   const routes = a.fresh
     ? `${a.fresh} routes of ${a.map}'s training range drawn afresh every generation (the final brain chosen on 20 more)`

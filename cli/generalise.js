@@ -85,6 +85,13 @@ const CONFIGS = Object.freeze({
     tracks: nodeio.DEFAULT_CURRICULUM.join(','),
     fresh: 8,
   },
+  'route-fresh': {
+    label: 'beyond the paper: route inputs [10-10-2], the bearings of the route ahead, fresh draws',
+    shape: '10-10-2',
+    route: true,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
   'split-fresh': {
     label: 'beyond the paper: split rays [16-10-2], borders and objects read apart, fresh draws',
     shape: '16-10-2',
@@ -133,7 +140,7 @@ async function runSeed(c, k, pools, generations) {
   const opts = { seed: k, shape: c.shape, fresh: c.fresh, family: c.family, maxGenerations: generations };
   opts.collisionFeedback = c.collisionFeedback || 'auto';
   if (c.targetMeanFitness !== undefined) opts.targetMeanFitness = c.targetMeanFitness;
-  if (c.split) opts.sensor = { rayCount: 8, split: true };
+  if (c.split || c.route) opts.sensor = { rayCount: 8, split: !!c.split, route: !!c.route };
   const t0 = Date.now();
   let { tr, best, brain } = await trainToStop(roads, opts, pools.workers);
   let stages = tr.generation;

@@ -32,7 +32,7 @@ function listTracks() {
  * or .json) and builds its road. Throws one Error naming the file (and the field, for a
  * malformed track). */
 function loadTrack(nameOrPath) {
-  const gen = /^(gen|dense|busy|three|traffic)-(\d+)$/.exec(nameOrPath);
+  const gen = /^(gen|dense|busy|three|traffic|follow)-(\d+)$/.exec(nameOrPath);
   if (gen) return road.buildRoad(trackgen.generate(Number(gen[2]), trackgen.FAMILIES[gen[1]]), nameOrPath);
   const variant = cityroutes.parseName(nameOrPath);
   if (variant && !fs.existsSync(nameOrPath)) {

@@ -8,7 +8,7 @@ const { Worker } = require('worker_threads');
 const trainer = require('../trainer.js');
 
 // a circuit or a shipped map's route, by name
-const DRAWN = /^((gen|dense|busy|three|traffic)-\d+|[a-z0-9_-]+-r\d+(-a[1-3])?)$/i;
+const DRAWN = /^((gen|dense|busy|three|traffic|follow)-\d+|[a-z0-9_-]+-r\d+(-a[1-3])?)$/i;
 
 /** What a worker needs to build road rd: its name when cli/nodeio.js loads it by name (a drawn
  * circuit or route: the worker keeps its own copy of the map), else its data and file name. */

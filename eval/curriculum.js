@@ -36,8 +36,9 @@
   }
 
   // draws that alternate families: draw k of a generation is of family list[k % length] (null: the
-  // default 2-lane layouts). mixed: half 2-lane circuits, half 3-lane ones (trackgen's three).
-  const MIXES = Object.freeze({ mixed: Object.freeze([null, 'three']) });
+  // default 2-lane layouts). mixed: half 2-lane circuits, half 3-lane ones (trackgen's three);
+  // following: half 2-lane circuits, half 1-lane ones with slow cars to follow (trackgen's follow).
+  const MIXES = Object.freeze({ mixed: Object.freeze([null, 'three']), following: Object.freeze([null, 'follow']) });
 
   /** The family of draw k under option family (a trackgen family, a mix, or none). */
   function familyOf(family, k) {

@@ -39,12 +39,22 @@
   // with 3–9 obstacles, a training family for fresh draws (eval/curriculum.js); three: 3-lane roads
   // (50–63 px lanes, as the shipped obstacles track's 57) with 1–7 blocks in any lane, the middle
   // one too, so a block can have road on both sides; traffic: 2–5 slow cars in random lanes (and
-  // 0–3 blocks), to overtake or follow, as on the highway and in the city.
+  // 0–3 blocks), to overtake or follow, as on the highway and in the city; follow: one narrow lane
+  // with 1–3 slower cars ahead (1.5–2.5 px/step) and no room to pass: brake and follow, as behind
+  // a city route's traffic.
   const FAMILIES = Object.freeze({
     dense: Object.freeze({ obstacles: [8, 12], widthPx: [110, 140], name: 'dense' }),
     busy: Object.freeze({ obstacles: [3, 9], name: 'busy' }),
     three: Object.freeze({ lanes: 3, widthPx: [150, 190], obstacles: [1, 7], name: 'three' }),
     traffic: Object.freeze({ obstacles: [0, 3], traffic: [2, 5], name: 'traffic' }),
+    follow: Object.freeze({
+      lanes: 1,
+      widthPx: [60, 80],
+      obstacles: [0, 0],
+      traffic: [1, 3],
+      trafficSpeedPx: [1.5, 2.5],
+      name: 'follow',
+    }),
   });
 
   const between = (rng, [lo, hi]) => lo + (hi - lo) * rng();

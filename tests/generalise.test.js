@@ -77,6 +77,15 @@ test('traffic circuits: 2–5 slow cars ahead in the lanes, the traffic the high
     assert.equal(rd.traffic.length, spec.length, 'placed on the road');
   }
   assert.equal(trackgen.generate(7).traffic, undefined, 'the default family has none');
+  // follow: one narrow lane, no blocks, 1–3 cars slower than the learner's 3 px/step, no room to pass
+  for (let sd = 0; sd < 10; sd++) {
+    const f = trackgen.generate(sd, trackgen.FAMILIES.follow);
+    assert.deepEqual([f.roads[0].lanes, f.obstacles.length], [1, 0]);
+    assert.ok(f.roads[0].widths.every((w) => w >= 60 && w <= 80));
+    assert.ok(f.traffic.length >= 1 && f.traffic.every((t) => t.speed >= 1.5 && t.speed <= 2.5 && t.lane === 0));
+  }
+  const mix = curriculum.createSchedule([], { seed: 1, fresh: 2, family: 'following' }).roadsFor(0);
+  assert.deepEqual(mix.map((rd) => rd.name.split('-')[0]), ['gen', 'follow']);
 });
 
 test('a mixed schedule alternates 2-lane and 3-lane draws; an unknown family is refused', () => {

@@ -1,8 +1,9 @@
 /* city/cityroutes.js — routes on a city map: a start and a destination picked from a seed, the traffic
  * that crosses them, and the split of the map into a training area and a held-out area.
  * Owns: the seed pools (train / test routes in the training area, heldout routes in the held-out
- * area, and a validation pool in each area for design choices), route lengths, the traffic generator, and route variants of a map track (same graph,
- * obstacles and buildings; another route and traffic). DOM-free; must not import anything but
+ * area, and a validation pool in each area for design choices), route lengths, the traffic
+ * generator, and route variants of a map track (same graph, obstacles and buildings; another
+ * route and traffic). DOM-free; must not import anything but
  * utils and graph.
  *
  * Held-out area: the northern share of the map (by node count) — no training route enters it.

@@ -125,3 +125,27 @@ test('train.js --route-inputs writes a [10-10-2] brain evaluate.js drives; a sha
   assert.match(bad.stderr, /--route-inputs needs at least one ray input, --shape 2-10-2 has 0/);
   assert.equal(fs.readFileSync(out, 'utf8'), 'the old brain', 'nothing written');
 });
+
+test('city.js --route-inputs --pool validation: [10-10-2] route brains, measured on the validation routes', async () => {
+  const city = require('../cli/city.js');
+  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'city-route-'));
+  const write = process.stdout.write;
+  process.stdout.write = () => true; // the run's progress and report
+  let code;
+  try {
+    code = await city.main(['--seeds', '1', '--test', '2', '--generations', '1', '--workers', '1', '--races', '1',
+      '--fresh', '2', '--route-inputs', '--pool', 'validation', '--circuits-from', 'following', '--out', out]);
+  } finally {
+    process.stdout.write = write;
+  }
+  assert.equal(code, 0);
+  const json = JSON.parse(fs.readFileSync(path.join(out, 'report.json'), 'utf8'));
+  assert.deepEqual(json.testRoutes.test, ['helsinki-r3000000', 'helsinki-r3000001']);
+  assert.deepEqual(json.testRoutes.heldout, ['helsinki-r4000000', 'helsinki-r4000001']);
+  assert.equal(json.races, null, 'race mode races [8-10-2] brains only');
+  const b = nodeio.readBrain(path.join(out, 'city-brain-1.json'));
+  assert.deepEqual([b.net.shape, b.meta.sensor.route], [[10, 10, 2], true]);
+  const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
+  assert.match(md, /--pool validation --route-inputs --circuits-from following/);
+  assert.match(md, /validation routes, north of the map/);
+});

@@ -126,7 +126,7 @@ test('train.js --route-inputs writes a [10-10-2] brain evaluate.js drives; a sha
   assert.equal(fs.readFileSync(out, 'utf8'), 'the old brain', 'nothing written');
 });
 
-test('city.js --route-inputs --pool validation: [10-10-2] route brains, measured on the validation routes', async () => {
+test('city.js --route-inputs --pool validation: [10-10-2] route brains, measured on validation routes', async () => {
   const city = require('../cli/city.js');
   const out = fs.mkdtempSync(path.join(os.tmpdir(), 'city-route-'));
   const write = process.stdout.write;

@@ -11,9 +11,10 @@
 (typeof module === 'object' ? require('../define.js')(module) : define)('city/race', [
   'road',
   'network',
+  'sensor',
   'simulation',
   'city/cityroutes',
-], function (road, network, simulation, cityroutes) {
+], function (road, network, sensor, simulation, cityroutes) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -41,6 +42,19 @@
       obstacles: (mapData.obstacles || []).filter((ob) => !ob.block).concat(r.blocks),
       start: undefined,
     });
+  }
+
+  /** Can a brain of this network shape and sensor (a brain file's sensor settings, or a sensor;
+   * unset fields are the paper's) race? A race drives every racer as the paper's [8-10-2] car with
+   * the paper's 8 rays (sensor.js DEFAULTS), so a brain trained on another sensor — split rays,
+   * route inputs, other rays of the same count of inputs — cannot. */
+  function canRace(shape, s) {
+    if (shape.join('-') !== '8-10-2') return false;
+    if (!s) return true;
+    const d = sensor.DEFAULTS;
+    const same = (v, def) => v === undefined || Math.abs(v - def) < 1e-9;
+    return !s.split && !s.route && same(s.rayCount, d.rayCount) && same(s.rayLengthPx, d.rayLengthPx) &&
+      same(s.raySpreadRad, d.raySpreadRad);
   }
 
   /** A race on map data. racers: [{ name, genome (Float64Array of an [8-10-2] brain) | null for
@@ -159,5 +173,5 @@
     return again;
   }
 
-  return { DEFAULTS, raceTrack, createRace, stepRace, standings, headline, replay };
+  return { DEFAULTS, canRace, raceTrack, createRace, stepRace, standings, headline, replay };
 });

@@ -16,7 +16,6 @@
   const $ = dom.$;
   const COLORS = ['#ffd60a', '#4aa3ff', '#ff6bd6', '#5ee07a', '#ff9f43', '#b58cff', '#38e8e0', '#ff5e5e'];
   const PICK_REACH_PX = 400; // a click farther than this from every node picks nothing
-  const RACING_SHAPE = '8-10-2'; // the brains that can race: the paper's network
 
   /** store: localStorage or null (its brain may race). demoBrains: the shipped city brains
    * (demos/city-brains.js). onStart (): after a race or its replay began (the camera follows). */
@@ -50,13 +49,13 @@
       list.push({ id: `demo${k}`, name, genome: Float64Array.from(b.genome), on: true });
     });
     const stored = ui.store ? storage.readBrain(ui.store) : { status: 'none' };
-    if (stored.status === 'ok' && stored.brain.net.shape.join('-') === RACING_SHAPE) {
+    if (stored.status === 'ok' && race.canRace(stored.brain.net.shape, stored.brain.meta.sensor)) {
       list.push({ id: 'stored', name: 'Stored brain', genome: stored.brain.genome, on: false });
     }
-    if (S.watchBrain && S.watchBrain.net.shape.join('-') === RACING_SHAPE) {
+    if (S.watchBrain && race.canRace(S.watchBrain.net.shape, S.watchBrain.meta.sensor)) {
       list.push({ id: 'watched', name: 'The watched (imported) brain', genome: S.watchBrain.genome, on: false });
     }
-    if (S.trainer && S.trainer.best.genome && S.trainer.net.shape.join('-') === RACING_SHAPE) {
+    if (S.trainer && S.trainer.best.genome && race.canRace(S.trainer.net.shape, S.trainer.sensor)) {
       const name = `Best of this training run (gen ${S.trainer.best.generation + 1})`;
       list.push({ id: 'training', name, genome: S.trainer.best.genome, on: false });
     }

@@ -123,3 +123,15 @@ test('a race that every racer crashed ends with "nobody reached the finish", not
   while (won.state !== 'done' && k++ < 20000) race.stepRace(won, [0, 0]);
   assert.equal(race.headline(won), 'race over');
 });
+
+test('only brains of the paper\'s network and sensor can race: split rays, route inputs, other rays cannot', () => {
+  const sensor = require('../sensor.js');
+  const paper = sensor.sensorSettings(sensor.createSensor());
+  assert.equal(race.canRace([8, 10, 2], paper), true);
+  assert.equal(race.canRace([8, 10, 2], undefined), true, 'a file without sensor settings is the paper\'s');
+  assert.equal(race.canRace([10, 10, 2], sensor.sensorSettings(sensor.createSensor({ route: true }))), false);
+  // the same [8-10-2] shape from 6 rays + the route, or 8 rays of another reach: not the car a race drives
+  assert.equal(race.canRace([8, 10, 2], sensor.createSensor({ rayCount: 6, route: true })), false);
+  assert.equal(race.canRace([8, 10, 2], Object.assign({}, paper, { rayLengthPx: 200 })), false);
+  assert.equal(race.canRace([16, 10, 2], sensor.createSensor({ split: true })), false);
+});

@@ -88,6 +88,13 @@ const SPEC = [
     choices: ['yes', 'no'],
     help: 'collision feedback: a car that stalls pays the crash penalty too',
   },
+  {
+    name: 'init-sigma',
+    type: 'number',
+    def: trainer.DEFAULTS.initSigma,
+    min: 0,
+    help: 'city phases: spread of the population round the circuit brain (Gaussian σ per gene)',
+  },
   { name: 'races', type: 'int', def: 10, min: 1, max: 1000, help: 'race-mode races per pool, all seeds racing' },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
   { name: 'out', type: 'string', def: path.join('reports', 'city'), help: 'folder for report.md and report.json' },
@@ -237,7 +244,7 @@ async function runSeed(seed, a, trainNames, testRoads, t0) {
   const fresh = a.fresh;
   const circuitDraw = { fresh, family: a['circuits-from'] === 'circuits' ? undefined : a['circuits-from'] };
   const circuits = await evolve(nodeio.DEFAULT_CURRICULUM.slice(), from({}), a.workers, say('circuits'), circuitDraw);
-  const init = { initGenome: circuits.genome };
+  const init = { initGenome: circuits.genome, initSigma: a['init-sigma'] };
   // fresh draws: every generation drives `fresh` new routes of the training range instead of the fixed list
   const routes = (level) => (fresh ? { fresh, map: nodeio.loadMap(a.map, level) } : null);
   const cityNames = fresh ? [] : trainNames;

@@ -8,6 +8,7 @@ const cli = require('./flags.js');
 const nodeio = require('./nodeio.js');
 const stats = require('../eval/stats.js');
 const references = require('../eval/references.js');
+const trainer = require('../trainer.js');
 
 const pct = (v) => (v === null || v === undefined ? '–' : v.toFixed(1));
 
@@ -188,7 +189,9 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
   const size =
     `--seeds ${a.seeds} --fresh ${a.fresh} --routes ${a.routes} --test ${a.test} --generations ${a.generations}`;
   const from = a['circuits-from'] && a['circuits-from'] !== 'circuits' ? ` --circuits-from ${a['circuits-from']}` : '';
-  const pool = a.pool === 'validation' ? ' --pool validation' : '';
+  const sigma = a['init-sigma'];
+  const spread = sigma !== undefined && sigma !== trainer.DEFAULTS.initSigma ? ` --init-sigma ${sigma}` : '';
+  const pool = `${a.pool === 'validation' ? ' --pool validation' : ''}${spread}`;
   const extras = `${pool}${a['route-inputs'] ? ' --route-inputs' : ''}${from}`;
   const command = `node cli/city.js ${size} ${flags}${extras}`;
   const machine = `${os.cpus()[0].model.trim()} (${os.cpus().length} cores) · Node ${process.version}`;

@@ -134,7 +134,8 @@ test('city.js --route-inputs --pool validation: [10-10-2] route brains, measured
   let code;
   try {
     code = await city.main(['--seeds', '1', '--test', '2', '--generations', '1', '--workers', '1', '--races', '1',
-      '--fresh', '2', '--route-inputs', '--pool', 'validation', '--circuits-from', 'following', '--out', out]);
+      '--fresh', '2', '--route-inputs', '--pool', 'validation', '--circuits-from', 'following', '--init-sigma', '0.1',
+      '--out', out]);
   } finally {
     process.stdout.write = write;
   }
@@ -146,6 +147,6 @@ test('city.js --route-inputs --pool validation: [10-10-2] route brains, measured
   const b = nodeio.readBrain(path.join(out, 'city-brain-1.json'));
   assert.deepEqual([b.net.shape, b.meta.sensor.route], [[10, 10, 2], true]);
   const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
-  assert.match(md, /--pool validation --route-inputs --circuits-from following/);
+  assert.match(md, /--pool validation --init-sigma 0\.1 --route-inputs --circuits-from following/);
   assert.match(md, /validation routes, north of the map/);
 });

@@ -2,10 +2,10 @@
 /* cli/generalise.js — `npm run generalise`: do the drivers drive where they were never trained?
  * Trains each configuration (the paper's fixed list, fresh draws, the beyond-the-paper preset, …)
  * for N seeds with the paper's GA (150 cars, at most 75 generations, Table 2), then measures every
- * saved brain on held-out circuits and on held-out circuits of other families (FAMILIES), diagnoses each failure
- * (eval/diagnose.js), and drives the reference controllers on the same circuits. Intervals are a
- * bootstrap over the seeds. Writes report.md, report.json and the brains into the folder it names.
- * Node-only.
+ * saved brain on held-out circuits and on held-out circuits of other families (FAMILIES),
+ * diagnoses each failure (eval/diagnose.js), and drives the reference controllers on the same
+ * circuits. Intervals are a bootstrap over the seeds. Writes report.md (cli/generalisereport.js),
+ * report.json and the brains into the folder it names. Node-only.
  */
 'use strict';
 const fs = require('fs');
@@ -19,6 +19,7 @@ const diagnose = require('../eval/diagnose.js');
 const references = require('../eval/references.js');
 const { measureBrain } = require('../eval/measure.js');
 const { trainToStop } = require('./trainrun.js');
+const { markdown, cityRows, show: f } = require('./generalisereport.js');
 
 const FIXED = 'oval,scurves,hairpins,obstacles,train:8'; // npm run reproduce's list: the paper protocol
 const CONFIGS = Object.freeze({
@@ -101,8 +102,12 @@ const CONFIGS = Object.freeze({
   },
 });
 const DEFAULT_CONFIGS = 'fixed,fresh,split-fresh,mixed-fresh'; // the others: see docs/generalise.md
-// held-out circuit families, each on the pool's seeds (trackgen.FAMILIES): name → column title
-const FAMILIES = Object.freeze({ dense: 'dense', three: '3-lane', traffic: 'traffic' });
+// held-out circuit families, each on the pool's seeds (trackgen.FAMILIES): name → how the report names it
+const FAMILIES = Object.freeze({
+  dense: { column: 'dense', about: 'obstacle-dense' },
+  three: { column: '3-lane', about: '3-lane' },
+  traffic: { column: 'traffic', about: 'with traffic' },
+});
 const SHIPPED = ['oval', 'scurves', 'hairpins', 'obstacles', 'highway']; // each seed's brain on each: finished?
 
 const SPEC = [
@@ -194,131 +199,6 @@ function aggregate(runs) {
   return agg;
 }
 
-/** The family columns of a row: cell(value) per family, in FAMILIES' order. */
-const famCells = (finish, cell) => Object.keys(FAMILIES).map((fam) => cell(finish[fam])).join(' | ');
-const f = (v, d = 1) => (v === null || v === undefined ? '–' : v.toFixed(d));
-const ci = (b, d = 1) => `${f(b.mean, d)} [${f(b.lo, d)}, ${f(b.hi, d)}]`;
-
-function markdown(rep) {
-  const L = [`# Driving where it never trained — ${rep.date}`, ''];
-  L.push(
-    `${rep.seeds} seeds per configuration, 150 cars, at most ${rep.generations} generations, Table 2 defaults; ` +
-      'each saved brain ' +
-      `driven alone on ${rep.testTracks.length} held-out circuits of the ${rep.pool} pool ` +
-      `(${rep.testTracks[0]} … ${rep.testTracks[rep.testTracks.length - 1]}) and as many of each other family ` +
-      '(obstacle-dense, 3-lane, with traffic: trackgen.FAMILIES, the same seeds). ' +
-      'Mean and 95 % interval across seeds (percentile bootstrap over the seeds).',
-    '',
-    `Machine: ${rep.machine}. Wall time: ${f(rep.wallS, 0)} s. Command: \`${rep.command}\`.`,
-    '',
-    '| configuration | finished % | collision avoidance % | success % | nav score | efficiency % | ' +
-      `${Object.values(FAMILIES).map((t) => `${t} finished %`).join(' | ')} | worst seed finished % | s per run |`,
-    `|---|---:|---:|---:|---:|---:|${Object.keys(FAMILIES).map(() => '---:|').join('')}---:|---:|`,
-  );
-  for (const [name, a] of Object.entries(rep.aggregates)) {
-    const c = rep.configs[name];
-    L.push(
-      `| ${c.label} | ${ci(a.finishRate)} | ${ci(a.collisionAvoidance)} | ${ci(a.successRate)} | ` +
-        `${ci(a.navigationScore, 3)} | ${ci(a.efficiency)} | ${famCells(a.familyFinish, ci)} | ` +
-        `${f(a.minFinish)} | ` +
-        `${f(a.seconds, 0)} |`,
-    );
-  }
-  for (const [n, s] of Object.entries(rep.references)) {
-    L.push(
-      `| reference: ${references.TITLES[n]} | ${f(s.finishRate)} | ${f(s.collisionAvoidance)} | ` +
-        `${f(s.successRate)} | ` +
-        `${f(s.navigationScore, 3)} | ${f(s.efficiency)} | ${famCells(s.familyFinish, f)} | – | – |`,
-    );
-  }
-  const first = rep.runs.fresh && rep.runs.fresh[0];
-  if (first && first.seed === 1) {
-    const st = first.statuses.slice(0, 20);
-    const done = st.filter((s) => s === 'finished').length;
-    L.push(
-      '',
-      `The brain \`npm run train\` writes is configuration fresh, seed 1 (its defaults): it finished ${done} of the ` +
-        `first ${st.length} held-out circuits (${f((100 * done) / st.length)} %).`,
-    );
-  }
-  L.push('', 'Shipped tracks (trained on or not), seeds whose saved brain finishes each:', '');
-  const shipped = rep.shippedTracks || [];
-  L.push(`| configuration | ${shipped.join(' | ')} |`, `|---|${shipped.map(() => '---:|').join('')}`);
-  for (const [name, a] of Object.entries(rep.aggregates))
-    L.push(`| ${name} | ${(a.shippedFinished || []).map((v) => `${v} of ${rep.seeds}`).join(' | ')} |`);
-  L.push('', 'How the episodes ended (all seeds, held-out circuits; eval/diagnose.js defines each cause):', '');
-  const causes = [...new Set(Object.values(rep.aggregates).flatMap((a) => Object.keys(a.causes)))].sort();
-  const names = Object.keys(rep.aggregates);
-  L.push(`| cause | ${names.join(' | ')} |`, `|---|${names.map(() => '---:|').join('')}`);
-  for (const cause of causes) {
-    const counts = names.map((n) => rep.aggregates[n].causes[cause] || 0);
-    L.push(`| ${cause} | ${counts.join(' | ')} |`);
-  }
-  L.push('', 'Per seed (finished % on the held-out circuits):', '');
-  L.push(`| seed | ${names.join(' | ')} |`, `|---:|${names.map(() => '---:|').join('')}`);
-  for (let k = 0; k < rep.seeds; k++) {
-    const cells = names.map((n) => {
-      const r = rep.runs[n][k];
-      return `${f(r.test.finishRate)} (${r.generations} gen, ${r.stopReason})`;
-    });
-    L.push(`| ${k + 1} | ${cells.join(' | ')} |`);
-  }
-  L.push(...cityText(rep.city));
-  return L.join('\n') + '\n';
-}
-
-const CITY_BRAINS = {
-  circuits: 'circuits only',
-  city: 'circuits → city routes, collision feedback (the shipped racers)',
-  cityNoFeedback: 'circuits → city routes, Eq. 7 only',
-  cityAdversarial: 'circuits → city routes with adversaries',
-};
-const CITY_PLACES = { test: 'training area', heldout: 'held-out north', adversarial: 'with adversaries (level 2)' };
-
-/** The city section: npm run city's rows with intervals across its seeds, and race mode. */
-function cityText(city) {
-  if (!city) return [];
-  if (city.error) return ['', `City: ${city.file}: ${city.error}.`];
-  const L = ['', `## City routes (${city.map}, from \`${city.file}\`, ${city.seeds} seeds)`, ''];
-  L.push('Held-out routes, each brain alone; mean over the seeds and a bootstrap 95 % interval over the seeds:', '');
-  L.push('| brain | where | finished % | success % |', '|---|---|---:|---:|');
-  for (const r of city.rows) {
-    const what = `${CITY_BRAINS[r.brain] || r.brain} | ${CITY_PLACES[r.where] || r.where}`;
-    L.push(`| ${what} | ${ci(r.finished)} | ${ci(r.success)} |`);
-  }
-  if (city.races) {
-    L.push('', "Race mode (eval/races.js): every seed's city brain raced together on routes never trained on:", '');
-    for (const [pool, r] of Object.entries(city.races))
-      L.push(`- ${CITY_PLACES[pool] || pool}: ${r.finished} of ${r.runs} racer runs finished in ${r.races} races`);
-  }
-  return L;
-}
-
-/** The city rows of npm run city's report.json: per brain and place, the finished and success
- * rates as means over the seeds with a bootstrap interval over the seeds; and race mode. */
-function cityRows(file) {
-  let rep;
-  try {
-    rep = JSON.parse(fs.readFileSync(file, 'utf8'));
-  } catch (e) {
-    return { file, error: e.code === 'ENOENT' ? 'no such file (run npm run city first)' : e.message };
-  }
-  const rows = [];
-  for (const [brain, places] of Object.entries(rep.results || {}))
-    for (const [where, r] of Object.entries(places)) {
-      if (!r.perSeed) continue;
-      const seeds = r.perSeed;
-      rows.push({
-        brain,
-        where,
-        seeds: seeds.length,
-        finished: stats.bootstrapMean(seeds.map((s) => s.finishRate), 7),
-        success: stats.bootstrapMean(seeds.map((s) => s.successRate), 7),
-      });
-    }
-  return { file, map: rep.map, seeds: rep.seeds, rows, races: rep.races || null, causes: rep.causes || null };
-}
-
 function referenceRows(test, families) {
   const on = references.measureAll(test, { seed: 1 });
   const off = {};
@@ -374,6 +254,7 @@ async function main(argv) {
     generations: a.generations,
     pool: a.pool,
     testTracks: testNames,
+    families: FAMILIES,
     familyTracks: familyNames,
     shippedTracks: SHIPPED,
     configs: Object.fromEntries(names.map((n) => [n, CONFIGS[n]])),
@@ -414,4 +295,4 @@ if (require.main === module) {
   );
 }
 
-module.exports = { CONFIGS, SPEC, aggregate, markdown, main };
+module.exports = { CONFIGS, SPEC, aggregate, main };

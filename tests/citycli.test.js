@@ -7,6 +7,7 @@ const fs = require('fs');
 const os = require('os');
 const path = require('path');
 const city = require('../cli/city.js');
+const { quietMain } = require('./helpers.js');
 
 test('pairedBySeed: mean difference, bootstrap interval within the differences, seeds won', () => {
   const p = city.pairedBySeed([70, 60, 80], [65, 62, 70]); // differences 5, −2, 10
@@ -20,31 +21,24 @@ test('pairedBySeed: mean difference, bootstrap interval within the differences, 
 
 test('city.js writes a report with every brain, every place and the paired feedback comparison', async () => {
   const out = fs.mkdtempSync(path.join(os.tmpdir(), 'city-'));
-  const write = process.stdout.write;
-  process.stdout.write = () => true; // the run's progress and report
-  let code;
-  try {
-    code = await city.main([
-      '--seeds',
-      '2',
-      '--routes',
-      '1',
-      '--test',
-      '2',
-      '--generations',
-      '2',
-      '--workers',
-      '1',
-      '--races',
-      '2',
-      '--fresh',
-      '2',
-      '--out',
-      out,
-    ]);
-  } finally {
-    process.stdout.write = write;
-  }
+  const code = await quietMain(city.main, [
+    '--seeds',
+    '2',
+    '--routes',
+    '1',
+    '--test',
+    '2',
+    '--generations',
+    '2',
+    '--workers',
+    '1',
+    '--races',
+    '2',
+    '--fresh',
+    '2',
+    '--out',
+    out,
+  ]);
   assert.equal(code, 0);
   const json = JSON.parse(fs.readFileSync(path.join(out, 'report.json'), 'utf8'));
   assert.deepEqual(Object.keys(json.results), ['circuits', 'city', 'cityNoFeedback', 'cityAdversarial']);

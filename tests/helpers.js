@@ -28,4 +28,16 @@ function straightRoad(extra) {
   );
 }
 
-module.exports = { straightRoad };
+/** Runs a command's main(argv) with its progress and report kept off the test output; resolves to
+ * its exit code. */
+async function quietMain(main, argv) {
+  const write = process.stdout.write;
+  process.stdout.write = () => true;
+  try {
+    return await main(argv);
+  } finally {
+    process.stdout.write = write;
+  }
+}
+
+module.exports = { straightRoad, quietMain };

@@ -15,7 +15,7 @@ const simulation = require('../simulation.js');
 const trainer = require('../trainer.js');
 const parallel = require('../cli/parallel.js');
 const nodeio = require('../cli/nodeio.js');
-const { straightRoad } = require('./helpers.js');
+const { straightRoad, quietMain } = require('./helpers.js');
 
 /** A road up from (0, 0) for 400 px, then a right angle to the right (+x) for 600 px. */
 function cornerRoad() {
@@ -129,16 +129,9 @@ test('train.js --route-inputs writes a [10-10-2] brain evaluate.js drives; a sha
 test('city.js --route-inputs --pool validation: [10-10-2] route brains, measured on validation routes', async () => {
   const city = require('../cli/city.js');
   const out = fs.mkdtempSync(path.join(os.tmpdir(), 'city-route-'));
-  const write = process.stdout.write;
-  process.stdout.write = () => true; // the run's progress and report
-  let code;
-  try {
-    code = await city.main(['--seeds', '1', '--test', '2', '--generations', '1', '--workers', '1', '--races', '1',
-      '--fresh', '2', '--route-inputs', '--pool', 'validation', '--circuits-from', 'following', '--init-sigma', '0.1',
-      '--out', out]);
-  } finally {
-    process.stdout.write = write;
-  }
+  const code = await quietMain(city.main, ['--seeds', '1', '--test', '2', '--generations', '1', '--workers', '1',
+    '--races', '1', '--fresh', '2', '--route-inputs', '--pool', 'validation', '--circuits-from', 'following',
+    '--init-sigma', '0.1', '--out', out]);
   assert.equal(code, 0);
   const json = JSON.parse(fs.readFileSync(path.join(out, 'report.json'), 'utf8'));
   assert.deepEqual(json.testRoutes.test, ['helsinki-r3000000', 'helsinki-r3000001']);

@@ -23,6 +23,7 @@ const cityreport = require('./cityreport.js');
 const curriculum = require('../eval/curriculum.js');
 const diagnose = require('../eval/diagnose.js');
 const races = require('../eval/races.js');
+const race = require('../city/race.js');
 const network = require('../network.js');
 const sensor = require('../sensor.js');
 
@@ -50,7 +51,7 @@ const SPEC = [
     name: 'circuits-from',
     type: 'string',
     def: 'circuits',
-    choices: ['circuits', 'busy', 'three', 'mixed', 'follow', 'following'],
+    choices: ['circuits', ...curriculum.DRAW_FAMILIES],
     help: "phase 1's fresh draws: trackgen's default circuits, a family of it, or a mix (eval/curriculum.js)",
   },
   {
@@ -210,10 +211,10 @@ function afterTraining(a, runs, testRoads) {
       for (const [c, v] of Object.entries(diagnose.diagnoseBrain(b, roads).counts))
         causes[where][c] = (causes[where][c] || 0) + v;
   }
+  if (!race.canRace(net.shape, sensorMeta(a))) return { causes, races: null }; // race mode: the paper's car
   const racers = runs.map((r, k) => ({ name: `city brain ${r.seed}`, genome: brains[k].genome }));
   const data = nodeio.loadMap(a.map).data;
   const raceRuns = {};
-  if (a['route-inputs']) return { causes, races: null }; // race mode drives [8-10-2] racers (city/race.js)
   POOLS[a.pool].forEach((pool, k) => {
     const r = races.raceCheck(data, racers, { races: a.races, pool });
     const place = ['test', 'heldout'][k];

@@ -100,7 +100,7 @@ function extraText(a, extra) {
     L.push(`- ${places[where]}: ${parts.join(', ')}`);
   }
   if (!extra.races) {
-    L.push('', 'Race mode: not run (its racers are [8-10-2] brains; these read the route too).');
+    L.push('', "Race mode: not run (it races the paper's [8-10-2] car and 8 rays; these brains read more).");
     return L.join('\n') + '\n';
   }
   L.push('', `Race mode (city/race.js, as the page races): the ${a.seeds} seeds' brains raced together, routes never`);
@@ -188,12 +188,15 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
   const flags = `--crash-penalty ${a['crash-penalty']} --near-miss-weight ${a['near-miss-weight']}${stall}`;
   const size =
     `--seeds ${a.seeds} --fresh ${a.fresh} --routes ${a.routes} --test ${a.test} --generations ${a.generations}`;
-  const from = a['circuits-from'] && a['circuits-from'] !== 'circuits' ? ` --circuits-from ${a['circuits-from']}` : '';
   const sigma = a['init-sigma'];
-  const spread = sigma !== undefined && sigma !== trainer.DEFAULTS.initSigma ? ` --init-sigma ${sigma}` : '';
-  const pool = `${a.pool === 'validation' ? ' --pool validation' : ''}${spread}`;
-  const extras = `${pool}${a['route-inputs'] ? ' --route-inputs' : ''}${from}`;
-  const command = `node cli/city.js ${size} ${flags}${extras}`;
+  const from = a['circuits-from'];
+  const extras = [
+    a.pool === 'validation' && '--pool validation',
+    sigma !== undefined && sigma !== trainer.DEFAULTS.initSigma && `--init-sigma ${sigma}`,
+    a['route-inputs'] && '--route-inputs',
+    from && from !== 'circuits' && `--circuits-from ${from}`,
+  ].filter(Boolean);
+  const command = ['node cli/city.js', size, flags, ...extras].join(' ');
   const machine = `${os.cpus()[0].model.trim()} (${os.cpus().length} cores) · Node ${process.version}`;
   const stalls = a['stall-is-crash'] === 'yes' ? ', also for a car that stalls' : ', not for a car that stalls';
   const feedback = `crash ${a['crash-penalty']} points${stalls}, near-miss weight ${a['near-miss-weight']}`;

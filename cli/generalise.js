@@ -190,7 +190,7 @@ function aggregate(runs) {
   agg.familyFinish = {};
   for (const fam of Object.keys(FAMILIES))
     agg.familyFinish[fam] = stats.bootstrapMean(runs.map((r) => r.families[fam].finishRate), 7);
-  agg.shippedFinished = SHIPPED.map((t, i) => runs.filter((r) => r.shipped && r.shipped[i] === 'finished').length);
+  agg.shippedFinished = SHIPPED.map((t, i) => runs.filter((r) => r.shipped[i] === 'finished').length);
   agg.minFinish = Math.min(...runs.map((r) => r.test.finishRate));
   agg.causes = {};
   for (const r of runs) for (const [c, v] of Object.entries(r.causes)) agg.causes[c] = (agg.causes[c] || 0) + v;

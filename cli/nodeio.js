@@ -27,12 +27,20 @@ function listTracks() {
     .sort();
 }
 
+// a procedural circuit by name: gen-SEED (trackgen's default layouts) or FAMILY-SEED (trackgen.FAMILIES)
+const CIRCUIT_NAME = new RegExp(`^(gen|${Object.keys(trackgen.FAMILIES).join('|')})-(\\d+)$`);
+
+/** Is this a name loadTrack builds without a file (a drawn circuit, or a route of a shipped map)? */
+function isDrawnName(name) {
+  return CIRCUIT_NAME.test(name) || /^[a-z0-9_-]+-r\d+(-a[1-3])?$/i.test(name);
+}
+
 /** Reads a track given by shipped name, by `gen-SEED` (a procedural circuit, trackgen.js), by
  * `MAP-rSEED` (route SEED of a city map, cityroutes.js), or by path (.js in the shipped wrapper,
  * or .json) and builds its road. Throws one Error naming the file (and the field, for a
  * malformed track). */
 function loadTrack(nameOrPath) {
-  const gen = /^(gen|dense|busy|three|traffic|follow)-(\d+)$/.exec(nameOrPath);
+  const gen = CIRCUIT_NAME.exec(nameOrPath);
   if (gen) return road.buildRoad(trackgen.generate(Number(gen[2]), trackgen.FAMILIES[gen[1]]), nameOrPath);
   const variant = cityroutes.parseName(nameOrPath);
   if (variant && !fs.existsSync(nameOrPath)) {
@@ -97,9 +105,12 @@ function readTrackData(nameOrPath) {
 // the most tracks one `train:N` / `MAP:test:N` part may name: a pool is loaded into memory whole
 const MAX_POOL = 10000;
 
+// `train:N`, `test:N`, `validation:N` (gen- circuits of that seed range) or `FAMILY:N` (test seeds)
+const POOL_PART = new RegExp(`^(train|test|validation|${Object.keys(trackgen.FAMILIES).join('|')}):(\\d+)$`);
+
 /** Track names from a comma-separated list, where `train:N` / `test:N` stand for N procedural
- * circuits of that seed range (`gen-SEED` names one), `dense:N` / `three:N` / `traffic:N` for N held-out
- * circuits of the obstacle-dense, 3-lane or traffic family (`dense-SEED` …; trackgen.FAMILIES, test seeds),
+ * circuits of that seed range (`gen-SEED` names one), `FAMILY:N` (`dense:N`, `three:N`, …) for N held-out
+ * circuits of a family of trackgen.FAMILIES on test seeds (`dense-SEED` names one),
  * `MAP:train:N`, `MAP:test:N` and
  * `MAP:heldout:N` (and `MAP:validation:N`, `MAP:validation-north:N` for design choices) for N routes
  * of a city map, shipped or given by path (training routes, held-out
@@ -110,7 +121,7 @@ function expandTracks(spec, flag) {
   const option = flag || '--tracks';
   const out = [];
   for (const part of String(spec).split(',').map((x) => x.trim()).filter(Boolean)) {
-    const m = /^(train|test|validation|dense|three|traffic):(\d+)$/.exec(part);
+    const m = POOL_PART.exec(part);
     const c = /^(.+):(train|test|heldout|validation|validation-north):(\d+)(?::a(\d+))?$/i.exec(part);
     const count = m ? Number(m[2]) : c ? Number(c[3]) : 0;
     if (count > MAX_POOL) {
@@ -248,6 +259,7 @@ module.exports = {
   DEFAULT_CURRICULUM,
   MAX_POOL,
   listTracks,
+  isDrawnName,
   loadTrack,
   loadMap,
   expandTracks,

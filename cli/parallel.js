@@ -6,14 +6,12 @@
 const path = require('path');
 const { Worker } = require('worker_threads');
 const trainer = require('../trainer.js');
-
-// a circuit or a shipped map's route, by name
-const DRAWN = /^((gen|dense|busy|three|traffic|follow)-\d+|[a-z0-9_-]+-r\d+(-a[1-3])?)$/i;
+const nodeio = require('./nodeio.js');
 
 /** What a worker needs to build road rd: its name when cli/nodeio.js loads it by name (a drawn
  * circuit or route: the worker keeps its own copy of the map), else its data and file name. */
 function trackMessage(rd) {
-  return DRAWN.test(rd.file) ? { name: rd.file } : { data: rd.source, file: rd.file };
+  return nodeio.isDrawnName(rd.file) ? { name: rd.file } : { data: rd.source, file: rd.file };
 }
 
 /** Starts `count` workers for the roads (built by road.buildRoad, which keeps each track's data

@@ -149,16 +149,17 @@ function bestSeenBrain(tr, trackNames, config) {
   });
 }
 
-/** --fresh-from: circuits of trackgen's default layouts, of its busy or 3-lane family, half 2-lane and
- * half 3-lane (mixed), or routes of a city map. */
+/** --fresh-from: circuits of trackgen's default layouts, of a family or mix of them
+ * (curriculum.DRAW_FAMILIES), or routes of a city map. */
 function drawsFrom(from) {
   if (from === 'circuits') return {};
-  if (from === 'dense') throw new cli.UsageError('--fresh-from dense: the dense family is held out (track adaptation)');
-  if (from === 'busy' || from === 'three' || from === 'mixed') return { family: from };
+  if (curriculum.HELD_OUT.includes(from))
+    throw new cli.UsageError(`--fresh-from ${from}: the ${from} family is held out (track adaptation)`);
+  if (curriculum.DRAW_FAMILIES.includes(from)) return { family: from };
   try {
     return { map: nodeio.loadMap(from) };
   } catch (e) {
-    const choices = 'circuits, busy, three, mixed or a city map';
+    const choices = `circuits, ${curriculum.DRAW_FAMILIES.join(', ')} or a city map`;
     throw new cli.UsageError(`--fresh-from ${from}: ${e.message} (choices: ${choices})`);
   }
 }

@@ -38,8 +38,8 @@ const SPEC = [
     type: 'string',
     def: 'circuits',
     help:
-      'with --fresh: draw circuits, busy circuits (3-9 obstacles), three (3-lane circuits), mixed (half 2-lane, ' +
-      'half 3-lane) or routes of this city map (helsinki, a file)',
+      `with --fresh: draw circuits, a family or mix of them (${curriculum.DRAW_FAMILIES.join(', ')}; ` +
+      'docs/formats.md) or routes of this city map (helsinki, a file)',
   },
   {
     name: 'select',

@@ -40,6 +40,15 @@
   // following: half 2-lane circuits, half 1-lane ones with slow cars to follow (trackgen's follow).
   const MIXES = Object.freeze({ mixed: Object.freeze([null, 'three']), following: Object.freeze([null, 'follow']) });
 
+  // circuit families fresh draws may use: every trackgen family but the held-out dense one (track
+  // adaptation, Table 3), and every mix
+  const HELD_OUT = Object.freeze(['dense']);
+  const DRAW_FAMILIES = Object.freeze(
+    Object.keys(trackgen.FAMILIES)
+      .filter((f) => !HELD_OUT.includes(f))
+      .concat(Object.keys(MIXES)),
+  );
+
   /** The family of draw k under option family (a trackgen family, a mix, or none). */
   function familyOf(family, k) {
     const mix = family && MIXES[family];
@@ -100,5 +109,5 @@
     return fresh > 0 ? { stagnationLimit: Infinity, keepGenerationBests: true } : {};
   }
 
-  return { DEFAULTS, MIXES, freshSeeds, familyOf, createSchedule, trainerOptions };
+  return { DEFAULTS, MIXES, HELD_OUT, DRAW_FAMILIES, freshSeeds, familyOf, createSchedule, trainerOptions };
 });

@@ -4,7 +4,7 @@
  * centre line itself (smoothing, points along it, offset borders) is roadpath.js. A city track
  * (a road graph) gets its borders, route centre line and barriers from city/cityroad.js; from the
  * centre line on, both kinds are the same. Must not import anything but utils, grid,
- * trackformat, roadpath and city/cityroad; never touches the browser.
+ * trackformat, roadpath, city/cityroad and city/navigate; never touches the browser.
  */
 (typeof module === 'object' ? require('./define.js')(module) : define)('road', [
   'utils',
@@ -12,7 +12,8 @@
   'trackformat',
   'roadpath',
   'city/cityroad',
-], function (utils, grid, trackformat, roadpath, cityroad) {
+  'city/navigate',
+], function (utils, grid, trackformat, roadpath, cityroad, navigate) {
   'use strict';
 
   const { expandRoad, makePath, pointAt, headingOf, offsetBorders, checkBorder, alongOf } = roadpath;
@@ -97,6 +98,8 @@
     const traffic = (data.traffic || []).map((t, i) => placeTraffic(t, i, path, city, laneOffset));
     const segs = Float64Array.from(segList);
     const r = route;
+    const nav = city ? city.nav : null;
+    const navStart = nav ? startOnStreets(nav, r.start, file) : null;
     // one literal with every field, always in this order: the step reads the road in its hot loop,
     // and an object built in one go keeps its fields in-object, under one shape
     return {
@@ -127,8 +130,20 @@
       start: r.start,
       obstacles,
       traffic,
+      nav, // open streets: the destination's plan (city/navigate.js); null on a corridor or a circuit
+      navStartEdge: navStart ? navStart.edge : -1,
+      navStartToGo: navStart ? navStart.toGo : 0, // px from the start pose to the destination
       maxSteps: data.maxSteps, // undefined: simulation.stepBudget derives one from the route and the car
     };
+  }
+
+  /** Open streets: the street of the start pose and the drive from it to the destination. */
+  function startOnStreets(nav, start, file) {
+    const loc = new Float64Array(4);
+    if (!navigate.locate(nav, start.x, start.y, loc)) {
+      throw new trackformat.TrackError(file, 'route.from', 'the start is on no street of the map');
+    }
+    return { edge: loc[0], toGo: navigate.toGoAt(nav, loc[0], loc[1]) };
   }
 
   /** The route along the path: gates (gate 0 is the start line; a closed route's last checkpoint

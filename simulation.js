@@ -12,7 +12,8 @@
   'network',
   'traffic',
   'adversary',
-], function (utils, roadpath, sensor, car, network, traffic, adversary) {
+  'city/navigate',
+], function (utils, roadpath, sensor, car, network, traffic, adversary, navigate) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -76,6 +77,12 @@
       routeHint: new Int32Array(count * sensor.ROUTE_AHEAD_PX.length), // path segment of each look-ahead
       routePoint: new Float64Array(5), // scratch: a look-ahead point (roadpath.pointAtInPlace)
       nearMisses: new Int32Array(count), // steps with a near miss (DEFAULTS.nearMissPx)
+      // open streets (rd.nav): each car's street, how far along, where it last settled, its wrong turns
+      navCur: new Int32Array(count),
+      navAlong: new Float64Array(count),
+      navEdge: new Int32Array(count),
+      wrongTurns: new Int32Array(count),
+      navLoc: new Float64Array(4), // scratch: navigate.locate
       nearMissPx: opts.nearMissPx,
       rayExtent: rayExtents(sens, spec),
       hazards: rd.obstacles.length + tr.count + adv.per > 0,
@@ -137,6 +144,17 @@
     ep.disciplined[i] = 0;
     ep.odometer[i] = 0;
     ep.nearMisses[i] = 0;
+    ep.wrongTurns[i] = 0;
+    ep.navEdge[i] = ep.road.navStartEdge;
+    if (ep.road.nav !== null) locateCar(ep, i);
+  }
+
+  /** Open streets: the street car i is on (kept as it was when no street is near). */
+  function locateCar(ep, i) {
+    const loc = ep.navLoc;
+    if (!navigate.locate(ep.road.nav, ep.cars.x[i], ep.cars.y[i], loc)) return;
+    ep.navCur[i] = loc[0];
+    ep.navAlong[i] = loc[1];
   }
 
   /** Starts the episode over with genomes (a Float64Array of count × net.size) and one seed per
@@ -161,22 +179,11 @@
     else ep.running--;
   }
 
-  /** Score bookkeeping after car i moved (from cars.px/py to cars.x/y): gate crossing, progress, D, V, stall. */
+  /** Score bookkeeping after car i moved (from cars.px/py to cars.x/y): V, near misses, then
+   * checkpoints, progress, D and the stall clock — from the gates, or on open streets from the
+   * drive still to go. */
   function scoreCar(ep, i) {
-    const rd = ep.road;
     const cars = ep.cars;
-    const x = cars.x[i];
-    const y = cars.y[i];
-    const mv = ep.move;
-    mv[0] = cars.px[i];
-    mv[1] = cars.py[i];
-    mv[2] = x;
-    mv[3] = y;
-    const G = rd.gateCount;
-    const k = ep.checkpoints[i];
-    const next = (k + 1) % G;
-    const g = rd.gates;
-    const q = next * 4;
     ep.steps[i]++;
     ep.odometer[i] += Math.abs(cars.speed[i]);
     const violating = cars.borderDist[i] < ep.spec.violationMarginPx;
@@ -194,6 +201,26 @@
           break;
         }
     }
+    if (ep.road.nav !== null) scoreOnStreets(ep, i, violating);
+    else scoreGates(ep, i, violating);
+  }
+
+  /** Gate crossing (a city car may cut past one), progress on the chord to the next gate. */
+  function scoreGates(ep, i, violating) {
+    const rd = ep.road;
+    const cars = ep.cars;
+    const x = cars.x[i];
+    const y = cars.y[i];
+    const mv = ep.move;
+    mv[0] = cars.px[i];
+    mv[1] = cars.py[i];
+    mv[2] = x;
+    mv[3] = y;
+    const G = rd.gateCount;
+    const k = ep.checkpoints[i];
+    const next = (k + 1) % G;
+    const g = rd.gates;
+    const q = next * 4;
     let passed = utils.edgesCross(mv, 0, 2, g, q, q + 2) ? 1 : 0;
     if (!passed && rd.gateSkip && k + 2 <= rd.totalCheckpoints) {
       // a city car that cut past a gate
@@ -232,11 +259,54 @@
     }
   }
 
+  /** Open streets: progress is the drive to go at the start less the drive to go now, on the best
+   * way from where the car is (high-water mark; checkpoints are its equal shares of the route's
+   * length, as the gates are). Settling on a new street (past its junction zones) off every
+   * shortest way to the destination is a wrong turn; the plan from there is already known. */
+  function scoreOnStreets(ep, i, violating) {
+    const rd = ep.road;
+    const nav = rd.nav;
+    const cars = ep.cars;
+    const loc = ep.navLoc;
+    if (navigate.locate(nav, cars.x[i], cars.y[i], loc)) {
+      const e = loc[0];
+      const s = loc[1];
+      ep.navCur[i] = e;
+      ep.navAlong[i] = s;
+      const clear = s > nav.nodeRadius[nav.edgeA[e]] && s < nav.edgeLen[e] - nav.nodeRadius[nav.edgeB[e]];
+      if (e !== ep.navEdge[i] && clear) {
+        const k = loc[3] * 4; // the street's direction there against the car's heading (0 = up, as car.js)
+        const dx = nav.segs[k + 2] - nav.segs[k];
+        const ahead = dx * -cars.sin[i] + (nav.segs[k + 3] - nav.segs[k + 1]) * -cars.cos[i];
+        if (navigate.offPlan(nav, e, ahead >= 0 ? nav.edgeA[e] : nav.edgeB[e])) ep.wrongTurns[i]++;
+        ep.navEdge[i] = e;
+      }
+    }
+    const L = rd.routeLengthPx;
+    let p = rd.navStartToGo - navigate.toGoAt(nav, ep.navCur[i], ep.navAlong[i]);
+    if (p > L) p = L;
+    if (p > ep.progress[i]) {
+      if (!violating) ep.disciplined[i] += p - ep.progress[i];
+      ep.progress[i] = p;
+    }
+    if (ep.progress[i] >= L) {
+      ep.checkpoints[i] = rd.totalCheckpoints;
+      endCar(ep, i, STATUS.FINISHED);
+      return;
+    }
+    const c = Math.floor((ep.progress[i] * rd.totalCheckpoints) / L);
+    if (c > ep.checkpoints[i]) {
+      ep.checkpoints[i] = c;
+      ep.sinceCheckpoint[i] = 0;
+    } else if (++ep.sinceCheckpoint[i] >= ep.stallSteps) endCar(ep, i, STATUS.TIMEOUT);
+  }
+
   /** Beyond the paper (sensor.route): car i's route readings, after its rays — per look-ahead
    * distance D of sensor.ROUTE_AHEAD_PX, the bearing of the route's centre line D px beyond the
    * car's route progress, relative to its heading, over π: 0 straight ahead, +0.5 a right angle
    * to the side of ray 0 (the left), ±1 behind. On a city route the centre line is the planned
-   * (Dijkstra) route, so the readings say which way it turns at the coming junction. */
+   * (Dijkstra) route, so the readings say which way it turns at the coming junction; on open
+   * streets it is the plan from where the car is (city/navigate.js), re-planned after a wrong turn. */
   function routeReadings(ep, i) {
     const rd = ep.road;
     const cars = ep.cars;
@@ -249,8 +319,11 @@
     const o = i * ep.sensor.inputs + ep.sensor.routeBase;
     for (let k = 0; k < ahead.length; k++) {
       const h = i * ahead.length + k;
-      p[0] = rd.startAlong + ep.progress[i] + ahead[k];
-      ep.routeHint[h] = roadpath.pointAtInPlace(rd.path, p, ep.routeHint[h]);
+      if (rd.nav !== null) navigate.pointAhead(rd.nav, ep.navCur[i], ep.navAlong[i], ahead[k], p);
+      else {
+        p[0] = rd.startAlong + ep.progress[i] + ahead[k];
+        ep.routeHint[h] = roadpath.pointAtInPlace(rd.path, p, ep.routeHint[h]);
+      }
       const dx = p[0] - x;
       const dy = p[1] - y;
       ep.readings[o + k] = Math.atan2(dx * fy - dy * fx, dx * fx + dy * fy) / Math.PI;

@@ -256,6 +256,15 @@
     if (route.closeSideStreets !== undefined && typeof route.closeSideStreets !== 'boolean') {
       fail('route.closeSideStreets', `expected true or false, got ${show(route.closeSideStreets)}`);
     }
+    if (route.open !== undefined && typeof route.open !== 'boolean') {
+      fail('route.open', `expected true or false, got ${show(route.open)}`);
+    }
+    if (route.open && stops) {
+      fail('route.open', 'open streets lead to one destination: a route with via stops is a corridor');
+    }
+    if (route.open && route.closeSideStreets === true) {
+      fail('route.open', 'open streets have no barriers, but route.closeSideStreets is true');
+    }
   }
 
   function validateBuildings(data, v) {

@@ -3,7 +3,11 @@
  * streets the route does not take, and the paths of the traffic on the graph.
  * Owns: the per-map cache (borders of a big map are built once per graph object, however many
  * routes use it), route finding for the track's start → destination, and traffic lane offsets.
- * Must not import anything but graph, envelope and trackformat; never touches the browser.
+ * Must not import anything but graph, envelope, navigate and trackformat; never touches the browser.
+ *
+ * Open streets (route.open, issue 17): no barriers; the route is the destination, and
+ * city/navigate.js's plan (the shortest drive from anywhere) is what the car's progress is
+ * measured against, whichever way it takes.
  *
  * Right-hand traffic: on a two-way street the route's car and the traffic drive a quarter of the
  * width right of the centre line; on a one-way street, on the centre line.
@@ -11,8 +15,9 @@
 (typeof module === 'object' ? require('../define.js')(module) : define)('city/cityroad', [
   'city/graph',
   'city/envelope',
+  'city/navigate',
   'trackformat',
-], function (graph, envelope, trackformat) {
+], function (graph, envelope, navigate, trackformat) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -43,12 +48,14 @@
 
   /** Everything road.js needs from a validated city track: { g, pieces, borders, barriers,
    * route, centre: { xs, ys, ws }, zones: [[s0, s1], …] along the centre line, startOffsetPx,
-   * lanes, trafficPaths: [{ xs, ys, ws }] }. */
+   * lanes, trafficPaths: [{ xs, ys, ws }], nav (open streets: city/navigate.js's plan, else null) }. */
   function buildCity(data, file) {
     const m = mapOf(data);
     const g = m.g;
     const spec = data.route || {};
-    const close = spec.closeSideStreets !== undefined ? spec.closeSideStreets : DEFAULTS.closeSideStreets;
+    const open = spec.open === true;
+    const closeAsked = spec.closeSideStreets !== undefined ? spec.closeSideStreets : DEFAULTS.closeSideStreets;
+    const close = !open && closeAsked;
     const route = graph.routeThrough(g, [spec.from].concat(spec.via || [], [spec.to]));
     if (!route)
       throw new trackformat.TrackError(
@@ -73,6 +80,7 @@
       startOffsetPx: first.oneway ? 0 : first.width / 4,
       lanes: first.lanes,
       trafficPaths: (data.traffic || []).map((t, i) => trafficPath(g, t, file, i)),
+      nav: open ? navigate.buildNav(g, spec.to) : null,
     };
   }
 

@@ -209,15 +209,22 @@
   const adversaryText = (level) => (level ? `, adversaries level ${level}` : '');
 
   /** The map track with route `seed` (name MAP-rSEED, or MAP-rSEED-aL with adversaries of level
-   * L): same graph object (so its borders are built once), obstacles and buildings. The route,
-   * its traffic and blocks are the same with and without adversaries; these come on top. */
-  function variant(data, seed, adversaries) {
+   * L, and -open on open streets: no barriers, the destination reached any way, city/navigate.js):
+   * same graph object (so its borders are built once), obstacles and buildings. The route, its
+   * traffic and blocks are the same with and without adversaries, open or not; these come on top. */
+  function variant(data, seed, adversaries, open) {
     const level = adversaries || 0;
     const r = pickRoute(data, seed, level ? { adversaries: level } : undefined);
     const route = Object.assign({}, data.route, { from: r.from, to: r.to });
+    if (open) {
+      route.open = true;
+      delete route.closeSideStreets;
+      delete route.via;
+    }
+    const streets = open ? ', open streets' : '';
     return Object.assign({}, data, {
-      name: `${data.name}-r${seed}${level ? `-a${level}` : ''}`,
-      title: `${data.title || data.name} · route ${seed} (${poolOf(seed)})${adversaryText(level)}`,
+      name: `${data.name}-r${seed}${level ? `-a${level}` : ''}${open ? '-open' : ''}`,
+      title: `${data.title || data.name} · route ${seed} (${poolOf(seed)})${adversaryText(level)}${streets}`,
       route,
       traffic: r.traffic,
       obstacles: (data.obstacles || []).filter((ob) => !ob.block).concat(r.blocks),
@@ -225,10 +232,10 @@
     });
   }
 
-  /** The parts of a route variant's name MAP-rSEED or MAP-rSEED-aL: { map, seed, level }, or null. */
+  /** The parts of a route variant's name MAP-rSEED[-aL][-open]: { map, seed, level, open }, or null. */
   function parseName(name) {
-    const m = /^(.+)-r(\d+)(?:-a([1-3]))?$/.exec(name);
-    return m ? { map: m[1], seed: Number(m[2]), level: m[3] ? Number(m[3]) : 0 } : null;
+    const m = /^(.+)-r(\d+)(?:-a([1-3]))?(-open)?$/.exec(name);
+    return m ? { map: m[1], seed: Number(m[2]), level: m[3] ? Number(m[3]) : 0, open: !!m[4] } : null;
   }
 
   /** The first `count` route seeds of a pool. */

@@ -68,6 +68,36 @@
     return { dist, prevArc };
   }
 
+  /** Reverse Dijkstra: the length of the shortest drive from every node to node `to`, and the arc
+   * each node's shortest drive starts with (a satnav's plan from anywhere, in one pass).
+   * Returns { toGo: Float64Array (Infinity where `to` cannot be reached), nextEdge: Int32Array
+   * (−1 at `to` and where unreachable), nextForward: Uint8Array (1: the edge is driven a → b) }. */
+  function distancesTo(g, to) {
+    const into = Array.from({ length: g.nodeCount }, () => []); // arcs arriving at each node
+    for (let u = 0; u < g.nodeCount; u++) for (const arc of g.out[u]) into[arc.to].push({ from: u, arc });
+    const toGo = new Float64Array(g.nodeCount).fill(Infinity);
+    const nextEdge = new Int32Array(g.nodeCount).fill(-1);
+    const nextForward = new Uint8Array(g.nodeCount);
+    const done = new Uint8Array(g.nodeCount);
+    const heap = [[0, to]];
+    toGo[to] = 0;
+    while (heap.length) {
+      const [d, v] = heapPop(heap);
+      if (done[v]) continue;
+      done[v] = 1;
+      for (const { from, arc } of into[v]) {
+        const nd = d + g.edges[arc.edge].length;
+        if (nd < toGo[from]) {
+          toGo[from] = nd;
+          nextEdge[from] = arc.edge;
+          nextForward[from] = arc.forward ? 1 : 0;
+          heapPush(heap, [nd, from]);
+        }
+      }
+    }
+    return { toGo, nextEdge, nextForward };
+  }
+
   /** The shortest route from → to: { nodes, arcs: [{ edge, forward }], lengthPx } or null. */
   function shortestRoute(g, from, to, opts) {
     const { dist, prevArc } = shortestPaths(g, from, opts);
@@ -169,5 +199,5 @@
     return top;
   }
 
-  return { createGraph, shortestPaths, shortestRoute, routeThrough, nearestNode, routeTo, routePolyline };
+  return { createGraph, shortestPaths, distancesTo, shortestRoute, routeThrough, nearestNode, routeTo, routePolyline };
 });

@@ -32,7 +32,7 @@ const CIRCUIT_NAME = new RegExp(`^(gen|${Object.keys(trackgen.FAMILIES).join('|'
 
 /** Is this a name loadTrack builds without a file (a drawn circuit, or a route of a shipped map)? */
 function isDrawnName(name) {
-  return CIRCUIT_NAME.test(name) || /^[a-z0-9_-]+-r\d+(-a[1-3])?$/i.test(name);
+  return CIRCUIT_NAME.test(name) || /^[a-z0-9_-]+-r\d+(-a[1-3])?(-open)?$/i.test(name);
 }
 
 /** Reads a track given by shipped name, by `gen-SEED` (a procedural circuit, trackgen.js), by
@@ -50,7 +50,7 @@ function loadTrack(nameOrPath) {
         `${nameOrPath}: ${base.shown} is not a city map, so it has no route ${variant.seed} (routes: MAP-rSEED of a ` +
           `track with a road graph)`,
       );
-    return road.buildRoad(cityroutes.variant(base.data, variant.seed, variant.level), nameOrPath);
+    return road.buildRoad(cityroutes.variant(base.data, variant.seed, variant.level, variant.open), nameOrPath);
   }
   const t = readTrackData(nameOrPath);
   return road.buildRoad(t.data, t.shown);
@@ -58,10 +58,10 @@ function loadTrack(nameOrPath) {
 
 /** A city map for fresh route draws (eval/curriculum.js): { data, name } with name as given, so
  * that loadTrack(`${name}-rSEED`) builds the same route. */
-function loadMap(nameOrPath, level) {
+function loadMap(nameOrPath, level, open) {
   const t = readTrackData(nameOrPath);
   if (!t.data || !t.data.graph) throw new Error(`${t.shown} is not a city map (a track with a road graph)`);
-  return { data: t.data, name: nameOrPath, level: level || 0 };
+  return { data: t.data, name: nameOrPath, level: level || 0, open: !!open };
 }
 
 const mapCache = new Map(); // file → { mtimeMs, data }: one graph object per city map, so its borders are built once
@@ -115,14 +115,14 @@ const POOL_PART = new RegExp(`^(train|test|validation|${Object.keys(trackgen.FAM
  * `MAP:heldout:N` (and `MAP:validation:N`, `MAP:validation-north:N` for design choices) for N routes
  * of a city map, shipped or given by path (training routes, held-out
  * routes in the training area, routes in the held-out area; `MAP-rSEED` names one; `:aL` / `-aL`
- * adds adversaries of level L), and anything else is a shipped name or a file. A list that names
- * no track, a pool larger than MAX_POOL or an unknown adversary level is a UsageError naming flag. */
+ * adds adversaries of level L, then `:open` / `-open` open streets), and anything else is a
+ * shipped name or a file. A list that names no track, a pool larger than MAX_POOL or an unknown adversary level is a UsageError naming flag. */
 function expandTracks(spec, flag) {
   const option = flag || '--tracks';
   const out = [];
   for (const part of String(spec).split(',').map((x) => x.trim()).filter(Boolean)) {
     const m = POOL_PART.exec(part);
-    const c = /^(.+):(train|test|heldout|validation|validation-north):(\d+)(?::a(\d+))?$/i.exec(part);
+    const c = /^(.+):(train|test|heldout|validation|validation-north):(\d+)(?::a(\d+))?(:open)?$/i.exec(part);
     const count = m ? Number(m[2]) : c ? Number(c[3]) : 0;
     if (count > MAX_POOL) {
       const why = `names ${count} tracks; one pool holds at most ${MAX_POOL}`;
@@ -132,12 +132,15 @@ function expandTracks(spec, flag) {
       throw new UsageError(`${option} ${part}: the adversary level must be 1, 2 or 3, got ${c[4]}`);
     if (m && trackgen.FAMILIES[m[1]]) out.push(...trackgen.seeds('test', count).map((sd) => `${m[1]}-${sd}`));
     else if (m) out.push(...trackgen.seeds(m[1], count).map((sd) => `gen-${sd}`));
-    else if (c) out.push(...cityroutes.seeds(c[2], count).map((sd) => `${c[1]}-r${sd}${c[4] ? `-a${c[4]}` : ''}`));
+    else if (c) out.push(...cityroutes.seeds(c[2], count).map((sd) => routeName(c, sd)));
     else out.push(part);
   }
   if (!out.length) throw new UsageError(`${option} ${JSON.stringify(String(spec))}: names no track`);
   return out;
 }
+
+/** MAP-rSEED[-aL][-open] for route seed sd of a pool part c (expandTracks). */
+const routeName = (c, sd) => `${c[1]}-r${sd}${c[4] ? `-a${c[4]}` : ''}${c[5] ? '-open' : ''}`;
 
 /** Reads and validates a brain file; expectShape (optional) rejects another network shape. */
 function readBrain(file, expectShape) {

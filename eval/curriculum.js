@@ -63,12 +63,12 @@
     return road.buildRoad(trackgen.generate(seed, f), `${family || 'gen'}-${seed}`);
   }
 
-  /** The draw of a city map: route `seed` of map { data, name, level } (name MAP-rSEED[-aL], as
-   * cli/nodeio.js loads it). */
+  /** The draw of a city map: route `seed` of map { data, name, level, open } (name
+   * MAP-rSEED[-aL][-open], as cli/nodeio.js loads it). */
   function route(map, seed) {
     const level = map.level || 0;
-    const name = `${map.name}-r${seed}${level ? `-a${level}` : ''}`;
-    return road.buildRoad(cityroutes.variant(map.data, seed, level), name);
+    const name = `${map.name}-r${seed}${level ? `-a${level}` : ''}${map.open ? '-open' : ''}`;
+    return road.buildRoad(cityroutes.variant(map.data, seed, level, !!map.open), name);
   }
 
   /** fixed: built roads (road.buildRoad) always in the curriculum; options: DEFAULTS + seed, and

@@ -262,6 +262,8 @@
     const clean = ep.steps[i] > 0 ? 1 - ep.violations[i] / ep.steps[i] : 0;
     const finished = ep.status[i] === S.FINISHED;
     const optimalSteps = rd.routeLengthPx / ep.spec.maxSpeedPx;
+    const open = rd.nav !== null; // open streets: the way is the car's choice
+    const ppm = (rd.source.osm && rd.source.osm.pxPerMetre) || 16; // cityroutes.DEFAULTS.pxPerMetre
     return {
       status,
       successRate: (100 * ep.checkpoints[i]) / rd.totalCheckpoints, // Eq. 16
@@ -285,6 +287,11 @@
       checkpoints: ep.checkpoints[i],
       totalCheckpoints: rd.totalCheckpoints,
       violations: ep.violations[i],
+      // open streets (rd.nav): wrong turns, metres driven, and on a reached destination the metres
+      // driven beyond the shortest way from the start (lane keeping and cut corners included)
+      wrongTurns: open ? ep.wrongTurns[i] : null,
+      drivenM: open ? ep.odometer[i] / ppm : null,
+      detourM: open && finished ? (ep.odometer[i] - rd.routeLengthPx) / ppm : null,
     };
   }
 
@@ -331,6 +338,19 @@
       checkpoints: list.reduce((s, m) => s + m.checkpoints, 0),
       totalCheckpoints: list.reduce((s, m) => s + m.totalCheckpoints, 0),
       outcomes,
+      ...streets(list, mean),
+    };
+  }
+
+  /** Open streets: wrong turns per km driven and the mean detour of a reached destination (null
+   * when no episode was on open streets). */
+  function streets(list, mean) {
+    const open = list.filter((m) => m.wrongTurns !== null && m.wrongTurns !== undefined);
+    const km = open.reduce((s, m) => s + m.drivenM, 0) / 1000;
+    return {
+      wrongTurns: open.length ? open.reduce((s, m) => s + m.wrongTurns, 0) : null,
+      wrongTurnsPerKm: open.length && km > 0 ? open.reduce((s, m) => s + m.wrongTurns, 0) / km : null,
+      detourM: open.length ? mean((m) => (m.detourM === undefined ? null : m.detourM)) : null,
     };
   }
 

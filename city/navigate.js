@@ -1,0 +1,202 @@
+/* city/navigate.js — open streets (issue 17): where a car is on the road graph, how far it still
+ * has to drive to the destination, and where its plan goes from there.
+ * Owns: the street geometry of a map in flat typed arrays with a grid over its centre-line
+ * segments (built once per graph), the satnav plan of a destination (graph.distancesTo: the
+ * shortest drive from every node, so the route "recomputed from where the car is" after a wrong
+ * turn is read off it without a search), locating a point on a street, the distance to go from
+ * there, and a point of the plan a given distance ahead. Must not import anything but grid and
+ * city/graph; never touches the browser; nothing here allocates after buildNav.
+ */
+(typeof module === 'object' ? require('../define.js')(module) : define)('city/navigate', [
+  'grid',
+  'city/graph',
+], function (grid, graph) {
+  'use strict';
+
+  const DEFAULTS = Object.freeze({
+    zoneMarginPx: 12, // px beyond a junction's widest street half-width where a car is "at" the junction
+    locateSlackPx: 8, // px beyond the widest half-width searched round a car for its street
+  });
+
+  const cache = new WeakMap(); // graph (createGraph) → street geometry
+
+  /** The streets of graph g as flat arrays: per edge its end nodes, length, one-way flag and the
+   * range of its points; per point x, y and arc length from the edge's a end; per centre-line
+   * segment its edge, start arc length and unit direction; a grid over the segments; per node the
+   * radius of its junction zone. */
+  function streets(g) {
+    let s = cache.get(g);
+    if (s) return s;
+    const E = g.edges.length;
+    const ptStart = new Int32Array(E + 1);
+    for (let e = 0; e < E; e++) ptStart[e + 1] = ptStart[e] + g.edges[e].pts.length;
+    const P = ptStart[E];
+    const ptX = new Float64Array(P);
+    const ptY = new Float64Array(P);
+    const ptS = new Float64Array(P);
+    const segs = new Float64Array((P - E) * 4);
+    const segEdge = new Int32Array(P - E);
+    const segS0 = new Float64Array(P - E);
+    let k = 0;
+    let maxHalf = 0;
+    for (let e = 0; e < E; e++) {
+      const pts = g.edges[e].pts;
+      maxHalf = Math.max(maxHalf, g.edges[e].width / 2);
+      for (let j = 0; j < pts.length; j++) {
+        const p = ptStart[e] + j;
+        ptX[p] = pts[j][0];
+        ptY[p] = pts[j][1];
+        ptS[p] = j ? ptS[p - 1] + Math.hypot(pts[j][0] - pts[j - 1][0], pts[j][1] - pts[j - 1][1]) : 0;
+        if (!j) continue;
+        segs.set([pts[j - 1][0], pts[j - 1][1], pts[j][0], pts[j][1]], k * 4);
+        segEdge[k] = e;
+        segS0[k] = ptS[p - 1];
+        k++;
+      }
+    }
+    const nodeRadius = new Float64Array(g.nodeCount);
+    for (const ed of g.edges) {
+      const r = ed.width / 2 + DEFAULTS.zoneMarginPx;
+      if (r > nodeRadius[ed.a]) nodeRadius[ed.a] = r;
+      if (r > nodeRadius[ed.b]) nodeRadius[ed.b] = r;
+    }
+    s = {
+      edgeA: Int32Array.from(g.edges, (ed) => ed.a),
+      edgeB: Int32Array.from(g.edges, (ed) => ed.b),
+      edgeLen: Float64Array.from(g.edges, (ed) => ed.length),
+      edgeOneway: Uint8Array.from(g.edges, (ed) => (ed.oneway ? 1 : 0)),
+      ptStart,
+      ptX,
+      ptY,
+      ptS,
+      segs,
+      segEdge,
+      segS0,
+      grid: grid.buildSegmentGrid(segs),
+      nodeX: Float64Array.from(g.nodes, (p) => p[0]),
+      nodeY: Float64Array.from(g.nodes, (p) => p[1]),
+      nodeRadius,
+      reachPx: maxHalf + DEFAULTS.locateSlackPx,
+      candidates: new Int32Array(P - E + 1),
+      box: new Float64Array(4),
+    };
+    cache.set(g, s);
+    return s;
+  }
+
+  /** The plan of destination node `to` on graph g: the streets plus graph.distancesTo's toGo,
+   * nextEdge and nextForward, and scratch for locate. */
+  function buildNav(g, to) {
+    const plan = graph.distancesTo(g, to);
+    return Object.assign({ to, loc: new Float64Array(4) }, streets(g), plan);
+  }
+
+  /** Writes into out [edge, arc length along it from its a end, distance, segment] the street
+   * centre line nearest (x, y) within reachPx; returns false (out untouched) when there is none. */
+  function locate(nav, x, y, out) {
+    const box = nav.box;
+    const r = nav.reachPx;
+    box[0] = x - r;
+    box[1] = y - r;
+    box[2] = x + r;
+    box[3] = y + r;
+    const n = grid.collectSegments(nav.grid, box, nav.candidates);
+    const segs = nav.segs;
+    let best = -1;
+    let bestD2 = r * r;
+    let bestT = 0;
+    for (let c = 0; c < n; c++) {
+      const k = nav.candidates[c];
+      const o = k * 4;
+      const vx = segs[o + 2] - segs[o];
+      const vy = segs[o + 3] - segs[o + 1];
+      const l2 = vx * vx + vy * vy;
+      let t = l2 > 0 ? ((x - segs[o]) * vx + (y - segs[o + 1]) * vy) / l2 : 0;
+      t = t < 0 ? 0 : t > 1 ? 1 : t;
+      const dx = segs[o] + t * vx - x;
+      const dy = segs[o + 1] + t * vy - y;
+      const d2 = dx * dx + dy * dy;
+      if (d2 < bestD2) {
+        bestD2 = d2;
+        best = k;
+        bestT = t;
+      }
+    }
+    if (best < 0) return false;
+    const o = best * 4;
+    out[0] = nav.segEdge[best];
+    out[1] = nav.segS0[best] + bestT * Math.hypot(segs[o + 2] - segs[o], segs[o + 3] - segs[o + 1]);
+    out[2] = Math.sqrt(bestD2);
+    out[3] = best;
+    return true;
+  }
+
+  /** Is the plan's way on from arc length s of edge e toward its b end? (A one-way street only
+   * goes that way; a two-way street the way with less to go.) */
+  function towardB(nav, e, s) {
+    if (nav.edgeOneway[e]) return true;
+    return nav.edgeLen[e] - s + nav.toGo[nav.edgeB[e]] <= s + nav.toGo[nav.edgeA[e]];
+  }
+
+  /** px still to drive from arc length s of edge e to the destination, on the best way from there. */
+  function toGoAt(nav, e, s) {
+    const viaB = nav.edgeLen[e] - s + nav.toGo[nav.edgeB[e]];
+    if (nav.edgeOneway[e]) return viaB;
+    const viaA = s + nav.toGo[nav.edgeA[e]];
+    return viaA < viaB ? viaA : viaB;
+  }
+
+  /** Does driving edge e from node `entry` leave every shortest way to the destination? (The
+   * test for a wrong turn; 1 px of slack for rounding.) A one-way street driven against its
+   * direction always does. */
+  function offPlan(nav, e, entry) {
+    const fwd = entry === nav.edgeA[e];
+    if (!fwd && nav.edgeOneway[e]) return true;
+    const far = fwd ? nav.edgeB[e] : nav.edgeA[e];
+    return nav.edgeLen[e] + nav.toGo[far] > nav.toGo[entry] + 1;
+  }
+
+  /** Writes into out[0], out[1] the point `ahead` px further along the plan from arc length s of
+   * edge e (the destination itself when the plan ends sooner). */
+  function pointAhead(nav, e, s, ahead, out) {
+    let d = ahead;
+    let v;
+    if (towardB(nav, e, s)) {
+      const rest = nav.edgeLen[e] - s;
+      if (d <= rest) return pointOn(nav, e, s + d, out);
+      d -= rest;
+      v = nav.edgeB[e];
+    } else {
+      if (d <= s) return pointOn(nav, e, s - d, out);
+      d -= s;
+      v = nav.edgeA[e];
+    }
+    for (let hops = 0; hops < nav.edgeLen.length; hops++) {
+      const ne = nav.nextEdge[v];
+      if (ne < 0) break;
+      const len = nav.edgeLen[ne];
+      const fwd = nav.nextForward[v] === 1;
+      if (d <= len) return pointOn(nav, ne, fwd ? d : len - d, out);
+      d -= len;
+      v = fwd ? nav.edgeB[ne] : nav.edgeA[ne];
+    }
+    out[0] = nav.nodeX[v];
+    out[1] = nav.nodeY[v];
+    return out;
+  }
+
+  /** The point at arc length s (from the a end) of edge e, into out[0], out[1]. */
+  function pointOn(nav, e, s, out) {
+    const p0 = nav.ptStart[e];
+    const p1 = nav.ptStart[e + 1] - 1;
+    let p = p0;
+    while (p < p1 - 1 && nav.ptS[p + 1] < s) p++;
+    const l = nav.ptS[p + 1] - nav.ptS[p];
+    const t = l > 0 ? Math.min(1, Math.max(0, (s - nav.ptS[p]) / l)) : 0;
+    out[0] = nav.ptX[p] + t * (nav.ptX[p + 1] - nav.ptX[p]);
+    out[1] = nav.ptY[p] + t * (nav.ptY[p + 1] - nav.ptY[p]);
+    return out;
+  }
+
+  return { DEFAULTS, buildNav, locate, towardB, toGoAt, offPlan, pointAhead, pointOn };
+});

@@ -116,7 +116,8 @@ const POOL_PART = new RegExp(`^(train|test|validation|${Object.keys(trackgen.FAM
  * of a city map, shipped or given by path (training routes, held-out
  * routes in the training area, routes in the held-out area; `MAP-rSEED` names one; `:aL` / `-aL`
  * adds adversaries of level L, then `:open` / `-open` open streets), and anything else is a
- * shipped name or a file. A list that names no track, a pool larger than MAX_POOL or an unknown adversary level is a UsageError naming flag. */
+ * shipped name or a file. A list that names no track, a pool larger than MAX_POOL or an unknown
+ * adversary level is a UsageError naming flag. */
 function expandTracks(spec, flag) {
   const option = flag || '--tracks';
   const out = [];

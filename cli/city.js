@@ -59,6 +59,11 @@ const SPEC = [
     type: 'bool',
     help: 'beyond the paper: [10-10-2] brains that also read the bearings of the route ahead (sensor.js route)',
   },
+  {
+    name: 'open',
+    type: 'bool',
+    help: 'issue 17: city routes on open streets (no barriers; the destination reached any way; wrong turns counted)',
+  },
   { name: 'generations', type: 'int', def: 75, min: 1, help: 'generation cap of each phase' },
   {
     name: 'adversaries',
@@ -172,12 +177,13 @@ async function main(argv) {
   }
   nodeio.checkWritable(path.join(a.out, 'report.json')); // before the run, not after it
   const t0 = Date.now();
-  const trainNames = nodeio.expandTracks(`${a.map}:train:${a.routes}`);
+  const open = a.open ? ':open' : '';
+  const trainNames = nodeio.expandTracks(`${a.map}:train:${a.routes}${open}`);
   const [near, north] = POOLS[a.pool];
   const tests = {
-    test: nodeio.expandTracks(`${a.map}:${near}:${a.test}`),
-    heldout: nodeio.expandTracks(`${a.map}:${north}:${a.test}`),
-    adversarial: nodeio.expandTracks(`${a.map}:${near}:${a.test}:a${a.adversaries}`),
+    test: nodeio.expandTracks(`${a.map}:${near}:${a.test}${open}`),
+    heldout: nodeio.expandTracks(`${a.map}:${north}:${a.test}${open}`),
+    adversarial: nodeio.expandTracks(`${a.map}:${near}:${a.test}:a${a.adversaries}${open}`),
   };
   const testRoads = Object.fromEntries(
     Object.entries(tests).map(([k, names]) => [k, names.map((n) => nodeio.loadTrack(n))]),
@@ -211,7 +217,8 @@ function afterTraining(a, runs, testRoads) {
       for (const [c, v] of Object.entries(diagnose.diagnoseBrain(b, roads).counts))
         causes[where][c] = (causes[where][c] || 0) + v;
   }
-  if (!race.canRace(net.shape, sensorMeta(a))) return { causes, races: null }; // race mode: the paper's car
+  // race mode races the paper's car, on corridors
+  if (a.open || !race.canRace(net.shape, sensorMeta(a))) return { causes, races: null };
   const racers = runs.map((r, k) => ({ name: `city brain ${r.seed}`, genome: brains[k].genome }));
   const data = nodeio.loadMap(a.map).data;
   const raceRuns = {};
@@ -225,7 +232,7 @@ function afterTraining(a, runs, testRoads) {
 
 /** One seed: the circuit brain, the three city brains grown from it, and their metrics. */
 async function runSeed(seed, a, trainNames, testRoads, t0) {
-  const advNames = nodeio.expandTracks(`${a.map}:train:${a.routes}:a${a.adversaries}`);
+  const advNames = nodeio.expandTracks(`${a.map}:train:${a.routes}:a${a.adversaries}${a.open ? ':open' : ''}`);
   const base = {
     seed,
     shape: brainShape(a),
@@ -247,7 +254,7 @@ async function runSeed(seed, a, trainNames, testRoads, t0) {
   const circuits = await evolve(nodeio.DEFAULT_CURRICULUM.slice(), from({}), a.workers, say('circuits'), circuitDraw);
   const init = { initGenome: circuits.genome, initSigma: a['init-sigma'] };
   // fresh draws: every generation drives `fresh` new routes of the training range instead of the fixed list
-  const routes = (level) => (fresh ? { fresh, map: nodeio.loadMap(a.map, level) } : null);
+  const routes = (level) => (fresh ? { fresh, map: nodeio.loadMap(a.map, level, a.open) } : null);
   const cityNames = fresh ? [] : trainNames;
   const fed = await evolve(cityNames, from(init), a.workers, say('city, collision feedback'), routes(0));
   const noFeedback = Object.assign({ collisionFeedback: 'off' }, init);
@@ -298,4 +305,4 @@ if (require.main === module) {
   );
 }
 
-module.exports = { SPEC, main, oldZoneShare, pairedBySeed: cityreport.pairedBySeed };
+module.exports = { SPEC, main, evolve, oldZoneShare, pairedBySeed: cityreport.pairedBySeed };

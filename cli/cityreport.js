@@ -100,7 +100,9 @@ function extraText(a, extra) {
     L.push(`- ${places[where]}: ${parts.join(', ')}`);
   }
   if (!extra.races) {
-    L.push('', "Race mode: not run (it races the paper's [8-10-2] car and 8 rays; these brains read more).");
+    const paper = "it races the paper's [8-10-2] car and 8 rays; these brains read more";
+    const why = a.open ? 'it races on corridors' : paper;
+    L.push('', `Race mode: not run (${why}).`);
     return L.join('\n') + '\n';
   }
   L.push('', `Race mode (city/race.js, as the page races): the ${a.seeds} seeds' brains raced together, routes never`);
@@ -194,6 +196,7 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
     a.pool === 'validation' && '--pool validation',
     sigma !== undefined && sigma !== trainer.DEFAULTS.initSigma && `--init-sigma ${sigma}`,
     a['route-inputs'] && '--route-inputs',
+    a.open && '--open',
     from && from !== 'circuits' && `--circuits-from ${from}`,
   ].filter(Boolean);
   const command = ['node cli/city.js', size, flags, ...extras].join(' ');

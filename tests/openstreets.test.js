@@ -159,3 +159,37 @@ test('open routes by name (MAP-rSEED-open, MAP:POOL:N:open) train alike on one t
   }
   assert.deepEqual(Array.from(two.population), Array.from(one.population));
 });
+
+test('navigate.js: both drivers on open held-out streets, the references beside them, the brains written', async () => {
+  const fs = require('fs');
+  const os = require('os');
+  const path = require('path');
+  const navigateCli = require('../cli/navigate.js');
+  const { quietMain } = require('./helpers.js');
+  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'navigate-'));
+  const from = path.join(out, 'city');
+  fs.mkdirSync(from);
+  const shipped = path.join(__dirname, '..', 'reports', 'city', 'city-brain-1.json');
+  fs.copyFileSync(shipped, path.join(from, 'city-brain-1.json'));
+  const args = ['--seeds', '1', '--test', '2', '--generations', '1', '--fresh', '1', '--workers', '1',
+    '--pool', 'validation', '--corridor-from', from, '--out', out];
+  assert.equal(await quietMain(navigateCli.main, args), 0);
+  const json = JSON.parse(fs.readFileSync(path.join(out, 'report.json'), 'utf8'));
+  assert.deepEqual(json.testRoutes.open.test, ['helsinki-r3000000-open', 'helsinki-r3000001-open']);
+  assert.deepEqual(json.testRoutes.corridors.heldout, ['helsinki-r4000000', 'helsinki-r4000001']);
+  const route = json.drivers.route.test;
+  assert.equal(route.reached.perSeed.length, 1);
+  assert.ok(Number.isFinite(route.wrongTurnsPerKm.mean), 'wrong turns per km measured on open streets');
+  assert.equal(json.drivers.corridorOnCorridors.test.wrongTurnsPerKm.mean, null, 'no wrong turn on a corridor');
+  assert.equal(json.references.expert.test.wrongTurnsPerKm, 0, 'the expert drives the plan');
+  assert.equal(json.references.parked.heldout.reached, 0);
+  const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
+  assert.match(md, /--corridor-from/);
+  assert.match(md, /route-aware driver \[10-10-2\].*\| training area \|/);
+  const b = nodeio.readBrain(path.join(out, 'route-brain-1.json'));
+  assert.deepEqual([b.net.shape, b.meta.sensor.route], [[10, 10, 2], true]);
+  fs.writeFileSync(path.join(from, 'city-brain-1.json'), '{}');
+  const again = args.concat(['--out', path.join(out, 'again')]);
+  await assert.rejects(quietMain(navigateCli.main, again), /city-brain-1\.json/);
+  assert.ok(!fs.existsSync(path.join(out, 'again', 'report.json')), 'a bad corridor brain stops it before training');
+});

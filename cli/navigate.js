@@ -1,0 +1,172 @@
+#!/usr/bin/env node
+/* cli/navigate.js — `npm run navigate`: issue 17's question measured. Can a driver reach a destination
+ * through open streets it never drove, taking the right turns? For each seed it trains two drivers:
+ * - the corridor driver: the paper's [8-10-2] car, trained as `npm run city` trains its city brain
+ *   (circuits, then city routes whose side streets are closed by barriers);
+ * - the route-aware driver (beyond the paper): [10-10-2], the rays plus the bearings of its plan
+ *   60 and 180 px ahead (sensor.js route), trained the same way but on open streets (route.open,
+ *   city/navigate.js).
+ * Both, and the reference controllers, then drive held-out routes on open streets (the training
+ * area and the held-out north): reached destination %, wrong turns per km, detour, crashes, with
+ * intervals across seeds; the corridor driver also on the same routes as corridors. Writes
+ * report.md, report.json (cli/navigatereport.js) and the route-aware brains into --out. Node-only.
+ */
+'use strict';
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const cli = require('./flags.js');
+const nodeio = require('./nodeio.js');
+const city = require('./city.js');
+const navigatereport = require('./navigatereport.js');
+const network = require('../network.js');
+const sensor = require('../sensor.js');
+const { measureBrain } = require('../eval/measure.js');
+const references = require('../eval/references.js');
+
+const SPEC = [
+  { name: 'map', type: 'string', def: 'helsinki', help: 'the city map (a track with a road graph)' },
+  { name: 'seeds', type: 'int', def: 10, min: 1, help: 'runs (seeds 1..N)' },
+  { name: 'fresh', type: 'int', def: 8, min: 1, max: 1000, help: 'circuits, then routes, drawn afresh per generation' },
+  { name: 'test', type: 'int', def: 30, min: 1, help: 'held-out routes of each place' },
+  {
+    name: 'pool',
+    type: 'string',
+    def: 'test',
+    choices: ['test', 'validation'],
+    help: 'held-out routes: validation for design choices, test to report (as npm run city)',
+  },
+  { name: 'generations', type: 'int', def: 75, min: 1, help: 'generation cap of each phase' },
+  {
+    name: 'corridor-from',
+    type: 'string',
+    def: '',
+    help: 'a folder of `npm run city` brains (city-brain-SEED.json): the corridor drivers, instead of training them',
+  },
+  { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
+  { name: 'out', type: 'string', def: path.join('reports', 'navigate'), help: 'folder for the report and brains' },
+  { name: 'help', type: 'bool', help: 'show this help' },
+];
+
+// the two drivers: network, sensor, and the streets they train on
+const MODES = Object.freeze({
+  corridor: { shape: [8, 10, 2], sensor: { rayCount: 8 }, open: false },
+  route: { shape: [10, 10, 2], sensor: { rayCount: 8, route: true }, open: true },
+});
+const POOLS = Object.freeze({ test: ['test', 'heldout'], validation: ['validation', 'validation-north'] });
+
+const sensorMeta = (mode) => sensor.sensorSettings(sensor.createSensor(MODES[mode].sensor));
+
+/** The city brain of one mode for one seed: circuits, then the map's training routes (open
+ * streets or corridors), with fresh draws every generation, as `npm run city` trains. */
+async function trainMode(seed, mode, a, say) {
+  const m = MODES[mode];
+  const base = { seed, shape: m.shape, sensor: m.sensor, maxGenerations: a.generations };
+  const circuits = await city.evolve(nodeio.DEFAULT_CURRICULUM.slice(), base, a.workers, say('circuits'), {
+    fresh: a.fresh,
+  });
+  const init = Object.assign({ initGenome: circuits.genome }, base);
+  const routes = { fresh: a.fresh, map: nodeio.loadMap(a.map, 0, m.open) };
+  const streets = m.open ? 'open streets' : 'corridors';
+  const b = await city.evolve([], init, a.workers, say(`city, ${streets}`), routes);
+  return b.genome;
+}
+
+/** A corridor driver trained by `npm run city` (--corridor-from): its genome, checked. */
+function corridorBrain(dir, seed) {
+  const file = path.join(dir, `city-brain-${seed}.json`);
+  const b = nodeio.readBrain(file, MODES.corridor.shape);
+  if (b.meta.sensor && (b.meta.sensor.route || b.meta.sensor.split || b.meta.sensor.rayCount !== 8)) {
+    throw new network.BrainError(file, 'meta.sensor', "expected the paper's 8 rays, as the corridor driver reads");
+  }
+  return b.genome;
+}
+
+/** Everything of one seed: both drivers and their summaries at every place. */
+async function runSeed(seed, a, roads, t0) {
+  const say = (mode) => (what) => (r) => {
+    const where = `seed ${seed}/${a.seeds}  ${mode}: ${what}  generation ${r.generation + 1}`;
+    const how = `best ${r.best.toFixed(1)}  crashed ${r.crashed}   ${cli.duration((Date.now() - t0) / 1000)}   `;
+    if (process.stdout.isTTY) process.stdout.write(`\r${where}  ${how}`);
+    else process.stdout.write(`${where}  ${how.trimEnd()}\n`);
+  };
+  const genomes = {
+    corridor: a['corridor-from']
+      ? corridorBrain(a['corridor-from'], seed)
+      : await trainMode(seed, 'corridor', a, say('corridor')),
+    route: await trainMode(seed, 'route', a, say('route-aware')),
+  };
+  const brain = (mode) => ({
+    net: network.createNetwork(MODES[mode].shape),
+    genome: Float64Array.from(genomes[mode]),
+    meta: { sensor: sensorMeta(mode) },
+  });
+  const summaries = { corridorOnCorridors: {}, corridor: {}, route: {} };
+  for (const where of ['test', 'heldout']) {
+    summaries.corridorOnCorridors[where] = measureBrain(brain('corridor'), roads.corridors[where]).summary;
+    summaries.corridor[where] = measureBrain(brain('corridor'), roads.open[where]).summary;
+    summaries.route[where] = measureBrain(brain('route'), roads.open[where]).summary;
+  }
+  return { seed, summaries, genomes: { corridor: Array.from(genomes.corridor), route: Array.from(genomes.route) } };
+}
+
+async function main(argv) {
+  const a = cli.parse(SPEC, argv);
+  if (a.help) {
+    const usage = 'node cli/navigate.js [options]';
+    process.stdout.write(cli.help('navigate.js — reaching a destination on open streets, measured', usage, SPEC));
+    return 0;
+  }
+  nodeio.checkWritable(path.join(a.out, 'report.json'));
+  if (a['corridor-from']) for (let s = 1; s <= a.seeds; s++) corridorBrain(a['corridor-from'], s); // before training
+  const t0 = Date.now();
+  const [near, north] = POOLS[a.pool];
+  const names = (open) => ({
+    test: nodeio.expandTracks(`${a.map}:${near}:${a.test}${open ? ':open' : ''}`),
+    heldout: nodeio.expandTracks(`${a.map}:${north}:${a.test}${open ? ':open' : ''}`),
+  });
+  const tests = { open: names(true), corridors: names(false) };
+  const load = (list) => Object.fromEntries(Object.entries(list).map(([k, v]) => [k, v.map(nodeio.loadTrack)]));
+  const roads = { open: load(tests.open), corridors: load(tests.corridors) };
+  const runs = [];
+  for (let seed = 1; seed <= a.seeds; seed++) runs.push(await runSeed(seed, a, roads, t0));
+  process.stdout.write('\n');
+  const refs = {};
+  for (const where of ['test', 'heldout']) {
+    const all = references.measureAll(roads.open[where], { seed: 1 });
+    refs[where] = Object.fromEntries(Object.entries(all).map(([k, v]) => [k, v.summary]));
+  }
+  const report = navigatereport.summarize(a, runs, tests, refs, (Date.now() - t0) / 1000);
+  fs.mkdirSync(a.out, { recursive: true });
+  nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(report.json, null, 1) + '\n');
+  nodeio.writeFileAtomic(path.join(a.out, 'report.md'), report.md);
+  for (const run of runs) writeBrain(a, run);
+  process.stdout.write(report.md);
+  return 0;
+}
+
+/** route-brain-SEED.json: the route-aware driver of a seed, trained on open streets. */
+function writeBrain(a, run) {
+  const meta = {
+    sensor: sensorMeta('route'),
+    seed: run.seed,
+    createdBy: 'navigate.js',
+    curriculum: `circuits, then ${a.map} routes on open streets with collision feedback`,
+  };
+  const brain = network.toJSON(network.createNetwork(MODES.route.shape), Float64Array.from(run.genomes.route), meta);
+  nodeio.writeFileAtomic(path.join(a.out, `route-brain-${run.seed}.json`), JSON.stringify(brain, null, 1) + '\n');
+}
+
+if (require.main === module) {
+  main(process.argv.slice(2)).then(
+    (code) => {
+      process.exitCode = code;
+    },
+    (e) => {
+      process.stderr.write(`navigate.js: ${e.message}\n`);
+      process.exitCode = e instanceof cli.UsageError ? 2 : 1;
+    },
+  );
+}
+
+module.exports = { SPEC, MODES, main };

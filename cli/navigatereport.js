@@ -1,0 +1,108 @@
+/* cli/navigatereport.js — the report of `npm run navigate` (cli/navigate.js runs the seeds): each
+ * driver at each place with the mean over seeds and a bootstrap 95 % interval across them, the
+ * reference controllers beside them on the same open routes — as report.md and report.json.
+ * Node-only.
+ */
+'use strict';
+const os = require('os');
+const cli = require('./flags.js');
+const stats = require('../eval/stats.js');
+const references = require('../eval/references.js');
+
+const f1 = (v) => (v === null || v === undefined ? '–' : v.toFixed(1));
+const f2 = (v) => (v === null || v === undefined ? '–' : v.toFixed(2));
+
+const PLACES = Object.freeze({ test: 'training area', heldout: 'held-out north' });
+const DRIVERS = Object.freeze({
+  corridorOnCorridors: "paper's corridor driver [8-10-2], on corridors (side streets closed)",
+  corridor: "paper's corridor driver [8-10-2], on open streets",
+  route: 'route-aware driver [10-10-2] (beyond the paper), on open streets',
+});
+
+/** One figure over seeds: mean with a seeded bootstrap 95 % interval, and the per-seed values. */
+function acrossSeeds(values) {
+  const ci = stats.bootstrapMean(values, 1);
+  return { mean: ci.mean, lo: ci.lo, hi: ci.hi, perSeed: values };
+}
+
+/** The figures of one summary (eval/metrics.js summarize). */
+function figures(s) {
+  return {
+    reached: s.finishRate,
+    wrongTurnsPerKm: s.wrongTurnsPerKm,
+    detourM: s.detourM,
+    crashed: 100 * (s.outcomes.crashed + s.outcomes.offroad),
+    timedOut: 100 * s.outcomes.timeout,
+  };
+}
+
+const KEYS = ['reached', 'wrongTurnsPerKm', 'detourM', 'crashed', 'timedOut'];
+
+function driverRows(runs, json) {
+  const rows = [];
+  for (const [k, label] of Object.entries(DRIVERS)) {
+    json.drivers[k] = {};
+    for (const where of Object.keys(PLACES)) {
+      const per = runs.map((r) => figures(r.summaries[k][where]));
+      const out = Object.fromEntries(KEYS.map((f) => [f, acrossSeeds(per.map((p) => p[f]))]));
+      json.drivers[k][where] = out;
+      const reached = `${f1(out.reached.mean)} [${f1(out.reached.lo)}, ${f1(out.reached.hi)}]`;
+      const cells = [label, PLACES[where], reached, f2(out.wrongTurnsPerKm.mean), f1(out.detourM.mean)];
+      rows.push(`| ${cells.concat(f1(out.crashed.mean), f1(out.timedOut.mean)).join(' | ')} |`);
+    }
+  }
+  return rows;
+}
+
+function referenceRows(refs, json) {
+  const rows = [];
+  for (const name of references.NAMES) {
+    json.references[name] = {};
+    for (const where of Object.keys(PLACES)) {
+      const f = figures(refs[where][name]);
+      json.references[name][where] = f;
+      const cells = [`*${references.TITLES[name]}*`, PLACES[where], f1(f.reached), f2(f.wrongTurnsPerKm)];
+      rows.push(`| ${cells.concat(f1(f.detourM), f1(f.crashed), f1(f.timedOut)).join(' | ')} |`);
+    }
+  }
+  return rows;
+}
+
+function summarize(a, runs, tests, refs, elapsedS) {
+  const json = { map: a.map, seeds: a.seeds, pool: a.pool, generations: a.generations, testRoutes: tests, elapsedS };
+  json.drivers = {};
+  json.references = {};
+  const rows = driverRows(runs, json).concat(referenceRows(refs, json));
+  const size = `--seeds ${a.seeds} --fresh ${a.fresh} --test ${a.test} --generations ${a.generations}`;
+  const from = a['corridor-from'];
+  const extras = [a.pool === 'validation' && '--pool validation', from && `--corridor-from ${from}`];
+  const command = ['node cli/navigate.js', size, ...extras.filter(Boolean)].join(' ');
+  const machine = `${os.cpus()[0].model.trim()} (${os.cpus().length} cores) · Node ${process.version}`;
+  const trained = a['corridor-from']
+    ? `the corridor drivers are the \`npm run city\` brains in ${a['corridor-from']} (trained the same way)`
+    : 'both trained here';
+  const md = [
+    `# Reaching a destination on open streets of ${a.map} — measured`,
+    '',
+    `${new Date().toISOString().slice(0, 10)} · ${machine} · \`${command}\` · ${cli.duration(elapsedS)}`,
+    '',
+    `Each seed: a driver evolved on the circuits, then on ${a.map}'s training routes (${a.fresh} drawn afresh every`,
+    `generation, collision feedback, ${a.generations}-generation cap, Table 2 defaults); ${trained}. The corridor`,
+    'driver learns on routes whose side streets are closed; the route-aware driver on open streets, reading its',
+    'plan. Evaluated alone, without dropout, on the same held-out routes with the side streets open',
+    `(${tests.open.test[0]} …, ${tests.open.heldout[0]} …; ${a.test} per place). Mean over seeds, bootstrap`,
+    '95 % interval across seeds. A wrong turn: settling on a street off every shortest way to the destination;',
+    'detour: metres driven beyond the shortest way, reached destinations only. The references drive the',
+    "planned route's centre line, so they never turn wrong.",
+    '',
+    '| driver | routes | reached destination % | wrong turns per km | detour m | crashed or off-road % | timed out % |',
+    '| --- | --- | --- | --- | --- | --- | --- |',
+    ...rows,
+    '',
+    'Map data © OpenStreetMap contributors, ODbL 1.0.',
+    '',
+  ].join('\n');
+  return { md, json };
+}
+
+module.exports = { PLACES, DRIVERS, figures, summarize };

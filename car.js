@@ -27,7 +27,7 @@
     violationMarginPx: 10, // px: d_min, kept between the car's side and a border
   });
 
-  const HIT = Object.freeze({ NONE: 0, BORDER: 1, OBSTACLE: 2, TRAFFIC: 3, ADVERSARY: 4 });
+  const HIT = Object.freeze({ NONE: 0, BORDER: 1, OBSTACLE: 2, TRAFFIC: 3, ADVERSARY: 4, RACER: 5 });
   /** How a car's episode stands: still driving, or how it ended (simulation.js sets it). */
   const STATUS = Object.freeze({ RUNNING: 0, FINISHED: 1, CRASHED: 2, OFFROAD: 3, TIMEOUT: 4 });
 
@@ -209,6 +209,21 @@
       const dy = ay[a0 + j] - y;
       if (dx * dx + dy * dy <= reach2 && utils.polysIntersect(body, o, 8, world.advCorners, (a0 + j) * 8, 8))
         return HIT.ADVERSARY;
+    }
+    return world.peerSolid ? hitRacer(cars, i, world, spec) : HIT.NONE;
+  }
+
+  /** A real race (city/race.js): car i against every other car still driving (status 0). */
+  function hitRacer(cars, i, world, spec) {
+    const reach = 2 * spec.radius;
+    const reach2 = reach * reach;
+    const st = world.peerStatus;
+    for (let j = 0; j < world.peerCount; j++) {
+      if (j === i || st[j] !== STATUS.RUNNING) continue;
+      const dx = cars.x[j] - cars.x[i];
+      const dy = cars.y[j] - cars.y[i];
+      if (dx * dx + dy * dy <= reach2 && utils.polysIntersect(cars.corners, i * 8, 8, cars.corners, j * 8, 8))
+        return HIT.RACER;
     }
     return HIT.NONE;
   }

@@ -100,8 +100,9 @@
   /** Casts the fan of car i (pose from the cars arrays: x, y and the heading's sin / cos).
    * Writes normalised readings (Eq. 5) into out[o ..], and the raw hit distances into
    * dist[o ..] when dist is given, and what each ray hit into kinds[o ..] when kinds is given
-   * (0 nothing, 1 a border or barrier, 2 an obstacle, 3 a traffic car). world supplies the road
-   * (segs + grid), traffic corners and scratch (candidate list, box). Takes indices, not doubles:
+   * (0 nothing, 1 a border or barrier, 2 an obstacle, 3 a vehicle: traffic, an adversary, or in a
+   * real race another racer). world supplies the road (segs + grid), traffic corners and scratch
+   * (candidate list, box). Takes indices, not doubles:
    * a double passed to a call that is not inlined is boxed on the heap, and this loop must not
    * allocate. Returns the number of exact ray–segment tests it did. o is car i's first ray (i ×
    * rayCount); its readings go to out[i × inputs ..] (the same place for the paper's sensor; a split
@@ -191,6 +192,17 @@
       const dy = ay[a0 + j] - y;
       if (dx * dx + dy * dy <= reach2) nearList[near++] = tn + j;
     }
+    // Solid racers (a real race, city/race.js): the other cars still driving, listed as tn + per + j.
+    const pBase = tn + per;
+    if (world.peerSolid) {
+      const st = world.peerStatus;
+      for (let j = 0; j < world.peerCount; j++) {
+        if (j === i || st[j] !== 0) continue; // 0: car.STATUS.RUNNING
+        const dx = cars.x[j] - x;
+        const dy = cars.y[j] - y;
+        if (dx * dx + dy * dy <= reach2) nearList[near++] = pBase + j;
+      }
+    }
     if (s.split) return castSplit(s, world, cars, i, out, o, dist, kinds, m, near);
     const w = i * s.inputs;
     for (let r = 0; r < n; r++) {
@@ -219,8 +231,8 @@
       }
       for (let q = 0; q < near; q++) {
         const id = nearList[q];
-        const cs8 = id < tn ? tc : ac;
-        const b = (id < tn ? id : a0 + id - tn) * 8;
+        const cs8 = id < tn ? tc : id < pBase ? ac : cars.corners;
+        const b = (id < tn ? id : id < pBase ? a0 + id - tn : id - pBase) * 8;
         for (let e = 0; e < 8; e += 2) {
           const f = (e + 2) & 7;
           const sx = cs8[b + f] - cs8[b + e];
@@ -280,8 +292,9 @@
       }
       for (let q = 0; q < near; q++) {
         const id = nearList[q];
-        const cs8 = id < tn ? world.trafficCorners : world.advCorners;
-        const b = (id < tn ? id : a0 + id - tn) * 8;
+        const pBase = tn + world.advPer;
+        const cs8 = id < tn ? world.trafficCorners : id < pBase ? world.advCorners : cars.corners;
+        const b = (id < tn ? id : id < pBase ? a0 + id - tn : id - pBase) * 8;
         for (let e = 0; e < 8; e += 2) {
           const f = (e + 2) & 7;
           const qx = cs8[b + e] - x;

@@ -35,7 +35,9 @@
   }
 
   /** A reusable episode for `count` cars on road rd. options: net, sensor, car (spec), dropoutP,
-   * stallSteps, maxSteps, respawn. All buffers are allocated here, none in the step. */
+   * stallSteps, maxSteps, respawn, solidCars (a real race: the cars collide with and see each other;
+   * otherwise each drives alone, as the paper's population does). All buffers are allocated here,
+   * none in the step. */
   function createEpisode(rd, options) {
     const opts = Object.assign({}, DEFAULTS, options || {});
     const count = opts.count;
@@ -81,15 +83,18 @@
       navCur: new Int32Array(count),
       navAlong: new Float64Array(count),
       navEdge: new Int32Array(count),
+      navPending: new Int32Array(count), // the new street a car is on, not yet settled (−1: none)
+      navPendingSteps: new Int32Array(count),
       wrongTurns: new Int32Array(count),
-      navLoc: new Float64Array(4), // scratch: navigate.locate
+      navLoc: new Float64Array(5), // scratch: navigate.locate
       nearMissPx: opts.nearMissPx,
       rayExtent: rayExtents(sens, spec),
-      hazards: rd.obstacles.length + tr.count + adv.per > 0,
+      hazards: rd.obstacles.length + tr.count + adv.per > 0 || !!opts.solidCars,
       outputs: new Float64Array(count * 2),
       hidden: new Float64Array(net.nHidden),
       rng: new Uint32Array(count),
       hits: new Uint8Array(count), // hits: each car's collision this step (car.HIT)
+      endHit: new Uint8Array(count), // what ended each car's episode (car.HIT; NONE: it did not crash)
       genomes: null,
       genomeStride: net.size,
       overrideIndex: -1,
@@ -97,24 +102,35 @@
       move: new Float64Array(4), // scratch: the segment a car drove this step
       time: 0,
       running: 0,
-      world: {
-        road: rd,
-        candidates: new Int32Array(rd.segs.length / 4 + 1),
-        nearSegs: new Float64Array(rd.segs.length + 4),
-        box: new Float64Array(4),
-        nearTraffic: new Int32Array(tr.count + adv.per + 1),
-        trafficCount: tr.count,
-        trafficX: tr.x,
-        trafficY: tr.y,
-        trafficCorners: tr.corners,
-        trafficRadius: tr.radius,
-        advPer: adv.per,
-        advX: adv.x,
-        advY: adv.y,
-        advCorners: adv.corners, // car i meets adversaries i·advPer …
-      },
+      world: null,
     };
+    ep.world = createWorld(rd, tr, adv, ep.status, opts);
     return ep;
+  }
+
+  /** What the sensor and the collision test read besides the car: the road, the traffic and the
+   * adversaries, the other cars of a real race, and their scratch buffers. */
+  function createWorld(rd, tr, adv, status, opts) {
+    return {
+      road: rd,
+      candidates: new Int32Array(rd.segs.length / 4 + 1),
+      nearSegs: new Float64Array(rd.segs.length + 4),
+      box: new Float64Array(4),
+      nearTraffic: new Int32Array(tr.count + adv.per + (opts.solidCars ? status.length : 0) + 1),
+      trafficCount: tr.count,
+      trafficX: tr.x,
+      trafficY: tr.y,
+      trafficCorners: tr.corners,
+      trafficRadius: tr.radius,
+      advPer: adv.per,
+      advX: adv.x,
+      advY: adv.y,
+      advCorners: adv.corners, // car i meets adversaries i·advPer …
+      // a real race (city/race.js): the cars are solid to each other and seen by each other's rays
+      peerSolid: opts.solidCars ? 1 : 0,
+      peerCount: status.length,
+      peerStatus: status, // the episode's status array
+    };
   }
 
   /** Distance from the car's centre to its body's edge along each ray (a ray's reading minus
@@ -145,14 +161,27 @@
     ep.odometer[i] = 0;
     ep.nearMisses[i] = 0;
     ep.wrongTurns[i] = 0;
+    ep.endHit[i] = car.HIT.NONE;
     ep.navEdge[i] = ep.road.navStartEdge;
+    ep.navPending[i] = -1;
+    ep.navPendingSteps[i] = 0;
     if (ep.road.nav !== null) locateCar(ep, i);
+  }
+
+  /** Puts car i, at rest, at (x, y) heading angleRad before the episode's first step (a race's
+   * grid): on open streets the street it is on is its settled one. */
+  function placeAt(ep, i, x, y, angleRad) {
+    car.placeCar(ep.cars, i, x, y, angleRad, ep.spec);
+    if (ep.road.nav === null) return;
+    locateCar(ep, i);
+    ep.navEdge[i] = ep.navCur[i];
   }
 
   /** Open streets: the street car i is on (kept as it was when no street is near). */
   function locateCar(ep, i) {
     const loc = ep.navLoc;
-    if (!navigate.locate(ep.road.nav, ep.cars.x[i], ep.cars.y[i], loc)) return;
+    const cars = ep.cars;
+    if (!navigate.locate(ep.road.nav, cars.x[i], cars.y[i], -cars.sin[i], -cars.cos[i], loc)) return;
     ep.navCur[i] = loc[0];
     ep.navAlong[i] = loc[1];
   }
@@ -261,26 +290,25 @@
 
   /** Open streets: progress is the drive to go at the start less the drive to go now, on the best
    * way from where the car is (high-water mark; checkpoints are its equal shares of the route's
-   * length, as the gates are). Settling on a new street (past its junction zones) off every
-   * shortest way to the destination is a wrong turn; the plan from there is already known. */
+   * length, as the gates are). Settling on a new street (navigate.DEFAULTS.settleSteps steps on it,
+   * clear of its junctions and of other streets' roads) off every shortest way to the destination
+   * is a wrong turn; the plan from there is already known. */
   function scoreOnStreets(ep, i, violating) {
     const rd = ep.road;
     const nav = rd.nav;
     const cars = ep.cars;
     const loc = ep.navLoc;
-    if (navigate.locate(nav, cars.x[i], cars.y[i], loc)) {
+    if (navigate.locate(nav, cars.x[i], cars.y[i], -cars.sin[i], -cars.cos[i], loc)) {
       const e = loc[0];
       const s = loc[1];
       ep.navCur[i] = e;
       ep.navAlong[i] = s;
       const clear = s > nav.nodeRadius[nav.edgeA[e]] && s < nav.edgeLen[e] - nav.nodeRadius[nav.edgeB[e]];
-      if (e !== ep.navEdge[i] && clear) {
-        const k = loc[3] * 4; // the street's direction there against the car's heading (0 = up, as car.js)
-        const dx = nav.segs[k + 2] - nav.segs[k];
-        const ahead = dx * -cars.sin[i] + (nav.segs[k + 3] - nav.segs[k + 1]) * -cars.cos[i];
-        if (navigate.offPlan(nav, e, ahead >= 0 ? nav.edgeA[e] : nav.edgeB[e])) ep.wrongTurns[i]++;
-        ep.navEdge[i] = e;
-      }
+      if (e === ep.navEdge[i] || !clear || loc[4] !== 0) ep.navPending[i] = -1;
+      else if (ep.navPending[i] !== e) {
+        ep.navPending[i] = e;
+        ep.navPendingSteps[i] = 1;
+      } else if (++ep.navPendingSteps[i] >= navigate.DEFAULTS.settleSteps) settle(ep, i, e, loc[3]);
     }
     const L = rd.routeLengthPx;
     let p = rd.navStartToGo - navigate.toGoAt(nav, ep.navCur[i], ep.navAlong[i]);
@@ -299,6 +327,18 @@
       ep.checkpoints[i] = c;
       ep.sinceCheckpoint[i] = 0;
     } else if (++ep.sinceCheckpoint[i] >= ep.stallSteps) endCar(ep, i, STATUS.TIMEOUT);
+  }
+
+  /** Car i settles on street e (seen on its segment k): a wrong turn when the way it drives e
+   * leaves every shortest way to the destination. */
+  function settle(ep, i, e, k) {
+    const nav = ep.road.nav;
+    const cars = ep.cars;
+    const o = k * 4; // the street's direction there against the car's heading (0 = up, as car.js)
+    const ahead = (nav.segs[o + 2] - nav.segs[o]) * -cars.sin[i] + (nav.segs[o + 3] - nav.segs[o + 1]) * -cars.cos[i];
+    if (navigate.offPlan(nav, e, ahead >= 0 ? nav.edgeA[e] : nav.edgeB[e])) ep.wrongTurns[i]++;
+    ep.navEdge[i] = e;
+    ep.navPending[i] = -1;
   }
 
   /** Beyond the paper (sensor.route): car i's route readings, after its rays — per look-ahead
@@ -334,7 +374,9 @@
    * The phases run one after another over all cars — sense every car, then think, move,
    * collide, score — which gives the same result as car by car (the cars do not interact, and
    * no car's status changes before the last phase) and runs faster: each loop stays small and
-   * monomorphic (bench.js, profile section). */
+   * monomorphic (bench.js, profile section). Solid cars (a real race) do interact: every car senses
+   * the others where the last step left them, and collides with them where this step moved them,
+   * so the order of the cars still changes nothing. */
   function stepEpisode(ep) {
     const rd = ep.road;
     const cars = ep.cars;
@@ -389,6 +431,7 @@
       if (hit === NOT_RUNNING) continue;
       if (hit !== car.HIT.NONE) {
         ep.steps[i]++;
+        ep.endHit[i] = hit;
         endCar(ep, i, hit === car.HIT.BORDER ? STATUS.OFFROAD : STATUS.CRASHED);
       } else scoreCar(ep, i);
     }
@@ -434,6 +477,7 @@
     stepEpisode,
     runEpisode,
     leader,
+    placeAt,
     scoreCar,
     endCar,
   }; // scoreCar, endCar: for bench/profile.js

@@ -16,6 +16,10 @@
   const DEFAULTS = Object.freeze({
     zoneMarginPx: 12, // px beyond a junction's widest street half-width where a car is "at" the junction
     locateSlackPx: 8, // px beyond the widest half-width searched round a car for its street
+    // steps a car must be on a new street, clear of the junctions and of every other street's road,
+    // before it counts as settled there (a car drifting across a fork's other road for a moment did
+    // not turn into it)
+    settleSteps: 20,
   });
 
   const cache = new WeakMap(); // graph (createGraph) → street geometry
@@ -65,6 +69,7 @@
       edgeB: Int32Array.from(g.edges, (ed) => ed.b),
       edgeLen: Float64Array.from(g.edges, (ed) => ed.length),
       edgeOneway: Uint8Array.from(g.edges, (ed) => (ed.oneway ? 1 : 0)),
+      edgeHalf: Float64Array.from(g.edges, (ed) => ed.width / 2),
       ptStart,
       ptX,
       ptY,
@@ -88,12 +93,17 @@
    * nextEdge and nextForward, and scratch for locate. */
   function buildNav(g, to) {
     const plan = graph.distancesTo(g, to);
-    return Object.assign({ to, loc: new Float64Array(4) }, streets(g), plan);
+    return Object.assign({ to }, streets(g), plan);
   }
 
-  /** Writes into out [edge, arc length along it from its a end, distance, segment] the street
-   * centre line nearest (x, y) within reachPx; returns false (out untouched) when there is none. */
-  function locate(nav, x, y, out) {
+  /** Writes into out [edge, arc length along it from its a end, distance, segment, shared] the street a car
+   * at (x, y) heading (fx, fy) (a unit vector) is on: of the centre lines within reachPx, the
+   * nearest one whose road it is inside (within the street's half-width), going its way (a one-way
+   * street driven the other way comes last); returns false (out untouched) when none is near.
+   * (Nearest alone would put a car on one carriageway of a dual carriageway onto the other.)
+   * shared is 1 when the car is inside another street's road too (a fork at a shallow angle, streets
+   * side by side), where which street it is on is not yet decided. */
+  function locate(nav, x, y, fx, fy, out) {
     const box = nav.box;
     const r = nav.reachPx;
     box[0] = x - r;
@@ -103,8 +113,11 @@
     const n = grid.collectSegments(nav.grid, box, nav.candidates);
     const segs = nav.segs;
     let best = -1;
-    let bestD2 = r * r;
+    let bestCost = Infinity;
     let bestT = 0;
+    let bestD = 0;
+    let firstInside = -1; // the first street whose road holds the car
+    let shared = 0; // and another one does too
     for (let c = 0; c < n; c++) {
       const k = nav.candidates[c];
       const o = k * 4;
@@ -115,19 +128,28 @@
       t = t < 0 ? 0 : t > 1 ? 1 : t;
       const dx = segs[o] + t * vx - x;
       const dy = segs[o + 1] + t * vy - y;
-      const d2 = dx * dx + dy * dy;
-      if (d2 < bestD2) {
-        bestD2 = d2;
+      const d = Math.sqrt(dx * dx + dy * dy);
+      if (d > r) continue;
+      const e = nav.segEdge[k];
+      let cost = d;
+      if (d > nav.edgeHalf[e]) cost += 2 * r; // outside this street's road
+      else if (firstInside < 0) firstInside = e;
+      else if (e !== firstInside) shared = 1;
+      if (nav.edgeOneway[e] === 1 && vx * fx + vy * fy < 0) cost += 4 * r; // against a one-way street
+      if (cost < bestCost) {
+        bestCost = cost;
         best = k;
         bestT = t;
+        bestD = d;
       }
     }
     if (best < 0) return false;
     const o = best * 4;
     out[0] = nav.segEdge[best];
     out[1] = nav.segS0[best] + bestT * Math.hypot(segs[o + 2] - segs[o], segs[o + 3] - segs[o + 1]);
-    out[2] = Math.sqrt(bestD2);
+    out[2] = bestD;
     out[3] = best;
+    out[4] = shared;
     return true;
   }
 

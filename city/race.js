@@ -3,18 +3,29 @@
  * Owns: the race's track (the map with the route from → via… → to), the countdown, finish
  * detection, standings, and the record that replays a race exactly (the brains are
  * deterministic without dropout, so the person's controls per step are all it needs).
- * DOM-free; must not import anything but road, network, simulation and cityroutes.
+ * DOM-free; must not import anything but utils, road, roadpath, car, network, sensor, simulation
+ * and cityroutes.
  *
- * Racers are ghosts to one another (as the population is in training): they race the same
- * road, traffic and adversaries, and do not collide with each other.
+ * Two kinds of race. The corridor race (the default, as the paper's Phase 3): the route's side
+ * streets are closed, and the racers are ghosts to one another (as the population is in
+ * training): they race the same road, traffic and adversaries, and do not collide. The real race
+ * (options.open, issue 17): the streets are open, each racer finds its own way to the destination
+ * (progress and standings are the drive still to go, city/navigate.js, re-planned from wherever it
+ * is), the racers are solid to each other and seen by each other's rays, and they start in single
+ * file on the route's lane, in an order drawn from the race's seed. Every racer reads the
+ * route-aware sensor (the rays plus two route readings); a paper [8-10-2] brain races as one with
+ * zero weights on the route readings, which drives exactly as it does alone (embedRays).
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('city/race', [
+  'utils',
   'road',
+  'roadpath',
+  'car',
   'network',
   'sensor',
   'simulation',
   'city/cityroutes',
-], function (road, network, sensor, simulation, cityroutes) {
+], function (utils, road, roadpath, car, network, sensor, simulation, cityroutes) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -23,7 +34,11 @@
     seed: 1, // traffic and adversaries of the race
     adversaries: 0, // adversary level on the route (cityroutes.js): 0 none, 1–3
     extras: true, // the route's passive traffic and road-works blocks (cityroutes.js)
+    open: false, // a real race: open streets, solid racers, each its own way (see above)
+    gridGapPx: 60, // px between racers on the real race's starting grid (a car is 50 px long)
   });
+
+  const ROUTE_SHAPE = Object.freeze([10, 10, 2]); // the real race's network: 8 rays + 2 route readings
 
   /** The race's track: map data with the route from → via… → to and its traffic. */
   function raceTrack(mapData, from, to, options) {
@@ -34,10 +49,17 @@
       o.seed,
       Object.assign({ adversaries: o.adversaries }, o.extras ? {} : { traffic: 0, blocks: 0 }),
     );
+    const route = Object.assign({}, mapData.route, { from, to, via: o.via || [] });
+    if (o.open) {
+      if (o.via && o.via.length) throw new Error('a real race leads to one destination: it has no stops on the way');
+      delete route.via;
+      delete route.closeSideStreets;
+      route.open = true;
+    }
     return Object.assign({}, mapData, {
       name: `${mapData.name}-race`,
-      title: `${mapData.title || mapData.name} · race`,
-      route: Object.assign({}, mapData.route, { from, to, via: o.via || [] }),
+      title: `${mapData.title || mapData.name} · ${o.open ? 'real race' : 'race'}`,
+      route,
       traffic: r.traffic,
       obstacles: (mapData.obstacles || []).filter((ob) => !ob.block).concat(r.blocks),
       start: undefined,
@@ -57,30 +79,87 @@
       same(s.raySpreadRad, d.raySpreadRad);
   }
 
-  /** A race on map data. racers: [{ name, genome (Float64Array of an [8-10-2] brain) | null for
-   * the person }], at most one person. options: DEFAULTS plus via (node indices). */
+  /** Can a brain of this shape and sensor race in a real race? The paper's racers (canRace) and
+   * route-aware [10-10-2] brains of the paper's 8 rays plus the route readings. */
+  function canRaceOpen(shape, s) {
+    if (canRace(shape, s)) return true;
+    if (shape.join('-') !== ROUTE_SHAPE.join('-') || !s || !s.route || s.split) return false;
+    return canRace([8, 10, 2], Object.assign({}, s, { route: false }));
+  }
+
+  /** An [8-10-2] genome as a [10-10-2] one whose two extra inputs (the route readings) have zero
+   * weight: the same sums in the same order plus two zero terms, so it drives bit for bit the same. */
+  function embedRays(genome) {
+    const small = network.createNetwork([8, 10, 2]);
+    const big = network.createNetwork(ROUTE_SHAPE);
+    const out = new Float64Array(big.size);
+    for (let j = 0; j < 10; j++) for (let k = 0; k < 8; k++) out[j * 10 + k] = genome[j * 8 + k];
+    out.set(genome.subarray(small.offsets.b1), big.offsets.b1); // b1, w2, b2: the same after w1
+    return out;
+  }
+
+  /** The racers' genomes in one array for the race's network: [8-10-2] brains in a corridor race;
+   * in a real race [10-10-2] route-aware brains (racer.route) as they are, [8-10-2] ones embedded. */
+  function raceGenomes(racers, net, open) {
+    const genomes = new Float64Array(racers.length * net.size);
+    const paper = network.createNetwork([8, 10, 2]).size;
+    racers.forEach((r, i) => {
+      if (!r.genome) return;
+      const fits = r.route ? open && r.genome.length === net.size : r.genome.length === paper;
+      if (!fits) {
+        const want = open ? `[8-10-2] or, route-aware, [10-10-2] (${paper} or ${net.size} numbers)` : '[8-10-2]';
+        const what = r.route && !open ? ' (route-aware brains race in a real race only)' : '';
+        throw new Error(`${r.name}: a racer's brain must be ${want}, got ${r.genome.length}${what}`);
+      }
+      genomes.set(r.route || !open ? r.genome : embedRays(r.genome), i * net.size);
+    });
+    return genomes;
+  }
+
+  /** The real race's grid: single file on the route's lane from its start line, every gridGapPx,
+   * in an order drawn from the race's seed (the person draws like everyone). */
+  function placeGrid(ep, o) {
+    const rd = ep.road;
+    const order = Array.from({ length: ep.count }, (_, i) => i);
+    const rng = utils.createRng(utils.deriveSeed(o.seed, 79));
+    for (let k = order.length - 1; k > 0; k--) {
+      const j = utils.randInt(rng, k + 1); // Fisher–Yates
+      [order[k], order[j]] = [order[j], order[k]];
+    }
+    const tmp = new Float64Array(5);
+    const off = rd.city.startOffsetPx;
+    order.forEach((i, k) => {
+      roadpath.pointAt(rd.path, rd.startAlong + k * o.gridGapPx, tmp, 0);
+      const x = tmp[0] - tmp[3] * off;
+      const y = tmp[1] + tmp[2] * off;
+      simulation.placeAt(ep, i, x, y, roadpath.headingOf(tmp[2], tmp[3]));
+    });
+    return order;
+  }
+
+  /** A race on map data. racers: [{ name, genome (Float64Array of an [8-10-2] brain, or with route
+   * true of a route-aware [10-10-2] one) | null for the person }], at most one person. options:
+   * DEFAULTS plus via (node indices; not in a real race). */
   function createRace(mapData, from, to, racers, options) {
     const o = Object.assign({}, DEFAULTS, options || {});
     if (!racers.length) throw new Error('a race needs at least one racer');
     if (racers.filter((r) => !r.genome).length > 1) throw new Error('only one person can drive (the keyboard)');
     const data = raceTrack(mapData, from, to, o);
     const rd = road.buildRoad(data, `${mapData.name} race`);
-    const net = network.createNetwork('8-10-2');
-    const genomes = new Float64Array(racers.length * net.size);
-    racers.forEach((r, i) => {
-      if (!r.genome) return;
-      if (r.genome.length !== net.size)
-        throw new Error(`${r.name}: a racer's brain must be [8-10-2] (${net.size} numbers), got ${r.genome.length}`);
-      genomes.set(r.genome, i * net.size);
-    });
-    const ep = simulation.createEpisode(rd, { count: racers.length, net, dropoutP: 0, stallSteps: o.stallSteps });
+    const net = network.createNetwork(o.open ? ROUTE_SHAPE : [8, 10, 2]);
+    const genomes = raceGenomes(racers, net, o.open);
+    const sens = sensor.createSensor({ route: o.open });
+    const settings = { count: racers.length, net, sensor: sens, dropoutP: 0, stallSteps: o.stallSteps };
+    const ep = simulation.createEpisode(rd, Object.assign(settings, { solidCars: o.open }));
     simulation.resetEpisode(
       ep,
       genomes,
       racers.map((_, i) => i),
     );
+    const grid = o.open ? placeGrid(ep, o) : null;
     ep.overrideIndex = racers.findIndex((r) => !r.genome);
     return {
+      grid, // a real race: the racers' order on the grid, front last
       options: o,
       mapData,
       from,
@@ -142,6 +221,8 @@
       progressPx: ep.progress[i],
       progressShare: ep.progress[i] / race.rd.routeLengthPx,
       timeS: race.finishStep[i] >= 0 ? race.finishStep[i] / 60 : null,
+      // what a crashed racer hit: 'border', 'obstacle', 'traffic', 'adversary' or 'racer' (null: no crash)
+      crashedInto: ep.endHit[i] ? hitName(ep.endHit[i]) : null,
     }));
     const group = (r) => (r.timeS !== null ? 0 : r.status === 'crashed' || r.status === 'offroad' ? 2 : 1);
     rows.sort((a, b) => {
@@ -155,6 +236,11 @@
     });
     return rows;
   }
+
+  const hitName = (h) =>
+    Object.keys(car.HIT)
+      .find((k) => car.HIT[k] === h)
+      .toLowerCase();
 
   /** The HUD's first line: 'replay', 'race' while it runs, and at the end 'race over' — or, when
    * every racer crashed or ran out of time, that nobody reached the finish. */
@@ -173,5 +259,17 @@
     return again;
   }
 
-  return { DEFAULTS, canRace, raceTrack, createRace, stepRace, standings, headline, replay };
+  return {
+    DEFAULTS,
+    ROUTE_SHAPE,
+    canRace,
+    canRaceOpen,
+    embedRays,
+    raceTrack,
+    createRace,
+    stepRace,
+    standings,
+    headline,
+    replay,
+  };
 });

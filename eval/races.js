@@ -14,6 +14,8 @@
     pool: 'test', // route seeds: 'test' (training area, never trained on) or 'heldout' (held-out area)
     adversaries: 0, // adversary level of the races (0: the page's default)
     maxSteps: 20000, // a race that has not ended by then is stopped (every racer still out counts as not finished)
+    open: false, // real races (city/race.js): open streets, solid racers; racers may be route-aware
+    deadHeatS: 0.5, // s: every racer finishing within this of the winner is a dead heat, not a race decided
   });
 
   /** Runs one race to its end: from → to on mapData with racers [{ name, genome }]. */
@@ -25,21 +27,26 @@
     return race.standings(r);
   }
 
-  /** Races every racer together on `races` routes of the pool: { races: [{ seed, rows }], finished,
-   * runs, byRacer: { name: finished } }. */
+  /** Races every racer together on `races` routes of the pool: { races: [{ seed, rows, outcome }],
+   * finished, runs, byRacer: { name: finished }, racerCrashes (racers out by hitting a racer),
+   * outcomes: { decided, 'dead heat', 'nobody finished' } }. racers: [{ name, genome, route? }]. */
   function raceCheck(mapData, racers, options) {
     const o = Object.assign({}, DEFAULTS, options || {});
     const first = cityroutes.RANGES[o.pool][0];
-    const out = { races: [], finished: 0, runs: 0, byRacer: {} };
+    const out = { races: [], finished: 0, runs: 0, byRacer: {}, racerCrashes: 0 };
+    out.outcomes = { decided: 0, 'dead heat': 0, 'nobody finished': 0 };
     for (const rc of racers) out.byRacer[rc.name] = 0;
     for (let k = 0; k < o.races; k++) {
       const seed = first + 500000 + k; // routes of the pool that the metrics' first routes do not use
       const pick = cityroutes.pickRoute(mapData, seed);
-      const settings = { seed, adversaries: o.adversaries, maxSteps: o.maxSteps };
+      const settings = { seed, adversaries: o.adversaries, maxSteps: o.maxSteps, open: o.open };
       const rows = runRace(mapData, pick.from, pick.to, racers, settings);
-      out.races.push({ seed, from: pick.from, to: pick.to, rows });
+      const outcome = outcomeOf(rows, o);
+      out.races.push({ seed, from: pick.from, to: pick.to, rows, outcome });
+      out.outcomes[outcome]++;
       for (const row of rows) {
         out.runs++;
+        if (row.crashedInto === 'racer') out.racerCrashes++;
         if (row.timeS !== null) {
           out.finished++;
           out.byRacer[row.name]++;
@@ -47,6 +54,15 @@
       }
     }
     return out;
+  }
+
+  /** How a race ended: 'decided' (someone won, and not every racer in a dead heat with the winner),
+   * 'dead heat' (all finished within deadHeatS of the winner), or 'nobody finished'. */
+  function outcomeOf(rows, o) {
+    const times = rows.filter((r) => r.timeS !== null).map((r) => r.timeS);
+    if (!times.length) return 'nobody finished';
+    const all = times.length === rows.length;
+    return all && rows.length > 1 && Math.max(...times) - Math.min(...times) < o.deadHeatS ? 'dead heat' : 'decided';
   }
 
   return { DEFAULTS, runRace, raceCheck };

@@ -42,19 +42,20 @@ const UP = 0; // car.js: heading 0 is up (−y)
 const EAST = -Math.PI / 2;
 
 /** An episode of one parked car with route inputs, and a way to put the car at (x, y, heading)
- * and run two steps there (the parked brain does not move it; a step senses where the last one
- * left the car, so the second step's readings are those of the new place). `progress` sets a
+ * and run steps there (the parked brain does not move it): enough for it to settle on the street
+ * (navigate.DEFAULTS.settleSteps), and a step senses where the last one left the car, so the
+ * readings are those of the new place. `progress` sets a
  * corridor car's route progress, which its readings follow (a teleported car crosses no gate). */
 function teleportEpisode(rd) {
   const s = sensor.createSensor({ route: true });
   const net = network.createNetwork([s.inputs, 4, 2]);
   const ep = simulation.createEpisode(rd, { count: 1, sensor: s, net, stallSteps: 1000 });
   simulation.resetEpisode(ep, new Float64Array(net.size));
-  const at = (x, y, heading, progress) => {
+  const at = (x, y, heading, progress, steps) => {
     car.placeCar(ep.cars, 0, x, y, heading, ep.spec);
     if (progress !== undefined) ep.progress[0] = progress;
-    simulation.stepEpisode(ep);
-    simulation.stepEpisode(ep);
+    const n = steps === undefined ? navigate.DEFAULTS.settleSteps + 1 : steps;
+    for (let k = 0; k < n; k++) simulation.stepEpisode(ep);
     return Array.from(ep.readings.slice(s.routeBase, s.routeBase + 2));
   };
   return { ep, at };
@@ -114,6 +115,29 @@ test('a wrong turn is counted once, the plan is re-made from there, and the dest
   const m = metrics.carMetrics(metrics.createRecorder(ep), 0);
   assert.equal(m.wrongTurns, 1);
   assert.equal(metrics.summarize([m]).wrongTurns, 1);
+});
+
+test('a moment on another street is no wrong turn; the expert following the plan makes none', () => {
+  const { ep, at } = teleportEpisode(road.buildRoad(ladder({ open: true }), 'ladder.json'));
+  at(0, -300, UP);
+  at(150, -600, EAST, undefined, navigate.DEFAULTS.settleSteps - 2); // not long enough to settle
+  at(0, -900, UP);
+  assert.equal(ep.wrongTurns[0], 0);
+  const bc = require('../optimizers/bc.js');
+  let wrong = 0;
+  for (const name of nodeio.expandTracks('helsinki:validation:16:open')) {
+    const rd = nodeio.loadTrack(name);
+    const net = network.createNetwork('8-10-2');
+    const e = simulation.createEpisode(rd, { count: 1, net, dropoutP: 0 });
+    simulation.resetEpisode(e, new Float64Array(net.size), [0]);
+    e.overrideIndex = 0;
+    while (e.running > 0) {
+      bc.expertControls(e, 0, e.override, 0, { blind: false });
+      simulation.stepEpisode(e);
+    }
+    wrong += e.wrongTurns[0];
+  }
+  assert.equal(wrong, 0, 'forks at shallow angles and dual carriageways are not wrong turns');
 });
 
 test('on the plan the route readings match the corridor\'s; a U-turn is read as behind', () => {

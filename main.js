@@ -51,11 +51,12 @@
     },
   });
   parts.city = cityui.attach(S, notices, parts.tracks, followTrack); // routes, maps, crash heat map
-  parts.racing = raceui.attach(S, store, notices, window.DEMO_BRAINS, () => {
+  const onRace = () => {
     cam.mode = 'follow';
     camera.recentre(cam);
     picture.redrawChart(parts.pic);
-  });
+  };
+  parts.racing = raceui.attach(S, store, notices, window.DEMO_BRAINS, onRace, window.ROUTE_BRAINS);
   parts.editor = editui.attach(S, store, notices, {
     onTrain: (name) => {
       parts.tracks.add(name);
@@ -102,6 +103,7 @@
     res3d: parts.pic.res3d,
     draw: () => picture.draw(parts.pic),
     view3d: () => parts.pic.mode3d,
+    plan: () => parts.city.plan(), // open streets: the followed car's plan as drawn
     worker: () => lp.worker.stats(),
     get noWorker() {
       return lp.noWorker;

@@ -86,6 +86,8 @@
       navPending: new Int32Array(count), // the new street a car is on, not yet settled (−1: none)
       navPendingSteps: new Int32Array(count),
       wrongTurns: new Int32Array(count),
+      replanX: new Float64Array(count), // where each car last turned wrong (the plan was re-made; NaN: never)
+      replanY: new Float64Array(count),
       navLoc: new Float64Array(5), // scratch: navigate.locate
       nearMissPx: opts.nearMissPx,
       rayExtent: rayExtents(sens, spec),
@@ -161,6 +163,8 @@
     ep.odometer[i] = 0;
     ep.nearMisses[i] = 0;
     ep.wrongTurns[i] = 0;
+    ep.replanX[i] = NaN;
+    ep.replanY[i] = NaN;
     ep.endHit[i] = car.HIT.NONE;
     ep.navEdge[i] = ep.road.navStartEdge;
     ep.navPending[i] = -1;
@@ -336,7 +340,11 @@
     const cars = ep.cars;
     const o = k * 4; // the street's direction there against the car's heading (0 = up, as car.js)
     const ahead = (nav.segs[o + 2] - nav.segs[o]) * -cars.sin[i] + (nav.segs[o + 3] - nav.segs[o + 1]) * -cars.cos[i];
-    if (navigate.offPlan(nav, e, ahead >= 0 ? nav.edgeA[e] : nav.edgeB[e])) ep.wrongTurns[i]++;
+    if (navigate.offPlan(nav, e, ahead >= 0 ? nav.edgeA[e] : nav.edgeB[e])) {
+      ep.wrongTurns[i]++;
+      ep.replanX[i] = cars.x[i];
+      ep.replanY[i] = cars.y[i];
+    }
     ep.navEdge[i] = e;
     ep.navPending[i] = -1;
   }

@@ -207,6 +207,40 @@
     return out;
   }
 
+  /** The plan from arc length s of edge e to the destination as a polyline, into xs, ys (array-likes
+   * of at least 2 points; the line stops when they are full); returns the number of points. */
+  function planLine(nav, e, s, xs, ys) {
+    const max = xs.length;
+    let n = 0;
+    const push = (x, y) => {
+      if (n < max) {
+        xs[n] = x;
+        ys[n] = y;
+        n++;
+      }
+    };
+    const tmp = [0, 0];
+    pointOn(nav, e, s, tmp);
+    push(tmp[0], tmp[1]);
+    const toB = towardB(nav, e, s);
+    const p0 = nav.ptStart[e];
+    const p1 = nav.ptStart[e + 1] - 1;
+    if (toB) for (let p = p0; p <= p1; p++) if (nav.ptS[p] > s) push(nav.ptX[p], nav.ptY[p]);
+    if (!toB) for (let p = p1; p >= p0; p--) if (nav.ptS[p] < s) push(nav.ptX[p], nav.ptY[p]);
+    let v = toB ? nav.edgeB[e] : nav.edgeA[e];
+    for (let hops = 0; hops < nav.edgeLen.length && n < max; hops++) {
+      const ne = nav.nextEdge[v];
+      if (ne < 0) break;
+      const fwd = nav.nextForward[v] === 1;
+      const q0 = nav.ptStart[ne];
+      const q1 = nav.ptStart[ne + 1] - 1;
+      if (fwd) for (let p = q0 + 1; p <= q1; p++) push(nav.ptX[p], nav.ptY[p]);
+      else for (let p = q1 - 1; p >= q0; p--) push(nav.ptX[p], nav.ptY[p]);
+      v = fwd ? nav.edgeB[ne] : nav.edgeA[ne];
+    }
+    return n;
+  }
+
   /** The point at arc length s (from the a end) of edge e, into out[0], out[1]. */
   function pointOn(nav, e, s, out) {
     const p0 = nav.ptStart[e];
@@ -220,5 +254,5 @@
     return out;
   }
 
-  return { DEFAULTS, buildNav, locate, towardB, toGoAt, offPlan, pointAhead, pointOn };
+  return { DEFAULTS, buildNav, locate, towardB, toGoAt, offPlan, pointAhead, pointOn, planLine };
 });

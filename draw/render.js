@@ -30,6 +30,8 @@
     routeFar: 'rgba(74,163,255,0.9)', // the route seen from far away (the whole map)
     barrier: '#ff6b5e',
     adversary: '#ff9f1c',
+    plan: 'rgba(56,232,224,0.75)', // open streets: the followed car's plan
+    replan: '#ff4fd8', // where it last turned wrong
   });
 
   const cache = new WeakMap(); // road → { fill: Path2D, borders: Path2D, lanes: Path2D, bounds }
@@ -148,7 +150,8 @@
   }
 
   /** Draws one frame. scene = { road, episode, focus, heat? (crashmap.heat), marks?, racers? (race
-   * mode), preview? (a planned route: xs, ys) }, view = { x, y, zoom }, w × h in CSS px. */
+   * mode), preview? (a planned route: xs, ys), plan? (open streets: xs, ys, replan) }, view = { x, y,
+   * zoom }, w × h in CSS px. */
   function drawScene(ctx, w, h, view, scene) {
     const rd = scene.road;
     const ep = scene.episode;
@@ -181,6 +184,7 @@
       if (focus >= 0) drawFocus(ctx, ep, focus, px);
     }
     drawPreview(ctx, scene.preview, px);
+    drawPlan(ctx, scene.plan, px);
     drawMarks(ctx, scene.marks, px);
     ctx.restore();
   }
@@ -271,6 +275,23 @@
     }
     ctx.globalAlpha = 1;
     if (focus >= 0) drawFocus(ctx, ep, focus, px, racers[focus] && racers[focus].color);
+  }
+
+  /** Open streets: the followed car's plan to the destination from where it is (a cyan line), and
+   * the place it last turned wrong and re-planned (a magenta ring). */
+  function drawPlan(ctx, plan, px) {
+    if (!plan) return;
+    ctx.beginPath();
+    for (let i = 0; i < plan.xs.length; i++) ctx.lineTo(plan.xs[i], plan.ys[i]);
+    ctx.lineWidth = Math.max(4 * px, 3);
+    ctx.strokeStyle = COLORS.plan;
+    ctx.stroke();
+    if (!plan.replan) return;
+    ctx.lineWidth = 3 * px;
+    ctx.strokeStyle = COLORS.replan;
+    ctx.beginPath();
+    ctx.arc(plan.replan.x, plan.replan.y, 10 * px + 20, 0, 2 * Math.PI);
+    ctx.stroke();
   }
 
   /** Destination (chequered ring) and stops (rings) of a race. */

@@ -1,5 +1,6 @@
-/* page/cityui.js — the page's city-map controls: routes (new route from a pool), opening an .osm
- * file, the map attribution, and the crash heat map (which generations it shows). Browser-only;
+/* page/cityui.js — the page's city-map controls: routes (new route from a pool, adversaries, open
+ * streets), opening an .osm file, the map attribution, the crash heat map (which generations it
+ * shows), and on open streets the followed car's plan and where it last re-planned. Browser-only;
  * all text from map files is set with textContent, never as HTML.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('page/cityui', [
@@ -8,8 +9,9 @@
   'page/mapload',
   'city/cityroutes',
   'city/cityroad',
+  'city/navigate',
   'eval/crashmap',
-], function (dom, session, mapload, cityroutes, cityroad, crashmap) {
+], function (dom, session, mapload, cityroutes, cityroad, navigate, crashmap) {
   'use strict';
 
   const $ = dom.$;
@@ -36,20 +38,25 @@
       e.target.value = '';
     });
     dom.on('route-adv', 'change', notices.guarded(() => setAdversaries(ui)));
+    dom.on('route-open', 'change', notices.guarded(() => setAdversaries(ui)));
+    ui.planXs = new Float64Array(4096); // the followed car's plan (navigate.planLine), redrawn each frame
+    ui.planYs = new Float64Array(4096);
     dom.on('heat-on', 'change', () => {
       ui.heatChosen = true;
     });
     dom.on('heat-gen', 'input', () => {
       ui.followLatest = Number($('heat-gen').value) >= Number($('heat-gen').max);
     });
-    return { actions, heat: () => heat(ui), update: () => update(ui), street: (i) => street(S, i) };
+    const street = (i) => streetOf(S, i);
+    return { actions, heat: () => heat(ui), update: () => update(ui), street, plan: () => plan(ui) };
   }
 
-  /** The adversary level chosen applies to the route driven now (the same route, rebuilt). */
+  /** The adversary level and open streets chosen apply to the route driven now (the same route,
+   * rebuilt). */
   function setAdversaries(ui) {
     const level = Number($('route-adv').value);
     const v = cityroutes.parseName(ui.S.trackName);
-    if (v) session.setRoute(ui.S, v.seed, level);
+    if (v) session.setRoute(ui.S, v.seed, level, $('route-open').checked);
     else newRoute(ui); // the map's own route has no seed: a route of the chosen pool, with them
     ui.onTrackChange();
   }
@@ -58,8 +65,22 @@
   function newRoute(ui) {
     const pool = $('route-pool').value;
     const range = cityroutes.RANGES[pool];
-    session.setRoute(ui.S, range[0] + ui.nextSeed[pool]++, Number($('route-adv').value));
+    const seed = range[0] + ui.nextSeed[pool]++;
+    session.setRoute(ui.S, seed, Number($('route-adv').value), $('route-open').checked);
     ui.onTrackChange();
+  }
+
+  /** On open streets, what draw/render.js draws for the followed car: its plan to the destination
+   * from where it is ({ xs, ys }) and where it last turned wrong and re-planned (or null). */
+  function plan(ui) {
+    const S = ui.S;
+    const rd = S.road;
+    const ep = S.episode;
+    const i = S.focus;
+    if (!rd.nav || i < 0 || ep.status[i] !== 0) return null; // 0: car.STATUS.RUNNING
+    const n = navigate.planLine(rd.nav, ep.navCur[i], ep.navAlong[i], ui.planXs, ui.planYs);
+    const replan = Number.isNaN(ep.replanX[i]) ? null : { x: ep.replanX[i], y: ep.replanY[i] };
+    return { xs: ui.planXs.subarray(0, n), ys: ui.planYs.subarray(0, n), replan, wrongTurns: ep.wrongTurns[i] };
   }
 
   /** An .osm file picked or dropped: read (in a worker when big), then driven on. */
@@ -108,6 +129,7 @@
     if (!ui.heatChosen) $('heat-on').checked = city;
     const route = cityroutes.parseName(S.trackName); // the level shown is the route's own: nothing carries over
     if (S.mode !== 'race') $('route-adv').value = String(route ? route.level : 0);
+    if (S.mode !== 'race') $('route-open').checked = !!rd.nav;
     $('city-row').hidden = !city;
     const attribution = rd.source.attribution || '';
     $('attribution').hidden = !attribution;
@@ -142,10 +164,13 @@
     $('crash-trend').textContent = trend.length ? `crashes per generation: ${counts}` : '';
   }
 
-  /** The street the followed car is on, for the HUD (route progress → the route's edge). */
-  function street(S, i) {
+  /** The street the followed car is on, for the HUD: on open streets the one it is on, on a
+   * corridor the route's edge at its progress. */
+  function streetOf(S, i) {
     const rd = S.road;
-    return rd.city ? cityroad.streetAt(rd.city, rd.startAlong + S.episode.progress[i]) : '';
+    if (!rd.city) return '';
+    if (rd.nav) return rd.city.g.edges[S.episode.navCur[i]].name;
+    return cityroad.streetAt(rd.city, rd.startAlong + S.episode.progress[i]);
   }
 
   return { attach };

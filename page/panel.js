@@ -142,6 +142,7 @@
     if (S.road.city) {
       lines.push(`street       ${parts.city.street(i) || '(unnamed)'}`); // a street name is text: textContent
       lines.push(`near misses  ${ep.nearMisses[i]}`);
+      if (S.road.nav) lines.push(`wrong turns  ${ep.wrongTurns[i]}`);
     }
     $('hud').textContent = lines.join('\n');
     const nr = ep.sensor.rayCount;

@@ -18,7 +18,7 @@
   const BUTTON_3D = Object.freeze({ chase: '3D: first person', first: '2D view' });
 
   /** layers: what the UI parts add to the scene, asked each frame — editor ({ active, draw }),
-   * race ({ scene () → { marks, racers } }), city ({ heat () }). perf: where the 3D view's
+   * race ({ scene () → { marks, racers } }), city ({ heat (), plan () }). perf: where the 3D view's
    * triangle and pixel counts go. */
   function createPicture(S, cam, perf, layers) {
     return { S, cam, perf, layers, mode3d: null, r3: null, res3d: resolution.createResolution(), chartLength: -1 };
@@ -41,6 +41,7 @@
       marks: rs.marks,
       racers: rs.racers,
       preview: rs.preview || null,
+      plan: layers.city.plan(),
     };
     if (pic.mode3d) draw3d(pic, state);
     else {

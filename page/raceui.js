@@ -18,9 +18,11 @@
   const PICK_REACH_PX = 400; // a click farther than this from every node picks nothing
 
   /** store: localStorage or null (its brain may race). demoBrains: the shipped city brains
-   * (demos/city-brains.js). onStart (): after a race or its replay began (the camera follows). */
-  function attach(S, store, notices, demoBrains, onStart) {
+   * (demos/city-brains.js); routeBrains: the shipped route-aware brains (demos/route-brains.js),
+   * which race in a real race. onStart (): after a race or its replay began (the camera follows). */
+  function attach(S, store, notices, demoBrains, onStart, routeBrains) {
     const ui = { S, store, notices, demoBrains: demoBrains || [], onStart, shown: '' };
+    ui.routeBrains = routeBrains || [];
     ui.pick = { to: -1, via: [], g: null }; // g: the map graph the picked nodes belong to
     ui.previewKey = ''; // the stops previewLine (the route shown before the race) was found for
     ui.previewG = null;
@@ -40,24 +42,34 @@
     return { actions, scene: () => scene(ui), hud: () => hud(S), update: () => update(ui), pick: ui.pick, COLORS };
   }
 
-  /** Every brain that can race now, with whether it is ticked at first. */
+  /** Every brain that can race now (in a real race, route-aware brains too), with whether it is
+   * ticked at first. */
   function candidates(ui) {
     const S = ui.S;
+    const open = $('race-open').checked;
+    const can = open ? race.canRaceOpen : race.canRace;
     const list = [{ id: 'you', name: 'You (arrow keys)', genome: null, on: true }];
     ui.demoBrains.forEach((b, k) => {
       const name = b.name || `City brain ${k + 1}`;
       list.push({ id: `demo${k}`, name, genome: Float64Array.from(b.genome), on: true });
     });
+    if (open) {
+      ui.routeBrains.forEach((b, k) => {
+        const name = b.name || `Route-aware brain ${k + 1}`;
+        list.push({ id: `route${k}`, name, genome: Float64Array.from(b.genome), route: true, on: true });
+      });
+    }
+    const offer = (id, name, shape, sens, genome) => {
+      if (can(shape, sens)) list.push({ id, name, genome, route: !!(sens && sens.route), on: false });
+    };
     const stored = ui.store ? storage.readBrain(ui.store) : { status: 'none' };
-    if (stored.status === 'ok' && race.canRace(stored.brain.net.shape, stored.brain.meta.sensor)) {
-      list.push({ id: 'stored', name: 'Stored brain', genome: stored.brain.genome, on: false });
-    }
-    if (S.watchBrain && race.canRace(S.watchBrain.net.shape, S.watchBrain.meta.sensor)) {
-      list.push({ id: 'watched', name: 'The watched (imported) brain', genome: S.watchBrain.genome, on: false });
-    }
-    if (S.trainer && S.trainer.best.genome && race.canRace(S.trainer.net.shape, S.trainer.sensor)) {
+    const b = stored.status === 'ok' ? stored.brain : null;
+    if (b) offer('stored', 'Stored brain', b.net.shape, b.meta.sensor, b.genome);
+    const w = S.watchBrain;
+    if (w) offer('watched', 'The watched (imported) brain', w.net.shape, w.meta.sensor, w.genome);
+    if (S.trainer && S.trainer.best.genome) {
       const name = `Best of this training run (gen ${S.trainer.best.generation + 1})`;
-      list.push({ id: 'training', name, genome: S.trainer.best.genome, on: false });
+      offer('training', name, S.trainer.net.shape, S.trainer.sensor, S.trainer.best.genome);
     }
     return list;
   }
@@ -90,9 +102,12 @@
     if (!picked) throw new Error('Click a destination on the map first.');
     const list = fillRacers(ui);
     const ticked = new Set([...$('race-racers').querySelectorAll('input:checked')].map((i) => i.value));
-    const racers = list.filter((c) => ticked.has(c.id)).map((c) => ({ name: c.name, genome: c.genome }));
+    const chosen = list.filter((c) => ticked.has(c.id));
+    const racers = chosen.map((c) => ({ name: c.name, genome: c.genome, route: c.route }));
     if (!racers.length) throw new Error('Tick at least one racer.');
-    const options = { via: pick.via.slice(), adversaries: Number($('race-adv').value), seed: S.settings.seed };
+    const open = $('race-open').checked;
+    if (open && pick.via.length) throw new Error('A real race leads to one destination: clear the stops (Clear).');
+    const options = { via: pick.via.slice(), adversaries: Number($('race-adv').value), seed: S.settings.seed, open };
     session.startRace(S, pick.to, racers, options);
     ui.onStart();
   }

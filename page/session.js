@@ -105,10 +105,10 @@
   }
 
   /** Drives route `seed` of the current city map (cityroutes pools: train, test, heldout). */
-  function setRoute(s, seed, adversaries) {
+  function setRoute(s, seed, adversaries, open) {
     const map = mapName(s);
     if (!map) throw new Error('This track is a circuit: routes belong to city maps.');
-    setTrack(s, `${map}-r${seed}${adversaries ? `-a${adversaries}` : ''}`);
+    setTrack(s, `${map}-r${seed}${adversaries ? `-a${adversaries}` : ''}${open ? '-open' : ''}`);
   }
 
   /** Registers an imported map (osm.toTrack result) and drives on it. A name already taken gets

@@ -82,7 +82,10 @@
       // open streets (rd.nav): each car's street, how far along, where it last settled, its wrong turns
       navCur: new Int32Array(count),
       navAlong: new Float64Array(count),
+      navFwd: new Uint8Array(count), // 1: the car heads toward its street's b end
       navEdge: new Int32Array(count),
+      navArc: new Int32Array(count), // the settled street, as the arc driven (navigate.arcOf)
+      navPlanBest: new Float64Array(count), // the least plan drive to go since the last re-plan
       navPending: new Int32Array(count), // the new street a car is on, not yet settled (−1: none)
       navPendingSteps: new Int32Array(count),
       wrongTurns: new Int32Array(count),
@@ -169,25 +172,36 @@
     ep.navEdge[i] = ep.road.navStartEdge;
     ep.navPending[i] = -1;
     ep.navPendingSteps[i] = 0;
-    if (ep.road.nav !== null) locateCar(ep, i);
+    ep.navPlanBest[i] = Infinity;
+    if (ep.road.nav !== null) settleAtStart(ep, i);
   }
 
   /** Puts car i, at rest, at (x, y) heading angleRad before the episode's first step (a race's
    * grid): on open streets the street it is on is its settled one. */
   function placeAt(ep, i, x, y, angleRad) {
     car.placeCar(ep.cars, i, x, y, angleRad, ep.spec);
-    if (ep.road.nav === null) return;
-    locateCar(ep, i);
-    ep.navEdge[i] = ep.navCur[i];
+    if (ep.road.nav !== null) settleAtStart(ep, i);
   }
 
-  /** Open streets: the street car i is on (kept as it was when no street is near). */
+  function settleAtStart(ep, i) {
+    if (!locateCar(ep, i)) return;
+    ep.navEdge[i] = ep.navCur[i];
+    ep.navArc[i] = navigate.arcOf(ep.navCur[i], ep.navFwd[i] === 1);
+  }
+
+  /** Open streets: the street car i is on, how far along, and which way it heads (kept as they
+   * were when no street is near); returns whether one was found (ep.navLoc holds it). */
   function locateCar(ep, i) {
     const loc = ep.navLoc;
     const cars = ep.cars;
-    if (!navigate.locate(ep.road.nav, cars.x[i], cars.y[i], -cars.sin[i], -cars.cos[i], loc)) return;
+    const nav = ep.road.nav;
+    if (!navigate.locate(nav, cars.x[i], cars.y[i], -cars.sin[i], -cars.cos[i], loc)) return false;
     ep.navCur[i] = loc[0];
     ep.navAlong[i] = loc[1];
+    const o = loc[3] * 4; // the street's direction there against the car's heading (0 = up, as car.js)
+    const dx = nav.segs[o + 2] - nav.segs[o];
+    ep.navFwd[i] = dx * -cars.sin[i] + (nav.segs[o + 3] - nav.segs[o + 1]) * -cars.cos[i] >= 0 ? 1 : 0;
+    return true;
   }
 
   /** Starts the episode over with genomes (a Float64Array of count × net.size) and one seed per
@@ -295,25 +309,25 @@
   /** Open streets: progress is the drive to go at the start less the drive to go now, on the best
    * way from where the car is (high-water mark; checkpoints are its equal shares of the route's
    * length, as the gates are). Settling on a new street (navigate.DEFAULTS.settleSteps steps on it,
-   * clear of its junctions and of other streets' roads) off every shortest way to the destination
-   * is a wrong turn; the plan from there is already known. */
+   * clear of its junctions and of other streets' roads) off the satnav's plan is a wrong turn. */
   function scoreOnStreets(ep, i, violating) {
     const rd = ep.road;
     const nav = rd.nav;
-    const cars = ep.cars;
     const loc = ep.navLoc;
-    if (navigate.locate(nav, cars.x[i], cars.y[i], -cars.sin[i], -cars.cos[i], loc)) {
+    if (locateCar(ep, i)) {
       const e = loc[0];
       const s = loc[1];
-      ep.navCur[i] = e;
-      ep.navAlong[i] = s;
       const clear = s > nav.nodeRadius[nav.edgeA[e]] && s < nav.edgeLen[e] - nav.nodeRadius[nav.edgeB[e]];
       if (e === ep.navEdge[i] || !clear || loc[4] !== 0) ep.navPending[i] = -1;
       else if (ep.navPending[i] !== e) {
         ep.navPending[i] = e;
         ep.navPendingSteps[i] = 1;
-      } else if (++ep.navPendingSteps[i] >= navigate.DEFAULTS.settleSteps) settle(ep, i, e, loc[3]);
+      } else if (++ep.navPendingSteps[i] >= navigate.DEFAULTS.settleSteps) settle(ep, i, e);
     }
+    // the stall clock also restarts while the car gains on its plan (a detour after a wrong turn)
+    const plan = navigate.planToGo(nav, ep.navCur[i], ep.navAlong[i], ep.navFwd[i] === 1);
+    const gaining = plan < ep.navPlanBest[i] - 1;
+    if (gaining) ep.navPlanBest[i] = plan;
     const L = rd.routeLengthPx;
     let p = rd.navStartToGo - navigate.toGoAt(nav, ep.navCur[i], ep.navAlong[i]);
     if (p > L) p = L;
@@ -330,22 +344,23 @@
     if (c > ep.checkpoints[i]) {
       ep.checkpoints[i] = c;
       ep.sinceCheckpoint[i] = 0;
-    } else if (++ep.sinceCheckpoint[i] >= ep.stallSteps) endCar(ep, i, STATUS.TIMEOUT);
+    } else if (gaining) ep.sinceCheckpoint[i] = 0;
+    else if (++ep.sinceCheckpoint[i] >= ep.stallSteps) endCar(ep, i, STATUS.TIMEOUT);
   }
 
-  /** Car i settles on street e (seen on its segment k): a wrong turn when the way it drives e
-   * leaves every shortest way to the destination. */
-  function settle(ep, i, e, k) {
-    const nav = ep.road.nav;
-    const cars = ep.cars;
-    const o = k * 4; // the street's direction there against the car's heading (0 = up, as car.js)
-    const ahead = (nav.segs[o + 2] - nav.segs[o]) * -cars.sin[i] + (nav.segs[o + 3] - nav.segs[o + 1]) * -cars.cos[i];
-    if (navigate.offPlan(nav, e, ahead >= 0 ? nav.edgeA[e] : nav.edgeB[e])) {
+  /** Car i settles on street e, driving it the way it heads: a wrong turn when that leaves the
+   * satnav's plan from the street it was settled on (navigate.offArcPlan); the plan from here on
+   * is already known (it re-plans), and the stall clock counts its gains on the new plan. */
+  function settle(ep, i, e) {
+    const fwd = ep.navFwd[i] === 1;
+    if (navigate.offArcPlan(ep.road.nav, ep.navArc[i], e, fwd)) {
       ep.wrongTurns[i]++;
-      ep.replanX[i] = cars.x[i];
-      ep.replanY[i] = cars.y[i];
+      ep.replanX[i] = ep.cars.x[i];
+      ep.replanY[i] = ep.cars.y[i];
+      ep.navPlanBest[i] = Infinity;
     }
     ep.navEdge[i] = e;
+    ep.navArc[i] = navigate.arcOf(e, fwd);
     ep.navPending[i] = -1;
   }
 
@@ -367,7 +382,7 @@
     const o = i * ep.sensor.inputs + ep.sensor.routeBase;
     for (let k = 0; k < ahead.length; k++) {
       const h = i * ahead.length + k;
-      if (rd.nav !== null) navigate.pointAhead(rd.nav, ep.navCur[i], ep.navAlong[i], ahead[k], p);
+      if (rd.nav !== null) navigate.pointAhead(rd.nav, ep.navCur[i], ep.navAlong[i], ep.navFwd[i] === 1, ahead[k], p);
       else {
         p[0] = rd.startAlong + ep.progress[i] + ahead[k];
         ep.routeHint[h] = roadpath.pointAtInPlace(rd.path, p, ep.routeHint[h]);

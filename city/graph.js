@@ -199,5 +199,16 @@
     return top;
   }
 
-  return { createGraph, shortestPaths, distancesTo, shortestRoute, routeThrough, nearestNode, routeTo, routePolyline };
+  return {
+    createGraph,
+    shortestPaths,
+    distancesTo,
+    shortestRoute,
+    routeThrough,
+    nearestNode,
+    routeTo,
+    routePolyline,
+    heapPush, // a binary heap of [key, value] pairs, for city/navigate.js's search over arcs
+    heapPop,
+  };
 });

@@ -5,7 +5,8 @@
  * shortest drive from every node, so the route "recomputed from where the car is" after a wrong
  * turn is read off it without a search), locating a point on a street, the distance to go from
  * there, and a point of the plan a given distance ahead. Must not import anything but grid and
- * city/graph; never touches the browser; nothing here allocates after buildNav.
+ * city/graph; never touches the browser; nothing here allocates after buildNav (but planLine, for
+ * drawing).
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('city/navigate', [
   'grid',
@@ -58,6 +59,7 @@
         k++;
       }
     }
+    const arrivals = arrivalLists(g);
     const nodeRadius = new Float64Array(g.nodeCount);
     for (const ed of g.edges) {
       const r = ed.width / 2 + DEFAULTS.zoneMarginPx;
@@ -81,6 +83,9 @@
       nodeX: Float64Array.from(g.nodes, (p) => p[0]),
       nodeY: Float64Array.from(g.nodes, (p) => p[1]),
       nodeRadius,
+      exits: Int32Array.from(g.out, (arcs) => arcs.length), // arcs leaving each node
+      arrStart: arrivals.start,
+      arrList: arrivals.list,
       reachPx: maxHalf + DEFAULTS.locateSlackPx,
       candidates: new Int32Array(P - E + 1),
       box: new Float64Array(4),
@@ -89,11 +94,67 @@
     return s;
   }
 
-  /** The plan of destination node `to` on graph g: the streets plus graph.distancesTo's toGo,
-   * nextEdge and nextForward, and scratch for locate. */
+  /** Arcs (a street driven one way: 2·edge, + 1 when driven b → a) arriving at each node, in
+   * compressed rows: list[start[v] .. start[v + 1]). */
+  function arrivalLists(g) {
+    const count = new Int32Array(g.nodeCount + 1);
+    const arcs = [];
+    g.edges.forEach((ed, e) => {
+      arcs.push([2 * e, ed.b]);
+      if (!ed.oneway) arcs.push([2 * e + 1, ed.a]);
+    });
+    for (const [, v] of arcs) count[v + 1]++;
+    for (let v = 0; v < g.nodeCount; v++) count[v + 1] += count[v];
+    const list = new Int32Array(arcs.length);
+    const fill = count.slice(0, g.nodeCount);
+    for (const [d, v] of arcs) list[fill[v]++] = d;
+    return { start: count, list };
+  }
+
+  /** The plan of destination node `to` on graph g: the streets; graph.distancesTo's toGo, nextEdge
+   * and nextForward (the shortest drive from each node, a turn on the spot allowed: what progress
+   * is measured against); and the satnav's plan a car follows, which never turns round at a
+   * junction that has another way out (a dead end, or a one-way street's end, it does): arcToGo[d], the shortest drive on from the end of arc d without
+   * driving d back, and arcNext[d], the arc it goes on with (−1 at the destination). */
   function buildNav(g, to) {
+    const st = streets(g);
     const plan = graph.distancesTo(g, to);
-    return Object.assign({ to }, streets(g), plan);
+    return Object.assign({ to }, st, plan, arcPlan(st, to));
+  }
+
+  const arcFrom = (nav, d) => ((d & 1) === 0 ? nav.edgeA[d >> 1] : nav.edgeB[d >> 1]);
+  const arcTo = (nav, d) => ((d & 1) === 0 ? nav.edgeB[d >> 1] : nav.edgeA[d >> 1]);
+
+  /** Reverse Dijkstra over arcs: arcToGo and arcNext of buildNav. */
+  function arcPlan(st, to) {
+    const A = st.edgeLen.length * 2;
+    const arcToGo = new Float64Array(A).fill(Infinity);
+    const arcNext = new Int32Array(A).fill(-1);
+    const done = new Uint8Array(A);
+    const heap = [];
+    for (let p = st.arrStart[to]; p < st.arrStart[to + 1]; p++) {
+      const d = st.arrList[p];
+      arcToGo[d] = 0;
+      graph.heapPush(heap, [0, d]);
+    }
+    while (heap.length) {
+      const [D, next] = graph.heapPop(heap);
+      if (done[next]) continue;
+      done[next] = 1;
+      const u = arcFrom(st, next);
+      const cost = D + st.edgeLen[next >> 1];
+      for (let p = st.arrStart[u]; p < st.arrStart[u + 1]; p++) {
+        const d = st.arrList[p];
+        if (arcTo(st, d) === to) continue; // arriving is reaching the destination
+        if (d >> 1 === next >> 1 && st.exits[u] > 1) continue; // no turning round where there is another way
+        if (cost < arcToGo[d]) {
+          arcToGo[d] = cost;
+          arcNext[d] = next;
+          graph.heapPush(heap, [cost, d]);
+        }
+      }
+    }
+    return { arcToGo, arcNext };
   }
 
   /** Writes into out [edge, arc length along it from its a end, distance, segment, shared] the street a car
@@ -178,38 +239,61 @@
     return nav.edgeLen[e] + nav.toGo[far] > nav.toGo[entry] + 1;
   }
 
-  /** Writes into out[0], out[1] the point `ahead` px further along the plan from arc length s of
-   * edge e (the destination itself when the plan ends sooner). */
-  function pointAhead(nav, e, s, ahead, out) {
-    let d = ahead;
-    let v;
-    if (towardB(nav, e, s)) {
-      const rest = nav.edgeLen[e] - s;
-      if (d <= rest) return pointOn(nav, e, s + d, out);
-      d -= rest;
-      v = nav.edgeB[e];
-    } else {
-      if (d <= s) return pointOn(nav, e, s - d, out);
-      d -= s;
-      v = nav.edgeA[e];
-    }
-    for (let hops = 0; hops < nav.edgeLen.length; hops++) {
-      const ne = nav.nextEdge[v];
-      if (ne < 0) break;
-      const len = nav.edgeLen[ne];
-      const fwd = nav.nextForward[v] === 1;
-      if (d <= len) return pointOn(nav, ne, fwd ? d : len - d, out);
+  /** The arc a car on edge e drives, going toward its b end (fwd) or its a end. */
+  const arcOf = (e, fwd) => 2 * e + (fwd ? 0 : 1);
+
+  /** Can arc d be driven (not a one-way street backwards)? */
+  const drivable = (nav, d) => (d & 1) === 0 || nav.edgeOneway[d >> 1] === 0;
+
+  /** px the satnav's plan still drives from arc length s of edge e, the car going toward the b end
+   * (fwd) or the a end: on to the street's end, then the plan (Infinity against a one-way street). */
+  function planToGo(nav, e, s, fwd) {
+    const d = arcOf(e, fwd);
+    if (!drivable(nav, d)) return Infinity;
+    return (fwd ? nav.edgeLen[e] - s : s) + nav.arcToGo[d];
+  }
+
+  /** Does the car, arriving by arc `from` (the street it was settled on, the way it drove it), leave
+   * the satnav's plan by driving edge e toward its b end (fwd) or a end? 1 px of slack for rounding.
+   * When `from` does not end where e is entered (short streets crossed unsettled), the test is
+   * against every shortest way from the entry node (offPlan). */
+  function offArcPlan(nav, from, e, fwd) {
+    const d = arcOf(e, fwd);
+    if (!drivable(nav, d)) return true;
+    const entry = arcFrom(nav, d);
+    if (from < 0 || arcTo(nav, from) !== entry) return offPlan(nav, e, entry);
+    return nav.edgeLen[e] + nav.arcToGo[d] > nav.arcToGo[from] + 1;
+  }
+
+  /** Writes into out[0], out[1] the point `ahead` px further along the satnav's plan from arc
+   * length s of edge e, the car going toward its b end (fwd) or a end — on along the street (a car
+   * against a one-way street is planned to turn round), then arc by arc; the destination itself
+   * when the plan ends sooner. */
+  function pointAhead(nav, e, s, fwd, ahead, out) {
+    const f = drivable(nav, arcOf(e, fwd)) ? fwd : !fwd;
+    const rest = f ? nav.edgeLen[e] - s : s;
+    if (ahead <= rest) return pointOn(nav, e, f ? s + ahead : s - ahead, out);
+    let d = ahead - rest;
+    let arc = arcOf(e, f);
+    for (let hops = 0; hops < nav.arcNext.length; hops++) {
+      const next = nav.arcNext[arc];
+      if (next < 0) break;
+      const len = nav.edgeLen[next >> 1];
+      const nf = (next & 1) === 0;
+      if (d <= len) return pointOn(nav, next >> 1, nf ? d : len - d, out);
       d -= len;
-      v = fwd ? nav.edgeB[ne] : nav.edgeA[ne];
+      arc = next;
     }
+    const v = arcTo(nav, arc);
     out[0] = nav.nodeX[v];
     out[1] = nav.nodeY[v];
     return out;
   }
 
-  /** The plan from arc length s of edge e to the destination as a polyline, into xs, ys (array-likes
-   * of at least 2 points; the line stops when they are full); returns the number of points. */
-  function planLine(nav, e, s, xs, ys) {
+  /** The satnav's plan from arc length s of edge e (going toward b when fwd) to the destination as a
+   * polyline, into xs, ys (array-likes of at least 2 points; the line stops when they are full);
+   * returns the number of points. */
+  function planLine(nav, e, s, fwd, xs, ys) {
     const max = xs.length;
     let n = 0;
     const push = (x, y) => {
@@ -222,21 +306,20 @@
     const tmp = [0, 0];
     pointOn(nav, e, s, tmp);
     push(tmp[0], tmp[1]);
-    const toB = towardB(nav, e, s);
+    const f = drivable(nav, arcOf(e, fwd)) ? fwd : !fwd;
     const p0 = nav.ptStart[e];
     const p1 = nav.ptStart[e + 1] - 1;
-    if (toB) for (let p = p0; p <= p1; p++) if (nav.ptS[p] > s) push(nav.ptX[p], nav.ptY[p]);
-    if (!toB) for (let p = p1; p >= p0; p--) if (nav.ptS[p] < s) push(nav.ptX[p], nav.ptY[p]);
-    let v = toB ? nav.edgeB[e] : nav.edgeA[e];
-    for (let hops = 0; hops < nav.edgeLen.length && n < max; hops++) {
-      const ne = nav.nextEdge[v];
-      if (ne < 0) break;
-      const fwd = nav.nextForward[v] === 1;
-      const q0 = nav.ptStart[ne];
-      const q1 = nav.ptStart[ne + 1] - 1;
-      if (fwd) for (let p = q0 + 1; p <= q1; p++) push(nav.ptX[p], nav.ptY[p]);
+    if (f) for (let p = p0; p <= p1; p++) if (nav.ptS[p] > s) push(nav.ptX[p], nav.ptY[p]);
+    if (!f) for (let p = p1; p >= p0; p--) if (nav.ptS[p] < s) push(nav.ptX[p], nav.ptY[p]);
+    let arc = arcOf(e, f);
+    for (let hops = 0; hops < nav.arcNext.length && n < max; hops++) {
+      const next = nav.arcNext[arc];
+      if (next < 0) break;
+      const q0 = nav.ptStart[next >> 1];
+      const q1 = nav.ptStart[(next >> 1) + 1] - 1;
+      if ((next & 1) === 0) for (let p = q0 + 1; p <= q1; p++) push(nav.ptX[p], nav.ptY[p]);
       else for (let p = q1 - 1; p >= q0; p--) push(nav.ptX[p], nav.ptY[p]);
-      v = fwd ? nav.edgeB[ne] : nav.edgeA[ne];
+      arc = next;
     }
     return n;
   }
@@ -254,5 +337,18 @@
     return out;
   }
 
-  return { DEFAULTS, buildNav, locate, towardB, toGoAt, offPlan, pointAhead, pointOn, planLine };
+  return {
+    DEFAULTS,
+    buildNav,
+    locate,
+    towardB,
+    toGoAt,
+    offPlan,
+    arcOf,
+    planToGo,
+    offArcPlan,
+    pointAhead,
+    pointOn,
+    planLine,
+  };
 });

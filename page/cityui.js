@@ -78,7 +78,7 @@
     const ep = S.episode;
     const i = S.focus;
     if (!rd.nav || i < 0 || ep.status[i] !== 0) return null; // 0: car.STATUS.RUNNING
-    const n = navigate.planLine(rd.nav, ep.navCur[i], ep.navAlong[i], ui.planXs, ui.planYs);
+    const n = navigate.planLine(rd.nav, ep.navCur[i], ep.navAlong[i], ep.navFwd[i] === 1, ui.planXs, ui.planYs);
     const replan = Number.isNaN(ep.replanX[i]) ? null : { x: ep.replanX[i], y: ep.replanY[i] };
     return { xs: ui.planXs.subarray(0, n), ys: ui.planYs.subarray(0, n), replan, wrongTurns: ep.wrongTurns[i] };
   }

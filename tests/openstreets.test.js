@@ -74,6 +74,11 @@ test('the plan: shortest drive from every node to the destination, and its first
   assert.equal(navigate.offPlan(nav, 3, 3), false, 'from 3, up is the new plan');
   assert.equal(navigate.offPlan(nav, 2, 3), true, 'a one-way street driven against it');
   assert.equal(rd.navStartToGo - rd.routeLengthPx, 40, 'the destination is reached 40 px before its node');
+  // the satnav's plan never turns round at a junction with another way out
+  const arc = navigate.arcOf;
+  assert.equal(nav.arcToGo[arc(0, true)], 600, 'arriving at 1 from the start: straight on');
+  assert.equal(nav.arcToGo[arc(3, false)], 600 + 300, 'down 4 → 3: 3 has no other way out (one-way in), so back');
+  assert.equal(nav.arcToGo[arc(4, false)], 600 + 900, 'east 2 → 4: not straight back, but down to 3 and round');
   const g = graphlib.createGraph(ladder().graph);
   assert.deepEqual(Array.from(graphlib.distancesTo(g, 4).toGo), [1500, 900, 300, 600, 0]);
 });
@@ -140,7 +145,7 @@ test('a moment on another street is no wrong turn; the expert following the plan
   assert.equal(wrong, 0, 'forks at shallow angles and dual carriageways are not wrong turns');
 });
 
-test('on the plan the route readings match the corridor\'s; a U-turn is read as behind', () => {
+test('on the plan the route readings match the corridor\'s; turned round, the plan goes on to the dead end', () => {
   const open = teleportEpisode(road.buildRoad(ladder({ open: true }), 'ladder.json'));
   const corridor = teleportEpisode(road.buildRoad(ladder(), 'ladder.json'));
   for (const y of [-100, -400, -500]) {
@@ -148,8 +153,13 @@ test('on the plan the route readings match the corridor\'s; a U-turn is read as 
     const b = corridor.at(0, y, UP, -y - corridor.ep.road.startAlong);
     for (let k = 0; k < 2; k++) assert.ok(Math.abs(a[k] - b[k]) < 1e-9, `y ${y}, reading ${k}: ${a[k]} / ${b[k]}`);
   }
-  const back = open.at(0, -300, Math.PI); // heading down, away from the destination
-  assert.ok(Math.abs(Math.abs(back[0]) - 1) < 1e-9, `the plan is behind the car: ${back[0]}`);
+  // turned round on the first street: the satnav plans on to its dead end and back, not a turn on
+  // the spot, so the readings look ahead
+  const back = open.at(0, -300, Math.PI);
+  assert.ok(Math.abs(back[0]) < 1e-9 && Math.abs(back[1]) < 1e-9, `on to the dead end: ${back}`);
+  const nav = open.ep.road.nav;
+  assert.equal(navigate.planToGo(nav, 0, 300, false), 300 + 600 + 600);
+  assert.equal(navigate.planToGo(nav, 0, 300, true), 300 + 600);
   assert.equal(open.ep.wrongTurns[0], 0, 'turning round on the same street is no wrong turn');
 });
 

@@ -23,6 +23,7 @@ const network = require('../network.js');
 const sensor = require('../sensor.js');
 const { measureBrain } = require('../eval/measure.js');
 const references = require('../eval/references.js');
+const races = require('../eval/races.js');
 
 const SPEC = [
   { name: 'map', type: 'string', def: 'helsinki', help: 'the city map (a track with a road graph)' },
@@ -42,6 +43,14 @@ const SPEC = [
     type: 'string',
     def: '',
     help: 'a folder of `npm run city` brains (city-brain-SEED.json): the corridor drivers, instead of training them',
+  },
+  {
+    name: 'races',
+    type: 'int',
+    def: 10,
+    min: 0,
+    max: 1000,
+    help: "real races per place: seeds 1–3's drivers of both kinds together, as the page races the shipped ones",
   },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
   { name: 'out', type: 'string', def: path.join('reports', 'navigate'), help: 'folder for the report and brains' },
@@ -136,13 +145,42 @@ async function main(argv) {
     const all = references.measureAll(roads.open[where], { seed: 1 });
     refs[where] = Object.fromEntries(Object.entries(all).map(([k, v]) => [k, v.summary]));
   }
-  const report = navigatereport.summarize(a, runs, tests, refs, (Date.now() - t0) / 1000);
+  const raced = a.races ? realRaces(a, runs) : null;
+  const report = navigatereport.summarize(a, runs, tests, refs, (Date.now() - t0) / 1000, raced);
   fs.mkdirSync(a.out, { recursive: true });
   nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(report.json, null, 1) + '\n');
   nodeio.writeFileAtomic(path.join(a.out, 'report.md'), report.md);
   for (const run of runs) writeBrain(a, run);
   process.stdout.write(report.md);
   return 0;
+}
+
+/** Real races (city/race.js open: open streets, solid racers) of the first three seeds' drivers of
+ * both kinds together — the racers the page ships — on fresh routes of each place. */
+function realRaces(a, runs) {
+  const data = nodeio.loadMap(a.map).data;
+  const racers = [];
+  for (const run of runs.slice(0, 3)) {
+    racers.push({ name: `corridor ${run.seed}`, genome: Float64Array.from(run.genomes.corridor) });
+    racers.push({ name: `route-aware ${run.seed}`, genome: Float64Array.from(run.genomes.route), route: true });
+  }
+  const out = {};
+  POOLS[a.pool].forEach((pool, k) => {
+    const r = races.raceCheck(data, racers, { races: a.races, pool, open: true });
+    const place = ['test', 'heldout'][k];
+    const kinds = { corridor: 0, route: 0 };
+    for (const [name, n] of Object.entries(r.byRacer)) kinds[name.startsWith('route') ? 'route' : 'corridor'] += n;
+    const winners = { corridor: 0, route: 0 };
+    for (const race of r.races) {
+      const w = race.rows[0];
+      if (w.timeS !== null) winners[w.name.startsWith('route') ? 'route' : 'corridor']++;
+    }
+    const perKind = racers.length / 2;
+    out[place] = { races: r.races.length, perKind, finished: kinds, winners, outcomes: r.outcomes };
+    out[place].racerCrashes = r.racerCrashes;
+    out[place].byRacer = r.byRacer;
+  });
+  return out;
 }
 
 /** route-brain-SEED.json: the route-aware driver of a seed, trained on open streets. */

@@ -68,12 +68,34 @@ function referenceRows(refs, json) {
   return rows;
 }
 
-function summarize(a, runs, tests, refs, elapsedS) {
+/** The real races' lines: finishes per kind, winners, how the races ended. */
+function raceLines(raced) {
+  if (!raced) return [];
+  const L = ['', 'Real races (city/race.js with open streets: racers solid to each other, a starting grid in an'];
+  L.push("order drawn from the race's seed), seeds 1–3's corridor and route-aware drivers together, as the page's");
+  L.push('shipped racers race; fresh routes of each place:', '');
+  for (const [where, r] of Object.entries(raced)) {
+    const runs = r.races * r.perKind;
+    const kinds = `corridor drivers finished ${r.finished.corridor} of ${runs}, route-aware ${r.finished.route}`;
+    const won = `won by a corridor driver ${r.winners.corridor}, by a route-aware one ${r.winners.route}`;
+    const ends = Object.entries(r.outcomes)
+      .map(([k, v]) => `${k} ${v}`)
+      .join(', ');
+    const hit = `${r.racerCrashes} racers out by hitting a racer`;
+    L.push(`- ${PLACES[where]}: ${r.races} races; ${kinds}; ${won}; ${ends}; ${hit}`);
+  }
+  return L;
+}
+
+function summarize(a, runs, tests, refs, elapsedS, raced) {
   const json = { map: a.map, seeds: a.seeds, pool: a.pool, generations: a.generations, testRoutes: tests, elapsedS };
+  json.races = raced;
   json.drivers = {};
   json.references = {};
   const rows = driverRows(runs, json).concat(referenceRows(refs, json));
-  const size = `--seeds ${a.seeds} --fresh ${a.fresh} --test ${a.test} --generations ${a.generations}`;
+  const size = [a.seeds, a.fresh, a.test, a.generations, a.races]
+    .map((v, k) => `--${['seeds', 'fresh', 'test', 'generations', 'races'][k]} ${v}`)
+    .join(' ');
   const from = a['corridor-from'];
   const extras = [a.pool === 'validation' && '--pool validation', from && `--corridor-from ${from}`];
   const command = ['node cli/navigate.js', size, ...extras.filter(Boolean)].join(' ');
@@ -98,6 +120,7 @@ function summarize(a, runs, tests, refs, elapsedS) {
     '| driver | routes | reached destination % | wrong turns per km | detour m | crashed or off-road % | timed out % |',
     '| --- | --- | --- | --- | --- | --- | --- |',
     ...rows,
+    ...raceLines(raced),
     '',
     'Map data © OpenStreetMap contributors, ODbL 1.0.',
     '',

@@ -208,7 +208,7 @@
     ctx.setLineDash([]);
   }
 
-  /** Checkpoint gates, the followed car's next one highlighted. */
+  /** Checkpoint gates, the followed car's next one highlighted (on a corridor or a circuit). */
   function drawGates(ctx, rd, ep, focus, px) {
     const g = rd.gates;
     ctx.strokeStyle = COLORS.gate;
@@ -219,7 +219,7 @@
       ctx.lineTo(g[k * 4 + 2], g[k * 4 + 3]);
     }
     ctx.stroke();
-    if (focus < 0 || ep.status[focus] !== RUNNING) return;
+    if (focus < 0 || ep.status[focus] !== RUNNING || rd.nav) return; // open streets: checkpoints are shares of the way
     const nx = ((ep.checkpoints[focus] + 1) % rd.gateCount) * 4;
     ctx.strokeStyle = COLORS.nextGate;
     ctx.lineWidth = 3 * px;

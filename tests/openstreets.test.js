@@ -206,7 +206,7 @@ test('navigate.js: both drivers on open held-out streets, the references beside 
   const shipped = path.join(__dirname, '..', 'reports', 'city', 'city-brain-1.json');
   fs.copyFileSync(shipped, path.join(from, 'city-brain-1.json'));
   const args = ['--seeds', '1', '--test', '2', '--generations', '1', '--fresh', '1', '--workers', '1',
-    '--pool', 'validation', '--corridor-from', from, '--out', out];
+    '--races', '1', '--pool', 'validation', '--corridor-from', from, '--out', out];
   assert.equal(await quietMain(navigateCli.main, args), 0);
   const json = JSON.parse(fs.readFileSync(path.join(out, 'report.json'), 'utf8'));
   assert.deepEqual(json.testRoutes.open.test, ['helsinki-r3000000-open', 'helsinki-r3000001-open']);
@@ -217,7 +217,12 @@ test('navigate.js: both drivers on open held-out streets, the references beside 
   assert.equal(json.drivers.corridorOnCorridors.test.wrongTurnsPerKm.mean, null, 'no wrong turn on a corridor');
   assert.equal(json.references.expert.test.wrongTurnsPerKm, 0, 'the expert drives the plan');
   assert.equal(json.references.parked.heldout.reached, 0);
+  const raced = json.races.heldout;
+  assert.deepEqual([raced.races, raced.perKind, Object.keys(raced.byRacer)], [1, 1, ['corridor 1', 'route-aware 1']]);
+  const ends = raced.outcomes.decided + raced.outcomes['dead heat'] + raced.outcomes['nobody finished'];
+  assert.equal(ends, 1);
   const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
+  assert.match(md, /held-out north: 1 races; corridor drivers finished \d of 1, route-aware \d;/);
   assert.match(md, /--corridor-from/);
   assert.match(md, /route-aware driver \[10-10-2\].*\| training area \|/);
   const b = nodeio.readBrain(path.join(out, 'route-brain-1.json'));

@@ -56,7 +56,14 @@ test('a real race: a faster racer behind a slow one runs into it and both are ou
   assert.ok(Math.abs(gap - race.DEFAULTS.gridGapPx) < 1e-9, `single file, ${race.DEFAULTS.gridGapPx} px apart: ${gap}`);
   const rows = runToEnd(real);
   assert.deepEqual(rows.map((x) => x.status).sort(), ['crashed', 'crashed']);
+  assert.deepEqual(rows.map((x) => x.crashedInto), ['racer', 'racer']);
   assert.ok(rows.every((x) => x.progressShare < 0.5), 'early in the race');
+  // the fast racer in front: both finish, the fast one first, by the time to the destination
+  let front = 1;
+  while (race.createRace(MAP, 3, 1, racers, { open: true, seed: front, extras: false }).grid[0] !== 0) front++;
+  const clear = runToEnd(race.createRace(MAP, 3, 1, racers, { open: true, seed: front, extras: false }));
+  assert.deepEqual(clear.map((x) => [x.name, x.status]), [['fast', 'finished'], ['slow', 'finished']]);
+  assert.ok(clear[0].timeS < clear[1].timeS);
   const ghosts = runToEnd(race.createRace(MAP, 3, 1, racers, { seed, extras: false }));
   assert.deepEqual(ghosts.map((x) => [x.name, x.status]), [['fast', 'finished'], ['slow', 'finished']]);
 });

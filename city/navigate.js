@@ -114,8 +114,9 @@
   /** The plan of destination node `to` on graph g: the streets; graph.distancesTo's toGo, nextEdge
    * and nextForward (the shortest drive from each node, a turn on the spot allowed: what progress
    * is measured against); and the satnav's plan a car follows, which never turns round at a
-   * junction that has another way out (a dead end, or a one-way street's end, it does): arcToGo[d], the shortest drive on from the end of arc d without
-   * driving d back, and arcNext[d], the arc it goes on with (−1 at the destination). */
+   * junction that has another way out (at a dead end, or a one-way street's end, it does):
+   * arcToGo[d], the shortest drive on from the end of arc d without driving d back, and arcNext[d],
+   * the arc it goes on with (−1 at the destination). */
   function buildNav(g, to) {
     const st = streets(g);
     const plan = graph.distancesTo(g, to);

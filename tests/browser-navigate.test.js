@@ -19,8 +19,10 @@ pageTest('open streets and the real race in the page', async (t, page) => {
     await c.key('e', 'KeyE', 'keyDown'); // watch the expert drive it
     await c.key('e', 'KeyE', 'keyUp');
     await page.frames(10);
-    const plan = await c.eval('(() => { const p = app.plan(); return p && { n: p.xs.length, x: p.xs[p.xs.length - 1], ' +
-      'y: p.ys[p.ys.length - 1] }; })()');
+    const plan = await c.eval(
+      '(() => { const p = app.plan(); return p && { n: p.xs.length, x: p.xs[p.xs.length - 1], ' +
+        'y: p.ys[p.ys.length - 1] }; })()',
+    );
     assert.ok(plan && plan.n > 2, `the plan is drawn: ${JSON.stringify(plan)}`);
     const to = await c.eval('app.session.road.city.g.nodes[app.session.road.nav.to]');
     assert.ok(Math.hypot(plan.x - to[0], plan.y - to[1]) < 1e-6, 'it ends at the destination');
@@ -56,7 +58,9 @@ pageTest('open streets and the real race in the page', async (t, page) => {
     await c.key('3', 'Digit3', 'keyDown'); // 16×
     await c.key('3', 'Digit3', 'keyUp');
     await c.waitFor('app.session.race.state === "done"', 120000);
-    await page.frames(); // the table follows on the next frame
+    // the panel (and its table) follows a few times a second
+    const over = '![...document.querySelectorAll("#race-table tr")].some((tr) => /running/.test(tr.textContent))';
+    await c.waitFor(over, 5000);
     const rows = await c.eval('[...document.querySelectorAll("#race-table tr")].map((tr) => tr.textContent)');
     assert.equal(rows.length, shipped + 1);
     assert.ok(rows.slice(1).every((x) => !/running/.test(x)), `every racer's race is over: ${rows}`);

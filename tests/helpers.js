@@ -28,6 +28,55 @@ function straightRoad(extra) {
   );
 }
 
+/** A plus-shaped map (centre 0; arms north 1, east 2, south 3, west 4), 2 lanes, 120 px wide; its
+ * route from the south arm to the north. */
+const PLUS_MAP = Object.freeze({
+  format: 'neuroevo-track',
+  version: 1,
+  name: 'plus',
+  graph: {
+    nodes: [
+      [0, 0],
+      [0, -1500],
+      [1500, 0],
+      [0, 1500],
+      [-1500, 0],
+    ],
+    edges: [
+      { a: 3, b: 0, width: 120, lanes: 2 },
+      { a: 0, b: 1, width: 120, lanes: 2 },
+      { a: 0, b: 2, width: 120, lanes: 2 },
+      { a: 4, b: 0, width: 120, lanes: 2 },
+    ],
+  },
+  route: { from: 3, to: 1 },
+});
+
+/** An [8-10-2] brain that ignores its rays: throttle tanh(accel), steering tanh(steer). */
+function constantBrain(accel, steer) {
+  const g = new Float64Array(112);
+  g[110] = accel;
+  g[111] = steer || 0;
+  return g;
+}
+
+/** Trains on roads with one thread and with two workers (trainer options opts, to its stop); resolves
+ * to both final populations, which must be equal. */
+async function bothWays(roads, opts) {
+  const trainer = require('../trainer.js');
+  const parallel = require('../cli/parallel.js');
+  const one = trainer.createTrainer(roads, opts);
+  while (!one.stopped) trainer.step(one);
+  const two = trainer.createTrainer(roads, opts);
+  const pool = parallel.createPool(roads, opts, 2);
+  try {
+    while (!two.stopped) await pool.step(two);
+  } finally {
+    await pool.close();
+  }
+  return { one: Array.from(one.population), two: Array.from(two.population) };
+}
+
 /** Runs a command's main(argv) with its progress and report kept off the test output; resolves to
  * its exit code. */
 async function quietMain(main, argv) {
@@ -40,4 +89,4 @@ async function quietMain(main, argv) {
   }
 }
 
-module.exports = { straightRoad, quietMain };
+module.exports = { straightRoad, PLUS_MAP, constantBrain, bothWays, quietMain };

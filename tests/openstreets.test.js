@@ -11,11 +11,10 @@ const network = require('../network.js');
 const simulation = require('../simulation.js');
 const navigate = require('../city/navigate.js');
 const graphlib = require('../city/graph.js');
-const trainer = require('../trainer.js');
-const parallel = require('../cli/parallel.js');
 const nodeio = require('../cli/nodeio.js');
 const metrics = require('../eval/metrics.js');
 const { TrackError } = require('../trackformat.js');
+const { bothWays } = require('./helpers.js');
 
 /** A ladder: start 0 (0, 0) up to junction 1 (0, −600), straight on to the destination 2
  * (0, −1200); at 1 a one-way street east to 3 (300, −600), then up to 4 (300, −1200) and west to 2. */
@@ -182,16 +181,8 @@ test('open routes by name (MAP-rSEED-open, MAP:POOL:N:open) train alike on one t
   const roads = [nodeio.loadTrack('helsinki-r1-open')];
   assert.ok(roads[0].nav !== null && /open streets/.test(roads[0].title));
   const opts = { seed: 5, populationSize: 12, maxGenerations: 2, shape: [10, 10, 2], sensor: { route: true } };
-  const one = trainer.createTrainer(roads, opts);
-  while (!one.stopped) trainer.step(one);
-  const two = trainer.createTrainer(roads, opts);
-  const pool = parallel.createPool(roads, opts, 2);
-  try {
-    while (!two.stopped) await pool.step(two);
-  } finally {
-    await pool.close();
-  }
-  assert.deepEqual(Array.from(two.population), Array.from(one.population));
+  const r = await bothWays(roads, opts);
+  assert.deepEqual(r.two, r.one);
 });
 
 test('navigate.js: both drivers on open held-out streets, the references beside them, the brains written', async () => {

@@ -2,36 +2,7 @@
 const test = require('node:test');
 const assert = require('node:assert/strict');
 const race = require('../city/race.js');
-
-/** A plus-shaped map (centre 0; arms north 1, east 2, south 3, west 4), 2 lanes, 120 px wide. */
-const MAP = {
-  format: 'neuroevo-track',
-  version: 1,
-  name: 'plus',
-  graph: {
-    nodes: [
-      [0, 0],
-      [0, -1500],
-      [1500, 0],
-      [0, 1500],
-      [-1500, 0],
-    ],
-    edges: [
-      { a: 3, b: 0, width: 120, lanes: 2 },
-      { a: 0, b: 1, width: 120, lanes: 2 },
-      { a: 0, b: 2, width: 120, lanes: 2 },
-      { a: 4, b: 0, width: 120, lanes: 2 },
-    ],
-  },
-  route: { from: 3, to: 1 },
-};
-/** An [8-10-2] brain that ignores its rays: throttle tanh(accel), steering tanh(steer). */
-const brain = (accel, steer) => {
-  const g = new Float64Array(112);
-  g[110] = accel;
-  g[111] = steer || 0;
-  return g;
-};
+const { PLUS_MAP: MAP, constantBrain: brain } = require('./helpers.js');
 
 test('race ordering and finish detection: faster first, then by progress; the record replays step for step', () => {
   const racers = [

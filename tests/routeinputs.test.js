@@ -12,10 +12,8 @@ const car = require('../car.js');
 const sensor = require('../sensor.js');
 const network = require('../network.js');
 const simulation = require('../simulation.js');
-const trainer = require('../trainer.js');
-const parallel = require('../cli/parallel.js');
 const nodeio = require('../cli/nodeio.js');
-const { straightRoad, quietMain } = require('./helpers.js');
+const { straightRoad, quietMain, bothWays } = require('./helpers.js');
 
 /** A road up from (0, 0) for 400 px, then a right angle to the right (+x) for 600 px. */
 function cornerRoad() {
@@ -95,16 +93,8 @@ test('the route sensor: 8 rays + 2 readings into [10-…]; a brain file says so 
 test('route inputs train the same genome with one thread and with two workers', async () => {
   const roads = [nodeio.loadTrack('oval'), nodeio.loadTrack('helsinki-r1')];
   const opts = { seed: 4, populationSize: 12, maxGenerations: 2, shape: [10, 10, 2], sensor: { route: true } };
-  const one = trainer.createTrainer(roads, opts);
-  while (!one.stopped) trainer.step(one);
-  const two = trainer.createTrainer(roads, opts);
-  const pool = parallel.createPool(roads, opts, 2);
-  try {
-    while (!two.stopped) await pool.step(two);
-  } finally {
-    await pool.close();
-  }
-  assert.deepEqual(Array.from(two.population), Array.from(one.population));
+  const r = await bothWays(roads, opts);
+  assert.deepEqual(r.two, r.one);
 });
 
 test('train.js --route-inputs writes a [10-10-2] brain evaluate.js drives; a shape too small is refused', () => {

@@ -35,7 +35,9 @@
     adversaries: 0, // adversary level on the route (cityroutes.js): 0 none, 1–3
     extras: true, // the route's passive traffic and road-works blocks (cityroutes.js)
     open: false, // a real race: open streets, solid racers, each its own way (see above)
-    gridGapPx: 60, // px between racers on the real race's starting grid (a car is 50 px long)
+    // px between racers on the real race's starting grid (a car is 50 px long; at 60 px, 37 of 60
+    // racers on validation routes were out by hitting another, at 150 px 10: docs/navigate.md)
+    gridGapPx: 150,
   });
 
   const ROUTE_SHAPE = Object.freeze([10, 10, 2]); // the real race's network: 8 rays + 2 route readings

@@ -52,6 +52,12 @@ const SPEC = [
     max: 1000,
     help: "real races per place: seeds 1–3's drivers of both kinds together, as the page races the shipped ones",
   },
+  {
+    name: 'route-from',
+    type: 'string',
+    def: '',
+    help: 'a folder of this command\'s route-aware brains (route-brain-SEED.json), measured again instead of trained',
+  },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
   { name: 'out', type: 'string', def: path.join('reports', 'navigate'), help: 'folder for the report and brains' },
   { name: 'help', type: 'bool', help: 'show this help' },
@@ -81,15 +87,20 @@ async function trainMode(seed, mode, a, say) {
   return b.genome;
 }
 
-/** A corridor driver trained by `npm run city` (--corridor-from): its genome, checked. */
-function corridorBrain(dir, seed) {
-  const file = path.join(dir, `city-brain-${seed}.json`);
-  const b = nodeio.readBrain(file, MODES.corridor.shape);
-  if (b.meta.sensor && (b.meta.sensor.route || b.meta.sensor.split || b.meta.sensor.rayCount !== 8)) {
-    throw new network.BrainError(file, 'meta.sensor', "expected the paper's 8 rays, as the corridor driver reads");
+/** A driver trained before (--corridor-from: by `npm run city`; --route-from: by this command): its
+ * genome, checked against the mode's network and sensor. */
+function storedBrain(mode, dir, seed) {
+  const file = path.join(dir, `${mode === 'route' ? 'route' : 'city'}-brain-${seed}.json`);
+  const b = nodeio.readBrain(file, MODES[mode].shape);
+  const s = b.meta.sensor || {};
+  if (!!s.route !== !!MODES[mode].sensor.route || s.split || (s.rayCount !== undefined && s.rayCount !== 8)) {
+    const what = mode === 'route' ? 'the 8 rays and the route readings' : "the paper's 8 rays";
+    throw new network.BrainError(file, 'meta.sensor', `expected ${what}, as the ${mode} driver reads`);
   }
   return b.genome;
 }
+
+const FROM = Object.freeze({ corridor: 'corridor-from', route: 'route-from' });
 
 /** Everything of one seed: both drivers and their summaries at every place. */
 async function runSeed(seed, a, roads, t0) {
@@ -99,12 +110,12 @@ async function runSeed(seed, a, roads, t0) {
     if (process.stdout.isTTY) process.stdout.write(`\r${where}  ${how}`);
     else process.stdout.write(`${where}  ${how.trimEnd()}\n`);
   };
-  const genomes = {
-    corridor: a['corridor-from']
-      ? corridorBrain(a['corridor-from'], seed)
-      : await trainMode(seed, 'corridor', a, say('corridor')),
-    route: await trainMode(seed, 'route', a, say('route-aware')),
-  };
+  const genomes = {};
+  for (const mode of Object.keys(MODES)) {
+    const dir = a[FROM[mode]];
+    const label = mode === 'route' ? 'route-aware' : mode;
+    genomes[mode] = dir ? storedBrain(mode, dir, seed) : await trainMode(seed, mode, a, say(label));
+  }
   const brain = (mode) => ({
     net: network.createNetwork(MODES[mode].shape),
     genome: Float64Array.from(genomes[mode]),
@@ -127,7 +138,9 @@ async function main(argv) {
     return 0;
   }
   nodeio.checkWritable(path.join(a.out, 'report.json'));
-  if (a['corridor-from']) for (let s = 1; s <= a.seeds; s++) corridorBrain(a['corridor-from'], s); // before training
+  for (const mode of Object.keys(MODES)) {
+    if (a[FROM[mode]]) for (let s = 1; s <= a.seeds; s++) storedBrain(mode, a[FROM[mode]], s); // before training
+  }
   const t0 = Date.now();
   const [near, north] = POOLS[a.pool];
   const names = (open) => ({

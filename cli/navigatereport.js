@@ -97,12 +97,20 @@ function summarize(a, runs, tests, refs, elapsedS, raced) {
     .map((v, k) => `--${['seeds', 'fresh', 'test', 'generations', 'races'][k]} ${v}`)
     .join(' ');
   const from = a['corridor-from'];
-  const extras = [a.pool === 'validation' && '--pool validation', from && `--corridor-from ${from}`];
+  const again = a['route-from'];
+  const extras = [
+    a.pool === 'validation' && '--pool validation',
+    from && `--corridor-from ${from}`,
+    again && `--route-from ${again}`,
+  ];
   const command = ['node cli/navigate.js', size, ...extras.filter(Boolean)].join(' ');
   const machine = `${os.cpus()[0].model.trim()} (${os.cpus().length} cores) · Node ${process.version}`;
-  const trained = a['corridor-from']
-    ? `the corridor drivers are the \`npm run city\` brains in ${a['corridor-from']} (trained the same way)`
-    : 'both trained here';
+  const trained = [
+    from ? `the corridor drivers are the \`npm run city\` brains in ${from} (trained the same way)` : '',
+    again ? `the route-aware drivers are the brains in ${again}, trained by this command before` : '',
+  ]
+    .filter(Boolean)
+    .join('; ') || 'both trained here';
   const md = [
     `# Reaching a destination on open streets of ${a.map} — measured`,
     '',

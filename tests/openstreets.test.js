@@ -218,6 +218,12 @@ test('navigate.js: both drivers on open held-out streets, the references beside 
   assert.match(md, /route-aware driver \[10-10-2\].*\| training area \|/);
   const b = nodeio.readBrain(path.join(out, 'route-brain-1.json'));
   assert.deepEqual([b.net.shape, b.meta.sensor.route], [[10, 10, 2], true]);
+  // measured again from the brains it wrote: the same figures, bit for bit
+  const remeasured = path.join(out, 'again-from');
+  assert.equal(await quietMain(navigateCli.main, args.concat(['--route-from', out, '--out', remeasured])), 0);
+  const json2 = JSON.parse(fs.readFileSync(path.join(remeasured, 'report.json'), 'utf8'));
+  assert.deepEqual([json2.drivers, json2.races], [json.drivers, json.races]);
+  assert.match(fs.readFileSync(path.join(remeasured, 'report.md'), 'utf8'), /--route-from/);
   fs.writeFileSync(path.join(from, 'city-brain-1.json'), '{}');
   const again = args.concat(['--out', path.join(out, 'again')]);
   await assert.rejects(quietMain(navigateCli.main, again), /city-brain-1\.json/);

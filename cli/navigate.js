@@ -37,6 +37,12 @@ const SPEC = [
     choices: ['test', 'validation'],
     help: 'held-out routes: validation for design choices, test to report (as npm run city)',
   },
+  {
+    name: 'other-map',
+    type: 'string',
+    def: 'kamppi',
+    help: "a map never trained on, whose routes (MAP:POOL:N) are a third place; '' for none",
+  },
   { name: 'generations', type: 'int', def: 75, min: 1, help: 'generation cap of each phase' },
   {
     name: 'corridor-from',
@@ -122,7 +128,7 @@ async function runSeed(seed, a, roads, t0) {
     meta: { sensor: sensorMeta(mode) },
   });
   const summaries = { corridorOnCorridors: {}, corridor: {}, route: {} };
-  for (const where of ['test', 'heldout']) {
+  for (const where of Object.keys(roads.open)) {
     summaries.corridorOnCorridors[where] = measureBrain(brain('corridor'), roads.corridors[where]).summary;
     summaries.corridor[where] = measureBrain(brain('corridor'), roads.open[where]).summary;
     summaries.route[where] = measureBrain(brain('route'), roads.open[where]).summary;
@@ -143,10 +149,15 @@ async function main(argv) {
   }
   const t0 = Date.now();
   const [near, north] = POOLS[a.pool];
-  const names = (open) => ({
-    test: nodeio.expandTracks(`${a.map}:${near}:${a.test}${open ? ':open' : ''}`),
-    heldout: nodeio.expandTracks(`${a.map}:${north}:${a.test}${open ? ':open' : ''}`),
-  });
+  const names = (open) => {
+    const o = open ? ':open' : '';
+    const out = {
+      test: nodeio.expandTracks(`${a.map}:${near}:${a.test}${o}`),
+      heldout: nodeio.expandTracks(`${a.map}:${north}:${a.test}${o}`),
+    };
+    if (a['other-map']) out.other = nodeio.expandTracks(`${a['other-map']}:${near}:${a.test}${o}`);
+    return out;
+  };
   const tests = { open: names(true), corridors: names(false) };
   const load = (list) => Object.fromEntries(Object.entries(list).map(([k, v]) => [k, v.map(nodeio.loadTrack)]));
   const roads = { open: load(tests.open), corridors: load(tests.corridors) };
@@ -154,7 +165,7 @@ async function main(argv) {
   for (let seed = 1; seed <= a.seeds; seed++) runs.push(await runSeed(seed, a, roads, t0));
   process.stdout.write('\n');
   const refs = {};
-  for (const where of ['test', 'heldout']) {
+  for (const where of Object.keys(roads.open)) {
     const all = references.measureAll(roads.open[where], { seed: 1 });
     refs[where] = Object.fromEntries(Object.entries(all).map(([k, v]) => [k, v.summary]));
   }

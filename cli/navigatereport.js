@@ -12,7 +12,13 @@ const references = require('../eval/references.js');
 const f1 = (v) => (v === null || v === undefined ? '–' : v.toFixed(1));
 const f2 = (v) => (v === null || v === undefined ? '–' : v.toFixed(2));
 
-const PLACES = Object.freeze({ test: 'training area', heldout: 'held-out north' });
+const PLACES = Object.freeze({ test: 'training area', heldout: 'held-out north', other: 'other map' });
+/** The places of a run: the map's two, and the other map's (never trained on) when there is one. */
+const placesOf = (a) => {
+  const out = { test: PLACES.test, heldout: PLACES.heldout };
+  if (a['other-map']) out.other = `${a['other-map']} (never trained on)`;
+  return out;
+};
 const DRIVERS = Object.freeze({
   corridorOnCorridors: "paper's corridor driver [8-10-2], on corridors (side streets closed)",
   corridor: "paper's corridor driver [8-10-2], on open streets",
@@ -38,30 +44,32 @@ function figures(s) {
 
 const KEYS = ['reached', 'wrongTurnsPerKm', 'detourM', 'crashed', 'timedOut'];
 
-function driverRows(runs, json) {
+function driverRows(a, runs, json) {
+  const places = placesOf(a);
   const rows = [];
   for (const [k, label] of Object.entries(DRIVERS)) {
     json.drivers[k] = {};
-    for (const where of Object.keys(PLACES)) {
+    for (const where of Object.keys(places)) {
       const per = runs.map((r) => figures(r.summaries[k][where]));
       const out = Object.fromEntries(KEYS.map((f) => [f, acrossSeeds(per.map((p) => p[f]))]));
       json.drivers[k][where] = out;
       const reached = `${f1(out.reached.mean)} [${f1(out.reached.lo)}, ${f1(out.reached.hi)}]`;
-      const cells = [label, PLACES[where], reached, f2(out.wrongTurnsPerKm.mean), f1(out.detourM.mean)];
+      const cells = [label, places[where], reached, f2(out.wrongTurnsPerKm.mean), f1(out.detourM.mean)];
       rows.push(`| ${cells.concat(f1(out.crashed.mean), f1(out.timedOut.mean)).join(' | ')} |`);
     }
   }
   return rows;
 }
 
-function referenceRows(refs, json) {
+function referenceRows(a, refs, json) {
+  const places = placesOf(a);
   const rows = [];
   for (const name of references.NAMES) {
     json.references[name] = {};
-    for (const where of Object.keys(PLACES)) {
+    for (const where of Object.keys(places)) {
       const f = figures(refs[where][name]);
       json.references[name][where] = f;
-      const cells = [`*${references.TITLES[name]}*`, PLACES[where], f1(f.reached), f2(f.wrongTurnsPerKm)];
+      const cells = [`*${references.TITLES[name]}*`, places[where], f1(f.reached), f2(f.wrongTurnsPerKm)];
       rows.push(`| ${cells.concat(f1(f.detourM), f1(f.crashed), f1(f.timedOut)).join(' | ')} |`);
     }
   }
@@ -92,7 +100,7 @@ function summarize(a, runs, tests, refs, elapsedS, raced) {
   json.races = raced;
   json.drivers = {};
   json.references = {};
-  const rows = driverRows(runs, json).concat(referenceRows(refs, json));
+  const rows = driverRows(a, runs, json).concat(referenceRows(a, refs, json));
   const size = [a.seeds, a.fresh, a.test, a.generations, a.races]
     .map((v, k) => `--${['seeds', 'fresh', 'test', 'generations', 'races'][k]} ${v}`)
     .join(' ');
@@ -111,6 +119,9 @@ function summarize(a, runs, tests, refs, elapsedS, raced) {
   ]
     .filter(Boolean)
     .join('; ') || 'both trained here';
+  const firsts = Object.values(tests.open)
+    .map((l) => `${l[0]} …`)
+    .join(', ');
   const md = [
     `# Reaching a destination on open streets of ${a.map} — measured`,
     '',
@@ -120,10 +131,9 @@ function summarize(a, runs, tests, refs, elapsedS, raced) {
     `generation, collision feedback, ${a.generations}-generation cap, Table 2 defaults); ${trained}. The corridor`,
     'driver learns on routes whose side streets are closed; the route-aware driver on open streets, reading its',
     'plan. Evaluated alone, without dropout, on the same held-out routes with the side streets open',
-    `(${tests.open.test[0]} …, ${tests.open.heldout[0]} …; ${a.test} per place). Mean over seeds, bootstrap`,
-    '95 % interval across seeds. A wrong turn: settling on a street off every shortest way to the destination;',
-    'detour: metres driven beyond the shortest way, reached destinations only. The references drive the',
-    "planned route's centre line, so they never turn wrong.",
+    `(${firsts}; ${a.test} per place). Mean over seeds, bootstrap 95 % interval across seeds. A wrong`,
+    "turn: settling on a street off the satnav's plan (city/navigate.js); detour: metres driven beyond the",
+    'shortest way, reached destinations only. The references drive the planned route\'s centre line.',
     '',
     '| driver | routes | reached destination % | wrong turns per km | detour m | crashed or off-road % | timed out % |',
     '| --- | --- | --- | --- | --- | --- | --- |',
@@ -136,4 +146,4 @@ function summarize(a, runs, tests, refs, elapsedS, raced) {
   return { md, json };
 }
 
-module.exports = { PLACES, DRIVERS, figures, summarize };
+module.exports = { PLACES, DRIVERS, placesOf, figures, summarize };

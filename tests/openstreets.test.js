@@ -202,7 +202,8 @@ test('navigate.js: both drivers on open held-out streets, the references beside 
   const json = JSON.parse(fs.readFileSync(path.join(out, 'report.json'), 'utf8'));
   assert.deepEqual(json.testRoutes.open.test, ['helsinki-r3000000-open', 'helsinki-r3000001-open']);
   assert.deepEqual(json.testRoutes.corridors.heldout, ['helsinki-r4000000', 'helsinki-r4000001']);
-  assert.deepEqual(json.testRoutes.open.other, ['kamppi-r3000000-open', 'kamppi-r3000001-open'], 'a map never trained on');
+  const other = ['kamppi-r3000000-open', 'kamppi-r3000001-open'];
+  assert.deepEqual(json.testRoutes.open.other, other, 'a map never trained on');
   assert.equal(json.drivers.route.other.reached.perSeed.length, 1);
   const route = json.drivers.route.test;
   assert.equal(route.reached.perSeed.length, 1);

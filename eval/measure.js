@@ -84,6 +84,10 @@
       const adv = `${f1(s.adversaryAvoidance)} % (${s.adversaryAvoided}/${s.adversaryEncounters})`;
       rows.push(`adversarial vehicles (apart from the above): avoided ${adv}`);
     }
+    if (s.wrongTurnsPerKm !== null && s.wrongTurnsPerKm !== undefined) {
+      const detour = `detour ${f1(s.detourM)} m beyond the shortest way (reached destinations)`;
+      rows.push(`open streets: ${s.wrongTurns} wrong turns, ${f1(s.wrongTurnsPerKm, 2)} per km driven; ${detour}`);
+    }
     const outcomes = Object.entries(s.outcomes).map(([k, v]) => `${words(k)} ${f1(100 * v)} %`);
     rows.push(`outcomes: ${outcomes.join(', ')}`);
     return rows.join('\n') + '\n';

@@ -162,6 +162,17 @@ test('on the plan the route readings match the corridor\'s; turned round, the pl
   assert.equal(open.ep.wrongTurns[0], 0, 'turning round on the same street is no wrong turn');
 });
 
+test('evaluate.js\'s table gives the wrong turns and the detour on open streets, none on a corridor', () => {
+  const measure = require('../eval/measure.js');
+  const brain = { net: network.createNetwork('8-10-2'), genome: new Float64Array(112), meta: { sensor: {} } };
+  brain.genome[110] = 3; // straight on at full throttle: up the ladder to the destination
+  const open = measure.measureBrain(brain, [road.buildRoad(ladder({ open: true }), 'ladder.json')]);
+  assert.equal(open.perTrack[0].status, 'finished');
+  assert.match(measure.table(open), /open streets: 0 wrong turns, 0\.00 per km driven; detour -?\d+\.\d m/);
+  const corridor = measure.measureBrain(brain, [road.buildRoad(ladder(), 'ladder.json')]);
+  assert.doesNotMatch(measure.table(corridor), /open streets/);
+});
+
 test('route.open is checked: a bad value, via stops, or closed side streets are refused naming the field', () => {
   const refused = (route, re) => {
     assert.throws(

@@ -4,6 +4,9 @@
 // its end (issue 17).
 const assert = require('node:assert/strict');
 const { pageTest } = require('./page.js');
+const trainer = require('../trainer.js');
+const nodeio = require('../cli/nodeio.js');
+const pageSettings = require('../page/settings.js');
 
 const pickTrack = (name) =>
   `(()=>{const s=document.getElementById('track'); s.value='${name}'; s.dispatchEvent(new Event('change'));})()`;
@@ -30,6 +33,29 @@ pageTest('open streets and the real race in the page', async (t, page) => {
     await c.eval("document.getElementById('route-open').click()");
     assert.match(await c.eval('app.session.trackName'), /^helsinki-r\d+$/, 'unticked: the corridor again');
     assert.equal(await c.eval('app.session.road.nav'), null);
+  });
+
+  await t.test('a route-aware driver trained on open streets in the page: generation 1 as in Node', async () => {
+    await c.key('t', 'KeyT', 'keyDown');
+    await c.key('t', 'KeyT', 'keyUp');
+    await c.eval("document.getElementById('route-open').click()");
+    await c.eval(
+      "(() => { const f = document.getElementById('settings-form'); f.elements.sensorKind.value = 'route'; " +
+        'f.requestSubmit(); })()',
+    );
+    const name = await c.eval('app.session.trackName');
+    assert.match(name, /-open$/);
+    assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [10, 10, 2]);
+    await c.eval('document.querySelector(\'.speed[data-speed="2"]\').click()'); // 16×, the page's own loop
+    await c.waitFor('app.session.trainer.history.length >= 1', 120000);
+    const inPage = await c.eval('app.session.trainer.history[0].best');
+    const route = Object.assign({}, pageSettings.DEFAULT_SETTINGS, { sensorKind: 'route' });
+    const tr = trainer.createTrainer([nodeio.loadTrack(name)], pageSettings.trainerOptions(route));
+    const node = trainer.step(tr).best;
+    assert.ok(Object.is(inPage, node), `page ${inPage} vs node ${node}`);
+    await c.eval('document.querySelector(\'.speed[data-speed="1"]\').click()');
+    await c.eval("document.getElementById('settings-reset').click()");
+    await c.eval("document.getElementById('route-open').click()");
   });
 
   await t.test('a real race: the route-aware racers join, are solid, and the race is run to its end', async () => {

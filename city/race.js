@@ -128,6 +128,15 @@
       const j = utils.randInt(rng, k + 1); // Fisher–Yates
       [order[k], order[j]] = [order[j], order[k]];
     }
+    const span = (ep.count - 1) * o.gridGapPx;
+    if (span > rd.routeLengthPx / 2) {
+      const ppm = (rd.source.osm && rd.source.osm.pxPerMetre) || 16;
+      const need = Math.ceil((2 * span) / ppm);
+      const have = Math.round(rd.routeLengthPx / ppm);
+      const what = `a real race of ${ep.count} racers starts in single file over ${Math.round(span / ppm)} m`;
+      const pick = 'pick a destination farther away';
+      throw new Error(`${what}, so it needs a route of at least ${need} m; this one is ${have} m: ${pick}`);
+    }
     const tmp = new Float64Array(5);
     const off = rd.city.startOffsetPx;
     order.forEach((i, k) => {

@@ -106,5 +106,8 @@ test('who may race where: route-aware brains in a real race only; stops are refu
   const r = race.createRace(MAP, 3, 1, [routeBrain, { name: 'paper', genome: brain(1) }], { open: true });
   assert.equal(r.ep.net.nIn, 10);
   assert.throws(() => race.createRace(MAP, 3, 1, [routeBrain], { open: true, via: [2] }), /no stops/);
+  const many = Array.from({ length: 12 }, (_, k) => ({ name: `r${k}`, genome: brain(1) }));
+  const tooShort = /12 racers .* at least \d+ m; this one is \d+ m/;
+  assert.throws(() => race.createRace(MAP, 3, 1, many, { open: true }), tooShort);
   assert.equal(car.HIT.RACER, 5);
 });

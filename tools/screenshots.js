@@ -4,8 +4,8 @@
  * (with reports/city/city-brain.json from `npm run city`) training on a Helsinki route with the
  * crash heat map, the city brain driving a route in the held-out north of the map, and a race
  * in 3D and 2D (reports/city/city-brain-1.json and demos/city-brains.js from `npm run city`), and
- * the track editor.
- * Run: node --experimental-websocket tools/screenshots.js [--city-only]
+ * the track editor, and a real race on open streets (demos/route-brains.js from `npm run navigate`).
+ * Run: node --experimental-websocket tools/screenshots.js [--city-only | --real-race-only]
  */
 'use strict';
 const path = require('path');
@@ -24,9 +24,11 @@ const cdp = require('./cdp.js');
     // pictures at full resolution: headless Chromium's software GL would otherwise lower the 3D
     // view's (resolution.js) to keep its frame rate
     await c.eval("document.getElementById('res3d-auto').click()");
-    if (!process.argv.includes('--city-only')) await circuits(c);
+    const only = process.argv.includes('--city-only') || process.argv.includes('--real-race-only');
+    if (!only) await circuits(c);
     else await c.eval("document.getElementById('start-close').click()");
-    await city(c);
+    if (process.argv.includes('--real-race-only')) await realRace(c);
+    else await city(c);
   } finally {
     await c.close();
   }
@@ -50,6 +52,37 @@ async function city(c) {
   await race(c);
   await kamppi(c);
   await editor(c);
+  await realRace(c);
+}
+
+/** A real race on open streets: the six shipped racers on a starting grid, the followed one's plan. */
+async function realRace(c) {
+  await c.key('t', 'KeyT', 'keyDown');
+  await c.key('t', 'KeyT', 'keyUp');
+  await c.eval(selectTrack('helsinki'));
+  await c.eval("document.getElementById('route-open').checked || document.getElementById('route-open').click()");
+  await c.eval(routePool('test'));
+  await c.eval("document.getElementById('race-open').checked || document.getElementById('race-open').click()");
+  await c.eval("if (app.camera.mode !== 'whole') document.getElementById('view').click()");
+  await cdp.sleep(300);
+  const at = await c.eval(`(() => {
+    const cv = document.getElementById('scene');
+    const r = cv.getBoundingClientRect();
+    const rd = app.session.road;
+    const v = define.get('draw/render').fitView(rd, r.width, r.height);
+    const p = rd.city.g.nodes[rd.nav.to];
+    return [r.left + r.width / 2 + (p[0] - v.x) * v.zoom, r.top + r.height / 2 + (p[1] - v.y) * v.zoom];
+  })()`);
+  for (const type of ['mousePressed', 'mouseReleased']) {
+    await c.send('Input.dispatchMouseEvent', { type, x: at[0], y: at[1], button: 'left', clickCount: 1 });
+  }
+  await c.eval("document.querySelector('#race-racers input[value=\"you\"]').click()");
+  await c.eval("document.getElementById('race-start').click(); document.getElementById('notice-close').click()");
+  await c.waitFor("app.session.race.state === 'racing'", 10000);
+  await cdp.sleep(4500);
+  await c.eval('app.camera.zoom = 0.7');
+  await cdp.sleep(500);
+  await c.screenshot(path.join(DOCS, 'real-race.png'));
 }
 
 /** Training on a Helsinki route with the crash heat map; the city brain on a held-out route. */

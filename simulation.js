@@ -13,7 +13,8 @@
   'traffic',
   'adversary',
   'city/navigate',
-], function (utils, roadpath, sensor, car, network, traffic, adversary, navigate) {
+  'city/onstreets',
+], function (utils, roadpath, sensor, car, network, traffic, adversary, navigate, onstreets) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -79,19 +80,7 @@
       routeHint: new Int32Array(count * sensor.ROUTE_AHEAD_PX.length), // path segment of each look-ahead
       routePoint: new Float64Array(5), // scratch: a look-ahead point (roadpath.pointAtInPlace)
       nearMisses: new Int32Array(count), // steps with a near miss (DEFAULTS.nearMissPx)
-      // open streets (rd.nav): each car's street, how far along, where it last settled, its wrong turns
-      navCur: new Int32Array(count),
-      navAlong: new Float64Array(count),
-      navFwd: new Uint8Array(count), // 1: the car heads toward its street's b end
-      navEdge: new Int32Array(count),
-      navArc: new Int32Array(count), // the settled street, as the arc driven (navigate.arcOf)
-      navPlanBest: new Float64Array(count), // the least plan drive to go since the last re-plan
-      navPending: new Int32Array(count), // the new street a car is on, not yet settled (−1: none)
-      navPendingSteps: new Int32Array(count),
-      wrongTurns: new Int32Array(count),
-      replanX: new Float64Array(count), // where each car last turned wrong (the plan was re-made; NaN: never)
-      replanY: new Float64Array(count),
-      navLoc: new Float64Array(5), // scratch: navigate.locate
+      ...onstreets.fields(count), // open streets (rd.nav): each car's street, plan and wrong turns
       nearMissPx: opts.nearMissPx,
       rayExtent: rayExtents(sens, spec),
       hazards: rd.obstacles.length + tr.count + adv.per > 0 || !!opts.solidCars,
@@ -165,43 +154,15 @@
     ep.disciplined[i] = 0;
     ep.odometer[i] = 0;
     ep.nearMisses[i] = 0;
-    ep.wrongTurns[i] = 0;
-    ep.replanX[i] = NaN;
-    ep.replanY[i] = NaN;
     ep.endHit[i] = car.HIT.NONE;
-    ep.navEdge[i] = ep.road.navStartEdge;
-    ep.navPending[i] = -1;
-    ep.navPendingSteps[i] = 0;
-    ep.navPlanBest[i] = Infinity;
-    if (ep.road.nav !== null) settleAtStart(ep, i);
+    onstreets.resetCar(ep, i);
   }
 
   /** Puts car i, at rest, at (x, y) heading angleRad before the episode's first step (a race's
    * grid): on open streets the street it is on is its settled one. */
   function placeAt(ep, i, x, y, angleRad) {
     car.placeCar(ep.cars, i, x, y, angleRad, ep.spec);
-    if (ep.road.nav !== null) settleAtStart(ep, i);
-  }
-
-  function settleAtStart(ep, i) {
-    if (!locateCar(ep, i)) return;
-    ep.navEdge[i] = ep.navCur[i];
-    ep.navArc[i] = navigate.arcOf(ep.navCur[i], ep.navFwd[i] === 1);
-  }
-
-  /** Open streets: the street car i is on, how far along, and which way it heads (kept as they
-   * were when no street is near); returns whether one was found (ep.navLoc holds it). */
-  function locateCar(ep, i) {
-    const loc = ep.navLoc;
-    const cars = ep.cars;
-    const nav = ep.road.nav;
-    if (!navigate.locate(nav, cars.x[i], cars.y[i], -cars.sin[i], -cars.cos[i], loc)) return false;
-    ep.navCur[i] = loc[0];
-    ep.navAlong[i] = loc[1];
-    const o = loc[3] * 4; // the street's direction there against the car's heading (0 = up, as car.js)
-    const dx = nav.segs[o + 2] - nav.segs[o];
-    ep.navFwd[i] = dx * -cars.sin[i] + (nav.segs[o + 3] - nav.segs[o + 1]) * -cars.cos[i] >= 0 ? 1 : 0;
-    return true;
+    if (ep.road.nav !== null) onstreets.settleAtStart(ep, i);
   }
 
   /** Starts the episode over with genomes (a Float64Array of count × net.size) and one seed per
@@ -248,8 +209,11 @@
           break;
         }
     }
-    if (ep.road.nav !== null) scoreOnStreets(ep, i, violating);
-    else scoreGates(ep, i, violating);
+    if (ep.road.nav === null) scoreGates(ep, i, violating);
+    else {
+      const end = onstreets.scoreCar(ep, i, violating);
+      if (end !== STATUS.RUNNING) endCar(ep, i, end);
+    }
   }
 
   /** Gate crossing (a city car may cut past one), progress on the chord to the next gate. */
@@ -304,64 +268,6 @@
       if (!violating) ep.disciplined[i] += s - ep.progress[i];
       ep.progress[i] = s;
     }
-  }
-
-  /** Open streets: progress is the drive to go at the start less the drive to go now, on the best
-   * way from where the car is (high-water mark; checkpoints are its equal shares of the route's
-   * length, as the gates are). Settling on a new street (navigate.DEFAULTS.settleSteps steps on it,
-   * clear of its junctions and of other streets' roads) off the satnav's plan is a wrong turn. */
-  function scoreOnStreets(ep, i, violating) {
-    const rd = ep.road;
-    const nav = rd.nav;
-    const loc = ep.navLoc;
-    if (locateCar(ep, i)) {
-      const e = loc[0];
-      const s = loc[1];
-      const clear = s > nav.nodeRadius[nav.edgeA[e]] && s < nav.edgeLen[e] - nav.nodeRadius[nav.edgeB[e]];
-      if (e === ep.navEdge[i] || !clear || loc[4] !== 0) ep.navPending[i] = -1;
-      else if (ep.navPending[i] !== e) {
-        ep.navPending[i] = e;
-        ep.navPendingSteps[i] = 1;
-      } else if (++ep.navPendingSteps[i] >= navigate.DEFAULTS.settleSteps) settle(ep, i, e);
-    }
-    // the stall clock also restarts while the car gains on its plan (a detour after a wrong turn)
-    const plan = navigate.planToGo(nav, ep.navCur[i], ep.navAlong[i], ep.navFwd[i] === 1);
-    const gaining = plan < ep.navPlanBest[i] - 1;
-    if (gaining) ep.navPlanBest[i] = plan;
-    const L = rd.routeLengthPx;
-    let p = rd.navStartToGo - navigate.toGoAt(nav, ep.navCur[i], ep.navAlong[i]);
-    if (p > L) p = L;
-    if (p > ep.progress[i]) {
-      if (!violating) ep.disciplined[i] += p - ep.progress[i];
-      ep.progress[i] = p;
-    }
-    if (ep.progress[i] >= L) {
-      ep.checkpoints[i] = rd.totalCheckpoints;
-      endCar(ep, i, STATUS.FINISHED);
-      return;
-    }
-    const c = Math.floor((ep.progress[i] * rd.totalCheckpoints) / L);
-    if (c > ep.checkpoints[i]) {
-      ep.checkpoints[i] = c;
-      ep.sinceCheckpoint[i] = 0;
-    } else if (gaining) ep.sinceCheckpoint[i] = 0;
-    else if (++ep.sinceCheckpoint[i] >= ep.stallSteps) endCar(ep, i, STATUS.TIMEOUT);
-  }
-
-  /** Car i settles on street e, driving it the way it heads: a wrong turn when that leaves the
-   * satnav's plan from the street it was settled on (navigate.offArcPlan); the plan from here on
-   * is already known (it re-plans), and the stall clock counts its gains on the new plan. */
-  function settle(ep, i, e) {
-    const fwd = ep.navFwd[i] === 1;
-    if (navigate.offArcPlan(ep.road.nav, ep.navArc[i], e, fwd)) {
-      ep.wrongTurns[i]++;
-      ep.replanX[i] = ep.cars.x[i];
-      ep.replanY[i] = ep.cars.y[i];
-      ep.navPlanBest[i] = Infinity;
-    }
-    ep.navEdge[i] = e;
-    ep.navArc[i] = navigate.arcOf(e, fwd);
-    ep.navPending[i] = -1;
   }
 
   /** Beyond the paper (sensor.route): car i's route readings, after its rays — per look-ahead

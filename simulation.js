@@ -1,6 +1,7 @@
 /* simulation.js — one episode: a population of cars on one road, stepped with a fixed timestep.
- * Owns: the step sense → think → act → move → collide → score, per-car episode bookkeeping
- * (checkpoints, route progress, violations, outcome) and the step budget. Knows nothing of
+ * Owns: the step sense → think → act → move → collide → score, and per-car episode bookkeeping
+ * (checkpoints, route progress, violations, outcome); the episode's buffers and the step budget
+ * are episode.js's (createEpisode, re-exported here, is where callers get one). Knows nothing of
  * frames or drawing: a page calls stepEpisode once per frame (or many times to fast-forward),
  * Node calls runEpisode. Must not touch the browser.
  */
@@ -14,132 +15,13 @@
   'adversary',
   'city/navigate',
   'city/onstreets',
-], function (utils, roadpath, sensor, car, network, traffic, adversary, navigate, onstreets) {
+  'episode',
+], function (utils, roadpath, sensor, car, network, traffic, adversary, navigate, onstreets, episode) {
   'use strict';
-
-  const DEFAULTS = Object.freeze({
-    stallSteps: 300, // steps (5 s) without a new checkpoint before a car is timed out
-    budgetFactor: 2.5, // step budget = budgetFactor × route length / top speed + budgetExtraSteps
-    budgetExtraSteps: 300, // steps added to every budget (5 s)
-    dropoutP: 0, // hidden-unit dropout while driving (training sets 0.2, Section 3.B)
-    respawn: false, // a car whose episode ends starts again at once (benchmarks use it)
-    // px: a step is a near miss when a ray finds an obstacle or traffic car this close to the body (Fig. 8)
-    nearMissPx: 12,
-  });
 
   /** Episode outcomes: terminated (finished, crashed, off-road) vs truncated (timed out). */
   const STATUS = car.STATUS;
   const NOT_RUNNING = 255; // in ep.hits: the car was not driving this step
-
-  function stepBudget(rd, spec, opts) {
-    return rd.maxSteps || Math.ceil((opts.budgetFactor * rd.routeLengthPx) / spec.maxSpeedPx + opts.budgetExtraSteps);
-  }
-
-  /** A reusable episode for `count` cars on road rd. options: net, sensor, car (spec), dropoutP,
-   * stallSteps, maxSteps, respawn, solidCars (a real race: the cars collide with and see each other;
-   * otherwise each drives alone, as the paper's population does). All buffers are allocated here,
-   * none in the step. */
-  function createEpisode(rd, options) {
-    const opts = Object.assign({}, DEFAULTS, options || {});
-    const count = opts.count;
-    const net = opts.net || network.createNetwork('8-10-2');
-    const sens = opts.sensor || sensor.createSensor();
-    if (sens.inputs !== net.nIn) {
-      const rays = sens.split ? `${sens.rayCount} split rays` : `${sens.rayCount} rays`;
-      const plus = sens.route ? ' + the route' : '';
-      const what = sens.split || sens.route ? `${rays}${plus} (${sens.inputs} readings)` : rays;
-      throw new Error(`the sensor has ${what} but the network takes ${net.nIn} inputs`);
-    }
-    const spec = opts.car || car.carSpec();
-    const tr = traffic.createTraffic(rd, spec);
-    const adv = adversary.createAdversaries(rd, spec, count);
-    const ep = {
-      road: rd,
-      count,
-      net,
-      sensor: sens,
-      spec,
-      traffic: tr,
-      adversaries: adv,
-      dropoutP: opts.dropoutP,
-      stallSteps: opts.stallSteps,
-      respawn: opts.respawn,
-      maxSteps: opts.maxSteps || stepBudget(rd, spec, opts),
-      cars: car.createCars(count),
-      status: new Uint8Array(count),
-      checkpoints: new Int32Array(count),
-      steps: new Int32Array(count),
-      violations: new Int32Array(count),
-      sinceCheckpoint: new Int32Array(count),
-      progress: new Float64Array(count), // high-water mark of route progress, px
-      disciplined: new Float64Array(count), // D: route progress gained on steps without a violation, px
-      odometer: new Float64Array(count), // px actually driven
-      readings: new Float64Array(count * sens.inputs),
-      dists: new Float64Array(count * sens.rayCount),
-      rayKinds: new Uint8Array(count * sens.rayCount), // what each ray hit (sensor.castRays)
-      routeHint: new Int32Array(count * sensor.ROUTE_AHEAD_PX.length), // path segment of each look-ahead
-      routePoint: new Float64Array(5), // scratch: a look-ahead point (roadpath.pointAtInPlace)
-      nearMisses: new Int32Array(count), // steps with a near miss (DEFAULTS.nearMissPx)
-      ...onstreets.fields(count), // open streets (rd.nav): each car's street, plan and wrong turns
-      nearMissPx: opts.nearMissPx,
-      rayExtent: rayExtents(sens, spec),
-      hazards: rd.obstacles.length + tr.count + adv.per > 0 || !!opts.solidCars,
-      outputs: new Float64Array(count * 2),
-      hidden: new Float64Array(net.nHidden),
-      rng: new Uint32Array(count),
-      hits: new Uint8Array(count), // hits: each car's collision this step (car.HIT)
-      endHit: new Uint8Array(count), // what ended each car's episode (car.HIT; NONE: it did not crash)
-      genomes: null,
-      genomeStride: net.size,
-      overrideIndex: -1,
-      override: new Float64Array(2), // a car driven by KEYS instead of its brain
-      move: new Float64Array(4), // scratch: the segment a car drove this step
-      time: 0,
-      running: 0,
-      world: null,
-    };
-    ep.world = createWorld(rd, tr, adv, ep.status, opts);
-    return ep;
-  }
-
-  /** What the sensor and the collision test read besides the car: the road, the traffic and the
-   * adversaries, the other cars of a real race, and their scratch buffers. */
-  function createWorld(rd, tr, adv, status, opts) {
-    return {
-      road: rd,
-      candidates: new Int32Array(rd.segs.length / 4 + 1),
-      nearSegs: new Float64Array(rd.segs.length + 4),
-      box: new Float64Array(4),
-      nearTraffic: new Int32Array(tr.count + adv.per + (opts.solidCars ? status.length : 0) + 1),
-      trafficCount: tr.count,
-      trafficX: tr.x,
-      trafficY: tr.y,
-      trafficCorners: tr.corners,
-      trafficRadius: tr.radius,
-      advPer: adv.per,
-      advX: adv.x,
-      advY: adv.y,
-      advCorners: adv.corners, // car i meets adversaries i·advPer …
-      // a real race (city/race.js): the cars are solid to each other and seen by each other's rays
-      peerSolid: opts.solidCars ? 1 : 0,
-      peerCount: status.length,
-      peerStatus: status, // the episode's status array
-    };
-  }
-
-  /** Distance from the car's centre to its body's edge along each ray (a ray's reading minus
-   * this is the clearance it sees). */
-  function rayExtents(sens, spec) {
-    const out = new Float64Array(sens.rayCount);
-    const hw = spec.widthPx / 2;
-    const hl = spec.lengthPx / 2;
-    for (let r = 0; r < sens.rayCount; r++) {
-      const c = Math.abs(sens.cosRel[r]);
-      const sn = Math.abs(sens.sinRel[r]);
-      out[r] = Math.min(c > 1e-12 ? hl / c : Infinity, sn > 1e-12 ? hw / sn : Infinity);
-    }
-    return out;
-  }
 
   function resetCar(ep, i) {
     const s = ep.road.start;
@@ -398,10 +280,10 @@
   }
 
   return {
-    DEFAULTS,
+    DEFAULTS: episode.DEFAULTS,
     STATUS,
-    stepBudget,
-    createEpisode,
+    stepBudget: episode.stepBudget,
+    createEpisode: episode.createEpisode,
     resetEpisode,
     stepEpisode,
     runEpisode,

@@ -42,6 +42,7 @@
     const segs = new Float64Array((P - E) * 4);
     const segEdge = new Int32Array(P - E);
     const segS0 = new Float64Array(P - E);
+    const segLen = new Float64Array(P - E);
     let k = 0;
     let maxHalf = 0;
     for (let e = 0; e < E; e++) {
@@ -56,6 +57,7 @@
         segs.set([pts[j - 1][0], pts[j - 1][1], pts[j][0], pts[j][1]], k * 4);
         segEdge[k] = e;
         segS0[k] = ptS[p - 1];
+        segLen[k] = Math.hypot(pts[j][0] - pts[j - 1][0], pts[j][1] - pts[j - 1][1]);
         k++;
       }
     }
@@ -79,6 +81,7 @@
       segs,
       segEdge,
       segS0,
+      segLen,
       grid: grid.buildSegmentGrid(segs),
       nodeX: Float64Array.from(g.nodes, (p) => p[0]),
       nodeY: Float64Array.from(g.nodes, (p) => p[1]),
@@ -206,20 +209,12 @@
       }
     }
     if (best < 0) return false;
-    const o = best * 4;
     out[0] = nav.segEdge[best];
-    out[1] = nav.segS0[best] + bestT * Math.hypot(segs[o + 2] - segs[o], segs[o + 3] - segs[o + 1]);
+    out[1] = nav.segS0[best] + bestT * nav.segLen[best];
     out[2] = bestD;
     out[3] = best;
     out[4] = shared;
     return true;
-  }
-
-  /** Is the plan's way on from arc length s of edge e toward its b end? (A one-way street only
-   * goes that way; a two-way street the way with less to go.) */
-  function towardB(nav, e, s) {
-    if (nav.edgeOneway[e]) return true;
-    return nav.edgeLen[e] - s + nav.toGo[nav.edgeB[e]] <= s + nav.toGo[nav.edgeA[e]];
   }
 
   /** px still to drive from arc length s of edge e to the destination, on the best way from there. */
@@ -342,7 +337,6 @@
     DEFAULTS,
     buildNav,
     locate,
-    towardB,
     toGoAt,
     offPlan,
     arcOf,

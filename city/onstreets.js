@@ -19,8 +19,7 @@
       navCur: new Int32Array(count), // the street each car is on
       navAlong: new Float64Array(count), // how far along it from its a end, px
       navFwd: new Uint8Array(count), // 1: the car heads toward its street's b end
-      navEdge: new Int32Array(count), // the street it last settled on
-      navArc: new Int32Array(count), // the settled street, as the arc driven (navigate.arcOf)
+      navArc: new Int32Array(count), // the street it last settled on, as the arc driven (its edge: arc >> 1)
       navPlanBest: new Float64Array(count), // the least plan drive to go since the last re-plan
       navPending: new Int32Array(count), // the new street a car is on, not yet settled (−1: none)
       navPendingSteps: new Int32Array(count),
@@ -36,7 +35,7 @@
     ep.wrongTurns[i] = 0;
     ep.replanX[i] = NaN;
     ep.replanY[i] = NaN;
-    ep.navEdge[i] = ep.road.navStartEdge;
+    ep.navArc[i] = navigate.arcOf(ep.road.navStartEdge, true);
     ep.navPending[i] = -1;
     ep.navPendingSteps[i] = 0;
     ep.navPlanBest[i] = Infinity;
@@ -46,7 +45,6 @@
   /** Car i, just placed, is settled on the street it stands on. */
   function settleAtStart(ep, i) {
     if (!locateCar(ep, i)) return;
-    ep.navEdge[i] = ep.navCur[i];
     ep.navArc[i] = navigate.arcOf(ep.navCur[i], ep.navFwd[i] === 1);
   }
 
@@ -79,7 +77,7 @@
       const e = loc[0];
       const s = loc[1];
       const clear = s > nav.nodeRadius[nav.edgeA[e]] && s < nav.edgeLen[e] - nav.nodeRadius[nav.edgeB[e]];
-      if (e === ep.navEdge[i] || !clear || loc[4] !== 0) ep.navPending[i] = -1;
+      if (e === ep.navArc[i] >> 1 || !clear || loc[4] !== 0) ep.navPending[i] = -1;
       else if (ep.navPending[i] !== e) {
         ep.navPending[i] = e;
         ep.navPendingSteps[i] = 1;
@@ -120,7 +118,6 @@
       ep.replanY[i] = ep.cars.y[i];
       ep.navPlanBest[i] = Infinity;
     }
-    ep.navEdge[i] = e;
     ep.navArc[i] = navigate.arcOf(e, fwd);
     ep.navPending[i] = -1;
   }

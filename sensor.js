@@ -272,6 +272,7 @@
     const segKind = world.road.segKind;
     const tn = world.trafficCount;
     const a0 = i * world.advPer;
+    const pBase = tn + world.advPer; // a real race's other cars are listed from here (castRays)
     const nearList = world.nearTraffic;
     const w = i * s.inputs;
     for (let r = 0; r < n; r++) {
@@ -292,7 +293,6 @@
       }
       for (let q = 0; q < near; q++) {
         const id = nearList[q];
-        const pBase = tn + world.advPer;
         const cs8 = id < tn ? world.trafficCorners : id < pBase ? world.advCorners : cars.corners;
         const b = (id < tn ? id : id < pBase ? a0 + id - tn : id - pBase) * 8;
         for (let e = 0; e < 8; e += 2) {

@@ -9,6 +9,7 @@ const fs = require('fs');
 const os = require('os');
 const path = require('path');
 const cli = require('./flags.js');
+const shards = require('./shards.js');
 const nodeio = require('./nodeio.js');
 const stats = require('../eval/stats.js');
 const experiment = require('./experiment.js');
@@ -45,6 +46,7 @@ const SPEC = [
   },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
   { name: 'out', type: 'string', def: path.join('reports', 'ablate'), help: 'folder for the report' },
+  ...shards.SPEC,
   { name: 'help', type: 'bool', help: 'show this help' },
 ];
 
@@ -65,8 +67,16 @@ async function main(argv) {
   const roads = trainNames.map((t) => nodeio.loadTrack(t));
   const testRoads = testNames.map((t) => nodeio.loadTrack(t));
   const t0 = Date.now();
-  const results = [];
-  for (const k of pick) results.push(await runVariant(k, a, roads, testRoads, t0));
+  const units = pick.flatMap((k) => Array.from({ length: a.seeds }, (_, s) => `variant ${k} seed ${s + 1}`));
+  const all = await shards.runUnits(a, 'ablate.js', units, (unit, i) => {
+    const k = pick[Math.floor(i / a.seeds)];
+    return runOne(k, (i % a.seeds) + 1, a, roads, testRoads, t0);
+  });
+  if (all === null) return 0; // a shard: its runs are written, the report is the merge's
+  const results = pick.map((k, j) => {
+    const [label, options] = VARIANTS[k];
+    return { k, label, options, runs: all.slice(j * a.seeds, (j + 1) * a.seeds) };
+  });
   compareToDefault(results);
   const rep = {
     date: new Date().toISOString().slice(0, 10),
@@ -86,24 +96,20 @@ async function main(argv) {
   return 0;
 }
 
-/** Variant k on every seed: held-out success, finishes, best fitness, steps to 90 % training success. */
-async function runVariant(k, a, roads, testRoads, t0) {
+/** Variant k on one seed: held-out success, finishes, best fitness, steps to 90 % training success. */
+async function runOne(k, seed, a, roads, testRoads, t0) {
   const [label, opts] = VARIANTS[k];
-  const runs = [];
-  for (let seed = 1; seed <= a.seeds; seed++) {
-    const options = { optimizer: 'ga', seed, budgetSteps: a.steps, workers: a.workers, trainer: opts };
-    const r = await experiment.run(roads, testRoads, options);
-    runs.push({
-      heldOut: r.heldOut.successRate,
-      finished: r.heldOut.outcomes.finished * 100,
-      best: r.curve[r.curve.length - 1].best,
-      reach90: (experiment.toReach(r.curve, 90) || {}).steps || null,
-    });
-    const elapsed = cli.duration((Date.now() - t0) / 1000);
-    const result = `held-out success ${r.heldOut.successRate.toFixed(1)} %`;
-    process.stdout.write(`${label} · seed ${seed}/${a.seeds}: ${result}  (elapsed ${elapsed})\n`);
-  }
-  return { k, label, options: opts, runs };
+  const options = { optimizer: 'ga', seed, budgetSteps: a.steps, workers: a.workers, trainer: opts };
+  const r = await experiment.run(roads, testRoads, options);
+  const elapsed = cli.duration((Date.now() - t0) / 1000);
+  const result = `held-out success ${r.heldOut.successRate.toFixed(1)} %`;
+  process.stdout.write(`${label} · seed ${seed}/${a.seeds}: ${result}  (elapsed ${elapsed})\n`);
+  return {
+    heldOut: r.heldOut.successRate,
+    finished: r.heldOut.outcomes.finished * 100,
+    best: r.curve[r.curve.length - 1].best,
+    reach90: (experiment.toReach(r.curve, 90) || {}).steps || null,
+  };
 }
 
 /** Each variant's mean held-out success, its effect against the default (variant 0), the median

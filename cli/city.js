@@ -16,6 +16,7 @@ const cli = require('./flags.js');
 const nodeio = require('./nodeio.js');
 const trainer = require('../trainer.js');
 const parallel = require('./parallel.js');
+const shards = require('./shards.js');
 const crashmap = require('../eval/crashmap.js');
 const { measureBrain } = require('../eval/measure.js');
 const references = require('../eval/references.js');
@@ -104,6 +105,7 @@ const SPEC = [
   { name: 'races', type: 'int', def: 10, min: 1, max: 1000, help: 'race-mode races per pool, all seeds racing' },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
   { name: 'out', type: 'string', def: path.join('reports', 'city'), help: 'folder for report.md and report.json' },
+  ...shards.SPEC,
   { name: 'help', type: 'bool', help: 'show this help' },
 ];
 
@@ -188,8 +190,9 @@ async function main(argv) {
   const testRoads = Object.fromEntries(
     Object.entries(tests).map(([k, names]) => [k, names.map((n) => nodeio.loadTrack(n))]),
   );
-  const runs = [];
-  for (let seed = 1; seed <= a.seeds; seed++) runs.push(await runSeed(seed, a, trainNames, testRoads, t0));
+  const seeds = Array.from({ length: a.seeds }, (_, k) => `seed ${k + 1}`);
+  const runs = await shards.runUnits(a, 'city.js', seeds, (unit, k) => runSeed(k + 1, a, trainNames, testRoads, t0));
+  if (runs === null) return 0; // a shard: its runs are written, the report is the merge's
   process.stdout.write('\n');
   const refs = Object.fromEntries(
     Object.entries(testRoads).map(([where, roads]) => [where, references.measureAll(roads, { seed: 1 })]),

@@ -9,6 +9,7 @@ const fs = require('fs');
 const os = require('os');
 const path = require('path');
 const cli = require('./flags.js');
+const shards = require('./shards.js');
 const nodeio = require('./nodeio.js');
 const stats = require('../eval/stats.js');
 const optimizers = require('../optimizers/index.js');
@@ -36,6 +37,7 @@ const SPEC = [
   },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
   { name: 'out', type: 'string', def: path.join('reports', 'compare'), help: 'folder for the report' },
+  ...shards.SPEC,
   { name: 'help', type: 'bool', help: 'show this help' },
 ];
 
@@ -184,10 +186,19 @@ async function main(argv) {
     // the floor and the ceiling on the same held-out circuits (eval/references.js)
     references: referenceSummaries(testRoads),
   };
-  for (const b of budgets) {
-    const runs = await runBudget(b, names, a, roads, testRoads, progress);
+  const per = names.length * a.seeds; // runs per budget
+  const units = budgets.flatMap((b) => names.flatMap((nm) => seedList(a.seeds).map((s) => `${b.key} ${nm} seed ${s}`)));
+  const all = await shards.runUnits(a, 'compare.js', units, (unit, i) => {
+    const b = budgets[Math.floor(i / per)];
+    const nm = names[Math.floor((i % per) / a.seeds)];
+    return runOne(b, nm, (i % a.seeds) + 1, a, roads, testRoads, progress);
+  });
+  if (all === null) return 0; // a shard: its runs are written, the report is the merge's
+  budgets.forEach((b, j) => {
+    const first = (q) => j * per + q * a.seeds;
+    const runs = Object.fromEntries(names.map((nm, q) => [nm, all.slice(first(q), first(q) + a.seeds)]));
     out.budgets.push(budgetResult(b, names, runs));
-  }
+  });
   out.wallS = (Date.now() - progress.t0) / 1000;
   fs.mkdirSync(a.out, { recursive: true });
   nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(out) + '\n');
@@ -198,24 +209,20 @@ async function main(argv) {
 }
 
 /** Every optimizer, every seed, on one budget: { name: [experiment.run result] }. */
-async function runBudget(b, names, a, roads, testRoads, progress) {
-  const runs = {};
-  for (const nm of names) {
-    runs[nm] = [];
-    for (let seed = 1; seed <= a.seeds; seed++) {
-      const options = { optimizer: nm, seed, budgetSteps: b.budgetSteps, budgetSeconds: b.budgetSeconds };
-      const r = await experiment.run(roads, testRoads, Object.assign(options, { workers: a.workers }));
-      runs[nm].push(r);
-      progress.done++;
-      const el = (Date.now() - progress.t0) / 1000;
-      const eta = (el / progress.done) * (progress.total - progress.done);
-      const result = `held-out success ${r.heldOut.successRate.toFixed(1)} %`;
-      const cost = `${r.envSteps.toLocaleString('en-US')} steps, ${r.seconds.toFixed(1)} s`;
-      const time = `(${progress.done}/${progress.total}, elapsed ${cli.duration(el)}, ETA ≤${cli.duration(eta)})`;
-      process.stdout.write(`${b.key} budget · ${nm} seed ${seed}/${a.seeds}: ${result}, ${cost}  ${time}\n`);
-    }
-  }
-  return runs;
+const seedList = (n) => Array.from({ length: n }, (_, k) => k + 1);
+
+/** One run: optimizer nm, one seed, budget b; its line of progress. */
+async function runOne(b, nm, seed, a, roads, testRoads, progress) {
+  const options = { optimizer: nm, seed, budgetSteps: b.budgetSteps, budgetSeconds: b.budgetSeconds };
+  const r = await experiment.run(roads, testRoads, Object.assign(options, { workers: a.workers }));
+  progress.done++;
+  const el = (Date.now() - progress.t0) / 1000;
+  const eta = (el / progress.done) * (progress.total - progress.done);
+  const result = `held-out success ${r.heldOut.successRate.toFixed(1)} %`;
+  const cost = `${r.envSteps.toLocaleString('en-US')} steps, ${r.seconds.toFixed(1)} s`;
+  const time = `(${progress.done}/${progress.total}, elapsed ${cli.duration(el)}, ETA ≤${cli.duration(eta)})`;
+  process.stdout.write(`${b.key} budget · ${nm} seed ${seed}/${a.seeds}: ${result}, ${cost}  ${time}\n`);
+  return r;
 }
 
 /** A budget's summary per optimizer, P(GA beats it), and every run's curve and genome. */

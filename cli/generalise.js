@@ -12,6 +12,7 @@ const fs = require('fs');
 const os = require('os');
 const path = require('path');
 const cli = require('./flags.js');
+const shards = require('./shards.js');
 const nodeio = require('./nodeio.js');
 const network = require('../network.js');
 const stats = require('../eval/stats.js');
@@ -136,6 +137,7 @@ const SPEC = [
     help: "npm run city's report.json, whose city rows the report repeats with intervals across seeds ('' for none)",
   },
   { name: 'json', type: 'bool', help: 'progress as JSON lines' },
+  ...shards.SPEC,
   { name: 'help', type: 'bool', help: 'show this help' },
 ];
 
@@ -234,17 +236,18 @@ async function main(argv) {
   };
   for (const fam of Object.keys(FAMILIES)) pools.families[fam] = familyNames[fam].map((t) => nodeio.loadTrack(t));
   const t0 = Date.now();
-  const runs = {};
-  for (const n of names) {
-    runs[n] = [];
-    for (let k = 1; k <= a.seeds; k++) {
-      const r = await runSeed(CONFIGS[n], k, pools, a.generations);
-      runs[n].push(r);
-      const line = { config: n, seed: k, finished: r.test.finishRate, avoidance: r.test.collisionAvoidance };
-      const text = `${n} seed ${k}: finished ${f(r.test.finishRate)} %, avoidance ${f(r.test.collisionAvoidance)} %`;
-      process.stdout.write(a.json ? JSON.stringify(line) + '\n' : `${text} (${f(r.seconds, 0)} s)\n`);
-    }
-  }
+  const units = names.flatMap((n) => Array.from({ length: a.seeds }, (_, k) => `${n} seed ${k + 1}`));
+  const all = await shards.runUnits(a, 'generalise.js', units, async (unit, i) => {
+    const n = names[Math.floor(i / a.seeds)];
+    const k = (i % a.seeds) + 1;
+    const r = await runSeed(CONFIGS[n], k, pools, a.generations);
+    const line = { config: n, seed: k, finished: r.test.finishRate, avoidance: r.test.collisionAvoidance };
+    const text = `${n} seed ${k}: finished ${f(r.test.finishRate)} %, avoidance ${f(r.test.collisionAvoidance)} %`;
+    process.stdout.write(a.json ? JSON.stringify(line) + '\n' : `${text} (${f(r.seconds, 0)} s)\n`);
+    return r;
+  });
+  if (all === null) return 0; // a shard: its runs are written, the report is the merge's
+  const runs = Object.fromEntries(names.map((n, j) => [n, all.slice(j * a.seeds, (j + 1) * a.seeds)]));
   const rep = {
     date: new Date().toISOString().slice(0, 10),
     machine: `${os.cpus()[0].model.trim()} (${os.cpus().length} cores), Node ${process.version}`,

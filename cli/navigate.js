@@ -16,6 +16,7 @@ const fs = require('fs');
 const os = require('os');
 const path = require('path');
 const cli = require('./flags.js');
+const shards = require('./shards.js');
 const nodeio = require('./nodeio.js');
 const city = require('./city.js');
 const navigatereport = require('./navigatereport.js');
@@ -66,6 +67,7 @@ const SPEC = [
   },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
   { name: 'out', type: 'string', def: path.join('reports', 'navigate'), help: 'folder for the report and brains' },
+  ...shards.SPEC,
   { name: 'help', type: 'bool', help: 'show this help' },
 ];
 
@@ -161,8 +163,9 @@ async function main(argv) {
   const tests = { open: names(true), corridors: names(false) };
   const load = (list) => Object.fromEntries(Object.entries(list).map(([k, v]) => [k, v.map(nodeio.loadTrack)]));
   const roads = { open: load(tests.open), corridors: load(tests.corridors) };
-  const runs = [];
-  for (let seed = 1; seed <= a.seeds; seed++) runs.push(await runSeed(seed, a, roads, t0));
+  const seeds = Array.from({ length: a.seeds }, (_, k) => `seed ${k + 1}`);
+  const runs = await shards.runUnits(a, 'navigate.js', seeds, (unit, k) => runSeed(k + 1, a, roads, t0));
+  if (runs === null) return 0; // a shard: its runs are written, the report is the merge's
   process.stdout.write('\n');
   const refs = {};
   for (const where of Object.keys(roads.open)) {

@@ -9,6 +9,7 @@ const fs = require('fs');
 const os = require('os');
 const path = require('path');
 const cli = require('./flags.js');
+const shards = require('./shards.js');
 const nodeio = require('./nodeio.js');
 const { trainToStop } = require('./trainrun.js');
 const stats = require('../eval/stats.js');
@@ -50,6 +51,7 @@ const SPEC = [
     help: 'folder for report.md, report.json and convergence.svg',
   },
   { name: 'json', type: 'bool', help: 'progress as JSON lines' },
+  ...shards.SPEC,
   { name: 'help', type: 'bool', help: 'show this help' },
 ];
 
@@ -208,16 +210,18 @@ async function main(argv) {
   const adaptRoads = nodeio.expandTracks(`dense:${a.test}`).map((t) => nodeio.loadTrack(t));
   const refs = referenceRows(testRoads, adaptRoads);
   const t0 = Date.now();
-  const runs = [];
-  for (let k = 1; k <= a.seeds; k++) {
+  const seeds = Array.from({ length: a.seeds }, (_, k) => `seed ${k + 1}`);
+  const runs = await shards.runUnits(a, 'reproduce.js', seeds, async (unit, i) => {
+    const k = i + 1;
     const tick = (tr) => progress(a, k, tr, (Date.now() - t0) / 1000);
     const r = await trainSeed(k, a, roads, testRoads, adaptRoads, tick);
-    runs.push(r);
-    if (a.json) continue;
+    if (a.json) return r;
     const success = `${r.initial.summary.successRate.toFixed(1)} % → ${r.final.summary.successRate.toFixed(1)} %`;
     const seed = `seed ${k}: ${r.generations} generations (${r.stopReason})`;
     process.stdout.write(`${process.stdout.isTTY ? '\n' : ''}${seed}; held-out success ${success}\n`);
-  }
+    return r;
+  });
+  if (runs === null) return 0; // a shard: its runs are written, the report is the merge's
   const rep = report(a, argv, runs, trainNames, testNames, (Date.now() - t0) / 1000);
   rep.references = refs;
   fs.mkdirSync(a.out, { recursive: true });

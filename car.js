@@ -143,21 +143,32 @@
     const rd = world.road;
     const segs = rd.segs;
     const kind = rd.segKind;
-    const cand = world.candidates;
-    const box = world.box;
-    box[0] = x - R;
-    box[1] = y - R;
-    box[2] = x + R;
-    box[3] = y + R;
-    const m = grid.collectSegments(rd.grid, box, cand);
+    // The car's list of the segments near it (grid.nearSegments), or the grid's cells under its
+    // circle when more are near than the list holds.
+    const nc = world.bodyNear;
+    let m = nc.radiusPx >= R ? grid.nearSegments(nc, rd.grid, cars.x, cars.y, i) : -1;
+    let cand = nc.items;
+    let base = i * nc.cap;
+    if (m < 0) {
+      const box = world.box;
+      box[0] = x - R;
+      box[1] = y - R;
+      box[2] = x + R;
+      box[3] = y + R;
+      cand = world.candidates;
+      base = 0;
+      m = grid.collectSegments(rd.grid, box, cand);
+    }
     const body = cars.corners;
     const o = i * 8;
     const r2 = spec.radius * spec.radius;
     const R2 = R * R;
     let clear2 = margin * margin;
     let hit = HIT.NONE;
+    let hitSeg = -1;
     for (let c = 0; c < m; c++) {
-      const p = cand[c] * 4;
+      const seg = cand[base + c];
+      const p = seg * 4;
       // utils.pointSegmentDist2 written out (a double returned from a call may be boxed).
       const ax = segs[p];
       const ay = segs[p + 1];
@@ -170,25 +181,35 @@
       const oy = ay + t * vy - y;
       const d2 = ox * ox + oy * oy;
       if (d2 > R2) continue;
-      if (kind[cand[c]] !== 1) {
+      if (kind[seg] !== 1) {
         // borders and barriers (kind 0, 2); obstacles are not "the road's edge"
         for (let k = 0; k < 8; k += 2) {
           const e2 = cornerDist2(body, o + k, segs, p);
           if (e2 < clear2) clear2 = e2;
         }
       }
-      if (hit === HIT.NONE && d2 <= r2) {
+      if (d2 <= r2 && (hit === HIT.NONE || seg < hitSeg)) {
+        // the body crosses: the lowest segment index crossed names the hit, in whatever order
         for (let e = 0; e < 8; e += 2) {
           const f = (e + 2) & 7;
           if (utils.edgesCross(body, o + e, o + f, segs, p, p + 2)) {
-            hit = kind[cand[c]] === 1 ? HIT.OBSTACLE : HIT.BORDER;
+            hit = kind[seg] === 1 ? HIT.OBSTACLE : HIT.BORDER;
+            hitSeg = seg;
             break;
           }
         }
       }
     }
     cars.borderDist[i] = Math.sqrt(clear2);
-    if (hit !== HIT.NONE) return hit;
+    return hit !== HIT.NONE ? hit : hitVehicle(cars, i, world, spec);
+  }
+
+  /** Car i against the traffic, its own adversaries and (a real race) the other racers: a HIT. */
+  function hitVehicle(cars, i, world, spec) {
+    const x = cars.x[i];
+    const y = cars.y[i];
+    const body = cars.corners;
+    const o = i * 8;
     const tn = world.trafficCount;
     const tx = world.trafficX;
     const ty = world.trafficY;

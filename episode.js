@@ -10,8 +10,9 @@
   'network',
   'traffic',
   'adversary',
+  'grid',
   'city/onstreets',
-], function (sensor, car, network, traffic, adversary, onstreets) {
+], function (sensor, car, network, traffic, adversary, grid, onstreets) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -23,6 +24,11 @@
     // px: a step is a near miss when a ray finds an obstacle or traffic car this close to the body (Fig. 8)
     nearMissPx: 12,
   });
+
+  // The lists of segments near each car (grid.createNearCache): a car keeps its list while it is
+  // within marginPx of where the list was made (at 3 px a step, 8 steps or more); a list holds at
+  // most its capacity, and a car with more segments near it asks the grid every step.
+  const NEAR = Object.freeze({ marginPx: 24, rayCapacity: 256, bodyCapacity: 64 });
 
   function stepBudget(rd, spec, opts) {
     return rd.maxSteps || Math.ceil((opts.budgetFactor * rd.routeLengthPx) / spec.maxSpeedPx + opts.budgetExtraSteps);
@@ -91,18 +97,29 @@
       running: 0,
       world: null,
     };
-    ep.world = createWorld(rd, tr, adv, ep.status, opts);
+    ep.world = createWorld(rd, tr, adv, ep.status, opts, sens, spec);
     return ep;
   }
 
   /** What the sensor and the collision test read besides the car: the road, the traffic and the
    * adversaries, the other cars of a real race, and their scratch buffers. */
-  function createWorld(rd, tr, adv, status, opts) {
+  function createWorld(rd, tr, adv, status, opts, sens, spec) {
+    const m = rd.segs.length / 4;
+    const body = spec.radius + spec.violationMarginPx; // what car.collideCar looks at
+    const vehicles = tr.count + adv.per + (opts.solidCars ? status.length : 0); // a ray may see
     return {
       road: rd,
-      candidates: new Int32Array(rd.segs.length / 4 + 1),
-      nearSegs: new Float64Array(rd.segs.length + 4),
+      // each car's segments within its rays' reach, and within its body's, kept while it moves
+      // less than NEAR.marginPx (grid.createNearCache)
+      rayNear: grid.createNearCache(status.length, m, sens.rayLengthPx, NEAR.marginPx, NEAR.rayCapacity),
+      bodyNear: grid.createNearCache(status.length, m, body, NEAR.marginPx, NEAR.bodyCapacity),
+      candidates: new Int32Array(m + 4 * vehicles + 1), // the segments, then 4 edges a vehicle
+      nearSegs: new Float64Array(4 * (m + 4 * vehicles + 1)),
       box: new Float64Array(4),
+      rayX: new Float64Array(sens.rayCount), // scratch: a car's rays (sensor.castRays)
+      rayY: new Float64Array(sens.rayCount),
+      rayBest: new Float64Array(sens.rayCount),
+      rayBestC: new Int32Array(sens.rayCount),
       nearTraffic: new Int32Array(tr.count + adv.per + (opts.solidCars ? status.length : 0) + 1),
       trafficCount: tr.count,
       trafficX: tr.x,

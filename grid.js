@@ -1,6 +1,7 @@
 /* grid.js — the broad phase: a uniform grid over line segments (road borders, obstacle edges).
- * Owns: building the grid in compressed (CSR) form and collecting the segments near a box,
- * without allocating. Must not import anything but utils; never touches the browser.
+ * Owns: building the grid in compressed (CSR) form, collecting the segments near a box without
+ * allocating, and each car's list of the segments near it (kept a few steps). Must not import
+ * anything but utils; never touches the browser.
  */
 (typeof module === 'object' ? require('./define.js')(module) : define)('grid', [], function () {
   'use strict';
@@ -205,5 +206,89 @@
     return n;
   }
 
-  return { DEFAULTS, MAX_DENSE_CELLS, buildSegmentGrid, collectSegments };
+  /** A list per car of the segments near it, so the step does not walk the grid's cells every
+   * step. Car i's list holds every segment within radiusPx + marginPx (+ 1 px against rounding)
+   * of the point where it was made, so while the car is within marginPx of that point it holds
+   * every segment within radiusPx of the car: the lists change which segments are tested, never
+   * a result (the tests that follow are exact, and ties go to the lowest segment index).
+   * capacity: segments a list may hold; a car with more that near is answered by the grid. */
+  function createNearCache(count, m, radiusPx, marginPx, capacity) {
+    const reach = radiusPx + marginPx + 1;
+    return {
+      radiusPx,
+      marginPx,
+      margin2: marginPx * marginPx,
+      reach,
+      reach2: reach * reach,
+      cap: capacity,
+      cx: new Float64Array(count).fill(NaN), // where car i's list was made (NaN: no list)
+      cy: new Float64Array(count),
+      count: new Int32Array(count), // segments in car i's list; -1: too many, ask the grid
+      items: new Int32Array(count * capacity), // car i's list: items[i × cap ..]
+      scratch: new Int32Array(m + 1),
+      box: new Float64Array(4),
+      made: 0, // lists made so far (bench/profile.js reports how often)
+    };
+  }
+
+  /** Forgets car i's list (a car placed anew). */
+  function forgetNear(cache, i) {
+    cache.cx[i] = NaN;
+  }
+
+  /** The segments of grid g within cache.radiusPx of car i at (xs[i], ys[i]): how many, listed
+   * in cache.items from i × cache.cap; or -1 when more than cache.cap segments are that near
+   * (the caller then asks collectSegments). Remakes the list when the car has left its margin. */
+  function nearSegments(cache, g, xs, ys, i) {
+    const x = xs[i];
+    const y = ys[i];
+    const dx = x - cache.cx[i];
+    const dy = y - cache.cy[i];
+    if (dx * dx + dy * dy <= cache.margin2) return cache.count[i]; // false for NaN: no list yet
+    cache.made++;
+    const box = cache.box;
+    const R = cache.reach;
+    box[0] = x - R;
+    box[1] = y - R;
+    box[2] = x + R;
+    box[3] = y + R;
+    const found = collectSegments(g, box, cache.scratch);
+    const segs = g.segs;
+    const list = cache.items;
+    const o = i * cache.cap;
+    let n = 0;
+    for (let c = 0; c < found; c++) {
+      const s = cache.scratch[c];
+      const p = s * 4;
+      const ax = segs[p] - x;
+      const ay = segs[p + 1] - y;
+      const vx = segs[p + 2] - segs[p];
+      const vy = segs[p + 3] - segs[p + 1];
+      const len2 = vx * vx + vy * vy;
+      let t = len2 > 0 ? -(ax * vx + ay * vy) / len2 : 0;
+      t = t < 0 ? 0 : t > 1 ? 1 : t;
+      const ox = ax + t * vx;
+      const oy = ay + t * vy;
+      if (ox * ox + oy * oy > cache.reach2) continue;
+      if (n === cache.cap) {
+        n = -1;
+        break;
+      }
+      list[o + n++] = s;
+    }
+    cache.cx[i] = x;
+    cache.cy[i] = y;
+    cache.count[i] = n;
+    return n;
+  }
+
+  return {
+    DEFAULTS,
+    MAX_DENSE_CELLS,
+    buildSegmentGrid,
+    collectSegments,
+    createNearCache,
+    forgetNear,
+    nearSegments,
+  };
 });

@@ -118,25 +118,18 @@
     const sinRel = s.sinRel;
     const segs = world.road.segs;
     const cand = world.candidates;
-    const box = world.box;
-    // Broad phase 1: the segments in the cells under the fan's bounding box.
-    let x0 = x;
-    let x1 = x;
-    let y0 = y;
-    let y1 = y;
-    for (let r = 0; r < n; r++) {
-      const ex = x - (sn * cosRel[r] + cs * sinRel[r]) * L;
-      const ey = y - (cs * cosRel[r] - sn * sinRel[r]) * L;
-      if (ex < x0) x0 = ex;
-      if (ex > x1) x1 = ex;
-      if (ey < y0) y0 = ey;
-      if (ey > y1) y1 = ey;
+    // Broad phase 1: the segments within a ray's reach — the car's list of the segments near it
+    // (kept while it moves a few px, grid.nearSegments), or for a car with more segments near it
+    // than a list holds, those in the grid's cells under the fan's bounding box.
+    const nc = world.rayNear;
+    let found = nc.radiusPx >= L ? grid.nearSegments(nc, world.road.grid, cars.x, cars.y, i) : -1;
+    let list = nc.items;
+    let base = i * nc.cap;
+    if (found < 0) {
+      found = fanCandidates(s, world, cars, i);
+      list = cand;
+      base = 0;
     }
-    box[0] = x0;
-    box[1] = y0;
-    box[2] = x1;
-    box[3] = y1;
-    const found = grid.collectSegments(world.road.grid, box, cand);
     // Broad phase 2: keep only segments within reach of a ray — nearer than L to the car, and
     // (for a fan no wider than 180°) not wholly behind it. Cheaper than 8 exact ray tests each.
     // The survivors' coordinates relative to the car go into near (4 numbers each, in a row) so
@@ -148,7 +141,8 @@
     const rel = world.nearSegs;
     let m = 0;
     for (let c = 0; c < found; c++) {
-      const p = cand[c] * 4;
+      const seg = list[base + c];
+      const p = seg * 4;
       const ax = segs[p] - x;
       const ay = segs[p + 1] - y;
       const vx = segs[p + 2] - segs[p];
@@ -165,13 +159,12 @@
       rel[w + 1] = ay;
       rel[w + 2] = vx;
       rel[w + 3] = vy;
-      cand[m++] = cand[c];
+      cand[m++] = seg;
     }
     // Broad phase 3: traffic within reach of the rays.
     const tn = world.trafficCount;
     const tx = world.trafficX;
     const ty = world.trafficY;
-    const tc = world.trafficCorners;
     const reach = L + world.trafficRadius;
     const reach2 = reach * reach;
     let near = 0;
@@ -185,7 +178,6 @@
     const per = world.advPer;
     const ax = world.advX;
     const ay = world.advY;
-    const ac = world.advCorners;
     const a0 = i * per;
     for (let j = 0; j < per; j++) {
       const dx = ax[a0 + j] - x;
@@ -203,66 +195,108 @@
         if (dx * dx + dy * dy <= reach2) nearList[near++] = pBase + j;
       }
     }
-    if (s.split) return castSplit(s, world, cars, i, out, o, dist, kinds, m, near);
+    // The vehicles' edges join the segments in near, relative to the car, marked −1 in cand.
+    const e = m + 4 * near;
+    for (let q = 0; q < near; q++) vehicleEdges(world, cars, i, nearList[q], rel, cand, m + 4 * q);
+    if (s.split) return castSplit(s, world, cars, i, out, o, dist, kinds, e);
     const w = i * s.inputs;
+    const segKind = world.road.segKind;
     for (let r = 0; r < n; r++) {
       // Ray direction: heading + relative angle, by the angle-sum identities (no trig here).
-      const ex = x - (sn * cosRel[r] + cs * sinRel[r]) * L;
-      const ey = y - (cs * cosRel[r] - sn * sinRel[r]) * L;
       // Narrow phase: utils.segmentHit written out here, because a call that returns a double
       // boxes it on the heap when V8 does not inline it, and this is the hottest loop.
-      const rx = ex - x;
-      const ry = ey - y;
+      // (through the end point, as the readings have always been computed, to the last bit)
+      const rx = x - (sn * cosRel[r] + cs * sinRel[r]) * L - x;
+      const ry = y - (cs * cosRel[r] - sn * sinRel[r]) * L - y;
       let best = 1;
-      let bestC = -1; // bestC: the candidate hit (−2: a traffic car)
-      for (let c = 0, w = 0; c < m; c++, w += 4) {
+      let bestC = -1; // the nearest hit's entry in near (−1: nothing within reach)
+      for (let c = 0, w = 0; c < e; c++, w += 4) {
         const qx = rel[w];
         const qy = rel[w + 1];
         const sx = rel[w + 2];
         const sy = rel[w + 3];
         const den = rx * sy - ry * sx;
-        if (den === 0) continue;
-        const t = (qx * sy - qy * sx) / den;
-        const u = (qx * ry - qy * rx) / den;
-        if (t >= 0 && t < best && u >= 0 && u <= 1) {
-          best = t;
+        const tn = qx * sy - qy * sx;
+        const un = qx * ry - qy * rx;
+        // Out without a division when t < 0, u < 0 or u > 1 for certain (the signs are exact, and
+        // u > 1 is judged past a margin wider than rounding); the rest get the exact test.
+        if (den > 0) {
+          if (tn < 0 || un < 0 || un > den * PAST_ONE) continue;
+        } else if (den < 0) {
+          if (tn > 0 || un > 0 || un < den * PAST_ONE) continue;
+        } else continue;
+        const t = tn / den;
+        const u = un / den;
+        if (t >= 0 && u >= 0 && u <= 1 && (t < best || (t === best && bestC >= 0 && cand[c] < cand[bestC]))) {
+          best = t; // a tie between segments goes to the lowest index, whatever the broad phase's order
           bestC = c;
-        }
-      }
-      for (let q = 0; q < near; q++) {
-        const id = nearList[q];
-        const cs8 = id < tn ? tc : id < pBase ? ac : cars.corners;
-        const b = (id < tn ? id : id < pBase ? a0 + id - tn : id - pBase) * 8;
-        for (let e = 0; e < 8; e += 2) {
-          const f = (e + 2) & 7;
-          const sx = cs8[b + f] - cs8[b + e];
-          const sy = cs8[b + f + 1] - cs8[b + e + 1];
-          const den = rx * sy - ry * sx;
-          if (den === 0) continue;
-          const qx = cs8[b + e] - x;
-          const qy = cs8[b + e + 1] - y;
-          const t = (qx * sy - qy * sx) / den;
-          const u = (qx * ry - qy * rx) / den;
-          if (t >= 0 && t < best && u >= 0 && u <= 1) {
-            best = t;
-            bestC = -2;
-          }
         }
       }
       const d = best * L;
       out[w + r] = (d - s.mu) / s.sigma; // Eq. 5
       if (dist) dist[o + r] = d;
-      if (kinds) kinds[o + r] = bestC === -1 ? 0 : bestC === -2 ? 3 : world.road.segKind[cand[bestC]] === 1 ? 2 : 1;
+      if (kinds) kinds[o + r] = bestC === -1 ? 0 : cand[bestC] < 0 ? 3 : segKind[cand[bestC]] === 1 ? 2 : 1;
     }
-    return n * (m + 4 * near); // exact ray–segment tests done (the profiler counts them)
+    return n * e; // exact ray–segment tests done (the profiler counts them)
   }
 
-  /** The narrow phase of a split sensor (castRays did the broad phases: m segments in
-   * world.nearSegs, `near` vehicles in world.nearTraffic): per ray the nearest border and the
-   * nearest obstacle or vehicle, each normalised as Eq. 5; dist and kinds get the nearest of all. */
-  function castSplit(s, world, cars, i, out, o, dist, kinds, m, near) {
+  /** The 4 edges of vehicle id (castRays' numbering: traffic, then car i's adversaries, then a real
+   * race's other cars) relative to car i, into rel from entry k, each marked −1 in cand. The same
+   * arithmetic as a ray test on the corners: q = corner − car, v = next corner − corner. */
+  function vehicleEdges(world, cars, i, id, rel, cand, k) {
+    const tn = world.trafficCount;
+    const pBase = tn + world.advPer;
+    const c8 = id < tn ? world.trafficCorners : id < pBase ? world.advCorners : cars.corners;
+    const b = (id < tn ? id : id < pBase ? i * world.advPer + id - tn : id - pBase) * 8;
     const x = cars.x[i];
     const y = cars.y[i];
+    for (let e = 0; e < 8; e += 2) {
+      const f = (e + 2) & 7;
+      const w = (k + (e >> 1)) * 4;
+      rel[w] = c8[b + e] - x;
+      rel[w + 1] = c8[b + e + 1] - y;
+      rel[w + 2] = c8[b + f] - c8[b + e];
+      rel[w + 3] = c8[b + f + 1] - c8[b + e + 1];
+      cand[k + (e >> 1)] = -1;
+    }
+  }
+
+  // u = un / den > 1 for certain when |un| > |den| × PAST_ONE: the product's rounding cannot hide it.
+  const PAST_ONE = 1 + Math.pow(2, -50);
+
+  /** The segments in the grid's cells under car i's fan's bounding box, into world.candidates
+   * (a car with more segments within reach than its near list holds). Returns how many. */
+  function fanCandidates(s, world, cars, i) {
+    const x = cars.x[i];
+    const y = cars.y[i];
+    const sn = cars.sin[i];
+    const cs = cars.cos[i];
+    const L = s.rayLengthPx;
+    let x0 = x;
+    let x1 = x;
+    let y0 = y;
+    let y1 = y;
+    for (let r = 0; r < s.rayCount; r++) {
+      const ex = x - (sn * s.cosRel[r] + cs * s.sinRel[r]) * L;
+      const ey = y - (cs * s.cosRel[r] - sn * s.sinRel[r]) * L;
+      if (ex < x0) x0 = ex;
+      if (ex > x1) x1 = ex;
+      if (ey < y0) y0 = ey;
+      if (ey > y1) y1 = ey;
+    }
+    const box = world.box;
+    box[0] = x0;
+    box[1] = y0;
+    box[2] = x1;
+    box[3] = y1;
+    return grid.collectSegments(world.road.grid, box, world.candidates);
+  }
+
+  /** The narrow phase of a split sensor (castRays did the broad phases: e entries in
+   * world.nearSegs, segments and then vehicles' edges, marked −1 in world.candidates): per ray the
+   * nearest border and the nearest obstacle or vehicle, each normalised as Eq. 5; dist and kinds
+   * get the nearest of all. */
+  function castSplit(s, world, cars, i, out, o, dist, kinds, e) {
     const sn = cars.sin[i];
     const cs = cars.cos[i];
     const L = s.rayLengthPx;
@@ -270,10 +304,6 @@
     const rel = world.nearSegs;
     const cand = world.candidates;
     const segKind = world.road.segKind;
-    const tn = world.trafficCount;
-    const a0 = i * world.advPer;
-    const pBase = tn + world.advPer; // a real race's other cars are listed from here (castRays)
-    const nearList = world.nearTraffic;
     const w = i * s.inputs;
     for (let r = 0; r < n; r++) {
       const rx = -(sn * s.cosRel[r] + cs * s.sinRel[r]) * L;
@@ -281,30 +311,16 @@
       let wall = 1;
       let thing = 1;
       let thingKind = 0;
-      for (let c = 0, w = 0; c < m; c++, w += 4) {
+      for (let c = 0, w = 0; c < e; c++, w += 4) {
         const t = rayT(rx, ry, rel[w], rel[w + 1], rel[w + 2], rel[w + 3]);
         if (t < 0) continue;
-        if (segKind[cand[c]] === 1) {
+        const seg = cand[c];
+        if (seg < 0 || segKind[seg] === 1) {
           if (t < thing) {
             thing = t;
-            thingKind = 2;
+            thingKind = seg < 0 ? 3 : 2;
           }
         } else if (t < wall) wall = t;
-      }
-      for (let q = 0; q < near; q++) {
-        const id = nearList[q];
-        const cs8 = id < tn ? world.trafficCorners : id < pBase ? world.advCorners : cars.corners;
-        const b = (id < tn ? id : id < pBase ? a0 + id - tn : id - pBase) * 8;
-        for (let e = 0; e < 8; e += 2) {
-          const f = (e + 2) & 7;
-          const qx = cs8[b + e] - x;
-          const qy = cs8[b + e + 1] - y;
-          const t = rayT(rx, ry, qx, qy, cs8[b + f] - cs8[b + e], cs8[b + f + 1] - cs8[b + e + 1]);
-          if (t >= 0 && t < thing) {
-            thing = t;
-            thingKind = 3;
-          }
-        }
       }
       out[w + r] = (wall * L - s.mu) / s.sigma; // Eq. 5, borders
       out[w + n + r] = (thing * L - s.mu) / s.sigma; // Eq. 5, obstacles and vehicles
@@ -312,7 +328,7 @@
       if (dist) dist[o + r] = nearest * L;
       if (kinds) kinds[o + r] = thing < wall ? thingKind : wall < 1 ? 1 : 0;
     }
-    return n * (m + 4 * near);
+    return n * e;
   }
 
   /** Where along ray (rx, ry) from the car the segment q + u·v (u in 0..1, relative to the car)

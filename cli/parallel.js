@@ -81,21 +81,31 @@ async function evaluate(pool, tr) {
   });
 }
 
-/** Per-track results (trainer.createResults) of n genomes, evaluated in the workers.
- * Worker k takes cars k, k + N, k + 2N, …, so long-lived cars (the elites come first) spread out. */
+// Slices of the population per worker and generation. Each worker takes the next slice as soon
+// as it is done with one, so a worker that drew the long-lived cars, or whose machine code came out
+// slower (V8 settles on one of two shapes per thread), does not keep the other waiting.
+const SLICES_PER_WORKER = 4;
+
+/** Per-track results (trainer.createResults) of n genomes, evaluated in the workers. Slice k of
+ * M holds cars k, k + M, k + 2M, …, so long-lived cars (the elites come first) spread out; the
+ * results are put back by car index, so they are the same for any M and any order of the slices. */
 async function evaluateGenomes(pool, population, n, size, generation, dropoutP) {
-  const N = Math.min(pool.workers.length, n);
-  const jobs = [];
-  for (let k = 0; k < N; k++) {
-    const count = Math.ceil((n - k) / N);
-    const genomes = new Float64Array(count * size);
-    for (let i = 0; i < count; i++) {
-      genomes.set(population.subarray((k + i * N) * size, (k + i * N + 1) * size), i * size);
+  const M = Math.max(1, Math.min(pool.workers.length * SLICES_PER_WORKER, Math.floor(n / 2))); // 2 cars or more
+  const parts = [];
+  let next = 0;
+  const work = async (w) => {
+    while (next < M) {
+      const k = next++;
+      const count = Math.ceil((n - k) / M);
+      const genomes = new Float64Array(count * size);
+      for (let i = 0; i < count; i++) {
+        genomes.set(population.subarray((k + i * M) * size, (k + i * M + 1) * size), i * size);
+      }
+      const msg = { first: k, stride: M, count, generation, dropoutP, genomes: genomes.buffer };
+      parts.push({ k, results: await ask(pool, w, msg) });
     }
-    const msg = { first: k, stride: N, count, generation, dropoutP, genomes: genomes.buffer };
-    jobs.push(ask(pool, pool.workers[k], msg).then((results) => ({ k, results })));
-  }
-  const parts = await Promise.all(jobs);
+  };
+  await Promise.all(pool.workers.slice(0, Math.min(pool.workers.length, M)).map(work));
   const merged = pool.roads.map(() => trainer.createResults(n));
   for (const { k, results } of parts) {
     results.forEach((r, t) => {
@@ -103,7 +113,7 @@ async function evaluateGenomes(pool, population, n, size, generation, dropoutP) 
       for (const key of Object.keys(out)) {
         const src = r[key];
         const dst = out[key];
-        for (let i = 0; i < src.length; i++) dst[k + i * N] = src[i];
+        for (let i = 0; i < src.length; i++) dst[k + i * M] = src[i];
       }
     });
   }

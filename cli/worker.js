@@ -11,7 +11,7 @@ const trainer = require('../trainer.js');
 
 const build = (tracks) => tracks.map((t) => (t.name ? nodeio.loadTrack(t.name) : road.buildRoad(t.data, t.file)));
 let roads = build(workerData.tracks);
-let tr = null;
+const trainers = new Map(); // one per slice size (slices differ by one car at most), built once
 
 parentPort.on('message', (msg) => {
   try {
@@ -25,16 +25,15 @@ parentPort.on('message', (msg) => {
     if (msg.type === 'roads') {
       // fresh draws: the next generations' curriculum (eval/curriculum.js)
       roads = build(msg.tracks);
-      if (tr) trainer.setRoads(tr, roads);
+      for (const tr of trainers.values()) trainer.setRoads(tr, roads);
       parentPort.postMessage({ id: msg.id, results: null });
       return;
     }
-    if (!tr || tr.fitness.length !== msg.count) {
-      tr = trainer.createTrainer(
-        roads,
-        Object.assign({}, workerData.options, { populationSize: msg.count, optimizer: 'ga' }),
-      ); // it only evaluates
+    if (!trainers.has(msg.count)) {
+      const options = Object.assign({}, workerData.options, { populationSize: msg.count, optimizer: 'ga' });
+      trainers.set(msg.count, trainer.createTrainer(roads, options)); // it only evaluates
     }
+    const tr = trainers.get(msg.count);
     for (const ep of tr.episodes) ep.dropoutP = msg.dropoutP; // 0 when the final candidates are re-run
     trainer.restore(tr, { population: new Float64Array(msg.genomes), generation: msg.generation });
     trainer.takeSlice(tr, msg.first, msg.stride);

@@ -11,6 +11,8 @@
 const path = require('path');
 const cdp = require('../tools/cdp.js');
 const cli = require('../cli/flags.js');
+const nodeio = require('../cli/nodeio.js');
+const trainer = require('../trainer.js');
 
 const SPEC = [
   { name: 'tracks', type: 'string', def: 'highway,oval', help: 'tracks to measure' },
@@ -113,7 +115,10 @@ async function main(argv) {
     const results = [];
     for (const t of a.tracks.split(',')) {
       await c.eval(SELECT_TRACK(t));
-      results.push(Object.assign({ track: t }, await c.eval(MEASURE(a.frames, a.seconds))));
+      const r = Object.assign({ track: t }, await c.eval(MEASURE(a.frames, a.seconds)));
+      const options = await c.eval("define.get('page/settings').trainerOptions(app.session.settings)");
+      r.node = nodeTraining(t, options, r.worker.generations); // the same job in Node, right after
+      results.push(r);
     }
     const view3d = [];
     for (const t of a.tracks3d.split(',').filter(Boolean)) view3d.push(await measure3d(c, t, a));
@@ -123,6 +128,22 @@ async function main(argv) {
     await c.close();
   }
   return 0;
+}
+
+/** The worker's job in Node, on this thread: the page's trainer options, generations 0 .. g − 1 on
+ * track t, never stopping early (as the page's measure sets it). Car-steps per second, and the
+ * car-steps done (the same as the worker's when both ran the same generations). */
+function nodeTraining(t, options, g) {
+  const tr = trainer.createTrainer([nodeio.loadTrack(t)], options);
+  Object.assign(tr.ga, { targetMeanFitness: Infinity, stagnationLimit: Infinity, maxGenerations: Infinity });
+  let carSteps = 0;
+  const t0 = process.hrtime.bigint();
+  for (let k = 0; k < g; k++) {
+    trainer.step(tr);
+    for (const ep of tr.episodes) for (let i = 0; i < ep.count; i++) carSteps += ep.steps[i];
+  }
+  const s = Number(process.hrtime.bigint() - t0) / 1e9;
+  return { carStepsPerSec: carSteps / s, carSteps };
 }
 
 /** Track t in the 3D chase view: at full resolution, then with dynamic resolution settled. */
@@ -156,7 +177,8 @@ function report(out) {
     }
     lines.push('');
   }
-  const ff = 'fast-forward, this thread: car-steps/s  fps    in the worker: car-steps/s  fps   generations';
+  const ff = 'fast-forward, this thread: car-steps/s  fps    in the worker: car-steps/s  fps   generations' +
+    '   Node, one thread, the same job: car-steps/s  worker/Node';
   lines.push(`track      1× sim ms/frame (p95)  1× draw ms/frame (p95)   ${ff}`);
   const rate = (x) => Math.round(x).toLocaleString('en-US').padStart(12);
   for (const r of out.results) {
@@ -165,7 +187,8 @@ function report(out) {
     const pump = `${rate(r.pump.carStepsPerSec)}  ${r.pump.fps.toFixed(1).padStart(5)}`;
     const worker = `${rate(r.worker.carStepsPerSec)}  ${r.worker.fps.toFixed(1).padStart(5)}`;
     const generations = String(r.worker.generations).padStart(5);
-    lines.push(`${r.track.padEnd(9)} ${sim}      ${draw}        ${pump}       ${worker}  ${generations}`);
+    const node = `${rate(r.node.carStepsPerSec)}  ${(r.worker.carStepsPerSec / r.node.carStepsPerSec).toFixed(2)}`;
+    lines.push(`${r.track.padEnd(9)} ${sim}      ${draw}        ${pump}       ${worker}  ${generations}   ${node}`);
   }
   return lines.join('\n') + '\n';
 }

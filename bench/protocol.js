@@ -1,5 +1,6 @@
 /* bench/protocol.js — the paper protocol end to end: 150 cars × 75 generations (the early stops
- * switched off, so all 75 run) on the default curriculum, through train.js itself; wall time and
+ * switched off, so all 75 run) on the paper's four tracks, and npm run train's default job (the
+ * four and 8 fresh circuits a generation), through train.js itself; wall time and
  * peak resident memory of the process (all its threads). Node-only.
  */
 'use strict';
@@ -8,7 +9,9 @@ const os = require('os');
 const path = require('path');
 const { spawnSync } = require('child_process');
 
-function protocol(workers, a) {
+/** fresh: the circuits drawn afresh every generation (0: the paper's fixed four; train.js's
+ * default draws 8 and picks the saved brain on 20 more). */
+function protocol(workers, a, fresh) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'bench-protocol-'));
   const args = [
     path.join(__dirname, '..', 'cli', 'train.js'),
@@ -24,6 +27,8 @@ function protocol(workers, a) {
     String(workers),
     '--seed',
     String(a.seed),
+    '--fresh',
+    String(fresh),
     '--json',
     '--out',
     path.join(dir, 'b.json'),

@@ -4,8 +4,9 @@
  *   throughput  car-steps/s per scenario on one thread, heap growth and GC count (no allocation)
  *   scaling     the same scenes on 1 worker thread and split over 2 running at once (fresh
  *               isolates every round, median of --runs rounds), and the ratio
- *   protocol    the paper protocol, 150 cars × 75 generations on the default curriculum, through
- *               train.js with 1 and with 2 workers: wall time and peak RSS
+ *   protocol    the paper protocol, 150 cars × 75 generations on the paper's four tracks, and npm
+ *               run train's default job (those and 8 fresh circuits a generation), through train.js
+ *               with 1 and with 2 workers: wall time and peak RSS
  *   profile     a car-step's time by phase, and the limit estimate
  *   sparse      two maps that are mostly empty space: build and drive time, peak RSS (sparse.js)
  * A car-step = sense (8 rays), think (forward pass), move and collide for one car; cars whose
@@ -113,22 +114,29 @@ async function throughputSection(a, tracks, only, out) {
   }
 }
 
-/** The paper protocol through cli/train.js on 1 worker and on N: wall time and peak RSS. */
+/** The paper protocol and npm run train's default job through cli/train.js on 1 worker and on N:
+ * wall time and peak RSS. */
 function protocolSection(a, out) {
-  const command = `node cli/train.js --generations ${a.generations} --stagnation 100000 --target-mean 1e9`;
-  const what = `150 cars × ${a.generations} generations on oval, scurves, hairpins, obstacles`;
-  say(a, `\npaper protocol: ${what} (${command})\n`);
-  out.protocol = [];
-  for (const w of [1, a.workers]) {
-    const r = protocol(w, a);
-    out.protocol.push(r);
-    const workers = `${String(w).padStart(2)} worker${w > 1 ? 's' : ' '}`;
-    const cost = `wall ${r.wallS.toFixed(1).padStart(6)} s   peak RSS ${String(r.peakRssMB).padStart(4)} MB`;
-    const result = `generations ${r.generations}   the saved brain finishes ${r.tracksFinishedByBrain} tracks`;
-    say(a, `  ${workers}  ${cost}   ${result}\n`);
+  const jobs = [
+    ['protocol', 0, 'paper protocol: 150 cars ×', 'on oval, scurves, hairpins, obstacles'],
+    ['protocolDefault', 8, "npm run train's default:", 'on those four and 8 fresh circuits a generation'],
+  ];
+  for (const [key, fresh, title, where] of jobs) {
+    const stopsOff = '--stagnation 100000 --target-mean 1e9';
+    const command = `node cli/train.js --generations ${a.generations} ${stopsOff} --fresh ${fresh}`;
+    say(a, `\n${title} ${a.generations} generations ${where} (${command})\n`);
+    out[key] = [];
+    for (const w of [1, a.workers]) {
+      const r = protocol(w, a, fresh);
+      out[key].push(r);
+      const workers = `${String(w).padStart(2)} worker${w > 1 ? 's' : ' '}`;
+      const cost = `wall ${r.wallS.toFixed(1).padStart(6)} s   peak RSS ${String(r.peakRssMB).padStart(4)} MB`;
+      const result = `generations ${r.generations}   the saved brain finishes ${r.tracksFinishedByBrain} tracks`;
+      say(a, `  ${workers}  ${cost}   ${result}\n`);
+    }
+    out[key].speedup = +(out[key][0].wallS / out[key][1].wallS).toFixed(2);
+    say(a, `  speed-up ${out[key].speedup}×\n`);
   }
-  out.protocol.speedup = +(out.protocol[0].wallS / out.protocol[1].wallS).toFixed(2);
-  say(a, `  speed-up ${out.protocol.speedup}×\n`);
 }
 
 /** Where a car-step's time goes, phase by phase, and how far the engine is from its limit. */

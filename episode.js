@@ -116,10 +116,6 @@
       candidates: new Int32Array(m + 4 * vehicles + 1), // the segments, then 4 edges a vehicle
       nearSegs: new Float64Array(4 * (m + 4 * vehicles + 1)),
       box: new Float64Array(4),
-      rayX: new Float64Array(sens.rayCount), // scratch: a car's rays (sensor.castRays)
-      rayY: new Float64Array(sens.rayCount),
-      rayBest: new Float64Array(sens.rayCount),
-      rayBestC: new Int32Array(sens.rayCount),
       nearTraffic: new Int32Array(tr.count + adv.per + (opts.solidCars ? status.length : 0) + 1),
       trafficCount: tr.count,
       trafficX: tr.x,

@@ -227,13 +227,8 @@
       items: new Int32Array(count * capacity), // car i's list: items[i × cap ..]
       scratch: new Int32Array(m + 1),
       box: new Float64Array(4),
-      made: 0, // lists made so far (bench/profile.js reports how often)
+      made: 0, // lists made so far (tests/nearlists.test.js checks they are kept, and remade)
     };
-  }
-
-  /** Forgets car i's list (a car placed anew). */
-  function forgetNear(cache, i) {
-    cache.cx[i] = NaN;
   }
 
   /** The segments of grid g within cache.radiusPx of car i at (xs[i], ys[i]): how many, listed
@@ -288,7 +283,6 @@
     buildSegmentGrid,
     collectSegments,
     createNearCache,
-    forgetNear,
     nearSegments,
   };
 });

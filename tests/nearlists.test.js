@@ -102,9 +102,6 @@ test('a list holds the segments within its reach of where it was made, and is re
   ys[0] = 130; // 30 px from where it was made: remade, and the top road (170 px) is now within 175
   assert.equal(grid.nearSegments(c, g, xs, ys, 0), 2);
   assert.equal(c.made, 2);
-  grid.forgetNear(c, 0);
-  assert.equal(grid.nearSegments(c, g, xs, ys, 0), 2);
-  assert.equal(c.made, 3);
   const tiny = grid.createNearCache(1, 3, 1000, 24, 2);
   assert.equal(grid.nearSegments(tiny, g, xs, ys, 0), -1, 'more segments near than the list holds');
 });

@@ -92,6 +92,9 @@
       genomeStride: net.size,
       overrideIndex: -1,
       override: new Float64Array(2), // a car driven by KEYS instead of its brain
+      // a learner's controller (optimizers/ppo-rollout.js) in place of the brains: called once a step,
+      // after every car has sensed, it writes every running car's controls into outputs
+      policy: null,
       move: new Float64Array(4), // scratch: the segment a car drove this step
       time: 0,
       running: 0,

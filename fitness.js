@@ -18,7 +18,7 @@
   const STATUS = car.STATUS;
 
   const DEFAULTS = Object.freeze({
-    form: 'weighted', // 'weighted' (Eq. 7) or 'points' (Eq. 12–13)
+    form: 'weighted', // 'weighted' (Eq. 7), 'points' (Eq. 12–13) or 'sparse' (beyond the paper: 0.4·C − crash)
     checkpointPoints: 100, // points per checkpoint (Eq. 12)
     finishBonus: 500, // points for completing the route (Section 3.D)
     crashTimePenalty: 0.5, // time factor added on leaving the track or crashing (Section 3.D)
@@ -63,42 +63,49 @@
     return (crashed ? opts.crashPenalty : 0) + (opts.nearMissWeight * 1000 * nearMisses) / maxSteps;
   }
 
+  /** Beyond the paper (issue 19): the sparse-reward form the paper's robustness claim is about —
+   * checkpoints and crashes only: F = 0.4·C − crashPenalty · [crashed or off-road]. No progress
+   * between checkpoints, no time or violation penalty. */
+  function sparse(checkpoints, totalCheckpoints, crashed, opts) {
+    return (0.4 * K * checkpoints) / totalCheckpoints - (crashed ? opts.crashPenalty : 0);
+  }
+
+  /** Car i's score so far under opts (a full DEFAULTS object): at the end of its episode, its
+   * fitness. Allocation-free, so a learner can score every step (optimizers/ppo-rollout.js: the
+   * reward of a step is the change in this score, and a car's return is its fitness). */
+  function carScore(ep, i, opts) {
+    const rd = ep.road;
+    const st = ep.status[i];
+    let f;
+    if (opts.form === 'points') {
+      const fin = st === STATUS.FINISHED;
+      f = points(ep.checkpoints[i], fin, car.crashed(st), ep.steps[i], ep.violations[i], ep.maxSteps, opts);
+    } else if (opts.form === 'sparse') f = sparse(ep.checkpoints[i], rd.totalCheckpoints, car.crashed(st), opts);
+    else {
+      const C = (K * ep.checkpoints[i]) / rd.totalCheckpoints;
+      const D = (K * Math.min(ep.disciplined[i], rd.routeLengthPx)) / rd.routeLengthPx;
+      const T = (1000 * ep.steps[i]) / ep.maxSteps;
+      const V = (1000 * ep.violations[i]) / ep.maxSteps;
+      f = 0.4 * C + 0.3 * D - 0.2 * T - 0.1 * V; // Eq. 7, as weighted(terms(…))
+    }
+    if (opts.collisionFeedback && opts.form !== 'sparse') {
+      const stalled = st === STATUS.TIMEOUT && ep.sinceCheckpoint[i] >= ep.stallSteps;
+      const failed = car.crashed(st) || (opts.stallIsCrash && stalled);
+      f -= feedback(failed, ep.nearMisses[i], ep.maxSteps, opts);
+    }
+    return f;
+  }
+
+  const FORMS = Object.freeze(['weighted', 'points', 'sparse']);
+
   /** Fitness of every car of a finished episode, written into out[o ..] (statuses: car.STATUS). */
   function scoreEpisode(ep, out, o, options) {
     const opts = Object.assign({}, DEFAULTS, options || {});
-    const rd = ep.road;
-    for (let i = 0; i < ep.count; i++) {
-      if (opts.form === 'points') {
-        out[o + i] = points(
-          ep.checkpoints[i],
-          ep.status[i] === STATUS.FINISHED,
-          car.crashed(ep.status[i]),
-          ep.steps[i],
-          ep.violations[i],
-          ep.maxSteps,
-          opts,
-        );
-      } else {
-        out[o + i] = weighted(
-          terms(
-            ep.checkpoints[i],
-            rd.totalCheckpoints,
-            ep.disciplined[i],
-            rd.routeLengthPx,
-            ep.steps[i],
-            ep.violations[i],
-            ep.maxSteps,
-          ),
-        );
-      }
-      if (opts.collisionFeedback) {
-        const stalled = ep.status[i] === STATUS.TIMEOUT && ep.sinceCheckpoint[i] >= ep.stallSteps;
-        const failed = car.crashed(ep.status[i]) || (opts.stallIsCrash && stalled);
-        out[o + i] -= feedback(failed, ep.nearMisses[i], ep.maxSteps, opts);
-      }
-    }
+    if (opts.form !== undefined && !FORMS.includes(opts.form))
+      throw new Error(`fitness form must be one of ${FORMS.join(', ')}, got ${opts.form}`);
+    for (let i = 0; i < ep.count; i++) out[o + i] = carScore(ep, i, opts);
     return out;
   }
 
-  return { DEFAULTS, K, terms, weighted, points, feedback, scoreEpisode };
+  return { DEFAULTS, FORMS, K, terms, weighted, points, sparse, feedback, carScore, scoreEpisode };
 });

@@ -181,37 +181,24 @@
     }
   }
 
-  /** One fixed timestep for every running car. Returns how many are still running.
-   * The phases run one after another over all cars — sense every car, then think, move,
-   * collide, score — which gives the same result as car by car (the cars do not interact, and
-   * no car's status changes before the last phase) and runs faster: each loop stays small and
-   * monomorphic (bench.js, profile section). Solid cars (a real race) do interact: every car senses
-   * the others where the last step left them, and collides with them where this step moved them,
-   * so the order of the cars still changes nothing. */
-  function stepEpisode(ep) {
-    const rd = ep.road;
-    const cars = ep.cars;
-    const sens = ep.sensor;
-    const net = ep.net;
-    const spec = ep.spec;
-    const world = ep.world;
+  /** Senses car i where it stands now: its rays (and route readings) into ep.readings, as the next
+   * step's sense phase would. A learner reads the state an episode ended in or was cut at. */
+  function senseCar(ep, i) {
+    const nr = ep.sensor.rayCount;
+    sensor.castRays(ep.sensor, ep.world, ep.cars, i, ep.readings, i * nr, ep.dists, ep.rayKinds);
+    if (ep.sensor.route) routeReadings(ep, i);
+  }
+
+  /** Think: every running car's network (Eq. 2–4) turns its readings into controls, but a car
+   * driven by keys (overrideIndex). */
+  function think(ep) {
     const n = ep.count;
-    const nr = sens.rayCount;
-    const nIn = sens.inputs;
+    const net = ep.net;
+    const nIn = ep.sensor.inputs;
     const readings = ep.readings;
-    const dists = ep.dists;
     const outputs = ep.outputs;
     const genomes = ep.genomes;
     const status = ep.status;
-    const hits = ep.hits;
-    traffic.stepTraffic(ep.traffic, rd);
-    if (ep.adversaries.per) adversary.stepAdversaries(ep.adversaries, cars, status);
-    for (let i = 0; i < n; i++)
-      // sense
-      if (status[i] === STATUS.RUNNING) {
-        sensor.castRays(sens, world, cars, i, readings, i * nr, dists, ep.rayKinds);
-        if (sens.route) routeReadings(ep, i);
-      }
     for (let i = 0; i < n; i++) {
       if (status[i] !== STATUS.RUNNING) continue;
       if (i === ep.overrideIndex) {
@@ -230,8 +217,40 @@
           ep.dropoutP,
           ep.rng,
           i,
-        ); // think
+        );
     }
+  }
+
+  /** One fixed timestep for every running car. Returns how many are still running.
+   * The phases run one after another over all cars — sense every car, then think, move,
+   * collide, score — which gives the same result as car by car (the cars do not interact, and
+   * no car's status changes before the last phase) and runs faster: each loop stays small and
+   * monomorphic (bench.js, profile section). Solid cars (a real race) do interact: every car senses
+   * the others where the last step left them, and collides with them where this step moved them,
+   * so the order of the cars still changes nothing. */
+  function stepEpisode(ep) {
+    const rd = ep.road;
+    const cars = ep.cars;
+    const sens = ep.sensor;
+    const spec = ep.spec;
+    const world = ep.world;
+    const n = ep.count;
+    const nr = sens.rayCount;
+    const readings = ep.readings;
+    const dists = ep.dists;
+    const outputs = ep.outputs;
+    const status = ep.status;
+    const hits = ep.hits;
+    traffic.stepTraffic(ep.traffic, rd);
+    if (ep.adversaries.per) adversary.stepAdversaries(ep.adversaries, cars, status);
+    for (let i = 0; i < n; i++)
+      // sense
+      if (status[i] === STATUS.RUNNING) {
+        sensor.castRays(sens, world, cars, i, readings, i * nr, dists, ep.rayKinds);
+        if (sens.route) routeReadings(ep, i);
+      }
+    if (ep.policy !== null) ep.policy(ep); // a learner drives (optimizers/ppo-rollout.js)
+    else think(ep);
     // act + move
     for (let i = 0; i < n; i++) if (status[i] === STATUS.RUNNING) car.moveCar(cars, i, outputs, i * 2, spec);
     for (let i = 0; i < n; i++)
@@ -289,6 +308,7 @@
     runEpisode,
     leader,
     placeAt,
+    senseCar,
     scoreCar,
     endCar,
   }; // scoreCar, endCar: for bench/profile.js

@@ -1,8 +1,10 @@
 #!/usr/bin/env node
 /* cli/compare.js — `npm run compare`: is the paper's GA faster than the alternatives? Every optimizer
- * of optimizers.js and behaviour cloning (bc.js), on the same network, tracks and metrics, for
- * several seeds, at a matched budget of environment steps and, separately, of wall-clock time.
- * Writes report.md, report.json and curves.svg into the folder it names. Node-only.
+ * of optimizers.js, behaviour cloning (bc.js) and PPO (ppo.js), on the same network, tracks and
+ * metrics, for several seeds, at a matched budget of environment steps and, separately, of
+ * wall-clock time, with dense rewards (Eq. 7) and sparse ones (checkpoints and crashes only).
+ * Writes report.md, report.json, curves.svg (training) and heldout.svg (held-out success along
+ * the steps budget) into the folder it names. Node-only.
  */
 'use strict';
 const fs = require('fs');
@@ -25,6 +27,12 @@ const SPEC = [
     help: `which (${optimizers.NAMES.join(', ')})`,
   },
   { name: 'seeds', type: 'int', def: 10, min: 1, help: 'runs per optimizer and budget (seeds 1..N)' },
+  {
+    name: 'rewards',
+    type: 'string',
+    def: 'dense,sparse',
+    help: 'what is scored: dense (Eq. 7) and/or sparse (0.4·C − crash penalty); bc has no reward and runs once',
+  },
   { name: 'tracks', type: 'string', def: nodeio.DEFAULT_CURRICULUM.join(','), help: 'training tracks' },
   { name: 'test', type: 'int', def: 10, min: 1, help: 'held-out circuits for the final metrics' },
   { name: 'steps', type: 'number', def: 8e6, min: 1e4, help: 'environment-step budget per run (car-steps)' },
@@ -48,7 +56,9 @@ const COLORS = {
   'cma-es': '#1f77b4',
   random: '#7f7f7f',
   bc: '#9467bd',
+  ppo: '#8c564b',
 };
+const REWARD_TITLES = { dense: 'dense rewards (Eq. 7)', sparse: 'sparse rewards (checkpoints and crashes)' };
 const f1 = (v, d = 1) => (v === null || v === undefined || Number.isNaN(v) ? '–' : v.toFixed(d));
 
 function summarizeGroup(runs) {
@@ -115,15 +125,20 @@ function markdown(rep) {
     L.push('|---|---:|---:|---:|---:|---:|---:|---:|');
     for (const [name, g] of Object.entries(b.groups)) L.push(groupRow(name, g, b));
     for (const [name, s] of Object.entries(rep.references || {})) L.push(referenceRow(name, s));
+    if (b.budget === 'steps') L.push(...heldOutTable(b, rep.options.steps));
     L.push('');
   }
   L.push(
     "Training success = the mean over the training tracks of the share of checkpoints passed by the generation's " +
       'best car (so random search, which keeps its best, can still reach a threshold). Behaviour cloning spends ' +
-      'environment steps only on recording the expert; its training is backpropagation on those samples.',
+      'environment steps only on recording the expert; its training is backpropagation on those samples. ' +
+      "PPO's training success is that of its mean policy, scored on the training tracks 40 times a run (steps " +
+      'counted); PPO runs on one thread whatever --workers says. Sparse rewards: every optimizer selects on ' +
+      '0.4·C − crash penalty, and PPO is rewarded by its change, so neither sees progress between checkpoints ' +
+      'or time; the held-out metrics are the same in both.',
     '',
   );
-  L.push('![curves](curves.svg)', '');
+  L.push('![curves](curves.svg)', '', '![held-out success](heldout.svg)', '');
   return L.join('\n') + '\n';
 }
 
@@ -163,57 +178,75 @@ async function main(argv) {
   }
   const names = a.optimizers.split(',').map((x) => x.trim());
   for (const nm of names) if (!optimizers.NAMES.includes(nm)) throw new cli.UsageError(`--optimizers: unknown "${nm}"`);
+  const rewards = a.rewards.split(',').map((x) => x.trim());
+  for (const r of rewards) if (!REWARD_TITLES[r]) throw new cli.UsageError(`--rewards: unknown "${r}" (dense, sparse)`);
   const trainNames = nodeio.expandTracks(a.tracks);
   const testNames = nodeio.expandTracks(`test:${a.test}`);
   nodeio.checkWritable(path.join(a.out, 'report.json')); // before the run, not after it
   const roads = trainNames.map((t) => nodeio.loadTrack(t));
   const testRoads = testNames.map((t) => nodeio.loadTrack(t));
-  const budgets = [
-    { key: 'steps', label: `${a.steps.toLocaleString('en-US')} environment steps per run`, budgetSteps: a.steps },
-  ];
-  if (a.seconds > 0) {
-    budgets.push({ key: 'seconds', label: `${a.seconds} s of wall-clock time per run`, budgetSeconds: a.seconds });
-  }
-  const progress = { t0: Date.now(), done: 0, total: budgets.length * names.length * a.seeds };
+  const budgets = sections(a, names, rewards);
+  const units = budgets.flatMap((b) => b.names.flatMap((nm) => seedList(a.seeds).map((s) => ({ b, nm, s }))));
+  const progress = { t0: Date.now(), done: 0, total: units.length };
   const out = {
     date: new Date().toISOString().slice(0, 10),
     machine: `${os.cpus()[0].model.trim()} (${os.cpus().length} cores), Node ${process.version}`,
     command: `node cli/compare.js ${argv.join(' ')}`.trim(),
-    options: { seeds: a.seeds, workers: a.workers, steps: a.steps, seconds: a.seconds },
+    options: { seeds: a.seeds, workers: a.workers, steps: a.steps, seconds: a.seconds, rewards },
     trainTracks: trainNames,
     testTracks: testNames,
     budgets: [],
     // the floor and the ceiling on the same held-out circuits (eval/references.js)
     references: referenceSummaries(testRoads),
   };
-  const per = names.length * a.seeds; // runs per budget
-  const units = budgets.flatMap((b) => names.flatMap((nm) => seedList(a.seeds).map((s) => `${b.key} ${nm} seed ${s}`)));
-  const all = await shards.runUnits(a, 'compare.js', units, (unit, i) => {
-    const b = budgets[Math.floor(i / per)];
-    const nm = names[Math.floor((i % per) / a.seeds)];
-    return runOne(b, nm, (i % a.seeds) + 1, a, roads, testRoads, progress);
+  const labels = units.map((u) => `${u.b.key} ${u.nm} seed ${u.s}`);
+  const all = await shards.runUnits(a, 'compare.js', labels, (label, i) => {
+    const u = units[i];
+    return runOne(u.b, u.nm, u.s, a, roads, testRoads, progress);
   });
   if (all === null) return 0; // a shard: its runs are written, the report is the merge's
-  budgets.forEach((b, j) => {
-    const first = (q) => j * per + q * a.seeds;
-    const runs = Object.fromEntries(names.map((nm, q) => [nm, all.slice(first(q), first(q) + a.seeds)]));
-    out.budgets.push(budgetResult(b, names, runs));
-  });
+  for (const b of budgets) {
+    const mine = (nm) => all.filter((_, i) => units[i].b === b && units[i].nm === nm);
+    const runs = Object.fromEntries(b.names.map((nm) => [nm, mine(nm)]));
+    out.budgets.push(budgetResult(b, b.names, runs));
+  }
   out.wallS = (Date.now() - progress.t0) / 1000;
   fs.mkdirSync(a.out, { recursive: true });
   nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(out) + '\n');
   nodeio.writeFileAtomic(path.join(a.out, 'report.md'), markdown(out));
-  nodeio.writeFileAtomic(path.join(a.out, 'curves.svg'), curves(out.budgets[0], names, a));
-  process.stdout.write(`\n${markdown(out)}\nwritten to ${path.join(a.out, 'report.md')}, report.json, curves.svg\n`);
+  nodeio.writeFileAtomic(path.join(a.out, 'curves.svg'), curves(out.budgets, a));
+  nodeio.writeFileAtomic(path.join(a.out, 'heldout.svg'), heldOutCurves(out.budgets, a));
+  const files = 'report.json, curves.svg, heldout.svg';
+  process.stdout.write(`\n${markdown(out)}\nwritten to ${path.join(a.out, 'report.md')}, ${files}\n`);
   return 0;
 }
 
-/** Every optimizer, every seed, on one budget: { name: [experiment.run result] }. */
+/** The report's sections: each budget (steps; seconds unless 0) with each reward; behaviour cloning,
+ * which has no reward, only with the first. */
+function sections(a, names, rewards) {
+  const steps = `${a.steps.toLocaleString('en-US')} environment steps per run`;
+  const kinds = [{ key: 'steps', label: steps, budgetSteps: a.steps }];
+  const seconds = `${a.seconds} s of wall-clock time per run`;
+  if (a.seconds > 0) kinds.push({ key: 'seconds', label: seconds, budgetSeconds: a.seconds });
+  return kinds.flatMap((k) =>
+    rewards.map((reward, r) =>
+      Object.assign({}, k, {
+        key: `${k.key}-${reward}`,
+        budget: k.key,
+        reward,
+        label: `${k.label}, ${REWARD_TITLES[reward]}`,
+        names: names.filter((nm) => nm !== 'bc' || r === 0),
+      }),
+    ),
+  );
+}
+
 const seedList = (n) => Array.from({ length: n }, (_, k) => k + 1);
 
 /** One run: optimizer nm, one seed, budget b; its line of progress. */
 async function runOne(b, nm, seed, a, roads, testRoads, progress) {
-  const options = { optimizer: nm, seed, budgetSteps: b.budgetSteps, budgetSeconds: b.budgetSeconds };
+  const options = { optimizer: nm, seed, budgetSteps: b.budgetSteps, budgetSeconds: b.budgetSeconds, reward: b.reward };
+  options.heldOutCurve = !!b.budgetSteps; // held-out success along a steps budget (its clock paused meanwhile)
   const r = await experiment.run(roads, testRoads, Object.assign(options, { workers: a.workers }));
   progress.done++;
   const el = (Date.now() - progress.t0) / 1000;
@@ -221,7 +254,7 @@ async function runOne(b, nm, seed, a, roads, testRoads, progress) {
   const result = `held-out success ${r.heldOut.successRate.toFixed(1)} %`;
   const cost = `${r.envSteps.toLocaleString('en-US')} steps, ${r.seconds.toFixed(1)} s`;
   const time = `(${progress.done}/${progress.total}, elapsed ${cli.duration(el)}, ETA ≤${cli.duration(eta)})`;
-  process.stdout.write(`${b.key} budget · ${nm} seed ${seed}/${a.seeds}: ${result}, ${cost}  ${time}\n`);
+  process.stdout.write(`${b.key} · ${nm} seed ${seed}/${a.seeds}: ${result}, ${cost}  ${time}\n`);
   return r;
 }
 
@@ -236,30 +269,70 @@ function budgetResult(b, names, runs) {
   }
   const kept = (r) => ({
     curve: r.curve,
+    heldOutCurve: r.heldOutCurve,
     envSteps: r.envSteps,
     seconds: r.seconds,
     heldOut: r.heldOut,
     genome: Array.from(r.genome),
   });
   const perRun = Object.fromEntries(Object.entries(runs).map(([k, v]) => [k, v.map(kept)]));
-  return { key: b.key, label: b.label, groups, pGaBeats, runs: perRun };
+  return { key: b.key, budget: b.budget, reward: b.reward, label: b.label, groups, pGaBeats, runs: perRun };
 }
 
-/** curves.svg: best fitness and training success against environment steps, per optimizer. */
-function curves(sb, names, a) {
+/** curves.svg: training success of the best so far against environment steps, per optimizer, a
+ * panel per reward of the steps budget. */
+function curves(budgets, a) {
   const grid = Array.from({ length: 41 }, (_, k) => (a.steps * k) / 40);
-  const series = (key) =>
-    names.map((nm) => ({
-      label: nm,
-      color: COLORS[nm],
-      runs: sb.runs[nm].map((r) => grid.map((x) => experiment.valueAt(r.curve, key, 'steps', x))),
+  const panels = budgets
+    .filter((b) => b.budget === 'steps')
+    .map((b) => ({
+      title: `training success of the best so far (%), ${REWARD_TITLES[b.reward]}`,
+      series: Object.keys(b.runs).map((nm) => ({
+        label: nm,
+        color: COLORS[nm],
+        runs: b.runs[nm].map((r) => grid.map((x) => experiment.valueAt(r.curve, 'success', 'steps', x))),
+      })),
     }));
-  const panels = [
-    { title: 'best fitness so far', series: series('best') },
-    { title: 'training success of the best car so far (%)', series: series('success') },
-  ];
-  const caption = `Convergence against environment steps, median and interquartile band over ${a.seeds} seeds`;
+  const caption = `Training convergence against environment steps, median and interquartile band over ${a.seeds} seeds`;
   return seriesSvg(panels, grid.map((x) => `${(x / 1e6).toFixed(1)}M`), 'environment steps (car-steps)', caption);
+}
+
+/** heldout.svg: held-out success of each run's answer at every tenth of the steps budget. */
+function heldOutCurves(budgets, a) {
+  const tenths = Array.from({ length: 10 }, (_, k) => (a.steps * (k + 1)) / 10);
+  const panels = budgets
+    .filter((b) => b.budget === 'steps')
+    .map((b) => ({
+      title: `held-out success (%), ${REWARD_TITLES[b.reward]}`,
+      series: Object.keys(b.runs).map((nm) => ({
+        label: nm,
+        color: COLORS[nm],
+        runs: b.runs[nm].map((r) => tenths.map((_, k) => (r.heldOutCurve[k] ? r.heldOutCurve[k].success : null))),
+      })),
+    }));
+  const caption = `Held-out success against environment steps, median and interquartile band over ${a.seeds} seeds`;
+  return seriesSvg(panels, tenths.map((x) => `${(x / 1e6).toFixed(1)}M`), 'environment steps (car-steps)', caption);
+}
+
+/** Markdown rows: held-out success at a tenth, a fifth, half and all of the steps budget, mean over
+ * seeds with its bootstrap interval. */
+function heldOutTable(b, steps) {
+  const at = [1, 2, 5, 10];
+  const L = ['', `Held-out success along the budget (mean over seeds [bootstrap 95 %]):`, ''];
+  L.push(`| optimizer | ${at.map((k) => `${((steps * k) / 10).toLocaleString('en-US')} steps`).join(' | ')} |`);
+  L.push(`|---|${at.map(() => '---:').join('|')}|`);
+  for (const [nm, runs] of Object.entries(b.runs)) {
+    if (!runs.every((r) => r.heldOutCurve && r.heldOutCurve.length >= 10)) continue;
+    const cells = at.map((k) => {
+      const m = stats.bootstrapMean(
+        runs.map((r) => r.heldOutCurve[k - 1].success),
+        7,
+      );
+      return `${f1(m.mean)} [${f1(m.lo)}, ${f1(m.hi)}]`;
+    });
+    L.push(`| ${nm} | ${cells.join(' | ')} |`);
+  }
+  return L;
 }
 
 if (require.main === module) {

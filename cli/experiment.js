@@ -9,7 +9,12 @@ const sensor = require('../sensor.js');
 const trainer = require('../trainer.js');
 const parallel = require('./parallel.js');
 const bc = require('../optimizers/bc.js');
+const ppo = require('../optimizers/ppo.js');
+const ppoRollout = require('../optimizers/ppo-rollout.js');
 const measure = require('../eval/measure.js');
+
+const HELD_OUT_POINTS = 10; // a steps budget: held-out success measured at every tenth of it
+const PPO_EVALUATIONS = 40; // PPO: the mean policy scored on the training tracks 40 times a budget
 
 /** Training success of car i: the mean over tracks of its completed checkpoint share, × 100. */
 function carSuccess(tr, i) {
@@ -24,12 +29,61 @@ function asBrain(net, sens, genome) {
   return network.fromJSON(network.toJSON(net, genome, { sensor: sensor.sensorSettings(sens) }), 'run');
 }
 
-/** options: { optimizer, seed, budgetSteps, budgetSeconds, workers, trainer: {…} }.
- * Returns { curve: [{ steps, seconds, generation, best, success }], genome, envSteps, seconds, heldOut }. */
-async function run(roads, testRoads, options) {
-  const o = options;
+/** A clock that can be paused: the held-out measurements along a run are not its training time. */
+function createClock() {
+  let paused = 0;
   const t0 = process.hrtime.bigint();
-  const elapsed = () => Number(process.hrtime.bigint() - t0) / 1e9;
+  const now = () => Number(process.hrtime.bigint() - t0) / 1e9;
+  return {
+    elapsed: () => now() - paused,
+    excluding(fn) {
+      const a = now();
+      const r = fn();
+      paused += now() - a;
+      return r;
+    },
+  };
+}
+
+/** Held-out success along a steps budget: heldOutCurve gets { steps, success } each time the run
+ * passes another tenth of o.budgetSteps; genome() is the run's answer at that point. */
+function heldOutTracker(o, net, sens, testRoads, clock) {
+  const curve = [];
+  let next = 1;
+  return {
+    curve,
+    passed(steps, genome) {
+      if (!o.budgetSteps || !o.heldOutCurve) return;
+      while (next <= HELD_OUT_POINTS && steps >= (o.budgetSteps * next) / HELD_OUT_POINTS) {
+        const g = genome();
+        const measured = () => measure.measureBrain(asBrain(net, sens, g), testRoads).summary.successRate;
+        const success = clock.excluding(measured);
+        curve.push({ steps, success });
+        next++;
+      }
+    },
+  };
+}
+
+/** The trainer options of a reward: 'dense' (the paper's Eq. 7, as trainer options say) or 'sparse'. */
+function withReward(trainerOptions, reward) {
+  const t = Object.assign({}, trainerOptions);
+  if (reward === 'sparse') {
+    t.fitnessForm = 'sparse';
+    t.ppo = Object.assign({}, t.ppo, { reward: 'sparse' });
+  }
+  return t;
+}
+
+/** options: { optimizer, seed, budgetSteps, budgetSeconds, workers, reward ('dense' | 'sparse'),
+ * heldOutCurve (measure held-out success along a steps budget), trainer: {…} }.
+ * Returns { curve: [{ steps, seconds, generation, best, success }], heldOutCurve: [{ steps, success }],
+ * genome, envSteps, seconds, heldOut }. */
+async function run(roads, testRoads, options) {
+  const o = Object.assign({}, options, { trainer: withReward(options.trainer, options.reward) });
+  const clock = createClock();
+  const elapsed = clock.elapsed;
+  if (o.optimizer === 'ppo') return runPpo(roads, testRoads, o, clock);
   if (o.optimizer === 'bc') {
     const cfg = Object.assign({ shape: '8-10-2' }, o.trainer);
     const net = network.createNetwork(cfg.shape);
@@ -41,6 +95,7 @@ async function run(roads, testRoads, options) {
     const seconds = elapsed();
     return {
       curve: [{ steps: data.envSteps, seconds, generation: 0, best: ev.meanFitness, success }],
+      heldOutCurve: [],
       genome,
       envSteps: data.envSteps,
       seconds,
@@ -59,6 +114,7 @@ async function run(roads, testRoads, options) {
   );
   const tr = trainer.createTrainer(roads, cfg);
   const pool = o.workers > 1 ? parallel.createPool(roads, cfg, o.workers) : null;
+  const held = heldOutTracker(o, tr.net, tr.sensor, testRoads, clock);
   const curve = [];
   let steps = 0;
   let bestSuccess = 0;
@@ -72,12 +128,14 @@ async function run(roads, testRoads, options) {
       bestSuccess = Math.max(bestSuccess, carSuccess(tr, b));
       bestFitness = Math.max(bestFitness, rec.best);
       curve.push({ steps, seconds: elapsed(), generation: tr.generation, best: bestFitness, success: bestSuccess });
+      held.passed(steps, () => tr.best.genome);
       if (tr.stopped) break;
     }
     const final = pool ? await pool.finalBest(tr) : trainer.finalBest(tr);
     const seconds = elapsed();
     return {
       curve,
+      heldOutCurve: held.curve,
       genome: final.genome,
       envSteps: steps,
       seconds,
@@ -86,6 +144,56 @@ async function run(roads, testRoads, options) {
   } finally {
     if (pool) await pool.close();
   }
+}
+
+/** PPO (optimizers/ppo-rollout.js) to a budget (o.budgetSteps, o.budgetSeconds). Its mean policy
+ * is scored on `selection` PPO_EVALUATIONS times a budget (those steps are counted), and the best
+ * scored is the run's answer, as the GA's is the best it has seen. o.roadsFor: fresh draws
+ * (eval/curriculum.js schedule.roadsFor). hooks: { clock, onIteration(R), onEvaluation(ev, best),
+ * stop() }. Returns { R, best, curve }; the curve's success is that of the mean policies scored. */
+async function trainPpo(roads, selection, o, hooks) {
+  const h = hooks || {};
+  const clock = h.clock || createClock();
+  const R = ppoRollout.createRunner(roads, Object.assign({ seed: o.seed, roadsFor: o.roadsFor }, o.trainer));
+  const curve = [];
+  const best = { fitness: -Infinity, success: 0, genome: ppo.policyGenome(R.learner), iteration: 0 };
+  const over = () => R.envSteps >= (o.budgetSteps || Infinity) || clock.elapsed() >= (o.budgetSeconds || Infinity);
+  const share = () => (o.budgetSteps ? R.envSteps / o.budgetSteps : clock.elapsed() / o.budgetSeconds);
+  let evaluations = 0;
+  while (!over() && !(h.stop && h.stop())) {
+    ppoRollout.iterate(R);
+    if (share() * PPO_EVALUATIONS >= evaluations + 1 || over()) {
+      evaluations = Math.floor(share() * PPO_EVALUATIONS);
+      const ev = ppoRollout.evaluateMean(R, selection);
+      R.envSteps += ev.steps;
+      if (ev.meanFitness > best.fitness)
+        Object.assign(best, { fitness: ev.meanFitness, genome: ev.genome, iteration: R.iterations });
+      best.success = Math.max(best.success, ev.success);
+      if (h.onEvaluation) h.onEvaluation(ev, best, R);
+    }
+    const point = { steps: R.envSteps, seconds: clock.elapsed(), generation: R.iterations };
+    curve.push(Object.assign(point, { best: best.fitness, success: best.success }));
+    if (h.onIteration) h.onIteration(R, best);
+    if (h.stop) await new Promise(setImmediate); // let a signal in
+  }
+  return { R, best, curve };
+}
+
+async function runPpo(roads, testRoads, o, clock) {
+  let held = null;
+  const onIteration = (R, best) => {
+    if (!held) held = heldOutTracker(o, R.net, R.sensor, testRoads, clock);
+    held.passed(R.envSteps, () => best.genome);
+  };
+  const { R, best, curve } = await trainPpo(roads, roads, o, { clock, onIteration });
+  return {
+    curve,
+    heldOutCurve: held ? held.curve : [],
+    genome: best.genome,
+    envSteps: R.envSteps,
+    seconds: clock.elapsed(),
+    heldOut: measure.measureBrain(asBrain(R.net, R.sensor, best.genome), testRoads).summary,
+  };
 }
 
 /** The first curve point reaching `success` %: { steps, seconds } or null. */
@@ -111,4 +219,4 @@ function valueAt(curve, key, axis, b) {
   return v;
 }
 
-module.exports = { run, toReach, probabilityBeats, valueAt, carSuccess };
+module.exports = { run, trainPpo, withReward, toReach, probabilityBeats, valueAt, carSuccess };

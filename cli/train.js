@@ -15,6 +15,7 @@ const parallel = require('./parallel.js');
 const bc = require('../optimizers/bc.js');
 const curriculum = require('../eval/curriculum.js');
 const { SPEC, configFrom } = require('./trainoptions.js');
+const { trainPpo } = require('./trainppo.js');
 
 /** The brain file: genome + shape + sensor + seed + tracks + final metrics (network.fromJSON reads it). */
 async function brainFile(tr, trackNames, config, reason, pool, schedule) {
@@ -67,6 +68,7 @@ async function main(argv) {
   );
   const schedule = curriculum.createSchedule(roads, draws);
   if (config.optimizer === 'bc') return trainBc(a, config, trackNames, roads);
+  if (config.optimizer === 'ppo') return trainPpo(a, config, trackNames, schedule);
   const tr = trainer.createTrainer(roads, config);
   const t0 = Date.now();
   const pool = a.workers > 1 ? parallel.createPool(roads, config, a.workers) : null;

@@ -54,9 +54,18 @@ const SPEC = [
     type: 'string',
     def: 'ga',
     choices: optimizers.NAMES,
-    help: "the paper's GA, or a baseline: mutation-only GA, OpenAI-ES, CMA-ES, random search, behaviour cloning",
+    help:
+      "the paper's GA, or a baseline: mutation-only GA, OpenAI-ES, CMA-ES, random search, behaviour cloning, " +
+      'PPO (reinforcement learning)',
   },
   { name: 'generations', type: 'int', def: G.maxGenerations, min: 1, help: 'maximum generations T' },
+  {
+    name: 'ppo-steps',
+    type: 'number',
+    def: 4e6,
+    min: 1e3,
+    help: '--optimizer ppo: its budget of environment steps (car-steps); rewards follow --fitness (dense or sparse)',
+  },
   {
     name: 'population',
     type: 'int',
@@ -157,8 +166,8 @@ const SPEC = [
     name: 'fitness',
     type: 'string',
     def: 'weighted',
-    choices: ['weighted', 'points'],
-    help: 'fitness: Eq. 7 weighted, or Eq. 12-13 points',
+    choices: ['weighted', 'points', 'sparse'],
+    help: 'fitness: Eq. 7 weighted, Eq. 12-13 points, or sparse (beyond the paper: 0.4·C − crash penalty)',
   },
   {
     name: 'rays',
@@ -277,6 +286,7 @@ function configFrom(a) {
     freshFrom: a['fresh-from'],
     select: a.select,
     bcEpochs: a['bc-epochs'],
+    ppoSteps: a['ppo-steps'],
     seed: a.seed,
     shape,
     dropoutP: a.dropout,

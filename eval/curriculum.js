@@ -92,6 +92,12 @@
         if (!o.fresh) return fixed;
         return fixed.concat(freshSeeds(o.seed, generation, o.fresh, range).map(draw));
       },
+      /** Road k of roadsFor(generation), the only one drawn (a learner whose roads start over one by
+       * one: optimizers/ppo-rollout.js). */
+      roadAt(generation, k) {
+        if (k < fixed.length) return fixed[k];
+        return draw(freshSeeds(o.seed, generation, o.fresh, range)[k - fixed.length], k - fixed.length);
+      },
       /** The roads the final brain is chosen on. */
       selectionRoads() {
         if (!o.fresh) return fixed;

@@ -2,8 +2,8 @@
  * compares: the paper's GA and the baselines (issue: "is the GA really faster?").
  *   opt = optimizers.create(name, { dim, popSize, seed, init, options })
  *   opt.ask() → Float64Array (opt.popSize × dim) to evaluate;  opt.tell(fitness) → next ask
- * Every random draw comes from deriveSeed(seed, …). DOM-free. Behaviour cloning is not a
- * population method; it lives in bc.js.
+ * Every random draw comes from deriveSeed(seed, …). DOM-free. Behaviour cloning and PPO are not
+ * population methods; they live in bc.js and ppo.js / ppo-rollout.js.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('optimizers/index', [
   'optimizers/ga',
@@ -15,7 +15,7 @@
   'use strict';
 
   const REGISTRY = Object.freeze({ ga, 'simple-ga': simpleGa, 'openai-es': openaiEs, 'cma-es': cmaEs, random });
-  const NAMES = Object.freeze([...Object.keys(REGISTRY), 'bc']);
+  const NAMES = Object.freeze([...Object.keys(REGISTRY), 'bc', 'ppo']);
 
   /** The population size an optimizer uses by default for a genome of dim numbers. */
   function defaultPopSize(name, dim, requested) {

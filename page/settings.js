@@ -84,8 +84,9 @@
       const kinds = SENSOR_KINDS.map((k) => JSON.stringify(k)).join(', ');
       throw new Error(`${at}settings.sensorKind: expected one of ${kinds}, got ${JSON.stringify(settings.sensorKind)}`);
     }
-    if (!optimizers.NAMES.includes(settings.optimizer))
-      throw new Error(`${at}settings.optimizer: expected one of ${optimizers.NAMES.join(', ')}`);
+    const trainable = Object.keys(optimizers.REGISTRY); // the page breeds populations; bc and ppo train in Node
+    if (!trainable.includes(settings.optimizer))
+      throw new Error(`${at}settings.optimizer: expected one of ${trainable.join(', ')}`);
     try {
       genetic.options(trainerOptions(settings));
       network.createNetwork(shapeOf(settings));

@@ -19,7 +19,7 @@ const ENGINE = ['', 'city', 'optimizers', 'eval']; // what runs the same in Node
 const FOLDERS = Object.freeze({
   '': { rule: "the paper's simulation step: sense, think, act, move, collide, score", may: ['', 'city', 'optimizers'] },
   city: { rule: 'road graph, junction borders, routes, OSM reading, races; DOM-free', may: ['', 'city'] },
-  optimizers: { rule: 'the ask/tell optimizers and behaviour cloning; DOM-free', may: ['', 'optimizers'] },
+  optimizers: { rule: 'the ask/tell optimizers, behaviour cloning and PPO; DOM-free', may: ['', 'optimizers'] },
   eval: {
     rule: 'metrics, reference controllers, statistics, the track generator, reports; DOM-free',
     may: ['', 'city', 'optimizers', 'eval'],

@@ -173,3 +173,13 @@ test('the page\'s route setting makes a [10-10-2] network with route inputs; a r
   assert.match(storage.incompatibility(b, [10, 10, 2], settings.sensorOf(tenRays)), /also reads the route ahead/);
   assert.throws(() => settings.check(Object.assign({}, route, { sensorKind: 'routes' })), /expected one of "paper"/);
 });
+
+test("page settings naming an optimizer the page cannot run (bc, ppo: Node's) are refused, naming the field", () => {
+  const refused = /^Error: localStorage x: settings\.optimizer: expected one of ga,/;
+  for (const optimizer of ['bc', 'ppo']) {
+    const s = Object.assign({}, settings.DEFAULT_SETTINGS, { optimizer });
+    assert.throws(() => settings.check(s, 'localStorage x'), refused);
+  }
+  const cma = Object.assign({}, settings.DEFAULT_SETTINGS, { optimizer: 'cma-es' });
+  assert.equal(settings.check(cma).optimizer, 'cma-es');
+});

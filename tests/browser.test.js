@@ -7,6 +7,7 @@ const os = require('os');
 const path = require('path');
 const nodeio = require('../cli/nodeio.js');
 const network = require('../network.js');
+const ppoRollout = require('../optimizers/ppo-rollout.js');
 const trainer = require('../trainer.js');
 const pageSettings = require('../page/settings.js');
 const measure = require('../eval/measure.js');
@@ -142,6 +143,20 @@ pageTest('the page in headless Chromium', async (t, page) => {
       );
       assert.equal(await c.eval("document.getElementById('notice').classList.contains('error')"), true);
       assert.equal(await c.eval('app.session.watchBrain.meta.generation'), 5); // the good brain is still loaded
+      // a PPO policy (issue 19) is an ordinary brain: the page drives its mean action as Node does
+      const R = ppoRollout.createRunner([nodeio.loadTrack('oval')], { seed: 3 });
+      for (let k = 0; k < 15; k++) ppoRollout.iterate(R);
+      const policy = Array.from(R.learner.params.subarray(0, net.size));
+      const ppoFile = path.join(dir, 'ppo.json');
+      const meta = { sensor: require('../sensor.js').sensorSettings(R.sensor), optimizer: 'ppo' };
+      fs.writeFileSync(ppoFile, JSON.stringify(network.toJSON(net, policy, meta)));
+      const ppoNode = measure.scoreBrain(net, policy, [nodeio.loadTrack('oval')]).perTrack[0];
+      assert.ok(ppoNode.checkpoints > 0, 'the policy drives');
+      await input(ppoFile);
+      await c.waitFor("app.session.mode === 'watch' && app.session.watchBrain.meta.optimizer === 'ppo'");
+      await c.waitFor('app.session.episode.running === 0', 60000);
+      const ppoPage = await c.eval('[app.session.episode.steps[0], app.session.episode.checkpoints[0]]');
+      assert.deepEqual(ppoPage, [ppoNode.steps, ppoNode.checkpoints]);
     },
   );
 

@@ -42,6 +42,39 @@ test('GAE on a hand-computed trajectory of interleaved cars: a crash, a timeout 
   }
 });
 
+test('GAE equals its definition, Σ (γλ)^l δ_(t+l) along each car, on random interleaved trajectories', () => {
+  const rng = utils.createRng(11);
+  const n = 400;
+  const cars = 7;
+  const carOf = Int32Array.from({ length: n }, () => Math.floor(rng() * cars));
+  const next = new Int32Array(n).fill(-1);
+  const terminal = new Uint8Array(n);
+  const last = new Int32Array(cars).fill(-1);
+  for (let s = 0; s < n; s++) {
+    const c = carOf[s];
+    if (last[c] >= 0) next[last[c]] = s;
+    last[c] = rng() < 0.05 ? -1 : s; // an episode ends now and then
+    if (last[c] === -1) terminal[s] = rng() < 0.5 ? 1 : 0; // a crash, or a timeout
+  }
+  const rewards = Float64Array.from({ length: n }, () => rng() * 2 - 1);
+  const values = Float64Array.from({ length: n }, () => rng() * 2 - 1);
+  const bootV = Float64Array.from({ length: n }, () => rng() * 2 - 1);
+  const [g, l] = [0.97, 0.9];
+  const adv = new Float64Array(n);
+  const ret = new Float64Array(n);
+  ppo.gae(n, rewards, values, next, terminal, bootV, g, l, adv, ret);
+  const vAfter = (s) => (next[s] >= 0 ? values[next[s]] : terminal[s] ? 0 : bootV[s]);
+  for (let s = 0; s < n; s++) {
+    let sum = 0;
+    let w = 1;
+    for (let t = s; t >= 0; t = next[t]) {
+      sum += w * (rewards[t] + g * vAfter(t) - values[t]);
+      w *= g * l;
+    }
+    close(adv[s], sum, 1e-12, `A_${s}`);
+  }
+});
+
 /** A learner with random parameters and a batch of 8 samples whose ratios lie on both sides of the clip. */
 function gradientSetup(offsets, advs) {
   const net = network.createNetwork('8-10-2');

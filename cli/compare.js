@@ -113,7 +113,10 @@ function markdown(rep) {
   const held = `final metrics on ${rep.testTracks.length} held-out circuits (${rep.testTracks[0]} …)`;
   const trainOn = rep.trainTracks.join(', ');
   const setup = `${rep.options.seeds} seeds per optimizer, the [8-10-2] network, training on ${trainOn}`;
-  const cost = `${rep.options.workers} workers per run; wall time ${rep.wallS.toFixed(0)} s; \`${rep.command}\``;
+  const workers = `${rep.options.workers} worker${rep.options.workers > 1 ? 's' : ''} per run`;
+  const shardWalls = rep.shardWallS && rep.shardWallS.map((w) => w.toFixed(0)).join(', ');
+  const wall = shardWalls ? `${rep.shardWallS.length} shards of ${shardWalls} s` : `${rep.wallS.toFixed(0)} s`;
+  const cost = `${workers}; wall time ${wall}; \`${rep.command}\``;
   L.push(`${setup}, ${held}. Machine: ${rep.machine}; ${cost}.`, '');
   for (const b of rep.budgets) {
     L.push(`## Budget: ${b.label}`, '');
@@ -211,6 +214,7 @@ async function main(argv) {
     out.budgets.push(budgetResult(b, b.names, runs));
   }
   out.wallS = (Date.now() - progress.t0) / 1000;
+  if (all.shardWallS) out.shardWallS = all.shardWallS;
   fs.mkdirSync(a.out, { recursive: true });
   nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(out) + '\n');
   nodeio.writeFileAtomic(path.join(a.out, 'report.md'), markdown(out));
@@ -304,11 +308,13 @@ function heldOutCurves(budgets, a) {
     .filter((b) => b.budget === 'steps')
     .map((b) => ({
       title: `held-out success (%), ${REWARD_TITLES[b.reward]}`,
-      series: Object.keys(b.runs).map((nm) => ({
-        label: nm,
-        color: COLORS[nm],
-        runs: b.runs[nm].map((r) => tenths.map((_, k) => (r.heldOutCurve[k] ? r.heldOutCurve[k].success : null))),
-      })),
+      series: Object.keys(b.runs)
+        .filter((nm) => b.runs[nm].some((r) => r.heldOutCurve && r.heldOutCurve.length)) // not bc: no curve
+        .map((nm) => ({
+          label: nm,
+          color: COLORS[nm],
+          runs: b.runs[nm].map((r) => tenths.map((_, k) => (r.heldOutCurve[k] ? r.heldOutCurve[k].success : null))),
+        })),
     }));
   const caption = `Held-out success against environment steps, median and interquartile band over ${a.seeds} seeds`;
   return seriesSvg(panels, tenths.map((x) => `${(x / 1e6).toFixed(1)}M`), 'environment steps (car-steps)', caption);

@@ -62,7 +62,8 @@ function decode(key, v) {
 /** Runs the command's runs — units, a list of labels in a fixed order ("seed 3", "fresh seed 2")
  * — with run(unit, k) (async), and returns every result in that order. With --shard it runs only
  * the shard's runs, writes them to OUT/shard-i-of-n.json and returns null (the caller stops
- * there); with --merge it runs nothing and returns the results the shard files hold. */
+ * there); with --merge it runs nothing and returns the results the shard files hold, with the
+ * shards' wall times (s) as the array's shardWallS. */
 async function runUnits(a, command, units, run) {
   if (a.merge && a.shard) throw new UsageError('--shard and --merge cannot go together');
   if (a.merge) return readMerged(a, command, units);
@@ -104,6 +105,7 @@ function readMerged(a, command, units) {
   const want = JSON.stringify(resultOptions(a));
   const results = [];
   const seen = new Map(); // shard index → file
+  const walls = []; // each shard's wall time, s
   let count = 0;
   for (const file of shardFiles(a.merge)) {
     const fail = (field, problem) => {
@@ -125,12 +127,14 @@ function readMerged(a, command, units) {
     if (seen.has(body.shard.index)) fail('shard', `shard ${body.shard.index} is also ${seen.get(body.shard.index)}`);
     seen.set(body.shard.index, file);
     for (const r of body.runs) results[r.k] = r.result;
+    walls.push(body.wallS);
   }
   const missing = [];
   for (let i = 1; i <= count; i++) if (!seen.has(i)) missing.push(`${i}/${count}`);
   if (missing.length) throw new UsageError(`--merge: shard ${missing.join(', ')} missing`);
   for (let k = 0; k < units.length; k++)
     if (!(k in results)) throw new UsageError(`--merge: no result for ${units[k]}`);
+  results.shardWallS = walls; // for a report that says how long its runs took
   return results;
 }
 

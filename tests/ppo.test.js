@@ -272,3 +272,25 @@ test('train.js --optimizer ppo saves an ordinary brain that evaluate.js drives; 
   assert.match(bad.stderr, /--optimizer ppo: rewards follow --fitness weighted \(dense\) or sparse, not points/);
   assert.ok(!fs.existsSync(path.join(dir, 'x.json')));
 });
+
+test('compare.js pits PPO against the GA with sparse rewards, held-out success along the budget', () => {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'cmp-ppo-'));
+  const args = ['--seeds', '2', '--steps', '40000', '--seconds', '0', '--test', '2', '--optimizers', 'ga,ppo,bc'];
+  const c = run('compare.js', [...args, '--rewards', 'dense,sparse', '--workers', '1', '--tracks', 'oval', '--out', dir]);
+  assert.equal(c.status, 0, c.stderr);
+  const rep = JSON.parse(fs.readFileSync(path.join(dir, 'report.json'), 'utf8'));
+  assert.deepEqual(rep.budgets.map((b) => b.key), ['steps-dense', 'steps-sparse']);
+  assert.deepEqual(Object.keys(rep.budgets[1].groups), ['ga', 'ppo'], 'bc has no reward: it runs once');
+  for (const b of rep.budgets)
+    for (const r of b.runs.ppo) {
+      assert.equal(r.heldOutCurve.length, 10);
+      assert.ok(r.heldOutCurve.every((p, k) => p.steps >= (40000 * (k + 1)) / 10));
+    }
+  const md = fs.readFileSync(path.join(dir, 'report.md'), 'utf8');
+  assert.match(md, /## Budget: 40,000 environment steps per run, sparse rewards \(checkpoints and crashes\)/);
+  assert.match(md, /\| ppo \| [\d.]+ \[[\d.]+, [\d.]+\] \| [\d.]+ \[/);
+  assert.match(fs.readFileSync(path.join(dir, 'heldout.svg'), 'utf8'), /<polyline/);
+  const bad = run('compare.js', ['--rewards', 'shaped', '--out', dir]);
+  assert.equal(bad.status, 2);
+  assert.match(bad.stderr, /--rewards: unknown "shaped" \(dense, sparse\)/);
+});

@@ -17,7 +17,7 @@ const tmp = (name) => fs.mkdtempSync(path.join(os.tmpdir(), name));
 
 /** A report with what describes the run rather than its results taken out (at any depth). */
 function results(file) {
-  const when = (k) => ['date', 'machine', 'command', 'wallS'].includes(k) || /^(s|.*S)econds$/.test(k);
+  const when = (k) => ['date', 'machine', 'command', 'wallS', 'shardWallS'].includes(k) || /^(s|.*S)econds$/.test(k);
   return JSON.parse(fs.readFileSync(file, 'utf8'), (k, v) => (when(k) ? undefined : v));
 }
 

@@ -34,6 +34,7 @@ const SPEC = [
     help: 'what is scored: dense (Eq. 7) and/or sparse (0.4·C − crash penalty); bc has no reward and runs once',
   },
   { name: 'tracks', type: 'string', def: nodeio.DEFAULT_CURRICULUM.join(','), help: 'training tracks' },
+  { name: 'fresh', type: 'int', def: 0, min: 0, help: 'also N circuits drawn afresh for each generation / episode' },
   { name: 'test', type: 'int', def: 10, min: 1, help: 'held-out circuits for the final metrics' },
   { name: 'steps', type: 'number', def: 8e6, min: 1e4, help: 'environment-step budget per run (car-steps)' },
   {
@@ -111,7 +112,9 @@ function summarizeGroup(runs) {
 function markdown(rep) {
   const L = [`# Does the GA converge faster? — ${rep.date}`, ''];
   const held = `final metrics on ${rep.testTracks.length} held-out circuits (${rep.testTracks[0]} …)`;
-  const trainOn = rep.trainTracks.join(', ');
+  const drawn = ` + ${rep.options.fresh} circuits drawn afresh for each generation (PPO: each episode)`;
+  const fresh = rep.options.fresh ? drawn : '';
+  const trainOn = rep.trainTracks.join(', ') + fresh;
   const setup = `${rep.options.seeds} seeds per optimizer, the [8-10-2] network, training on ${trainOn}`;
   const workers = `${rep.options.workers} worker${rep.options.workers > 1 ? 's' : ''} per run`;
   const shardWalls = rep.shardWallS && rep.shardWallS.map((w) => w.toFixed(0)).join(', ');
@@ -195,7 +198,7 @@ async function main(argv) {
     date: new Date().toISOString().slice(0, 10),
     machine: `${os.cpus()[0].model.trim()} (${os.cpus().length} cores), Node ${process.version}`,
     command: `node cli/compare.js ${argv.join(' ')}`.trim(),
-    options: { seeds: a.seeds, workers: a.workers, steps: a.steps, seconds: a.seconds, rewards },
+    options: { seeds: a.seeds, workers: a.workers, steps: a.steps, seconds: a.seconds, rewards, fresh: a.fresh },
     trainTracks: trainNames,
     testTracks: testNames,
     budgets: [],
@@ -250,6 +253,7 @@ const seedList = (n) => Array.from({ length: n }, (_, k) => k + 1);
 /** One run: optimizer nm, one seed, budget b; its line of progress. */
 async function runOne(b, nm, seed, a, roads, testRoads, progress) {
   const options = { optimizer: nm, seed, budgetSteps: b.budgetSteps, budgetSeconds: b.budgetSeconds, reward: b.reward };
+  options.fresh = a.fresh;
   options.heldOutCurve = !!b.budgetSteps; // held-out success along a steps budget (its clock paused meanwhile)
   const r = await experiment.run(roads, testRoads, Object.assign(options, { workers: a.workers }));
   progress.done++;

@@ -12,6 +12,7 @@ const bc = require('../optimizers/bc.js');
 const ppo = require('../optimizers/ppo.js');
 const ppoRollout = require('../optimizers/ppo-rollout.js');
 const measure = require('../eval/measure.js');
+const curriculum = require('../eval/curriculum.js');
 
 const HELD_OUT_POINTS = 10; // a steps budget: held-out success measured at every tenth of it
 const PPO_EVALUATIONS = 40; // PPO: the mean policy scored on the training tracks 40 times a budget
@@ -76,14 +77,17 @@ function withReward(trainerOptions, reward) {
 }
 
 /** options: { optimizer, seed, budgetSteps, budgetSeconds, workers, reward ('dense' | 'sparse'),
- * heldOutCurve (measure held-out success along a steps budget), trainer: {…} }.
+ * heldOutCurve (measure held-out success along a steps budget), fresh (circuits drawn afresh beside
+ * the roads, eval/curriculum.js: each generation's, or each PPO episode's; behaviour cloning records
+ * the expert on the roads alone), trainer: {…} }.
  * Returns { curve: [{ steps, seconds, generation, best, success }], heldOutCurve: [{ steps, success }],
  * genome, envSteps, seconds, heldOut }. */
 async function run(roads, testRoads, options) {
   const o = Object.assign({}, options, { trainer: withReward(options.trainer, options.reward) });
   const clock = createClock();
   const elapsed = clock.elapsed;
-  if (o.optimizer === 'ppo') return runPpo(roads, testRoads, o, clock);
+  const schedule = curriculum.createSchedule(roads, { fresh: o.fresh || 0, seed: o.seed });
+  if (o.optimizer === 'ppo') return runPpo(schedule, testRoads, o, clock);
   if (o.optimizer === 'bc') {
     const cfg = Object.assign({ shape: '8-10-2' }, o.trainer);
     const net = network.createNetwork(cfg.shape);
@@ -110,6 +114,7 @@ async function run(roads, testRoads, options) {
       targetMeanFitness: Infinity,
       stagnationLimit: Infinity,
     },
+    curriculum.trainerOptions(schedule.fresh),
     o.trainer,
   );
   const tr = trainer.createTrainer(roads, cfg);
@@ -121,6 +126,7 @@ async function run(roads, testRoads, options) {
   let bestFitness = -Infinity;
   try {
     while (steps < (o.budgetSteps || Infinity) && elapsed() < (o.budgetSeconds || Infinity)) {
+      await parallel.useRoads(tr, pool, schedule.roadsFor(tr.generation)); // fresh draws (else the same roads)
       const rec = pool ? await pool.step(tr) : trainer.step(tr);
       steps += rec.carSteps;
       let b = 0;
@@ -131,6 +137,7 @@ async function run(roads, testRoads, options) {
       held.passed(steps, () => tr.best.genome);
       if (tr.stopped) break;
     }
+    await parallel.useRoads(tr, pool, schedule.selectionRoads());
     const final = pool ? await pool.finalBest(tr) : trainer.finalBest(tr);
     const seconds = elapsed();
     return {
@@ -179,13 +186,16 @@ async function trainPpo(roads, selection, o, hooks) {
   return { R, best, curve };
 }
 
-async function runPpo(roads, testRoads, o, clock) {
+async function runPpo(schedule, testRoads, o, clock) {
   let held = null;
   const onIteration = (R, best) => {
     if (!held) held = heldOutTracker(o, R.net, R.sensor, testRoads, clock);
     held.passed(R.envSteps, () => best.genome);
   };
-  const { R, best, curve } = await trainPpo(roads, roads, o, { clock, onIteration });
+  const roadAt = schedule.fresh ? (round, k) => schedule.roadAt(round, k) : undefined;
+  const po = Object.assign({}, o, { roadAt });
+  const hooks = { clock, onIteration };
+  const { R, best, curve } = await trainPpo(schedule.roadsFor(0), schedule.selectionRoads(), po, hooks);
   return {
     curve,
     heldOutCurve: held ? held.curve : [],

@@ -290,6 +290,16 @@ test('compare.js pits PPO against the GA with sparse rewards, held-out success a
   assert.match(md, /## Budget: 40,000 environment steps per run, sparse rewards \(checkpoints and crashes\)/);
   assert.match(md, /\| ppo \| [\d.]+ \[[\d.]+, [\d.]+\] \| [\d.]+ \[/);
   assert.match(fs.readFileSync(path.join(dir, 'heldout.svg'), 'utf8'), /<polyline/);
+  // with circuits drawn afresh (each GA generation's, each PPO episode's) the runs train on other roads
+  const dir2 = fs.mkdtempSync(path.join(os.tmpdir(), 'cmp-fresh-'));
+  const f = run('compare.js', [...args, '--rewards', 'dense', '--fresh', '2', '--workers', '1', '--tracks', 'oval']
+    .concat(['--out', dir2]));
+  assert.equal(f.status, 0, f.stderr);
+  const fresh = JSON.parse(fs.readFileSync(path.join(dir2, 'report.json'), 'utf8'));
+  const md2 = fs.readFileSync(path.join(dir2, 'report.md'), 'utf8');
+  assert.match(md2, /training on oval \+ 2 circuits drawn afresh/);
+  for (const nm of ['ga', 'ppo'])
+    assert.notDeepEqual(fresh.budgets[0].runs[nm][0].genome, rep.budgets[0].runs[nm][0].genome, nm);
   const bad = run('compare.js', ['--rewards', 'shaped', '--out', dir]);
   assert.equal(bad.status, 2);
   assert.match(bad.stderr, /--rewards: unknown "shaped" \(dense, sparse\)/);

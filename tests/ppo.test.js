@@ -276,7 +276,8 @@ test('train.js --optimizer ppo saves an ordinary brain that evaluate.js drives; 
 test('compare.js pits PPO against the GA with sparse rewards, held-out success along the budget', () => {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'cmp-ppo-'));
   const args = ['--seeds', '2', '--steps', '40000', '--seconds', '0', '--test', '2', '--optimizers', 'ga,ppo,bc'];
-  const c = run('compare.js', [...args, '--rewards', 'dense,sparse', '--workers', '1', '--tracks', 'oval', '--out', dir]);
+  const small = ['--workers', '1', '--tracks', 'oval'];
+  const c = run('compare.js', [...args, '--rewards', 'dense,sparse', ...small, '--out', dir]);
   assert.equal(c.status, 0, c.stderr);
   const rep = JSON.parse(fs.readFileSync(path.join(dir, 'report.json'), 'utf8'));
   assert.deepEqual(rep.budgets.map((b) => b.key), ['steps-dense', 'steps-sparse']);
@@ -292,8 +293,7 @@ test('compare.js pits PPO against the GA with sparse rewards, held-out success a
   assert.match(fs.readFileSync(path.join(dir, 'heldout.svg'), 'utf8'), /<polyline/);
   // with circuits drawn afresh (each GA generation's, each PPO episode's) the runs train on other roads
   const dir2 = fs.mkdtempSync(path.join(os.tmpdir(), 'cmp-fresh-'));
-  const f = run('compare.js', [...args, '--rewards', 'dense', '--fresh', '2', '--workers', '1', '--tracks', 'oval']
-    .concat(['--out', dir2]));
+  const f = run('compare.js', [...args, '--rewards', 'dense', '--fresh', '2', ...small, '--out', dir2]);
   assert.equal(f.status, 0, f.stderr);
   const fresh = JSON.parse(fs.readFileSync(path.join(dir2, 'report.json'), 'utf8'));
   const md2 = fs.readFileSync(path.join(dir2, 'report.md'), 'utf8');

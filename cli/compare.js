@@ -36,7 +36,7 @@ const SPEC = [
   { name: 'tracks', type: 'string', def: nodeio.DEFAULT_CURRICULUM.join(','), help: 'training tracks' },
   { name: 'fresh', type: 'int', def: 0, min: 0, help: 'also N circuits drawn afresh for each generation / episode' },
   { name: 'test', type: 'int', def: 10, min: 1, help: 'held-out circuits for the final metrics' },
-  { name: 'steps', type: 'number', def: 8e6, min: 1e4, help: 'environment-step budget per run (car-steps)' },
+  { name: 'steps', type: 'number', def: 8e6, min: 0, help: 'environment-step budget per run (car-steps; 0 = skip it)' },
   {
     name: 'seconds',
     type: 'number',
@@ -144,7 +144,7 @@ function markdown(rep) {
       'or time; the held-out metrics are the same in both.',
     '',
   );
-  L.push('![curves](curves.svg)', '', '![held-out success](heldout.svg)', '');
+  if (rep.options.steps > 0) L.push('![curves](curves.svg)', '', '![held-out success](heldout.svg)', '');
   return L.join('\n') + '\n';
 }
 
@@ -184,6 +184,8 @@ async function main(argv) {
   }
   const names = a.optimizers.split(',').map((x) => x.trim());
   for (const nm of names) if (!optimizers.NAMES.includes(nm)) throw new cli.UsageError(`--optimizers: unknown "${nm}"`);
+  if (!(a.steps > 0) && !(a.seconds > 0))
+    throw new cli.UsageError('--steps 0 and --seconds 0 leave no budget to compare');
   const rewards = a.rewards.split(',').map((x) => x.trim());
   for (const r of rewards) if (!REWARD_TITLES[r]) throw new cli.UsageError(`--rewards: unknown "${r}" (dense, sparse)`);
   const trainNames = nodeio.expandTracks(a.tracks);
@@ -221,9 +223,11 @@ async function main(argv) {
   fs.mkdirSync(a.out, { recursive: true });
   nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(out) + '\n');
   nodeio.writeFileAtomic(path.join(a.out, 'report.md'), markdown(out));
-  nodeio.writeFileAtomic(path.join(a.out, 'curves.svg'), curves(out.budgets, a));
-  nodeio.writeFileAtomic(path.join(a.out, 'heldout.svg'), heldOutCurves(out.budgets, a));
-  const files = 'report.json, curves.svg, heldout.svg';
+  const files = a.steps > 0 ? 'report.json, curves.svg, heldout.svg' : 'report.json'; // the curves are of steps
+  if (a.steps > 0) {
+    nodeio.writeFileAtomic(path.join(a.out, 'curves.svg'), curves(out.budgets, a));
+    nodeio.writeFileAtomic(path.join(a.out, 'heldout.svg'), heldOutCurves(out.budgets, a));
+  }
   process.stdout.write(`\n${markdown(out)}\nwritten to ${path.join(a.out, 'report.md')}, ${files}\n`);
   return 0;
 }
@@ -232,7 +236,7 @@ async function main(argv) {
  * which has no reward, only with the first. */
 function sections(a, names, rewards) {
   const steps = `${a.steps.toLocaleString('en-US')} environment steps per run`;
-  const kinds = [{ key: 'steps', label: steps, budgetSteps: a.steps }];
+  const kinds = a.steps > 0 ? [{ key: 'steps', label: steps, budgetSteps: a.steps }] : [];
   const seconds = `${a.seconds} s of wall-clock time per run`;
   if (a.seconds > 0) kinds.push({ key: 'seconds', label: seconds, budgetSeconds: a.seconds });
   return kinds.flatMap((k) =>

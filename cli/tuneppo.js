@@ -89,11 +89,18 @@ async function main(argv) {
     chosen,
     wallS: (Date.now() - t0) / 1000,
   };
+  if (all.shardWallS) rep.shardWallS = all.shardWallS;
   fs.mkdirSync(a.out, { recursive: true });
   nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(rep) + '\n');
   nodeio.writeFileAtomic(path.join(a.out, 'report.md'), markdown(rep));
   process.stdout.write(`\n${markdown(rep)}\nwritten to ${path.join(a.out, 'report.md')}\n`);
   return 0;
+}
+
+/** "623 s", or for a merge "2 shards of 580, 623 s". */
+function wallOf(rep) {
+  if (!rep.shardWallS) return `${rep.wallS.toFixed(0)} s`;
+  return `${rep.shardWallS.length} shards of ${rep.shardWallS.map((w) => w.toFixed(0)).join(', ')} s`;
 }
 
 function markdown(rep) {
@@ -102,7 +109,7 @@ function markdown(rep) {
   L.push(
     `Each setting trained for ${rep.options.steps.toLocaleString('en-US')} environment steps on ` +
       `${rep.options.trainTracks}, seeds ${rep.options.seeds.join(', ')}; judged on ${rep.options.validation} ` +
-      `validation circuits (not the test pool). Machine: ${rep.machine}; wall time ${rep.wallS.toFixed(0)} s; ` +
+      `validation circuits (not the test pool). Machine: ${rep.machine}; wall time ${wallOf(rep)}; ` +
       `\`${rep.command}\`.`,
     '',
   );

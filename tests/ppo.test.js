@@ -304,3 +304,21 @@ test('compare.js pits PPO against the GA with sparse rewards, held-out success a
   assert.equal(bad.status, 2);
   assert.match(bad.stderr, /--rewards: unknown "shaped" \(dense, sparse\)/);
 });
+
+test('Ctrl-C stops train.js --optimizer ppo and saves the best mean policy scored so far', async () => {
+  const { spawn } = require('child_process');
+  const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'ppo-int-')), 'b.json');
+  const args = [path.join(CLI, 'train.js'), '--optimizer', 'ppo', '--ppo-steps', '4e6', '--tracks', 'oval'];
+  const child = spawn(process.execPath, [...args, '--fresh', '0', '--out', out]);
+  let text = '';
+  child.stdout.on('data', (d) => {
+    text += d;
+    if (/% of the budget/.test(text) && !child.killed) child.kill('SIGINT'); // after the first evaluation
+  });
+  const code = await new Promise((resolve) => child.on('exit', resolve));
+  assert.equal(code, 130);
+  const file = JSON.parse(fs.readFileSync(out, 'utf8'));
+  assert.equal(file.stopReason, 'interrupted');
+  assert.ok(file.envSteps > 0 && file.envSteps < 4e6);
+  assert.match(text, /interrupted after \d+ updates/);
+});

@@ -192,7 +192,7 @@ test('PPO learns a toy task: a one-step bandit whose best action depends on the 
 
 test("a car's dense rewards sum to its Eq. 7 fitness, its sparse ones to 0.4·C − crash penalty", () => {
   const rd = nodeio.loadTrack('obstacles');
-  const shipped = path.join(__dirname, '..', 'brains', 'best-brain.json');
+  const shipped = path.join(__dirname, '..', 'reports', 'city-8seeds', 'city-brain-1.json'); // committed
   const driver = network.fromJSON(JSON.parse(fs.readFileSync(shipped, 'utf8')));
   for (const reward of ['dense', 'sparse']) {
     const options = { seed: 4, populationSize: 12, ppo: { reward, rolloutSteps: 6000 } };

@@ -73,6 +73,7 @@
       mu: new Float64Array(2),
       pre: new Float64Array(net.nHidden), // scratch: hidden pre-activations of the policy
       clippedLast: false, // did the clip hold the last sample's policy term (policyTerm)
+      out: new Float64Array(3), // scratch results: V, a sample's policy term, its value term
       stats: { loss: 0, policy: 0, value: 0, entropy: 0, clipped: 0 },
     };
   }
@@ -82,8 +83,9 @@
     network.forward(L.net, L.params, 0, inputs, i, out, o, L.hidden, 0, null, 0);
   }
 
-  /** V(inputs[i..]); fills L.vHidden with the hidden activations. */
-  function value(L, inputs, i) {
+  /** V(inputs[i..]), written to L.out[0] (a double returned from a call V8 does not inline is
+   * boxed: the loops write scratch instead); fills L.vHidden with the hidden activations. */
+  function valueTo(L, inputs, i) {
     const p = L.params;
     const nIn = L.net.nIn;
     const vH = L.options.valueHidden;
@@ -97,7 +99,13 @@
       L.vHidden[j] = h;
       out += p[off.vW2 + j] * h;
     }
-    return out;
+    L.out[0] = out;
+  }
+
+  /** V(inputs[i..]). */
+  function value(L, inputs, i) {
+    valueTo(L, inputs, i);
+    return L.out[0];
   }
 
   /** log π(a | s) of a Gaussian with mean mu[0..1] and log σ ls[0..1] at actions a[o], a[o + 1]. */
@@ -150,9 +158,11 @@
     let clipped = 0;
     for (let k = from; k < to; k++) {
       const s = idx[k];
-      lossP += policyTerm(L, b, s, (b.adv[s] - am) / asd, B);
+      policyTerm(L, b, s, (b.adv[s] - am) / asd, B);
+      lossP += L.out[1];
       if (L.clippedLast) clipped++;
-      lossV += valueTerm(L, b, s, B);
+      valueTerm(L, b, s, B);
+      lossV += L.out[2];
     }
     // entropy of the Gaussian: Σ_d (log σ_d + ½ log 2πe)
     const entropy = p[ls] + p[ls + 1] + LOG_2PI + 1;
@@ -167,8 +177,8 @@
     return st;
   }
 
-  /** Sample s's clipped policy term −min(r·A, clip(r)·A), its gradient (over B samples) added to
-   * L.grad; L.clippedLast says whether the clip held it (no gradient then). */
+  /** Sample s's clipped policy term −min(r·A, clip(r)·A) to L.out[1], its gradient (over B samples)
+   * added to L.grad; L.clippedLast says whether the clip held it (no gradient then). */
   function policyTerm(L, b, s, A, B) {
     const o = L.options;
     const p = L.params;
@@ -200,9 +210,9 @@
     const lp = -0.5 * (z0 * z0 + z1 * z1) - p[ls] - p[ls + 1] - LOG_2PI;
     const ratio = Math.exp(lp - b.logp[s]);
     const clip = Math.min(Math.max(ratio, 1 - o.clip), 1 + o.clip) * A;
-    const term = -Math.min(ratio * A, clip);
+    L.out[1] = -Math.min(ratio * A, clip);
     L.clippedLast = A >= 0 ? ratio > 1 + o.clip : ratio < 1 - o.clip;
-    if (L.clippedLast) return term;
+    if (L.clippedLast) return;
     const gl = (-A * ratio) / B; // ∂L/∂log π
     // ∂ log π / ∂μ_d = z_d / σ_d; ∂ log π / ∂ log σ_d = z_d² − 1
     g[ls] += gl * (z0 * z0 - 1);
@@ -219,17 +229,18 @@
       g[off.b1 + j] += gh;
       for (let q = 0; q < nIn; q++) g[j * nIn + q] += gh * b.obs[x + q];
     }
-    return term;
   }
 
-  /** Sample s's squared value error (V − R)², its gradient (× c1, over B samples) added to L.grad. */
+  /** Sample s's squared value error (V − R)² to L.out[2], its gradient (× c1, over B samples) added
+   * to L.grad. */
   function valueTerm(L, b, s, B) {
     const p = L.params;
     const g = L.grad;
     const nIn = L.net.nIn;
     const vo = L.offsets;
     const x = s * nIn;
-    const err = value(L, b.obs, x) - b.ret[s];
+    valueTo(L, b.obs, x);
+    const err = L.out[0] - b.ret[s];
     const gv = (2 * L.options.valueCoef * err) / B;
     g[vo.vC] += gv;
     for (let j = 0; j < L.options.valueHidden; j++) {
@@ -240,7 +251,7 @@
       const row = vo.value + j * nIn;
       for (let q = 0; q < nIn; q++) g[row + q] += gz * b.obs[x + q];
     }
-    return err * err;
+    L.out[2] = err * err;
   }
 
   /** One Adam step on L.grad (scaled to maxGradNorm first); log σ kept in its bounds. */

@@ -82,11 +82,9 @@
       f = points(ep.checkpoints[i], fin, car.crashed(st), ep.steps[i], ep.violations[i], ep.maxSteps, opts);
     } else if (opts.form === 'sparse') f = sparse(ep.checkpoints[i], rd.totalCheckpoints, car.crashed(st), opts);
     else {
-      const C = (K * ep.checkpoints[i]) / rd.totalCheckpoints;
-      const D = (K * Math.min(ep.disciplined[i], rd.routeLengthPx)) / rd.routeLengthPx;
-      const T = (1000 * ep.steps[i]) / ep.maxSteps;
-      const V = (1000 * ep.violations[i]) / ep.maxSteps;
-      f = 0.4 * C + 0.3 * D - 0.2 * T - 0.1 * V; // Eq. 7, as weighted(terms(…))
+      const total = rd.totalCheckpoints;
+      const L = rd.routeLengthPx;
+      f = weighted(terms(ep.checkpoints[i], total, ep.disciplined[i], L, ep.steps[i], ep.violations[i], ep.maxSteps));
     }
     if (opts.collisionFeedback && opts.form !== 'sparse') {
       const stalled = st === STATUS.TIMEOUT && ep.sinceCheckpoint[i] >= ep.stallSteps;

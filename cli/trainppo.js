@@ -19,8 +19,8 @@ async function trainPpo(a, config, trackNames, schedule) {
   const reward = config.fitnessForm === 'sparse' ? 'sparse' : 'dense';
   const t0 = Date.now();
   const roadAt = schedule.fresh ? (round, k) => schedule.roadAt(round, k) : undefined;
-  const o = { seed: config.seed, budgetSteps: config.ppoSteps, reward, roadAt, trainer: trainerOptions(config) };
-  o.trainer = experiment.withReward(o.trainer, reward);
+  const trainer = experiment.withReward(trainerOptions(config), reward);
+  const o = { seed: config.seed, budgetSteps: config.ppoSteps, reward, roadAt, trainer };
   const roads = schedule.roadsFor(0);
   if (!a.json) {
     const drawn = schedule.fresh ? ` + ${schedule.fresh} drawn afresh as their cars start over` : '';
@@ -43,11 +43,7 @@ async function trainPpo(a, config, trackNames, schedule) {
     process.removeListener('SIGINT', onSigint);
   }
   const { R, best } = run;
-  const metrics = measure.scoreBrain(R.net, best.genome, selection, {
-    sensor: config.sensor,
-    fitnessForm: config.fitnessForm,
-    collisionFeedback: config.collisionFeedback,
-  });
+  const metrics = measure.scoreBrain(R.net, best.genome, selection, trainerOptions(config)); // as train.js scores
   const brain = network.toJSON(R.net, best.genome, {
     sensor: sensor.sensorSettings(R.sensor),
     seed: config.seed,
@@ -70,14 +66,13 @@ async function trainPpo(a, config, trackNames, schedule) {
   return interrupted ? 130 : 0;
 }
 
-/** The trainer options PPO reads from train.js's config: the network, sensor, population, scoring. */
+// What PPO reads of train.js's config: the network, the sensor, the population and the scoring.
+const TRAINER_KEYS = ['shape', 'sensor', 'populationSize', 'fitnessForm'].concat(
+  ['collisionFeedback', 'crashPenalty', 'nearMissWeight', 'stallIsCrash'],
+);
+
 function trainerOptions(config) {
-  const keys = ['shape', 'sensor', 'populationSize', 'fitnessForm', 'collisionFeedback', 'crashPenalty'];
-  const t = {};
-  for (const k of keys) t[k] = config[k];
-  t.nearMissWeight = config.nearMissWeight;
-  t.stallIsCrash = config.stallIsCrash;
-  return t;
+  return Object.fromEntries(TRAINER_KEYS.map((k) => [k, config[k]]));
 }
 
 /** Prints one evaluation of the mean policy: a line of text, or a JSON object with --json. */

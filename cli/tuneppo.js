@@ -15,6 +15,7 @@ const shards = require('./shards.js');
 const nodeio = require('./nodeio.js');
 const stats = require('../eval/stats.js');
 const experiment = require('./experiment.js');
+const references = require('../eval/references.js');
 
 const SPEC = [
   { name: 'learning-rates', type: 'string', def: '0.0003,0.001,0.003', help: 'Adam step sizes tried' },
@@ -87,6 +88,10 @@ async function main(argv) {
     options: { steps: a.steps, seeds, trainTracks: a.tracks, validation: valNames.length },
     rows,
     chosen,
+    // the floor and the ceiling on the same validation circuits (eval/references.js)
+    references: Object.fromEntries(
+      Object.entries(references.measureAll(valRoads, { seed: 1 })).map(([k, v]) => [k, v.summary.successRate]),
+    ),
     wallS: (Date.now() - t0) / 1000,
   };
   if (all.shardWallS) rep.shardWallS = all.shardWallS;
@@ -120,6 +125,8 @@ function markdown(rep) {
     const per = r.runs.map((x) => f1(x.success)).join(', ');
     L.push(`| ${r.reward} | ${r.learningRate} | ${r.gamma} | ${f1(s.mean)} [${f1(s.lo)}, ${f1(s.hi)}] | ${per} |`);
   }
+  for (const [name, success] of Object.entries(rep.references || {}))
+    L.push(`| *${references.TITLES[name]}* | – | – | ${f1(success)} | – |`);
   L.push('');
   for (const [rw, c] of Object.entries(rep.chosen))
     L.push(`Chosen for ${rw} rewards: learning rate ${c.learningRate}, γ ${c.gamma} (${f1(c.success)} %).`);

@@ -73,6 +73,7 @@
       iterations: 0,
       envSteps: 0,
       act: new Float64Array(2),
+      zeros: new Float64Array(o.populationSize * net.size), // the genomes an episode wants and the policy ignores
     };
     R.envs = counts.map((count, k) => createEnv(R, roads[k], count, k));
     return R;
@@ -96,39 +97,38 @@
 
   /** One road's episode of `count` cars, driven by the policy. */
   function createEnv(R, rd, count, k) {
-    const o = R.options;
-    const settings = { count, net: R.net, sensor: R.sensor, car: R.carSpec, dropoutP: 0 };
-    const ep = simulation.createEpisode(rd, Object.assign({}, o.sim || {}, settings));
     const env = {
       k,
-      road: rd,
+      count,
+      road: null,
       round: 0,
-      ep,
-      scoring: rewardScoring(o, rd, R.ppoOptions.reward),
+      ep: null,
+      scoring: null,
       last: new Int32Array(count).fill(-1), // each car's latest sample in the buffer
       score: new Float64Array(count), // each car's score after its last step
       // completed episodes since the last report: count, checkpoint share, finished
       done: { episodes: 0, share: 0, finished: 0 },
     };
-    simulation.resetEpisode(ep, new Float64Array(count * R.net.size), null);
-    ep.policy = () => act(R, env);
+    useRoad(R, env, rd);
+    simulation.resetEpisode(env.ep, R.zeros, null);
     return env;
+  }
+
+  /** env's episodes are on road rd from now on: a new episode, its policy hook and its scoring. */
+  function useRoad(R, env, rd) {
+    const settings = { count: env.count, net: R.net, sensor: R.sensor, car: R.carSpec, dropoutP: 0 };
+    env.ep = simulation.createEpisode(rd, Object.assign({}, R.options.sim || {}, settings));
+    env.ep.policy = () => act(R, env);
+    env.road = rd;
+    env.scoring = rewardScoring(R.options, rd, R.ppoOptions.reward);
   }
 
   /** env's next episode: on the same road, or on a fresh draw (options.roadAt). */
   function restart(R, env) {
     env.round++;
     const rd = R.options.roadAt ? R.options.roadAt(env.round, env.k) : env.road;
-    if (rd !== env.road) {
-      const settings = { count: env.ep.count, net: R.net, sensor: R.sensor, car: R.carSpec, dropoutP: 0 };
-      const genomes = env.ep.genomes;
-      env.ep = simulation.createEpisode(rd, Object.assign({}, R.options.sim || {}, settings));
-      env.ep.policy = () => act(R, env);
-      env.road = rd;
-      env.scoring = rewardScoring(R.options, rd, R.ppoOptions.reward);
-      env.ep.genomes = genomes;
-    }
-    simulation.resetEpisode(env.ep, env.ep.genomes, null);
+    if (rd !== env.road) useRoad(R, env, rd);
+    simulation.resetEpisode(env.ep, R.zeros, null);
     env.score.fill(0);
   }
 
@@ -140,6 +140,8 @@
     const nIn = R.net.nIn;
     const p = L.params;
     const ls = L.offsets.logStd;
+    const sig0 = Math.exp(p[ls]); // the parameters hold still through a rollout
+    const sig1 = Math.exp(p[ls + 1]);
     const mu = L.mu;
     const a = R.act;
     for (let i = 0; i < ep.count; i++) {
@@ -149,8 +151,8 @@
       for (let q = 0; q < nIn; q++) b.obs[s * nIn + q] = ep.readings[x + q];
       ppo.mean(L, ep.readings, x, mu, 0);
       b.values[s] = ppo.value(L, ep.readings, x);
-      a[0] = mu[0] + Math.exp(p[ls]) * utils.gaussian(R.noise);
-      a[1] = mu[1] + Math.exp(p[ls + 1]) * utils.gaussian(R.noise);
+      a[0] = mu[0] + sig0 * utils.gaussian(R.noise);
+      a[1] = mu[1] + sig1 * utils.gaussian(R.noise);
       b.act[2 * s] = a[0];
       b.act[2 * s + 1] = a[1];
       b.logp[s] = ppo.logProb(mu, p, ls, a, 0);

@@ -68,7 +68,7 @@
       s: new Float64Array(size),
       t: 0, // Adam steps
       updates: 0,
-      hidden: new Float64Array(Math.max(net.nHidden, vH)),
+      hidden: new Float64Array(net.nHidden),
       vHidden: new Float64Array(vH),
       mu: new Float64Array(2),
       pre: new Float64Array(net.nHidden), // scratch: hidden pre-activations of the policy

@@ -303,6 +303,12 @@ test('compare.js pits PPO against the GA with sparse rewards, held-out success a
   const bad = run('compare.js', ['--rewards', 'shaped', '--out', dir]);
   assert.equal(bad.status, 2);
   assert.match(bad.stderr, /--rewards: unknown "shaped" \(dense, sparse\)/);
+  const none = run('compare.js', ['--steps', '0', '--seconds', '0', '--out', dir]);
+  assert.equal(none.status, 2);
+  assert.match(none.stderr, /--steps 0 and --seconds 0 leave no budget to compare/);
+  const rate = run('tuneppo.js', ['--learning-rates', '0.001,2', '--out', dir]);
+  assert.equal(rate.status, 2);
+  assert.match(rate.stderr, /--learning-rates: every value must lie in \(0, 1\), got "2"/);
 });
 
 test('Ctrl-C stops train.js --optimizer ppo and saves the best mean policy scored so far', async () => {

@@ -45,8 +45,8 @@
     const sens = opts.sensor || sensor.createSensor();
     if (sens.inputs !== net.nIn) {
       const rays = sens.split ? `${sens.rayCount} split rays` : `${sens.rayCount} rays`;
-      const plus = sens.route ? ' + the route' : '';
-      const what = sens.split || sens.route ? `${rays}${plus} (${sens.inputs} readings)` : rays;
+      const plus = (sens.route ? ' + the route' : '') + (sens.speed ? ' + the speed' : '');
+      const what = sens.split || sens.route || sens.speed ? `${rays}${plus} (${sens.inputs} readings)` : rays;
       throw new Error(`the sensor has ${what} but the network takes ${net.nIn} inputs`);
     }
     const spec = opts.car || car.carSpec();

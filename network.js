@@ -182,11 +182,14 @@
       fail('sensor.split', `expected true or false, got ${shown(s.split)}`);
     if (s.route !== undefined && typeof s.route !== 'boolean')
       fail('sensor.route', `expected true or false, got ${shown(s.route)}`);
+    if (s.speed !== undefined && typeof s.speed !== 'boolean')
+      fail('sensor.speed', `expected true or false, got ${shown(s.speed)}`);
     const perRay = s.split ? 2 : 1;
     const routeInputs = s.route ? 2 : 0; // sensor.ROUTE_AHEAD_PX: network.js imports no sensor
-    if (s.rayCount !== undefined && s.rayCount * perRay + routeInputs !== net.nIn) {
+    const speedInputs = s.speed ? 1 : 0;
+    if (s.rayCount !== undefined && s.rayCount * perRay + routeInputs + speedInputs !== net.nIn) {
       const rays = `${shown(s.rayCount)} ${s.split ? 'split rays (two readings each)' : 'rays'}`;
-      const plus = s.route ? ' and 2 route readings' : '';
+      const plus = (s.route ? ' and 2 route readings' : '') + (s.speed ? ' and the speed' : '');
       fail('sensor.rayCount', `${rays}${plus} cannot feed a network with ${net.nIn} inputs`);
     }
     if (s.rayLengthPx !== undefined && !(typeof s.rayLengthPx === 'number' && s.rayLengthPx > 0 && s.rayLengthPx < 1e6))

@@ -16,6 +16,9 @@
     // beyond the paper (opt-in): two more inputs after the rays, the bearings of the route ahead
     // (simulation.js routeReadings), so the car knows which way the route turns before it sees it
     route: false,
+    // beyond the paper (opt-in): one more input, last, the car's own speed over its top speed (−0.5 reversing
+    // at full speed … 1), so that a network can brake for what is near at speed and not when slow
+    speed: false,
   });
 
   const ROUTE_AHEAD_PX = Object.freeze([60, 180]); // px ahead of the car's route progress, one input each
@@ -34,6 +37,7 @@
       throw new Error(`sensor.raySpreadRad must be within 0..2π, got ${o.raySpreadRad}`);
     if (typeof o.split !== 'boolean') throw new Error(`sensor.split must be true or false, got ${o.split}`);
     if (typeof o.route !== 'boolean') throw new Error(`sensor.route must be true or false, got ${o.route}`);
+    if (typeof o.speed !== 'boolean') throw new Error(`sensor.speed must be true or false, got ${o.speed}`);
     const n = o.rayCount;
     const cosRel = new Float64Array(n);
     const sinRel = new Float64Array(n);
@@ -47,8 +51,10 @@
       rayCount: n,
       split: o.split,
       route: o.route,
+      speed: o.speed,
       routeBase: rayInputs, // where a car's route readings start among its inputs
-      inputs: rayInputs + (o.route ? ROUTE_AHEAD_PX.length : 0), // the network's inputs: readings per car
+      speedBase: rayInputs + (o.route ? ROUTE_AHEAD_PX.length : 0), // where its speed reading is
+      inputs: rayInputs + (o.route ? ROUTE_AHEAD_PX.length : 0) + (o.speed ? 1 : 0), // the network's inputs: per car
       rayLengthPx: o.rayLengthPx,
       raySpreadRad: o.raySpreadRad,
       mu: o.rayLengthPx / 2,
@@ -68,6 +74,7 @@
     out.sigma = s.sigma;
     if (s.split) out.split = true; // written only when on: the paper's brains keep their files
     if (s.route) out.route = true;
+    if (s.speed) out.speed = true;
     return out;
   }
 
@@ -75,7 +82,8 @@
    * defaults to the inputs the rays get (nIn, less the route readings), halved for a split sensor. */
   function forInputs(nIn, settings) {
     const split = !!(settings && settings.split);
-    const rays = nIn - (settings && settings.route ? ROUTE_AHEAD_PX.length : 0);
+    const extra = (settings && settings.route ? ROUTE_AHEAD_PX.length : 0) + (settings && settings.speed ? 1 : 0);
+    const rays = nIn - extra;
     return createSensor(Object.assign({ rayCount: split ? rays / 2 : rays }, settings || {}));
   }
 
@@ -85,6 +93,7 @@
     for (let r = 0; r < s.rayCount; r++) out.push(s.split ? `wall ${r + 1}` : `ray ${r + 1}`);
     if (s.split) for (let r = 0; r < s.rayCount; r++) out.push(`object ${r + 1}`);
     if (s.route) for (const d of ROUTE_AHEAD_PX) out.push(`route ${d}`);
+    if (s.speed) out.push('speed');
     return out;
   }
 
@@ -94,7 +103,9 @@
     if (!meta) return { rayCount: nIn };
     const split = meta.split === true;
     const route = meta.route === true;
-    return { rayCount: meta.rayCount, rayLengthPx: meta.rayLengthPx, raySpreadRad: meta.raySpreadRad, split, route };
+    const speed = meta.speed === true;
+    const { rayCount, rayLengthPx, raySpreadRad } = meta;
+    return { rayCount, rayLengthPx, raySpreadRad, split, route, speed };
   }
 
   /** Casts the fan of car i (pose from the cars arrays: x, y and the heading's sin / cos).

@@ -181,12 +181,18 @@
     }
   }
 
+  /** Beyond the paper (sensor.speed): car i's own speed over the top speed, its last input. */
+  function speedReading(ep, i) {
+    ep.readings[i * ep.sensor.inputs + ep.sensor.speedBase] = ep.cars.speed[i] / ep.spec.maxSpeedPx;
+  }
+
   /** Senses car i where it stands now: its rays (and route readings) into ep.readings, as the next
    * step's sense phase would. A learner reads the state an episode ended in or was cut at. */
   function senseCar(ep, i) {
     const nr = ep.sensor.rayCount;
     sensor.castRays(ep.sensor, ep.world, ep.cars, i, ep.readings, i * nr, ep.dists, ep.rayKinds);
     if (ep.sensor.route) routeReadings(ep, i);
+    if (ep.sensor.speed) speedReading(ep, i);
   }
 
   /** Think: every running car's network (Eq. 2–4) turns its readings into controls, but a car
@@ -248,6 +254,7 @@
       if (status[i] === STATUS.RUNNING) {
         sensor.castRays(sens, world, cars, i, readings, i * nr, dists, ep.rayKinds);
         if (sens.route) routeReadings(ep, i);
+        if (sens.speed) speedReading(ep, i);
       }
     if (ep.policy !== null) ep.policy(ep); // a learner drives (optimizers/ppo-rollout.js)
     else think(ep);

@@ -1,9 +1,10 @@
 #!/usr/bin/env node
 /* cli/city.js — `npm run city`: Phases 2 and 3 measured. For each seed: evolve a brain on the
  * circuits (the default curriculum), go on with it on Helsinki training routes (curriculum) with
- * collision feedback (crash and near-miss penalties, Fig. 8), without it, and with adversarial
- * vehicles on the routes; then Table 3's metrics of all four on held-out routes of the training
- * area, on routes in the held-out north of the map, and on held-out routes with adversaries
+ * collision feedback (crash and near-miss penalties, Fig. 8), without it, and — from the city brain
+ * with feedback, adversary levels rising with the population's competence (eval/curriculum.js) —
+ * with adversarial vehicles on the routes; then Table 3's metrics of all four on held-out routes
+ * of the training area, on routes in the held-out north of the map, and on held-out routes with adversaries
  * (their avoidance reported apart), and where each generation crashed (do later generations avoid
  * the zones where earlier ones crashed?). Writes report.md, report.json (cli/cityreport.js) and
  * the brains into --out. Node-only.
@@ -27,6 +28,7 @@ const races = require('../eval/races.js');
 const race = require('../city/race.js');
 const network = require('../network.js');
 const sensor = require('../sensor.js');
+const car = require('../car.js');
 
 const SPEC = [
   { name: 'map', type: 'string', def: 'helsinki', help: 'the city map (a track with a road graph)' },
@@ -61,6 +63,11 @@ const SPEC = [
     help: 'beyond the paper: [10-10-2] brains that also read the bearings of the route ahead (sensor.js route)',
   },
   {
+    name: 'speed-input',
+    type: 'bool',
+    help: 'beyond the paper: brains that also read their own speed (sensor.js speed), one input more',
+  },
+  {
     name: 'open',
     type: 'bool',
     help: 'issue 17: city routes on open streets (no barriers; the destination reached any way; wrong turns counted)',
@@ -73,6 +80,29 @@ const SPEC = [
     min: 1,
     max: 3,
     help: 'adversary level of the adversarial training and test routes (MAP:train:N:aL, MAP:test:N:aL)',
+  },
+  {
+    name: 'adversary-levels',
+    type: 'string',
+    help:
+      'the adversarial phase: a competence curriculum of levels, lowest first; the draws move up once a ' +
+      'generation finishes --rise of them, the brain is chosen at the last (default 1,…,--adversaries; ' +
+      'one level, e.g. 2: that level throughout)',
+  },
+  {
+    name: 'rise',
+    type: 'number',
+    def: curriculum.DEFAULTS.rise,
+    min: 0,
+    max: 1,
+    help: 'with --adversary-levels: share of the drawn routes finished before the next level',
+  },
+  {
+    name: 'adversaries-from',
+    type: 'string',
+    def: 'city',
+    choices: ['circuits', 'city'],
+    help: 'the adversarial phase starts from the city brain (collision feedback), or from the circuit brain',
   },
   {
     name: 'crash-penalty',
@@ -113,8 +143,8 @@ const SPEC = [
 const POOLS = Object.freeze({ test: ['test', 'heldout'], validation: ['validation', 'validation-north'] });
 
 /** The brains' network and sensor: the paper's [8-10-2], or with --route-inputs two inputs more. */
-const brainShape = (a) => (a['route-inputs'] ? [10, 10, 2] : [8, 10, 2]);
-const sensorOf = (a) => ({ rayCount: 8, route: !!a['route-inputs'] });
+const brainShape = (a) => [8 + (a['route-inputs'] ? 2 : 0) + (a['speed-input'] ? 1 : 0), 10, 2];
+const sensorOf = (a) => ({ rayCount: 8, route: !!a['route-inputs'], speed: !!a['speed-input'] });
 const sensorMeta = (a) => sensor.sensorSettings(sensor.createSensor(sensorOf(a)));
 
 /** Evolves on roads (names) from an optional starting genome, with `fresh` draws per generation
@@ -124,16 +154,20 @@ async function evolve(names, options, workers, onGeneration, draw) {
   const fixed = names.map((n) => nodeio.loadTrack(n));
   const d = draw || {};
   const draws = { fresh: d.fresh || 0, map: d.map, family: d.family, seed: options.seed };
+  Object.assign(draws, { levels: d.levels, rise: d.rise }); // unset: curriculum's defaults
   const schedule = curriculum.createSchedule(fixed, draws);
   const roads = schedule.roadsFor(0);
   const opts = Object.assign(curriculum.trainerOptions(d.fresh || 0), options);
   const tr = trainer.createTrainer(roads, opts);
   const pool = workers > 1 ? parallel.createPool(roads, opts, workers) : null;
   const crashes = crashmap.createCrashMap({ cellPx: 64 });
+  const levels = []; // the adversary level each generation drew at (a city map)
   try {
     while (!tr.stopped) {
       await parallel.useRoads(tr, pool, schedule.roadsFor(tr.generation));
+      levels.push(schedule.level());
       const r = pool ? await pool.step(tr) : trainer.step(tr);
+      schedule.observe(finishedShare(tr.results.slice(fixed.length)));
       const xs = [];
       const ys = []; // the generation just scored: its results hold where each car ended
       for (const res of tr.results) {
@@ -146,10 +180,22 @@ async function evolve(names, options, workers, onGeneration, draw) {
     }
     await parallel.useRoads(tr, pool, schedule.selectionRoads());
     const best = pool ? await pool.finalBest(tr) : trainer.finalBest(tr);
-    return { genome: best.genome, history: tr.history, crashes, net: tr.net };
+    return { genome: best.genome, history: tr.history, crashes, net: tr.net, levels };
   } finally {
     if (pool) await pool.close();
   }
+}
+
+/** Share of the episodes of a generation's results (one per road) that finished. */
+function finishedShare(results) {
+  let k = 0;
+  let n = 0;
+  for (const res of results)
+    for (let i = 0; i < res.status.length; i++) {
+      n++;
+      if (res.status[i] === car.STATUS.FINISHED) k++;
+    }
+  return n ? k / n : 0;
 }
 
 /** Share of a generation's crashes that fall in the cells where the first `early` generations
@@ -177,6 +223,7 @@ async function main(argv) {
     process.stdout.write(cli.help('city.js — Phase 2: urban driving on a real map, measured', usage, SPEC));
     return 0;
   }
+  adversaryLevels(a); // a bad list is refused before anything runs
   nodeio.checkWritable(path.join(a.out, 'report.json')); // before the run, not after it
   const t0 = Date.now();
   const open = a.open ? ':open' : '';
@@ -233,6 +280,24 @@ function afterTraining(a, runs, testRoads) {
   return { causes, races: raceRuns };
 }
 
+/** --adversary-levels as a list, checked: ascending, ending at --adversaries (unset: 1, …,
+ * --adversaries with fresh draws; with fixed routes (--fresh 0), --adversaries alone: null). */
+function adversaryLevels(a) {
+  if (a['adversary-levels'] === undefined) {
+    if (!a.fresh) return null;
+    a['adversary-levels'] = Array.from({ length: a.adversaries }, (_, k) => k + 1).join(',');
+  }
+  const levels = String(a['adversary-levels']).split(',').map((x) => Number(x.trim()));
+  const ascending = levels.every((l, k) => Number.isInteger(l) && l >= 0 && l <= 3 && (k === 0 || l > levels[k - 1]));
+  if (!ascending || levels[levels.length - 1] !== a.adversaries)
+    throw new cli.UsageError(
+      `--adversary-levels ${a['adversary-levels']}: expected levels 0–3, ascending, ending at ` +
+        `--adversaries ${a.adversaries}`,
+    );
+  if (!a.fresh) throw new cli.UsageError('--adversary-levels needs fresh draws (--fresh above 0)');
+  return levels;
+}
+
 /** One seed: the circuit brain, the three city brains grown from it, and their metrics. */
 async function runSeed(seed, a, trainNames, testRoads, t0) {
   const advNames = nodeio.expandTracks(`${a.map}:train:${a.routes}:a${a.adversaries}${a.open ? ':open' : ''}`);
@@ -257,14 +322,18 @@ async function runSeed(seed, a, trainNames, testRoads, t0) {
   const circuits = await evolve(nodeio.DEFAULT_CURRICULUM.slice(), from({}), a.workers, say('circuits'), circuitDraw);
   const init = { initGenome: circuits.genome, initSigma: a['init-sigma'] };
   // fresh draws: every generation drives `fresh` new routes of the training range instead of the fixed list
-  const routes = (level) => (fresh ? { fresh, map: nodeio.loadMap(a.map, level, a.open) } : null);
+  const routes = (level, levels) =>
+    fresh ? { fresh, map: nodeio.loadMap(a.map, level, a.open), levels, rise: a.rise } : null;
   const cityNames = fresh ? [] : trainNames;
   const fed = await evolve(cityNames, from(init), a.workers, say('city, collision feedback'), routes(0));
   const noFeedback = Object.assign({ collisionFeedback: 'off' }, init);
   const plain = await evolve(cityNames, from(noFeedback), a.workers, say('city, Eq. 7 only'), routes(0));
-  const adversaries = say(`city with adversaries (level ${a.adversaries})`);
+  const levelsText = a['adversary-levels'] ? `levels ${a['adversary-levels']}` : `level ${a.adversaries}`;
+  const adversaries = say(`city with adversaries (${levelsText})`);
   const advFixed = fresh ? [] : advNames;
-  const adv = await evolve(advFixed, from(init), a.workers, adversaries, routes(a.adversaries));
+  const advInit = a['adversaries-from'] === 'city' ? Object.assign({}, init, { initGenome: fed.genome }) : init;
+  const ramp = adversaryLevels(a);
+  const adv = await evolve(advFixed, from(advInit), a.workers, adversaries, routes(a.adversaries, ramp));
   const brains = { circuits, city: fed, cityNoFeedback: plain, cityAdversarial: adv };
   const evals = {};
   for (const [k, b] of Object.entries(brains)) {
@@ -277,9 +346,11 @@ async function runSeed(seed, a, trainNames, testRoads, t0) {
     circuits: circuits.history.length,
     city: fed.history.length,
     cityNoFeedback: plain.history.length,
+    cityAdversarial: adv.history.length,
   };
+  const rampLevels = ramp ? adv.levels : null; // the level each adversarial generation drew at
   const crashTrend = { city: oldZoneShare(fed.crashes, 5, 10), cityNoFeedback: oldZoneShare(plain.crashes, 5, 10) };
-  return { seed, evals, generations, crashTrend, genomes: { city: Array.from(fed.genome) } };
+  return { seed, evals, generations, crashTrend, rampLevels, genomes: { city: Array.from(fed.genome) } };
 }
 
 /** city-brain-SEED.json: the brain trained with collision feedback (the page's demo racers come

@@ -37,8 +37,29 @@ const KINDS = (a) => ({
   circuits: 'circuits only',
   city: 'circuits → city, collision feedback',
   cityNoFeedback: 'circuits → city, Eq. 7 only',
-  cityAdversarial: `circuits → city with adversaries (level ${a.adversaries}), feedback`,
+  cityAdversarial:
+    a['adversaries-from'] === 'circuits'
+      ? `circuits → city with adversaries (${adversaryText(a)}), feedback`
+      : `circuits → city → city with adversaries (${adversaryText(a)}), feedback`,
 });
+/** The adversarial phase's levels: one, or a competence curriculum of several. */
+const adversaryText = (a) => {
+  const ramp = a['adversary-levels'] ? a['adversary-levels'].split(',') : [String(a.adversaries)];
+  return ramp.length > 1 ? `levels ${ramp.join(' → ')} by competence` : `level ${ramp[0]}`;
+};
+
+/** With --adversary-levels: per seed, the generation each level was first drawn at. */
+function rampText(runs) {
+  const firsts = runs.map((r) => {
+    const at = {};
+    r.rampLevels.forEach((l, g) => {
+      if (at[l] === undefined) at[l] = g + 1;
+    });
+    const levels = Object.entries(at).map(([l, g]) => `level ${l} from generation ${g}`);
+    return `seed ${r.seed}: ${levels.join(', ')} of ${r.rampLevels.length}`;
+  });
+  return `Competence curriculum (adversarial phase): ${firsts.join('; ')}.`;
+}
 const PLACES = (a) =>
   a.pool === 'validation'
     ? {
@@ -64,6 +85,7 @@ function summarize(a, runs, trainNames, tests, elapsedS, refs, extra) {
   };
   const rows = results(a, runs, json).concat(referenceRows(a, refs, json));
   json.crashTrend = Object.fromEntries(runs.map((r) => [r.seed, r.crashTrend]));
+  if (runs[0] && runs[0].rampLevels) json.rampLevels = Object.fromEntries(runs.map((r) => [r.seed, r.rampLevels]));
   // the feedback question, seed by seed: pooled intervals treat checkpoints as independent and
   // understate how much runs differ, so the comparison is paired over the seeds
   json.feedbackPaired = {};
@@ -196,8 +218,11 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
     a.pool === 'validation' && '--pool validation',
     sigma !== undefined && sigma !== trainer.DEFAULTS.initSigma && `--init-sigma ${sigma}`,
     a['route-inputs'] && '--route-inputs',
+    a['speed-input'] && '--speed-input',
     a.open && '--open',
     from && from !== 'circuits' && `--circuits-from ${from}`,
+    a['adversaries-from'] === 'circuits' && '--adversaries-from circuits',
+    a['adversary-levels'] && `--adversary-levels ${a['adversary-levels']} --rise ${a.rise}`,
   ].filter(Boolean);
   const command = ['node cli/city.js', size, flags, ...extras].join(' ');
   const machine = `${os.cpus()[0].model.trim()} (${os.cpus().length} cores) · Node ${process.version}`;
@@ -217,7 +242,9 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
   const setup = [
     `Each seed: a brain evolved on the circuits (${circuits}), then ${routes},`,
     `starting from it, with and without collision feedback (${feedback}),`,
-    `and with feedback on such routes with adversaries of level ${a.adversaries}; ${a.generations}-generation`,
+    `and with feedback on such routes with adversaries (${adversaryText(a)}), starting from the ${
+      a['adversaries-from'] === 'circuits' ? 'circuit brain' : 'city brain with feedback'
+    }; ${a.generations}-generation`,
     `cap, Table 2 defaults. Evaluated alone, without dropout, on ${places3[0]} ${places3[1]} and ${places3[2]}.`,
     'Intervals: Wilson 95 % over pooled checkpoints / episodes / encounters.',
   ];
@@ -245,6 +272,7 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
       'with feedback minus without, mean over seeds with a bootstrap 95 % interval over the seeds:',
     ...pairedLines,
     '',
+    ...(runs[0] && runs[0].rampLevels ? [rampText(runs), ''] : []),
     'Where the population crashed while training on the city (mean over seeds):',
     `- with collision feedback: ${trendText(runs, 'city')}`,
     `- Eq. 7 only: ${trendText(runs, 'cityNoFeedback')}`,

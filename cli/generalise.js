@@ -94,6 +94,13 @@ const CONFIGS = Object.freeze({
     tracks: nodeio.DEFAULT_CURRICULUM.join(','),
     fresh: 8,
   },
+  'speed-fresh': {
+    label: "beyond the paper: the car's own speed as a ninth input [9-10-2], fresh draws",
+    shape: '9-10-2',
+    speed: true,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
   'split-fresh': {
     label: 'beyond the paper: split rays [16-10-2], borders and objects read apart, fresh draws',
     shape: '16-10-2',
@@ -147,7 +154,8 @@ async function runSeed(c, k, pools, generations) {
   const opts = { seed: k, shape: c.shape, fresh: c.fresh, family: c.family, maxGenerations: generations };
   opts.collisionFeedback = c.collisionFeedback || 'auto';
   if (c.targetMeanFitness !== undefined) opts.targetMeanFitness = c.targetMeanFitness;
-  if (c.split || c.route) opts.sensor = { rayCount: 8, split: !!c.split, route: !!c.route };
+  if (c.split || c.route || c.speed)
+    opts.sensor = { rayCount: 8, split: !!c.split, route: !!c.route, speed: !!c.speed };
   const t0 = Date.now();
   let { tr, best, brain } = await trainToStop(roads, opts, pools.workers);
   let stages = tr.generation;

@@ -186,6 +186,11 @@ const SPEC = [
     type: 'bool',
     help: 'beyond the paper: 2 more inputs, the bearings of the route 60 and 180 px ahead (alone: 10-10-2)',
   },
+  {
+    name: 'speed-input',
+    type: 'bool',
+    help: "beyond the paper: 1 more input, last, the car's own speed over its top speed (alone: 9-10-2)",
+  },
   { name: 'ray-length', type: 'number', def: sensor.DEFAULTS.rayLengthPx, min: 1, help: 'ray length, px' },
   { name: 'ray-spread', type: 'number', def: 180, min: 0, max: 360, help: 'angle between the outermost rays, degrees' },
   {
@@ -249,10 +254,12 @@ function freshOptions(a) {
 }
 
 /** The network shape and ray count from --shape, --rays and the presets (--split-rays,
- * --route-inputs): a preset given without --shape keeps the paper's hidden layer. */
+ * --route-inputs, --speed-input): a preset given without --shape keeps the paper's hidden layer.
+ * `route` below counts every input after the rays (route readings and speed). */
 function shapeFrom(a) {
   const split = !!a['split-rays'];
-  const route = a['route-inputs'] ? sensor.ROUTE_AHEAD_PX.length : 0;
+  const speed = !!a['speed-input'];
+  const route = (a['route-inputs'] ? sensor.ROUTE_AHEAD_PX.length : 0) + (speed ? 1 : 0);
   const perRay = split ? 2 : 1;
   const given = (k) => a.given && a.given.has(k);
   if ((split || route) && !given('shape')) a.shape = `${perRay * a.rays + route}-10-2`;
@@ -263,7 +270,8 @@ function shapeFrom(a) {
     throw new cli.UsageError(`--shape ${a.shape}: ${e.message}`);
   }
   const rayInputs = shape[0] - route;
-  const presets = [split && '--split-rays', route && '--route-inputs'].filter(Boolean).join(' ');
+  const routeFlag = a['route-inputs'] && '--route-inputs';
+  const presets = [split && '--split-rays', routeFlag, speed && '--speed-input'].filter(Boolean).join(' ');
   if (rayInputs < perRay || rayInputs % perRay) {
     const why = split ? `an even number of ray inputs` : 'at least one ray input';
     throw new cli.UsageError(`${presets} needs ${why}, --shape ${a.shape} has ${rayInputs}`);
@@ -275,11 +283,11 @@ function shapeFrom(a) {
   if (!presets && a.rays !== shape[0] && a.rays !== sensor.DEFAULTS.rayCount)
     throw new cli.UsageError(`--rays ${a.rays} does not match the network's ${shape[0]} inputs (--shape ${a.shape})`);
   a.rays = rayInputs / perRay; // a shape given alone sets the ray count
-  return { shape, split, route: route > 0 };
+  return { shape, split, route: !!a['route-inputs'], speed };
 }
 
 function configFrom(a) {
-  const { shape, split, route } = shapeFrom(a);
+  const { shape, split, route, speed } = shapeFrom(a);
   return {
     optimizer: a.optimizer,
     fresh: a.fresh,
@@ -319,6 +327,7 @@ function configFrom(a) {
       raySpreadRad: (a['ray-spread'] * Math.PI) / 180,
       split,
       route,
+      speed,
     },
   };
 }

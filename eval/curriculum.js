@@ -9,7 +9,11 @@
  * choice (trainer.finalBest) is made on the fixed roads + `select` circuits of the train range,
  * drawn as for generation SELECTION, never on a validation or test seed. On a city map (option
  * map) the draws are routes of its training range
- * (city/cityroutes.js), with the map's adversary level.
+ * (city/cityroutes.js), with the map's adversary level — or, with option `levels`, a competence
+ * curriculum: the draws start at the first level of the list and move to the next once a
+ * generation's cars finished at least `rise` of their drawn routes (observe); the final choice is
+ * made at the last level. The level a generation draws at is a function of the generations
+ * before it, which every worker count scores alike, so runs stay deterministic.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('eval/curriculum', [
   'utils',
@@ -22,6 +26,8 @@
   const DEFAULTS = Object.freeze({
     fresh: 0, // circuits drawn afresh per generation (0: the paper's fixed curriculum)
     select: 20, // circuits of the train range the final brain is chosen on (with fresh > 0)
+    levels: null, // city maps: adversary levels, lowest first, for a competence curriculum (null: the map's)
+    rise: 0.5, // with levels: share of the drawn routes a generation's cars finish before the next level
   });
 
   const SELECTION = 0x7fffffff; // the "generation" whose draw is the selection set
@@ -82,11 +88,22 @@
     const range = o.map ? cityroutes.RANGES.train : trackgen.RANGES.train;
     if (o.family && !MIXES[o.family] && !trackgen.FAMILIES[o.family])
       throw new Error(`no circuit family ${JSON.stringify(o.family)}`);
-    const draw = o.map ? (sd) => route(o.map, sd) : (sd, k) => circuit(sd, familyOf(o.family, k));
+    checkLevels(o);
+    let stage = 0; // with levels: which of them the draws are at
+    const mapAt = (k) => (o.levels ? Object.assign({}, o.map, { level: o.levels[k] }) : o.map);
+    const draw = o.map ? (sd) => route(mapAt(stage), sd) : (sd, k) => circuit(sd, familyOf(o.family, k));
     return {
       fresh: o.fresh,
       select: o.select,
       fixed,
+      /** The adversary level the draws are at now (a city map), or null. */
+      level() {
+        return o.map ? mapAt(stage).level || 0 : null;
+      },
+      /** A generation's cars finished this share of its drawn routes: with levels, the draws may move up. */
+      observe(finishedShare) {
+        if (o.levels && stage < o.levels.length - 1 && finishedShare >= o.rise) stage++;
+      },
       /** The roads generation g is judged on (fixed first). */
       roadsFor(generation) {
         if (!o.fresh) return fixed;
@@ -101,10 +118,20 @@
       /** The roads the final brain is chosen on. */
       selectionRoads() {
         if (!o.fresh) return fixed;
-        if (!selection) selection = fixed.concat(freshSeeds(o.seed, SELECTION, o.select, range).map(draw));
+        const atLast = o.map ? (sd) => route(mapAt(o.levels ? o.levels.length - 1 : 0), sd) : draw;
+        if (!selection) selection = fixed.concat(freshSeeds(o.seed, SELECTION, o.select, range).map(atLast));
         return selection;
       },
     };
+  }
+
+  function checkLevels(o) {
+    if (o.levels === null) return;
+    const ok = Array.isArray(o.levels) && o.levels.length > 0 && o.levels.every((l) => Number.isInteger(l) && l >= 0);
+    if (!ok) throw new Error(`levels must be a list of adversary levels (whole numbers ≥ 0), got ${o.levels}`);
+    if (!o.map) throw new Error('levels (a competence curriculum of adversary levels) need a city map');
+    if (!o.fresh) throw new Error('levels (a competence curriculum) need fresh draws (fresh > 0)');
+    if (!(o.rise >= 0 && o.rise <= 1)) throw new Error(`rise must be a share within 0..1, got ${o.rise}`);
   }
 
   /** What fresh draws change in the trainer (trainer.js options): a generation's fitness is on its

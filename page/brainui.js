@@ -67,6 +67,7 @@
     const parts = [`[${b.net.shape.join('-')}]`];
     if (s.rayCount) parts.push(`${s.rayCount}${s.split ? ' split' : ''} rays × ${s.rayLengthPx} px`);
     if (s.route) parts.push('+ the route ahead');
+    if (s.speed) parts.push('+ its own speed');
     if (m.generation !== undefined) parts.push(`generation ${m.generation + 1}`);
     if (m.tracks) parts.push(`trained on ${m.tracks.join(', ')}`);
     return parts.join(', ');

@@ -27,6 +27,7 @@
     // two readings per ray (sensor.js split); 'route', the rays and the bearings of the route ahead
     // (sensor.js route); 'split-route', both
     sensorKind: 'paper',
+    speedInput: false, // beyond the paper: the car's own speed as one more input, the last (sensor.js speed)
     hiddenSize: 10,
     seed: 1,
     dropoutP: trainer.DEFAULTS.dropoutP,
@@ -38,7 +39,8 @@
 
   function shapeOf(settings) {
     const route = isRoute(settings) ? sensor.ROUTE_AHEAD_PX.length : 0;
-    return [settings.rayCount * (isSplit(settings) ? 2 : 1) + route, settings.hiddenSize, 2];
+    const speed = settings.speedInput ? 1 : 0;
+    return [settings.rayCount * (isSplit(settings) ? 2 : 1) + route + speed, settings.hiddenSize, 2];
   }
 
   function sensorOf(settings) {
@@ -48,6 +50,7 @@
       raySpreadRad: (settings.raySpreadDeg * Math.PI) / 180,
       split: isSplit(settings),
       route: isRoute(settings),
+      speed: settings.speedInput,
     };
   }
 

@@ -31,13 +31,15 @@
     for (const [k, v] of Object.entries(S.settings)) if (form.elements[k]) form.elements[k].value = String(v);
   }
 
-  /** The form's settings, numbers where the defaults are numbers; a field that is not one throws. */
+  /** The form's settings, numbers where the defaults are numbers (a field that is not one throws),
+   * true or false where they are booleans (a select of "true" / "false"). */
   function readForm(form) {
     const next = {};
     for (const k of Object.keys(settings.DEFAULT_SETTINGS)) {
       const el = form.elements[k];
       if (!el) continue;
-      next[k] = typeof settings.DEFAULT_SETTINGS[k] === 'number' ? Number(el.value) : el.value;
+      const type = typeof settings.DEFAULT_SETTINGS[k];
+      next[k] = type === 'number' ? Number(el.value) : type === 'boolean' ? el.value === 'true' : el.value;
       if (typeof next[k] === 'number' && !Number.isFinite(next[k])) {
         throw new Error(`Setting "${k}": expected a number, got "${el.value}"`);
       }

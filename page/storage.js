@@ -59,6 +59,10 @@
         return s.route
           ? 'the brain also reads the route ahead (route inputs), the current sensor does not'
           : 'the brain reads no route, the current sensor gives it the route ahead';
+      if (!!s.speed !== !!sensorSettings.speed)
+        return s.speed
+          ? 'the brain also reads its own speed (speed input), the current sensor does not'
+          : 'the brain reads no speed, the current sensor gives it its own speed';
       if (s.raySpreadRad !== undefined && Math.abs(s.raySpreadRad - sensorSettings.raySpreadRad) > 1e-9) {
         const deg = (r) => Math.round((r * 180) / Math.PI);
         const now = deg(sensorSettings.raySpreadRad);

@@ -286,6 +286,25 @@ pageTest('the page in headless Chromium', async (t, page) => {
     assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [8, 10, 2]);
   });
 
+  await t.test('the speed input (beyond the paper) chosen in the settings trains as in Node', async () => {
+    await c.eval(
+      "(() => { const f = document.getElementById('settings-form'); f.elements.speedInput.value = 'true'; " +
+        'f.requestSubmit(); })()',
+    );
+    assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [9, 10, 2]);
+    assert.equal(await c.eval('app.session.trainer.sensor.speed'), true);
+    await c.eval('document.querySelector(\'.speed[data-speed="2"]\').click()');
+    await c.waitFor('app.session.trainer.history.length >= 1', 60000);
+    const inPage = await c.eval('app.session.trainer.history[0].best');
+    const speed = Object.assign({}, pageSettings.DEFAULT_SETTINGS, { speedInput: true });
+    const tr = trainer.createTrainer([nodeio.loadTrack('oval')], pageSettings.trainerOptions(speed));
+    const node = trainer.step(tr).best;
+    assert.ok(Object.is(inPage, node), `page ${inPage} vs node ${node}`);
+    await c.eval("document.getElementById('settings-reset').click()");
+    assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [8, 10, 2]);
+    assert.equal(await c.eval("document.getElementById('settings-form').elements.speedInput.value"), 'false');
+  });
+
   await t.test('a screenshot of the training page is not blank', async () => {
     await c.key('t', 'KeyT', 'keyDown');
     await c.key('t', 'KeyT', 'keyUp');

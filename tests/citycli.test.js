@@ -6,6 +6,7 @@ const assert = require('node:assert/strict');
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
+const { spawnSync } = require('child_process');
 const city = require('../cli/city.js');
 const { quietMain } = require('./helpers.js');
 
@@ -66,4 +67,42 @@ test('city.js writes a report with every brain, every place and the paired feedb
   assert.match(md, /Race mode \(city\/race\.js/);
   assert.match(md, /plus 2 circuits drawn afresh every generation/);
   assert.match(md, /2 routes of helsinki's training range drawn afresh every generation/);
+});
+
+test('city.js --adversary-levels: the adversarial phase draws at level 1, then 2 once it finishes enough', async () => {
+  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'city-ramp-'));
+  const args = ['--seeds', '1', '--test', '1', '--generations', '2', '--workers', '1', '--races', '1', '--fresh', '1'];
+  // --rise 0: any generation is competent enough, so generation 2 draws at the next level
+  const code = await quietMain(city.main, args.concat(['--adversary-levels', '1,2', '--rise', '0', '--out', out]));
+  assert.equal(code, 0);
+  const json = JSON.parse(fs.readFileSync(path.join(out, 'report.json'), 'utf8'));
+  assert.deepEqual(json.rampLevels, { 1: [1, 2] });
+  const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
+  assert.match(md, /--adversary-levels 1,2 --rise 0/);
+  assert.match(md, /city with adversaries \(levels 1 → 2 by competence\)/);
+  assert.match(md, /seed 1: level 1 from generation 1, level 2 from generation 2 of 2/);
+  const cli = (extra) =>
+    spawnSync(process.execPath, ['cli/city.js', ...extra, '--out', path.join(out, 'bad')], {
+      cwd: path.join(__dirname, '..'),
+      encoding: 'utf8',
+    });
+  for (const [levels, why] of [
+    ['2,1', /--adversary-levels 2,1: expected levels 0–3, ascending, ending at --adversaries 2/],
+    ['1,3', /ending at --adversaries 2/],
+  ]) {
+    const r = cli(['--adversary-levels', levels]);
+    assert.equal(r.status, 2, r.stderr);
+    assert.match(r.stderr, why);
+  }
+  assert.match(cli(['--adversary-levels', '1,2', '--fresh', '0']).stderr, /needs fresh draws/);
+  // one level: that level throughout, from the circuit brain (the form before the curriculum)
+  const one = path.join(out, 'one');
+  const code1 = await quietMain(city.main, args.concat(['--adversary-levels', '2', '--adversaries-from', 'circuits',
+    '--out', one]));
+  assert.equal(code1, 0);
+  assert.deepEqual(JSON.parse(fs.readFileSync(path.join(one, 'report.json'), 'utf8')).rampLevels, { 1: [2, 2] });
+  const md1 = fs.readFileSync(path.join(one, 'report.md'), 'utf8');
+  assert.match(md1, /\| circuits → city with adversaries \(level 2\), feedback \|/);
+  assert.match(md1, /--adversaries-from circuits --adversary-levels 2 --rise 0\b/);
+  assert.equal(fs.existsSync(path.join(out, 'bad')), false, 'nothing written');
 });

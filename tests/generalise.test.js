@@ -48,6 +48,32 @@ test('a schedule keeps the fixed roads first, draws per generation, and chooses 
   assert.throws(() => curriculum.createSchedule(fixed, { fresh: -1 }), /fresh must be/);
 });
 
+test('a competence curriculum: adversary levels rise only when a generation finishes enough, chosen at the end', () => {
+  const map = nodeio.loadMap('helsinki', 2);
+  const s = curriculum.createSchedule([], { fresh: 2, map, seed: 1, levels: [1, 2], rise: 0.5 });
+  assert.equal(s.level(), 1);
+  assert.ok(s.roadsFor(0).every((r) => r.name.endsWith('-a1')));
+  s.observe(0.49);
+  assert.equal(s.level(), 1, 'below the rise share: the level stays');
+  assert.ok(s.selectionRoads().every((r) => r.name.endsWith('-a2')), 'the final choice is made at the last level');
+  s.observe(0.5);
+  assert.equal(s.level(), 2);
+  assert.ok(s.roadsFor(1).every((r) => r.name.endsWith('-a2')));
+  s.observe(1);
+  assert.equal(s.level(), 2, 'the last level is the last');
+  // the same seeds as a schedule drawn at level 2 from the start: only the level differs
+  const fixed2 = curriculum.createSchedule([], { fresh: 2, map, seed: 1 });
+  assert.deepEqual(s.roadsFor(3).map((r) => r.name), fixed2.roadsFor(3).map((r) => r.name));
+  assert.equal(curriculum.createSchedule([], { fresh: 2, seed: 1 }).level(), null, 'circuits have no level');
+  const bad = [
+    [{ fresh: 0, map, levels: [1, 2] }, /need fresh draws/],
+    [{ fresh: 2, levels: [1, 2] }, /need a city map/],
+    [{ fresh: 2, map, levels: [1, 'x'] }, /levels must be a list of adversary levels/],
+    [{ fresh: 2, map, levels: [1, 2], rise: 2 }, /rise must be a share within 0\.\.1/],
+  ];
+  for (const [o, message] of bad) assert.throws(() => curriculum.createSchedule([], o), message);
+});
+
 test('3-lane circuits: three lanes, blocks in the middle lane with road on both sides, the same per seed', () => {
   const three = trackgen.FAMILIES.three;
   let middle = 0;

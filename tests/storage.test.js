@@ -174,6 +174,29 @@ test('the page\'s route setting makes a [10-10-2] network with route inputs; a r
   assert.throws(() => settings.check(Object.assign({}, route, { sensorKind: 'routes' })), /expected one of "paper"/);
 });
 
+test("the page's speed-input setting makes a [9-10-2] network reading its speed; a speed brain fits only it", () => {
+  const speed = Object.assign({}, settings.DEFAULT_SETTINGS, { speedInput: true });
+  const routeSpeed = Object.assign({}, speed, { sensorKind: 'route' });
+  assert.deepEqual([settings.shapeOf(speed), settings.shapeOf(routeSpeed)], [[9, 10, 2], [11, 10, 2]]);
+  assert.deepEqual([settings.sensorOf(speed).speed, settings.sensorOf(settings.DEFAULT_SETTINGS).speed], [true, false]);
+  const tr = trainer.createTrainer([nodeio.loadTrack('oval')], Object.assign(settings.trainerOptions(speed),
+    { populationSize: 4 }));
+  assert.deepEqual([tr.sensor.inputs, tr.sensor.names[8]], [9, 'speed']);
+  const file = network.toJSON(tr.net, tr.population.subarray(0, tr.net.size), {
+    sensor: require('../sensor.js').sensorSettings(tr.sensor),
+  });
+  const b = network.fromJSON(file, 'speed.json');
+  assert.equal(storage.incompatibility(b, [9, 10, 2], settings.sensorOf(speed)), '');
+  // the same shape from 9 plain rays: the brain cannot drive it, and the page says why
+  const nineRays = Object.assign({}, settings.DEFAULT_SETTINGS, { rayCount: 9 });
+  assert.match(storage.incompatibility(b, [9, 10, 2], settings.sensorOf(nineRays)), /also reads its own speed/);
+  assert.throws(() => settings.check(Object.assign({}, speed, { speedInput: 'yes' }), 'x'),
+    /^Error: x: settings\.speedInput: expected a boolean, got "yes"/);
+  const old = Object.assign({}, settings.DEFAULT_SETTINGS);
+  delete old.speedInput; // settings stored before the setting existed still load
+  assert.equal(settings.check(Object.assign({}, settings.DEFAULT_SETTINGS, old)).speedInput, false);
+});
+
 test("page settings naming an optimizer the page cannot run (bc, ppo: Node's) are refused, naming the field", () => {
   const refused = /^Error: localStorage x: settings\.optimizer: expected one of ga,/;
   for (const optimizer of ['bc', 'ppo']) {

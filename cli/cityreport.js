@@ -75,6 +75,7 @@ const PLACES = (a) =>
 
 function summarize(a, runs, trainNames, tests, elapsedS, refs, extra) {
   const json = {
+    brains: KINDS(a), // what each brain is (npm run generalise repeats the rows with these names)
     map: a.map,
     seeds: a.seeds,
     generations: a.generations,

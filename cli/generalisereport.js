@@ -110,7 +110,7 @@ const CITY_BRAINS = {
   circuits: 'circuits only',
   city: 'circuits → city routes, collision feedback (the shipped racers)',
   cityNoFeedback: 'circuits → city routes, Eq. 7 only',
-  cityAdversarial: 'circuits → city routes with adversaries',
+  cityAdversarial: "the adversarial phase (its start and levels: the city report's command)",
 };
 const CITY_PLACES = { test: 'training area', heldout: 'held-out north', adversarial: 'with adversaries (level 2)' };
 
@@ -122,7 +122,8 @@ function cityText(city) {
   L.push('Held-out routes, each brain alone; mean over the seeds and a bootstrap 95 % interval over the seeds:', '');
   L.push('| brain | where | finished % | success % |', '|---|---|---:|---:|');
   for (const r of city.rows) {
-    const what = `${CITY_BRAINS[r.brain] || r.brain} | ${CITY_PLACES[r.where] || r.where}`;
+    const name = (city.brains && city.brains[r.brain]) || CITY_BRAINS[r.brain] || r.brain;
+    const what = `${name} | ${CITY_PLACES[r.where] || r.where}`;
     L.push(`| ${what} | ${ci(r.finished)} | ${ci(r.success)} |`);
   }
   if (city.races) {
@@ -155,7 +156,8 @@ function cityRows(file) {
         success: stats.bootstrapMean(seeds.map((s) => s.successRate), 7),
       });
     }
-  return { file, map: rep.map, seeds: rep.seeds, rows, races: rep.races || null, causes: rep.causes || null };
+  const brains = rep.brains || null; // older reports name no brains
+  return { file, map: rep.map, seeds: rep.seeds, brains, rows, races: rep.races || null, causes: rep.causes || null };
 }
 
 module.exports = { markdown, cityRows, show: f };

@@ -77,6 +77,8 @@ test('city.js --adversary-levels: the adversarial phase draws at level 1, then 2
   assert.equal(code, 0);
   const json = JSON.parse(fs.readFileSync(path.join(out, 'report.json'), 'utf8'));
   assert.deepEqual(json.rampLevels, { 1: [1, 2] });
+  const named = 'circuits → city → city with adversaries (levels 1 → 2 by competence), feedback';
+  assert.equal(json.brains.cityAdversarial, named, 'the report names the brain, as npm run generalise repeats it');
   const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
   assert.match(md, /--adversary-levels 1,2 --rise 0/);
   assert.match(md, /city with adversaries \(levels 1 → 2 by competence\)/);

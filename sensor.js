@@ -47,14 +47,15 @@
       sinRel[r] = Math.sin(a);
     }
     const rayInputs = o.split ? 2 * n : n;
+    const afterRoute = rayInputs + (o.route ? ROUTE_AHEAD_PX.length : 0);
     const s = {
       rayCount: n,
       split: o.split,
       route: o.route,
       speed: o.speed,
       routeBase: rayInputs, // where a car's route readings start among its inputs
-      speedBase: rayInputs + (o.route ? ROUTE_AHEAD_PX.length : 0), // where its speed reading is
-      inputs: rayInputs + (o.route ? ROUTE_AHEAD_PX.length : 0) + (o.speed ? 1 : 0), // the network's inputs: per car
+      speedBase: afterRoute, // where its speed reading is
+      inputs: afterRoute + (o.speed ? 1 : 0), // the network's inputs: readings per car
       rayLengthPx: o.rayLengthPx,
       raySpreadRad: o.raySpreadRad,
       mu: o.rayLengthPx / 2,

@@ -186,7 +186,7 @@
     ep.readings[i * ep.sensor.inputs + ep.sensor.speedBase] = ep.cars.speed[i] / ep.spec.maxSpeedPx;
   }
 
-  /** Senses car i where it stands now: its rays (and route readings) into ep.readings, as the next
+  /** Senses car i where it stands now: its rays (and route and speed readings) into ep.readings, as the next
    * step's sense phase would. A learner reads the state an episode ended in or was cut at. */
   function senseCar(ep, i) {
     const nr = ep.sensor.rayCount;

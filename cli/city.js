@@ -142,9 +142,10 @@ const SPEC = [
 // per --pool: the route pools of the training area and of the held-out north (city/cityroutes.js)
 const POOLS = Object.freeze({ test: ['test', 'heldout'], validation: ['validation', 'validation-north'] });
 
-/** The brains' network and sensor: the paper's [8-10-2], or with --route-inputs two inputs more. */
-const brainShape = (a) => [8 + (a['route-inputs'] ? 2 : 0) + (a['speed-input'] ? 1 : 0), 10, 2];
+/** The brains' sensor and network: the paper's 8 rays and [8-10-2], or with --route-inputs and
+ * --speed-input the inputs that sensor gives. */
 const sensorOf = (a) => ({ rayCount: 8, route: !!a['route-inputs'], speed: !!a['speed-input'] });
+const brainShape = (a) => [sensor.createSensor(sensorOf(a)).inputs, 10, 2];
 const sensorMeta = (a) => sensor.sensorSettings(sensor.createSensor(sensorOf(a)));
 
 /** Evolves on roads (names) from an optional starting genome, with `fresh` draws per generation
@@ -167,7 +168,7 @@ async function evolve(names, options, workers, onGeneration, draw) {
       await parallel.useRoads(tr, pool, schedule.roadsFor(tr.generation));
       levels.push(schedule.level());
       const r = pool ? await pool.step(tr) : trainer.step(tr);
-      schedule.observe(finishedShare(tr.results.slice(fixed.length)));
+      schedule.observe(finishedShare(tr.results, fixed.length)); // the drawn roads only
       const xs = [];
       const ys = []; // the generation just scored: its results hold where each car ended
       for (const res of tr.results) {
@@ -186,11 +187,11 @@ async function evolve(names, options, workers, onGeneration, draw) {
   }
 }
 
-/** Share of the episodes of a generation's results (one per road) that finished. */
-function finishedShare(results) {
+/** Share of the episodes of a generation's results (one per road) from road `from` on that finished. */
+function finishedShare(results, from) {
   let k = 0;
   let n = 0;
-  for (const res of results)
+  for (const res of results.slice(from))
     for (let i = 0; i < res.status.length; i++) {
       n++;
       if (res.status[i] === car.STATUS.FINISHED) k++;
@@ -280,8 +281,9 @@ function afterTraining(a, runs, testRoads) {
   return { causes, races: raceRuns };
 }
 
-/** --adversary-levels as a list, checked: ascending, ending at --adversaries (unset: 1, …,
- * --adversaries with fresh draws; with fixed routes (--fresh 0), --adversaries alone: null). */
+/** --adversary-levels as a list, checked: ascending, ending at --adversaries. Unset, it is filled
+ * into `a` as 1, …, --adversaries with fresh draws (so the report names the levels it used); with
+ * fixed routes (--fresh 0) it stays unset and the list is null: --adversaries alone. */
 function adversaryLevels(a) {
   if (a['adversary-levels'] === undefined) {
     if (!a.fresh) return null;

@@ -254,31 +254,30 @@ function freshOptions(a) {
 }
 
 /** The network shape and ray count from --shape, --rays and the presets (--split-rays,
- * --route-inputs, --speed-input): a preset given without --shape keeps the paper's hidden layer.
- * `route` below counts every input after the rays (route readings and speed). */
+ * --route-inputs, --speed-input): a preset given without --shape keeps the paper's hidden layer. */
 function shapeFrom(a) {
   const split = !!a['split-rays'];
   const speed = !!a['speed-input'];
-  const route = (a['route-inputs'] ? sensor.ROUTE_AHEAD_PX.length : 0) + (speed ? 1 : 0);
+  const extra = (a['route-inputs'] ? sensor.ROUTE_AHEAD_PX.length : 0) + (speed ? 1 : 0); // inputs after the rays
   const perRay = split ? 2 : 1;
   const given = (k) => a.given && a.given.has(k);
-  if ((split || route) && !given('shape')) a.shape = `${perRay * a.rays + route}-10-2`;
+  if ((split || extra) && !given('shape')) a.shape = `${perRay * a.rays + extra}-10-2`;
   let shape;
   try {
     shape = network.createNetwork(a.shape).shape;
   } catch (e) {
     throw new cli.UsageError(`--shape ${a.shape}: ${e.message}`);
   }
-  const rayInputs = shape[0] - route;
+  const rayInputs = shape[0] - extra;
   const routeFlag = a['route-inputs'] && '--route-inputs';
   const presets = [split && '--split-rays', routeFlag, speed && '--speed-input'].filter(Boolean).join(' ');
   if (rayInputs < perRay || rayInputs % perRay) {
     const why = split ? `an even number of ray inputs` : 'at least one ray input';
     throw new cli.UsageError(`${presets} needs ${why}, --shape ${a.shape} has ${rayInputs}`);
   }
-  if (presets && given('rays') && a.rays * perRay + route !== shape[0])
+  if (presets && given('rays') && a.rays * perRay + extra !== shape[0])
     throw new cli.UsageError(
-      `${presets}: --rays ${a.rays} makes ${a.rays * perRay + route} inputs, --shape ${a.shape} takes ${shape[0]}`,
+      `${presets}: --rays ${a.rays} makes ${a.rays * perRay + extra} inputs, --shape ${a.shape} takes ${shape[0]}`,
     );
   if (!presets && a.rays !== shape[0] && a.rays !== sensor.DEFAULTS.rayCount)
     throw new cli.UsageError(`--rays ${a.rays} does not match the network's ${shape[0]} inputs (--shape ${a.shape})`);

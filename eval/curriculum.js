@@ -118,8 +118,10 @@
       /** The roads the final brain is chosen on. */
       selectionRoads() {
         if (!o.fresh) return fixed;
-        const atLast = o.map ? (sd) => route(mapAt(o.levels ? o.levels.length - 1 : 0), sd) : draw;
-        if (!selection) selection = fixed.concat(freshSeeds(o.seed, SELECTION, o.select, range).map(atLast));
+        if (selection) return selection;
+        const last = o.levels ? o.levels.length - 1 : 0; // the final choice is made at the last level
+        const atLast = o.map ? (sd) => route(mapAt(last), sd) : draw;
+        selection = fixed.concat(freshSeeds(o.seed, SELECTION, o.select, range).map(atLast));
         return selection;
       },
     };

@@ -38,6 +38,7 @@
     blockMinWidthPx: 100, // only on streets at least this wide (the other half stays clear)
     adversaries: 0, // adversary level (adversary.js) of the route's adversaries: 0 none, 1–3
     adversaryCount: 2, // adversaries ahead on the route, in the car's lane, when the level is above 0
+    moreTraffic: 0, // traffic cars on top of `traffic`, from a stream of their own (the rest of the route unchanged)
     adversarySpeed: [1.2, 2], // px/step (slower than the car, so it catches them up)
   });
 
@@ -87,16 +88,19 @@
       if (!ends.length) continue;
       const to = ends[utils.randInt(rng, ends.length)];
       const route = graph.routeTo(sp, from, to);
-      return Object.assign({ from, to, lengthPx: route.lengthPx }, extras(g, route, rng, o, data, { from, to }));
+      const more = utils.createRng(utils.deriveSeed(seed, 72));
+      return Object.assign({ from, to, lengthPx: route.lengthPx }, extras(g, route, [rng, more], o, data, { from, to }));
     }
     throw new Error(
       `${data.name}: found no route of ${o.minRouteM}–${o.maxRouteM} m in the ${pool} area after ${o.tries} tries`,
     );
   }
 
-  /** Traffic, blocks and (level > 0) adversaries of a route. */
-  function extras(g, route, rng, o, data, spec) {
-    const traffic = pickTraffic(g, route, rng, o);
+  /** Traffic, blocks and (level > 0) adversaries of a route; rngs: [the route's stream, the stream
+   * of o.moreTraffic], so more traffic leaves the rest as it was. */
+  function extras(g, route, rngs, o, data, spec) {
+    const rng = rngs[0];
+    const traffic = pickTraffic(g, route, rng, o, o.traffic);
     const blocks = pickBlocks(g, route, rng, o, data.obstacles || []).map((b) => Object.assign({ block: true }, b));
     if (o.adversaries > 0) {
       const kinds = ['cut-in', 'brake', 'block', 'swerve'];
@@ -115,6 +119,7 @@
         });
       }
     }
+    if (o.moreTraffic > 0) traffic.push(...pickTraffic(g, route, rngs[1], o, o.moreTraffic));
     return { traffic, blocks };
   }
 
@@ -124,14 +129,15 @@
     const g = mapInfo(data).g;
     const route = graph.routeThrough(g, [spec.from].concat(spec.via || [], [spec.to]));
     if (!route) throw new Error(`${data.name}: there is no drivable route from node ${spec.from} to node ${spec.to}`);
-    return extras(g, route, utils.createRng(utils.deriveSeed(seed, 73)), o, data, spec);
+    const rngs = [utils.createRng(utils.deriveSeed(seed, 73)), utils.createRng(utils.deriveSeed(seed, 74))];
+    return extras(g, route, rngs, o, data, spec);
   }
 
-  /** Traffic on routes that pass near the route's nodes, started away from its start. */
-  function pickTraffic(g, route, rng, o) {
+  /** `count` traffic cars on routes that pass near the route's nodes, started away from its start. */
+  function pickTraffic(g, route, rng, o, count) {
     const out = [];
     const start = g.nodes[route.nodes[0]];
-    for (let k = 0, tries = 0; k < o.traffic && tries < 40 * o.traffic; tries++) {
+    for (let k = 0, tries = 0; k < count && tries < 40 * count; tries++) {
       const v = g.nodes[route.nodes[utils.randInt(rng, route.nodes.length)]];
       const near = [];
       for (let u = 0; u < g.nodeCount; u++)
@@ -209,12 +215,18 @@
   const adversaryText = (level) => (level ? `, adversaries level ${level}` : '');
 
   /** The map track with route `seed` (name MAP-rSEED, or MAP-rSEED-aL with adversaries of level
-   * L, and -open on open streets: no barriers, the destination reached any way, city/navigate.js):
+   * L, -tN with N traffic cars instead of DEFAULTS.traffic (N above it: the default ones and more),
+   * and -open on open streets: no barriers, the destination reached any way, city/navigate.js):
    * same graph object (so its borders are built once), obstacles and buildings. The route, its
-   * traffic and blocks are the same with and without adversaries, open or not; these come on top. */
-  function variant(data, seed, adversaries, open) {
+   * traffic and blocks are the same with and without adversaries, more traffic, open or not; these
+   * come on top. */
+  function variant(data, seed, adversaries, open, traffic) {
     const level = adversaries || 0;
-    const r = pickRoute(data, seed, level ? { adversaries: level } : undefined);
+    const cars = traffic === undefined ? DEFAULTS.traffic : traffic;
+    if (!Number.isInteger(cars) || cars < DEFAULTS.traffic)
+      throw new Error(`a route's traffic must be a whole number ≥ ${DEFAULTS.traffic} (its default), got ${traffic}`);
+    const more = cars - DEFAULTS.traffic;
+    const r = pickRoute(data, seed, { adversaries: level, moreTraffic: more });
     const route = Object.assign({}, data.route, { from: r.from, to: r.to });
     if (open) {
       route.open = true;
@@ -223,8 +235,10 @@
     }
     const streets = open ? ', open streets' : '';
     return Object.assign({}, data, {
-      name: `${data.name}-r${seed}${level ? `-a${level}` : ''}${open ? '-open' : ''}`,
-      title: `${data.title || data.name} · route ${seed} (${poolOf(seed)})${adversaryText(level)}${streets}`,
+      name: `${data.name}-r${seed}${level ? `-a${level}` : ''}${more ? `-t${cars}` : ''}${open ? '-open' : ''}`,
+      title:
+        `${data.title || data.name} · route ${seed} (${poolOf(seed)})${adversaryText(level)}` +
+        `${more ? `, ${cars} traffic cars` : ''}${streets}`,
       route,
       traffic: r.traffic,
       obstacles: (data.obstacles || []).filter((ob) => !ob.block).concat(r.blocks),
@@ -232,10 +246,13 @@
     });
   }
 
-  /** The parts of a route variant's name MAP-rSEED[-aL][-open]: { map, seed, level, open }, or null. */
+  /** The parts of a route variant's name MAP-rSEED[-aL][-tN][-open]: { map, seed, level, open,
+   * traffic } (traffic undefined without -tN), or null. */
   function parseName(name) {
-    const m = /^(.+)-r(\d+)(?:-a([1-3]))?(-open)?$/.exec(name);
-    return m ? { map: m[1], seed: Number(m[2]), level: m[3] ? Number(m[3]) : 0, open: !!m[4] } : null;
+    const m = /^(.+)-r(\d+)(?:-a([1-3]))?(?:-t(\d+))?(-open)?$/.exec(name);
+    if (!m) return null;
+    const traffic = m[4] ? Number(m[4]) : undefined;
+    return { map: m[1], seed: Number(m[2]), level: m[3] ? Number(m[3]) : 0, open: !!m[5], traffic };
   }
 
   /** The first `count` route seeds of a pool. */

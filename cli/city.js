@@ -26,6 +26,7 @@ const curriculum = require('../eval/curriculum.js');
 const diagnose = require('../eval/diagnose.js');
 const races = require('../eval/races.js');
 const race = require('../city/race.js');
+const cityroutes = require('../city/cityroutes.js');
 const network = require('../network.js');
 const sensor = require('../sensor.js');
 const car = require('../car.js');
@@ -58,6 +59,14 @@ const SPEC = [
     help: "phase 1's fresh draws: trackgen's default circuits, a family of it, or a mix (eval/curriculum.js)",
   },
   {
+    name: 'train-traffic',
+    type: 'int',
+    def: cityroutes.DEFAULTS.traffic,
+    min: cityroutes.DEFAULTS.traffic,
+    max: 50,
+    help: "traffic cars on every drawn training route of the city phases (held-out routes keep the pool's own)",
+  },
+  {
     name: 'route-inputs',
     type: 'bool',
     help: 'beyond the paper: [10-10-2] brains that also read the bearings of the route ahead (sensor.js route)',
@@ -66,6 +75,11 @@ const SPEC = [
     name: 'speed-input',
     type: 'bool',
     help: 'beyond the paper: brains that also read their own speed (sensor.js speed), one input more',
+  },
+  {
+    name: 'split-rays',
+    type: 'bool',
+    help: 'beyond the paper: each ray reads borders and obstacles/vehicles apart ([16-10-2]; sensor.js split)',
   },
   {
     name: 'open',
@@ -142,9 +156,9 @@ const SPEC = [
 // per --pool: the route pools of the training area and of the held-out north (city/cityroutes.js)
 const POOLS = Object.freeze({ test: ['test', 'heldout'], validation: ['validation', 'validation-north'] });
 
-/** The brains' sensor and network: the paper's 8 rays and [8-10-2], or with --route-inputs and
- * --speed-input the inputs that sensor gives. */
-const sensorOf = (a) => ({ rayCount: 8, route: !!a['route-inputs'], speed: !!a['speed-input'] });
+/** The brains' sensor and network: the paper's 8 rays and [8-10-2], or with --split-rays,
+ * --route-inputs and --speed-input the inputs that sensor gives. */
+const sensorOf = (a) => ({ rayCount: 8, split: !!a['split-rays'], route: !!a['route-inputs'], speed: !!a['speed-input'] });
 const brainShape = (a) => [sensor.createSensor(sensorOf(a)).inputs, 10, 2];
 const sensorMeta = (a) => sensor.sensorSettings(sensor.createSensor(sensorOf(a)));
 
@@ -225,6 +239,8 @@ async function main(argv) {
     return 0;
   }
   adversaryLevels(a); // a bad list is refused before anything runs
+  if (a['train-traffic'] !== cityroutes.DEFAULTS.traffic && !a.fresh)
+    throw new cli.UsageError('--train-traffic needs fresh draws (--fresh above 0): the fixed routes keep their own');
   nodeio.checkWritable(path.join(a.out, 'report.json')); // before the run, not after it
   const t0 = Date.now();
   const open = a.open ? ':open' : '';
@@ -324,8 +340,8 @@ async function runSeed(seed, a, trainNames, testRoads, t0) {
   const circuits = await evolve(nodeio.DEFAULT_CURRICULUM.slice(), from({}), a.workers, say('circuits'), circuitDraw);
   const init = { initGenome: circuits.genome, initSigma: a['init-sigma'] };
   // fresh draws: every generation drives `fresh` new routes of the training range instead of the fixed list
-  const routes = (level, levels) =>
-    fresh ? { fresh, map: nodeio.loadMap(a.map, level, a.open), levels, rise: a.rise } : null;
+  const map = (level) => Object.assign(nodeio.loadMap(a.map, level, a.open), { traffic: a['train-traffic'] });
+  const routes = (level, levels) => (fresh ? { fresh, map: map(level), levels, rise: a.rise } : null);
   const cityNames = fresh ? [] : trainNames;
   const fed = await evolve(cityNames, from(init), a.workers, say('city, collision feedback'), routes(0));
   const noFeedback = Object.assign({ collisionFeedback: 'off' }, init);

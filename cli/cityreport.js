@@ -9,6 +9,7 @@ const nodeio = require('./nodeio.js');
 const stats = require('../eval/stats.js');
 const references = require('../eval/references.js');
 const trainer = require('../trainer.js');
+const cityroutes = require('../city/cityroutes.js');
 
 const pct = (v) => (v === null || v === undefined ? '–' : v.toFixed(1));
 
@@ -208,6 +209,9 @@ function trendText(runs, k) {
   return `${start}; generation 5: ${count(fifth)} (${share(fifth)} %); ${end}`;
 }
 
+/** Did the run draw its training routes with more traffic than the route pools' own (--train-traffic)? */
+const moreTraffic = (a) => a['train-traffic'] !== undefined && a['train-traffic'] !== cityroutes.DEFAULTS.traffic;
+
 function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
   const stall = a['stall-is-crash'] === 'no' ? ' --stall-is-crash no' : '';
   const flags = `--crash-penalty ${a['crash-penalty']} --near-miss-weight ${a['near-miss-weight']}${stall}`;
@@ -220,6 +224,8 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
     sigma !== undefined && sigma !== trainer.DEFAULTS.initSigma && `--init-sigma ${sigma}`,
     a['route-inputs'] && '--route-inputs',
     a['speed-input'] && '--speed-input',
+    a['split-rays'] && '--split-rays',
+    moreTraffic(a) && `--train-traffic ${a['train-traffic']}`,
     a.open && '--open',
     from && from !== 'circuits' && `--circuits-from ${from}`,
     a['adversaries-from'] === 'circuits' && '--adversaries-from circuits',
@@ -237,8 +243,10 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
   const family = a['circuits-from'] && a['circuits-from'] !== 'circuits' ? ` (${a['circuits-from']})` : '';
   const drawn = `plus ${a.fresh} circuits${family} drawn afresh every generation`;
   const circuits = `${nodeio.DEFAULT_CURRICULUM.join(', ')}${a.fresh ? `, ${drawn}` : ''}`;
+  const cars = moreTraffic(a) ? ` with ${a['train-traffic']} traffic cars each` : '';
   const routes = a.fresh
-    ? `${a.fresh} routes of ${a.map}'s training range drawn afresh every generation (the final brain chosen on 20 more)`
+    ? `${a.fresh} routes of ${a.map}'s training range${cars} drawn afresh every generation (the final brain chosen ` +
+      'on 20 more)'
     : `${a.routes} training routes of ${a.map} (${trainNames[0]} …)`;
   const setup = [
     `Each seed: a brain evolved on the circuits (${circuits}), then ${routes},`,

@@ -32,7 +32,7 @@ const CIRCUIT_NAME = new RegExp(`^(gen|${Object.keys(trackgen.FAMILIES).join('|'
 
 /** Is this a name loadTrack builds without a file (a drawn circuit, or a route of a shipped map)? */
 function isDrawnName(name) {
-  return CIRCUIT_NAME.test(name) || /^[a-z0-9_-]+-r\d+(-a[1-3])?(-open)?$/i.test(name);
+  return CIRCUIT_NAME.test(name) || /^[a-z0-9_-]+-r\d+(-a[1-3])?(-t\d+)?(-open)?$/i.test(name);
 }
 
 /** Reads a track given by shipped name, by `gen-SEED` (a procedural circuit, trackgen.js), by
@@ -50,7 +50,13 @@ function loadTrack(nameOrPath) {
         `${nameOrPath}: ${base.shown} is not a city map, so it has no route ${variant.seed} (routes: MAP-rSEED of a ` +
           `track with a road graph)`,
       );
-    return road.buildRoad(cityroutes.variant(base.data, variant.seed, variant.level, variant.open), nameOrPath);
+    let data;
+    try {
+      data = cityroutes.variant(base.data, variant.seed, variant.level, variant.open, variant.traffic);
+    } catch (e) {
+      throw new Error(`${nameOrPath}: ${e.message}`);
+    }
+    return road.buildRoad(data, nameOrPath);
   }
   const t = readTrackData(nameOrPath);
   return road.buildRoad(t.data, t.shown);

@@ -69,12 +69,11 @@
     return road.buildRoad(trackgen.generate(seed, f), `${family || 'gen'}-${seed}`);
   }
 
-  /** The draw of a city map: route `seed` of map { data, name, level, open } (name
-   * MAP-rSEED[-aL][-open], as cli/nodeio.js loads it). */
+  /** The draw of a city map: route `seed` of map { data, name, level, open, traffic } (name
+   * MAP-rSEED[-aL][-tN][-open], as cli/nodeio.js loads it; traffic unset: the route's own). */
   function route(map, seed) {
-    const level = map.level || 0;
-    const name = `${map.name}-r${seed}${level ? `-a${level}` : ''}${map.open ? '-open' : ''}`;
-    return road.buildRoad(cityroutes.variant(map.data, seed, level, !!map.open), name);
+    const data = cityroutes.variant(map.data, seed, map.level || 0, !!map.open, map.traffic);
+    return road.buildRoad(data, map.name + data.name.slice(map.data.name.length)); // the map as named, then -rSEED…
   }
 
   /** fixed: built roads (road.buildRoad) always in the curriculum; options: DEFAULTS + seed, and

@@ -229,6 +229,34 @@ test('route pools: training and test routes stay out of the held-out north, held
   assert.throws(() => nodeio.loadTrack('oval-r3'), /oval-r3: tracks\/oval\.js is not a city map/);
 });
 
+test('a route with more traffic (MAP-rSEED-tN) is the same route, blocks and adversaries, with N traffic cars', () => {
+  const data = require('../tracks/helsinki.js');
+  const own = cityroutes.DEFAULTS.traffic;
+  for (const level of [0, 2]) {
+    const plain = cityroutes.variant(data, 7, level);
+    const busy = cityroutes.variant(data, 7, level, false, own + 6);
+    assert.deepEqual(busy.route, plain.route);
+    assert.deepEqual(busy.obstacles, plain.obstacles, 'the same blocks');
+    assert.deepEqual(busy.traffic.slice(0, plain.traffic.length), plain.traffic, 'its own traffic and adversaries first');
+    const extra = busy.traffic.slice(plain.traffic.length);
+    assert.equal(extra.length, 6);
+    assert.ok(extra.every((t) => t.behaviour === undefined && t.speed >= 1 && t.speed <= 2), 'ordinary traffic cars');
+  }
+  assert.equal(cityroutes.variant(data, 7, 2, false, own + 6).name, `${data.name}-r7-a2-t${own + 6}`);
+  assert.equal(cityroutes.variant(data, 7, 0, false, own).name, `${data.name}-r7`, 'the default count is not named');
+  assert.deepEqual(cityroutes.parseName('helsinki-r7-a2-t9-open'), {
+    map: 'helsinki',
+    seed: 7,
+    level: 2,
+    open: true,
+    traffic: 9,
+  });
+  const loaded = nodeio.loadTrack('helsinki-r7-t9');
+  assert.equal(loaded.source.traffic.length, 9);
+  assert.equal(nodeio.isDrawnName('helsinki-r7-a2-t9'), true, 'workers rebuild it by name');
+  assert.throws(() => nodeio.loadTrack('helsinki-r7-t2'), /helsinki-r7-t2: a route's traffic must be a whole number ≥ 3/);
+});
+
 test('a malformed road graph is refused naming the field', () => {
   const bad = (mutate, re) => {
     const t = plus();

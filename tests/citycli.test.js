@@ -97,6 +97,8 @@ test('city.js --adversary-levels: the adversarial phase draws at level 1, then 2
     assert.match(r.stderr, why);
   }
   assert.match(cli(['--adversary-levels', '1,2', '--fresh', '0']).stderr, /needs fresh draws/);
+  assert.match(cli(['--train-traffic', '6', '--fresh', '0']).stderr, /--train-traffic needs fresh draws/);
+  assert.equal(cli(['--train-traffic', '2']).status, 2, 'fewer than the routes own traffic is refused');
   // one level: that level throughout, from the circuit brain (the form before the curriculum)
   const one = path.join(out, 'one');
   const code1 = await quietMain(city.main, args.concat(['--adversary-levels', '2', '--adversaries-from', 'circuits',
@@ -107,4 +109,15 @@ test('city.js --adversary-levels: the adversarial phase draws at level 1, then 2
   assert.match(md1, /\| circuits → city with adversaries \(level 2\), feedback \|/);
   assert.match(md1, /--adversaries-from circuits --adversary-levels 2 --rise 0\b/);
   assert.equal(fs.existsSync(path.join(out, 'bad')), false, 'nothing written');
+});
+
+test('city.js --train-traffic: the city phases draw their routes with that many traffic cars, and say so', async () => {
+  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'city-traffic-'));
+  const args = ['--seeds', '1', '--test', '1', '--generations', '1', '--workers', '2', '--races', '1', '--fresh', '1'];
+  const code = await quietMain(city.main, args.concat(['--train-traffic', '8', '--out', out]));
+  assert.equal(code, 0);
+  const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
+  assert.match(md, /--train-traffic 8/);
+  assert.match(md, /1 routes of helsinki's training range with 8 traffic cars each drawn afresh/);
+  assert.match(md, /on 1 routes never trained on in the training area \(helsinki-r1000000 …\)/, 'held-out routes unchanged');
 });

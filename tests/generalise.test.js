@@ -48,6 +48,23 @@ test('a schedule keeps the fixed roads first, draws per generation, and chooses 
   assert.throws(() => curriculum.createSchedule(fixed, { fresh: -1 }), /fresh must be/);
 });
 
+test('city draws with more traffic are named so that a worker rebuilds the same route by name', () => {
+  const map = Object.assign(nodeio.loadMap('helsinki', 2), { traffic: 7 });
+  const s = curriculum.createSchedule([], { fresh: 2, map, seed: 3 });
+  const plain = curriculum.createSchedule([], { fresh: 2, map: nodeio.loadMap('helsinki', 2), seed: 3 });
+  const drawn = s.roadsFor(4);
+  assert.deepEqual(
+    drawn.map((r) => r.name),
+    plain.roadsFor(4).map((r) => `${r.name}-t7`),
+    'the same seeds, with -t7',
+  );
+  for (const r of drawn) {
+    assert.equal(nodeio.isDrawnName(r.file), true);
+    assert.deepEqual(nodeio.loadTrack(r.file).source.traffic, r.source.traffic, `${r.file} rebuilt alike`);
+    assert.equal(r.source.traffic.filter((t) => !t.behaviour).length, 7);
+  }
+});
+
 test('a competence curriculum: adversary levels rise only when a generation finishes enough, chosen at the end', () => {
   const map = nodeio.loadMap('helsinki', 2);
   const s = curriculum.createSchedule([], { fresh: 2, map, seed: 1, levels: [1, 2], rise: 0.5 });

@@ -81,7 +81,9 @@ async function bothWays(roads, opts) {
  * its exit code. */
 async function quietMain(main, argv) {
   const write = process.stdout.write;
-  process.stdout.write = () => true;
+  // the test runner's own reports (Buffers, written whenever main awaits) must pass, or they are lost
+  process.stdout.write = (chunk, ...rest) =>
+    typeof chunk === 'string' ? true : write.call(process.stdout, chunk, ...rest);
   try {
     return await main(argv);
   } finally {

@@ -89,7 +89,8 @@
       const to = ends[utils.randInt(rng, ends.length)];
       const route = graph.routeTo(sp, from, to);
       const more = utils.createRng(utils.deriveSeed(seed, 72));
-      return Object.assign({ from, to, lengthPx: route.lengthPx }, extras(g, route, [rng, more], o, data, { from, to }));
+      const parts = extras(g, route, [rng, more], o, data, { from, to });
+      return Object.assign({ from, to, lengthPx: route.lengthPx }, parts);
     }
     throw new Error(
       `${data.name}: found no route of ${o.minRouteM}–${o.maxRouteM} m in the ${pool} area after ${o.tries} tries`,

@@ -158,7 +158,12 @@ const POOLS = Object.freeze({ test: ['test', 'heldout'], validation: ['validatio
 
 /** The brains' sensor and network: the paper's 8 rays and [8-10-2], or with --split-rays,
  * --route-inputs and --speed-input the inputs that sensor gives. */
-const sensorOf = (a) => ({ rayCount: 8, split: !!a['split-rays'], route: !!a['route-inputs'], speed: !!a['speed-input'] });
+const sensorOf = (a) => ({
+  rayCount: 8,
+  split: !!a['split-rays'],
+  route: !!a['route-inputs'],
+  speed: !!a['speed-input'],
+});
 const brainShape = (a) => [sensor.createSensor(sensorOf(a)).inputs, 10, 2];
 const sensorMeta = (a) => sensor.sensorSettings(sensor.createSensor(sensorOf(a)));
 

@@ -237,7 +237,8 @@ test('a route with more traffic (MAP-rSEED-tN) is the same route, blocks and adv
     const busy = cityroutes.variant(data, 7, level, false, own + 6);
     assert.deepEqual(busy.route, plain.route);
     assert.deepEqual(busy.obstacles, plain.obstacles, 'the same blocks');
-    assert.deepEqual(busy.traffic.slice(0, plain.traffic.length), plain.traffic, 'its own traffic and adversaries first');
+    const first = busy.traffic.slice(0, plain.traffic.length);
+    assert.deepEqual(first, plain.traffic, 'its own traffic and adversaries first');
     const extra = busy.traffic.slice(plain.traffic.length);
     assert.equal(extra.length, 6);
     assert.ok(extra.every((t) => t.behaviour === undefined && t.speed >= 1 && t.speed <= 2), 'ordinary traffic cars');

@@ -255,7 +255,8 @@ test('a route with more traffic (MAP-rSEED-tN) is the same route, blocks and adv
   const loaded = nodeio.loadTrack('helsinki-r7-t9');
   assert.equal(loaded.source.traffic.length, 9);
   assert.equal(nodeio.isDrawnName('helsinki-r7-a2-t9'), true, 'workers rebuild it by name');
-  assert.throws(() => nodeio.loadTrack('helsinki-r7-t2'), /helsinki-r7-t2: a route's traffic must be a whole number ≥ 3/);
+  const few = /helsinki-r7-t2: a route's traffic must be a whole number ≥ 3/;
+  assert.throws(() => nodeio.loadTrack('helsinki-r7-t2'), few);
 });
 
 test('a malformed road graph is refused naming the field', () => {

@@ -119,5 +119,6 @@ test('city.js --train-traffic: the city phases draw their routes with that many 
   const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
   assert.match(md, /--train-traffic 8/);
   assert.match(md, /1 routes of helsinki's training range with 8 traffic cars each drawn afresh/);
-  assert.match(md, /on 1 routes never trained on in the training area \(helsinki-r1000000 …\)/, 'held-out routes unchanged');
+  const heldOut = /on 1 routes never trained on in the training area \(helsinki-r1000000 …\)/;
+  assert.match(md, heldOut, 'held-out routes unchanged');
 });

@@ -29,7 +29,6 @@ const race = require('../city/race.js');
 const cityroutes = require('../city/cityroutes.js');
 const network = require('../network.js');
 const sensor = require('../sensor.js');
-const car = require('../car.js');
 
 const SPEC = [
   { name: 'map', type: 'string', def: 'helsinki', help: 'the city map (a track with a road graph)' },
@@ -187,7 +186,7 @@ async function evolve(names, options, workers, onGeneration, draw) {
       await parallel.useRoads(tr, pool, schedule.roadsFor(tr.generation));
       levels.push(schedule.level());
       const r = pool ? await pool.step(tr) : trainer.step(tr);
-      schedule.observe(finishedShare(tr.results, fixed.length)); // the drawn roads only
+      schedule.observe(curriculum.finishedShare(tr.results, fixed.length)); // the drawn roads only
       const xs = [];
       const ys = []; // the generation just scored: its results hold where each car ended
       for (const res of tr.results) {
@@ -204,18 +203,6 @@ async function evolve(names, options, workers, onGeneration, draw) {
   } finally {
     if (pool) await pool.close();
   }
-}
-
-/** Share of the episodes of a generation's results (one per road) from road `from` on that finished. */
-function finishedShare(results, from) {
-  let k = 0;
-  let n = 0;
-  for (const res of results.slice(from))
-    for (let i = 0; i < res.status.length; i++) {
-      n++;
-      if (res.status[i] === car.STATUS.FINISHED) k++;
-    }
-  return n ? k / n : 0;
 }
 
 /** Share of a generation's crashes that fall in the cells where the first `early` generations

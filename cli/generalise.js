@@ -101,6 +101,14 @@ const CONFIGS = Object.freeze({
     tracks: nodeio.DEFAULT_CURRICULUM.join(','),
     fresh: 8,
   },
+  'ramp-fresh': {
+    label: "paper's [8-10-2], fresh draws by competence: default circuits, then busy ones (3–9 obstacles)",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    families: ['circuits', 'busy'],
+    rise: 0.8,
+  },
   'split-fresh': {
     label: 'beyond the paper: split rays [16-10-2], borders and objects read apart, fresh draws',
     shape: '16-10-2',
@@ -154,6 +162,7 @@ async function runSeed(c, k, pools, generations) {
   const opts = { seed: k, shape: c.shape, fresh: c.fresh, family: c.family, maxGenerations: generations };
   opts.collisionFeedback = c.collisionFeedback || 'auto';
   if (c.targetMeanFitness !== undefined) opts.targetMeanFitness = c.targetMeanFitness;
+  if (c.families) Object.assign(opts, { families: c.families, rise: c.rise });
   if (c.split || c.route || c.speed)
     opts.sensor = { rayCount: 8, split: !!c.split, route: !!c.route, speed: !!c.speed };
   const t0 = Date.now();

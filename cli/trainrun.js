@@ -16,11 +16,13 @@ async function trainToStop(roads, opts, workers, onGeneration) {
   opts = Object.assign(curriculum.trainerOptions(opts.fresh || 0), opts);
   const tr = trainer.createTrainer(roads, opts);
   const draws = { fresh: opts.fresh || 0, select: opts.select, seed: opts.seed, family: opts.family };
+  Object.assign(draws, { families: opts.families, rise: opts.rise }); // unset: curriculum's defaults
   const schedule = curriculum.createSchedule(roads, draws);
   const pool = workers > 1 ? parallel.createPool(roads, opts, workers) : null;
   let initial = null;
   try {
     while (!tr.stopped) {
+      curriculum.beforeGeneration(schedule, tr); // a competence curriculum (opts.families) moves up
       await parallel.useRoads(tr, pool, schedule.roadsFor(tr.generation));
       const before = tr.generation === 0 ? tr.population.slice() : null;
       if (pool) await pool.step(tr);

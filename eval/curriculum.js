@@ -18,16 +18,18 @@
 (typeof module === 'object' ? require('../define.js')(module) : define)('eval/curriculum', [
   'utils',
   'road',
+  'car',
   'city/cityroutes',
   'eval/trackgen',
-], function (utils, road, cityroutes, trackgen) {
+], function (utils, road, car, cityroutes, trackgen) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
     fresh: 0, // circuits drawn afresh per generation (0: the paper's fixed curriculum)
     select: 20, // circuits of the train range the final brain is chosen on (with fresh > 0)
     levels: null, // city maps: adversary levels, lowest first, for a competence curriculum (null: the map's)
-    rise: 0.5, // with levels: share of the drawn routes a generation's cars finish before the next level
+    families: null, // circuits: families (or mixes; 'circuits' the default layouts), easiest first, the same way
+    rise: 0.5, // with levels or families: share of the drawn roads a generation's cars finish before the next
   });
 
   const SELECTION = 0x7fffffff; // the "generation" whose draw is the selection set
@@ -88,9 +90,13 @@
     if (o.family && !MIXES[o.family] && !trackgen.FAMILIES[o.family])
       throw new Error(`no circuit family ${JSON.stringify(o.family)}`);
     checkLevels(o);
-    let stage = 0; // with levels: which of them the draws are at
+    checkFamilies(o);
+    const stages = o.levels || o.families; // a competence curriculum's steps, or null
+    let stage = 0; // with levels or families: which of them the draws are at
     const mapAt = (k) => (o.levels ? Object.assign({}, o.map, { level: o.levels[k] }) : o.map);
-    const draw = o.map ? (sd) => route(mapAt(stage), sd) : (sd, k) => circuit(sd, familyOf(o.family, k));
+    const familyAt = (k) => (o.families ? (o.families[k] === 'circuits' ? null : o.families[k]) : o.family);
+    const drawAt = (at) => (o.map ? (sd) => route(mapAt(at), sd) : (sd, k) => circuit(sd, familyOf(familyAt(at), k)));
+    const draw = (sd, k) => drawAt(stage)(sd, k);
     return {
       fresh: o.fresh,
       select: o.select,
@@ -99,9 +105,19 @@
       level() {
         return o.map ? mapAt(stage).level || 0 : null;
       },
-      /** A generation's cars finished this share of its drawn routes: with levels, the draws may move up. */
+      /** The circuit family (or mix) the draws are of now: 'circuits' for the default layouts; null on a map. */
+      family() {
+        return o.map ? null : familyAt(stage) || 'circuits';
+      },
+      /** Is a competence curriculum of circuit families still below its last step? Then a population
+       * that reaches the mean-fitness target moves up instead of stopping (holdTarget). */
+      climbing() {
+        return !!o.families && stage < o.families.length - 1;
+      },
+      /** A generation's cars finished this share of its drawn roads: with levels or families, the
+       * draws may move up. */
       observe(finishedShare) {
-        if (o.levels && stage < o.levels.length - 1 && finishedShare >= o.rise) stage++;
+        if (stages && stage < stages.length - 1 && finishedShare >= o.rise) stage++;
       },
       /** The roads generation g is judged on (fixed first). */
       roadsFor(generation) {
@@ -118,8 +134,7 @@
       selectionRoads() {
         if (!o.fresh) return fixed;
         if (selection) return selection;
-        const last = o.levels ? o.levels.length - 1 : 0; // the final choice is made at the last level
-        const atLast = o.map ? (sd) => route(mapAt(last), sd) : draw;
+        const atLast = drawAt(stages ? stages.length - 1 : 0); // the final choice is made at the last step
         selection = fixed.concat(freshSeeds(o.seed, SELECTION, o.select, range).map(atLast));
         return selection;
       },
@@ -135,6 +150,52 @@
     if (!(o.rise >= 0 && o.rise <= 1)) throw new Error(`rise must be a share within 0..1, got ${o.rise}`);
   }
 
+  function checkFamilies(o) {
+    if (o.families === null) return;
+    const known = (f) => f === 'circuits' || DRAW_FAMILIES.includes(f);
+    if (!Array.isArray(o.families) || !o.families.length || !o.families.every(known))
+      throw new Error(
+        `families must be a list of circuit families (circuits, ${DRAW_FAMILIES.join(', ')}), got ${o.families}`,
+      );
+    if (o.map) throw new Error('families (a curriculum of circuit families) are for circuits, not a city map');
+    if (o.family) throw new Error('families and family: give one of them');
+    if (!o.fresh) throw new Error('families (a competence curriculum) need fresh draws (fresh > 0)');
+    if (!(o.rise >= 0 && o.rise <= 1)) throw new Error(`rise must be a share within 0..1, got ${o.rise}`);
+  }
+
+  /** Share of the episodes of a generation's results (trainer results, one per road) from road
+   * `from` on that finished: what a competence curriculum observes. */
+  function finishedShare(results, from) {
+    let k = 0;
+    let n = 0;
+    for (let r = from; r < results.length; r++) {
+      const status = results[r].status;
+      for (let i = 0; i < status.length; i++) {
+        n++;
+        if (status[i] === car.STATUS.FINISHED) k++;
+      }
+    }
+    return n ? k / n : 0;
+  }
+
+  /** Before generation tr.generation of trainer tr, whose roads are still the last generation's:
+   * the curriculum sees how its drawn roads went, and while it is climbing (circuit families), the
+   * mean-fitness target cannot end the run; it applies again at the last step. Deterministic: it
+   * depends only on generations already scored. */
+  function beforeGeneration(schedule, tr) {
+    if (tr.generation > 0) schedule.observe(finishedShare(tr.results, schedule.fixed.length));
+    holdTarget(schedule, tr);
+  }
+
+  const heldTargets = new WeakMap(); // trainer → its own mean-fitness target
+
+  /** The mean-fitness target of tr, held off (Infinity) while the schedule is climbing. */
+  function holdTarget(schedule, tr) {
+    if (!heldTargets.has(tr)) heldTargets.set(tr, tr.ga.targetMeanFitness);
+    const target = schedule.climbing() ? Infinity : heldTargets.get(tr);
+    if (tr.ga.targetMeanFitness !== target) tr.ga = Object.assign({}, tr.ga, { targetMeanFitness: target });
+  }
+
   /** What fresh draws change in the trainer (trainer.js options): a generation's fitness is on its
    * own tracks, so "no new best for 15 generations" compares draws, not drivers — the stagnation
    * rule is off (the paper's cap and mean-fitness target stay) — and the best of every generation
@@ -143,5 +204,17 @@
     return fresh > 0 ? { stagnationLimit: Infinity, keepGenerationBests: true } : {};
   }
 
-  return { DEFAULTS, MIXES, HELD_OUT, DRAW_FAMILIES, freshSeeds, familyOf, createSchedule, trainerOptions };
+  return {
+    DEFAULTS,
+    MIXES,
+    HELD_OUT,
+    DRAW_FAMILIES,
+    freshSeeds,
+    familyOf,
+    createSchedule,
+    trainerOptions,
+    finishedShare,
+    beforeGeneration,
+    holdTarget,
+  };
 });

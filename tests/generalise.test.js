@@ -5,6 +5,7 @@ const test = require('node:test');
 const assert = require('node:assert/strict');
 const network = require('../network.js');
 const road = require('../road.js');
+const car = require('../car.js');
 const trainer = require('../trainer.js');
 const trackgen = require('../eval/trackgen.js');
 const curriculum = require('../eval/curriculum.js');
@@ -46,6 +47,47 @@ test('a schedule keeps the fixed roads first, draws per generation, and chooses 
   assert.equal(s.selectionRoads().length, 5);
   assert.equal(s.selectionRoads(), s.selectionRoads(), 'built once');
   assert.throws(() => curriculum.createSchedule(fixed, { fresh: -1 }), /fresh must be/);
+});
+
+test('a competence curriculum of circuit families: busier draws once a generation finishes enough', () => {
+  const s = curriculum.createSchedule([], { fresh: 3, seed: 2, families: ['circuits', 'busy'], rise: 0.8 });
+  assert.equal(s.family(), 'circuits');
+  assert.equal(s.climbing(), true);
+  assert.ok(s.roadsFor(0).every((r) => /^gen-\d+$/.test(r.file)));
+  assert.ok(s.selectionRoads().every((r) => /^busy-\d+$/.test(r.file)), 'the final choice is made at the last step');
+  s.observe(0.79);
+  assert.equal(s.family(), 'circuits', 'below the rise share: the family stays');
+  s.observe(0.8);
+  assert.deepEqual([s.family(), s.climbing()], ['busy', false]);
+  const seeds = (roads) => roads.map((r) => r.file.split('-')[1]);
+  const plain = curriculum.createSchedule([], { fresh: 3, seed: 2 });
+  assert.deepEqual(seeds(s.roadsFor(5)), seeds(plain.roadsFor(5)), 'the same seeds: only the family differs');
+  const bad = [
+    [{ fresh: 2, families: ['circuits', 'nope'] }, /families must be a list of circuit families/],
+    [{ fresh: 2, families: ['circuits', 'dense'] }, /families must be a list/], // the held-out family
+    [{ fresh: 0, families: ['circuits', 'busy'] }, /need fresh draws/],
+    [{ fresh: 2, families: ['busy'], family: 'three' }, /give one of them/],
+    [{ fresh: 2, families: ['circuits', 'busy'], map: nodeio.loadMap('helsinki') }, /not a city map/],
+  ];
+  for (const [o, message] of bad) assert.throws(() => curriculum.createSchedule([], o), message);
+});
+
+test('while a curriculum of circuit families climbs, the mean-fitness target cannot end the run', () => {
+  const roads = [straightRoad()];
+  const tr = trainer.createTrainer(roads, { seed: 1, populationSize: 6, targetMeanFitness: -1000, maxGenerations: 5 });
+  const s = curriculum.createSchedule(roads, { fresh: 1, seed: 1, families: ['circuits', 'busy'], rise: 1 });
+  curriculum.beforeGeneration(s, tr);
+  trainer.setRoads(tr, s.roadsFor(0));
+  trainer.step(tr);
+  assert.equal(tr.stopped, '', 'a target every population meets is held off at the first step');
+  for (const st of tr.results[1].status.keys()) tr.results[1].status[st] = car.STATUS.FINISHED;
+  curriculum.beforeGeneration(s, tr); // every car finished its drawn circuit: up to busy, the last step
+  assert.equal(s.family(), 'busy');
+  trainer.setRoads(tr, s.roadsFor(1));
+  trainer.step(tr);
+  assert.equal(tr.stopped, 'target', 'at the last step the target applies again');
+  const share = curriculum.finishedShare([{ status: [1, 1] }, { status: Uint8Array.of(car.STATUS.FINISHED, 0) }], 1);
+  assert.equal(share, 0.5, 'the drawn roads only (from road 1 on)');
 });
 
 test('city draws with more traffic are named so that a worker rebuilds the same route by name', () => {

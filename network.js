@@ -184,6 +184,9 @@
       fail('sensor.route', `expected true or false, got ${shown(s.route)}`);
     if (s.speed !== undefined && typeof s.speed !== 'boolean')
       fail('sensor.speed', `expected true or false, got ${shown(s.speed)}`);
+    if (s.occlude !== undefined && typeof s.occlude !== 'boolean')
+      fail('sensor.occlude', `expected true or false, got ${shown(s.occlude)}`);
+    if (s.occlude && !s.split) fail('sensor.occlude', 'is about split rays\' object readings: it needs "split": true');
     const perRay = s.split ? 2 : 1;
     const routeInputs = s.route ? 2 : 0; // sensor.ROUTE_AHEAD_PX: network.js imports no sensor
     const speedInputs = s.speed ? 1 : 0;

@@ -13,6 +13,9 @@
     // beyond the paper (opt-in): each ray gives two readings, the nearest border and the nearest
     // obstacle or vehicle, so a network of 2 × rayCount inputs can tell a bend's wall from a block
     split: false,
+    // with split: an object reading stops at a border (a wall hides what is behind it; a barrier
+    // closing a side street does not); without it, the object readings see through walls
+    occlude: false,
     // beyond the paper (opt-in): two more inputs after the rays, the bearings of the route ahead
     // (simulation.js routeReadings), so the car knows which way the route turns before it sees it
     route: false,
@@ -38,6 +41,8 @@
     if (typeof o.split !== 'boolean') throw new Error(`sensor.split must be true or false, got ${o.split}`);
     if (typeof o.route !== 'boolean') throw new Error(`sensor.route must be true or false, got ${o.route}`);
     if (typeof o.speed !== 'boolean') throw new Error(`sensor.speed must be true or false, got ${o.speed}`);
+    if (typeof o.occlude !== 'boolean') throw new Error(`sensor.occlude must be true or false, got ${o.occlude}`);
+    if (o.occlude && !o.split) throw new Error('sensor.occlude needs sensor.split (it is about the object readings)');
     const n = o.rayCount;
     const cosRel = new Float64Array(n);
     const sinRel = new Float64Array(n);
@@ -51,6 +56,7 @@
     const s = {
       rayCount: n,
       split: o.split,
+      occlude: o.occlude,
       route: o.route,
       speed: o.speed,
       routeBase: rayInputs, // where a car's route readings start among its inputs
@@ -74,6 +80,7 @@
     out.mu = s.mu;
     out.sigma = s.sigma;
     if (s.split) out.split = true; // written only when on: the paper's brains keep their files
+    if (s.occlude) out.occlude = true;
     if (s.route) out.route = true;
     if (s.speed) out.speed = true;
     return out;
@@ -105,8 +112,9 @@
     const split = meta.split === true;
     const route = meta.route === true;
     const speed = meta.speed === true;
+    const occlude = meta.occlude === true;
     const { rayCount, rayLengthPx, raySpreadRad } = meta;
-    return { rayCount, rayLengthPx, raySpreadRad, split, route, speed };
+    return { rayCount, rayLengthPx, raySpreadRad, split, occlude, route, speed };
   }
 
   /** Casts the fan of car i (pose from the cars arrays: x, y and the heading's sin / cos).
@@ -321,6 +329,7 @@
       const rx = -(sn * s.cosRel[r] + cs * s.sinRel[r]) * L;
       const ry = -(cs * s.cosRel[r] - sn * s.sinRel[r]) * L;
       let wall = 1;
+      let border = 1; // the nearest border proper (not a barrier): what hides the things behind it
       let thing = 1;
       let thingKind = 0;
       for (let c = 0, w = 0; c < e; c++, w += 4) {
@@ -332,7 +341,14 @@
             thing = t;
             thingKind = seg < 0 ? 3 : 2;
           }
-        } else if (t < wall) wall = t;
+        } else {
+          if (t < wall) wall = t;
+          if (segKind[seg] === 0 && t < border) border = t;
+        }
+      }
+      if (s.occlude && thing > border) {
+        thing = 1; // behind a wall: not seen (a barrier hides nothing: it closes a street, it is no wall)
+        thingKind = 0;
       }
       out[w + r] = (wall * L - s.mu) / s.sigma; // Eq. 5, borders
       out[w + n + r] = (thing * L - s.mu) / s.sigma; // Eq. 5, obstacles and vehicles

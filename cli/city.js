@@ -81,6 +81,11 @@ const SPEC = [
     help: 'beyond the paper: each ray reads borders and obstacles/vehicles apart ([16-10-2]; sensor.js split)',
   },
   {
+    name: 'occlude',
+    type: 'bool',
+    help: 'with --split-rays: the object readings stop at a wall, not at a barrier (sensor.js occlude)',
+  },
+  {
     name: 'open',
     type: 'bool',
     help: 'issue 17: city routes on open streets (no barriers; the destination reached any way; wrong turns counted)',
@@ -160,6 +165,7 @@ const POOLS = Object.freeze({ test: ['test', 'heldout'], validation: ['validatio
 const sensorOf = (a) => ({
   rayCount: 8,
   split: !!a['split-rays'],
+  occlude: !!a.occlude,
   route: !!a['route-inputs'],
   speed: !!a['speed-input'],
 });

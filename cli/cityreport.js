@@ -225,6 +225,7 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
     a['route-inputs'] && '--route-inputs',
     a['speed-input'] && '--speed-input',
     a['split-rays'] && '--split-rays',
+    a.occlude && '--occlude',
     moreTraffic(a) && `--train-traffic ${a['train-traffic']}`,
     a.open && '--open',
     from && from !== 'circuits' && `--circuits-from ${from}`,

@@ -4,7 +4,8 @@ const assert = require('node:assert/strict');
 const sensor = require('../sensor.js');
 const simulation = require('../simulation.js');
 const car = require('../car.js');
-const { straightRoad } = require('./helpers.js');
+const road = require('../road.js');
+const { straightRoad, PLUS_MAP } = require('./helpers.js');
 
 function readingsAt(rd, x, y, angleRad, sensorOptions) {
   const s = sensor.createSensor(sensorOptions);
@@ -92,6 +93,30 @@ test('a split sensor reads borders and obstacles apart: the nearest of the two i
   for (let r = 0; r < 3; r++) assert.ok(Math.abs(dist[r] - plain.dist[r]) < 1e-9, `ray ${r}: the nearest of the two`);
 });
 
+/** Split readings of a 3-ray fan (left, ahead, right) at (x, y) heading up, in px: [walls…, objects…]. */
+function splitPx(rd, x, y, options) {
+  const s = sensor.createSensor(Object.assign({ rayCount: 3, split: true }, options));
+  const ep = simulation.createEpisode(rd, { count: 1, sensor: s, net: require('../network.js').createNetwork([6, 4, 2]) });
+  car.placeCar(ep.cars, 0, x, y, 0, ep.spec);
+  const out = new Float64Array(6);
+  sensor.castRays(s, ep.world, ep.cars, 0, out, 0);
+  return Array.from(out, (v) => Math.round((v * 75 + 75) * 10) / 10); // Eq. 5 undone
+}
+
+test('occlude: a split sensor no longer sees objects through a wall, and still sees them past a barrier', () => {
+  // a block 110 px left of the centre line, behind the left border at 50 px
+  const rd = straightRoad({ obstacles: [{ along: 500, offsetPx: -110, w: 20, h: 20 }] });
+  assert.deepEqual(splitPx(rd, 0, -500), [50, 150, 50, 100, 150, 150], 'without occlude: seen through the wall');
+  assert.deepEqual(splitPx(rd, 0, -500, { occlude: true }), [50, 150, 50, 150, 150, 150], 'with it: hidden');
+  // the plus junction, side streets closed by barriers 60 px right; a traffic car standing in the east street
+  const data = Object.assign({}, PLUS_MAP, { traffic: [{ from: 2, to: 4, along: 1400, speed: 0 }] });
+  const plus = road.buildRoad(data, 'plus.json');
+  assert.deepEqual(splitPx(plus, 0, -30, { occlude: true }), [60, 150, 60, 150, 150, 75], 'seen past the barrier');
+  assert.throws(() => sensor.createSensor({ occlude: true }), /sensor\.occlude needs sensor\.split/);
+  assert.equal(sensor.sensorSettings(sensor.createSensor({ split: true, occlude: true })).occlude, true);
+  assert.equal(sensor.sensorSettings(sensor.createSensor({ split: true })).occlude, undefined, 'written only when on');
+});
+
 test('a split sensor needs a network of two inputs per ray, and a brain file says so', () => {
   const network = require('../network.js');
   const rd = straightRoad();
@@ -106,4 +131,12 @@ test('a split sensor needs a network of two inputs per ray, and a brain file say
   const wrong = Object.assign({}, file, { sensor: Object.assign({}, file.sensor, { split: false }) });
   assert.throws(() => network.fromJSON(wrong, 'wrong.json'), /sensor\.rayCount/);
   assert.throws(() => sensor.createSensor({ split: 'yes' }), /split must be true or false/);
+  const occluded = Object.assign({}, file, { sensor: Object.assign({}, file.sensor, { occlude: true }) });
+  assert.equal(network.fromJSON(occluded, 'occluded.json').meta.sensor.occlude, true);
+  const bad = (sensorPatch, re) => {
+    const f = Object.assign({}, file, { sensor: Object.assign({}, file.sensor, sensorPatch) });
+    assert.throws(() => network.fromJSON(f, 'bad.json'), re);
+  };
+  bad({ occlude: 'yes' }, /bad\.json: sensor\.occlude: expected true or false, got "yes"/);
+  bad({ occlude: true, split: false, rayCount: 16 }, /bad\.json: sensor\.occlude: .*needs "split": true/);
 });

@@ -96,7 +96,8 @@ test('a split sensor reads borders and obstacles apart: the nearest of the two i
 /** Split readings of a 3-ray fan (left, ahead, right) at (x, y) heading up, in px: [walls…, objects…]. */
 function splitPx(rd, x, y, options) {
   const s = sensor.createSensor(Object.assign({ rayCount: 3, split: true }, options));
-  const ep = simulation.createEpisode(rd, { count: 1, sensor: s, net: require('../network.js').createNetwork([6, 4, 2]) });
+  const net = require('../network.js').createNetwork([6, 4, 2]);
+  const ep = simulation.createEpisode(rd, { count: 1, sensor: s, net });
   car.placeCar(ep.cars, 0, x, y, 0, ep.spec);
   const out = new Float64Array(6);
   sensor.castRays(s, ep.world, ep.cars, 0, out, 0);

@@ -76,6 +76,14 @@ const SPEC = [
     help: 'beyond the paper: brains that also read their own speed (sensor.js speed), one input more',
   },
   {
+    name: 'rays',
+    type: 'int',
+    def: 8,
+    min: 1,
+    max: 64,
+    help: "rays in the fan (the paper's 8; beyond it, 9 puts one straight ahead: sensor.js), the network's inputs",
+  },
+  {
     name: 'split-rays',
     type: 'bool',
     help: 'beyond the paper: each ray reads borders and obstacles/vehicles apart ([16-10-2]; sensor.js split)',
@@ -163,7 +171,7 @@ const POOLS = Object.freeze({ test: ['test', 'heldout'], validation: ['validatio
 /** The brains' sensor and network: the paper's 8 rays and [8-10-2], or with --split-rays,
  * --route-inputs and --speed-input the inputs that sensor gives. */
 const sensorOf = (a) => ({
-  rayCount: 8,
+  rayCount: a.rays,
   split: !!a['split-rays'],
   occlude: !!a.occlude,
   route: !!a['route-inputs'],

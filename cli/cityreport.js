@@ -224,6 +224,7 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
     sigma !== undefined && sigma !== trainer.DEFAULTS.initSigma && `--init-sigma ${sigma}`,
     a['route-inputs'] && '--route-inputs',
     a['speed-input'] && '--speed-input',
+    a.rays !== undefined && a.rays !== 8 && `--rays ${a.rays}`,
     a['split-rays'] && '--split-rays',
     a.occlude && '--occlude',
     moreTraffic(a) && `--train-traffic ${a['train-traffic']}`,

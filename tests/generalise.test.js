@@ -5,6 +5,8 @@ const test = require('node:test');
 const assert = require('node:assert/strict');
 const network = require('../network.js');
 const road = require('../road.js');
+const sensor = require('../sensor.js');
+const simulation = require('../simulation.js');
 const car = require('../car.js');
 const trainer = require('../trainer.js');
 const trackgen = require('../eval/trackgen.js');
@@ -239,6 +241,26 @@ test('diagnose: a narrow block dead ahead falls between the two middle rays and 
   assert.equal(r.cause, 'crash: obstacle seen late');
   assert.ok([3, 4].includes(r.hit.ray), `ray ${r.hit.ray}`);
   assert.ok(Math.abs(r.hit.seenDistPx - 20 / Math.tan((Math.PI / 7) / 2)) < 5, `${r.hit.seenDistPx}`);
+});
+
+test('a car straight ahead in the lane hides between the middle rays until 40 px behind it; a ninth ray sees it', () => {
+  // the 30 px wide car's tail is seen by the ±12.9° rays only once it is 15 / tan(12.9°) = 65.7 px from the
+  // sensing car's centre: 90.7 px centre to centre (its half-length 25 px), a gap of 40.7 px between them
+  const firstSeen = (rays) => {
+    for (let gap = 150; gap >= 0; gap--) {
+      const rd = straightRoad({ traffic: [{ along: 500 + gap, lane: 0, speed: 0 }] });
+      const s = sensor.createSensor({ rayCount: rays });
+      const net = network.createNetwork([rays, 4, 2]);
+      const ep = simulation.createEpisode(rd, { count: 1, sensor: s, net });
+      car.placeCar(ep.cars, 0, ep.world.trafficX[0], -500, 0, ep.spec);
+      const kinds = new Uint8Array(rays);
+      sensor.castRays(s, ep.world, ep.cars, 0, new Float64Array(rays), 0, new Float64Array(rays), kinds);
+      if (kinds.includes(3)) return gap;
+    }
+    return null;
+  };
+  assert.equal(firstSeen(8), 90);
+  assert.equal(firstSeen(9), 150, 'a ray straight ahead already sees it 150 px ahead, where the scan starts');
 });
 
 test('diagnose: a parked car stalls; one steering hard leaves the road on that side', () => {

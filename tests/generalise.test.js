@@ -243,7 +243,7 @@ test('diagnose: a narrow block dead ahead falls between the two middle rays and 
   assert.ok(Math.abs(r.hit.seenDistPx - 20 / Math.tan((Math.PI / 7) / 2)) < 5, `${r.hit.seenDistPx}`);
 });
 
-test('a car straight ahead in the lane hides between the middle rays until 40 px behind it; a ninth ray sees it', () => {
+test('a car dead ahead in its lane hides between the middle rays until 40 px behind it; a ninth ray sees it', () => {
   // the 30 px wide car's tail is seen by the ±12.9° rays only once it is 15 / tan(12.9°) = 65.7 px from the
   // sensing car's centre: 90.7 px centre to centre (its half-length 25 px), a gap of 40.7 px between them
   const firstSeen = (rays) => {

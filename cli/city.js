@@ -84,6 +84,14 @@ const SPEC = [
     help: "rays in the fan (the paper's 8; beyond it, 9 puts one straight ahead: sensor.js), the network's inputs",
   },
   {
+    name: 'ray-spread',
+    type: 'number',
+    def: 180,
+    min: 0,
+    max: 360,
+    help: 'degrees between the outermost rays (the paper does not say; 180 is the default: sensor.js)',
+  },
+  {
     name: 'split-rays',
     type: 'bool',
     help: 'beyond the paper: each ray reads borders and obstacles/vehicles apart ([16-10-2]; sensor.js split)',
@@ -172,6 +180,7 @@ const POOLS = Object.freeze({ test: ['test', 'heldout'], validation: ['validatio
  * --route-inputs and --speed-input the inputs that sensor gives. */
 const sensorOf = (a) => ({
   rayCount: a.rays,
+  raySpreadRad: (a['ray-spread'] * Math.PI) / 180,
   split: !!a['split-rays'],
   occlude: !!a.occlude,
   route: !!a['route-inputs'],

@@ -124,7 +124,7 @@ function extraText(a, extra) {
     L.push(`- ${places[where]}: ${parts.join(', ')}`);
   }
   if (!extra.races) {
-    const paper = "it races the paper's [8-10-2] car and 8 rays; these brains read more";
+    const paper = "it races the page's [8-10-2] car, 8 rays over 180°; these brains sense otherwise";
     const why = a.open ? 'it races on corridors' : paper;
     L.push('', `Race mode: not run (${why}).`);
     return L.join('\n') + '\n';
@@ -225,6 +225,7 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
     a['route-inputs'] && '--route-inputs',
     a['speed-input'] && '--speed-input',
     a.rays !== undefined && a.rays !== 8 && `--rays ${a.rays}`,
+    a['ray-spread'] !== undefined && a['ray-spread'] !== 180 && `--ray-spread ${a['ray-spread']}`,
     a['split-rays'] && '--split-rays',
     a.occlude && '--occlude',
     moreTraffic(a) && `--train-traffic ${a['train-traffic']}`,

@@ -87,6 +87,19 @@ const CONFIGS = Object.freeze({
     tracks: nodeio.DEFAULT_CURRICULUM.join(','),
     fresh: 8,
   },
+  'rays9-fresh': {
+    label: 'beyond the paper: [9-10-2], a ninth ray straight ahead, fresh draws',
+    shape: '9-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+  'spread90-fresh': {
+    label: "paper's [8-10-2], its 8 rays over 90° instead of 180° (the paper gives no angle), fresh draws",
+    shape: '8-10-2',
+    spreadDeg: 90,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
   'route-fresh': {
     label: 'beyond the paper: route inputs [10-10-2], the bearings of the route ahead, fresh draws',
     shape: '10-10-2',
@@ -163,8 +176,9 @@ async function runSeed(c, k, pools, generations) {
   opts.collisionFeedback = c.collisionFeedback || 'auto';
   if (c.targetMeanFitness !== undefined) opts.targetMeanFitness = c.targetMeanFitness;
   if (c.families) Object.assign(opts, { families: c.families, rise: c.rise });
-  if (c.split || c.route || c.speed)
+  if (c.split || c.route || c.speed || c.spreadDeg)
     opts.sensor = { rayCount: 8, split: !!c.split, route: !!c.route, speed: !!c.speed };
+  if (c.spreadDeg) opts.sensor.raySpreadRad = (c.spreadDeg * Math.PI) / 180;
   const t0 = Date.now();
   let { tr, best, brain } = await trainToStop(roads, opts, pools.workers);
   let stages = tr.generation;

@@ -100,6 +100,20 @@ const CONFIGS = Object.freeze({
     tracks: nodeio.DEFAULT_CURRICULUM.join(','),
     fresh: 8,
   },
+  'spread60-fresh': {
+    label: "paper's [8-10-2], its 8 rays over 60°, fresh draws",
+    shape: '8-10-2',
+    spreadDeg: 60,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+  'spread120-fresh': {
+    label: "paper's [8-10-2], its 8 rays over 120°, fresh draws",
+    shape: '8-10-2',
+    spreadDeg: 120,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
   'route-fresh': {
     label: 'beyond the paper: route inputs [10-10-2], the bearings of the route ahead, fresh draws',
     shape: '10-10-2',

@@ -38,6 +38,9 @@
     // px between racers on the real race's starting grid (a car is 50 px long; at 60 px, 37 of 60
     // racers on validation routes were out by hitting another, at 150 px 10: docs/navigate.md)
     gridGapPx: 150,
+    // rad between the outermost rays of every racer's fan (a race shares one sensor): the page's
+    // 180°, or the angle the racers were trained with (cli/city.js --ray-spread)
+    raySpreadRad: sensor.DEFAULTS.raySpreadRad,
   });
 
   const ROUTE_SHAPE = Object.freeze([10, 10, 2]); // the real race's network: 8 rays + 2 route readings
@@ -70,15 +73,18 @@
 
   /** Can a brain of this network shape and sensor (a brain file's sensor settings, or a sensor;
    * unset fields are the paper's) race? A race drives every racer as the paper's [8-10-2] car with
-   * the paper's 8 rays (sensor.js DEFAULTS), so a brain trained on another sensor — split rays,
-   * route inputs, other rays of the same count of inputs — cannot. */
-  function canRace(shape, s) {
+   * the paper's 8 rays (sensor.js DEFAULTS) over the race's spreadRad (default: DEFAULTS'), so a
+   * brain trained on another sensor — split rays, route inputs, another fan — cannot. */
+  function canRace(shape, s, spreadRad) {
     if (shape.join('-') !== '8-10-2') return false;
-    if (!s) return true;
     const d = sensor.DEFAULTS;
-    const same = (v, def) => v === undefined || Math.abs(v - def) < 1e-9;
-    return !s.split && !s.route && same(s.rayCount, d.rayCount) && same(s.rayLengthPx, d.rayLengthPx) &&
-      same(s.raySpreadRad, d.raySpreadRad);
+    const spread = spreadRad === undefined ? DEFAULTS.raySpreadRad : spreadRad;
+    const same = (v, want) => Math.abs(v - want) < 1e-9;
+    const set = s || {}; // unset fields are the paper's
+    const rays = set.rayCount === undefined ? d.rayCount : set.rayCount;
+    const length = set.rayLengthPx === undefined ? d.rayLengthPx : set.rayLengthPx;
+    const fan = set.raySpreadRad === undefined ? d.raySpreadRad : set.raySpreadRad;
+    return !set.split && !set.route && rays === d.rayCount && same(length, d.rayLengthPx) && same(fan, spread);
   }
 
   /** Can a brain of this shape and sensor race in a real race? The paper's racers (canRace) and
@@ -159,7 +165,7 @@
     const rd = road.buildRoad(data, `${mapData.name} race`);
     const net = network.createNetwork(o.open ? ROUTE_SHAPE : [8, 10, 2]);
     const genomes = raceGenomes(racers, net, o.open);
-    const sens = sensor.createSensor({ route: o.open });
+    const sens = sensor.createSensor({ route: o.open, raySpreadRad: o.raySpreadRad });
     const settings = { count: racers.length, net, sensor: sens, dropoutP: 0, stallSteps: o.stallSteps };
     const ep = simulation.createEpisode(rd, Object.assign(settings, { solidCars: o.open }));
     simulation.resetEpisode(

@@ -212,7 +212,8 @@ function trendText(runs, k) {
 /** Did the run draw its training routes with more traffic than the route pools' own (--train-traffic)? */
 const moreTraffic = (a) => a['train-traffic'] !== undefined && a['train-traffic'] !== cityroutes.DEFAULTS.traffic;
 
-function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
+/** The command line that repeats the run: every size and feedback flag, and each option that is not its default. */
+function commandOf(a) {
   const stall = a['stall-is-crash'] === 'no' ? ' --stall-is-crash no' : '';
   const flags = `--crash-penalty ${a['crash-penalty']} --near-miss-weight ${a['near-miss-weight']}${stall}`;
   const size =
@@ -234,7 +235,11 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
     a['adversaries-from'] === 'circuits' && '--adversaries-from circuits',
     a['adversary-levels'] && `--adversary-levels ${a['adversary-levels']} --rise ${a.rise}`,
   ].filter(Boolean);
-  const command = ['node cli/city.js', size, flags, ...extras].join(' ');
+  return ['node cli/city.js', size, flags, ...extras].join(' ');
+}
+
+function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
+  const command = commandOf(a);
   const machine = `${os.cpus()[0].model.trim()} (${os.cpus().length} cores) · Node ${process.version}`;
   const stalls = a['stall-is-crash'] === 'yes' ? ', also for a car that stalls' : ', not for a car that stalls';
   const feedback = `crash ${a['crash-penalty']} points${stalls}, near-miss weight ${a['near-miss-weight']}`;

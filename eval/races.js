@@ -40,6 +40,7 @@
       const seed = first + 500000 + k; // routes of the pool that the metrics' first routes do not use
       const pick = cityroutes.pickRoute(mapData, seed);
       const settings = { seed, adversaries: o.adversaries, maxSteps: o.maxSteps, open: o.open };
+      if (o.raySpreadRad !== undefined) settings.raySpreadRad = o.raySpreadRad; // the racers' fan
       const rows = runRace(mapData, pick.from, pick.to, racers, settings);
       const outcome = outcomeOf(rows, o);
       out.races.push({ seed, from: pick.from, to: pick.to, rows, outcome });

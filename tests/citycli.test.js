@@ -122,3 +122,15 @@ test('city.js --train-traffic: the city phases draw their routes with that many 
   const heldOut = /on 1 routes never trained on in the training area \(helsinki-r1000000 …\)/;
   assert.match(md, heldOut, 'held-out routes unchanged');
 });
+
+test('city.js --ray-spread 90: the brains are saved with that fan, and race mode races them with it', async () => {
+  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'city-spread-'));
+  const args = ['--seeds', '1', '--test', '1', '--generations', '1', '--workers', '1', '--races', '1', '--fresh', '1'];
+  const code = await quietMain(city.main, args.concat(['--ray-spread', '90', '--out', out]));
+  assert.equal(code, 0);
+  const brain = JSON.parse(fs.readFileSync(path.join(out, 'city-brain-1.json'), 'utf8'));
+  assert.equal(brain.sensor.raySpreadRad, Math.PI / 2);
+  const json = JSON.parse(fs.readFileSync(path.join(out, 'report.json'), 'utf8'));
+  assert.deepEqual([json.races.test.races, json.races.test.runs], [1, 1], 'raced, with the fan they were trained with');
+  assert.match(fs.readFileSync(path.join(out, 'report.md'), 'utf8'), /--ray-spread 90/);
+});

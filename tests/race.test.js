@@ -105,4 +105,18 @@ test('only brains of the paper\'s network and sensor can race: split rays, route
   assert.equal(race.canRace([8, 10, 2], sensor.createSensor({ rayCount: 6, route: true })), false);
   assert.equal(race.canRace([8, 10, 2], Object.assign({}, paper, { rayLengthPx: 200 })), false);
   assert.equal(race.canRace([16, 10, 2], sensor.createSensor({ split: true })), false);
+  // a fan of another angle races only in a race of that fan (cli/city.js --ray-spread), all racers alike
+  const narrow = Object.assign({}, paper, { raySpreadRad: Math.PI / 2 });
+  assert.equal(race.canRace([8, 10, 2], narrow), false, "not in the page's race");
+  assert.equal(race.canRace([8, 10, 2], narrow, Math.PI / 2), true);
+  assert.equal(race.canRace([8, 10, 2], paper, Math.PI / 2), false);
+  assert.equal(race.canRace([8, 10, 2], undefined, Math.PI / 2), false, "a file without settings has the paper's fan");
+});
+
+test("a race's fan: its racers sense with the race's spread, and the default race is the page's", () => {
+  const sensor = require('../sensor.js');
+  const r = race.createRace(MAP, 3, 1, [{ name: 'a', genome: brain(3) }], { raySpreadRad: Math.PI / 2 });
+  assert.equal(r.ep.sensor.raySpreadRad, Math.PI / 2);
+  const plain = race.createRace(MAP, 3, 1, [{ name: 'a', genome: brain(3) }]);
+  assert.equal(plain.ep.sensor.raySpreadRad, sensor.DEFAULTS.raySpreadRad);
 });

@@ -246,10 +246,10 @@ test('diagnose: a narrow block dead ahead falls between the two middle rays and 
 test('a car dead ahead in its lane hides between the middle rays until 40 px behind it; a ninth ray sees it', () => {
   // the 30 px wide car's tail is seen by the ±12.9° rays only once it is 15 / tan(12.9°) = 65.7 px from the
   // sensing car's centre: 90.7 px centre to centre (its half-length 25 px), a gap of 40.7 px between them
-  const firstSeen = (rays) => {
-    for (let gap = 150; gap >= 0; gap--) {
+  const firstSeen = (rays, spreadDeg) => {
+    for (let gap = 200; gap >= 0; gap--) {
       const rd = straightRoad({ traffic: [{ along: 500 + gap, lane: 0, speed: 0 }] });
-      const s = sensor.createSensor({ rayCount: rays });
+      const s = sensor.createSensor({ rayCount: rays, raySpreadRad: ((spreadDeg || 180) * Math.PI) / 180 });
       const net = network.createNetwork([rays, 4, 2]);
       const ep = simulation.createEpisode(rd, { count: 1, sensor: s, net });
       car.placeCar(ep.cars, 0, ep.world.trafficX[0], -500, 0, ep.spec);
@@ -260,7 +260,9 @@ test('a car dead ahead in its lane hides between the middle rays until 40 px beh
     return null;
   };
   assert.equal(firstSeen(8), 90);
-  assert.equal(firstSeen(9), 150, 'a ray straight ahead already sees it 150 px ahead, where the scan starts');
+  assert.equal(firstSeen(9), 174, 'a ray straight ahead sees its tail at the full 150 px reach');
+  // the classic course's 90° fan: the middle rays ±6.4°, the tail seen from 15 / tan(6.4°) = 133 px
+  assert.equal(firstSeen(8, 90), 158);
 });
 
 test('diagnose: a parked car stalls; one steering hard leaves the road on that side', () => {

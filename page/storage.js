@@ -55,6 +55,10 @@
         return s.split
           ? 'the brain reads borders and obstacles apart (split rays), the current sensor does not'
           : 'the brain has one reading per ray, the current sensor reads borders and obstacles apart';
+      if (!!s.occlude !== !!sensorSettings.occlude)
+        return s.occlude
+          ? "the brain's object readings stop at walls (occlude), the page's split rays see through them"
+          : "the brain's object readings see through walls, the current sensor's stop at them (occlude)";
       if (!!s.route !== !!sensorSettings.route)
         return s.route
           ? 'the brain also reads the route ahead (route inputs), the current sensor does not'

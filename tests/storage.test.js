@@ -197,7 +197,7 @@ test("the page's speed-input setting makes a [9-10-2] network reading its speed;
   assert.equal(settings.check(Object.assign({}, settings.DEFAULT_SETTINGS, old)).speedInput, false);
 });
 
-test('a brain whose split rays are occluded (city.js --occlude) is refused by the page, which has no such sensor', () => {
+test('a brain of occluded split rays (city.js --occlude) is refused by the page, which has no such sensor', () => {
   const split = Object.assign({}, settings.DEFAULT_SETTINGS, { sensorKind: 'split' });
   const sens = require('../sensor.js');
   const net = network.createNetwork([16, 10, 2]);
@@ -207,7 +207,8 @@ test('a brain whose split rays are occluded (city.js --occlude) is refused by th
   assert.match(storage.incompatibility(b, [16, 10, 2], settings.sensorOf(split)), /stop at walls \(occlude\)/);
   const plainFile = network.toJSON(net, new Float64Array(net.size), { sensor: { rayCount: 8, split: true } });
   const plain = network.fromJSON(plainFile, 'p');
-  assert.equal(storage.incompatibility(plain, [16, 10, 2], settings.sensorOf(split)), '', 'split rays as the page has them');
+  const fits = storage.incompatibility(plain, [16, 10, 2], settings.sensorOf(split));
+  assert.equal(fits, '', 'split rays as the page has them');
 });
 
 test("page settings naming an optimizer the page cannot run (bc, ppo: Node's) are refused, naming the field", () => {

@@ -7,11 +7,10 @@
  * of the training area, on routes in the held-out north of the map, and on held-out routes with adversaries
  * (their avoidance reported apart), and where each generation crashed (do later generations avoid
  * the zones where earlier ones crashed?). Writes report.md, report.json (cli/cityreport.js) and
- * the brains into --out. Node-only.
+ * the brains into --out; its options are cli/cityoptions.js. Node-only.
  */
 'use strict';
 const fs = require('fs');
-const os = require('os');
 const path = require('path');
 const cli = require('./flags.js');
 const nodeio = require('./nodeio.js');
@@ -22,172 +21,12 @@ const crashmap = require('../eval/crashmap.js');
 const { measureBrain } = require('../eval/measure.js');
 const references = require('../eval/references.js');
 const cityreport = require('./cityreport.js');
+const { SPEC, POOLS, sensorOf, brainShape, sensorMeta, adversaryLevels, checkOptions } = require('./cityoptions.js');
 const curriculum = require('../eval/curriculum.js');
 const diagnose = require('../eval/diagnose.js');
 const races = require('../eval/races.js');
 const race = require('../city/race.js');
-const cityroutes = require('../city/cityroutes.js');
 const network = require('../network.js');
-const sensor = require('../sensor.js');
-
-const SPEC = [
-  { name: 'map', type: 'string', def: 'helsinki', help: 'the city map (a track with a road graph)' },
-  { name: 'seeds', type: 'int', def: 3, min: 1, help: 'runs (seeds 1..N)' },
-  { name: 'routes', type: 'int', def: 8, min: 1, help: 'training routes (MAP:train:N), with --fresh 0' },
-  {
-    name: 'fresh',
-    type: 'int',
-    def: 8,
-    min: 0,
-    max: 1000,
-    help: 'circuits (phase 1) and training routes (city phases) drawn afresh every generation; 0: fixed lists',
-  },
-  { name: 'test', type: 'int', def: 30, min: 1, help: 'held-out routes of each kind (MAP:test:N and MAP:heldout:N)' },
-  {
-    name: 'pool',
-    type: 'string',
-    def: 'test',
-    choices: ['test', 'validation'],
-    help: 'held-out routes: validation (MAP:validation:N, MAP:validation-north:N) for design choices, test to report',
-  },
-  {
-    name: 'circuits-from',
-    type: 'string',
-    def: 'circuits',
-    choices: ['circuits', ...curriculum.DRAW_FAMILIES],
-    help: "phase 1's fresh draws: trackgen's default circuits, a family of it, or a mix (eval/curriculum.js)",
-  },
-  {
-    name: 'train-traffic',
-    type: 'int',
-    def: cityroutes.DEFAULTS.traffic,
-    min: cityroutes.DEFAULTS.traffic,
-    max: 50,
-    help: "traffic cars on every drawn training route of the city phases (held-out routes keep the pool's own)",
-  },
-  {
-    name: 'route-inputs',
-    type: 'bool',
-    help: 'beyond the paper: [10-10-2] brains that also read the bearings of the route ahead (sensor.js route)',
-  },
-  {
-    name: 'speed-input',
-    type: 'bool',
-    help: 'beyond the paper: brains that also read their own speed (sensor.js speed), one input more',
-  },
-  {
-    name: 'rays',
-    type: 'int',
-    def: 8,
-    min: 1,
-    max: 64,
-    help: "rays in the fan (the paper's 8; beyond it, 9 puts one straight ahead: sensor.js), the network's inputs",
-  },
-  {
-    name: 'ray-spread',
-    type: 'number',
-    def: 180,
-    min: 0,
-    max: 360,
-    help: 'degrees between the outermost rays (the paper does not say; 180 is the default: sensor.js)',
-  },
-  {
-    name: 'split-rays',
-    type: 'bool',
-    help: 'beyond the paper: each ray reads borders and obstacles/vehicles apart ([16-10-2]; sensor.js split)',
-  },
-  {
-    name: 'occlude',
-    type: 'bool',
-    help: 'with --split-rays: the object readings stop at a wall, not at a barrier (sensor.js occlude)',
-  },
-  {
-    name: 'open',
-    type: 'bool',
-    help: 'issue 17: city routes on open streets (no barriers; the destination reached any way; wrong turns counted)',
-  },
-  { name: 'generations', type: 'int', def: 75, min: 1, help: 'generation cap of each phase' },
-  {
-    name: 'adversaries',
-    type: 'int',
-    def: 2,
-    min: 1,
-    max: 3,
-    help: 'adversary level of the adversarial training and test routes (MAP:train:N:aL, MAP:test:N:aL)',
-  },
-  {
-    name: 'adversary-levels',
-    type: 'string',
-    help:
-      'the adversarial phase: a competence curriculum of levels, lowest first; the draws move up once a ' +
-      'generation finishes --rise of them, the brain is chosen at the last (default 1,…,--adversaries; ' +
-      'one level, e.g. 2: that level throughout)',
-  },
-  {
-    name: 'rise',
-    type: 'number',
-    def: curriculum.DEFAULTS.rise,
-    min: 0,
-    max: 1,
-    help: 'with --adversary-levels: share of the drawn routes finished before the next level',
-  },
-  {
-    name: 'adversaries-from',
-    type: 'string',
-    def: 'city',
-    choices: ['circuits', 'city'],
-    help: 'the adversarial phase starts from the city brain (collision feedback), or from the circuit brain',
-  },
-  {
-    name: 'crash-penalty',
-    type: 'number',
-    def: trainer.DEFAULTS.crashPenalty,
-    min: 0,
-    help: 'collision feedback: points taken for a crash',
-  },
-  {
-    name: 'near-miss-weight',
-    type: 'number',
-    def: trainer.DEFAULTS.nearMissWeight,
-    min: 0,
-    help: 'collision feedback: weight of the near-miss term',
-  },
-  {
-    name: 'stall-is-crash',
-    type: 'string',
-    def: 'yes',
-    choices: ['yes', 'no'],
-    help: 'collision feedback: a car that stalls pays the crash penalty too',
-  },
-  {
-    name: 'init-sigma',
-    type: 'number',
-    def: trainer.DEFAULTS.initSigma,
-    min: 0,
-    help: 'city phases: spread of the population round the circuit brain (Gaussian σ per gene)',
-  },
-  { name: 'races', type: 'int', def: 10, min: 1, max: 1000, help: 'race-mode races per pool, all seeds racing' },
-  { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
-  { name: 'out', type: 'string', def: path.join('reports', 'city'), help: 'folder for report.md and report.json' },
-  ...shards.SPEC,
-  { name: 'help', type: 'bool', help: 'show this help' },
-];
-
-// per --pool: the route pools of the training area and of the held-out north (city/cityroutes.js)
-const POOLS = Object.freeze({ test: ['test', 'heldout'], validation: ['validation', 'validation-north'] });
-
-/** The brains' sensor and network: the paper's 8 rays and [8-10-2], or with --split-rays,
- * --route-inputs and --speed-input the inputs that sensor gives. */
-const sensorOf = (a) => ({
-  rayCount: a.rays,
-  raySpreadRad: (a['ray-spread'] * Math.PI) / 180,
-  split: !!a['split-rays'],
-  occlude: !!a.occlude,
-  route: !!a['route-inputs'],
-  speed: !!a['speed-input'],
-});
-const brainShape = (a) => [sensor.createSensor(sensorOf(a)).inputs, 10, 2];
-const sensorMeta = (a) => sensor.sensorSettings(sensor.createSensor(sensorOf(a)));
 
 /** Evolves on roads (names) from an optional starting genome, with `fresh` draws per generation
  * (of circuits, or of the map's training routes when draw.map is given; eval/curriculum.js);
@@ -253,9 +92,7 @@ async function main(argv) {
     process.stdout.write(cli.help('city.js — Phase 2: urban driving on a real map, measured', usage, SPEC));
     return 0;
   }
-  adversaryLevels(a); // a bad list is refused before anything runs
-  if (a['train-traffic'] !== cityroutes.DEFAULTS.traffic && !a.fresh)
-    throw new cli.UsageError('--train-traffic needs fresh draws (--fresh above 0): the fixed routes keep their own');
+  checkOptions(a); // bad options are refused before anything runs
   nodeio.checkWritable(path.join(a.out, 'report.json')); // before the run, not after it
   const t0 = Date.now();
   const open = a.open ? ':open' : '';
@@ -311,25 +148,6 @@ function afterTraining(a, runs, testRoads) {
     raceRuns[place] = { finished: r.finished, runs: r.runs, byRacer: r.byRacer, races: r.races.length };
   });
   return { causes, races: raceRuns };
-}
-
-/** --adversary-levels as a list, checked: ascending, ending at --adversaries. Unset, it is filled
- * into `a` as 1, …, --adversaries with fresh draws (so the report names the levels it used); with
- * fixed routes (--fresh 0) it stays unset and the list is null: --adversaries alone. */
-function adversaryLevels(a) {
-  if (a['adversary-levels'] === undefined) {
-    if (!a.fresh) return null;
-    a['adversary-levels'] = Array.from({ length: a.adversaries }, (_, k) => k + 1).join(',');
-  }
-  const levels = String(a['adversary-levels']).split(',').map((x) => Number(x.trim()));
-  const ascending = levels.every((l, k) => Number.isInteger(l) && l >= 0 && l <= 3 && (k === 0 || l > levels[k - 1]));
-  if (!ascending || levels[levels.length - 1] !== a.adversaries)
-    throw new cli.UsageError(
-      `--adversary-levels ${a['adversary-levels']}: expected levels 0–3, ascending, ending at ` +
-        `--adversaries ${a.adversaries}`,
-    );
-  if (!a.fresh) throw new cli.UsageError('--adversary-levels needs fresh draws (--fresh above 0)');
-  return levels;
 }
 
 /** One seed: the circuit brain, the three city brains grown from it, and their metrics. */

@@ -99,6 +99,9 @@ test('city.js --adversary-levels: the adversarial phase draws at level 1, then 2
   assert.match(cli(['--adversary-levels', '1,2', '--fresh', '0']).stderr, /needs fresh draws/);
   assert.match(cli(['--train-traffic', '6', '--fresh', '0']).stderr, /--train-traffic needs fresh draws/);
   assert.equal(cli(['--train-traffic', '2']).status, 2, 'fewer than the routes own traffic is refused');
+  const occlude = cli(['--occlude']);
+  assert.equal(occlude.status, 2, occlude.stderr);
+  assert.match(occlude.stderr, /--occlude needs --split-rays/);
   // one level: that level throughout, from the circuit brain (the form before the curriculum)
   const one = path.join(out, 'one');
   const code1 = await quietMain(city.main, args.concat(['--adversary-levels', '2', '--adversaries-from', 'circuits',

@@ -215,6 +215,5 @@
     trainerOptions,
     finishedShare,
     beforeGeneration,
-    holdTarget,
   };
 });

@@ -200,6 +200,9 @@
     const spread = s.raySpreadRad;
     if (spread !== undefined && !(typeof spread === 'number' && spread >= 0 && spread <= 2 * Math.PI))
       fail('sensor.raySpreadRad', `expected an angle within 0..2π radians, got ${shown(spread)}`);
+    const focus = s.rayFocus;
+    if (focus !== undefined && !(typeof focus === 'number' && focus >= 1 && focus <= 4))
+      fail('sensor.rayFocus', `expected a number within 1..4 (1: an even fan), got ${shown(focus)}`);
   }
 
   /** The metadata fields the page and the tools read (summaries, file names, --init). */

@@ -10,6 +10,10 @@
     rayCount: 8, // rays (Section 3.A: S = {s1 … s8})
     rayLengthPx: 150, // px, the classic course's reach
     raySpreadRad: Math.PI, // rad between the outermost rays, centred on the heading
+    // how the rays crowd to the heading: 1 spreads them evenly (the classic course's fan); beyond the
+    // paper (opt-in), γ > 1 puts ray r at (spread / 2) · sign(t) · |t|^γ, t = 1 − 2r / (n − 1), so
+    // the middle rays look nearly straight ahead while the outermost still look sideways
+    rayFocus: 1,
     // beyond the paper (opt-in): each ray gives two readings, the nearest border and the nearest
     // obstacle or vehicle, so a network of 2 × rayCount inputs can tell a bend's wall from a block
     split: false,
@@ -38,6 +42,8 @@
     if (!(o.rayLengthPx > 0)) throw new Error(`sensor.rayLengthPx must be positive, got ${o.rayLengthPx}`);
     if (!(o.raySpreadRad >= 0 && o.raySpreadRad <= 2 * Math.PI))
       throw new Error(`sensor.raySpreadRad must be within 0..2π, got ${o.raySpreadRad}`);
+    if (!(o.rayFocus >= 1 && o.rayFocus <= 4))
+      throw new Error(`sensor.rayFocus must be within 1..4, got ${o.rayFocus}`);
     if (typeof o.split !== 'boolean') throw new Error(`sensor.split must be true or false, got ${o.split}`);
     if (typeof o.route !== 'boolean') throw new Error(`sensor.route must be true or false, got ${o.route}`);
     if (typeof o.speed !== 'boolean') throw new Error(`sensor.speed must be true or false, got ${o.speed}`);
@@ -47,7 +53,7 @@
     const cosRel = new Float64Array(n);
     const sinRel = new Float64Array(n);
     for (let r = 0; r < n; r++) {
-      const a = n === 1 ? 0 : o.raySpreadRad / 2 - (o.raySpreadRad * r) / (n - 1);
+      const a = n === 1 ? 0 : rayAngle(o.raySpreadRad, o.rayFocus, r, n);
       cosRel[r] = Math.cos(a);
       sinRel[r] = Math.sin(a);
     }
@@ -64,6 +70,7 @@
       inputs: afterRoute + (o.speed ? 1 : 0), // the network's inputs: readings per car
       rayLengthPx: o.rayLengthPx,
       raySpreadRad: o.raySpreadRad,
+      rayFocus: o.rayFocus,
       mu: o.rayLengthPx / 2,
       sigma: o.rayLengthPx / 2, // Eq. 5
       cosRel,
@@ -74,11 +81,20 @@
     return s;
   }
 
+  /** Ray r's angle to the heading (rad, left positive) in a fan of n ≥ 2 rays. An even fan
+   * (focus 1) keeps the formula the brains were trained with, bit for bit. */
+  function rayAngle(spread, focus, r, n) {
+    if (focus === 1) return spread / 2 - (spread * r) / (n - 1);
+    const t = 1 - (2 * r) / (n - 1);
+    return (spread / 2) * Math.sign(t) * Math.pow(Math.abs(t), focus);
+  }
+
   /** The settings a brain file stores, and that must match to drive with it. */
   function sensorSettings(s) {
     const out = { rayCount: s.rayCount, rayLengthPx: s.rayLengthPx, raySpreadRad: s.raySpreadRad };
     out.mu = s.mu;
     out.sigma = s.sigma;
+    if (s.rayFocus !== 1) out.rayFocus = s.rayFocus; // written only when not even: the paper's brains keep their files
     if (s.split) out.split = true; // written only when on: the paper's brains keep their files
     if (s.occlude) out.occlude = true;
     if (s.route) out.route = true;
@@ -113,8 +129,8 @@
     const route = meta.route === true;
     const speed = meta.speed === true;
     const occlude = meta.occlude === true;
-    const { rayCount, rayLengthPx, raySpreadRad } = meta;
-    return { rayCount, rayLengthPx, raySpreadRad, split, occlude, route, speed };
+    const { rayCount, rayLengthPx, raySpreadRad, rayFocus } = meta;
+    return { rayCount, rayLengthPx, raySpreadRad, rayFocus, split, occlude, route, speed };
   }
 
   /** Casts the fan of car i (pose from the cars arrays: x, y and the heading's sin / cos).

@@ -41,6 +41,7 @@
     // rad between the outermost rays of every racer's fan (a race shares one sensor): the page's
     // 180°, or the angle the racers were trained with (cli/city.js --ray-spread)
     raySpreadRad: sensor.DEFAULTS.raySpreadRad,
+    rayFocus: sensor.DEFAULTS.rayFocus, // and how its rays crowd to the heading (sensor.js rayFocus)
   });
 
   const ROUTE_SHAPE = Object.freeze([10, 10, 2]); // the real race's network: 8 rays + 2 route readings
@@ -73,9 +74,10 @@
 
   /** Can a brain of this network shape and sensor (a brain file's sensor settings, or a sensor;
    * unset fields are the paper's) race? A race drives every racer as the paper's [8-10-2] car with
-   * the paper's 8 rays (sensor.js DEFAULTS) over the race's spreadRad (default: DEFAULTS'), so a
-   * brain trained on another sensor — split rays, route inputs, another fan — cannot. */
-  function canRace(shape, s, spreadRad) {
+   * the paper's 8 rays (sensor.js DEFAULTS) over the race's spreadRad, crowded by its focus
+   * (default: DEFAULTS'), so a brain trained on another sensor — split rays, route inputs, another
+   * fan — cannot. */
+  function canRace(shape, s, spreadRad, focus) {
     if (shape.join('-') !== '8-10-2') return false;
     const d = sensor.DEFAULTS;
     const spread = spreadRad === undefined ? DEFAULTS.raySpreadRad : spreadRad;
@@ -84,7 +86,10 @@
     const rays = set.rayCount === undefined ? d.rayCount : set.rayCount;
     const length = set.rayLengthPx === undefined ? d.rayLengthPx : set.rayLengthPx;
     const fan = set.raySpreadRad === undefined ? d.raySpreadRad : set.raySpreadRad;
-    return !set.split && !set.route && rays === d.rayCount && same(length, d.rayLengthPx) && same(fan, spread);
+    const crowd = set.rayFocus === undefined ? d.rayFocus : set.rayFocus;
+    const raceFocus = focus === undefined ? DEFAULTS.rayFocus : focus;
+    const sameFan = same(fan, spread) && same(crowd, raceFocus);
+    return !set.split && !set.route && rays === d.rayCount && same(length, d.rayLengthPx) && sameFan;
   }
 
   /** Can a brain of this shape and sensor race in a real race? The paper's racers (canRace) and
@@ -165,7 +170,7 @@
     const rd = road.buildRoad(data, `${mapData.name} race`);
     const net = network.createNetwork(o.open ? ROUTE_SHAPE : [8, 10, 2]);
     const genomes = raceGenomes(racers, net, o.open);
-    const sens = sensor.createSensor({ route: o.open, raySpreadRad: o.raySpreadRad });
+    const sens = sensor.createSensor({ route: o.open, raySpreadRad: o.raySpreadRad, rayFocus: o.rayFocus });
     const settings = { count: racers.length, net, sensor: sens, dropoutP: 0, stallSteps: o.stallSteps };
     const ep = simulation.createEpisode(rd, Object.assign(settings, { solidCars: o.open }));
     simulation.resetEpisode(

@@ -137,13 +137,13 @@ function afterTraining(a, runs, testRoads) {
         causes[where][c] = (causes[where][c] || 0) + v;
   }
   // race mode races the paper's car, on corridors
-  const spread = sensorOf(a).raySpreadRad; // a race shares one fan: the one these racers were trained with
-  if (a.open || !race.canRace(net.shape, sensorMeta(a), spread)) return { causes, races: null };
+  const { raySpreadRad, rayFocus } = sensorOf(a); // a race shares one fan: the one these racers were trained with
+  if (a.open || !race.canRace(net.shape, sensorMeta(a), raySpreadRad, rayFocus)) return { causes, races: null };
   const racers = runs.map((r, k) => ({ name: `city brain ${r.seed}`, genome: brains[k].genome }));
   const data = nodeio.loadMap(a.map).data;
   const raceRuns = {};
   POOLS[a.pool].forEach((pool, k) => {
-    const r = races.raceCheck(data, racers, { races: a.races, pool, raySpreadRad: spread });
+    const r = races.raceCheck(data, racers, { races: a.races, pool, raySpreadRad, rayFocus });
     const place = ['test', 'heldout'][k];
     raceRuns[place] = { finished: r.finished, runs: r.runs, byRacer: r.byRacer, races: r.races.length };
   });

@@ -74,6 +74,14 @@ const SPEC = [
     help: 'degrees between the outermost rays (the paper does not say; 180 is the default: sensor.js)',
   },
   {
+    name: 'ray-focus',
+    type: 'number',
+    def: 1,
+    min: 1,
+    max: 4,
+    help: 'beyond the paper: how the rays crowd to the heading (1 an even fan; 1.5: the middle two at ±4.9° of 180°)',
+  },
+  {
     name: 'split-rays',
     type: 'bool',
     help: 'beyond the paper: each ray reads borders and obstacles/vehicles apart ([16-10-2]; sensor.js split)',
@@ -163,6 +171,7 @@ const POOLS = Object.freeze({ test: ['test', 'heldout'], validation: ['validatio
 const sensorOf = (a) => ({
   rayCount: a.rays,
   raySpreadRad: (a['ray-spread'] * Math.PI) / 180,
+  rayFocus: a['ray-focus'],
   split: !!a['split-rays'],
   occlude: !!a.occlude,
   route: !!a['route-inputs'],

@@ -227,6 +227,7 @@ function commandOf(a) {
     a['speed-input'] && '--speed-input',
     a.rays !== undefined && a.rays !== 8 && `--rays ${a.rays}`,
     a['ray-spread'] !== undefined && a['ray-spread'] !== 180 && `--ray-spread ${a['ray-spread']}`,
+    a['ray-focus'] !== undefined && a['ray-focus'] !== 1 && `--ray-focus ${a['ray-focus']}`,
     a['split-rays'] && '--split-rays',
     a.occlude && '--occlude',
     moreTraffic(a) && `--train-traffic ${a['train-traffic']}`,

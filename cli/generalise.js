@@ -114,6 +114,20 @@ const CONFIGS = Object.freeze({
     tracks: nodeio.DEFAULT_CURRICULUM.join(','),
     fresh: 8,
   },
+  'focus15-fresh': {
+    label: "paper's [8-10-2], 8 rays over 180° crowded to the heading (focus 1.5: ±4.9°, ±25°, ±54°, ±90°)",
+    shape: '8-10-2',
+    focus: 1.5,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+  'focus2-fresh': {
+    label: "paper's [8-10-2], its 8 rays over 180° crowded to the heading (focus 2: ±1.8°, ±16°, ±46°, ±90°)",
+    shape: '8-10-2',
+    focus: 2,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
   'route-fresh': {
     label: 'beyond the paper: route inputs [10-10-2], the bearings of the route ahead, fresh draws',
     shape: '10-10-2',
@@ -190,9 +204,10 @@ async function runSeed(c, k, pools, generations) {
   opts.collisionFeedback = c.collisionFeedback || 'auto';
   if (c.targetMeanFitness !== undefined) opts.targetMeanFitness = c.targetMeanFitness;
   if (c.families) Object.assign(opts, { families: c.families, rise: c.rise });
-  if (c.split || c.route || c.speed || c.spreadDeg)
+  if (c.split || c.route || c.speed || c.spreadDeg || c.focus)
     opts.sensor = { rayCount: 8, split: !!c.split, route: !!c.route, speed: !!c.speed };
   if (c.spreadDeg) opts.sensor.raySpreadRad = (c.spreadDeg * Math.PI) / 180;
+  if (c.focus) opts.sensor.rayFocus = c.focus;
   const t0 = Date.now();
   let { tr, best, brain } = await trainToStop(roads, opts, pools.workers);
   let stages = tr.generation;

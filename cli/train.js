@@ -179,12 +179,14 @@ function startFrom(config, file, given) {
   const flags = [
     ['rayLengthPx', 'ray-length', (v) => v, 'px'],
     ['raySpreadRad', 'ray-spread', (v) => (v * 180) / Math.PI, '°'],
+    ['rayFocus', 'ray-focus', (v) => v, ''],
   ];
   for (const [key, flag, shown, unit] of flags) {
     if (s[key] === undefined || Math.abs(s[key] - config.sensor[key]) < 1e-9) continue;
+    const value = (v) => `${+shown(v).toFixed(6)}${unit ? ' ' + unit : ''}`;
     if (given && given.has(flag)) {
-      const brain = `${file} was trained with ${+shown(s[key]).toFixed(6)} ${unit} (sensor.${key})`;
-      const asked = `--${flag} asks for ${+shown(config.sensor[key]).toFixed(6)} ${unit}`;
+      const brain = `${file} was trained with ${value(s[key])} (sensor.${key})`;
+      const asked = `--${flag} asks for ${value(config.sensor[key])}`;
       throw new cli.UsageError(`--init: ${brain}, but ${asked}`);
     }
     config.sensor[key] = s[key]; // the brain's sensor, not the default

@@ -194,6 +194,14 @@ const SPEC = [
   { name: 'ray-length', type: 'number', def: sensor.DEFAULTS.rayLengthPx, min: 1, help: 'ray length, px' },
   { name: 'ray-spread', type: 'number', def: 180, min: 0, max: 360, help: 'angle between the outermost rays, degrees' },
   {
+    name: 'ray-focus',
+    type: 'number',
+    def: sensor.DEFAULTS.rayFocus,
+    min: 1,
+    max: 4,
+    help: 'beyond the paper: how the rays crowd to the heading (1 an even fan; 1.5: the middle two at ±4.9° of 180°)',
+  },
+  {
     name: 'init',
     type: 'string',
     help:
@@ -324,6 +332,7 @@ function configFrom(a) {
       rayCount: a.rays,
       rayLengthPx: a['ray-length'],
       raySpreadRad: (a['ray-spread'] * Math.PI) / 180,
+      rayFocus: a['ray-focus'],
       split,
       route,
       speed,

@@ -41,6 +41,7 @@
       const pick = cityroutes.pickRoute(mapData, seed);
       const settings = { seed, adversaries: o.adversaries, maxSteps: o.maxSteps, open: o.open };
       if (o.raySpreadRad !== undefined) settings.raySpreadRad = o.raySpreadRad; // the racers' fan
+      if (o.rayFocus !== undefined) settings.rayFocus = o.rayFocus;
       const rows = runRace(mapData, pick.from, pick.to, racers, settings);
       const outcome = outcomeOf(rows, o);
       out.races.push({ seed, from: pick.from, to: pick.to, rows, outcome });

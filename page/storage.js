@@ -72,6 +72,10 @@
         const now = deg(sensorSettings.raySpreadRad);
         return `the brain was trained with a ${deg(s.raySpreadRad)}° ray spread, the current sensor spreads ${now}°`;
       }
+      const focus = s.rayFocus === undefined ? 1 : s.rayFocus;
+      const nowFocus = sensorSettings.rayFocus === undefined ? 1 : sensorSettings.rayFocus;
+      if (Math.abs(focus - nowFocus) > 1e-9)
+        return `the brain's rays crowd to the heading with focus ${focus}, the current sensor's with ${nowFocus}`;
     }
     return '';
   }

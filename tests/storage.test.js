@@ -220,3 +220,15 @@ test("page settings naming an optimizer the page cannot run (bc, ppo: Node's) ar
   const cma = Object.assign({}, settings.DEFAULT_SETTINGS, { optimizer: 'cma-es' });
   assert.equal(settings.check(cma).optimizer, 'cma-es');
 });
+
+test('a brain of a focused fan (--ray-focus) is refused by the page, whose fan is even; an even one fits', () => {
+  const sens = require('../sensor.js');
+  const net = network.createNetwork([8, 10, 2]);
+  const page = settings.sensorOf(settings.DEFAULT_SETTINGS);
+  const brainOf = (focus) => {
+    const meta = { sensor: sens.sensorSettings(sens.createSensor({ rayFocus: focus })) };
+    return network.fromJSON(network.toJSON(net, new Float64Array(net.size), meta), 'focused.json');
+  };
+  assert.match(storage.incompatibility(brainOf(1.5), [8, 10, 2], page), /crowd to the heading with focus 1\.5, .* with 1$/);
+  assert.equal(storage.incompatibility(brainOf(1), [8, 10, 2], page), '');
+});

@@ -1,8 +1,9 @@
 /* eval/references.js — the controllers every learning result is shown beside, on the same routes:
  * its floor and its ceiling. parked (zero controls), random (a brain of random weights, Eq. 10,
  * one per route from the seed), blind (the scripted lane follower of optimizers/bc.js, blind to
- * obstacles and traffic: it keeps its lane and never brakes) and expert (the same follower with
- * the privilege of knowing where the obstacles are: it changes lane and brakes). DOM-free.
+ * obstacles and traffic: it keeps its lane and never brakes) and expert (eval/cityexpert.js: on
+ * circuits the same follower with the privilege of knowing where the obstacles are, so it changes
+ * lane and brakes; on a city route a planner that also knows where the traffic will be). DOM-free.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('eval/references', [
   'utils',
@@ -11,7 +12,8 @@
   'simulation',
   'optimizers/bc',
   'eval/metrics',
-], function (utils, network, sensor, simulation, bc, metrics) {
+  'eval/cityexpert',
+], function (utils, network, sensor, simulation, bc, metrics, cityexpert) {
   'use strict';
 
   const NAMES = Object.freeze(['parked', 'random', 'blind', 'expert']);
@@ -38,9 +40,10 @@
       const scripted = name === 'blind' || name === 'expert';
       if (scripted) ep.overrideIndex = 0; // the script drives, not the brain
       const rec = metrics.createRecorder(ep);
+      const script = name === 'blind' ? bc.expertControls : cityexpert.expertControls;
       const blind = { blind: name === 'blind' };
       while (ep.running > 0 && ep.time < ep.maxSteps) {
-        if (scripted) bc.expertControls(ep, 0, ep.override, 0, blind);
+        if (scripted) script(ep, 0, ep.override, 0, blind);
         simulation.stepEpisode(ep);
         metrics.observe(rec);
       }

@@ -14,7 +14,7 @@
   'genetic',
   'trainer',
   'controls',
-  'optimizers/bc',
+  'eval/cityexpert',
   'city/cityroutes',
   'eval/crashmap',
   'city/race',
@@ -28,7 +28,7 @@
   genetic,
   trainer,
   controls,
-  bc,
+  cityexpert,
   cityroutes,
   crashmap,
   race,
@@ -190,7 +190,8 @@
   }
 
   /** Switches mode: 'train', 'watch' (needs brain = network.fromJSON result), 'manual' (a person
-   * drives; the driving is recorded for behaviour cloning) or 'expert' (bc.js's scripted driver). */
+   * drives; the driving is recorded for behaviour cloning) or 'expert' (the privileged scripted
+   * driver: eval/cityexpert.js). */
   function setMode(s, mode, brain) {
     if (mode === 'watch') {
       if (!brain) throw new Error('watch mode needs a brain');
@@ -230,7 +231,7 @@
         for (let k = 0; k < ep.sensor.inputs; k++) s.demos.inputs.push(ep.readings[k]);
         s.demos.targets.push(ep.override[0], ep.override[1]);
       }
-    } else if (s.mode === 'expert') bc.expertControls(ep, 0, ep.override, 0);
+    } else if (s.mode === 'expert') cityexpert.expertControls(ep, 0, ep.override, 0);
     if (ep.running > 0 && ep.time < ep.maxSteps) {
       simulation.stepEpisode(ep);
       s.stepsDone += ep.running;

@@ -229,6 +229,7 @@ test('a brain of a focused fan (--ray-focus) is refused by the page, whose fan i
     const meta = { sensor: sens.sensorSettings(sens.createSensor({ rayFocus: focus })) };
     return network.fromJSON(network.toJSON(net, new Float64Array(net.size), meta), 'focused.json');
   };
-  assert.match(storage.incompatibility(brainOf(1.5), [8, 10, 2], page), /crowd to the heading with focus 1\.5, .* with 1$/);
+  const why = /crowd to the heading with focus 1\.5, .* with 1$/;
+  assert.match(storage.incompatibility(brainOf(1.5), [8, 10, 2], page), why);
   assert.equal(storage.incompatibility(brainOf(1), [8, 10, 2], page), '');
 });

@@ -119,13 +119,22 @@ function cityText(city) {
   if (!city) return [];
   if (city.error) return ['', `City: ${city.file}: ${city.error}.`];
   const L = ['', `## City routes (${city.map}, from \`${city.file}\`, ${city.seeds} seeds)`, ''];
-  L.push('Held-out routes, each brain alone; mean over the seeds and a bootstrap 95 % interval over the seeds:', '');
+  L.push(
+    'Held-out routes, each brain alone; mean over the seeds and a bootstrap 95 % interval over the seeds; ' +
+      'the reference controllers (in italics) once each, on the same routes:',
+    '',
+  );
   L.push('| brain | where | finished % | success % |', '|---|---|---:|---:|');
   for (const r of city.rows) {
     const name = (city.brains && city.brains[r.brain]) || CITY_BRAINS[r.brain] || r.brain;
     const what = `${name} | ${CITY_PLACES[r.where] || r.where}`;
     L.push(`| ${what} | ${ci(r.finished)} | ${ci(r.success)} |`);
   }
+  for (const [name, places] of Object.entries(city.references || {})) // the floor and the ceiling, one run each
+    for (const [where, s] of Object.entries(places)) {
+      const what = `*${references.TITLES[name] || name}* | ${CITY_PLACES[where] || where}`;
+      L.push(`| ${what} | ${f(s.finished)} | ${f(s.success)} |`);
+    }
   if (city.races) {
     L.push('', "Race mode (eval/races.js): every seed's city brain raced together on routes never trained on:", '');
     for (const [pool, r] of Object.entries(city.races))
@@ -157,7 +166,14 @@ function cityRows(file) {
       });
     }
   const brains = rep.brains || null; // older reports name no brains
-  return { file, map: rep.map, seeds: rep.seeds, brains, rows, races: rep.races || null, causes: rep.causes || null };
+  const refs = {}; // the floor and the ceiling: finished and success % of each reference at each place
+  for (const [name, places] of Object.entries(rep.references || {})) {
+    refs[name] = {};
+    for (const [where, r] of Object.entries(places))
+      refs[name][where] = { finished: r.finishRate, success: r.successRate };
+  }
+  const out = { file, map: rep.map, seeds: rep.seeds, brains, rows, references: refs };
+  return Object.assign(out, { races: rep.races || null, causes: rep.causes || null });
 }
 
-module.exports = { markdown, cityRows, show: f };
+module.exports = { markdown, cityRows, cityText, show: f };

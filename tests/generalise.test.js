@@ -407,3 +407,27 @@ test('npm run diagnose and npm run generalise end to end: counts add up, the rep
   assert.equal(unknown.status, 2);
   assert.match(unknown.stderr, /no configuration "nope"/);
 });
+
+test("npm run generalise's city section shows the reference controllers of the city report beside its brains", () => {
+  const fs = require('fs');
+  const os = require('os');
+  const path = require('path');
+  const { cityRows, cityText } = require('../cli/generalisereport.js');
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'genreport-'));
+  const file = path.join(dir, 'report.json');
+  const perSeed = [{ finishRate: 60, successRate: 80 }, { finishRate: 70, successRate: 85 }];
+  const ref = (finishRate, successRate) => ({ test: { finishRate, successRate }, heldout: { finishRate, successRate } });
+  const report = {
+    map: 'helsinki',
+    seeds: 2,
+    results: { city: { test: { perSeed }, heldout: { perSeed } } },
+    references: { parked: ref(0, 0), expert: ref(73.3, 88.9) },
+  };
+  fs.writeFileSync(file, JSON.stringify(report));
+  const text = cityText(cityRows(file)).join('\n');
+  assert.match(text, /\| \*privileged expert\* \| training area \| 73\.3 \| 88\.9 \|/);
+  assert.match(text, /\| \*privileged expert\* \| held-out north \| 73\.3 \| 88\.9 \|/);
+  assert.match(text, /\| \*parked car \(zero controls\)\* \| training area \| 0\.0 \| 0\.0 \|/);
+  assert.match(text, /collision feedback \(the shipped racers\) \| training area \| 65\.0 \[/);
+  fs.rmSync(dir, { recursive: true });
+});

@@ -416,7 +416,10 @@ test("npm run generalise's city section shows the reference controllers of the c
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'genreport-'));
   const file = path.join(dir, 'report.json');
   const perSeed = [{ finishRate: 60, successRate: 80 }, { finishRate: 70, successRate: 85 }];
-  const ref = (finishRate, successRate) => ({ test: { finishRate, successRate }, heldout: { finishRate, successRate } });
+  const ref = (finishRate, successRate) => {
+    const at = { finishRate, successRate };
+    return { test: at, heldout: at };
+  };
   const report = {
     map: 'helsinki',
     seeds: 2,

@@ -31,6 +31,15 @@ const SPEC = [
     choices: ['yes', 'no'],
     help: 'also drive the reference controllers (parked, random, blind lane follower, expert) on the same tracks',
   },
+  {
+    name: 'expert',
+    type: 'string',
+    def: 'follower',
+    choices: ['follower', 'planner'],
+    help:
+      "the expert reference on circuits: bc.js's lane follower, or the city routes' planner (eval/cityexpert.js), " +
+      'which also knows where the traffic will be',
+  },
   { name: 'json', type: 'bool', help: 'print one JSON object instead of the table' },
   { name: 'help', type: 'bool', help: 'show this help' },
 ];
@@ -54,9 +63,10 @@ function main(argv) {
   const unseen = nodeio.expandTracks(`dense:${a.episodes}`).map((n) => nodeio.loadTrack(n));
   const r = measureBrain(brain, roads);
   r.summary.trackAdaptation = measureBrain(brain, unseen).summary.successRate;
-  const refs = a.references === 'yes' ? references.measureAll(roads, { seed: 1, sensor: brain.meta.sensor }) : null;
+  const refOptions = { seed: 1, sensor: brain.meta.sensor, expert: a.expert };
+  const refs = a.references === 'yes' ? references.measureAll(roads, refOptions) : null;
   if (refs) {
-    const again = references.measureAll(unseen, { seed: 1, sensor: brain.meta.sensor });
+    const again = references.measureAll(unseen, refOptions);
     for (const n of references.NAMES) refs[n].summary.trackAdaptation = again[n].summary.successRate;
   }
   if (a.json) {
@@ -69,7 +79,10 @@ function main(argv) {
   process.stdout.write(`${a.brain} on ${where}\n\n${table(r)}`);
   if (refs) {
     const rows = [{ label: `the brain (${a.brain})`, summary: r.summary }];
-    for (const n of references.NAMES) rows.push({ label: references.TITLES[n], summary: refs[n].summary });
+    for (const n of references.NAMES) {
+      const label = n === 'expert' && a.expert === 'planner' ? 'privileged planner' : references.TITLES[n];
+      rows.push({ label, summary: refs[n].summary });
+    }
     process.stdout.write(`\nthe same tracks, beside its floor and ceiling (eval/references.js)\n${beside(rows)}`);
   }
   return 0;

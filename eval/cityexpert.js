@@ -6,8 +6,9 @@
  * horizonSteps with the car's own kinematics under its pure-pursuit steering, and drives the
  * first that meets nothing (or, when all do, the one that meets something last).
  * Elsewhere (circuits, the highway) the expert is optimizers/bc.js's lane follower: expertControls
- * picks the one for the road. Owns: that plan. DOM-free; reads the episode, writes only the two
- * controls it is given.
+ * picks the one for the road. The planner drives a road of lanes too (its own lane is then the
+ * nearest lane centre): `npm run evaluate -- --expert planner`. Owns: that plan. DOM-free; reads
+ * the episode, writes only the two controls it is given.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('eval/cityexpert', [
   'utils',
@@ -60,11 +61,27 @@
    * laneStepPx apart, to pass what is in its lane. */
   function lanesAt(rd, s, w, halfWidth, o) {
     const own = onewayAt(rd, s) ? 0 : w / 4;
+    return offsetsFrom(own, w, halfWidth, o);
+  }
+
+  /** Offsets across a road w px wide, nearest `own` first (see lanesAt). */
+  function offsetsFrom(own, w, halfWidth, o) {
     const reach = Math.max(0, w / 2 - halfWidth - o.edgePx);
     const n = Math.max(1, Math.ceil((2 * reach) / o.laneStepPx));
     const out = [own];
     for (let k = 0; k <= n; k++) out.push(-reach + (2 * reach * k) / n);
     return out.sort((p, q) => Math.abs(p - own) - Math.abs(q - own));
+  }
+
+  /** On a road of lanes (a circuit, the highway): the lane centre nearest the car first, then
+   * every offset across the road (tmp: the road's point at the car's progress). */
+  function circuitLanes(rd, cars, i, tmp, o) {
+    const w = tmp[4];
+    const lateral = (cars.x[i] - tmp[0]) * -tmp[3] + (cars.y[i] - tmp[1]) * tmp[2];
+    let own = 0;
+    for (let l = 0; l < rd.lanes; l++)
+      if (Math.abs(rd.laneOffset(l, w) - lateral) < Math.abs(own - lateral) || l === 0) own = rd.laneOffset(l, w);
+    return offsetsFrom(rd.lanes > 1 ? own : 0, w, 15, o);
   }
 
   /** How sharp the route's bend ahead is, 60–120 px ahead: 0 straight … ±1 a right angle or more,
@@ -198,7 +215,7 @@
     const tmp = new Float64Array(5);
     const s = rd.startAlong + ep.progress[i];
     roadpath.pointAt(rd.path, s, tmp, 0);
-    const lanes = lanesAt(rd, s, tmp[4], ep.spec.widthPx / 2, o);
+    const lanes = rd.city ? lanesAt(rd, s, tmp[4], ep.spec.widthPx / 2, o) : circuitLanes(rd, cars, i, tmp, o);
     const reach = Math.max(0, tmp[4] / 2 - ep.spec.widthPx / 2 - o.edgePx); // the farthest offset a car fits at
     const bend = bendAhead(rd, s, tmp);
     const limit = o.curveSpeed[0] + (o.curveSpeed[1] - o.curveSpeed[0]) * Math.abs(bend); // px/step

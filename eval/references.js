@@ -25,7 +25,9 @@
   });
 
   /** The metrics of reference `name` driving alone once per road: { perTrack, summary } as
-   * eval/measure.js's measureBrain gives for a brain. options: { seed, sensor (settings) }. */
+   * eval/measure.js's measureBrain gives for a brain. options: { seed, sensor (settings), expert:
+   * 'follower' (the default: the planner on city routes, bc.js's lane follower elsewhere) or
+   * 'planner' (eval/cityexpert.js's planner on every road, circuits too) }. */
   function measureReference(name, roads, options) {
     if (!NAMES.includes(name)) throw new Error(`unknown reference controller "${name}" (${NAMES.join(', ')})`);
     const o = options || {};
@@ -40,7 +42,8 @@
       const scripted = name === 'blind' || name === 'expert';
       if (scripted) ep.overrideIndex = 0; // the script drives, not the brain
       const rec = metrics.createRecorder(ep);
-      const script = name === 'blind' ? bc.expertControls : cityexpert.expertControls;
+      const planner = o.expert === 'planner' ? cityexpert.cityExpertControls : cityexpert.expertControls;
+      const script = name === 'blind' ? bc.expertControls : planner;
       const blind = { blind: name === 'blind' };
       while (ep.running > 0 && ep.time < ep.maxSteps) {
         if (scripted) script(ep, 0, ep.override, 0, blind);

@@ -77,3 +77,18 @@ test('the expert reference drives the city planner on a city route and bc.js\'s 
   };
   assert.deepEqual(controls(expert), controls((ep) => bc.expertControls(ep, 0, ep.override, 0)));
 });
+
+test("the planner as the circuits' expert (evaluate --expert planner) passes a block and a slow car", () => {
+  const wide = { roads: [{ points: [[0, 0], [0, -2000]], width: 140, lanes: 1 }] };
+  const block = { obstacles: [{ along: 700, w: 40, h: 20 }] };
+  const slow = { traffic: [{ along: 500, lane: 0, speed: 1 }] };
+  for (const extra of [block, slow]) {
+    const rd = straightRoad(Object.assign(extra, wide));
+    const follower = references.measureAll([rd]).expert.perTrack[0].status;
+    assert.equal(follower, 'crashed', "bc.js's follower keeps its lane");
+    assert.equal(references.measureAll([rd], { expert: 'planner' }).expert.perTrack[0].status, 'finished');
+  }
+  // too narrow to pass (a 40 px block in the middle of 100 px): it waits rather than hit it
+  const narrow = straightRoad({ obstacles: [{ along: 700, w: 40, h: 20 }] });
+  assert.equal(references.measureAll([narrow], { expert: 'planner' }).expert.perTrack[0].status, 'timeout');
+});

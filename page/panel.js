@@ -34,7 +34,8 @@
     return { S, parts, notices };
   }
 
-  /** The first visit's one line on what is happening and what to try first, until hidden. */
+  /** The first visit's one line on what is happening and what to try first, until hidden; it is
+   * about the first track, so picking another hides it for the visit (not for good). */
   function startHere(store) {
     let seen = false;
     try {
@@ -43,6 +44,9 @@
       seen = false; // a store that cannot be read: show the line
     }
     $('start-here').hidden = seen;
+    dom.on('track', 'change', () => {
+      $('start-here').hidden = true;
+    });
     dom.on('start-close', 'click', () => {
       $('start-here').hidden = true;
       try {

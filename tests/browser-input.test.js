@@ -171,10 +171,20 @@ pageTest(TITLE, async (t, page) => {
   });
 
   await t.test('the first visit says what to try, and the line stays hidden once closed', async () => {
+    await page.reload(); // a fresh visit: the tests before picked other tracks, which hides the line
     assert.equal(await c.eval("document.getElementById('start-here').hidden"), false);
     await c.eval("document.getElementById('start-close').click()");
     await page.reload();
     assert.equal(await c.eval("document.getElementById('start-here').hidden"), true);
     await c.eval("localStorage.removeItem('neuroevo-drive.seen.v1')");
+  });
+
+  await t.test('the first-visit line, which is about the Oval, goes once another track is picked', async () => {
+    await page.reload();
+    assert.equal(await c.eval("document.getElementById('start-here').hidden"), false);
+    const pick = "const s = document.getElementById('track'); s.value = 'helsinki';";
+    await c.eval(`(() => { ${pick} s.dispatchEvent(new Event('change')); })()`);
+    assert.equal(await c.eval("document.getElementById('start-here').hidden"), true);
+    assert.equal(await c.eval("localStorage.getItem('neuroevo-drive.seen.v1')"), null, 'hidden for this visit only');
   });
 });

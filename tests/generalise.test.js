@@ -1,17 +1,15 @@
 'use strict';
-// Issue 16: fresh draws per generation (eval/curriculum.js, trainer.setRoads, the worker pool) and
-// the failure diagnosis (eval/diagnose.js).
+// Issue 16: fresh draws per generation (eval/curriculum.js, trainer.setRoads, the worker pool), the
+// circuit families they come from, and npm run diagnose / npm run generalise end to end. The
+// diagnosis itself is tests/diagnose.test.js, the rays' fan tests/fan.test.js.
 const test = require('node:test');
 const assert = require('node:assert/strict');
 const network = require('../network.js');
 const road = require('../road.js');
-const sensor = require('../sensor.js');
-const simulation = require('../simulation.js');
 const car = require('../car.js');
 const trainer = require('../trainer.js');
 const trackgen = require('../eval/trackgen.js');
 const curriculum = require('../eval/curriculum.js');
-const diagnose = require('../eval/diagnose.js');
 const parallel = require('../cli/parallel.js');
 const nodeio = require('../cli/nodeio.js');
 const { straightRoad } = require('./helpers.js');
@@ -219,122 +217,6 @@ test('fresh draws give the same genome bit for bit with one thread and with two 
   }
   assert.deepEqual(Array.from(two.population), Array.from(one.population));
   assert.deepEqual(two.history.map((h) => h.best), one.history.map((h) => h.best));
-});
-
-test('diagnose: a car that holds full throttle into a block in its lane crashes into an obstacle it saw', () => {
-  const rd = straightRoad({ obstacles: [{ along: 600, w: 80, h: 20 }] });
-  const r = diagnose.diagnoseRun(constantBrain(3, 0), rd);
-  assert.equal(r.status, 'crashed');
-  assert.equal(r.cause, 'crash: obstacle seen, not answered');
-  assert.equal(r.hit.object, 'obstacle');
-  assert.ok(r.hit.seen && r.hit.seenDistPx > 0 && r.hit.seenDistPx <= 150, JSON.stringify(r.hit));
-  assert.ok(r.hit.stepsFromSight > 0);
-  assert.ok(r.endSpeed > 0.9, `at ${r.endSpeed} of top speed`);
-  assert.ok(r.routeShare > 0 && r.routeShare < 0.5);
-  assert.equal(r.bendPx, Infinity, 'a straight road has no bend');
-});
-
-test('diagnose: a narrow block dead ahead falls between the two middle rays and is seen late', () => {
-  // 8 rays over 180°: the middle two are ±12.9° off the heading, 40 px apart 89 px ahead
-  const rd = straightRoad({ obstacles: [{ along: 600, w: 40, h: 20 }] });
-  const r = diagnose.diagnoseRun(constantBrain(3, 0), rd);
-  assert.equal(r.cause, 'crash: obstacle seen late');
-  assert.ok([3, 4].includes(r.hit.ray), `ray ${r.hit.ray}`);
-  assert.ok(Math.abs(r.hit.seenDistPx - 20 / Math.tan((Math.PI / 7) / 2)) < 5, `${r.hit.seenDistPx}`);
-});
-
-test('a car dead ahead in its lane hides between the middle rays until 40 px behind it; a ninth ray sees it', () => {
-  // the 30 px wide car's tail is seen by the ±12.9° rays only once it is 15 / tan(12.9°) = 65.7 px from the
-  // sensing car's centre: 90.7 px centre to centre (its half-length 25 px), a gap of 40.7 px between them
-  const firstSeen = (rays, spreadDeg, focus) => {
-    for (let gap = 200; gap >= 0; gap--) {
-      const rd = straightRoad({ traffic: [{ along: 500 + gap, lane: 0, speed: 0 }] });
-      const spread = ((spreadDeg || 180) * Math.PI) / 180;
-      const s = sensor.createSensor({ rayCount: rays, raySpreadRad: spread, rayFocus: focus });
-      const net = network.createNetwork([rays, 4, 2]);
-      const ep = simulation.createEpisode(rd, { count: 1, sensor: s, net });
-      car.placeCar(ep.cars, 0, ep.world.trafficX[0], -500, 0, ep.spec);
-      const kinds = new Uint8Array(rays);
-      sensor.castRays(s, ep.world, ep.cars, 0, new Float64Array(rays), 0, new Float64Array(rays), kinds);
-      if (kinds.includes(3)) return gap;
-    }
-    return null;
-  };
-  assert.equal(firstSeen(8), 90);
-  assert.equal(firstSeen(9), 174, 'a ray straight ahead sees its tail at the full 150 px reach');
-  // the classic course's 90° fan: the middle rays ±6.4°, the tail seen from 15 / tan(6.4°) = 133 px
-  assert.equal(firstSeen(8, 90), 158);
-  // a focused 180° fan (rayFocus 1.5): the middle rays ±4.9°, the tail seen at the full reach, as by a ninth ray
-  assert.equal(firstSeen(8, 180, 1.5), 174);
-});
-
-test('a focused fan keeps its outermost rays sideways and crowds the middle ones; an even fan is the old one', () => {
-  const deg = (s) => Array.from(s.sinRel, (v, r) => Math.round((Math.atan2(v, s.cosRel[r]) * 1800) / Math.PI) / 10);
-  assert.deepEqual(deg(sensor.createSensor({ rayFocus: 1.5 })), [90, 54.3, 25.3, 4.9, -4.9, -25.3, -54.3, -90]);
-  const even = sensor.createSensor({});
-  const old = Array.from({ length: 8 }, (_, r) => Math.sin(Math.PI / 2 - (Math.PI * r) / 7));
-  assert.deepEqual(Array.from(even.sinRel), old, 'focus 1: the same angles bit for bit');
-  assert.equal(sensor.sensorSettings(even).rayFocus, undefined, "the paper's brain files are unchanged");
-  assert.equal(sensor.sensorSettings(sensor.createSensor({ rayFocus: 2 })).rayFocus, 2);
-  assert.throws(() => sensor.createSensor({ rayFocus: 0.5 }), /sensor\.rayFocus must be within 1\.\.4/);
-  const file = (focus) => ({
-    format: 'neuroevo-brain',
-    version: 1,
-    shape: [8, 10, 2],
-    sensor: { rayCount: 8, rayFocus: focus },
-    genome: new Array(network.createNetwork([8, 10, 2]).size).fill(0),
-  });
-  assert.equal(network.fromJSON(file(1.5), 'b.json').meta.sensor.rayFocus, 1.5);
-  const why = /b\.json: sensor\.rayFocus: expected a number within 1\.\.4/;
-  assert.throws(() => network.fromJSON(file('1.5'), 'b.json'), why);
-  const race = require('../city/race.js');
-  assert.equal(race.canRace([8, 10, 2], { rayFocus: 1.5 }), false, 'a focused brain cannot race an even fan');
-  assert.equal(race.canRace([8, 10, 2], { rayFocus: 1.5 }, Math.PI, 1.5), true);
-});
-
-test('diagnose: a parked car stalls; one steering hard leaves the road on that side', () => {
-  const rd = straightRoad();
-  assert.equal(diagnose.diagnoseRun(constantBrain(0, 0), rd).cause, 'stalled');
-  const right = diagnose.diagnoseRun(constantBrain(3, 3), rd);
-  const left = diagnose.diagnoseRun(constantBrain(3, -3), rd);
-  assert.equal(right.cause, 'off-road: on a straight');
-  assert.equal(left.cause, 'off-road: on a straight');
-  assert.notEqual(right.side, left.side);
-  const d = diagnose.diagnoseBrain(constantBrain(0, 0), [rd, rd]);
-  assert.deepEqual(d.counts, { stalled: 2 });
-});
-
-test('diagnose: the bend radius of a circle is its radius', () => {
-  const R = 400;
-  const pts = [];
-  for (let k = 0; k < 64; k++) pts.push([R * Math.cos((2 * Math.PI * k) / 64), R * Math.sin((2 * Math.PI * k) / 64)]);
-  const rd = road.buildRoad(
-    {
-      format: 'neuroevo-track',
-      version: 1,
-      name: 'circle',
-      roads: [{ points: pts, closed: true, smooth: 4, width: 120 }],
-    },
-    'circle.json',
-  );
-  const r = diagnose.bendRadius(rd.path, 300, 60);
-  assert.ok(Math.abs(r - R) < 5, `${r}`);
-});
-
-test('race check: every racer of every race counts, a parked racer never finishes, races repeat', () => {
-  const races = require('../eval/races.js');
-  const nodeio = require('../cli/nodeio.js');
-  const data = nodeio.loadMap('kamppi').data;
-  const parked = { name: 'parked', genome: constantBrain(0, 0).genome };
-  const racers = [parked, { name: 'straight', genome: constantBrain(3, 0).genome }];
-  const r = races.raceCheck(data, racers, { races: 2, maxSteps: 3000 });
-  assert.equal(r.runs, 4);
-  assert.equal(r.races.length, 2);
-  assert.equal(r.byRacer.parked, 0);
-  assert.equal(r.finished, r.byRacer.parked + r.byRacer.straight);
-  for (const race of r.races) assert.equal(race.rows.length, 2);
-  const again = races.raceCheck(data, racers, { races: 2, maxSteps: 3000 });
-  assert.deepEqual(again.races.map((x) => [x.from, x.to]), r.races.map((x) => [x.from, x.to]));
 });
 
 test('fresh draws turn the stagnation rule off and make every generation\'s best a final candidate', () => {

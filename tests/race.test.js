@@ -120,3 +120,19 @@ test("a race's fan: its racers sense with the race's spread, and the default rac
   const plain = race.createRace(MAP, 3, 1, [{ name: 'a', genome: brain(3) }]);
   assert.equal(plain.ep.sensor.raySpreadRad, sensor.DEFAULTS.raySpreadRad);
 });
+
+test('race check: every racer of every race counts, a parked racer never finishes, races repeat', () => {
+  const races = require('../eval/races.js');
+  const nodeio = require('../cli/nodeio.js');
+  const data = nodeio.loadMap('kamppi').data;
+  const parked = { name: 'parked', genome: brain(0, 0) };
+  const racers = [parked, { name: 'straight', genome: brain(3, 0) }];
+  const r = races.raceCheck(data, racers, { races: 2, maxSteps: 3000 });
+  assert.equal(r.runs, 4);
+  assert.equal(r.races.length, 2);
+  assert.equal(r.byRacer.parked, 0);
+  assert.equal(r.finished, r.byRacer.parked + r.byRacer.straight);
+  for (const one of r.races) assert.equal(one.rows.length, 2);
+  const again = races.raceCheck(data, racers, { races: 2, maxSteps: 3000 });
+  assert.deepEqual(again.races.map((x) => [x.from, x.to]), r.races.map((x) => [x.from, x.to]));
+});

@@ -79,7 +79,9 @@ const SPEC = [
     def: 1,
     min: 1,
     max: 4,
-    help: 'beyond the paper: how the rays crowd to the heading (1 an even fan; 1.5: the middle two at ±4.9° of 180°)',
+    help:
+      'beyond the paper: how the rays crowd to the heading ' +
+      '(1 an even fan; 1.5: the middle two at ±4.9° of 180°; sensor.js rayFocus)',
   },
   {
     name: 'split-rays',

@@ -64,9 +64,12 @@
     return offsetsFrom(own, w, halfWidth, o);
   }
 
+  /** The farthest offset from the centre line of a road w px wide a car of that half-width fits at. */
+  const reachOf = (w, halfWidth, o) => Math.max(0, w / 2 - halfWidth - o.edgePx);
+
   /** Offsets across a road w px wide, nearest `own` first (see lanesAt). */
   function offsetsFrom(own, w, halfWidth, o) {
-    const reach = Math.max(0, w / 2 - halfWidth - o.edgePx);
+    const reach = reachOf(w, halfWidth, o);
     const n = Math.max(1, Math.ceil((2 * reach) / o.laneStepPx));
     const out = [own];
     for (let k = 0; k <= n; k++) out.push(-reach + (2 * reach * k) / n);
@@ -75,13 +78,15 @@
 
   /** On a road of lanes (a circuit, the highway): the lane centre nearest the car first, then
    * every offset across the road (tmp: the road's point at the car's progress). */
-  function circuitLanes(rd, cars, i, tmp, o) {
+  function circuitLanes(rd, cars, i, tmp, halfWidth, o) {
     const w = tmp[4];
     const lateral = (cars.x[i] - tmp[0]) * -tmp[3] + (cars.y[i] - tmp[1]) * tmp[2];
-    let own = 0;
-    for (let l = 0; l < rd.lanes; l++)
-      if (Math.abs(rd.laneOffset(l, w) - lateral) < Math.abs(own - lateral) || l === 0) own = rd.laneOffset(l, w);
-    return offsetsFrom(rd.lanes > 1 ? own : 0, w, 15, o);
+    let own = rd.laneOffset(0, w);
+    for (let l = 1; l < rd.lanes; l++) {
+      const off = rd.laneOffset(l, w);
+      if (Math.abs(off - lateral) < Math.abs(own - lateral)) own = off;
+    }
+    return offsetsFrom(own, w, halfWidth, o);
   }
 
   /** How sharp the route's bend ahead is, 60–120 px ahead: 0 straight … ±1 a right angle or more,
@@ -108,8 +113,9 @@
     return off * (1 - b) + Math.sign(plan.bend) * b * plan.reach * o.inside;
   }
 
-  /** Where each other vehicle will be: xs, ys, headings (sin, cos) per step 1 … H, for the traffic
-   * (exact) and the adversaries of car i (at their present speed). */
+  /** Where each other vehicle will be: its centre (xs, ys) and forward axis (hx, hy: its lane's
+   * tangent) after each of steps 1 … H, for the traffic (exact) and the adversaries of car i (at
+   * their present speed). */
   function predictVehicles(ep, i, H, tmp) {
     const out = [];
     const add = (v, k, path, loop, speed) => {
@@ -137,7 +143,8 @@
   }
 
   /** Do two rectangles overlap: A at (x, y) with its forward axis (fx, fy) and half extents hlA
-   * (along) and hwA (across), B likewise? Separating axes: the four edge normals. */
+   * (along) and hwA (across), B likewise? Separating axes: the four edge normals. Not
+   * utils.polysIntersect, which tests edges only: a grown rectangle may wholly hold another. */
   function overlaps(x, y, fx, fy, hlA, hwA, ox, oy, gx, gy, hlB, hwB) {
     const dx = ox - x;
     const dy = oy - y;
@@ -215,8 +222,9 @@
     const tmp = new Float64Array(5);
     const s = rd.startAlong + ep.progress[i];
     roadpath.pointAt(rd.path, s, tmp, 0);
-    const lanes = rd.city ? lanesAt(rd, s, tmp[4], ep.spec.widthPx / 2, o) : circuitLanes(rd, cars, i, tmp, o);
-    const reach = Math.max(0, tmp[4] / 2 - ep.spec.widthPx / 2 - o.edgePx); // the farthest offset a car fits at
+    const halfWidth = ep.spec.widthPx / 2;
+    const lanes = rd.city ? lanesAt(rd, s, tmp[4], halfWidth, o) : circuitLanes(rd, cars, i, tmp, halfWidth, o);
+    const reach = reachOf(tmp[4], halfWidth, o);
     const bend = bendAhead(rd, s, tmp);
     const limit = o.curveSpeed[0] + (o.curveSpeed[1] - o.curveSpeed[0]) * Math.abs(bend); // px/step
     const H = o.horizonSteps;

@@ -113,23 +113,6 @@
     k[o + 7] = y - fy - ry;
   }
 
-  /** Squared distance from corner k of the body (at body[k], body[k + 1]) to segment p of segs.
-   * Indices only: no double crosses a call boundary. */
-  function cornerDist2(body, k, segs, p) {
-    const ax = segs[p];
-    const ay = segs[p + 1];
-    const vx = segs[p + 2] - ax;
-    const vy = segs[p + 3] - ay;
-    const len2 = vx * vx + vy * vy;
-    const x = body[k];
-    const y = body[k + 1];
-    let t = len2 > 0 ? ((x - ax) * vx + (y - ay) * vy) / len2 : 0;
-    t = t < 0 ? 0 : t > 1 ? 1 : t;
-    const ox = ax + t * vx - x;
-    const oy = ay + t * vy - y;
-    return ox * ox + oy * oy;
-  }
-
   /** Collision of car i with the world. Broad phase: only segments in the grid cells under the
    * body's bounding circle (plus the violation margin), and only traffic whose circle overlaps
    * it; exact test: polygon edges. Also stores the body's clearance to the nearest border — the
@@ -183,8 +166,16 @@
       if (d2 > R2) continue;
       if (kind[seg] !== 1) {
         // borders and barriers (kind 0, 2); obstacles are not "the road's edge"
+        // each corner's squared distance to the segment, written out: a call that returns a double
+        // boxes it on the heap when V8 does not inline it (it did not: 250–500 bytes a step on highway)
         for (let k = 0; k < 8; k += 2) {
-          const e2 = cornerDist2(body, o + k, segs, p);
+          const cx = body[o + k];
+          const cy = body[o + k + 1];
+          let u = len2 > 0 ? ((cx - ax) * vx + (cy - ay) * vy) / len2 : 0;
+          u = u < 0 ? 0 : u > 1 ? 1 : u;
+          const ex = ax + u * vx - cx;
+          const ey = ay + u * vy - cy;
+          const e2 = ex * ex + ey * ey;
           if (e2 < clear2) clear2 = e2;
         }
       }

@@ -9,6 +9,8 @@
  *               with 1 and with 2 workers: wall time and peak RSS
  *   profile     a car-step's time by phase, and the limit estimate
  *   sparse      two maps that are mostly empty space: build and drive time, peak RSS (sparse.js)
+ *   ab          with --against REV|DIR: that engine against this one in one process, in turns (ab.js);
+ *               the way to measure an engine change on a machine that drifts (not in the defaults)
  * A car-step = sense (8 rays), think (forward pass), move and collide for one car; cars whose
  * episode ends start again at once, so all cars work every step. Node-only; speed lives here,
  * never in a test.
@@ -21,10 +23,12 @@ const { scaling } = require('./scaling.js');
 const { protocol } = require('./protocol.js');
 const prof = require('./profile.js');
 const { sparseMaps } = require('./sparse.js');
+const ab = require('./ab.js');
 
-const SECTIONS = ['throughput', 'scaling', 'protocol', 'profile', 'sparse'];
+const SECTIONS = ['throughput', 'scaling', 'protocol', 'profile', 'sparse', 'ab'];
+const DEFAULT_SECTIONS = SECTIONS.filter((s) => s !== 'ab');
 const SPEC = [
-  { name: 'only', type: 'string', def: SECTIONS.join(','), help: `sections to run (${SECTIONS.join(', ')})` },
+  { name: 'only', type: 'string', def: DEFAULT_SECTIONS.join(','), help: `sections to run (${SECTIONS.join(', ')})` },
   { name: 'cars', type: 'int', def: 150, min: 1, help: 'cars per scenario' },
   { name: 'steps', type: 'int', def: 1000, min: 1, help: 'timed steps per run' },
   { name: 'warmup', type: 'int', def: 1000, min: 0, help: 'untimed steps first (lets the JIT settle)' },
@@ -38,6 +42,13 @@ const SPEC = [
   { name: 'workers', type: 'int', def: 2, min: 2, help: 'worker threads for the scaling and parallel protocol runs' },
   { name: 'generations', type: 'int', def: 75, min: 1, help: 'generations of the protocol run' },
   { name: 'seed', type: 'int', def: 1, help: 'seed of the random brains and of the protocol run' },
+  {
+    name: 'against',
+    type: 'string',
+    def: '',
+    help: 'with --only ab: the engine to compare with, a git revision (e.g. HEAD~1) or a folder',
+  },
+  { name: 'rounds', type: 'int', def: 7, min: 1, help: 'with --only ab: timed runs of each side, in turns' },
   { name: 'json', type: 'bool', help: 'print one JSON line instead of tables' },
   { name: 'help', type: 'bool', help: 'show this help' },
 ];
@@ -60,6 +71,7 @@ async function main(argv) {
   for (const s of only) {
     if (!SECTIONS.includes(s)) throw new cli.UsageError(`--only: unknown section "${s}" (${SECTIONS.join(', ')})`);
   }
+  if (only.includes('ab') !== !!a.against) throw new cli.UsageError('--only ab and --against REV go together');
   const tracks = a.tracks.split(',').map((s) => s.trim());
   const machine = {
     date: new Date().toISOString().slice(0, 10),
@@ -70,11 +82,13 @@ async function main(argv) {
   };
   const out = { machine, options: { cars: a.cars, steps: a.steps, runs: a.runs, seed: a.seed, workers: a.workers } };
   const where = `${machine.date} · ${machine.cpu} (${machine.cores} cores) · Node ${machine.node}`;
-  say(a, `${where} · ${a.cars} cars × ${a.steps} steps, median of ${a.runs}\n`);
+  const medianOf = only.some((s) => s !== 'ab') ? `, median of ${a.runs}` : '';
+  say(a, `${where} · ${a.cars} cars × ${a.steps} steps${medianOf}\n`);
   if (only.includes('throughput') || only.includes('scaling')) await throughputSection(a, tracks, only, out);
   if (only.includes('protocol')) protocolSection(a, out);
   if (only.includes('profile')) profileSection(a, tracks, out);
   if (only.includes('sparse')) sparseSection(a, out);
+  if (only.includes('ab')) abSection(a, tracks, out);
   if (a.json) process.stdout.write(JSON.stringify(out) + '\n');
   return 0;
 }
@@ -136,6 +150,25 @@ function protocolSection(a, out) {
     }
     out[key].speedup = +(out[key][0].wallS / out[key][1].wallS).toFixed(2);
     say(a, `  speed-up ${out[key].speedup}×\n`);
+  }
+}
+
+/** The engine of --against against this one, scene by scene, in one process (ab.js). */
+function abSection(a, tracks, out) {
+  const { dir, done } = ab.checkout(a.against);
+  say(a, `\nold: ${a.against} · new: this folder · ${a.rounds} rounds each, in turns, ${a.steps} timed steps\n`);
+  say(a, 'scenario      old car-steps/s  new car-steps/s  new / old (median, range)  same drive\n');
+  out.ab = { against: a.against, rounds: a.rounds, scenes: [] };
+  try {
+    for (const t of tracks) {
+      const r = ab.compare(dir, t, a);
+      out.ab.scenes.push(r);
+      const range = `${r.ratio.toFixed(2)} (${r.low.toFixed(2)}–${r.high.toFixed(2)})`;
+      const cells = [[fmt(r.old), 15], [fmt(r.new), 15], [range, 25], [r.sameDrive ? 'yes' : 'no', 10]];
+      say(a, `${t.padEnd(11)} ${row(cells)}\n`);
+    }
+  } finally {
+    done();
   }
 }
 

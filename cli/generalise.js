@@ -131,6 +131,21 @@ const CONFIGS = Object.freeze({
     families: ['circuits', 'busy'],
     rise: 0.8,
   },
+  'spread90-select100': {
+    label: "paper's [8-10-2], its 8 rays over 90°, fresh draws, the saved brain chosen on 100 circuits (not 20)",
+    shape: '8-10-2',
+    spreadDeg: 90,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    select: 100,
+  },
+  'select100-fresh': {
+    label: "paper's [8-10-2], fresh draws, the saved brain chosen on 100 training-range circuits (not 20)",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    select: 100,
+  },
   'spread60-fresh': {
     label: "paper's [8-10-2], its 8 rays over 60°, fresh draws",
     shape: '8-10-2',
@@ -234,6 +249,7 @@ async function runSeed(c, k, pools, generations) {
   const opts = { seed: k, shape: c.shape, fresh: c.fresh, family: c.family, maxGenerations: generations };
   opts.collisionFeedback = c.collisionFeedback || 'auto';
   if (c.targetMeanFitness !== undefined) opts.targetMeanFitness = c.targetMeanFitness;
+  if (c.select) opts.select = c.select;
   if (c.families) Object.assign(opts, { families: c.families, rise: c.rise });
   if (c.split || c.route || c.speed || c.spreadDeg || c.focus)
     opts.sensor = { rayCount: 8, split: !!c.split, route: !!c.route, speed: !!c.speed };

@@ -169,6 +169,9 @@ async function runSeed(seed, a, trainNames, testRoads, t0) {
     else process.stdout.write(`${where}  ${how.trimEnd()}\n`); // a log file gets lines
   };
   const from = (options) => Object.assign({}, base, options);
+  // the city phases' fitness (--fitness points: Eq. 12–13, whose scale the 850 target of Eq. 7 does not fit)
+  const cityFit = a.fitness === 'points' ? { fitnessForm: 'points', targetMeanFitness: Infinity } : {};
+  const fromCity = (options) => from(Object.assign({}, cityFit, options));
   const fresh = a.fresh;
   const circuitDraw = { fresh, family: a['circuits-from'] === 'circuits' ? undefined : a['circuits-from'] };
   const circuits = await evolve(nodeio.DEFAULT_CURRICULUM.slice(), from({}), a.workers, say('circuits'), circuitDraw);
@@ -177,15 +180,15 @@ async function runSeed(seed, a, trainNames, testRoads, t0) {
   const map = (level) => Object.assign(nodeio.loadMap(a.map, level, a.open), { traffic: a['train-traffic'] });
   const routes = (level, levels) => (fresh ? { fresh, map: map(level), levels, rise: a.rise } : null);
   const cityNames = fresh ? [] : trainNames;
-  const fed = await evolve(cityNames, from(init), a.workers, say('city, collision feedback'), routes(0));
+  const fed = await evolve(cityNames, fromCity(init), a.workers, say('city, collision feedback'), routes(0));
   const noFeedback = Object.assign({ collisionFeedback: 'off' }, init);
-  const plain = await evolve(cityNames, from(noFeedback), a.workers, say('city, Eq. 7 only'), routes(0));
+  const plain = await evolve(cityNames, fromCity(noFeedback), a.workers, say('city, Eq. 7 only'), routes(0));
   const levelsText = a['adversary-levels'] ? `levels ${a['adversary-levels']}` : `level ${a.adversaries}`;
   const adversaries = say(`city with adversaries (${levelsText})`);
   const advFixed = fresh ? [] : advNames;
   const advInit = a['adversaries-from'] === 'city' ? Object.assign({}, init, { initGenome: fed.genome }) : init;
   const ramp = adversaryLevels(a);
-  const adv = await evolve(advFixed, from(advInit), a.workers, adversaries, routes(a.adversaries, ramp));
+  const adv = await evolve(advFixed, fromCity(advInit), a.workers, adversaries, routes(a.adversaries, ramp));
   const brains = { circuits, city: fed, cityNoFeedback: plain, cityAdversarial: adv };
   const evals = {};
   for (const [k, b] of Object.entries(brains)) {

@@ -131,6 +131,23 @@ const SPEC = [
     help: 'the adversarial phase starts from the city brain (collision feedback), or from the circuit brain',
   },
   {
+    name: 'hidden',
+    type: 'int',
+    def: 10,
+    min: 1,
+    max: 64,
+    help: "hidden units of every phase's network (the paper's 10; beyond the paper otherwise)",
+  },
+  {
+    name: 'fitness',
+    type: 'string',
+    def: 'weighted',
+    choices: ['weighted', 'points'],
+    help:
+      "the city phases' fitness: Eq. 7, or the paper's points form (Eq. 12–13: 100 a checkpoint, 500 on " +
+      'finishing, over a time factor; no mean-fitness target, which is on the scale of Eq. 7); circuits keep Eq. 7',
+  },
+  {
     name: 'crash-penalty',
     type: 'number',
     def: trainer.DEFAULTS.crashPenalty,
@@ -169,7 +186,7 @@ const SPEC = [
 const POOLS = Object.freeze({ test: ['test', 'heldout'], validation: ['validation', 'validation-north'] });
 
 /** The brains' sensor and network: the paper's 8 rays and [8-10-2], or with --split-rays,
- * --route-inputs and --speed-input the inputs that sensor gives. */
+ * --route-inputs and --speed-input the inputs that sensor gives, and --hidden units. */
 const sensorOf = (a) => ({
   rayCount: a.rays,
   raySpreadRad: (a['ray-spread'] * Math.PI) / 180,
@@ -179,7 +196,7 @@ const sensorOf = (a) => ({
   route: !!a['route-inputs'],
   speed: !!a['speed-input'],
 });
-const brainShape = (a) => [sensor.createSensor(sensorOf(a)).inputs, 10, 2];
+const brainShape = (a) => [sensor.createSensor(sensorOf(a)).inputs, a.hidden, 2];
 const sensorMeta = (a) => sensor.sensorSettings(sensor.createSensor(sensorOf(a)));
 
 /** --adversary-levels as a list, checked: ascending, ending at --adversaries. Unset, it is filled

@@ -223,6 +223,8 @@ function commandOf(a) {
   const extras = [
     a.pool === 'validation' && '--pool validation',
     sigma !== undefined && sigma !== trainer.DEFAULTS.initSigma && `--init-sigma ${sigma}`,
+    a.fitness === 'points' && '--fitness points',
+    a.hidden !== undefined && a.hidden !== 10 && `--hidden ${a.hidden}`,
     a['route-inputs'] && '--route-inputs',
     a['speed-input'] && '--speed-input',
     a.rays !== undefined && a.rays !== 8 && `--rays ${a.rays}`,
@@ -266,6 +268,8 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
     `cap, Table 2 defaults. Evaluated alone, without dropout, on ${places3[0]} ${places3[1]} and ${places3[2]}.`,
     'Intervals: Wilson 95 % over pooled checkpoints / episodes / encounters.',
   ];
+  if (a.fitness === 'points')
+    setup.splice(-1, 0, "The city phases score with the paper's points form (Eq. 12–13), not Eq. 7, to the cap.");
   const columns = [
     'brain',
     'routes',

@@ -137,3 +137,19 @@ test('city.js --ray-spread 90: the brains are saved with that fan, and race mode
   assert.deepEqual([json.races.test.races, json.races.test.runs], [1, 1], 'raced, with the fan they were trained with');
   assert.match(fs.readFileSync(path.join(out, 'report.md'), 'utf8'), /--ray-spread 90/);
 });
+
+test('city.js --fitness points --hidden 12: the city phases score with Eq. 12–13, with 12 hidden units', async () => {
+  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'city-points-'));
+  const args = ['--seeds', '1', '--test', '1', '--generations', '2', '--workers', '1', '--races', '1', '--fresh', '1'];
+  const genome = (dir) => JSON.parse(fs.readFileSync(path.join(dir, 'city-brain-1.json'), 'utf8')).genome;
+  const points = path.join(out, 'points');
+  assert.equal(await quietMain(city.main, args.concat(['--fitness', 'points', '--hidden', '12', '--out', points])), 0);
+  const weighted = path.join(out, 'weighted');
+  assert.equal(await quietMain(city.main, args.concat(['--hidden', '12', '--out', weighted])), 0);
+  assert.equal(genome(points).length, 8 * 12 + 12 + 12 * 2 + 2, 'an [8-12-2] brain');
+  assert.notDeepEqual(genome(points), genome(weighted), 'the other fitness bred and chose another city brain');
+  const md = fs.readFileSync(path.join(points, 'report.md'), 'utf8');
+  assert.match(md, /--fitness points --hidden 12/);
+  assert.match(md, /The city phases score with the paper's points form \(Eq\. 12–13\), not Eq\. 7, to the cap\./);
+  assert.doesNotMatch(fs.readFileSync(path.join(weighted, 'report.md'), 'utf8'), /points form/);
+});

@@ -1,0 +1,206 @@
+/* cli/generaliseconfigs.js — the configurations `npm run generalise` trains (--configs): the
+ * paper protocol's fixed list, fresh draws, and each lever measured in docs/generalise.md, and
+ * the trainer options (trainer.js, eval/curriculum.js) a configuration stands for. Node-only.
+ */
+'use strict';
+const nodeio = require('./nodeio.js');
+
+const FIXED = 'oval,scurves,hairpins,obstacles,train:8'; // npm run reproduce's list: the paper protocol
+const CONFIGS = Object.freeze({
+  fixed: { label: "paper's [8-10-2], a fixed list of 12 tracks (before)", shape: '8-10-2', tracks: FIXED, fresh: 0 },
+  fresh: {
+    label: "paper's [8-10-2], 4 tracks + 8 circuits drawn afresh each generation (after)",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+  'busy-fresh': {
+    label: "paper's [8-10-2], fresh draws of busy circuits (3–9 obstacles)",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    family: 'busy',
+  },
+  'mixed-fresh': {
+    label: "paper's [8-10-2], fresh draws half 2-lane, half 3-lane circuits",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    family: 'mixed',
+  },
+  'mixed-notarget': {
+    label: "paper's [8-10-2], fresh draws half 2-lane, half 3-lane, no mean-fitness target (75 generations)",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    family: 'mixed',
+    targetMeanFitness: Infinity,
+  },
+  'mixed16-fresh': {
+    label: "paper's [8-10-2], 16 fresh draws, half 2-lane, half 3-lane circuits",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 16,
+    family: 'mixed',
+  },
+  'wide-mixed': {
+    label: 'beyond the paper: [8-16-2], 16 hidden units, fresh draws half 2-lane, half 3-lane',
+    shape: '8-16-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    family: 'mixed',
+  },
+  'fresh-then-mixed': {
+    label: "paper's [8-10-2], two stages: fresh 2-lane draws, then from that brain half 2-lane, half 3-lane",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    then: { family: 'mixed' }, // stage 2: the same, these fields changed, from stage 1's saved brain
+  },
+  'fresh-feedback': {
+    label: 'fresh draws, with the crash penalty of collision feedback on circuits too',
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    collisionFeedback: 'on',
+  },
+  'wide-fresh': {
+    label: 'beyond the paper: [9-12-2], a ninth ray straight ahead, fresh draws',
+    shape: '9-12-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+  'rays9-fresh': {
+    label: 'beyond the paper: [9-10-2], a ninth ray straight ahead, fresh draws',
+    shape: '9-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+  'spread90-fresh': {
+    label: "paper's [8-10-2], its 8 rays over 90° instead of 180° (the paper gives no angle), fresh draws",
+    shape: '8-10-2',
+    spreadDeg: 90,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+  'spread90-notarget': {
+    label: "paper's [8-10-2], its 8 rays over 90°, fresh draws, no mean-fitness target (75 generations)",
+    shape: '8-10-2',
+    spreadDeg: 90,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    targetMeanFitness: Infinity,
+  },
+  'fresh-notarget': {
+    label: "paper's [8-10-2], fresh draws, no mean-fitness target (75 generations)",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    targetMeanFitness: Infinity,
+  },
+  'spread90-fresh16': {
+    label: "paper's [8-10-2], its 8 rays over 90°, 16 fresh draws a generation (not 8)",
+    shape: '8-10-2',
+    spreadDeg: 90,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 16,
+  },
+  'spread90-ramp': {
+    label: "paper's [8-10-2], its 8 rays over 90°, fresh draws by competence: default circuits, then busy ones",
+    shape: '8-10-2',
+    spreadDeg: 90,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    families: ['circuits', 'busy'],
+    rise: 0.8,
+  },
+  'spread90-select100': {
+    label: "paper's [8-10-2], its 8 rays over 90°, fresh draws, the saved brain chosen on 100 circuits (not 20)",
+    shape: '8-10-2',
+    spreadDeg: 90,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    select: 100,
+  },
+  'select100-fresh': {
+    label: "paper's [8-10-2], fresh draws, the saved brain chosen on 100 training-range circuits (not 20)",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    select: 100,
+  },
+  'spread60-fresh': {
+    label: "paper's [8-10-2], its 8 rays over 60°, fresh draws",
+    shape: '8-10-2',
+    spreadDeg: 60,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+  'spread120-fresh': {
+    label: "paper's [8-10-2], its 8 rays over 120°, fresh draws",
+    shape: '8-10-2',
+    spreadDeg: 120,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+  'focus15-fresh': {
+    label: "paper's [8-10-2], 8 rays over 180° crowded to the heading (focus 1.5: ±4.9°, ±25°, ±54°, ±90°)",
+    shape: '8-10-2',
+    focus: 1.5,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+  'focus2-fresh': {
+    label: "paper's [8-10-2], its 8 rays over 180° crowded to the heading (focus 2: ±1.8°, ±16°, ±46°, ±90°)",
+    shape: '8-10-2',
+    focus: 2,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+  'route-fresh': {
+    label: 'beyond the paper: route inputs [10-10-2], the bearings of the route ahead, fresh draws',
+    shape: '10-10-2',
+    route: true,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+  'speed-fresh': {
+    label: "beyond the paper: the car's own speed as a ninth input [9-10-2], fresh draws",
+    shape: '9-10-2',
+    speed: true,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+  'ramp-fresh': {
+    label: "paper's [8-10-2], fresh draws by competence: default circuits, then busy ones (3–9 obstacles)",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    families: ['circuits', 'busy'],
+    rise: 0.8,
+  },
+  'split-fresh': {
+    label: 'beyond the paper: split rays [16-10-2], borders and objects read apart, fresh draws',
+    shape: '16-10-2',
+    split: true,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+});
+const DEFAULT_CONFIGS = 'fixed,fresh,split-fresh,mixed-fresh'; // the others: see docs/generalise.md
+
+/** The trainer options of configuration c for seed k, capped at `generations`. */
+function trainerOptions(c, k, generations) {
+  const opts = { seed: k, shape: c.shape, fresh: c.fresh, family: c.family, maxGenerations: generations };
+  opts.collisionFeedback = c.collisionFeedback || 'auto';
+  if (c.targetMeanFitness !== undefined) opts.targetMeanFitness = c.targetMeanFitness;
+  if (c.select) opts.select = c.select;
+  if (c.families) Object.assign(opts, { families: c.families, rise: c.rise });
+  if (c.split || c.route || c.speed || c.spreadDeg || c.focus)
+    opts.sensor = { rayCount: 8, split: !!c.split, route: !!c.route, speed: !!c.speed };
+  if (c.spreadDeg) opts.sensor.raySpreadRad = (c.spreadDeg * Math.PI) / 180;
+  if (c.focus) opts.sensor.rayFocus = c.focus;
+  return opts;
+}
+
+module.exports = { CONFIGS, DEFAULT_CONFIGS, trainerOptions };

@@ -42,8 +42,8 @@
       const scripted = name === 'blind' || name === 'expert';
       if (scripted) ep.overrideIndex = 0; // the script drives, not the brain
       const rec = metrics.createRecorder(ep);
-      const planner = o.expert === 'planner' ? cityexpert.cityExpertControls : cityexpert.expertControls;
-      const script = name === 'blind' ? bc.expertControls : planner;
+      const expert = o.expert === 'planner' ? cityexpert.cityExpertControls : cityexpert.expertControls;
+      const script = name === 'blind' ? bc.expertControls : expert;
       const blind = { blind: name === 'blind' };
       while (ep.running > 0 && ep.time < ep.maxSteps) {
         if (scripted) script(ep, 0, ep.override, 0, blind);

@@ -3,19 +3,9 @@
 // left the road, and the bend radius it was on.
 const test = require('node:test');
 const assert = require('node:assert/strict');
-const network = require('../network.js');
 const road = require('../road.js');
 const diagnose = require('../eval/diagnose.js');
-const { straightRoad } = require('./helpers.js');
-
-/** A brain whose outputs are constant: tanh(throttle bias), tanh(steer bias). */
-function constantBrain(throttleBias, steerBias) {
-  const net = network.createNetwork('8-10-2');
-  const genome = new Float64Array(net.size);
-  genome[net.offsets.b2] = throttleBias;
-  genome[net.offsets.b2 + 1] = steerBias;
-  return { net, genome, meta: {} };
-}
+const { straightRoad, constantDriver: constantBrain } = require('./helpers.js');
 
 test('diagnose: a car that holds full throttle into a block in its lane crashes into an obstacle it saw', () => {
   const rd = straightRoad({ obstacles: [{ along: 600, w: 80, h: 20 }] });

@@ -12,16 +12,7 @@ const trackgen = require('../eval/trackgen.js');
 const curriculum = require('../eval/curriculum.js');
 const parallel = require('../cli/parallel.js');
 const nodeio = require('../cli/nodeio.js');
-const { straightRoad } = require('./helpers.js');
-
-/** A brain whose outputs are constant: tanh(throttle bias), tanh(steer bias). */
-function constantBrain(throttleBias, steerBias) {
-  const net = network.createNetwork('8-10-2');
-  const genome = new Float64Array(net.size);
-  genome[net.offsets.b2] = throttleBias;
-  genome[net.offsets.b2 + 1] = steerBias;
-  return { net, genome, meta: {} };
-}
+const { straightRoad, constantDriver: constantBrain } = require('./helpers.js');
 
 test('fresh draws: the same run seed and generation give the same circuits, from the training range only', () => {
   const a = curriculum.freshSeeds(7, 3, 6);

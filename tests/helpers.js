@@ -60,6 +60,13 @@ function constantBrain(accel, steer) {
   return g;
 }
 
+/** A brain (network, genome, meta, as eval/measure.js and eval/diagnose.js take) of the paper's
+ * [8-10-2] whose outputs are constant: tanh(throttle bias), tanh(steer bias). */
+function constantDriver(throttleBias, steerBias) {
+  const network = require('../network.js');
+  return { net: network.createNetwork('8-10-2'), genome: constantBrain(throttleBias, steerBias), meta: {} };
+}
+
 /** Trains on roads with one thread and with two workers (trainer options opts, to its stop); resolves
  * to both final populations, which must be equal. */
 async function bothWays(roads, opts) {
@@ -91,4 +98,4 @@ async function quietMain(main, argv) {
   }
 }
 
-module.exports = { straightRoad, PLUS_MAP, constantBrain, bothWays, quietMain };
+module.exports = { straightRoad, PLUS_MAP, constantBrain, constantDriver, bothWays, quietMain };

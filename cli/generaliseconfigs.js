@@ -129,6 +129,20 @@ const CONFIGS = Object.freeze({
     fresh: 8,
     select: 100,
   },
+  'reach200-fresh': {
+    label: "paper's [8-10-2], its 8 rays 200 px long instead of 150 (the paper gives no length), fresh draws",
+    shape: '8-10-2',
+    reachPx: 200,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+  'reach250-fresh': {
+    label: "paper's [8-10-2], its 8 rays 250 px long instead of 150 (the paper gives no length), fresh draws",
+    shape: '8-10-2',
+    reachPx: 250,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
   'spread60-fresh': {
     label: "paper's [8-10-2], its 8 rays over 60°, fresh draws",
     shape: '8-10-2',
@@ -196,10 +210,11 @@ function trainerOptions(c, k, generations) {
   if (c.targetMeanFitness !== undefined) opts.targetMeanFitness = c.targetMeanFitness;
   if (c.select) opts.select = c.select;
   if (c.families) Object.assign(opts, { families: c.families, rise: c.rise });
-  if (c.split || c.route || c.speed || c.spreadDeg || c.focus)
+  if (c.split || c.route || c.speed || c.spreadDeg || c.focus || c.reachPx)
     opts.sensor = { rayCount: 8, split: !!c.split, route: !!c.route, speed: !!c.speed };
   if (c.spreadDeg) opts.sensor.raySpreadRad = (c.spreadDeg * Math.PI) / 180;
   if (c.focus) opts.sensor.rayFocus = c.focus;
+  if (c.reachPx) opts.sensor.rayLengthPx = c.reachPx;
   return opts;
 }
 

@@ -74,6 +74,14 @@ const SPEC = [
     help: 'degrees between the outermost rays (the paper does not say; 180 is the default: sensor.js)',
   },
   {
+    name: 'ray-length',
+    type: 'number',
+    def: sensor.DEFAULTS.rayLengthPx,
+    min: 1,
+    max: 1000,
+    help: "the rays' reach, px (the paper does not say; 150, the classic course's, is the default: sensor.js)",
+  },
+  {
     name: 'ray-focus',
     type: 'number',
     def: 1,
@@ -189,6 +197,7 @@ const POOLS = Object.freeze({ test: ['test', 'heldout'], validation: ['validatio
  * --route-inputs and --speed-input the inputs that sensor gives, and --hidden units. */
 const sensorOf = (a) => ({
   rayCount: a.rays,
+  rayLengthPx: a['ray-length'],
   raySpreadRad: (a['ray-spread'] * Math.PI) / 180,
   rayFocus: a['ray-focus'],
   split: !!a['split-rays'],

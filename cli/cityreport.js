@@ -230,6 +230,7 @@ function commandOf(a) {
     a.rays !== undefined && a.rays !== 8 && `--rays ${a.rays}`,
     a['ray-spread'] !== undefined && a['ray-spread'] !== 180 && `--ray-spread ${a['ray-spread']}`,
     a['ray-focus'] !== undefined && a['ray-focus'] !== 1 && `--ray-focus ${a['ray-focus']}`,
+    a['ray-length'] !== undefined && a['ray-length'] !== 150 && `--ray-length ${a['ray-length']}`,
     a['split-rays'] && '--split-rays',
     a.occlude && '--occlude',
     moreTraffic(a) && `--train-traffic ${a['train-traffic']}`,

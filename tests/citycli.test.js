@@ -114,13 +114,16 @@ test('city.js --adversary-levels: the adversarial phase draws at level 1, then 2
   assert.equal(fs.existsSync(path.join(out, 'bad')), false, 'nothing written');
 });
 
-test('city.js --train-traffic: the city phases draw their routes with that many traffic cars, and say so', async () => {
+test('city.js --train-traffic 8 --ray-length 200: routes drawn with that traffic, rays of that reach, both said', async () => {
   const out = fs.mkdtempSync(path.join(os.tmpdir(), 'city-traffic-'));
   const args = ['--seeds', '1', '--test', '1', '--generations', '1', '--workers', '2', '--races', '1', '--fresh', '1'];
-  const code = await quietMain(city.main, args.concat(['--train-traffic', '8', '--out', out]));
+  const code = await quietMain(city.main, args.concat(['--train-traffic', '8', '--ray-length', '200', '--out', out]));
   assert.equal(code, 0);
+  const brain = JSON.parse(fs.readFileSync(path.join(out, 'city-brain-1.json'), 'utf8'));
+  assert.deepEqual([brain.sensor.rayLengthPx, brain.sensor.mu, brain.sensor.sigma], [200, 100, 100], 'Eq. 5 on the reach');
   const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
-  assert.match(md, /--train-traffic 8/);
+  assert.match(md, /--ray-length 200 .*--train-traffic 8/);
+  assert.match(md, /Race mode: not run/, "race mode drives the page's 150 px rays");
   assert.match(md, /1 routes of helsinki's training range with 8 traffic cars each drawn afresh/);
   const heldOut = /on 1 routes never trained on in the training area \(helsinki-r1000000 …\)/;
   assert.match(md, heldOut, 'held-out routes unchanged');

@@ -129,6 +129,13 @@ const CONFIGS = Object.freeze({
     fresh: 8,
     select: 100,
   },
+  'nodropout-fresh': {
+    label: "the paper's [8-10-2] without its training dropout (p = 0, not 0.2), fresh draws",
+    shape: '8-10-2',
+    dropoutP: 0,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
   'reach200-fresh': {
     label: "paper's [8-10-2], its 8 rays 200 px long instead of 150 (the paper gives no length), fresh draws",
     shape: '8-10-2',
@@ -209,6 +216,7 @@ function trainerOptions(c, k, generations) {
   opts.collisionFeedback = c.collisionFeedback || 'auto';
   if (c.targetMeanFitness !== undefined) opts.targetMeanFitness = c.targetMeanFitness;
   if (c.select) opts.select = c.select;
+  if (c.dropoutP !== undefined) opts.dropoutP = c.dropoutP;
   if (c.families) Object.assign(opts, { families: c.families, rise: c.rise });
   if (c.split || c.route || c.speed || c.spreadDeg || c.focus || c.reachPx)
     opts.sensor = { rayCount: 8, split: !!c.split, route: !!c.route, speed: !!c.speed };

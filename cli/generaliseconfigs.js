@@ -136,6 +136,20 @@ const CONFIGS = Object.freeze({
     tracks: nodeio.DEFAULT_CURRICULUM.join(','),
     fresh: 8,
   },
+  'dropout35-fresh': {
+    label: "beyond the paper: [8-10-2] with training dropout p = 0.35 (the paper's 0.2), fresh draws",
+    shape: '8-10-2',
+    dropoutP: 0.35,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+  'dropout5-fresh': {
+    label: "beyond the paper: [8-10-2] with training dropout p = 0.5 (the paper's 0.2), fresh draws",
+    shape: '8-10-2',
+    dropoutP: 0.5,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
   'reach200-fresh': {
     label: "paper's [8-10-2], its 8 rays 200 px long instead of 150 (the paper gives no length), fresh draws",
     shape: '8-10-2',

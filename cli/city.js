@@ -158,6 +158,7 @@ async function runSeed(seed, a, trainNames, testRoads, t0) {
     shape: brainShape(a),
     sensor: sensorOf(a),
     maxGenerations: a.generations,
+    dropoutP: a.dropout,
     crashPenalty: a['crash-penalty'],
     nearMissWeight: a['near-miss-weight'],
     stallIsCrash: a['stall-is-crash'] === 'yes',

@@ -177,6 +177,14 @@ const SPEC = [
     help: 'collision feedback: a car that stalls pays the crash penalty too',
   },
   {
+    name: 'dropout',
+    type: 'number',
+    def: trainer.DEFAULTS.dropoutP,
+    min: 0,
+    max: 0.9,
+    help: "hidden dropout p while training, every phase (the paper's 0.2, Section 3.B)",
+  },
+  {
     name: 'init-sigma',
     type: 'number',
     def: trainer.DEFAULTS.initSigma,

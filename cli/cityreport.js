@@ -225,6 +225,7 @@ function commandOf(a) {
     sigma !== undefined && sigma !== trainer.DEFAULTS.initSigma && `--init-sigma ${sigma}`,
     a.fitness === 'points' && '--fitness points',
     a.hidden !== undefined && a.hidden !== 10 && `--hidden ${a.hidden}`,
+    a.dropout !== undefined && a.dropout !== trainer.DEFAULTS.dropoutP && `--dropout ${a.dropout}`,
     a['route-inputs'] && '--route-inputs',
     a['speed-input'] && '--speed-input',
     a.rays !== undefined && a.rays !== 8 && `--rays ${a.rays}`,

@@ -150,10 +150,9 @@ function afterTraining(a, runs, testRoads) {
   return { causes, races: raceRuns };
 }
 
-/** One seed: the circuit brain, the three city brains grown from it, and their metrics. */
-async function runSeed(seed, a, trainNames, testRoads, t0) {
-  const advNames = nodeio.expandTracks(`${a.map}:train:${a.routes}:a${a.adversaries}${a.open ? ':open' : ''}`);
-  const base = {
+/** The trainer options every phase of seed `seed` shares, from the command line's options a. */
+function phaseOptions(seed, a) {
+  return {
     seed,
     shape: brainShape(a),
     sensor: sensorOf(a),
@@ -163,6 +162,12 @@ async function runSeed(seed, a, trainNames, testRoads, t0) {
     nearMissWeight: a['near-miss-weight'],
     stallIsCrash: a['stall-is-crash'] === 'yes',
   };
+}
+
+/** One seed: the circuit brain, the three city brains grown from it, and their metrics. */
+async function runSeed(seed, a, trainNames, testRoads, t0) {
+  const advNames = nodeio.expandTracks(`${a.map}:train:${a.routes}:a${a.adversaries}${a.open ? ':open' : ''}`);
+  const base = phaseOptions(seed, a);
   const say = (what) => (r) => {
     const where = `seed ${seed}/${a.seeds}  ${what}  generation ${r.generation + 1}`;
     const how = `best ${r.best.toFixed(1)}  crashed ${r.crashed}   ${cli.duration((Date.now() - t0) / 1000)}   `;
@@ -235,4 +240,4 @@ if (require.main === module) {
   );
 }
 
-module.exports = { SPEC, main, evolve, oldZoneShare, pairedBySeed: cityreport.pairedBySeed };
+module.exports = { SPEC, main, evolve, phaseOptions, oldZoneShare, pairedBySeed: cityreport.pairedBySeed };

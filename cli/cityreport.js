@@ -314,4 +314,4 @@ function pairedBySeed(a, b) {
   return { diff: ci.mean, lo: ci.lo, hi: ci.hi, better: d.filter((x) => x > 0).length, n: d.length, a, b };
 }
 
-module.exports = { KINDS, PLACES, summarize, pairedBySeed };
+module.exports = { KINDS, PLACES, summarize, pairedBySeed, commandOf };

@@ -156,3 +156,14 @@ test('city.js --fitness points --hidden 12: the city phases score with Eq. 12–
   assert.match(md, /The city phases score with the paper's points form \(Eq\. 12–13\), not Eq\. 7, to the cap\./);
   assert.doesNotMatch(fs.readFileSync(path.join(weighted, 'report.md'), 'utf8'), /points form/);
 });
+
+test('city.js --dropout: every phase trains with that dropout, the paper\'s 0.2 unless told; a bad p is refused', async () => {
+  const flags = require('../cli/flags.js');
+  const phase = (argv) => city.phaseOptions(1, flags.parse(city.SPEC, argv));
+  assert.equal(phase([]).dropoutP, 0.2);
+  assert.equal(phase(['--dropout', '0.35']).dropoutP, 0.35);
+  assert.throws(() => flags.parse(city.SPEC, ['--dropout', '-0.1']), /dropout/);
+  const command = (argv) => require('../cli/cityreport.js').commandOf(flags.parse(city.SPEC, argv));
+  assert.match(command(['--dropout', '0.35']), / --dropout 0\.35\b/, 'the report says how to repeat the run');
+  assert.doesNotMatch(command([]), /--dropout/);
+});

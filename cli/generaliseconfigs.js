@@ -143,6 +143,14 @@ const CONFIGS = Object.freeze({
     tracks: nodeio.DEFAULT_CURRICULUM.join(','),
     fresh: 8,
   },
+  'spread90-dropout35': {
+    label: 'beyond the paper: [8-10-2], 8 rays over 90°, training dropout p = 0.35, fresh draws',
+    shape: '8-10-2',
+    spreadDeg: 90,
+    dropoutP: 0.35,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
   'dropout5-fresh': {
     label: "beyond the paper: [8-10-2] with training dropout p = 0.5 (the paper's 0.2), fresh draws",
     shape: '8-10-2',

@@ -35,7 +35,7 @@ async function evolve(names, options, workers, onGeneration, draw) {
   const fixed = names.map((n) => nodeio.loadTrack(n));
   const d = draw || {};
   const draws = { fresh: d.fresh || 0, map: d.map, family: d.family, seed: options.seed };
-  Object.assign(draws, { levels: d.levels, rise: d.rise }); // unset: curriculum's defaults
+  Object.assign(draws, { levels: d.levels, rise: d.rise, select: d.select }); // unset: curriculum's defaults
   const schedule = curriculum.createSchedule(fixed, draws);
   const roads = schedule.roadsFor(0);
   const opts = Object.assign(curriculum.trainerOptions(d.fresh || 0), options);
@@ -184,7 +184,7 @@ async function runSeed(seed, a, trainNames, testRoads, t0) {
   const init = { initGenome: circuits.genome, initSigma: a['init-sigma'] };
   // fresh draws: every generation drives `fresh` new routes of the training range instead of the fixed list
   const map = (level) => Object.assign(nodeio.loadMap(a.map, level, a.open), { traffic: a['train-traffic'] });
-  const routes = (level, levels) => (fresh ? { fresh, map: map(level), levels, rise: a.rise } : null);
+  const routes = (level, levels) => (fresh ? { fresh, map: map(level), levels, rise: a.rise, select: a.select } : null);
   const cityNames = fresh ? [] : trainNames;
   const fed = await evolve(cityNames, fromCity(init), a.workers, say('city, collision feedback'), routes(0));
   const noFeedback = Object.assign({ collisionFeedback: 'off' }, init);

@@ -177,6 +177,13 @@ const SPEC = [
     help: 'collision feedback: a car that stalls pays the crash penalty too',
   },
   {
+    name: 'select',
+    type: 'int',
+    def: curriculum.DEFAULTS.select,
+    min: 1,
+    help: "city phases, with fresh draws: training-range routes each phase's saved brain is chosen on",
+  },
+  {
     name: 'dropout',
     type: 'number',
     def: trainer.DEFAULTS.dropoutP,

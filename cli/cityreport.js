@@ -226,6 +226,7 @@ function commandOf(a) {
     a.fitness === 'points' && '--fitness points',
     a.hidden !== undefined && a.hidden !== 10 && `--hidden ${a.hidden}`,
     a.dropout !== undefined && a.dropout !== trainer.DEFAULTS.dropoutP && `--dropout ${a.dropout}`,
+    a.select !== undefined && a.select !== 20 && `--select ${a.select}`,
     a['route-inputs'] && '--route-inputs',
     a['speed-input'] && '--speed-input',
     a.rays !== undefined && a.rays !== 8 && `--rays ${a.rays}`,

@@ -164,6 +164,15 @@ function phaseOptions(seed, a) {
   };
 }
 
+/** How a city phase draws its routes (evolve's `draw`): with --fresh N, N new routes of the map's
+ * training range every generation (adversaries at `level`, or rising through `levels`) instead of
+ * the fixed list, the saved brain chosen on --select more; null without fresh draws. */
+function cityDraws(a, level, levels) {
+  if (!a.fresh) return null;
+  const map = Object.assign(nodeio.loadMap(a.map, level, a.open), { traffic: a['train-traffic'] });
+  return { fresh: a.fresh, map, levels, rise: a.rise, select: a.select };
+}
+
 /** One seed: the circuit brain, the three city brains grown from it, and their metrics. */
 async function runSeed(seed, a, trainNames, testRoads, t0) {
   const advNames = nodeio.expandTracks(`${a.map}:train:${a.routes}:a${a.adversaries}${a.open ? ':open' : ''}`);
@@ -182,9 +191,7 @@ async function runSeed(seed, a, trainNames, testRoads, t0) {
   const circuitDraw = { fresh, family: a['circuits-from'] === 'circuits' ? undefined : a['circuits-from'] };
   const circuits = await evolve(nodeio.DEFAULT_CURRICULUM.slice(), from({}), a.workers, say('circuits'), circuitDraw);
   const init = { initGenome: circuits.genome, initSigma: a['init-sigma'] };
-  // fresh draws: every generation drives `fresh` new routes of the training range instead of the fixed list
-  const map = (level) => Object.assign(nodeio.loadMap(a.map, level, a.open), { traffic: a['train-traffic'] });
-  const routes = (level, levels) => (fresh ? { fresh, map: map(level), levels, rise: a.rise, select: a.select } : null);
+  const routes = (level, levels) => cityDraws(a, level, levels);
   const cityNames = fresh ? [] : trainNames;
   const fed = await evolve(cityNames, fromCity(init), a.workers, say('city, collision feedback'), routes(0));
   const noFeedback = Object.assign({ collisionFeedback: 'off' }, init);
@@ -240,4 +247,4 @@ if (require.main === module) {
   );
 }
 
-module.exports = { SPEC, main, evolve, phaseOptions, oldZoneShare, pairedBySeed: cityreport.pairedBySeed };
+module.exports = { SPEC, main, evolve, phaseOptions, cityDraws, oldZoneShare, pairedBySeed: cityreport.pairedBySeed };

@@ -260,7 +260,7 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
   const cars = moreTraffic(a) ? ` with ${a['train-traffic']} traffic cars each` : '';
   const routes = a.fresh
     ? `${a.fresh} routes of ${a.map}'s training range${cars} drawn afresh every generation (the final brain chosen ` +
-      'on 20 more)'
+      `on ${a.select === undefined ? 20 : a.select} more)`
     : `${a.routes} training routes of ${a.map} (${trainNames[0]} …)`;
   const setup = [
     `Each seed: a brain evolved on the circuits (${circuits}), then ${routes},`,

@@ -167,3 +167,25 @@ test('city.js --dropout: every phase trains with that dropout, the paper\'s 0.2 
   assert.match(command(['--dropout', '0.35']), / --dropout 0\.35\b/, 'the report says how to repeat the run');
   assert.doesNotMatch(command([]), /--dropout/);
 });
+
+test('city.js --select N: each city phase chooses its saved brain on N training-range routes', async () => {
+  const flags = require('../cli/flags.js');
+  const curriculum = require('../eval/curriculum.js');
+  const draws = (argv) => city.cityDraws(flags.parse(city.SPEC, argv), 0);
+  assert.equal(draws([]).select, 20);
+  assert.equal(draws(['--select', '100']).select, 100);
+  assert.equal(draws(['--fresh', '0', '--select', '100']), null, 'no fresh draws: the fixed list, no selection routes');
+  const createSchedule = curriculum.createSchedule;
+  let seen = null;
+  curriculum.createSchedule = (fixed, o) => {
+    seen = o;
+    throw new Error('stop before training');
+  };
+  try {
+    await assert.rejects(city.evolve([], { seed: 1 }, 1, null, draws(['--select', '7'])), /stop before training/);
+  } finally {
+    curriculum.createSchedule = createSchedule;
+  }
+  assert.equal(seen.select, 7, 'evolve hands the selection size to the schedule');
+  assert.equal(curriculum.createSchedule([], { fresh: 1, select: 7, seed: 1 }).selectionRoads().length, 7);
+});

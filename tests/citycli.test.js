@@ -114,13 +114,14 @@ test('city.js --adversary-levels: the adversarial phase draws at level 1, then 2
   assert.equal(fs.existsSync(path.join(out, 'bad')), false, 'nothing written');
 });
 
-test('city.js --train-traffic 8 --ray-length 200: routes drawn with that traffic, rays of that reach, both said', async () => {
+test('city.js --train-traffic 8 --ray-length 200: drawn with that traffic, rays that long, both said', async () => {
   const out = fs.mkdtempSync(path.join(os.tmpdir(), 'city-traffic-'));
   const args = ['--seeds', '1', '--test', '1', '--generations', '1', '--workers', '2', '--races', '1', '--fresh', '1'];
   const code = await quietMain(city.main, args.concat(['--train-traffic', '8', '--ray-length', '200', '--out', out]));
   assert.equal(code, 0);
   const brain = JSON.parse(fs.readFileSync(path.join(out, 'city-brain-1.json'), 'utf8'));
-  assert.deepEqual([brain.sensor.rayLengthPx, brain.sensor.mu, brain.sensor.sigma], [200, 100, 100], 'Eq. 5 on the reach');
+  const { rayLengthPx, mu, sigma } = brain.sensor;
+  assert.deepEqual([rayLengthPx, mu, sigma], [200, 100, 100], 'Eq. 5 on the reach');
   const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
   assert.match(md, /--ray-length 200 .*--train-traffic 8/);
   assert.match(md, /Race mode: not run/, "race mode drives the page's 150 px rays");
@@ -157,7 +158,7 @@ test('city.js --fitness points --hidden 12: the city phases score with Eq. 12–
   assert.doesNotMatch(fs.readFileSync(path.join(weighted, 'report.md'), 'utf8'), /points form/);
 });
 
-test('city.js --dropout: every phase trains with that dropout, the paper\'s 0.2 unless told; a bad p is refused', async () => {
+test("city.js --dropout: every phase trains with that dropout, the paper's 0.2 unless told; a bad p is refused", () => {
   const flags = require('../cli/flags.js');
   const phase = (argv) => city.phaseOptions(1, flags.parse(city.SPEC, argv));
   assert.equal(phase([]).dropoutP, 0.2);

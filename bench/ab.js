@@ -45,7 +45,7 @@ function checkout(against) {
  * end equal to the last bit). */
 function timed(side, a) {
   side.scene.reset();
-  side.run(side.scene, Math.min(a.warmup, 300));
+  side.run(side.scene, Math.min(a.warmup, 300)); // from the reset start to a running scene; the JIT is warm already
   const t0 = process.hrtime.bigint();
   const carSteps = side.run(side.scene, a.steps);
   const s = Number(process.hrtime.bigint() - t0) / 1e9;

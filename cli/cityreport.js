@@ -9,6 +9,8 @@ const nodeio = require('./nodeio.js');
 const stats = require('../eval/stats.js');
 const references = require('../eval/references.js');
 const trainer = require('../trainer.js');
+const curriculum = require('../eval/curriculum.js');
+const sensor = require('../sensor.js');
 const cityroutes = require('../city/cityroutes.js');
 
 const pct = (v) => (v === null || v === undefined ? '–' : v.toFixed(1));
@@ -220,19 +222,20 @@ function commandOf(a) {
     `--seeds ${a.seeds} --fresh ${a.fresh} --routes ${a.routes} --test ${a.test} --generations ${a.generations}`;
   const sigma = a['init-sigma'];
   const from = a['circuits-from'];
+  const reachPx = sensor.DEFAULTS.rayLengthPx;
   const extras = [
     a.pool === 'validation' && '--pool validation',
     sigma !== undefined && sigma !== trainer.DEFAULTS.initSigma && `--init-sigma ${sigma}`,
     a.fitness === 'points' && '--fitness points',
     a.hidden !== undefined && a.hidden !== 10 && `--hidden ${a.hidden}`,
     a.dropout !== undefined && a.dropout !== trainer.DEFAULTS.dropoutP && `--dropout ${a.dropout}`,
-    a.select !== undefined && a.select !== 20 && `--select ${a.select}`,
+    a.select !== undefined && a.select !== curriculum.DEFAULTS.select && `--select ${a.select}`,
     a['route-inputs'] && '--route-inputs',
     a['speed-input'] && '--speed-input',
     a.rays !== undefined && a.rays !== 8 && `--rays ${a.rays}`,
     a['ray-spread'] !== undefined && a['ray-spread'] !== 180 && `--ray-spread ${a['ray-spread']}`,
     a['ray-focus'] !== undefined && a['ray-focus'] !== 1 && `--ray-focus ${a['ray-focus']}`,
-    a['ray-length'] !== undefined && a['ray-length'] !== 150 && `--ray-length ${a['ray-length']}`,
+    a['ray-length'] !== undefined && a['ray-length'] !== reachPx && `--ray-length ${a['ray-length']}`,
     a['split-rays'] && '--split-rays',
     a.occlude && '--occlude',
     moreTraffic(a) && `--train-traffic ${a['train-traffic']}`,
@@ -260,7 +263,7 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
   const cars = moreTraffic(a) ? ` with ${a['train-traffic']} traffic cars each` : '';
   const routes = a.fresh
     ? `${a.fresh} routes of ${a.map}'s training range${cars} drawn afresh every generation (the final brain chosen ` +
-      `on ${a.select === undefined ? 20 : a.select} more)`
+      `on ${a.select === undefined ? curriculum.DEFAULTS.select : a.select} more)`
     : `${a.routes} training routes of ${a.map} (${trainNames[0]} …)`;
   const setup = [
     `Each seed: a brain evolved on the circuits (${circuits}), then ${routes},`,

@@ -222,7 +222,7 @@ async function runSeed(seed, a, trainNames, testRoads, t0) {
 }
 
 /** city-brain-SEED.json: the brain trained with collision feedback (the page's demo racers come
- * from them). */
+ * from them), with the command that trains it again (its seed is one of that command's). */
 function writeBrain(out, run, trainNames, a) {
   const meta = {
     sensor: sensorMeta(a),
@@ -230,6 +230,7 @@ function writeBrain(out, run, trainNames, a) {
     tracks: trainNames,
     createdBy: 'city.js',
     curriculum: 'circuits, then city routes with collision feedback',
+    command: cityreport.commandOf(a),
   };
   const brain = network.toJSON(network.createNetwork(brainShape(a)), Float64Array.from(run.genomes.city), meta);
   nodeio.writeFileAtomic(path.join(out, `city-brain-${run.seed}.json`), JSON.stringify(brain, null, 1) + '\n');

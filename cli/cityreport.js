@@ -8,10 +8,9 @@ const cli = require('./flags.js');
 const nodeio = require('./nodeio.js');
 const stats = require('../eval/stats.js');
 const references = require('../eval/references.js');
-const trainer = require('../trainer.js');
 const curriculum = require('../eval/curriculum.js');
-const sensor = require('../sensor.js');
 const cityroutes = require('../city/cityroutes.js');
+const cityoptions = require('./cityoptions.js');
 
 const pct = (v) => (v === null || v === undefined ? '–' : v.toFixed(1));
 
@@ -214,37 +213,14 @@ function trendText(runs, k) {
 /** Did the run draw its training routes with more traffic than the route pools' own (--train-traffic)? */
 const moreTraffic = (a) => a['train-traffic'] !== undefined && a['train-traffic'] !== cityroutes.DEFAULTS.traffic;
 
-/** The command line that repeats the run: every size and feedback flag, and each option that is not its default. */
+/** The command line that repeats the run: the size and feedback flags, then every option that
+ * changes what the run computes and is not its default (--rise with --adversary-levels, which it
+ * belongs to), in the order --help lists them. */
 function commandOf(a) {
-  const stall = a['stall-is-crash'] === 'no' ? ' --stall-is-crash no' : '';
-  const flags = `--crash-penalty ${a['crash-penalty']} --near-miss-weight ${a['near-miss-weight']}${stall}`;
-  const size =
-    `--seeds ${a.seeds} --fresh ${a.fresh} --routes ${a.routes} --test ${a.test} --generations ${a.generations}`;
-  const sigma = a['init-sigma'];
-  const from = a['circuits-from'];
-  const reachPx = sensor.DEFAULTS.rayLengthPx;
-  const extras = [
-    a.pool === 'validation' && '--pool validation',
-    sigma !== undefined && sigma !== trainer.DEFAULTS.initSigma && `--init-sigma ${sigma}`,
-    a.fitness === 'points' && '--fitness points',
-    a.hidden !== undefined && a.hidden !== 10 && `--hidden ${a.hidden}`,
-    a.dropout !== undefined && a.dropout !== trainer.DEFAULTS.dropoutP && `--dropout ${a.dropout}`,
-    a.select !== undefined && a.select !== curriculum.DEFAULTS.select && `--select ${a.select}`,
-    a['route-inputs'] && '--route-inputs',
-    a['speed-input'] && '--speed-input',
-    a.rays !== undefined && a.rays !== 8 && `--rays ${a.rays}`,
-    a['ray-spread'] !== undefined && a['ray-spread'] !== 180 && `--ray-spread ${a['ray-spread']}`,
-    a['ray-focus'] !== undefined && a['ray-focus'] !== 1 && `--ray-focus ${a['ray-focus']}`,
-    a['ray-length'] !== undefined && a['ray-length'] !== reachPx && `--ray-length ${a['ray-length']}`,
-    a['split-rays'] && '--split-rays',
-    a.occlude && '--occlude',
-    moreTraffic(a) && `--train-traffic ${a['train-traffic']}`,
-    a.open && '--open',
-    from && from !== 'circuits' && `--circuits-from ${from}`,
-    a['adversaries-from'] === 'circuits' && '--adversaries-from circuits',
-    a['adversary-levels'] && `--adversary-levels ${a['adversary-levels']} --rise ${a.rise}`,
-  ].filter(Boolean);
-  return ['node cli/city.js', size, flags, ...extras].join(' ');
+  const always = ['seeds', 'fresh', 'routes', 'test', 'generations', 'crash-penalty', 'near-miss-weight'];
+  const how = ['workers', 'out', 'shard', 'merge', 'help'];
+  const decide = (s) => (s.name === 'rise' ? a['adversary-levels'] !== undefined : undefined);
+  return cli.commandLine('node cli/city.js', cityoptions.SPEC, a, { always, how, decide });
 }
 
 function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {

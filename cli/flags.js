@@ -74,4 +74,27 @@ function duration(s) {
   return `${Math.floor(s / 60)}m${String(Math.round(s % 60)).padStart(2, '0')}s`;
 }
 
-module.exports = { UsageError, parse, help, duration };
+/** A value as a POSIX shell reads it back: as it is when it is plain, else in single quotes. */
+function shellWord(v) {
+  const s = String(v);
+  return /^[A-Za-z0-9_@%+=:,./-]+$/.test(s) ? s : `'${s.replace(/'/g, "'\\''")}'`;
+}
+
+/** The command line that runs `script` again with the options a (parsed from spec): o.always
+ * first, in that order, then every other option that is set and is not its default, in spec's
+ * (and --help's) order. o.how (options that say how a run is carried out, not what it computes:
+ * workers, output folder, shards) are never named; o.decide(option) may rule on an option itself
+ * (true or false; undefined: the default rule). */
+function commandLine(script, spec, a, o) {
+  const always = o.always || [];
+  const how = o.how || [];
+  const decide = o.decide || (() => undefined);
+  const off = (s) => a[s.name] !== undefined && a[s.name] !== false && a[s.name] !== s.def;
+  const named = (s) => !how.includes(s.name) && (decide(s) !== undefined ? decide(s) : off(s));
+  const flag = (s) => (s.type === 'bool' ? `--${s.name}` : `--${s.name} ${shellWord(a[s.name])}`);
+  const first = always.map((name) => flag(spec.find((s) => s.name === name)));
+  const rest = spec.filter((s) => !always.includes(s.name) && named(s)).map(flag);
+  return [script, ...first, ...rest].join(' ');
+}
+
+module.exports = { UsageError, parse, help, duration, commandLine };

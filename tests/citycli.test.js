@@ -110,7 +110,7 @@ test('city.js --adversary-levels: the adversarial phase draws at level 1, then 2
   assert.deepEqual(JSON.parse(fs.readFileSync(path.join(one, 'report.json'), 'utf8')).rampLevels, { 1: [2, 2] });
   const md1 = fs.readFileSync(path.join(one, 'report.md'), 'utf8');
   assert.match(md1, /\| circuits → city with adversaries \(level 2\), feedback \|/);
-  assert.match(md1, /--adversaries-from circuits --adversary-levels 2 --rise 0\b/);
+  assert.match(md1, /--adversary-levels 2 --rise 0\.5 --adversaries-from circuits\b/);
   assert.equal(fs.existsSync(path.join(out, 'bad')), false, 'nothing written');
 });
 
@@ -123,7 +123,9 @@ test('city.js --train-traffic 8 --ray-length 200: drawn with that traffic, rays 
   const { rayLengthPx, mu, sigma } = brain.sensor;
   assert.deepEqual([rayLengthPx, mu, sigma], [200, 100, 100], 'Eq. 5 on the reach');
   const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
-  assert.match(md, /--ray-length 200 .*--train-traffic 8/);
+  assert.match(md, /--train-traffic 8 .*--ray-length 200/);
+  assert.ok(md.includes(brain.command), 'the brain file carries the command that trains it again');
+  assert.match(brain.command, /^node cli\/city\.js --seeds 1 .*--train-traffic 8 .*--ray-length 200 .*--races 1$/);
   assert.match(md, /Race mode: not run/, "race mode drives the page's 150 px rays");
   assert.match(md, /1 routes of helsinki's training range with 8 traffic cars each drawn afresh/);
   const heldOut = /on 1 routes never trained on in the training area \(helsinki-r1000000 …\)/;
@@ -153,7 +155,7 @@ test('city.js --fitness points --hidden 12: the city phases score with Eq. 12–
   assert.equal(genome(points).length, 8 * 12 + 12 + 12 * 2 + 2, 'an [8-12-2] brain');
   assert.notDeepEqual(genome(points), genome(weighted), 'the other fitness bred and chose another city brain');
   const md = fs.readFileSync(path.join(points, 'report.md'), 'utf8');
-  assert.match(md, /--fitness points --hidden 12/);
+  assert.match(md, /--hidden 12 --fitness points/);
   assert.match(md, /The city phases score with the paper's points form \(Eq\. 12–13\), not Eq\. 7, to the cap\./);
   assert.doesNotMatch(fs.readFileSync(path.join(weighted, 'report.md'), 'utf8'), /points form/);
 });
@@ -167,6 +169,24 @@ test("city.js --dropout: every phase trains with that dropout, the paper's 0.2 u
   const command = (argv) => require('../cli/cityreport.js').commandOf(flags.parse(city.SPEC, argv));
   assert.match(command(['--dropout', '0.35']), / --dropout 0\.35\b/, 'the report says how to repeat the run');
   assert.doesNotMatch(command([]), /--dropout/);
+});
+
+test("city.js's repeat command: the size and feedback flags, then each option off its default, in --help order", () => {
+  const flags = require('../cli/flags.js');
+  const cityoptions = require('../cli/cityoptions.js');
+  const command = (argv) => {
+    const a = flags.parse(city.SPEC, argv);
+    cityoptions.checkOptions(a); // fills in the adversary levels, as a run does
+    return require('../cli/cityreport.js').commandOf(a);
+  };
+  const report = fs.readFileSync(path.join(__dirname, '..', 'reports', 'city', 'report.md'), 'utf8');
+  const shipped = /`(node cli\/city\.js [^`]*)`/.exec(report);
+  assert.equal(command(['--seeds', '10']), shipped[1], "the shipped report's run, as it was named");
+  const other = command(['--map', 'kamppi', '--adversaries', '3', '--races', '2', '--workers', '1', '--out', '/tmp/o']);
+  assert.match(other, / --map kamppi --adversaries 3 --adversary-levels 1,2,3 --rise 0\.5 --races 2$/);
+  assert.doesNotMatch(other, /--workers|--out/, 'how a run is carried out is not what it computes');
+  const file = command(['--map', "/tmp/Bob's map.js", '--fresh', '0', '--stall-is-crash', 'no']);
+  assert.match(file, / --map '\/tmp\/Bob'\\''s map\.js' --stall-is-crash no$/, 'a path a shell reads back');
 });
 
 test('city.js --select N: each city phase chooses its saved brain on N training-range routes', async () => {

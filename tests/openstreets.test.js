@@ -243,3 +243,18 @@ test('navigate.js: both drivers on open held-out streets, the references beside 
   await assert.rejects(quietMain(navigateCli.main, again), /city-brain-1\.json/);
   assert.ok(!fs.existsSync(path.join(out, 'again', 'report.json')), 'a bad corridor brain stops it before training');
 });
+
+test("navigate.js's repeat command names every option off its default, the maps too", () => {
+  const fs = require('fs');
+  const path = require('path');
+  const flags = require('../cli/flags.js');
+  const navigateCli = require('../cli/navigate.js');
+  const { commandOf } = require('../cli/navigatereport.js');
+  const command = (argv) => commandOf(flags.parse(navigateCli.SPEC, argv));
+  const report = fs.readFileSync(path.join(__dirname, '..', 'reports', 'navigate', 'report.md'), 'utf8');
+  const shipped = /`(node cli\/navigate\.js [^`]*)`/.exec(report)[1];
+  assert.equal(command(['--corridor-from', 'reports/city', '--route-from', 'reports/navigate']), shipped);
+  const other = command(['--map', 'kamppi', '--other-map', '/tmp/monaco.js', '--races', '0', '--workers', '1']);
+  assert.equal(other, 'node cli/navigate.js --seeds 10 --fresh 8 --test 30 --generations 75 --races 0 --map kamppi ' +
+    '--other-map /tmp/monaco.js', 'the two maps were left out before');
+});

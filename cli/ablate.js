@@ -81,7 +81,7 @@ async function main(argv) {
   const rep = {
     date: new Date().toISOString().slice(0, 10),
     machine: `${os.cpus()[0].model.trim()} (${os.cpus().length} cores), Node ${process.version}`,
-    command: `node cli/ablate.js ${argv.join(' ')}`.trim(),
+    command: cli.commandText('node cli/ablate.js', argv),
     options: { seeds: a.seeds, steps: a.steps },
     trainTracks: trainNames,
     testTracks: testNames,

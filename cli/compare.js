@@ -199,7 +199,7 @@ async function main(argv) {
   const out = {
     date: new Date().toISOString().slice(0, 10),
     machine: `${os.cpus()[0].model.trim()} (${os.cpus().length} cores), Node ${process.version}`,
-    command: `node cli/compare.js ${argv.join(' ')}`.trim(),
+    command: cli.commandText('node cli/compare.js', argv),
     options: { seeds: a.seeds, workers: a.workers, steps: a.steps, seconds: a.seconds, rewards, fresh: a.fresh },
     trainTracks: trainNames,
     testTracks: testNames,

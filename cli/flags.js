@@ -97,4 +97,10 @@ function commandLine(script, spec, a, o) {
   return [script, ...first, ...rest].join(' ');
 }
 
-module.exports = { UsageError, parse, help, duration, commandLine };
+/** The command line a run was started with, each argument as a shell reads it back (an empty
+ * value stays '', a path with a space stays one word). */
+function commandText(script, argv) {
+  return [script, ...argv.map(shellWord)].join(' ');
+}
+
+module.exports = { UsageError, parse, help, duration, commandLine, commandText, shellWord };

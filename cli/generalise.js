@@ -168,7 +168,7 @@ async function main(argv) {
   const rep = {
     date: new Date().toISOString().slice(0, 10),
     machine: `${os.cpus()[0].model.trim()} (${os.cpus().length} cores), Node ${process.version}`,
-    command: `npm run generalise${argv.length ? ' -- ' + argv.join(' ') : ''}`,
+    command: cli.commandText(argv.length ? 'npm run generalise --' : 'npm run generalise', argv),
     wallS: (Date.now() - t0) / 1000,
     seeds: a.seeds,
     generations: a.generations,

@@ -276,7 +276,7 @@ function report(a, argv, runs, trainNames, testNames, wallS) {
   return {
     date: new Date().toISOString().slice(0, 10),
     machine: `${os.cpus()[0].model.trim()} (${os.cpus().length} cores), Node ${process.version}`,
-    command: `node cli/reproduce.js ${argv.join(' ')}`.trim(),
+    command: cli.commandText('node cli/reproduce.js', argv),
     wallS,
     options: {
       seeds: a.seeds,

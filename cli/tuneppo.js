@@ -84,7 +84,7 @@ async function main(argv) {
   const rep = {
     date: new Date().toISOString().slice(0, 10),
     machine: `${os.cpus()[0].model.trim()} (${os.cpus().length} cores), Node ${process.version}`,
-    command: `node cli/tuneppo.js ${argv.join(' ')}`.trim(),
+    command: cli.commandText('node cli/tuneppo.js', argv),
     options: { steps: a.steps, seeds, trainTracks: a.tracks, validation: valNames.length },
     rows,
     chosen,

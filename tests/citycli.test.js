@@ -189,6 +189,15 @@ test("city.js's repeat command: the size and feedback flags, then each option of
   assert.match(file, / --map '\/tmp\/Bob'\\''s map\.js' --stall-is-crash no$/, 'a path a shell reads back');
 });
 
+test('a command word goes through a POSIX shell unchanged, whatever it holds', () => {
+  const { execFileSync } = require('child_process');
+  const { shellWord } = require('../cli/flags.js');
+  const words = ['', 'plain-1.5', 'a b', "Bob's", '$HOME', '*', 'x;rm -rf y', 'new\nline', "'", '"q"', '\\'];
+  const line = ['printf', "'%s\\0'", ...words.map(shellWord)].join(' ');
+  const back = execFileSync('/bin/sh', ['-c', line], { encoding: 'utf8' }).split('\0').slice(0, -1);
+  assert.deepEqual(back, words);
+});
+
 test('city.js --select N: each city phase chooses its saved brain on N training-range routes', async () => {
   const flags = require('../cli/flags.js');
   const curriculum = require('../eval/curriculum.js');

@@ -258,11 +258,14 @@ test('npm run diagnose and npm run generalise end to end: counts add up, the rep
   const bad = run(['cli/diagnose.js', '--brain', ' , ']);
   assert.equal(bad.status, 2);
   assert.match(bad.stderr, /--brain names no file/);
-  const out2 = path.join(dir, 'report');
-  const g = run(['cli/generalise.js', '--seeds', '1', '--configs', 'fixed,split-fresh', '--generations', '1',
-    '--test', '2', '--workers', '1', '--pool', 'validation', '--out', out2]);
+  const out2 = path.join(dir, 'my report');
+  const args = ['--seeds', '1', '--configs', 'fixed,split-fresh', '--generations', '1', '--test', '2', '--workers', '1',
+    '--pool', 'validation', '--city', '', '--out', out2];
+  const g = run(['cli/generalise.js', ...args]);
   assert.equal(g.status, 0, g.stderr);
   const rep = JSON.parse(fs.readFileSync(path.join(out2, 'report.json'), 'utf8'));
+  const said = `npm run generalise -- ${args.slice(0, -4).join(' ')} --city '' --out '${out2}'`;
+  assert.equal(rep.command, said, 'the command as a shell reads it back: the empty --city and the spaced path kept');
   assert.deepEqual(Object.keys(rep.aggregates), ['fixed', 'split-fresh']);
   assert.deepEqual(rep.testTracks, ['gen-2000000', 'gen-2000001']);
   assert.deepEqual(rep.familyTracks.dense, ['dense-2000000', 'dense-2000001']);

@@ -104,20 +104,27 @@
     mapload.load(file).then(ui.notices.guarded(opened), failed);
   }
 
-  /** The heat grid to draw now, or null. */
-  function heat(ui) {
+  /** The generations the crash section shows now, { g0, g1 } (the slider's, or the newest), or null
+   * before any crash is recorded. */
+  function shownRange(ui) {
     const S = ui.S;
-    if (S.mode !== 'train' || !$('heat-on').checked || !S.crashes) return null;
+    if (S.mode !== 'train' || !S.crashes) return null;
     const n = S.crashes.generations.length;
     if (!n) return null;
     const last = S.crashes.generations[n - 1].generation;
     const g1 = ui.followLatest ? last : Math.min(last, Number($('heat-gen').value) - 1);
     const w = $('heat-window').value;
-    const g0 = w === 'all' ? 0 : g1 - Number(w) + 1;
-    const key = `${n}|${g0}|${g1}|${last}`;
+    return { g0: w === 'all' ? 0 : g1 - Number(w) + 1, g1, key: `${n}|${w}|${g1}|${last}` };
+  }
+
+  /** The heat grid to draw now, or null (the heat map off, or nothing recorded). */
+  function heat(ui) {
+    const S = ui.S;
+    const r = $('heat-on').checked ? shownRange(ui) : null;
+    if (!r) return null;
     const c = ui.heatCache;
-    if (!c || c.key !== key || c.map !== S.crashes) {
-      ui.heatCache = { key, map: S.crashes, heat: crashmap.heat(S.crashes, g0, g1), g0, g1 };
+    if (!c || c.key !== r.key || c.map !== S.crashes) {
+      ui.heatCache = { key: r.key, map: S.crashes, heat: crashmap.heat(S.crashes, r.g0, r.g1), g0: r.g0, g1: r.g1 };
     }
     return ui.heatCache.heat;
   }
@@ -153,11 +160,13 @@
     const slider = $('heat-gen');
     slider.max = String(Math.max(1, gens.length ? gens[gens.length - 1].generation + 1 : 1));
     if (ui.followLatest) slider.value = slider.max;
-    const h = heat(ui);
-    const c = ui.heatCache;
-    if (c && h) {
-      const from = c.g0 < c.g1 ? ` (from ${Math.max(1, c.g0 + 1)})` : '';
-      $('heat-label').textContent = `generation ${c.g1 + 1}${from}: ${h.total} crashes`;
+    const r = shownRange(ui);
+    if (r) {
+      // counted whether or not the heat map is drawn (it is off on circuits until ticked)
+      const crashes = crashmap.perGeneration(S.crashes).filter((g) => g.generation >= r.g0 && g.generation <= r.g1);
+      const total = crashes.reduce((sum, g) => sum + g.crashes, 0);
+      const from = r.g0 < r.g1 ? ` (from ${Math.max(1, r.g0 + 1)})` : '';
+      $('heat-label').textContent = `generation ${r.g1 + 1}${from}: ${total} crashes`;
     } else $('heat-label').textContent = 'no crashes recorded yet';
     const trend = crashmap.perGeneration(S.crashes || { generations: [] }).slice(-TREND_GENERATIONS);
     const counts = trend.map((t) => t.crashes).join(' → ');

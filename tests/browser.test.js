@@ -55,6 +55,15 @@ pageTest('the page in headless Chromium', async (t, page) => {
       const tr = trainer.createTrainer([nodeio.loadTrack('oval')], { seed: 1 });
       const node = [0, 1, 2, 3].map(() => trainer.step(tr).best);
       assert.deepEqual(inPage, node);
+      // the crash section counts the crashes of a circuit too, where the heat map is off until ticked
+      // (it said "no crashes recorded yet" under a trend of 38 → 93 crashes)
+      await page.frames();
+      assert.equal(await c.eval("document.getElementById('heat-on').checked"), false);
+      const label = await c.eval("document.getElementById('heat-label').textContent");
+      const [, gen, count] = /^generation (\d+): (\d+) crashes$/.exec(label) || [label];
+      const record = `app.session.crashes.generations.find((g) => g.generation === ${gen - 1}).xs.length`;
+      const recorded = await c.eval(record);
+      assert.equal(Number(count), recorded, label);
     },
   );
 

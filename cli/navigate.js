@@ -210,13 +210,15 @@ function realRaces(a, runs) {
   return out;
 }
 
-/** route-brain-SEED.json: the route-aware driver of a seed, trained on open streets. */
+/** route-brain-SEED.json: the route-aware driver of a seed, trained on open streets, with the command
+ * that trains it again (its seed is one of that command's). */
 function writeBrain(a, run) {
   const meta = {
     sensor: sensorMeta('route'),
     seed: run.seed,
     createdBy: 'navigate.js',
     curriculum: `circuits, then ${a.map} routes on open streets with collision feedback`,
+    command: navigatereport.commandOf(a),
   };
   const brain = network.toJSON(network.createNetwork(MODES.route.shape), Float64Array.from(run.genomes.route), meta);
   nodeio.writeFileAtomic(path.join(a.out, `route-brain-${run.seed}.json`), JSON.stringify(brain, null, 1) + '\n');

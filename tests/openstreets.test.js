@@ -232,6 +232,8 @@ test('navigate.js: both drivers on open held-out streets, the references beside 
   assert.match(md, /route-aware driver \[10-10-2\].*\| training area \|/);
   const b = nodeio.readBrain(path.join(out, 'route-brain-1.json'));
   assert.deepEqual([b.net.shape, b.meta.sensor.route], [[10, 10, 2], true]);
+  assert.ok(md.includes(b.meta.command), 'the brain file carries the command that trains it again');
+  assert.match(b.meta.command, / --pool validation .*--corridor-from /);
   // measured again from the brains it wrote: the same figures, bit for bit
   const remeasured = path.join(out, 'again-from');
   assert.equal(await quietMain(navigateCli.main, args.concat(['--route-from', out, '--out', remeasured])), 0);

@@ -149,19 +149,33 @@
     return [t0, t1];
   }
 
-  /** A grid over piece boxes, for "which pieces may touch this box". */
+  /** A grid over the pieces, for "which pieces may touch this box". Each piece is entered by its
+   * centre (a rectangle's centre line, a disc's centre), and a box is looked up grown by the widest
+   * piece's half-width: every point of a piece is that near its centre. (Entered by its box's
+   * diagonal, as before, a piece was found only where the grid keeps a segment's whole box: on a map
+   * too large for the dense grid, which keeps only the cells a segment crosses, a box met off that
+   * diagonal missed it, and disc arcs across street mouths stayed borders.) */
   function pieceIndex(pieces) {
     const flat = new Float64Array(pieces.length * 4);
-    // the box's diagonal as a "segment"
-    pieces.forEach((p, i) => flat.set([p.box[0], p.box[1], p.box[2], p.box[3]], i * 4));
+    let reach = 0;
+    pieces.forEach((p, i) => {
+      const q = p.poly;
+      // a rectangle's corners are a+n, a−n, b−n, b+n; a disc is its centre
+      const rect = p.kind === 'rect';
+      const centre = rect ? [(q[0] + q[2]) / 2, (q[1] + q[3]) / 2, (q[4] + q[6]) / 2, (q[5] + q[7]) / 2] : null;
+      flat.set(rect ? centre : [p.x, p.y, p.x, p.y], i * 4);
+      const r = p.kind === 'rect' ? Math.hypot(q[2] - q[0], q[3] - q[1]) / 2 : p.r;
+      if (r > reach) reach = r;
+    });
     const g = grid.buildSegmentGrid(flat, { cellSizePx: 128 });
     const out = new Int32Array(pieces.length + 1);
     const box = new Float64Array(4);
+    const grow = reach + 1; // + 1 px against rounding
     return (x0, y0, x1, y1) => {
-      box[0] = x0;
-      box[1] = y0;
-      box[2] = x1;
-      box[3] = y1;
+      box[0] = x0 - grow;
+      box[1] = y0 - grow;
+      box[2] = x1 + grow;
+      box[3] = y1 + grow;
       const k = grid.collectSegments(g, box, out);
       return out.subarray(0, k);
     };

@@ -335,3 +335,58 @@ test('no solid sliver inside a junction of the shipped maps: every small closed 
     assert.ok(nodeio.loadTrack(name).segs.length > 0);
   }
 });
+
+test('no border lies inside the road however far the map reaches (a far street moved the index cells)', () => {
+  // a junction of wide streets, and a street that runs 400 000 px away: the piece index then lost pieces a
+  // box met off its box's diagonal, and disc arcs across street mouths stayed borders (26 segments here)
+  const S = 1800;
+  for (const far of [5000, 400000, 1600000]) {
+    const nodes = [[S, 0], [0, 0], [-S, 0], [-S, -S], [0, -S], [0, S], [-far, -far]];
+    const ends = [[0, 1, 128], [1, 2, 128], [2, 3, 128], [3, 4, 128], [4, 1, 128], [1, 5, 128], [3, 6, 72]];
+    const pieces = envelope.buildPieces(ends.map(([a, b, w]) => edge([nodes[a], nodes[b]], w)));
+    const flat = envelope.unionBorders(pieces);
+    const deep = (x, y) =>
+      pieces.some((p) => p.box[0] < x && x < p.box[2] && p.box[1] < y && y < p.box[3] &&
+        envelope.insideInterval(p.poly, x, y, x, y, 0.5, p.sign) !== null);
+    const inside = [];
+    for (let s = 0; s < flat.length; s += 4) {
+      const x = (flat[s] + flat[s + 2]) / 2;
+      const y = (flat[s + 1] + flat[s + 3]) / 2;
+      if (deep(x, y)) inside.push(`(${x.toFixed(0)}, ${y.toFixed(0)})`);
+    }
+    assert.deepEqual(inside, [], `far ${far}: border segments half a px or more inside a street`);
+  }
+});
+
+test('a car starts clear of the road on a map that reaches far: its route is driven, not ended at once', () => {
+  const road = require('../road.js');
+  const simulation = require('../simulation.js');
+  const network = require('../network.js');
+  const car = require('../car.js');
+  const S = 1800;
+  const data = {
+    format: 'neuroevo-track',
+    version: 1,
+    name: 'block',
+    graph: {
+      // a square block west of junction 1, a street east of it, one-way streets in from the north and
+      // out to the south, and a one-way street from the block's far corner 1.6 million px away
+      nodes: [[S, 0], [0, 0], [-S, 0], [-S, -S], [0, -S], [0, S], [-1.6e6, -1.6e6]],
+      edges: [
+        { a: 0, b: 1, width: 128, lanes: 2 },
+        { a: 1, b: 2, width: 128, lanes: 2 },
+        { a: 2, b: 3, width: 128, lanes: 2 },
+        { a: 3, b: 4, width: 128, lanes: 2 },
+        { a: 4, b: 1, width: 128, lanes: 2, oneway: true },
+        { a: 1, b: 5, width: 128, lanes: 2, oneway: true },
+        { a: 3, b: 6, width: 72, lanes: 1, oneway: true },
+      ],
+    },
+    route: { from: 1, to: 4 },
+  };
+  const rd = road.buildRoad(data, 'block.json');
+  const net = network.createNetwork('8-10-2');
+  const ep = simulation.createEpisode(rd, { count: 1, net });
+  simulation.resetEpisode(ep, new Float64Array(net.size), null);
+  assert.equal(car.collideCar(ep.cars, 0, ep.world, ep.spec), car.HIT.NONE, 'it started across a border');
+});

@@ -173,7 +173,7 @@ async function main(argv) {
     refs[where] = Object.fromEntries(Object.entries(all).map(([k, v]) => [k, v.summary]));
   }
   const raced = a.races ? realRaces(a, runs) : null;
-  const report = navigatereport.summarize(a, runs, tests, refs, (Date.now() - t0) / 1000, raced);
+  const report = navigatereport.summarize(a, runs, tests, refs, (Date.now() - t0) / 1000, raced, commandOf(a));
   fs.mkdirSync(a.out, { recursive: true });
   nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(report.json, null, 1) + '\n');
   nodeio.writeFileAtomic(path.join(a.out, 'report.md'), report.md);
@@ -210,6 +210,14 @@ function realRaces(a, runs) {
   return out;
 }
 
+/** The command line that repeats the run: its size, then every option that changes what it computes and
+ * is not its default, in the order --help lists them. */
+function commandOf(a) {
+  const always = ['seeds', 'fresh', 'test', 'generations', 'races'];
+  const how = ['workers', 'out', 'shard', 'merge', 'help'];
+  return cli.commandLine('node cli/navigate.js', SPEC, a, { always, how });
+}
+
 /** route-brain-SEED.json: the route-aware driver of a seed, trained on open streets, with the command
  * that trains it again (its seed is one of that command's). */
 function writeBrain(a, run) {
@@ -218,7 +226,7 @@ function writeBrain(a, run) {
     seed: run.seed,
     createdBy: 'navigate.js',
     curriculum: `circuits, then ${a.map} routes on open streets with collision feedback`,
-    command: navigatereport.commandOf(a),
+    command: commandOf(a),
   };
   const brain = network.toJSON(network.createNetwork(MODES.route.shape), Float64Array.from(run.genomes.route), meta);
   nodeio.writeFileAtomic(path.join(a.out, `route-brain-${run.seed}.json`), JSON.stringify(brain, null, 1) + '\n');
@@ -236,4 +244,4 @@ if (require.main === module) {
   );
 }
 
-module.exports = { SPEC, MODES, main };
+module.exports = { SPEC, MODES, main, commandOf };

@@ -95,16 +95,8 @@ function raceLines(raced) {
   return L;
 }
 
-/** The command line that repeats the run: its size, then every option that changes what it computes and
- * is not its default, in the order --help lists them. */
-function commandOf(a) {
-  const always = ['seeds', 'fresh', 'test', 'generations', 'races'];
-  const how = ['workers', 'out', 'shard', 'merge', 'help'];
-  const spec = require('./navigate.js').SPEC; // read when called: navigate.js requires this file
-  return cli.commandLine('node cli/navigate.js', spec, a, { always, how });
-}
-
-function summarize(a, runs, tests, refs, elapsedS, raced) {
+/** report.md and report.json of a run; command: the command line that repeats it (navigate.js commandOf). */
+function summarize(a, runs, tests, refs, elapsedS, raced, command) {
   const json = { map: a.map, seeds: a.seeds, pool: a.pool, generations: a.generations, testRoutes: tests, elapsedS };
   json.races = raced;
   json.drivers = {};
@@ -112,7 +104,6 @@ function summarize(a, runs, tests, refs, elapsedS, raced) {
   const rows = driverRows(a, runs, json).concat(referenceRows(a, refs, json));
   const from = a['corridor-from'];
   const again = a['route-from'];
-  const command = commandOf(a);
   const machine = `${os.cpus()[0].model.trim()} (${os.cpus().length} cores) · Node ${process.version}`;
   const trained = [
     from ? `the corridor drivers are the \`npm run city\` brains in ${from} (trained the same way)` : '',
@@ -147,4 +138,4 @@ function summarize(a, runs, tests, refs, elapsedS, raced) {
   return { md, json };
 }
 
-module.exports = { PLACES, DRIVERS, placesOf, figures, summarize, commandOf };
+module.exports = { PLACES, DRIVERS, placesOf, figures, summarize };

@@ -251,8 +251,7 @@ test("navigate.js's repeat command names every option off its default, the maps 
   const path = require('path');
   const flags = require('../cli/flags.js');
   const navigateCli = require('../cli/navigate.js');
-  const { commandOf } = require('../cli/navigatereport.js');
-  const command = (argv) => commandOf(flags.parse(navigateCli.SPEC, argv));
+  const command = (argv) => navigateCli.commandOf(flags.parse(navigateCli.SPEC, argv));
   const report = fs.readFileSync(path.join(__dirname, '..', 'reports', 'navigate', 'report.md'), 'utf8');
   const shipped = /`(node cli\/navigate\.js [^`]*)`/.exec(report)[1];
   assert.equal(command(['--corridor-from', 'reports/city', '--route-from', 'reports/navigate']), shipped);

@@ -130,6 +130,6 @@ test('city.js --route-inputs --pool validation: [10-10-2] route brains, measured
   const b = nodeio.readBrain(path.join(out, 'city-brain-1.json'));
   assert.deepEqual([b.net.shape, b.meta.sensor.route], [[10, 10, 2], true]);
   const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
-  assert.match(md, /--pool validation --init-sigma 0\.1 --route-inputs --circuits-from following/);
+  assert.match(md, /--pool validation --circuits-from following --route-inputs .*--init-sigma 0\.1/);
   assert.match(md, /validation routes, north of the map/);
 });

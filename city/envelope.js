@@ -160,11 +160,12 @@
     let reach = 0;
     pieces.forEach((p, i) => {
       const q = p.poly;
-      // a rectangle's corners are a+n, a−n, b−n, b+n; a disc is its centre
       const rect = p.kind === 'rect';
-      const centre = rect ? [(q[0] + q[2]) / 2, (q[1] + q[3]) / 2, (q[4] + q[6]) / 2, (q[5] + q[7]) / 2] : null;
-      flat.set(rect ? centre : [p.x, p.y, p.x, p.y], i * 4);
-      const r = p.kind === 'rect' ? Math.hypot(q[2] - q[0], q[3] - q[1]) / 2 : p.r;
+      // a rectangle by its centre line (its corners are a+n, a−n, b−n, b+n), a disc by its centre
+      const ax = rect ? (q[0] + q[2]) / 2 : p.x;
+      const ay = rect ? (q[1] + q[3]) / 2 : p.y;
+      flat.set(rect ? [ax, ay, (q[4] + q[6]) / 2, (q[5] + q[7]) / 2] : [ax, ay, ax, ay], i * 4);
+      const r = rect ? Math.hypot(q[2] - q[0], q[3] - q[1]) / 2 : p.r;
       if (r > reach) reach = r;
     });
     const g = grid.buildSegmentGrid(flat, { cellSizePx: 128 });

@@ -160,15 +160,16 @@
     const slider = $('heat-gen');
     slider.max = String(Math.max(1, gens.length ? gens[gens.length - 1].generation + 1 : 1));
     if (ui.followLatest) slider.value = slider.max;
+    const perGeneration = crashmap.perGeneration(S.crashes || { generations: [] });
     const r = shownRange(ui);
     if (r) {
       // counted whether or not the heat map is drawn (it is off on circuits until ticked)
-      const crashes = crashmap.perGeneration(S.crashes).filter((g) => g.generation >= r.g0 && g.generation <= r.g1);
-      const total = crashes.reduce((sum, g) => sum + g.crashes, 0);
+      const shown = perGeneration.filter((g) => g.generation >= r.g0 && g.generation <= r.g1);
+      const total = shown.reduce((sum, g) => sum + g.crashes, 0);
       const from = r.g0 < r.g1 ? ` (from ${Math.max(1, r.g0 + 1)})` : '';
       $('heat-label').textContent = `generation ${r.g1 + 1}${from}: ${total} crashes`;
     } else $('heat-label').textContent = 'no crashes recorded yet';
-    const trend = crashmap.perGeneration(S.crashes || { generations: [] }).slice(-TREND_GENERATIONS);
+    const trend = perGeneration.slice(-TREND_GENERATIONS);
     const counts = trend.map((t) => t.crashes).join(' → ');
     $('crash-trend').textContent = trend.length ? `crashes per generation: ${counts}` : '';
   }

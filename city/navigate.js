@@ -74,6 +74,7 @@
       edgeLen: Float64Array.from(g.edges, (ed) => ed.length),
       edgeOneway: Uint8Array.from(g.edges, (ed) => (ed.oneway ? 1 : 0)),
       edgeHalf: Float64Array.from(g.edges, (ed) => ed.width / 2),
+      edgeLanes: Int32Array.from(g.edges, (ed) => ed.lanes),
       ptStart,
       ptX,
       ptY,
@@ -320,12 +321,27 @@
     return n;
   }
 
+  /** How far (x, y) lies from edge e's centre line at arc length s (from its a end), px, + to the
+   * right of the a → b direction. */
+  function lateralOf(nav, e, s, x, y) {
+    const p = pieceAt(nav, e, s);
+    const tx = nav.ptX[p + 1] - nav.ptX[p];
+    const ty = nav.ptY[p + 1] - nav.ptY[p];
+    const len = Math.sqrt(tx * tx + ty * ty) || 1;
+    return ((x - nav.ptX[p]) * -ty + (y - nav.ptY[p]) * tx) / len;
+  }
+
+  /** The piece of edge e's centre line (its first point's index) that holds arc length s. */
+  function pieceAt(nav, e, s) {
+    const p1 = nav.ptStart[e + 1] - 1;
+    let p = nav.ptStart[e];
+    while (p < p1 - 1 && nav.ptS[p + 1] < s) p++;
+    return p;
+  }
+
   /** The point at arc length s (from the a end) of edge e, into out[0], out[1]. */
   function pointOn(nav, e, s, out) {
-    const p0 = nav.ptStart[e];
-    const p1 = nav.ptStart[e + 1] - 1;
-    let p = p0;
-    while (p < p1 - 1 && nav.ptS[p + 1] < s) p++;
+    const p = pieceAt(nav, e, s);
     const l = nav.ptS[p + 1] - nav.ptS[p];
     const t = l > 0 ? Math.min(1, Math.max(0, (s - nav.ptS[p]) / l)) : 0;
     out[0] = nav.ptX[p] + t * (nav.ptX[p + 1] - nav.ptX[p]);
@@ -343,6 +359,7 @@
     planToGo,
     offArcPlan,
     pointAhead,
+    lateralOf,
     pointOn,
     planLine,
   };

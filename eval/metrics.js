@@ -7,7 +7,8 @@
   'simulation',
   'car',
   'roadpath',
-], function (simulation, car, roadpath) {
+  'city/navigate',
+], function (simulation, car, roadpath, navigate) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -109,10 +110,12 @@
   }
 
   /** Path deviation this step: distance to the nearest lane centre, from the chord between the
-   * car's gates, as a fraction of half the road width. */
+   * car's gates, as a fraction of half the road width. On open streets, where the way is the car's
+   * to choose, from the centre line of the street it is on (city/onstreets.js). */
   function deviation(rec, i) {
     const ep = rec.ep;
     const rd = ep.road;
+    if (rd.nav !== null) return streetDeviation(rec, i);
     const G = rd.gateCount;
     const k = ep.checkpoints[i] % G;
     const nx = (k + 1) % G;
@@ -125,6 +128,23 @@
     const w = Math.hypot(rd.gates[k * 4 + 2] - rd.gates[k * 4], rd.gates[k * 4 + 3] - rd.gates[k * 4 + 1]);
     let best = Infinity;
     for (let lane = 0; lane < rd.lanes; lane++) best = Math.min(best, Math.abs(lateral - rd.laneOffset(lane, w)));
+    rec.lateralSum[i] += best / (w / 2);
+    rec.lateralSteps[i]++;
+  }
+
+  /** deviation on open streets: the lanes of the street car i is on, as road.js spaces a route's. */
+  function streetDeviation(rec, i) {
+    const ep = rec.ep;
+    const nav = ep.road.nav;
+    const e = ep.navCur[i];
+    const lateral = navigate.lateralOf(nav, e, ep.navAlong[i], ep.cars.x[i], ep.cars.y[i]);
+    const w = 2 * nav.edgeHalf[e];
+    const lanes = nav.edgeLanes[e];
+    let best = Infinity;
+    for (let lane = 0; lane < lanes; lane++) {
+      const centre = ((lane + 0.5) * w) / lanes - w / 2;
+      best = Math.min(best, Math.abs(lateral - centre));
+    }
     rec.lateralSum[i] += best / (w / 2);
     rec.lateralSteps[i]++;
   }

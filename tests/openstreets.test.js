@@ -259,3 +259,29 @@ test("navigate.js's repeat command names every option off its default, the maps 
   assert.equal(other, 'node cli/navigate.js --seeds 10 --fresh 8 --test 30 --generations 75 --races 0 --map kamppi ' +
     '--other-map /tmp/monaco.js', 'the two maps were left out before');
 });
+
+test('path deviation on open streets is from the lanes of the street the car is on, not the first route', () => {
+  // the car drives east along the one-way street 1 → 3 (80 px wide, 1 lane), off the first route
+  // (straight up from 0): 20 px right of that street's centre is half of its half-width
+  for (const [offset, want] of [
+    [0, 0],
+    [20, 50],
+  ]) {
+    const rd = road.buildRoad(ladder({ open: true }), 'ladder.json');
+    const ep = simulation.createEpisode(rd, { count: 1, stallSteps: 1000 });
+    simulation.resetEpisode(ep, new Float64Array(ep.net.size));
+    car.placeCar(ep.cars, 0, 60, -600 + offset, EAST, ep.spec);
+    ep.overrideIndex = 0;
+    ep.override[0] = 1;
+    ep.override[1] = 0;
+    const rec = metrics.createRecorder(ep);
+    for (let k = 0; k < 60; k++) {
+      simulation.stepEpisode(ep);
+      metrics.observe(rec);
+    }
+    assert.equal(ep.status[0], car.STATUS.RUNNING);
+    assert.ok(ep.cars.x[0] > 150, `the car drove east: x ${ep.cars.x[0]}`);
+    const m = metrics.carMetrics(rec, 0);
+    assert.ok(Math.abs(m.pathDeviation - want) < 1e-6, `offset ${offset}: ${m.pathDeviation} against ${want}`);
+  }
+});

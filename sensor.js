@@ -235,24 +235,31 @@
     const e = m + 4 * near;
     for (let q = 0; q < near; q++) vehicleEdges(world, cars, i, nearList[q], rel, cand, m + 4 * q);
     if (s.split) return castSplit(s, world, cars, i, out, o, dist, kinds, e);
-    const w = i * s.inputs;
-    const segKind = world.road.segKind;
+    const dir = world.rayDir;
+    const best = world.rayBest;
+    const bestC = world.rayBestC;
     for (let r = 0; r < n; r++) {
-      // Ray direction: heading + relative angle, by the angle-sum identities (no trig here).
-      // Narrow phase: utils.segmentHit written out here, because a call that returns a double
-      // boxes it on the heap when V8 does not inline it, and this is the hottest loop.
+      // Ray direction: heading + relative angle, by the angle-sum identities (no trig here)
       // (through the end point, as the readings have always been computed, to the last bit)
-      const rx = x - (sn * cosRel[r] + cs * sinRel[r]) * L - x;
-      const ry = y - (cs * cosRel[r] - sn * sinRel[r]) * L - y;
-      let best = 1;
-      let bestC = -1; // the nearest hit's entry in near (−1: nothing within reach)
-      for (let c = 0, w = 0; c < e; c++, w += 4) {
-        const qx = rel[w];
-        const qy = rel[w + 1];
-        const sx = rel[w + 2];
-        const sy = rel[w + 3];
+      dir[2 * r] = x - (sn * cosRel[r] + cs * sinRel[r]) * L - x;
+      dir[2 * r + 1] = y - (cs * cosRel[r] - sn * sinRel[r]) * L - y;
+      best[r] = 1;
+      bestC[r] = -1; // the nearest hit's entry in near (−1: nothing within reach)
+    }
+    // Narrow phase: utils.segmentHit written out here, because a call that returns a double boxes
+    // it on the heap when V8 does not inline it, and this is the hottest loop. Entry by entry, the
+    // rays in turn: neighbouring rays mostly agree on which side of an entry they pass, so the
+    // branches below are well predicted, and q × v, the same for every ray, is worked out once.
+    for (let c = 0, w = 0; c < e; c++, w += 4) {
+      const qx = rel[w];
+      const qy = rel[w + 1];
+      const sx = rel[w + 2];
+      const sy = rel[w + 3];
+      const tn = qx * sy - qy * sx;
+      for (let r = 0; r < n; r++) {
+        const rx = dir[2 * r];
+        const ry = dir[2 * r + 1];
         const den = rx * sy - ry * sx;
-        const tn = qx * sy - qy * sx;
         const un = qx * ry - qy * rx;
         // Out without a division when t < 0, u < 0 or u > 1 for certain (the signs are exact, and
         // u > 1 is judged past a margin wider than rounding); the rest get the exact test.
@@ -263,15 +270,22 @@
         } else continue;
         const t = tn / den;
         const u = un / den;
-        if (t >= 0 && u >= 0 && u <= 1 && (t < best || (t === best && bestC >= 0 && cand[c] < cand[bestC]))) {
-          best = t; // a tie between segments goes to the lowest index, whatever the broad phase's order
-          bestC = c;
+        const b = best[r];
+        const bc = bestC[r];
+        if (t >= 0 && u >= 0 && u <= 1 && (t < b || (t === b && bc >= 0 && cand[c] < cand[bc]))) {
+          best[r] = t; // a tie between segments goes to the lowest index, whatever the broad phase's order
+          bestC[r] = c;
         }
       }
-      const d = best * L;
+    }
+    const w = i * s.inputs;
+    const segKind = world.road.segKind;
+    for (let r = 0; r < n; r++) {
+      const d = best[r] * L;
+      const bc = bestC[r];
       out[w + r] = (d - s.mu) / s.sigma; // Eq. 5
       if (dist) dist[o + r] = d;
-      if (kinds) kinds[o + r] = bestC === -1 ? 0 : cand[bestC] < 0 ? 3 : segKind[cand[bestC]] === 1 ? 2 : 1;
+      if (kinds) kinds[o + r] = bc === -1 ? 0 : cand[bc] < 0 ? 3 : segKind[cand[bc]] === 1 ? 2 : 1;
     }
     return n * e; // exact ray–segment tests done (the profiler counts them)
   }

@@ -159,6 +159,11 @@ function profile(track, a) {
     tests += phasedStep(scene.ep, t);
   }
   const total = t.reduce((x, y) => x + y, 0);
+  // the same steps unphased, right after: the engine's own rate, without the timers between phases
+  scene.reset();
+  const t0 = process.hrtime.bigint();
+  const plainCarSteps = run(scene, a.steps);
+  const plainNs = Number(process.hrtime.bigint() - t0);
   const net = scene.net;
   const macs = net.nIn * net.nHidden + net.nHidden * net.nOut;
   const phases = {};
@@ -169,6 +174,7 @@ function profile(track, a) {
     track,
     carSteps,
     nsPerCarStep: +(total / carSteps).toFixed(1),
+    plainNsPerCarStep: +(plainNs / plainCarSteps).toFixed(1),
     phases,
     rayTestsPerCarStep: +(tests / carSteps).toFixed(1),
     macsPerCarStep: macs,

@@ -172,22 +172,29 @@ function abSection(a, tracks, out) {
   }
 }
 
-/** Where a car-step's time goes, phase by phase, and how far the engine is from its limit. */
+/** Where a car-step's time goes, phase by phase, and how far the engine is from its limit. The
+ * machine's tight-loop rates are measured just before and just after each scene's profile (the
+ * faster of the two), and the engine's rate is that of the same steps run unphased right after the
+ * profile: this machine's speed drifts by half within minutes, so rates taken at other times can
+ * put the engine above its "limit". */
 function profileSection(a, tracks, out) {
-  const ray = prof.machineRayTests();
-  const mac = prof.machineMacs();
-  out.machineRates = { rayTestsPerSec: Math.round(ray.testsPerSec), macsPerSec: Math.round(mac.macsPerSec) };
   say(a, `\nwhere a car-step's time goes (ns per car-step; phases run one after another over all cars)\n`);
   const phases = prof.PHASES.map((p) => p.padStart(12)).join('');
   say(a, `scenario    total  ${phases}   ray tests  MACs   limit car-steps/s  engine at\n`);
   out.profile = [];
-  const rates = new Map((out.throughput || []).map((r) => [r.track, r.carStepsPerSec]));
-  const machineRates = ray.testsPerSec ? { testsPerSec: ray.testsPerSec, macsPerSec: mac.macsPerSec } : null;
+  let slowest = null;
   for (const t of tracks) {
+    const before = machineRates();
     const p = prof.profile(t, a);
-    p.limitCarStepsPerSec = prof.limit(p, machineRates);
-    const actual = rates.get(t) || 1e9 / p.nsPerCarStep;
-    p.engineShareOfLimit = +(actual / p.limitCarStepsPerSec).toFixed(3);
+    const after = machineRates();
+    const rates = {
+      testsPerSec: Math.max(before.testsPerSec, after.testsPerSec),
+      macsPerSec: Math.max(before.macsPerSec, after.macsPerSec),
+    };
+    if (slowest === null || rates.testsPerSec < slowest.testsPerSec) slowest = rates;
+    p.machineRates = { rayTestsPerSec: Math.round(rates.testsPerSec), macsPerSec: Math.round(rates.macsPerSec) };
+    p.limitCarStepsPerSec = prof.limit(p, rates);
+    p.engineShareOfLimit = +(1e9 / p.plainNsPerCarStep / p.limitCarStepsPerSec).toFixed(3);
     out.profile.push(p);
     const share = (ph) => `${p.phases[ph].nsPerCarStep.toFixed(0)} (${Math.round(p.phases[ph].share * 100)}%)`;
     const perPhase = prof.PHASES.map((ph) => share(ph).padStart(12)).join('');
@@ -199,8 +206,15 @@ function profileSection(a, tracks, out) {
     ];
     say(a, `${t.padEnd(11)} ${p.nsPerCarStep.toFixed(0).padStart(5)}  ${perPhase}   ${row(tail)} %\n`);
   }
-  const machineLine = `${fmt(ray.testsPerSec)} ray–segment tests/s, ${fmt(mac.macsPerSec)} multiply-adds/s`;
-  say(a, `machine, tight typed-array loops: ${machineLine}\n`);
+  if (slowest === null) return;
+  out.machineRates = { rayTestsPerSec: Math.round(slowest.testsPerSec), macsPerSec: Math.round(slowest.macsPerSec) };
+  const machineLine = `${fmt(slowest.testsPerSec)} ray–segment tests/s, ${fmt(slowest.macsPerSec)} multiply-adds/s`;
+  say(a, `machine, tight typed-array loops (the slowest scene's, beside its profile): ${machineLine}\n`);
+}
+
+/** The machine's tight-loop rates now. */
+function machineRates() {
+  return { testsPerSec: prof.machineRayTests().testsPerSec, macsPerSec: prof.machineMacs().macsPerSec };
 }
 
 /** Maps of empty space: memory follows the roads, not the box around them. */

@@ -142,7 +142,9 @@
    * a double passed to a call that is not inlined is boxed on the heap, and this loop must not
    * allocate. Returns the number of exact ray–segment tests it did. o is car i's first ray (i ×
    * rayCount); its readings go to out[i × inputs ..] (the same place for the paper's sensor; a split
-   * sensor writes rayCount border readings, then rayCount obstacle-and-vehicle readings). */
+   * sensor writes rayCount border readings, then rayCount obstacle-and-vehicle readings). It is
+   * long on purpose: with its narrow phase moved out into a function of its own, the step measured
+   * 0.97–0.98 of this one (bench --only ab, 2026-12-18). */
   function castRays(s, world, cars, i, out, o, dist, kinds) {
     const x = cars.x[i];
     const y = cars.y[i];

@@ -75,7 +75,7 @@
       odometer: new Float64Array(count), // px actually driven
       readings: new Float64Array(count * sens.inputs),
       dists: new Float64Array(count * sens.rayCount),
-      rayKinds: new Uint8Array(count * sens.rayCount), // what each ray hit (sensor.castRays)
+      rayKinds: new Uint8Array(count * sens.rayCount), // what each ray hit (raycast.castRays)
       routeHint: new Int32Array(count * sensor.ROUTE_AHEAD_PX.length), // path segment of each look-ahead
       routePoint: new Float64Array(5), // scratch: a look-ahead point (roadpath.pointAtInPlace)
       nearMisses: new Int32Array(count), // steps with a near miss (DEFAULTS.nearMissPx)

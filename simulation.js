@@ -9,6 +9,7 @@
   'utils',
   'roadpath',
   'sensor',
+  'raycast',
   'car',
   'network',
   'traffic',
@@ -16,7 +17,7 @@
   'city/navigate',
   'city/onstreets',
   'episode',
-], function (utils, roadpath, sensor, car, network, traffic, adversary, navigate, onstreets, episode) {
+], function (utils, roadpath, sensor, raycast, car, network, traffic, adversary, navigate, onstreets, episode) {
   'use strict';
 
   /** Episode outcomes: terminated (finished, crashed, off-road) vs truncated (timed out). */
@@ -190,7 +191,7 @@
    * step's sense phase would. A learner reads the state an episode ended in or was cut at. */
   function senseCar(ep, i) {
     const nr = ep.sensor.rayCount;
-    sensor.castRays(ep.sensor, ep.world, ep.cars, i, ep.readings, i * nr, ep.dists, ep.rayKinds);
+    raycast.castRays(ep.sensor, ep.world, ep.cars, i, ep.readings, i * nr, ep.dists, ep.rayKinds);
     if (ep.sensor.route) routeReadings(ep, i);
     if (ep.sensor.speed) speedReading(ep, i);
   }
@@ -252,7 +253,7 @@
     for (let i = 0; i < n; i++)
       // sense
       if (status[i] === STATUS.RUNNING) {
-        sensor.castRays(sens, world, cars, i, readings, i * nr, dists, ep.rayKinds);
+        raycast.castRays(sens, world, cars, i, readings, i * nr, dists, ep.rayKinds);
         if (sens.route) routeReadings(ep, i);
         if (sens.speed) speedReading(ep, i);
       }

@@ -5,7 +5,7 @@
  * car-step needs, against what this machine does per second in tight typed-array loops. Node-only.
  */
 'use strict';
-const sensor = require('../sensor.js');
+const raycast = require('../raycast.js');
 const network = require('../network.js');
 const car = require('../car.js');
 const simulation = require('../simulation.js');
@@ -27,8 +27,10 @@ function phasedStep(ep, t) {
   let b;
   traffic.stepTraffic(ep.traffic, ep.road);
   if (ep.adversaries.per) adversary.stepAdversaries(ep.adversaries, cars, st);
-  for (let i = 0; i < n; i++)
-    if (st[i] === 0) tests += sensor.castRays(ep.sensor, ep.world, cars, i, ep.readings, i * nr, ep.dists, ep.rayKinds);
+  for (let i = 0; i < n; i++) {
+    if (st[i] !== 0) continue;
+    tests += raycast.castRays(ep.sensor, ep.world, cars, i, ep.readings, i * nr, ep.dists, ep.rayKinds);
+  }
   b = process.hrtime.bigint();
   t[0] += Number(b - a);
   a = b;

@@ -61,8 +61,8 @@ test('a dependency on tests/ or on main.js is reported, wherever it comes from',
 });
 
 test('a dependency cycle is reported with its files', () => {
-  const problems = problemsOf(withChange('grid.js', addDep('sensor')));
-  const cycle = /^a dependency cycle: .*(grid\.js → sensor\.js|sensor\.js → grid\.js)/;
+  const problems = problemsOf(withChange('grid.js', addDep('raycast')));
+  const cycle = /^a dependency cycle: .*(grid\.js → raycast\.js|raycast\.js → grid\.js)/;
   assert.ok(problems.some((p) => cycle.test(p)), String(problems));
 });
 

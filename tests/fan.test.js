@@ -5,6 +5,7 @@ const test = require('node:test');
 const assert = require('node:assert/strict');
 const network = require('../network.js');
 const sensor = require('../sensor.js');
+const raycast = require('../raycast.js');
 const simulation = require('../simulation.js');
 const car = require('../car.js');
 const race = require('../city/race.js');
@@ -22,7 +23,7 @@ test('a car dead ahead in its lane hides between the middle rays until 40 px beh
       const ep = simulation.createEpisode(rd, { count: 1, sensor: s, net });
       car.placeCar(ep.cars, 0, ep.world.trafficX[0], -500, 0, ep.spec);
       const kinds = new Uint8Array(rays);
-      sensor.castRays(s, ep.world, ep.cars, 0, new Float64Array(rays), 0, new Float64Array(rays), kinds);
+      raycast.castRays(s, ep.world, ep.cars, 0, new Float64Array(rays), 0, new Float64Array(rays), kinds);
       if (kinds.includes(3)) return gap;
     }
     return null;

@@ -10,6 +10,7 @@ const nodeio = require('../cli/nodeio.js');
 const grid = require('../grid.js');
 const car = require('../car.js');
 const sensor = require('../sensor.js');
+const raycast = require('../raycast.js');
 const simulation = require('../simulation.js');
 const utils = require('../utils.js');
 
@@ -32,7 +33,7 @@ function episodeOn(rd, brute) {
 function look(ep) {
   const out = { readings: [], kinds: [], hits: [], clear: [] };
   for (let i = 0; i < N; i++) {
-    sensor.castRays(ep.sensor, ep.world, ep.cars, i, ep.readings, i * 8, ep.dists, ep.rayKinds);
+    raycast.castRays(ep.sensor, ep.world, ep.cars, i, ep.readings, i * 8, ep.dists, ep.rayKinds);
     out.hits.push(car.collideCar(ep.cars, i, ep.world, ep.spec));
     out.clear.push(ep.cars.borderDist[i]);
   }

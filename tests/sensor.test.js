@@ -2,6 +2,7 @@
 const test = require('node:test');
 const assert = require('node:assert/strict');
 const sensor = require('../sensor.js');
+const raycast = require('../raycast.js');
 const simulation = require('../simulation.js');
 const car = require('../car.js');
 const road = require('../road.js');
@@ -17,7 +18,7 @@ function readingsAt(rd, x, y, angleRad, sensorOptions) {
   car.placeCar(ep.cars, 0, x, y, angleRad, ep.spec);
   const out = new Float64Array(s.rayCount);
   const dist = new Float64Array(s.rayCount);
-  sensor.castRays(s, ep.world, ep.cars, 0, out, 0, dist);
+  raycast.castRays(s, ep.world, ep.cars, 0, out, 0, dist);
   return { out, dist, s };
 }
 
@@ -79,7 +80,7 @@ test('a split sensor reads borders and obstacles apart: the nearest of the two i
   const out = new Float64Array(6);
   const dist = new Float64Array(3);
   const kinds = new Uint8Array(3);
-  sensor.castRays(s, ep.world, ep.cars, 0, out, 0, dist, kinds);
+  raycast.castRays(s, ep.world, ep.cars, 0, out, 0, dist, kinds);
   const toPx = (v) => v * 75 + 75; // Eq. 5 undone
   // left and right rays: the borders at 50 px; they see no obstacle
   for (const r of [0, 2]) {
@@ -100,7 +101,7 @@ function splitPx(rd, x, y, options) {
   const ep = simulation.createEpisode(rd, { count: 1, sensor: s, net });
   car.placeCar(ep.cars, 0, x, y, 0, ep.spec);
   const out = new Float64Array(6);
-  sensor.castRays(s, ep.world, ep.cars, 0, out, 0);
+  raycast.castRays(s, ep.world, ep.cars, 0, out, 0);
   return Array.from(out, (v) => Math.round((v * 75 + 75) * 10) / 10); // Eq. 5 undone
 }
 

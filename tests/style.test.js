@@ -14,7 +14,7 @@ const MAX_LINE = 120;
 const MAX_FUNCTION_LINES = 80;
 /** Functions allowed to be longer than a screen, and why. */
 const LONG_FUNCTIONS = Object.freeze({
-  'sensor.js castRays':
+  'raycast.js castRays':
     'the hottest loop: its broad phases and 8 rays are written out in one function so V8 keeps every value in ' +
     'registers (a helper returning a double boxes it on the heap)',
   'city/osmxml.js parseOsm': 'an XML tokenizer: one loop over the markup of a file of up to 256 MB, each branch short',

@@ -1,0 +1,279 @@
+/* raycast.js — casting a sensor's rays (sensor.js) for one car of an episode: the broad phases (the
+ * car's near list of segments or the grid's cells under its fan, traffic and adversaries within
+ * reach) and the narrow phase that finds each ray's nearest hit, for the paper's sensor and for the
+ * split one. The hottest code of the step: it allocates nothing and takes indices, not doubles.
+ * Must not import anything but grid; never touches the browser.
+ */
+(typeof module === 'object' ? require('./define.js')(module) : define)('raycast', ['grid'], function (grid) {
+  'use strict';
+
+  /** Casts the fan of car i (pose from the cars arrays: x, y and the heading's sin / cos).
+   * Writes normalised readings (Eq. 5) into out[o ..], and the raw hit distances into
+   * dist[o ..] when dist is given, and what each ray hit into kinds[o ..] when kinds is given
+   * (0 nothing, 1 a border or barrier, 2 an obstacle, 3 a vehicle: traffic, an adversary, or in a
+   * real race another racer). world supplies the road (segs + grid), traffic corners and scratch
+   * (candidate list, box). Takes indices, not doubles:
+   * a double passed to a call that is not inlined is boxed on the heap, and this loop must not
+   * allocate. Returns the number of exact ray–segment tests it did. o is car i's first ray (i ×
+   * rayCount); its readings go to out[i × inputs ..] (the same place for the paper's sensor; a split
+   * sensor writes rayCount border readings, then rayCount obstacle-and-vehicle readings). It is
+   * long on purpose: with its narrow phase moved out into a function of its own, the step measured
+   * 0.97–0.98 of this one (bench --only ab, 2026-12-18). */
+  function castRays(s, world, cars, i, out, o, dist, kinds) {
+    const x = cars.x[i];
+    const y = cars.y[i];
+    const sn = cars.sin[i];
+    const cs = cars.cos[i];
+    const L = s.rayLengthPx;
+    const n = s.rayCount;
+    const cosRel = s.cosRel;
+    const sinRel = s.sinRel;
+    const segs = world.road.segs;
+    const cand = world.candidates;
+    // Broad phase 1: the segments within a ray's reach — the car's list of the segments near it
+    // (kept while it moves a few px, grid.nearSegments), or for a car with more segments near it
+    // than a list holds, those in the grid's cells under the fan's bounding box.
+    const nc = world.rayNear;
+    let found = nc.radiusPx >= L ? grid.nearSegments(nc, world.road.grid, cars.x, cars.y, i) : -1;
+    let list = nc.items;
+    let base = i * nc.cap;
+    if (found < 0) {
+      found = fanCandidates(s, world, cars, i);
+      list = cand;
+      base = 0;
+    }
+    // Broad phase 2: keep only segments within reach of a ray — nearer than L to the car, and
+    // (for a fan no wider than 180°) not wholly behind it. Cheaper than 8 exact ray tests each.
+    // The survivors' coordinates relative to the car go into near (4 numbers each, in a row) so
+    // the 8 rays read them from one place instead of through the index list.
+    const fx = -sn;
+    const fy = -cs;
+    const L2 = L * L;
+    const cullBehind = s.raySpreadRad <= Math.PI;
+    const rel = world.nearSegs;
+    let m = 0;
+    for (let c = 0; c < found; c++) {
+      const seg = list[base + c];
+      const p = seg * 4;
+      const ax = segs[p] - x;
+      const ay = segs[p + 1] - y;
+      const vx = segs[p + 2] - segs[p];
+      const vy = segs[p + 3] - segs[p + 1];
+      if (cullBehind && ax * fx + ay * fy < 0 && (ax + vx) * fx + (ay + vy) * fy < 0) continue;
+      const len2 = vx * vx + vy * vy;
+      let t = len2 > 0 ? -(ax * vx + ay * vy) / len2 : 0;
+      t = t < 0 ? 0 : t > 1 ? 1 : t;
+      const ox = ax + t * vx;
+      const oy = ay + t * vy;
+      if (ox * ox + oy * oy > L2) continue;
+      const w = m * 4;
+      rel[w] = ax;
+      rel[w + 1] = ay;
+      rel[w + 2] = vx;
+      rel[w + 3] = vy;
+      cand[m++] = seg;
+    }
+    // Broad phase 3: traffic within reach of the rays.
+    const tn = world.trafficCount;
+    const tx = world.trafficX;
+    const ty = world.trafficY;
+    const reach = L + world.trafficRadius;
+    const reach2 = reach * reach;
+    let near = 0;
+    const nearList = world.nearTraffic;
+    for (let k = 0; k < tn; k++) {
+      const dx = tx[k] - x;
+      const dy = ty[k] - y;
+      if (dx * dx + dy * dy <= reach2) nearList[near++] = k;
+    }
+    // This car's own adversaries (adversary.js), listed after the shared traffic as tn + j.
+    const per = world.advPer;
+    const ax = world.advX;
+    const ay = world.advY;
+    const a0 = i * per;
+    for (let j = 0; j < per; j++) {
+      const dx = ax[a0 + j] - x;
+      const dy = ay[a0 + j] - y;
+      if (dx * dx + dy * dy <= reach2) nearList[near++] = tn + j;
+    }
+    // Solid racers (a real race, city/race.js): the other cars still driving, listed as tn + per + j.
+    const pBase = tn + per;
+    if (world.peerSolid) {
+      const st = world.peerStatus;
+      for (let j = 0; j < world.peerCount; j++) {
+        if (j === i || st[j] !== 0) continue; // 0: car.STATUS.RUNNING
+        const dx = cars.x[j] - x;
+        const dy = cars.y[j] - y;
+        if (dx * dx + dy * dy <= reach2) nearList[near++] = pBase + j;
+      }
+    }
+    // The vehicles' edges join the segments in near, relative to the car, marked −1 in cand.
+    const e = m + 4 * near;
+    for (let q = 0; q < near; q++) vehicleEdges(world, cars, i, nearList[q], rel, cand, m + 4 * q);
+    if (s.split) return castSplit(s, world, cars, i, out, o, dist, kinds, e);
+    const dir = world.rayDir;
+    const best = world.rayBest;
+    const bestC = world.rayBestC;
+    for (let r = 0; r < n; r++) {
+      // Ray direction: heading + relative angle, by the angle-sum identities (no trig here)
+      // (through the end point, as the readings have always been computed, to the last bit)
+      dir[2 * r] = x - (sn * cosRel[r] + cs * sinRel[r]) * L - x;
+      dir[2 * r + 1] = y - (cs * cosRel[r] - sn * sinRel[r]) * L - y;
+      best[r] = 1;
+      bestC[r] = -1; // the nearest hit's entry in near (−1: nothing within reach)
+    }
+    // Narrow phase: utils.segmentHit written out here, because a call that returns a double boxes
+    // it on the heap when V8 does not inline it, and this is the hottest loop. Entry by entry, the
+    // rays in turn: neighbouring rays mostly agree on which side of an entry they pass, so the
+    // branches below are well predicted, and q × v, the same for every ray, is worked out once.
+    for (let c = 0, w = 0; c < e; c++, w += 4) {
+      const qx = rel[w];
+      const qy = rel[w + 1];
+      const sx = rel[w + 2];
+      const sy = rel[w + 3];
+      const tn = qx * sy - qy * sx;
+      for (let r = 0; r < n; r++) {
+        const rx = dir[2 * r];
+        const ry = dir[2 * r + 1];
+        const den = rx * sy - ry * sx;
+        const un = qx * ry - qy * rx;
+        // Out without a division when t < 0, u < 0 or u > 1 for certain (the signs are exact, and
+        // u > 1 is judged past a margin wider than rounding); the rest get the exact test.
+        if (den > 0) {
+          if (tn < 0 || un < 0 || un > den * PAST_ONE) continue;
+        } else if (den < 0) {
+          if (tn > 0 || un > 0 || un < den * PAST_ONE) continue;
+        } else continue;
+        const t = tn / den;
+        const u = un / den;
+        const b = best[r];
+        const bc = bestC[r];
+        if (t >= 0 && u >= 0 && u <= 1 && (t < b || (t === b && bc >= 0 && cand[c] < cand[bc]))) {
+          best[r] = t; // a tie between segments goes to the lowest index, whatever the broad phase's order
+          bestC[r] = c;
+        }
+      }
+    }
+    const w = i * s.inputs;
+    const segKind = world.road.segKind;
+    for (let r = 0; r < n; r++) {
+      const d = best[r] * L;
+      const bc = bestC[r];
+      out[w + r] = (d - s.mu) / s.sigma; // Eq. 5
+      if (dist) dist[o + r] = d;
+      if (kinds) kinds[o + r] = bc === -1 ? 0 : cand[bc] < 0 ? 3 : segKind[cand[bc]] === 1 ? 2 : 1;
+    }
+    return n * e; // exact ray–segment tests done (the profiler counts them)
+  }
+
+  /** The 4 edges of vehicle id (castRays' numbering: traffic, then car i's adversaries, then a real
+   * race's other cars) relative to car i, into rel from entry k, each marked −1 in cand. The same
+   * arithmetic as a ray test on the corners: q = corner − car, v = next corner − corner. */
+  function vehicleEdges(world, cars, i, id, rel, cand, k) {
+    const tn = world.trafficCount;
+    const pBase = tn + world.advPer;
+    const c8 = id < tn ? world.trafficCorners : id < pBase ? world.advCorners : cars.corners;
+    const b = (id < tn ? id : id < pBase ? i * world.advPer + id - tn : id - pBase) * 8;
+    const x = cars.x[i];
+    const y = cars.y[i];
+    for (let e = 0; e < 8; e += 2) {
+      const f = (e + 2) & 7;
+      const w = (k + (e >> 1)) * 4;
+      rel[w] = c8[b + e] - x;
+      rel[w + 1] = c8[b + e + 1] - y;
+      rel[w + 2] = c8[b + f] - c8[b + e];
+      rel[w + 3] = c8[b + f + 1] - c8[b + e + 1];
+      cand[k + (e >> 1)] = -1;
+    }
+  }
+
+  // u = un / den > 1 for certain when |un| > |den| × PAST_ONE: the product's rounding cannot hide it.
+  const PAST_ONE = 1 + Math.pow(2, -50);
+
+  /** The segments in the grid's cells under car i's fan's bounding box, into world.candidates
+   * (a car with more segments within reach than its near list holds). Returns how many. */
+  function fanCandidates(s, world, cars, i) {
+    const x = cars.x[i];
+    const y = cars.y[i];
+    const sn = cars.sin[i];
+    const cs = cars.cos[i];
+    const L = s.rayLengthPx;
+    let x0 = x;
+    let x1 = x;
+    let y0 = y;
+    let y1 = y;
+    for (let r = 0; r < s.rayCount; r++) {
+      const ex = x - (sn * s.cosRel[r] + cs * s.sinRel[r]) * L;
+      const ey = y - (cs * s.cosRel[r] - sn * s.sinRel[r]) * L;
+      if (ex < x0) x0 = ex;
+      if (ex > x1) x1 = ex;
+      if (ey < y0) y0 = ey;
+      if (ey > y1) y1 = ey;
+    }
+    const box = world.box;
+    box[0] = x0;
+    box[1] = y0;
+    box[2] = x1;
+    box[3] = y1;
+    return grid.collectSegments(world.road.grid, box, world.candidates);
+  }
+
+  /** The narrow phase of a split sensor (castRays did the broad phases: e entries in
+   * world.nearSegs, segments and then vehicles' edges, marked −1 in world.candidates): per ray the
+   * nearest border and the nearest obstacle or vehicle, each normalised as Eq. 5; dist and kinds
+   * get the nearest of all. */
+  function castSplit(s, world, cars, i, out, o, dist, kinds, e) {
+    const sn = cars.sin[i];
+    const cs = cars.cos[i];
+    const L = s.rayLengthPx;
+    const n = s.rayCount;
+    const rel = world.nearSegs;
+    const cand = world.candidates;
+    const segKind = world.road.segKind;
+    const w = i * s.inputs;
+    for (let r = 0; r < n; r++) {
+      const rx = -(sn * s.cosRel[r] + cs * s.sinRel[r]) * L;
+      const ry = -(cs * s.cosRel[r] - sn * s.sinRel[r]) * L;
+      let wall = 1;
+      let border = 1; // the nearest border proper (not a barrier): what hides the things behind it
+      let thing = 1;
+      let thingKind = 0;
+      for (let c = 0, w = 0; c < e; c++, w += 4) {
+        const t = rayT(rx, ry, rel[w], rel[w + 1], rel[w + 2], rel[w + 3]);
+        if (t < 0) continue;
+        const seg = cand[c];
+        if (seg < 0 || segKind[seg] === 1) {
+          if (t < thing) {
+            thing = t;
+            thingKind = seg < 0 ? 3 : 2;
+          }
+        } else {
+          if (t < wall) wall = t;
+          if (segKind[seg] === 0 && t < border) border = t;
+        }
+      }
+      if (s.occlude && thing > border) {
+        thing = 1; // behind a wall: not seen (a barrier hides nothing: it closes a street, it is no wall)
+        thingKind = 0;
+      }
+      out[w + r] = (wall * L - s.mu) / s.sigma; // Eq. 5, borders
+      out[w + n + r] = (thing * L - s.mu) / s.sigma; // Eq. 5, obstacles and vehicles
+      const nearest = thing < wall ? thing : wall;
+      if (dist) dist[o + r] = nearest * L;
+      if (kinds) kinds[o + r] = thing < wall ? thingKind : wall < 1 ? 1 : 0;
+    }
+    return n * e;
+  }
+
+  /** Where along ray (rx, ry) from the car the segment q + u·v (u in 0..1, relative to the car)
+   * is crossed, as a share of the ray in [0, 1), or −1 when it is not. */
+  function rayT(rx, ry, qx, qy, vx, vy) {
+    const den = rx * vy - ry * vx;
+    if (den === 0) return -1;
+    const t = (qx * vy - qy * vx) / den;
+    const u = (qx * ry - qy * rx) / den;
+    return t >= 0 && t < 1 && u >= 0 && u <= 1 ? t : -1;
+  }
+
+  return { castRays };
+});

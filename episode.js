@@ -118,7 +118,7 @@
       bodyNear: grid.createNearCache(status.length, m, body, NEAR.marginPx, NEAR.bodyCapacity),
       candidates: new Int32Array(m + 4 * vehicles + 1), // the segments, then 4 edges a vehicle
       nearSegs: new Float64Array(4 * (m + 4 * vehicles + 1)),
-      rayDir: new Float64Array(2 * sens.rayCount), // sensor.js: each ray's direction × reach, this car
+      rayDir: new Float64Array(2 * sens.rayCount), // raycast.js: each ray's direction × reach, this car
       rayBest: new Float64Array(sens.rayCount), // and its nearest hit so far, as a share of the reach
       rayBestC: new Int32Array(sens.rayCount), // that hit's entry in nearSegs (−1: none)
       box: new Float64Array(4),

@@ -92,7 +92,7 @@
       path = main.path;
       lanes = main.lanes;
     }
-    const laneOffset = (lane, width) => ((lane + 0.5) * width) / lanes - width / 2;
+    const laneOffset = (lane, width) => laneCentre(lane, width, lanes);
     const route = buildRoute(data, file, path, lanes, city, laneOffset);
     const obstacles = (data.obstacles || []).map((o) => placeObstacle(o, path, city, addSeg));
     const traffic = (data.traffic || []).map((t, i) => placeTraffic(t, i, path, city, laneOffset));
@@ -244,5 +244,11 @@
     return Object.assign({ along: t.along, lane: t.lane, offsetPx: laneOffset(t.lane, tmp[4]), speed: t.speed }, adv);
   }
 
-  return { DEFAULTS, buildRoad };
+  /** Where lane `lane` of `lanes` lanes across a road `width` px wide has its centre, px from the
+   * road's centre line (lane 0 on the left of its direction). */
+  function laneCentre(lane, width, lanes) {
+    return ((lane + 0.5) * width) / lanes - width / 2;
+  }
+
+  return { DEFAULTS, buildRoad, laneCentre };
 });

@@ -7,8 +7,9 @@
   'simulation',
   'car',
   'roadpath',
+  'road',
   'city/navigate',
-], function (simulation, car, roadpath, navigate) {
+], function (simulation, car, roadpath, road, navigate) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -132,7 +133,7 @@
     rec.lateralSteps[i]++;
   }
 
-  /** deviation on open streets: the lanes of the street car i is on, as road.js spaces a route's. */
+  /** deviation on open streets: the lanes of the street car i is on, spaced as a route's. */
   function streetDeviation(rec, i) {
     const ep = rec.ep;
     const nav = ep.road.nav;
@@ -141,10 +142,7 @@
     const w = 2 * nav.edgeHalf[e];
     const lanes = nav.edgeLanes[e];
     let best = Infinity;
-    for (let lane = 0; lane < lanes; lane++) {
-      const centre = ((lane + 0.5) * w) / lanes - w / 2;
-      best = Math.min(best, Math.abs(lateral - centre));
-    }
+    for (let lane = 0; lane < lanes; lane++) best = Math.min(best, Math.abs(lateral - road.laneCentre(lane, w, lanes)));
     rec.lateralSum[i] += best / (w / 2);
     rec.lateralSteps[i]++;
   }

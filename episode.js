@@ -23,6 +23,9 @@
     respawn: false, // a car whose episode ends starts again at once (benchmarks use it)
     // px: a step is a near miss when a ray finds an obstacle or traffic car this close to the body (Fig. 8)
     nearMissPx: 12,
+    // steps: beyond the paper, a step is a tailgating one when a vehicle in the car's path is nearer
+    // than this many steps at the car's speed (fitness.js headwayWeight; the paper's setting ignores it)
+    headwaySteps: 20,
   });
 
   // The lists of segments near each car (grid.createNearCache): a car keeps its list while it is
@@ -79,6 +82,8 @@
       routeHint: new Int32Array(count * sensor.ROUTE_AHEAD_PX.length), // path segment of each look-ahead
       routePoint: new Float64Array(5), // scratch: a look-ahead point (roadpath.pointAtInPlace)
       nearMisses: new Int32Array(count), // steps with a near miss (DEFAULTS.nearMissPx)
+      tailgating: new Int32Array(count), // steps too near a vehicle in the car's path (DEFAULTS.headwaySteps)
+      headwaySteps: opts.headwaySteps,
       ...onstreets.fields(count), // open streets (rd.nav): each car's street, plan and wrong turns
       nearMissPx: opts.nearMissPx,
       rayExtent: rayExtents(sens, spec),

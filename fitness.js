@@ -26,6 +26,7 @@
     collisionFeedback: false,
     crashPenalty: 150, // per-mille points taken from a car whose episode ends in a crash or off the road
     nearMissWeight: 0.2, // weight of M = 1000 · near-miss steps / step budget
+    headwayWeight: 0, // beyond the paper: weight of 1000 · tailgating steps / step budget (episode.js headwaySteps)
     // collision feedback: a car that stalled (timed out for lack of a new checkpoint) pays crashPenalty too (without
     // it, cars learn to stop: docs/city.md)
     stallIsCrash: true,
@@ -59,8 +60,9 @@
 
   /** Collision feedback (Phase 2, Fig. 8), subtracted from Eq. 7 or Eq. 13:
    * crashPenalty · [crashed or off-road] + nearMissWeight · 1000 · near-miss steps / budget. */
-  function feedback(crashed, nearMisses, maxSteps, opts) {
-    return (crashed ? opts.crashPenalty : 0) + (opts.nearMissWeight * 1000 * nearMisses) / maxSteps;
+  function feedback(crashed, nearMisses, tailgating, maxSteps, opts) {
+    const tail = opts.headwayWeight > 0 ? (opts.headwayWeight * 1000 * tailgating) / maxSteps : 0;
+    return (crashed ? opts.crashPenalty : 0) + (opts.nearMissWeight * 1000 * nearMisses) / maxSteps + tail;
   }
 
   /** Beyond the paper (issue 19): the sparse-reward form the paper's robustness claim is about —
@@ -89,7 +91,8 @@
     if (opts.collisionFeedback && opts.form !== 'sparse') {
       const stalled = st === STATUS.TIMEOUT && ep.sinceCheckpoint[i] >= ep.stallSteps;
       const failed = car.crashed(st) || (opts.stallIsCrash && stalled);
-      f -= feedback(failed, ep.nearMisses[i], ep.maxSteps, opts);
+      const tailgating = opts.headwayWeight > 0 ? ep.tailgating[i] : 0;
+      f -= feedback(failed, ep.nearMisses[i], tailgating, ep.maxSteps, opts);
     }
     return f;
   }

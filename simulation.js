@@ -37,6 +37,7 @@
     ep.disciplined[i] = 0;
     ep.odometer[i] = 0;
     ep.nearMisses[i] = 0;
+    ep.tailgating[i] = 0;
     ep.endHit[i] = car.HIT.NONE;
     onstreets.resetCar(ep, i);
   }
@@ -70,6 +71,24 @@
     else ep.running--;
   }
 
+  /** Beyond the paper: counts the step as tailgating when a ray meets a vehicle in car i's path
+   * (its hit no farther to the side than the body's half-width) nearer to the body than
+   * headwaySteps at the car's speed: the gap a car keeps behind a slower one, in time. */
+  function countTailgating(ep, i, kinds, dists, o) {
+    const gap = ep.cars.speed[i] * ep.headwaySteps;
+    if (!(gap > 0)) return;
+    const half = ep.spec.widthPx / 2;
+    const sinRel = ep.sensor.sinRel;
+    const ext = ep.rayExtent;
+    for (let r = 0; r < ep.sensor.rayCount; r++) {
+      const d = dists[o + r];
+      if (kinds[o + r] === 3 && d - ext[r] < gap && Math.abs(d * sinRel[r]) < half) {
+        ep.tailgating[i]++;
+        return;
+      }
+    }
+  }
+
   /** Score bookkeeping after car i moved (from cars.px/py to cars.x/y): V, near misses, then
    * checkpoints, progress, D and the stall clock — from the gates, or on open streets from the
    * drive still to go. */
@@ -91,6 +110,7 @@
           ep.nearMisses[i]++;
           break;
         }
+      countTailgating(ep, i, kinds, dists, o);
     }
     if (ep.road.nav === null) scoreGates(ep, i, violating);
     else {

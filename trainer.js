@@ -32,6 +32,7 @@
     collisionFeedback: 'auto',
     crashPenalty: fitness.DEFAULTS.crashPenalty, // collision feedback: points taken for a crash (fitness.js)
     nearMissWeight: fitness.DEFAULTS.nearMissWeight, // collision feedback: weight of the near-miss term (fitness.js)
+    headwayWeight: fitness.DEFAULTS.headwayWeight, // beyond the paper: collision feedback's tailgating term
     // collision feedback: a stalled car pays the crash penalty too (fitness.js)
     stallIsCrash: fitness.DEFAULTS.stallIsCrash,
     initGenome: undefined, // curriculum: start from this brain (car 0 exactly, the others perturbed) instead of Eq. 10
@@ -53,6 +54,7 @@
       collisionFeedback: feedbackOn(o, rd),
       crashPenalty: o.crashPenalty,
       nearMissWeight: o.nearMissWeight,
+      headwayWeight: o.headwayWeight,
       stallIsCrash: o.stallIsCrash,
     };
   }

@@ -7,6 +7,7 @@ const os = require('os');
 const path = require('path');
 const cli = require('./flags.js');
 const trainer = require('../trainer.js');
+const genetic = require('../genetic.js');
 const shards = require('./shards.js');
 const curriculum = require('../eval/curriculum.js');
 const cityroutes = require('../city/cityroutes.js');
@@ -108,6 +109,12 @@ const SPEC = [
   },
   { name: 'generations', type: 'int', def: 75, min: 1, help: 'generation cap of each phase' },
   {
+    name: 'target-mean',
+    type: 'number',
+    def: genetic.DEFAULTS.targetMeanFitness,
+    help: "the city phases stop once a generation's mean fitness exceeds this (Section 3.C.2e; 1e9: never)",
+  },
+  {
     name: 'adversaries',
     type: 'int',
     def: 2,
@@ -168,6 +175,13 @@ const SPEC = [
     def: trainer.DEFAULTS.nearMissWeight,
     min: 0,
     help: 'collision feedback: weight of the near-miss term',
+  },
+  {
+    name: 'headway-weight',
+    type: 'number',
+    def: trainer.DEFAULTS.headwayWeight,
+    min: 0,
+    help: 'beyond the paper: collision feedback also charges steps closer than 20 steps behind a vehicle',
   },
   {
     name: 'stall-is-crash',

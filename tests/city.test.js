@@ -165,6 +165,38 @@ test('near misses count steps with an obstacle or traffic car within nearMissPx 
   assert.ok(close.violations[0] === far.violations[0], 'obstacles are not boundary violations');
 });
 
+test('tailgating (beyond the paper): steps with a vehicle in the path nearer than headwaySteps at the speed', () => {
+  // one stopped car 300 px ahead, in the driven lane or in the next one (2 lanes of 50 px)
+  const run = (lane, throttle) => {
+    const points = [
+      [0, 0],
+      [0, -2000],
+    ];
+    const roads = [{ points, width: 100, lanes: 2 }];
+    const rd = straightRoad({ roads, traffic: [{ along: 500, lane, speed: 0 }], start: { along: 200, lane: 0 } });
+    const ep = simulation.createEpisode(rd, { count: 1, maxSteps: 400 });
+    simulation.resetEpisode(ep, new Float64Array(ep.net.size), [0]);
+    ep.overrideIndex = 0;
+    ep.override[0] = throttle;
+    ep.override[1] = 0; // straight ahead
+    const seen = [];
+    while (ep.running > 0 && ep.time < ep.maxSteps) {
+      simulation.stepEpisode(ep);
+      seen.push(ep.tailgating[0]);
+    }
+    return { ep, seen };
+  };
+  const ahead = run(0, 1);
+  assert.equal(ahead.ep.status[0], simulation.STATUS.CRASHED, 'it drives into the stopped car');
+  const n = ahead.ep.tailgating[0];
+  assert.ok(n > 0 && n < 40, `a few steps before the crash are tailgating (${n})`);
+  assert.equal(ahead.seen.indexOf(1), ahead.seen.length - n - 1, 'on every step from the first to the crash');
+  const beside = run(1, 1);
+  assert.equal(beside.ep.tailgating[0], 0, 'passing a car in the next lane is not tailgating');
+  const parked = run(0, 0);
+  assert.equal(parked.ep.tailgating[0], 0, 'standing still behind it is not');
+});
+
 test('collision feedback takes crashPenalty from a crash and weighs near-miss steps per mille of the budget', () => {
   const T = simulation.STATUS.TIMEOUT;
   const ep = {
@@ -190,6 +222,12 @@ test('collision feedback takes crashPenalty from a crash and weighs near-miss st
     Math.abs(plain[3] - fb[3] - fitness.DEFAULTS.crashPenalty) < 1e-9,
     'a stalled car pays as a crash (stallIsCrash)',
   );
+  ep.tailgating = [0, 0, 0, 40];
+  const weight0 = fitness.scoreEpisode(ep, new Float64Array(4), 0, { collisionFeedback: true });
+  assert.deepEqual(weight0, fb, 'weight 0: no term');
+  const tail = fitness.scoreEpisode(ep, new Float64Array(4), 0, { collisionFeedback: true, headwayWeight: 2 });
+  assert.ok(Math.abs(fb[3] - tail[3] - (2 * 1000 * 40) / 1000) < 1e-9, 'headwayWeight · 1000 · steps / budget');
+  assert.deepEqual(tail.slice(0, 3), fb.slice(0, 3));
   const noStall = fitness.scoreEpisode(ep, new Float64Array(4), 0, { collisionFeedback: true, stallIsCrash: false });
   assert.equal(noStall[3], plain[3]);
   const rd = road.buildRoad(plus(), 'plus.json');

@@ -71,22 +71,31 @@
     else ep.running--;
   }
 
-  /** Beyond the paper: counts the step as tailgating when a ray meets a vehicle in car i's path
-   * (its hit no farther to the side than the body's half-width) nearer to the body than
-   * headwaySteps at the car's speed: the gap a car keeps behind a slower one, in time. */
-  function countTailgating(ep, i, kinds, dists, o) {
-    const gap = ep.cars.speed[i] * ep.headwaySteps;
-    if (!(gap > 0)) return;
-    const half = ep.spec.widthPx / 2;
-    const sinRel = ep.sensor.sinRel;
+  /** After car i moved, on a road with obstacles or vehicles: a near miss is a step in which a ray
+   * meets an obstacle or vehicle within nearMissPx of the body (Fig. 8). Beyond the paper, a step
+   * is a tailgating one when a ray meets a vehicle in the car's path (its hit no farther to the
+   * side than the body's half-width) nearer to the body than headwaySteps at the car's speed: the
+   * gap a car keeps behind a slower one, in time. One pass over the rays for both. */
+  function countHazards(ep, i) {
+    const nr = ep.sensor.rayCount;
+    const o = i * nr;
+    const kinds = ep.rayKinds;
+    const dists = ep.dists;
     const ext = ep.rayExtent;
-    for (let r = 0; r < ep.sensor.rayCount; r++) {
-      const d = dists[o + r];
-      if (kinds[o + r] === 3 && d - ext[r] < gap && Math.abs(d * sinRel[r]) < half) {
-        ep.tailgating[i]++;
-        return;
-      }
+    const sinRel = ep.sensor.sinRel;
+    const gap = ep.cars.speed[i] * ep.headwaySteps;
+    const half = ep.spec.widthPx / 2;
+    let near = 0;
+    let tail = 0;
+    for (let r = 0; r < nr; r++) {
+      const k = kinds[o + r];
+      if (k < 2) continue; // nothing, or a border
+      const d = dists[o + r] - ext[r];
+      if (d < ep.nearMissPx) near = 1;
+      if (k === 3 && gap > 0 && d < gap && Math.abs(dists[o + r] * sinRel[r]) < half) tail = 1;
     }
+    ep.nearMisses[i] += near;
+    ep.tailgating[i] += tail;
   }
 
   /** Score bookkeeping after car i moved (from cars.px/py to cars.x/y): V, near misses, then
@@ -98,20 +107,7 @@
     ep.odometer[i] += Math.abs(cars.speed[i]);
     const violating = cars.borderDist[i] < ep.spec.violationMarginPx;
     if (violating) ep.violations[i]++;
-    if (ep.hazards) {
-      // near miss: a ray sees an obstacle or traffic car within nearMissPx of the body
-      const nr = ep.sensor.rayCount;
-      const o = i * nr;
-      const kinds = ep.rayKinds;
-      const dists = ep.dists;
-      const ext = ep.rayExtent;
-      for (let r = 0; r < nr; r++)
-        if (kinds[o + r] >= 2 && dists[o + r] - ext[r] < ep.nearMissPx) {
-          ep.nearMisses[i]++;
-          break;
-        }
-      countTailgating(ep, i, kinds, dists, o);
-    }
+    if (ep.hazards) countHazards(ep, i);
     if (ep.road.nav === null) scoreGates(ep, i, violating);
     else {
       const end = onstreets.scoreCar(ep, i, violating);

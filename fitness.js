@@ -59,10 +59,11 @@
   }
 
   /** Collision feedback (Phase 2, Fig. 8), subtracted from Eq. 7 or Eq. 13:
-   * crashPenalty · [crashed or off-road] + nearMissWeight · 1000 · near-miss steps / budget. */
+   * crashPenalty · [crashed or off-road] + nearMissWeight · 1000 · near-miss steps / budget, and,
+   * beyond the paper, + headwayWeight · 1000 · tailgating steps / budget (0 at the paper's setting). */
   function feedback(crashed, nearMisses, tailgating, maxSteps, opts) {
-    const tail = opts.headwayWeight > 0 ? (opts.headwayWeight * 1000 * tailgating) / maxSteps : 0;
-    return (crashed ? opts.crashPenalty : 0) + (opts.nearMissWeight * 1000 * nearMisses) / maxSteps + tail;
+    const near = (opts.nearMissWeight * 1000 * nearMisses) / maxSteps;
+    return (crashed ? opts.crashPenalty : 0) + near + (opts.headwayWeight * 1000 * tailgating) / maxSteps;
   }
 
   /** Beyond the paper (issue 19): the sparse-reward form the paper's robustness claim is about —
@@ -91,7 +92,7 @@
     if (opts.collisionFeedback && opts.form !== 'sparse') {
       const stalled = st === STATUS.TIMEOUT && ep.sinceCheckpoint[i] >= ep.stallSteps;
       const failed = car.crashed(st) || (opts.stallIsCrash && stalled);
-      const tailgating = opts.headwayWeight > 0 ? ep.tailgating[i] : 0;
+      const tailgating = opts.headwayWeight > 0 ? ep.tailgating[i] : 0; // read only when the term is on
       f -= feedback(failed, ep.nearMisses[i], tailgating, ep.maxSteps, opts);
     }
     return f;

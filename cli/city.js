@@ -186,8 +186,8 @@ async function runSeed(seed, a, trainNames, testRoads, t0) {
   };
   const from = (options) => Object.assign({}, base, options);
   // the city phases' fitness (--fitness points: Eq. 12–13, whose scale the 850 target of Eq. 7 does not fit)
-  const cityFit = a.fitness === 'points' ? { fitnessForm: 'points', targetMeanFitness: Infinity } : {};
-  if (a.fitness !== 'points') cityFit.targetMeanFitness = a['target-mean'];
+  const points = { fitnessForm: 'points', targetMeanFitness: Infinity };
+  const cityFit = a.fitness === 'points' ? points : { targetMeanFitness: a['target-mean'] };
   const fromCity = (options) => from(Object.assign({}, cityFit, options));
   const fresh = a.fresh;
   const circuitDraw = { fresh, family: a['circuits-from'] === 'circuits' ? undefined : a['circuits-from'] };

@@ -8,6 +8,7 @@ const path = require('path');
 const cli = require('./flags.js');
 const trainer = require('../trainer.js');
 const genetic = require('../genetic.js');
+const HEADWAY = require('../episode.js').DEFAULTS.headwaySteps;
 const shards = require('./shards.js');
 const curriculum = require('../eval/curriculum.js');
 const cityroutes = require('../city/cityroutes.js');
@@ -112,7 +113,7 @@ const SPEC = [
     name: 'target-mean',
     type: 'number',
     def: genetic.DEFAULTS.targetMeanFitness,
-    help: "the city phases stop once a generation's mean fitness exceeds this (Section 3.C.2e; 1e9: never)",
+    help: "Eq. 7's city phases stop once a generation's mean fitness exceeds this (Section 3.C.2e; 1e9: never)",
   },
   {
     name: 'adversaries',
@@ -181,7 +182,7 @@ const SPEC = [
     type: 'number',
     def: trainer.DEFAULTS.headwayWeight,
     min: 0,
-    help: 'beyond the paper: collision feedback also charges steps closer than 20 steps behind a vehicle',
+    help: `beyond the paper: collision feedback also charges steps closer than ${HEADWAY} steps behind a vehicle`,
   },
   {
     name: 'stall-is-crash',

@@ -65,6 +65,14 @@ const SPEC = [
     def: '',
     help: 'a folder of this command\'s route-aware brains (route-brain-SEED.json), measured again instead of trained',
   },
+  {
+    name: 'route-spread',
+    type: 'number',
+    def: 180,
+    min: 0,
+    max: 360,
+    help: "the route-aware driver's fan, degrees between its outermost rays (the corridor driver keeps 180°)",
+  },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
   { name: 'out', type: 'string', def: path.join('reports', 'navigate'), help: 'folder for the report and brains' },
   ...shards.SPEC,
@@ -78,12 +86,19 @@ const MODES = Object.freeze({
 });
 const POOLS = Object.freeze({ test: ['test', 'heldout'], validation: ['validation', 'validation-north'] });
 
-const sensorMeta = (mode) => sensor.sensorSettings(sensor.createSensor(MODES[mode].sensor));
+/** The two drivers of a run: MODES, with the route-aware driver's fan of --route-spread. */
+function modesOf(a) {
+  const fan = { raySpreadRad: (a['route-spread'] * Math.PI) / 180 };
+  const route = Object.assign({}, MODES.route, { sensor: Object.assign({}, MODES.route.sensor, fan) });
+  return { corridor: MODES.corridor, route };
+}
+
+const sensorMeta = (m) => sensor.sensorSettings(sensor.createSensor(m.sensor));
 
 /** The city brain of one mode for one seed: circuits, then the map's training routes (open
  * streets or corridors), with fresh draws every generation, as `npm run city` trains. */
 async function trainMode(seed, mode, a, say) {
-  const m = MODES[mode];
+  const m = modesOf(a)[mode];
   const base = { seed, shape: m.shape, sensor: m.sensor, maxGenerations: a.generations };
   const circuits = await city.evolve(nodeio.DEFAULT_CURRICULUM.slice(), base, a.workers, say('circuits'), {
     fresh: a.fresh,
@@ -97,13 +112,17 @@ async function trainMode(seed, mode, a, say) {
 
 /** A driver trained before (--corridor-from: by `npm run city`; --route-from: by this command): its
  * genome, checked against the mode's network and sensor. */
-function storedBrain(mode, dir, seed) {
+function storedBrain(mode, dir, seed, a) {
   const file = path.join(dir, `${mode === 'route' ? 'route' : 'city'}-brain-${seed}.json`);
-  const b = nodeio.readBrain(file, MODES[mode].shape);
+  const m = modesOf(a)[mode];
+  const b = nodeio.readBrain(file, m.shape);
   const s = b.meta.sensor || {};
-  if (!!s.route !== !!MODES[mode].sensor.route || s.split || (s.rayCount !== undefined && s.rayCount !== 8)) {
+  const fan = s.raySpreadRad === undefined ? sensor.DEFAULTS.raySpreadRad : s.raySpreadRad;
+  const sameFan = Math.abs(fan - sensorMeta(m).raySpreadRad) < 1e-9;
+  if (!!s.route !== !!m.sensor.route || s.split || (s.rayCount !== undefined && s.rayCount !== 8) || !sameFan) {
     const what = mode === 'route' ? 'the 8 rays and the route readings' : "the paper's 8 rays";
-    throw new network.BrainError(file, 'meta.sensor', `expected ${what}, as the ${mode} driver reads`);
+    const deg = Math.round((sensorMeta(m).raySpreadRad * 180) / Math.PI);
+    throw new network.BrainError(file, 'meta.sensor', `expected ${what} over ${deg}°, as the ${mode} driver reads`);
   }
   return b.genome;
 }
@@ -122,12 +141,13 @@ async function runSeed(seed, a, roads, t0) {
   for (const mode of Object.keys(MODES)) {
     const dir = a[FROM[mode]];
     const label = mode === 'route' ? 'route-aware' : mode;
-    genomes[mode] = dir ? storedBrain(mode, dir, seed) : await trainMode(seed, mode, a, say(label));
+    genomes[mode] = dir ? storedBrain(mode, dir, seed, a) : await trainMode(seed, mode, a, say(label));
   }
+  const modes = modesOf(a);
   const brain = (mode) => ({
-    net: network.createNetwork(MODES[mode].shape),
+    net: network.createNetwork(modes[mode].shape),
     genome: Float64Array.from(genomes[mode]),
-    meta: { sensor: sensorMeta(mode) },
+    meta: { sensor: sensorMeta(modes[mode]) },
   });
   const summaries = { corridorOnCorridors: {}, corridor: {}, route: {} };
   for (const where of Object.keys(roads.open)) {
@@ -145,9 +165,13 @@ async function main(argv) {
     process.stdout.write(cli.help('navigate.js — reaching a destination on open streets, measured', usage, SPEC));
     return 0;
   }
+  if (a.races && a['route-spread'] !== 180) {
+    const why = '--races races both drivers on one fan: with --route-spread other than 180 give --races 0';
+    throw new cli.UsageError(why);
+  }
   nodeio.checkWritable(path.join(a.out, 'report.json'));
   for (const mode of Object.keys(MODES)) {
-    if (a[FROM[mode]]) for (let s = 1; s <= a.seeds; s++) storedBrain(mode, a[FROM[mode]], s); // before training
+    if (a[FROM[mode]]) for (let s = 1; s <= a.seeds; s++) storedBrain(mode, a[FROM[mode]], s, a); // before training
   }
   const t0 = Date.now();
   const [near, north] = POOLS[a.pool];
@@ -222,7 +246,7 @@ function commandOf(a) {
  * that trains it again (its seed is one of that command's). */
 function writeBrain(a, run) {
   const meta = {
-    sensor: sensorMeta('route'),
+    sensor: sensorMeta(modesOf(a).route),
     seed: run.seed,
     createdBy: 'navigate.js',
     curriculum: `circuits, then ${a.map} routes on open streets with collision feedback`,

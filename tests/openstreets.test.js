@@ -246,6 +246,32 @@ test('navigate.js: both drivers on open held-out streets, the references beside 
   assert.ok(!fs.existsSync(path.join(out, 'again', 'report.json')), 'a bad corridor brain stops it before training');
 });
 
+test('navigate.js --route-spread: the route fan is stored in its file; a brain of another is refused', async () => {
+  const fs = require('fs');
+  const os = require('os');
+  const path = require('path');
+  const navigateCli = require('../cli/navigate.js');
+  const { quietMain } = require('./helpers.js');
+  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'navigate-spread-'));
+  const from = path.join(out, 'city');
+  fs.mkdirSync(from);
+  const shipped = path.join(__dirname, '..', 'reports', 'city', 'city-brain-1.json');
+  fs.copyFileSync(shipped, path.join(from, 'city-brain-1.json'));
+  const args = ['--seeds', '1', '--test', '1', '--generations', '1', '--fresh', '1', '--workers', '1',
+    '--pool', 'validation', '--corridor-from', from, '--other-map', '', '--route-spread', '90'];
+  const races = quietMain(navigateCli.main, args.concat(['--out', path.join(out, 'raced')]));
+  await assert.rejects(races, /--races .*--route-spread/, 'a race shares one fan between both kinds');
+  assert.equal(await quietMain(navigateCli.main, args.concat(['--races', '0', '--out', out])), 0);
+  const b = nodeio.readBrain(path.join(out, 'route-brain-1.json'));
+  assert.ok(Math.abs(b.meta.sensor.raySpreadRad - Math.PI / 2) < 1e-12, `stored fan ${b.meta.sensor.raySpreadRad}`);
+  assert.match(b.meta.command, / --route-spread 90/);
+  // the corridor driver keeps the paper's fan: its 180° brain was taken, and a 90° route brain is
+  // refused where the driver reads 180°
+  const at180 = args.slice(0, -2).concat(['--races', '0', '--route-from', out, '--out', path.join(out, 'again')]);
+  await assert.rejects(quietMain(navigateCli.main, at180), /route-brain-1\.json.*over 180°/);
+  assert.ok(!fs.existsSync(path.join(out, 'again', 'report.json')));
+});
+
 test("navigate.js's repeat command names every option off its default, the maps too", () => {
   const fs = require('fs');
   const path = require('path');

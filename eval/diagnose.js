@@ -61,7 +61,7 @@
       simulation.stepEpisode(ep);
       metrics.observe(rec);
       speedSum += Math.abs(ep.cars.speed[0]);
-      for (let q = 0; q < nObj; q++) if (!sight[q] && rec.seenAt[q] >= 0) sight[q] = firstRay(ep, rec, q);
+      for (const q of rec.met[0]) if (!sight[q]) sight[q] = firstRay(ep, rec, q); // the objects met so far
     }
     const status = ep.status[0];
     const along = rd.startAlong + ep.progress[0];

@@ -18,6 +18,9 @@
     awayPx: 5, // px: the lateral gap to the object grown this much since sight: a response (turning away)
     sightSlackPx: 30, // px: a ray's hit within this of an object's distance (± its half-length) is that object
     passMarginPx: 40, // an object is passed once the car's route progress is this far beyond it
+    // true: look at every object on every step (the way the tests check the cells by); false: at
+    // the obstacles in the cells around the car, every vehicle and those met before (observeObjects)
+    everyObject: false,
   });
 
   const S = simulation.STATUS;
@@ -35,8 +38,15 @@
     const n = ep.count;
     // obstacles, shared traffic, then each car's own adversaries
     const objects = rd.obstacles.length + ep.traffic.count + ep.adversaries.per;
+    const longest = rd.obstacles.reduce((h, ob) => Math.max(h, ob.h / 2), 0); // objectPos's half-length
+    const cellPx = ep.sensor.rayLengthPx + longest + 1;
     return {
       ep,
+      cellPx,
+      cells: obstacleCells(rd.obstacles, cellPx),
+      met: Array.from({ length: n }, () => []), // per car, the objects it has met, in the order met
+      frame: null, // frameOf's: the route frame of car frameCar in this observeObjects call
+      frameCar: -1,
       o,
       objects,
       n,
@@ -158,52 +168,115 @@
   /** Encounters of car i this step: an object is *met* on the first step a ray of the car hits it
    * while it blocks the car's own line (the car would hit it by holding its lateral position), and
    * is then answered by the first step the car brakes or moves away from it. A crash is charged to
-   * the nearest object. Returns whether an encounter is open (met, not yet passed or hit). */
+   * the nearest object. Returns whether an encounter is open (met, not yet passed or hit).
+   * The objects met before are followed; of the others only those that can be met this step are
+   * looked at: the obstacles in the cells around the car (obstacleCells), and every vehicle. */
   function observeObjects(rec, i) {
-    const ep = rec.ep;
-    const cars = ep.cars;
-    const x = cars.x[i];
-    const y = cars.y[i];
-    const pos = rec.pos;
-    const reach = ep.sensor.rayLengthPx;
-    const carHalf = ep.spec.widthPx / 2;
+    rec.frameCar = -1; // frameOf works the frame out again, once, for this car's step
+    if (rec.o.everyObject || rec.ep.status[i] === S.CRASHED) return observeAll(rec, i);
+    const met = rec.met[i];
+    const m = met.length; // those met this step are not followed until the next, as observeAll does
     let open = false;
-    let frame = null;
+    for (let k = 0; k < m; k++) if (follow(rec, i, met[k])) open = true;
+    const C = rec.cellPx;
+    const cx = Math.floor(rec.ep.cars.x[i] / C);
+    const cy = Math.floor(rec.ep.cars.y[i] / C);
+    for (let gx = cx - 1; gx <= cx + 1; gx++) {
+      for (let gy = cy - 1; gy <= cy + 1; gy++) {
+        const cell = rec.cells.get(cellKey(gx, gy));
+        if (cell === undefined) continue;
+        for (let k = 0; k < cell.length; k++) if (rec.seenAt[i * rec.objects + cell[k]] < 0) meet(rec, i, cell[k]);
+      }
+    }
+    for (let q = rec.ep.road.obstacles.length; q < rec.objects; q++) {
+      if (rec.seenAt[i * rec.objects + q] < 0) meet(rec, i, q);
+    }
+    return open;
+  }
+
+  /** observeObjects looking at every object; on the step car i crashed, the nearest is charged with it. */
+  function observeAll(rec, i) {
+    const ep = rec.ep;
+    const pos = rec.pos;
+    let open = false;
     let nearest = -1;
     let nearestD = Infinity;
     for (let q = 0; q < rec.objects; q++) {
       objectPos(rec, q, pos, i);
-      const d = Math.hypot(pos[0] - x, pos[1] - y);
-      const slot = i * rec.objects + q;
+      const d = Math.hypot(pos[0] - ep.cars.x[i], pos[1] - ep.cars.y[i]);
       if (ep.status[i] === S.CRASHED && d < nearestD) {
         nearestD = d;
         nearest = q;
       }
-      if (rec.seenAt[slot] < 0) {
-        if (d > reach + pos[2] || !rayHits(rec, i, q, d, pos[2])) continue;
-        frame = frame || routeFrame(rec, i);
-        const ahead = (pos[0] - x) * frame[2] + (pos[1] - y) * frame[3];
-        const objLat = (pos[0] - frame[0]) * -frame[3] + (pos[1] - frame[1]) * frame[2];
-        const carLat = (x - frame[0]) * -frame[3] + (y - frame[1]) * frame[2];
-        if (ahead <= 0 || !inTheWay(rec, q, frame, carLat - carHalf, carLat + carHalf, objLat, pos[3])) continue;
-        rec.seenAt[slot] = ep.steps[i];
-        rec.seenProgress[slot] = ep.progress[i];
-        rec.a0[slot] = ep.outputs[i * 2];
-        rec.t0[slot] = Math.abs(objLat - carLat); // lateral separation at sight
-        rec.objLat[slot] = objLat;
-      } else if (!resolved(rec, i, q, slot)) {
-        open = true;
-        if (rec.respondedAt[slot] < 0) {
-          frame = frame || routeFrame(rec, i);
-          const carLat = (x - frame[0]) * -frame[3] + (y - frame[1]) * frame[2];
-          const away = Math.abs(rec.objLat[slot] - carLat) - rec.t0[slot] > rec.o.awayPx;
-          const brakes = rec.a0[slot] - ep.outputs[i * 2] > rec.o.responseThreshold;
-          if (away || brakes) rec.respondedAt[slot] = ep.steps[i];
-        }
-      }
+      if (rec.seenAt[i * rec.objects + q] < 0) meet(rec, i, q);
+      else if (follow(rec, i, q)) open = true;
     }
     if (nearest >= 0) rec.contact[i * rec.objects + nearest] = 1; // the crash was into the nearest object
     return open;
+  }
+
+  /** Object q, not met yet by car i: met now if a ray reports it in the car's way ahead. */
+  function meet(rec, i, q) {
+    const ep = rec.ep;
+    const x = ep.cars.x[i];
+    const y = ep.cars.y[i];
+    const pos = rec.pos;
+    objectPos(rec, q, pos, i);
+    const d = Math.hypot(pos[0] - x, pos[1] - y);
+    if (d > ep.sensor.rayLengthPx + pos[2] || !rayHits(rec, i, q, d, pos[2])) return;
+    const frame = frameOf(rec, i);
+    const carHalf = ep.spec.widthPx / 2;
+    const ahead = (pos[0] - x) * frame[2] + (pos[1] - y) * frame[3];
+    const objLat = (pos[0] - frame[0]) * -frame[3] + (pos[1] - frame[1]) * frame[2];
+    const carLat = (x - frame[0]) * -frame[3] + (y - frame[1]) * frame[2];
+    if (ahead <= 0 || !inTheWay(rec, q, frame, carLat - carHalf, carLat + carHalf, objLat, pos[3])) return;
+    const slot = i * rec.objects + q;
+    rec.seenAt[slot] = ep.steps[i];
+    rec.seenProgress[slot] = ep.progress[i];
+    rec.a0[slot] = ep.outputs[i * 2];
+    rec.t0[slot] = Math.abs(objLat - carLat); // lateral separation at sight
+    rec.objLat[slot] = objLat;
+    rec.met[i].push(q);
+  }
+
+  /** Object q, met before by car i: is the encounter still open? Its answer is taken when it comes. */
+  function follow(rec, i, q) {
+    const slot = i * rec.objects + q;
+    if (resolved(rec, i, q, slot)) return false;
+    if (rec.respondedAt[slot] < 0) {
+      const ep = rec.ep;
+      const frame = frameOf(rec, i);
+      const carLat = (ep.cars.x[i] - frame[0]) * -frame[3] + (ep.cars.y[i] - frame[1]) * frame[2];
+      const away = Math.abs(rec.objLat[slot] - carLat) - rec.t0[slot] > rec.o.awayPx;
+      const brakes = rec.a0[slot] - ep.outputs[i * 2] > rec.o.responseThreshold;
+      if (away || brakes) rec.respondedAt[slot] = ep.steps[i];
+    }
+    return true;
+  }
+
+  /** routeFrame of car i, worked out once in an observeObjects call. */
+  function frameOf(rec, i) {
+    if (rec.frameCar !== i) {
+      rec.frame = routeFrame(rec, i);
+      rec.frameCar = i;
+    }
+    return rec.frame;
+  }
+
+  /** A grid cell's key (cells of up to 2^19 either side of the origin, far beyond any map). */
+  const cellKey = (gx, gy) => gx * 1048576 + gy;
+
+  /** The obstacles by cell of cellPx: Map key → their indices. cellPx is at least the farthest an
+   * obstacle can be met from (a ray's reach plus its half-length), so the car's cell and the eight
+   * around it hold every obstacle it can meet. */
+  function obstacleCells(obstacles, cellPx) {
+    const cells = new Map();
+    obstacles.forEach((ob, q) => {
+      const key = cellKey(Math.floor(ob.x / cellPx), Math.floor(ob.y / cellPx));
+      if (!cells.has(key)) cells.set(key, []);
+      cells.get(key).push(q);
+    });
+    return cells;
   }
 
   /** Does object q reach across the car's lateral band [lo, hi] (+ = right of the centre line)?

@@ -220,3 +220,58 @@ test('summaries: rates over episodes and outcome shares that sum to 1', () => {
     1,
   );
 });
+
+test('the recorder looks at the obstacles near the car only, and measures as if it looked at every object', () => {
+  const nodeio = require('../cli/nodeio.js');
+  const sensor = require('../sensor.js');
+  const path = require('path');
+  const brain = nodeio.readBrain(path.join(__dirname, '..', 'reports', 'city', 'city-brain-1.json'));
+  const sens = sensor.createSensor(sensor.settingsOf(brain.meta.sensor, brain.net.nIn));
+  const roads = nodeio.expandTracks('helsinki:validation:5:a2,kamppi:validation:3').map(nodeio.loadTrack);
+  let met = 0;
+  let crashed = 0;
+  for (const rd of roads) {
+    const ep = simulation.createEpisode(rd, { count: 1, net: brain.net, sensor: sens, dropoutP: 0 });
+    simulation.resetEpisode(ep, brain.genome, [0]);
+    const near = metrics.createRecorder(ep);
+    const all = metrics.createRecorder(ep, { everyObject: true });
+    while (ep.running > 0 && ep.time < ep.maxSteps) {
+      simulation.stepEpisode(ep);
+      metrics.observe(near);
+      metrics.observe(all);
+    }
+    assert.deepEqual(metrics.carMetrics(near, 0), metrics.carMetrics(all, 0), rd.name);
+    assert.deepEqual(near.contact, all.contact, `${rd.name}: the crash charged to the same object`);
+    met += near.met[0].length;
+    if (ep.status[0] === simulation.STATUS.CRASHED) crashed++;
+  }
+  assert.ok(met >= 5 && crashed >= 1, `objects met ${met}, crashes ${crashed}: the comparison saw both`);
+  // a car on a Helsinki route with its 87 parked cars and blocks: on a step the recorder reads the
+  // place of none farther than two of its cells (it read all of them on every step before)
+  const rd = nodeio.loadTrack('helsinki-r2000000');
+  const ep = simulation.createEpisode(rd, { count: 1, net: brain.net, sensor: sens, dropoutP: 0 });
+  simulation.resetEpisode(ep, brain.genome, [0]);
+  const rec = metrics.createRecorder(ep);
+  let observing = false;
+  let far = 0;
+  const plain = rd.obstacles.slice();
+  const cell = sens.rayLengthPx + Math.max(...plain.map((ob) => ob.h / 2)) + 1; // the farthest one is met from
+  rd.obstacles.forEach((ob, k) => {
+    rd.obstacles[k] = new Proxy(ob, {
+      get(target, key) {
+        const d = Math.hypot(target.x - ep.cars.x[0], target.y - ep.cars.y[0]);
+        if (observing && (key === 'x' || key === 'y') && d > 2 * cell) far++;
+        return target[key];
+      },
+    });
+  });
+  for (let k = 0; k < 120 && ep.running > 0; k++) {
+    simulation.stepEpisode(ep);
+    observing = ep.status[0] !== simulation.STATUS.CRASHED; // a crash step looks at all (the nearest)
+    metrics.observe(rec);
+    observing = false;
+  }
+  assert.ok(rd.obstacles.length > 50, `${rd.obstacles.length} obstacles`);
+  plain.forEach((ob, k) => (rd.obstacles[k] = ob));
+  assert.equal(far, 0, 'places of far obstacles read while observing');
+});

@@ -39,8 +39,9 @@
 
   /** A reusable episode for `count` cars on road rd. options: net, sensor, car (spec), dropoutP,
    * stallSteps, maxSteps, respawn, solidCars (a real race: the cars collide with and see each other;
-   * otherwise each drives alone, as the paper's population does). All buffers are allocated here,
-   * none in the step. */
+   * otherwise each drives alone, as the paper's population does), carSensors (a real race of racers
+   * trained with different fans: a sensor per car, each with the sensor's readings but its own fan).
+   * All buffers are allocated here, none in the step. */
   function createEpisode(rd, options) {
     const opts = Object.assign({}, DEFAULTS, options || {});
     const count = opts.count;
@@ -53,6 +54,7 @@
       throw new Error(`the sensor has ${what} but the network takes ${net.nIn} inputs`);
     }
     const spec = opts.car || car.carSpec();
+    const fans = opts.carSensors ? carSensors(opts.carSensors, sens, count) : null;
     const tr = traffic.createTraffic(rd, spec);
     const adv = adversary.createAdversaries(rd, spec, count);
     const ep = {
@@ -87,6 +89,8 @@
       ...onstreets.fields(count), // open streets (rd.nav): each car's street, plan and wrong turns
       nearMissPx: opts.nearMissPx,
       rayExtent: rayExtents(sens, spec),
+      carSensors: fans, // null: every car reads ep.sensor (simulation.sensorOf)
+      carExtents: fans && fans.map((f) => rayExtents(f, spec)),
       hazards: rd.obstacles.length + tr.count + adv.per > 0 || !!opts.solidCars,
       outputs: new Float64Array(count * 2),
       hidden: new Float64Array(net.nHidden),
@@ -142,6 +146,16 @@
       peerCount: status.length,
       peerStatus: status, // the episode's status array
     };
+  }
+
+  /** options.carSensors checked: one per car, each giving the readings of sens (only its fan may differ). */
+  function carSensors(list, sens, count) {
+    if (list.length !== count) throw new Error(`carSensors: ${list.length} sensors for ${count} cars`);
+    const layout = (s) => [s.rayCount, s.rayLengthPx, s.inputs, s.split, s.occlude, s.route, s.speed].join();
+    list.forEach((s, i) => {
+      if (layout(s) !== layout(sens)) throw new Error(`carSensors[${i}]: its readings differ from the sensor's`);
+    });
+    return list.slice();
   }
 
   /** Distance from the car's centre to its body's edge along each ray (a ray's reading minus

@@ -81,8 +81,8 @@
     const o = i * nr;
     const kinds = ep.rayKinds;
     const dists = ep.dists;
-    const ext = ep.rayExtent;
-    const sinRel = ep.sensor.sinRel;
+    const ext = ep.carSensors === null ? ep.rayExtent : ep.carExtents[i];
+    const sinRel = sensorOf(ep, i).sinRel;
     const gap = ep.cars.speed[i] * ep.headwaySteps;
     const half = ep.spec.widthPx / 2;
     let near = 0;
@@ -198,6 +198,12 @@
     }
   }
 
+  /** The sensor car i reads: the episode's, or in a real race of racers with different fans its own
+   * (episode.js carSensors), which gives the same readings over another fan. */
+  function sensorOf(ep, i) {
+    return ep.carSensors === null ? ep.sensor : ep.carSensors[i];
+  }
+
   /** Beyond the paper (sensor.speed): car i's own speed over the top speed, its last input. */
   function speedReading(ep, i) {
     ep.readings[i * ep.sensor.inputs + ep.sensor.speedBase] = ep.cars.speed[i] / ep.spec.maxSpeedPx;
@@ -207,7 +213,7 @@
    * step's sense phase would. A learner reads the state an episode ended in or was cut at. */
   function senseCar(ep, i) {
     const nr = ep.sensor.rayCount;
-    raycast.castRays(ep.sensor, ep.world, ep.cars, i, ep.readings, i * nr, ep.dists, ep.rayKinds);
+    raycast.castRays(sensorOf(ep, i), ep.world, ep.cars, i, ep.readings, i * nr, ep.dists, ep.rayKinds);
     if (ep.sensor.route) routeReadings(ep, i);
     if (ep.sensor.speed) speedReading(ep, i);
   }
@@ -259,6 +265,7 @@
     const world = ep.world;
     const n = ep.count;
     const nr = sens.rayCount;
+    const fans = ep.carSensors; // null but in a real race of racers with different fans
     const readings = ep.readings;
     const dists = ep.dists;
     const outputs = ep.outputs;
@@ -269,7 +276,7 @@
     for (let i = 0; i < n; i++)
       // sense
       if (status[i] === STATUS.RUNNING) {
-        raycast.castRays(sens, world, cars, i, readings, i * nr, dists, ep.rayKinds);
+        raycast.castRays(fans === null ? sens : fans[i], world, cars, i, readings, i * nr, dists, ep.rayKinds);
         if (sens.route) routeReadings(ep, i);
         if (sens.speed) speedReading(ep, i);
       }
@@ -333,6 +340,7 @@
     leader,
     placeAt,
     senseCar,
+    sensorOf,
     scoreCar,
     endCar,
   }; // scoreCar, endCar: for bench/profile.js

@@ -92,12 +92,31 @@
     return !set.split && !set.route && rays === d.rayCount && same(length, d.rayLengthPx) && sameFan;
   }
 
-  /** Can a brain of this shape and sensor race in a real race? The paper's racers (canRace) and
-   * route-aware [10-10-2] brains of the paper's 8 rays plus the route readings. */
+  /** Can a brain of this shape and sensor race in a real race? The paper's 8 rays over any fan (a
+   * real race gives each racer its own, fanOf), as [8-10-2] brains or, route-aware, [10-10-2] ones. */
   function canRaceOpen(shape, s) {
-    if (canRace(shape, s)) return true;
-    if (shape.join('-') !== ROUTE_SHAPE.join('-') || !s || !s.route || s.split) return false;
-    return canRace([8, 10, 2], Object.assign({}, s, { route: false }));
+    const set = s || {};
+    const fan = fanOf(set);
+    const rays = canRace([8, 10, 2], Object.assign({}, set, { route: false }), fan.raySpreadRad, fan.rayFocus);
+    if (shape.join('-') === '8-10-2') return rays && !set.route;
+    return rays && shape.join('-') === ROUTE_SHAPE.join('-') && !!set.route;
+  }
+
+  /** The fan of a brain file's sensor settings (unset fields are the paper's): a racer's `fan`. */
+  function fanOf(s) {
+    const d = sensor.DEFAULTS;
+    const set = s || {};
+    const raySpreadRad = set.raySpreadRad === undefined ? d.raySpreadRad : set.raySpreadRad;
+    return { raySpreadRad, rayFocus: set.rayFocus === undefined ? d.rayFocus : set.rayFocus };
+  }
+
+  /** A sensor per racer when a real race's racers were trained with different fans (racer.fan, as
+   * fanOf gives), else null: every racer reads the race's sensor. */
+  function racerSensors(racers, base, open) {
+    const same = (f) => !f || (f.raySpreadRad === base.raySpreadRad && f.rayFocus === base.rayFocus);
+    if (racers.every((r) => same(r.fan))) return null;
+    if (!open) throw new Error('the racers of a race on corridors share one fan: race them in a real race');
+    return racers.map((r) => sensor.createSensor(Object.assign({}, base, r.fan || {})));
   }
 
   /** An [8-10-2] genome as a [10-10-2] one whose two extra inputs (the route readings) have zero
@@ -160,7 +179,8 @@
   }
 
   /** A race on map data. racers: [{ name, genome (Float64Array of an [8-10-2] brain, or with route
-   * true of a route-aware [10-10-2] one) | null for the person }], at most one person. options:
+   * true of a route-aware [10-10-2] one) | null for the person, fan (in a real race: the rays'
+   * raySpreadRad and rayFocus it was trained with; unset: the race's) }], at most one person. options:
    * DEFAULTS plus via (node indices; not in a real race). */
   function createRace(mapData, from, to, racers, options) {
     const o = Object.assign({}, DEFAULTS, options || {});
@@ -170,8 +190,11 @@
     const rd = road.buildRoad(data, `${mapData.name} race`);
     const net = network.createNetwork(o.open ? ROUTE_SHAPE : [8, 10, 2]);
     const genomes = raceGenomes(racers, net, o.open);
-    const sens = sensor.createSensor({ route: o.open, raySpreadRad: o.raySpreadRad, rayFocus: o.rayFocus });
+    const fan = fanOf({ raySpreadRad: o.raySpreadRad, rayFocus: o.rayFocus });
+    const base = Object.assign({ route: o.open }, fan);
+    const sens = sensor.createSensor(base);
     const settings = { count: racers.length, net, sensor: sens, dropoutP: 0, stallSteps: o.stallSteps };
+    settings.carSensors = racerSensors(racers, base, o.open);
     const ep = simulation.createEpisode(rd, Object.assign(settings, { solidCars: o.open }));
     simulation.resetEpisode(
       ep,
@@ -286,6 +309,7 @@
     ROUTE_SHAPE,
     canRace,
     canRaceOpen,
+    fanOf,
     embedRays,
     raceTrack,
     createRace,

@@ -25,6 +25,7 @@ const sensor = require('../sensor.js');
 const { measureBrain } = require('../eval/measure.js');
 const references = require('../eval/references.js');
 const races = require('../eval/races.js');
+const race = require('../city/race.js');
 
 const SPEC = [
   { name: 'map', type: 'string', def: 'helsinki', help: 'the city map (a track with a road graph)' },
@@ -165,10 +166,6 @@ async function main(argv) {
     process.stdout.write(cli.help('navigate.js — reaching a destination on open streets, measured', usage, SPEC));
     return 0;
   }
-  if (a.races && a['route-spread'] !== 180) {
-    const why = '--races races both drivers on one fan: with --route-spread other than 180 give --races 0';
-    throw new cli.UsageError(why);
-  }
   nodeio.checkWritable(path.join(a.out, 'report.json'));
   for (const mode of Object.keys(MODES)) {
     if (a[FROM[mode]]) for (let s = 1; s <= a.seeds; s++) storedBrain(mode, a[FROM[mode]], s, a); // before training
@@ -213,7 +210,8 @@ function realRaces(a, runs) {
   const racers = [];
   for (const run of runs.slice(0, 3)) {
     racers.push({ name: `corridor ${run.seed}`, genome: Float64Array.from(run.genomes.corridor) });
-    racers.push({ name: `route-aware ${run.seed}`, genome: Float64Array.from(run.genomes.route), route: true });
+    const fan = race.fanOf(sensorMeta(modesOf(a).route)); // each racer with its own fan (city/race.js)
+    racers.push({ name: `route-aware ${run.seed}`, genome: Float64Array.from(run.genomes.route), route: true, fan });
   }
   const out = {};
   POOLS[a.pool].forEach((pool, k) => {

@@ -324,7 +324,7 @@
   }
 
   function drawFocus(ctx, ep, i, px, color) {
-    const s = ep.sensor;
+    const s = ep.carSensors === null ? ep.sensor : ep.carSensors[i]; // a real race: the racer's own fan
     const nr = s.rayCount;
     const x = ep.cars.x[i];
     const y = ep.cars.y[i];

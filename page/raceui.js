@@ -51,16 +51,18 @@
     const list = [{ id: 'you', name: 'You (arrow keys)', genome: null, on: true }];
     ui.demoBrains.forEach((b, k) => {
       const name = b.name || `City brain ${k + 1}`;
-      list.push({ id: `demo${k}`, name, genome: Float64Array.from(b.genome), on: true });
+      list.push({ id: `demo${k}`, name, genome: Float64Array.from(b.genome), fan: race.fanOf(b.sensor), on: true });
     });
     if (open) {
       ui.routeBrains.forEach((b, k) => {
         const name = b.name || `Route-aware brain ${k + 1}`;
-        list.push({ id: `route${k}`, name, genome: Float64Array.from(b.genome), route: true, on: true });
+        const genome = Float64Array.from(b.genome);
+        list.push({ id: `route${k}`, name, genome, route: true, fan: race.fanOf(b.sensor), on: true });
       });
     }
     const offer = (id, name, shape, sens, genome) => {
-      if (can(shape, sens)) list.push({ id, name, genome, route: !!(sens && sens.route), on: false });
+      const fan = race.fanOf(sens); // each racer drives a real race with the fan it was trained with
+      if (can(shape, sens)) list.push({ id, name, genome, route: !!(sens && sens.route), fan, on: false });
     };
     const stored = ui.store ? storage.readBrain(ui.store) : { status: 'none' };
     const b = stored.status === 'ok' ? stored.brain : null;
@@ -103,7 +105,7 @@
     const list = fillRacers(ui);
     const ticked = new Set([...$('race-racers').querySelectorAll('input:checked')].map((i) => i.value));
     const chosen = list.filter((c) => ticked.has(c.id));
-    const racers = chosen.map((c) => ({ name: c.name, genome: c.genome, route: c.route }));
+    const racers = chosen.map((c) => ({ name: c.name, genome: c.genome, route: c.route, fan: c.fan }));
     if (!racers.length) throw new Error('Tick at least one racer.');
     const open = $('race-open').checked;
     if (open && pick.via.length) throw new Error('A real race leads to one destination: clear the stops (Clear).');

@@ -246,7 +246,7 @@ test('navigate.js: both drivers on open held-out streets, the references beside 
   assert.ok(!fs.existsSync(path.join(out, 'again', 'report.json')), 'a bad corridor brain stops it before training');
 });
 
-test('navigate.js --route-spread: the route fan is stored in its file; a brain of another is refused', async () => {
+test('navigate.js --route-spread: the route fan is stored and raced; a brain of another is refused', async () => {
   const fs = require('fs');
   const os = require('os');
   const path = require('path');
@@ -259,9 +259,9 @@ test('navigate.js --route-spread: the route fan is stored in its file; a brain o
   fs.copyFileSync(shipped, path.join(from, 'city-brain-1.json'));
   const args = ['--seeds', '1', '--test', '1', '--generations', '1', '--fresh', '1', '--workers', '1',
     '--pool', 'validation', '--corridor-from', from, '--other-map', '', '--route-spread', '90'];
-  const races = quietMain(navigateCli.main, args.concat(['--out', path.join(out, 'raced')]));
-  await assert.rejects(races, /--races .*--route-spread/, 'a race shares one fan between both kinds');
-  assert.equal(await quietMain(navigateCli.main, args.concat(['--races', '0', '--out', out])), 0);
+  assert.equal(await quietMain(navigateCli.main, args.concat(['--races', '1', '--out', out])), 0);
+  const raced = JSON.parse(fs.readFileSync(path.join(out, 'report.json'), 'utf8')).races.test;
+  assert.deepEqual(Object.keys(raced.byRacer), ['corridor 1', 'route-aware 1'], 'both kinds race, each with its fan');
   const b = nodeio.readBrain(path.join(out, 'route-brain-1.json'));
   assert.ok(Math.abs(b.meta.sensor.raySpreadRad - Math.PI / 2) < 1e-12, `stored fan ${b.meta.sensor.raySpreadRad}`);
   assert.match(b.meta.command, / --route-spread 90/);

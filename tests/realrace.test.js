@@ -10,6 +10,7 @@ const sensor = require('../sensor.js');
 const network = require('../network.js');
 const simulation = require('../simulation.js');
 const utils = require('../utils.js');
+const raycast = require('../raycast.js');
 const { PLUS_MAP: MAP, constantBrain: brain } = require('./helpers.js');
 
 function runToEnd(r) {
@@ -110,4 +111,62 @@ test('who may race where: route-aware brains in a real race only; stops are refu
   const tooShort = /12 racers .* at least \d+ m; this one is \d+ m/;
   assert.throws(() => race.createRace(MAP, 3, 1, many, { open: true }), tooShort);
   assert.equal(car.HIT.RACER, 5);
+});
+
+test('a real race of racers trained with different fans: each racer senses and drives with its own', () => {
+  const rng = utils.createRng(11);
+  const net = network.createNetwork(race.ROUTE_SHAPE);
+  const genome = new Float64Array(net.size);
+  network.initGenome(net, rng, genome, 0);
+  genome[net.offsets.b2] += 2; // it drives
+  const fan90 = { raySpreadRad: Math.PI / 2, rayFocus: 1 };
+  const stepBoth = (a, b, steps) => {
+    for (const r of [a, b]) {
+      r.countdown = 0;
+      r.state = 'racing';
+    }
+    for (let k = 0; k < steps; k++) {
+      race.stepRace(a, null);
+      race.stepRace(b, null);
+    }
+  };
+  // a 90° racer alone: its own sensor in a 180° race drives as the race's sensor at 90° does
+  const alone = (fan) => [{ name: 'n', genome, route: true, fan }];
+  const own = race.createRace(MAP, 3, 1, alone(fan90), { open: true, extras: false });
+  const all90 = race.createRace(MAP, 3, 1, alone(), { open: true, extras: false, raySpreadRad: Math.PI / 2 });
+  const all180 = race.createRace(MAP, 3, 1, alone(), { open: true, extras: false });
+  assert.equal(all90.ep.carSensors, null, 'one fan: no sensor per racer');
+  assert.ok(Math.abs(simulation.sensorOf(own.ep, 0).raySpreadRad - Math.PI / 2) < 1e-12);
+  stepBoth(own, all90, 300);
+  stepBoth(all180, all180, 150);
+  assert.ok(own.ep.odometer[0] > 100, `it drove: ${own.ep.odometer[0]} px`);
+  const where = (r) => [r.ep.cars.x[0], r.ep.cars.y[0], r.ep.status[0]];
+  assert.deepEqual(where(own), where(all90));
+  assert.notDeepEqual(where(own), where(all180), 'the fan changes how it drives');
+  assert.deepEqual(Array.from(own.ep.dists), Array.from(all90.ep.dists));
+  // two fans in one race: each racer's rays are its own sensor's, cast where it stands
+  const mixed = race.createRace(MAP, 3, 1, [
+    { name: 'wide', genome, route: true },
+    { name: 'narrow', genome, route: true, fan: fan90 },
+  ], { open: true, extras: false });
+  stepBoth(mixed, race.createRace(MAP, 3, 1, alone(), { open: true }), 40);
+  const ep = mixed.ep;
+  const nr = ep.sensor.rayCount;
+  for (let i = 0; i < 2; i++) {
+    const s = simulation.sensorOf(ep, i);
+    assert.ok(Math.abs(s.raySpreadRad - [Math.PI, Math.PI / 2][i]) < 1e-12, `racer ${i}'s fan`);
+    const dists = new Float64Array(nr * 2);
+    const kinds = new Uint8Array(nr * 2);
+    raycast.castRays(s, ep.world, ep.cars, i, new Float64Array(ep.readings.length), i * nr, dists, kinds);
+    simulation.senseCar(ep, i);
+    assert.deepEqual(Array.from(ep.dists.slice(i * nr, i * nr + nr)), Array.from(dists.slice(i * nr, i * nr + nr)));
+  }
+  assert.notDeepEqual(Array.from(ep.carExtents[0]), Array.from(ep.carExtents[1]), 'each fan its body extents');
+  // a race on corridors shares one fan, and a brain of another fan is offered in a real race only
+  const corridor = () => race.createRace(MAP, 3, 1, [{ name: 'p', genome: brain(1), fan: fan90 }], { extras: false });
+  assert.throws(corridor, /share one fan/);
+  const s90 = sensor.sensorSettings(sensor.createSensor({ route: true, raySpreadRad: Math.PI / 2 }));
+  assert.equal(race.canRaceOpen([10, 10, 2], s90), true);
+  assert.equal(race.canRace([8, 10, 2], Object.assign({}, s90, { route: false })), false);
+  assert.deepEqual(race.fanOf(s90), fan90);
 });

@@ -26,7 +26,7 @@ const KINDS = {
   },
   route: {
     prefix: 'route-brain',
-    dir: path.join('reports', 'navigate'),
+    dir: path.join('reports', 'navigate-spread90'), // the rays over 90° (docs/navigate.md)
     out: 'route-brains.js',
     global: 'ROUTE_BRAINS',
     shape: '10-10-2',

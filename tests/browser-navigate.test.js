@@ -81,6 +81,13 @@ pageTest('open streets and the real race in the page', async (t, page) => {
     const r = await c.eval('({ open: app.session.race.options.open, solid: app.session.race.ep.world.peerSolid, ' +
       'nIn: app.session.race.ep.net.nIn, grid: app.session.race.grid.length })');
     assert.deepEqual(r, { open: true, solid: 1, nIn: 10, grid: shipped });
+    // each racer senses with the fan in its brain file: the shipped city brains 180°, route-aware ones 90°
+    const degrees = '.map((s) => Math.round((s.raySpreadRad * 180) / Math.PI))';
+    const fans = await c.eval(`app.session.race.ep.carSensors${degrees}`);
+    const want = await c.eval('window.DEMO_BRAINS.concat(window.ROUTE_BRAINS).map((b) => ' +
+      'Math.round(((b.sensor.raySpreadRad === undefined ? Math.PI : b.sensor.raySpreadRad) * 180) / Math.PI))');
+    assert.deepEqual(fans, want);
+    assert.ok(want.includes(90) && want.includes(180), `both fans race: ${want}`);
     await c.key('3', 'Digit3', 'keyDown'); // 16×
     await c.key('3', 'Digit3', 'keyUp');
     await c.waitFor('app.session.race.state === "done"', 120000);

@@ -277,9 +277,40 @@
     return n;
   }
 
+  /** Points (items with x and y: obstacles) bucketed by square cells of cellPx, so that those within
+   * cellPx of a place are found in its cell and the eight around it (pointsNear). For the
+   * evaluation's look-ups, not the step: it builds a Map. */
+  function bucketPoints(items, cellPx) {
+    const cells = new Map();
+    items.forEach((it, k) => {
+      const key = pointKey(Math.floor(it.x / cellPx), Math.floor(it.y / cellPx));
+      if (!cells.has(key)) cells.set(key, []);
+      cells.get(key).push(k);
+    });
+    return { cellPx, cells };
+  }
+
+  // a cell's key: cells up to 2^19 either side of the origin, far beyond any map
+  const pointKey = (gx, gy) => gx * 1048576 + gy;
+
+  /** Calls visit(k) for every item of bucketPoints' b in the cell of (x, y) and the eight around it:
+   * every item within b.cellPx of it, and some farther. */
+  function pointsNear(b, x, y, visit) {
+    const cx = Math.floor(x / b.cellPx);
+    const cy = Math.floor(y / b.cellPx);
+    for (let gx = cx - 1; gx <= cx + 1; gx++) {
+      for (let gy = cy - 1; gy <= cy + 1; gy++) {
+        const cell = b.cells.get(pointKey(gx, gy));
+        if (cell !== undefined) for (let k = 0; k < cell.length; k++) visit(cell[k]);
+      }
+    }
+  }
+
   return {
     DEFAULTS,
     MAX_DENSE_CELLS,
+    bucketPoints,
+    pointsNear,
     buildSegmentGrid,
     collectSegments,
     createNearCache,

@@ -13,8 +13,9 @@
 (typeof module === 'object' ? require('../define.js')(module) : define)('eval/cityexpert', [
   'utils',
   'roadpath',
+  'grid',
   'optimizers/bc',
-], function (utils, roadpath, bc) {
+], function (utils, roadpath, grid, bc) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -31,6 +32,24 @@
     inside: 0.3, // through a sharp bend its own lane moves this share of the way to the inside edge
     curveSpeed: [3, 1.4], // px/step: top speed on a straight, and on a right-angle turn 60–120 px ahead
   });
+
+  const BLOCK_REACH_PX = 400; // a plan looks at the blocks nearer than this to the car
+  const blockCells = new WeakMap(); // road → its obstacles by cell of BLOCK_REACH_PX (grid.bucketPoints)
+
+  /** The obstacles nearer than BLOCK_REACH_PX to (x, y), in the road's order. */
+  function blocksNear(rd, x, y) {
+    let b = blockCells.get(rd);
+    if (!b) {
+      b = grid.bucketPoints(rd.obstacles, BLOCK_REACH_PX);
+      blockCells.set(rd, b);
+    }
+    const near = [];
+    grid.pointsNear(b, x, y, (k) => {
+      const ob = rd.obstacles[k];
+      if (Math.hypot(ob.x - x, ob.y - y) < BLOCK_REACH_PX) near.push(k);
+    });
+    return near.sort((p, q) => p - q).map((k) => rd.obstacles[k]);
+  }
 
   const plans = new WeakMap(); // road → per route arc: where it ends (route arc length) and one-way or not
 
@@ -228,11 +247,10 @@
     const bend = bendAhead(rd, s, tmp);
     const limit = o.curveSpeed[0] + (o.curveSpeed[1] - o.curveSpeed[0]) * Math.abs(bend); // px/step
     const H = o.horizonSteps;
-    const near = (b) => Math.hypot(b.x - cars.x[i], b.y - cars.y[i]) < 400;
     const plan = { x: cars.x[i], y: cars.y[i], angle: cars.angle[i], speed: Math.max(0, cars.speed[i]), s };
     Object.assign(plan, { lanes, bend, reach, H, trafficCount: ep.traffic.count });
     plan.vehicles = predictVehicles(ep, i, H, tmp); // the traffic's, then the adversaries'
-    plan.blocks = rd.obstacles.filter(near);
+    plan.blocks = blocksNear(rd, cars.x[i], cars.y[i]);
     let lane = lanes[0];
     let throttle = o.throttles[o.throttles.length - 1];
     let first = null;

@@ -8,8 +8,9 @@
   'car',
   'roadpath',
   'road',
+  'grid',
   'city/navigate',
-], function (simulation, car, roadpath, road, navigate) {
+], function (simulation, car, roadpath, road, grid, navigate) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -43,7 +44,9 @@
     return {
       ep,
       cellPx,
-      cells: obstacleCells(rd.obstacles, cellPx),
+      // the obstacles by cell of cellPx, at least the farthest one is met from (a ray's reach plus its
+      // half-length): those in the car's cell and the eight around it are all it can meet
+      cells: grid.bucketPoints(rd.obstacles, cellPx),
       met: Array.from({ length: n }, () => []), // per car, the objects it has met, in the order met
       frame: null, // frameOf's: the route frame of car frameCar in this observeObjects call
       frameCar: -1,
@@ -170,7 +173,7 @@
    * is then answered by the first step the car brakes or moves away from it. A crash is charged to
    * the nearest object. Returns whether an encounter is open (met, not yet passed or hit).
    * The objects met before are followed; of the others only those that can be met this step are
-   * looked at: the obstacles in the cells around the car (obstacleCells), and every vehicle. */
+   * looked at: the obstacles in the cells around the car (rec.cells), and every vehicle. */
   function observeObjects(rec, i) {
     rec.frameCar = -1; // frameOf works the frame out again, once, for this car's step
     if (rec.o.everyObject || rec.ep.status[i] === S.CRASHED) return observeAll(rec, i);
@@ -178,16 +181,9 @@
     const m = met.length; // those met this step are not followed until the next, as observeAll does
     let open = false;
     for (let k = 0; k < m; k++) if (follow(rec, i, met[k])) open = true;
-    const C = rec.cellPx;
-    const cx = Math.floor(rec.ep.cars.x[i] / C);
-    const cy = Math.floor(rec.ep.cars.y[i] / C);
-    for (let gx = cx - 1; gx <= cx + 1; gx++) {
-      for (let gy = cy - 1; gy <= cy + 1; gy++) {
-        const cell = rec.cells.get(cellKey(gx, gy));
-        if (cell === undefined) continue;
-        for (let k = 0; k < cell.length; k++) if (rec.seenAt[i * rec.objects + cell[k]] < 0) meet(rec, i, cell[k]);
-      }
-    }
+    grid.pointsNear(rec.cells, rec.ep.cars.x[i], rec.ep.cars.y[i], (q) => {
+      if (rec.seenAt[i * rec.objects + q] < 0) meet(rec, i, q);
+    });
     for (let q = rec.ep.road.obstacles.length; q < rec.objects; q++) {
       if (rec.seenAt[i * rec.objects + q] < 0) meet(rec, i, q);
     }
@@ -261,22 +257,6 @@
       rec.frameCar = i;
     }
     return rec.frame;
-  }
-
-  /** A grid cell's key (cells of up to 2^19 either side of the origin, far beyond any map). */
-  const cellKey = (gx, gy) => gx * 1048576 + gy;
-
-  /** The obstacles by cell of cellPx: Map key → their indices. cellPx is at least the farthest an
-   * obstacle can be met from (a ray's reach plus its half-length), so the car's cell and the eight
-   * around it hold every obstacle it can meet. */
-  function obstacleCells(obstacles, cellPx) {
-    const cells = new Map();
-    obstacles.forEach((ob, q) => {
-      const key = cellKey(Math.floor(ob.x / cellPx), Math.floor(ob.y / cellPx));
-      if (!cells.has(key)) cells.set(key, []);
-      cells.get(key).push(q);
-    });
-    return cells;
   }
 
   /** Does object q reach across the car's lateral band [lo, hi] (+ = right of the centre line)?

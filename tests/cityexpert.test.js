@@ -92,3 +92,31 @@ test("the planner as the circuits' expert (evaluate --expert planner) passes a b
   const narrow = straightRoad({ obstacles: [{ along: 700, w: 40, h: 20 }] });
   assert.equal(references.measureAll([narrow], { expert: 'planner' }).expert.perTrack[0].status, 'timeout');
 });
+
+test('city expert: each step it reads the places of the blocks near the car only, not of every obstacle', () => {
+  const nodeio = require('../cli/nodeio.js');
+  const rd = nodeio.loadTrack('helsinki-r2000000');
+  const net = network.createNetwork([8, 10, 2]);
+  const ep = simulation.createEpisode(rd, { count: 1, net, sensor: sensor.createSensor({}), dropoutP: 0 });
+  simulation.resetEpisode(ep, new Float64Array(net.size), [0]);
+  ep.overrideIndex = 0;
+  expert(ep); // the road's obstacles are bucketed on the first call
+  const plain = rd.obstacles.slice();
+  let far = 0;
+  plain.forEach((ob, k) => {
+    rd.obstacles[k] = new Proxy(ob, {
+      get(target, key) {
+        const d = Math.hypot(target.x - ep.cars.x[0], target.y - ep.cars.y[0]);
+        if ((key === 'x' || key === 'y') && d > 800) far++; // two of its 400 px cells
+        return target[key];
+      },
+    });
+  });
+  for (let k = 0; k < 200 && ep.running > 0; k++) {
+    expert(ep);
+    simulation.stepEpisode(ep);
+  }
+  plain.forEach((ob, k) => (rd.obstacles[k] = ob));
+  assert.ok(plain.length > 50 && ep.odometer[0] > 300, `${plain.length} obstacles, ${ep.odometer[0]} px driven`);
+  assert.equal(far, 0, 'places of far obstacles read');
+});

@@ -67,6 +67,14 @@ const SPEC = [
     help: 'a folder of this command\'s route-aware brains (route-brain-SEED.json), measured again instead of trained',
   },
   {
+    name: 'route-init',
+    type: 'string',
+    def: '',
+    help:
+      'a folder of `npm run city -- --route-inputs` brains (city-brain-SEED.json, of the same fan): the ' +
+      'route-aware driver starts its open streets from them instead of from circuits',
+  },
+  {
     name: 'route-spread',
     type: 'number',
     def: 180,
@@ -101,9 +109,10 @@ const sensorMeta = (m) => sensor.sensorSettings(sensor.createSensor(m.sensor));
 async function trainMode(seed, mode, a, say) {
   const m = modesOf(a)[mode];
   const base = { seed, shape: m.shape, sensor: m.sensor, maxGenerations: a.generations };
-  const circuits = await city.evolve(nodeio.DEFAULT_CURRICULUM.slice(), base, a.workers, say('circuits'), {
-    fresh: a.fresh,
-  });
+  const from = mode === 'route' && a['route-init'] ? storedBrain(mode, a['route-init'], seed, a, 'city') : null;
+  const circuits = from
+    ? { genome: from } // --route-init: a route-input brain trained on corridors
+    : await city.evolve(nodeio.DEFAULT_CURRICULUM.slice(), base, a.workers, say('circuits'), { fresh: a.fresh });
   const init = Object.assign({ initGenome: circuits.genome }, base);
   const routes = { fresh: a.fresh, map: nodeio.loadMap(a.map, 0, m.open) };
   const streets = m.open ? 'open streets' : 'corridors';
@@ -111,10 +120,11 @@ async function trainMode(seed, mode, a, say) {
   return b.genome;
 }
 
-/** A driver trained before (--corridor-from: by `npm run city`; --route-from: by this command): its
- * genome, checked against the mode's network and sensor. */
-function storedBrain(mode, dir, seed, a) {
-  const file = path.join(dir, `${mode === 'route' ? 'route' : 'city'}-brain-${seed}.json`);
+/** A driver trained before (--corridor-from: by `npm run city`; --route-from: by this command;
+ * --route-init: by `npm run city -- --route-inputs`, prefix 'city'): its genome, checked against the
+ * mode's network and sensor. */
+function storedBrain(mode, dir, seed, a, prefix) {
+  const file = path.join(dir, `${prefix || (mode === 'route' ? 'route' : 'city')}-brain-${seed}.json`);
   const m = modesOf(a)[mode];
   const b = nodeio.readBrain(file, m.shape);
   const s = b.meta.sensor || {};
@@ -170,6 +180,7 @@ async function main(argv) {
   for (const mode of Object.keys(MODES)) {
     if (a[FROM[mode]]) for (let s = 1; s <= a.seeds; s++) storedBrain(mode, a[FROM[mode]], s, a); // before training
   }
+  if (a['route-init']) for (let s = 1; s <= a.seeds; s++) storedBrain('route', a['route-init'], s, a, 'city');
   const t0 = Date.now();
   const [near, north] = POOLS[a.pool];
   const names = (open) => {
@@ -243,11 +254,12 @@ function commandOf(a) {
 /** route-brain-SEED.json: the route-aware driver of a seed, trained on open streets, with the command
  * that trains it again (its seed is one of that command's). */
 function writeBrain(a, run) {
+  const start = a['route-init'] ? `the corridor brain of ${a['route-init']}` : 'circuits';
   const meta = {
     sensor: sensorMeta(modesOf(a).route),
     seed: run.seed,
     createdBy: 'navigate.js',
-    curriculum: `circuits, then ${a.map} routes on open streets with collision feedback`,
+    curriculum: `${start}, then ${a.map} routes on open streets with collision feedback`,
     command: commandOf(a),
   };
   const brain = network.toJSON(network.createNetwork(MODES.route.shape), Float64Array.from(run.genomes.route), meta);

@@ -272,6 +272,35 @@ test('navigate.js --route-spread: the route fan is stored and raced; a brain of 
   assert.ok(!fs.existsSync(path.join(out, 'again', 'report.json')));
 });
 
+test('navigate.js --route-init: open streets start from a route-input corridor brain of the same fan', async () => {
+  const fs = require('fs');
+  const os = require('os');
+  const path = require('path');
+  const navigateCli = require('../cli/navigate.js');
+  const { quietMain } = require('./helpers.js');
+  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'navigate-init-'));
+  const reports = path.join(__dirname, '..', 'reports');
+  for (const dir of ['city', 'init', 'paper']) fs.mkdirSync(path.join(out, dir));
+  fs.copyFileSync(path.join(reports, 'city', 'city-brain-1.json'), path.join(out, 'city', 'city-brain-1.json'));
+  fs.copyFileSync(path.join(reports, 'city', 'city-brain-1.json'), path.join(out, 'paper', 'city-brain-1.json'));
+  const init = path.join(reports, 'city-spread90-route', 'city-brain-1.json');
+  fs.copyFileSync(init, path.join(out, 'init', 'city-brain-1.json'));
+  const args = ['--seeds', '1', '--test', '1', '--generations', '1', '--fresh', '1', '--workers', '1', '--races', '0',
+    '--pool', 'validation', '--corridor-from', path.join(out, 'city'), '--other-map', '', '--route-spread', '90'];
+  const paper = args.concat(['--route-init', path.join(out, 'paper'), '--out', path.join(out, 'refused')]);
+  await assert.rejects(quietMain(navigateCli.main, paper), /paper.city-brain-1\.json/, "the paper's [8-10-2] brain");
+  assert.ok(!fs.existsSync(path.join(out, 'refused', 'report.json')), 'refused before training');
+  const at180 = args.slice(0, -2).concat(['--route-init', path.join(out, 'init'), '--out', path.join(out, 'refused')]);
+  await assert.rejects(quietMain(navigateCli.main, at180), /init.city-brain-1\.json.*over 180°/, 'another fan');
+  const ok = args.concat(['--route-init', path.join(out, 'init'), '--out', out]);
+  assert.equal(await quietMain(navigateCli.main, ok), 0);
+  const b = nodeio.readBrain(path.join(out, 'route-brain-1.json'));
+  assert.match(b.meta.curriculum, /^the corridor brain of .*init, then helsinki routes on open streets/);
+  assert.match(b.meta.command, / --route-init /);
+  const start = nodeio.readBrain(init).genome;
+  assert.notDeepEqual(Array.from(b.genome), Array.from(start), 'a generation of open streets changed it');
+});
+
 test("navigate.js's repeat command names every option off its default, the maps too", () => {
   const fs = require('fs');
   const path = require('path');

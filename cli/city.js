@@ -220,22 +220,29 @@ async function runSeed(seed, a, trainNames, testRoads, t0) {
   };
   const rampLevels = ramp ? adv.levels : null; // the level each adversarial generation drew at
   const crashTrend = { city: oldZoneShare(fed.crashes, 5, 10), cityNoFeedback: oldZoneShare(plain.crashes, 5, 10) };
-  return { seed, evals, generations, crashTrend, rampLevels, genomes: { city: Array.from(fed.genome) } };
+  const genomes = { city: Array.from(fed.genome), adversarial: Array.from(adv.genome) };
+  return { seed, evals, generations, crashTrend, rampLevels, genomes };
 }
 
 /** city-brain-SEED.json: the brain trained with collision feedback (the page's demo racers come
- * from them), with the command that trains it again (its seed is one of that command's). */
+ * from them), and adv-brain-SEED.json: the brain of the phase with adversaries, each with the command
+ * that trains it again (its seed is one of that command's). */
 function writeBrain(out, run, trainNames, a) {
-  const meta = {
-    sensor: sensorMeta(a),
-    seed: run.seed,
-    tracks: trainNames,
-    createdBy: 'city.js',
-    curriculum: 'circuits, then city routes with collision feedback',
-    command: cityreport.commandOf(a),
-  };
-  const brain = network.toJSON(network.createNetwork(brainShape(a)), Float64Array.from(run.genomes.city), meta);
-  nodeio.writeFileAtomic(path.join(out, `city-brain-${run.seed}.json`), JSON.stringify(brain, null, 1) + '\n');
+  const fed = 'circuits, then city routes with collision feedback';
+  const from = a['adversaries-from'] === 'city' ? `${fed}, then` : 'circuits, then';
+  const ramp = adversaryLevels(a);
+  const levels = ramp ? `levels ${ramp.join(' → ')} by competence` : `level ${a.adversaries}`;
+  const kinds = [
+    ['city', fed, run.genomes.city],
+    ['adv', `${from} city routes with adversaries (${levels})`, run.genomes.adversarial],
+  ];
+  for (const [prefix, curriculum, genome] of kinds) {
+    if (!genome) continue; // a shard written before the adversarial brains were kept
+    const meta = { sensor: sensorMeta(a), seed: run.seed, tracks: trainNames, createdBy: 'city.js', curriculum };
+    meta.command = cityreport.commandOf(a);
+    const brain = network.toJSON(network.createNetwork(brainShape(a)), Float64Array.from(genome), meta);
+    nodeio.writeFileAtomic(path.join(out, `${prefix}-brain-${run.seed}.json`), JSON.stringify(brain, null, 1) + '\n');
+  }
 }
 
 if (require.main === module) {

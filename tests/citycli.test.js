@@ -8,6 +8,7 @@ const os = require('os');
 const path = require('path');
 const { spawnSync } = require('child_process');
 const city = require('../cli/city.js');
+const nodeio = require('../cli/nodeio.js');
 const { quietMain } = require('./helpers.js');
 
 test('pairedBySeed: mean difference, bootstrap interval within the differences, seeds won', () => {
@@ -60,6 +61,12 @@ test('city.js writes a report with every brain, every place and the paired feedb
   assert.equal(json.references.parked.heldout.successRate, 0, 'the floor, at every place');
   assert.match(md, /\| \*privileged expert\* \| held-out north of the map \| [\d.]+ \|/);
   for (const seed of [1, 2]) assert.ok(fs.existsSync(path.join(out, `city-brain-${seed}.json`)));
+  // the adversarial phase's brains are kept too: the one of seed 2 drives the adversary routes as reported
+  const adv = nodeio.readBrain(path.join(out, 'adv-brain-2.json'));
+  assert.match(adv.meta.curriculum, /then city routes with adversaries \(levels 1 → 2 by competence\)$/);
+  const advRoads = json.testRoutes.adversarial.map(nodeio.loadTrack);
+  const { measureBrain } = require('../eval/measure.js');
+  assert.deepEqual(measureBrain(adv, advRoads).summary, json.results.cityAdversarial.adversarial.perSeed[1]);
   // issue 16: the failure causes of the city brains add up to every episode, and race mode is counted
   for (const where of ['test', 'heldout', 'adversarial'])
     assert.equal(Object.values(json.causes[where]).reduce((t, v) => t + v, 0), 2 * 2, where);

@@ -196,17 +196,23 @@ test('open routes by name (MAP-rSEED-open, MAP:POOL:N:open) train alike on one t
   assert.deepEqual(r.two, r.one);
 });
 
-test('navigate.js: both drivers on open held-out streets, the references beside them, the brains written', async () => {
+/** A temporary folder for a navigate.js run, with the shipped city brain of seed 1 in its city/ as
+ * the corridor driver; also the modules such a test uses. */
+function navigateFolder(prefix) {
   const fs = require('fs');
   const os = require('os');
   const path = require('path');
-  const navigateCli = require('../cli/navigate.js');
-  const { quietMain } = require('./helpers.js');
-  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'navigate-'));
+  const out = fs.mkdtempSync(path.join(os.tmpdir(), prefix));
   const from = path.join(out, 'city');
   fs.mkdirSync(from);
   const shipped = path.join(__dirname, '..', 'reports', 'city', 'city-brain-1.json');
   fs.copyFileSync(shipped, path.join(from, 'city-brain-1.json'));
+  const { quietMain } = require('./helpers.js');
+  return { fs, path, out, from, shipped, navigateCli: require('../cli/navigate.js'), quietMain };
+}
+
+test('navigate.js: both drivers on open held-out streets, the references beside them, the brains written', async () => {
+  const { fs, path, out, from, navigateCli, quietMain } = navigateFolder('navigate-');
   const args = ['--seeds', '1', '--test', '2', '--generations', '1', '--fresh', '1', '--workers', '1',
     '--races', '1', '--pool', 'validation', '--corridor-from', from, '--out', out];
   assert.equal(await quietMain(navigateCli.main, args), 0);
@@ -247,16 +253,7 @@ test('navigate.js: both drivers on open held-out streets, the references beside 
 });
 
 test('navigate.js --route-spread: the route fan is stored and raced; a brain of another is refused', async () => {
-  const fs = require('fs');
-  const os = require('os');
-  const path = require('path');
-  const navigateCli = require('../cli/navigate.js');
-  const { quietMain } = require('./helpers.js');
-  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'navigate-spread-'));
-  const from = path.join(out, 'city');
-  fs.mkdirSync(from);
-  const shipped = path.join(__dirname, '..', 'reports', 'city', 'city-brain-1.json');
-  fs.copyFileSync(shipped, path.join(from, 'city-brain-1.json'));
+  const { fs, path, out, from, navigateCli, quietMain } = navigateFolder('navigate-spread-');
   const args = ['--seeds', '1', '--test', '1', '--generations', '1', '--fresh', '1', '--workers', '1',
     '--pool', 'validation', '--corridor-from', from, '--other-map', '', '--route-spread', '90'];
   assert.equal(await quietMain(navigateCli.main, args.concat(['--races', '1', '--out', out])), 0);
@@ -273,16 +270,10 @@ test('navigate.js --route-spread: the route fan is stored and raced; a brain of 
 });
 
 test('navigate.js --route-init: open streets start from a route-input corridor brain of the same fan', async () => {
-  const fs = require('fs');
-  const os = require('os');
-  const path = require('path');
-  const navigateCli = require('../cli/navigate.js');
-  const { quietMain } = require('./helpers.js');
-  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'navigate-init-'));
+  const { fs, path, out, shipped, navigateCli, quietMain } = navigateFolder('navigate-init-');
   const reports = path.join(__dirname, '..', 'reports');
-  for (const dir of ['city', 'init', 'paper']) fs.mkdirSync(path.join(out, dir));
-  fs.copyFileSync(path.join(reports, 'city', 'city-brain-1.json'), path.join(out, 'city', 'city-brain-1.json'));
-  fs.copyFileSync(path.join(reports, 'city', 'city-brain-1.json'), path.join(out, 'paper', 'city-brain-1.json'));
+  for (const dir of ['init', 'paper']) fs.mkdirSync(path.join(out, dir));
+  fs.copyFileSync(shipped, path.join(out, 'paper', 'city-brain-1.json'));
   const init = path.join(reports, 'city-spread90-route', 'city-brain-1.json');
   fs.copyFileSync(init, path.join(out, 'init', 'city-brain-1.json'));
   const args = ['--seeds', '1', '--test', '1', '--generations', '1', '--fresh', '1', '--workers', '1', '--races', '0',

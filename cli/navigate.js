@@ -82,6 +82,19 @@ const SPEC = [
     max: 360,
     help: "the route-aware driver's fan, degrees between its outermost rays (the corridor driver keeps 180°)",
   },
+  {
+    name: 'route-focus',
+    type: 'number',
+    def: 1,
+    min: 1,
+    max: 4,
+    help: "the route-aware driver's rays crowded to the heading (sensor.js rayFocus; 1 an even fan)",
+  },
+  {
+    name: 'route-speed',
+    type: 'bool',
+    help: 'the route-aware driver also reads its own speed (sensor.speed, beyond the paper): [11-10-2]',
+  },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
   { name: 'out', type: 'string', def: path.join('reports', 'navigate'), help: 'folder for the report and brains' },
   ...shards.SPEC,
@@ -95,10 +108,13 @@ const MODES = Object.freeze({
 });
 const POOLS = Object.freeze({ test: ['test', 'heldout'], validation: ['validation', 'validation-north'] });
 
-/** The two drivers of a run: MODES, with the route-aware driver's fan of --route-spread. */
+/** The two drivers of a run: MODES, with the route-aware driver's fan of --route-spread and, with
+ * --route-speed, its own speed as one more input. */
 function modesOf(a) {
-  const fan = { raySpreadRad: (a['route-spread'] * Math.PI) / 180 };
-  const route = Object.assign({}, MODES.route, { sensor: Object.assign({}, MODES.route.sensor, fan) });
+  const fan = { raySpreadRad: (a['route-spread'] * Math.PI) / 180, rayFocus: a['route-focus'] };
+  const speed = a['route-speed'] ? { speed: true } : {};
+  const shape = a['route-speed'] ? [MODES.route.shape[0] + 1, 10, 2] : MODES.route.shape;
+  const route = Object.assign({}, MODES.route, { shape, sensor: Object.assign({}, MODES.route.sensor, fan, speed) });
   return { corridor: MODES.corridor, route };
 }
 
@@ -129,9 +145,12 @@ function storedBrain(mode, dir, seed, a, prefix) {
   const b = nodeio.readBrain(file, m.shape);
   const s = b.meta.sensor || {};
   const fan = s.raySpreadRad === undefined ? sensor.DEFAULTS.raySpreadRad : s.raySpreadRad;
-  const sameFan = Math.abs(fan - sensorMeta(m).raySpreadRad) < 1e-9;
-  if (!!s.route !== !!m.sensor.route || s.split || (s.rayCount !== undefined && s.rayCount !== 8) || !sameFan) {
-    const what = mode === 'route' ? 'the 8 rays and the route readings' : "the paper's 8 rays";
+  const focus = s.rayFocus === undefined ? 1 : s.rayFocus;
+  const sameFan = Math.abs(fan - sensorMeta(m).raySpreadRad) < 1e-9 && focus === (m.sensor.rayFocus || 1);
+  const sameInputs = !!s.route === !!m.sensor.route && !!s.speed === !!m.sensor.speed && !s.split;
+  if (!sameInputs || (s.rayCount !== undefined && s.rayCount !== 8) || !sameFan) {
+    const rays = m.sensor.speed ? 'the 8 rays, the route readings and the speed' : 'the 8 rays and the route readings';
+    const what = mode === 'route' ? rays : "the paper's 8 rays";
     const deg = Math.round((sensorMeta(m).raySpreadRad * 180) / Math.PI);
     throw new network.BrainError(file, 'meta.sensor', `expected ${what} over ${deg}°, as the ${mode} driver reads`);
   }
@@ -177,6 +196,9 @@ async function main(argv) {
     return 0;
   }
   nodeio.checkWritable(path.join(a.out, 'report.json'));
+  if (a['route-speed'] && a.races) {
+    throw new cli.UsageError('--route-speed: a real race feeds no speed reading (city/race.js); give --races 0');
+  }
   for (const mode of Object.keys(MODES)) {
     if (a[FROM[mode]]) for (let s = 1; s <= a.seeds; s++) storedBrain(mode, a[FROM[mode]], s, a); // before training
   }
@@ -262,7 +284,8 @@ function writeBrain(a, run) {
     curriculum: `${start}, then ${a.map} routes on open streets with collision feedback`,
     command: commandOf(a),
   };
-  const brain = network.toJSON(network.createNetwork(MODES.route.shape), Float64Array.from(run.genomes.route), meta);
+  const net = network.createNetwork(modesOf(a).route.shape);
+  const brain = network.toJSON(net, Float64Array.from(run.genomes.route), meta);
   nodeio.writeFileAtomic(path.join(a.out, `route-brain-${run.seed}.json`), JSON.stringify(brain, null, 1) + '\n');
 }
 

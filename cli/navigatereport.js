@@ -47,7 +47,8 @@ const KEYS = ['reached', 'wrongTurnsPerKm', 'detourM', 'crashed', 'timedOut'];
 function driverRows(a, runs, json) {
   const places = placesOf(a);
   const rows = [];
-  for (const [k, label] of Object.entries(DRIVERS)) {
+  for (const [k, named] of Object.entries(DRIVERS)) {
+    const label = k === 'route' && a['route-speed'] ? named.replace('[10-10-2]', '[11-10-2], its own speed read too,') : named;
     json.drivers[k] = {};
     for (const where of Object.keys(places)) {
       const per = runs.map((r) => figures(r.summaries[k][where]));

@@ -331,3 +331,29 @@ test('path deviation on open streets is from the lanes of the street the car is 
     assert.ok(Math.abs(m.pathDeviation - want) < 1e-6, `offset ${offset}: ${m.pathDeviation} against ${want}`);
   }
 });
+
+test('navigate.js --route-speed, --route-focus: the route driver reads its speed over a crowded fan, stored', async () => {
+  const { fs, path, out, from, navigateCli, quietMain } = navigateFolder('navigate-speed-');
+  const args = ['--seeds', '1', '--test', '1', '--generations', '1', '--fresh', '1', '--workers', '1', '--races', '0',
+    '--pool', 'validation', '--corridor-from', from, '--other-map', ''];
+  const speed = args.concat(['--route-speed', '--route-focus', '1.5']);
+  const raced = speed.slice(0, 10).concat(speed.slice(12), ['--out', path.join(out, 'raced')]);
+  await assert.rejects(quietMain(navigateCli.main, raced), /--route-speed: a real race feeds no speed reading/);
+  assert.equal(await quietMain(navigateCli.main, speed.concat(['--out', out])), 0);
+  const b = nodeio.readBrain(path.join(out, 'route-brain-1.json'));
+  assert.deepEqual([b.net.shape, b.meta.sensor.speed, b.meta.sensor.rayFocus], [[11, 10, 2], true, 1.5]);
+  assert.equal(b.genome.length, b.net.size, 'the whole [11-10-2] genome is written');
+  assert.match(b.meta.command, / --route-focus 1\.5 --route-speed/);
+  const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
+  assert.match(md, /route-aware driver \[11-10-2\], its own speed read too,/);
+  // measured again from its brain: the same figures; without --route-speed, or over an even fan, it is refused
+  const again = speed.concat(['--route-from', out, '--out', path.join(out, 'again')]);
+  assert.equal(await quietMain(navigateCli.main, again), 0);
+  const json = (dir) => JSON.parse(fs.readFileSync(path.join(dir, 'report.json'), 'utf8')).drivers;
+  assert.deepEqual(json(path.join(out, 'again')), json(out));
+  const noSpeed = args.concat(['--route-focus', '1.5', '--route-from', out, '--out', path.join(out, 'refused')]);
+  await assert.rejects(quietMain(navigateCli.main, noSpeed), /route-brain-1\.json: shape: this brain is \[11-10-2\]/);
+  const even = args.concat(['--route-speed', '--route-from', out, '--out', path.join(out, 'refused')]);
+  await assert.rejects(quietMain(navigateCli.main, even), /route-brain-1\.json.*meta\.sensor/);
+  assert.ok(!fs.existsSync(path.join(out, 'refused', 'report.json')));
+});

@@ -18,6 +18,13 @@ const SPEC = [
     def: 'validation:30',
     help: 'the tracks (names, files, gen-SEED, validation:N, test:N, dense:N, MAP:heldout:N …)',
   },
+  {
+    name: 'traffic',
+    type: 'string',
+    def: 'keep',
+    choices: ['keep', 'none'],
+    help: "none: the same routes without their traffic (adversaries kept), to see what traffic costs",
+  },
   { name: 'rows', type: 'string', def: 'yes', choices: ['yes', 'no'], help: 'print a row per failure' },
   { name: 'json', type: 'bool', help: 'print one JSON object instead of the tables' },
   { name: 'help', type: 'bool', help: 'show this help' },
@@ -37,9 +44,28 @@ function failureRow(file, r) {
     f(r.endSteer, 2).padStart(6),
     f(r.bendPx, 0).padStart(6),
     (r.side || '–').padStart(6),
-    h.seen ? `ray ${h.ray} at ${f(h.seenDistPx, 0)} px, ${h.stepsFromSight} steps` : '–',
+    (h.seen ? `ray ${h.ray} at ${f(h.seenDistPx, 0)} px, ${h.stepsFromSight} steps` : '–') +
+      (h.heading ? `; ${h.heading}, ${h.struck}` : ''),
   ];
   return cells.join(' ');
+}
+
+/** The crashes into vehicles, by the vehicle's heading and by who drove into whom. */
+function vehicleCrashes(all) {
+  const by = {};
+  for (const d of all) {
+    for (const r of d.runs) {
+      if (!r.hit || r.hit.object !== 'vehicle') continue;
+      const k = `${r.hit.heading}, ${r.hit.struck}`;
+      by[k] = (by[k] || 0) + 1;
+    }
+  }
+  const n = Object.values(by).reduce((x, y) => x + y, 0);
+  if (!n) return [];
+  const out = ['', `crashes into a vehicle: ${n}`];
+  for (const [k, v] of Object.entries(by).sort((x, y) => y[1] - x[1]))
+    out.push(`  ${k.padEnd(40)} ${String(v).padStart(5)}  ${pct(v, n).padStart(8)}`);
+  return out;
 }
 
 function main(argv) {
@@ -53,7 +79,8 @@ function main(argv) {
   const files = a.brain.split(',').map((s) => s.trim()).filter(Boolean);
   if (!files.length) throw new cli.UsageError('--brain names no file');
   const brains = files.map((file) => ({ file, brain: nodeio.readBrain(file) }));
-  const roads = nodeio.expandTracks(a.tracks, '--tracks').map((n) => nodeio.loadTrack(n));
+  const loaded = nodeio.expandTracks(a.tracks, '--tracks').map((n) => nodeio.loadTrack(n));
+  const roads = a.traffic === 'none' ? loaded.map(nodeio.withoutTraffic) : loaded;
   const all = brains.map(({ file, brain }) => Object.assign({ file }, diagnose.diagnoseBrain(brain, roads)));
   if (a.json) {
     process.stdout.write(JSON.stringify({ tracks: a.tracks, brains: all }) + '\n');
@@ -65,9 +92,11 @@ function main(argv) {
     episodes += d.episodes;
     for (const [k, v] of Object.entries(d.counts)) counts[k] = (counts[k] || 0) + v;
   }
-  const out = [`${files.length} brain(s) × ${roads.length} tracks (${a.tracks}): ${episodes} episodes`, ''];
+  const without = a.traffic === 'none' ? ', without their traffic' : '';
+  const out = [`${files.length} brain(s) × ${roads.length} tracks (${a.tracks}${without}): ${episodes} episodes`, ''];
   for (const [k, v] of Object.entries(counts).sort((x, y) => y[1] - x[1]))
     out.push(`${k.padEnd(42)} ${String(v).padStart(5)}  ${pct(v, episodes).padStart(8)}`);
+  out.push(...vehicleCrashes(all));
   if (a.rows === 'yes') {
     out.push('', 'brain                  track              cause                                    ' +
       'route  speed  steer  bend   side  first sight');

@@ -40,6 +40,13 @@ const SPEC = [
       "the expert reference on circuits: bc.js's lane follower, or the city routes' planner (eval/cityexpert.js), " +
       'which also knows where the traffic will be',
   },
+  {
+    name: 'traffic',
+    type: 'string',
+    def: 'keep',
+    choices: ['keep', 'none'],
+    help: 'none: every track without its traffic cars (adversaries kept), the references too',
+  },
   { name: 'json', type: 'bool', help: 'print one JSON object instead of the table' },
   { name: 'help', type: 'bool', help: 'show this help' },
 ];
@@ -58,9 +65,10 @@ function main(argv) {
   }
   const brain = nodeio.readBrain(a.brain);
   const names = a.tracks === 'test' ? nodeio.expandTracks(`test:${a.episodes}`) : nodeio.expandTracks(a.tracks);
-  const roads = names.map((n) => nodeio.loadTrack(n));
+  const load = (n) => (a.traffic === 'none' ? nodeio.withoutTraffic(nodeio.loadTrack(n)) : nodeio.loadTrack(n));
+  const roads = names.map(load);
   // track adaptation: success on a layout family never trained on (obstacle-dense circuits)
-  const unseen = nodeio.expandTracks(`dense:${a.episodes}`).map((n) => nodeio.loadTrack(n));
+  const unseen = nodeio.expandTracks(`dense:${a.episodes}`).map(load);
   const r = measureBrain(brain, roads);
   r.summary.trackAdaptation = measureBrain(brain, unseen).summary.successRate;
   const refOptions = { seed: 1, sensor: brain.meta.sensor, expert: a.expert };

@@ -48,7 +48,8 @@ function driverRows(a, runs, json) {
   const places = placesOf(a);
   const rows = [];
   for (const [k, named] of Object.entries(DRIVERS)) {
-    const label = k === 'route' && a['route-speed'] ? named.replace('[10-10-2]', '[11-10-2], its own speed read too,') : named;
+    const speed = k === 'route' && a['route-speed'];
+    const label = speed ? named.replace('[10-10-2]', '[11-10-2], its own speed read too,') : named;
     json.drivers[k] = {};
     for (const where of Object.keys(places)) {
       const per = runs.map((r) => figures(r.summaries[k][where]));

@@ -62,6 +62,12 @@ function loadTrack(nameOrPath) {
   return road.buildRoad(t.data, t.shown);
 }
 
+/** Road rd without its traffic cars (its adversaries kept): what a driver does when traffic is taken
+ * away (`--traffic none` in diagnose.js and evaluate.js). The road itself is shared, not copied. */
+function withoutTraffic(rd) {
+  return Object.assign({}, rd, { traffic: rd.traffic.filter((v) => v.behaviour) });
+}
+
 /** A city map for fresh route draws (eval/curriculum.js): { data, name } with name as given, so
  * that loadTrack(`${name}-rSEED`) builds the same route. */
 function loadMap(nameOrPath, level, open) {
@@ -271,6 +277,7 @@ module.exports = {
   listTracks,
   isDrawnName,
   loadTrack,
+  withoutTraffic,
   loadMap,
   expandTracks,
   readBrain,

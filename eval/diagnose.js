@@ -1,8 +1,9 @@
 /* eval/diagnose.js — why a brain fails: every episode it does not finish, with where and how.
  * Owns: the failure record (what ended the episode, where on the route, the speed and controls at
  * the end, the bend there, the object it hit and when a ray first saw it, the side it left the
- * road) and the failure classes a report counts. DOM-free; cli/diagnose.js prints it, and the
- * findings are written down in docs/generalise.md.
+ * road; for a vehicle, which way it was going and which of the two drove into the other) and the
+ * failure classes a report counts. DOM-free; cli/diagnose.js prints it, and the findings are
+ * written down in docs/generalise.md.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('eval/diagnose', [
   'sensor',
@@ -17,6 +18,8 @@
     bendSpanPx: 60, // px either side of the failure point for the bend radius of the centre line
     tightBendPx: 160, // a failure where the centre line bends tighter than this is "in a bend"
     lateSightPx: 90, // an object first seen in the way closer than this was seen too late to steer round
+    sameWayRad: Math.PI / 4, // a vehicle hit heading within this of the car's heading went the same way
+    aheadPx: 15, // px: the car's centre this far ahead of a vehicle's, along the car, has the vehicle in front
     recentPx: 250, // route px: an obstacle passed or hit this recently makes an off-road "after an obstacle"
     junctionPx: 60, // px: a failure this near a junction zone of a city route (city/cityroad.js) is "at a junction"
   });
@@ -124,8 +127,9 @@
     for (let k = 0; k < rec.objects; k++) if (rec.contact[k]) q = k;
     if (q < 0) return { object: null };
     const s = sight[q];
-    return {
-      object: q < ep.road.obstacles.length ? 'obstacle' : 'vehicle',
+    const vehicle = q >= ep.road.obstacles.length;
+    return Object.assign(vehicle ? vehicleRecord(ep, q - ep.road.obstacles.length, o) : {}, {
+      object: vehicle ? 'vehicle' : 'obstacle',
       seen: !!s,
       ray: s ? s.ray : null,
       seenDistPx: s ? s.distPx : null,
@@ -133,7 +137,26 @@
       stepsFromSight: s ? ep.steps[0] - s.step : null,
       answered: rec.respondedAt[q] >= 0,
       late: !!s && s.distPx !== null && s.distPx < o.lateSightPx,
-    };
+    });
+  }
+
+  /** Vehicle k (traffic first, then car 0's adversaries) that car 0 crashed into: its heading against
+   * the car's (same way, crossing, oncoming) and who drove into whom. The vehicle drove into the car
+   * when the car is ahead of it along its lane and the vehicle is not ahead of the car; otherwise the
+   * car drove into the vehicle. */
+  function vehicleRecord(ep, k, o) {
+    const t = ep.traffic;
+    const v = k < t.count ? t : ep.adversaries;
+    const j = k < t.count ? k : k - t.count; // car 0's adversaries come first
+    const dx = ep.cars.x[0] - v.x[j];
+    const dy = ep.cars.y[0] - v.y[j];
+    const fx = -ep.cars.sin[0]; // the car's heading (car.js: angle 0 drives up the screen)
+    const fy = -ep.cars.cos[0];
+    const carAhead = dx * v.tx[j] + dy * v.ty[j] > 0; // along the vehicle's lane
+    const vehicleAhead = -(dx * fx + dy * fy) > o.aheadPx; // along the car
+    const cos = fx * v.tx[j] + fy * v.ty[j];
+    const heading = cos > Math.cos(o.sameWayRad) ? 'same way' : cos < -Math.cos(o.sameWayRad) ? 'oncoming' : 'crossing';
+    return { heading, struck: carAhead && !vehicleAhead ? 'the vehicle drove into the car' : 'the car drove into it' };
   }
 
   /** One failure class per episode. */

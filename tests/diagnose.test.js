@@ -57,3 +57,46 @@ test('diagnose: the bend radius of a circle is its radius', () => {
   const r = diagnose.bendRadius(rd.path, 300, 60);
   assert.ok(Math.abs(r - R) < 5, `${r}`);
 });
+
+test('diagnose: a crash into a vehicle says which way it went and who drove into whom', () => {
+  const slow = straightRoad({ traffic: [{ along: 600, lane: 0, speed: 1 }] });
+  const rear = diagnose.diagnoseRun(constantBrain(3, 0), slow);
+  assert.equal(rear.hit.object, 'vehicle');
+  assert.deepEqual([rear.hit.heading, rear.hit.struck], ['same way', 'the car drove into it']);
+  // a car that stands still is run into by the traffic coming up behind it
+  const behind = straightRoad({ traffic: [{ along: 50, lane: 0, speed: 2 }] });
+  const hit = diagnose.diagnoseRun(constantBrain(0, 0), behind);
+  assert.equal(hit.status, 'crashed');
+  assert.deepEqual([hit.hit.heading, hit.hit.struck], ['same way', 'the vehicle drove into the car']);
+  assert.equal(diagnose.diagnoseRun(constantBrain(0, 0), straightRoad()).cause, 'stalled', 'no traffic, no crash');
+});
+
+test('diagnose.js --traffic none: the same routes without their traffic, and the vehicle crashes counted', () => {
+  const { spawnSync } = require('child_process');
+  const path = require('path');
+  const root = path.join(__dirname, '..');
+  const brain = path.join(root, 'reports', 'city', 'city-brain-1.json');
+  const args = ['cli/diagnose.js', '--brain', brain, '--tracks', 'helsinki:validation:10', '--rows', 'yes'];
+  const run = (extra) => spawnSync(process.execPath, args.concat(extra), { cwd: root, encoding: 'utf8' });
+  const kept = run([]);
+  assert.equal(kept.status, 0, kept.stderr);
+  const vehicle = /crashes into a vehicle: \d+\n {2}(same way|crossing|oncoming), the (car drove into|vehicle drove)/;
+  assert.match(kept.stdout, vehicle);
+  assert.match(kept.stdout, /crash: vehicle .*; (same way|crossing|oncoming), the /, 'each row says it too');
+  const none = run(['--traffic', 'none']);
+  assert.equal(none.status, 0, none.stderr);
+  assert.match(none.stdout, /helsinki:validation:10, without their traffic\): 10 episodes/);
+  assert.doesNotMatch(none.stdout, /vehicle/, 'no traffic to crash into');
+  // npm run evaluate gives the same verdict on the same routes without their traffic
+  const evaluate = (extra) => {
+    const e = ['cli/evaluate.js', '--brain', brain, '--tracks', 'helsinki:validation:10', '--episodes', '1',
+      '--references', 'no', '--json'].concat(extra);
+    const r = spawnSync(process.execPath, e, { cwd: root, encoding: 'utf8' });
+    assert.equal(r.status, 0, r.stderr);
+    return JSON.parse(r.stdout).summary;
+  };
+  const finished = Number(/finished +(\d+) +/.exec(none.stdout)[1]);
+  assert.equal(evaluate(['--traffic', 'none']).finishRate, 10 * finished);
+  assert.equal(evaluate(['--traffic', 'none']).outcomes.crashed, 0);
+  assert.ok(evaluate([]).outcomes.crashed > 0, 'with its traffic, the same brain crashes into some');
+});

@@ -332,7 +332,7 @@ test('path deviation on open streets is from the lanes of the street the car is 
   }
 });
 
-test('navigate.js --route-speed, --route-focus: the route driver reads its speed over a crowded fan, stored', async () => {
+test('navigate.js --route-speed, --route-focus: the speed input and a crowded fan, stored in the brain', async () => {
   const { fs, path, out, from, navigateCli, quietMain } = navigateFolder('navigate-speed-');
   const args = ['--seeds', '1', '--test', '1', '--generations', '1', '--fresh', '1', '--workers', '1', '--races', '0',
     '--pool', 'validation', '--corridor-from', from, '--other-map', ''];
@@ -352,7 +352,8 @@ test('navigate.js --route-speed, --route-focus: the route driver reads its speed
   const json = (dir) => JSON.parse(fs.readFileSync(path.join(dir, 'report.json'), 'utf8')).drivers;
   assert.deepEqual(json(path.join(out, 'again')), json(out));
   const noSpeed = args.concat(['--route-focus', '1.5', '--route-from', out, '--out', path.join(out, 'refused')]);
-  await assert.rejects(quietMain(navigateCli.main, noSpeed), /route-brain-1\.json: shape: this brain is \[11-10-2\]/);
+  const shape = /route-brain-1\.json: shape: this brain is \[11-10-2\]/;
+  await assert.rejects(quietMain(navigateCli.main, noSpeed), shape);
   const even = args.concat(['--route-speed', '--route-from', out, '--out', path.join(out, 'refused')]);
   await assert.rejects(quietMain(navigateCli.main, even), /route-brain-1\.json.*meta\.sensor/);
   assert.ok(!fs.existsSync(path.join(out, 'refused', 'report.json')));

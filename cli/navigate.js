@@ -26,6 +26,7 @@ const { measureBrain } = require('../eval/measure.js');
 const references = require('../eval/references.js');
 const races = require('../eval/races.js');
 const race = require('../city/race.js');
+const cityroutes = require('../city/cityroutes.js');
 
 const SPEC = [
   { name: 'map', type: 'string', def: 'helsinki', help: 'the city map (a track with a road graph)' },
@@ -46,6 +47,14 @@ const SPEC = [
     help: "a map never trained on, whose routes (MAP:POOL:N) are a third place; '' for none",
   },
   { name: 'generations', type: 'int', def: 75, min: 1, help: 'generation cap of each phase' },
+  {
+    name: 'train-traffic',
+    type: 'int',
+    def: cityroutes.DEFAULTS.traffic,
+    min: cityroutes.DEFAULTS.traffic,
+    max: 50,
+    help: "traffic cars on every drawn training route (held-out routes keep the pool's own), as npm run city's",
+  },
   {
     name: 'corridor-from',
     type: 'string',
@@ -130,7 +139,8 @@ async function trainMode(seed, mode, a, say) {
     ? { genome: from } // --route-init: a route-input brain trained on corridors
     : await city.evolve(nodeio.DEFAULT_CURRICULUM.slice(), base, a.workers, say('circuits'), { fresh: a.fresh });
   const init = Object.assign({ initGenome: circuits.genome }, base);
-  const routes = { fresh: a.fresh, map: nodeio.loadMap(a.map, 0, m.open) };
+  const map = Object.assign(nodeio.loadMap(a.map, 0, m.open), { traffic: a['train-traffic'] });
+  const routes = { fresh: a.fresh, map };
   const streets = m.open ? 'open streets' : 'corridors';
   const b = await city.evolve([], init, a.workers, say(`city, ${streets}`), routes);
   return b.genome;
@@ -273,6 +283,12 @@ function commandOf(a) {
   return cli.commandLine('node cli/navigate.js', SPEC, a, { always, how });
 }
 
+/** ' with N traffic cars each' when the training routes had more than the pools' own. */
+const trafficOf = (a) => {
+  const n = a['train-traffic'];
+  return n !== cityroutes.DEFAULTS.traffic ? ` with ${n} traffic cars each` : '';
+};
+
 /** route-brain-SEED.json: the route-aware driver of a seed, trained on open streets, with the command
  * that trains it again (its seed is one of that command's). */
 function writeBrain(a, run) {
@@ -281,7 +297,7 @@ function writeBrain(a, run) {
     sensor: sensorMeta(modesOf(a).route),
     seed: run.seed,
     createdBy: 'navigate.js',
-    curriculum: `${start}, then ${a.map} routes on open streets with collision feedback`,
+    curriculum: `${start}, then ${a.map} routes on open streets${trafficOf(a)} with collision feedback`,
     command: commandOf(a),
   };
   const net = network.createNetwork(modesOf(a).route.shape);

@@ -262,6 +262,16 @@ test('navigate.js --route-spread: the route fan is stored and raced; a brain of 
   const b = nodeio.readBrain(path.join(out, 'route-brain-1.json'));
   assert.ok(Math.abs(b.meta.sensor.raySpreadRad - Math.PI / 2) < 1e-12, `stored fan ${b.meta.sensor.raySpreadRad}`);
   assert.match(b.meta.command, / --route-spread 90/);
+  // --train-traffic: the same run on training routes with 9 traffic cars each trains another brain
+  const busy = args.concat(['--races', '0', '--train-traffic', '9', '--generations', '3', '--out', path.join(out, 'busy')]);
+  const plain = args.concat(['--races', '0', '--generations', '3', '--out', path.join(out, 'plain')]);
+  assert.equal(await quietMain(navigateCli.main, plain), 0);
+  const t3 = nodeio.readBrain(path.join(out, 'plain', 'route-brain-1.json'));
+  assert.equal(await quietMain(navigateCli.main, busy), 0);
+  const t9 = nodeio.readBrain(path.join(out, 'busy', 'route-brain-1.json'));
+  assert.match(t9.meta.curriculum, /routes on open streets with 9 traffic cars each/);
+  assert.match(t9.meta.command, / --train-traffic 9/);
+  assert.notDeepEqual(Array.from(t9.genome), Array.from(t3.genome), 'the busier routes were driven');
   // the corridor driver keeps the paper's fan: its 180° brain was taken, and a 90° route brain is
   // refused where the driver reads 180°
   const at180 = args.slice(0, -2).concat(['--races', '0', '--route-from', out, '--out', path.join(out, 'again')]);

@@ -263,7 +263,8 @@ test('navigate.js --route-spread: the route fan is stored and raced; a brain of 
   assert.ok(Math.abs(b.meta.sensor.raySpreadRad - Math.PI / 2) < 1e-12, `stored fan ${b.meta.sensor.raySpreadRad}`);
   assert.match(b.meta.command, / --route-spread 90/);
   // --train-traffic: the same run on training routes with 9 traffic cars each trains another brain
-  const busy = args.concat(['--races', '0', '--train-traffic', '9', '--generations', '3', '--out', path.join(out, 'busy')]);
+  const busy = args.concat(['--races', '0', '--train-traffic', '9', '--generations', '3']).concat(
+    ['--out', path.join(out, 'busy')]);
   const plain = args.concat(['--races', '0', '--generations', '3', '--out', path.join(out, 'plain')]);
   assert.equal(await quietMain(navigateCli.main, plain), 0);
   const t3 = nodeio.readBrain(path.join(out, 'plain', 'route-brain-1.json'));

@@ -13,7 +13,8 @@
 ], function (traffic, car) {
   'use strict';
 
-  const BEHAVIOURS = Object.freeze({ 'cut-in': 1, brake: 2, block: 3, swerve: 4 });
+  // yield is not an adversary: traffic that brakes for its car (city/cityroutes.js, a route's -y), per car as these are
+  const BEHAVIOURS = Object.freeze({ 'cut-in': 1, brake: 2, block: 3, swerve: 4, yield: 5 });
 
   /** Per level (1, 2, 3): how near, how fast, how far. Units px and px/step. */
   const DEFAULTS = Object.freeze({
@@ -28,6 +29,12 @@
     swerveAmplitudePx: [6, 12, 18], // swerve: lateral sway around the lane
     swerveRadPerStep: [0.03, 0.05, 0.07],
     recoverRate: 0.3, // px/step back to the lane (or px/step² back to speed) when not provoked
+    // yield (beyond the paper, opt-in): the car in its path ahead, nearer than this many px of clear road plus
+    // yieldHeadwaySteps at its own speed → brake at yieldDecel; otherwise back to its speed at recoverAccel
+    yieldGapPx: 20,
+    yieldHeadwaySteps: 25,
+    yieldDecel: 0.25, // px/step²: the car's own full braking (car.js: accel 0.2 plus friction 0.05)
+    recoverAccel: 0.05,
   });
 
   function createAdversaries(rd, carSpec, count) {
@@ -130,6 +137,16 @@
         a.offset[k] = s.offsetPx + D.swerveAmplitudePx[L] * Math.sin(D.swerveRadPerStep[L] * a.time + 1.7 * j);
         a.triggered[k] = 1;
         break;
+      case 5: {
+        // yielding traffic: brakes for the car when it is in its path ahead, as a driver who sees it would
+        const clear = -behind - a.lengthPx; // px between the two, roughly, along the lane (behind < 0: ahead)
+        const inPath = Math.abs(gap) < a.widthPx * 0.5 + a.radius; // any part of the car in its lane
+        if (behind < 0 && inPath && clear < D.yieldGapPx + D.yieldHeadwaySteps * a.speed[k]) {
+          a.speed[k] = Math.max(0, a.speed[k] - D.yieldDecel);
+          a.triggered[k] = 1;
+        } else a.speed[k] = toward(a.speed[k], s.speed, D.recoverAccel);
+        break;
+      }
       default:
     }
     const lim = a.w[k] * 0.5; // stay on the road's width around the lane's path

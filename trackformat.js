@@ -8,7 +8,7 @@
 
   const FORMAT = 'neuroevo-track';
   // adversary.js (which imports road, so it cannot be imported here)
-  const ADVERSARY_BEHAVIOURS = ['cut-in', 'brake', 'block', 'swerve'];
+  const ADVERSARY_BEHAVIOURS = ['cut-in', 'brake', 'block', 'swerve', 'yield']; // yield: traffic braking for the car
   const VERSION = 1;
 
   class TrackError extends utils.DataError {

@@ -221,7 +221,7 @@
    * same graph object (so its borders are built once), obstacles and buildings. The route, its
    * traffic and blocks are the same with and without adversaries, more traffic, open or not; these
    * come on top. */
-  function variant(data, seed, adversaries, open, traffic) {
+  function variant(data, seed, adversaries, open, traffic, yielding) {
     const level = adversaries || 0;
     const cars = traffic === undefined ? DEFAULTS.traffic : traffic;
     if (!Number.isInteger(cars) || cars < DEFAULTS.traffic)
@@ -235,25 +235,30 @@
       delete route.via;
     }
     const streets = open ? ', open streets' : '';
+    const y = yielding ? '-y' : '';
     return Object.assign({}, data, {
-      name: `${data.name}-r${seed}${level ? `-a${level}` : ''}${more ? `-t${cars}` : ''}${open ? '-open' : ''}`,
+      name: `${data.name}-r${seed}${level ? `-a${level}` : ''}${more ? `-t${cars}` : ''}${y}${open ? '-open' : ''}`,
       title:
         `${data.title || data.name} · route ${seed} (${poolOf(seed)})${adversaryText(level)}` +
-        `${more ? `, ${cars} traffic cars` : ''}${streets}`,
+        `${more ? `, ${cars} traffic cars` : ''}${yielding ? ', traffic that yields' : ''}${streets}`,
       route,
-      traffic: r.traffic,
+      traffic: yielding ? r.traffic.map(yieldingCar) : r.traffic,
       obstacles: (data.obstacles || []).filter((ob) => !ob.block).concat(r.blocks),
       start: undefined,
     });
   }
 
-  /** The parts of a route variant's name MAP-rSEED[-aL][-tN][-open]: { map, seed, level, open,
+  /** A traffic car (no behaviour) as one that yields: adversary.js's yield, each car of a population meeting its
+   * own copy, which brakes for that car when it is in its path ahead. Adversaries are left as they are. */
+  const yieldingCar = (v) => (v.behaviour ? v : Object.assign({}, v, { behaviour: 'yield' }));
+
+  /** The parts of a route variant's name MAP-rSEED[-aL][-tN][-y][-open]: { map, seed, level, open,
    * traffic } (traffic undefined without -tN), or null. */
   function parseName(name) {
-    const m = /^(.+)-r(\d+)(?:-a([1-3]))?(?:-t(\d+))?(-open)?$/.exec(name);
+    const m = /^(.+)-r(\d+)(?:-a([1-3]))?(?:-t(\d+))?(-y)?(-open)?$/.exec(name);
     if (!m) return null;
     const traffic = m[4] ? Number(m[4]) : undefined;
-    return { map: m[1], seed: Number(m[2]), level: m[3] ? Number(m[3]) : 0, open: !!m[5], traffic };
+    return { map: m[1], seed: Number(m[2]), level: m[3] ? Number(m[3]) : 0, open: !!m[6], traffic, yielding: !!m[5] };
   }
 
   /** The first `count` route seeds of a pool. */

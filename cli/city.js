@@ -95,7 +95,7 @@ async function main(argv) {
   checkOptions(a); // bad options are refused before anything runs
   nodeio.checkWritable(path.join(a.out, 'report.json')); // before the run, not after it
   const t0 = Date.now();
-  const open = a.open ? ':open' : '';
+  const open = `${a['traffic-yields'] ? ':y' : ''}${a.open ? ':open' : ''}`; // the routes' suffix (nodeio.js)
   const trainNames = nodeio.expandTracks(`${a.map}:train:${a.routes}${open}`);
   const [near, north] = POOLS[a.pool];
   const tests = {
@@ -170,13 +170,15 @@ function phaseOptions(seed, a) {
  * the fixed list, the saved brain chosen on --select more; null without fresh draws. */
 function cityDraws(a, level, levels) {
   if (!a.fresh) return null;
-  const map = Object.assign(nodeio.loadMap(a.map, level, a.open), { traffic: a['train-traffic'] });
+  const map = nodeio.loadMap(a.map, level, a.open);
+  Object.assign(map, { traffic: a['train-traffic'], yielding: !!a['traffic-yields'] });
   return { fresh: a.fresh, map, levels, rise: a.rise, select: a.select };
 }
 
 /** One seed: the circuit brain, the three city brains grown from it, and their metrics. */
 async function runSeed(seed, a, trainNames, testRoads, t0) {
-  const advNames = nodeio.expandTracks(`${a.map}:train:${a.routes}:a${a.adversaries}${a.open ? ':open' : ''}`);
+  const suffix = `${a['traffic-yields'] ? ':y' : ''}${a.open ? ':open' : ''}`;
+  const advNames = nodeio.expandTracks(`${a.map}:train:${a.routes}:a${a.adversaries}${suffix}`);
   const base = phaseOptions(seed, a);
   const say = (what) => (r) => {
     const where = `seed ${seed}/${a.seeds}  ${what}  generation ${r.generation + 1}`;

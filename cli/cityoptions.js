@@ -108,6 +108,11 @@ const SPEC = [
     type: 'bool',
     help: 'issue 17: city routes on open streets (no barriers; the destination reached any way; wrong turns counted)',
   },
+  {
+    name: 'traffic-yields',
+    type: 'bool',
+    help: "beyond the paper: every route's traffic brakes for the car in its path (adversary.js yield, a route's -y)",
+  },
   { name: 'generations', type: 'int', def: 75, min: 1, help: 'generation cap of each phase' },
   {
     name: 'target-mean',

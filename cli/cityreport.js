@@ -236,7 +236,8 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
   const family = a['circuits-from'] && a['circuits-from'] !== 'circuits' ? ` (${a['circuits-from']})` : '';
   const drawn = `plus ${a.fresh} circuits${family} drawn afresh every generation`;
   const circuits = `${nodeio.DEFAULT_CURRICULUM.join(', ')}${a.fresh ? `, ${drawn}` : ''}`;
-  const cars = moreTraffic(a) ? ` with ${a['train-traffic']} traffic cars each` : '';
+  const cars = (moreTraffic(a) ? ` with ${a['train-traffic']} traffic cars each` : '') +
+    (a['traffic-yields'] ? ', their traffic yielding (adversary.js yield, every route of the run so)' : '');
   const routes = a.fresh
     ? `${a.fresh} routes of ${a.map}'s training range${cars} drawn afresh every generation (the final brain chosen ` +
       `on ${a.select === undefined ? curriculum.DEFAULTS.select : a.select} more)`

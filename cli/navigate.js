@@ -92,6 +92,11 @@ const SPEC = [
     help: "the route-aware driver's fan, degrees between its outermost rays (the corridor driver keeps 180°)",
   },
   {
+    name: 'traffic-yields',
+    type: 'bool',
+    help: "beyond the paper: the routes' traffic brakes for the car in its path (a route's -y); races keep theirs",
+  },
+  {
     name: 'route-focus',
     type: 'number',
     def: 1,
@@ -139,7 +144,8 @@ async function trainMode(seed, mode, a, say) {
     ? { genome: from } // --route-init: a route-input brain trained on corridors
     : await city.evolve(nodeio.DEFAULT_CURRICULUM.slice(), base, a.workers, say('circuits'), { fresh: a.fresh });
   const init = Object.assign({ initGenome: circuits.genome }, base);
-  const map = Object.assign(nodeio.loadMap(a.map, 0, m.open), { traffic: a['train-traffic'] });
+  const map = nodeio.loadMap(a.map, 0, m.open);
+  Object.assign(map, { traffic: a['train-traffic'], yielding: !!a['traffic-yields'] });
   const routes = { fresh: a.fresh, map };
   const streets = m.open ? 'open streets' : 'corridors';
   const b = await city.evolve([], init, a.workers, say(`city, ${streets}`), routes);
@@ -216,7 +222,7 @@ async function main(argv) {
   const t0 = Date.now();
   const [near, north] = POOLS[a.pool];
   const names = (open) => {
-    const o = open ? ':open' : '';
+    const o = `${a['traffic-yields'] ? ':y' : ''}${open ? ':open' : ''}`;
     const out = {
       test: nodeio.expandTracks(`${a.map}:${near}:${a.test}${o}`),
       heldout: nodeio.expandTracks(`${a.map}:${north}:${a.test}${o}`),
@@ -286,7 +292,8 @@ function commandOf(a) {
 /** ' with N traffic cars each' when the training routes had more than the pools' own. */
 const trafficOf = (a) => {
   const n = a['train-traffic'];
-  return n !== cityroutes.DEFAULTS.traffic ? ` with ${n} traffic cars each` : '';
+  const more = n !== cityroutes.DEFAULTS.traffic ? ` with ${n} traffic cars each` : '';
+  return more + (a['traffic-yields'] ? ', their traffic yielding' : '');
 };
 
 /** route-brain-SEED.json: the route-aware driver of a seed, trained on open streets, with the command

@@ -52,7 +52,8 @@ function loadTrack(nameOrPath) {
       );
     let data;
     try {
-      data = cityroutes.variant(base.data, variant.seed, variant.level, variant.open, variant.traffic);
+      const v = variant;
+      data = cityroutes.variant(base.data, v.seed, v.level, v.open, v.traffic, v.yielding);
     } catch (e) {
       throw new Error(`${nameOrPath}: ${e.message}`);
     }
@@ -135,7 +136,7 @@ function expandTracks(spec, flag) {
   const out = [];
   for (const part of String(spec).split(',').map((x) => x.trim()).filter(Boolean)) {
     const m = POOL_PART.exec(part);
-    const c = /^(.+):(train|test|heldout|validation|validation-north):(\d+)(?::a(\d+))?(:open)?$/i.exec(part);
+    const c = /^(.+):(train|test|heldout|validation|validation-north):(\d+)(?::a(\d+))?(:y)?(:open)?$/i.exec(part);
     const count = m ? Number(m[2]) : c ? Number(c[3]) : 0;
     if (count > MAX_POOL) {
       const why = `names ${count} tracks; one pool holds at most ${MAX_POOL}`;
@@ -153,7 +154,7 @@ function expandTracks(spec, flag) {
 }
 
 /** MAP-rSEED[-aL][-open] for route seed sd of a pool part c (expandTracks). */
-const routeName = (c, sd) => `${c[1]}-r${sd}${c[4] ? `-a${c[4]}` : ''}${c[5] ? '-open' : ''}`;
+const routeName = (c, sd) => `${c[1]}-r${sd}${c[4] ? `-a${c[4]}` : ''}${c[5] ? '-y' : ''}${c[6] ? '-open' : ''}`;
 
 /** Reads and validates a brain file; expectShape (optional) rejects another network shape. */
 function readBrain(file, expectShape) {

@@ -71,10 +71,10 @@
     return road.buildRoad(trackgen.generate(seed, f), `${family || 'gen'}-${seed}`);
   }
 
-  /** The draw of a city map: route `seed` of map { data, name, level, open, traffic } (name
-   * MAP-rSEED[-aL][-tN][-open], as cli/nodeio.js loads it; traffic unset: the route's own). */
+  /** The draw of a city map: route `seed` of map { data, name, level, open, traffic, yielding } (name
+   * MAP-rSEED[-aL][-tN][-y][-open], as cli/nodeio.js loads it; traffic unset: the route's own). */
   function route(map, seed) {
-    const data = cityroutes.variant(map.data, seed, map.level || 0, !!map.open, map.traffic);
+    const data = cityroutes.variant(map.data, seed, map.level || 0, !!map.open, map.traffic, !!map.yielding);
     return road.buildRoad(data, map.name + data.name.slice(map.data.name.length)); // the map as named, then -rSEED…
   }
 

@@ -8,7 +8,8 @@
   'simulation',
   'roadpath',
   'grid',
-], function (simulation, roadpath, grid) {
+  'adversary',
+], function (simulation, roadpath, grid, adversary) {
   'use strict';
 
   const S = simulation.STATUS;
@@ -47,7 +48,12 @@
     out[3] = a.widthPx / 2;
   }
 
-  const isAdversary = (rec, k) => k >= rec.ep.road.obstacles.length + rec.ep.traffic.count;
+  /** Is object k one of the car's adversaries? Yielding traffic (adversary.js's yield, a route's -y) rides with
+   * them, per car, and counts as traffic. */
+  const isAdversary = (rec, k) => {
+    const first = rec.ep.road.obstacles.length + rec.ep.traffic.count;
+    return k >= first && rec.ep.adversaries.behaviour[k - first] !== adversary.BEHAVIOURS.yield;
+  };
 
   function objectRoutePos(rec, k) {
     const rd = rec.ep.road;

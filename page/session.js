@@ -80,7 +80,7 @@
     if (s.tracks[name]) return s.tracks[name];
     const v = cityroutes.parseName(name);
     if (v && s.tracks[v.map] && s.tracks[v.map].graph)
-      return (s.tracks[name] = cityroutes.variant(s.tracks[v.map], v.seed, v.level, v.open, v.traffic));
+      return (s.tracks[name] = cityroutes.variant(s.tracks[v.map], v.seed, v.level, v.open, v.traffic, v.yielding));
     return null;
   }
 

@@ -226,3 +226,15 @@ test('city.js --select N: each city phase chooses its saved brain on N training-
   assert.equal(seen.select, 7, 'evolve hands the selection size to the schedule');
   assert.equal(curriculum.createSchedule([], { fresh: 1, select: 7, seed: 1 }).selectionRoads().length, 7);
 });
+
+test('city.js --traffic-yields: every route of the run, trained on and held out, has traffic that yields', async () => {
+  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'city-yields-'));
+  const args = ['--seeds', '1', '--test', '1', '--generations', '1', '--workers', '1', '--races', '1', '--fresh', '1'];
+  assert.equal(await quietMain(city.main, args.concat(['--traffic-yields', '--out', out])), 0);
+  const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
+  assert.match(md, /training range, their traffic yielding .*drawn afresh/);
+  for (const name of ['helsinki-r1000000-y', 'helsinki-r2000000-y', 'helsinki-r1000000-a2-y']) {
+    assert.ok(md.includes(`(${name} …`), `${name} in the report`);
+  }
+  assert.match(JSON.parse(fs.readFileSync(path.join(out, 'city-brain-1.json'), 'utf8')).command, / --traffic-yields/);
+});

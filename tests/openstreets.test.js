@@ -369,3 +369,17 @@ test('navigate.js --route-speed, --route-focus: the speed input and a crowded fa
   await assert.rejects(quietMain(navigateCli.main, even), /route-brain-1\.json.*meta\.sensor/);
   assert.ok(!fs.existsSync(path.join(out, 'refused', 'report.json')));
 });
+
+test('navigate.js --traffic-yields: the routes it trains on and measures on have traffic that yields', async () => {
+  const { fs, path, out, from, navigateCli, quietMain } = navigateFolder('navigate-yields-');
+  const args = ['--seeds', '1', '--test', '1', '--generations', '1', '--fresh', '1', '--workers', '1', '--races', '0',
+    '--pool', 'validation', '--corridor-from', from, '--traffic-yields', '--out', out];
+  assert.equal(await quietMain(navigateCli.main, args), 0);
+  const json = JSON.parse(fs.readFileSync(path.join(out, 'report.json'), 'utf8'));
+  assert.deepEqual(json.testRoutes.open.test, ['helsinki-r3000000-y-open']);
+  assert.deepEqual(json.testRoutes.corridors.heldout, ['helsinki-r4000000-y']);
+  assert.deepEqual(json.testRoutes.open.other, ['kamppi-r3000000-y-open']);
+  const b = nodeio.readBrain(path.join(out, 'route-brain-1.json'));
+  assert.match(b.meta.curriculum, /routes on open streets, their traffic yielding with collision feedback/);
+  assert.match(b.meta.command, / --traffic-yields/);
+});

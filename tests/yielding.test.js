@@ -60,3 +60,13 @@ test('yield: a yielding car met is a traffic encounter, not an adversary one', (
   assert.equal(m.status, 'crashed');
   assert.deepEqual([m.encounters, m.avoided, m.advEncounters], [1, 0, 0]);
 });
+
+test('yield: the page makes a -y route by name as Node does', () => {
+  const session = require('../page/session.js');
+  const s = session.createSession({ helsinki: nodeio.loadMap('helsinki').data }, { track: 'helsinki' });
+  const data = session.trackData(s, 'helsinki-r3000004-y-open');
+  const node = cityroutes.variant(nodeio.loadMap('helsinki').data, 3000004, 0, true, undefined, true);
+  assert.deepEqual(data.traffic, node.traffic);
+  assert.ok(data.traffic.every((v) => v.behaviour === 'yield'));
+  assert.equal(data.route.open, true);
+});

@@ -32,7 +32,7 @@ const CIRCUIT_NAME = new RegExp(`^(gen|${Object.keys(trackgen.FAMILIES).join('|'
 
 /** Is this a name loadTrack builds without a file (a drawn circuit, or a route of a shipped map)? */
 function isDrawnName(name) {
-  return CIRCUIT_NAME.test(name) || /^[a-z0-9_-]+-r\d+(-a[1-3])?(-t\d+)?(-open)?$/i.test(name);
+  return CIRCUIT_NAME.test(name) || /^[a-z0-9_-]+-r\d+(-a[1-3])?(-t\d+)?(-y)?(-open)?$/i.test(name);
 }
 
 /** Reads a track given by shipped name, by `gen-SEED` (a procedural circuit, trackgen.js), by

@@ -289,10 +289,12 @@ test('a route with more traffic (MAP-rSEED-tN) is the same route, blocks and adv
     level: 2,
     open: true,
     traffic: 9,
+    yielding: false,
   });
   const loaded = nodeio.loadTrack('helsinki-r7-t9');
   assert.equal(loaded.source.traffic.length, 9);
   assert.equal(nodeio.isDrawnName('helsinki-r7-a2-t9'), true, 'workers rebuild it by name');
+  assert.equal(nodeio.isDrawnName('helsinki-r7-a2-t9-y-open'), true, 'and one whose traffic yields');
   const few = /helsinki-r7-t2: a route's traffic must be a whole number ≥ 3/;
   assert.throws(() => nodeio.loadTrack('helsinki-r7-t2'), few);
 });

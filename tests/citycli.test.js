@@ -236,5 +236,11 @@ test('city.js --traffic-yields: every route of the run, trained on and held out,
   for (const name of ['helsinki-r1000000-y', 'helsinki-r2000000-y', 'helsinki-r1000000-a2-y']) {
     assert.ok(md.includes(`(${name} …`), `${name} in the report`);
   }
-  assert.match(JSON.parse(fs.readFileSync(path.join(out, 'city-brain-1.json'), 'utf8')).command, / --traffic-yields/);
+  const brain = (dir) => JSON.parse(fs.readFileSync(path.join(dir, 'city-brain-1.json'), 'utf8'));
+  assert.match(brain(out).command, / --traffic-yields/);
+  // two workers rebuild the drawn -y routes by name, and train the same brain
+  const two = path.join(out, 'two');
+  const args2 = args.map((v, k) => (args[k - 1] === '--workers' ? '2' : v));
+  assert.equal(await quietMain(city.main, args2.concat(['--traffic-yields', '--out', two])), 0);
+  assert.deepEqual(brain(two).genome, brain(out).genome);
 });

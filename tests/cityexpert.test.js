@@ -120,3 +120,13 @@ test('city expert: each step it reads the places of the blocks near the car only
   assert.ok(plain.length > 50 && ep.odometer[0] > 300, `${plain.length} obstacles, ${ep.odometer[0]} px driven`);
   assert.equal(far, 0, 'places of far obstacles read');
 });
+
+test('city expert: traffic that yields is traffic to it, so the two do not wait for each other', () => {
+  // on these held-out routes the planner, keeping an adversary's wider margin from cars that stop
+  // for it, stood until it timed out (before 2026-12-18)
+  const nodeio = require('../cli/nodeio.js');
+  for (const name of ['helsinki-r1000007-y', 'helsinki-r1000015-y']) {
+    const run = references.measureAll([nodeio.loadTrack(name)], { seed: 1, expert: 'planner' }).expert.perTrack[0];
+    assert.equal(run.status, 'finished', name);
+  }
+});

@@ -177,5 +177,9 @@
     }
   }
 
-  return { BEHAVIOURS, DEFAULTS, createAdversaries, resetAdversaries, stepAdversaries };
+  /** Is spec j of adversaries a an adversary proper? Traffic that yields rides with them, per car, and is not:
+   * the metrics count it as traffic (eval/encounters.js) and the planner keeps a traffic margin from it. */
+  const isHostile = (a, j) => a.behaviour[j] !== BEHAVIOURS.yield;
+
+  return { BEHAVIOURS, DEFAULTS, createAdversaries, resetAdversaries, stepAdversaries, isHostile };
 });

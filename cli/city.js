@@ -95,7 +95,7 @@ async function main(argv) {
   checkOptions(a); // bad options are refused before anything runs
   nodeio.checkWritable(path.join(a.out, 'report.json')); // before the run, not after it
   const t0 = Date.now();
-  const open = `${a['traffic-yields'] ? ':y' : ''}${a.open ? ':open' : ''}`; // the routes' suffix (nodeio.js)
+  const open = nodeio.poolSuffix(a['traffic-yields'], a.open);
   const trainNames = nodeio.expandTracks(`${a.map}:train:${a.routes}${open}`);
   const [near, north] = POOLS[a.pool];
   const tests = {
@@ -177,7 +177,7 @@ function cityDraws(a, level, levels) {
 
 /** One seed: the circuit brain, the three city brains grown from it, and their metrics. */
 async function runSeed(seed, a, trainNames, testRoads, t0) {
-  const suffix = `${a['traffic-yields'] ? ':y' : ''}${a.open ? ':open' : ''}`;
+  const suffix = nodeio.poolSuffix(a['traffic-yields'], a.open);
   const advNames = nodeio.expandTracks(`${a.map}:train:${a.routes}:a${a.adversaries}${suffix}`);
   const base = phaseOptions(seed, a);
   const say = (what) => (r) => {

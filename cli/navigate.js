@@ -222,7 +222,7 @@ async function main(argv) {
   const t0 = Date.now();
   const [near, north] = POOLS[a.pool];
   const names = (open) => {
-    const o = `${a['traffic-yields'] ? ':y' : ''}${open ? ':open' : ''}`;
+    const o = nodeio.poolSuffix(a['traffic-yields'], open);
     const out = {
       test: nodeio.expandTracks(`${a.map}:${near}:${a.test}${o}`),
       heldout: nodeio.expandTracks(`${a.map}:${north}:${a.test}${o}`),

@@ -153,7 +153,10 @@ function expandTracks(spec, flag) {
   return out;
 }
 
-/** MAP-rSEED[-aL][-open] for route seed sd of a pool part c (expandTracks). */
+/** The end of a pool part (expandTracks) for routes whose traffic yields and/or on open streets: [:y][:open]. */
+const poolSuffix = (yielding, open) => `${yielding ? ':y' : ''}${open ? ':open' : ''}`;
+
+/** MAP-rSEED[-aL][-y][-open] for route seed sd of a pool part c (expandTracks). */
 const routeName = (c, sd) => `${c[1]}-r${sd}${c[4] ? `-a${c[4]}` : ''}${c[5] ? '-y' : ''}${c[6] ? '-open' : ''}`;
 
 /** Reads and validates a brain file; expectShape (optional) rejects another network shape. */
@@ -279,6 +282,7 @@ module.exports = {
   isDrawnName,
   loadTrack,
   withoutTraffic,
+  poolSuffix,
   loadMap,
   expandTracks,
   readBrain,

@@ -34,7 +34,6 @@
     curveSpeed: [3, 1.4], // px/step: top speed on a straight, and on a right-angle turn 60–120 px ahead
   });
 
-  const YIELD = adversary.BEHAVIOURS.yield;
   const BLOCK_REACH_PX = 400; // a plan looks at the blocks nearer than this to the car
   const blockCells = new WeakMap(); // road → its obstacles by cell of BLOCK_REACH_PX (grid.bucketPoints)
 
@@ -217,8 +216,8 @@
       s += v * Math.max(0, fx * tmp[2] + fy * tmp[3]); // progress: the motion along the route
       for (let k = 0; k < plan.vehicles.length; k++) {
         const p = plan.vehicles[k];
-        // an adversary gets the wider margin; traffic that yields (a route's -y) rides with them and is traffic
-        const adv = k >= plan.trafficCount && ep.adversaries.behaviour[k - plan.trafficCount] !== YIELD;
+        // an adversary gets the wider margin, traffic that yields (a route's -y) the traffic's
+        const adv = k >= plan.trafficCount && adversary.isHostile(ep.adversaries, k - plan.trafficCount);
         const along = adv ? hlA + grow * moreAlong : hlA;
         const side = adv ? hwA + grow * moreSide : hwA;
         if (overlaps(x, y, fx, fy, along, side, p.xs[h], p.ys[h], p.hx[h], p.hy[h], hl, hw))

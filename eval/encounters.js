@@ -48,11 +48,10 @@
     out[3] = a.widthPx / 2;
   }
 
-  /** Is object k one of the car's adversaries? Yielding traffic (adversary.js's yield, a route's -y) rides with
-   * them, per car, and counts as traffic. */
+  /** Is object k one of the car's adversaries (not traffic that yields: adversary.js isHostile)? */
   const isAdversary = (rec, k) => {
     const first = rec.ep.road.obstacles.length + rec.ep.traffic.count;
-    return k >= first && rec.ep.adversaries.behaviour[k - first] !== adversary.BEHAVIOURS.yield;
+    return k >= first && adversary.isHostile(rec.ep.adversaries, k - first);
   };
 
   function objectRoutePos(rec, k) {

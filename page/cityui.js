@@ -39,6 +39,7 @@
     });
     dom.on('route-adv', 'change', notices.guarded(() => setAdversaries(ui)));
     dom.on('route-open', 'change', notices.guarded(() => setAdversaries(ui)));
+    dom.on('route-yield', 'change', notices.guarded(() => setAdversaries(ui)));
     ui.planXs = new Float64Array(4096); // the followed car's plan (navigate.planLine), redrawn each frame
     ui.planYs = new Float64Array(4096);
     dom.on('heat-on', 'change', () => {
@@ -51,12 +52,12 @@
     return { actions, heat: () => heat(ui), update: () => update(ui), street, plan: () => plan(ui) };
   }
 
-  /** The adversary level and open streets chosen apply to the route driven now (the same route,
-   * rebuilt). */
+  /** The adversary level, open streets and traffic that yields chosen apply to the route driven now
+   * (the same route, rebuilt). */
   function setAdversaries(ui) {
     const level = Number($('route-adv').value);
     const v = cityroutes.parseName(ui.S.trackName);
-    if (v) session.setRoute(ui.S, v.seed, level, $('route-open').checked);
+    if (v) session.setRoute(ui.S, v.seed, level, $('route-open').checked, $('route-yield').checked);
     else newRoute(ui); // the map's own route has no seed: a route of the chosen pool, with them
     ui.onTrackChange();
   }
@@ -66,7 +67,7 @@
     const pool = $('route-pool').value;
     const range = cityroutes.RANGES[pool];
     const seed = range[0] + ui.nextSeed[pool]++;
-    session.setRoute(ui.S, seed, Number($('route-adv').value), $('route-open').checked);
+    session.setRoute(ui.S, seed, Number($('route-adv').value), $('route-open').checked, $('route-yield').checked);
     ui.onTrackChange();
   }
 
@@ -137,6 +138,7 @@
     const route = cityroutes.parseName(S.trackName); // the level shown is the route's own: nothing carries over
     if (S.mode !== 'race') $('route-adv').value = String(route ? route.level : 0);
     if (S.mode !== 'race') $('route-open').checked = !!rd.nav;
+    if (S.mode !== 'race') $('route-yield').checked = !!(route && route.yielding);
     $('city-row').hidden = !city;
     const attribution = rd.source.attribution || '';
     $('attribution').hidden = !attribution;

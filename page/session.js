@@ -104,11 +104,13 @@
     return v && s.tracks[v.map] ? v.map : s.trackName;
   }
 
-  /** Drives route `seed` of the current city map (cityroutes pools: train, test, heldout). */
-  function setRoute(s, seed, adversaries, open) {
+  /** Drives route `seed` of the current city map (cityroutes pools: train, test, heldout), with
+   * adversaries at that level, on open streets, and with traffic that yields when asked. */
+  function setRoute(s, seed, adversaries, open, yielding) {
     const map = mapName(s);
     if (!map) throw new Error('This track is a circuit: routes belong to city maps.');
-    setTrack(s, `${map}-r${seed}${adversaries ? `-a${adversaries}` : ''}${open ? '-open' : ''}`);
+    const a = adversaries ? `-a${adversaries}` : '';
+    setTrack(s, `${map}-r${seed}${a}${yielding ? '-y' : ''}${open ? '-open' : ''}`);
   }
 
   /** Registers an imported map (osm.toTrack result) and drives on it. A name already taken gets

@@ -33,6 +33,12 @@ pageTest('open streets and the real race in the page', async (t, page) => {
     await c.eval("document.getElementById('route-open').click()");
     assert.match(await c.eval('app.session.trackName'), /^helsinki-r\d+$/, 'unticked: the corridor again');
     assert.equal(await c.eval('app.session.road.nav'), null);
+    await c.eval("document.getElementById('route-yield').click()");
+    assert.match(await c.eval('app.session.trackName'), /^helsinki-r\d+-y$/, 'traffic that yields: the -y route');
+    const kinds = await c.eval('[...new Set(app.session.road.source.traffic.map((v) => v.behaviour))]');
+    assert.deepEqual(kinds, ['yield']);
+    await c.eval("document.getElementById('route-yield').click()");
+    assert.match(await c.eval('app.session.trackName'), /^helsinki-r\d+$/, 'unticked: the classic traffic again');
   });
 
   await t.test('a route-aware driver trained on open streets in the page: generation 1 as in Node', async () => {

@@ -174,6 +174,26 @@ test(
   }, /This track is a circuit/);
 });
 
+test('a route with traffic that yields in the page: the same route, each traffic car yields', () => {
+  const s = session.createSession(Object.assign({}, TRACKS), { track: 'kamppi' });
+  session.setRoute(s, 2000003);
+  const plain = s.road.source.traffic;
+  session.setRoute(s, 2000003, 2, true, true);
+  assert.equal(s.trackName, 'kamppi-r2000003-a2-y-open');
+  session.setRoute(s, 2000003, 0, false, true);
+  assert.equal(s.trackName, 'kamppi-r2000003-y');
+  const cars = s.road.source.traffic;
+  assert.ok(plain.length > 0);
+  assert.deepEqual(
+    cars.map((v) => v.behaviour),
+    plain.map(() => 'yield'),
+  );
+  assert.deepEqual(
+    cars.map((v) => [v.from, v.to, v.along, v.speed]),
+    plain.map((v) => [v.from, v.to, v.along, v.speed]),
+  );
+});
+
 test('a map that fails to build is not added to the track list, and the session keeps its track', () => {
   const s = session.createSession(TRACKS, { track: 'oval' });
   const before = Object.keys(s.tracks).length;

@@ -113,6 +113,17 @@
     k[o + 7] = y - fy - ry;
   }
 
+  /** Beyond the paper (sensor.js cruise): controls[ci], read as a target speed a × maxSpeedPx, is
+   * replaced by the acceleration in [−1, 1] that moveCar needs to reach it this step, or the nearest
+   * its limits allow: a = (target − speed ± friction) / accelPerStep, the friction's sign the
+   * target's. A target of top speed or more keeps the paper's top speed. */
+  function holdSpeed(cars, i, controls, ci, spec) {
+    const target = controls[ci] * spec.maxSpeedPx;
+    const f = target > 0 ? spec.frictionPerStep : target < 0 ? -spec.frictionPerStep : 0;
+    const a = (target - cars.speed[i] + f) / spec.accelPerStep;
+    controls[ci] = a > 1 ? 1 : a < -1 ? -1 : a;
+  }
+
   /** Collision of car i with the world. Broad phase: only segments in the grid cells under the
    * body's bounding circle (plus the violation margin), and only traffic whose circle overlaps
    * it; exact test: polygon edges. Also stores the body's clearance to the nearest border — the
@@ -253,5 +264,5 @@
     return status === STATUS.CRASHED || status === STATUS.OFFROAD;
   }
 
-  return { DEFAULTS, HIT, STATUS, statusName, crashed, carSpec, createCars, placeCar, moveCar, collideCar };
+  return { DEFAULTS, HIT, STATUS, statusName, crashed, carSpec, createCars, placeCar, moveCar, holdSpeed, collideCar };
 });

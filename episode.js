@@ -40,7 +40,8 @@
   /** A reusable episode for `count` cars on road rd. options: net, sensor, car (spec), dropoutP,
    * stallSteps, maxSteps, respawn, solidCars (a real race: the cars collide with and see each other;
    * otherwise each drives alone, as the paper's population does), carSensors (a real race of racers
-   * trained with different fans: a sensor per car, each with the sensor's readings but its own fan).
+   * trained with different fans: a sensor per car, each with the sensor's readings but its own fan
+   * and cruise).
    * All buffers are allocated here, none in the step. */
   function createEpisode(rd, options) {
     const opts = Object.assign({}, DEFAULTS, options || {});
@@ -148,7 +149,8 @@
     };
   }
 
-  /** options.carSensors checked: one per car, each giving the readings of sens (only its fan may differ). */
+  /** options.carSensors checked: one per car, each giving the readings of sens (only its fan, and
+   * whether it reads a as a target speed, may differ). */
   function carSensors(list, sens, count) {
     if (list.length !== count) throw new Error(`carSensors: ${list.length} sensors for ${count} cars`);
     const layout = (s) => [s.rayCount, s.rayLengthPx, s.inputs, s.split, s.occlude, s.route, s.speed].join();

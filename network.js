@@ -184,6 +184,8 @@
       fail('sensor.route', `expected true or false, got ${shown(s.route)}`);
     if (s.speed !== undefined && typeof s.speed !== 'boolean')
       fail('sensor.speed', `expected true or false, got ${shown(s.speed)}`);
+    if (s.cruise !== undefined && typeof s.cruise !== 'boolean')
+      fail('sensor.cruise', `expected true or false, got ${shown(s.cruise)}`);
     if (s.occlude !== undefined && typeof s.occlude !== 'boolean')
       fail('sensor.occlude', `expected true or false, got ${shown(s.occlude)}`);
     if (s.occlude && !s.split) fail('sensor.occlude', 'is about split rays\' object readings: it needs "split": true');

@@ -27,6 +27,12 @@
     // beyond the paper (opt-in): one more input, last, the car's own speed over its top speed (−0.5 reversing
     // at full speed … 1), so that a network can brake for what is near at speed and not when slow
     speed: false,
+    // beyond the paper (opt-in), kept with the sensor because a brain file stores it with these
+    // settings: the network's first output is read as a target speed, a × top speed (below 0,
+    // reversing), which the car reaches as fast as its acceleration allows (car.js holdSpeed). With the
+    // paper's reading, a is the acceleration itself, and any a ≥ 0.25 holds top speed, so a brain gains
+    // nothing from easing off until it brakes outright (docs/generalise.md, "Brains that never slow down")
+    cruise: false,
   });
 
   const ROUTE_AHEAD_PX = Object.freeze([60, 180]); // px ahead of the car's route progress, one input each
@@ -48,6 +54,7 @@
     if (typeof o.split !== 'boolean') throw new Error(`sensor.split must be true or false, got ${o.split}`);
     if (typeof o.route !== 'boolean') throw new Error(`sensor.route must be true or false, got ${o.route}`);
     if (typeof o.speed !== 'boolean') throw new Error(`sensor.speed must be true or false, got ${o.speed}`);
+    if (typeof o.cruise !== 'boolean') throw new Error(`sensor.cruise must be true or false, got ${o.cruise}`);
     if (typeof o.occlude !== 'boolean') throw new Error(`sensor.occlude must be true or false, got ${o.occlude}`);
     if (o.occlude && !o.split) throw new Error('sensor.occlude needs sensor.split (it is about the object readings)');
     const n = o.rayCount;
@@ -66,6 +73,7 @@
       occlude: o.occlude,
       route: o.route,
       speed: o.speed,
+      cruise: o.cruise,
       routeBase: rayInputs, // where a car's route readings start among its inputs
       speedBase: afterRoute, // where its speed reading is
       inputs: afterRoute + (o.speed ? 1 : 0), // the network's inputs: readings per car
@@ -100,6 +108,7 @@
     if (s.occlude) out.occlude = true;
     if (s.route) out.route = true;
     if (s.speed) out.speed = true;
+    if (s.cruise) out.cruise = true;
     return out;
   }
 
@@ -130,8 +139,9 @@
     const route = meta.route === true;
     const speed = meta.speed === true;
     const occlude = meta.occlude === true;
+    const cruise = meta.cruise === true;
     const { rayCount, rayLengthPx, raySpreadRad, rayFocus } = meta;
-    return { rayCount, rayLengthPx, raySpreadRad, rayFocus, split, occlude, route, speed };
+    return { rayCount, rayLengthPx, raySpreadRad, rayFocus, split, occlude, route, speed, cruise };
   }
 
   return { DEFAULTS, ROUTE_AHEAD_PX, createSensor, forInputs, sensorSettings, settingsOf, inputNames };

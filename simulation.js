@@ -219,11 +219,14 @@
   }
 
   /** Think: every running car's network (Eq. 2–4) turns its readings into controls, but a car
-   * driven by keys (overrideIndex). */
+   * driven by keys (overrideIndex). With sensor.cruise (beyond the paper) the network's a is a
+   * target speed, turned into the acceleration that reaches it (car.holdSpeed). */
   function think(ep) {
     const n = ep.count;
     const net = ep.net;
     const nIn = ep.sensor.inputs;
+    const cruise = ep.sensor.cruise;
+    const own = ep.carSensors; // a real race's racers each have their own (episode.js carSensors)
     const readings = ep.readings;
     const outputs = ep.outputs;
     const genomes = ep.genomes;
@@ -233,20 +236,11 @@
       if (i === ep.overrideIndex) {
         outputs[i * 2] = ep.override[0];
         outputs[i * 2 + 1] = ep.override[1];
-      } else
-        network.forward(
-          net,
-          genomes,
-          i * ep.genomeStride,
-          readings,
-          i * nIn,
-          outputs,
-          i * 2,
-          ep.hidden,
-          ep.dropoutP,
-          ep.rng,
-          i,
-        );
+        continue;
+      }
+      const g = i * ep.genomeStride;
+      network.forward(net, genomes, g, readings, i * nIn, outputs, i * 2, ep.hidden, ep.dropoutP, ep.rng, i);
+      if (own === null ? cruise : own[i].cruise) car.holdSpeed(ep.cars, i, outputs, i * 2, ep.spec);
     }
   }
 

@@ -76,7 +76,8 @@
    * unset fields are the paper's) race? A race drives every racer as the paper's [8-10-2] car with
    * the paper's 8 rays (sensor.js DEFAULTS) over the race's spreadRad, crowded by its focus
    * (default: DEFAULTS'), so a brain trained on another sensor — split rays, route inputs, another
-   * fan — cannot. */
+   * fan — cannot. A brain that reads its a as a target speed (sensor.js cruise) races with it: its
+   * racer's fan says so (fanOf). */
   function canRace(shape, s, spreadRad, focus) {
     if (shape.join('-') !== '8-10-2') return false;
     const d = sensor.DEFAULTS;
@@ -102,20 +103,26 @@
     return rays && shape.join('-') === ROUTE_SHAPE.join('-') && !!set.route;
   }
 
-  /** The fan of a brain file's sensor settings (unset fields are the paper's): a racer's `fan`. */
+  /** The fan of a brain file's sensor settings (unset fields are the paper's), and whether the brain
+   * reads its a as a target speed (sensor.js cruise): a racer's `fan`, what its own sensor takes. */
   function fanOf(s) {
     const d = sensor.DEFAULTS;
     const set = s || {};
     const raySpreadRad = set.raySpreadRad === undefined ? d.raySpreadRad : set.raySpreadRad;
-    return { raySpreadRad, rayFocus: set.rayFocus === undefined ? d.rayFocus : set.rayFocus };
+    const fan = { raySpreadRad, rayFocus: set.rayFocus === undefined ? d.rayFocus : set.rayFocus };
+    if (set.cruise === true) fan.cruise = true;
+    return fan;
   }
 
-  /** A sensor per racer when a real race's racers were trained with different fans (racer.fan, as
-   * fanOf gives), else null: every racer reads the race's sensor. */
+  /** A sensor per racer when the racers were trained with different fans, or read their a apart
+   * (racer.fan, as fanOf gives), else null: every racer reads the race's sensor. Only a real race
+   * gives racers fans of their own. */
   function racerSensors(racers, base, open) {
-    const same = (f) => !f || (f.raySpreadRad === base.raySpreadRad && f.rayFocus === base.rayFocus);
+    const sameFan = (f) => !f || (f.raySpreadRad === base.raySpreadRad && f.rayFocus === base.rayFocus);
+    const same = (f) => sameFan(f) && !(f && f.cruise);
     if (racers.every((r) => same(r.fan))) return null;
-    if (!open) throw new Error('the racers of a race on corridors share one fan: race them in a real race');
+    if (!open && !racers.every((r) => sameFan(r.fan)))
+      throw new Error('the racers of a race on corridors share one fan: race them in a real race');
     return racers.map((r) => sensor.createSensor(Object.assign({}, base, r.fan || {})));
   }
 

@@ -60,6 +60,11 @@ const SPEC = [
     help: 'beyond the paper: brains that also read their own speed (sensor.js speed), one input more',
   },
   {
+    name: 'cruise',
+    type: 'bool',
+    help: "beyond the paper: the network's a is a target speed, a × top speed, which the car holds (sensor.js cruise)",
+  },
+  {
     name: 'rays',
     type: 'int',
     def: 8,
@@ -239,6 +244,7 @@ const sensorOf = (a) => ({
   occlude: !!a.occlude,
   route: !!a['route-inputs'],
   speed: !!a['speed-input'],
+  cruise: !!a.cruise,
 });
 const brainShape = (a) => [sensor.createSensor(sensorOf(a)).inputs, a.hidden, 2];
 const sensorMeta = (a) => sensor.sensorSettings(sensor.createSensor(sensorOf(a)));

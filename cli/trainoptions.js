@@ -191,6 +191,11 @@ const SPEC = [
     type: 'bool',
     help: "beyond the paper: 1 more input, last, the car's own speed over its top speed (alone: 9-10-2)",
   },
+  {
+    name: 'cruise',
+    type: 'bool',
+    help: "beyond the paper: the network's a is a target speed, a × top speed, which the car holds (sensor.js cruise)",
+  },
   { name: 'ray-length', type: 'number', def: sensor.DEFAULTS.rayLengthPx, min: 1, help: 'ray length, px' },
   { name: 'ray-spread', type: 'number', def: 180, min: 0, max: 360, help: 'angle between the outermost rays, degrees' },
   {
@@ -338,6 +343,7 @@ function configFrom(a) {
       split,
       route,
       speed,
+      cruise: !!a.cruise,
     },
   };
 }

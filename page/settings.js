@@ -28,6 +28,7 @@
     // (sensor.js route); 'split-route', both
     sensorKind: 'paper',
     speedInput: false, // beyond the paper: the car's own speed as one more input, the last (sensor.js speed)
+    cruise: false, // beyond the paper: the network's a is a target speed the car holds (sensor.js cruise)
     hiddenSize: 10,
     seed: 1,
     dropoutP: trainer.DEFAULTS.dropoutP,
@@ -51,6 +52,7 @@
       split: isSplit(settings),
       route: isRoute(settings),
       speed: settings.speedInput,
+      cruise: settings.cruise,
     };
   }
 

@@ -67,6 +67,10 @@
         return s.speed
           ? 'the brain also reads its own speed (speed input), the current sensor does not'
           : 'the brain reads no speed, the current sensor gives it its own speed';
+      if (!!s.cruise !== !!sensorSettings.cruise)
+        return s.cruise
+          ? "the brain's throttle is a target speed (Throttle: target speed), the current settings' an acceleration"
+          : "the brain's throttle is an acceleration, the current settings read it as a target speed";
       if (s.raySpreadRad !== undefined && Math.abs(s.raySpreadRad - sensorSettings.raySpreadRad) > 1e-9) {
         const deg = (r) => Math.round((r * 180) / Math.PI);
         const now = deg(sensorSettings.raySpreadRad);

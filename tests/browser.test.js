@@ -314,6 +314,29 @@ pageTest('the page in headless Chromium', async (t, page) => {
     assert.equal(await c.eval("document.getElementById('settings-form').elements.speedInput.value"), 'false');
   });
 
+  const cruiseTest = 'the throttle as a target speed (beyond the paper), chosen in the settings, trains as in Node';
+  await t.test(cruiseTest, async () => {
+    await c.eval(
+      "(() => { const f = document.getElementById('settings-form'); f.elements.cruise.value = 'true'; " +
+        'f.requestSubmit(); })()',
+    );
+    assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [8, 10, 2]);
+    assert.equal(await c.eval('app.session.trainer.sensor.cruise'), true);
+    await c.eval('document.querySelector(\'.speed[data-speed="2"]\').click()');
+    await c.waitFor('app.session.trainer.history.length >= 1', 60000);
+    const inPage = await c.eval('app.session.trainer.history[0].best');
+    const cruise = Object.assign({}, pageSettings.DEFAULT_SETTINGS, { cruise: true });
+    const tr = trainer.createTrainer([nodeio.loadTrack('oval')], pageSettings.trainerOptions(cruise));
+    const node = trainer.step(tr).best;
+    assert.ok(Object.is(inPage, node), `page ${inPage} vs node ${node}`);
+    const paper = trainer.step(trainer.createTrainer([nodeio.loadTrack('oval')], pageSettings.trainerOptions(
+      pageSettings.DEFAULT_SETTINGS))).best;
+    assert.ok(!Object.is(paper, node), 'the paper\'s reading trains otherwise');
+    await c.eval("document.getElementById('settings-reset').click()");
+    assert.equal(await c.eval('app.session.trainer.sensor.cruise'), false);
+    assert.equal(await c.eval("document.getElementById('settings-form').elements.cruise.value"), 'false');
+  });
+
   await t.test('a screenshot of the training page is not blank', async () => {
     await c.key('t', 'KeyT', 'keyDown');
     await c.key('t', 'KeyT', 'keyUp');

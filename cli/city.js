@@ -123,6 +123,13 @@ async function main(argv) {
   return 0;
 }
 
+/** The seeds' city brains as racers, each with its fan and throttle reading (city/race.js fanOf): a
+ * --cruise brain races with its a read as a target speed, as it was trained. */
+function racersOf(runs, brains, a) {
+  const fan = race.fanOf(sensorMeta(a));
+  return runs.map((r, k) => ({ name: `city brain ${r.seed}`, genome: brains[k].genome, fan }));
+}
+
 /** What the city brains (collision feedback) do wrong, and race mode: the failure causes of each
  * seed's brain on every test place (eval/diagnose.js), and the seeds' brains raced together, as the
  * page races them, on fresh routes of the training area and of the held-out area (eval/races.js). */
@@ -139,7 +146,7 @@ function afterTraining(a, runs, testRoads) {
   // race mode races the paper's car, on corridors
   const { raySpreadRad, rayFocus } = sensorOf(a); // a race shares one fan: the one these racers were trained with
   if (a.open || !race.canRace(net.shape, sensorMeta(a), raySpreadRad, rayFocus)) return { causes, races: null };
-  const racers = runs.map((r, k) => ({ name: `city brain ${r.seed}`, genome: brains[k].genome }));
+  const racers = racersOf(runs, brains, a);
   const data = nodeio.loadMap(a.map).data;
   const raceRuns = {};
   POOLS[a.pool].forEach((pool, k) => {
@@ -259,4 +266,13 @@ if (require.main === module) {
   );
 }
 
-module.exports = { SPEC, main, evolve, phaseOptions, cityDraws, oldZoneShare, pairedBySeed: cityreport.pairedBySeed };
+module.exports = {
+  SPEC,
+  main,
+  evolve,
+  phaseOptions,
+  cityDraws,
+  oldZoneShare,
+  racersOf,
+  pairedBySeed: cityreport.pairedBySeed,
+};

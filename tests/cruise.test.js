@@ -117,3 +117,16 @@ test('train.js --cruise writes a brain file that says so, which evaluate.js driv
   const e = run(['cli/evaluate.js', '--brain', out, '--tracks', 'test:2', '--json']);
   assert.equal(e.status, 0, e.stderr);
 });
+
+test('npm run city -- --cruise races its brains with the throttle they were trained with', () => {
+  const city = require('../cli/city.js');
+  const cli = require('../cli/flags.js');
+  const half = constantBrain(Math.atanh(0.5));
+  const racersFor = (argv) => city.racersOf([{ seed: 1 }], [{ genome: half }], cli.parse(city.SPEC, argv));
+  const [cruise] = racersFor(['--cruise']);
+  const [paper] = racersFor([]);
+  assert.deepEqual([cruise.fan.cruise, paper.fan.cruise], [true, undefined]);
+  const r = race.createRace(PLUS_MAP, 3, 1, [cruise], { countdownSteps: 0, extras: false });
+  for (let k = 0; k < 60; k++) race.stepRace(r, [0, 0]);
+  assert.ok(near(r.ep.cars.speed[0], 1.5), `${r.ep.cars.speed[0]}`);
+});

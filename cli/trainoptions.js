@@ -302,6 +302,9 @@ function shapeFrom(a) {
 
 function configFrom(a) {
   const { shape, split, route, speed } = shapeFrom(a);
+  // bc clones an expert's accelerations, and ppo drives through its own policy: neither reads a as a speed
+  if (a.cruise && (a.optimizer === 'bc' || a.optimizer === 'ppo'))
+    throw new cli.UsageError(`--cruise: --optimizer ${a.optimizer} learns the paper's throttle, an acceleration`);
   return {
     optimizer: a.optimizer,
     fresh: a.fresh,

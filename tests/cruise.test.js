@@ -116,6 +116,13 @@ test('train.js --cruise writes a brain file that says so, which evaluate.js driv
   assert.deepEqual([b.net.shape, b.meta.sensor.cruise], [[8, 10, 2], true]);
   const e = run(['cli/evaluate.js', '--brain', out, '--tracks', 'test:2', '--json']);
   assert.equal(e.status, 0, e.stderr);
+  fs.rmSync(out);
+  for (const optimizer of ['bc', 'ppo']) {
+    const refused = run(['cli/train.js', '--cruise', '--optimizer', optimizer, '--tracks', 'oval', '--out', out]);
+    assert.notEqual(refused.status, 0);
+    assert.match(refused.stderr, new RegExp(`--cruise: --optimizer ${optimizer} learns the paper's throttle`));
+    assert.equal(fs.existsSync(out), false, 'nothing written');
+  }
 });
 
 test('npm run city -- --cruise races its brains with the throttle they were trained with', () => {

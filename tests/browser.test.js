@@ -295,20 +295,27 @@ pageTest('the page in headless Chromium', async (t, page) => {
     assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [8, 10, 2]);
   });
 
-  await t.test('the speed input (beyond the paper) chosen in the settings trains as in Node', async () => {
+  /** Sets the settings form's `field` to "true" and submits it; generation 1 in the page (at 16×)
+   * must be Node's with those settings. Resolves to that best fitness. */
+  const trainsAsNode = async (field) => {
     await c.eval(
-      "(() => { const f = document.getElementById('settings-form'); f.elements.speedInput.value = 'true'; " +
+      `(() => { const f = document.getElementById('settings-form'); f.elements.${field}.value = 'true'; ` +
         'f.requestSubmit(); })()',
     );
-    assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [9, 10, 2]);
-    assert.equal(await c.eval('app.session.trainer.sensor.speed'), true);
     await c.eval('document.querySelector(\'.speed[data-speed="2"]\').click()');
     await c.waitFor('app.session.trainer.history.length >= 1', 60000);
     const inPage = await c.eval('app.session.trainer.history[0].best');
-    const speed = Object.assign({}, pageSettings.DEFAULT_SETTINGS, { speedInput: true });
-    const tr = trainer.createTrainer([nodeio.loadTrack('oval')], pageSettings.trainerOptions(speed));
+    const chosen = Object.assign({}, pageSettings.DEFAULT_SETTINGS, { [field]: true });
+    const tr = trainer.createTrainer([nodeio.loadTrack('oval')], pageSettings.trainerOptions(chosen));
     const node = trainer.step(tr).best;
     assert.ok(Object.is(inPage, node), `page ${inPage} vs node ${node}`);
+    return node;
+  };
+
+  await t.test('the speed input (beyond the paper) chosen in the settings trains as in Node', async () => {
+    await trainsAsNode('speedInput');
+    assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [9, 10, 2]);
+    assert.equal(await c.eval('app.session.trainer.sensor.speed'), true);
     await c.eval("document.getElementById('settings-reset').click()");
     assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [8, 10, 2]);
     assert.equal(await c.eval("document.getElementById('settings-form').elements.speedInput.value"), 'false');
@@ -316,19 +323,9 @@ pageTest('the page in headless Chromium', async (t, page) => {
 
   const cruiseTest = 'the throttle as a target speed (beyond the paper), chosen in the settings, trains as in Node';
   await t.test(cruiseTest, async () => {
-    await c.eval(
-      "(() => { const f = document.getElementById('settings-form'); f.elements.cruise.value = 'true'; " +
-        'f.requestSubmit(); })()',
-    );
+    const node = await trainsAsNode('cruise');
     assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [8, 10, 2]);
     assert.equal(await c.eval('app.session.trainer.sensor.cruise'), true);
-    await c.eval('document.querySelector(\'.speed[data-speed="2"]\').click()');
-    await c.waitFor('app.session.trainer.history.length >= 1', 60000);
-    const inPage = await c.eval('app.session.trainer.history[0].best');
-    const cruise = Object.assign({}, pageSettings.DEFAULT_SETTINGS, { cruise: true });
-    const tr = trainer.createTrainer([nodeio.loadTrack('oval')], pageSettings.trainerOptions(cruise));
-    const node = trainer.step(tr).best;
-    assert.ok(Object.is(inPage, node), `page ${inPage} vs node ${node}`);
     const paper = trainer.step(trainer.createTrainer([nodeio.loadTrack('oval')], pageSettings.trainerOptions(
       pageSettings.DEFAULT_SETTINGS))).best;
     assert.ok(!Object.is(paper, node), 'the paper\'s reading trains otherwise');

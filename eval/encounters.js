@@ -1,6 +1,6 @@
 /* eval/encounters.js — the encounters eval/metrics.js counts: which object (obstacle, traffic car,
  * adversary) a car met, that is, a ray reported it in the car's way ahead, and whether the car then
- * answered it (braked or moved away), passed it or hit it. Owns: finding those events each step on a
+ * answered it (slowed down or moved away), passed it or hit it. Owns: finding those events each step on a
  * recorder (eval/metrics.js createRecorder) and when an encounter is over. Evaluation only;
  * DOM-free.
  */
@@ -77,7 +77,7 @@
 
   /** Encounters of car i this step: an object is *met* on the first step a ray of the car hits it
    * while it blocks the car's own line (the car would hit it by holding its lateral position), and
-   * is then answered by the first step the car brakes or moves away from it. A crash is charged to
+   * is then answered by the first step the car has slowed down or moved away from it. A crash is charged to
    * the nearest object. Returns whether an encounter is open (met, not yet passed or hit).
    * The objects met before are followed; of the others only those that can be met this step are
    * looked at: the obstacles in the cells around the car (rec.cells), and every vehicle. */
@@ -136,7 +136,7 @@
     const slot = i * rec.objects + q;
     rec.seenAt[slot] = ep.steps[i];
     rec.seenProgress[slot] = ep.progress[i];
-    rec.a0[slot] = ep.outputs[i * 2];
+    rec.v0[slot] = ep.cars.speed[i];
     rec.t0[slot] = Math.abs(objLat - carLat); // lateral separation at sight
     rec.objLat[slot] = objLat;
     rec.met[i].push(q);
@@ -151,7 +151,7 @@
       const frame = frameOf(rec, i);
       const carLat = (ep.cars.x[i] - frame[0]) * -frame[3] + (ep.cars.y[i] - frame[1]) * frame[2];
       const away = Math.abs(rec.objLat[slot] - carLat) - rec.t0[slot] > rec.o.awayPx;
-      const brakes = rec.a0[slot] - ep.outputs[i * 2] > rec.o.responseThreshold;
+      const brakes = rec.v0[slot] - ep.cars.speed[i] > rec.o.brakeShare * ep.spec.maxSpeedPx;
       if (away || brakes) rec.respondedAt[slot] = ep.steps[i];
     }
     return true;

@@ -15,7 +15,10 @@
 
   const DEFAULTS = Object.freeze({
     stepSeconds: 1 / 60, // one simulation step
-    responseThreshold: 0.2, // throttle eased this far below its value at sight: a response (braking)
+    // speed fallen this far below its speed at sight, as a share of top speed: a response (braking). The
+    // speed, not the throttle: under the paper's throttle any a >= 0.25 holds top speed, so easing from 1
+    // to 0.3 changes nothing, and under --cruise the output is a target speed (docs/results.md)
+    brakeShare: 0.05,
     awayPx: 5, // px: the lateral gap to the object grown this much since sight: a response (turning away)
     sightSlackPx: 30, // px: a ray's hit within this of an object's distance (± its half-length) is that object
     passMarginPx: 40, // an object is passed once the car's route progress is this far beyond it
@@ -51,7 +54,7 @@
       lateralSteps: new Int32Array(n),
       stepsSeen: new Int32Array(n),
       seenAt: new Int32Array(n * objects).fill(-1), // step a ray first saw the object in the car's way
-      a0: new Float64Array(n * objects), // throttle at sight
+      v0: new Float64Array(n * objects), // speed at sight, px/step
       t0: new Float64Array(n * objects), // lateral separation from the object at sight, px
       respondedAt: new Int32Array(n * objects).fill(-1),
       contact: new Uint8Array(n * objects),

@@ -62,8 +62,8 @@ test(
     'response time',
   () => {
   const rd = straightRoad({ obstacles: [{ along: 600, w: 40, h: 20 }] }); // near face 390 px ahead of the start
-  // full throttle; at step 120 (a ray has seen the block since about step 113) ease off: too late
-  const { ep, m } = drive(rd, (t) => (t < 120 ? [1, 0] : [0.5, 0]));
+  // full throttle; at step 120 (a ray has seen the block since about step 113) brake for 5 steps: too little
+  const { ep, m } = drive(rd, (t) => (t < 120 || t >= 125 ? [1, 0] : [-1, 0]));
   assert.equal(m.status, 'crashed');
   assert.equal(m.successRate, (100 * ep.checkpoints[0]) / rd.totalCheckpoints);
   assert.ok(m.successRate > 0 && m.successRate < 100);
@@ -72,12 +72,22 @@ test(
   // the crash step and the steps not driven count against navigation: it drove part of the route
   assert.ok(m.navigationScore > 0 && m.navigationScore < 0.5, `${m.navigationScore}`);
   assert.equal(m.efficiency, 0, 'an unfinished route is not efficient');
-  // a ray saw the block in the car's lane at step s; the throttle eased by 0.5 on the car's 121st
-  // step: the response (braking away from it)
+  // a ray saw the block in the car's lane at step s; the car's 121st step took 0.25 px/step off its
+  // speed: the response (braking)
   const seenStep = rec2SeenStep(rd);
   assert.ok(seenStep > 60 && seenStep < 120, `seen at ${seenStep}`);
   assert.ok(Math.abs(m.obstacleResponseS - (121 - seenStep) / 60) < 1e-9, `${m.obstacleResponseS}`);
   assert.equal(m.unanswered, 0);
+});
+
+test('easing the throttle from 1 to 0.5 holds top speed: no answer to the block ahead', () => {
+  // the paper's throttle is an acceleration: 0.5 · 0.2 px/step² outweighs the 0.05 of friction
+  const rd = straightRoad({ obstacles: [{ along: 600, w: 40, h: 20 }] });
+  const { ep, m } = drive(rd, (t) => (t < 120 ? [1, 0] : [0.5, 0])); // seen at about step 113
+  assert.equal(m.status, 'crashed');
+  assert.equal(ep.cars.speed[0], ep.spec.maxSpeedPx - ep.spec.frictionPerStep, 'the speed never fell');
+  assert.deepEqual([m.encounters, m.avoided, m.unanswered], [1, 0, 1]);
+  assert.equal(m.obstacleResponseS, null);
 });
 
 test('holding the lane into a block: a failed encounter without a response; braking for it: a response', () => {

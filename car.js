@@ -25,6 +25,7 @@
     reverseFactor: 0.5, // reverse top speed as a fraction of maxSpeedPx
     steerRadPerStep: 0.05, // rad/step at full lock and top speed; scales with speed
     violationMarginPx: 10, // px: d_min, kept between the car's side and a border
+    brakeGapPx: 5, // px: where emergency braking (beyond the paper, opt-in) stops the car short of what is ahead
   });
 
   const HIT = Object.freeze({ NONE: 0, BORDER: 1, OBSTACLE: 2, TRAFFIC: 3, ADVERSARY: 4, RACER: 5 });
@@ -122,6 +123,20 @@
     const f = target > 0 ? spec.frictionPerStep : target < 0 ? -spec.frictionPerStep : 0;
     const a = (target - cars.speed[i] + f) / spec.accelPerStep;
     controls[ci] = a > 1 ? 1 : a < -1 ? -1 : a;
+  }
+
+  /** Beyond the paper (sensor.js emergencyBrake): the car may go no faster than the free way ahead allows,
+   * top speed × (clear − brakeGapPx) / (reach − brakeGapPx), where clear is the gap from its front to the
+   * nearest thing a middle ray hit and reach that gap when the ray hits nothing; so it stops brakeGapPx short.
+   * Above it, controls[ci] (an acceleration, after holdSpeed) is lowered to the one that brings the
+   * speed down to it, at most full braking (−1); below it, or reversing, nothing changes. */
+  function emergencyBrake(cars, i, controls, ci, spec, clear, reach) {
+    const room = (clear - spec.brakeGapPx) / (reach - spec.brakeGapPx);
+    const limit = room > 0 ? room * spec.maxSpeedPx : 0;
+    const v = cars.speed[i];
+    if (!(v > limit)) return;
+    const a = (limit - v + (limit > 0 ? spec.frictionPerStep : 0)) / spec.accelPerStep;
+    if (a < controls[ci]) controls[ci] = a < -1 ? -1 : a;
   }
 
   /** Collision of car i with the world. Broad phase: only segments in the grid cells under the
@@ -264,5 +279,18 @@
     return status === STATUS.CRASHED || status === STATUS.OFFROAD;
   }
 
-  return { DEFAULTS, HIT, STATUS, statusName, crashed, carSpec, createCars, placeCar, moveCar, holdSpeed, collideCar };
+  return {
+    DEFAULTS,
+    HIT,
+    STATUS,
+    statusName,
+    crashed,
+    carSpec,
+    createCars,
+    placeCar,
+    moveCar,
+    holdSpeed,
+    emergencyBrake,
+    collideCar,
+  };
 });

@@ -41,7 +41,7 @@
    * stallSteps, maxSteps, respawn, solidCars (a real race: the cars collide with and see each other;
    * otherwise each drives alone, as the paper's population does), carSensors (a real race of racers
    * trained with different fans: a sensor per car, each with the sensor's readings but its own fan
-   * and cruise).
+   * cruise and emergency braking).
    * All buffers are allocated here, none in the step. */
   function createEpisode(rd, options) {
     const opts = Object.assign({}, DEFAULTS, options || {});
@@ -92,6 +92,8 @@
       rayExtent: rayExtents(sens, spec),
       carSensors: fans, // null: every car reads ep.sensor (simulation.sensorOf)
       carExtents: fans && fans.map((f) => rayExtents(f, spec)),
+      // does any car brake by itself (simulation.emergencyBrakes)?
+      braking: sens.emergencyBrake || (fans !== null && fans.some((f) => f.emergencyBrake)),
       hazards: rd.obstacles.length + tr.count + adv.per > 0 || !!opts.solidCars,
       outputs: new Float64Array(count * 2),
       hidden: new Float64Array(net.nHidden),

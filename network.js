@@ -186,6 +186,8 @@
       fail('sensor.speed', `expected true or false, got ${shown(s.speed)}`);
     if (s.cruise !== undefined && typeof s.cruise !== 'boolean')
       fail('sensor.cruise', `expected true or false, got ${shown(s.cruise)}`);
+    if (s.emergencyBrake !== undefined && typeof s.emergencyBrake !== 'boolean')
+      fail('sensor.emergencyBrake', `expected true or false, got ${shown(s.emergencyBrake)}`);
     if (s.occlude !== undefined && typeof s.occlude !== 'boolean')
       fail('sensor.occlude', `expected true or false, got ${shown(s.occlude)}`);
     if (s.occlude && !s.split) fail('sensor.occlude', 'is about split rays\' object readings: it needs "split": true');

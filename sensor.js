@@ -33,6 +33,11 @@
     // paper's reading, a is the acceleration itself, and any a ≥ 0.25 holds top speed, so a brain gains
     // nothing from easing off until it brakes outright (docs/generalise.md, "Brains that never slow down")
     cruise: false,
+    // beyond the paper (opt-in), kept here for the same reason: the car's automatic emergency braking, which
+    // brakes hard (a = −1) whenever the car is faster than the free way ahead allows — above
+    // (d − 15 px) / (rayLength − 15 px) × top speed, d the nearer hit of the two middle rays
+    // (car.js emergencyBrake). Whatever drives the car, network or keys (docs/generalise.md, "Emergency braking")
+    emergencyBrake: false,
   });
 
   const ROUTE_AHEAD_PX = Object.freeze([60, 180]); // px ahead of the car's route progress, one input each
@@ -55,6 +60,8 @@
     if (typeof o.route !== 'boolean') throw new Error(`sensor.route must be true or false, got ${o.route}`);
     if (typeof o.speed !== 'boolean') throw new Error(`sensor.speed must be true or false, got ${o.speed}`);
     if (typeof o.cruise !== 'boolean') throw new Error(`sensor.cruise must be true or false, got ${o.cruise}`);
+    if (typeof o.emergencyBrake !== 'boolean')
+      throw new Error(`sensor.emergencyBrake must be true or false, got ${o.emergencyBrake}`);
     if (typeof o.occlude !== 'boolean') throw new Error(`sensor.occlude must be true or false, got ${o.occlude}`);
     if (o.occlude && !o.split) throw new Error('sensor.occlude needs sensor.split (it is about the object readings)');
     const n = o.rayCount;
@@ -74,6 +81,8 @@
       route: o.route,
       speed: o.speed,
       cruise: o.cruise,
+      emergencyBrake: o.emergencyBrake,
+      midRays: [(n - 1) >> 1, n >> 1], // the two middle rays (one, for an odd fan), which emergencyBrake reads
       routeBase: rayInputs, // where a car's route readings start among its inputs
       speedBase: afterRoute, // where its speed reading is
       inputs: afterRoute + (o.speed ? 1 : 0), // the network's inputs: readings per car
@@ -109,6 +118,7 @@
     if (s.route) out.route = true;
     if (s.speed) out.speed = true;
     if (s.cruise) out.cruise = true;
+    if (s.emergencyBrake) out.emergencyBrake = true;
     return out;
   }
 
@@ -140,8 +150,9 @@
     const speed = meta.speed === true;
     const occlude = meta.occlude === true;
     const cruise = meta.cruise === true;
+    const emergencyBrake = meta.emergencyBrake === true;
     const { rayCount, rayLengthPx, raySpreadRad, rayFocus } = meta;
-    return { rayCount, rayLengthPx, raySpreadRad, rayFocus, split, occlude, route, speed, cruise };
+    return { rayCount, rayLengthPx, raySpreadRad, rayFocus, split, occlude, route, speed, cruise, emergencyBrake };
   }
 
   return { DEFAULTS, ROUTE_AHEAD_PX, createSensor, forInputs, sensorSettings, settingsOf, inputNames };

@@ -244,6 +244,25 @@
     }
   }
 
+  /** Beyond the paper (sensor.js emergencyBrake): every running car whose sensor has it, whoever drives it
+   * (its network, keys or a learner), brakes for what its middle rays see ahead (car.emergencyBrake). */
+  function emergencyBrakes(ep) {
+    const fans = ep.carSensors;
+    const nr = ep.sensor.rayCount;
+    for (let i = 0; i < ep.count; i++) {
+      if (ep.status[i] !== STATUS.RUNNING) continue;
+      const s = fans === null ? ep.sensor : fans[i];
+      if (!s.emergencyBrake) continue;
+      const ext = fans === null ? ep.rayExtent : ep.carExtents[i];
+      const m0 = s.midRays[0];
+      const m1 = s.midRays[1];
+      const c0 = ep.dists[i * nr + m0] - ext[m0];
+      const c1 = ep.dists[i * nr + m1] - ext[m1];
+      const clear = c0 < c1 ? c0 : c1;
+      car.emergencyBrake(ep.cars, i, ep.outputs, i * 2, ep.spec, clear, s.rayLengthPx - ext[m0]);
+    }
+  }
+
   /** One fixed timestep for every running car. Returns how many are still running.
    * The phases run one after another over all cars — sense every car, then think, move,
    * collide, score — which gives the same result as car by car (the cars do not interact, and
@@ -276,6 +295,7 @@
       }
     if (ep.policy !== null) ep.policy(ep); // a learner drives (optimizers/ppo-rollout.js)
     else think(ep);
+    if (ep.braking) emergencyBrakes(ep);
     // act + move
     for (let i = 0; i < n; i++) if (status[i] === STATUS.RUNNING) car.moveCar(cars, i, outputs, i * 2, spec);
     for (let i = 0; i < n; i++)

@@ -104,13 +104,15 @@
   }
 
   /** The fan of a brain file's sensor settings (unset fields are the paper's), and whether the brain
-   * reads its a as a target speed (sensor.js cruise): a racer's `fan`, what its own sensor takes. */
+   * reads its a as a target speed (sensor.js cruise) and brakes by itself (emergencyBrake): a racer's `fan`,
+   * what its own sensor takes. */
   function fanOf(s) {
     const d = sensor.DEFAULTS;
     const set = s || {};
     const raySpreadRad = set.raySpreadRad === undefined ? d.raySpreadRad : set.raySpreadRad;
     const fan = { raySpreadRad, rayFocus: set.rayFocus === undefined ? d.rayFocus : set.rayFocus };
     if (set.cruise === true) fan.cruise = true;
+    if (set.emergencyBrake === true) fan.emergencyBrake = true;
     return fan;
   }
 
@@ -119,7 +121,7 @@
    * gives racers fans of their own. */
   function racerSensors(racers, base, open) {
     const sameFan = (f) => !f || (f.raySpreadRad === base.raySpreadRad && f.rayFocus === base.rayFocus);
-    const same = (f) => sameFan(f) && !(f && f.cruise);
+    const same = (f) => sameFan(f) && !(f && (f.cruise || f.emergencyBrake));
     if (racers.every((r) => same(r.fan))) return null;
     if (!open && !racers.every((r) => sameFan(r.fan)))
       throw new Error('the racers of a race on corridors share one fan: race them in a real race');

@@ -65,6 +65,11 @@ const SPEC = [
     help: "beyond the paper: the network's a is a target speed, a × top speed, which the car holds (sensor.js cruise)",
   },
   {
+    name: 'emergency-brake',
+    type: 'bool',
+    help: 'beyond the paper: the car brakes for what its middle rays see, whoever drives (sensor.js emergencyBrake)',
+  },
+  {
     name: 'rays',
     type: 'int',
     def: 8,
@@ -245,6 +250,7 @@ const sensorOf = (a) => ({
   route: !!a['route-inputs'],
   speed: !!a['speed-input'],
   cruise: !!a.cruise,
+  emergencyBrake: !!a['emergency-brake'],
 });
 const brainShape = (a) => [sensor.createSensor(sensorOf(a)).inputs, a.hidden, 2];
 const sensorMeta = (a) => sensor.sensorSettings(sensor.createSensor(sensorOf(a)));

@@ -196,6 +196,11 @@ const SPEC = [
     type: 'bool',
     help: "beyond the paper: the network's a is a target speed, a × top speed, which the car holds (sensor.js cruise)",
   },
+  {
+    name: 'emergency-brake',
+    type: 'bool',
+    help: 'beyond the paper: the car brakes for what its middle rays see, whoever drives (sensor.js emergencyBrake)',
+  },
   { name: 'ray-length', type: 'number', def: sensor.DEFAULTS.rayLengthPx, min: 1, help: 'ray length, px' },
   { name: 'ray-spread', type: 'number', def: 180, min: 0, max: 360, help: 'angle between the outermost rays, degrees' },
   {
@@ -305,6 +310,9 @@ function configFrom(a) {
   // bc clones an expert's accelerations, and ppo drives through its own policy: neither reads a as a speed
   if (a.cruise && (a.optimizer === 'bc' || a.optimizer === 'ppo'))
     throw new cli.UsageError(`--cruise: --optimizer ${a.optimizer} learns the paper's throttle, an acceleration`);
+  // and each learns from the controls it chose, not from those the brakes put in their place
+  if (a['emergency-brake'] && (a.optimizer === 'bc' || a.optimizer === 'ppo'))
+    throw new cli.UsageError(`--emergency-brake: --optimizer ${a.optimizer} learns from its own controls'`);
   return {
     optimizer: a.optimizer,
     fresh: a.fresh,
@@ -347,6 +355,7 @@ function configFrom(a) {
       route,
       speed,
       cruise: !!a.cruise,
+      emergencyBrake: !!a['emergency-brake'],
     },
   };
 }

@@ -29,6 +29,7 @@
     sensorKind: 'paper',
     speedInput: false, // beyond the paper: the car's own speed as one more input, the last (sensor.js speed)
     cruise: false, // beyond the paper: the network's a is a target speed the car holds (sensor.js cruise)
+    emergencyBrake: false, // beyond the paper: the car brakes for what its middle rays see (sensor.js emergencyBrake)
     hiddenSize: 10,
     seed: 1,
     dropoutP: trainer.DEFAULTS.dropoutP,
@@ -53,6 +54,7 @@
       route: isRoute(settings),
       speed: settings.speedInput,
       cruise: settings.cruise,
+      emergencyBrake: settings.emergencyBrake,
     };
   }
 

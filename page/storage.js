@@ -71,6 +71,10 @@
         return s.cruise
           ? "the brain's throttle is a target speed (Throttle: target speed), the current settings' an acceleration"
           : "the brain's throttle is an acceleration, the current settings read it as a target speed";
+      if (!!s.emergencyBrake !== !!sensorSettings.emergencyBrake)
+        return s.emergencyBrake
+          ? 'the brain was trained with emergency braking (Emergency braking: on), the current settings have none'
+          : 'the brain was trained without emergency braking, the current settings brake for it';
       if (s.raySpreadRad !== undefined && Math.abs(s.raySpreadRad - sensorSettings.raySpreadRad) > 1e-9) {
         const deg = (r) => Math.round((r * 180) / Math.PI);
         const now = deg(sensorSettings.raySpreadRad);

@@ -321,18 +321,23 @@ pageTest('the page in headless Chromium', async (t, page) => {
     assert.equal(await c.eval("document.getElementById('settings-form').elements.speedInput.value"), 'false');
   });
 
-  const cruiseTest = 'the throttle as a target speed (beyond the paper), chosen in the settings, trains as in Node';
-  await t.test(cruiseTest, async () => {
-    const node = await trainsAsNode('cruise');
-    assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [8, 10, 2]);
-    assert.equal(await c.eval('app.session.trainer.sensor.cruise'), true);
-    const paper = trainer.step(trainer.createTrainer([nodeio.loadTrack('oval')], pageSettings.trainerOptions(
-      pageSettings.DEFAULT_SETTINGS))).best;
-    assert.ok(!Object.is(paper, node), 'the paper\'s reading trains otherwise');
-    await c.eval("document.getElementById('settings-reset').click()");
-    assert.equal(await c.eval('app.session.trainer.sensor.cruise'), false);
-    assert.equal(await c.eval("document.getElementById('settings-form').elements.cruise.value"), 'false');
-  });
+  const sameShape = [
+    ['cruise', 'the throttle as a target speed'],
+    ['emergencyBrake', 'emergency braking'],
+  ];
+  for (const [field, what] of sameShape) {
+    await t.test(`${what} (beyond the paper), chosen in the settings, trains as in Node`, async () => {
+      const node = await trainsAsNode(field);
+      assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [8, 10, 2]);
+      assert.equal(await c.eval(`app.session.trainer.sensor.${field}`), true);
+      const paper = trainer.step(trainer.createTrainer([nodeio.loadTrack('oval')], pageSettings.trainerOptions(
+        pageSettings.DEFAULT_SETTINGS))).best;
+      assert.ok(!Object.is(paper, node), 'the paper\'s setting trains otherwise');
+      await c.eval("document.getElementById('settings-reset').click()");
+      assert.equal(await c.eval(`app.session.trainer.sensor.${field}`), false);
+      assert.equal(await c.eval(`document.getElementById('settings-form').elements.${field}.value`), 'false');
+    });
+  }
 
   await t.test('a screenshot of the training page is not blank', async () => {
     await c.key('t', 'KeyT', 'keyDown');

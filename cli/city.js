@@ -111,7 +111,7 @@ async function main(argv) {
   if (runs === null) return 0; // a shard: its runs are written, the report is the merge's
   process.stdout.write('\n');
   const refs = Object.fromEntries(
-    Object.entries(testRoads).map(([where, roads]) => [where, references.measureAll(roads, { seed: 1 })]),
+    Object.entries(testRoads).map(([where, roads]) => [where, references.measureAll(roads, referenceOptions(a))]),
   );
   const extra = afterTraining(a, runs, testRoads);
   const report = cityreport.summarize(a, runs, trainNames, tests, (Date.now() - t0) / 1000, refs, extra);
@@ -122,6 +122,10 @@ async function main(argv) {
   process.stdout.write(report.md);
   return 0;
 }
+
+/** The reference controllers drive the paper's car, or with --emergency-brake the same car as the brains: the
+ * brakes are the car's, so the floor shows what they do alone. */
+const referenceOptions = (a) => ({ seed: 1, sensor: a['emergency-brake'] ? { emergencyBrake: true } : undefined });
 
 /** The seeds' city brains as racers, each with its fan and throttle reading (city/race.js fanOf): a
  * --cruise brain races with its a read as a target speed, as it was trained. */
@@ -274,5 +278,6 @@ module.exports = {
   cityDraws,
   oldZoneShare,
   racersOf,
+  referenceOptions,
   pairedBySeed: cityreport.pairedBySeed,
 };

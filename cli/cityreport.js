@@ -253,6 +253,9 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
   ];
   if (a.fitness === 'points')
     setup.splice(-1, 0, "The city phases score with the paper's points form (Eq. 12–13), not Eq. 7, to the cap.");
+  if (a['emergency-brake'])
+    setup.splice(-1, 0, 'Every car has emergency braking (beyond the paper, sensor.js emergencyBrake), the ' +
+      'reference controllers too: the floor is what the brakes do alone.');
   const columns = [
     'brain',
     'routes',

@@ -152,3 +152,13 @@ test('npm run city -- --emergency-brake races its brains with the brakes they we
   const [paper] = racersFor([]);
   assert.deepEqual([on.fan.emergencyBrake, paper.fan.emergencyBrake], [true, undefined]);
 });
+
+test('npm run city -- --emergency-brake drives the reference controllers with the same brakes', () => {
+  const city = require('../cli/city.js');
+  const cli = require('../cli/flags.js');
+  const references = require('../eval/references.js');
+  const rd = straightRoad({ obstacles: [BLOCK] });
+  const blind = (argv) => references.measureReference('blind', [rd], city.referenceOptions(cli.parse(city.SPEC, argv)));
+  assert.equal(blind([]).perTrack[0].status, 'crashed', "the paper's car: the blind follower drives into the block");
+  assert.equal(blind(['--emergency-brake']).perTrack[0].status, 'timeout', 'with the brakes it stops short of it');
+});

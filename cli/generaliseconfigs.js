@@ -222,6 +222,13 @@ const CONFIGS = Object.freeze({
     families: ['circuits', 'busy'],
     rise: 0.8,
   },
+  'brake-fresh': {
+    label: "beyond the paper: the paper's [8-10-2] in a car with emergency braking (emergencyBrake), fresh draws",
+    shape: '8-10-2',
+    brake: true,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
   'split-fresh': {
     label: 'beyond the paper: split rays [16-10-2], borders and objects read apart, fresh draws',
     shape: '16-10-2',
@@ -240,8 +247,8 @@ function trainerOptions(c, k, generations) {
   if (c.select) opts.select = c.select;
   if (c.dropoutP !== undefined) opts.dropoutP = c.dropoutP;
   if (c.families) Object.assign(opts, { families: c.families, rise: c.rise });
-  if (c.split || c.route || c.speed || c.spreadDeg || c.focus || c.reachPx)
-    opts.sensor = { rayCount: 8, split: !!c.split, route: !!c.route, speed: !!c.speed };
+  if (c.split || c.route || c.speed || c.spreadDeg || c.focus || c.reachPx || c.brake)
+    opts.sensor = { rayCount: 8, split: !!c.split, route: !!c.route, speed: !!c.speed, emergencyBrake: !!c.brake };
   if (c.spreadDeg) opts.sensor.raySpreadRad = (c.spreadDeg * Math.PI) / 180;
   if (c.focus) opts.sensor.rayFocus = c.focus;
   if (c.reachPx) opts.sensor.rayLengthPx = c.reachPx;

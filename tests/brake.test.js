@@ -162,3 +162,10 @@ test('npm run city -- --emergency-brake drives the reference controllers with th
   assert.equal(blind([]).perTrack[0].status, 'crashed', "the paper's car: the blind follower drives into the block");
   assert.equal(blind(['--emergency-brake']).perTrack[0].status, 'timeout', 'with the brakes it stops short of it');
 });
+
+test("npm run generalise's brake-fresh trains the paper's network in a car with the brakes", () => {
+  const configs = require('../cli/generaliseconfigs.js');
+  const o = configs.trainerOptions(configs.CONFIGS['brake-fresh'], 1, 75);
+  assert.deepEqual([o.shape, o.fresh, o.sensor.emergencyBrake], ['8-10-2', 8, true]);
+  assert.equal(configs.trainerOptions(configs.CONFIGS.fresh, 1, 75).sensor, undefined, "the paper's sensor");
+});

@@ -109,6 +109,11 @@ const SPEC = [
     type: 'bool',
     help: 'the route-aware driver also reads its own speed (sensor.speed, beyond the paper): [11-10-2]',
   },
+  {
+    name: 'route-brake',
+    type: 'bool',
+    help: "beyond the paper: the route-aware driver's car brakes for what its middle rays see (emergencyBrake)",
+  },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
   { name: 'out', type: 'string', def: path.join('reports', 'navigate'), help: 'folder for the report and brains' },
   ...shards.SPEC,
@@ -122,11 +127,12 @@ const MODES = Object.freeze({
 });
 const POOLS = Object.freeze({ test: ['test', 'heldout'], validation: ['validation', 'validation-north'] });
 
-/** The two drivers of a run: MODES, with the route-aware driver's fan of --route-spread and, with
- * --route-speed, its own speed as one more input. */
+/** The two drivers of a run: MODES, with the route-aware driver's fan of --route-spread, with
+ * --route-speed its own speed as one more input, and with --route-brake emergency braking. */
 function modesOf(a) {
   const fan = { raySpreadRad: (a['route-spread'] * Math.PI) / 180, rayFocus: a['route-focus'] };
   const speed = a['route-speed'] ? { speed: true } : {};
+  if (a['route-brake']) speed.emergencyBrake = true;
   const shape = a['route-speed'] ? [MODES.route.shape[0] + 1, 10, 2] : MODES.route.shape;
   const route = Object.assign({}, MODES.route, { shape, sensor: Object.assign({}, MODES.route.sensor, fan, speed) });
   return { corridor: MODES.corridor, route };
@@ -169,6 +175,10 @@ function storedBrain(mode, dir, seed, a, prefix) {
     const what = mode === 'route' ? rays : "the paper's 8 rays";
     const deg = Math.round((sensorMeta(m).raySpreadRad * 180) / Math.PI);
     throw new network.BrainError(file, 'meta.sensor', `expected ${what} over ${deg}°, as the ${mode} driver reads`);
+  }
+  if (!!s.emergencyBrake !== !!m.sensor.emergencyBrake) {
+    const want = m.sensor.emergencyBrake ? 'a car with emergency braking (--route-brake)' : 'no emergency braking';
+    throw new network.BrainError(file, 'meta.sensor.emergencyBrake', `expected ${want}, as the ${mode} driver has`);
   }
   return b.genome;
 }
@@ -324,4 +334,4 @@ if (require.main === module) {
   );
 }
 
-module.exports = { SPEC, MODES, main, commandOf };
+module.exports = { SPEC, MODES, main, commandOf, modesOf, storedBrain };

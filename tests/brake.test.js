@@ -169,3 +169,26 @@ test("npm run generalise's brake-fresh trains the paper's network in a car with 
   assert.deepEqual([o.shape, o.fresh, o.sensor.emergencyBrake], ['8-10-2', 8, true]);
   assert.equal(configs.trainerOptions(configs.CONFIGS.fresh, 1, 75).sensor, undefined, "the paper's sensor");
 });
+
+test("npm run navigate -- --route-brake: the route-aware driver's car brakes; a stored brain must agree", () => {
+  const fs = require('fs');
+  const os = require('os');
+  const path = require('path');
+  const navigate = require('../cli/navigate.js');
+  const cli = require('../cli/flags.js');
+  const on = cli.parse(navigate.SPEC, ['--route-brake']);
+  const off = cli.parse(navigate.SPEC, []);
+  assert.equal(navigate.modesOf(on).route.sensor.emergencyBrake, true);
+  const corridor = navigate.modesOf(on).corridor.sensor;
+  assert.equal(corridor.emergencyBrake, undefined, "the corridor driver keeps the paper's car");
+  assert.equal(navigate.modesOf(off).route.sensor.emergencyBrake, undefined);
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'route-brake-'));
+  const net = network.createNetwork([10, 10, 2]);
+  const meta = sensor.sensorSettings(sensor.createSensor(navigate.modesOf(on).route.sensor));
+  fs.writeFileSync(path.join(dir, 'route-brain-1.json'), JSON.stringify(network.toJSON(net, new Float64Array(net.size),
+    { sensor: meta })));
+  assert.equal(navigate.storedBrain('route', dir, 1, on).length, net.size);
+  const refused = /route-brain-1\.json: meta\.sensor\.emergencyBrake: expected no/;
+  assert.throws(() => navigate.storedBrain('route', dir, 1, off), refused);
+  fs.rmSync(dir, { recursive: true });
+});

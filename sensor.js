@@ -33,10 +33,10 @@
     // paper's reading, a is the acceleration itself, and any a ≥ 0.25 holds top speed, so a brain gains
     // nothing from easing off until it brakes outright (docs/generalise.md, "Brains that never slow down")
     cruise: false,
-    // beyond the paper (opt-in), kept here for the same reason: the car's automatic emergency braking, which
-    // brakes hard (a = −1) whenever the car is faster than the free way ahead allows — above
-    // (d − 15 px) / (rayLength − 15 px) × top speed, d the nearer hit of the two middle rays
-    // (car.js emergencyBrake). Whatever drives the car, network or keys (docs/generalise.md, "Emergency braking")
+    // beyond the paper (opt-in), kept here for the same reason: the car's automatic emergency braking. Whatever
+    // drives the car (network or keys), it brakes whenever the car is faster than the free way ahead allows,
+    // top speed × (clear − 5 px) / (reach − 5 px), clear the gap from its front to the nearer hit of the two
+    // middle rays (car.js emergencyBrake; docs/generalise.md, "Emergency braking")
     emergencyBrake: false,
   });
 

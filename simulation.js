@@ -258,8 +258,8 @@
       const m1 = s.midRays[1];
       const c0 = ep.dists[i * nr + m0] - ext[m0];
       const c1 = ep.dists[i * nr + m1] - ext[m1];
-      const clear = c0 < c1 ? c0 : c1;
-      car.emergencyBrake(ep.cars, i, ep.outputs, i * 2, ep.spec, clear, s.rayLengthPx - ext[m0]);
+      const m = c0 < c1 ? m0 : m1; // the ray of the nearer hit, and its reach
+      car.emergencyBrake(ep.cars, i, ep.outputs, i * 2, ep.spec, c0 < c1 ? c0 : c1, s.rayLengthPx - ext[m]);
     }
   }
 

@@ -131,10 +131,10 @@ const POOLS = Object.freeze({ test: ['test', 'heldout'], validation: ['validatio
  * --route-speed its own speed as one more input, and with --route-brake emergency braking. */
 function modesOf(a) {
   const fan = { raySpreadRad: (a['route-spread'] * Math.PI) / 180, rayFocus: a['route-focus'] };
-  const speed = a['route-speed'] ? { speed: true } : {};
-  if (a['route-brake']) speed.emergencyBrake = true;
+  const extra = a['route-speed'] ? { speed: true } : {};
+  if (a['route-brake']) extra.emergencyBrake = true;
   const shape = a['route-speed'] ? [MODES.route.shape[0] + 1, 10, 2] : MODES.route.shape;
-  const route = Object.assign({}, MODES.route, { shape, sensor: Object.assign({}, MODES.route.sensor, fan, speed) });
+  const route = Object.assign({}, MODES.route, { shape, sensor: Object.assign({}, MODES.route.sensor, fan, extra) });
   return { corridor: MODES.corridor, route };
 }
 

@@ -311,8 +311,10 @@ function configFrom(a) {
   if (a.cruise && (a.optimizer === 'bc' || a.optimizer === 'ppo'))
     throw new cli.UsageError(`--cruise: --optimizer ${a.optimizer} learns the paper's throttle, an acceleration`);
   // and each learns from the controls it chose, not from those the brakes put in their place
-  if (a['emergency-brake'] && (a.optimizer === 'bc' || a.optimizer === 'ppo'))
-    throw new cli.UsageError(`--emergency-brake: --optimizer ${a.optimizer} learns from its own controls'`);
+  if (a['emergency-brake'] && (a.optimizer === 'bc' || a.optimizer === 'ppo')) {
+    const why = 'learns from its own controls, not from those the brakes put in their place';
+    throw new cli.UsageError(`--emergency-brake: --optimizer ${a.optimizer} ${why}`);
+  }
   return {
     optimizer: a.optimizer,
     fresh: a.fresh,

@@ -11,7 +11,7 @@ const simulation = require('../simulation.js');
 const race = require('../city/race.js');
 const storage = require('../page/storage.js');
 const settings = require('../page/settings.js');
-const { straightRoad, constantBrain, PLUS_MAP } = require('./helpers.js');
+const { straightRoad, constantBrain, PLUS_MAP, trainWith, refusedOptimizers } = require('./helpers.js');
 
 const BLOCK = { along: 600, w: 80, h: 20 }; // across the whole 1-lane road, its near face 390 px ahead
 
@@ -121,26 +121,12 @@ test('emergency braking in a race: a racer brakes as its brain file says, beside
 });
 
 test('train.js --emergency-brake writes a brain file that says so; bc and ppo are refused', () => {
-  const fs = require('fs');
-  const os = require('os');
-  const path = require('path');
-  const { spawnSync } = require('child_process');
-  const nodeio = require('../cli/nodeio.js');
-  const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'brake-')), 'b.json');
-  const run = (args) => spawnSync(process.execPath, args, { cwd: path.join(__dirname, '..'), encoding: 'utf8' });
-  const r = run(['cli/train.js', '--emergency-brake', '--tracks', 'oval', '--fresh', '0', '--generations', '1',
-    '--population', '4', '--workers', '1', '--out', out]);
-  assert.equal(r.status, 0, r.stderr);
-  const b = nodeio.readBrain(out);
+  const { out, brain: b } = trainWith('--emergency-brake');
   assert.deepEqual([b.net.shape, b.meta.sensor.emergencyBrake], [[8, 10, 2], true]);
-  fs.rmSync(out);
-  for (const optimizer of ['bc', 'ppo']) {
-    const args = ['cli/train.js', '--emergency-brake', '--optimizer', optimizer, '--tracks', 'oval', '--out', out];
-    const refused = run(args);
-    assert.notEqual(refused.status, 0);
-    assert.match(refused.stderr, new RegExp(`--emergency-brake: --optimizer ${optimizer} learns from its own`));
-    assert.equal(fs.existsSync(out), false, 'nothing written');
-  }
+  require('fs').rmSync(out);
+  const refused = refusedOptimizers('--emergency-brake', out);
+  for (const optimizer of ['bc', 'ppo'])
+    assert.match(refused[optimizer], new RegExp(`--emergency-brake: --optimizer ${optimizer} learns from its own`));
 });
 
 test('npm run city -- --emergency-brake races its brains with the brakes they were trained with', () => {

@@ -10,7 +10,7 @@ const simulation = require('../simulation.js');
 const race = require('../city/race.js');
 const storage = require('../page/storage.js');
 const settings = require('../page/settings.js');
-const { straightRoad, constantBrain, PLUS_MAP } = require('./helpers.js');
+const { straightRoad, constantBrain, PLUS_MAP, runCli, trainWith, refusedOptimizers } = require('./helpers.js');
 
 /** The speeds of one car driven `steps` steps by moveCar, its control a read as a target speed. */
 function holding(a, v0, steps) {
@@ -102,27 +102,14 @@ test('cruise in a race: each racer reads its a as its brain file says, beside ra
 });
 
 test('train.js --cruise writes a brain file that says so, which evaluate.js drives with it', () => {
-  const fs = require('fs');
-  const os = require('os');
-  const path = require('path');
-  const { spawnSync } = require('child_process');
-  const nodeio = require('../cli/nodeio.js');
-  const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'cruise-')), 'b.json');
-  const run = (args) => spawnSync(process.execPath, args, { cwd: path.join(__dirname, '..'), encoding: 'utf8' });
-  const r = run(['cli/train.js', '--cruise', '--tracks', 'oval', '--fresh', '0', '--generations', '1',
-    '--population', '4', '--workers', '1', '--out', out]);
-  assert.equal(r.status, 0, r.stderr);
-  const b = nodeio.readBrain(out);
+  const { out, brain: b } = trainWith('--cruise');
   assert.deepEqual([b.net.shape, b.meta.sensor.cruise], [[8, 10, 2], true]);
-  const e = run(['cli/evaluate.js', '--brain', out, '--tracks', 'test:2', '--json']);
+  const e = runCli(['cli/evaluate.js', '--brain', out, '--tracks', 'test:2', '--json']);
   assert.equal(e.status, 0, e.stderr);
-  fs.rmSync(out);
-  for (const optimizer of ['bc', 'ppo']) {
-    const refused = run(['cli/train.js', '--cruise', '--optimizer', optimizer, '--tracks', 'oval', '--out', out]);
-    assert.notEqual(refused.status, 0);
-    assert.match(refused.stderr, new RegExp(`--cruise: --optimizer ${optimizer} learns the paper's throttle`));
-    assert.equal(fs.existsSync(out), false, 'nothing written');
-  }
+  require('fs').rmSync(out);
+  const refused = refusedOptimizers('--cruise', out);
+  for (const optimizer of ['bc', 'ppo'])
+    assert.match(refused[optimizer], new RegExp(`--cruise: --optimizer ${optimizer} learns the paper's throttle`));
 });
 
 test('npm run city -- --cruise races its brains with the throttle they were trained with', () => {

@@ -1,5 +1,9 @@
 'use strict';
 // Small hand-built worlds for the tests.
+const assert = require('node:assert/strict');
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
 const road = require('../road.js');
 
 /** A straight open road going up from (0, 0), width w, with optional traffic and obstacles. */
@@ -98,4 +102,44 @@ async function quietMain(main, argv) {
   }
 }
 
-module.exports = { straightRoad, PLUS_MAP, constantBrain, constantDriver, bothWays, quietMain };
+/** A script of this repository (args after node) run in a child process: spawnSync's result. */
+function runCli(args) {
+  const { spawnSync } = require('child_process');
+  return spawnSync(process.execPath, args, { cwd: path.join(__dirname, '..'), encoding: 'utf8' });
+}
+
+/** train.js with an opt-in flag (--cruise, --emergency-brake): one generation of 4 cars on the oval,
+ * written to a fresh temporary file. Asserts the run succeeded; returns the file and its brain. */
+function trainWith(flag) {
+  const nodeio = require('../cli/nodeio.js');
+  const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'opt-in-')), 'b.json');
+  const r = runCli(['cli/train.js', flag, '--tracks', 'oval', '--fresh', '0', '--generations', '1',
+    '--population', '4', '--workers', '1', '--out', out]);
+  assert.equal(r.status, 0, r.stderr);
+  return { out, brain: nodeio.readBrain(out) };
+}
+
+/** train.js with `flag` and --optimizer bc, then ppo, into out (which must not exist): asserts each
+ * is refused without writing it; returns their error output, { bc, ppo }. */
+function refusedOptimizers(flag, out) {
+  const stderr = {};
+  for (const optimizer of ['bc', 'ppo']) {
+    const refused = runCli(['cli/train.js', flag, '--optimizer', optimizer, '--tracks', 'oval', '--out', out]);
+    assert.notEqual(refused.status, 0);
+    assert.equal(fs.existsSync(out), false, 'nothing written');
+    stderr[optimizer] = refused.stderr;
+  }
+  return stderr;
+}
+
+module.exports = {
+  straightRoad,
+  PLUS_MAP,
+  constantBrain,
+  constantDriver,
+  bothWays,
+  quietMain,
+  runCli,
+  trainWith,
+  refusedOptimizers,
+};

@@ -16,7 +16,8 @@
   'use strict';
 
   const DEFAULTS = Object.freeze({
-    stallSteps: 300, // steps (5 s) without a new checkpoint before a car is timed out
+    // steps (5 s) without a new checkpoint, or on a city route a gate spacing of progress, before a car is timed out
+    stallSteps: 300,
     budgetFactor: 2.5, // step budget = budgetFactor × route length / top speed + budgetExtraSteps
     budgetExtraSteps: 300, // steps added to every budget (5 s)
     dropoutP: 0, // hidden-unit dropout while driving (training sets 0.2, Section 3.B)
@@ -76,6 +77,7 @@
       steps: new Int32Array(count),
       violations: new Int32Array(count),
       sinceCheckpoint: new Int32Array(count),
+      stallFrom: new Float64Array(count), // route progress when the stall clock last restarted, px
       progress: new Float64Array(count), // high-water mark of route progress, px
       disciplined: new Float64Array(count), // D: route progress gained on steps without a violation, px
       odometer: new Float64Array(count), // px actually driven

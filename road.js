@@ -125,6 +125,7 @@
       totalCheckpoints: r.totalCheckpoints,
       laps: r.laps,
       gateSkip: r.gateSkip,
+      gateSpacing: r.gateSpacing,
       routeLengthPx: r.routeLengthPx,
       startAlong: r.startAlong,
       start: r.start,
@@ -179,6 +180,7 @@
       totalCheckpoints,
       laps,
       gateSkip: city ? 1 : 0, // a city car may also cross the gate after the next one (then both count)
+      gateSpacing: gp.gap, // px between gates before a city route drops those in junction zones
       routeLengthPx,
       startAlong: s0,
       start: startPose,

@@ -32,6 +32,7 @@
     ep.steps[i] = 0;
     ep.violations[i] = 0;
     ep.sinceCheckpoint[i] = 0;
+    ep.stallFrom[i] = 0;
     ep.progress[i] = 0;
     for (let k = 0; k < sensor.ROUTE_AHEAD_PX.length; k++) ep.routeHint[i * sensor.ROUTE_AHEAD_PX.length + k] = 0;
     ep.disciplined[i] = 0;
@@ -166,6 +167,14 @@
     if (s > ep.progress[i]) {
       if (!violating) ep.disciplined[i] += s - ep.progress[i];
       ep.progress[i] = s;
+    }
+    // The stall clock restarts at a checkpoint. A city route has no gate in a junction zone, so two checkpoints
+    // can lie up to 6 spacings apart there: the clock also restarts once the car has gained a gate spacing of
+    // progress, so that a car following a slow one through a junction is not timed out as stalled.
+    if (passed) ep.stallFrom[i] = ep.progress[i];
+    else if (rd.gateAt !== null && ep.progress[i] - ep.stallFrom[i] >= rd.gateSpacing) {
+      ep.sinceCheckpoint[i] = 0;
+      ep.stallFrom[i] = ep.progress[i];
     }
   }
 

@@ -5,6 +5,7 @@ const path = require('path');
 const { execFileSync } = require('child_process');
 const graphlib = require('../city/graph.js');
 const road = require('../road.js');
+const car = require('../car.js');
 const simulation = require('../simulation.js');
 const fitness = require('../fitness.js');
 const network = require('../network.js');
@@ -383,4 +384,31 @@ test('cars learn to drive a Helsinki route from a brain evolved on the oval (cur
   simulation.resetEpisode(ep, trainer.finalBest(city).genome, [0]);
   const m = metrics.runAndMeasure(ep)[0];
   assert.equal(m.status, 'finished', 'the saved brain drives the route to its destination');
+});
+
+test('a car that keeps moving through a junction zone, whose gates are dropped, is not timed out as stalled', () => {
+  // the zone round the junction drops the gates within 72 px of it (cityroad.js zoneMarginPx), so two
+  // checkpoints lie 3 spacings apart: 600 steps at 0.5 px/step, beyond the 300-step stall limit
+  const rd = road.buildRoad(plus(), 'plus.json');
+  const gaps = Array.from(rd.gateLen.slice(0, rd.gateCount - 1));
+  assert.ok(Math.max(...gaps) > 300 && Math.min(...gaps) < 102, `gaps ${gaps}`);
+  const drive = (speedShare) => {
+    const ep = simulation.createEpisode(rd, { count: 1, stallSteps: 300, maxSteps: 20000 });
+    simulation.resetEpisode(ep, new Float64Array(ep.net.size), [1]);
+    ep.overrideIndex = 0;
+    ep.override[1] = 0; // the route runs straight north
+    while (ep.running > 0) {
+      ep.override[0] = speedShare;
+      car.holdSpeed(ep.cars, 0, ep.override, 0, ep.spec);
+      simulation.stepEpisode(ep);
+    }
+    return ep;
+  };
+  const slow = drive(0.5 / 3);
+  const ended = `ended ${car.statusName(slow.status[0])} at ${slow.progress[0]} px`;
+  assert.equal(slow.status[0], simulation.STATUS.FINISHED, ended);
+  assert.ok(slow.steps[0] > 3000, `${slow.steps[0]} steps: it drove at 0.5 px/step`);
+  const parked = drive(0);
+  assert.equal(parked.status[0], simulation.STATUS.TIMEOUT, 'a car that stands still is still timed out');
+  assert.equal(parked.steps[0], 300);
 });

@@ -32,29 +32,39 @@ function straightRoad(extra) {
   );
 }
 
-/** A plus-shaped map (centre 0; arms north 1, east 2, south 3, west 4), 2 lanes, 120 px wide; its
- * route from the south arm to the north. */
-const PLUS_MAP = Object.freeze({
-  format: 'neuroevo-track',
-  version: 1,
-  name: 'plus',
-  graph: {
-    nodes: [
-      [0, 0],
-      [0, -1500],
-      [1500, 0],
-      [0, 1500],
-      [-1500, 0],
-    ],
-    edges: [
-      { a: 3, b: 0, width: 120, lanes: 2 },
-      { a: 0, b: 1, width: 120, lanes: 2 },
-      { a: 0, b: 2, width: 120, lanes: 2 },
-      { a: 4, b: 0, width: 120, lanes: 2 },
-    ],
-  },
-  route: { from: 3, to: 1 },
-});
+/** A plus-shaped city track: centre 0, arms north 1, east 2, south 3, west 4, each `arm` px long, 2 lanes
+ * 120 px wide but the east arm, which is `east` (an edge's fields without a and b); its route runs from the
+ * south arm to the north. */
+function plusTrack(arm, east) {
+  return {
+    format: 'neuroevo-track',
+    version: 1,
+    name: 'plus',
+    graph: {
+      nodes: [
+        [0, 0],
+        [0, -arm],
+        [arm, 0],
+        [0, arm],
+        [-arm, 0],
+      ],
+      edges: [
+        { a: 3, b: 0, width: 120, lanes: 2 },
+        { a: 0, b: 1, width: 120, lanes: 2 },
+        Object.assign({ a: 0, b: 2 }, east),
+        { a: 4, b: 0, width: 120, lanes: 2 },
+      ],
+    },
+    route: { from: 3, to: 1 },
+  };
+}
+
+/** The plus with 1500 px arms, all alike. */
+const PLUS_MAP = Object.freeze(plusTrack(1500, { width: 120, lanes: 2 }));
+
+/** The plus with 900 px arms, the east one a one-way street out of the centre, 80 px wide; extra: fields to
+ * replace. */
+const cityPlus = (extra) => Object.assign(plusTrack(900, { width: 80, lanes: 1, oneway: true }), extra || {});
 
 /** An [8-10-2] brain that ignores its rays: throttle tanh(accel), steering tanh(steer). */
 function constantBrain(accel, steer) {
@@ -135,6 +145,7 @@ function refusedOptimizers(flag, out) {
 module.exports = {
   straightRoad,
   PLUS_MAP,
+  cityPlus,
   constantBrain,
   constantDriver,
   bothWays,

@@ -3,7 +3,7 @@
  * machine's limit. Sections (--only picks some):
  *   throughput  car-steps/s per scenario on one thread, heap growth and GC count (no allocation)
  *   scaling     the same scenes on 1 worker thread and split over 2 running at once (fresh
- *               isolates every round, median of --runs rounds), and the ratio
+ *               isolates every round, rounds of --scaling-steps), and the median ratio with its range
  *   protocol    the paper protocol, 150 cars × 75 generations on the paper's four tracks, and npm
  *               run train's default job (those and 8 fresh circuits a generation), through train.js
  *               with 1 and with 2 workers: wall time and peak RSS
@@ -34,9 +34,17 @@ const SPEC = [
   { name: 'warmup', type: 'int', def: 1000, min: 0, help: 'untimed steps first (lets the JIT settle)' },
   { name: 'runs', type: 'int', def: 5, min: 1, help: 'timed runs per scenario; the median is reported' },
   {
+    name: 'scaling-steps',
+    type: 'int',
+    def: 5000,
+    min: 1,
+    help: 'timed steps per scaling round: a round of 1000 (25–60 ms) times the fresh isolates, not the step',
+  },
+  { name: 'scaling-warmup', type: 'int', def: 2000, min: 0, help: 'untimed steps in each isolate of a scaling round' },
+  {
     name: 'tracks',
     type: 'string',
-    def: 'highway,oval,scurves,hairpins,obstacles,helsinki',
+    def: 'highway,oval,scurves,hairpins,obstacles,helsinki,kamppi',
     help: 'scenarios (track names or files; helsinki is the city map, 5,000+ border segments)',
   },
   { name: 'workers', type: 'int', def: 2, min: 2, help: 'worker threads for the scaling and parallel protocol runs' },
@@ -80,7 +88,10 @@ async function main(argv) {
     node: process.version,
     platform: `${os.platform()} ${os.arch()}`,
   };
-  const out = { machine, options: { cars: a.cars, steps: a.steps, runs: a.runs, seed: a.seed, workers: a.workers } };
+  const options = { cars: a.cars, steps: a.steps, runs: a.runs, seed: a.seed, workers: a.workers };
+  options.scalingSteps = a['scaling-steps'];
+  options.scalingWarmup = a['scaling-warmup'];
+  const out = { machine, options };
   const where = `${machine.date} · ${machine.cpu} (${machine.cores} cores) · Node ${machine.node}`;
   const medianOf = only.some((s) => s !== 'ab') ? `, median of ${a.runs}` : '';
   say(a, `${where} · ${a.cars} cars × ${a.steps} steps${medianOf}\n`);
@@ -98,8 +109,12 @@ async function throughputSection(a, tracks, only, out) {
   const withScaling = only.includes('scaling');
   out.throughput = [];
   if (withScaling) out.scaling = [];
-  const scalingHead = `   1 worker car-steps/s  ${a.workers} workers car-steps/s  scaling`;
+  const scalingHead = `   1 worker car-steps/s  ${a.workers} workers car-steps/s  scaling (range)`;
   const head = '\nscenario    segments  traffic  1 thread car-steps/s  heap Δ (bytes)  GCs';
+  if (withScaling) {
+    const rounds = `${a['scaling-steps']} timed steps after ${a['scaling-warmup']} untimed, fresh isolates each round`;
+    say(a, `scaling: ${a.runs} rounds of 1 worker and of ${a.workers}, ${rounds}\n`);
+  }
   say(a, `${head}${withScaling ? scalingHead : ''}\n`);
   for (const t of tracks) {
     const r = await throughput(t, a);
@@ -115,16 +130,17 @@ async function throughputSection(a, tracks, only, out) {
     if (withScaling) {
       const s = await scaling(t, a.workers, a);
       out.scaling.push(s);
-      line += `   ${row([[fmt(s.oneWorkerCarStepsPerSec), 19], [fmt(s.carStepsPerSec), 20]])}  ${s.ratio.toFixed(2)}×`;
+      const ratio = `${s.ratio.toFixed(2)}× (${s.ratioLow.toFixed(2)}–${s.ratioHigh.toFixed(2)})`;
+      line += `   ${row([[fmt(s.oneWorkerCarStepsPerSec), 19], [fmt(s.carStepsPerSec), 20]])}  ${ratio}`;
     }
     say(a, line + '\n');
   }
   const rate = (name) => (out.throughput.find((r) => r.track === name) || {}).carStepsPerSec;
   for (const r of out.throughput) {
-    if (r.track === 'highway' || !rate('highway') || r.borderSegments < 1000) continue; // the city scenarios
+    if (!r.city || !rate('highway')) continue; // the city maps, against issue 18's aim
     r.shareOfHighway = +(r.carStepsPerSec / rate('highway')).toFixed(3);
     const share = `${(100 * r.shareOfHighway).toFixed(0)} % of highway's car-steps/s`;
-    say(a, `${r.track}: ${r.borderSegments} segments at ${share} (aim: at least 50 %)\n`);
+    say(a, `${r.track}: ${r.borderSegments} segments at ${share} (aim: at least 70 %)\n`);
   }
 }
 

@@ -1,5 +1,8 @@
 /* bench/scaling.js — the same scene split over W worker threads running at once (each takes
- * cars/W cars), started together; total car-steps over the wall time. Node-only.
+ * cars/W cars), started together; total car-steps over the wall time. A round is long
+ * (--scaling-steps, 5000 steps: 0.25–0.45 s) and each isolate warms up for --scaling-warmup
+ * (2000): rounds of 1000 steps lasted 25–60 ms, and in some of them one of two fresh isolates ran
+ * 20–40 % slow, so the same code measured 1.44–2.04× from run to run (docs/speed.md). Node-only.
  */
 'use strict';
 const { Worker, isMainThread, parentPort, workerData } = require('worker_threads');
@@ -43,8 +46,8 @@ async function oneRound(track, W, a) {
           cars: Math.min(per, a.cars - k * per),
           seed: a.seed,
           skip: k * per,
-          warmup: a.warmup,
-          steps: a.steps,
+          warmup: a['scaling-warmup'],
+          steps: a['scaling-steps'],
         },
       }),
     );
@@ -63,23 +66,27 @@ async function oneRound(track, W, a) {
   return rate;
 }
 
-/** Median car-steps/s on 1 and on W workers (each round in fresh isolates), and the ratio. */
+/** Median car-steps/s on 1 and on W workers (each round in fresh isolates), and the ratio: the
+ * median of the rounds' own ratios, each W-worker round over the 1-worker round just before it,
+ * with their range (a slow spell of this machine's second core shows as a low end, not a median). */
 async function scaling(track, W, a) {
   const one = [];
   const many = [];
+  const ratios = [];
   for (let r = 0; r < a.runs; r++) {
     one.push(await oneRound(track, 1, a));
     many.push(await oneRound(track, W, a));
+    ratios.push(many[r] / one[r]);
   }
-  const median = (v) => v.sort((x, y) => x - y)[Math.floor(v.length / 2)];
-  const r1 = median(one);
-  const rw = median(many);
+  const median = (v) => v.slice().sort((x, y) => x - y)[Math.floor(v.length / 2)];
   return {
     track,
     workers: W,
-    oneWorkerCarStepsPerSec: Math.round(r1),
-    carStepsPerSec: Math.round(rw),
-    ratio: +(rw / r1).toFixed(2),
+    oneWorkerCarStepsPerSec: Math.round(median(one)),
+    carStepsPerSec: Math.round(median(many)),
+    ratio: +median(ratios).toFixed(2),
+    ratioLow: +Math.min(...ratios).toFixed(2),
+    ratioHigh: +Math.max(...ratios).toFixed(2),
   };
 }
 

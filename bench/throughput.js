@@ -45,6 +45,7 @@ async function throughput(track, a) {
     steps: a.steps,
     borderSegments: scene.rd.segs.length / 4,
     traffic: scene.rd.traffic.length,
+    city: !!scene.rd.city,
     carStepsPerSec: Math.round(rates[Math.floor(rates.length / 2)]),
     bestCarStepsPerSec: Math.round(rates[rates.length - 1]),
     heapDeltaBytes: heapDelta,

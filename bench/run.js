@@ -88,9 +88,15 @@ async function main(argv) {
     node: process.version,
     platform: `${os.platform()} ${os.arch()}`,
   };
-  const options = { cars: a.cars, steps: a.steps, runs: a.runs, seed: a.seed, workers: a.workers };
-  options.scalingSteps = a['scaling-steps'];
-  options.scalingWarmup = a['scaling-warmup'];
+  const options = {
+    cars: a.cars,
+    steps: a.steps,
+    runs: a.runs,
+    seed: a.seed,
+    workers: a.workers,
+    scalingSteps: a['scaling-steps'],
+    scalingWarmup: a['scaling-warmup'],
+  };
   const out = { machine, options };
   const where = `${machine.date} · ${machine.cpu} (${machine.cores} cores) · Node ${machine.node}`;
   const medianOf = only.some((s) => s !== 'ab') ? `, median of ${a.runs}` : '';

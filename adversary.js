@@ -66,6 +66,8 @@
       w: new Float64Array(n),
       corners: new Float64Array(n * 8),
       triggered: new Uint8Array(n), // triggered: the behaviour fired at least once this episode
+      restarted: new Uint8Array(n), // 1: it started its path again this step (traffic.js updateGhosts)
+      anyRestart: 0,
       tmp: new Float64Array(5),
       time: 0,
     };
@@ -79,6 +81,8 @@
 
   function resetAdversaries(a) {
     a.time = 0;
+    a.restarted.fill(0);
+    a.anyRestart = 0;
     for (let i = 0; i < a.cars; i++) {
       for (let j = 0; j < a.per; j++) {
         const k = i * a.per + j;
@@ -157,6 +161,10 @@
   /** One fixed timestep: each running car's adversaries react to it, advance and are placed. */
   function stepAdversaries(a, cars, status) {
     a.time++;
+    if (a.anyRestart) {
+      a.restarted.fill(0);
+      a.anyRestart = 0;
+    }
     for (let i = 0; i < a.cars; i++) {
       if (status[i] !== car.STATUS.RUNNING) continue; // the car's episode is over: its adversaries wait
       const cx = cars.x[i];
@@ -170,6 +178,8 @@
           if (a.loop[j]) {
             a.along[k] = 0;
             a.hint[k] = 0;
+            a.restarted[k] = 1;
+            a.anyRestart = 1;
           } else a.along[k] = p.length;
         }
         place(a, k, j);

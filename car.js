@@ -221,7 +221,8 @@
     return hit !== HIT.NONE ? hit : hitVehicle(cars, i, world, spec);
   }
 
-  /** Car i against the traffic, its own adversaries and (a real race) the other racers: a HIT. */
+  /** Car i against the traffic, its own adversaries (but its ghosts: traffic.js updateGhosts) and (a real
+   * race) the other racers: a HIT. */
   function hitVehicle(cars, i, world, spec) {
     const x = cars.x[i];
     const y = cars.y[i];
@@ -233,10 +234,12 @@
     const tc = world.trafficCorners;
     const reach = spec.radius + world.trafficRadius;
     const reach2 = reach * reach;
+    const ghost = world.ghost; // a vehicle that started its path again next to the car is not there for it
     for (let k = 0; k < tn; k++) {
       const dx = tx[k] - x;
       const dy = ty[k] - y;
-      if (dx * dx + dy * dy <= reach2 && utils.polysIntersect(body, o, 8, tc, k * 8, 8)) return HIT.TRAFFIC;
+      if (!(dx * dx + dy * dy <= reach2) || ghost[i * tn + k] === 1) continue;
+      if (utils.polysIntersect(body, o, 8, tc, k * 8, 8)) return HIT.TRAFFIC;
     }
     const per = world.advPer;
     const ax = world.advX;
@@ -245,8 +248,8 @@
     for (let j = 0; j < per; j++) {
       const dx = ax[a0 + j] - x;
       const dy = ay[a0 + j] - y;
-      if (dx * dx + dy * dy <= reach2 && utils.polysIntersect(body, o, 8, world.advCorners, (a0 + j) * 8, 8))
-        return HIT.ADVERSARY;
+      if (!(dx * dx + dy * dy <= reach2) || world.advGhost[a0 + j] === 1) continue;
+      if (utils.polysIntersect(body, o, 8, world.advCorners, (a0 + j) * 8, 8)) return HIT.ADVERSARY;
     }
     return world.peerSolid ? hitRacer(cars, i, world, spec) : HIT.NONE;
   }

@@ -146,6 +146,10 @@
       advX: adv.x,
       advY: adv.y,
       advCorners: adv.corners, // car i meets adversaries i·advPer …
+      // vehicles that started their paths again next to a car: not there for it (traffic.js updateGhosts)
+      ghost: new Uint8Array(status.length * tr.count), // car i, traffic k: i × trafficCount + k
+      advGhost: new Uint8Array(status.length * adv.per), // car i, its adversary j: i × advPer + j
+      ghosts: 0, // how many pairs are ghosts now
       // a real race (city/race.js): the cars are solid to each other and seen by each other's rays
       peerSolid: opts.solidCars ? 1 : 0,
       peerCount: status.length,

@@ -73,7 +73,8 @@
       rel[w + 3] = vy;
       cand[m++] = seg;
     }
-    // Broad phase 3: traffic within reach of the rays.
+    // Broad phase 3: traffic within reach of the rays, but for the ghosts of this car (a vehicle
+    // that started its path again next to it: traffic.js updateGhosts).
     const tn = world.trafficCount;
     const tx = world.trafficX;
     const ty = world.trafficY;
@@ -81,20 +82,23 @@
     const reach2 = reach * reach;
     let near = 0;
     const nearList = world.nearTraffic;
+    const ghost = world.ghost;
+    const g0 = i * tn;
     for (let k = 0; k < tn; k++) {
       const dx = tx[k] - x;
       const dy = ty[k] - y;
-      if (dx * dx + dy * dy <= reach2) nearList[near++] = k;
+      if (dx * dx + dy * dy <= reach2 && ghost[g0 + k] === 0) nearList[near++] = k;
     }
     // This car's own adversaries (adversary.js), listed after the shared traffic as tn + j.
     const per = world.advPer;
     const ax = world.advX;
     const ay = world.advY;
+    const advGhost = world.advGhost;
     const a0 = i * per;
     for (let j = 0; j < per; j++) {
       const dx = ax[a0 + j] - x;
       const dy = ay[a0 + j] - y;
-      if (dx * dx + dy * dy <= reach2) nearList[near++] = tn + j;
+      if (dx * dx + dy * dy <= reach2 && advGhost[a0 + j] === 0) nearList[near++] = tn + j;
     }
     // Solid racers (a real race, city/race.js): the other cars still driving, listed as tn + per + j.
     const pBase = tn + per;

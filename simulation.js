@@ -62,14 +62,17 @@
     }
     traffic.resetTraffic(ep.traffic, ep.road);
     adversary.resetAdversaries(ep.adversaries);
+    traffic.clearGhosts(ep.world);
     ep.time = 0;
     ep.running = ep.count;
   }
 
   function endCar(ep, i, status) {
     ep.status[i] = status;
-    if (ep.respawn) resetCar(ep, i);
-    else ep.running--;
+    if (ep.respawn) {
+      resetCar(ep, i);
+      traffic.clearGhosts(ep.world, i);
+    } else ep.running--;
   }
 
   /** After car i moved, on a road with obstacles or vehicles: a near miss is a step in which a ray
@@ -295,6 +298,7 @@
     const hits = ep.hits;
     traffic.stepTraffic(ep.traffic, rd);
     if (ep.adversaries.per) adversary.stepAdversaries(ep.adversaries, cars, status);
+    traffic.updateGhosts(world, ep.traffic, ep.adversaries, cars, status);
     for (let i = 0; i < n; i++)
       // sense
       if (status[i] === STATUS.RUNNING) {

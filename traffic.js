@@ -2,7 +2,8 @@
  * along a path of their own (city tracks: a route over the road graph, started again at its end).
  * Owns: traffic state in typed arrays, its step and its corners. Must not import anything but
  * roadpath; never touches the browser. Traffic is shared by all cars of a population
- * (the evolving cars do not collide with each other, as in the classic course).
+ * (the evolving cars do not collide with each other, as in the classic course). Also owns the rule
+ * for a vehicle that starts its path again next to a car: for that car it is not there (updateGhosts).
  */
 (typeof module === 'object' ? require('./define.js')(module) : define)('traffic', ['roadpath'], function (roadpath) {
   'use strict';
@@ -30,6 +31,8 @@
       ty: new Float64Array(n),
       w: new Float64Array(n),
       tmp: new Float64Array(5),
+      restarted: new Uint8Array(n), // 1: car k started its path again this step (updateGhosts reads it)
+      anyRestart: 0,
     };
     resetTraffic(t, rd);
     return t;
@@ -73,6 +76,8 @@
   }
 
   function resetTraffic(t, rd) {
+    t.restarted.fill(0);
+    t.anyRestart = 0;
     for (let k = 0; k < t.count; k++) {
       const spec = t.specs[k];
       t.along[k] = spec.along;
@@ -86,6 +91,10 @@
   /** One fixed timestep: each traffic car advances speed px along its lane (an open road's
    * traffic stops at the road's end; a looping one starts its path again). */
   function stepTraffic(t, rd) {
+    if (t.anyRestart) {
+      t.restarted.fill(0);
+      t.anyRestart = 0;
+    }
     for (let k = 0; k < t.count; k++) {
       const p = t.paths[k];
       t.along[k] += t.speed[k];
@@ -93,11 +102,71 @@
         if (t.loop[k]) {
           t.along[k] = 0;
           t.hint[k] = 0;
+          t.restarted[k] = 1;
+          t.anyRestart = 1;
         } else t.along[k] = p.length;
       }
       place(t, rd, k);
     }
   }
 
-  return { createTraffic, resetTraffic, stepTraffic, placeOnPath };
+  // A looping vehicle (city traffic, adversaries, traffic that yields) that starts its path again
+  // jumps to the path's start, wherever the cars are. Landing on a car, or this near one, it would
+  // be a crash no driver could avoid: the bodies touch below 58 px, a car at top speed needs 18 px
+  // to stop, and a vehicle closes up to 2 px a step. So for each car it lands this near to, it is not
+  // there (neither seen nor hit) until the two are farther apart than this.
+  const RESTART_CLEAR_PX = 100;
+
+  /** After the traffic (stepTraffic) and the adversaries (adversary.js stepAdversaries) moved: the
+   * vehicles that started their paths again within RESTART_CLEAR_PX of a running car become ghosts
+   * to that car (world.ghost[i × traffic + k], world.advGhost[i × per + j]: 1), and a ghost pair
+   * farther apart than that is one no longer. world.ghosts counts the pairs, so a step with none and
+   * no restart costs one test. tr and adv: the episode's traffic and adversaries. */
+  function updateGhosts(world, tr, adv, cars, status) {
+    if (tr.anyRestart === 0 && adv.anyRestart === 0 && world.ghosts === 0) return;
+    const D2 = RESTART_CLEAR_PX * RESTART_CLEAR_PX;
+    const tn = tr.count;
+    const per = adv.per;
+    for (let i = 0; i < status.length; i++) {
+      if (status[i] !== 0) continue; // 0: car.STATUS.RUNNING
+      const x = cars.x[i];
+      const y = cars.y[i];
+      for (let k = 0; k < tn; k++) {
+        const near = (tr.x[k] - x) ** 2 + (tr.y[k] - y) ** 2 < D2;
+        world.ghosts += ghostPair(world.ghost, i * tn + k, tr.restarted[k], near);
+      }
+      for (let k = i * per; k < (i + 1) * per; k++) {
+        const near = (adv.x[k] - x) ** 2 + (adv.y[k] - y) ** 2 < D2;
+        world.ghosts += ghostPair(world.advGhost, k, adv.restarted[k], near);
+      }
+    }
+  }
+
+  /** One car–vehicle pair of updateGhosts: returns the change in the count of ghost pairs. */
+  function ghostPair(flags, k, restarted, near) {
+    if (flags[k] === 0) {
+      if (restarted === 0 || !near) return 0;
+      flags[k] = 1;
+      return 1;
+    }
+    if (near) return 0;
+    flags[k] = 0;
+    return -1;
+  }
+
+  /** No ghosts: a new episode (all cars), or car i started again (a bench scene's respawn). */
+  function clearGhosts(world, i) {
+    const tn = world.trafficCount;
+    const per = world.advPer;
+    const from = i === undefined ? 0 : i;
+    const to = i === undefined ? world.peerCount : i + 1;
+    for (let c = from; c < to; c++) {
+      for (let k = c * tn; k < (c + 1) * tn; k++) world.ghosts -= world.ghost[k];
+      for (let k = c * per; k < (c + 1) * per; k++) world.ghosts -= world.advGhost[k];
+      world.ghost.fill(0, c * tn, (c + 1) * tn);
+      world.advGhost.fill(0, c * per, (c + 1) * per);
+    }
+  }
+
+  return { RESTART_CLEAR_PX, createTraffic, resetTraffic, stepTraffic, placeOnPath, updateGhosts, clearGhosts };
 });

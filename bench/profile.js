@@ -27,6 +27,7 @@ function phasedStep(ep, t) {
   let b;
   traffic.stepTraffic(ep.traffic, ep.road);
   if (ep.adversaries.per) adversary.stepAdversaries(ep.adversaries, cars, st);
+  traffic.updateGhosts(ep.world, ep.traffic, ep.adversaries, cars, st);
   for (let i = 0; i < n; i++) {
     if (st[i] !== 0) continue;
     tests += raycast.castRays(ep.sensor, ep.world, cars, i, ep.readings, i * nr, ep.dists, ep.rayKinds);

@@ -167,7 +167,7 @@
     drawHeat(ctx, scene.heat);
     drawGates(ctx, rd, ep, focus, px);
     drawObstacles(ctx, rd);
-    drawTraffic(ctx, ep.traffic);
+    drawTraffic(ctx, ep, focus);
     drawAdversaries(ctx, ep, focus);
     if (scene.racers) drawRacers(ctx, ep, scene.racers, focus, px);
     else {
@@ -238,11 +238,20 @@
     }
   }
 
-  function drawTraffic(ctx, t) {
+  /** The traffic; a vehicle that is a ghost to the followed car (it started its path again next to
+   * it: traffic.js updateGhosts) faded, as that car neither sees nor meets it. */
+  function drawTraffic(ctx, ep, focus) {
+    const t = ep.traffic;
+    const ghost = ep.world.ghost;
+    const isGhost = (k) => focus >= 0 && ghost[focus * t.count + k] === 1;
     ctx.fillStyle = COLORS.traffic;
-    ctx.beginPath();
-    for (let k = 0; k < t.count; k++) quad(ctx, t.corners, k * 8);
-    ctx.fill();
+    for (const faded of [false, true]) {
+      ctx.globalAlpha = faded ? 0.3 : 1;
+      ctx.beginPath();
+      for (let k = 0; k < t.count; k++) if (isGhost(k) === faded) quad(ctx, t.corners, k * 8);
+      ctx.fill();
+    }
+    ctx.globalAlpha = 1;
   }
 
   /** Adds the quadrilateral of 4 corners (x, y each) at c[o ..] to the current path. */
@@ -259,9 +268,14 @@
     const a = ep.adversaries;
     if (!a || !a.per || focus < 0) return;
     ctx.fillStyle = COLORS.adversary;
-    ctx.beginPath();
-    for (let j = 0; j < a.per; j++) quad(ctx, a.corners, (focus * a.per + j) * 8);
-    ctx.fill();
+    for (const faded of [0, 1]) {
+      ctx.globalAlpha = faded ? 0.3 : 1; // a ghost to it faded, as in drawTraffic
+      ctx.beginPath();
+      for (let j = 0; j < a.per; j++)
+        if (ep.world.advGhost[focus * a.per + j] === faded) quad(ctx, a.corners, (focus * a.per + j) * 8);
+      ctx.fill();
+    }
+    ctx.globalAlpha = 1;
   }
 
   /** Race mode: every racer in its colour, the followed one with its rays. */

@@ -135,10 +135,11 @@
 
   /** Where each other vehicle will be: its centre (xs, ys) and forward axis (hx, hy: its lane's
    * tangent) after each of steps 1 … H, for the traffic (exact) and the adversaries of car i (at
-   * their present speed). */
+   * their present speed); ghost: it is not there for car i (traffic.js updateGhosts). */
   function predictVehicles(ep, i, H, tmp) {
     const out = [];
-    const add = (v, k, path, loop, speed) => {
+    const w = ep.world;
+    const add = (v, k, path, loop, speed, ghost) => {
       const xs = new Float64Array(H);
       const ys = new Float64Array(H);
       const hx = new Float64Array(H);
@@ -153,12 +154,15 @@
         hx[h] = tmp[2];
         hy[h] = tmp[3];
       }
-      out.push({ xs, ys, hx, hy });
+      out.push({ xs, ys, hx, hy, ghost });
     };
     const t = ep.traffic;
-    for (let k = 0; k < t.count; k++) add(t, k, t.paths[k], t.loop[k], t.speed[k]);
+    for (let k = 0; k < t.count; k++) add(t, k, t.paths[k], t.loop[k], t.speed[k], w.ghost[i * t.count + k] === 1);
     const a = ep.adversaries;
-    for (let j = 0; j < a.per; j++) add(a, i * a.per + j, a.paths[j], a.loop[j], a.speed[i * a.per + j]);
+    for (let j = 0; j < a.per; j++) {
+      const k = i * a.per + j;
+      add(a, k, a.paths[j], a.loop[j], a.speed[k], w.advGhost[k] === 1);
+    }
     return out;
   }
 
@@ -216,6 +220,7 @@
       s += v * Math.max(0, fx * tmp[2] + fy * tmp[3]); // progress: the motion along the route
       for (let k = 0; k < plan.vehicles.length; k++) {
         const p = plan.vehicles[k];
+        if (p.ghost) continue;
         // an adversary gets the wider margin, traffic that yields (a route's -y) the traffic's
         const adv = k >= plan.trafficCount && adversary.isHostile(ep.adversaries, k - plan.trafficCount);
         const along = adv ? hlA + grow * moreAlong : hlA;

@@ -48,6 +48,16 @@
     out[3] = a.widthPx / 2;
   }
 
+  /** Is object q (a vehicle) not there for car i, having started its path again next to it (traffic.js
+   * updateGhosts)? Then it is neither met nor charged with a crash. */
+  const isGhost = (rec, i, q) => {
+    const no = rec.ep.road.obstacles.length;
+    if (q < no) return false;
+    const w = rec.ep.world;
+    const tn = rec.ep.traffic.count;
+    return q - no < tn ? w.ghost[i * tn + q - no] === 1 : w.advGhost[i * w.advPer + q - no - tn] === 1;
+  };
+
   /** Is object k one of the car's adversaries (not traffic that yields: adversary.js isHostile)? */
   const isAdversary = (rec, k) => {
     const first = rec.ep.road.obstacles.length + rec.ep.traffic.count;
@@ -107,7 +117,7 @@
     for (let q = 0; q < rec.objects; q++) {
       objectPos(rec, q, pos, i);
       const d = Math.hypot(pos[0] - ep.cars.x[i], pos[1] - ep.cars.y[i]);
-      if (ep.status[i] === S.CRASHED && d < nearestD) {
+      if (ep.status[i] === S.CRASHED && d < nearestD && !isGhost(rec, i, q)) {
         nearestD = d;
         nearest = q;
       }
@@ -124,6 +134,7 @@
     const x = ep.cars.x[i];
     const y = ep.cars.y[i];
     const pos = rec.pos;
+    if (isGhost(rec, i, q)) return;
     objectPos(rec, q, pos, i);
     const d = Math.hypot(pos[0] - x, pos[1] - y);
     if (d > ep.sensor.rayLengthPx + pos[2] || !rayHits(rec, i, q, d, pos[2])) return;

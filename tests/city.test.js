@@ -13,7 +13,8 @@ const nodeio = require('../cli/nodeio.js');
 const trainer = require('../trainer.js');
 const metrics = require('../eval/metrics.js');
 const utils = require('../utils.js');
-const { straightRoad, cityPlus } = require('./helpers.js');
+const car = require('../car.js');
+const { straightRoad, cityPlus, constantBrain } = require('./helpers.js');
 
 test('traffic on a city map follows a route of its own on the right half and starts it again at the end', () => {
   const rd = road.buildRoad(cityPlus({ traffic: [{ from: 4, to: 1, along: 0, speed: 10 }] }), 'plus.json');
@@ -25,6 +26,49 @@ test('traffic on a city map follows a route of its own on the right half and sta
   assert.ok(Math.abs(t.x[0] - 30) < 1e-9 && t.y[0] < 0, `at ${t.x[0]}, ${t.y[0]}`);
   for (let s = 0; s < 90; s++) simulation.stepEpisode(ep); // 1800 px is the end: started again
   assert.ok(t.x[0] < -800, `started again at ${t.x[0]}`);
+});
+
+/** A car of brain genome g on the plus (the route north from the south arm, its start at 30, 860) with one
+ * vehicle on the south arm's northbound lane from node 3 (30, 900) to the centre: 900 px, looping. */
+function restartOnPlus(g, along, extra) {
+  const traffic = [Object.assign({ from: 3, to: 0, along, speed: 10 }, extra)];
+  const rd = road.buildRoad(cityPlus({ traffic }), 'plus.json');
+  const ep = simulation.createEpisode(rd, { count: 1 });
+  simulation.resetEpisode(ep, g, [0]);
+  return ep;
+}
+
+test('a vehicle that starts its path again next to a car is not there for it until they are 100 px apart', () => {
+  for (const extra of [{}, { behaviour: 'yield' }]) {
+    // parked at the start, 40 px ahead of where the vehicle's path starts; it starts again on step 1
+    const ep = restartOnPlus(constantBrain(0, 0), 895, extra);
+    const per = extra.behaviour ? 'advGhost' : 'ghost';
+    simulation.stepEpisode(ep);
+    assert.equal(ep.status[0], simulation.STATUS.RUNNING, `${per}: the car was hit (${ep.endHit[0]})`);
+    assert.equal(ep.world[per][0], 1, `${per}: a ghost to the car`);
+    assert.ok(!ep.rayKinds.includes(3), 'no ray sees it');
+    const changes = []; // [step, ghost or not] whenever it changes
+    for (let was = 1; ep.time < 200 && ep.status[0] === simulation.STATUS.RUNNING; ) {
+      simulation.stepEpisode(ep);
+      if (ep.world[per][0] !== was) changes.push([ep.time, (was = ep.world[per][0])]);
+    }
+    assert.equal(ep.status[0], simulation.STATUS.RUNNING, `${per}: still driving after 200 steps`);
+    if (extra.behaviour) continue; // traffic that yields stops behind the parked car: the pair stays near
+    // 100 px apart after 14 steps at 10 px a step; it starts again once past 900 px, every 91 steps
+    const want = [[15, 0], [92, 1], [106, 0], [183, 1], [197, 0]];
+    assert.deepEqual(changes, want, 'a ghost from each restart until 100 px away');
+  }
+});
+
+test('a vehicle that starts its path again away from the car, or is placed on it, is solid', () => {
+  // full throttle north: 110 px up the road when the vehicle starts again behind it at 10 px a step
+  const far = restartOnPlus(constantBrain(5, 0), 500, {});
+  while (far.status[0] === simulation.STATUS.RUNNING && far.time < 120) simulation.stepEpisode(far);
+  assert.equal(far.endHit[0], car.HIT.TRAFFIC, `ended ${far.status[0]} at step ${far.time}`);
+  assert.ok(far.time > 45 && far.time < 80, `hit from behind after its restart on step 41, at step ${far.time}`);
+  const placed = restartOnPlus(constantBrain(0, 0), 0, {}); // placed 40 px behind the car at the start
+  simulation.stepEpisode(placed);
+  assert.equal(placed.endHit[0], car.HIT.TRAFFIC, 'a vehicle placed on the car is hit: only a restart makes a ghost');
 });
 
 test('near misses count steps with an obstacle or traffic car within nearMissPx of the body along a ray', () => {

@@ -12,7 +12,7 @@ const nodeio = require('../cli/nodeio.js');
 const KINDS = {
   city: {
     prefix: 'city-brain',
-    dir: path.join('reports', 'city'),
+    dir: path.join('reports', 'city-ghostfix'), // trained since the restart fix (docs/city.md)
     out: 'city-brains.js',
     global: 'DEMO_BRAINS',
     shape: '8-10-2',

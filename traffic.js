@@ -132,12 +132,14 @@
       const x = cars.x[i];
       const y = cars.y[i];
       for (let k = 0; k < tn; k++) {
-        const near = (tr.x[k] - x) ** 2 + (tr.y[k] - y) ** 2 < D2;
-        world.ghosts += ghostPair(world.ghost, i * tn + k, tr.restarted[k], near);
+        const dx = tr.x[k] - x;
+        const dy = tr.y[k] - y;
+        world.ghosts += ghostPair(world.ghost, i * tn + k, tr.restarted[k], dx * dx + dy * dy < D2);
       }
       for (let k = i * per; k < (i + 1) * per; k++) {
-        const near = (adv.x[k] - x) ** 2 + (adv.y[k] - y) ** 2 < D2;
-        world.ghosts += ghostPair(world.advGhost, k, adv.restarted[k], near);
+        const dx = adv.x[k] - x;
+        const dy = adv.y[k] - y;
+        world.ghosts += ghostPair(world.advGhost, k, adv.restarted[k], dx * dx + dy * dy < D2);
       }
     }
   }

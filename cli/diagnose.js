@@ -45,7 +45,8 @@ function failureRow(file, r) {
     f(r.bendPx, 0).padStart(6),
     (r.side || '–').padStart(6),
     (h.seen ? `ray ${h.ray} at ${f(h.seenDistPx, 0)} px, ${h.stepsFromSight} steps` : '–') +
-      (h.heading ? `; ${h.heading}, ${h.struck}` : ''),
+      (h.heading ? `; ${h.heading}, ${h.struck}` : '') +
+      (h.barrier ? `; through a barrier ${h.barrier.stepsSince} steps before` : ''),
   ];
   return cells.join(' ');
 }
@@ -65,7 +66,20 @@ function vehicleCrashes(all) {
   const out = ['', `crashes into a vehicle: ${n}`];
   for (const [k, v] of Object.entries(by).sort((x, y) => y[1] - x[1]))
     out.push(`  ${k.padEnd(40)} ${String(v).padStart(5)}  ${pct(v, n).padStart(8)}`);
-  return out;
+  return out.concat(throughBarriers(all, n));
+}
+/** The vehicle crashes whose traffic car came out through a barrier of the corridor (eval/diagnose.js). */
+function throughBarriers(all, n) {
+  const hidden = [];
+  for (const d of all) for (const r of d.runs) if (r.hit && r.hit.barrier) hidden.push(r.hit.barrier.hiddenSteps);
+  if (!hidden.length) return [];
+  hidden.sort((x, y) => x - y);
+  const steps = diagnose.DEFAULTS.barrierWindowSteps;
+  return [
+    `  of which the vehicle came through a corridor barrier in the last ${steps} steps: ${hidden.length}` +
+      `  ${pct(hidden.length, n).padStart(8)}; hidden by a barrier within reach, median ` +
+      `${hidden[hidden.length >> 1]} of those steps`,
+  ];
 }
 
 function main(argv) {

@@ -1,9 +1,9 @@
 /* eval/diagnose.js — why a brain fails: every episode it does not finish, with where and how.
  * Owns: the failure record (what ended the episode, where on the route, the speed and controls at
  * the end, the bend there, the object it hit and when a ray first saw it, the side it left the
- * road; for a vehicle, which way it was going and which of the two drove into the other) and the
- * failure classes a report counts. DOM-free; cli/diagnose.js prints it, and the findings are
- * written down in docs/generalise.md.
+ * road; for a vehicle, which way it was going, which of the two drove into the other, and whether it
+ * came out through a barrier of a city corridor that hid it) and the failure classes a report counts.
+ * DOM-free; cli/diagnose.js prints it, and the findings are written down in docs/generalise.md.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('eval/diagnose', [
   'sensor',
@@ -11,7 +11,8 @@
   'simulation',
   'roadpath',
   'eval/metrics',
-], function (sensor, car, simulation, roadpath, metrics) {
+  'utils',
+], function (sensor, car, simulation, roadpath, metrics, utils) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -22,6 +23,7 @@
     aheadPx: 15, // px: the car's centre this far ahead of a vehicle's, along the car, has the vehicle in front
     recentPx: 250, // route px: an obstacle passed or hit this recently makes an off-road "after an obstacle"
     junctionPx: 60, // px: a failure this near a junction zone of a city route (city/cityroad.js) is "at a junction"
+    barrierWindowSteps: 120, // steps before a crash in which a traffic car's passage through a barrier is told
   });
 
   const S = simulation.STATUS;
@@ -59,10 +61,12 @@
     const rec = metrics.createRecorder(ep);
     const nObj = rec.objects;
     const sight = Array.from({ length: nObj }, () => null); // first sighting in the way: ray, distance
+    const bars = barrierWatch(ep);
     let speedSum = 0;
     while (ep.running > 0 && ep.time < ep.maxSteps) {
       simulation.stepEpisode(ep);
       metrics.observe(rec);
+      if (bars) watchBarriers(ep, bars);
       speedSum += Math.abs(ep.cars.speed[0]);
       for (const q of rec.met[0]) if (!sight[q]) sight[q] = firstRay(ep, rec, q); // the objects met so far
     }
@@ -92,7 +96,7 @@
         return behind > -60 && behind < o.recentPx; // from just ahead of the car to recentPx behind it
       });
     }
-    if (status === S.CRASHED) out.hit = hitRecord(ep, rec, sight, o);
+    if (status === S.CRASHED) out.hit = hitRecord(ep, rec, sight, o, bars);
     out.cause = classify(out, o);
     return out;
   }
@@ -121,14 +125,79 @@
       speed: ep.cars.speed[0] / ep.spec.maxSpeedPx };
   }
 
+  /** A city corridor's barriers (segments of kind 2: road.js) and, per traffic car, the step it last
+   * drove through one and the steps a barrier hid it from car 0 within the rays' reach; null without
+   * barriers or traffic. Traffic keeps to its own streets, through the barriers that close them to the
+   * car (city/cityroutes.js), and a ray stops at a barrier: so such a car is seen only once through. */
+  function barrierWatch(ep) {
+    const rd = ep.road;
+    const list = [];
+    for (let q = 0; q < rd.segKind.length; q++) if (rd.segKind[q] === 2) list.push(q);
+    const n = ep.traffic.count;
+    if (!list.length || !n) return null;
+    const t = ep.traffic;
+    return {
+      list,
+      reachPx: ep.sensor.rayLengthPx + t.radius,
+      px: Float64Array.from(t.x),
+      py: Float64Array.from(t.y),
+      crossedAt: new Int32Array(n).fill(-1),
+      hidden: Array.from({ length: n }, () => []), // the steps it was hidden
+      line: new Float64Array(4),
+    };
+  }
+
+  /** Does the line line[0..3] cross a barrier of the watch? */
+  function crossesBarrier(segs, w) {
+    for (const q of w.list) if (utils.edgesCross(w.line, 0, 2, segs, q * 4, q * 4 + 2)) return true;
+    return false;
+  }
+
+  /** After a step: which traffic cars drove through a barrier, and which a barrier hides from car 0. */
+  function watchBarriers(ep, w) {
+    const t = ep.traffic;
+    const segs = ep.road.segs;
+    const line = w.line;
+    for (let k = 0; k < t.count; k++) {
+      line[0] = w.px[k];
+      line[1] = w.py[k];
+      line[2] = t.x[k];
+      line[3] = t.y[k];
+      if (!t.restarted[k] && crossesBarrier(segs, w)) w.crossedAt[k] = ep.steps[0];
+      w.px[k] = t.x[k];
+      w.py[k] = t.y[k];
+      line[0] = ep.cars.x[0];
+      line[1] = ep.cars.y[0];
+      if (Math.hypot(line[2] - line[0], line[3] - line[1]) <= w.reachPx && crossesBarrier(segs, w))
+        w.hidden[k].push(ep.steps[0]);
+    }
+  }
+
+  /** For traffic car k that car 0 hit: { stepsSince } its drive through a barrier of the corridor (0: it
+   * hit the car on its way through, its centre still behind the barrier), and { hiddenSteps } a barrier hid
+   * it within the rays' reach, over the window before the crash; null when it drove through none then. */
+  function barrierRecord(ep, w, k, o) {
+    if (!w || k >= ep.traffic.count) return null;
+    const now = ep.steps[0];
+    const seen = w.hidden[k];
+    const through = seen.length && seen[seen.length - 1] === now;
+    if (w.crossedAt[k] < 0 && !through) return null;
+    const stepsSince = through ? 0 : now - w.crossedAt[k];
+    if (stepsSince > o.barrierWindowSteps) return null;
+    const hiddenSteps = w.hidden[k].filter((s) => s > now - o.barrierWindowSteps).length;
+    return { stepsSince, hiddenSteps };
+  }
+
   /** What the crashed car hit: the nearest object, and when and how it was first seen. */
-  function hitRecord(ep, rec, sight, o) {
+  function hitRecord(ep, rec, sight, o, bars) {
     let q = -1;
     for (let k = 0; k < rec.objects; k++) if (rec.contact[k]) q = k;
     if (q < 0) return { object: null };
     const s = sight[q];
     const vehicle = q >= ep.road.obstacles.length;
-    return Object.assign(vehicle ? vehicleRecord(ep, q - ep.road.obstacles.length, o) : {}, {
+    const v = q - ep.road.obstacles.length;
+    const vr = vehicle ? Object.assign(vehicleRecord(ep, v, o), { barrier: barrierRecord(ep, bars, v, o) }) : {};
+    return Object.assign(vr, {
       object: vehicle ? 'vehicle' : 'obstacle',
       seen: !!s,
       ray: s ? s.ray : null,

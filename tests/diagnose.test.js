@@ -100,3 +100,33 @@ test('diagnose.js --traffic none: the same routes without their traffic, and the
   assert.equal(evaluate(['--traffic', 'none']).outcomes.crashed, 0);
   assert.ok(evaluate([]).outcomes.crashed > 0, 'with its traffic, the same brain crashes into some');
 });
+
+test('diagnose: a traffic car that drives out through a barrier closing a side street is told, and its hiding', () => {
+  const { PLUS_MAP } = require('./helpers.js');
+  // the route runs south to north through the plus; the traffic crosses it from the closed east arm to the west
+  const crossing = (along, route) =>
+    road.buildRoad(Object.assign({}, PLUS_MAP, { route, traffic: [{ from: 2, to: 4, along, speed: 2 }] }), 'p.json');
+  const crashAlong = [];
+  for (let along = 0; along < 1500; along += 50) {
+    const r = diagnose.diagnoseRun(constantBrain(3, 0), crossing(along, PLUS_MAP.route));
+    if (r.status === 'crashed') crashAlong.push([along, r]);
+  }
+  assert.ok(crashAlong.length > 0, 'some start of the crossing car meets the car in the junction');
+  for (const [along, r] of crashAlong) {
+    assert.equal(r.hit.object, 'vehicle');
+    assert.equal(r.hit.heading, 'crossing');
+    assert.ok(r.hit.barrier, `along ${along}: the vehicle came through the barrier of the east arm`);
+    assert.ok(r.hit.barrier.hiddenSteps > 0, `along ${along}: the barrier hid it within reach first`);
+    assert.ok(r.hit.barrier.stepsSince >= 0 && r.hit.barrier.stepsSince < 120, JSON.stringify(r.hit.barrier));
+    // the same crossing on open streets, where no barrier closes the east arm, is a vehicle in plain sight
+    const openRoute = Object.assign({}, PLUS_MAP.route, { open: true });
+    const open = diagnose.diagnoseRun(constantBrain(3, 0), crossing(along, openRoute));
+    if (open.hit && open.hit.object === 'vehicle') assert.equal(open.hit.barrier, null, `along ${along}, open`);
+  }
+  // traffic on the route itself goes through no barrier
+  const onRoute = [{ from: 3, to: 1, along: 600, speed: 1 }];
+  const ahead = road.buildRoad(Object.assign({}, PLUS_MAP, { traffic: onRoute }), 'p.json');
+  const rear = diagnose.diagnoseRun(constantBrain(3, 0), ahead);
+  assert.equal(rear.hit.object, 'vehicle');
+  assert.equal(rear.hit.barrier, null);
+});

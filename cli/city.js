@@ -47,6 +47,7 @@ async function evolve(names, options, workers, onGeneration, draw) {
     while (!tr.stopped) {
       await parallel.useRoads(tr, pool, schedule.roadsFor(tr.generation));
       levels.push(schedule.level());
+      curriculum.holdTarget(schedule, tr); // no stop by the mean-fitness target below the last adversary level
       const r = pool ? await pool.step(tr) : trainer.step(tr);
       schedule.observe(curriculum.finishedShare(tr.results, fixed.length)); // the drawn roads only
       const xs = [];

@@ -109,10 +109,11 @@
       family() {
         return o.map ? null : familyAt(stage) || 'circuits';
       },
-      /** Is a competence curriculum of circuit families still below its last step? Then a population
-       * that reaches the mean-fitness target moves up instead of stopping (holdTarget). */
+      /** Is a competence curriculum (circuit families, or a city map's adversary levels) still below its
+       * last step? Then a population that reaches the mean-fitness target moves up instead of stopping
+       * (holdTarget): the target is the last step's. */
       climbing() {
-        return !!o.families && stage < o.families.length - 1;
+        return !!stages && stage < stages.length - 1;
       },
       /** A generation's cars finished this share of its drawn roads: with levels or families, the
        * draws may move up. */
@@ -179,8 +180,8 @@
   }
 
   /** Before generation tr.generation of trainer tr, whose roads are still the last generation's:
-   * the curriculum sees how its drawn roads went, and while it is climbing (circuit families), the
-   * mean-fitness target cannot end the run; it applies again at the last step. Deterministic: it
+   * the curriculum sees how its drawn roads went, and while it is climbing (circuit families, adversary
+   * levels), the mean-fitness target cannot end the run; it applies again at the last step. Deterministic: it
    * depends only on generations already scored. */
   function beforeGeneration(schedule, tr) {
     if (tr.generation > 0) schedule.observe(finishedShare(tr.results, schedule.fixed.length));
@@ -213,6 +214,7 @@
     familyOf,
     createSchedule,
     trainerOptions,
+    holdTarget,
     finishedShare,
     beforeGeneration,
   };

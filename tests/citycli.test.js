@@ -76,6 +76,18 @@ test('city.js writes a report with every brain, every place and the paired feedb
   assert.match(md, /2 routes of helsinki's training range drawn afresh every generation/);
 });
 
+test('city.js --adversary-levels: the mean-fitness target ends no adversarial phase below its last level', async () => {
+  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'city-hold-'));
+  const args = ['--seeds', '1', '--test', '1', '--generations', '3', '--workers', '1', '--races', '1', '--fresh', '1'];
+  // --target-mean -1e9: every generation meets it; --rise 1: the level-1 draws are never all finished
+  const hold = ['--target-mean', '-1000000000', '--adversary-levels', '1,2', '--rise', '1', '--out', out];
+  assert.equal(await quietMain(city.main, args.concat(hold)), 0);
+  const json = JSON.parse(fs.readFileSync(path.join(out, 'report.json'), 'utf8'));
+  assert.deepEqual(json.rampLevels, { 1: [1, 1, 1] }, 'still at level 1: on to the cap, not stopped by the target');
+  const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
+  assert.match(md, /seed 1: level 1 from generation 1 of 3/);
+});
+
 test('city.js --adversary-levels: the adversarial phase draws at level 1, then 2 once it finishes enough', async () => {
   const out = fs.mkdtempSync(path.join(os.tmpdir(), 'city-ramp-'));
   const args = ['--seeds', '1', '--test', '1', '--generations', '2', '--workers', '1', '--races', '1', '--fresh', '1'];

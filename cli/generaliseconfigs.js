@@ -83,6 +83,22 @@ const CONFIGS = Object.freeze({
     tracks: nodeio.DEFAULT_CURRICULUM.join(','),
     fresh: 8,
   },
+  'spread90-mixed': {
+    label: "paper's [8-10-2], its 8 rays over 90°, fresh draws half 2-lane, half 3-lane circuits",
+    shape: '8-10-2',
+    spreadDeg: 90,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    family: 'mixed',
+  },
+  'spread120-mixed': {
+    label: "paper's [8-10-2], its 8 rays over 120°, fresh draws half 2-lane, half 3-lane circuits",
+    shape: '8-10-2',
+    spreadDeg: 120,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    family: 'mixed',
+  },
   'spread90-notarget': {
     label: "paper's [8-10-2], its 8 rays over 90°, fresh draws, no mean-fitness target (75 generations)",
     shape: '8-10-2',

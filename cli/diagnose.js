@@ -33,6 +33,8 @@ const SPEC = [
 const pct = (k, n) => `${((100 * k) / n).toFixed(1)} %`;
 const f = (v, d) => (v === null || v === undefined ? '–' : v === Infinity ? '∞' : v.toFixed(d));
 
+/** What a car that timed out faced at the end, for its row. */
+const facingText = (at) => (at ? `facing ${at.object}${at.clearPx === null ? '' : ` ${f(at.clearPx, 0)} px off`}` : '');
 function failureRow(file, r) {
   const h = r.hit || {};
   const cells = [
@@ -44,9 +46,10 @@ function failureRow(file, r) {
     f(r.endSteer, 2).padStart(6),
     f(r.bendPx, 0).padStart(6),
     (r.side || '–').padStart(6),
-    (h.seen ? `ray ${h.ray} at ${f(h.seenDistPx, 0)} px, ${h.stepsFromSight} steps` : '–') +
+    (h.seen ? `ray ${h.ray} at ${f(h.seenDistPx, 0)} px, ${h.stepsFromSight} steps` : r.facing ? '' : '–') +
       (h.heading ? `; ${h.heading}, ${h.struck}` : '') +
-      (h.barrier ? `; through a barrier ${h.barrier.stepsSince} steps before` : ''),
+      (h.barrier ? `; through a barrier ${h.barrier.stepsSince} steps before` : '') +
+      facingText(r.facing),
   ];
   return cells.join(' ');
 }
@@ -67,6 +70,17 @@ function vehicleCrashes(all) {
   for (const [k, v] of Object.entries(by).sort((x, y) => y[1] - x[1]))
     out.push(`  ${k.padEnd(40)} ${String(v).padStart(5)}  ${pct(v, n).padStart(8)}`);
   return out.concat(throughBarriers(all, n));
+}
+/** The episodes that timed out, by what the car's middle rays faced at the end (eval/diagnose.js facing). */
+function timeouts(all) {
+  const by = {};
+  for (const d of all) for (const r of d.runs) if (r.facing) by[r.facing.object] = (by[r.facing.object] || 0) + 1;
+  const n = Object.values(by).reduce((x, y) => x + y, 0);
+  if (!n) return [];
+  const out = ['', `timed out (stalled or too slow): ${n}, facing at the end`];
+  for (const [k, v] of Object.entries(by).sort((x, y) => y[1] - x[1]))
+    out.push(`  ${k.padEnd(40)} ${String(v).padStart(5)}  ${pct(v, n).padStart(8)}`);
+  return out;
 }
 /** The vehicle crashes whose traffic car came out through a barrier of the corridor (eval/diagnose.js). */
 function throughBarriers(all, n) {
@@ -110,7 +124,7 @@ function main(argv) {
   const out = [`${files.length} brain(s) × ${roads.length} tracks (${a.tracks}${without}): ${episodes} episodes`, ''];
   for (const [k, v] of Object.entries(counts).sort((x, y) => y[1] - x[1]))
     out.push(`${k.padEnd(42)} ${String(v).padStart(5)}  ${pct(v, episodes).padStart(8)}`);
-  out.push(...vehicleCrashes(all));
+  out.push(...vehicleCrashes(all), ...timeouts(all));
   if (a.rows === 'yes') {
     out.push('', 'brain                  track              cause                                    ' +
       'route  speed  steer  bend   side  first sight');

@@ -97,8 +97,22 @@
       });
     }
     if (status === S.CRASHED) out.hit = hitRecord(ep, rec, sight, o, bars);
+    if (status === S.TIMEOUT) out.facing = facing(ep);
     out.cause = classify(out, o);
     return out;
+  }
+
+  const KIND_NAMES = ['nothing', 'a wall', 'an obstacle', 'a vehicle']; // raycast.js kinds 0–3; above: vehicles too
+
+  /** What a car that timed out faces at the end: the nearer hit of its two middle rays (what emergency
+   * braking, beyond the paper, brakes for), { object, clearPx } from the body's front; nothing within reach
+   * gives 'nothing' and null. */
+  function facing(ep) {
+    const [a, b] = ep.sensor.midRays;
+    const clear = (r) => (ep.rayKinds[r] === 0 ? Infinity : ep.dists[r] - ep.rayExtent[r]);
+    const r = clear(a) <= clear(b) ? a : b;
+    const kind = ep.rayKinds[r];
+    return { object: KIND_NAMES[Math.min(kind, 3)], clearPx: kind === 0 ? null : clear(r) };
   }
 
   /** Is arc length `along` of a city route's centre line within margin px of a junction zone? */

@@ -130,3 +130,17 @@ test('diagnose: a traffic car that drives out through a barrier closing a side s
   assert.equal(rear.hit.object, 'vehicle');
   assert.equal(rear.hit.barrier, null);
 });
+
+test('diagnose: a car that times out says what its middle rays face, and how far off', () => {
+  const parked = diagnose.diagnoseRun(constantBrain(0, 0), straightRoad());
+  assert.deepEqual([parked.cause, parked.facing], ['stalled', { object: 'nothing', clearPx: null }]);
+  // emergency braking (beyond the paper) stops a car at full throttle short of a block across the road
+  const braking = Object.assign(constantBrain(3, 0), { meta: { sensor: { emergencyBrake: true } } });
+  const blocked = () => straightRoad({ obstacles: [{ along: 600, w: 100, h: 20 }] });
+  const r = diagnose.diagnoseRun(braking, blocked());
+  assert.equal(r.cause, 'stalled');
+  assert.equal(r.facing.object, 'an obstacle');
+  assert.ok(Math.abs(r.facing.clearPx - 5) < 1, `stopped ${r.facing.clearPx} px short (the brakes' gap: 5 px)`);
+  const crashed = diagnose.diagnoseRun(constantBrain(3, 0), blocked());
+  assert.equal(crashed.facing, undefined, 'only a car that timed out has it');
+});

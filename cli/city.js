@@ -45,11 +45,12 @@ async function evolve(names, options, workers, onGeneration, draw) {
   const levels = []; // the adversary level each generation drew at (a city map)
   try {
     while (!tr.stopped) {
+      // the last generation's drawn roads may move the adversary level up, and below the last level the
+      // mean-fitness target cannot end the run (as for trainrun.js's circuit families)
+      curriculum.beforeGeneration(schedule, tr);
       await parallel.useRoads(tr, pool, schedule.roadsFor(tr.generation));
       levels.push(schedule.level());
-      curriculum.holdTarget(schedule, tr); // no stop by the mean-fitness target below the last adversary level
       const r = pool ? await pool.step(tr) : trainer.step(tr);
-      schedule.observe(curriculum.finishedShare(tr.results, fixed.length)); // the drawn roads only
       const xs = [];
       const ys = []; // the generation just scored: its results hold where each car ended
       for (const res of tr.results) {

@@ -242,13 +242,17 @@
    * it: traffic.js updateGhosts) faded, as that car neither sees nor meets it. */
   function drawTraffic(ctx, ep, focus) {
     const t = ep.traffic;
-    const ghost = ep.world.ghost;
-    const isGhost = (k) => focus >= 0 && ghost[focus * t.count + k] === 1;
     ctx.fillStyle = COLORS.traffic;
-    for (const faded of [false, true]) {
+    vehicleQuads(ctx, t.corners, 0, t.count, focus >= 0 ? ep.world.ghost : null, focus * t.count);
+  }
+
+  /** Fills vehicles first … first + n − 1 of corners, those whose flag (flags[base + j], when flags is
+   * given) is 1 faded: ghosts of the followed car. */
+  function vehicleQuads(ctx, corners, first, n, flags, base) {
+    for (let faded = 0; faded <= 1; faded++) {
       ctx.globalAlpha = faded ? 0.3 : 1;
       ctx.beginPath();
-      for (let k = 0; k < t.count; k++) if (isGhost(k) === faded) quad(ctx, t.corners, k * 8);
+      for (let j = 0; j < n; j++) if ((flags ? flags[base + j] : 0) === faded) quad(ctx, corners, (first + j) * 8);
       ctx.fill();
     }
     ctx.globalAlpha = 1;
@@ -268,14 +272,7 @@
     const a = ep.adversaries;
     if (!a || !a.per || focus < 0) return;
     ctx.fillStyle = COLORS.adversary;
-    for (const faded of [0, 1]) {
-      ctx.globalAlpha = faded ? 0.3 : 1; // a ghost to it faded, as in drawTraffic
-      ctx.beginPath();
-      for (let j = 0; j < a.per; j++)
-        if (ep.world.advGhost[focus * a.per + j] === faded) quad(ctx, a.corners, (focus * a.per + j) * 8);
-      ctx.fill();
-    }
-    ctx.globalAlpha = 1;
+    vehicleQuads(ctx, a.corners, focus * a.per, a.per, ep.world.advGhost, focus * a.per); // its ghosts faded
   }
 
   /** Race mode: every racer in its colour, the followed one with its rays. */

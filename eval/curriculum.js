@@ -214,7 +214,6 @@
     familyOf,
     createSchedule,
     trainerOptions,
-    holdTarget,
     finishedShare,
     beforeGeneration,
   };

@@ -27,7 +27,7 @@
     turnRad: 0.5, // rad: a route node where the direction turns more than this is a junction zone too
   });
 
-  const cache = new WeakMap(); // graph data object → { g, pieces, borders }
+  const cache = new WeakMap(); // graph data object → { g, pieces, borders, slivers }
 
   /** The map part, shared by every route on the same graph object. */
   function mapOf(data) {
@@ -41,7 +41,8 @@
         halfWidth: e.width / 2,
       })),
     );
-    m = { g, pieces, borders: envelope.unionBorders(pieces) };
+    const slivers = [];
+    m = { g, pieces, borders: envelope.unionBorders(pieces, undefined, slivers), slivers };
     cache.set(data.graph, m);
     return m;
   }
@@ -67,7 +68,7 @@
       );
     const centre = graph.routePolyline(g, route);
     const routeEdges = new Set(route.arcs.map((a) => a.edge));
-    const barriers = close ? envelope.routeBarriers(m.pieces, routeEdges) : new Float64Array(0);
+    const barriers = close ? envelope.routeBarriers(m.pieces, routeEdges, undefined, m.slivers) : new Float64Array(0);
     const first = g.edges[route.arcs[0].edge];
     return {
       g,

@@ -98,8 +98,10 @@
     };
   }
 
-  /** The border segments (flat x1, y1, x2, y2 …) of the union of all pieces. */
-  function unionBorders(pieces, options) {
+  /** The border segments (flat x1, y1, x2, y2 …) of the union of all pieces. The closed chains
+   * dropped as slivers are pushed to `slivers` (an array) when it is given, one flat array each:
+   * routeBarriers needs them. */
+  function unionBorders(pieces, options, slivers) {
     const o = Object.assign({}, DEFAULTS, options || {});
     const near = pieceIndex(pieces);
     const out = [];
@@ -109,15 +111,16 @@
         emit(out, ax, ay, bx, by, uncovered(pieces, list, i, ax, ay, bx, by, o.insideEpsPx), o.minSegmentPx);
       });
     });
-    return dropSlivers(weld(out, o.weldPx, bothSidesInside(pieces, near)), pieces, o.maxSliverPx);
+    return dropSlivers(weld(out, o.weldPx, bothSidesInside(pieces, near)), pieces, o.maxSliverPx, slivers);
   }
 
   /** Removes the holes in the union smaller than maxPx across: where three or more pieces meet
    * inside a junction, their polygonal outlines can leave a tiny uncovered triangle in the middle
    * of the carriageway, and a car touching it would crash. A closed chain of borders is such a
    * sliver when it is that small and the road lies all round it (just outside its box, on all
-   * four sides); a small road of its own (the road inside the chain) is kept. */
-  function dropSlivers(flat, pieces, maxPx) {
+   * four sides); a small road of its own (the road inside the chain) is kept. Each dropped chain
+   * goes to `slivers` when it is given. */
+  function dropSlivers(flat, pieces, maxPx, slivers) {
     const comps = chains(flat);
     const drop = new Uint8Array(flat.length / 4);
     for (const c of comps) {
@@ -129,7 +132,9 @@
       const around = [cx - r, cy, cx + r, cy, cx, cy - r, cx, cy + r];
       let covered = true;
       for (let k = 0; k < 8 && covered; k += 2) covered = containsPoint(pieces, around[k], around[k + 1]);
-      if (covered) for (const s of c.segs) drop[s] = 1;
+      if (!covered) continue;
+      for (const s of c.segs) drop[s] = 1;
+      if (slivers) slivers.push(Float64Array.from(c.segs.flatMap((s) => Array.from(flat.subarray(4 * s, 4 * s + 4)))));
     }
     const out = [];
     for (let s = 0; s < drop.length; s++) {
@@ -173,11 +178,15 @@
 
   /** Barriers that close every street a route does not take: the parts of the route's own
    * union boundary (pieces owned by an edge in routeEdges, a Set) that lie inside another
-   * street's envelope — junction mouths, and crossings without a shared node. */
-  function routeBarriers(pieces, routeEdges, options) {
+   * street's envelope — junction mouths, and crossings without a shared node — and the parts that
+   * bound a sliver (`slivers`, from unionBorders) which also touches another street. unionBorders
+   * made such a sliver road, so without its side on the route the corridor would open into the
+   * other street through it. A sliver the route's own pieces bound all round stays road. */
+  function routeBarriers(pieces, routeEdges, options, slivers) {
     const o = Object.assign({}, DEFAULTS, options || {});
     const near = pieceIndex(pieces);
     const out = [];
+    const edgeParts = []; // the route's boundary that no piece covers: map border, or a sliver's side
     const onRoute = pieces.map((p) => p.owners.some((e) => routeEdges.has(e)));
     pieces.forEach((p, i) => {
       if (!onRoute[i]) return;
@@ -201,10 +210,59 @@
           }
           if (t < 1) covered.push([t, 1]);
           emit(out, px, py, qx, qy, covered, o.minSegmentPx);
+          emit(edgeParts, px, py, qx, qy, inner, o.minSegmentPx);
         }
       });
     });
+    for (const chain of slivers || []) closeSliver(chain, edgeParts, out, 4 * o.weldPx);
     return weld(out, o.weldPx);
+  }
+
+  /** Pushes to `out` the parts of the route's uncovered boundary (`edgeParts`) that lie on a sliver
+   * chain, when the chain also has a side off the route (so it joins the route to another street). */
+  function closeSliver(chain, edgeParts, out, tol) {
+    const box = [Infinity, Infinity, -Infinity, -Infinity];
+    for (let k = 0; k < chain.length; k += 2) {
+      box[0] = Math.min(box[0], chain[k] - tol);
+      box[1] = Math.min(box[1], chain[k + 1] - tol);
+      box[2] = Math.max(box[2], chain[k] + tol);
+      box[3] = Math.max(box[3], chain[k + 1] + tol);
+    }
+    const parts = []; // indices of the edge parts whose midpoints lie on the chain
+    const sideOnRoute = new Uint8Array(chain.length / 4);
+    for (let e = 0; e < edgeParts.length; e += 4) {
+      const mx = (edgeParts[e] + edgeParts[e + 2]) / 2;
+      const my = (edgeParts[e + 1] + edgeParts[e + 3]) / 2;
+      if (mx < box[0] || mx > box[2] || my < box[1] || my > box[3]) continue;
+      for (let k = 0; k < chain.length; k += 4) {
+        if (pointSegDist(mx, my, chain[k], chain[k + 1], chain[k + 2], chain[k + 3]) > tol) continue;
+        parts.push(e);
+        sideOnRoute[k / 4] = 1;
+        break;
+      }
+    }
+    if (!parts.length) return;
+    for (let k = 0; k < chain.length; k += 4) {
+      // a side split otherwise than the edge parts: its own midpoint on one of them
+      const mx = (chain[k] + chain[k + 2]) / 2;
+      const my = (chain[k + 1] + chain[k + 3]) / 2;
+      for (let j = 0; j < parts.length && !sideOnRoute[k / 4]; j++) {
+        const e = parts[j];
+        const d = pointSegDist(mx, my, edgeParts[e], edgeParts[e + 1], edgeParts[e + 2], edgeParts[e + 3]);
+        if (d <= tol) sideOnRoute[k / 4] = 1;
+      }
+    }
+    if (sideOnRoute.every((v) => v === 1)) return;
+    for (const e of parts) out.push(edgeParts[e], edgeParts[e + 1], edgeParts[e + 2], edgeParts[e + 3]);
+  }
+
+  function pointSegDist(px, py, ax, ay, bx, by) {
+    const vx = bx - ax;
+    const vy = by - ay;
+    const l2 = vx * vx + vy * vy;
+    let t = l2 > 0 ? ((px - ax) * vx + (py - ay) * vy) / l2 : 0;
+    t = t < 0 ? 0 : t > 1 ? 1 : t;
+    return Math.hypot(ax + t * vx - px, ay + t * vy - py);
   }
 
   return { DEFAULTS, buildPieces, unionBorders, routeBarriers, containsPoint, insideInterval, weld };

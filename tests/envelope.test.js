@@ -390,3 +390,72 @@ test('a car starts clear of the road on a map that reaches far: its route is dri
   simulation.resetEpisode(ep, new Float64Array(net.size), null);
   assert.equal(car.collideCar(ep.cars, 0, ep.world, ep.spec), car.HIT.NONE, 'it started across a border');
 });
+
+test('a route past a sliver island that touches a side street stays closed: the island gets a barrier', () => {
+  // the main road (edges 0–2) along y = 0, and a side street that leaves it at x = ±60 in a V and
+  // goes on north: between the V and the main road lies a 42 × 38 px island, smaller than a car, so
+  // unionBorders makes it road. Before 2026-12-24 the route along the main road lost its wall there,
+  // and the corridor opened through the island into the side street (helsinki-r2000005 had one).
+  const edges = [
+    edge([[-300, 0], [-60, 0]], 60),
+    edge([[-60, 0], [60, 0]], 60),
+    edge([[60, 0], [300, 0]], 60),
+    edge([[-60, 0], [0, -110]], 40),
+    edge([[60, 0], [0, -110]], 40),
+    edge([[0, -110], [0, -400]], 40),
+  ];
+  const pieces = envelope.buildPieces(edges);
+  const slivers = [];
+  const borders = envelope.unionBorders(pieces, undefined, slivers);
+  assert.equal(slivers.length, 1, 'the island is dropped as a sliver');
+  const walls = (flat) => (x1, y1, x2, y2) => {
+    for (let s = 0; s < flat.length; s += 4)
+      if (utils.segmentHit(x1, y1, x2, y2, flat[s], flat[s + 1], flat[s + 2], flat[s + 3]) >= 0) return true;
+    return false;
+  };
+  const bars = envelope.routeBarriers(pieces, new Set([0, 1, 2]), undefined, slivers);
+  const closed = (x1, y1, x2, y2) => walls(borders)(x1, y1, x2, y2) || walls(bars)(x1, y1, x2, y2);
+  // from the main road, through the island, into the side street's left leg
+  assert.ok(closed(0, -10, -40, -60), 'the corridor is closed where the island was');
+  assert.equal(closed(-250, 0, 250, 0), false, 'the route itself is open');
+  // without the slivers, as before: the hole
+  const before = envelope.routeBarriers(pieces, new Set([0, 1, 2]));
+  assert.equal(walls(borders)(0, -10, -40, -60) || walls(before)(0, -10, -40, -60), false, 'the hole it closes');
+  // a route that takes the V too bounds the island all round with its own streets: it stays road
+  const all = envelope.routeBarriers(pieces, new Set([0, 1, 2, 3, 4, 5]), undefined, slivers);
+  assert.equal(walls(all)(0, -10, 0, -60), false, 'an island inside the route is no barrier');
+});
+
+test('no corridor of the held-out north has a hole: its edge is a border or a barrier all round', () => {
+  // the route's own boundary where no piece covers it must be a map border, or a barrier where a
+  // sliver was made road (5 of these 30 routes had a hole before the fix, helsinki-r2000005 two)
+  const nodeio = require('../cli/nodeio.js');
+  const pieces = require('../city/pieces.js');
+  const cityroutes = require('../city/cityroutes.js');
+  const holes = [];
+  for (const seed of cityroutes.seeds('heldout', 30)) {
+    const c = nodeio.loadTrack(`helsinki-r${seed}`).city;
+    const P = c.pieces;
+    const near = pieces.pieceIndex(P);
+    const route = new Set(c.route.arcs.map((a) => a.edge));
+    const walls = [c.borders, c.barriers];
+    const walled = (x, y) =>
+      walls.some((w) => {
+        for (let k = 0; k < w.length; k += 4)
+          if (utils.pointSegmentDistance(x, y, w[k], w[k + 1], w[k + 2], w[k + 3]) < 0.05) return true;
+        return false;
+      });
+    P.forEach((p, i) => {
+      if (!p.owners.some((e) => route.has(e))) return;
+      pieces.forEachOutline(p, (ax, ay, bx, by) => {
+        const list = near(Math.min(ax, bx), Math.min(ay, by), Math.max(ax, bx), Math.max(ay, by));
+        for (const [t0, t1] of pieces.uncovered(P, list, i, ax, ay, bx, by, 1e-7)) {
+          if ((t1 - t0) * Math.hypot(bx - ax, by - ay) < 0.5) continue;
+          const t = (t0 + t1) / 2;
+          if (!walled(ax + (bx - ax) * t, ay + (by - ay) * t)) holes.push(seed);
+        }
+      });
+    });
+  }
+  assert.deepEqual([...new Set(holes)], [], 'routes whose corridor has a hole');
+});

@@ -2,7 +2,7 @@
  * Owns: the clipping of each envelope piece's outline (city/pieces.js: one rectangle per polyline
  * segment, one disc at every vertex) against all the other pieces, the welding of what is left into
  * closed borders without slivers, and the "barriers" that close the side streets of a route. Must
- * not import anything but city/pieces; never touches the browser.
+ * not import anything but city/pieces and utils; never touches the browser.
  *
  * Why a union: a junction of any degree, a width change, a tight bend and a dead end are all the
  * same case. A point of a piece's outline is on the border exactly when no other piece contains
@@ -11,9 +11,10 @@
  * (every boundary point is on some piece's outline). Discs round the joins and the dead ends.
  * Rectangle ends are never emitted: each lies inside the disc at its vertex.
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('city/envelope', ['city/pieces'], function (
-  pieces,
-) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('city/envelope', [
+  'city/pieces',
+  'utils',
+], function (pieces, utils) {
   'use strict';
 
   // (below, "pieces" names a list of pieces: the module is only read here)
@@ -228,6 +229,7 @@
       box[2] = Math.max(box[2], chain[k] + tol);
       box[3] = Math.max(box[3], chain[k + 1] + tol);
     }
+    const onSeg = (x, y, f, i) => utils.pointSegmentDistance(x, y, f[i], f[i + 1], f[i + 2], f[i + 3]) <= tol;
     const parts = []; // indices of the edge parts whose midpoints lie on the chain
     const sideOnRoute = new Uint8Array(chain.length / 4);
     for (let e = 0; e < edgeParts.length; e += 4) {
@@ -235,7 +237,7 @@
       const my = (edgeParts[e + 1] + edgeParts[e + 3]) / 2;
       if (mx < box[0] || mx > box[2] || my < box[1] || my > box[3]) continue;
       for (let k = 0; k < chain.length; k += 4) {
-        if (pointSegDist(mx, my, chain[k], chain[k + 1], chain[k + 2], chain[k + 3]) > tol) continue;
+        if (!onSeg(mx, my, chain, k)) continue;
         parts.push(e);
         sideOnRoute[k / 4] = 1;
         break;
@@ -246,23 +248,10 @@
       // a side split otherwise than the edge parts: its own midpoint on one of them
       const mx = (chain[k] + chain[k + 2]) / 2;
       const my = (chain[k + 1] + chain[k + 3]) / 2;
-      for (let j = 0; j < parts.length && !sideOnRoute[k / 4]; j++) {
-        const e = parts[j];
-        const d = pointSegDist(mx, my, edgeParts[e], edgeParts[e + 1], edgeParts[e + 2], edgeParts[e + 3]);
-        if (d <= tol) sideOnRoute[k / 4] = 1;
-      }
+      if (parts.some((e) => onSeg(mx, my, edgeParts, e))) sideOnRoute[k / 4] = 1;
     }
     if (sideOnRoute.every((v) => v === 1)) return;
     for (const e of parts) out.push(edgeParts[e], edgeParts[e + 1], edgeParts[e + 2], edgeParts[e + 3]);
-  }
-
-  function pointSegDist(px, py, ax, ay, bx, by) {
-    const vx = bx - ax;
-    const vy = by - ay;
-    const l2 = vx * vx + vy * vy;
-    let t = l2 > 0 ? ((px - ax) * vx + (py - ay) * vy) / l2 : 0;
-    t = t < 0 ? 0 : t > 1 ? 1 : t;
-    return Math.hypot(ax + t * vx - px, ay + t * vy - py);
   }
 
   return { DEFAULTS, buildPieces, unionBorders, routeBarriers, containsPoint, insideInterval, weld };

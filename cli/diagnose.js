@@ -47,29 +47,33 @@ function failureRow(file, r) {
     f(r.bendPx, 0).padStart(6),
     (r.side || '–').padStart(6),
     (h.seen ? `ray ${h.ray} at ${f(h.seenDistPx, 0)} px, ${h.stepsFromSight} steps` : r.facing ? '' : '–') +
-      (h.heading ? `; ${h.heading}, ${h.struck}` : '') +
+      (h.heading ? `; ${h.vehicle}, ${h.heading}, ${h.struck}` : '') +
       (h.barrier ? `; through a barrier ${h.barrier.stepsSince} steps before` : '') +
       facingText(r.facing),
   ];
   return cells.join(' ');
 }
 
-/** The crashes into vehicles, by the vehicle's heading and by who drove into whom. */
+/** The crashes into vehicles, by the vehicle's heading and by who drove into whom, then by what the
+ * vehicle was (traffic, or an adversary's behaviour). */
 function vehicleCrashes(all) {
   const by = {};
+  const byVehicle = {};
   for (const d of all) {
     for (const r of d.runs) {
       if (!r.hit || r.hit.object !== 'vehicle') continue;
       const k = `${r.hit.heading}, ${r.hit.struck}`;
       by[k] = (by[k] || 0) + 1;
+      byVehicle[r.hit.vehicle] = (byVehicle[r.hit.vehicle] || 0) + 1;
     }
   }
   const n = Object.values(by).reduce((x, y) => x + y, 0);
   if (!n) return [];
-  const out = ['', `crashes into a vehicle: ${n}`];
-  for (const [k, v] of Object.entries(by).sort((x, y) => y[1] - x[1]))
-    out.push(`  ${k.padEnd(40)} ${String(v).padStart(5)}  ${pct(v, n).padStart(8)}`);
-  return out.concat(throughBarriers(all, n));
+  const line = ([k, v]) => `  ${k.padEnd(40)} ${String(v).padStart(5)}  ${pct(v, n).padStart(8)}`;
+  const sorted = (o) => Object.entries(o).sort((x, y) => y[1] - x[1]);
+  const out = ['', `crashes into a vehicle: ${n}`].concat(sorted(by).map(line));
+  out.push(...throughBarriers(all, n), '  the vehicle hit:', ...sorted(byVehicle).map(line));
+  return out;
 }
 /** The episodes that timed out, by what the car's middle rays faced at the end (eval/diagnose.js facing). */
 function timeouts(all) {

@@ -223,14 +223,16 @@
     });
   }
 
-  /** Vehicle k (traffic first, then car 0's adversaries) that car 0 crashed into: its heading against
-   * the car's (same way, crossing, oncoming) and who drove into whom. The vehicle drove into the car
-   * when the car is ahead of it along its lane and the vehicle is not ahead of the car; otherwise the
-   * car drove into the vehicle. */
+  /** Vehicle k (traffic first, then car 0's adversaries) that car 0 crashed into: what it is (traffic,
+   * or the behaviour of an adversary), its heading against the car's (same way, crossing, oncoming) and
+   * who drove into whom. The vehicle drove into the car when the car is ahead of it along its lane and
+   * the vehicle is not ahead of the car; otherwise the car drove into the vehicle. */
   function vehicleRecord(ep, k, o) {
     const t = ep.traffic;
     const v = k < t.count ? t : ep.adversaries;
     const j = k < t.count ? k : k - t.count; // car 0's adversaries come first
+    const b = k < t.count ? null : v.specs[j].behaviour;
+    const kind = b === null ? 'traffic' : b === 'yield' ? 'traffic that yields' : `${b} adversary`;
     const dx = ep.cars.x[0] - v.x[j];
     const dy = ep.cars.y[0] - v.y[j];
     const fx = -ep.cars.sin[0]; // the car's heading (car.js: angle 0 drives up the screen)
@@ -239,7 +241,8 @@
     const vehicleAhead = -(dx * fx + dy * fy) > o.aheadPx; // along the car
     const cos = fx * v.tx[j] + fy * v.ty[j];
     const heading = cos > Math.cos(o.sameWayRad) ? 'same way' : cos < -Math.cos(o.sameWayRad) ? 'oncoming' : 'crossing';
-    return { heading, struck: carAhead && !vehicleAhead ? 'the vehicle drove into the car' : 'the car drove into it' };
+    const struck = carAhead && !vehicleAhead ? 'the vehicle drove into the car' : 'the car drove into it';
+    return { vehicle: kind, heading, struck };
   }
 
   /** One failure class per episode. */

@@ -69,6 +69,24 @@ test('diagnose: a crash into a vehicle says which way it went and who drove into
   assert.equal(hit.status, 'crashed');
   assert.deepEqual([hit.hit.heading, hit.hit.struck], ['same way', 'the vehicle drove into the car']);
   assert.equal(diagnose.diagnoseRun(constantBrain(0, 0), straightRoad()).cause, 'stalled', 'no traffic, no crash');
+  assert.equal(rear.hit.vehicle, 'traffic');
+  assert.equal(hit.hit.vehicle, 'traffic');
+});
+
+test('diagnose: a crash into an adversary names its behaviour; traffic beside it stays traffic', () => {
+  // the adversary brakes in the car's lane ahead; a traffic car far behind in the other lane never meets it
+  const rd = straightRoad({
+    roads: [{ points: [[0, 0], [0, -2000]], width: 120, lanes: 2 }],
+    start: { along: 100, lane: 0 },
+    traffic: [
+      { along: 400, lane: 0, speed: 1, behaviour: 'brake', level: 3 },
+      { along: 0, lane: 1, speed: 0.5 },
+    ],
+  });
+  const r = diagnose.diagnoseRun(constantBrain(3, 0), rd);
+  assert.equal(r.hit.object, 'vehicle');
+  assert.equal(r.hit.vehicle, 'brake adversary');
+  assert.deepEqual([r.hit.heading, r.hit.struck], ['same way', 'the car drove into it']);
 });
 
 test('diagnose.js --traffic none: the same routes without their traffic, and the vehicle crashes counted', () => {
@@ -82,7 +100,8 @@ test('diagnose.js --traffic none: the same routes without their traffic, and the
   assert.equal(kept.status, 0, kept.stderr);
   const vehicle = /crashes into a vehicle: \d+\n {2}(same way|crossing|oncoming), the (car drove into|vehicle drove)/;
   assert.match(kept.stdout, vehicle);
-  assert.match(kept.stdout, /crash: vehicle .*; (same way|crossing|oncoming), the /, 'each row says it too');
+  assert.match(kept.stdout, /crash: vehicle .*; traffic, (same way|crossing|oncoming), the /, 'each row says it too');
+  assert.match(kept.stdout, /the vehicle hit:\n {2}traffic +\d+/, 'and what it was');
   const none = run(['--traffic', 'none']);
   assert.equal(none.status, 0, none.stderr);
   assert.match(none.stdout, /helsinki:validation:10, without their traffic\): 10 episodes/);

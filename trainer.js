@@ -40,6 +40,9 @@
     // fresh draws (eval/curriculum.js): the best of every generation is a final candidate too, since
     // a generation's fitness is on its own tracks and the best seen may be the best of an easy draw
     keepGenerationBests: false,
+    // the saved brain among the final candidates (finalBest): 'fitness', the highest mean fitness (Eq. 7,
+    // the paper's best); or beyond the paper 'finished', the most tracks finished, ties to the fitness
+    finalChoice: 'fitness',
   });
 
   /** Does track rd's fitness include collision feedback under options o? */
@@ -343,7 +346,8 @@
       );
       simulation.resetEpisode(ep, genomes, null);
       simulation.runEpisode(ep);
-      return fitness.scoreEpisode(ep, new Float64Array(count), 0, scoring(tr.options, rd));
+      const f = fitness.scoreEpisode(ep, new Float64Array(count), 0, scoring(tr.options, rd));
+      return { fitness: f, status: ep.status.slice(0, count) };
     });
     return chooseFinal(tr, genomes, perTrack);
   }
@@ -361,14 +365,22 @@
     return genomes;
   }
 
-  /** The candidate with the highest mean over the tracks' fitness arrays. */
+  /** The candidate with the highest mean fitness over the tracks (perTrack: per track { fitness,
+   * status } of every candidate); under finalChoice 'finished', the one that finished the most tracks,
+   * a tie going to the higher mean fitness, then to the lower index. */
   function chooseFinal(tr, genomes, perTrack) {
     const size = tr.net.size;
     const count = genomes.length / size;
     const total = new Float64Array(count);
-    for (const f of perTrack) for (let i = 0; i < count; i++) total[i] += f[i] / perTrack.length;
+    const done = new Int32Array(count);
+    const byFinished = tr.options.finalChoice === 'finished';
+    for (const r of perTrack)
+      for (let i = 0; i < count; i++) {
+        total[i] += r.fitness[i] / perTrack.length;
+        if (byFinished && r.status[i] === simulation.STATUS.FINISHED) done[i]++;
+      }
     let b = 0;
-    for (let i = 1; i < count; i++) if (total[i] > total[b]) b = i;
+    for (let i = 1; i < count; i++) if (done[i] > done[b] || (done[i] === done[b] && total[i] > total[b])) b = i;
     const n = tr.fitness.length;
     // where the choice came from: the population, a generation's best, or the best seen
     const bestOf = b < n ? null : b < count - 1 ? b - n : tr.best.generation;

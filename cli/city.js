@@ -171,6 +171,7 @@ function phaseOptions(seed, a) {
     sensor: sensorOf(a),
     maxGenerations: a.generations,
     dropoutP: a.dropout,
+    finalChoice: a['final-choice'],
     crashPenalty: a['crash-penalty'],
     nearMissWeight: a['near-miss-weight'],
     headwayWeight: a['headway-weight'],

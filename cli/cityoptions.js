@@ -214,6 +214,15 @@ const SPEC = [
     help: "city phases, with fresh draws: training-range routes each phase's saved brain is chosen on",
   },
   {
+    name: 'final-choice',
+    type: 'string',
+    def: trainer.DEFAULTS.finalChoice,
+    choices: ['fitness', 'finished'],
+    help:
+      "each phase's saved brain: the highest mean fitness (the paper's best), or beyond the paper the most " +
+      'routes finished (a tie to the fitness)',
+  },
+  {
     name: 'dropout',
     type: 'number',
     def: trainer.DEFAULTS.dropoutP,

@@ -145,6 +145,30 @@ const CONFIGS = Object.freeze({
     fresh: 8,
     select: 100,
   },
+  'finished-fresh': {
+    label: "paper's [8-10-2], fresh draws, the saved brain the one that finished most of the 24 (not the fittest)",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    finalChoice: 'finished',
+  },
+  'finished100-fresh': {
+    label: "paper's [8-10-2], fresh draws, the saved brain the candidate that finished most of 104 circuits",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    select: 100,
+    finalChoice: 'finished',
+  },
+  'spread90-finished100': {
+    label: "paper's [8-10-2], 8 rays over 90°, fresh draws, the saved brain the one that finished most of 104",
+    shape: '8-10-2',
+    spreadDeg: 90,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    select: 100,
+    finalChoice: 'finished',
+  },
   'nodropout-fresh': {
     label: "the paper's [8-10-2] without its training dropout (p = 0, not 0.2), fresh draws",
     shape: '8-10-2',
@@ -261,6 +285,7 @@ function trainerOptions(c, k, generations) {
   opts.collisionFeedback = c.collisionFeedback || 'auto';
   if (c.targetMeanFitness !== undefined) opts.targetMeanFitness = c.targetMeanFitness;
   if (c.select) opts.select = c.select;
+  if (c.finalChoice) opts.finalChoice = c.finalChoice;
   if (c.dropoutP !== undefined) opts.dropoutP = c.dropoutP;
   if (c.families) Object.assign(opts, { families: c.families, rise: c.rise });
   if (c.split || c.route || c.speed || c.spreadDeg || c.focus || c.reachPx || c.brake)

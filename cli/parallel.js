@@ -125,11 +125,7 @@ async function finalBest(pool, tr) {
   const genomes = trainer.finalCandidates(tr);
   const count = genomes.length / tr.net.size;
   const merged = await evaluateGenomes(pool, genomes, count, tr.net.size, tr.generation, 0);
-  return trainer.chooseFinal(
-    tr,
-    genomes,
-    merged.map((r) => r.fitness),
-  );
+  return trainer.chooseFinal(tr, genomes, merged);
 }
 
 /** A new curriculum for every worker (fresh draws, eval/curriculum.js); resolves once all have it. */

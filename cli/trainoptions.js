@@ -50,6 +50,15 @@ const SPEC = [
     help: 'with --fresh: training-range circuits (beside --tracks) the saved brain is chosen on',
   },
   {
+    name: 'final-choice',
+    type: 'string',
+    def: trainer.DEFAULTS.finalChoice,
+    choices: ['fitness', 'finished'],
+    help:
+      "the saved brain among the final candidates: the highest mean fitness (the paper's best), or beyond " +
+      'the paper the most tracks finished (a tie to the fitness)',
+  },
+  {
     name: 'optimizer',
     type: 'string',
     def: 'ga',
@@ -320,6 +329,7 @@ function configFrom(a) {
     fresh: a.fresh,
     freshFrom: a['fresh-from'],
     select: a.select,
+    finalChoice: a['final-choice'],
     bcEpochs: a['bc-epochs'],
     ppoSteps: a['ppo-steps'],
     seed: a.seed,

@@ -8,6 +8,7 @@ const network = require('../network.js');
 const road = require('../road.js');
 const car = require('../car.js');
 const trainer = require('../trainer.js');
+const simulation = require('../simulation.js');
 const trackgen = require('../eval/trackgen.js');
 const curriculum = require('../eval/curriculum.js');
 const parallel = require('../cli/parallel.js');
@@ -228,7 +229,7 @@ test('fresh draws turn the stagnation rule off and make every generation\'s best
   const pick = (k) => {
     const scores = new Float64Array(14);
     scores[k] = 1;
-    return trainer.chooseFinal(tr, cands, [scores]);
+    return trainer.chooseFinal(tr, cands, [{ fitness: scores, status: new Uint8Array(14) }]);
   };
   assert.deepEqual([pick(2).fromPopulation, pick(2).bestOf], [true, null]);
   assert.deepEqual([pick(11).fromPopulation, pick(11).bestOf], [false, 1]);
@@ -236,6 +237,51 @@ test('fresh draws turn the stagnation rule off and make every generation\'s best
   const plain = trainer.createTrainer([rd], { seed: 4, populationSize: 10, maxGenerations: 2 });
   while (!plain.stopped) trainer.step(plain);
   assert.equal(plain.generationBests.length, 0, 'off by default');
+});
+
+test('the final choice by tracks finished takes the candidate that finished most, a tie to the fitness', () => {
+  const rd = road.buildRoad(trackgen.generate(21), 'gen-21');
+  const make = (finalChoice) => {
+    const tr = trainer.createTrainer([rd], { seed: 4, populationSize: 4, maxGenerations: 1, finalChoice });
+    trainer.step(tr);
+    return tr;
+  };
+  const F = simulation.STATUS.FINISHED;
+  const C = simulation.STATUS.CRASHED;
+  // five candidates (4 cars and the best seen) on three tracks: 1 is the fittest, 3 and 4 finish all three
+  const tracks = [
+    { fitness: [1, 9, 2, 3, 2], status: [C, F, F, F, F] },
+    { fitness: [1, 9, 2, 3, 2], status: [C, C, F, F, F] },
+    { fitness: [1, 9, 2, 2, 5], status: [C, F, C, F, F] },
+  ].map((t) => ({ fitness: Float64Array.from(t.fitness), status: Uint8Array.from(t.status) }));
+  const byFit = make('fitness');
+  const cands = trainer.finalCandidates(byFit);
+  assert.equal(cands.length / byFit.net.size, 5);
+  assert.equal(trainer.chooseFinal(byFit, cands, tracks).fitness, 9, "the paper's best: the highest fitness");
+  const byDone = make('finished');
+  const pick = trainer.chooseFinal(byDone, cands, tracks);
+  assert.equal(pick.fitness, 3, 'of the two that finished all three, the fitter');
+  const size = byDone.net.size;
+  assert.deepEqual(Array.from(pick.genome), Array.from(cands.subarray(4 * size, 5 * size)));
+  // and finalBest itself: the brain it saves finished as many of its tracks as the best candidate did
+  const roads = [straightRoad(), road.buildRoad(trackgen.generate(40), 'gen-40')];
+  const tr = trainer.createTrainer(roads, { seed: 6, populationSize: 30, maxGenerations: 10, finalChoice: 'finished' });
+  while (!tr.stopped) trainer.step(tr);
+  const all = trainer.finalCandidates(tr);
+  const count = all.length / tr.net.size;
+  const finished = (genomes, n) => {
+    const done = new Int32Array(n);
+    for (const r of roads) {
+      const ep = simulation.createEpisode(r, { count: n, net: tr.net, dropoutP: 0 });
+      simulation.resetEpisode(ep, genomes, null);
+      simulation.runEpisode(ep);
+      for (let i = 0; i < n; i++) if (ep.status[i] === F) done[i]++;
+    }
+    return done;
+  };
+  const most = Math.max(...finished(all, count));
+  assert.ok(most > 0, 'some candidate finishes a track');
+  assert.equal(finished(trainer.finalBest(tr).genome, 1)[0], most);
 });
 
 test('npm run diagnose and npm run generalise end to end: counts add up, the report has every configuration', () => {

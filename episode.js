@@ -27,6 +27,9 @@
     // steps: beyond the paper, a step is a tailgating one when a vehicle in the car's path is nearer
     // than this many steps at the car's speed (fitness.js headwayWeight; the paper's setting ignores it)
     headwaySteps: 20,
+    // beyond the paper (opt-in, training): on a corridor's two-way streets, a step whose body crosses the centre line
+    // into the oncoming half, outside a junction, is a boundary violation (simulation.js wrongHalf)
+    laneRule: false,
   });
 
   // The lists of segments near each car (grid.createNearCache): a car keeps its list while it is
@@ -86,6 +89,8 @@
       rayKinds: new Uint8Array(count * sens.rayCount), // what each ray hit (raycast.castRays)
       routeHint: new Int32Array(count * sensor.ROUTE_AHEAD_PX.length), // path segment of each look-ahead
       routePoint: new Float64Array(5), // scratch: a look-ahead point (roadpath.pointAtInPlace)
+      laneRule: !!opts.laneRule && rd.laneOffsets !== null && rd.nav === null, // (DEFAULTS.laneRule)
+      laneHint: new Int32Array(count), // path segment at each car's route progress (simulation.js wrongHalf)
       nearMisses: new Int32Array(count), // steps with a near miss (DEFAULTS.nearMissPx)
       tailgating: new Int32Array(count), // steps too near a vehicle in the car's path (DEFAULTS.headwaySteps)
       headwaySteps: opts.headwaySteps,

@@ -182,6 +182,9 @@
       fail('sensor.split', `expected true or false, got ${shown(s.split)}`);
     if (s.route !== undefined && typeof s.route !== 'boolean')
       fail('sensor.route', `expected true or false, got ${shown(s.route)}`);
+    if (s.routeLane !== undefined && typeof s.routeLane !== 'boolean')
+      fail('sensor.routeLane', `expected true or false, got ${shown(s.routeLane)}`);
+    if (s.routeLane && !s.route) fail('sensor.routeLane', 'is about the route inputs: it needs "route": true');
     if (s.speed !== undefined && typeof s.speed !== 'boolean')
       fail('sensor.speed', `expected true or false, got ${shown(s.speed)}`);
     if (s.cruise !== undefined && typeof s.cruise !== 'boolean')

@@ -24,6 +24,9 @@
     // beyond the paper (opt-in): two more inputs after the rays, the bearings of the route ahead
     // (simulation.js routeReadings), so the car knows which way the route turns before it sees it
     route: false,
+    // beyond the paper (opt-in), with route: the route inputs point at the car's lane ahead (on a two-way city
+    // street a quarter of its width right of the centre line, as the traffic drives), not at the centre line
+    routeLane: false,
     // beyond the paper (opt-in): one more input, last, the car's own speed over its top speed (−0.5 reversing
     // at full speed … 1), so that a network can brake for what is near at speed and not when slow
     speed: false,
@@ -58,6 +61,8 @@
       throw new Error(`sensor.rayFocus must be within 1..4, got ${o.rayFocus}`);
     if (typeof o.split !== 'boolean') throw new Error(`sensor.split must be true or false, got ${o.split}`);
     if (typeof o.route !== 'boolean') throw new Error(`sensor.route must be true or false, got ${o.route}`);
+    if (typeof o.routeLane !== 'boolean') throw new Error(`sensor.routeLane must be true or false, got ${o.routeLane}`);
+    if (o.routeLane && !o.route) throw new Error('sensor.routeLane needs sensor.route (it is about the route inputs)');
     if (typeof o.speed !== 'boolean') throw new Error(`sensor.speed must be true or false, got ${o.speed}`);
     if (typeof o.cruise !== 'boolean') throw new Error(`sensor.cruise must be true or false, got ${o.cruise}`);
     if (typeof o.emergencyBrake !== 'boolean')
@@ -79,6 +84,7 @@
       split: o.split,
       occlude: o.occlude,
       route: o.route,
+      routeLane: o.routeLane,
       speed: o.speed,
       cruise: o.cruise,
       emergencyBrake: o.emergencyBrake,
@@ -116,6 +122,7 @@
     if (s.split) out.split = true; // written only when on: the paper's brains keep their files
     if (s.occlude) out.occlude = true;
     if (s.route) out.route = true;
+    if (s.routeLane) out.routeLane = true;
     if (s.speed) out.speed = true;
     if (s.cruise) out.cruise = true;
     if (s.emergencyBrake) out.emergencyBrake = true;
@@ -147,12 +154,15 @@
     if (!meta) return { rayCount: nIn };
     const split = meta.split === true;
     const route = meta.route === true;
+    const routeLane = meta.routeLane === true;
     const speed = meta.speed === true;
     const occlude = meta.occlude === true;
     const cruise = meta.cruise === true;
     const emergencyBrake = meta.emergencyBrake === true;
     const { rayCount, rayLengthPx, raySpreadRad, rayFocus } = meta;
-    return { rayCount, rayLengthPx, raySpreadRad, rayFocus, split, occlude, route, speed, cruise, emergencyBrake };
+    const set = { rayCount, rayLengthPx, raySpreadRad, rayFocus, split, occlude, route, routeLane, speed, cruise };
+    set.emergencyBrake = emergencyBrake;
+    return set;
   }
 
   return { DEFAULTS, ROUTE_AHEAD_PX, createSensor, forInputs, sensorSettings, settingsOf, inputNames };

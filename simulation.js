@@ -35,6 +35,7 @@
     ep.stallFrom[i] = 0;
     ep.progress[i] = 0;
     for (let k = 0; k < sensor.ROUTE_AHEAD_PX.length; k++) ep.routeHint[i * sensor.ROUTE_AHEAD_PX.length + k] = 0;
+    ep.laneHint[i] = 0;
     ep.disciplined[i] = 0;
     ep.odometer[i] = 0;
     ep.nearMisses[i] = 0;
@@ -109,7 +110,7 @@
     const cars = ep.cars;
     ep.steps[i]++;
     ep.odometer[i] += Math.abs(cars.speed[i]);
-    const violating = cars.borderDist[i] < ep.spec.violationMarginPx;
+    const violating = cars.borderDist[i] < ep.spec.violationMarginPx || (ep.laneRule && wrongHalf(ep, i));
     if (violating) ep.violations[i]++;
     if (ep.hazards) countHazards(ep, i);
     if (ep.road.nav === null) scoreGates(ep, i, violating);
@@ -117,6 +118,22 @@
       const end = onstreets.scoreCar(ep, i, violating);
       if (end !== STATUS.RUNNING) endCar(ep, i, end);
     }
+  }
+
+  /** Beyond the paper (episode.js laneRule): is car i's body over the centre line of a two-way street, into the
+   * oncoming half, at its route progress and outside the route's junction zones? */
+  function wrongHalf(ep, i) {
+    const rd = ep.road;
+    const p = ep.routePoint;
+    const s = rd.startAlong + ep.progress[i];
+    p[0] = s;
+    const seg = roadpath.pointAtInPlace(rd.path, p, ep.laneHint[i]);
+    ep.laneHint[i] = seg;
+    if (rd.laneOffsets[seg] === 0) return false; // a one-way street: its lane is the whole street
+    const zones = rd.city.zones;
+    for (let z = 0; z < zones.length; z++) if (s >= zones[z][0] && s <= zones[z][1]) return false;
+    const lat = (ep.cars.x[i] - p[0]) * -p[3] + (ep.cars.y[i] - p[1]) * p[2]; // right of the centre line, px
+    return lat < ep.spec.widthPx / 2;
   }
 
   /** Gate crossing (a city car may cut past one), progress on the chord to the next gate. */
@@ -197,12 +214,20 @@
     const fx = -cars.sin[i]; // the heading (0 = up, as car.js)
     const fy = -cars.cos[i];
     const o = i * ep.sensor.inputs + ep.sensor.routeBase;
+    const lane = sensorOf(ep, i).routeLane;
     for (let k = 0; k < ahead.length; k++) {
       const h = i * ahead.length + k;
-      if (rd.nav !== null) navigate.pointAhead(rd.nav, ep.navCur[i], ep.navAlong[i], ep.navFwd[i] === 1, ahead[k], p);
+      const nav = rd.nav;
+      if (nav !== null) navigate.pointAhead(nav, ep.navCur[i], ep.navAlong[i], ep.navFwd[i] === 1, ahead[k], p, lane);
       else {
         p[0] = rd.startAlong + ep.progress[i] + ahead[k];
-        ep.routeHint[h] = roadpath.pointAtInPlace(rd.path, p, ep.routeHint[h]);
+        const seg = roadpath.pointAtInPlace(rd.path, p, ep.routeHint[h]);
+        ep.routeHint[h] = seg;
+        if (lane && rd.laneOffsets !== null) {
+          const off = rd.laneOffsets[seg]; // right of the travel direction, as road.js places the car's start
+          p[0] -= p[3] * off;
+          p[1] += p[2] * off;
+        }
       }
       const dx = p[0] - x;
       const dy = p[1] - y;

@@ -67,6 +67,13 @@
           `(one-way streets, or an unconnected part of the map)`,
       );
     const centre = graph.routePolyline(g, route);
+    // the car's lane per segment of the centre line (segment k ends at point k + 1, on edge es[k + 1]): on a
+    // two-way street a quarter of its width right of the centre, where the traffic drives; on a one-way, the centre
+    const laneOffsets = new Float64Array(centre.xs.length - 1);
+    for (let k = 0; k < laneOffsets.length; k++) {
+      const e = g.edges[centre.es[k + 1]];
+      laneOffsets[k] = e.oneway ? 0 : e.width / 4;
+    }
     const routeEdges = new Set(route.arcs.map((a) => a.edge));
     const barriers = close ? envelope.routeBarriers(m.pieces, routeEdges, undefined, m.slivers) : new Float64Array(0);
     const first = g.edges[route.arcs[0].edge];
@@ -77,6 +84,7 @@
       barriers,
       route,
       centre,
+      laneOffsets,
       zones: junctionZones(g, route),
       startOffsetPx: first.oneway ? 0 : first.width / 4,
       lanes: first.lanes,

@@ -265,11 +265,12 @@
   /** Writes into out[0], out[1] the point `ahead` px further along the satnav's plan from arc
    * length s of edge e, the car going toward its b end (fwd) or a end — on along the street (a car
    * against a one-way street is planned to turn round), then arc by arc; the destination itself
-   * when the plan ends sooner. */
-  function pointAhead(nav, e, s, fwd, ahead, out) {
+   * when the plan ends sooner. lane (beyond the paper, sensor.js routeLane): the point on the lane the
+   * plan drives there, a quarter of a two-way street's width right of its centre line. */
+  function pointAhead(nav, e, s, fwd, ahead, out, lane) {
     const f = drivable(nav, arcOf(e, fwd)) ? fwd : !fwd;
     const rest = f ? nav.edgeLen[e] - s : s;
-    if (ahead <= rest) return pointOn(nav, e, f ? s + ahead : s - ahead, out);
+    if (ahead <= rest) return pointOn(nav, e, f ? s + ahead : s - ahead, out, lane ? (f ? 1 : -1) : 0);
     let d = ahead - rest;
     let arc = arcOf(e, f);
     for (let hops = 0; hops < nav.arcNext.length; hops++) {
@@ -277,7 +278,7 @@
       if (next < 0) break;
       const len = nav.edgeLen[next >> 1];
       const nf = (next & 1) === 0;
-      if (d <= len) return pointOn(nav, next >> 1, nf ? d : len - d, out);
+      if (d <= len) return pointOn(nav, next >> 1, nf ? d : len - d, out, lane ? (nf ? 1 : -1) : 0);
       d -= len;
       arc = next;
     }
@@ -339,13 +340,22 @@
     return p;
   }
 
-  /** The point at arc length s (from the a end) of edge e, into out[0], out[1]. */
-  function pointOn(nav, e, s, out) {
+  /** The point at arc length s (from the a end) of edge e, into out[0], out[1]; with laneDir ±1, on the lane
+   * of a car driving the edge toward its b end (+1) or its a end (−1), as pointAhead's lane. */
+  function pointOn(nav, e, s, out, laneDir) {
     const p = pieceAt(nav, e, s);
     const l = nav.ptS[p + 1] - nav.ptS[p];
     const t = l > 0 ? Math.min(1, Math.max(0, (s - nav.ptS[p]) / l)) : 0;
-    out[0] = nav.ptX[p] + t * (nav.ptX[p + 1] - nav.ptX[p]);
-    out[1] = nav.ptY[p] + t * (nav.ptY[p + 1] - nav.ptY[p]);
+    const dx = nav.ptX[p + 1] - nav.ptX[p];
+    const dy = nav.ptY[p + 1] - nav.ptY[p];
+    out[0] = nav.ptX[p] + t * dx;
+    out[1] = nav.ptY[p] + t * dy;
+    // laneDir ±1 (driven toward the edge's b end, or its a end): on a two-way street, the lane right of the centre
+    if (laneDir && l > 0 && nav.edgeOneway[e] === 0) {
+      const off = (laneDir * nav.edgeHalf[e]) / 2 / l;
+      out[0] -= dy * off;
+      out[1] += dx * off;
+    }
     return out;
   }
 

@@ -172,6 +172,7 @@ function phaseOptions(seed, a) {
     maxGenerations: a.generations,
     dropoutP: a.dropout,
     finalChoice: a['final-choice'],
+    sim: a['lane-rule'] ? { laneRule: true } : undefined,
     crashPenalty: a['crash-penalty'],
     nearMissWeight: a['near-miss-weight'],
     headwayWeight: a['headway-weight'],

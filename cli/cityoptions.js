@@ -55,6 +55,18 @@ const SPEC = [
     help: 'beyond the paper: [10-10-2] brains that also read the bearings of the route ahead (sensor.js route)',
   },
   {
+    name: 'route-lane',
+    type: 'bool',
+    help: "beyond the paper, with --route-inputs: they point at the car's lane ahead, not the street's centre",
+  },
+  {
+    name: 'lane-rule',
+    type: 'bool',
+    help:
+      'beyond the paper, training: on two-way streets a car over the centre line (outside junctions) is in ' +
+      'violation, as near a border',
+  },
+  {
     name: 'speed-input',
     type: 'bool',
     help: 'beyond the paper: brains that also read their own speed (sensor.js speed), one input more',
@@ -257,6 +269,7 @@ const sensorOf = (a) => ({
   split: !!a['split-rays'],
   occlude: !!a.occlude,
   route: !!a['route-inputs'],
+  routeLane: !!a['route-lane'],
   speed: !!a['speed-input'],
   cruise: !!a.cruise,
   emergencyBrake: !!a['emergency-brake'],
@@ -290,6 +303,8 @@ function checkOptions(a) {
     throw new cli.UsageError('--train-traffic needs fresh draws (--fresh above 0): the fixed routes keep their own');
   if (a.occlude && !a['split-rays'])
     throw new cli.UsageError('--occlude needs --split-rays (it stops the object readings of split rays at walls)');
+  if (a['route-lane'] && !a['route-inputs'])
+    throw new cli.UsageError('--route-lane needs --route-inputs (it says where the route inputs point)');
 }
 
 module.exports = { SPEC, POOLS, sensorOf, brainShape, sensorMeta, adversaryLevels, checkOptions };

@@ -110,6 +110,11 @@ const SPEC = [
     help: 'the route-aware driver also reads its own speed (sensor.speed, beyond the paper): [11-10-2]',
   },
   {
+    name: 'route-lane',
+    type: 'bool',
+    help: "beyond the paper: the route-aware driver's route inputs point at its lane ahead, not the street's centre",
+  },
+  {
     name: 'route-brake',
     type: 'bool',
     help: "beyond the paper: the route-aware driver's car brakes for what its middle rays see (emergencyBrake)",
@@ -133,6 +138,7 @@ function modesOf(a) {
   const fan = { raySpreadRad: (a['route-spread'] * Math.PI) / 180, rayFocus: a['route-focus'] };
   const extra = a['route-speed'] ? { speed: true } : {};
   if (a['route-brake']) extra.emergencyBrake = true;
+  if (a['route-lane']) extra.routeLane = true;
   const shape = a['route-speed'] ? [MODES.route.shape[0] + 1, 10, 2] : MODES.route.shape;
   const route = Object.assign({}, MODES.route, { shape, sensor: Object.assign({}, MODES.route.sensor, fan, extra) });
   return { corridor: MODES.corridor, route };
@@ -175,6 +181,10 @@ function storedBrain(mode, dir, seed, a, prefix) {
     const what = mode === 'route' ? rays : "the paper's 8 rays";
     const deg = Math.round((sensorMeta(m).raySpreadRad * 180) / Math.PI);
     throw new network.BrainError(file, 'meta.sensor', `expected ${what} over ${deg}°, as the ${mode} driver reads`);
+  }
+  if (!!s.routeLane !== !!m.sensor.routeLane) {
+    const want = m.sensor.routeLane ? 'route inputs on the lane (--route-lane)' : 'route inputs on the centre line';
+    throw new network.BrainError(file, 'meta.sensor.routeLane', `expected ${want}, as the ${mode} driver reads`);
   }
   if (!!s.emergencyBrake !== !!m.sensor.emergencyBrake) {
     const want = m.sensor.emergencyBrake ? 'a car with emergency braking (--route-brake)' : 'no emergency braking';

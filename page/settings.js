@@ -25,7 +25,8 @@
     raySpreadDeg: 180,
     // 'paper': one reading per ray; beyond the paper: 'split', borders and obstacles/vehicles apart,
     // two readings per ray (sensor.js split); 'route', the rays and the bearings of the route ahead
-    // (sensor.js route); 'split-route', both
+    // (sensor.js route); 'split-route', both; 'route-lane', the route's bearings taken on the car's lane (sensor.js
+    // routeLane)
     sensorKind: 'paper',
     speedInput: false, // beyond the paper: the car's own speed as one more input, the last (sensor.js speed)
     cruise: false, // beyond the paper: the network's a is a target speed the car holds (sensor.js cruise)
@@ -35,9 +36,10 @@
     dropoutP: trainer.DEFAULTS.dropoutP,
     optimizer: 'ga', // the paper's GA, or a baseline of optimizers.js
   });
-  const SENSOR_KINDS = Object.freeze(['paper', 'split', 'route', 'split-route']);
+  const SENSOR_KINDS = Object.freeze(['paper', 'split', 'route', 'split-route', 'route-lane']);
   const isSplit = (settings) => settings.sensorKind === 'split' || settings.sensorKind === 'split-route';
-  const isRoute = (settings) => settings.sensorKind === 'route' || settings.sensorKind === 'split-route';
+  const isLane = (settings) => settings.sensorKind === 'route-lane';
+  const isRoute = (settings) => ['route', 'split-route', 'route-lane'].includes(settings.sensorKind);
 
   function shapeOf(settings) {
     const route = isRoute(settings) ? sensor.ROUTE_AHEAD_PX.length : 0;
@@ -52,6 +54,7 @@
       raySpreadRad: (settings.raySpreadDeg * Math.PI) / 180,
       split: isSplit(settings),
       route: isRoute(settings),
+      routeLane: isLane(settings),
       speed: settings.speedInput,
       cruise: settings.cruise,
       emergencyBrake: settings.emergencyBrake,

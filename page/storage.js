@@ -63,6 +63,11 @@
         return s.route
           ? 'the brain also reads the route ahead (route inputs), the current sensor does not'
           : 'the brain reads no route, the current sensor gives it the route ahead';
+      if (!!s.routeLane !== !!sensorSettings.routeLane)
+        return s.routeLane
+          ? "the brain's route inputs point at its lane (Ray readings: + route ahead on its lane), the current " +
+            "sensor's at the centre line"
+          : "the brain's route inputs point at the centre line, the current sensor's at the lane";
       if (!!s.speed !== !!sensorSettings.speed)
         return s.speed
           ? 'the brain also reads its own speed (speed input), the current sensor does not'

@@ -13,7 +13,7 @@ const sensor = require('../sensor.js');
 const network = require('../network.js');
 const simulation = require('../simulation.js');
 const nodeio = require('../cli/nodeio.js');
-const { straightRoad, quietMain, bothWays } = require('./helpers.js');
+const { straightRoad, quietMain, bothWays, PLUS_MAP, cityPlus } = require('./helpers.js');
 
 /** A road up from (0, 0) for 400 px, then a right angle to the right (+x) for 600 px. */
 function cornerRoad() {
@@ -55,6 +55,54 @@ test('route readings: 0 along a straight route, ±0.5 across it, the left of the
   const off = routeAt(rd, 20, -200, 0, 0);
   close(off[0], Math.atan2(20, 60) / Math.PI, 'near, off the line');
   close(off[1], Math.atan2(20, 180) / Math.PI, 'far, off the line');
+});
+
+/** The two route readings of a car at the start of city road rd (in its lane, heading along the route),
+ * with the route inputs pointing at the centre line or (routeLane) at the car's lane. */
+function startReadings(rd, routeLane) {
+  const s = sensor.createSensor({ route: true, routeLane });
+  const net = network.createNetwork([s.inputs, 4, 2]);
+  const ep = simulation.createEpisode(rd, { count: 1, sensor: s, net });
+  simulation.resetEpisode(ep, new Float64Array(net.size));
+  simulation.senseCar(ep, 0);
+  return Array.from(ep.readings.slice(s.routeBase, s.routeBase + 2));
+}
+
+test('route readings of the lane: in its lane on a two-way street a car reads 0, from the centre line the lane', () => {
+  const rd = road.buildRoad(PLUS_MAP, 'plus.json'); // the route runs north up two-way arms 120 px wide
+  assert.equal(rd.laneOffsets[0], 30, 'a quarter of the width right of the centre line');
+  const centre = startReadings(rd, false);
+  close(centre[0], Math.atan2(30, 60) / Math.PI, 'the centre line, 60 px ahead, is to the left');
+  close(centre[1], Math.atan2(30, 180) / Math.PI, 'and 180 px ahead');
+  const lane = startReadings(rd, true);
+  close(lane[0], 0, 'the lane straight ahead');
+  close(lane[1], 0, 'the lane straight ahead, far');
+  // on open streets the satnav's plan points at the lane the same way
+  const open = road.buildRoad(Object.assign({}, PLUS_MAP, { route: { from: 3, to: 1, open: true } }), 'open.json');
+  const openLane = startReadings(open, true);
+  close(openLane[0], 0, 'open streets: the lane straight ahead');
+  close(openLane[1], 0, 'open streets: the lane straight ahead, far');
+  close(startReadings(open, false)[0], centre[0], 'open streets: the centre line as on the corridor');
+  // a one-way street has its lane on the centre line: both read the same
+  const oneway = cityPlus({ route: { from: 0, to: 2 } }); // east along the one-way east arm
+  const ow = road.buildRoad(oneway, 'oneway.json');
+  assert.equal(ow.laneOffsets[0], 0);
+  assert.deepEqual(startReadings(ow, true), startReadings(ow, false));
+  // on a circuit there are no lanes of a street to point at: the readings are the centre line's
+  assert.equal(straightRoad().laneOffsets, null);
+  assert.throws(() => sensor.createSensor({ routeLane: true }), /routeLane needs sensor.route/);
+  // the brain file keeps it, and is checked
+  const s = sensor.createSensor({ route: true, routeLane: true });
+  const net = network.createNetwork('10-10-2');
+  const file = network.toJSON(net, new Float64Array(net.size), { sensor: sensor.sensorSettings(s) });
+  assert.equal(file.sensor.routeLane, true);
+  const centreOnly = sensor.sensorSettings(sensor.createSensor({ route: true }));
+  assert.equal(centreOnly.routeLane, undefined, 'written only when on');
+  assert.equal(sensor.settingsOf(network.fromJSON(file, 'lane.json').meta.sensor, 10).routeLane, true);
+  const without = Object.assign({}, file, { sensor: Object.assign({}, file.sensor, { route: false }) });
+  assert.throws(() => network.fromJSON(without, 'd.json'), /d\.json: sensor\.routeLane: .* it needs "route": true/);
+  const bad = Object.assign({}, file, { sensor: Object.assign({}, file.sensor, { routeLane: 1 }) });
+  assert.throws(() => network.fromJSON(bad, 'e.json'), /e\.json: sensor\.routeLane: expected true or false, got 1/);
 });
 
 test('route readings: before a right-angle turn the far reading turns first, hand-computed', () => {

@@ -172,6 +172,19 @@ test('the page\'s route setting makes a [10-10-2] network with route inputs; a r
   const tenRays = Object.assign({}, settings.DEFAULT_SETTINGS, { rayCount: 10 });
   assert.match(storage.incompatibility(b, [10, 10, 2], settings.sensorOf(tenRays)), /also reads the route ahead/);
   assert.throws(() => settings.check(Object.assign({}, route, { sensorKind: 'routes' })), /expected one of "paper"/);
+  // the route on the car's lane (sensor.js routeLane): the same shape, and a brain of one fits only the other's page
+  const lane = Object.assign({}, settings.DEFAULT_SETTINGS, { sensorKind: 'route-lane' });
+  assert.deepEqual([settings.shapeOf(lane), settings.sensorOf(lane).route, settings.sensorOf(lane).routeLane], [
+    [10, 10, 2],
+    true,
+    true,
+  ]);
+  assert.equal(settings.sensorOf(route).routeLane, false);
+  assert.match(storage.incompatibility(b, [10, 10, 2], settings.sensorOf(lane)), /point at the centre line/);
+  const laneFile = Object.assign({}, file, { sensor: Object.assign({}, file.sensor, { routeLane: true }) });
+  const lb = network.fromJSON(laneFile, 'lane.json');
+  assert.equal(storage.incompatibility(lb, [10, 10, 2], settings.sensorOf(lane)), '');
+  assert.match(storage.incompatibility(lb, [10, 10, 2], settings.sensorOf(route)), /point at its lane/);
 });
 
 test("the page's speed-input setting makes a [9-10-2] network reading its speed; a speed brain fits only it", () => {

@@ -291,8 +291,16 @@ pageTest('the page in headless Chromium', async (t, page) => {
     const tr = trainer.createTrainer([nodeio.loadTrack('oval')], pageSettings.trainerOptions(route));
     const node = trainer.step(tr).best;
     assert.ok(Object.is(inPage, node), `page ${inPage} vs node ${node}`);
+    // the route on the car's lane (sensor.js routeLane): the same network, the sensor says so
+    await c.eval(
+      "(() => { const f = document.getElementById('settings-form'); f.elements.sensorKind.value = 'route-lane'; " +
+        'f.requestSubmit(); })()',
+    );
+    assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [10, 10, 2]);
+    assert.equal(await c.eval('app.session.trainer.sensor.routeLane'), true);
     await c.eval("document.getElementById('settings-reset').click()");
     assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [8, 10, 2]);
+    assert.equal(await c.eval('app.session.trainer.sensor.routeLane'), false);
   });
 
   /** Sets the settings form's `field` to "true" and submits it; generation 1 in the page (at 16×)

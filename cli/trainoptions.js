@@ -196,6 +196,11 @@ const SPEC = [
     help: 'beyond the paper: 2 more inputs, the bearings of the route 60 and 180 px ahead (alone: 10-10-2)',
   },
   {
+    name: 'route-lane',
+    type: 'bool',
+    help: "beyond the paper, with --route-inputs: on city routes they point at the car's lane, not the street's centre",
+  },
+  {
     name: 'speed-input',
     type: 'bool',
     help: "beyond the paper: 1 more input, last, the car's own speed over its top speed (alone: 9-10-2)",
@@ -316,6 +321,8 @@ function shapeFrom(a) {
 
 function configFrom(a) {
   const { shape, split, route, speed } = shapeFrom(a);
+  if (a['route-lane'] && !route)
+    throw new cli.UsageError('--route-lane needs --route-inputs (it says where the route inputs point)');
   // bc clones an expert's accelerations, and ppo drives through its own policy: neither reads a as a speed
   if (a.cruise && (a.optimizer === 'bc' || a.optimizer === 'ppo'))
     throw new cli.UsageError(`--cruise: --optimizer ${a.optimizer} learns the paper's throttle, an acceleration`);
@@ -365,6 +372,7 @@ function configFrom(a) {
       rayFocus: a['ray-focus'],
       split,
       route,
+      routeLane: !!a['route-lane'],
       speed,
       cruise: !!a.cruise,
       emergencyBrake: !!a['emergency-brake'],

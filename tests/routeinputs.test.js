@@ -162,6 +162,15 @@ test('train.js --route-inputs writes a [10-10-2] brain evaluate.js drives; a sha
   assert.equal(bad.status, 2);
   assert.match(bad.stderr, /--route-inputs needs at least one ray input, --shape 2-10-2 has 0/);
   assert.equal(fs.readFileSync(out, 'utf8'), 'the old brain', 'nothing written');
+  const lane = run(['cli/train.js', '--route-lane', '--generations', '1', '--out', out]);
+  assert.equal(lane.status, 2);
+  assert.match(lane.stderr, /--route-lane needs --route-inputs/);
+  assert.equal(fs.readFileSync(out, 'utf8'), 'the old brain', 'nothing written');
+  const laneOut = path.join(dir, 'lane.json');
+  const ok = run(['cli/train.js', '--route-inputs', '--route-lane', '--tracks', 'oval', '--fresh', '0', '--generations',
+    '1', '--population', '4', '--workers', '1', '--out', laneOut]);
+  assert.equal(ok.status, 0, ok.stderr);
+  assert.equal(nodeio.readBrain(laneOut).meta.sensor.routeLane, true);
 });
 
 test('city.js --route-inputs --pool validation: [10-10-2] route brains, measured on validation routes', async () => {

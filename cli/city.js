@@ -15,6 +15,7 @@ const path = require('path');
 const cli = require('./flags.js');
 const nodeio = require('./nodeio.js');
 const trainer = require('../trainer.js');
+const finalchoice = require('../finalchoice.js');
 const parallel = require('./parallel.js');
 const shards = require('./shards.js');
 const crashmap = require('../eval/crashmap.js');
@@ -62,7 +63,7 @@ async function evolve(names, options, workers, onGeneration, draw) {
       if (onGeneration) onGeneration(r);
     }
     await parallel.useRoads(tr, pool, schedule.selectionRoads());
-    const best = pool ? await pool.finalBest(tr) : trainer.finalBest(tr);
+    const best = pool ? await pool.finalBest(tr) : finalchoice.finalBest(tr);
     return { genome: best.genome, history: tr.history, crashes, net: tr.net, levels };
   } finally {
     if (pool) await pool.close();

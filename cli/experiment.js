@@ -7,6 +7,7 @@
 const network = require('../network.js');
 const sensor = require('../sensor.js');
 const trainer = require('../trainer.js');
+const finalchoice = require('../finalchoice.js');
 const parallel = require('./parallel.js');
 const bc = require('../optimizers/bc.js');
 const ppo = require('../optimizers/ppo.js');
@@ -138,7 +139,7 @@ async function run(roads, testRoads, options) {
       if (tr.stopped) break;
     }
     await parallel.useRoads(tr, pool, schedule.selectionRoads());
-    const final = pool ? await pool.finalBest(tr) : trainer.finalBest(tr);
+    const final = pool ? await pool.finalBest(tr) : finalchoice.finalBest(tr);
     const seconds = elapsed();
     return {
       curve,

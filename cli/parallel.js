@@ -6,6 +6,7 @@
 const path = require('path');
 const { Worker } = require('worker_threads');
 const trainer = require('../trainer.js');
+const finalchoice = require('../finalchoice.js');
 const nodeio = require('./nodeio.js');
 
 /** What a worker needs to build road rd: its name when cli/nodeio.js loads it by name (a drawn
@@ -120,12 +121,12 @@ async function evaluateGenomes(pool, population, n, size, generation, dropoutP) 
   return merged;
 }
 
-/** trainer.finalBest with the candidates re-run in the workers (same choice, bit for bit). */
+/** finalchoice.finalBest with the candidates re-run in the workers (same choice, bit for bit). */
 async function finalBest(pool, tr) {
-  const genomes = trainer.finalCandidates(tr);
+  const genomes = finalchoice.finalCandidates(tr);
   const count = genomes.length / tr.net.size;
   const merged = await evaluateGenomes(pool, genomes, count, tr.net.size, tr.generation, 0);
-  return trainer.chooseFinal(tr, genomes, merged);
+  return finalchoice.chooseFinal(tr, genomes, merged);
 }
 
 /** A new curriculum for every worker (fresh draws, eval/curriculum.js); resolves once all have it. */

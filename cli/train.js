@@ -10,6 +10,7 @@ const nodeio = require('./nodeio.js');
 const network = require('../network.js');
 const sensor = require('../sensor.js');
 const trainer = require('../trainer.js');
+const finalchoice = require('../finalchoice.js');
 const measure = require('../eval/measure.js');
 const parallel = require('./parallel.js');
 const bc = require('../optimizers/bc.js');
@@ -20,7 +21,7 @@ const { trainPpo } = require('./trainppo.js');
 /** The brain file: genome + shape + sensor + seed + tracks + final metrics (network.fromJSON reads it). */
 async function brainFile(tr, trackNames, config, reason, pool, schedule) {
   await parallel.useRoads(tr, pool, schedule.selectionRoads()); // fresh draws: chosen on a fixed set
-  const best = pool ? await pool.finalBest(tr) : trainer.finalBest(tr);
+  const best = pool ? await pool.finalBest(tr) : finalchoice.finalBest(tr);
   const final = measure.scoreBrain(tr.net, best.genome, tr.roads, {
     sensor: config.sensor,
     fitnessForm: config.fitnessForm,

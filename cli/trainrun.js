@@ -6,12 +6,13 @@
 const network = require('../network.js');
 const sensor = require('../sensor.js');
 const trainer = require('../trainer.js');
+const finalchoice = require('../finalchoice.js');
 const curriculum = require('../eval/curriculum.js');
 const parallel = require('./parallel.js');
 
 /** roads: the fixed curriculum (built); opts: trainer options (seed, fresh, select, …); workers;
  * onGeneration(tr) after each generation. Returns { tr, best, initial, brain(genome) }: the trainer
- * at its stop, the final choice (trainer.finalBest), the best genome of generation 1. */
+ * at its stop, the final choice (finalchoice.finalBest), the best genome of generation 1. */
 async function trainToStop(roads, opts, workers, onGeneration) {
   opts = Object.assign(curriculum.trainerOptions(opts.fresh || 0), opts);
   const tr = trainer.createTrainer(roads, opts);
@@ -31,7 +32,7 @@ async function trainToStop(roads, opts, workers, onGeneration) {
       if (onGeneration) onGeneration(tr);
     }
     await parallel.useRoads(tr, pool, schedule.selectionRoads());
-    const best = pool ? await pool.finalBest(tr) : trainer.finalBest(tr);
+    const best = pool ? await pool.finalBest(tr) : finalchoice.finalBest(tr);
     const meta = { sensor: sensor.sensorSettings(tr.sensor) };
     const brain = (g, extra) => network.fromJSON(network.toJSON(tr.net, g, Object.assign({}, meta, extra)), 'run');
     return { tr, best, initial, brain };

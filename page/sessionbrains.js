@@ -7,11 +7,12 @@
   'network',
   'sensor',
   'trainer',
+  'finalchoice',
   'utils',
   'optimizers/bc',
   'page/settings',
   'page/session',
-], function (road, network, sensor, trainer, utils, bc, settings, session) {
+], function (road, network, sensor, trainer, finalchoice, utils, bc, settings, session) {
   'use strict';
 
   const { DEFAULT_SETTINGS, shapeOf, sensorOf, trainerOptions } = settings;
@@ -79,7 +80,7 @@
     if (s.mode === 'watch') return network.toJSON(s.watchBrain.net, s.watchBrain.genome, s.watchBrain.meta);
     const tr = s.trainer;
     if (!tr.best.genome) return null;
-    const best = trainer.finalBest(tr); // as train.js saves: re-run without dropout, keep the best
+    const best = finalchoice.finalBest(tr); // as train.js saves: re-run without dropout, keep the best
     return network.toJSON(tr.net, best.genome, {
       sensor: sensor.sensorSettings(tr.sensor),
       seed: s.settings.seed,

@@ -9,6 +9,7 @@ const nodeio = require('../cli/nodeio.js');
 const network = require('../network.js');
 const ppoRollout = require('../optimizers/ppo-rollout.js');
 const trainer = require('../trainer.js');
+const finalchoice = require('../finalchoice.js');
 const pageSettings = require('../page/settings.js');
 const measure = require('../eval/measure.js');
 const { decodePng } = require('./png.js');
@@ -114,7 +115,7 @@ pageTest('the page in headless Chromium', async (t, page) => {
       // a trained brain, from the Node trainer
       const tr = trainer.createTrainer([nodeio.loadTrack('oval')], { seed: 2, populationSize: 60, maxGenerations: 6 });
       while (!tr.stopped) trainer.step(tr);
-      const best = trainer.finalBest(tr);
+      const best = finalchoice.finalBest(tr);
       const good = path.join(dir, 'good.json');
       fs.writeFileSync(
         good,

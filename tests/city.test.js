@@ -11,6 +11,7 @@ const fitness = require('../fitness.js');
 const network = require('../network.js');
 const nodeio = require('../cli/nodeio.js');
 const trainer = require('../trainer.js');
+const finalchoice = require('../finalchoice.js');
 const metrics = require('../eval/metrics.js');
 const utils = require('../utils.js');
 const car = require('../car.js');
@@ -219,7 +220,7 @@ test('cars learn to drive a Helsinki route from a brain evolved on the oval (cur
   assert.equal(last.maxCheckpoints, rd.totalCheckpoints);
   assert.ok(last.finished >= 10, `${last.finished} cars finish the route in generation 12`);
   const ep = simulation.createEpisode(rd, { count: 1 });
-  simulation.resetEpisode(ep, trainer.finalBest(city).genome, [0]);
+  simulation.resetEpisode(ep, finalchoice.finalBest(city).genome, [0]);
   const m = metrics.runAndMeasure(ep)[0];
   assert.equal(m.status, 'finished', 'the saved brain drives the route to its destination');
 });

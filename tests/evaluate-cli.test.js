@@ -7,6 +7,7 @@ const path = require('path');
 const { spawnSync } = require('child_process');
 const network = require('../network.js');
 const trainer = require('../trainer.js');
+const finalchoice = require('../finalchoice.js');
 const nodeio = require('../cli/nodeio.js');
 
 // Table 3's eight metrics, as evaluate --json and reproduce's report give them
@@ -32,7 +33,7 @@ test('evaluate.js prints the metrics of a brain on held-out circuits, as a table
   fs.writeFileSync(
     file,
     JSON.stringify(
-      network.toJSON(tr.net, trainer.finalBest(tr).genome, {
+      network.toJSON(tr.net, finalchoice.finalBest(tr).genome, {
         sensor: { rayCount: 8, rayLengthPx: 150, raySpreadRad: Math.PI },
       }),
     ),

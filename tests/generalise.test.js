@@ -8,6 +8,7 @@ const network = require('../network.js');
 const road = require('../road.js');
 const car = require('../car.js');
 const trainer = require('../trainer.js');
+const finalchoice = require('../finalchoice.js');
 const simulation = require('../simulation.js');
 const trackgen = require('../eval/trackgen.js');
 const curriculum = require('../eval/curriculum.js');
@@ -222,14 +223,14 @@ test('fresh draws turn the stagnation rule off and make every generation\'s best
   assert.equal(tr.stopped, 'generations');
   assert.equal(tr.generationBests.length, 3);
   const size = tr.net.size;
-  const cands = trainer.finalCandidates(tr);
+  const cands = finalchoice.finalCandidates(tr);
   assert.equal(cands.length, (10 + 3 + 1) * size);
   assert.deepEqual(Array.from(cands.subarray(10 * size, 11 * size)), Array.from(tr.generationBests[0]));
   // a choice among them says which generation's best it was
   const pick = (k) => {
     const scores = new Float64Array(14);
     scores[k] = 1;
-    return trainer.chooseFinal(tr, cands, [{ fitness: scores, status: new Uint8Array(14) }]);
+    return finalchoice.chooseFinal(tr, cands, [{ fitness: scores, status: new Uint8Array(14) }]);
   };
   assert.deepEqual([pick(2).fromPopulation, pick(2).bestOf], [true, null]);
   assert.deepEqual([pick(11).fromPopulation, pick(11).bestOf], [false, 1]);
@@ -255,11 +256,11 @@ test('the final choice by tracks finished takes the candidate that finished most
     { fitness: [1, 9, 2, 2, 5], status: [C, F, C, F, F] },
   ].map((t) => ({ fitness: Float64Array.from(t.fitness), status: Uint8Array.from(t.status) }));
   const byFit = make('fitness');
-  const cands = trainer.finalCandidates(byFit);
+  const cands = finalchoice.finalCandidates(byFit);
   assert.equal(cands.length / byFit.net.size, 5);
-  assert.equal(trainer.chooseFinal(byFit, cands, tracks).fitness, 9, "the paper's best: the highest fitness");
+  assert.equal(finalchoice.chooseFinal(byFit, cands, tracks).fitness, 9, "the paper's best: the highest fitness");
   const byDone = make('finished');
-  const pick = trainer.chooseFinal(byDone, cands, tracks);
+  const pick = finalchoice.chooseFinal(byDone, cands, tracks);
   assert.equal(pick.fitness, 3, 'of the two that finished all three, the fitter');
   const size = byDone.net.size;
   assert.deepEqual(Array.from(pick.genome), Array.from(cands.subarray(4 * size, 5 * size)));
@@ -267,7 +268,7 @@ test('the final choice by tracks finished takes the candidate that finished most
   const roads = [straightRoad(), road.buildRoad(trackgen.generate(40), 'gen-40')];
   const tr = trainer.createTrainer(roads, { seed: 6, populationSize: 30, maxGenerations: 10, finalChoice: 'finished' });
   while (!tr.stopped) trainer.step(tr);
-  const all = trainer.finalCandidates(tr);
+  const all = finalchoice.finalCandidates(tr);
   const count = all.length / tr.net.size;
   const finished = (genomes, n) => {
     const done = new Int32Array(n);
@@ -281,7 +282,7 @@ test('the final choice by tracks finished takes the candidate that finished most
   };
   const most = Math.max(...finished(all, count));
   assert.ok(most > 0, 'some candidate finishes a track');
-  assert.equal(finished(trainer.finalBest(tr).genome, 1)[0], most);
+  assert.equal(finished(finalchoice.finalBest(tr).genome, 1)[0], most);
 });
 
 test('npm run diagnose and npm run generalise end to end: counts add up, the report has every configuration', () => {

@@ -6,6 +6,7 @@ const fs = require('fs');
 const os = require('os');
 const { spawnSync } = require('child_process');
 const trainer = require('../trainer.js');
+const finalchoice = require('../finalchoice.js');
 const parallel = require('../cli/parallel.js');
 const nodeio = require('../cli/nodeio.js');
 
@@ -22,7 +23,7 @@ test('the same seed gives identical populations with 1 thread, 2 workers and 3 w
       assert.deepEqual(tr.history, inline.history, `${workers} workers`);
       assert.deepEqual(Array.from(tr.population), Array.from(inline.population), `${workers} workers`);
       const a = await pool.finalBest(tr);
-      const b = trainer.finalBest(inline);
+      const b = finalchoice.finalBest(inline);
       assert.deepEqual(Array.from(a.genome), Array.from(b.genome));
       assert.ok(Object.is(a.fitness, b.fitness));
     } finally {

@@ -6,6 +6,7 @@ const path = require('path');
 const { spawnSync } = require('child_process');
 const references = require('../eval/references.js');
 const trainer = require('../trainer.js');
+const finalchoice = require('../finalchoice.js');
 const measure = require('../eval/measure.js');
 const network = require('../network.js');
 const nodeio = require('../cli/nodeio.js');
@@ -35,7 +36,7 @@ test('on its training circuits a trained brain ranks above the blind follower an
   const roads = nodeio.DEFAULT_CURRICULUM.map((n) => nodeio.loadTrack(n));
   const tr = trainer.createTrainer(roads, { seed: 1 });
   while (!tr.stopped) trainer.step(tr);
-  const best = trainer.finalBest(tr);
+  const best = finalchoice.finalBest(tr);
   const brain = { net: tr.net, genome: best.genome, meta: {} };
   const trained = measure.measureBrain(brain, roads).summary.successRate;
   const all = references.measureAll(roads, { seed: 1 });

@@ -6,6 +6,7 @@ const sessionbrains = require('../page/sessionbrains.js');
 const settings = require('../page/settings.js');
 const storage = require('../page/storage.js');
 const trainer = require('../trainer.js');
+const finalchoice = require('../finalchoice.js');
 const measure = require('../eval/measure.js');
 const network = require('../network.js');
 const nodeio = require('../cli/nodeio.js');
@@ -99,7 +100,7 @@ test('a saved population resumes into exactly the run it left', () => {
 test('watch mode drives a brain exactly as measure.scoreBrain does', () => {
   const tr = trainer.createTrainer([nodeio.loadTrack('oval')], { seed: 1, populationSize: 60 });
   for (let g = 0; g < 6; g++) trainer.step(tr);
-  const best = trainer.finalBest(tr);
+  const best = finalchoice.finalBest(tr);
   const brain = network.fromJSON(
     network.toJSON(tr.net, best.genome, { sensor: { rayCount: 8, rayLengthPx: 150, raySpreadRad: Math.PI } }),
     'b',

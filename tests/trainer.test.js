@@ -2,6 +2,7 @@
 const test = require('node:test');
 const assert = require('node:assert/strict');
 const trainer = require('../trainer.js');
+const finalchoice = require('../finalchoice.js');
 const measure = require('../eval/measure.js');
 const nodeio = require('../cli/nodeio.js');
 
@@ -34,7 +35,7 @@ test('a generation never calls Math.random', () => {
     trainer.step(tr);
     trainer.step(tr);
     assert.equal(tr.generation, 2);
-    trainer.finalBest(tr);
+    finalchoice.finalBest(tr);
   } finally {
     Math.random = saved;
   }
@@ -50,7 +51,7 @@ test('training on the oval with seed 1 gets 100 of 150 cars round the lap within
   }
   assert.ok(firstLapping >= 0, `no generation had 100 finishers: ${tr.history.map((h) => h.finished).join(', ')}`);
   assert.ok(tr.history[0].finished === 0, 'random brains do not lap the oval'); // the test measures learning
-  const best = trainer.finalBest(tr);
+  const best = finalchoice.finalBest(tr);
   const ev = measure.scoreBrain(tr.net, best.genome, [oval]);
   assert.equal(ev.perTrack[0].status, 'finished');
   assert.ok(ev.meanFitness > 850, `${ev.meanFitness}`);

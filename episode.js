@@ -89,7 +89,7 @@
       rayKinds: new Uint8Array(count * sens.rayCount), // what each ray hit (raycast.castRays)
       routeHint: new Int32Array(count * sensor.ROUTE_AHEAD_PX.length), // path segment of each look-ahead
       routePoint: new Float64Array(5), // scratch: a look-ahead point (roadpath.pointAtInPlace)
-      laneRule: !!opts.laneRule && rd.laneOffsets !== null && rd.nav === null, // (DEFAULTS.laneRule)
+      laneRule: !!opts.laneRule && rd.routeLanePx !== null && rd.nav === null, // (DEFAULTS.laneRule)
       laneHint: new Int32Array(count), // path segment at each car's route progress (simulation.js wrongHalf)
       nearMisses: new Int32Array(count), // steps with a near miss (DEFAULTS.nearMissPx)
       tailgating: new Int32Array(count), // steps too near a vehicle in the car's path (DEFAULTS.headwaySteps)

@@ -114,7 +114,7 @@
       laneOffset,
       // the car's lane right of the path, per path segment, for route inputs that point at it (sensor.routeLane);
       // null but on a city route
-      laneOffsets: city ? city.laneOffsets : null,
+      routeLanePx: city ? city.routeLanePx : null,
       segs,
       segKind: Uint8Array.from(kindList),
       grid: grid.buildSegmentGrid(segs),

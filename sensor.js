@@ -160,9 +160,19 @@
     const cruise = meta.cruise === true;
     const emergencyBrake = meta.emergencyBrake === true;
     const { rayCount, rayLengthPx, raySpreadRad, rayFocus } = meta;
-    const set = { rayCount, rayLengthPx, raySpreadRad, rayFocus, split, occlude, route, routeLane, speed, cruise };
-    set.emergencyBrake = emergencyBrake;
-    return set;
+    return {
+      rayCount,
+      rayLengthPx,
+      raySpreadRad,
+      rayFocus,
+      split,
+      occlude,
+      route,
+      routeLane,
+      speed,
+      cruise,
+      emergencyBrake,
+    };
   }
 
   return { DEFAULTS, ROUTE_AHEAD_PX, createSensor, forInputs, sensorSettings, settingsOf, inputNames };

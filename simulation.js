@@ -129,7 +129,7 @@
     p[0] = s;
     const seg = roadpath.pointAtInPlace(rd.path, p, ep.laneHint[i]);
     ep.laneHint[i] = seg;
-    if (rd.laneOffsets[seg] === 0) return false; // a one-way street: its lane is the whole street
+    if (rd.routeLanePx[seg] === 0) return false; // a one-way street: its lane is the whole street
     const zones = rd.city.zones;
     for (let z = 0; z < zones.length; z++) if (s >= zones[z][0] && s <= zones[z][1]) return false;
     const lat = (ep.cars.x[i] - p[0]) * -p[3] + (ep.cars.y[i] - p[1]) * p[2]; // right of the centre line, px
@@ -215,16 +215,16 @@
     const fy = -cars.cos[i];
     const o = i * ep.sensor.inputs + ep.sensor.routeBase;
     const lane = sensorOf(ep, i).routeLane;
+    const nav = rd.nav;
     for (let k = 0; k < ahead.length; k++) {
       const h = i * ahead.length + k;
-      const nav = rd.nav;
       if (nav !== null) navigate.pointAhead(nav, ep.navCur[i], ep.navAlong[i], ep.navFwd[i] === 1, ahead[k], p, lane);
       else {
         p[0] = rd.startAlong + ep.progress[i] + ahead[k];
         const seg = roadpath.pointAtInPlace(rd.path, p, ep.routeHint[h]);
         ep.routeHint[h] = seg;
-        if (lane && rd.laneOffsets !== null) {
-          const off = rd.laneOffsets[seg]; // right of the travel direction, as road.js places the car's start
+        if (lane && rd.routeLanePx !== null) {
+          const off = rd.routeLanePx[seg]; // right of the travel direction, as road.js places the car's start
           p[0] -= p[3] * off;
           p[1] += p[2] * off;
         }

@@ -69,11 +69,7 @@
     const centre = graph.routePolyline(g, route);
     // the car's lane per segment of the centre line (segment k ends at point k + 1, on edge es[k + 1]): on a
     // two-way street a quarter of its width right of the centre, where the traffic drives; on a one-way, the centre
-    const laneOffsets = new Float64Array(centre.xs.length - 1);
-    for (let k = 0; k < laneOffsets.length; k++) {
-      const e = g.edges[centre.es[k + 1]];
-      laneOffsets[k] = e.oneway ? 0 : e.width / 4;
-    }
+    const routeLanePx = Float64Array.from(centre.xs.slice(1), (_, k) => laneRightPx(g.edges[centre.es[k + 1]]));
     const routeEdges = new Set(route.arcs.map((a) => a.edge));
     const barriers = close ? envelope.routeBarriers(m.pieces, routeEdges, undefined, m.slivers) : new Float64Array(0);
     const first = g.edges[route.arcs[0].edge];
@@ -84,9 +80,9 @@
       barriers,
       route,
       centre,
-      laneOffsets,
+      routeLanePx,
       zones: junctionZones(g, route),
-      startOffsetPx: first.oneway ? 0 : first.width / 4,
+      startOffsetPx: laneRightPx(first),
       lanes: first.lanes,
       trafficPaths: (data.traffic || []).map((t, i) => trafficPath(g, t, file, i)),
       nav: open ? navigate.buildNav(g, spec.to) : null,
@@ -128,6 +124,10 @@
     return d;
   }
 
+  /** Right-hand traffic: how far right of a street's centre line its lane runs, a quarter of the width on a
+   * two-way street (the car's start, its route inputs on the lane, the traffic); a one-way street's is the centre. */
+  const laneRightPx = (e) => (e.oneway ? 0 : e.width / 4);
+
   /** A traffic car's lane: its shortest route from → to, offset to the right half of two-way streets. */
   function trafficPath(g, t, file, i) {
     const r = graph.routeThrough(g, [t.from].concat(t.via || [], [t.to]));
@@ -138,7 +138,7 @@
         `there is no drivable route from node ${t.from} to node ${t.to}`,
       );
     const line = graph.routePolyline(g, r);
-    const offs = line.es.map((k) => (g.edges[k].oneway ? 0 : g.edges[k].width / 4)); // right-hand traffic
+    const offs = line.es.map((k) => laneRightPx(g.edges[k]));
     return offsetPolyline(line.xs, line.ys, line.ws, offs);
   }
 

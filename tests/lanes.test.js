@@ -37,7 +37,7 @@ test('the lane rule: on a two-way street a body over the centre line is a violat
   // a one-way street has no oncoming half; nor do circuits and open streets get the rule
   const oneway = road.buildRoad(cityPlus({ route: { from: 0, to: 2 } }), 'oneway.json');
   const ep = simulation.createEpisode(oneway, { count: 1, laneRule: true });
-  assert.equal(oneway.laneOffsets.every((o) => o === 0), true);
+  assert.equal(oneway.routeLanePx.every((o) => o === 0), true);
   assert.equal(ep.laneRule, true, 'a corridor route');
   const open = road.buildRoad(Object.assign({}, PLUS_MAP, { route: { from: 3, to: 1, open: true } }), 'open.json');
   assert.equal(simulation.createEpisode(open, { count: 1, laneRule: true }).laneRule, false, 'open streets');

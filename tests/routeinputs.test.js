@@ -70,7 +70,7 @@ function startReadings(rd, routeLane) {
 
 test('route readings of the lane: in its lane on a two-way street a car reads 0, from the centre line the lane', () => {
   const rd = road.buildRoad(PLUS_MAP, 'plus.json'); // the route runs north up two-way arms 120 px wide
-  assert.equal(rd.laneOffsets[0], 30, 'a quarter of the width right of the centre line');
+  assert.equal(rd.routeLanePx[0], 30, 'a quarter of the width right of the centre line');
   const centre = startReadings(rd, false);
   close(centre[0], Math.atan2(30, 60) / Math.PI, 'the centre line, 60 px ahead, is to the left');
   close(centre[1], Math.atan2(30, 180) / Math.PI, 'and 180 px ahead');
@@ -86,10 +86,10 @@ test('route readings of the lane: in its lane on a two-way street a car reads 0,
   // a one-way street has its lane on the centre line: both read the same
   const oneway = cityPlus({ route: { from: 0, to: 2 } }); // east along the one-way east arm
   const ow = road.buildRoad(oneway, 'oneway.json');
-  assert.equal(ow.laneOffsets[0], 0);
+  assert.equal(ow.routeLanePx[0], 0);
   assert.deepEqual(startReadings(ow, true), startReadings(ow, false));
   // on a circuit there are no lanes of a street to point at: the readings are the centre line's
-  assert.equal(straightRoad().laneOffsets, null);
+  assert.equal(straightRoad().routeLanePx, null);
   assert.throws(() => sensor.createSensor({ routeLane: true }), /routeLane needs sensor.route/);
   // the brain file keeps it, and is checked
   const s = sensor.createSensor({ route: true, routeLane: true });

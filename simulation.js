@@ -203,7 +203,8 @@
    * car's route progress, relative to its heading, over π: 0 straight ahead, +0.5 a right angle
    * to the side of ray 0 (the left), ±1 behind. On a city route the centre line is the planned
    * (Dijkstra) route, so the readings say which way it turns at the coming junction; on open
-   * streets it is the plan from where the car is (city/navigate.js), re-planned after a wrong turn. */
+   * streets it is the satnav's plan (city/navigate.js) from the street the car is on, kept while it drifts
+   * off that plan without settling (city/onstreets.js planPlace), re-made after a wrong turn. */
   function routeReadings(ep, i) {
     const rd = ep.road;
     const cars = ep.cars;
@@ -216,9 +217,10 @@
     const o = i * ep.sensor.inputs + ep.sensor.routeBase;
     const lane = sensorOf(ep, i).routeLane;
     const nav = rd.nav;
+    const at = nav === null ? null : onstreets.planPlace(ep, i);
     for (let k = 0; k < ahead.length; k++) {
       const h = i * ahead.length + k;
-      if (nav !== null) navigate.pointAhead(nav, ep.navCur[i], ep.navAlong[i], ep.navFwd[i] === 1, ahead[k], p, lane);
+      if (nav !== null) navigate.pointAhead(nav, at[0], at[1], at[2] === 1, ahead[k], p, lane);
       else {
         p[0] = rd.startAlong + ep.progress[i] + ahead[k];
         const seg = roadpath.pointAtInPlace(rd.path, p, ep.routeHint[h]);

@@ -332,6 +332,30 @@
     return ((x - nav.ptX[p]) * -ty + (y - nav.ptY[p]) * tx) / len;
   }
 
+  /** The arc length (from the a end) of the point of edge e's centre line nearest (x, y). */
+  function alongOf(nav, e, x, y) {
+    const p1 = nav.ptStart[e + 1] - 1;
+    let best = Infinity;
+    let bestS = 0;
+    for (let p = nav.ptStart[e]; p < p1; p++) {
+      const ax = nav.ptX[p];
+      const ay = nav.ptY[p];
+      const vx = nav.ptX[p + 1] - ax;
+      const vy = nav.ptY[p + 1] - ay;
+      const l2 = vx * vx + vy * vy;
+      let t = l2 > 0 ? ((x - ax) * vx + (y - ay) * vy) / l2 : 0;
+      t = t < 0 ? 0 : t > 1 ? 1 : t;
+      const dx = ax + t * vx - x;
+      const dy = ay + t * vy - y;
+      const d2 = dx * dx + dy * dy;
+      if (d2 < best) {
+        best = d2;
+        bestS = nav.ptS[p] + t * (nav.ptS[p + 1] - nav.ptS[p]);
+      }
+    }
+    return bestS;
+  }
+
   /** The piece of edge e's centre line (its first point's index) that holds arc length s. */
   function pieceAt(nav, e, s) {
     const p1 = nav.ptStart[e + 1] - 1;
@@ -369,6 +393,7 @@
     planToGo,
     offArcPlan,
     pointAhead,
+    alongOf,
     lateralOf,
     pointOn,
     planLine,

@@ -20,6 +20,8 @@
       navAlong: new Float64Array(count), // how far along it from its a end, px
       navFwd: new Uint8Array(count), // 1: the car heads toward its street's b end
       navArc: new Int32Array(count), // the street it last settled on, as the arc driven (its edge: arc >> 1)
+      navPlanArc: new Int32Array(count), // the arc whose plan it reads: its street while on the plan (planPlace)
+      navPlace: new Float64Array(3), // scratch: planPlace
       navPlanBest: new Float64Array(count), // the least plan drive to go since the last re-plan
       navPending: new Int32Array(count), // the new street a car is on, not yet settled (−1: none)
       navPendingSteps: new Int32Array(count),
@@ -40,6 +42,7 @@
     ep.navPendingSteps[i] = 0;
     ep.navPlanBest[i] = Infinity;
     if (ep.road.nav !== null) settleAtStart(ep, i);
+    ep.navPlanArc[i] = ep.navArc[i];
   }
 
   /** Car i, just placed, is settled on the street it stands on. */
@@ -77,6 +80,10 @@
       const e = loc[0];
       const s = loc[1];
       const clear = s > nav.nodeRadius[nav.edgeA[e]] && s < nav.edgeLen[e] - nav.nodeRadius[nav.edgeB[e]];
+      const fwd = ep.navFwd[i] === 1;
+      if (e === ep.navPlanArc[i] >> 1 || !navigate.offArcPlan(nav, ep.navPlanArc[i], e, fwd)) {
+        ep.navPlanArc[i] = navigate.arcOf(e, fwd);
+      }
       if (e === ep.navArc[i] >> 1 || !clear || loc[4] !== 0) ep.navPending[i] = -1;
       else if (ep.navPending[i] !== e) {
         ep.navPending[i] = e;
@@ -119,8 +126,31 @@
       ep.navPlanBest[i] = Infinity;
     }
     ep.navArc[i] = navigate.arcOf(e, fwd);
+    ep.navPlanArc[i] = ep.navArc[i];
     ep.navPending[i] = -1;
   }
 
-  return { fields, resetCar, settleAtStart, locateCar, scoreCar };
+  /** Where on the satnav's plan car i reads its route inputs and the page draws its plan from, into
+   * ep.navPlace [street, arc length along it from its a end, 1 when heading toward its b end]: the
+   * street it is on while that street is on the plan; while it drifts onto one that is not, without
+   * settling there (a corner cut into a side street's mouth, a fork's other branch), the place
+   * nearest it on the last street of the plan it was on. Only settling off the plan re-plans (settle).
+   * Returns ep.navPlace. */
+  function planPlace(ep, i) {
+    const out = ep.navPlace;
+    const a = ep.navPlanArc[i];
+    const e = ep.navCur[i];
+    if (e === a >> 1) {
+      out[0] = e;
+      out[1] = ep.navAlong[i];
+      out[2] = ep.navFwd[i];
+    } else {
+      out[0] = a >> 1;
+      out[1] = navigate.alongOf(ep.road.nav, a >> 1, ep.cars.x[i], ep.cars.y[i]);
+      out[2] = (a & 1) === 0 ? 1 : 0;
+    }
+    return out;
+  }
+
+  return { fields, resetCar, settleAtStart, locateCar, scoreCar, planPlace };
 });

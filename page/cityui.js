@@ -10,8 +10,9 @@
   'city/cityroutes',
   'city/cityroad',
   'city/navigate',
+  'city/onstreets',
   'eval/crashmap',
-], function (dom, session, mapload, cityroutes, cityroad, navigate, crashmap) {
+], function (dom, session, mapload, cityroutes, cityroad, navigate, onstreets, crashmap) {
   'use strict';
 
   const $ = dom.$;
@@ -79,7 +80,8 @@
     const ep = S.episode;
     const i = S.focus;
     if (!rd.nav || i < 0 || ep.status[i] !== 0) return null; // 0: car.STATUS.RUNNING
-    const n = navigate.planLine(rd.nav, ep.navCur[i], ep.navAlong[i], ep.navFwd[i] === 1, ui.planXs, ui.planYs);
+    const at = onstreets.planPlace(ep, i); // the plan its route inputs read
+    const n = navigate.planLine(rd.nav, at[0], at[1], at[2] === 1, ui.planXs, ui.planYs);
     const replan = Number.isNaN(ep.replanX[i]) ? null : { x: ep.replanX[i], y: ep.replanY[i] };
     return { xs: ui.planXs.subarray(0, n), ys: ui.planYs.subarray(0, n), replan, wrongTurns: ep.wrongTurns[i] };
   }

@@ -10,6 +10,7 @@ const sensor = require('../sensor.js');
 const network = require('../network.js');
 const simulation = require('../simulation.js');
 const navigate = require('../city/navigate.js');
+const onstreets = require('../city/onstreets.js');
 const graphlib = require('../city/graph.js');
 const nodeio = require('../cli/nodeio.js');
 const metrics = require('../eval/metrics.js');
@@ -142,6 +143,26 @@ test('a moment on another street is no wrong turn; the expert following the plan
     wrong += e.wrongTurns[0];
   }
   assert.equal(wrong, 0, 'forks at shallow angles and dual carriageways are not wrong turns');
+});
+
+test('a car that drifts off the plan without settling reads the plan it left; settled there, it re-plans', () => {
+  const { ep, at } = teleportEpisode(road.buildRoad(ladder({ open: true }), 'ladder.json'));
+  at(0, -300, UP);
+  at(0, -600, UP); // the junction: the plan goes on up
+  // 100 px into the one-way street east, heading east, not yet settled: the plan is still up from the
+  // junction, 60 and 180 px up it, to the car's left and behind it (it was the street's own way on before)
+  const r = at(100, -600, EAST, undefined, navigate.DEFAULTS.settleSteps - 2);
+  const near = Math.atan2(60, -100) / Math.PI;
+  const far = Math.atan2(180, -100) / Math.PI;
+  assert.ok(Math.abs(r[0] - near) < 1e-9, `the near reading: ${r[0]} against ${near}`);
+  assert.ok(Math.abs(r[1] - far) < 1e-9, `the far reading: ${r[1]} against ${far}`);
+  assert.equal(ep.wrongTurns[0], 0);
+  const placed = onstreets.planPlace(ep, 0);
+  assert.deepEqual([placed[1] === 0 ? 1 : 0, placed[2]], [1, 1], 'the plan drawn from the junction, up the street');
+  // settled on it (a wrong turn): the plan is re-made from there, on along the street
+  const s = at(100, -600, EAST);
+  assert.equal(ep.wrongTurns[0], 1);
+  assert.ok(Math.abs(s[0]) < 1e-9, `re-planned, 60 px on along the street: straight ahead, got ${s[0]}`);
 });
 
 test('on the plan the route readings match the corridor\'s; turned round, the plan goes on to the dead end', () => {

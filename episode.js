@@ -35,7 +35,11 @@
   // The lists of segments near each car (grid.createNearCache): a car keeps its list while it is
   // within marginPx of where the list was made (at 3 px a step, 8 steps or more); a list holds at
   // most its capacity, and a car with more segments near it asks the grid every step.
-  const NEAR = Object.freeze({ marginPx: 24, rayCapacity: 256, bodyCapacity: 64 });
+  // A near list holds the segments within reach + margin of where it was made, and is made again once the car is
+  // margin px from there: a wide margin makes fewer lists, a narrow one shorter lists. City maps, dense with short
+  // segments, run faster on 12 px (Helsinki and Kamppi 1.06–1.07×, bench --only ab, 2026-12-24); circuits and the
+  // highway, a few long segments, on 24 (12 px: 0.97–1.02×).
+  const NEAR = Object.freeze({ marginPx: 24, cityMarginPx: 12, rayCapacity: 256, bodyCapacity: 64 });
 
   function stepBudget(rd, spec, opts) {
     return rd.maxSteps || Math.ceil((opts.budgetFactor * rd.routeLengthPx) / spec.maxSpeedPx + opts.budgetExtraSteps);
@@ -129,12 +133,13 @@
     const m = rd.segs.length / 4;
     const body = spec.radius + spec.violationMarginPx; // what car.collideCar looks at
     const vehicles = tr.count + adv.per + (opts.solidCars ? status.length : 0); // a ray may see
+    const margin = rd.city ? NEAR.cityMarginPx : NEAR.marginPx;
     return {
       road: rd,
       // each car's segments within its rays' reach, and within its body's, kept while it moves
-      // less than NEAR.marginPx (grid.createNearCache)
-      rayNear: grid.createNearCache(status.length, m, sens.rayLengthPx, NEAR.marginPx, NEAR.rayCapacity),
-      bodyNear: grid.createNearCache(status.length, m, body, NEAR.marginPx, NEAR.bodyCapacity),
+      // less than the margin (grid.createNearCache)
+      rayNear: grid.createNearCache(status.length, m, sens.rayLengthPx, margin, NEAR.rayCapacity),
+      bodyNear: grid.createNearCache(status.length, m, body, margin, NEAR.bodyCapacity),
       candidates: new Int32Array(m + 4 * vehicles + 1), // the segments, then 4 edges a vehicle
       nearSegs: new Float64Array(4 * (m + 4 * vehicles + 1)),
       rayDir: new Float64Array(2 * sens.rayCount), // raycast.js: each ray's direction × reach, this car

@@ -1,0 +1,169 @@
+'use strict';
+// npm run navigate (cli/navigate.js, issue 17): the corridor and route-aware drivers trained and measured on
+// open held-out streets beside the references, the brains written, their fans and inputs stored, the repeat
+// command; the open streets themselves are tests/openstreets.test.js's.
+const test = require('node:test');
+const assert = require('node:assert/strict');
+const nodeio = require('../cli/nodeio.js');
+
+/** A temporary folder for a navigate.js run, with the shipped city brain of seed 1 in its city/ as
+ * the corridor driver; also the modules such a test uses. */
+function navigateFolder(prefix) {
+  const fs = require('fs');
+  const os = require('os');
+  const path = require('path');
+  const out = fs.mkdtempSync(path.join(os.tmpdir(), prefix));
+  const from = path.join(out, 'city');
+  fs.mkdirSync(from);
+  const shipped = path.join(__dirname, '..', 'reports', 'city', 'city-brain-1.json');
+  fs.copyFileSync(shipped, path.join(from, 'city-brain-1.json'));
+  const { quietMain } = require('./helpers.js');
+  return { fs, path, out, from, shipped, navigateCli: require('../cli/navigate.js'), quietMain };
+}
+
+test('navigate.js: both drivers on open held-out streets, the references beside them, the brains written', async () => {
+  const { fs, path, out, from, navigateCli, quietMain } = navigateFolder('navigate-');
+  const args = ['--seeds', '1', '--test', '2', '--generations', '1', '--fresh', '1', '--workers', '1',
+    '--races', '1', '--pool', 'validation', '--corridor-from', from, '--out', out];
+  assert.equal(await quietMain(navigateCli.main, args), 0);
+  const json = JSON.parse(fs.readFileSync(path.join(out, 'report.json'), 'utf8'));
+  assert.deepEqual(json.testRoutes.open.test, ['helsinki-r3000000-open', 'helsinki-r3000001-open']);
+  assert.deepEqual(json.testRoutes.corridors.heldout, ['helsinki-r4000000', 'helsinki-r4000001']);
+  const other = ['kamppi-r3000000-open', 'kamppi-r3000001-open'];
+  assert.deepEqual(json.testRoutes.open.other, other, 'a map never trained on');
+  assert.equal(json.drivers.route.other.reached.perSeed.length, 1);
+  const route = json.drivers.route.test;
+  assert.equal(route.reached.perSeed.length, 1);
+  assert.ok(Number.isFinite(route.wrongTurnsPerKm.mean), 'wrong turns per km measured on open streets');
+  assert.equal(json.drivers.corridorOnCorridors.test.wrongTurnsPerKm.mean, null, 'no wrong turn on a corridor');
+  assert.equal(json.references.expert.test.wrongTurnsPerKm, 0, 'the expert drives the plan');
+  assert.equal(json.references.parked.heldout.reached, 0);
+  const raced = json.races.heldout;
+  assert.deepEqual([raced.races, raced.perKind, Object.keys(raced.byRacer)], [1, 1, ['corridor 1', 'route-aware 1']]);
+  const ends = raced.outcomes.decided + raced.outcomes['dead heat'] + raced.outcomes['nobody finished'];
+  assert.equal(ends, 1);
+  const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
+  assert.match(md, /held-out north: 1 races; corridor drivers finished \d of 1, route-aware \d;/);
+  assert.match(md, /--corridor-from/);
+  assert.match(md, /route-aware driver \[10-10-2\].*\| training area \|/);
+  const b = nodeio.readBrain(path.join(out, 'route-brain-1.json'));
+  assert.deepEqual([b.net.shape, b.meta.sensor.route], [[10, 10, 2], true]);
+  assert.ok(md.includes(b.meta.command), 'the brain file carries the command that trains it again');
+  assert.match(b.meta.command, / --pool validation .*--corridor-from /);
+  // measured again from the brains it wrote: the same figures, bit for bit
+  const remeasured = path.join(out, 'again-from');
+  assert.equal(await quietMain(navigateCli.main, args.concat(['--route-from', out, '--out', remeasured])), 0);
+  const json2 = JSON.parse(fs.readFileSync(path.join(remeasured, 'report.json'), 'utf8'));
+  assert.deepEqual([json2.drivers, json2.races], [json.drivers, json.races]);
+  assert.match(fs.readFileSync(path.join(remeasured, 'report.md'), 'utf8'), /--route-from/);
+  fs.writeFileSync(path.join(from, 'city-brain-1.json'), '{}');
+  const again = args.concat(['--out', path.join(out, 'again')]);
+  await assert.rejects(quietMain(navigateCli.main, again), /city-brain-1\.json/);
+  assert.ok(!fs.existsSync(path.join(out, 'again', 'report.json')), 'a bad corridor brain stops it before training');
+});
+
+test('navigate.js --route-spread: the route fan is stored and raced; a brain of another is refused', async () => {
+  const { fs, path, out, from, navigateCli, quietMain } = navigateFolder('navigate-spread-');
+  const args = ['--seeds', '1', '--test', '1', '--generations', '1', '--fresh', '1', '--workers', '1',
+    '--pool', 'validation', '--corridor-from', from, '--other-map', '', '--route-spread', '90'];
+  assert.equal(await quietMain(navigateCli.main, args.concat(['--races', '1', '--out', out])), 0);
+  const raced = JSON.parse(fs.readFileSync(path.join(out, 'report.json'), 'utf8')).races.test;
+  assert.deepEqual(Object.keys(raced.byRacer), ['corridor 1', 'route-aware 1'], 'both kinds race, each with its fan');
+  const b = nodeio.readBrain(path.join(out, 'route-brain-1.json'));
+  assert.ok(Math.abs(b.meta.sensor.raySpreadRad - Math.PI / 2) < 1e-12, `stored fan ${b.meta.sensor.raySpreadRad}`);
+  assert.match(b.meta.command, / --route-spread 90/);
+  // --train-traffic: the same run on training routes with 9 traffic cars each trains another brain
+  const busy = args.concat(['--races', '0', '--train-traffic', '9', '--generations', '3']).concat(
+    ['--out', path.join(out, 'busy')]);
+  const plain = args.concat(['--races', '0', '--generations', '3', '--out', path.join(out, 'plain')]);
+  assert.equal(await quietMain(navigateCli.main, plain), 0);
+  const t3 = nodeio.readBrain(path.join(out, 'plain', 'route-brain-1.json'));
+  assert.equal(await quietMain(navigateCli.main, busy), 0);
+  const t9 = nodeio.readBrain(path.join(out, 'busy', 'route-brain-1.json'));
+  assert.match(t9.meta.curriculum, /routes on open streets with 9 traffic cars each/);
+  assert.match(t9.meta.command, / --train-traffic 9/);
+  assert.notDeepEqual(Array.from(t9.genome), Array.from(t3.genome), 'the busier routes were driven');
+  // the corridor driver keeps the paper's fan: its 180° brain was taken, and a 90° route brain is
+  // refused where the driver reads 180°
+  const at180 = args.slice(0, -2).concat(['--races', '0', '--route-from', out, '--out', path.join(out, 'again')]);
+  await assert.rejects(quietMain(navigateCli.main, at180), /route-brain-1\.json.*over 180°/);
+  assert.ok(!fs.existsSync(path.join(out, 'again', 'report.json')));
+});
+
+test('navigate.js --route-init: open streets start from a route-input corridor brain of the same fan', async () => {
+  const { fs, path, out, shipped, navigateCli, quietMain } = navigateFolder('navigate-init-');
+  const reports = path.join(__dirname, '..', 'reports');
+  for (const dir of ['init', 'paper']) fs.mkdirSync(path.join(out, dir));
+  fs.copyFileSync(shipped, path.join(out, 'paper', 'city-brain-1.json'));
+  const init = path.join(reports, 'city-spread90-route', 'city-brain-1.json');
+  fs.copyFileSync(init, path.join(out, 'init', 'city-brain-1.json'));
+  const args = ['--seeds', '1', '--test', '1', '--generations', '1', '--fresh', '1', '--workers', '1', '--races', '0',
+    '--pool', 'validation', '--corridor-from', path.join(out, 'city'), '--other-map', '', '--route-spread', '90'];
+  const paper = args.concat(['--route-init', path.join(out, 'paper'), '--out', path.join(out, 'refused')]);
+  await assert.rejects(quietMain(navigateCli.main, paper), /paper.city-brain-1\.json/, "the paper's [8-10-2] brain");
+  assert.ok(!fs.existsSync(path.join(out, 'refused', 'report.json')), 'refused before training');
+  const at180 = args.slice(0, -2).concat(['--route-init', path.join(out, 'init'), '--out', path.join(out, 'refused')]);
+  await assert.rejects(quietMain(navigateCli.main, at180), /init.city-brain-1\.json.*over 180°/, 'another fan');
+  const ok = args.concat(['--route-init', path.join(out, 'init'), '--out', out]);
+  assert.equal(await quietMain(navigateCli.main, ok), 0);
+  const b = nodeio.readBrain(path.join(out, 'route-brain-1.json'));
+  assert.match(b.meta.curriculum, /^the corridor brain of .*init, then helsinki routes on open streets/);
+  assert.match(b.meta.command, / --route-init /);
+  const start = nodeio.readBrain(init).genome;
+  assert.notDeepEqual(Array.from(b.genome), Array.from(start), 'a generation of open streets changed it');
+});
+
+test("navigate.js's repeat command names every option off its default, the maps too", () => {
+  const fs = require('fs');
+  const path = require('path');
+  const flags = require('../cli/flags.js');
+  const navigateCli = require('../cli/navigate.js');
+  const command = (argv) => navigateCli.commandOf(flags.parse(navigateCli.SPEC, argv));
+  const report = fs.readFileSync(path.join(__dirname, '..', 'reports', 'navigate', 'report.md'), 'utf8');
+  const shipped = /`(node cli\/navigate\.js [^`]*)`/.exec(report)[1];
+  assert.equal(command(['--corridor-from', 'reports/city', '--route-from', 'reports/navigate']), shipped);
+  const other = command(['--map', 'kamppi', '--other-map', '/tmp/monaco.js', '--races', '0', '--workers', '1']);
+  assert.equal(other, 'node cli/navigate.js --seeds 10 --fresh 8 --test 30 --generations 75 --races 0 --map kamppi ' +
+    '--other-map /tmp/monaco.js', 'the two maps were left out before');
+});
+
+test('navigate.js --route-speed, --route-focus: the speed input and a crowded fan, stored in the brain', async () => {
+  const { fs, path, out, from, navigateCli, quietMain } = navigateFolder('navigate-speed-');
+  const args = ['--seeds', '1', '--test', '1', '--generations', '1', '--fresh', '1', '--workers', '1', '--races', '0',
+    '--pool', 'validation', '--corridor-from', from, '--other-map', ''];
+  const speed = args.concat(['--route-speed', '--route-focus', '1.5']);
+  const raced = speed.slice(0, 10).concat(speed.slice(12), ['--out', path.join(out, 'raced')]);
+  await assert.rejects(quietMain(navigateCli.main, raced), /--route-speed: a real race feeds no speed reading/);
+  assert.equal(await quietMain(navigateCli.main, speed.concat(['--out', out])), 0);
+  const b = nodeio.readBrain(path.join(out, 'route-brain-1.json'));
+  assert.deepEqual([b.net.shape, b.meta.sensor.speed, b.meta.sensor.rayFocus], [[11, 10, 2], true, 1.5]);
+  assert.equal(b.genome.length, b.net.size, 'the whole [11-10-2] genome is written');
+  assert.match(b.meta.command, / --route-focus 1\.5 --route-speed/);
+  const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
+  assert.match(md, /route-aware driver \[11-10-2\], its own speed read too,/);
+  // measured again from its brain: the same figures; without --route-speed, or over an even fan, it is refused
+  const again = speed.concat(['--route-from', out, '--out', path.join(out, 'again')]);
+  assert.equal(await quietMain(navigateCli.main, again), 0);
+  const json = (dir) => JSON.parse(fs.readFileSync(path.join(dir, 'report.json'), 'utf8')).drivers;
+  assert.deepEqual(json(path.join(out, 'again')), json(out));
+  const noSpeed = args.concat(['--route-focus', '1.5', '--route-from', out, '--out', path.join(out, 'refused')]);
+  const shape = /route-brain-1\.json: shape: this brain is \[11-10-2\]/;
+  await assert.rejects(quietMain(navigateCli.main, noSpeed), shape);
+  const even = args.concat(['--route-speed', '--route-from', out, '--out', path.join(out, 'refused')]);
+  await assert.rejects(quietMain(navigateCli.main, even), /route-brain-1\.json.*meta\.sensor/);
+  assert.ok(!fs.existsSync(path.join(out, 'refused', 'report.json')));
+});
+
+test('navigate.js --traffic-yields: the routes it trains on and measures on have traffic that yields', async () => {
+  const { fs, path, out, from, navigateCli, quietMain } = navigateFolder('navigate-yields-');
+  const args = ['--seeds', '1', '--test', '1', '--generations', '1', '--fresh', '1', '--workers', '1', '--races', '0',
+    '--pool', 'validation', '--corridor-from', from, '--traffic-yields', '--out', out];
+  assert.equal(await quietMain(navigateCli.main, args), 0);
+  const json = JSON.parse(fs.readFileSync(path.join(out, 'report.json'), 'utf8'));
+  assert.deepEqual(json.testRoutes.open.test, ['helsinki-r3000000-y-open']);
+  assert.deepEqual(json.testRoutes.corridors.heldout, ['helsinki-r4000000-y']);
+  assert.deepEqual(json.testRoutes.open.other, ['kamppi-r3000000-y-open']);
+  const b = nodeio.readBrain(path.join(out, 'route-brain-1.json'));
+  assert.match(b.meta.curriculum, /routes on open streets, their traffic yielding with collision feedback/);
+  assert.match(b.meta.command, / --traffic-yields/);
+});

@@ -4,7 +4,7 @@
  * centre line itself (smoothing, points along it, offset borders) is roadpath.js. A city track
  * (a road graph) gets its borders, route centre line and barriers from city/cityroad.js; from the
  * centre line on, both kinds are the same. Must not import anything but utils, grid,
- * trackformat, roadpath, city/cityroad and city/navigate; never touches the browser.
+ * trackformat, roadpath, city/cityroad, city/streets and city/navigate; never touches the browser.
  */
 (typeof module === 'object' ? require('./define.js')(module) : define)('road', [
   'utils',
@@ -12,8 +12,9 @@
   'trackformat',
   'roadpath',
   'city/cityroad',
+  'city/streets',
   'city/navigate',
-], function (utils, grid, trackformat, roadpath, cityroad, navigate) {
+], function (utils, grid, trackformat, roadpath, cityroad, streets, navigate) {
   'use strict';
 
   const { expandRoad, makePath, pointAt, headingOf, offsetBorders, checkBorder, alongOf } = roadpath;
@@ -144,7 +145,7 @@
   /** Open streets: the street of the start pose and the drive from it to the destination. */
   function startOnStreets(nav, start, file) {
     const loc = new Float64Array(5);
-    if (!navigate.locate(nav, start.x, start.y, -Math.sin(start.angleRad), -Math.cos(start.angleRad), loc)) {
+    if (!streets.locate(nav, start.x, start.y, -Math.sin(start.angleRad), -Math.cos(start.angleRad), loc)) {
       throw new trackformat.TrackError(file, 'route.from', 'the start is on no street of the map');
     }
     return { edge: loc[0], toGo: navigate.toGoAt(nav, loc[0], loc[1]) };

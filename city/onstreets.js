@@ -2,13 +2,14 @@
  * which street it is on and which way it heads, its progress toward the destination whichever way
  * it takes, when it settles on a new street, its wrong turns, where it last re-planned, and the
  * stall clock that lets a detour run. The per-car arrays live in the episode (fields); nothing
- * here allocates after them. Must not import anything but car and city/navigate; never touches
- * the browser.
+ * here allocates after them. Must not import anything but car, city/streets and city/navigate;
+ * never touches the browser.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('city/onstreets', [
   'car',
+  'city/streets',
   'city/navigate',
-], function (car, navigate) {
+], function (car, streets, navigate) {
   'use strict';
 
   const STATUS = car.STATUS;
@@ -28,7 +29,7 @@
       wrongTurns: new Int32Array(count),
       replanX: new Float64Array(count), // where each car last turned wrong (the plan was re-made; NaN: never)
       replanY: new Float64Array(count),
-      navLoc: new Float64Array(5), // scratch: navigate.locate
+      navLoc: new Float64Array(5), // scratch: streets.locate
     };
   }
 
@@ -57,7 +58,7 @@
     const loc = ep.navLoc;
     const cars = ep.cars;
     const nav = ep.road.nav;
-    if (!navigate.locate(nav, cars.x[i], cars.y[i], -cars.sin[i], -cars.cos[i], loc)) return false;
+    if (!streets.locate(nav, cars.x[i], cars.y[i], -cars.sin[i], -cars.cos[i], loc)) return false;
     ep.navCur[i] = loc[0];
     ep.navAlong[i] = loc[1];
     const o = loc[3] * 4; // the street's direction there against the car's heading (0 = up, as car.js)
@@ -146,7 +147,7 @@
       out[2] = ep.navFwd[i];
     } else {
       out[0] = a >> 1;
-      out[1] = navigate.alongOf(ep.road.nav, a >> 1, ep.cars.x[i], ep.cars.y[i]);
+      out[1] = streets.alongOf(ep.road.nav, a >> 1, ep.cars.x[i], ep.cars.y[i]);
       out[2] = (a & 1) === 0 ? 1 : 0;
     }
     return out;

@@ -8,9 +8,9 @@
   'car',
   'road',
   'grid',
-  'city/navigate',
+  'city/streets',
   'eval/encounters',
-], function (simulation, car, road, grid, navigate, encounters) {
+], function (simulation, car, road, grid, streets, encounters) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -105,7 +105,7 @@
     const ep = rec.ep;
     const nav = ep.road.nav;
     const e = ep.navCur[i];
-    const lateral = navigate.lateralOf(nav, e, ep.navAlong[i], ep.cars.x[i], ep.cars.y[i]);
+    const lateral = streets.lateralOf(nav, e, ep.navAlong[i], ep.cars.x[i], ep.cars.y[i]);
     const w = 2 * nav.edgeHalf[e];
     const lanes = nav.edgeLanes[e];
     let best = Infinity;
@@ -217,13 +217,13 @@
       checkpoints: list.reduce((s, m) => s + m.checkpoints, 0),
       totalCheckpoints: list.reduce((s, m) => s + m.totalCheckpoints, 0),
       outcomes,
-      ...streets(list, mean),
+      ...openStreets(list, mean),
     };
   }
 
   /** Open streets: wrong turns per km driven and the mean detour of a reached destination (null
    * when no episode was on open streets). */
-  function streets(list, mean) {
+  function openStreets(list, mean) {
     const open = list.filter((m) => m.wrongTurns !== null && m.wrongTurns !== undefined);
     const km = open.reduce((s, m) => s + m.drivenM, 0) / 1000;
     return {

@@ -101,7 +101,7 @@
       ...onstreets.fields(count), // open streets (rd.nav): each car's street, plan and wrong turns
       nearMissPx: opts.nearMissPx,
       rayExtent: rayExtents(sens, spec),
-      carSensors: fans, // null: every car reads ep.sensor (simulation.sensorOf)
+      carSensors: fans, // null: every car reads ep.sensor (sense.sensorOf)
       carExtents: fans && fans.map((f) => rayExtents(f, spec)),
       // does any car brake by itself (simulation.emergencyBrakes)?
       braking: sens.emergencyBrake || (fans !== null && fans.some((f) => f.emergencyBrake)),

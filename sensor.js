@@ -22,7 +22,7 @@
     // closing a side street does not); without it, the object readings see through walls
     occlude: false,
     // beyond the paper (opt-in): two more inputs after the rays, the bearings of the route ahead
-    // (simulation.js routeReadings), so the car knows which way the route turns before it sees it
+    // (sense.js routeReadings), so the car knows which way the route turns before it sees it
     route: false,
     // beyond the paper (opt-in), with route: the route inputs point at the car's lane ahead (on a two-way city
     // street a quarter of its width right of the centre line, as the traffic drives), not at the centre line

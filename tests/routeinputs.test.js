@@ -1,5 +1,5 @@
 'use strict';
-// Beyond the paper: route inputs (sensor.js route, simulation.js routeReadings) — the bearings of
+// Beyond the paper: route inputs (sensor.js route, sense.js routeReadings) — the bearings of
 // the route 60 and 180 px ahead, after the rays; the brain file, the CLI and city.js carry them.
 const test = require('node:test');
 const assert = require('node:assert/strict');

@@ -1,5 +1,5 @@
 'use strict';
-// Beyond the paper: the speed input (sensor.js speed, simulation.js speedReading) — the car's own
+// Beyond the paper: the speed input (sensor.js speed, sense.js speedReading) — the car's own
 // speed over its top speed, the last input; the brain file, train.js and city.js carry it.
 const test = require('node:test');
 const assert = require('node:assert/strict');

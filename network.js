@@ -185,6 +185,11 @@
     if (s.routeLane !== undefined && typeof s.routeLane !== 'boolean')
       fail('sensor.routeLane', `expected true or false, got ${shown(s.routeLane)}`);
     if (s.routeLane && !s.route) fail('sensor.routeLane', 'is about the route inputs: it needs "route": true');
+    const gain = s.routeGain;
+    if (gain !== undefined && !(typeof gain === 'number' && gain >= 1 && gain <= 8))
+      fail('sensor.routeGain', `expected a number within 1..8 (1: the bearing over π), got ${shown(gain)}`);
+    if (gain !== undefined && gain !== 1 && !s.route)
+      fail('sensor.routeGain', 'is about the route inputs: it needs "route": true');
     if (s.speed !== undefined && typeof s.speed !== 'boolean')
       fail('sensor.speed', `expected true or false, got ${shown(s.speed)}`);
     if (s.cruise !== undefined && typeof s.cruise !== 'boolean')

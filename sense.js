@@ -18,7 +18,8 @@
    * to the side of ray 0 (the left), ±1 behind. On a city route the centre line is the planned
    * (Dijkstra) route, so the readings say which way it turns at the coming junction; on open
    * streets it is the satnav's plan (city/navigate.js) from the street the car is on, kept while it drifts
-   * off that plan without settling (city/onstreets.js planPlace), re-made after a wrong turn. */
+   * off that plan without settling (city/onstreets.js planPlace), re-made after a wrong turn. With
+   * sensor.routeGain G, a reading is G × that, clamped to [−1, 1] (G = 1: the same reading, bit for bit). */
   function routeReadings(ep, i) {
     const rd = ep.road;
     const cars = ep.cars;
@@ -30,6 +31,7 @@
     const fy = -cars.cos[i];
     const o = i * ep.sensor.inputs + ep.sensor.routeBase;
     const lane = sensorOf(ep, i).routeLane;
+    const gain = sensorOf(ep, i).routeGain;
     const nav = rd.nav;
     const at = nav === null ? null : onstreets.planPlace(ep, i);
     for (let k = 0; k < ahead.length; k++) {
@@ -47,7 +49,8 @@
       }
       const dx = p[0] - x;
       const dy = p[1] - y;
-      ep.readings[o + k] = Math.atan2(dx * fy - dy * fx, dx * fx + dy * fy) / Math.PI;
+      const b = (gain * Math.atan2(dx * fy - dy * fx, dx * fx + dy * fy)) / Math.PI;
+      ep.readings[o + k] = b > 1 ? 1 : b < -1 ? -1 : b;
     }
   }
 

@@ -27,6 +27,11 @@
     // beyond the paper (opt-in), with route: the route inputs point at the car's lane ahead (on a two-way city
     // street a quarter of its width right of the centre line, as the traffic drives), not at the centre line
     routeLane: false,
+    // beyond the paper (opt-in), with route: each route reading is G × the bearing over π, clamped to
+    // [−1, 1] (G = 1: the bearing over π, as before). A gene is at most 1 (Eq. 6), so with G = 1 a bend of
+    // 10° reads 0.06 and moves a hidden unit by 0.06 at most; at G = 4 it reads 0.22, and any bearing past
+    // 45° reads ±1 (docs/navigate.md)
+    routeGain: 1,
     // beyond the paper (opt-in): one more input, last, the car's own speed over its top speed (−0.5 reversing
     // at full speed … 1), so that a network can brake for what is near at speed and not when slow
     speed: false,
@@ -63,6 +68,10 @@
     if (typeof o.route !== 'boolean') throw new Error(`sensor.route must be true or false, got ${o.route}`);
     if (typeof o.routeLane !== 'boolean') throw new Error(`sensor.routeLane must be true or false, got ${o.routeLane}`);
     if (o.routeLane && !o.route) throw new Error('sensor.routeLane needs sensor.route (it is about the route inputs)');
+    if (!(typeof o.routeGain === 'number' && o.routeGain >= 1 && o.routeGain <= 8))
+      throw new Error(`sensor.routeGain must be a number within 1..8, got ${o.routeGain}`);
+    if (o.routeGain !== 1 && !o.route)
+      throw new Error('sensor.routeGain needs sensor.route (it is about the route inputs)');
     if (typeof o.speed !== 'boolean') throw new Error(`sensor.speed must be true or false, got ${o.speed}`);
     if (typeof o.cruise !== 'boolean') throw new Error(`sensor.cruise must be true or false, got ${o.cruise}`);
     if (typeof o.emergencyBrake !== 'boolean')
@@ -85,6 +94,7 @@
       occlude: o.occlude,
       route: o.route,
       routeLane: o.routeLane,
+      routeGain: o.routeGain,
       speed: o.speed,
       cruise: o.cruise,
       emergencyBrake: o.emergencyBrake,
@@ -123,6 +133,7 @@
     if (s.occlude) out.occlude = true;
     if (s.route) out.route = true;
     if (s.routeLane) out.routeLane = true;
+    if (s.routeGain !== 1) out.routeGain = s.routeGain; // written only when not 1: older route brains keep their files
     if (s.speed) out.speed = true;
     if (s.cruise) out.cruise = true;
     if (s.emergencyBrake) out.emergencyBrake = true;
@@ -155,6 +166,7 @@
     const split = meta.split === true;
     const route = meta.route === true;
     const routeLane = meta.routeLane === true;
+    const routeGain = meta.routeGain === undefined ? 1 : meta.routeGain;
     const speed = meta.speed === true;
     const occlude = meta.occlude === true;
     const cruise = meta.cruise === true;
@@ -169,6 +181,7 @@
       occlude,
       route,
       routeLane,
+      routeGain,
       speed,
       cruise,
       emergencyBrake,

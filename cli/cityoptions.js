@@ -60,6 +60,14 @@ const SPEC = [
     help: "beyond the paper, with --route-inputs: they point at the car's lane ahead, not the street's centre",
   },
   {
+    name: 'route-gain',
+    type: 'number',
+    def: 1,
+    min: 1,
+    max: 8,
+    help: 'beyond the paper, with --route-inputs: each reads G × the bearing over π, clamped to ±1 (routeGain)',
+  },
+  {
     name: 'lane-rule',
     type: 'bool',
     help:
@@ -270,6 +278,7 @@ const sensorOf = (a) => ({
   occlude: !!a.occlude,
   route: !!a['route-inputs'],
   routeLane: !!a['route-lane'],
+  routeGain: a['route-gain'],
   speed: !!a['speed-input'],
   cruise: !!a.cruise,
   emergencyBrake: !!a['emergency-brake'],
@@ -305,6 +314,8 @@ function checkOptions(a) {
     throw new cli.UsageError('--occlude needs --split-rays (it stops the object readings of split rays at walls)');
   if (a['route-lane'] && !a['route-inputs'])
     throw new cli.UsageError('--route-lane needs --route-inputs (it says where the route inputs point)');
+  if (a['route-gain'] !== 1 && !a['route-inputs'])
+    throw new cli.UsageError('--route-gain needs --route-inputs (it scales the route readings)');
 }
 
 module.exports = { SPEC, POOLS, sensorOf, brainShape, sensorMeta, adversaryLevels, checkOptions };

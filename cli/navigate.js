@@ -115,6 +115,14 @@ const SPEC = [
     help: "beyond the paper: the route-aware driver's route inputs point at its lane ahead, not the street's centre",
   },
   {
+    name: 'route-gain',
+    type: 'number',
+    def: 1,
+    min: 1,
+    max: 8,
+    help: "beyond the paper: the route-aware driver's route readings are G × the bearing over π, clamped to ±1",
+  },
+  {
     name: 'route-brake',
     type: 'bool',
     help: "beyond the paper: the route-aware driver's car brakes for what its middle rays see (emergencyBrake)",
@@ -139,6 +147,7 @@ function modesOf(a) {
   const extra = a['route-speed'] ? { speed: true } : {};
   if (a['route-brake']) extra.emergencyBrake = true;
   if (a['route-lane']) extra.routeLane = true;
+  if (a['route-gain'] !== 1) extra.routeGain = a['route-gain'];
   const shape = a['route-speed'] ? [MODES.route.shape[0] + 1, 10, 2] : MODES.route.shape;
   const route = Object.assign({}, MODES.route, { shape, sensor: Object.assign({}, MODES.route.sensor, fan, extra) });
   return { corridor: MODES.corridor, route };
@@ -166,7 +175,8 @@ async function trainMode(seed, mode, a, say) {
 
 /** A driver trained before (--corridor-from: by `npm run city`; --route-from: by this command;
  * --route-init: by `npm run city -- --route-inputs`, prefix 'city'): its genome, checked against the
- * mode's network and sensor. */
+ * mode's network and sensor. A --route-init brain is a start, so its route gain may differ (the GA trains on
+ * with the readings of --route-gain). */
 function storedBrain(mode, dir, seed, a, prefix) {
   const file = path.join(dir, `${prefix || (mode === 'route' ? 'route' : 'city')}-brain-${seed}.json`);
   const m = modesOf(a)[mode];
@@ -185,6 +195,11 @@ function storedBrain(mode, dir, seed, a, prefix) {
   if (!!s.routeLane !== !!m.sensor.routeLane) {
     const want = m.sensor.routeLane ? 'route inputs on the lane (--route-lane)' : 'route inputs on the centre line';
     throw new network.BrainError(file, 'meta.sensor.routeLane', `expected ${want}, as the ${mode} driver reads`);
+  }
+  const gain = s.routeGain === undefined ? 1 : s.routeGain;
+  if (prefix !== 'city' && gain !== (m.sensor.routeGain || 1)) {
+    const want = `route readings of gain ${m.sensor.routeGain || 1} (--route-gain)`;
+    throw new network.BrainError(file, 'meta.sensor.routeGain', `expected ${want}, as the ${mode} driver reads`);
   }
   if (!!s.emergencyBrake !== !!m.sensor.emergencyBrake) {
     const want = m.sensor.emergencyBrake ? 'a car with emergency braking (--route-brake)' : 'no emergency braking';

@@ -201,6 +201,14 @@ const SPEC = [
     help: "beyond the paper, with --route-inputs: on city routes they point at the car's lane, not the street's centre",
   },
   {
+    name: 'route-gain',
+    type: 'number',
+    def: 1,
+    min: 1,
+    max: 8,
+    help: 'beyond the paper, with --route-inputs: each reads G × the bearing over π, clamped to ±1 (routeGain)',
+  },
+  {
     name: 'speed-input',
     type: 'bool',
     help: "beyond the paper: 1 more input, last, the car's own speed over its top speed (alone: 9-10-2)",
@@ -323,6 +331,8 @@ function configFrom(a) {
   const { shape, split, route, speed } = shapeFrom(a);
   if (a['route-lane'] && !route)
     throw new cli.UsageError('--route-lane needs --route-inputs (it says where the route inputs point)');
+  if (a['route-gain'] !== 1 && !route)
+    throw new cli.UsageError('--route-gain needs --route-inputs (it scales the route readings)');
   // bc clones an expert's accelerations, and ppo drives through its own policy: neither reads a as a speed
   if (a.cruise && (a.optimizer === 'bc' || a.optimizer === 'ppo'))
     throw new cli.UsageError(`--cruise: --optimizer ${a.optimizer} learns the paper's throttle, an acceleration`);
@@ -373,6 +383,7 @@ function configFrom(a) {
       split,
       route,
       routeLane: !!a['route-lane'],
+      routeGain: a['route-gain'],
       speed,
       cruise: !!a.cruise,
       emergencyBrake: !!a['emergency-brake'],

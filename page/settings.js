@@ -26,7 +26,7 @@
     // 'paper': one reading per ray; beyond the paper: 'split', borders and obstacles/vehicles apart,
     // two readings per ray (sensor.js split); 'route', the rays and the bearings of the route ahead
     // (sensor.js route); 'split-route', both; 'route-lane', the route's bearings taken on the car's lane (sensor.js
-    // routeLane)
+    // routeLane); 'route-steep', the route's bearings read 4 × as strong, clamped (sensor.js routeGain)
     sensorKind: 'paper',
     speedInput: false, // beyond the paper: the car's own speed as one more input, the last (sensor.js speed)
     cruise: false, // beyond the paper: the network's a is a target speed the car holds (sensor.js cruise)
@@ -36,10 +36,11 @@
     dropoutP: trainer.DEFAULTS.dropoutP,
     optimizer: 'ga', // the paper's GA, or a baseline of optimizers.js
   });
-  const SENSOR_KINDS = Object.freeze(['paper', 'split', 'route', 'split-route', 'route-lane']);
+  const SENSOR_KINDS = Object.freeze(['paper', 'split', 'route', 'split-route', 'route-lane', 'route-steep']);
+  const STEEP_ROUTE_GAIN = 4; // 'route-steep': sensor.routeGain
   const isSplit = (settings) => settings.sensorKind === 'split' || settings.sensorKind === 'split-route';
   const isLane = (settings) => settings.sensorKind === 'route-lane';
-  const isRoute = (settings) => ['route', 'split-route', 'route-lane'].includes(settings.sensorKind);
+  const isRoute = (settings) => ['route', 'split-route', 'route-lane', 'route-steep'].includes(settings.sensorKind);
 
   function shapeOf(settings) {
     const route = isRoute(settings) ? sensor.ROUTE_AHEAD_PX.length : 0;
@@ -55,6 +56,7 @@
       split: isSplit(settings),
       route: isRoute(settings),
       routeLane: isLane(settings),
+      routeGain: settings.sensorKind === 'route-steep' ? STEEP_ROUTE_GAIN : 1,
       speed: settings.speedInput,
       cruise: settings.cruise,
       emergencyBrake: settings.emergencyBrake,

@@ -68,6 +68,10 @@
           ? "the brain's route inputs point at its lane (Ray readings: + route ahead on its lane), the current " +
             "sensor's at the centre line"
           : "the brain's route inputs point at the centre line, the current sensor's at the lane";
+      const gain = (set) => (set.routeGain === undefined ? 1 : set.routeGain);
+      if (gain(s) !== gain(sensorSettings))
+        return `the brain's route readings have gain ${gain(s)}, the current sensor's ${gain(sensorSettings)} ` +
+          '(Ray readings: + route ahead, bends × 4 has gain 4)';
       if (!!s.speed !== !!sensorSettings.speed)
         return s.speed
           ? 'the brain also reads its own speed (speed input), the current sensor does not'

@@ -299,6 +299,14 @@ pageTest('the page in headless Chromium', async (t, page) => {
     );
     assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [10, 10, 2]);
     assert.equal(await c.eval('app.session.trainer.sensor.routeLane'), true);
+    // bends read 4 × as strong (sensor.js routeGain)
+    await c.eval(
+      "(() => { const f = document.getElementById('settings-form'); f.elements.sensorKind.value = 'route-steep'; " +
+        'f.requestSubmit(); })()',
+    );
+    assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [10, 10, 2]);
+    assert.equal(await c.eval('app.session.trainer.sensor.routeGain'), 4);
+    assert.equal(await c.eval('app.session.trainer.sensor.routeLane'), false);
     await c.eval("document.getElementById('settings-reset').click()");
     assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [8, 10, 2]);
     assert.equal(await c.eval('app.session.trainer.sensor.routeLane'), false);

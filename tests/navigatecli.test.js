@@ -111,6 +111,18 @@ test('navigate.js --route-init: open streets start from a route-input corridor b
   assert.match(b.meta.command, / --route-init /);
   const start = nodeio.readBrain(init).genome;
   assert.notDeepEqual(Array.from(b.genome), Array.from(start), 'a generation of open streets changed it');
+  // --route-gain: a start of gain 1 trains on with readings of gain 4, stored; re-measured, the gain must match
+  const steep = path.join(out, 'steep');
+  const gain = args.concat(['--route-gain', '4', '--route-init', path.join(out, 'init'), '--out', steep]);
+  assert.equal(await quietMain(navigateCli.main, gain), 0);
+  const g = nodeio.readBrain(path.join(steep, 'route-brain-1.json'));
+  assert.equal(g.meta.sensor.routeGain, 4);
+  assert.match(g.meta.command, / --route-gain 4/);
+  assert.notDeepEqual(Array.from(g.genome), Array.from(b.genome), 'the same start, other readings: another brain');
+  const flat = args.concat(['--route-from', steep, '--out', path.join(out, 'flat')]);
+  const why = /route-brain-1\.json: meta\.sensor\.routeGain: expected .*gain 1/;
+  await assert.rejects(quietMain(navigateCli.main, flat), why);
+  assert.ok(!fs.existsSync(path.join(out, 'flat', 'report.json')), 'refused before measuring');
 });
 
 test("navigate.js's repeat command names every option off its default, the maps too", () => {

@@ -115,6 +115,53 @@ test('route readings: before a right-angle turn the far reading turns first, han
   close(r[1], -Math.atan2(30, 150) / Math.PI, 'far point to the right');
 });
 
+/** routeAt with sensor.routeGain `gain`. */
+function routeAtGain(rd, x, y, angleRad, progress, gain) {
+  const s = sensor.createSensor({ route: true, routeGain: gain });
+  const net = network.createNetwork([s.inputs, 4, 2]);
+  const ep = simulation.createEpisode(rd, { count: 1, sensor: s, net });
+  simulation.resetEpisode(ep, new Float64Array(net.size));
+  car.placeCar(ep.cars, 0, x, y, angleRad, ep.spec);
+  ep.progress[0] = progress;
+  simulation.stepEpisode(ep);
+  return Array.from(ep.readings.slice(s.routeBase, s.routeBase + 2));
+}
+
+test('route gain: G × the bearing over π, clamped to ±1; gain 1 is the old reading; the brain file keeps it', () => {
+  const rd = cornerRoad();
+  // before the right-angle turn (as the test above): the far point is atan(30 / 150) to the right
+  const far = -Math.atan2(30, 150) / Math.PI;
+  const g4 = routeAtGain(rd, 0, -250, 0, 150, 4);
+  close(g4[0], 0, 'straight ahead stays 0');
+  close(g4[1], 4 * far, 'the far point: 4 × as strong');
+  // 20 px off a straight route: atan(20 / 60) = 18.4° left near, atan(20 / 180) far
+  const st = straightRoad();
+  const off = routeAtGain(st, 20, -200, 0, 0, 4);
+  close(off[0], Math.min(1, (4 * Math.atan2(20, 60)) / Math.PI), 'near, off the line');
+  close(off[1], (4 * Math.atan2(20, 180)) / Math.PI, 'far, off the line');
+  // heading across the road (90°): clamped to ±1, with the side kept
+  assert.deepEqual(routeAtGain(st, 0, -200, -Math.PI / 2, 0, 4), [1, 1]);
+  assert.deepEqual(routeAtGain(st, 0, -200, Math.PI / 2, 0, 4), [-1, -1]);
+  // gain 1 reads the bearing over π, bit for bit as the sensor without the setting
+  const one = routeAtGain(rd, 5, -250, 0.3, 150, 1);
+  const plain = routeAt(rd, 5, -250, 0.3, 150);
+  assert.ok(one.every((v, k) => Object.is(v, plain[k])), `${one} against ${plain}`);
+  assert.throws(() => sensor.createSensor({ routeGain: 4 }), /routeGain needs sensor.route/);
+  assert.throws(() => sensor.createSensor({ route: true, routeGain: 0.5 }), /routeGain must be a number within 1\.\.8/);
+  const s = sensor.createSensor({ route: true, routeGain: 4 });
+  const net = network.createNetwork('10-10-2');
+  const file = network.toJSON(net, new Float64Array(net.size), { sensor: sensor.sensorSettings(s) });
+  assert.equal(file.sensor.routeGain, 4);
+  const plainFile = sensor.sensorSettings(sensor.createSensor({ route: true }));
+  assert.equal(plainFile.routeGain, undefined, 'written only if not 1');
+  assert.equal(sensor.settingsOf(network.fromJSON(file, 'g.json').meta.sensor, 10).routeGain, 4);
+  assert.equal(sensor.settingsOf({ route: true }, 10).routeGain, 1, 'an older route brain reads gain 1');
+  const noRoute = Object.assign({}, file, { sensor: Object.assign({}, file.sensor, { route: false, rayCount: 10 }) });
+  assert.throws(() => network.fromJSON(noRoute, 'h.json'), /h\.json: sensor\.routeGain: .* it needs "route": true/);
+  const bad = Object.assign({}, file, { sensor: Object.assign({}, file.sensor, { routeGain: '4' }) });
+  assert.throws(() => network.fromJSON(bad, 'i.json'), /i\.json: sensor\.routeGain: expected a number within 1\.\.8/);
+});
+
 test('the route sensor: 8 rays + 2 readings into [10-…]; a brain file says so and is checked', () => {
   const s = sensor.createSensor({ route: true });
   assert.deepEqual([s.inputs, s.routeBase], [10, 8]);
@@ -171,6 +218,15 @@ test('train.js --route-inputs writes a [10-10-2] brain evaluate.js drives; a sha
     '1', '--population', '4', '--workers', '1', '--out', laneOut]);
   assert.equal(ok.status, 0, ok.stderr);
   assert.equal(nodeio.readBrain(laneOut).meta.sensor.routeLane, true);
+  const gain = run(['cli/train.js', '--route-gain', '4', '--generations', '1', '--out', out]);
+  assert.equal(gain.status, 2);
+  assert.match(gain.stderr, /--route-gain needs --route-inputs/);
+  assert.equal(fs.readFileSync(out, 'utf8'), 'the old brain', 'nothing written');
+  const gainOut = path.join(dir, 'gain.json');
+  const g = run(['cli/train.js', '--route-inputs', '--route-gain', '4', '--tracks', 'oval', '--fresh', '0',
+    '--generations', '1', '--population', '4', '--workers', '1', '--out', gainOut]);
+  assert.equal(g.status, 0, g.stderr);
+  assert.equal(nodeio.readBrain(gainOut).meta.sensor.routeGain, 4);
 });
 
 test('city.js --route-inputs --pool validation: [10-10-2] route brains, measured on validation routes', async () => {

@@ -185,6 +185,16 @@ test('the page\'s route setting makes a [10-10-2] network with route inputs; a r
   const lb = network.fromJSON(laneFile, 'lane.json');
   assert.equal(storage.incompatibility(lb, [10, 10, 2], settings.sensorOf(lane)), '');
   assert.match(storage.incompatibility(lb, [10, 10, 2], settings.sensorOf(route)), /point at its lane/);
+  // bends read 4 × as strong (sensor.js routeGain): the same shape, and a brain of one gain fits only its page
+  const steep = Object.assign({}, settings.DEFAULT_SETTINGS, { sensorKind: 'route-steep' });
+  assert.deepEqual([settings.shapeOf(steep), settings.sensorOf(steep).routeGain], [[10, 10, 2], 4]);
+  assert.equal(settings.sensorOf(route).routeGain, 1);
+  const gainWhy = (brain, kind) => storage.incompatibility(brain, [10, 10, 2], settings.sensorOf(kind));
+  assert.match(gainWhy(b, steep), /have gain 1, the current sensor's 4/);
+  const steepFile = Object.assign({}, file, { sensor: Object.assign({}, file.sensor, { routeGain: 4 }) });
+  const sb = network.fromJSON(steepFile, 'steep.json');
+  assert.equal(storage.incompatibility(sb, [10, 10, 2], settings.sensorOf(steep)), '');
+  assert.match(gainWhy(sb, route), /have gain 4, the current sensor's 1/);
 });
 
 test("the page's speed-input setting makes a [9-10-2] network reading its speed; a speed brain fits only it", () => {

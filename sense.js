@@ -30,8 +30,9 @@
     const fx = -cars.sin[i]; // the heading (0 = up, as car.js)
     const fy = -cars.cos[i];
     const o = i * ep.sensor.inputs + ep.sensor.routeBase;
-    const lane = sensorOf(ep, i).routeLane;
-    const gain = sensorOf(ep, i).routeGain;
+    const s = sensorOf(ep, i);
+    const lane = s.routeLane;
+    const gain = s.routeGain;
     const nav = rd.nav;
     const at = nav === null ? null : onstreets.planPlace(ep, i);
     for (let k = 0; k < ahead.length; k++) {

@@ -13,6 +13,7 @@ const shards = require('./shards.js');
 const curriculum = require('../eval/curriculum.js');
 const cityroutes = require('../city/cityroutes.js');
 const sensor = require('../sensor.js');
+const { ROUTE_GAIN } = require('./trainoptions.js');
 
 const SPEC = [
   { name: 'map', type: 'string', def: 'helsinki', help: 'the city map (a track with a road graph)' },
@@ -59,14 +60,7 @@ const SPEC = [
     type: 'bool',
     help: "beyond the paper, with --route-inputs: they point at the car's lane ahead, not the street's centre",
   },
-  {
-    name: 'route-gain',
-    type: 'number',
-    def: 1,
-    min: 1,
-    max: 8,
-    help: 'beyond the paper, with --route-inputs: each reads G × the bearing over π, clamped to ±1 (routeGain)',
-  },
+  ROUTE_GAIN,
   {
     name: 'lane-rule',
     type: 'bool',

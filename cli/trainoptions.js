@@ -12,6 +12,16 @@ const genetic = require('../genetic.js');
 const trainer = require('../trainer.js');
 const optimizers = require('../optimizers/index.js');
 const bc = require('../optimizers/bc.js');
+
+/** --route-gain, the same flag in train and city (cli/cityoptions.js). */
+const ROUTE_GAIN = Object.freeze({
+  name: 'route-gain',
+  type: 'number',
+  def: 1,
+  min: 1,
+  max: 8,
+  help: 'beyond the paper, with --route-inputs: each reads G × the bearing over π, clamped to ±1 (routeGain)',
+});
 const curriculum = require('../eval/curriculum.js');
 
 const G = genetic.DEFAULTS;
@@ -200,14 +210,7 @@ const SPEC = [
     type: 'bool',
     help: "beyond the paper, with --route-inputs: on city routes they point at the car's lane, not the street's centre",
   },
-  {
-    name: 'route-gain',
-    type: 'number',
-    def: 1,
-    min: 1,
-    max: 8,
-    help: 'beyond the paper, with --route-inputs: each reads G × the bearing over π, clamped to ±1 (routeGain)',
-  },
+  ROUTE_GAIN,
   {
     name: 'speed-input',
     type: 'bool',
@@ -391,4 +394,4 @@ function configFrom(a) {
   };
 }
 
-module.exports = { SPEC, configFrom };
+module.exports = { SPEC, ROUTE_GAIN, configFrom };

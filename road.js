@@ -9,7 +9,7 @@
 (typeof module === 'object' ? require('./define.js')(module) : define)('road', [
   'utils',
   'grid',
-  'trackformat',
+  'formats/trackformat',
   'roadpath',
   'city/cityroad',
   'city/streets',

@@ -9,7 +9,7 @@
 (typeof module === 'object' ? require('./define.js')(module) : define)('roadpath', [
   'utils',
   'grid',
-  'trackformat',
+  'formats/trackformat',
 ], function (utils, grid, trackformat) {
   'use strict';
 

@@ -16,7 +16,7 @@
   'city/graph',
   'city/envelope',
   'city/navigate',
-  'trackformat',
+  'formats/trackformat',
 ], function (graph, envelope, navigate, trackformat) {
   'use strict';
 

@@ -8,7 +8,7 @@
 (typeof module === 'object' ? require('../define.js')(module) : define)('city/osm', [
   'utils',
   'city/osmxml',
-  'trackformat',
+  'formats/trackformat',
   'city/cityroutes',
 ], function (utils, osmxml, trackformat, cityroutes) {
   'use strict';

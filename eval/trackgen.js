@@ -1,7 +1,7 @@
 /* eval/trackgen.js — seeded procedural circuits, for training on more layouts and for testing on
  * layouts never seen (MetaDrive's protocol: train on a few maps, test on many unseen ones).
  * Owns: the generator, its parameters and the disjoint seed ranges. DOM-free; a generated track
- * is an ordinary track object (trackformat.js), so everything else treats it like a shipped one.
+ * is an ordinary track object (formats/trackformat.js), so everything else treats it like a shipped one.
  *
  * A circuit: n control points at evenly spaced angles (jittered), radius R·(1 + Σ bumps), a
  * Catmull–Rom centre line, a width that varies between control points, and obstacles placed along

@@ -4,7 +4,7 @@
  * checks are page/storage.js and network.js, and a bad file or entry changes nothing and says why.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('page/brainui', [
-  'datafile',
+  'formats/datafile',
   'page/dom',
   'page/session',
   'page/sessionbrains',

@@ -3,7 +3,9 @@
  * reach localStorage, read a file's text. Browser-only; no state of its own. Text is always set as text, never as
  * HTML (names from map and brain files reach the page).
  */
-(typeof module === 'object' ? require('../define.js')(module) : define)('page/dom', ['datafile'], function (datafile) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('page/dom', [
+  'formats/datafile',
+], function (datafile) {
   'use strict';
 
   /** The element with this id; a page without it is a broken page, so say which id. */

@@ -1,11 +1,11 @@
 /* page/edittrack.js — the track editor's drawing as a track: the lap of a closed drawing, the
- * track file (trackformat.js) it makes, the problems of the drawing each placed where it is on
+ * track file (formats/trackformat.js) it makes, the problems of the drawing each placed where it is on
  * the map (a point on no road, an obstacle off the road, an unreachable destination, a border
  * gap), and a drawing made again from a track file. DOM-free; the drawing is page/editor.js.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('page/edittrack', [
   'road',
-  'trackformat',
+  'formats/trackformat',
   'city/envelope',
   'city/graph',
   'page/editor',
@@ -41,7 +41,7 @@
     return doc.reverse ? [s].concat(order.slice(1).reverse()) : order;
   }
 
-  /** The track file (the project's format, trackformat.js) of the drawing. */
+  /** The track file (the project's format, formats/trackformat.js) of the drawing. */
   function toTrack(doc) {
     const lap = lapOf(doc);
     const start = lap ? lap[0] : doc.start >= 0 ? doc.start : Math.max(0, doc.edges.length ? doc.edges[0].a : 0);

@@ -4,7 +4,7 @@
  * and the drawing of draw/editview.js. The model is page/editor.js. Browser-only.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('page/editui', [
-  'datafile',
+  'formats/datafile',
   'page/dom',
   'page/session',
   'page/editor',

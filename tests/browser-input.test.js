@@ -30,9 +30,9 @@ const PAGE_VERDICT = `async (kind, name, b64) => {
       const r = await get('page/mapload').load(file);
       get('road').buildRoad(r.track, name);
     } else {
-      const E = kind === 'brain' ? get('network').BrainError : get('trackformat').TrackError;
+      const E = kind === 'brain' ? get('network').BrainError : get('formats/trackformat').TrackError;
       const t = await get('page/dom').readText(file, E);
-      const value = get('datafile').parseJSON(t, name, E);
+      const value = get('formats/datafile').parseJSON(t, name, E);
       if (kind === 'brain') get('network').fromJSON(value, name);
       else get('road').buildRoad(value, name);
     }

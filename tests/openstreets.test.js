@@ -14,7 +14,7 @@ const onstreets = require('../city/onstreets.js');
 const graphlib = require('../city/graph.js');
 const nodeio = require('../cli/nodeio.js');
 const metrics = require('../eval/metrics.js');
-const { TrackError } = require('../trackformat.js');
+const { TrackError } = require('../formats/trackformat.js');
 const { bothWays } = require('./helpers.js');
 
 /** A ladder: start 0 (0, 0) up to junction 1 (0, −600), straight on to the destination 2

@@ -5,7 +5,7 @@ const road = require('../road.js');
 const roadpath = require('../roadpath.js');
 const grid = require('../grid.js');
 const utils = require('../utils.js');
-const { validateTrack, TrackError } = require('../trackformat.js');
+const { validateTrack, TrackError } = require('../formats/trackformat.js');
 const nodeio = require('../cli/nodeio.js');
 
 const base = () => ({

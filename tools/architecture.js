@@ -15,14 +15,18 @@ const { tokenize } = require('./jsscan.js');
 const ROOT = path.join(__dirname, '..');
 
 /** Each folder's rule, and the other folders its files may depend on ('' is the root). */
-const ENGINE = ['', 'city', 'optimizers', 'eval']; // what runs the same in Node and the page
+const ENGINE = ['', 'formats', 'city', 'optimizers', 'eval']; // what runs the same in Node and the page
 const FOLDERS = Object.freeze({
-  '': { rule: "the paper's simulation step: sense, think, act, move, collide, score", may: ['', 'city', 'optimizers'] },
-  city: { rule: 'road graph, junction borders, routes, OSM reading, races; DOM-free', may: ['', 'city'] },
+  '': {
+    rule: "the paper's simulation step: sense, think, act, move, collide, score",
+    may: ['', 'formats', 'city', 'optimizers'],
+  },
+  formats: { rule: 'what a data file may hold: its bytes, its JSON, the track format; DOM-free', may: ['', 'formats'] },
+  city: { rule: 'road graph, junction borders, routes, OSM reading, races; DOM-free', may: ['', 'formats', 'city'] },
   optimizers: { rule: 'the ask/tell optimizers, behaviour cloning and PPO; DOM-free', may: ['', 'optimizers'] },
   eval: {
     rule: 'metrics, reference controllers, statistics, the track generator, reports; DOM-free',
-    may: ['', 'city', 'optimizers', 'eval'],
+    may: ['', 'formats', 'city', 'optimizers', 'eval'],
   },
   draw: { rule: 'drawing: reads state, never changes it', may: ['', 'city', 'eval', 'draw'] },
   page: { rule: "the page's state, UI parts and Web Workers; only main.js loads it", may: [...ENGINE, 'draw'] },
@@ -33,7 +37,7 @@ const FOLDERS = Object.freeze({
 });
 const MAIN = 'main.js'; // the page's entry: it alone loads page/ (and through it draw/)
 const DEFINER = 'define.js';
-const BROWSER_FOLDERS = new Set(['', 'city', 'optimizers', 'eval', 'draw', 'page']); // define modules
+const BROWSER_FOLDERS = new Set(['', 'formats', 'city', 'optimizers', 'eval', 'draw', 'page']); // define modules
 const DOM_FREE = new Set(['', 'city', 'optimizers', 'eval']); // never the browser's globals
 const DOM_GLOBALS = new Set(['document', 'window', 'localStorage', 'DOMParser', 'Image', 'requestAnimationFrame']);
 const DATA = /^(tracks|demos)\//; // data files: a wrapper around one object, no dependencies

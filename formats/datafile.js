@@ -1,9 +1,11 @@
-/* datafile.js — the bytes of a brain, track or OSM file → its text, and JSON text → a value, the
+/* formats/datafile.js — the bytes of a brain, track or OSM file → its text, and JSON text → a value, the
  * same way in Node and in the page, so that one file gets one verdict in both.
  * Owns: the encodings accepted (UTF-8, with or without a byte-order mark; UTF-16 is refused), the
  * deepest JSON nesting read, and the messages naming the file. DOM-free (TextDecoder is in both).
  */
-(typeof module === 'object' ? require('./define.js')(module) : define)('datafile', ['utils'], function (utils) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('formats/datafile', [
+  'utils',
+], function (utils) {
   'use strict';
 
   // deeper JSON is refused before parsing: no brain or track nests past a few levels, and a

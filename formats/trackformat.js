@@ -1,9 +1,11 @@
-/* trackformat.js — what a track file may contain, and the check that rejects a bad one.
+/* formats/trackformat.js — what a track file may contain, and the check that rejects a bad one.
  * Owns: validateTrack(data, fileName) which throws one Error naming the file, the field and
  * what is wrong. Must not import anything but utils; never touches the browser. The format is described
  * in docs/formats.md ("Track format").
  */
-(typeof module === 'object' ? require('./define.js')(module) : define)('trackformat', ['utils'], function (utils) {
+(typeof module === 'object' ? require('../define.js')(module) : define)('formats/trackformat', [
+  'utils',
+], function (utils) {
   'use strict';
 
   const FORMAT = 'neuroevo-track';

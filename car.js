@@ -26,6 +26,8 @@
     steerRadPerStep: 0.05, // rad/step at full lock and top speed; scales with speed
     violationMarginPx: 10, // px: d_min, kept between the car's side and a border
     brakeGapPx: 5, // px: where emergency braking (beyond the paper, opt-in) stops the car short of what is ahead
+    backOutAfterSteps: 20, // steps held at a stop by the brakes, its driver asking to go on, before it backs out
+    backOutSteps: 40, // steps it then backs out for (beyond the paper, opt-in: backOut)
   });
 
   const HIT = Object.freeze({ NONE: 0, BORDER: 1, OBSTACLE: 2, TRAFFIC: 3, ADVERSARY: 4, RACER: 5 });
@@ -51,6 +53,8 @@
       cos: new Float64Array(n), // of the heading, kept with it
       corners: new Float64Array(n * 8),
       borderDist: new Float64Array(n), // px from the body to the nearest border, capped at the violation margin
+      heldSteps: new Int32Array(n), // backOut: steps in a row its brakes have held it at a stop
+      backingSteps: new Int32Array(n), // backOut: steps of backing out still to go
     };
   }
 
@@ -59,6 +63,8 @@
     cars.y[i] = cars.py[i] = y;
     cars.angle[i] = angleRad;
     cars.speed[i] = 0;
+    cars.heldSteps[i] = 0;
+    cars.backingSteps[i] = 0;
     cars.sin[i] = Math.sin(angleRad);
     cars.cos[i] = Math.cos(angleRad);
     utils.rectCorners(x, y, angleRad, spec.widthPx, spec.lengthPx, cars.corners, i * 8);
@@ -129,14 +135,37 @@
    * top speed × (clear − brakeGapPx) / (reach − brakeGapPx), where clear is the gap from its front to the
    * nearest thing a middle ray hit and reach that gap when the ray hits nothing; so it stops brakeGapPx short.
    * Above it, controls[ci] (an acceleration, after holdSpeed) is lowered to the one that brings the
-   * speed down to it, at most full braking (−1); below it, or reversing, nothing changes. */
+   * speed down to it, at most full braking (−1); below it, or reversing, nothing changes. Returns 1 when
+   * the car is held at a stop: the limit is below a step's friction while its driver asks to go on (backOut). */
   function emergencyBrake(cars, i, controls, ci, spec, clear, reach) {
     const room = (clear - spec.brakeGapPx) / (reach - spec.brakeGapPx);
     const limit = room > 0 ? room * spec.maxSpeedPx : 0;
+    const held = limit < spec.frictionPerStep && controls[ci] > 0 ? 1 : 0;
     const v = cars.speed[i];
-    if (!(v > limit)) return;
+    if (!(v > limit)) return held;
     const a = (limit - v + (limit > 0 ? spec.frictionPerStep : 0)) / spec.accelPerStep;
     if (a < controls[ci]) controls[ci] = a < -1 ? -1 : a;
+    return held;
+  }
+
+  /** Beyond the paper (sensor.js backOut, with emergencyBrake): a car its brakes have held at a stop for
+   * backOutAfterSteps steps in a row (held: emergencyBrake's answer this step, 0 when what holds it is a
+   * vehicle, which moves on: simulation.js) backs out straight for backOutSteps steps at full reverse; then
+   * its driver has it again, with room to turn. Without it such a car stands until the stall clock ends its
+   * episode: turning needs speed. Straight, because nothing looks behind: a wheel turned while backing swings
+   * the car's tail into the kerb of a street 100 px wide. */
+  function backOut(cars, i, controls, ci, spec, held) {
+    if (cars.backingSteps[i] > 0) {
+      cars.backingSteps[i]--;
+      controls[ci] = -1;
+      controls[ci + 1] = 0;
+      return;
+    }
+    if (held === 0) cars.heldSteps[i] = 0;
+    else if (++cars.heldSteps[i] >= spec.backOutAfterSteps) {
+      cars.heldSteps[i] = 0;
+      cars.backingSteps[i] = spec.backOutSteps;
+    }
   }
 
   /** Collision of car i with the world. Broad phase: only segments in the grid cells under the
@@ -294,6 +323,7 @@
     moveCar,
     holdSpeed,
     emergencyBrake,
+    backOut,
     collideCar,
   };
 });

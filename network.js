@@ -196,6 +196,10 @@
       fail('sensor.cruise', `expected true or false, got ${shown(s.cruise)}`);
     if (s.emergencyBrake !== undefined && typeof s.emergencyBrake !== 'boolean')
       fail('sensor.emergencyBrake', `expected true or false, got ${shown(s.emergencyBrake)}`);
+    if (s.backOut !== undefined && typeof s.backOut !== 'boolean')
+      fail('sensor.backOut', `expected true or false, got ${shown(s.backOut)}`);
+    if (s.backOut && !s.emergencyBrake)
+      fail('sensor.backOut', 'backs out when the brakes hold the car: it needs "emergencyBrake": true');
     if (s.occlude !== undefined && typeof s.occlude !== 'boolean')
       fail('sensor.occlude', `expected true or false, got ${shown(s.occlude)}`);
     if (s.occlude && !s.split) fail('sensor.occlude', 'is about split rays\' object readings: it needs "split": true');

@@ -46,6 +46,10 @@
     // top speed × (clear − 5 px) / (reach − 5 px), clear the gap from its front to the nearer hit of the two
     // middle rays (car.js emergencyBrake; docs/generalise.md, "Emergency braking")
     emergencyBrake: false,
+    // beyond the paper (opt-in), with emergencyBrake: a car its brakes have held at a stop before a wall or a
+    // block for 20 steps, its driver asking to go on, backs out straight for 40 steps, then its driver has it
+    // again (car.js backOut; docs/navigate.md, "Backing out")
+    backOut: false,
   });
 
   const ROUTE_AHEAD_PX = Object.freeze([60, 180]); // px ahead of the car's route progress, one input each
@@ -76,6 +80,9 @@
     if (typeof o.cruise !== 'boolean') throw new Error(`sensor.cruise must be true or false, got ${o.cruise}`);
     if (typeof o.emergencyBrake !== 'boolean')
       throw new Error(`sensor.emergencyBrake must be true or false, got ${o.emergencyBrake}`);
+    if (typeof o.backOut !== 'boolean') throw new Error(`sensor.backOut must be true or false, got ${o.backOut}`);
+    if (o.backOut && !o.emergencyBrake)
+      throw new Error('sensor.backOut needs sensor.emergencyBrake (it backs out when the brakes hold the car)');
     if (typeof o.occlude !== 'boolean') throw new Error(`sensor.occlude must be true or false, got ${o.occlude}`);
     if (o.occlude && !o.split) throw new Error('sensor.occlude needs sensor.split (it is about the object readings)');
     const n = o.rayCount;
@@ -98,6 +105,7 @@
       speed: o.speed,
       cruise: o.cruise,
       emergencyBrake: o.emergencyBrake,
+      backOut: o.backOut,
       midRays: [(n - 1) >> 1, n >> 1], // the two middle rays (one, for an odd fan), which emergencyBrake reads
       routeBase: rayInputs, // where a car's route readings start among its inputs
       speedBase: afterRoute, // where its speed reading is
@@ -137,6 +145,7 @@
     if (s.speed) out.speed = true;
     if (s.cruise) out.cruise = true;
     if (s.emergencyBrake) out.emergencyBrake = true;
+    if (s.backOut) out.backOut = true;
     return out;
   }
 
@@ -171,6 +180,7 @@
     const occlude = meta.occlude === true;
     const cruise = meta.cruise === true;
     const emergencyBrake = meta.emergencyBrake === true;
+    const backOut = meta.backOut === true;
     const { rayCount, rayLengthPx, raySpreadRad, rayFocus } = meta;
     return {
       rayCount,
@@ -185,6 +195,7 @@
       speed,
       cruise,
       emergencyBrake,
+      backOut,
     };
   }
 

@@ -226,7 +226,8 @@
   }
 
   /** Beyond the paper (sensor.js emergencyBrake): every running car whose sensor has it, whoever drives it
-   * (its network, keys or a learner), brakes for what its middle rays see ahead (car.emergencyBrake). */
+   * (its network, keys or a learner), brakes for what its middle rays see ahead (car.emergencyBrake), and with
+   * sensor.backOut backs out when the brakes have held it at a stop before a wall or a block (car.backOut). */
   function emergencyBrakes(ep) {
     const fans = ep.carSensors;
     const nr = ep.sensor.rayCount;
@@ -240,7 +241,10 @@
       const c0 = ep.dists[i * nr + m0] - ext[m0];
       const c1 = ep.dists[i * nr + m1] - ext[m1];
       const m = c0 < c1 ? m0 : m1; // the ray of the nearer hit, and its reach
-      car.emergencyBrake(ep.cars, i, ep.outputs, i * 2, ep.spec, c0 < c1 ? c0 : c1, s.rayLengthPx - ext[m]);
+      const clear = c0 < c1 ? c0 : c1;
+      const held = car.emergencyBrake(ep.cars, i, ep.outputs, i * 2, ep.spec, clear, s.rayLengthPx - ext[m]);
+      // backing out is for what will not move: a border or a block (raycast.js kinds 1, 2), not a vehicle
+      if (s.backOut) car.backOut(ep.cars, i, ep.outputs, i * 2, ep.spec, ep.rayKinds[i * nr + m] < 3 ? held : 0);
     }
   }
 

@@ -113,6 +113,7 @@
     const fan = { raySpreadRad, rayFocus: set.rayFocus === undefined ? d.rayFocus : set.rayFocus };
     if (set.cruise === true) fan.cruise = true;
     if (set.emergencyBrake === true) fan.emergencyBrake = true;
+    if (set.backOut === true) fan.backOut = true; // and backs out when they hold it (sensor.js backOut)
     if (set.routeLane === true) fan.routeLane = true; // route inputs that point at the lane (sensor.js routeLane)
     if (typeof set.routeGain === 'number' && set.routeGain !== 1) fan.routeGain = set.routeGain; // sensor.js routeGain
     return fan;
@@ -123,7 +124,7 @@
    * gives racers fans of their own. */
   function racerSensors(racers, base, open) {
     const sameFan = (f) => !f || (f.raySpreadRad === base.raySpreadRad && f.rayFocus === base.rayFocus);
-    const same = (f) => sameFan(f) && !(f && (f.cruise || f.emergencyBrake || f.routeLane || f.routeGain));
+    const same = (f) => sameFan(f) && !(f && (f.cruise || f.emergencyBrake || f.backOut || f.routeLane || f.routeGain));
     if (racers.every((r) => same(r.fan))) return null;
     if (!open && !racers.every((r) => sameFan(r.fan)))
       throw new Error('the racers of a race on corridors share one fan: race them in a real race');

@@ -126,9 +126,12 @@ async function main(argv) {
   return 0;
 }
 
-/** The reference controllers drive the paper's car, or with --emergency-brake the same car as the brains: the
- * brakes are the car's, so the floor shows what they do alone. */
-const referenceOptions = (a) => ({ seed: 1, sensor: a['emergency-brake'] ? { emergencyBrake: true } : undefined });
+/** The reference controllers drive the paper's car, or with --emergency-brake (and --back-out) the same car as the
+ * brains: the brakes are the car's, so the floor shows what they do alone. */
+function referenceOptions(a) {
+  if (!a['emergency-brake']) return { seed: 1, sensor: undefined };
+  return { seed: 1, sensor: a['back-out'] ? { emergencyBrake: true, backOut: true } : { emergencyBrake: true } };
+}
 
 /** The seeds' city brains as racers, each with its fan and throttle reading (city/race.js fanOf): a
  * --cruise brain races with its a read as a target speed, as it was trained. */

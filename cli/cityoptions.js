@@ -13,7 +13,7 @@ const shards = require('./shards.js');
 const curriculum = require('../eval/curriculum.js');
 const cityroutes = require('../city/cityroutes.js');
 const sensor = require('../sensor.js');
-const { ROUTE_GAIN } = require('./trainoptions.js');
+const { ROUTE_GAIN, BACK_OUT } = require('./trainoptions.js');
 
 const SPEC = [
   { name: 'map', type: 'string', def: 'helsinki', help: 'the city map (a track with a road graph)' },
@@ -83,6 +83,7 @@ const SPEC = [
     type: 'bool',
     help: 'beyond the paper: the car brakes for what its middle rays see, whoever drives (sensor.js emergencyBrake)',
   },
+  BACK_OUT,
   {
     name: 'rays',
     type: 'int',
@@ -276,6 +277,7 @@ const sensorOf = (a) => ({
   speed: !!a['speed-input'],
   cruise: !!a.cruise,
   emergencyBrake: !!a['emergency-brake'],
+  backOut: !!a['back-out'],
 });
 const brainShape = (a) => [sensor.createSensor(sensorOf(a)).inputs, a.hidden, 2];
 const sensorMeta = (a) => sensor.sensorSettings(sensor.createSensor(sensorOf(a)));
@@ -310,6 +312,8 @@ function checkOptions(a) {
     throw new cli.UsageError('--route-lane needs --route-inputs (it says where the route inputs point)');
   if (a['route-gain'] !== 1 && !a['route-inputs'])
     throw new cli.UsageError('--route-gain needs --route-inputs (it scales the route readings)');
+  if (a['back-out'] && !a['emergency-brake'])
+    throw new cli.UsageError('--back-out needs --emergency-brake (the car backs out when its brakes hold it)');
 }
 
 module.exports = { SPEC, POOLS, sensorOf, brainShape, sensorMeta, adversaryLevels, checkOptions };

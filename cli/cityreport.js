@@ -256,6 +256,9 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
   if (a['emergency-brake'])
     setup.splice(-1, 0, 'Every car has emergency braking (beyond the paper, sensor.js emergencyBrake), the ' +
       'reference controllers too: the floor is what the brakes do alone.');
+  if (a['back-out'])
+    setup.splice(-1, 0, 'A car its brakes hold at a stop backs out (beyond the paper, sensor.js backOut), the ' +
+      "reference controllers' too.");
   const columns = [
     'brain',
     'routes',

@@ -127,6 +127,11 @@ const SPEC = [
     type: 'bool',
     help: "beyond the paper: the route-aware driver's car brakes for what its middle rays see (emergencyBrake)",
   },
+  {
+    name: 'route-back-out',
+    type: 'bool',
+    help: "beyond the paper, with --route-brake: the route-aware driver's car backs out when its brakes hold it",
+  },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
   { name: 'out', type: 'string', def: path.join('reports', 'navigate'), help: 'folder for the report and brains' },
   ...shards.SPEC,
@@ -146,6 +151,7 @@ function modesOf(a) {
   const fan = { raySpreadRad: (a['route-spread'] * Math.PI) / 180, rayFocus: a['route-focus'] };
   const extra = a['route-speed'] ? { speed: true } : {};
   if (a['route-brake']) extra.emergencyBrake = true;
+  if (a['route-back-out']) extra.backOut = true;
   if (a['route-lane']) extra.routeLane = true;
   if (a['route-gain'] !== 1) extra.routeGain = a['route-gain'];
   const shape = a['route-speed'] ? [MODES.route.shape[0] + 1, 10, 2] : MODES.route.shape;
@@ -176,7 +182,7 @@ async function trainMode(seed, mode, a, say) {
 /** A driver trained before (--corridor-from: by `npm run city`; --route-from: by this command;
  * --route-init: by `npm run city -- --route-inputs`, prefix 'city'): its genome, checked against the
  * mode's network and sensor. A --route-init brain is a start, so its route gain may differ (the GA trains on
- * with the readings of --route-gain). */
+ * with the readings of --route-gain), and so may its backing out (--route-back-out). */
 function storedBrain(mode, dir, seed, a, prefix) {
   const file = path.join(dir, `${prefix || (mode === 'route' ? 'route' : 'city')}-brain-${seed}.json`);
   const m = modesOf(a)[mode];
@@ -204,6 +210,10 @@ function storedBrain(mode, dir, seed, a, prefix) {
   if (!!s.emergencyBrake !== !!m.sensor.emergencyBrake) {
     const want = m.sensor.emergencyBrake ? 'a car with emergency braking (--route-brake)' : 'no emergency braking';
     throw new network.BrainError(file, 'meta.sensor.emergencyBrake', `expected ${want}, as the ${mode} driver has`);
+  }
+  if (prefix !== 'city' && !!s.backOut !== !!m.sensor.backOut) {
+    const want = m.sensor.backOut ? 'a car that backs out (--route-back-out)' : 'a car that does not back out';
+    throw new network.BrainError(file, 'meta.sensor.backOut', `expected ${want}, as the ${mode} driver has`);
   }
   return b.genome;
 }
@@ -247,6 +257,8 @@ async function main(argv) {
     return 0;
   }
   nodeio.checkWritable(path.join(a.out, 'report.json'));
+  if (a['route-back-out'] && !a['route-brake'])
+    throw new cli.UsageError('--route-back-out needs --route-brake (the car backs out when its brakes hold it)');
   if (a['route-speed'] && a.races) {
     throw new cli.UsageError('--route-speed: a real race feeds no speed reading (city/race.js); give --races 0');
   }

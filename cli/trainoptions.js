@@ -22,6 +22,12 @@ const ROUTE_GAIN = Object.freeze({
   max: 8,
   help: 'beyond the paper, with --route-inputs: each reads G × the bearing over π, clamped to ±1 (routeGain)',
 });
+/** --back-out, the same flag in train and city (cli/cityoptions.js). */
+const BACK_OUT = Object.freeze({
+  name: 'back-out',
+  type: 'bool',
+  help: 'beyond the paper, with --emergency-brake: a car its brakes hold at a stop backs out (sensor.js backOut)',
+});
 const curriculum = require('../eval/curriculum.js');
 
 const G = genetic.DEFAULTS;
@@ -226,6 +232,7 @@ const SPEC = [
     type: 'bool',
     help: 'beyond the paper: the car brakes for what its middle rays see, whoever drives (sensor.js emergencyBrake)',
   },
+  BACK_OUT,
   { name: 'ray-length', type: 'number', def: sensor.DEFAULTS.rayLengthPx, min: 1, help: 'ray length, px' },
   { name: 'ray-spread', type: 'number', def: 180, min: 0, max: 360, help: 'angle between the outermost rays, degrees' },
   {
@@ -344,6 +351,8 @@ function configFrom(a) {
     const why = 'learns from its own controls, not from those the brakes put in their place';
     throw new cli.UsageError(`--emergency-brake: --optimizer ${a.optimizer} ${why}`);
   }
+  if (a['back-out'] && !a['emergency-brake'])
+    throw new cli.UsageError('--back-out needs --emergency-brake (the car backs out when its brakes hold it)');
   return {
     optimizer: a.optimizer,
     fresh: a.fresh,
@@ -390,8 +399,9 @@ function configFrom(a) {
       speed,
       cruise: !!a.cruise,
       emergencyBrake: !!a['emergency-brake'],
+      backOut: !!a['back-out'],
     },
   };
 }
 
-module.exports = { SPEC, ROUTE_GAIN, configFrom };
+module.exports = { SPEC, ROUTE_GAIN, BACK_OUT, configFrom };

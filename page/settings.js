@@ -31,6 +31,7 @@
     speedInput: false, // beyond the paper: the car's own speed as one more input, the last (sensor.js speed)
     cruise: false, // beyond the paper: the network's a is a target speed the car holds (sensor.js cruise)
     emergencyBrake: false, // beyond the paper: the car brakes for what its middle rays see (sensor.js emergencyBrake)
+    backOut: false, // beyond the paper, with emergencyBrake: it backs out when the brakes hold it (sensor.js backOut)
     hiddenSize: 10,
     seed: 1,
     dropoutP: trainer.DEFAULTS.dropoutP,
@@ -60,6 +61,7 @@
       speed: settings.speedInput,
       cruise: settings.cruise,
       emergencyBrake: settings.emergencyBrake,
+      backOut: settings.backOut,
     };
   }
 

@@ -84,6 +84,11 @@
         return s.emergencyBrake
           ? 'the brain was trained with emergency braking (Emergency braking: on), the current settings have none'
           : 'the brain was trained without emergency braking, the current settings brake for it';
+      if (!!s.backOut !== !!sensorSettings.backOut)
+        return s.backOut
+          ? 'the brain was trained in a car that backs out when its brakes hold it (Held by the brakes: back out), ' +
+            'the current settings stay'
+          : 'the brain was trained in a car that stays where its brakes hold it, the current settings back out';
       if (s.raySpreadRad !== undefined && Math.abs(s.raySpreadRad - sensorSettings.raySpreadRad) > 1e-9) {
         const deg = (r) => Math.round((r * 180) / Math.PI);
         const now = deg(sensorSettings.raySpreadRad);

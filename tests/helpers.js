@@ -118,12 +118,12 @@ function runCli(args) {
   return spawnSync(process.execPath, args, { cwd: path.join(__dirname, '..'), encoding: 'utf8' });
 }
 
-/** train.js with an opt-in flag (--cruise, --emergency-brake): one generation of 4 cars on the oval,
+/** train.js with opt-in flags (--cruise, --emergency-brake): one generation of 4 cars on the oval,
  * written to a fresh temporary file. Asserts the run succeeded; returns the file and its brain. */
-function trainWith(flag) {
+function trainWith(...flags) {
   const nodeio = require('../cli/nodeio.js');
   const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'opt-in-')), 'b.json');
-  const r = runCli(['cli/train.js', flag, '--tracks', 'oval', '--fresh', '0', '--generations', '1',
+  const r = runCli(['cli/train.js', ...flags, '--tracks', 'oval', '--fresh', '0', '--generations', '1',
     '--population', '4', '--workers', '1', '--out', out]);
   assert.equal(r.status, 0, r.stderr);
   return { out, brain: nodeio.readBrain(out) };

@@ -269,6 +269,14 @@ const CONFIGS = Object.freeze({
     tracks: nodeio.DEFAULT_CURRICULUM.join(','),
     fresh: 8,
   },
+  'backout-fresh': {
+    label: "beyond the paper: the paper's [8-10-2], emergency braking that backs out (backOut), fresh draws",
+    shape: '8-10-2',
+    brake: true,
+    backOut: true,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
   'split-fresh': {
     label: 'beyond the paper: split rays [16-10-2], borders and objects read apart, fresh draws',
     shape: '16-10-2',
@@ -290,6 +298,7 @@ function trainerOptions(c, k, generations) {
   if (c.families) Object.assign(opts, { families: c.families, rise: c.rise });
   if (c.split || c.route || c.speed || c.spreadDeg || c.focus || c.reachPx || c.brake)
     opts.sensor = { rayCount: 8, split: !!c.split, route: !!c.route, speed: !!c.speed, emergencyBrake: !!c.brake };
+  if (c.backOut) opts.sensor.backOut = true;
   if (c.spreadDeg) opts.sensor.raySpreadRad = (c.spreadDeg * Math.PI) / 180;
   if (c.focus) opts.sensor.rayFocus = c.focus;
   if (c.reachPx) opts.sensor.rayLengthPx = c.reachPx;

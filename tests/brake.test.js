@@ -60,7 +60,7 @@ test('emergency braking: behind a slower car in its lane the car follows at its 
 });
 
 test('emergency braking changes nothing where the middle rays see nothing: the drive is the same to the bit', () => {
-  const rd = straightRoad({ obstacles: [{ along: 1200, w: 10, h: 20, offset: 40 }] }); // at the side, out of the way
+  const rd = straightRoad({ obstacles: [{ along: 1200, w: 10, h: 20, offsetPx: 40 }] }); // at the side, out of the way
   const a = drive(rd, false, { steps: 300 });
   const b = drive(rd, true, { steps: 300 });
   assert.deepEqual(b.speeds, a.speeds);

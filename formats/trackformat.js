@@ -141,7 +141,11 @@
     });
   }
 
-  /** Obstacles (both kinds of track): placed by along / offsetPx on the route, or by x, y. */
+  // an obstacle's fields; `block`: a city route's own block (city/cityroutes.js), not one of the map's parked cars
+  const OBSTACLE_FIELDS = Object.freeze(['x', 'y', 'along', 'offsetPx', 'angleRad', 'w', 'h', 'block']);
+
+  /** Obstacles (both kinds of track): placed by along / offsetPx on the route, or by x, y. A field of another
+   * name is refused, not ignored: `offset` for `offsetPx` would otherwise put the block in the middle of the road. */
   function validateObstacles(data, fail, num) {
     if (data.obstacles !== undefined && !Array.isArray(data.obstacles)) {
       fail('obstacles', `expected an array, got ${show(data.obstacles)}`);
@@ -149,6 +153,10 @@
     (data.obstacles || []).forEach((o, i) => {
       const f = `obstacles[${i}]`;
       if (!o || typeof o !== 'object') fail(f, `expected an obstacle object, got ${show(o)}`);
+      const stray = Object.keys(o).find((k) => !OBSTACLE_FIELDS.includes(k));
+      if (stray !== undefined) fail(`${f}.${stray}`, `no such field (an obstacle has ${OBSTACLE_FIELDS.join(', ')})`);
+      if (o.block !== undefined && typeof o.block !== 'boolean')
+        fail(`${f}.block`, `expected true or false, got ${show(o.block)}`);
       if (o.x !== undefined || o.y !== undefined) {
         num(o.x, `${f}.x`, -MAX_COORD, MAX_COORD);
         num(o.y, `${f}.y`, -MAX_COORD, MAX_COORD);

@@ -200,6 +200,17 @@ test('a malformed track is rejected with one message naming the file and the fie
   rejects((t) => {
     t.obstacles = [{ along: 100, w: 10 }];
   }, 'obstacles[0].h');
+  // a misspelt field is refused, not ignored: `offset` for `offsetPx` put the block in the middle of the road
+  rejects(
+    (t) => {
+      t.obstacles = [{ along: 100, w: 10, h: 20 }, { along: 300, w: 10, h: 20, offset: 40 }];
+    },
+    'obstacles[1].offset',
+    /no such field \(an obstacle has x, y, along, offsetPx, angleRad, w, h, block\)/,
+  );
+  rejects((t) => {
+    t.obstacles = [{ along: 100, w: 10, h: 20, block: 'yes' }];
+  }, 'obstacles[0].block');
   rejects((t) => {
     t.traffic = [{ along: 100, lane: 0, speed: NaN }];
   }, 'traffic[0].speed');

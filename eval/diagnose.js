@@ -2,7 +2,8 @@
  * Owns: the failure record (what ended the episode, where on the route, the speed and controls at
  * the end, the bend there, the object it hit and when a ray first saw it, the side it left the
  * road; for a vehicle, which way it was going, which of the two drove into the other, and whether it
- * came out through a barrier of a city corridor that hid it) and the failure classes a report counts.
+ * came out through a barrier of a city corridor that hid it; on open streets, whether any drive still
+ * reached the destination from where it ended) and the failure classes a report counts.
  * DOM-free; cli/diagnose.js prints it, and the findings are written down in docs/generalise.md.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('eval/diagnose', [
@@ -12,7 +13,8 @@
   'roadpath',
   'eval/metrics',
   'utils',
-], function (sensor, car, simulation, roadpath, metrics, utils) {
+  'city/navigate',
+], function (sensor, car, simulation, roadpath, metrics, utils, navigate) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -98,6 +100,9 @@
     }
     if (status === S.CRASHED) out.hit = hitRecord(ep, rec, sight, o, bars);
     if (status === S.TIMEOUT) out.facing = facing(ep);
+    // on open streets: the car ended on a street from which no drive reaches the destination (a one-way street
+    // that leads off the map), so no clock could have let it arrive
+    out.noWayOn = !!rd.nav && navigate.toGoAt(rd.nav, ep.navCur[0], ep.navAlong[0]) === Infinity;
     out.cause = classify(out, o);
     return out;
   }
@@ -248,6 +253,7 @@
   /** One failure class per episode. */
   function classify(r, o) {
     if (r.status === 'finished') return 'finished';
+    if (r.status === 'timeout' && r.noWayOn) return 'timed out: no way on from its street';
     if (r.status === 'timeout') return r.endSpeed < 0.05 ? 'stalled' : 'too slow';
     if (r.status === 'crashed') {
       const h = r.hit;

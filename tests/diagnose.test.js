@@ -163,3 +163,19 @@ test('diagnose: a car that times out says what its middle rays face, and how far
   const crashed = diagnose.diagnoseRun(constantBrain(3, 0), blocked());
   assert.equal(crashed.facing, undefined, 'only a car that timed out has it');
 });
+
+test('diagnose: on open streets, a car that timed out on a one-way street leading nowhere has no way on', () => {
+  const { plusTrack } = require('./helpers.js');
+  // from the west arm to the north one; straight on at the centre is the east arm, one-way out to its dead end
+  const east = { width: 120, lanes: 2, oneway: true };
+  const map = (open) => Object.assign(plusTrack(900, east), { route: { from: 4, to: 1, open } });
+  const braking = Object.assign(constantBrain(3, 0), { meta: { sensor: { emergencyBrake: true } } });
+  const r = diagnose.diagnoseRun(braking, road.buildRoad(map(true), 'plus.json'));
+  assert.equal(r.status, 'timeout', 'it drove straight on, into the east arm, and its brakes stopped it at the end');
+  assert.equal(r.noWayOn, true);
+  assert.equal(r.cause, 'timed out: no way on from its street');
+  const corridor = diagnose.diagnoseRun(braking, road.buildRoad(map(false), 'plus.json'));
+  assert.deepEqual([corridor.noWayOn, corridor.cause === 'timed out: no way on from its street'], [false, false]);
+  const parked = diagnose.diagnoseRun(constantBrain(0, 0), road.buildRoad(map(true), 'plus.json'));
+  assert.deepEqual([parked.cause, parked.noWayOn], ['stalled', false], 'standing where a way on is: stalled');
+});

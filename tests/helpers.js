@@ -144,6 +144,7 @@ function refusedOptimizers(flag, out) {
 
 module.exports = {
   straightRoad,
+  plusTrack,
   PLUS_MAP,
   cityPlus,
   constantBrain,

@@ -13,7 +13,7 @@ const shards = require('./shards.js');
 const curriculum = require('../eval/curriculum.js');
 const cityroutes = require('../city/cityroutes.js');
 const sensor = require('../sensor.js');
-const { ROUTE_GAIN, BACK_OUT } = require('./trainoptions.js');
+const carflags = require('./carflags.js');
 
 const SPEC = [
   { name: 'map', type: 'string', def: 'helsinki', help: 'the city map (a track with a road graph)' },
@@ -60,7 +60,7 @@ const SPEC = [
     type: 'bool',
     help: "beyond the paper, with --route-inputs: they point at the car's lane ahead, not the street's centre",
   },
-  ROUTE_GAIN,
+  carflags.ROUTE_GAIN,
   {
     name: 'lane-rule',
     type: 'bool',
@@ -73,17 +73,9 @@ const SPEC = [
     type: 'bool',
     help: 'beyond the paper: brains that also read their own speed (sensor.js speed), one input more',
   },
-  {
-    name: 'cruise',
-    type: 'bool',
-    help: "beyond the paper: the network's a is a target speed, a × top speed, which the car holds (sensor.js cruise)",
-  },
-  {
-    name: 'emergency-brake',
-    type: 'bool',
-    help: 'beyond the paper: the car brakes for what its middle rays see, whoever drives (sensor.js emergencyBrake)',
-  },
-  BACK_OUT,
+  carflags.CRUISE,
+  carflags.EMERGENCY_BRAKE,
+  carflags.BACK_OUT,
   {
     name: 'rays',
     type: 'int',
@@ -108,16 +100,7 @@ const SPEC = [
     max: 1000,
     help: "the rays' reach, px (the paper does not say; 150, the classic course's, is the default: sensor.js)",
   },
-  {
-    name: 'ray-focus',
-    type: 'number',
-    def: 1,
-    min: 1,
-    max: 4,
-    help:
-      'beyond the paper: how the rays crowd to the heading ' +
-      '(1 an even fan; 1.5: the middle two at ±4.9° of 180°; sensor.js rayFocus)',
-  },
+  carflags.RAY_FOCUS,
   {
     name: 'split-rays',
     type: 'bool',
@@ -308,12 +291,7 @@ function checkOptions(a) {
     throw new cli.UsageError('--train-traffic needs fresh draws (--fresh above 0): the fixed routes keep their own');
   if (a.occlude && !a['split-rays'])
     throw new cli.UsageError('--occlude needs --split-rays (it stops the object readings of split rays at walls)');
-  if (a['route-lane'] && !a['route-inputs'])
-    throw new cli.UsageError('--route-lane needs --route-inputs (it says where the route inputs point)');
-  if (a['route-gain'] !== 1 && !a['route-inputs'])
-    throw new cli.UsageError('--route-gain needs --route-inputs (it scales the route readings)');
-  if (a['back-out'] && !a['emergency-brake'])
-    throw new cli.UsageError('--back-out needs --emergency-brake (the car backs out when its brakes hold it)');
+  carflags.checkNeeds(a);
 }
 
 module.exports = { SPEC, POOLS, sensorOf, brainShape, sensorMeta, adversaryLevels, checkOptions };

@@ -1,5 +1,6 @@
 /* cli/trainoptions.js — the options of cli/train.js: every flag with its default and help (the
- * paper's defaults, Table 2), and the trainer configuration they make. Node-only.
+ * paper's defaults, Table 2; the car's flags it shares with `npm run city` are cli/carflags.js's), and the
+ * trainer configuration they make. Node-only.
  */
 'use strict';
 const os = require('os');
@@ -13,21 +14,7 @@ const trainer = require('../trainer.js');
 const optimizers = require('../optimizers/index.js');
 const bc = require('../optimizers/bc.js');
 
-/** --route-gain, the same flag in train and city (cli/cityoptions.js). */
-const ROUTE_GAIN = Object.freeze({
-  name: 'route-gain',
-  type: 'number',
-  def: 1,
-  min: 1,
-  max: 8,
-  help: 'beyond the paper, with --route-inputs: each reads G × the bearing over π, clamped to ±1 (routeGain)',
-});
-/** --back-out, the same flag in train and city (cli/cityoptions.js). */
-const BACK_OUT = Object.freeze({
-  name: 'back-out',
-  type: 'bool',
-  help: 'beyond the paper, with --emergency-brake: a car its brakes hold at a stop backs out (sensor.js backOut)',
-});
+const carflags = require('./carflags.js');
 const curriculum = require('../eval/curriculum.js');
 
 const G = genetic.DEFAULTS;
@@ -216,35 +203,18 @@ const SPEC = [
     type: 'bool',
     help: "beyond the paper, with --route-inputs: on city routes they point at the car's lane, not the street's centre",
   },
-  ROUTE_GAIN,
+  carflags.ROUTE_GAIN,
   {
     name: 'speed-input',
     type: 'bool',
     help: "beyond the paper: 1 more input, last, the car's own speed over its top speed (alone: 9-10-2)",
   },
-  {
-    name: 'cruise',
-    type: 'bool',
-    help: "beyond the paper: the network's a is a target speed, a × top speed, which the car holds (sensor.js cruise)",
-  },
-  {
-    name: 'emergency-brake',
-    type: 'bool',
-    help: 'beyond the paper: the car brakes for what its middle rays see, whoever drives (sensor.js emergencyBrake)',
-  },
-  BACK_OUT,
+  carflags.CRUISE,
+  carflags.EMERGENCY_BRAKE,
+  carflags.BACK_OUT,
   { name: 'ray-length', type: 'number', def: sensor.DEFAULTS.rayLengthPx, min: 1, help: 'ray length, px' },
   { name: 'ray-spread', type: 'number', def: 180, min: 0, max: 360, help: 'angle between the outermost rays, degrees' },
-  {
-    name: 'ray-focus',
-    type: 'number',
-    def: sensor.DEFAULTS.rayFocus,
-    min: 1,
-    max: 4,
-    help:
-      'beyond the paper: how the rays crowd to the heading ' +
-      '(1 an even fan; 1.5: the middle two at ±4.9° of 180°; sensor.js rayFocus)',
-  },
+  carflags.RAY_FOCUS,
   {
     name: 'init',
     type: 'string',
@@ -339,10 +309,7 @@ function shapeFrom(a) {
 
 function configFrom(a) {
   const { shape, split, route, speed } = shapeFrom(a);
-  if (a['route-lane'] && !route)
-    throw new cli.UsageError('--route-lane needs --route-inputs (it says where the route inputs point)');
-  if (a['route-gain'] !== 1 && !route)
-    throw new cli.UsageError('--route-gain needs --route-inputs (it scales the route readings)');
+  carflags.checkNeeds(a);
   // bc clones an expert's accelerations, and ppo drives through its own policy: neither reads a as a speed
   if (a.cruise && (a.optimizer === 'bc' || a.optimizer === 'ppo'))
     throw new cli.UsageError(`--cruise: --optimizer ${a.optimizer} learns the paper's throttle, an acceleration`);
@@ -351,8 +318,6 @@ function configFrom(a) {
     const why = 'learns from its own controls, not from those the brakes put in their place';
     throw new cli.UsageError(`--emergency-brake: --optimizer ${a.optimizer} ${why}`);
   }
-  if (a['back-out'] && !a['emergency-brake'])
-    throw new cli.UsageError('--back-out needs --emergency-brake (the car backs out when its brakes hold it)');
   return {
     optimizer: a.optimizer,
     fresh: a.fresh,
@@ -404,4 +369,4 @@ function configFrom(a) {
   };
 }
 
-module.exports = { SPEC, ROUTE_GAIN, BACK_OUT, configFrom };
+module.exports = { SPEC, configFrom };

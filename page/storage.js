@@ -86,7 +86,7 @@
           : 'the brain was trained without emergency braking, the current settings brake for it';
       if (!!s.backOut !== !!sensorSettings.backOut)
         return s.backOut
-          ? 'the brain was trained in a car that backs out when its brakes hold it (Held by the brakes: back out), ' +
+          ? 'the brain was trained in a car that backs out when its brakes hold it (Held by the brakes: backs out), ' +
             'the current settings stay'
           : 'the brain was trained in a car that stays where its brakes hold it, the current settings back out';
       if (s.raySpreadRad !== undefined && Math.abs(s.raySpreadRad - sensorSettings.raySpreadRad) > 1e-9) {

@@ -55,7 +55,13 @@
     if (typeof data.name !== 'string' || !/^[a-z0-9][a-z0-9_-]*$/i.test(data.name)) {
       fail('name', `expected a name of letters, digits, - or _, got ${show(data.name)}`);
     }
+    for (const k of ['title', 'description']) {
+      if (data[k] !== undefined && (typeof data[k] !== 'string' || data[k].length > MAX_TEXT)) {
+        fail(k, `expected a text of at most ${MAX_TEXT} characters, got ${show(data[k])}`);
+      }
+    }
     if (data.graph !== undefined) return validateCity(data, v);
+    onlyFields(data, FIELDS.circuit, '', 'a track of roads', fail);
     if (!Array.isArray(data.roads) || data.roads.length === 0) {
       fail('roads', `expected a non-empty array of roads (or a road graph), got ${show(data.roads)}`);
     }
@@ -64,6 +70,7 @@
     if (data.route !== undefined && (typeof data.route !== 'object' || data.route === null)) {
       fail('route', `expected an object, got ${show(data.route)}`);
     }
+    onlyFields(route, FIELDS.circuitRoute, 'route', "a circuit's route", fail);
     if (route.road !== undefined) int(route.road, 'route.road', 0, data.roads.length - 1);
     const spacing = route.checkpointSpacingPx;
     if (spacing !== undefined) num(spacing, 'route.checkpointSpacingPx', 10, 10000);
@@ -76,6 +83,7 @@
     if (data.start && data.start.lane !== undefined) int(data.start.lane, 'start.lane', 0, lanesOf - 1);
     validateObstacles(data, fail, num);
     validateTraffic(data, v, (t, f) => {
+      onlyFields(t, FIELDS.circuitTraffic, f, 'a traffic car on a circuit', fail);
       num(t.along, `${f}.along`, 0);
       int(t.lane, `${f}.lane`, 0, lanesOf - 1);
       num(t.speed, `${f}.speed`, 0, 20);
@@ -88,6 +96,7 @@
   function validateRoad(road, f, v) {
     const { fail, num, int } = v;
     if (!road || typeof road !== 'object') fail(f, `expected a road object, got ${show(road)}`);
+    onlyFields(road, FIELDS.road, f, 'a road', fail);
     if (!Array.isArray(road.points)) {
       fail(`${f}.points`, `expected an array of [x, y] points, got ${show(road.points)}`);
     }
@@ -120,6 +129,7 @@
     if (data.start !== undefined && (typeof data.start !== 'object' || data.start === null)) {
       v.fail('start', `expected an object, got ${show(data.start)}`);
     }
+    if (data.start) onlyFields(data.start, FIELDS.start, 'start', 'the start', v.fail);
     if (data.start && data.start.along !== undefined) v.num(data.start.along, 'start.along', 0);
   }
 
@@ -143,6 +153,29 @@
 
   // an obstacle's fields; `block`: a city route's own block (city/cityroutes.js), not one of the map's parked cars
   const OBSTACLE_FIELDS = Object.freeze(['x', 'y', 'along', 'offsetPx', 'angleRad', 'w', 'h', 'block']);
+  const MAX_TEXT = 10000; // characters of a title or description
+
+  // The fields each part of a track may have (docs/formats.md); a misspelt one would be ignored, so any other is
+  // refused, naming it. `osm` (where a city map came from: cli/osm2track.js) is a record and is not checked.
+  const TOP = ['format', 'version', 'name', 'title', 'description', 'route', 'start', 'obstacles', 'traffic'];
+  const FIELDS = Object.freeze({
+    circuit: TOP.concat(['roads', 'maxSteps']),
+    city: TOP.concat(['graph', 'attribution', 'osm', 'buildings', 'maxSteps']),
+    road: ['points', 'closed', 'smooth', 'width', 'widths', 'lanes'],
+    circuitRoute: ['road', 'checkpointSpacingPx', 'laps'],
+    cityRoute: ['from', 'to', 'via', 'checkpointSpacingPx', 'closeSideStreets', 'open'],
+    start: ['along', 'lane'],
+    circuitTraffic: ['along', 'lane', 'speed', 'behaviour', 'level'],
+    cityTraffic: ['from', 'to', 'via', 'along', 'speed', 'behaviour', 'level'],
+    graph: ['nodes', 'edges'],
+    edge: ['a', 'b', 'points', 'width', 'lanes', 'oneway', 'name', 'highway'],
+  });
+
+  /** Refuses the first field of object o that is not one of fields, naming it as f.field ("what" has …). */
+  function onlyFields(o, fields, f, what, fail) {
+    const stray = Object.keys(o).find((k) => !fields.includes(k));
+    if (stray !== undefined) fail(f ? `${f}.${stray}` : stray, `no such field (${what} has ${fields.join(', ')})`);
+  }
 
   /** Obstacles (both kinds of track): placed by along / offsetPx on the route, or by x, y. A field of another
    * name is refused, not ignored: `offset` for `offsetPx` would otherwise put the block in the middle of the road. */
@@ -153,8 +186,7 @@
     (data.obstacles || []).forEach((o, i) => {
       const f = `obstacles[${i}]`;
       if (!o || typeof o !== 'object') fail(f, `expected an obstacle object, got ${show(o)}`);
-      const stray = Object.keys(o).find((k) => !OBSTACLE_FIELDS.includes(k));
-      if (stray !== undefined) fail(`${f}.${stray}`, `no such field (an obstacle has ${OBSTACLE_FIELDS.join(', ')})`);
+      onlyFields(o, OBSTACLE_FIELDS, f, 'an obstacle', fail);
       if (o.block !== undefined && typeof o.block !== 'boolean')
         fail(`${f}.block`, `expected true or false, got ${show(o.block)}`);
       if (o.x !== undefined || o.y !== undefined) {
@@ -179,12 +211,14 @@
   function validateCity(data, v) {
     const { fail, num, int } = v;
     if (data.roads !== undefined) fail('roads', 'a track has either roads or a graph, not both');
+    onlyFields(data, FIELDS.city, '', 'a city track (a road graph)', fail);
     validateGraph(data.graph, v);
     const N = data.graph.nodes.length;
     validateCityRoute(data.route, N, v);
     validateStart(data, v);
     validateObstacles(data, fail, num);
     validateTraffic(data, v, (t, f) => {
+      onlyFields(t, FIELDS.cityTraffic, f, 'a traffic car on a city map', fail);
       int(t.from, `${f}.from`, 0, N - 1);
       int(t.to, `${f}.to`, 0, N - 1);
       if (t.from === t.to && !(t.via && t.via.length)) fail(`${f}.to`, 'the destination is the start node');
@@ -208,7 +242,8 @@
    * one-way flag and name. */
   function validateGraph(g, v) {
     const { fail, num, int } = v;
-    if (!g || typeof g !== 'object') fail('graph', `expected { nodes, edges }, got ${show(g)}`);
+    if (!g || typeof g !== 'object' || Array.isArray(g)) fail('graph', `expected { nodes, edges }, got ${show(g)}`);
+    onlyFields(g, FIELDS.graph, 'graph', 'a road graph', fail);
     if (!Array.isArray(g.nodes) || g.nodes.length < 2) {
       fail('graph.nodes', `expected an array of at least 2 [x, y] points, got ${show(g.nodes)}`);
     }
@@ -222,6 +257,7 @@
     g.edges.forEach((e, i) => {
       const f = `graph.edges[${i}]`;
       if (!e || typeof e !== 'object') fail(f, `expected an edge object, got ${show(e)}`);
+      onlyFields(e, FIELDS.edge, f, 'a street', fail);
       int(e.a, `${f}.a`, 0, N - 1);
       int(e.b, `${f}.b`, 0, N - 1);
       if (e.points !== undefined && !Array.isArray(e.points)) {
@@ -242,6 +278,9 @@
       if (e.name !== undefined && (typeof e.name !== 'string' || e.name.length > 200)) {
         fail(`${f}.name`, `expected a text of at most 200 characters, got ${show(e.name)}`);
       }
+      if (e.highway !== undefined && (typeof e.highway !== 'string' || e.highway.length > 200)) {
+        fail(`${f}.highway`, `expected a text of at most 200 characters (OSM's highway tag), got ${show(e.highway)}`);
+      }
     });
   }
 
@@ -251,6 +290,7 @@
     if (!route || typeof route !== 'object') {
       fail('route', `a city track needs { from, to } (node indices), got ${show(route)}`);
     }
+    onlyFields(route, FIELDS.cityRoute, 'route', "a city track's route", fail);
     int(route.from, 'route.from', 0, N - 1);
     int(route.to, 'route.to', 0, N - 1);
     if (route.via !== undefined) {

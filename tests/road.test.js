@@ -7,6 +7,7 @@ const grid = require('../grid.js');
 const utils = require('../utils.js');
 const { validateTrack, TrackError } = require('../formats/trackformat.js');
 const nodeio = require('../cli/nodeio.js');
+const helpers = require('./helpers.js');
 
 const base = () => ({
   format: 'neuroevo-track',
@@ -217,6 +218,69 @@ test('a malformed track is rejected with one message naming the file and the fie
   rejects((t) => {
     t.traffic = {};
   }, 'traffic');
+});
+
+test('a misspelt field anywhere in a track is refused, naming it, not ignored', () => {
+  // each would have been ignored: the default used instead of what the file meant
+  rejects((t) => {
+    t.maxStep = 500;
+  }, 'maxStep', /no such field \(a track of roads has format, version, name, .*maxSteps\)/);
+  rejects((t) => {
+    t.route = { checkpointSpacing: 50 };
+  }, 'route.checkpointSpacing', /no such field \(a circuit's route has road, checkpointSpacingPx, laps\)/);
+  rejects((t) => {
+    t.start = { alongPx: 100 };
+  }, 'start.alongPx', /no such field \(the start has along, lane\)/);
+  rejects((t) => {
+    t.roads[0].lane = 3;
+  }, 'roads[0].lane', /no such field \(a road has points, closed, smooth, width, widths, lanes\)/);
+  rejects((t) => {
+    t.traffic = [{ along: 100, lane: 0, speed: 2, lvl: 2 }];
+  }, 'traffic[0].lvl', /no such field \(a traffic car on a circuit has along, lane, speed, behaviour, level\)/);
+  rejects((t) => {
+    t.buildings = [];
+  }, 'buildings', /no such field \(a track of roads has/);
+  rejects((t) => {
+    t.title = ['Oval'];
+  }, 'title', /expected a text/);
+  rejects((t) => {
+    t.description = 7;
+  }, 'description', /expected a text/);
+  const city = (mutate) => {
+    const t = helpers.plusTrack(600, { width: 120, lanes: 2 });
+    mutate(t);
+    return () => validateTrack(t, 'my-map.json');
+  };
+  const refused = (mutate, field, pattern) =>
+    assert.throws(city(mutate), (e) => e.field === field && e.message.startsWith(`my-map.json: ${field}: `) &&
+      pattern.test(e.message));
+  assert.doesNotThrow(city(() => {}));
+  refused((t) => {
+    t.route.closeSideStreet = true;
+  }, 'route.closeSideStreet', /a city track's route has from, to, via, checkpointSpacingPx, closeSideStreets, open/);
+  refused((t) => {
+    t.route.laps = 2;
+  }, 'route.laps', /no such field/);
+  refused((t) => {
+    t.graph.node = [];
+  }, 'graph.node', /a road graph has nodes, edges/);
+  refused((t) => {
+    t.graph.edges[1].one_way = true;
+  }, 'graph.edges[1].one_way', /a street has a, b, points, width, lanes, oneway, name, highway/);
+  refused((t) => {
+    t.graph.edges[1].highway = 3;
+  }, 'graph.edges[1].highway', /expected a text/);
+  refused((t) => {
+    t.traffic = [{ from: 3, to: 1, along: 0, speed: 1, lane: 1 }];
+  }, 'traffic[0].lane', /a traffic car on a city map has from, to, via, along, speed, behaviour, level/);
+  refused((t) => {
+    t.roads = [];
+  }, 'roads', /either roads or a graph/);
+  refused((t) => {
+    t.maxsteps = 10;
+  }, 'maxsteps', /a city track \(a road graph\) has .*attribution, osm, buildings, maxSteps/);
+  // what a city map records about where it came from is not checked field by field
+  assert.doesNotThrow(city((t) => (t.osm = { file: 'x.osm', anything: 1 })));
 });
 
 test('a curve too tight for its width is rejected where it happens', () => {

@@ -60,12 +60,19 @@
       const vx = segs[p + 2] - segs[p];
       const vy = segs[p + 3] - segs[p + 1];
       if (cullBehind && ax * fx + ay * fy < 0 && (ax + vx) * fx + (ay + vy) * fy < 0) continue;
-      const len2 = vx * vx + vy * vy;
-      let t = len2 > 0 ? -(ax * vx + ay * vy) / len2 : 0;
-      t = t < 0 ? 0 : t > 1 ? 1 : t;
-      const ox = ax + t * vx;
-      const oy = ay + t * vy;
-      if (ox * ox + oy * oy > L2) continue;
+      // within reach when an end is (no division), else when its nearest point is
+      if (ax * ax + ay * ay > L2) {
+        const bx = ax + vx;
+        const by = ay + vy;
+        if (bx * bx + by * by > L2) {
+          const len2 = vx * vx + vy * vy;
+          let t = len2 > 0 ? -(ax * vx + ay * vy) / len2 : 0;
+          t = t < 0 ? 0 : t > 1 ? 1 : t;
+          const ox = ax + t * vx;
+          const oy = ay + t * vy;
+          if (ox * ox + oy * oy > L2) continue;
+        }
+      }
       const w = m * 4;
       rel[w] = ax;
       rel[w + 1] = ay;
@@ -130,13 +137,47 @@
     // it on the heap when V8 does not inline it, and this is the hottest loop. Entry by entry, the
     // rays in turn: neighbouring rays mostly agree on which side of an entry they pass, so the
     // branches below are well predicted, and q × v, the same for every ray, is worked out once.
+    const left = s.leftRays;
+    const right = s.rightFrom;
+    const ls = s.leftSplit;
+    const rs = s.rightSplit;
+    // the lines that split each side's rays in two, as directions (a ray's formula); a side with fewer than 2 rays
+    // is not split: its line is (0, 0), so no entry is ever found wholly to one side of it
+    const lcx = -(sn * s.leftCos + cs * s.leftSin);
+    const lcy = -(cs * s.leftCos - sn * s.leftSin);
+    const rcx = -(sn * s.rightCos + cs * s.rightSin);
+    const rcy = -(cs * s.rightCos - sn * s.rightSin);
+    let tests = 0;
     for (let c = 0, w = 0; c < e; c++, w += 4) {
       const qx = rel[w];
       const qy = rel[w + 1];
       const sx = rel[w + 2];
       const sy = rel[w + 3];
       const tn = qx * sy - qy * sx;
-      for (let r = 0; r < n; r++) {
+      // An entry wholly to one side of the heading line (its ends more than SIDE_PX off it) cannot meet a ray that
+      // points to the other side (a ray is a half-line from the car), so only the rays r0 .. r1 − 1 on its side are
+      // tested; the same again against the line between that side's two halves. Their tests would find nothing, so
+      // every result is the same (tests/raysides.test.js: every ray against every entry, bit for bit).
+      const h0 = cs * qx - sn * qy; // > 0: right of the heading
+      const h1 = cs * (qx + sx) - sn * (qy + sy);
+      let r0 = 0;
+      let r1 = n;
+      if (h0 < -SIDE_PX && h1 < -SIDE_PX) {
+        r1 = right;
+        // and wholly to one side of the line between the left rays' two halves
+        const k0 = lcx * qy - lcy * qx; // < 0: on the side of rays 0 .. leftSplit − 1
+        const k1 = lcx * (qy + sy) - lcy * (qx + sx);
+        if (k0 < -SIDE_PX && k1 < -SIDE_PX) r1 = ls;
+        else if (k0 > SIDE_PX && k1 > SIDE_PX) r0 = ls;
+      } else if (h0 > SIDE_PX && h1 > SIDE_PX) {
+        r0 = left;
+        const k0 = rcx * qy - rcy * qx;
+        const k1 = rcx * (qy + sy) - rcy * (qx + sx);
+        if (k0 < -SIDE_PX && k1 < -SIDE_PX) r1 = rs;
+        else if (k0 > SIDE_PX && k1 > SIDE_PX) r0 = rs;
+      }
+      tests += r1 - r0;
+      for (let r = r0; r < r1; r++) {
         const rx = dir[2 * r];
         const ry = dir[2 * r + 1];
         const den = rx * sy - ry * sx;
@@ -167,8 +208,11 @@
       if (dist) dist[o + r] = d;
       if (kinds) kinds[o + r] = bc === -1 ? 0 : cand[bc] < 0 ? 3 : segKind[cand[bc]] === 1 ? 2 : 1;
     }
-    return n * e; // exact ray–segment tests done (the profiler counts them)
+    return tests; // exact ray–segment tests done (the profiler counts them)
   }
+
+  // px: an entry's ends this far to one side of the heading line are on that side, past any rounding
+  const SIDE_PX = 1e-6;
 
   /** The 4 edges of vehicle id (castRays' numbering: traffic, then car i's adversaries, then a real
    * race's other cars) relative to car i, into rel from entry k, each marked −1 in cand. The same

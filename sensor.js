@@ -93,6 +93,7 @@
       cosRel[r] = Math.cos(a);
       sinRel[r] = Math.sin(a);
     }
+    const sides = raySides(sinRel);
     const rayInputs = o.split ? 2 * n : n;
     const afterRoute = rayInputs + (o.route ? ROUTE_AHEAD_PX.length : 0);
     const s = {
@@ -117,10 +118,46 @@
       sigma: o.rayLengthPx / 2, // Eq. 5
       cosRel,
       sinRel,
+      leftRays: sides[0], // rays 0 .. leftRays − 1 point left of the heading, rightFrom .. n − 1 right (raycast.js)
+      rightFrom: sides[1],
+      // each side's rays split in two halves by the line half way between the rays either side of the split
+      leftSplit: sides[0] >> 1,
+      rightSplit: sides[1] + ((n - sides[1]) >> 1),
+      leftCos: 0,
+      leftSin: 0,
+      rightCos: 0,
+      rightSin: 0,
       names: null, // a label per input, for the network view (filled below: it reads the fields above)
     };
     s.names = inputNames(s);
+    splitLine(s, 'left', s.leftSplit, 0, s.leftRays);
+    splitLine(s, 'right', s.rightSplit, s.rightFrom, n);
     return s;
+  }
+
+  /** The line between rays k − 1 and k (from ≤ k − 1, k < to) as the cos and sin of its angle to the heading;
+   * k = from (no split) when the half has fewer than 2 rays. */
+  function splitLine(s, side, k, from, to) {
+    if (k - 1 < from || k >= to) {
+      s[side + 'Split'] = from;
+      return;
+    }
+    const a = Math.atan2(s.sinRel[k - 1], s.cosRel[k - 1]);
+    const b = Math.atan2(s.sinRel[k], s.cosRel[k]);
+    s[side + 'Cos'] = Math.cos((a + b) / 2);
+    s[side + 'Sin'] = Math.sin((a + b) / 2);
+  }
+
+  /** [a, b]: rays 0 .. a − 1 point left of the heading (sinRel > 0), a .. b − 1 along it, b .. n − 1 right of it;
+   * [0, n] (no ray is known to one side) when the fan is not ordered so. */
+  function raySides(sinRel) {
+    const n = sinRel.length;
+    let a = 0;
+    while (a < n && sinRel[a] > 0) a++;
+    let b = a;
+    while (b < n && sinRel[b] === 0) b++;
+    for (let r = b; r < n; r++) if (!(sinRel[r] < 0)) return [0, n];
+    return [a, b];
   }
 
   /** Ray r's angle to the heading (rad, left positive) in a fan of n ≥ 2 rays. An even fan

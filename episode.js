@@ -38,7 +38,8 @@
   // A near list holds the segments within reach + margin of where it was made, and is made again once the car is
   // margin px from there: a wide margin makes fewer lists, a narrow one shorter lists. City maps, dense with short
   // segments, run faster on 12 px (Helsinki and Kamppi 1.06–1.07×, bench --only ab, 2026-12-24); circuits and the
-  // highway, a few long segments, on 24 (12 px: 0.97–1.02×).
+  // highway, a few long segments, on 24 (12 px: 0.97–1.02×). A city map's ray lists leave out what is behind the car
+  // (grid.nearSegmentsAhead: Kamppi 1.10×, Helsinki 1.09×; the highway 0.97× with them: circuits keep full lists).
   const NEAR = Object.freeze({ marginPx: 24, cityMarginPx: 12, rayCapacity: 256, bodyCapacity: 64 });
 
   function stepBudget(rd, spec, opts) {
@@ -138,7 +139,7 @@
       road: rd,
       // each car's segments within its rays' reach, and within its body's, kept while it moves
       // less than the margin (grid.createNearCache)
-      rayNear: grid.createNearCache(status.length, m, sens.rayLengthPx, margin, NEAR.rayCapacity),
+      rayNear: grid.createNearCache(status.length, m, sens.rayLengthPx, margin, NEAR.rayCapacity, rd.city !== null),
       bodyNear: grid.createNearCache(status.length, m, body, margin, NEAR.bodyCapacity),
       candidates: new Int32Array(m + 4 * vehicles + 1), // the segments, then 4 edges a vehicle
       nearSegs: new Float64Array(4 * (m + 4 * vehicles + 1)),

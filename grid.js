@@ -212,9 +212,10 @@
    * every segment within radiusPx of the car: the lists change which segments are tested, never
    * a result (the tests that follow are exact, and ties go to the lowest segment index).
    * capacity: segments a list may hold; a car with more that near is answered by the grid. */
-  function createNearCache(count, m, radiusPx, marginPx, capacity) {
+  function createNearCache(count, m, radiusPx, marginPx, capacity, ahead) {
     const reach = radiusPx + marginPx + 1;
     return {
+      ahead: ahead === true, // lists of what is not behind the car, for a fan no wider than 180° (nearSegmentsAhead)
       radiusPx,
       marginPx,
       margin2: marginPx * marginPx,
@@ -228,7 +229,69 @@
       scratch: new Int32Array(m + 1),
       box: new Float64Array(4),
       made: 0, // lists made so far (tests/nearlists.test.js checks they are kept, and remade)
+      fx: new Float64Array(count), // the heading where car i's list was made (nearSegmentsAhead)
+      fy: new Float64Array(count),
     };
+  }
+
+  // nearSegmentsAhead: a list is made again once the car's heading has turned this far (rad) from the list's
+  const AHEAD_TURN = 0.1;
+  const AHEAD_COS = Math.cos(AHEAD_TURN);
+
+  /** nearSegments for a fan no wider than 180°, whose rays cannot meet a segment wholly behind the car: the list
+   * leaves out the segments wholly more than marginPx + radiusPx × AHEAD_TURN + 1 px behind the line across the car
+   * where it was made, and is made again once the car is marginPx from there or has turned AHEAD_TURN. While it is
+   * kept, what it leaves out is wholly behind the car within radiusPx of it (a point p within r of the car, behind
+   * the old line by d, is behind the new one by at least d − margin − r × |f − f0|). The car's heading is
+   * (−sins[i], −coss[i]), as car.js keeps it (arrays and an index: a double passed to a call is boxed on the
+   * heap). */
+  function nearSegmentsAhead(cache, g, xs, ys, sins, coss, i) {
+    const x = xs[i];
+    const y = ys[i];
+    const fx = -sins[i];
+    const fy = -coss[i];
+    const dx = x - cache.cx[i];
+    const dy = y - cache.cy[i];
+    if (dx * dx + dy * dy <= cache.margin2 && fx * cache.fx[i] + fy * cache.fy[i] >= AHEAD_COS) return cache.count[i];
+    cache.made++;
+    const box = cache.box;
+    const R = cache.reach;
+    box[0] = x - R;
+    box[1] = y - R;
+    box[2] = x + R;
+    box[3] = y + R;
+    const found = collectSegments(g, box, cache.scratch);
+    const segs = g.segs;
+    const list = cache.items;
+    const o = i * cache.cap;
+    const back = -(cache.marginPx + cache.radiusPx * AHEAD_TURN + 1);
+    let n = 0;
+    for (let c = 0; c < found; c++) {
+      const s = cache.scratch[c];
+      const p = s * 4;
+      const ax = segs[p] - x;
+      const ay = segs[p + 1] - y;
+      const vx = segs[p + 2] - segs[p];
+      const vy = segs[p + 3] - segs[p + 1];
+      if (ax * fx + ay * fy < back && (ax + vx) * fx + (ay + vy) * fy < back) continue;
+      const len2 = vx * vx + vy * vy;
+      let t = len2 > 0 ? -(ax * vx + ay * vy) / len2 : 0;
+      t = t < 0 ? 0 : t > 1 ? 1 : t;
+      const ox = ax + t * vx;
+      const oy = ay + t * vy;
+      if (ox * ox + oy * oy > cache.reach2) continue;
+      if (n === cache.cap) {
+        n = -1;
+        break;
+      }
+      list[o + n++] = s;
+    }
+    cache.cx[i] = x;
+    cache.cy[i] = y;
+    cache.fx[i] = fx;
+    cache.fy[i] = fy;
+    cache.count[i] = n;
+    return n;
   }
 
   /** The segments of grid g within cache.radiusPx of car i at (xs[i], ys[i]): how many, listed
@@ -314,6 +377,7 @@
     buildSegmentGrid,
     collectSegments,
     createNearCache,
+    nearSegmentsAhead,
     nearSegments,
   };
 });

@@ -34,7 +34,13 @@
     // (kept while it moves a few px, grid.nearSegments), or for a car with more segments near it
     // than a list holds, those in the grid's cells under the fan's bounding box.
     const nc = world.rayNear;
-    let found = nc.radiusPx >= L ? grid.nearSegments(nc, world.road.grid, cars.x, cars.y, i) : -1;
+    // (a list of what is not behind the car for a fan that sees nothing behind it: grid.nearSegmentsAhead)
+    let found = -1;
+    if (nc.radiusPx >= L) {
+      found = nc.ahead && s.raySpreadRad <= Math.PI
+        ? grid.nearSegmentsAhead(nc, world.road.grid, cars.x, cars.y, cars.sin, cars.cos, i)
+        : grid.nearSegments(nc, world.road.grid, cars.x, cars.y, i);
+    }
     let list = nc.items;
     let base = i * nc.cap;
     if (found < 0) {

@@ -78,7 +78,7 @@ for (const track of ['kamppi', 'obstacles', 'highway']) {
         const far = step % 15 === 14 && i % 7 === 0;
         const dx = far ? 500 * (rng() - 0.5) : 6 * (rng() - 0.5);
         const dy = far ? 500 * (rng() - 0.5) : 6 * (rng() - 0.5);
-        const a = fast.cars.angle[i] + 0.1 * (rng() - 0.5);
+        const a = fast.cars.angle[i] + 0.04 * (rng() - 0.5); // at most 0.02 rad: full lock at top speed is 0.05
         const x = fast.cars.x[i] + dx;
         const y = fast.cars.y[i] + dy;
         for (const ep of [fast, brute, small]) car.placeCar(ep.cars, i, x, y, a, ep.spec);
@@ -88,6 +88,35 @@ for (const track of ['kamppi', 'obstacles', 'highway']) {
     assert.ok(fast.world.rayNear.made > N, 'and remade when the cars left their margins');
   });
 }
+
+test('a list of what is ahead leaves out what is behind, and is remade past its margin or a turn of 0.1 rad', () => {
+  // roads 100 px ahead of a car heading up (−y), and 100 px and 40 px behind it; reach 150, margin 12
+  const segs = Float64Array.from([0, -100, 100, -100, 0, 100, 100, 100, 0, 40, 100, 40]);
+  const g = grid.buildSegmentGrid(segs);
+  const c = grid.createNearCache(1, 3, 150, 12, 8, true);
+  const xs = Float64Array.from([50]);
+  const ys = Float64Array.from([0]);
+  const list = () => Array.from(c.items.subarray(0, c.count[0])).sort();
+  // the road 100 px behind is more than 12 + 150 × 0.1 + 1 = 28 px behind: left out; the one 40 px behind kept
+  const sins = Float64Array.from([0]);
+  const coss = Float64Array.from([1]);
+  assert.equal(grid.nearSegmentsAhead(c, g, xs, ys, sins, coss, 0), 1);
+  assert.deepEqual(list(), [0]);
+  assert.equal(grid.nearSegments(grid.createNearCache(1, 3, 150, 12, 8), g, xs, ys, 0), 3, 'a plain list has all');
+  const turned = (a) => {
+    sins[0] = Math.sin(a);
+    coss[0] = Math.cos(a);
+    return grid.nearSegmentsAhead(c, g, xs, ys, sins, coss, 0);
+  };
+  turned(0.09); // kept while it turns less than 0.1 rad
+  assert.equal(c.made, 1);
+  turned(Math.PI / 2 + 0.2); // turned to face the side: remade, and what is now ahead of it is in the list
+  assert.equal(c.made, 2);
+  assert.deepEqual(list(), [0, 1, 2]);
+  ys[0] = 13; // 13 px on: remade
+  turned(Math.PI / 2 + 0.2);
+  assert.equal(c.made, 3);
+});
 
 test('a list holds the segments within its reach of where it was made, and is remade past its margin', () => {
   const segs = Float64Array.from([0, 0, 100, 0, 0, 300, 100, 300, 500, 0, 500, 100]);

@@ -1,7 +1,7 @@
 /* grid.js — the broad phase: a uniform grid over line segments (road borders, obstacle edges).
  * Owns: building the grid in compressed (CSR) form, collecting the segments near a box without
- * allocating, and each car's list of the segments near it (kept a few steps). Must not import
- * anything but utils; never touches the browser.
+ * allocating, and each car's list of the segments near it (kept a few steps; on city maps, of those not
+ * behind it). Must not import anything but utils; never touches the browser.
  */
 (typeof module === 'object' ? require('./define.js')(module) : define)('grid', [], function () {
   'use strict';

@@ -145,7 +145,8 @@
   /** Open streets: the street of the start pose and the drive from it to the destination. */
   function startOnStreets(nav, start, file) {
     const loc = new Float64Array(5);
-    if (!streets.locate(nav, start.x, start.y, -Math.sin(start.angleRad), -Math.cos(start.angleRad), loc)) {
+    const a = start.angleRad;
+    if (!streets.locate(nav, [start.x], [start.y], [Math.sin(a)], [Math.cos(a)], 0, loc)) {
       throw new trackformat.TrackError(file, 'route.from', 'the start is on no street of the map');
     }
     return { edge: loc[0], toGo: navigate.toGoAt(nav, loc[0], loc[1]) };

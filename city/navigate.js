@@ -29,7 +29,8 @@
   function buildNav(g, to) {
     const st = streets.streets(g);
     const plan = graph.distancesTo(g, to);
-    return Object.assign({ to }, st, plan, arcPlan(st, to));
+    // a literal: Object.assign of this many fields onto { to } made a slow (dictionary-mode) object
+    return { to, ...st, ...plan, ...arcPlan(st, to) };
   }
 
   const arcFrom = (nav, d) => ((d & 1) === 0 ? nav.edgeA[d >> 1] : nav.edgeB[d >> 1]);
@@ -97,6 +98,24 @@
     const d = arcOf(e, fwd);
     if (!drivable(nav, d)) return Infinity;
     return (fwd ? nav.edgeLen[e] - s : s) + nav.arcToGo[d];
+  }
+
+  /** For car i on edge cur[i] at arc length along[i], going toward its b end when fwd[i] is 1: out[0] = planToGo
+   * (the satnav's plan still to drive), out[1] = toGoAt (the best drive still to go). Arrays and an index in, an
+   * array out, not doubles: a double passed to or returned from a call that is not inlined is boxed on the heap,
+   * and the step does this for every car (city/onstreets.js scoreCar). */
+  function toGoOf(nav, cur, along, fwd, i, out) {
+    const e = cur[i];
+    const s = along[i];
+    const f = fwd[i] === 1;
+    // planToGo and toGoAt written out: called with s, a double, they box it whenever V8 does not inline them
+    const d = arcOf(e, f);
+    // against a one-way street; not `c ? x : Infinity`, with which V8 boxed x: 16 bytes a car-step
+    out[0] = Infinity;
+    if (drivable(nav, d)) out[0] = (f ? nav.edgeLen[e] - s : s) + nav.arcToGo[d];
+    const viaB = nav.edgeLen[e] - s + nav.toGo[nav.edgeB[e]];
+    const viaA = s + nav.toGo[nav.edgeA[e]];
+    out[1] = nav.edgeOneway[e] || !(viaA < viaB) ? viaB : viaA;
   }
 
   /** Does the car, arriving by arc `from` (the street it was settled on, the way it drove it), leave
@@ -178,6 +197,7 @@
     offPlan,
     arcOf,
     planToGo,
+    toGoOf,
     offArcPlan,
     pointAhead,
     planLine,

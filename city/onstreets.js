@@ -30,6 +30,7 @@
       replanX: new Float64Array(count), // where each car last turned wrong (the plan was re-made; NaN: never)
       replanY: new Float64Array(count),
       navLoc: new Float64Array(5), // scratch: streets.locate
+      navToGo: new Float64Array(2), // scratch: navigate.toGoOf
     };
   }
 
@@ -58,7 +59,7 @@
     const loc = ep.navLoc;
     const cars = ep.cars;
     const nav = ep.road.nav;
-    if (!streets.locate(nav, cars.x[i], cars.y[i], -cars.sin[i], -cars.cos[i], loc)) return false;
+    if (!streets.locate(nav, cars.x, cars.y, cars.sin, cars.cos, i, loc)) return false;
     ep.navCur[i] = loc[0];
     ep.navAlong[i] = loc[1];
     const o = loc[3] * 4; // the street's direction there against the car's heading (0 = up, as car.js)
@@ -92,11 +93,13 @@
       } else if (++ep.navPendingSteps[i] >= navigate.DEFAULTS.settleSteps) settle(ep, i, e);
     }
     // the stall clock also restarts while the car gains on its plan (a detour after a wrong turn)
-    const plan = navigate.planToGo(nav, ep.navCur[i], ep.navAlong[i], ep.navFwd[i] === 1);
+    const toGo = ep.navToGo;
+    navigate.toGoOf(nav, ep.navCur, ep.navAlong, ep.navFwd, i, toGo);
+    const plan = toGo[0];
     const gaining = plan < ep.navPlanBest[i] - 1;
     if (gaining) ep.navPlanBest[i] = plan;
     const L = rd.routeLengthPx;
-    let p = rd.navStartToGo - navigate.toGoAt(nav, ep.navCur[i], ep.navAlong[i]);
+    let p = rd.navStartToGo - toGo[1];
     if (p > L) p = L;
     if (p > ep.progress[i]) {
       if (!violating) ep.disciplined[i] += p - ep.progress[i];

@@ -104,14 +104,19 @@
     return { start: count, list };
   }
 
-  /** Writes into out [edge, arc length along it from its a end, distance, segment, shared] the street a car
-   * at (x, y) heading (fx, fy) (a unit vector) is on: of the centre lines within reachPx, the
-   * nearest one whose road it is inside (within the street's half-width), going its way (a one-way
-   * street driven the other way comes last); returns false (out untouched) when none is near.
+  /** Writes into out [edge, arc length along it from its a end, distance, segment, shared] the street car i,
+   * at (xs[i], ys[i]) heading (−sins[i], −coss[i]) (a unit vector, as car.js keeps it), is on: of the centre
+   * lines within reachPx, the nearest one whose road it is inside (within the street's half-width), going its
+   * way (a one-way street driven the other way comes last); returns false (out untouched) when none is near.
    * (Nearest alone would put a car on one carriageway of a dual carriageway onto the other.)
    * shared is 1 when the car is inside another street's road too (a fork at a shallow angle, streets
-   * side by side), where which street it is on is not yet decided. */
-  function locate(nav, x, y, fx, fy, out) {
+   * side by side), where which street it is on is not yet decided. Takes arrays and an index, not doubles: a
+   * double passed to a call that is not inlined is boxed on the heap (this one is not: 64 bytes a car-step). */
+  function locate(nav, xs, ys, sins, coss, i, out) {
+    const x = xs[i];
+    const y = ys[i];
+    const fx = -sins[i];
+    const fy = -coss[i];
     const box = nav.box;
     const r = nav.reachPx;
     box[0] = x - r;

@@ -1,0 +1,54 @@
+'use strict';
+// Run by tests/noalloc.test.js in a process of its own, with --expose-gc: steps each scene until its code is
+// optimised, then measures how much the heap grows over windows of steps, and prints one JSON line per scene:
+// { scene, windows: [bytes per window] }. A step that allocates (a boxed double, an array made per car) grows the
+// heap by hundreds of bytes a car-step in every window; the steady state of a step that allocates nothing grows it
+// by none, but for the odd window in which V8 compiles or tiers something.
+const nodeio = require('../cli/nodeio.js');
+const utils = require('../utils.js');
+const network = require('../network.js');
+const sensor = require('../sensor.js');
+const simulation = require('../simulation.js');
+
+const CARS = 150;
+const WARMUP = 2000;
+const WINDOW = 300;
+const WINDOWS = 6;
+
+const SCENES = [
+  { scene: 'highway', track: 'highway' },
+  { scene: 'hairpins', track: 'hairpins' },
+  { scene: 'kamppi', track: 'kamppi' },
+  { scene: 'helsinki', track: 'helsinki' },
+  // open streets, the route inputs, the brakes and backing out: the beyond-the-paper paths of the step
+  {
+    scene: 'open streets, route-aware',
+    track: 'helsinki-r5-open',
+    sensor: { route: true, routeGain: 4, emergencyBrake: true, backOut: true },
+  },
+];
+
+function scene(s) {
+  const rd = nodeio.loadTrack(s.track);
+  const sens = sensor.createSensor(s.sensor || {});
+  const net = network.createNetwork([sens.inputs, 10, 2]);
+  const rng = utils.createRng(1);
+  const genomes = new Float64Array(CARS * net.size);
+  for (let i = 0; i < CARS; i++) network.initGenome(net, rng, genomes, i * net.size);
+  const ep = simulation.createEpisode(rd, { count: CARS, net, sensor: sens, respawn: true, maxSteps: 1e9 });
+  simulation.resetEpisode(ep, genomes, null);
+  return ep;
+}
+
+for (const s of SCENES) {
+  const ep = scene(s);
+  for (let k = 0; k < WARMUP; k++) simulation.stepEpisode(ep);
+  const windows = [];
+  for (let w = 0; w < WINDOWS; w++) {
+    global.gc();
+    const before = process.memoryUsage().heapUsed;
+    for (let k = 0; k < WINDOW; k++) simulation.stepEpisode(ep);
+    windows.push(process.memoryUsage().heapUsed - before);
+  }
+  process.stdout.write(JSON.stringify({ scene: s.scene, carSteps: CARS * WINDOW, windows }) + '\n');
+}

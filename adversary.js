@@ -100,8 +100,11 @@
 
   const toward = (v, target, rate) => (v < target - rate ? v + rate : v > target + rate ? v - rate : target);
 
-  /** One behaviour step of adversary k (spec j) against the car at (cx, cy). */
-  function behave(a, k, j, cx, cy) {
+  /** One behaviour step of adversary k (spec j) against car i (the cars' arrays and an index, not doubles: a
+   * double passed to a call that is not inlined is boxed on the heap, and this one is not: 64 bytes a car-step). */
+  function behave(a, k, j, cars, i) {
+    const cx = cars.x[i];
+    const cy = cars.y[i];
     const s = a.specs[j];
     const L = a.level[j] - 1;
     const D = DEFAULTS;
@@ -167,12 +170,10 @@
     }
     for (let i = 0; i < a.cars; i++) {
       if (status[i] !== car.STATUS.RUNNING) continue; // the car's episode is over: its adversaries wait
-      const cx = cars.x[i];
-      const cy = cars.y[i];
       for (let j = 0; j < a.per; j++) {
         const k = i * a.per + j;
         const p = a.paths[j];
-        behave(a, k, j, cx, cy);
+        behave(a, k, j, cars, i);
         a.along[k] += a.speed[k];
         if (!p.closed && a.along[k] > p.length) {
           if (a.loop[j]) {

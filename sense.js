@@ -37,7 +37,7 @@
     const at = nav === null ? null : onstreets.planPlace(ep, i);
     for (let k = 0; k < ahead.length; k++) {
       const h = i * ahead.length + k;
-      if (nav !== null) navigate.pointAhead(nav, at[0], at[1], at[2] === 1, ahead[k], p, lane);
+      if (nav !== null) navigate.pointAhead(nav, at, ahead[k], p, lane);
       else {
         p[0] = rd.startAlong + ep.progress[i] + ahead[k];
         const seg = roadpath.pointAtInPlace(rd.path, p, ep.routeHint[h]);

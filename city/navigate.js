@@ -130,15 +130,23 @@
     return nav.edgeLen[e] + nav.arcToGo[d] > nav.arcToGo[from] + 1;
   }
 
-  /** Writes into out[0], out[1] the point `ahead` px further along the satnav's plan from arc
-   * length s of edge e, the car going toward its b end (fwd) or a end — on along the street (a car
-   * against a one-way street is planned to turn round), then arc by arc; the destination itself
-   * when the plan ends sooner. lane (beyond the paper, sensor.js routeLane): the point on the lane the
-   * plan drives there, a quarter of a two-way street's width right of its centre line. */
-  function pointAhead(nav, e, s, fwd, ahead, out, lane) {
+  /** Writes into out[0], out[1] the point `ahead` px further along the satnav's plan from the place
+   * at = [edge e, arc length s along it, 1 when going toward its b end], the car going toward its b end
+   * (fwd) or a end — on along the street (a car against a one-way street is planned to turn round), then
+   * arc by arc; the destination itself when the plan ends sooner. lane (beyond the paper, sensor.js
+   * routeLane): the point on the lane the plan drives there, a quarter of a two-way street's width right of
+   * its centre line. The place comes in an array, and the arc length goes to streets.pointOnAt in out[0]: a
+   * double passed to a call that is not inlined is boxed on the heap (16–31 bytes a car-step, sense.js). */
+  function pointAhead(nav, at, ahead, out, lane) {
+    const e = at[0];
+    const s = at[1];
+    const fwd = at[2] === 1;
     const f = drivable(nav, arcOf(e, fwd)) ? fwd : !fwd;
     const rest = f ? nav.edgeLen[e] - s : s;
-    if (ahead <= rest) return streets.pointOn(nav, e, f ? s + ahead : s - ahead, out, lane ? (f ? 1 : -1) : 0);
+    if (ahead <= rest) {
+      out[0] = f ? s + ahead : s - ahead;
+      return streets.pointOnAt(nav, e, out, lane ? (f ? 1 : -1) : 0);
+    }
     let d = ahead - rest;
     let arc = arcOf(e, f);
     for (let hops = 0; hops < nav.arcNext.length; hops++) {
@@ -146,7 +154,10 @@
       if (next < 0) break;
       const len = nav.edgeLen[next >> 1];
       const nf = (next & 1) === 0;
-      if (d <= len) return streets.pointOn(nav, next >> 1, nf ? d : len - d, out, lane ? (nf ? 1 : -1) : 0);
+      if (d <= len) {
+        out[0] = nf ? d : len - d;
+        return streets.pointOnAt(nav, next >> 1, out, lane ? (nf ? 1 : -1) : 0);
+      }
       d -= len;
       arc = next;
     }

@@ -150,7 +150,7 @@
       out[2] = ep.navFwd[i];
     } else {
       out[0] = a >> 1;
-      out[1] = streets.alongOf(ep.road.nav, a >> 1, ep.cars.x[i], ep.cars.y[i]);
+      streets.alongAt(ep.road.nav, a >> 1, ep.cars.x, ep.cars.y, i, out, 1);
       out[2] = (a & 1) === 0 ? 1 : 0;
     }
     return out;

@@ -177,6 +177,16 @@
 
   /** The arc length (from the a end) of the point of edge e's centre line nearest (x, y). */
   function alongOf(nav, e, x, y) {
+    const out = [0];
+    alongAt(nav, e, [x], [y], 0, out, 0);
+    return out[0];
+  }
+
+  /** alongOf for car i, from the cars' arrays (xs, ys), into out[k]: arrays and an index, for the step (a
+   * double passed to or returned from a call that is not inlined is boxed on the heap). */
+  function alongAt(nav, e, xs, ys, i, out, k) {
+    const x = xs[i];
+    const y = ys[i];
     const p1 = nav.ptStart[e + 1] - 1;
     let best = Infinity;
     let bestS = 0;
@@ -196,7 +206,7 @@
         bestS = nav.ptS[p] + t * (nav.ptS[p + 1] - nav.ptS[p]);
       }
     }
-    return bestS;
+    out[k] = bestS;
   }
 
   /** The piece of edge e's centre line (its first point's index) that holds arc length s. */
@@ -210,6 +220,14 @@
   /** The point at arc length s (from the a end) of edge e, into out[0], out[1]; with laneDir ±1, on the lane
    * of a car driving the edge toward its b end (+1) or its a end (−1), as pointAhead's lane. */
   function pointOn(nav, e, s, out, laneDir) {
+    out[0] = s;
+    return pointOnAt(nav, e, out, laneDir);
+  }
+
+  /** pointOn with the arc length s given in out[0] (the step's form: a double passed to a call that is not
+   * inlined is boxed on the heap). */
+  function pointOnAt(nav, e, out, laneDir) {
+    const s = out[0];
     const p = pieceAt(nav, e, s);
     const l = nav.ptS[p + 1] - nav.ptS[p];
     const t = l > 0 ? Math.min(1, Math.max(0, (s - nav.ptS[p]) / l)) : 0;
@@ -226,5 +244,5 @@
     return out;
   }
 
-  return { DEFAULTS, streets, locate, alongOf, lateralOf, pointOn };
+  return { DEFAULTS, streets, locate, alongOf, alongAt, lateralOf, pointOn, pointOnAt };
 });

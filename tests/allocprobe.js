@@ -20,12 +20,16 @@ const SCENES = [
   { scene: 'hairpins', track: 'hairpins' },
   { scene: 'kamppi', track: 'kamppi' },
   { scene: 'helsinki', track: 'helsinki' },
+  // adversaries (Phase 3) and traffic that yields ride per car (adversary.js)
+  { scene: 'adversaries, level 2', track: 'helsinki-r5-a2' },
+  { scene: 'traffic that yields', track: 'helsinki-r5-t9-y' },
   // open streets, the route inputs, the brakes and backing out: the beyond-the-paper paths of the step
   {
     scene: 'open streets, route-aware',
     track: 'helsinki-r5-open',
     sensor: { route: true, routeGain: 4, emergencyBrake: true, backOut: true },
   },
+  { scene: 'open streets of Kamppi, route inputs', track: 'kamppi-r3-open', sensor: { route: true } },
 ];
 
 function scene(s) {

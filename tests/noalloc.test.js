@@ -13,13 +13,13 @@ const { execFileSync } = require('child_process');
 
 const MAX_BYTES_PER_CAR_STEP = 4;
 
-test('a step allocates nothing: circuits, city maps, open streets with route inputs, brakes and backing out', () => {
+test('a step allocates nothing: circuits, city maps, adversaries, yielding traffic, open streets', () => {
   const out = execFileSync(process.execPath, ['--expose-gc', path.join(__dirname, 'allocprobe.js')], {
     encoding: 'utf8',
     timeout: 120000,
   });
   const scenes = out.trim().split('\n').map((line) => JSON.parse(line));
-  assert.equal(scenes.length, 5);
+  assert.equal(scenes.length, 8);
   for (const s of scenes) {
     const least = Math.min(...s.windows) / s.carSteps;
     assert.ok(

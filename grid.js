@@ -246,13 +246,33 @@
    * (−sins[i], −coss[i]), as car.js keeps it (arrays and an index: a double passed to a call is boxed on the
    * heap). */
   function nearSegmentsAhead(cache, g, xs, ys, sins, coss, i) {
+    const dx = xs[i] - cache.cx[i];
+    const dy = ys[i] - cache.cy[i];
+    const turn = -sins[i] * cache.fx[i] - coss[i] * cache.fy[i]; // cos of the turn since the list was made
+    if (dx * dx + dy * dy <= cache.margin2 && turn >= AHEAD_COS) return cache.count[i];
+    return makeList(cache, g, xs, ys, sins, coss, i);
+  }
+
+  /** The segments of grid g within cache.radiusPx of car i at (xs[i], ys[i]): how many, listed
+   * in cache.items from i × cache.cap; or -1 when more than cache.cap segments are that near
+   * (the caller then asks collectSegments). Remakes the list when the car has left its margin. */
+  function nearSegments(cache, g, xs, ys, i) {
+    const dx = xs[i] - cache.cx[i];
+    const dy = ys[i] - cache.cy[i];
+    if (dx * dx + dy * dy <= cache.margin2) return cache.count[i]; // false for NaN: no list yet
+    return makeList(cache, g, xs, ys, null, null, i);
+  }
+
+  /** Makes car i's list where it is (nearSegments); with its heading's sins and coss (nearSegmentsAhead), without
+   * the segments wholly behind it by more than the list can be kept for. */
+  function makeList(cache, g, xs, ys, sins, coss, i) {
     const x = xs[i];
     const y = ys[i];
-    const fx = -sins[i];
-    const fy = -coss[i];
-    const dx = x - cache.cx[i];
-    const dy = y - cache.cy[i];
-    if (dx * dx + dy * dy <= cache.margin2 && fx * cache.fx[i] + fy * cache.fy[i] >= AHEAD_COS) return cache.count[i];
+    const ahead = sins !== null;
+    const fx = ahead ? -sins[i] : 0;
+    const fy = ahead ? -coss[i] : 0;
+    // with no heading (fx = fy = 0) no segment is behind a line at 0
+    const back = ahead ? -(cache.marginPx + cache.radiusPx * AHEAD_TURN + 1) : 0;
     cache.made++;
     const box = cache.box;
     const R = cache.reach;
@@ -264,7 +284,6 @@
     const segs = g.segs;
     const list = cache.items;
     const o = i * cache.cap;
-    const back = -(cache.marginPx + cache.radiusPx * AHEAD_TURN + 1);
     let n = 0;
     for (let c = 0; c < found; c++) {
       const s = cache.scratch[c];
@@ -290,52 +309,6 @@
     cache.cy[i] = y;
     cache.fx[i] = fx;
     cache.fy[i] = fy;
-    cache.count[i] = n;
-    return n;
-  }
-
-  /** The segments of grid g within cache.radiusPx of car i at (xs[i], ys[i]): how many, listed
-   * in cache.items from i × cache.cap; or -1 when more than cache.cap segments are that near
-   * (the caller then asks collectSegments). Remakes the list when the car has left its margin. */
-  function nearSegments(cache, g, xs, ys, i) {
-    const x = xs[i];
-    const y = ys[i];
-    const dx = x - cache.cx[i];
-    const dy = y - cache.cy[i];
-    if (dx * dx + dy * dy <= cache.margin2) return cache.count[i]; // false for NaN: no list yet
-    cache.made++;
-    const box = cache.box;
-    const R = cache.reach;
-    box[0] = x - R;
-    box[1] = y - R;
-    box[2] = x + R;
-    box[3] = y + R;
-    const found = collectSegments(g, box, cache.scratch);
-    const segs = g.segs;
-    const list = cache.items;
-    const o = i * cache.cap;
-    let n = 0;
-    for (let c = 0; c < found; c++) {
-      const s = cache.scratch[c];
-      const p = s * 4;
-      const ax = segs[p] - x;
-      const ay = segs[p + 1] - y;
-      const vx = segs[p + 2] - segs[p];
-      const vy = segs[p + 3] - segs[p + 1];
-      const len2 = vx * vx + vy * vy;
-      let t = len2 > 0 ? -(ax * vx + ay * vy) / len2 : 0;
-      t = t < 0 ? 0 : t > 1 ? 1 : t;
-      const ox = ax + t * vx;
-      const oy = ay + t * vy;
-      if (ox * ox + oy * oy > cache.reach2) continue;
-      if (n === cache.cap) {
-        n = -1;
-        break;
-      }
-      list[o + n++] = s;
-    }
-    cache.cx[i] = x;
-    cache.cy[i] = y;
     cache.count[i] = n;
     return n;
   }

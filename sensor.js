@@ -94,6 +94,8 @@
       sinRel[r] = Math.sin(a);
     }
     const sides = raySides(sinRel);
+    const left = splitLine(cosRel, sinRel, 0, sides[0]);
+    const right = splitLine(cosRel, sinRel, sides[1], n);
     const rayInputs = o.split ? 2 * n : n;
     const afterRoute = rayInputs + (o.route ? ROUTE_AHEAD_PX.length : 0);
     const s = {
@@ -121,31 +123,25 @@
       leftRays: sides[0], // rays 0 .. leftRays − 1 point left of the heading, rightFrom .. n − 1 right (raycast.js)
       rightFrom: sides[1],
       // each side's rays split in two halves by the line half way between the rays either side of the split
-      leftSplit: sides[0] >> 1,
-      rightSplit: sides[1] + ((n - sides[1]) >> 1),
-      leftCos: 0,
-      leftSin: 0,
-      rightCos: 0,
-      rightSin: 0,
+      leftSplit: left[0],
+      leftCos: left[1],
+      leftSin: left[2],
+      rightSplit: right[0],
+      rightCos: right[1],
+      rightSin: right[2],
       names: null, // a label per input, for the network view (filled below: it reads the fields above)
     };
     s.names = inputNames(s);
-    splitLine(s, 'left', s.leftSplit, 0, s.leftRays);
-    splitLine(s, 'right', s.rightSplit, s.rightFrom, n);
     return s;
   }
 
-  /** The line between rays k − 1 and k (from ≤ k − 1, k < to) as the cos and sin of its angle to the heading;
-   * k = from (no split) when the half has fewer than 2 rays. */
-  function splitLine(s, side, k, from, to) {
-    if (k - 1 < from || k >= to) {
-      s[side + 'Split'] = from;
-      return;
-    }
-    const a = Math.atan2(s.sinRel[k - 1], s.cosRel[k - 1]);
-    const b = Math.atan2(s.sinRel[k], s.cosRel[k]);
-    s[side + 'Cos'] = Math.cos((a + b) / 2);
-    s[side + 'Sin'] = Math.sin((a + b) / 2);
+  /** The rays from .. to − 1 (one side of the fan) split in two halves at k, their middle: [k, cos, sin], the cos
+   * and sin of the angle half way between rays k − 1 and k; [from, 0, 0] (no split) for fewer than 2 rays. */
+  function splitLine(cosRel, sinRel, from, to) {
+    const k = from + ((to - from) >> 1);
+    if (to - from < 2) return [from, 0, 0];
+    const a = (Math.atan2(sinRel[k - 1], cosRel[k - 1]) + Math.atan2(sinRel[k], cosRel[k])) / 2;
+    return [k, Math.cos(a), Math.sin(a)];
   }
 
   /** [a, b]: rays 0 .. a − 1 point left of the heading (sinRel > 0), a .. b − 1 along it, b .. n − 1 right of it;

@@ -173,11 +173,36 @@
     return typeof v === 'number' ? String(v) : JSON.stringify(v);
   }
 
+  // The fields a brain's sensor may have (sensor.js sensorSettings writes them): any other is refused, since a
+  // misspelt one would be ignored and the brain driven with the default it meant to change.
+  const SENSOR_FIELDS = Object.freeze([
+    'rayCount',
+    'rayLengthPx',
+    'raySpreadRad',
+    'rayFocus',
+    'mu',
+    'sigma',
+    'split',
+    'occlude',
+    'route',
+    'routeLane',
+    'routeGain',
+    'speed',
+    'cruise',
+    'emergencyBrake',
+    'backOut',
+  ]);
+  const DEFAULT_RAY_LENGTH_PX = 150; // sensor.js DEFAULTS.rayLengthPx (network.js imports no sensor; a test pins it)
+
   /** The brain's sensor settings, each optional, each checked as sensor.createSensor would. */
   function checkSensor(s, net, fail) {
     if (s === undefined) return;
     if (typeof s !== 'object' || s === null || Array.isArray(s))
       fail('sensor', 'expected an object of sensor settings');
+    const has = SENSOR_FIELDS.join(', ');
+    for (const k of Object.keys(s)) {
+      if (!SENSOR_FIELDS.includes(k)) fail(`sensor.${k}`, `no such field (a brain's sensor has ${has})`);
+    }
     if (s.split !== undefined && typeof s.split !== 'boolean')
       fail('sensor.split', `expected true or false, got ${shown(s.split)}`);
     if (s.route !== undefined && typeof s.route !== 'boolean')
@@ -219,6 +244,16 @@
     const focus = s.rayFocus;
     if (focus !== undefined && !(typeof focus === 'number' && focus >= 1 && focus <= 4))
       fail('sensor.rayFocus', `expected a number within 1..4 (1: an even fan), got ${shown(focus)}`);
+    checkNormalisation(s, fail);
+  }
+
+  /** Eq. 5's mu and sigma are not read from the file: a sensor normalises by half its ray length. A file that gives
+   * others would be driven with readings it does not describe, so it is refused. */
+  function checkNormalisation(s, fail) {
+    const half = (s.rayLengthPx === undefined ? DEFAULT_RAY_LENGTH_PX : s.rayLengthPx) / 2;
+    for (const k of ['mu', 'sigma'])
+      if (s[k] !== undefined && s[k] !== half)
+        fail(`sensor.${k}`, `expected ${half} (half of rayLengthPx: Eq. 5's normalisation), got ${shown(s[k])}`);
   }
 
   /** The metadata fields the page and the tools read (summaries, file names, --init). */
@@ -235,5 +270,17 @@
       fail('seed', `expected a whole number, got ${shown(obj.seed)}`);
   }
 
-  return { BRAIN_FORMAT, BRAIN_VERSION, SHAPES, BrainError, createNetwork, initGenome, forward, toJSON, fromJSON };
+  return {
+    BRAIN_FORMAT,
+    BRAIN_VERSION,
+    SHAPES,
+    SENSOR_FIELDS,
+    DEFAULT_RAY_LENGTH_PX,
+    BrainError,
+    createNetwork,
+    initGenome,
+    forward,
+    toJSON,
+    fromJSON,
+  };
 });

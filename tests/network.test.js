@@ -3,6 +3,7 @@ const test = require('node:test');
 const assert = require('node:assert/strict');
 const network = require('../network.js');
 const utils = require('../utils.js');
+const sensor = require('../sensor.js');
 
 test('[8-10-2] has 112 genes laid out W1 | b1 | W2 | b2 (Section 3.C.1)', () => {
   const net = network.createNetwork('8-10-2');
@@ -148,10 +149,36 @@ test('bad brains are rejected with the file and the field named', () => {
       },
       'sensor.rayCount',
     ],
+    // a misspelt sensor field would be ignored and the brain driven with the default it meant to change
+    [
+      (b) => {
+        b.sensor.raySpread = Math.PI / 2;
+      },
+      'sensor.raySpread',
+    ],
+    [
+      null, // JSON text: its "__proto__" is a field of the object, not its prototype
+      'sensor.__proto__',
+      '{"format":"neuroevo-brain","version":1,"shape":[8,10,2],"sensor":{"rayCount":8,"__proto__":{"route":true}}}',
+    ],
+    // Eq. 5's mu and sigma are not read from the file (half the ray length): a file that gives others is refused
+    [
+      (b) => {
+        b.sensor.sigma = 0;
+      },
+      'sensor.sigma',
+    ],
+    [
+      (b) => {
+        b.sensor.rayLengthPx = 200;
+        b.sensor.mu = 75;
+      },
+      'sensor.mu',
+    ],
   ];
-  for (const [mutate, field] of cases) {
-    const b = good();
-    mutate(b);
+  for (const [mutate, field, text] of cases) {
+    const b = text === undefined ? good() : Object.assign(JSON.parse(text), { genome: good().genome });
+    if (text === undefined) mutate(b);
     assert.throws(
       () => network.fromJSON(b, 'brain.json'),
       (e) => e instanceof network.BrainError && e.field === field && e.message.startsWith(`brain.json: ${field}: `),
@@ -163,6 +190,28 @@ test('bad brains are rejected with the file and the field named', () => {
     /brain\.json: shape: this brain is \[8-10-2\] but \[6-8-2\] is needed/,
   );
   assert.throws(() => network.fromJSON(null, 'brain.json'), /brain\.json: \(top level\)/);
+  const msg = /brain\.json: sensor\.raySpread: no such field \(a brain's sensor has rayCount, rayLengthPx, /;
+  const typo = Object.assign(good(), { sensor: { raySpread: 1 } });
+  assert.throws(() => network.fromJSON(typo, 'brain.json'), msg);
+  const half = /brain\.json: sensor\.sigma: expected 100 \(half of rayLengthPx: Eq\. 5's normalisation\), got 0/;
+  const zero = Object.assign(good(), { sensor: { rayLengthPx: 200, sigma: 0 } });
+  assert.throws(() => network.fromJSON(zero, 'brain.json'), half);
+});
+
+test('every field sensorSettings writes is one a brain file may have, and mu and sigma as it writes them', () => {
+  const on = { split: true, occlude: true, rayFocus: 2, rayLengthPx: 200, raySpreadRad: 1 };
+  const route = { route: true, routeLane: true, routeGain: 4, speed: true, cruise: true };
+  const brakes = { emergencyBrake: true, backOut: true };
+  for (const o of [{}, on, Object.assign({}, route, brakes)]) {
+    const sens = sensor.createSensor(o);
+    const written = sensor.sensorSettings(sens);
+    for (const k of Object.keys(written)) assert.ok(network.SENSOR_FIELDS.includes(k), k);
+    const net = network.createNetwork([sens.inputs, 10, 2]);
+    const text = JSON.stringify(network.toJSON(net, new Float64Array(net.size), { sensor: written }));
+    const back = network.fromJSON(JSON.parse(text));
+    assert.deepEqual(sensor.settingsOf(back.meta.sensor, net.shape[0]).rayLengthPx, sens.rayLengthPx);
+  }
+  assert.equal(network.DEFAULT_RAY_LENGTH_PX, sensor.DEFAULTS.rayLengthPx);
 });
 
 test('the written-out [8-10-2] forward pass equals the general loop bit for bit, with and without dropout', () => {

@@ -187,6 +187,7 @@
     'route',
     'routeLane',
     'routeGain',
+    'routeAheadPx',
     'speed',
     'cruise',
     'emergencyBrake',
@@ -215,6 +216,7 @@
       fail('sensor.routeGain', `expected a number within 1..8 (1: the bearing over π), got ${shown(gain)}`);
     if (gain !== undefined && gain !== 1 && !s.route)
       fail('sensor.routeGain', 'is about the route inputs: it needs "route": true');
+    checkRouteAhead(s, fail);
     if (s.speed !== undefined && typeof s.speed !== 'boolean')
       fail('sensor.speed', `expected true or false, got ${shown(s.speed)}`);
     if (s.cruise !== undefined && typeof s.cruise !== 'boolean')
@@ -245,6 +247,16 @@
     if (focus !== undefined && !(typeof focus === 'number' && focus >= 1 && focus <= 4))
       fail('sensor.rayFocus', `expected a number within 1..4 (1: an even fan), got ${shown(focus)}`);
     checkNormalisation(s, fail);
+  }
+
+  /** sensor.routeAheadPx: as many whole px (1..1000) as there are route readings, and only with them. */
+  function checkRouteAhead(s, fail) {
+    const a = s.routeAheadPx;
+    if (a === undefined) return;
+    const ok = (d) => Number.isInteger(d) && d >= 1 && d <= 1000;
+    if (!(Array.isArray(a) && a.length === 2 && a.every(ok)))
+      fail('sensor.routeAheadPx', `expected 2 whole numbers of px within 1..1000, nearest first, got ${shown(a)}`);
+    if (!s.route) fail('sensor.routeAheadPx', 'is about the route inputs: it needs "route": true');
   }
 
   /** Eq. 5's mu and sigma are not read from the file: a sensor normalises by half its ray length. A file that gives

@@ -1,36 +1,36 @@
 /* sense.js — the step's sense phase for one car: what it reads where it stands. Its rays are
  * raycast.js's; beyond the paper, the route readings (the bearing of its route or satnav plan ahead) and
- * its own speed come after them. Must not import anything but roadpath, sensor, raycast, city/navigate
- * and city/onstreets; never touches the browser; allocates nothing.
+ * its own speed come after them. Must not import anything but roadpath, raycast, city/navigate and
+ * city/onstreets; never touches the browser; allocates nothing.
  */
 (typeof module === 'object' ? require('./define.js')(module) : define)('sense', [
   'roadpath',
-  'sensor',
   'raycast',
   'city/navigate',
   'city/onstreets',
-], function (roadpath, sensor, raycast, navigate, onstreets) {
+], function (roadpath, raycast, navigate, onstreets) {
   'use strict';
 
   /** Beyond the paper (sensor.route): car i's route readings, after its rays — per look-ahead
-   * distance D of sensor.ROUTE_AHEAD_PX, the bearing of the route's centre line D px beyond the
-   * car's route progress, relative to its heading, over π: 0 straight ahead, +0.5 a right angle
-   * to the side of ray 0 (the left), ±1 behind. On a city route the centre line is the planned
-   * (Dijkstra) route, so the readings say which way it turns at the coming junction; on open
-   * streets it is the satnav's plan (city/navigate.js) from the street the car is on, kept while it drifts
-   * off that plan without settling (city/onstreets.js planPlace), re-made after a wrong turn. With
-   * sensor.routeGain G, a reading is G × that, clamped to [−1, 1] (G = 1: the same reading, bit for bit). */
+   * distance D of its sensor's routeAheadPx (60 and 180 px unless set), the bearing of the route's
+   * centre line D px beyond the car's route progress, relative to its heading, over π: 0 straight
+   * ahead, +0.5 a right angle to the side of ray 0 (the left), ±1 behind. On a city route the
+   * centre line is the planned (Dijkstra) route, so the readings say which way it turns at the
+   * coming junction; on open streets it is the satnav's plan (city/navigate.js) from the street the
+   * car is on, kept while it drifts off that plan without settling (city/onstreets.js planPlace),
+   * re-made after a wrong turn. With sensor.routeGain G, a reading is G × that, clamped to [−1, 1]
+   * (G = 1: the same reading, bit for bit). */
   function routeReadings(ep, i) {
     const rd = ep.road;
     const cars = ep.cars;
     const p = ep.routePoint;
-    const ahead = sensor.ROUTE_AHEAD_PX;
     const x = cars.x[i];
     const y = cars.y[i];
     const fx = -cars.sin[i]; // the heading (0 = up, as car.js)
     const fy = -cars.cos[i];
     const o = i * ep.sensor.inputs + ep.sensor.routeBase;
     const s = sensorOf(ep, i);
+    const ahead = s.routeAheadPx;
     const lane = s.routeLane;
     const gain = s.routeGain;
     const nav = rd.nav;

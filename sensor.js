@@ -7,6 +7,8 @@
 (typeof module === 'object' ? require('./define.js')(module) : define)('sensor', [], function () {
   'use strict';
 
+  const ROUTE_AHEAD_PX = Object.freeze([60, 180]); // px ahead of the car's route progress, one input each
+
   const DEFAULTS = Object.freeze({
     rayCount: 8, // rays (Section 3.A: S = {s1 … s8})
     rayLengthPx: 150, // px, the classic course's reach
@@ -32,6 +34,9 @@
     // 10° reads 0.06 and moves a hidden unit by 0.06 at most; at G = 4 it reads 0.22, and any bearing past
     // 45° reads ±1 (docs/navigate.md)
     routeGain: 1,
+    // with route: how far ahead of the car's route progress each route reading looks, px, nearest first (the default
+    // 60 and 180; beyond the paper, nearer points: a car that steers for a point 60 px on cuts a turn's inside corner)
+    routeAheadPx: ROUTE_AHEAD_PX,
     // beyond the paper (opt-in): one more input, last, the car's own speed over its top speed (−0.5 reversing
     // at full speed … 1), so that a network can brake for what is near at speed and not when slow
     speed: false,
@@ -52,7 +57,21 @@
     backOut: false,
   });
 
-  const ROUTE_AHEAD_PX = Object.freeze([60, 180]); // px ahead of the car's route progress, one input each
+  /** Refuses a route look-ahead that is not as many whole px (1..1000) as the network has route inputs, or that is
+   * not the default without the route inputs. */
+  function checkRouteAhead(o) {
+    const a = o.routeAheadPx;
+    const ok = (d) => Number.isInteger(d) && d >= 1 && d <= 1000;
+    if (!(Array.isArray(a) && a.length === ROUTE_AHEAD_PX.length && a.every(ok)))
+      throw new Error(`sensor.routeAheadPx must be ${ROUTE_AHEAD_PX.length} whole numbers of px 1..1000, got ${a}`);
+    if (!sameAhead(a, ROUTE_AHEAD_PX) && !o.route)
+      throw new Error('sensor.routeAheadPx needs sensor.route (it is about the route inputs)');
+  }
+
+  /** Do two look-aheads (lists of px) name the same points? */
+  function sameAhead(a, b) {
+    return a.length === b.length && a.every((d, k) => d === b[k]);
+  }
 
   /** Sensor settings plus the precomputed fan (cos / sin of each ray's angle to the heading;
    * ray 0 is the leftmost, as in the classic course). Eq. 5: s' = (s − μ)/σ with s the hit
@@ -76,6 +95,7 @@
       throw new Error(`sensor.routeGain must be a number within 1..8, got ${o.routeGain}`);
     if (o.routeGain !== 1 && !o.route)
       throw new Error('sensor.routeGain needs sensor.route (it is about the route inputs)');
+    checkRouteAhead(o);
     if (typeof o.speed !== 'boolean') throw new Error(`sensor.speed must be true or false, got ${o.speed}`);
     if (typeof o.cruise !== 'boolean') throw new Error(`sensor.cruise must be true or false, got ${o.cruise}`);
     if (typeof o.emergencyBrake !== 'boolean')
@@ -97,7 +117,7 @@
     const left = splitLine(cosRel, sinRel, 0, sides[0]);
     const right = splitLine(cosRel, sinRel, sides[1], n);
     const rayInputs = o.split ? 2 * n : n;
-    const afterRoute = rayInputs + (o.route ? ROUTE_AHEAD_PX.length : 0);
+    const afterRoute = rayInputs + (o.route ? o.routeAheadPx.length : 0);
     const s = {
       rayCount: n,
       split: o.split,
@@ -105,6 +125,7 @@
       route: o.route,
       routeLane: o.routeLane,
       routeGain: o.routeGain,
+      routeAheadPx: Object.freeze(o.routeAheadPx.slice()),
       speed: o.speed,
       cruise: o.cruise,
       emergencyBrake: o.emergencyBrake,
@@ -175,6 +196,7 @@
     if (s.route) out.route = true;
     if (s.routeLane) out.routeLane = true;
     if (s.routeGain !== 1) out.routeGain = s.routeGain; // written only when not 1: older route brains keep their files
+    if (!sameAhead(s.routeAheadPx, ROUTE_AHEAD_PX)) out.routeAheadPx = s.routeAheadPx.slice(); // only when not 60, 180
     if (s.speed) out.speed = true;
     if (s.cruise) out.cruise = true;
     if (s.emergencyBrake) out.emergencyBrake = true;
@@ -196,7 +218,7 @@
     const out = [];
     for (let r = 0; r < s.rayCount; r++) out.push(s.split ? `wall ${r + 1}` : `ray ${r + 1}`);
     if (s.split) for (let r = 0; r < s.rayCount; r++) out.push(`object ${r + 1}`);
-    if (s.route) for (const d of ROUTE_AHEAD_PX) out.push(`route ${d}`);
+    if (s.route) for (const d of s.routeAheadPx) out.push(`route ${d}`);
     if (s.speed) out.push('speed');
     return out;
   }
@@ -209,6 +231,7 @@
     const route = meta.route === true;
     const routeLane = meta.routeLane === true;
     const routeGain = meta.routeGain === undefined ? 1 : meta.routeGain;
+    const routeAheadPx = meta.routeAheadPx === undefined ? ROUTE_AHEAD_PX : meta.routeAheadPx;
     const speed = meta.speed === true;
     const occlude = meta.occlude === true;
     const cruise = meta.cruise === true;
@@ -225,6 +248,7 @@
       route,
       routeLane,
       routeGain,
+      routeAheadPx,
       speed,
       cruise,
       emergencyBrake,
@@ -232,5 +256,5 @@
     };
   }
 
-  return { DEFAULTS, ROUTE_AHEAD_PX, createSensor, forInputs, sensorSettings, settingsOf, inputNames };
+  return { DEFAULTS, ROUTE_AHEAD_PX, createSensor, forInputs, sensorSettings, settingsOf, inputNames, sameAhead };
 });

@@ -116,6 +116,7 @@
     if (set.backOut === true) fan.backOut = true; // and backs out when they hold it (sensor.js backOut)
     if (set.routeLane === true) fan.routeLane = true; // route inputs that point at the lane (sensor.js routeLane)
     if (typeof set.routeGain === 'number' && set.routeGain !== 1) fan.routeGain = set.routeGain; // sensor.js routeGain
+    if (Array.isArray(set.routeAheadPx)) fan.routeAheadPx = set.routeAheadPx.slice(); // sensor.js routeAheadPx
     return fan;
   }
 
@@ -124,7 +125,8 @@
    * gives racers fans of their own. */
   function racerSensors(racers, base, open) {
     const sameFan = (f) => !f || (f.raySpreadRad === base.raySpreadRad && f.rayFocus === base.rayFocus);
-    const same = (f) => sameFan(f) && !(f && (f.cruise || f.emergencyBrake || f.backOut || f.routeLane || f.routeGain));
+    const own = (f) => f.cruise || f.emergencyBrake || f.backOut || f.routeLane || f.routeGain || f.routeAheadPx;
+    const same = (f) => sameFan(f) && !(f && own(f));
     if (racers.every((r) => same(r.fan))) return null;
     if (!open && !racers.every((r) => sameFan(r.fan)))
       throw new Error('the racers of a race on corridors share one fan: race them in a real race');

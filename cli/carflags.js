@@ -14,6 +14,12 @@ const ROUTE_GAIN = Object.freeze({
   max: 8,
   help: 'beyond the paper, with --route-inputs: each reads G × the bearing over π, clamped to ±1 (routeGain)',
 });
+const ROUTE_AHEAD = Object.freeze({
+  name: 'route-ahead',
+  type: 'string',
+  def: sensor.ROUTE_AHEAD_PX.join(','),
+  help: 'beyond the paper, with --route-inputs: how far ahead each route reading looks, px, NEAR,FAR (routeAheadPx)',
+});
 const CRUISE = Object.freeze({
   name: 'cruise',
   type: 'bool',
@@ -40,16 +46,28 @@ const RAY_FOCUS = Object.freeze({
     '(1 an even fan; 1.5: the middle two at ±4.9° of 180°; sensor.js rayFocus)',
 });
 
-/** Refuses (a cli.UsageError) a flag that needs another one not given: --route-lane and --route-gain need
- * --route-inputs, --back-out needs --emergency-brake. */
+/** The px list of a --route-ahead value ('30,120'), or a cli.UsageError naming flag. */
+function routeAhead(text, flag) {
+  const parts = String(text).split(',');
+  const px = parts.map((t) => (/^\s*\d+\s*$/.test(t) ? Number(t) : NaN));
+  const n = sensor.ROUTE_AHEAD_PX.length;
+  const say = `--${flag || 'route-ahead'}: expected ${n} whole numbers of px 1..1000 (NEAR,FAR), got ${text}`;
+  if (px.length !== n || !px.every((d) => d >= 1 && d <= 1000)) throw new cli.UsageError(say);
+  return px;
+}
+
+/** Refuses (a cli.UsageError) a flag that needs another one not given: --route-lane, --route-gain and
+ * --route-ahead need --route-inputs, --back-out needs --emergency-brake. */
 function checkNeeds(a) {
   const route = !!a['route-inputs'];
   if (a['route-lane'] && !route)
     throw new cli.UsageError('--route-lane needs --route-inputs (it says where the route inputs point)');
   if (a['route-gain'] !== 1 && !route)
     throw new cli.UsageError('--route-gain needs --route-inputs (it scales the route readings)');
+  if (a['route-ahead'] !== ROUTE_AHEAD.def && !route)
+    throw new cli.UsageError('--route-ahead needs --route-inputs (it says where the route readings look)');
   if (a['back-out'] && !a['emergency-brake'])
     throw new cli.UsageError('--back-out needs --emergency-brake (the car backs out when its brakes hold it)');
 }
 
-module.exports = { ROUTE_GAIN, CRUISE, EMERGENCY_BRAKE, BACK_OUT, RAY_FOCUS, checkNeeds };
+module.exports = { ROUTE_GAIN, ROUTE_AHEAD, CRUISE, EMERGENCY_BRAKE, BACK_OUT, RAY_FOCUS, routeAhead, checkNeeds };

@@ -61,6 +61,7 @@ const SPEC = [
     help: "beyond the paper, with --route-inputs: they point at the car's lane ahead, not the street's centre",
   },
   carflags.ROUTE_GAIN,
+  carflags.ROUTE_AHEAD,
   {
     name: 'lane-rule',
     type: 'bool',
@@ -257,6 +258,7 @@ const sensorOf = (a) => ({
   route: !!a['route-inputs'],
   routeLane: !!a['route-lane'],
   routeGain: a['route-gain'],
+  routeAheadPx: carflags.routeAhead(a['route-ahead']),
   speed: !!a['speed-input'],
   cruise: !!a.cruise,
   emergencyBrake: !!a['emergency-brake'],

@@ -19,6 +19,7 @@ const cli = require('./flags.js');
 const shards = require('./shards.js');
 const nodeio = require('./nodeio.js');
 const city = require('./city.js');
+const carflags = require('./carflags.js');
 const navigatereport = require('./navigatereport.js');
 const network = require('../network.js');
 const sensor = require('../sensor.js');
@@ -123,6 +124,12 @@ const SPEC = [
     help: "beyond the paper: the route-aware driver's route readings are G × the bearing over π, clamped to ±1",
   },
   {
+    name: 'route-ahead',
+    type: 'string',
+    def: sensor.ROUTE_AHEAD_PX.join(','),
+    help: "beyond the paper: how far ahead the route-aware driver's two route readings look, px, NEAR,FAR",
+  },
+  {
     name: 'route-brake',
     type: 'bool',
     help: "beyond the paper: the route-aware driver's car brakes for what its middle rays see (emergencyBrake)",
@@ -154,6 +161,7 @@ function modesOf(a) {
   if (a['route-back-out']) extra.backOut = true;
   if (a['route-lane']) extra.routeLane = true;
   if (a['route-gain'] !== 1) extra.routeGain = a['route-gain'];
+  if (a['route-ahead'] !== sensor.ROUTE_AHEAD_PX.join(',')) extra.routeAheadPx = carflags.routeAhead(a['route-ahead']);
   const shape = a['route-speed'] ? [MODES.route.shape[0] + 1, 10, 2] : MODES.route.shape;
   const route = Object.assign({}, MODES.route, { shape, sensor: Object.assign({}, MODES.route.sensor, fan, extra) });
   return { corridor: MODES.corridor, route };
@@ -206,6 +214,11 @@ function storedBrain(mode, dir, seed, a, prefix) {
   if (prefix !== 'city' && gain !== (m.sensor.routeGain || 1)) {
     const want = `route readings of gain ${m.sensor.routeGain || 1} (--route-gain)`;
     throw new network.BrainError(file, 'meta.sensor.routeGain', `expected ${want}, as the ${mode} driver reads`);
+  }
+  const ahead = (set) => (set.routeAheadPx || sensor.ROUTE_AHEAD_PX).join(',');
+  if (prefix !== 'city' && ahead(s) !== ahead(m.sensor)) {
+    const want = `route readings ${ahead(m.sensor)} px ahead (--route-ahead)`;
+    throw new network.BrainError(file, 'meta.sensor.routeAheadPx', `expected ${want}, as the ${mode} driver reads`);
   }
   if (!!s.emergencyBrake !== !!m.sensor.emergencyBrake) {
     const want = m.sensor.emergencyBrake ? 'a car with emergency braking (--route-brake)' : 'no emergency braking';

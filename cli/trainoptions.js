@@ -204,6 +204,7 @@ const SPEC = [
     help: "beyond the paper, with --route-inputs: on city routes they point at the car's lane, not the street's centre",
   },
   carflags.ROUTE_GAIN,
+  carflags.ROUTE_AHEAD,
   {
     name: 'speed-input',
     type: 'bool',
@@ -361,6 +362,7 @@ function configFrom(a) {
       route,
       routeLane: !!a['route-lane'],
       routeGain: a['route-gain'],
+      routeAheadPx: carflags.routeAhead(a['route-ahead']),
       speed,
       cruise: !!a.cruise,
       emergencyBrake: !!a['emergency-brake'],

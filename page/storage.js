@@ -6,9 +6,10 @@
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('page/storage', [
   'network',
+  'sensor',
   'trainer',
   'page/settings',
-], function (network, trainer, settings) {
+], function (network, sensor, trainer, settings) {
   'use strict';
 
   const KEYS = Object.freeze({
@@ -72,6 +73,9 @@
       if (gain(s) !== gain(sensorSettings))
         return `the brain's route readings have gain ${gain(s)}, the current sensor's ${gain(sensorSettings)} ` +
           '(Ray readings: + route ahead, bends × 4 has gain 4)';
+      const ahead = (set) => (set.routeAheadPx === undefined ? sensor.ROUTE_AHEAD_PX : set.routeAheadPx).join(' and ');
+      if (s.route && ahead(s) !== ahead(sensorSettings))
+        return `the brain's route readings look ${ahead(s)} px ahead, the current sensor's ${ahead(sensorSettings)} px`;
       if (!!s.speed !== !!sensorSettings.speed)
         return s.speed
           ? 'the brain also reads its own speed (speed input), the current sensor does not'

@@ -123,6 +123,17 @@ test('navigate.js --route-init: open streets start from a route-input corridor b
   const why = /route-brain-1\.json: meta\.sensor\.routeGain: expected .*gain 1/;
   await assert.rejects(quietMain(navigateCli.main, flat), why);
   assert.ok(!fs.existsSync(path.join(out, 'flat', 'report.json')), 'refused before measuring');
+  // --route-ahead: the same start trains on with readings of nearer points, stored; re-measured, they must match
+  const near = path.join(out, 'near');
+  const ahead = args.concat(['--route-ahead', '30,120', '--route-init', path.join(out, 'init'), '--out', near]);
+  assert.equal(await quietMain(navigateCli.main, ahead), 0);
+  const n = nodeio.readBrain(path.join(near, 'route-brain-1.json'));
+  assert.deepEqual(n.meta.sensor.routeAheadPx, [30, 120]);
+  assert.match(n.meta.command, / --route-ahead 30,120/);
+  const far = args.concat(['--route-from', near, '--out', path.join(out, 'far')]);
+  const farWhy = /route-brain-1\.json: meta\.sensor\.routeAheadPx: expected route readings 60,180 px ahead/;
+  await assert.rejects(quietMain(navigateCli.main, far), farWhy);
+  assert.ok(!fs.existsSync(path.join(out, 'far', 'report.json')), 'refused before measuring');
 });
 
 test("navigate.js's repeat command names every option off its default, the maps too", () => {

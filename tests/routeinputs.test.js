@@ -162,6 +162,83 @@ test('route gain: G × the bearing over π, clamped to ±1; gain 1 is the old re
   assert.throws(() => network.fromJSON(bad, 'i.json'), /i\.json: sensor\.routeGain: expected a number within 1\.\.8/);
 });
 
+/** routeAt with sensor.routeAheadPx `ahead`. */
+function routeAtAhead(rd, x, y, angleRad, progress, ahead) {
+  const s = sensor.createSensor({ route: true, routeAheadPx: ahead });
+  const net = network.createNetwork([s.inputs, 4, 2]);
+  const ep = simulation.createEpisode(rd, { count: 1, sensor: s, net });
+  simulation.resetEpisode(ep, new Float64Array(net.size));
+  car.placeCar(ep.cars, 0, x, y, angleRad, ep.spec);
+  ep.progress[0] = progress;
+  simulation.stepEpisode(ep);
+  return Array.from(ep.readings.slice(s.routeBase, s.routeBase + 2));
+}
+
+test('route look-ahead: readings of the points NEAR and FAR px on; 60, 180 the old reading; the file keeps it', () => {
+  const rd = cornerRoad();
+  // the car at (0, −330) heading up, progress 230 (route progress 330): at [30, 120] the near point is 360 px
+  // along the road, (0, −360), straight ahead; the far point 450 px along, 50 px into the right-hand leg, (50, −400)
+  const r = routeAtAhead(rd, 0, -330, 0, 230, [30, 120]);
+  close(r[0], 0, 'near point straight ahead');
+  close(r[1], -Math.atan2(50, 70) / Math.PI, 'far point to the right');
+  // at the default the near point, 390 px along, is still straight ahead, the far one 110 px into the leg
+  const d = routeAtAhead(rd, 0, -330, 0, 230, [60, 180]);
+  close(d[1], -Math.atan2(110, 70) / Math.PI, 'the default far point');
+  const plain = routeAt(rd, 5, -250, 0.3, 150);
+  const same = routeAtAhead(rd, 5, -250, 0.3, 150, [60, 180]);
+  assert.ok(same.every((v, k) => Object.is(v, plain[k])), `${same} against ${plain}`);
+  // 20 px off a straight route, heading up it: the near point 30 px on reads atan(20 / 30)
+  const off = routeAtAhead(straightRoad(), 20, -200, 0, 0, [30, 120]);
+  close(off[0], Math.atan2(20, 30) / Math.PI, 'near, off the line');
+  close(off[1], Math.atan2(20, 120) / Math.PI, 'far, off the line');
+  const s = sensor.createSensor({ route: true, routeAheadPx: [30, 120] });
+  assert.deepEqual(sensor.inputNames(s).slice(8), ['route 30', 'route 120']);
+  assert.throws(() => sensor.createSensor({ routeAheadPx: [30, 120] }), /routeAheadPx needs sensor\.route/);
+  assert.throws(() => sensor.createSensor({ route: true, routeAheadPx: [30] }), /routeAheadPx must be 2 whole/);
+  assert.throws(() => sensor.createSensor({ route: true, routeAheadPx: [30.5, 120] }), /routeAheadPx must be 2 whole/);
+  const net = network.createNetwork('10-10-2');
+  const file = network.toJSON(net, new Float64Array(net.size), { sensor: sensor.sensorSettings(s) });
+  assert.deepEqual(file.sensor.routeAheadPx, [30, 120]);
+  assert.equal(sensor.sensorSettings(sensor.createSensor({ route: true })).routeAheadPx, undefined, 'not the default');
+  const back = sensor.settingsOf(network.fromJSON(JSON.parse(JSON.stringify(file)), 'a.json').meta.sensor, 10);
+  assert.deepEqual(sensor.createSensor(back).routeAheadPx, [30, 120]);
+  assert.deepEqual(sensor.settingsOf({ route: true }, 10).routeAheadPx, [60, 180], 'an older route brain: 60, 180');
+  const withSensor = (o) => Object.assign({}, file, { sensor: Object.assign({}, file.sensor, o) });
+  const noRoute = withSensor({ route: false, rayCount: 10 });
+  assert.throws(() => network.fromJSON(noRoute, 'h.json'), /h\.json: sensor\.routeAheadPx: .* it needs "route": true/);
+  // the page, whose route sensor looks 60 and 180 px ahead, says why it cannot drive such a brain
+  const settings = require('../page/settings.js');
+  const storage = require('../page/storage.js');
+  const page = settings.sensorOf(Object.assign({}, settings.DEFAULT_SETTINGS, { sensorKind: 'route' }));
+  const why = storage.incompatibility(network.fromJSON(file, 'a.json'), [10, 10, 2], page);
+  assert.equal(why, "the brain's route readings look 30 and 120 px ahead, the current sensor's 60 and 180 px");
+  const stated = network.fromJSON(withSensor({ routeAheadPx: [60, 180] }), 'a.json');
+  assert.equal(storage.incompatibility(stated, [10, 10, 2], page), '', 'the default, written out, is the default');
+  for (const bad of [[30], [0, 120], [30, 1e4], ['30', 120], 30]) {
+    const want = /i\.json: sensor\.routeAheadPx: expected 2 whole numbers of px within 1\.\.1000/;
+    assert.throws(() => network.fromJSON(withSensor({ routeAheadPx: bad }), 'i.json'), want, JSON.stringify(bad));
+  }
+});
+
+test('route look-ahead in a real race: each route racer reads the points its brain file says', () => {
+  const race = require('../city/race.js');
+  const genome = new Float64Array(network.createNetwork('10-10-2').size);
+  const racers = [
+    { name: 'at 60, 180', genome, route: true, fan: race.fanOf({ route: true }) },
+    { name: 'at 30, 120', genome, route: true, fan: race.fanOf({ route: true, routeAheadPx: [30, 120] }) },
+  ];
+  const r = race.createRace(PLUS_MAP, 3, 1, racers, { countdownSteps: 0, extras: false, open: true });
+  assert.deepEqual(
+    r.ep.carSensors.map((x) => Array.from(x.routeAheadPx)),
+    [
+      [60, 180],
+      [30, 120],
+    ],
+  );
+  const same = race.createRace(PLUS_MAP, 3, 1, racers.slice(0, 1), { countdownSteps: 0, extras: false, open: true });
+  assert.equal(same.ep.carSensors, null, 'racers of one sensor share it');
+});
+
 test('the route sensor: 8 rays + 2 readings into [10-…]; a brain file says so and is checked', () => {
   const s = sensor.createSensor({ route: true });
   assert.deepEqual([s.inputs, s.routeBase], [10, 8]);
@@ -190,6 +267,24 @@ test('route inputs train the same genome with one thread and with two workers', 
   const opts = { seed: 4, populationSize: 12, maxGenerations: 2, shape: [10, 10, 2], sensor: { route: true } };
   const r = await bothWays(roads, opts);
   assert.deepEqual(r.two, r.one);
+  // nearer look-ahead points: the workers read them too, and the cars drive otherwise
+  const nearOpts = Object.assign({}, opts, { sensor: { route: true, routeAheadPx: [30, 120] } });
+  const trainer = require('../trainer.js');
+  const parallel = require('../cli/parallel.js');
+  const fitness = async (o, workers) => {
+    const tr = trainer.createTrainer(roads, Object.assign({}, o, { maxGenerations: 1 }));
+    if (workers === 1) trainer.step(tr);
+    const pool = workers === 1 ? null : parallel.createPool(roads, o, workers);
+    try {
+      if (pool) await pool.step(tr);
+    } finally {
+      if (pool) await pool.close();
+    }
+    return Array.from(tr.fitness);
+  };
+  const nearOne = await fitness(nearOpts, 1);
+  assert.deepEqual(await fitness(nearOpts, 2), nearOne, 'two workers score the cars as one thread');
+  assert.notDeepEqual(nearOne, await fitness(opts, 1), 'and otherwise than at 60, 180 px');
 });
 
 test('train.js --route-inputs writes a [10-10-2] brain evaluate.js drives; a shape too small is refused', () => {
@@ -227,6 +322,18 @@ test('train.js --route-inputs writes a [10-10-2] brain evaluate.js drives; a sha
     '--generations', '1', '--population', '4', '--workers', '1', '--out', gainOut]);
   assert.equal(g.status, 0, g.stderr);
   assert.equal(nodeio.readBrain(gainOut).meta.sensor.routeGain, 4);
+  const ahead = run(['cli/train.js', '--route-ahead', '30,120', '--generations', '1', '--out', out]);
+  assert.equal(ahead.status, 2);
+  assert.match(ahead.stderr, /--route-ahead needs --route-inputs/);
+  const badAhead = run(['cli/train.js', '--route-inputs', '--route-ahead', '30', '--generations', '1', '--out', out]);
+  assert.equal(badAhead.status, 2);
+  assert.match(badAhead.stderr, /--route-ahead: expected 2 whole numbers of px 1\.\.1000 \(NEAR,FAR\), got 30/);
+  assert.equal(fs.readFileSync(out, 'utf8'), 'the old brain', 'nothing written');
+  const aheadOut = path.join(dir, 'ahead.json');
+  const a = run(['cli/train.js', '--route-inputs', '--route-ahead', '30,120', '--tracks', 'oval', '--fresh', '0',
+    '--generations', '1', '--population', '4', '--workers', '1', '--out', aheadOut]);
+  assert.equal(a.status, 0, a.stderr);
+  assert.deepEqual(nodeio.readBrain(aheadOut).meta.sensor.routeAheadPx, [30, 120]);
 });
 
 test('city.js --route-inputs --pool validation: [10-10-2] route brains, measured on validation routes', async () => {

@@ -194,6 +194,7 @@
     'backOut',
   ]);
   const DEFAULT_RAY_LENGTH_PX = 150; // sensor.js DEFAULTS.rayLengthPx (network.js imports no sensor; a test pins it)
+  const DEFAULT_ROUTE_AHEAD_PX = Object.freeze([60, 180]); // sensor.js ROUTE_AHEAD_PX (the same test pins it)
 
   /** The brain's sensor settings, each optional, each checked as sensor.createSensor would. */
   function checkSensor(s, net, fail) {
@@ -249,14 +250,16 @@
     checkNormalisation(s, fail);
   }
 
-  /** sensor.routeAheadPx: as many whole px (1..1000) as there are route readings, and only with them. */
+  /** sensor.routeAheadPx: as many whole px (1..1000) as there are route readings, and other than the default only
+   * with them. */
   function checkRouteAhead(s, fail) {
     const a = s.routeAheadPx;
     if (a === undefined) return;
     const ok = (d) => Number.isInteger(d) && d >= 1 && d <= 1000;
     if (!(Array.isArray(a) && a.length === 2 && a.every(ok)))
       fail('sensor.routeAheadPx', `expected 2 whole numbers of px within 1..1000, nearest first, got ${shown(a)}`);
-    if (!s.route) fail('sensor.routeAheadPx', 'is about the route inputs: it needs "route": true');
+    const isDefault = a[0] === DEFAULT_ROUTE_AHEAD_PX[0] && a[1] === DEFAULT_ROUTE_AHEAD_PX[1];
+    if (!s.route && !isDefault) fail('sensor.routeAheadPx', 'is about the route inputs: it needs "route": true');
   }
 
   /** Eq. 5's mu and sigma are not read from the file: a sensor normalises by half its ray length. A file that gives
@@ -288,6 +291,7 @@
     SHAPES,
     SENSOR_FIELDS,
     DEFAULT_RAY_LENGTH_PX,
+    DEFAULT_ROUTE_AHEAD_PX,
     BrainError,
     createNetwork,
     initGenome,

@@ -26,7 +26,8 @@
     // 'paper': one reading per ray; beyond the paper: 'split', borders and obstacles/vehicles apart,
     // two readings per ray (sensor.js split); 'route', the rays and the bearings of the route ahead
     // (sensor.js route); 'split-route', both; 'route-lane', the route's bearings taken on the car's lane (sensor.js
-    // routeLane); 'route-steep', the route's bearings read 4 × as strong, clamped (sensor.js routeGain)
+    // routeLane); 'route-steep', the route's bearings read 4 × as strong, clamped (sensor.js routeGain); 'route-near',
+    // those of nearer points, 20 and 90 px ahead, as strong (sensor.js routeAheadPx)
     sensorKind: 'paper',
     speedInput: false, // beyond the paper: the car's own speed as one more input, the last (sensor.js speed)
     cruise: false, // beyond the paper: the network's a is a target speed the car holds (sensor.js cruise)
@@ -37,11 +38,22 @@
     dropoutP: trainer.DEFAULTS.dropoutP,
     optimizer: 'ga', // the paper's GA, or a baseline of optimizers.js
   });
-  const SENSOR_KINDS = Object.freeze(['paper', 'split', 'route', 'split-route', 'route-lane', 'route-steep']);
-  const STEEP_ROUTE_GAIN = 4; // 'route-steep': sensor.routeGain
+  const SENSOR_KINDS = Object.freeze([
+    'paper',
+    'split',
+    'route',
+    'split-route',
+    'route-lane',
+    'route-steep',
+    'route-near',
+  ]);
+  const STEEP_ROUTE_GAIN = 4; // 'route-steep' and 'route-near': sensor.routeGain
+  const NEAR_ROUTE_AHEAD_PX = Object.freeze([20, 90]); // 'route-near': sensor.routeAheadPx (docs/navigate.md)
+  const isSteep = (settings) => settings.sensorKind === 'route-steep' || settings.sensorKind === 'route-near';
   const isSplit = (settings) => settings.sensorKind === 'split' || settings.sensorKind === 'split-route';
   const isLane = (settings) => settings.sensorKind === 'route-lane';
-  const isRoute = (settings) => ['route', 'split-route', 'route-lane', 'route-steep'].includes(settings.sensorKind);
+  const ROUTE_KINDS = Object.freeze(['route', 'split-route', 'route-lane', 'route-steep', 'route-near']);
+  const isRoute = (settings) => ROUTE_KINDS.includes(settings.sensorKind);
 
   function shapeOf(settings) {
     const route = isRoute(settings) ? sensor.ROUTE_AHEAD_PX.length : 0;
@@ -57,7 +69,8 @@
       split: isSplit(settings),
       route: isRoute(settings),
       routeLane: isLane(settings),
-      routeGain: settings.sensorKind === 'route-steep' ? STEEP_ROUTE_GAIN : 1,
+      routeGain: isSteep(settings) ? STEEP_ROUTE_GAIN : 1,
+      routeAheadPx: settings.sensorKind === 'route-near' ? NEAR_ROUTE_AHEAD_PX.slice() : sensor.ROUTE_AHEAD_PX.slice(),
       speed: settings.speedInput,
       cruise: settings.cruise,
       emergencyBrake: settings.emergencyBrake,

@@ -307,6 +307,14 @@ pageTest('the page in headless Chromium', async (t, page) => {
     assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [10, 10, 2]);
     assert.equal(await c.eval('app.session.trainer.sensor.routeGain'), 4);
     assert.equal(await c.eval('app.session.trainer.sensor.routeLane'), false);
+    // and nearer points, 20 and 90 px ahead (sensor.js routeAheadPx)
+    await c.eval(
+      "(() => { const f = document.getElementById('settings-form'); f.elements.sensorKind.value = 'route-near'; " +
+        'f.requestSubmit(); })()',
+    );
+    assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [10, 10, 2]);
+    assert.deepEqual(await c.eval('Array.from(app.session.trainer.sensor.routeAheadPx)'), [20, 90]);
+    assert.equal(await c.eval('app.session.trainer.sensor.routeGain'), 4);
     await c.eval("document.getElementById('settings-reset').click()");
     assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [8, 10, 2]);
     assert.equal(await c.eval('app.session.trainer.sensor.routeLane'), false);

@@ -212,6 +212,7 @@ test('every field sensorSettings writes is one a brain file may have, and mu and
     assert.deepEqual(sensor.settingsOf(back.meta.sensor, net.shape[0]).rayLengthPx, sens.rayLengthPx);
   }
   assert.equal(network.DEFAULT_RAY_LENGTH_PX, sensor.DEFAULTS.rayLengthPx);
+  assert.deepEqual(network.DEFAULT_ROUTE_AHEAD_PX, sensor.ROUTE_AHEAD_PX);
 });
 
 test('the written-out [8-10-2] forward pass equals the general loop bit for bit, with and without dropout', () => {

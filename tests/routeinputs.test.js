@@ -206,6 +206,8 @@ test('route look-ahead: readings of the points NEAR and FAR px on; 60, 180 the o
   const withSensor = (o) => Object.assign({}, file, { sensor: Object.assign({}, file.sensor, o) });
   const noRoute = withSensor({ route: false, rayCount: 10 });
   assert.throws(() => network.fromJSON(noRoute, 'h.json'), /h\.json: sensor\.routeAheadPx: .* it needs "route": true/);
+  const plainRays = withSensor({ route: false, rayCount: 10, routeAheadPx: [60, 180] }); // the default, written out
+  assert.deepEqual(network.fromJSON(plainRays, 'p.json').meta.sensor.routeAheadPx, [60, 180]);
   // the page, whose route sensor looks 60 and 180 px ahead, says why it cannot drive such a brain
   const settings = require('../page/settings.js');
   const storage = require('../page/storage.js');

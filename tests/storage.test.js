@@ -195,6 +195,16 @@ test('the page\'s route setting makes a [10-10-2] network with route inputs; a r
   const sb = network.fromJSON(steepFile, 'steep.json');
   assert.equal(storage.incompatibility(sb, [10, 10, 2], settings.sensorOf(steep)), '');
   assert.match(gainWhy(sb, route), /have gain 4, the current sensor's 1/);
+  // nearer route points (sensor.js routeAheadPx), as strong: a brain of other points fits only its page
+  const near = Object.assign({}, settings.DEFAULT_SETTINGS, { sensorKind: 'route-near' });
+  const nearSensor = settings.sensorOf(near);
+  assert.deepEqual([settings.shapeOf(near), nearSensor.routeGain, nearSensor.routeAheadPx], [[10, 10, 2], 4, [20, 90]]);
+  assert.match(gainWhy(sb, near), /look 60 and 180 px ahead, the current sensor's 20 and 90 px/);
+  const nearSet = Object.assign({}, file.sensor, { routeGain: 4, routeAheadPx: [20, 90] });
+  const nearFile = Object.assign({}, file, { sensor: nearSet });
+  const nb = network.fromJSON(nearFile, 'near.json');
+  assert.equal(storage.incompatibility(nb, [10, 10, 2], nearSensor), '');
+  assert.match(gainWhy(nb, steep), /look 20 and 90 px ahead, the current sensor's 60 and 180 px/);
 });
 
 test("the page's speed-input setting makes a [9-10-2] network reading its speed; a speed brain fits only it", () => {

@@ -87,13 +87,20 @@ pageTest('open streets and the real race in the page', async (t, page) => {
     const r = await c.eval('({ open: app.session.race.options.open, solid: app.session.race.ep.world.peerSolid, ' +
       'nIn: app.session.race.ep.net.nIn, grid: app.session.race.grid.length })');
     assert.deepEqual(r, { open: true, solid: 1, nIn: 10, grid: shipped });
-    // each racer senses with the fan in its brain file: the shipped city brains 180°, route-aware ones 90°
+    // each racer senses with the fan and reads the route points in its brain file, and brakes as it says: the shipped
+    // route-aware ones look 20 and 90 px ahead and brake, the city brains neither
     const degrees = '.map((s) => Math.round((s.raySpreadRad * 180) / Math.PI))';
     const fans = await c.eval(`app.session.race.ep.carSensors${degrees}`);
     const want = await c.eval('window.DEMO_BRAINS.concat(window.ROUTE_BRAINS).map((b) => ' +
       'Math.round(((b.sensor.raySpreadRad === undefined ? Math.PI : b.sensor.raySpreadRad) * 180) / Math.PI))');
     assert.deepEqual(fans, want);
-    assert.ok(want.includes(90) && want.includes(180), `both fans race: ${want}`);
+    const points = await c.eval('app.session.race.ep.carSensors.map((s) => Array.from(s.routeAheadPx).join(","))');
+    const wantPoints = await c.eval('window.DEMO_BRAINS.concat(window.ROUTE_BRAINS).map((b) => ' +
+      '(b.sensor.routeAheadPx || [60, 180]).join(","))');
+    assert.deepEqual(points, wantPoints);
+    assert.ok(wantPoints.includes('20,90') && wantPoints.includes('60,180'), `both look-aheads race: ${wantPoints}`);
+    const brakes = await c.eval('app.session.race.ep.carSensors.map((s) => s.emergencyBrake)');
+    assert.deepEqual(brakes, wantPoints.map((p) => p === '20,90'));
     await c.key('3', 'Digit3', 'keyDown'); // 16×
     await c.key('3', 'Digit3', 'keyUp');
     await c.waitFor('app.session.race.state === "done"', 120000);

@@ -26,7 +26,7 @@ const KINDS = {
   },
   route: {
     prefix: 'route-brain',
-    dir: path.join('reports', 'navigate-spread90'), // the rays over 90° (docs/navigate.md)
+    dir: path.join('reports', 'navigate-near'), // route points 20 and 90 px ahead, the best driver (docs/navigate.md)
     out: 'route-brains.js',
     global: 'ROUTE_BRAINS',
     shape: '10-10-2',

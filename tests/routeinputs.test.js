@@ -28,9 +28,9 @@ function cornerRoad() {
 }
 
 /** The two route readings of one car placed at (x, y) heading angleRad, after its route
- * progress was set to `progress` px (the step's sense phase reads it). */
-function routeAt(rd, x, y, angleRad, progress) {
-  const s = sensor.createSensor({ route: true });
+ * progress was set to `progress` px (the step's sense phase reads it); options: more sensor settings. */
+function routeAt(rd, x, y, angleRad, progress, options) {
+  const s = sensor.createSensor(Object.assign({ route: true }, options));
   const net = network.createNetwork([s.inputs, 4, 2]);
   const ep = simulation.createEpisode(rd, { count: 1, sensor: s, net });
   simulation.resetEpisode(ep, new Float64Array(net.size)); // a parked brain: outputs 0
@@ -116,16 +116,7 @@ test('route readings: before a right-angle turn the far reading turns first, han
 });
 
 /** routeAt with sensor.routeGain `gain`. */
-function routeAtGain(rd, x, y, angleRad, progress, gain) {
-  const s = sensor.createSensor({ route: true, routeGain: gain });
-  const net = network.createNetwork([s.inputs, 4, 2]);
-  const ep = simulation.createEpisode(rd, { count: 1, sensor: s, net });
-  simulation.resetEpisode(ep, new Float64Array(net.size));
-  car.placeCar(ep.cars, 0, x, y, angleRad, ep.spec);
-  ep.progress[0] = progress;
-  simulation.stepEpisode(ep);
-  return Array.from(ep.readings.slice(s.routeBase, s.routeBase + 2));
-}
+const routeAtGain = (rd, x, y, angleRad, progress, gain) => routeAt(rd, x, y, angleRad, progress, { routeGain: gain });
 
 test('route gain: G × the bearing over π, clamped to ±1; gain 1 is the old reading; the brain file keeps it', () => {
   const rd = cornerRoad();
@@ -163,16 +154,8 @@ test('route gain: G × the bearing over π, clamped to ±1; gain 1 is the old re
 });
 
 /** routeAt with sensor.routeAheadPx `ahead`. */
-function routeAtAhead(rd, x, y, angleRad, progress, ahead) {
-  const s = sensor.createSensor({ route: true, routeAheadPx: ahead });
-  const net = network.createNetwork([s.inputs, 4, 2]);
-  const ep = simulation.createEpisode(rd, { count: 1, sensor: s, net });
-  simulation.resetEpisode(ep, new Float64Array(net.size));
-  car.placeCar(ep.cars, 0, x, y, angleRad, ep.spec);
-  ep.progress[0] = progress;
-  simulation.stepEpisode(ep);
-  return Array.from(ep.readings.slice(s.routeBase, s.routeBase + 2));
-}
+const routeAtAhead = (rd, x, y, angleRad, progress, ahead) =>
+  routeAt(rd, x, y, angleRad, progress, { routeAheadPx: ahead });
 
 test('route look-ahead: readings of the points NEAR and FAR px on; 60, 180 the old reading; the file keeps it', () => {
   const rd = cornerRoad();

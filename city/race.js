@@ -116,7 +116,8 @@
     if (set.backOut === true) fan.backOut = true; // and backs out when they hold it (sensor.js backOut)
     if (set.routeLane === true) fan.routeLane = true; // route inputs that point at the lane (sensor.js routeLane)
     if (typeof set.routeGain === 'number' && set.routeGain !== 1) fan.routeGain = set.routeGain; // sensor.js routeGain
-    if (Array.isArray(set.routeAheadPx)) fan.routeAheadPx = set.routeAheadPx.slice(); // sensor.js routeAheadPx
+    const ahead = set.routeAheadPx; // sensor.js routeAheadPx: only other points than the default need a sensor
+    if (Array.isArray(ahead) && !sensor.sameAhead(ahead, sensor.ROUTE_AHEAD_PX)) fan.routeAheadPx = ahead.slice();
     return fan;
   }
 

@@ -46,12 +46,12 @@ const RAY_FOCUS = Object.freeze({
     '(1 an even fan; 1.5: the middle two at ±4.9° of 180°; sensor.js rayFocus)',
 });
 
-/** The px list of a --route-ahead value ('30,120'), or a cli.UsageError naming flag. */
-function routeAhead(text, flag) {
+/** The px list of a --route-ahead value ('30,120'), or a cli.UsageError. */
+function routeAhead(text) {
   const parts = String(text).split(',');
   const px = parts.map((t) => (/^\s*\d+\s*$/.test(t) ? Number(t) : NaN));
   const n = sensor.ROUTE_AHEAD_PX.length;
-  const say = `--${flag || 'route-ahead'}: expected ${n} whole numbers of px 1..1000 (NEAR,FAR), got ${text}`;
+  const say = `--route-ahead: expected ${n} whole numbers of px 1..1000 (NEAR,FAR), got ${text}`;
   if (px.length !== n || !px.every((d) => d >= 1 && d <= 1000)) throw new cli.UsageError(say);
   return px;
 }
@@ -64,7 +64,7 @@ function checkNeeds(a) {
     throw new cli.UsageError('--route-lane needs --route-inputs (it says where the route inputs point)');
   if (a['route-gain'] !== 1 && !route)
     throw new cli.UsageError('--route-gain needs --route-inputs (it scales the route readings)');
-  if (a['route-ahead'] !== ROUTE_AHEAD.def && !route)
+  if (!sensor.sameAhead(routeAhead(a['route-ahead']), sensor.ROUTE_AHEAD_PX) && !route)
     throw new cli.UsageError('--route-ahead needs --route-inputs (it says where the route readings look)');
   if (a['back-out'] && !a['emergency-brake'])
     throw new cli.UsageError('--back-out needs --emergency-brake (the car backs out when its brakes hold it)');

@@ -161,7 +161,8 @@ function modesOf(a) {
   if (a['route-back-out']) extra.backOut = true;
   if (a['route-lane']) extra.routeLane = true;
   if (a['route-gain'] !== 1) extra.routeGain = a['route-gain'];
-  if (a['route-ahead'] !== sensor.ROUTE_AHEAD_PX.join(',')) extra.routeAheadPx = carflags.routeAhead(a['route-ahead']);
+  const ahead = carflags.routeAhead(a['route-ahead']);
+  if (!sensor.sameAhead(ahead, sensor.ROUTE_AHEAD_PX)) extra.routeAheadPx = ahead;
   const shape = a['route-speed'] ? [MODES.route.shape[0] + 1, 10, 2] : MODES.route.shape;
   const route = Object.assign({}, MODES.route, { shape, sensor: Object.assign({}, MODES.route.sensor, fan, extra) });
   return { corridor: MODES.corridor, route };

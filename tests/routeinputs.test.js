@@ -159,8 +159,9 @@ const routeAtAhead = (rd, x, y, angleRad, progress, ahead) =>
 
 test('route look-ahead: readings of the points NEAR and FAR px on; 60, 180 the old reading; the file keeps it', () => {
   const rd = cornerRoad();
-  // the car at (0, −330) heading up, progress 230 (route progress 330): at [30, 120] the near point is 360 px
-  // along the road, (0, −360), straight ahead; the far point 450 px along, 50 px into the right-hand leg, (50, −400)
+  // the car at (0, −330) heading up, progress 230 (route progress 330): at [30, 120] the near point is
+  // 360 px along the road, (0, −360), straight ahead; the far point 450 px along, 50 px into the
+  // right-hand leg, (50, −400)
   const r = routeAtAhead(rd, 0, -330, 0, 230, [30, 120]);
   close(r[0], 0, 'near point straight ahead');
   close(r[1], -Math.atan2(50, 70) / Math.PI, 'far point to the right');
@@ -222,6 +223,10 @@ test('route look-ahead in a real race: each route racer reads the points its bra
   );
   const same = race.createRace(PLUS_MAP, 3, 1, racers.slice(0, 1), { countdownSteps: 0, extras: false, open: true });
   assert.equal(same.ep.carSensors, null, 'racers of one sensor share it');
+  const statedFan = race.fanOf({ route: true, routeAheadPx: [60, 180] });
+  const stated = [{ name: 'says 60, 180', genome, route: true, fan: statedFan }];
+  const plain = race.createRace(PLUS_MAP, 3, 1, racers.slice(0, 1).concat(stated), { extras: false, open: true });
+  assert.equal(plain.ep.carSensors, null, 'a file that states the default points reads the shared sensor');
 });
 
 test('the route sensor: 8 rays + 2 readings into [10-…]; a brain file says so and is checked', () => {

@@ -55,6 +55,7 @@
       borderDist: new Float64Array(n), // px from the body to the nearest border, capped at the violation margin
       heldSteps: new Int32Array(n), // backOut: steps in a row its brakes have held it at a stop
       backingSteps: new Int32Array(n), // backOut: steps of backing out still to go
+      turned: new Uint8Array(n), // moveCars' scratch: 1 when the heading turned this step
     };
   }
 
@@ -76,6 +77,25 @@
    * θ·steerRate·(speed / max) (so a standing car cannot turn and reversing steers mirrored);
    * then the car moves speed px along its heading. */
   function moveCar(cars, i, controls, ci, spec) {
+    if (accelerateAndTurn(cars, i, controls, ci, spec) === 1) headingTrig(cars, i);
+    advance(cars, i, spec);
+  }
+
+  /** moveCar for every running car (status 0) of the n, in three loops: speed and heading, then the sin and cos of
+   * the headings that turned, then the moves. The same numbers as moveCar car by car, to the bit; the step runs
+   * this, in a third less time: Math.sin and Math.cos are calls into V8's C library, and a loop of nothing else
+   * keeps the others' values out of their way (2026-12-24). */
+  function moveCars(cars, status, n, controls, spec) {
+    const turned = cars.turned;
+    for (let i = 0; i < n; i++) {
+      if (status[i] === STATUS.RUNNING) turned[i] = accelerateAndTurn(cars, i, controls, i * 2, spec);
+    }
+    for (let i = 0; i < n; i++) if (status[i] === STATUS.RUNNING && turned[i] === 1) headingTrig(cars, i);
+    for (let i = 0; i < n; i++) if (status[i] === STATUS.RUNNING) advance(cars, i, spec);
+  }
+
+  /** moveCar's speed and heading; returns 1 when the heading turned (its sin and cos are then out of date). */
+  function accelerateAndTurn(cars, i, controls, ci, spec) {
     const a = controls[ci];
     const theta = controls[ci + 1]; // read here: doubles passed as arguments are boxed
     let v = cars.speed[i] + a * spec.accelPerStep;
@@ -87,17 +107,24 @@
     else if (v < -spec.frictionPerStep) v += spec.frictionPerStep;
     else v = 0;
     cars.speed[i] = v;
-    if (theta !== 0 && v !== 0) {
-      const ang = cars.angle[i] + theta * spec.steerRadPerStep * (v / max);
-      cars.angle[i] = ang;
-      cars.sin[i] = Math.sin(ang);
-      cars.cos[i] = Math.cos(ang);
-    }
+    if (theta === 0 || v === 0) return 0;
+    cars.angle[i] += theta * spec.steerRadPerStep * (v / max);
+    return 1;
+  }
+
+  function headingTrig(cars, i) {
+    cars.sin[i] = Math.sin(cars.angle[i]);
+    cars.cos[i] = Math.cos(cars.angle[i]);
+  }
+
+  /** moveCar's move: speed px along the heading, and the body's corners (front-left, front-right, back-right,
+   * back-left) from the kept sin / cos. */
+  function advance(cars, i, spec) {
+    const v = cars.speed[i];
     cars.px[i] = cars.x[i];
     cars.py[i] = cars.y[i];
     cars.x[i] -= cars.sin[i] * v;
     cars.y[i] -= cars.cos[i] * v;
-    // Body corners (front-left, front-right, back-right, back-left) from the kept sin / cos.
     const s = cars.sin[i];
     const c = cars.cos[i];
     const hl = spec.lengthPx * 0.5;
@@ -213,8 +240,10 @@
       const vx = segs[p + 2] - ax;
       const vy = segs[p + 3] - ay;
       const len2 = vx * vx + vy * vy;
-      let t = len2 > 0 ? ((x - ax) * vx + (y - ay) * vy) / len2 : 0;
-      t = t < 0 ? 0 : t > 1 ? 1 : t;
+      // the nearest point's place on the segment, clamped to [0, 1]: no division when the clamp decides it (the
+      // same value: n / len2 < 0 for n < 0, ≥ 1 for n ≥ len2), the others as before
+      const n = (x - ax) * vx + (y - ay) * vy;
+      const t = !(len2 > 0) || n <= 0 ? 0 : n >= len2 ? 1 : n / len2;
       const ox = ax + t * vx - x;
       const oy = ay + t * vy - y;
       const d2 = ox * ox + oy * oy;
@@ -226,8 +255,8 @@
         for (let k = 0; k < 8; k += 2) {
           const cx = body[o + k];
           const cy = body[o + k + 1];
-          let u = len2 > 0 ? ((cx - ax) * vx + (cy - ay) * vy) / len2 : 0;
-          u = u < 0 ? 0 : u > 1 ? 1 : u;
+          const nc = (cx - ax) * vx + (cy - ay) * vy;
+          const u = !(len2 > 0) || nc <= 0 ? 0 : nc >= len2 ? 1 : nc / len2;
           const ex = ax + u * vx - cx;
           const ey = ay + u * vy - cy;
           const e2 = ex * ex + ey * ey;
@@ -321,6 +350,7 @@
     createCars,
     placeCar,
     moveCar,
+    moveCars,
     holdSpeed,
     emergencyBrake,
     backOut,

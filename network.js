@@ -63,10 +63,19 @@
    * unit is dropped with probability p and the survivors scaled by 1/(1 − p) (inverted dropout),
    * drawing from the per-car stream rngState[rngIndex]. Allocation-free. */
   function forward(net, genome, g, inputs, i, out, o, hidden, dropoutP, rngState, rngIndex) {
+    forwardSums(net, genome, g, inputs, i, out, o, hidden, dropoutP, rngState, rngIndex);
+    for (let m = 0; m < net.nOut; m++) out[o + m] = Math.tanh(out[o + m]); // Eq. 4
+  }
+
+  /** forward but for Eq. 4's tanh: out[o ..] gets W2·h + b2, for the caller to squash. The step (simulation.js
+   * think) runs this for every car, then tanh over all their outputs in a loop of its own: Math.tanh is a call
+   * into V8's C library that makes the pass keep nothing in registers across it, and left in the pass it took half
+   * of its time (2026-12-24). The same numbers either way, to the bit. */
+  function forwardSums(net, genome, g, inputs, i, out, o, hidden, dropoutP, rngState, rngIndex) {
     const nIn = net.nIn;
     const nH = net.nHidden;
     const nOut = net.nOut;
-    if (nIn === 8 && nH === 10) return forward8x10(genome, g, inputs, i, out, o, hidden, dropoutP, rngState, rngIndex);
+    if (nIn === 8 && nH === 10) return sums8x10(genome, g, inputs, i, out, o, hidden, dropoutP, rngState, rngIndex);
     const b1 = g + net.offsets.b1;
     const w2 = g + net.offsets.w2;
     const b2 = g + net.offsets.b2;
@@ -83,15 +92,15 @@
       let sum = genome[b2 + m];
       const row = w2 + m * nH;
       for (let j = 0; j < nH; j++) sum += genome[row + j] * hidden[j];
-      out[o + m] = Math.tanh(sum); // Eq. 4
+      out[o + m] = sum;
     }
   }
 
-  /** forward for the paper's [8-10-2], written out: the inputs in locals, the input loop unrolled
+  /** forwardSums for the paper's [8-10-2], written out: the inputs in locals, the input loop unrolled
    * and the output sums accumulated as each hidden unit is computed — the same additions in the
    * same order as the general loop, so the same result bit for bit, in about half the time
    * (V8 does not unroll loops whose bounds come from the shape). */
-  function forward8x10(genome, g, inputs, i, out, o, hidden, dropoutP, rngState, rngIndex) {
+  function sums8x10(genome, g, inputs, i, out, o, hidden, dropoutP, rngState, rngIndex) {
     const x0 = inputs[i];
     const x1 = inputs[i + 1];
     const x2 = inputs[i + 2];
@@ -121,8 +130,8 @@
       s0 += genome[g + 90 + j] * h;
       s1 += genome[g + 100 + j] * h;
     }
-    out[o] = Math.tanh(s0); // Eq. 4
-    out[o + 1] = Math.tanh(s1);
+    out[o] = s0;
+    out[o + 1] = s1;
   }
 
   /** A brain file object: the genome, its shape, and whatever metadata the caller adds
@@ -296,6 +305,7 @@
     createNetwork,
     initGenome,
     forward,
+    forwardSums,
     toJSON,
     fromJSON,
   };

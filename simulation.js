@@ -150,13 +150,14 @@
     mv[3] = y;
     const G = rd.gateCount;
     const k = ep.checkpoints[i];
-    const next = (k + 1) % G;
+    const at = k % G; // a step's one integer division, unless the car passes a gate: each costs as much as a gate test
+    const next = at + 1 === G ? 0 : at + 1;
     const g = rd.gates;
     const q = next * 4;
     let passed = utils.edgesCross(mv, 0, 2, g, q, q + 2) ? 1 : 0;
     if (!passed && rd.gateSkip && k + 2 <= rd.totalCheckpoints) {
       // a city car that cut past a gate
-      const q2 = ((k + 2) % G) * 4;
+      const q2 = (next + 1 === G ? 0 : next + 1) * 4;
       if (utils.edgesCross(mv, 0, 2, g, q2, q2 + 2)) passed = 2;
     }
     if (passed) {
@@ -175,8 +176,8 @@
     }
     // Route progress: checkpoints passed plus the projection on the chord to the next gate.
     const kk = ep.checkpoints[i];
-    const last = kk % G;
-    const nx = (kk + 1) % G;
+    const last = passed ? kk % G : at;
+    const nx = passed ? (kk + 1) % G : next;
     const ax = rd.gateX[last];
     const ay = rd.gateY[last];
     const vx = rd.gateX[nx] - ax;
@@ -201,7 +202,8 @@
 
   /** Think: every running car's network (Eq. 2–4) turns its readings into controls, but a car
    * driven by keys (overrideIndex). With sensor.cruise (beyond the paper) the network's a is a
-   * target speed, turned into the acceleration that reaches it (car.holdSpeed). */
+   * target speed, turned into the acceleration that reaches it (car.holdSpeed). Eq. 4's tanh runs in a
+   * second loop over all the cars (network.forwardSums says why): the same controls, to the bit. */
   function think(ep) {
     const n = ep.count;
     const net = ep.net;
@@ -212,15 +214,21 @@
     const outputs = ep.outputs;
     const genomes = ep.genomes;
     const status = ep.status;
+    const keys = ep.overrideIndex;
+    for (let i = 0; i < n; i++) {
+      if (status[i] !== STATUS.RUNNING || i === keys) continue;
+      const g = i * ep.genomeStride;
+      network.forwardSums(net, genomes, g, readings, i * nIn, outputs, i * 2, ep.hidden, ep.dropoutP, ep.rng, i);
+    }
     for (let i = 0; i < n; i++) {
       if (status[i] !== STATUS.RUNNING) continue;
-      if (i === ep.overrideIndex) {
+      if (i === keys) {
         outputs[i * 2] = ep.override[0];
         outputs[i * 2 + 1] = ep.override[1];
         continue;
       }
-      const g = i * ep.genomeStride;
-      network.forward(net, genomes, g, readings, i * nIn, outputs, i * 2, ep.hidden, ep.dropoutP, ep.rng, i);
+      outputs[i * 2] = Math.tanh(outputs[i * 2]); // Eq. 4
+      outputs[i * 2 + 1] = Math.tanh(outputs[i * 2 + 1]);
       if (own === null ? cruise : own[i].cruise) car.holdSpeed(ep.cars, i, outputs, i * 2, ep.spec);
     }
   }
@@ -272,7 +280,7 @@
     else think(ep);
     if (ep.braking) emergencyBrakes(ep);
     // act + move
-    for (let i = 0; i < n; i++) if (status[i] === STATUS.RUNNING) car.moveCar(cars, i, outputs, i * 2, spec);
+    car.moveCars(cars, status, n, outputs, spec);
     for (let i = 0; i < n; i++)
       hits[i] = status[i] === STATUS.RUNNING ? car.collideCar(cars, i, world, spec) : NOT_RUNNING; // collide
     for (let i = 0; i < n; i++) {

@@ -35,25 +35,18 @@ function phasedStep(ep, t) {
   b = process.hrtime.bigint();
   t[0] += Number(b - a);
   a = b;
-  for (let i = 0; i < n; i++)
-    if (st[i] === 0)
-      network.forward(
-        ep.net,
-        ep.genomes,
-        i * ep.genomeStride,
-        ep.readings,
-        i * nr,
-        ep.outputs,
-        i * 2,
-        ep.hidden,
-        ep.dropoutP,
-        ep.rng,
-        i,
-      );
+  for (let i = 0; i < n; i++) {
+    if (st[i] !== 0) continue;
+    const g = i * ep.genomeStride;
+    const out = ep.outputs;
+    network.forwardSums(ep.net, ep.genomes, g, ep.readings, i * nr, out, i * 2, ep.hidden, ep.dropoutP, ep.rng, i);
+  }
+  // Eq. 4 in a loop of its own, as simulation.js think
+  for (let i = 0; i < 2 * n; i++) if (st[i >> 1] === 0) ep.outputs[i] = Math.tanh(ep.outputs[i]);
   b = process.hrtime.bigint();
   t[1] += Number(b - a);
   a = b;
-  for (let i = 0; i < n; i++) if (st[i] === 0) car.moveCar(cars, i, ep.outputs, i * 2, ep.spec);
+  car.moveCars(cars, st, n, ep.outputs, ep.spec);
   b = process.hrtime.bigint();
   t[2] += Number(b - a);
   a = b;

@@ -97,3 +97,37 @@ test('an episode is deterministic, and each car only depends on its own brain an
   const alone = run(genomes.slice(7 * net.size, 8 * net.size), [seeds[7]], 1);
   assert.deepEqual(alone[0], a[7]);
 });
+
+test("the step's controls are network.forward's for every car its network drives, the keys' for theirs", () => {
+  // think squashes the network's sums with tanh in a loop of its own: once, for every car but the keys' car
+  const rd = nodeio.loadTrack('oval');
+  const net = network.createNetwork('8-10-2');
+  const rng = utils.createRng(21);
+  const n = 30;
+  const genomes = new Float64Array(n * net.size);
+  for (let i = 0; i < n; i++) network.initGenome(net, rng, genomes, i * net.size);
+  const ep = simulation.createEpisode(rd, { count: n, net });
+  simulation.resetEpisode(ep, genomes, null);
+  ep.overrideIndex = 4;
+  ep.override[0] = 0.5;
+  ep.override[1] = -0.25;
+  const out = new Float64Array(2);
+  const hidden = new Float64Array(net.nHidden);
+  let checked = 0;
+  for (let step = 0; step < 40; step++) {
+    const running = ep.status.map((s) => (s === simulation.STATUS.RUNNING ? 1 : 0));
+    simulation.stepEpisode(ep);
+    for (let i = 0; i < n; i++) {
+      if (!running[i]) continue;
+      if (i === 4) {
+        assert.deepEqual([ep.outputs[8], ep.outputs[9]], [0.5, -0.25]);
+        continue;
+      }
+      network.forward(net, genomes, i * net.size, ep.readings, i * net.nIn, out, 0, hidden, 0, null, 0);
+      assert.equal(ep.outputs[2 * i], out[0]);
+      assert.equal(ep.outputs[2 * i + 1], out[1]);
+      checked++;
+    }
+  }
+  assert.ok(checked > 300, `${checked} car-steps checked`);
+});

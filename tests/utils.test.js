@@ -82,6 +82,25 @@ test('edgesCross agrees with segmentHit', () => {
   }
 });
 
+test('edgesCross, which skips the division when the signs decide, agrees with segmentHit at the ends too', () => {
+  // ends on a small whole-number grid touch, cross at an end and lie on each other's lines, so t and u are often
+  // exactly 0 or 1; then the same a hair off, and far from the origin, where rounding is coarse
+  const r = u.createRng(11);
+  const p = new Float64Array(8);
+  const shifts = [0, 1e-12, -1e-12, 1e-9, 1e5, -3e6];
+  let crossings = 0;
+  let atEnds = 0;
+  for (let k = 0; k < 60000; k++) {
+    const shift = shifts[k % shifts.length];
+    for (let j = 0; j < 8; j++) p[j] = Math.floor(r() * 5) + (k % 7 === 0 ? shift * r() : shift);
+    const hit = u.segmentHit(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]);
+    assert.equal(u.edgesCross(p, 0, 2, p, 4, 6), hit >= 0, `segments ${Array.from(p).join(', ')}`);
+    if (hit >= 0) crossings++;
+    if (hit === 0 || hit === 1) atEnds++;
+  }
+  assert.ok(crossings > 5000 && atEnds > 1000, `${crossings} crossings, ${atEnds} of them at an end`);
+});
+
 test('polysIntersect finds overlapping squares and not separate ones', () => {
   const a = [0, 0, 10, 0, 10, 10, 0, 10];
   const b = [5, 5, 15, 5, 15, 15, 5, 15];

@@ -188,18 +188,18 @@
         const ry = dir[2 * r + 1];
         const den = rx * sy - ry * sx;
         const un = qx * ry - qy * rx;
-        // Out without a division when t < 0, u < 0 or u > 1 for certain (the signs are exact, and
-        // u > 1 is judged past a margin wider than rounding); the rest get the exact test.
+        // Out without a division when t < 0, u < 0, u > 1 or t past the ray's nearest hit so far: the signs are
+        // exact; u = un / den > 1 exactly when |un| > |den| (UNDER_ONE); t past b is judged past a margin wider
+        // than the rounding of den × b. What is left gets t, the one division, and is a hit.
+        const b = best[r];
         if (den > 0) {
-          if (tn < 0 || un < 0 || un > den * PAST_ONE) continue;
+          if (tn < 0 || un < 0 || un > den || tn > den * b * PAST_ONE) continue;
         } else if (den < 0) {
-          if (tn > 0 || un > 0 || un < den * PAST_ONE) continue;
+          if (tn > 0 || un > 0 || un < den || tn < den * b * PAST_ONE) continue;
         } else continue;
         const t = tn / den;
-        const u = un / den;
-        const b = best[r];
         const bc = bestC[r];
-        if (t >= 0 && u >= 0 && u <= 1 && (t < b || (t === b && bc >= 0 && cand[c] < cand[bc]))) {
+        if (t < b || (t === b && bc >= 0 && cand[c] < cand[bc])) {
           best[r] = t; // a tie between segments goes to the lowest index, whatever the broad phase's order
           bestC[r] = c;
         }
@@ -241,8 +241,12 @@
     }
   }
 
-  // u = un / den > 1 for certain when |un| > |den| × PAST_ONE: the product's rounding cannot hide it.
+  // t = tn / den > b for certain when |tn| > |den × b| × PAST_ONE: the product's rounding cannot hide it.
   const PAST_ONE = 1 + Math.pow(2, -50);
+  // UNDER_ONE, why |un| ≤ |den| is u ≤ 1 (utils.edgesCross too): for doubles 0 < d < n, n / d rounds to more than
+  // 1 (n is at least d + ulp(d), so n / d is past 1 + 2^-53, the half-way point to the next double above 1), and
+  // n ≤ d gives at most 1. So |un| ≤ |den| is u ≤ 1, exactly, with no division, and tn, un of the signs above give
+  // t, u ≥ 0 (but a quotient below 2^-1075, which rounds to 0 and would count: not from coordinates in px).
 
   /** The segments in the grid's cells under car i's fan's bounding box, into world.candidates
    * (a car with more segments within reach than its near list holds). Returns how many. */

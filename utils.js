@@ -112,18 +112,11 @@
     const qy = cy - ay;
     const tn = qx * sy - qy * sx;
     const un = qx * ry - qy * rx;
-    // Out without a division when t or u is outside [0, 1] for certain (raycast.js does the same: the signs are
-    // exact, and a quotient past 1 is judged past a margin wider than the product's rounding); the rest exactly.
-    if (den > 0) {
-      if (tn < 0 || un < 0 || tn > den * PAST_ONE || un > den * PAST_ONE) return false;
-    } else if (tn > 0 || un > 0 || tn < den * PAST_ONE || un < den * PAST_ONE) return false;
-    const t = tn / den;
-    const u = un / den;
-    return t >= 0 && t <= 1 && u >= 0 && u <= 1;
+    // t = tn / den and u = un / den in [0, 1], without the divisions: the signs are exact, and for doubles
+    // 0 < d < n the quotient n / d rounds to more than 1, n ≤ d to at most 1 (raycast.js UNDER_ONE)
+    if (den > 0) return tn >= 0 && un >= 0 && tn <= den && un <= den;
+    return tn <= 0 && un <= 0 && tn >= den && un >= den;
   }
-
-  // n / den > 1 for certain when |n| > |den| × PAST_ONE: the product's rounding cannot hide it (raycast.js).
-  const PAST_ONE = 1 + Math.pow(2, -50);
 
   /** Do the closed polygons a and b (flat [x0, y0, x1, y1, ...] from offsets ao and bo, with
    * aLen and bLen numbers) have crossing edges? Like the classic course's polysIntersect:

@@ -132,3 +132,29 @@ for (const track of ['kamppi', 'hairpins', 'highway']) {
     assert.ok(hits > 1000, `only ${hits} rays hit something: the test would not see a wrong one`);
   });
 }
+
+test('rays through a segment end, and through the corner two segments share: every reading as every ray has it', () => {
+  // the narrow phase decides u ≤ 1 with no division (|un| ≤ |den|), and skips t past the ray's nearest hit so far
+  // by a margin: a ray along the heading straight through a corner of the map meets one segment at u = 1 and the
+  // next at u = 0, at the same t but for rounding, and must keep what the division of each gives
+  const rd = nodeio.loadTrack('kamppi');
+  const m = rd.segs.length / 4;
+  let hits = 0;
+  for (const fan of [{ rayCount: 1 }, { rayCount: 7, raySpreadRad: (2 * Math.PI) / 3 }]) {
+    const s = sensor.createSensor(fan);
+    const net = network.createNetwork([s.inputs, 10, 2]);
+    const ep = simulation.createEpisode(rd, { count: N, sensor: s, net });
+    const rng = utils.createRng(12);
+    for (let round = 0; round < 40; round++) {
+      for (let i = 0; i < N; i++) {
+        const k = (Math.floor(rng() * m) * 4) + (rng() < 0.5 ? 0 : 2); // a segment's start or end
+        const hair = [0, 0, 0, 1e-13, -1e-13, 1e-10][Math.floor(rng() * 6)];
+        const angle = [0, Math.PI][round % 2]; // heading up or down the screen: the middle ray's x is the car's
+        const along = Math.round(5 + rng() * 140) * (angle === 0 ? 1 : -1);
+        car.placeCar(ep.cars, i, rd.segs[k] + hair, rd.segs[k + 1] + along, angle, ep.spec);
+      }
+      hits += compare(s, ep, `${s.rayCount} rays, round ${round}`);
+    }
+  }
+  assert.ok(hits > 1500, `only ${hits} rays hit something`);
+});

@@ -83,8 +83,8 @@
 
   /** moveCar for every running car (status 0) of the n, in three loops: speed and heading, then the sin and cos of
    * the headings that turned, then the moves. The same numbers as moveCar car by car, to the bit; the step runs
-   * this, in a third less time: Math.sin and Math.cos are calls into V8's C library, and a loop of nothing else
-   * keeps the others' values out of their way (2026-12-24). */
+   * this, in half the time (8.5 against 18.6 ns a car, docs/speed.md): Math.sin and Math.cos are calls into V8's C
+   * library, which keep nothing in registers across them, and in a loop of their own there is nothing to keep. */
   function moveCars(cars, status, n, controls, spec) {
     const turned = cars.turned;
     for (let i = 0; i < n; i++) {

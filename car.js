@@ -28,6 +28,10 @@
     brakeGapPx: 5, // px: where emergency braking (beyond the paper, opt-in) stops the car short of what is ahead
     backOutAfterSteps: 20, // steps held at a stop by the brakes, its driver asking to go on, before it backs out
     backOutSteps: 40, // steps it then backs out for (beyond the paper, opt-in: backOut)
+    // beyond the paper, opt-in (sensor brakeMemory): the blocks a car's rays saw in its way, kept for the brakes
+    memoryPoints: 16, // the last this many points a ray hit on a block in the car's way, per car
+    memorySteps: 600, // steps a point is kept (a block does not move: the bound is for the ring)
+    memoryMarginPx: 1, // px beside the body within which a point is in the way (4 stopped the cars behind blocks)
   });
 
   const HIT = Object.freeze({ NONE: 0, BORDER: 1, OBSTACLE: 2, TRAFFIC: 3, ADVERSARY: 4, RACER: 5 });

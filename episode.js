@@ -106,6 +106,8 @@
       carExtents: fans && fans.map((f) => rayExtents(f, spec)),
       // does any car brake by itself (simulation.emergencyBrakes)?
       braking: sens.emergencyBrake || (fans !== null && fans.some((f) => f.emergencyBrake)),
+      // sensor brakeMemory: each car's last spec.memoryPoints points a ray hit on a block in its way, and when
+      ...brakeMemoryFields(count, sens, fans, spec),
       hazards: rd.obstacles.length + tr.count + adv.per > 0 || !!opts.solidCars,
       outputs: new Float64Array(count * 2),
       hidden: new Float64Array(net.nHidden),
@@ -126,6 +128,15 @@
     };
     ep.world = createWorld(rd, tr, adv, ep.status, opts, sens, spec);
     return ep;
+  }
+
+  /** The brakes' memory (simulation.js rememberBlocks): empty unless a car's sensor has brakeMemory. */
+  function brakeMemoryFields(count, sens, fans, spec) {
+    const on = sens.brakeMemory || (fans !== null && fans.some((f) => f.brakeMemory));
+    const k = on ? count * spec.memoryPoints : 0;
+    const memoryAt = new Float64Array(k).fill(-Infinity); // the step each point was seen: none yet
+    const scratch = { memoryAhead: new Float64Array(2), memoryHit: new Float64Array(4) }; // rememberBlocks, inTheWay
+    return Object.assign({ memoryX: new Float64Array(k), memoryY: new Float64Array(k), memoryAt }, scratch);
   }
 
   /** What the sensor and the collision test read besides the car: the road, the traffic and the

@@ -201,6 +201,7 @@
     'cruise',
     'emergencyBrake',
     'backOut',
+    'brakeMemory',
   ]);
   const DEFAULT_RAY_LENGTH_PX = 150; // sensor.js DEFAULTS.rayLengthPx (network.js imports no sensor; a test pins it)
   const DEFAULT_ROUTE_AHEAD_PX = Object.freeze([60, 180]); // sensor.js ROUTE_AHEAD_PX (the same test pins it)
@@ -237,6 +238,10 @@
       fail('sensor.backOut', `expected true or false, got ${shown(s.backOut)}`);
     if (s.backOut && !s.emergencyBrake)
       fail('sensor.backOut', 'backs out when the brakes hold the car: it needs "emergencyBrake": true');
+    if (s.brakeMemory !== undefined && typeof s.brakeMemory !== 'boolean')
+      fail('sensor.brakeMemory', `expected true or false, got ${shown(s.brakeMemory)}`);
+    if (s.brakeMemory && !s.emergencyBrake)
+      fail('sensor.brakeMemory', 'what the car remembers is for its brakes: it needs "emergencyBrake": true');
     if (s.occlude !== undefined && typeof s.occlude !== 'boolean')
       fail('sensor.occlude', `expected true or false, got ${shown(s.occlude)}`);
     if (s.occlude && !s.split) fail('sensor.occlude', 'is about split rays\' object readings: it needs "split": true');

@@ -55,7 +55,25 @@
     // block for 20 steps, its driver asking to go on, backs out straight for 40 steps, then its driver has it
     // again (car.js backOut; docs/navigate.md, "Backing out")
     backOut: false,
+    // beyond the paper (opt-in), with emergencyBrake: the brakes also stop the car short of the points its rays hit on
+    // a block in its way over the last 600 steps, where it is now (simulation.js rememberBlocks): a block's corner
+    // that slips between the middle rays as the car nears it still stops the car (docs/navigate.md, "Brakes that
+    // remember")
+    brakeMemory: false,
   });
+
+  /** Refuses brake settings (beyond the paper) that are not true or false, or that need emergencyBrake without it. */
+  function checkBrakes(o) {
+    if (typeof o.emergencyBrake !== 'boolean')
+      throw new Error(`sensor.emergencyBrake must be true or false, got ${o.emergencyBrake}`);
+    if (typeof o.backOut !== 'boolean') throw new Error(`sensor.backOut must be true or false, got ${o.backOut}`);
+    if (o.backOut && !o.emergencyBrake)
+      throw new Error('sensor.backOut needs sensor.emergencyBrake (it backs out when the brakes hold the car)');
+    if (typeof o.brakeMemory !== 'boolean')
+      throw new Error(`sensor.brakeMemory must be true or false, got ${o.brakeMemory}`);
+    if (o.brakeMemory && !o.emergencyBrake)
+      throw new Error('sensor.brakeMemory needs sensor.emergencyBrake (what it remembers is for the brakes)');
+  }
 
   /** Refuses a route look-ahead that is not as many whole px (1..1000) as the network has route inputs, or that is
    * not the default without the route inputs. */
@@ -98,11 +116,7 @@
     checkRouteAhead(o);
     if (typeof o.speed !== 'boolean') throw new Error(`sensor.speed must be true or false, got ${o.speed}`);
     if (typeof o.cruise !== 'boolean') throw new Error(`sensor.cruise must be true or false, got ${o.cruise}`);
-    if (typeof o.emergencyBrake !== 'boolean')
-      throw new Error(`sensor.emergencyBrake must be true or false, got ${o.emergencyBrake}`);
-    if (typeof o.backOut !== 'boolean') throw new Error(`sensor.backOut must be true or false, got ${o.backOut}`);
-    if (o.backOut && !o.emergencyBrake)
-      throw new Error('sensor.backOut needs sensor.emergencyBrake (it backs out when the brakes hold the car)');
+    checkBrakes(o);
     if (typeof o.occlude !== 'boolean') throw new Error(`sensor.occlude must be true or false, got ${o.occlude}`);
     if (o.occlude && !o.split) throw new Error('sensor.occlude needs sensor.split (it is about the object readings)');
     const n = o.rayCount;
@@ -130,6 +144,7 @@
       cruise: o.cruise,
       emergencyBrake: o.emergencyBrake,
       backOut: o.backOut,
+      brakeMemory: o.brakeMemory,
       midRays: [(n - 1) >> 1, n >> 1], // the two middle rays (one, for an odd fan), which emergencyBrake reads
       routeBase: rayInputs, // where a car's route readings start among its inputs
       speedBase: afterRoute, // where its speed reading is
@@ -201,6 +216,7 @@
     if (s.cruise) out.cruise = true;
     if (s.emergencyBrake) out.emergencyBrake = true;
     if (s.backOut) out.backOut = true;
+    if (s.brakeMemory) out.brakeMemory = true;
     return out;
   }
 
@@ -237,6 +253,7 @@
     const cruise = meta.cruise === true;
     const emergencyBrake = meta.emergencyBrake === true;
     const backOut = meta.backOut === true;
+    const brakeMemory = meta.brakeMemory === true;
     const { rayCount, rayLengthPx, raySpreadRad, rayFocus } = meta;
     return {
       rayCount,
@@ -253,6 +270,7 @@
       cruise,
       emergencyBrake,
       backOut,
+      brakeMemory,
     };
   }
 

@@ -135,6 +135,11 @@ const SPEC = [
     help: "beyond the paper: the route-aware driver's car brakes for what its middle rays see (emergencyBrake)",
   },
   {
+    name: 'route-brake-memory',
+    type: 'bool',
+    help: "beyond the paper, with --route-brake: the route-aware driver's brakes remember the blocks its rays saw",
+  },
+  {
     name: 'route-back-out',
     type: 'bool',
     help: "beyond the paper, with --route-brake: the route-aware driver's car backs out when its brakes hold it",
@@ -159,6 +164,7 @@ function modesOf(a) {
   const extra = a['route-speed'] ? { speed: true } : {};
   if (a['route-brake']) extra.emergencyBrake = true;
   if (a['route-back-out']) extra.backOut = true;
+  if (a['route-brake-memory']) extra.brakeMemory = true;
   if (a['route-lane']) extra.routeLane = true;
   if (a['route-gain'] !== 1) extra.routeGain = a['route-gain'];
   const ahead = carflags.routeAhead(a['route-ahead']);
@@ -229,6 +235,10 @@ function storedBrain(mode, dir, seed, a, prefix) {
     const want = m.sensor.backOut ? 'a car that backs out (--route-back-out)' : 'a car that does not back out';
     throw new network.BrainError(file, 'meta.sensor.backOut', `expected ${want}, as the ${mode} driver has`);
   }
+  if (prefix !== 'city' && !!s.brakeMemory !== !!m.sensor.brakeMemory) {
+    const want = m.sensor.brakeMemory ? 'brakes that remember (--route-brake-memory)' : 'brakes that do not remember';
+    throw new network.BrainError(file, 'meta.sensor.brakeMemory', `expected ${want}, as the ${mode} driver has`);
+  }
   return b.genome;
 }
 
@@ -270,12 +280,14 @@ async function main(argv) {
     process.stdout.write(cli.help('navigate.js — reaching a destination on open streets, measured', usage, SPEC));
     return 0;
   }
-  nodeio.checkWritable(path.join(a.out, 'report.json'));
   if (a['route-back-out'] && !a['route-brake'])
     throw new cli.UsageError('--route-back-out needs --route-brake (the car backs out when its brakes hold it)');
+  if (a['route-brake-memory'] && !a['route-brake'])
+    throw new cli.UsageError('--route-brake-memory needs --route-brake (what the car remembers is for its brakes)');
   if (a['route-speed'] && a.races) {
     throw new cli.UsageError('--route-speed: a real race feeds no speed reading (city/race.js); give --races 0');
   }
+  nodeio.checkWritable(path.join(a.out, 'report.json')); // after the usage checks: a refused command makes no folder
   for (const mode of Object.keys(MODES)) {
     if (a[FROM[mode]]) for (let s = 1; s <= a.seeds; s++) storedBrain(mode, a[FROM[mode]], s, a); // before training
   }

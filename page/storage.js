@@ -93,6 +93,11 @@
           ? 'the brain was trained in a car that backs out when its brakes hold it (Held by the brakes: backs out), ' +
             'the current settings stay'
           : 'the brain was trained in a car that stays where its brakes hold it, the current settings back out';
+      if (!!s.brakeMemory !== !!sensorSettings.brakeMemory)
+        return s.brakeMemory
+          ? 'the brain was trained in a car whose brakes remember the blocks its rays saw (npm run navigate -- ' +
+            '--route-brake-memory), which the page does not offer'
+          : "the brain was trained in a car whose brakes forget, the current settings' remember";
       if (s.raySpreadRad !== undefined && Math.abs(s.raySpreadRad - sensorSettings.raySpreadRad) > 1e-9) {
         const deg = (r) => Math.round((r * 180) / Math.PI);
         const now = deg(sensorSettings.raySpreadRad);

@@ -35,6 +35,11 @@ const BACK_OUT = Object.freeze({
   type: 'bool',
   help: 'beyond the paper, with --emergency-brake: a car its brakes hold at a stop backs out (sensor.js backOut)',
 });
+const BRAKE_MEMORY = Object.freeze({
+  name: 'brake-memory',
+  type: 'bool',
+  help: 'beyond the paper, with --emergency-brake: the brakes remember the blocks the rays saw (sensor.js brakeMemory)',
+});
 const RAY_FOCUS = Object.freeze({
   name: 'ray-focus',
   type: 'number',
@@ -57,7 +62,7 @@ function routeAhead(text) {
 }
 
 /** Refuses (a cli.UsageError) a flag that needs another one not given: --route-lane, --route-gain and
- * --route-ahead need --route-inputs, --back-out needs --emergency-brake. */
+ * --route-ahead need --route-inputs, --back-out and --brake-memory need --emergency-brake. */
 function checkNeeds(a) {
   const route = !!a['route-inputs'];
   if (a['route-lane'] && !route)
@@ -68,6 +73,18 @@ function checkNeeds(a) {
     throw new cli.UsageError('--route-ahead needs --route-inputs (it says where the route readings look)');
   if (a['back-out'] && !a['emergency-brake'])
     throw new cli.UsageError('--back-out needs --emergency-brake (the car backs out when its brakes hold it)');
+  if (a['brake-memory'] && !a['emergency-brake'])
+    throw new cli.UsageError('--brake-memory needs --emergency-brake (what the car remembers is for its brakes)');
 }
 
-module.exports = { ROUTE_GAIN, ROUTE_AHEAD, CRUISE, EMERGENCY_BRAKE, BACK_OUT, RAY_FOCUS, routeAhead, checkNeeds };
+module.exports = {
+  ROUTE_GAIN,
+  ROUTE_AHEAD,
+  CRUISE,
+  EMERGENCY_BRAKE,
+  BACK_OUT,
+  BRAKE_MEMORY,
+  RAY_FOCUS,
+  routeAhead,
+  checkNeeds,
+};

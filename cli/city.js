@@ -126,11 +126,14 @@ async function main(argv) {
   return 0;
 }
 
-/** The reference controllers drive the paper's car, or with --emergency-brake (and --back-out) the same car as the
- * brains: the brakes are the car's, so the floor shows what they do alone. */
+/** The reference controllers drive the paper's car, or with --emergency-brake (and --back-out, --brake-memory) the
+ * same car as the brains: the brakes are the car's, so the floor shows what they do alone. */
 function referenceOptions(a) {
   if (!a['emergency-brake']) return { seed: 1, sensor: undefined };
-  return { seed: 1, sensor: a['back-out'] ? { emergencyBrake: true, backOut: true } : { emergencyBrake: true } };
+  const sensor = { emergencyBrake: true };
+  if (a['back-out']) sensor.backOut = true;
+  if (a['brake-memory']) sensor.brakeMemory = true;
+  return { seed: 1, sensor };
 }
 
 /** The seeds' city brains as racers, each with its fan and throttle reading (city/race.js fanOf): a

@@ -77,6 +77,7 @@ const SPEC = [
   carflags.CRUISE,
   carflags.EMERGENCY_BRAKE,
   carflags.BACK_OUT,
+  carflags.BRAKE_MEMORY,
   {
     name: 'rays',
     type: 'int',
@@ -263,6 +264,7 @@ const sensorOf = (a) => ({
   cruise: !!a.cruise,
   emergencyBrake: !!a['emergency-brake'],
   backOut: !!a['back-out'],
+  brakeMemory: !!a['brake-memory'],
 });
 const brainShape = (a) => [sensor.createSensor(sensorOf(a)).inputs, a.hidden, 2];
 const sensorMeta = (a) => sensor.sensorSettings(sensor.createSensor(sensorOf(a)));

@@ -213,6 +213,7 @@ const SPEC = [
   carflags.CRUISE,
   carflags.EMERGENCY_BRAKE,
   carflags.BACK_OUT,
+  carflags.BRAKE_MEMORY,
   { name: 'ray-length', type: 'number', def: sensor.DEFAULTS.rayLengthPx, min: 1, help: 'ray length, px' },
   { name: 'ray-spread', type: 'number', def: 180, min: 0, max: 360, help: 'angle between the outermost rays, degrees' },
   carflags.RAY_FOCUS,
@@ -367,6 +368,7 @@ function configFrom(a) {
       cruise: !!a.cruise,
       emergencyBrake: !!a['emergency-brake'],
       backOut: !!a['back-out'],
+      brakeMemory: !!a['brake-memory'],
     },
   };
 }

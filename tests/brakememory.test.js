@@ -16,7 +16,7 @@ const simulation = require('../simulation.js');
 const storage = require('../page/storage.js');
 const settings = require('../page/settings.js');
 const cli = require('../cli/flags.js');
-const { straightRoad, constantBrain, runCli } = require('./helpers.js');
+const { straightRoad, constantBrain, runCli, trainWith } = require('./helpers.js');
 
 /** A 30 px wide block 600 px up the 1-lane road, its centre offsetPx right of the car's line; the car's body is
  * 30 px wide, so a block at 28 juts 2 px into its way, one at 30 touches its side, one at 36 is clear of it. */
@@ -108,4 +108,20 @@ test("npm run navigate -- --route-brake-memory: the route-aware driver's brakes 
   assert.equal(r.status, 2);
   assert.match(r.stderr, /--route-brake-memory needs --route-brake/);
   assert.equal(fs.existsSync(dir), false, 'nothing written');
+});
+
+test('train.js and npm run city take --brake-memory; without --emergency-brake it is refused, nothing written', () => {
+  const { out, brain: b } = trainWith('--emergency-brake', '--brake-memory');
+  assert.deepEqual([b.net.shape, b.meta.sensor.emergencyBrake, b.meta.sensor.brakeMemory], [[8, 10, 2], true, true]);
+  fs.rmSync(out);
+  const r = runCli(['cli/train.js', '--brake-memory', '--generations', '1', '--out', out]);
+  assert.equal(r.status, 2);
+  assert.match(r.stderr, /--brake-memory needs --emergency-brake/);
+  assert.equal(fs.existsSync(out), false, 'nothing written');
+  const city = require('../cli/city.js');
+  const options = require('../cli/cityoptions.js');
+  const on = cli.parse(city.SPEC, ['--emergency-brake', '--brake-memory']);
+  assert.equal(options.sensorOf(on).brakeMemory, true);
+  assert.deepEqual(city.referenceOptions(on).sensor, { emergencyBrake: true, brakeMemory: true }, 'the floor too');
+  assert.throws(() => options.checkOptions(cli.parse(city.SPEC, ['--brake-memory'])), /--brake-memory needs/);
 });

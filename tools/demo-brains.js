@@ -26,7 +26,7 @@ const KINDS = {
   },
   route: {
     prefix: 'route-brain',
-    dir: path.join('reports', 'navigate-near'), // route points 20 and 90 px ahead, the best driver (docs/navigate.md)
+    dir: path.join('reports', 'navigate-traffic6'), // 20, 90 px route points, 6 training cars: the best (navigate.md)
     out: 'route-brains.js',
     global: 'ROUTE_BRAINS',
     shape: '10-10-2',

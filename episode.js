@@ -104,7 +104,7 @@
       rayExtent: rayExtents(sens, spec),
       carSensors: fans, // null: every car reads ep.sensor (sense.sensorOf)
       carExtents: fans && fans.map((f) => rayExtents(f, spec)),
-      // does any car brake by itself (simulation.emergencyBrakes)?
+      // does any car brake by itself (brakes.emergencyBrakes)?
       braking: sens.emergencyBrake || (fans !== null && fans.some((f) => f.emergencyBrake)),
       // sensor brakeMemory: each car's last spec.memoryPoints points a ray hit on a block in its way, and when
       ...brakeMemoryFields(count, sens, fans, spec),
@@ -130,12 +130,14 @@
     return ep;
   }
 
-  /** The brakes' memory (simulation.js rememberBlocks): empty unless a car's sensor has brakeMemory. */
+  /** The brakes' memory (brakes.js rememberBlocks): empty unless a car's sensor has brakeMemory. */
   function brakeMemoryFields(count, sens, fans, spec) {
     const on = sens.brakeMemory || (fans !== null && fans.some((f) => f.brakeMemory));
     const k = on ? count * spec.memoryPoints : 0;
     const memoryAt = new Float64Array(k).fill(-Infinity); // the step each point was seen: none yet
-    const scratch = { memoryAhead: new Float64Array(2), memoryHit: new Float64Array(4) }; // rememberBlocks, inTheWay
+    // rememberBlocks and inTheWay's scratch
+    const kept = new Float64Array(on ? spec.memoryPoints : 0); // each kept point's distance ahead, this car
+    const scratch = { memoryAhead: new Float64Array(2), memoryHit: new Float64Array(4), memoryKept: kept };
     return Object.assign({ memoryX: new Float64Array(k), memoryY: new Float64Array(k), memoryAt }, scratch);
   }
 

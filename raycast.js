@@ -243,10 +243,11 @@
 
   // t = tn / den > b for certain when |tn| > |den × b| × PAST_ONE: the product's rounding cannot hide it.
   const PAST_ONE = 1 + Math.pow(2, -50);
-  // UNDER_ONE, why |un| ≤ |den| is u ≤ 1 (utils.edgesCross too): for doubles 0 < d < n, n / d rounds to more than
-  // 1 (n is at least d + ulp(d), so n / d is past 1 + 2^-53, the half-way point to the next double above 1), and
-  // n ≤ d gives at most 1. So |un| ≤ |den| is u ≤ 1, exactly, with no division, and tn, un of the signs above give
-  // t, u ≥ 0 (but a quotient below 2^-1075, which rounds to 0 and would count: not from coordinates in px).
+  // UNDER_ONE, why |un| ≤ |den| is u ≤ 1 (utils.edgesCross too): for doubles 0 < d < n, n / d rounds to more
+  // than 1 (n is at least d + ulp(d), so n / d is past 1 + 2^-53, the half-way point to the next double above
+  // 1), and n ≤ d gives at most 1. So |un| ≤ |den| is u ≤ 1, exactly, with no division, and tn, un of the
+  // signs above give t, u ≥ 0 (but a quotient below 2^-1075, which rounds to 0 and would count: not from
+  // coordinates in px).
 
   /** The segments in the grid's cells under car i's fan's bounding box, into world.candidates
    * (a car with more segments within reach than its near list holds). Returns how many. */

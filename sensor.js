@@ -56,7 +56,7 @@
     // again (car.js backOut; docs/navigate.md, "Backing out")
     backOut: false,
     // beyond the paper (opt-in), with emergencyBrake: the brakes also stop the car short of the points its rays hit on
-    // a block in its way over the last 600 steps, where it is now (simulation.js rememberBlocks): a block's corner
+    // a block in its way over the last 600 steps, where it is now (brakes.js rememberBlocks): a block's corner
     // that slips between the middle rays as the car nears it still stops the car (docs/navigate.md, "Brakes that
     // remember")
     brakeMemory: false,

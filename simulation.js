@@ -1,9 +1,9 @@
-/* simulation.js — one episode: a population of cars on one road, stepped with a fixed timestep.
- * Owns: the step sense → think → act → move → collide → score, and per-car episode bookkeeping
- * (checkpoints, route progress, violations, outcome); the episode's buffers and the step budget
- * are episode.js's (createEpisode, re-exported here, is where callers get one), what a car reads
- * where it stands is sense.js's. Knows nothing of frames or drawing: a page calls stepEpisode once
- * per frame (or many times to fast-forward), Node calls runEpisode. Must not touch the browser.
+/* simulation.js — one episode: a population of cars on one road, stepped with a fixed timestep. Owns: the step
+ * sense → think → act → move → collide → score, and per-car episode bookkeeping (checkpoints, route progress,
+ * violations, outcome); the episode's buffers and the step budget are episode.js's (createEpisode, re-exported
+ * here, is where callers get one), what a car reads where it stands is sense.js's, the brakes of a car that brakes
+ * by itself brakes.js's. Knows nothing of frames or drawing: a page calls stepEpisode once per frame (or many times
+ * to fast-forward), Node calls runEpisode. Must not touch the browser.
  */
 (typeof module === 'object' ? require('./define.js')(module) : define)('simulation', [
   'utils',
@@ -16,7 +16,8 @@
   'city/onstreets',
   'episode',
   'sense',
-], function (utils, roadpath, sensor, car, network, traffic, adversary, onstreets, episode, sense) {
+  'brakes',
+], function (utils, roadpath, sensor, car, network, traffic, adversary, onstreets, episode, sense, brakes) {
   'use strict';
 
   const sensorOf = sense.sensorOf;
@@ -235,100 +236,6 @@
     }
   }
 
-  /** Beyond the paper (sensor.js emergencyBrake): every running car whose sensor has it, whoever drives it
-   * (its network, keys or a learner), brakes for what its middle rays see ahead (car.emergencyBrake), and with
-   * sensor.backOut backs out when the brakes have held it at a stop before a wall or a block (car.backOut). */
-  function emergencyBrakes(ep) {
-    const fans = ep.carSensors;
-    const nr = ep.sensor.rayCount;
-    for (let i = 0; i < ep.count; i++) {
-      if (ep.status[i] !== STATUS.RUNNING) continue;
-      const s = fans === null ? ep.sensor : fans[i];
-      if (!s.emergencyBrake) continue;
-      const ext = fans === null ? ep.rayExtent : ep.carExtents[i];
-      const m0 = s.midRays[0];
-      const m1 = s.midRays[1];
-      const c0 = ep.dists[i * nr + m0] - ext[m0];
-      const c1 = ep.dists[i * nr + m1] - ext[m1];
-      const m = c0 < c1 ? m0 : m1; // the ray of the nearer hit, and its reach
-      let clear = c0 < c1 ? c0 : c1;
-      if (s.brakeMemory && rememberBlocks(ep, i, s) === 1 && ep.memoryAhead[1] < clear) clear = ep.memoryAhead[1];
-      const held = car.emergencyBrake(ep.cars, i, ep.outputs, i * 2, ep.spec, clear, s.rayLengthPx - ext[m]);
-      // backing out is for what will not move: a border or a block (raycast.js kinds 1, 2), not a vehicle
-      if (s.backOut) car.backOut(ep.cars, i, ep.outputs, i * 2, ep.spec, ep.rayKinds[i * nr + m] < 3 ? held : 0);
-    }
-  }
-
-  /** Beyond the paper (sensor.js brakeMemory): car i keeps, where they are on the map, the points its rays hit on a
-   * block that lay in its way (ahead, no farther to the side than half its width + memoryMarginPx), the nearest
-   * memoryPoints of them; returns 1 when a kept or new point is in its way now, the gap from its front to the
-   * nearest then in memoryAhead[1] (no double returned: it would be boxed). A car nearing a block whose corner has
-   * slipped between its middle rays so still brakes for it; one that has turned away from it does not. A block does
-   * not move: what is kept stays true, and a point gives way when it is out of the car's way, or farther ahead
-   * than a new one. */
-  function rememberBlocks(ep, i, s) {
-    const front = ep.spec.lengthPx / 2;
-    const base = i * ep.spec.memoryPoints;
-    let best = FAR;
-    for (let k = base; k < base + ep.spec.memoryPoints; k++) {
-      if (keptAhead(ep, i, k) === 1 && ep.memoryAhead[0] - front < best) best = ep.memoryAhead[0] - front;
-    }
-    const cars = ep.cars;
-    const nr = ep.sensor.rayCount;
-    for (let r = 0; r < s.rayCount; r++) {
-      if (ep.rayKinds[i * nr + r] !== 2) continue; // a block (raycast.js kinds)
-      const d = ep.dists[i * nr + r];
-      const hit = ep.memoryHit;
-      hit[0] = cars.x[i] - (cars.sin[i] * s.cosRel[r] + cars.cos[i] * s.sinRel[r]) * d; // as raycast.js
-      hit[1] = cars.y[i] - (cars.cos[i] * s.cosRel[r] - cars.sin[i] * s.sinRel[r]) * d;
-      if (inTheWay(ep, i, hit, 0) === 0) continue;
-      const ahead = ep.memoryAhead[0];
-      if (ahead - front < best) best = ahead - front;
-      // it takes the slot of a point out of the way (or of none), else of the farthest ahead, if that is farther
-      let worst = -1;
-      let worstAhead = ahead;
-      for (let k = base; k < base + ep.spec.memoryPoints; k++) {
-        const a = keptAhead(ep, i, k) === 1 ? ep.memoryAhead[0] : FAR;
-        if (a > worstAhead) {
-          worst = k;
-          worstAhead = a;
-        }
-      }
-      if (worst < 0) continue; // the kept points are all nearer
-      ep.memoryX[worst] = hit[0];
-      ep.memoryY[worst] = hit[1];
-      ep.memoryAt[worst] = ep.time;
-    }
-    ep.memoryAhead[1] = best;
-    return best < FAR ? 1 : 0;
-  }
-
-  const FAR = 1e300; // px: ahead of everything (not Infinity, which a merge with a double boxes: docs/speed.md)
-
-  /** 1 when car i's kept point k is fresh (memorySteps) and in its way now, how far ahead then in memoryAhead[0]. */
-  function keptAhead(ep, i, k) {
-    if (ep.time - ep.memoryAt[k] > ep.spec.memorySteps) return 0;
-    const p = ep.memoryHit;
-    p[2] = ep.memoryX[k];
-    p[3] = ep.memoryY[k];
-    return inTheWay(ep, i, p, 2);
-  }
-
-  /** 1 when the point p[k], p[k + 1] lies in car i's way (ahead of its front, no farther to the side than half its
-   * width + memoryMarginPx), its distance ahead of the car's centre then in memoryAhead[0]; else 0. Takes and returns
-   * no double: a double passed to or from a call V8 does not inline is boxed on the heap. */
-  function inTheWay(ep, i, p, k) {
-    const cars = ep.cars;
-    const dx = p[k] - cars.x[i];
-    const dy = p[k + 1] - cars.y[i];
-    const ahead = -(dx * cars.sin[i] + dy * cars.cos[i]); // along the heading (0 is up the screen: −y)
-    const lat = dx * cars.cos[i] - dy * cars.sin[i];
-    const side = ep.spec.widthPx / 2 + ep.spec.memoryMarginPx;
-    if (!(ahead > ep.spec.lengthPx / 2 && lat <= side && lat >= -side)) return 0;
-    ep.memoryAhead[0] = ahead;
-    return 1;
-  }
-
   /** One fixed timestep for every running car. Returns how many are still running.
    * The phases run one after another over all cars — sense every car, then think, move,
    * collide, score — which gives the same result as car by car (the cars do not interact, and
@@ -351,7 +258,7 @@
     for (let i = 0; i < n; i++) if (status[i] === STATUS.RUNNING) sense.senseCar(ep, i); // sense
     if (ep.policy !== null) ep.policy(ep); // a learner drives (optimizers/ppo-rollout.js)
     else think(ep);
-    if (ep.braking) emergencyBrakes(ep);
+    if (ep.braking) brakes.emergencyBrakes(ep);
     // act + move
     car.moveCars(cars, status, n, outputs, spec);
     for (let i = 0; i < n; i++)

@@ -30,7 +30,7 @@ const SCENES = [
     sensor: { route: true, routeGain: 4, emergencyBrake: true, backOut: true },
   },
   { scene: 'open streets of Kamppi, route inputs', track: 'kamppi-r3-open', sensor: { route: true } },
-  // brakes that remember the blocks their rays saw (simulation.js rememberBlocks)
+  // brakes that remember the blocks their rays saw (brakes.js rememberBlocks)
   { scene: 'brakes that remember', track: 'helsinki-r5', sensor: { emergencyBrake: true, brakeMemory: true } },
 ];
 

@@ -1,5 +1,5 @@
 'use strict';
-// Beyond the paper: brakes that remember (sensor.js brakeMemory, simulation.js rememberBlocks). Emergency braking
+// Beyond the paper: brakes that remember (sensor.js brakeMemory, brakes.js rememberBlocks). Emergency braking
 // reads the two middle rays, 25.7° apart: a block whose corner juts into the car's way is seen by one of them only
 // while far off, and slips between them as the car nears it, so the brakes let go and the car drives into its
 // corner (docs/navigate.md, "Brakes that remember"). With brakeMemory the points a ray hit on a block in the car's

@@ -1,0 +1,103 @@
+/* brakes.js — beyond the paper, the step's act phase for the cars that brake by themselves (sensor.js
+ * emergencyBrake): the brakes for what the middle rays see, backing out when they hold the car (sensor.js backOut),
+ * and the blocks the rays saw, kept for the brakes (sensor.js brakeMemory). Whoever drives the car, after its
+ * driver has set the controls and before it moves. Must not import anything but car; never touches the browser;
+ * allocates nothing.
+ */
+(typeof module === 'object' ? require('./define.js')(module) : define)('brakes', ['car'], function (car) {
+  'use strict';
+
+  const STATUS = car.STATUS;
+
+  /** Beyond the paper (sensor.js emergencyBrake): every running car whose sensor has it, whoever drives it
+   * (its network, keys or a learner), brakes for what its middle rays see ahead (car.emergencyBrake), and with
+   * sensor.backOut backs out when the brakes have held it at a stop before a wall or a block (car.backOut). */
+  function emergencyBrakes(ep) {
+    const fans = ep.carSensors;
+    const nr = ep.sensor.rayCount;
+    for (let i = 0; i < ep.count; i++) {
+      if (ep.status[i] !== STATUS.RUNNING) continue;
+      const s = fans === null ? ep.sensor : fans[i];
+      if (!s.emergencyBrake) continue;
+      const ext = fans === null ? ep.rayExtent : ep.carExtents[i];
+      const m0 = s.midRays[0];
+      const m1 = s.midRays[1];
+      const c0 = ep.dists[i * nr + m0] - ext[m0];
+      const c1 = ep.dists[i * nr + m1] - ext[m1];
+      const m = c0 < c1 ? m0 : m1; // the ray of the nearer hit, and its reach
+      let clear = c0 < c1 ? c0 : c1;
+      if (s.brakeMemory && rememberBlocks(ep, i, s) === 1 && ep.memoryAhead[1] < clear) clear = ep.memoryAhead[1];
+      const held = car.emergencyBrake(ep.cars, i, ep.outputs, i * 2, ep.spec, clear, s.rayLengthPx - ext[m]);
+      // backing out is for what will not move: a border or a block (raycast.js kinds 1, 2), not a vehicle
+      if (s.backOut) car.backOut(ep.cars, i, ep.outputs, i * 2, ep.spec, ep.rayKinds[i * nr + m] < 3 ? held : 0);
+    }
+  }
+
+  /** Beyond the paper (sensor.js brakeMemory): car i keeps, where they are on the map, the points its rays hit on a
+   * block that lay in its way (ahead, no farther to the side than half its width + memoryMarginPx), the nearest
+   * memoryPoints of them; returns 1 when a kept or new point is in its way now, the gap from its front to the
+   * nearest then in memoryAhead[1] (no double returned: it would be boxed). A car nearing a block whose corner has
+   * slipped between its middle rays so still brakes for it; one that has turned away from it does not. A block does
+   * not move: what is kept stays true, and a point gives way when it is out of the car's way, or farther ahead
+   * than a new one. */
+  function rememberBlocks(ep, i, s) {
+    const front = ep.spec.lengthPx / 2;
+    const base = i * ep.spec.memoryPoints;
+    const kept = ep.memoryKept; // each kept point's distance ahead now, FAR when out of the way (or none)
+    let best = FAR;
+    for (let k = 0; k < ep.spec.memoryPoints; k++) {
+      kept[k] = keptAhead(ep, i, base + k) === 1 ? ep.memoryAhead[0] : FAR;
+      if (kept[k] < FAR && kept[k] - front < best) best = kept[k] - front;
+    }
+    const cars = ep.cars;
+    const nr = ep.sensor.rayCount;
+    for (let r = 0; r < s.rayCount; r++) {
+      if (ep.rayKinds[i * nr + r] !== 2) continue; // a block (raycast.js kinds)
+      const d = ep.dists[i * nr + r];
+      const hit = ep.memoryHit;
+      hit[0] = cars.x[i] - (cars.sin[i] * s.cosRel[r] + cars.cos[i] * s.sinRel[r]) * d; // as raycast.js
+      hit[1] = cars.y[i] - (cars.cos[i] * s.cosRel[r] - cars.sin[i] * s.sinRel[r]) * d;
+      if (inTheWay(ep, i, hit, 0) === 0) continue;
+      const ahead = ep.memoryAhead[0];
+      if (ahead - front < best) best = ahead - front;
+      // it takes the slot of a point out of the way (or of none), else of the farthest ahead, if that is farther
+      let worst = -1;
+      for (let k = 0; k < ep.spec.memoryPoints; k++) if (kept[k] > (worst < 0 ? ahead : kept[worst])) worst = k;
+      if (worst < 0) continue; // the kept points are all nearer
+      kept[worst] = ahead;
+      ep.memoryX[base + worst] = hit[0];
+      ep.memoryY[base + worst] = hit[1];
+      ep.memoryAt[base + worst] = ep.time;
+    }
+    ep.memoryAhead[1] = best;
+    return best < FAR ? 1 : 0;
+  }
+
+  const FAR = 1e300; // px: ahead of everything (not Infinity, which a merge with a double boxes: docs/speed.md)
+
+  /** 1 when car i's kept point k is fresh (memorySteps) and in its way now, how far ahead then in memoryAhead[0]. */
+  function keptAhead(ep, i, k) {
+    if (ep.time - ep.memoryAt[k] > ep.spec.memorySteps) return 0;
+    const p = ep.memoryHit;
+    p[2] = ep.memoryX[k];
+    p[3] = ep.memoryY[k];
+    return inTheWay(ep, i, p, 2);
+  }
+
+  /** 1 when the point p[k], p[k + 1] lies in car i's way (ahead of its front, no farther to the side than half its
+   * width + memoryMarginPx), its distance ahead of the car's centre then in memoryAhead[0]; else 0. Takes and returns
+   * no double: a double passed to or from a call V8 does not inline is boxed on the heap. */
+  function inTheWay(ep, i, p, k) {
+    const cars = ep.cars;
+    const dx = p[k] - cars.x[i];
+    const dy = p[k + 1] - cars.y[i];
+    const ahead = -(dx * cars.sin[i] + dy * cars.cos[i]); // along the heading (0 is up the screen: −y)
+    const lat = dx * cars.cos[i] - dy * cars.sin[i];
+    const side = ep.spec.widthPx / 2 + ep.spec.memoryMarginPx;
+    if (!(ahead > ep.spec.lengthPx / 2 && lat <= side && lat >= -side)) return 0;
+    ep.memoryAhead[0] = ahead;
+    return 1;
+  }
+
+  return { emergencyBrakes };
+});

@@ -1,6 +1,7 @@
 /* brakes.js — beyond the paper, the step's act phase for the cars that brake by themselves (sensor.js
  * emergencyBrake): the brakes for what the middle rays see, backing out when they hold the car (sensor.js backOut),
- * and the blocks the rays saw, kept for the brakes (sensor.js brakeMemory). Whoever drives the car, after its
+ * and the blocks the rays saw, kept for the brakes (sensor.js brakeMemory); a car backing out
+ * checks behind it for vehicles first (vehicleBehind). Whoever drives the car, after its
  * driver has set the controls and before it moves. Must not import anything but car; never touches the browser;
  * allocates nothing.
  */
@@ -28,8 +29,11 @@
       let clear = c0 < c1 ? c0 : c1;
       if (s.brakeMemory && rememberBlocks(ep, i, s) === 1 && ep.memoryAhead[1] < clear) clear = ep.memoryAhead[1];
       const held = car.emergencyBrake(ep.cars, i, ep.outputs, i * 2, ep.spec, clear, s.rayLengthPx - ext[m]);
+      if (!s.backOut) continue;
       // backing out is for what will not move: a border or a block (raycast.js kinds 1, 2), not a vehicle
-      if (s.backOut) car.backOut(ep.cars, i, ep.outputs, i * 2, ep.spec, ep.rayKinds[i * nr + m] < 3 ? held : 0);
+      const still = ep.rayKinds[i * nr + m] < 3 ? held : 0;
+      const soon = car.backingSoon(ep.cars, i, ep.spec, still);
+      car.backOut(ep.cars, i, ep.outputs, i * 2, ep.spec, still, soon === 1 ? vehicleBehind(ep, i) : 0);
     }
   }
 
@@ -96,6 +100,81 @@
     const side = ep.spec.widthPx / 2 + ep.spec.memoryMarginPx;
     if (!(ahead > ep.spec.lengthPx / 2 && lat <= side && lat >= -side)) return 0;
     ep.memoryAhead[0] = ahead;
+    return 1;
+  }
+
+  /** Beyond the paper (sensor.js backOut): 1 when a vehicle — traffic, the car's own adversaries (but its ghosts, as
+   * car.hitVehicle), another racer still driving — overlaps the zone backClearPx deep behind car i's rear bumper,
+   * as wide as its body and backClearSidePx either side: a parking sensor, asked only when the car backs out. */
+  function vehicleBehind(ep, i) {
+    const w = ep.world;
+    const cars = ep.cars;
+    const reach = ep.spec.lengthPx / 2 + ep.spec.backClearPx + w.trafficRadius;
+    const reach2 = reach * reach;
+    const tn = w.trafficCount;
+    for (let k = 0; k < tn; k++) {
+      const dx = w.trafficX[k] - cars.x[i];
+      const dy = w.trafficY[k] - cars.y[i];
+      if (dx * dx + dy * dy > reach2 || w.ghost[i * tn + k] === 1) continue;
+      if (inRearZone(ep, i, w.trafficCorners, k * 8) === 1) return 1;
+    }
+    const a0 = i * w.advPer;
+    for (let j = a0; j < a0 + w.advPer; j++) {
+      const dx = w.advX[j] - cars.x[i];
+      const dy = w.advY[j] - cars.y[i];
+      if (dx * dx + dy * dy > reach2 || w.advGhost[j] === 1) continue;
+      if (inRearZone(ep, i, w.advCorners, j * 8) === 1) return 1;
+    }
+    if (w.peerSolid === 0) return 0;
+    for (let j = 0; j < w.peerCount; j++) {
+      if (j === i || w.peerStatus[j] !== STATUS.RUNNING) continue;
+      if (inRearZone(ep, i, cars.corners, j * 8) === 1) return 1;
+    }
+    return 0;
+  }
+
+  /** 1 when the body whose four corners are poly[o..o + 7] overlaps car i's rear zone (vehicleBehind), by separating
+   * axes in the car's frame (along its heading, and to its right): the zone's two, the body's two. */
+  function inRearZone(ep, i, poly, o) {
+    const cars = ep.cars;
+    const spec = ep.spec;
+    const q = ep.rearQuad;
+    for (let c = 0; c < 4; c++) {
+      const dx = poly[o + 2 * c] - cars.x[i];
+      const dy = poly[o + 2 * c + 1] - cars.y[i];
+      q[2 * c] = -(dx * cars.sin[i] + dy * cars.cos[i]); // ahead (0 is up the screen: −y), as inTheWay
+      q[2 * c + 1] = dx * cars.cos[i] - dy * cars.sin[i];
+    }
+    const a1 = -spec.lengthPx / 2; // the zone: along a0..a1, across −side..side
+    const a0 = a1 - spec.backClearPx;
+    const side = spec.widthPx / 2 + spec.backClearSidePx;
+    let aMin = FAR;
+    let aMax = -FAR;
+    let lMin = FAR;
+    let lMax = -FAR;
+    for (let c = 0; c < 8; c += 2) {
+      if (q[c] < aMin) aMin = q[c];
+      if (q[c] > aMax) aMax = q[c];
+      if (q[c + 1] < lMin) lMin = q[c + 1];
+      if (q[c + 1] > lMax) lMax = q[c + 1];
+    }
+    if (aMax < a0 || aMin > a1 || lMax < -side || lMin > side) return 0;
+    for (let e = 0; e < 4; e += 2) {
+      const nx = q[e + 3] - q[e + 1]; // the normal of the body's edge from corner e / 2 to the next
+      const ny = q[e] - q[e + 2];
+      let bMin = FAR;
+      let bMax = -FAR;
+      for (let c = 0; c < 8; c += 2) {
+        const p = q[c] * nx + q[c + 1] * ny;
+        if (p < bMin) bMin = p;
+        if (p > bMax) bMax = p;
+      }
+      const za = (nx < 0 ? a1 : a0) * nx;
+      const zb = (nx < 0 ? a0 : a1) * nx;
+      const zc = (ny < 0 ? side : -side) * ny;
+      const zd = (ny < 0 ? -side : side) * ny;
+      if (za + zc > bMax || zb + zd < bMin) return 0; // the zone's projection is [za + zc, zb + zd]
+    }
     return 1;
   }
 

@@ -28,6 +28,8 @@
     brakeGapPx: 5, // px: where emergency braking (beyond the paper, opt-in) stops the car short of what is ahead
     backOutAfterSteps: 20, // steps held at a stop by the brakes, its driver asking to go on, before it backs out
     backOutSteps: 40, // steps it then backs out for (beyond the paper, opt-in: backOut)
+    backClearPx: 30, // px behind its rear bumper a car backing out keeps clear of vehicles (brakes.js vehicleBehind)
+    backClearSidePx: 2, // px either side of its body that clearance reaches
     // beyond the paper, opt-in (sensor brakeMemory): the blocks a car's rays saw in its way, kept for the brakes
     memoryPoints: 16, // the last this many points a ray hit on a block in the car's way, per car
     memorySteps: 600, // steps a point is kept (a block does not move: the bound is for the ring)
@@ -184,8 +186,18 @@
    * vehicle, which moves on: simulation.js) backs out straight for backOutSteps steps at full reverse; then
    * its driver has it again, with room to turn. Without it such a car stands until the stall clock ends its
    * episode: turning needs speed. Straight, because nothing looks behind: a wheel turned while backing swings
-   * the car's tail into the kerb of a street 100 px wide. */
-  function backOut(cars, i, controls, ci, spec, held) {
+   * the car's tail into the kerb of a street 100 px wide. blocked: 1 when a vehicle stands within backClearPx
+   * behind it (brakes.js vehicleBehind, asked only while it backs or is about to): it does not back out, or
+   * stops backing, and brakes what speed backwards it has; it tries again once held another backOutAfterSteps. */
+  function backOut(cars, i, controls, ci, spec, held, blocked) {
+    if (blocked === 1) {
+      cars.backingSteps[i] = 0;
+      cars.heldSteps[i] = 0;
+      const v = cars.speed[i];
+      const a = v < 0 ? -v / spec.accelPerStep : 0; // no faster backwards: to a stop, and no further
+      if (controls[ci] < a) controls[ci] = a > 1 ? 1 : a;
+      return;
+    }
     if (cars.backingSteps[i] > 0) {
       cars.backingSteps[i]--;
       controls[ci] = -1;
@@ -197,6 +209,12 @@
       cars.heldSteps[i] = 0;
       cars.backingSteps[i] = spec.backOutSteps;
     }
+  }
+
+  /** 1 when car i would back out this step if nothing stood behind it: it is backing, or held the last step
+   * before it backs out (held as backOut takes it). */
+  function backingSoon(cars, i, spec, held) {
+    return cars.backingSteps[i] > 0 || (held !== 0 && cars.heldSteps[i] + 1 >= spec.backOutAfterSteps) ? 1 : 0;
   }
 
   /** Collision of car i with the world. Broad phase: only segments in the grid cells under the
@@ -358,6 +376,7 @@
     holdSpeed,
     emergencyBrake,
     backOut,
+    backingSoon,
     collideCar,
   };
 });

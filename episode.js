@@ -122,6 +122,7 @@
       // after every car has sensed, it writes every running car's controls into outputs
       policy: null,
       move: new Float64Array(4), // scratch: the segment a car drove this step
+      rearQuad: new Float64Array(8), // scratch (brakes.js inRearZone): a body's corners in a backing car's frame
       time: 0,
       running: 0,
       world: null,

@@ -325,16 +325,26 @@ async function main(argv) {
   return 0;
 }
 
-/** Real races (city/race.js open: open streets, solid racers) of the first three seeds' drivers of
- * both kinds together — the racers the page ships — on fresh routes of each place. */
+/** Real races (city/race.js open: open streets, solid racers) on fresh routes of each place, of the first three
+ * seeds' drivers: { routeAware: the route-aware racers alone, as the page's real race ticks them; both: both kinds
+ * together, as before (2026-12-24): the corridor racers do not know the way }, each { place: summary }. */
 function realRaces(a, runs) {
   const data = nodeio.loadMap(a.map).data;
-  const racers = [];
+  const corridor = [];
+  const route = [];
   for (const run of runs.slice(0, 3)) {
-    racers.push({ name: `corridor ${run.seed}`, genome: Float64Array.from(run.genomes.corridor) });
+    corridor.push({ name: `corridor ${run.seed}`, genome: Float64Array.from(run.genomes.corridor) });
     const fan = race.fanOf(sensorMeta(modesOf(a).route)); // each racer with its own fan (city/race.js)
-    racers.push({ name: `route-aware ${run.seed}`, genome: Float64Array.from(run.genomes.route), route: true, fan });
+    route.push({ name: `route-aware ${run.seed}`, genome: Float64Array.from(run.genomes.route), route: true, fan });
   }
+  const both = [];
+  corridor.forEach((c, k) => both.push(c, route[k]));
+  return { routeAware: racesOf(a, data, route), both: racesOf(a, data, both) };
+}
+
+/** The real races of these racers on fresh routes of each place: { place: { races, perKind, finished: { corridor,
+ * route }, winners, outcomes, racerCrashes, byRacer } } (perKind: route-aware racers). */
+function racesOf(a, data, racers) {
   const out = {};
   POOLS[a.pool].forEach((pool, k) => {
     const r = races.raceCheck(data, racers, { races: a.races, pool, open: true });
@@ -346,7 +356,7 @@ function realRaces(a, runs) {
       const w = race.rows[0];
       if (w.timeS !== null) winners[w.name.startsWith('route') ? 'route' : 'corridor']++;
     }
-    const perKind = racers.length / 2;
+    const perKind = racers.filter((rc) => rc.route).length;
     out[place] = { races: r.races.length, perKind, finished: kinds, winners, outcomes: r.outcomes };
     out[place].racerCrashes = r.racerCrashes;
     out[place].byRacer = r.byRacer;

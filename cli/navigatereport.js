@@ -80,29 +80,38 @@ function referenceRows(a, refs, json) {
   return rows;
 }
 
-/** The real races' lines: finishes per kind, winners, how the races ended. */
+/** The real races' lines (navigate.js realRaces): finishes per kind, winners, how the races ended, for the
+ * route-aware racers alone and for both kinds together. */
 function raceLines(raced) {
   if (!raced) return [];
   const L = ['', 'Real races (city/race.js with open streets: racers solid to each other, a starting grid in an'];
-  L.push("order drawn from the race's seed), seeds 1–3's corridor and route-aware drivers together, as the page's");
-  L.push('shipped racers race; fresh routes of each place:', '');
-  for (const [where, r] of Object.entries(raced)) {
+  L.push("order drawn from the race's seed) of seeds 1–3's drivers on fresh routes of each place. The route-aware");
+  L.push("racers alone, as the page's real race ticks them:", '');
+  const both = 'Both kinds together (the corridor drivers do not know the way):';
+  L.push(...placeLines(raced.routeAware, false), '', both, '');
+  L.push(...placeLines(raced.both, true));
+  return L;
+}
+
+function placeLines(raced, both) {
+  return Object.entries(raced).map(([where, r]) => {
     const runs = r.races * r.perKind;
-    const kinds = `corridor drivers finished ${r.finished.corridor} of ${runs}, route-aware ${r.finished.route}`;
+    const route = `route-aware drivers finished ${r.finished.route} of ${runs}`;
+    const kinds = both ? `corridor drivers finished ${r.finished.corridor} of ${runs}, ${route}` : route;
     const won = `won by a corridor driver ${r.winners.corridor}, by a route-aware one ${r.winners.route}`;
     const ends = Object.entries(r.outcomes)
       .map(([k, v]) => `${k} ${v}`)
       .join(', ');
     const hit = `${r.racerCrashes} racers out by hitting a racer`;
-    L.push(`- ${PLACES[where]}: ${r.races} races; ${kinds}; ${won}; ${ends}; ${hit}`);
-  }
-  return L;
+    return `- ${PLACES[where]}: ${r.races} races; ${kinds}; ${both ? `${won}; ` : ''}${ends}; ${hit}`;
+  });
 }
 
 /** report.md and report.json of a run; command: the command line that repeats it (navigate.js commandOf). */
 function summarize(a, runs, tests, refs, elapsedS, raced, command) {
   const json = { map: a.map, seeds: a.seeds, pool: a.pool, generations: a.generations, testRoutes: tests, elapsedS };
-  json.races = raced;
+  json.races = raced && raced.both; // both kinds together, as reports before 2026-12-24 evening
+  json.racesRouteAware = raced && raced.routeAware;
   json.drivers = {};
   json.references = {};
   const rows = driverRows(a, runs, json).concat(referenceRows(a, refs, json));

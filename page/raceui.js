@@ -49,9 +49,11 @@
     const open = $('race-open').checked;
     const can = open ? race.canRaceOpen : race.canRace;
     const list = [{ id: 'you', name: 'You (arrow keys)', genome: null, on: true }];
+    // the shipped city brains drive corridors: in a real race they do not know the way, so they are offered unticked
     ui.demoBrains.forEach((b, k) => {
-      const name = b.name || `City brain ${k + 1}`;
-      list.push({ id: `demo${k}`, name, genome: Float64Array.from(b.genome), fan: race.fanOf(b.sensor), on: true });
+      const name = (b.name || `City brain ${k + 1}`) + (open ? ' (corridor driver: does not know the way)' : '');
+      const id = open ? `corridor${k}` : `demo${k}`; // its own tick in each kind of race
+      list.push({ id, name, genome: Float64Array.from(b.genome), fan: race.fanOf(b.sensor), on: !open });
     });
     if (open) {
       ui.routeBrains.forEach((b, k) => {

@@ -29,6 +29,13 @@ const SCENES = [
     track: 'helsinki-r5-open',
     sensor: { route: true, routeGain: 4, emergencyBrake: true, backOut: true },
   },
+  // a real race's cars are solid to each other; one backing out looks behind it for them (brakes.js vehicleBehind)
+  {
+    scene: 'solid cars that back out',
+    track: 'helsinki-r5-open',
+    sensor: { route: true, emergencyBrake: true, backOut: true },
+    solidCars: true,
+  },
   { scene: 'open streets of Kamppi, route inputs', track: 'kamppi-r3-open', sensor: { route: true } },
   // brakes that remember the blocks their rays saw (brakes.js rememberBlocks)
   { scene: 'brakes that remember', track: 'helsinki-r5', sensor: { emergencyBrake: true, brakeMemory: true } },
@@ -41,7 +48,8 @@ function scene(s) {
   const rng = utils.createRng(1);
   const genomes = new Float64Array(CARS * net.size);
   for (let i = 0; i < CARS; i++) network.initGenome(net, rng, genomes, i * net.size);
-  const ep = simulation.createEpisode(rd, { count: CARS, net, sensor: sens, respawn: true, maxSteps: 1e9 });
+  const opts = { count: CARS, net, sensor: sens, respawn: true, maxSteps: 1e9, solidCars: !!s.solidCars };
+  const ep = simulation.createEpisode(rd, opts);
   simulation.resetEpisode(ep, genomes, null);
   return ep;
 }

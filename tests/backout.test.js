@@ -81,6 +81,47 @@ test('backing out: not from a vehicle, which moves on, where it would from a blo
   assert.ok(drive(block, true, 0, 700).trail.some((p) => p.v < 0), 'from a block it backs out');
 });
 
+/** Cars standing 6 px short of BLOCK (car 0, its centre at along 559; its brakes hold it 5 px short) and, with
+ * racers, each next one `gap` px behind the one before (solid to each other, as in a real race), all at full
+ * throttle, brakes that back out, for `steps` steps; extra: the road's other fields (standing traffic). The trail
+ * is car 0's. */
+function standBefore(extra, racers, gap, steps) {
+  const rd = straightRoad(Object.assign({ obstacles: [BLOCK] }, extra));
+  const s = sensor.createSensor({ emergencyBrake: true, backOut: true });
+  const count = racers || 1;
+  const ep = simulation.createEpisode(rd, { count, sensor: s, dropoutP: 0, stallSteps: 1e6, solidCars: count > 1 });
+  const genomes = new Float64Array(count * 112);
+  for (let i = 0; i < count; i++) genomes.set(constantBrain(3, 0), i * 112);
+  simulation.resetEpisode(ep, genomes, new Int32Array(count));
+  for (let i = 0; i < count; i++) simulation.placeAt(ep, i, 0, -559 + i * (50 + gap), 0);
+  const trail = [];
+  for (let t = 0; t < steps && ep.running > 0; t++) {
+    simulation.stepEpisode(ep);
+    trail.push({ v: ep.cars.speed[0], y: ep.cars.y[0] });
+  }
+  const ends = Array.from(ep.status, (st, i) => `${car.statusName(st)} ${ep.endHit[i]}`);
+  return { trail, ends };
+}
+
+test('backing out: not into a vehicle standing behind the car; it stops short of one it nears', () => {
+  const standing = (gap) => ({ traffic: [{ along: 559 - 50 - gap, lane: 0, speed: 0 }] }); // a car's length behind
+  const none = standBefore({}, 1, 0, 200);
+  assert.ok(none.trail.some((p) => p.v < -1), 'nothing behind: it backs out');
+  const near = standBefore(standing(10), 1, 0, 300);
+  assert.deepEqual(near.ends, ['running 0'], 'no crash into the car 10 px behind');
+  assert.ok(near.trail.every((p) => p.v >= 0), 'it does not back out');
+  const farther = standBefore(standing(45), 1, 0, 300);
+  assert.deepEqual(farther.ends, ['running 0'], 'no crash into the car 45 px behind (40 steps back are 52 px)');
+  const back = Math.max(...farther.trail.map((p) => p.y)) - -559;
+  assert.ok(back > 5 && back < 45 - 10, `it backs out ${back} px and stops over 10 px short of it`);
+});
+
+test('backing out in a real race: not into the racer that stopped behind it', () => {
+  const queue = standBefore({}, 2, 60, 400); // the second drives up to the first and stops behind it
+  assert.deepEqual(queue.ends, ['running 0', 'running 0'], 'neither is out');
+  assert.ok(queue.trail.slice(100).every((p) => p.v >= 0), 'the first does not back out into the second');
+});
+
 test('car.backOut: 20 held steps in a row, then 40 steps at full reverse with the wheel straight', () => {
   const spec = car.carSpec();
   const cars = car.createCars(1);

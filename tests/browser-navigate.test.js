@@ -79,9 +79,14 @@ pageTest('open streets and the real race in the page', async (t, page) => {
     await page.clickScreen(at[0], at[1]);
     await c.waitFor("document.getElementById('notice-text').textContent.startsWith('Destination:')");
     const ticked = await c.eval("[...document.querySelectorAll('#race-racers input:checked')].map((i) => i.value)");
+    const routeBrains = await c.eval('window.ROUTE_BRAINS.length');
+    const firstTicked = ['you'].concat(Array.from({ length: routeBrains }, (_, k) => `route${k}`));
+    const why = 'you and the shipped route-aware brains; the city brains, which drive corridors, not';
+    assert.deepEqual(ticked, firstTicked, why);
+    const offered = await c.eval("[...document.querySelectorAll('#race-racers label')].map((l) => l.textContent)");
+    assert.ok(offered.some((l) => /corridor driver: does not know the way/.test(l)), `offered: ${offered}`);
+    await c.eval("document.querySelectorAll('#race-racers input[value^=\"corridor\"]').forEach((i) => i.click())");
     const shipped = await c.eval('window.DEMO_BRAINS.length + window.ROUTE_BRAINS.length');
-    assert.equal(ticked.length, 1 + shipped, `you and every shipped brain, route-aware ones too: ${ticked}`);
-    assert.ok(ticked.includes('route0'));
     await c.eval("document.querySelector('#race-racers input[value=\"you\"]').click()"); // the brains race alone
     await c.eval("document.getElementById('race-start').click()");
     const r = await c.eval('({ open: app.session.race.options.open, solid: app.session.race.ep.world.peerSolid, ' +

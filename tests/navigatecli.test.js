@@ -43,7 +43,11 @@ test('navigate.js: both drivers on open held-out streets, the references beside 
   const ends = raced.outcomes.decided + raced.outcomes['dead heat'] + raced.outcomes['nobody finished'];
   assert.equal(ends, 1);
   const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
-  assert.match(md, /held-out north: 1 races; corridor drivers finished \d of 1, route-aware \d;/);
+  assert.match(md, /held-out north: 1 races; corridor drivers finished \d of 1, route-aware drivers finished \d of 1;/);
+  const alone = json.racesRouteAware.heldout; // the route-aware racers alone, as the page's real race ticks them
+  assert.deepEqual([alone.races, alone.perKind, Object.keys(alone.byRacer)], [1, 1, ['route-aware 1']]);
+  assert.equal(alone.finished.corridor, 0);
+  assert.match(md, /The route-aware\nracers alone[^]*held-out north: 1 races; route-aware drivers finished \d of 1; /);
   assert.match(md, /--corridor-from/);
   assert.match(md, /route-aware driver \[10-10-2\].*\| training area \|/);
   const b = nodeio.readBrain(path.join(out, 'route-brain-1.json'));

@@ -19,7 +19,7 @@ test("a step allocates nothing: circuits, city maps, adversaries, yielding traff
     timeout: 120000,
   });
   const scenes = out.trim().split('\n').map((line) => JSON.parse(line));
-  assert.equal(scenes.length, 9);
+  assert.equal(scenes.length, 10);
   for (const s of scenes) {
     const least = Math.min(...s.windows) / s.carSteps;
     assert.ok(

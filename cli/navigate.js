@@ -85,6 +85,14 @@ const SPEC = [
       'route-aware driver starts its open streets from them instead of from circuits',
   },
   {
+    name: 'route-init-brain',
+    type: 'string',
+    def: 'city',
+    help:
+      "which of --route-init's brains start it: city (city-brain-SEED.json, trained on routes) or adv " +
+      '(adv-brain-SEED.json, trained on with adversaries)',
+  },
+  {
     name: 'route-spread',
     type: 'number',
     def: 180,
@@ -181,7 +189,8 @@ const sensorMeta = (m) => sensor.sensorSettings(sensor.createSensor(m.sensor));
 async function trainMode(seed, mode, a, say) {
   const m = modesOf(a)[mode];
   const base = { seed, shape: m.shape, sensor: m.sensor, maxGenerations: a.generations };
-  const from = mode === 'route' && a['route-init'] ? storedBrain(mode, a['route-init'], seed, a, 'city') : null;
+  const fromInit = mode === 'route' && a['route-init'];
+  const from = fromInit ? storedBrain(mode, a['route-init'], seed, a, a['route-init-brain']) : null;
   const circuits = from
     ? { genome: from } // --route-init: a route-input brain trained on corridors
     : await city.evolve(nodeio.DEFAULT_CURRICULUM.slice(), base, a.workers, say('circuits'), { fresh: a.fresh });
@@ -195,7 +204,7 @@ async function trainMode(seed, mode, a, say) {
 }
 
 /** A driver trained before (--corridor-from: by `npm run city`; --route-from: by this command;
- * --route-init: by `npm run city -- --route-inputs`, prefix 'city'): its genome, checked against the
+ * --route-init: by `npm run city -- --route-inputs`, prefix 'city' or 'adv'): its genome, checked against the
  * mode's network and sensor. A --route-init brain is a start, so its route gain may differ (the GA trains on
  * with the readings of --route-gain), and so may its backing out (--route-back-out). */
 function storedBrain(mode, dir, seed, a, prefix) {
@@ -218,12 +227,12 @@ function storedBrain(mode, dir, seed, a, prefix) {
     throw new network.BrainError(file, 'meta.sensor.routeLane', `expected ${want}, as the ${mode} driver reads`);
   }
   const gain = s.routeGain === undefined ? 1 : s.routeGain;
-  if (prefix !== 'city' && gain !== (m.sensor.routeGain || 1)) {
+  if (!prefix && gain !== (m.sensor.routeGain || 1)) {
     const want = `route readings of gain ${m.sensor.routeGain || 1} (--route-gain)`;
     throw new network.BrainError(file, 'meta.sensor.routeGain', `expected ${want}, as the ${mode} driver reads`);
   }
   const ahead = (set) => (set.routeAheadPx || sensor.ROUTE_AHEAD_PX).join(',');
-  if (prefix !== 'city' && ahead(s) !== ahead(m.sensor)) {
+  if (!prefix && ahead(s) !== ahead(m.sensor)) {
     const want = `route readings ${ahead(m.sensor)} px ahead (--route-ahead)`;
     throw new network.BrainError(file, 'meta.sensor.routeAheadPx', `expected ${want}, as the ${mode} driver reads`);
   }
@@ -231,11 +240,11 @@ function storedBrain(mode, dir, seed, a, prefix) {
     const want = m.sensor.emergencyBrake ? 'a car with emergency braking (--route-brake)' : 'no emergency braking';
     throw new network.BrainError(file, 'meta.sensor.emergencyBrake', `expected ${want}, as the ${mode} driver has`);
   }
-  if (prefix !== 'city' && !!s.backOut !== !!m.sensor.backOut) {
+  if (!prefix && !!s.backOut !== !!m.sensor.backOut) {
     const want = m.sensor.backOut ? 'a car that backs out (--route-back-out)' : 'a car that does not back out';
     throw new network.BrainError(file, 'meta.sensor.backOut', `expected ${want}, as the ${mode} driver has`);
   }
-  if (prefix !== 'city' && !!s.brakeMemory !== !!m.sensor.brakeMemory) {
+  if (!prefix && !!s.brakeMemory !== !!m.sensor.brakeMemory) {
     const want = m.sensor.brakeMemory ? 'brakes that remember (--route-brake-memory)' : 'brakes that do not remember';
     throw new network.BrainError(file, 'meta.sensor.brakeMemory', `expected ${want}, as the ${mode} driver has`);
   }
@@ -291,7 +300,11 @@ async function main(argv) {
   for (const mode of Object.keys(MODES)) {
     if (a[FROM[mode]]) for (let s = 1; s <= a.seeds; s++) storedBrain(mode, a[FROM[mode]], s, a); // before training
   }
-  if (a['route-init']) for (let s = 1; s <= a.seeds; s++) storedBrain('route', a['route-init'], s, a, 'city');
+  if (!['city', 'adv'].includes(a['route-init-brain']))
+    throw new cli.UsageError(`--route-init-brain: city or adv, got "${a['route-init-brain']}"`);
+  const kind = a['route-init-brain'];
+  if (kind !== 'city' && !a['route-init']) throw new cli.UsageError('--route-init-brain needs --route-init');
+  if (a['route-init']) for (let s = 1; s <= a.seeds; s++) storedBrain('route', a['route-init'], s, a, kind);
   const t0 = Date.now();
   const [near, north] = POOLS[a.pool];
   const names = (open) => {
@@ -382,7 +395,8 @@ const trafficOf = (a) => {
 /** route-brain-SEED.json: the route-aware driver of a seed, trained on open streets, with the command
  * that trains it again (its seed is one of that command's). */
 function writeBrain(a, run) {
-  const start = a['route-init'] ? `the corridor brain of ${a['route-init']}` : 'circuits';
+  const which = a['route-init-brain'] === 'adv' ? 'adversarial' : 'corridor';
+  const start = a['route-init'] ? `the ${which} brain of ${a['route-init']}` : 'circuits';
   const meta = {
     sensor: sensorMeta(modesOf(a).route),
     seed: run.seed,

@@ -115,6 +115,21 @@ test('navigate.js --route-init: open streets start from a route-input corridor b
   assert.match(b.meta.command, / --route-init /);
   const start = nodeio.readBrain(init).genome;
   assert.notDeepEqual(Array.from(b.genome), Array.from(start), 'a generation of open streets changed it');
+  // --route-init-brain adv: the start is the folder's adversarial brain (here another seed's city brain, under that name)
+  const advArgs = args.concat(['--route-init', path.join(out, 'init'), '--route-init-brain', 'adv']);
+  const noAdv = advArgs.concat(['--out', path.join(out, 'refused')]);
+  await assert.rejects(quietMain(navigateCli.main, noAdv), /init.adv-brain-1\.json/, 'no adversarial brain there');
+  const other = path.join(reports, 'city-spread90-route', 'city-brain-2.json');
+  fs.copyFileSync(other, path.join(out, 'init', 'adv-brain-1.json'));
+  assert.equal(await quietMain(navigateCli.main, advArgs.concat(['--out', path.join(out, 'adv')])), 0);
+  const adv = nodeio.readBrain(path.join(out, 'adv', 'route-brain-1.json'));
+  assert.match(adv.meta.curriculum, /^the adversarial brain of .*init, then helsinki routes on open streets/);
+  assert.match(adv.meta.command, / --route-init-brain adv/);
+  assert.notDeepEqual(Array.from(adv.genome), Array.from(b.genome), 'another start: another brain');
+  const bad = args.concat(['--route-init', path.join(out, 'init'), '--route-init-brain', 'city2', '--out', out]);
+  await assert.rejects(quietMain(navigateCli.main, bad), /--route-init-brain: city or adv, got "city2"/);
+  const alone = args.concat(['--route-init-brain', 'adv', '--out', out]);
+  await assert.rejects(quietMain(navigateCli.main, alone), /--route-init-brain needs --route-init/);
   // --route-gain: a start of gain 1 trains on with readings of gain 4, stored; re-measured, the gain must match
   const steep = path.join(out, 'steep');
   const gain = args.concat(['--route-gain', '4', '--route-init', path.join(out, 'init'), '--out', steep]);

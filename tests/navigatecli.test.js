@@ -115,7 +115,7 @@ test('navigate.js --route-init: open streets start from a route-input corridor b
   assert.match(b.meta.command, / --route-init /);
   const start = nodeio.readBrain(init).genome;
   assert.notDeepEqual(Array.from(b.genome), Array.from(start), 'a generation of open streets changed it');
-  // --route-init-brain adv: the start is the folder's adversarial brain (here another seed's city brain, under that name)
+  // --route-init-brain adv: the start is the folder's adversarial brain (here another seed's city brain, so named)
   const advArgs = args.concat(['--route-init', path.join(out, 'init'), '--route-init-brain', 'adv']);
   const noAdv = advArgs.concat(['--out', path.join(out, 'refused')]);
   await assert.rejects(quietMain(navigateCli.main, noAdv), /init.adv-brain-1\.json/, 'no adversarial brain there');

@@ -26,7 +26,7 @@ const KINDS = {
   },
   route: {
     prefix: 'route-brain',
-    dir: path.join('reports', 'navigate-traffic6'), // 20, 90 px route points, 6 training cars: the best (navigate.md)
+    dir: path.join('reports', 'navigate-g150'), // 150-generation open streets: the best (navigate.md)
     out: 'route-brains.js',
     global: 'ROUTE_BRAINS',
     shape: '10-10-2',

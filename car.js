@@ -185,10 +185,11 @@
    * backOutAfterSteps steps in a row (held: emergencyBrake's answer this step, 0 when what holds it is a
    * vehicle, which moves on: simulation.js) backs out straight for backOutSteps steps at full reverse; then
    * its driver has it again, with room to turn. Without it such a car stands until the stall clock ends its
-   * episode: turning needs speed. Straight, because nothing looks behind: a wheel turned while backing swings
-   * the car's tail into the kerb of a street 100 px wide. blocked: 1 when a vehicle stands within backClearPx
-   * behind it (brakes.js vehicleBehind, asked only while it backs or is about to): it does not back out, or
-   * stops backing, and brakes what speed backwards it has; it tries again once held another backOutAfterSteps. */
+   * episode: turning needs speed. Straight, because it looks behind for vehicles only, not for the kerb: a wheel
+   * turned while backing swings the car's tail into the kerb of a street 100 px wide. blocked: 1 when a vehicle
+   * stands within backClearPx behind it (brakes.js vehicleBehind, asked only while it backs or is about to): it
+   * does not back out, or stops backing, and brakes what speed backwards it has; it tries again once held another
+   * backOutAfterSteps. */
   function backOut(cars, i, controls, ci, spec, held, blocked) {
     if (blocked === 1) {
       cars.backingSteps[i] = 0;

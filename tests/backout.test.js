@@ -140,6 +140,22 @@ test('car.backOut: 20 held steps in a row, then 40 steps at full reverse with th
   assert.deepEqual(step(0), [0.8, 0.3], 'then the driver again');
   car.placeCar(cars, 0, 0, 0, 0, spec);
   assert.deepEqual([cars.heldSteps[0], cars.backingSteps[0]], [0, 0], 'placing the car starts it afresh');
+  // a vehicle behind it (blocked): no backing out, and a car backing brakes what speed backwards it has
+  for (let k = 0; k < 20; k++) step(1);
+  assert.equal(cars.backingSteps[0], 40, 'about to back out');
+  cars.speed[0] = -1;
+  c[0] = -1;
+  c[1] = 0.3;
+  car.backOut(cars, 0, c, 0, spec, 1, 1);
+  assert.deepEqual([c[0], c[1], cars.backingSteps[0], cars.heldSteps[0]], [1, 0.3, 0, 0], 'full brake, no backing');
+  cars.speed[0] = -0.1;
+  c[0] = -1;
+  car.backOut(cars, 0, c, 0, spec, 1, 1);
+  assert.ok(Math.abs(c[0] - 0.5) < 1e-12, `to a stop and no further: a = ${c[0]}`);
+  cars.speed[0] = 0;
+  c[0] = 0.8;
+  car.backOut(cars, 0, c, 0, spec, 1, 1);
+  assert.equal(c[0], 0.8, 'standing, its driver may go on');
 });
 
 test('car.emergencyBrake says when it holds the car at a stop: nothing ahead free and its driver asking to go', () => {

@@ -21,11 +21,11 @@ const nodeio = require('./nodeio.js');
 const city = require('./city.js');
 const carflags = require('./carflags.js');
 const navigatereport = require('./navigatereport.js');
+const navigateraces = require('./navigateraces.js');
 const network = require('../network.js');
 const sensor = require('../sensor.js');
 const { measureBrain } = require('../eval/measure.js');
 const references = require('../eval/references.js');
-const races = require('../eval/races.js');
 const race = require('../city/race.js');
 const cityroutes = require('../city/cityroutes.js');
 
@@ -328,7 +328,8 @@ async function main(argv) {
     const all = references.measureAll(roads.open[where], { seed: 1 });
     refs[where] = Object.fromEntries(Object.entries(all).map(([k, v]) => [k, v.summary]));
   }
-  const raced = a.races ? realRaces(a, runs) : null;
+  const fan = race.fanOf(sensorMeta(modesOf(a).route)); // each route-aware racer with its own fan (city/race.js)
+  const raced = a.races ? navigateraces.realRaces(a, runs, POOLS[a.pool], fan) : null;
   const report = navigatereport.summarize(a, runs, tests, refs, (Date.now() - t0) / 1000, raced, commandOf(a));
   fs.mkdirSync(a.out, { recursive: true });
   nodeio.writeFileAtomic(path.join(a.out, 'report.json'), JSON.stringify(report.json, null, 1) + '\n');
@@ -336,45 +337,6 @@ async function main(argv) {
   for (const run of runs) writeBrain(a, run);
   process.stdout.write(report.md);
   return 0;
-}
-
-/** Real races (city/race.js open: open streets, solid racers) on fresh routes of each place, of the first three
- * seeds' drivers: { routeAware: the route-aware racers alone, as the page's real race ticks them; both: both kinds
- * together, as before (2026-12-24): the corridor racers do not know the way }, each { place: summary }. */
-function realRaces(a, runs) {
-  const data = nodeio.loadMap(a.map).data;
-  const corridor = [];
-  const route = [];
-  for (const run of runs.slice(0, 3)) {
-    corridor.push({ name: `corridor ${run.seed}`, genome: Float64Array.from(run.genomes.corridor) });
-    const fan = race.fanOf(sensorMeta(modesOf(a).route)); // each racer with its own fan (city/race.js)
-    route.push({ name: `route-aware ${run.seed}`, genome: Float64Array.from(run.genomes.route), route: true, fan });
-  }
-  const both = [];
-  corridor.forEach((c, k) => both.push(c, route[k]));
-  return { routeAware: racesOf(a, data, route), both: racesOf(a, data, both) };
-}
-
-/** The real races of these racers on fresh routes of each place: { place: { races, perKind, finished: { corridor,
- * route }, winners, outcomes, racerCrashes, byRacer } } (perKind: route-aware racers). */
-function racesOf(a, data, racers) {
-  const out = {};
-  POOLS[a.pool].forEach((pool, k) => {
-    const r = races.raceCheck(data, racers, { races: a.races, pool, open: true });
-    const place = ['test', 'heldout'][k];
-    const kinds = { corridor: 0, route: 0 };
-    for (const [name, n] of Object.entries(r.byRacer)) kinds[name.startsWith('route') ? 'route' : 'corridor'] += n;
-    const winners = { corridor: 0, route: 0 };
-    for (const race of r.races) {
-      const w = race.rows[0];
-      if (w.timeS !== null) winners[w.name.startsWith('route') ? 'route' : 'corridor']++;
-    }
-    const perKind = racers.filter((rc) => rc.route).length;
-    out[place] = { races: r.races.length, perKind, finished: kinds, winners, outcomes: r.outcomes };
-    out[place].racerCrashes = r.racerCrashes;
-    out[place].byRacer = r.byRacer;
-  });
-  return out;
 }
 
 /** The command line that repeats the run: its size, then every option that changes what it computes and

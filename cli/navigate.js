@@ -23,6 +23,7 @@ const carflags = require('./carflags.js');
 const navigatereport = require('./navigatereport.js');
 const navigateraces = require('./navigateraces.js');
 const network = require('../network.js');
+const genetic = require('../genetic.js');
 const sensor = require('../sensor.js');
 const { measureBrain } = require('../eval/measure.js');
 const references = require('../eval/references.js');
@@ -48,6 +49,14 @@ const SPEC = [
     help: "a map never trained on, whose routes (MAP:POOL:N) are a third place; '' for none",
   },
   { name: 'generations', type: 'int', def: 75, min: 1, help: 'generation cap of each phase' },
+  {
+    name: 'target-mean',
+    type: 'number',
+    def: genetic.DEFAULTS.targetMeanFitness,
+    help:
+      "a phase stops when a generation's mean fitness exceeds this (Section 3.C.2e); under fresh draws that is " +
+      'a draw easy enough, so a larger value lets every seed train to --generations',
+  },
   {
     name: 'train-traffic',
     type: 'int',
@@ -189,6 +198,7 @@ const sensorMeta = (m) => sensor.sensorSettings(sensor.createSensor(m.sensor));
 async function trainMode(seed, mode, a, say) {
   const m = modesOf(a)[mode];
   const base = { seed, shape: m.shape, sensor: m.sensor, maxGenerations: a.generations };
+  base.targetMeanFitness = a['target-mean'];
   const fromInit = mode === 'route' && a['route-init'];
   const from = fromInit ? storedBrain(mode, a['route-init'], seed, a, a['route-init-brain']) : null;
   const circuits = from

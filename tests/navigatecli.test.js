@@ -209,3 +209,20 @@ test('navigate.js --traffic-yields: the routes it trains on and measures on have
   assert.match(b.meta.curriculum, /routes on open streets, their traffic yielding with collision feedback/);
   assert.match(b.meta.command, / --traffic-yields/);
 });
+
+test('navigate.js --target-mean: a phase stops at the first generation whose mean fitness passes it', async () => {
+  const { fs, path, out, from, navigateCli, quietMain } = navigateFolder('navigate-target-');
+  const args = ['--seeds', '1', '--test', '1', '--fresh', '1', '--workers', '1', '--races', '0',
+    '--pool', 'validation', '--corridor-from', from, '--other-map', ''];
+  const run = async (dir, more) => {
+    assert.equal(await quietMain(navigateCli.main, args.concat(more, ['--out', path.join(out, dir)])), 0);
+    return nodeio.readBrain(path.join(out, dir, 'route-brain-1.json'));
+  };
+  const one = await run('one', ['--generations', '1']);
+  const three = await run('three', ['--generations', '3']);
+  const passed = await run('passed', ['--generations', '3', '--target-mean', '-1e9']); // every mean passes it
+  assert.deepEqual(Array.from(passed.genome), Array.from(one.genome), 'stopped after its first generation');
+  assert.notDeepEqual(Array.from(three.genome), Array.from(one.genome), 'three generations train another brain');
+  assert.match(passed.meta.command, / --target-mean -1000000000/);
+  assert.ok(fs.existsSync(path.join(out, 'passed', 'report.json')));
+});

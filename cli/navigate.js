@@ -54,8 +54,8 @@ const SPEC = [
     type: 'number',
     def: genetic.DEFAULTS.targetMeanFitness,
     help:
-      "a phase stops when a generation's mean fitness exceeds this (Section 3.C.2e); under fresh draws that is " +
-      'a draw easy enough, so a larger value lets every seed train to --generations',
+      "each phase this command trains stops when a generation's mean fitness exceeds this (Section 3.C.2e); " +
+      'under fresh draws that is a draw easy enough, so a larger value lets every seed train to --generations',
   },
   {
     name: 'train-traffic',
@@ -197,8 +197,8 @@ const sensorMeta = (m) => sensor.sensorSettings(sensor.createSensor(m.sensor));
  * streets or corridors), with fresh draws every generation, as `npm run city` trains. */
 async function trainMode(seed, mode, a, say) {
   const m = modesOf(a)[mode];
-  const base = { seed, shape: m.shape, sensor: m.sensor, maxGenerations: a.generations };
-  base.targetMeanFitness = a['target-mean'];
+  const stop = { maxGenerations: a.generations, targetMeanFitness: a['target-mean'] };
+  const base = Object.assign({ seed, shape: m.shape, sensor: m.sensor }, stop);
   const fromInit = mode === 'route' && a['route-init'];
   const from = fromInit ? storedBrain(mode, a['route-init'], seed, a, a['route-init-brain']) : null;
   const circuits = from

@@ -161,6 +161,10 @@
       rayBest: new Float64Array(sens.rayCount), // and its nearest hit so far, as a share of the reach
       rayBestC: new Int32Array(sens.rayCount), // that hit's entry in nearSegs (−1: none)
       box: new Float64Array(4),
+      // where each car last cast its rays in the step's sense phase (x, y, sin, cos), and 1 when no vehicle was
+      // within their reach then: a car that has not moved keeps that cast (raycast.js castRays' keep)
+      castAt: new Float64Array(status.length * 4),
+      castClear: new Uint8Array(status.length),
       nearTraffic: new Int32Array(tr.count + adv.per + (opts.solidCars ? status.length : 0) + 1),
       trafficCount: tr.count,
       trafficX: tr.x,

@@ -18,8 +18,12 @@
    * rayCount); its readings go to out[i × inputs ..] (the same place for the paper's sensor; a split
    * sensor writes rayCount border readings, then rayCount obstacle-and-vehicle readings). It is
    * long on purpose: with its narrow phase moved out into a function of its own, the step measured
-   * 0.97–0.98 of this one (bench --only ab, 2026-12-18). */
-  function castRays(s, world, cars, i, out, o, dist, kinds) {
+   * 0.97–0.98 of this one (bench --only ab, 2026-12-18).
+   * keep (the step's sense phase, sense.js senseCar, passes true; out, dist and kinds are then the episode's own):
+   * a car that stands where it last cast its rays this way (the same x, y and heading, to the bit), with no vehicle
+   * within their reach then or now, keeps what that cast wrote, and this returns 0 without casting. The road does
+   * not move, so casting again would write the same, bit for bit (tests/sensecache.test.js). */
+  function castRays(s, world, cars, i, out, o, dist, kinds, keep) {
     const x = cars.x[i];
     const y = cars.y[i];
     const sn = cars.sin[i];
@@ -30,6 +34,49 @@
     const sinRel = s.sinRel;
     const segs = world.road.segs;
     const cand = world.candidates;
+    // First the vehicles within reach of the rays (they decide whether a car that has not moved keeps its last cast:
+    // keep): traffic, but for the ghosts of this car (a vehicle that started its path again next to it:
+    // traffic.js updateGhosts).
+    const tn = world.trafficCount;
+    const tx = world.trafficX;
+    const ty = world.trafficY;
+    const reach = L + world.trafficRadius;
+    const reach2 = reach * reach;
+    let near = 0;
+    const nearList = world.nearTraffic;
+    const ghost = world.ghost;
+    const g0 = i * tn;
+    for (let k = 0; k < tn; k++) {
+      const dx = tx[k] - x;
+      const dy = ty[k] - y;
+      if (dx * dx + dy * dy <= reach2 && ghost[g0 + k] === 0) nearList[near++] = k;
+    }
+    // This car's own adversaries (adversary.js), listed after the shared traffic as tn + j.
+    const per = world.advPer;
+    const ax = world.advX;
+    const ay = world.advY;
+    const advGhost = world.advGhost;
+    const a0 = i * per;
+    for (let j = 0; j < per; j++) {
+      const dx = ax[a0 + j] - x;
+      const dy = ay[a0 + j] - y;
+      if (dx * dx + dy * dy <= reach2 && advGhost[a0 + j] === 0) nearList[near++] = tn + j;
+    }
+    // Solid racers (a real race, city/race.js): the other cars still driving, listed as tn + per + j.
+    const pBase = tn + per;
+    if (world.peerSolid) {
+      const st = world.peerStatus;
+      for (let j = 0; j < world.peerCount; j++) {
+        if (j === i || st[j] !== 0) continue; // 0: car.STATUS.RUNNING
+        const dx = cars.x[j] - x;
+        const dy = cars.y[j] - y;
+        if (dx * dx + dy * dy <= reach2) nearList[near++] = pBase + j;
+      }
+    }
+    if (keep === true) {
+      if (cars.speed[i] !== 0) world.castClear[i] = 0; // a car on the move keeps nothing
+      else if (keptCast(world, cars, i, near)) return 0;
+    }
     // Broad phase 1: the segments within a ray's reach — the car's list of the segments near it
     // (kept while it moves a few px, grid.nearSegments), or for a car with more segments near it
     // than a list holds, those in the grid's cells under the fan's bounding box.
@@ -85,44 +132,6 @@
       rel[w + 2] = vx;
       rel[w + 3] = vy;
       cand[m++] = seg;
-    }
-    // Broad phase 3: traffic within reach of the rays, but for the ghosts of this car (a vehicle
-    // that started its path again next to it: traffic.js updateGhosts).
-    const tn = world.trafficCount;
-    const tx = world.trafficX;
-    const ty = world.trafficY;
-    const reach = L + world.trafficRadius;
-    const reach2 = reach * reach;
-    let near = 0;
-    const nearList = world.nearTraffic;
-    const ghost = world.ghost;
-    const g0 = i * tn;
-    for (let k = 0; k < tn; k++) {
-      const dx = tx[k] - x;
-      const dy = ty[k] - y;
-      if (dx * dx + dy * dy <= reach2 && ghost[g0 + k] === 0) nearList[near++] = k;
-    }
-    // This car's own adversaries (adversary.js), listed after the shared traffic as tn + j.
-    const per = world.advPer;
-    const ax = world.advX;
-    const ay = world.advY;
-    const advGhost = world.advGhost;
-    const a0 = i * per;
-    for (let j = 0; j < per; j++) {
-      const dx = ax[a0 + j] - x;
-      const dy = ay[a0 + j] - y;
-      if (dx * dx + dy * dy <= reach2 && advGhost[a0 + j] === 0) nearList[near++] = tn + j;
-    }
-    // Solid racers (a real race, city/race.js): the other cars still driving, listed as tn + per + j.
-    const pBase = tn + per;
-    if (world.peerSolid) {
-      const st = world.peerStatus;
-      for (let j = 0; j < world.peerCount; j++) {
-        if (j === i || st[j] !== 0) continue; // 0: car.STATUS.RUNNING
-        const dx = cars.x[j] - x;
-        const dy = cars.y[j] - y;
-        if (dx * dx + dy * dy <= reach2) nearList[near++] = pBase + j;
-      }
     }
     // The vehicles' edges join the segments in near, relative to the car, marked −1 in cand.
     const e = m + 4 * near;
@@ -215,6 +224,22 @@
       if (kinds) kinds[o + r] = bc === -1 ? 0 : cand[bc] < 0 ? 3 : segKind[cand[bc]] === 1 ? 2 : 1;
     }
     return tests; // exact ray–segment tests done (the profiler counts them)
+  }
+
+  /** castRays' keep, for a car at a standstill: does car i stand where it last cast its rays with keep, with no
+   * vehicle near (near) then or now? If not, remember where it casts now, and whether a vehicle is near. */
+  function keptCast(world, cars, i, near) {
+    const at = world.castAt;
+    const b = i * 4;
+    const here = cars.x[i] === at[b] && cars.y[i] === at[b + 1];
+    const still = here && cars.sin[i] === at[b + 2] && cars.cos[i] === at[b + 3];
+    if (still && near === 0 && world.castClear[i] === 1) return true;
+    at[b] = cars.x[i];
+    at[b + 1] = cars.y[i];
+    at[b + 2] = cars.sin[i];
+    at[b + 3] = cars.cos[i];
+    world.castClear[i] = near === 0 ? 1 : 0;
+    return false;
   }
 
   // px: an entry's ends this far to one side of the heading line are on that side, past any rounding

@@ -67,10 +67,11 @@
   }
 
   /** Senses car i where it stands now: its rays (and route and speed readings) into ep.readings, as the next
-   * step's sense phase would. A learner reads the state an episode ended in or was cut at. */
+   * step's sense phase would. A learner reads the state an episode ended in or was cut at. A car that has not moved
+   * since, with no vehicle near, keeps its last cast (raycast.js castRays' keep): the same readings. */
   function senseCar(ep, i) {
     const nr = ep.sensor.rayCount;
-    raycast.castRays(sensorOf(ep, i), ep.world, ep.cars, i, ep.readings, i * nr, ep.dists, ep.rayKinds);
+    raycast.castRays(sensorOf(ep, i), ep.world, ep.cars, i, ep.readings, i * nr, ep.dists, ep.rayKinds, true);
     if (ep.sensor.route) routeReadings(ep, i);
     if (ep.sensor.speed) speedReading(ep, i);
   }

@@ -68,6 +68,7 @@
     traffic.resetTraffic(ep.traffic, ep.road);
     adversary.resetAdversaries(ep.adversaries);
     traffic.clearGhosts(ep.world);
+    ep.world.castClear.fill(0); // every car casts its rays afresh (raycast.js castRays' keep)
     ep.time = 0;
     ep.running = ep.count;
   }

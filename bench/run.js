@@ -116,7 +116,7 @@ async function throughputSection(a, tracks, only, out) {
   out.throughput = [];
   if (withScaling) out.scaling = [];
   const scalingHead = `   1 worker car-steps/s  ${a.workers} workers car-steps/s  scaling (range)`;
-  const head = '\nscenario    segments  traffic  1 thread car-steps/s  heap Δ (bytes)  GCs';
+  const head = '\nscenario    segments  traffic  1 thread car-steps/s  standing %  heap Δ (bytes)  GCs';
   if (withScaling) {
     const rounds = `${a['scaling-steps']} timed steps after ${a['scaling-warmup']} untimed, fresh isolates each round`;
     say(a, `scaling: ${a.runs} rounds of 1 worker and of ${a.workers}, ${rounds}\n`);
@@ -129,6 +129,7 @@ async function throughputSection(a, tracks, only, out) {
       [r.borderSegments, 8],
       [r.traffic, 7],
       [fmt(r.carStepsPerSec), 20],
+      [(100 * r.standingShare).toFixed(0), 10],
       [r.heapDeltaBytes, 14],
       [r.gcDuringTimedRuns, 3],
     ];

@@ -31,4 +31,30 @@ function run(scene, steps) {
   return carSteps;
 }
 
-module.exports = { createScene, run };
+/** The share of the car-steps of `steps` steps from the scene's start in which the car stands where it stood at
+ * the step before (the same x, y and heading: random brains too weak to pull away wait for the stall clock), which
+ * the engine does not sense again (sense.js senseCar). Untimed: it compares every car's pose every step. */
+function standingShare(scene, steps) {
+  scene.reset();
+  const cars = scene.ep.cars;
+  const n = scene.ep.count;
+  const was = new Float64Array(4 * n);
+  let carSteps = 0;
+  let standing = 0;
+  for (let k = 0; k < steps; k++) {
+    for (let i = 0; i < n; i++) {
+      if (scene.ep.status[i] !== 0) continue;
+      carSteps++;
+      const same = cars.x[i] === was[4 * i] && cars.y[i] === was[4 * i + 1];
+      if (k > 0 && same && cars.sin[i] === was[4 * i + 2] && cars.cos[i] === was[4 * i + 3]) standing++;
+      was[4 * i] = cars.x[i];
+      was[4 * i + 1] = cars.y[i];
+      was[4 * i + 2] = cars.sin[i];
+      was[4 * i + 3] = cars.cos[i];
+    }
+    simulation.stepEpisode(scene.ep);
+  }
+  return standing / carSteps;
+}
+
+module.exports = { createScene, run, standingShare };

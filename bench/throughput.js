@@ -5,7 +5,7 @@
 const v8 = require('v8');
 const vm = require('vm');
 const { PerformanceObserver, performance } = require('perf_hooks');
-const { createScene, run } = require('./scene.js');
+const { createScene, run, standingShare } = require('./scene.js');
 
 v8.setFlagsFromString('--expose-gc');
 const gc = vm.runInNewContext('gc');
@@ -38,6 +38,7 @@ async function throughput(track, a) {
     rates.push(carSteps / (ns / 1e9));
   }
   observer.disconnect();
+  const standing = standingShare(scene, a.steps);
   rates.sort((x, y) => x - y);
   return {
     track,
@@ -50,6 +51,7 @@ async function throughput(track, a) {
     bestCarStepsPerSec: Math.round(rates[rates.length - 1]),
     heapDeltaBytes: heapDelta,
     gcDuringTimedRuns: gcCount,
+    standingShare: +standing.toFixed(3), // of the car-steps: cars standing where they stood (scene.js)
   };
 }
 

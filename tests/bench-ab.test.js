@@ -57,3 +57,13 @@ test('a git revision is checked out into a temporary folder that done() removes;
   assert.equal(fs.existsSync(dir), false);
   assert.throws(() => ab.checkout('no-such-revision-or-folder'), /neither a folder nor a git revision/);
 });
+
+test("the bench's share of standing car-steps: parked cars stand but on their first step, drivers never", () => {
+  const { createScene, standingShare } = require('../bench/scene.js');
+  const { constantBrain } = require('./helpers.js');
+  const scene = createScene('oval', 6, 1);
+  scene.genomes.fill(0); // zero weights: no throttle
+  assert.equal(standingShare(scene, 50), 49 / 50);
+  for (let i = 0; i < 6; i++) scene.genomes.set(constantBrain(3, 0), i * 112); // full throttle, straight on
+  assert.equal(standingShare(scene, 50), 0);
+});

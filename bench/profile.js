@@ -30,7 +30,8 @@ function phasedStep(ep, t) {
   traffic.updateGhosts(ep.world, ep.traffic, ep.adversaries, cars, st);
   for (let i = 0; i < n; i++) {
     if (st[i] !== 0) continue;
-    tests += raycast.castRays(ep.sensor, ep.world, cars, i, ep.readings, i * nr, ep.dists, ep.rayKinds);
+    // keep, as the step's sense phase (sense.js senseCar): a car standing where it cast its rays keeps that cast
+    tests += raycast.castRays(ep.sensor, ep.world, cars, i, ep.readings, i * nr, ep.dists, ep.rayKinds, true);
   }
   b = process.hrtime.bigint();
   t[0] += Number(b - a);

@@ -76,6 +76,7 @@
       traffic: tr,
       adversaries: adv,
       dropoutP: opts.dropoutP,
+      dropout: new Float64Array(1), // scratch: think passes dropoutP in it (network.passSums)
       stallSteps: opts.stallSteps,
       respawn: opts.respawn,
       maxSteps: opts.maxSteps || stepBudget(rd, spec, opts),

@@ -72,10 +72,21 @@
    * into V8's C library that makes the pass keep nothing in registers across it, and left in the pass it took half
    * of its time (2026-12-24). The same numbers either way, to the bit. */
   function forwardSums(net, genome, g, inputs, i, out, o, hidden, dropoutP, rngState, rngIndex) {
+    DROP[0] = dropoutP;
+    passSums(net, genome, g, inputs, i, out, o, hidden, DROP, rngState, rngIndex);
+  }
+
+  const DROP = new Float64Array(1); // forwardSums' dropout probability, as passSums takes it
+
+  /** forwardSums with the dropout probability read from drop[0] (a Float64Array), as the step calls it: a double
+   * passed to a call V8 does not inline is boxed on the heap, and a dropout of 0.2 passed as a number cost the
+   * training step 16 bytes a car-step (2026-12-25, tests/allocprobe.js). */
+  function passSums(net, genome, g, inputs, i, out, o, hidden, drop, rngState, rngIndex) {
     const nIn = net.nIn;
     const nH = net.nHidden;
     const nOut = net.nOut;
-    if (nIn === 8 && nH === 10) return sums8x10(genome, g, inputs, i, out, o, hidden, dropoutP, rngState, rngIndex);
+    if (nIn === 8 && nH === 10) return sums8x10(genome, g, inputs, i, out, o, hidden, drop, rngState, rngIndex);
+    const dropoutP = drop[0];
     const b1 = g + net.offsets.b1;
     const w2 = g + net.offsets.w2;
     const b2 = g + net.offsets.b2;
@@ -100,7 +111,8 @@
    * and the output sums accumulated as each hidden unit is computed — the same additions in the
    * same order as the general loop, so the same result bit for bit, in about half the time
    * (V8 does not unroll loops whose bounds come from the shape). */
-  function sums8x10(genome, g, inputs, i, out, o, hidden, dropoutP, rngState, rngIndex) {
+  function sums8x10(genome, g, inputs, i, out, o, hidden, drop, rngState, rngIndex) {
+    const dropoutP = drop[0];
     const x0 = inputs[i];
     const x1 = inputs[i + 1];
     const x2 = inputs[i + 2];
@@ -311,6 +323,7 @@
     initGenome,
     forward,
     forwardSums,
+    passSums,
     toJSON,
     fromJSON,
   };

@@ -219,10 +219,12 @@
     const genomes = ep.genomes;
     const status = ep.status;
     const keys = ep.overrideIndex;
+    const drop = ep.dropout;
+    drop[0] = ep.dropoutP; // passed in an array, not as a number: that boxed it (network.passSums)
     for (let i = 0; i < n; i++) {
       if (status[i] !== STATUS.RUNNING || i === keys) continue;
       const g = i * ep.genomeStride;
-      network.forwardSums(net, genomes, g, readings, i * nIn, outputs, i * 2, ep.hidden, ep.dropoutP, ep.rng, i);
+      network.passSums(net, genomes, g, readings, i * nIn, outputs, i * 2, ep.hidden, drop, ep.rng, i);
     }
     for (let i = 0; i < n; i++) {
       if (status[i] !== STATUS.RUNNING) continue;

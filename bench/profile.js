@@ -36,11 +36,12 @@ function phasedStep(ep, t) {
   b = process.hrtime.bigint();
   t[0] += Number(b - a);
   a = b;
+  ep.dropout[0] = ep.dropoutP; // as simulation.js think
   for (let i = 0; i < n; i++) {
     if (st[i] !== 0) continue;
     const g = i * ep.genomeStride;
     const out = ep.outputs;
-    network.forwardSums(ep.net, ep.genomes, g, ep.readings, i * nr, out, i * 2, ep.hidden, ep.dropoutP, ep.rng, i);
+    network.passSums(ep.net, ep.genomes, g, ep.readings, i * nr, out, i * 2, ep.hidden, ep.dropout, ep.rng, i);
   }
   // Eq. 4 in a loop of its own, as simulation.js think
   for (let i = 0; i < 2 * n; i++) if (st[i >> 1] === 0) ep.outputs[i] = Math.tanh(ep.outputs[i]);

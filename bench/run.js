@@ -122,18 +122,18 @@ async function throughputSection(a, tracks, only, out) {
     say(a, `scaling: ${a.runs} rounds of 1 worker and of ${a.workers}, ${rounds}\n`);
   }
   say(a, `${head}${withScaling ? scalingHead : ''}\n`);
+  const cellsOf = (r) => [
+    [r.borderSegments, 8],
+    [r.traffic, 7],
+    [fmt(r.carStepsPerSec), 20],
+    [(100 * r.standingShare).toFixed(0), 10],
+    [r.heapDeltaBytes, 14],
+    [r.gcDuringTimedRuns, 3],
+  ];
   for (const t of tracks) {
     const r = await throughput(t, a);
     out.throughput.push(r);
-    const cells = [
-      [r.borderSegments, 8],
-      [r.traffic, 7],
-      [fmt(r.carStepsPerSec), 20],
-      [(100 * r.standingShare).toFixed(0), 10],
-      [r.heapDeltaBytes, 14],
-      [r.gcDuringTimedRuns, 3],
-    ];
-    let line = `${r.track.padEnd(11)} ${row(cells)}`;
+    let line = `${r.track.padEnd(11)} ${row(cellsOf(r))}`;
     if (withScaling) {
       const s = await scaling(t, a.workers, a);
       out.scaling.push(s);
@@ -141,6 +141,13 @@ async function throughputSection(a, tracks, only, out) {
       line += `   ${row([[fmt(s.oneWorkerCarStepsPerSec), 19], [fmt(s.carStepsPerSec), 20]])}  ${ratio}`;
     }
     say(a, line + '\n');
+  }
+  if (tracks.includes('highway')) {
+    // the random brains' scene is two thirds cars standing, which the engine does not sense again
+    out.driving = await throughput('highway', a, true);
+    say(a, `${'  driving'.padEnd(11)} ${row(cellsOf(out.driving))}\n`);
+    const what = "the highway with every car the page's first city brain and training's dropout (bench/scene.js)";
+    say(a, `  driving: ${what}\n`);
   }
   const rate = (name) => (out.throughput.find((r) => r.track === name) || {}).carStepsPerSec;
   for (const r of out.throughput) {

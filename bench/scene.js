@@ -6,9 +6,12 @@ const nodeio = require('../cli/nodeio.js');
 const utils = require('../utils.js');
 const network = require('../network.js');
 const simulation = require('../simulation.js');
+const DEMO_BRAINS = require('../demos/city-brains.js');
 
-/** skip: brains drawn and thrown away first, so a worker's cars are those of the one-thread scene. */
-function createScene(track, cars, seed, skip) {
+/** skip: brains drawn and thrown away first, so a worker's cars are those of the one-thread scene. driving: instead
+ * of random brains, every car the page's first evolved city brain (demos/city-brains.js) with training's dropout
+ * (0.2, a stream of its own per car): cars that drive, as a population does after its first generations. */
+function createScene(track, cars, seed, skip, driving) {
   const rd = nodeio.loadTrack(track);
   const net = network.createNetwork('8-10-2');
   const rng = utils.createRng(seed);
@@ -16,9 +19,13 @@ function createScene(track, cars, seed, skip) {
   for (let i = 0; i < (skip || 0); i++) network.initGenome(net, rng, scratch, 0);
   const genomes = new Float64Array(cars * net.size);
   for (let i = 0; i < cars; i++) network.initGenome(net, rng, genomes, i * net.size);
-  const ep = simulation.createEpisode(rd, { count: cars, net, respawn: true, maxSteps: 1e9 });
-  simulation.resetEpisode(ep, genomes, null);
-  return { rd, net, genomes, ep, reset: () => simulation.resetEpisode(ep, genomes, null) };
+  if (driving) for (let i = 0; i < cars; i++) genomes.set(DEMO_BRAINS[0].genome, i * net.size);
+  const dropoutP = driving ? 0.2 : 0;
+  const ep = simulation.createEpisode(rd, { count: cars, net, respawn: true, maxSteps: 1e9, dropoutP });
+  const seeds = driving ? Array.from({ length: cars }, (_, i) => seed + (skip || 0) + i) : null;
+  const reset = () => simulation.resetEpisode(ep, genomes, seeds);
+  reset();
+  return { rd, net, genomes, ep, reset };
 }
 
 /** Steps the scene and returns the car-steps done (running cars summed over steps). */

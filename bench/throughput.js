@@ -15,9 +15,10 @@ const observer = new PerformanceObserver((list) => {
 });
 const tick = () => new Promise((res) => setImmediate(res)); // lets the GC observer deliver its entries
 
-async function throughput(track, a) {
+/** driving: the scene of cars that drive (scene.js createScene). */
+async function throughput(track, a, driving) {
   observer.observe({ entryTypes: ['gc'] });
-  const scene = createScene(track, a.cars, a.seed);
+  const scene = createScene(track, a.cars, a.seed, 0, driving);
   run(scene, a.warmup); // JIT warm-up, untimed
   const rates = [];
   let gcCount = 0;
@@ -42,6 +43,7 @@ async function throughput(track, a) {
   rates.sort((x, y) => x - y);
   return {
     track,
+    driving: !!driving,
     cars: a.cars,
     steps: a.steps,
     borderSegments: scene.rd.segs.length / 4,

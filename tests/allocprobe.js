@@ -17,6 +17,8 @@ const WINDOWS = 6;
 
 const SCENES = [
   { scene: 'highway', track: 'highway' },
+  // training drives with dropout (0.2, Section 3.B): a number passed as a double to the pass was boxed every car-step
+  { scene: "highway, training's dropout", track: 'highway', dropoutP: 0.2 },
   { scene: 'hairpins', track: 'hairpins' },
   { scene: 'kamppi', track: 'kamppi' },
   { scene: 'helsinki', track: 'helsinki' },
@@ -49,8 +51,9 @@ function scene(s) {
   const genomes = new Float64Array(CARS * net.size);
   for (let i = 0; i < CARS; i++) network.initGenome(net, rng, genomes, i * net.size);
   const opts = { count: CARS, net, sensor: sens, respawn: true, maxSteps: 1e9, solidCars: !!s.solidCars };
+  opts.dropoutP = s.dropoutP || 0;
   const ep = simulation.createEpisode(rd, opts);
-  simulation.resetEpisode(ep, genomes, null);
+  simulation.resetEpisode(ep, genomes, Array.from({ length: CARS }, (_, i) => i + 1));
   return ep;
 }
 

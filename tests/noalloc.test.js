@@ -13,13 +13,16 @@ const { execFileSync } = require('child_process');
 
 const MAX_BYTES_PER_CAR_STEP = 4;
 
-test("a step allocates nothing: circuits, city maps, adversaries, yielding traffic, open streets, brakes", () => {
+const TITLE = "a step allocates nothing: circuits, training's dropout, city maps, adversaries, yielding traffic, open "
+  + 'streets, brakes';
+
+test(TITLE, () => {
   const out = execFileSync(process.execPath, ['--expose-gc', path.join(__dirname, 'allocprobe.js')], {
     encoding: 'utf8',
     timeout: 120000,
   });
   const scenes = out.trim().split('\n').map((line) => JSON.parse(line));
-  assert.equal(scenes.length, 10);
+  assert.equal(scenes.length, 11);
   for (const s of scenes) {
     const least = Math.min(...s.windows) / s.carSteps;
     assert.ok(

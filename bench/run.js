@@ -111,6 +111,9 @@ async function main(argv) {
 }
 
 /** Car-steps/s per scenario on one thread (and, with scaling, on 1 worker and on N at once). */
+// the tracks the bench also drives with cars that drive (bench/scene.js createScene's driving)
+const DRIVING = ['highway', 'helsinki', 'kamppi'];
+
 async function throughputSection(a, tracks, only, out) {
   const withScaling = only.includes('scaling');
   out.throughput = [];
@@ -142,13 +145,22 @@ async function throughputSection(a, tracks, only, out) {
     }
     say(a, line + '\n');
   }
-  if (tracks.includes('highway')) {
-    // the random brains' scene is two thirds cars standing, which the engine does not sense again
-    out.driving = await throughput('highway', a, true);
-    say(a, `${'  driving'.padEnd(11)} ${row(cellsOf(out.driving))}\n`);
-    const what = "the highway with every car the page's first city brain and training's dropout (bench/scene.js)";
-    say(a, `  driving: ${what}\n`);
+  // the random brains' scenes are two thirds cars standing, which the engine does not sense again: the same tracks
+  // with cars that drive
+  out.driving = [];
+  for (const t of tracks.filter((name) => DRIVING.includes(name))) {
+    const r = await throughput(t, a, true);
+    out.driving.push(r);
+    let line = `${(t + '·d').padEnd(11)} ${row(cellsOf(r))}`;
+    if (withScaling) {
+      const s = await scaling(t, a.workers, a, true);
+      r.scaling = s;
+      const ratio = `${s.ratio.toFixed(2)}× (${s.ratioLow.toFixed(2)}–${s.ratioHigh.toFixed(2)})`;
+      line += `   ${row([[fmt(s.oneWorkerCarStepsPerSec), 19], [fmt(s.carStepsPerSec), 20]])}  ${ratio}`;
+    }
+    say(a, line + '\n');
   }
+  if (out.driving.length > 0) say(a, "·d: driving, every car the page's first city brain, training's dropout\n");
   const rate = (name) => (out.throughput.find((r) => r.track === name) || {}).carStepsPerSec;
   for (const r of out.throughput) {
     if (!r.city || !rate('highway')) continue; // the city maps, against issue 18's aim

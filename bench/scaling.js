@@ -9,8 +9,8 @@ const { Worker, isMainThread, parentPort, workerData } = require('worker_threads
 
 if (!isMainThread && workerData && workerData.benchScaling) {
   const { createScene, run } = require('./scene.js');
-  const { track, cars, seed, skip, warmup, steps } = workerData;
-  const scene = createScene(track, cars, seed, skip);
+  const { track, cars, seed, skip, warmup, steps, driving } = workerData;
+  const scene = createScene(track, cars, seed, skip, driving);
   run(scene, warmup);
   parentPort.postMessage({ ready: true });
   parentPort.on('message', () => {
@@ -34,7 +34,7 @@ async function round(workers, a) {
 /** Fresh workers for one round: V8 settles each isolate's machine code its own way (the same
  * scene runs at one of two speeds from process to process here), so every round gets new
  * isolates and the median is taken over independent draws. */
-async function oneRound(track, W, a) {
+async function oneRound(track, W, a, driving) {
   const per = Math.ceil(a.cars / W);
   const workers = [];
   for (let k = 0; k < W; k++) {
@@ -48,6 +48,7 @@ async function oneRound(track, W, a) {
           skip: k * per,
           warmup: a['scaling-warmup'],
           steps: a['scaling-steps'],
+          driving: !!driving,
         },
       }),
     );
@@ -66,16 +67,17 @@ async function oneRound(track, W, a) {
   return rate;
 }
 
-/** Median car-steps/s on 1 and on W workers (each round in fresh isolates), and the ratio: the
+/** Median car-steps/s on 1 and on W workers (each round in fresh isolates; driving: the scene of cars that drive,
+ * scene.js createScene), and the ratio: the
  * median of the rounds' own ratios, each W-worker round over the 1-worker round just before it,
  * with their range (a slow spell of this machine's second core shows as a low end, not a median). */
-async function scaling(track, W, a) {
+async function scaling(track, W, a, driving) {
   const one = [];
   const many = [];
   const ratios = [];
   for (let r = 0; r < a.runs; r++) {
-    one.push(await oneRound(track, 1, a));
-    many.push(await oneRound(track, W, a));
+    one.push(await oneRound(track, 1, a, driving));
+    many.push(await oneRound(track, W, a, driving));
     ratios.push(many[r] / one[r]);
   }
   const median = (v) => v.slice().sort((x, y) => x - y)[Math.floor(v.length / 2)];

@@ -110,10 +110,11 @@ async function main(argv) {
   return 0;
 }
 
-/** Car-steps/s per scenario on one thread (and, with scaling, on 1 worker and on N at once). */
 // the tracks the bench also drives with cars that drive (bench/scene.js createScene's driving)
 const DRIVING = ['highway', 'helsinki', 'kamppi'];
 
+/** Car-steps/s per scenario on one thread (and, with scaling, on 1 worker and on N at once), for the random brains
+ * and, on the DRIVING tracks, for cars that drive. */
 async function throughputSection(a, tracks, only, out) {
   const withScaling = only.includes('scaling');
   out.throughput = [];
@@ -140,8 +141,7 @@ async function throughputSection(a, tracks, only, out) {
     if (withScaling) {
       const s = await scaling(t, a.workers, a);
       out.scaling.push(s);
-      const ratio = `${s.ratio.toFixed(2)}× (${s.ratioLow.toFixed(2)}–${s.ratioHigh.toFixed(2)})`;
-      line += `   ${row([[fmt(s.oneWorkerCarStepsPerSec), 19], [fmt(s.carStepsPerSec), 20]])}  ${ratio}`;
+      line += scalingCells(s);
     }
     say(a, line + '\n');
   }
@@ -153,10 +153,8 @@ async function throughputSection(a, tracks, only, out) {
     out.driving.push(r);
     let line = `${(t + '·d').padEnd(11)} ${row(cellsOf(r))}`;
     if (withScaling) {
-      const s = await scaling(t, a.workers, a, true);
-      r.scaling = s;
-      const ratio = `${s.ratio.toFixed(2)}× (${s.ratioLow.toFixed(2)}–${s.ratioHigh.toFixed(2)})`;
-      line += `   ${row([[fmt(s.oneWorkerCarStepsPerSec), 19], [fmt(s.carStepsPerSec), 20]])}  ${ratio}`;
+      r.scaling = await scaling(t, a.workers, a, true);
+      line += scalingCells(r.scaling);
     }
     say(a, line + '\n');
   }
@@ -168,6 +166,12 @@ async function throughputSection(a, tracks, only, out) {
     const share = `${(100 * r.shareOfHighway).toFixed(0)} % of highway's car-steps/s`;
     say(a, `${r.track}: ${r.borderSegments} segments at ${share} (aim: at least 70 %)\n`);
   }
+}
+
+/** A scaling result's cells of the throughput table: the rates on 1 worker and on N, and the ratio with its range. */
+function scalingCells(s) {
+  const ratio = `${s.ratio.toFixed(2)}× (${s.ratioLow.toFixed(2)}–${s.ratioHigh.toFixed(2)})`;
+  return `   ${row([[fmt(s.oneWorkerCarStepsPerSec), 19], [fmt(s.carStepsPerSec), 20]])}  ${ratio}`;
 }
 
 /** The paper protocol and npm run train's default job through cli/train.js on 1 worker and on N:

@@ -40,7 +40,8 @@ function run(scene, steps) {
 
 /** The share of the car-steps of `steps` steps from the scene's start in which the car stands where it stood at
  * the step before (the same x, y and heading: random brains too weak to pull away wait for the stall clock), which
- * the engine does not sense again (sense.js senseCar). Untimed: it compares every car's pose every step. */
+ * the engine does not sense again unless a vehicle is near (raycast.js castRays' keep). Untimed: it compares every
+ * car's pose every step. */
 function standingShare(scene, steps) {
   scene.reset();
   const cars = scene.ep.cars;
@@ -52,12 +53,9 @@ function standingShare(scene, steps) {
     for (let i = 0; i < n; i++) {
       if (scene.ep.status[i] !== 0) continue;
       carSteps++;
-      const same = cars.x[i] === was[4 * i] && cars.y[i] === was[4 * i + 1];
-      if (k > 0 && same && cars.sin[i] === was[4 * i + 2] && cars.cos[i] === was[4 * i + 3]) standing++;
-      was[4 * i] = cars.x[i];
-      was[4 * i + 1] = cars.y[i];
-      was[4 * i + 2] = cars.sin[i];
-      was[4 * i + 3] = cars.cos[i];
+      const pose = [cars.x[i], cars.y[i], cars.sin[i], cars.cos[i]];
+      if (k > 0 && pose.every((v, c) => v === was[4 * i + c])) standing++;
+      was.set(pose, 4 * i);
     }
     simulation.stepEpisode(scene.ep);
   }

@@ -64,6 +64,6 @@ test("the bench's share of standing car-steps: parked cars stand but on their fi
   const scene = createScene('oval', 6, 1);
   scene.genomes.fill(0); // zero weights: no throttle
   assert.equal(standingShare(scene, 50), 49 / 50);
-  for (let i = 0; i < 6; i++) scene.genomes.set(constantBrain(3, 0), i * 112); // full throttle, straight on
+  for (let i = 0; i < 6; i++) scene.genomes.set(constantBrain(3, 0), i * scene.net.size); // full throttle, straight
   assert.equal(standingShare(scene, 50), 0);
 });

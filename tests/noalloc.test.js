@@ -13,8 +13,9 @@ const { execFileSync } = require('child_process');
 
 const MAX_BYTES_PER_CAR_STEP = 4;
 
-const TITLE = "a step allocates nothing: circuits, training's dropout, city maps, adversaries, yielding traffic, open "
-  + 'streets, brakes';
+const TITLE =
+  "a step allocates nothing: circuits, training's dropout, city maps, adversaries, yielding traffic, open " +
+  'streets, brakes';
 
 test(TITLE, () => {
   const out = execFileSync(process.execPath, ['--expose-gc', path.join(__dirname, 'allocprobe.js')], {

@@ -118,6 +118,7 @@
       results: roads.map(() => createResults(n)), // per track: what each car scored and did
       indexOffset: 0,
       indexStride: 1, // car i is car indexOffset + i·indexStride of the population (workers take every N-th car)
+      trackOffset: 0, // road t is road trackOffset + t of the curriculum (a worker holds one road of it)
     };
   }
 
@@ -158,8 +159,9 @@
   /** Resets track t's episode with the current population and its dropout streams. */
   function startEpisode(tr, t) {
     const ep = tr.episodes[t];
+    const track = tr.trackOffset + t; // the road's place in the curriculum
     for (let i = 0; i < tr.seeds.length; i++)
-      tr.seeds[i] = utils.deriveSeed(tr.options.seed, 3, tr.generation, t, tr.indexOffset + i * tr.indexStride);
+      tr.seeds[i] = utils.deriveSeed(tr.options.seed, 3, tr.generation, track, tr.indexOffset + i * tr.indexStride);
     simulation.resetEpisode(ep, tr.population, tr.seeds);
     return ep;
   }
@@ -305,10 +307,12 @@
     return tr;
   }
 
-  /** This trainer evaluates cars first, first + stride, … of a population (a worker's share). */
-  function takeSlice(tr, first, stride) {
+  /** This trainer evaluates cars first, first + stride, … of a population (a worker's share), on roads that are
+   * roads track, track + 1, … of the curriculum (track unset: 0; cli/worker.js holds one road a trainer). */
+  function takeSlice(tr, first, stride, track) {
     tr.indexOffset = first;
     tr.indexStride = stride;
+    tr.trackOffset = track || 0;
   }
 
   /** A run a stopping rule ended goes on (the page's Resume): the rule is forgotten, stagnation

@@ -40,7 +40,13 @@ const SPEC = [
     min: 1,
     help: 'timed steps per scaling round: a round of 1000 (25–60 ms) times the fresh isolates, not the step',
   },
-  { name: 'scaling-warmup', type: 'int', def: 2000, min: 0, help: 'untimed steps in each isolate of a scaling round' },
+  {
+    name: 'scaling-warmup',
+    type: 'int',
+    def: 10000,
+    min: 0,
+    help: 'untimed steps in each isolate of a scaling round, from the same start as the timed ones (V8 compiles first)',
+  },
   {
     name: 'tracks',
     type: 'string',

@@ -1,8 +1,11 @@
 /* bench/scaling.js — the same scene split over W worker threads running at once (each takes
  * cars/W cars), started together; total car-steps over the wall time. A round is long
- * (--scaling-steps, 5000 steps: 0.25–0.45 s) and each isolate warms up for --scaling-warmup
- * (2000): rounds of 1000 steps lasted 25–60 ms, and in some of them one of two fresh isolates ran
- * 20–40 % slow, so the same code measured 1.44–2.04× from run to run (docs/speed.md). Node-only.
+ * (--scaling-steps, 5000 steps: 0.25–0.45 s): rounds of 1000 steps lasted 25–60 ms, and in some of them one of two
+ * fresh isolates ran 20–40 % slow, so the same code measured 1.44–2.04× from run to run. Each isolate first drives
+ * --scaling-warmup steps (10000) from the start it is then timed from: with 2000, V8 was still compiling code the
+ * timed steps reached for the first time (a car's first crash into a vehicle, say), on a thread of its own that one
+ * worker alone runs on the idle second core and two workers must share theirs with, so the rounds timed the
+ * compiler, not the step (docs/speed.md). Node-only.
  */
 'use strict';
 const { Worker, isMainThread, parentPort, workerData } = require('worker_threads');

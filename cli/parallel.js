@@ -23,8 +23,10 @@ function createPool(roads, options, count) {
   for (let k = 0; k < count; k++) {
     workers.push(new Worker(path.join(__dirname, 'worker.js'), { workerData: { tracks, options } }));
   }
-  const pool = { roads, workers, nextId: 1, failed: null, pending: new Map() };
-  for (const w of workers) listen(pool, w);
+  // held[w]: the roads (their places in pool.roads) worker w has built, as far as this thread knows
+  const held = workers.map(() => new Set());
+  const pool = { roads, workers, held, built: workers.map(() => 0), nextId: 1, failed: null, pending: new Map() };
+  workers.forEach((w, k) => listen(pool, w, k));
   return {
     size: count,
     evaluate: (tr) => evaluate(pool, tr),
@@ -33,13 +35,15 @@ function createPool(roads, options, count) {
     setRoads: (roads) => setRoads(pool, roads),
     step: (tr) => step(pool, tr),
     finalBest: (tr) => finalBest(pool, tr),
+    /** Roads the workers have built so far, all together (each builds a road when it first judges cars on it). */
+    roadsBuilt: () => pool.built.reduce((a, b) => a + b, 0),
     close: () => Promise.all(workers.map((w) => w.terminate())),
   };
 }
 
 /** A worker's answers settle the requests waiting for them; an error or a bad exit fails them all
  * (and every later request). */
-function listen(pool, w) {
+function listen(pool, w, k) {
   const failAll = (e) => {
     pool.failed = e;
     for (const p of pool.pending.values()) p.reject(e);
@@ -49,6 +53,7 @@ function listen(pool, w) {
     const p = pool.pending.get(m.id);
     if (!p) return;
     pool.pending.delete(m.id);
+    if (m.built !== undefined) pool.built[k] = m.built;
     if (m.error) p.reject(new Error(`worker: ${m.error}`));
     else p.resolve(m.results);
   });
@@ -82,42 +87,62 @@ async function evaluate(pool, tr) {
   });
 }
 
-// Slices of the population per worker and generation. Each worker takes the next slice as soon
-// as it is done with one, so a worker that drew the long-lived cars, or whose machine code came out
-// slower (V8 settles on one of two shapes per thread), does not keep the other waiting.
-const SLICES_PER_WORKER = 4;
+// Units of work: road t and a slice of the population. A worker takes the next unit as soon as it is done with one,
+// so a worker that drew the long-lived cars or the long roads, or whose machine code came out slower (V8 settles on
+// one of two shapes per thread), does not keep the other waiting. A worker builds a road only when it first judges
+// cars on it (cli/worker.js), and is handed first the roads it has built (pickUnit), so each fresh draw is built
+// about once a generation, not once in every worker.
+const UNITS_PER_WORKER = 4;
 
-/** Per-track results (trainer.createResults) of n genomes, evaluated in the workers. Slice k of
- * M holds cars k, k + M, k + 2M, …, so long-lived cars (the elites come first) spread out; the
- * results are put back by car index, so they are the same for any M and any order of the slices. */
+/** How many slices each road's population is cut into: at least one a worker, and enough units for
+ * UNITS_PER_WORKER a worker when the roads are few; never slices of fewer than 2 cars. */
+function slicesPerRoad(workers, roads, n) {
+  const S = Math.max(workers, Math.ceil((UNITS_PER_WORKER * workers) / roads));
+  return Math.max(1, Math.min(S, Math.floor(n / 2)));
+}
+
+/** The unit worker w takes next, { t, s }, or null when none is left. left[t]: slices of road t not yet handed out
+ * (handed out in order s = S − left[t]). First a road w holds; then one no worker holds yet; then the road with the
+ * most slices left. */
+function pickUnit(pool, w, left, S) {
+  const mine = pool.held[w];
+  let pick = -1;
+  for (let t = 0; t < left.length && pick < 0; t++) if (left[t] > 0 && mine.has(t)) pick = t;
+  const heldByAny = (t) => pool.held.some((h) => h.has(t));
+  for (let t = 0; t < left.length && pick < 0; t++) if (left[t] === S && !heldByAny(t)) pick = t;
+  if (pick < 0) for (let t = 0; t < left.length; t++) if (left[t] > 0 && (pick < 0 || left[t] > left[pick])) pick = t;
+  if (pick < 0) return null;
+  const s = S - left[pick]--;
+  mine.add(pick);
+  return { t: pick, s };
+}
+
+/** Per-track results (trainer.createResults) of n genomes, evaluated in the workers. Slice s of S holds cars
+ * s, s + S, s + 2S, …, so long-lived cars (the elites come first) spread out; the results are put back by road and
+ * car index, so they are the same for any S, any number of workers and any order of the units. */
 async function evaluateGenomes(pool, population, n, size, generation, dropoutP) {
-  const M = Math.max(1, Math.min(pool.workers.length * SLICES_PER_WORKER, Math.floor(n / 2))); // 2 cars or more
-  const parts = [];
-  let next = 0;
+  const T = pool.roads.length;
+  const S = slicesPerRoad(pool.workers.length, T, n);
+  const left = new Array(T).fill(S);
+  const merged = pool.roads.map(() => trainer.createResults(n));
   const work = async (w) => {
-    while (next < M) {
-      const k = next++;
-      const count = Math.ceil((n - k) / M);
+    for (let u = pickUnit(pool, w, left, S); u; u = pickUnit(pool, w, left, S)) {
+      const count = Math.ceil((n - u.s) / S);
       const genomes = new Float64Array(count * size);
       for (let i = 0; i < count; i++) {
-        genomes.set(population.subarray((k + i * M) * size, (k + i * M + 1) * size), i * size);
+        genomes.set(population.subarray((u.s + i * S) * size, (u.s + i * S + 1) * size), i * size);
       }
-      const msg = { first: k, stride: M, count, generation, dropoutP, genomes: genomes.buffer };
-      parts.push({ k, results: await ask(pool, w, msg) });
-    }
-  };
-  await Promise.all(pool.workers.slice(0, Math.min(pool.workers.length, M)).map(work));
-  const merged = pool.roads.map(() => trainer.createResults(n));
-  for (const { k, results } of parts) {
-    results.forEach((r, t) => {
-      const out = merged[t];
+      const msg = { track: u.t, first: u.s, stride: S, count, generation, dropoutP, genomes: genomes.buffer };
+      const r = await ask(pool, pool.workers[w], msg);
+      const out = merged[u.t];
       for (const key of Object.keys(out)) {
         const src = r[key];
         const dst = out[key];
-        for (let i = 0; i < src.length; i++) dst[k + i * M] = src[i];
+        for (let i = 0; i < src.length; i++) dst[u.s + i * S] = src[i];
       }
-    });
-  }
+    }
+  };
+  await Promise.all(pool.workers.map((_, w) => work(w)));
   return merged;
 }
 
@@ -129,11 +154,14 @@ async function finalBest(pool, tr) {
   return finalchoice.chooseFinal(tr, genomes, merged);
 }
 
-/** A new curriculum for every worker (fresh draws, eval/curriculum.js); resolves once all have it. */
+/** A new curriculum for every worker (fresh draws, eval/curriculum.js); resolves once all have it. A road of the
+ * last curriculum goes as its place there ({ same: k }): a worker keeps it as it built it. */
 async function setRoads(pool, roads) {
   if (roads === pool.roads) return;
-  const tracks = roads.map(trackMessage);
+  const was = new Map(pool.roads.map((rd, k) => [rd, k]));
+  const tracks = roads.map((rd) => (was.has(rd) ? { same: was.get(rd) } : trackMessage(rd)));
   await Promise.all(pool.workers.map((w) => ask(pool, w, { type: 'roads', tracks })));
+  pool.held = pool.held.map((h) => new Set(roads.map((rd, t) => (h.has(was.get(rd)) ? t : -1)).filter((t) => t >= 0)));
   pool.roads = roads;
 }
 

@@ -57,3 +57,38 @@ test('a worker that throws ends train.js with its error, and the best brain so f
   assert.equal(brain.meta.stopReason, 'failed');
   assert.equal(brain.meta.generations, 2);
 });
+
+test('the workers build each road of fresh draws about once a generation, not each worker every road', async () => {
+  const road = require('../road.js');
+  const trackgen = require('../eval/trackgen.js');
+  const curriculum = require('../eval/curriculum.js');
+  const fixed = [road.buildRoad(trackgen.generate(3), 'gen-3')];
+  const opts = { seed: 5, populationSize: 16, maxGenerations: 3 };
+  const schedule = curriculum.createSchedule(fixed, { seed: 5, fresh: 6, select: 2 });
+  const one = trainer.createTrainer(fixed, opts);
+  while (!one.stopped) {
+    await parallel.useRoads(one, null, schedule.roadsFor(one.generation));
+    trainer.step(one);
+  }
+  for (const workers of [2, 3]) {
+    const tr = trainer.createTrainer(fixed, opts);
+    const pool = parallel.createPool(fixed, opts, workers);
+    try {
+      while (!tr.stopped) {
+        await parallel.useRoads(tr, pool, schedule.roadsFor(tr.generation));
+        await pool.step(tr);
+      }
+      assert.deepEqual(Array.from(tr.population), Array.from(one.population), `${workers} workers`);
+      assert.deepEqual(tr.history, one.history, `${workers} workers`);
+      // 3 generations of 6 draws and the fixed road: 19 roads. Every worker building every road of its
+      // generation (as workers that split only the cars must) would make 21 × workers. A worker with no road
+      // of its own left takes a slice of another's at a generation's end: 1–3 more were seen, 2 a worker a
+      // generation allowed.
+      const built = pool.roadsBuilt();
+      assert.ok(built >= 19, `${built} roads built, fewer than there are`);
+      assert.ok(built <= 19 + 2 * 3 * (workers - 1), `${workers} workers built ${built} roads`);
+    } finally {
+      await pool.close();
+    }
+  }
+});

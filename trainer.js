@@ -129,15 +129,15 @@
   }
 
   /** Puts a new curriculum in place (fresh draws, eval/curriculum.js): the episodes of roads the
-   * trainer already has are kept, the others are made. Called between generations, never in a step. */
+   * trainer already has are kept, the others are made. Called between generations, never in a step. A road may be a
+   * stand-in, { file, standIn: true }, for one that workers build and judge cars on (cli/parallel.js useDraws): it gets
+   * no episode, and this trainer cannot evaluate on it. */
   function setRoads(tr, roads) {
     const n = tr.fitness.length;
     const index = new Map(tr.roads.map((rd, t) => [rd, t]));
-    const kept = (rd) => index.get(rd);
-    tr.episodes = roads.map((rd) =>
-      index.has(rd) ? tr.episodes[kept(rd)] : newEpisode(rd, tr.options, n, tr.net, tr.sensor, tr.carSpec),
-    );
-    tr.results = roads.map((rd) => (index.has(rd) ? tr.results[kept(rd)] : createResults(n)));
+    const make = (rd) => (rd.standIn ? null : newEpisode(rd, tr.options, n, tr.net, tr.sensor, tr.carSpec));
+    tr.episodes = roads.map((rd) => (index.has(rd) ? tr.episodes[index.get(rd)] : make(rd)));
+    tr.results = roads.map((rd) => (index.has(rd) ? tr.results[index.get(rd)] : createResults(n)));
     tr.roads = roads;
     return tr;
   }
@@ -159,6 +159,7 @@
   /** Resets track t's episode with the current population and its dropout streams. */
   function startEpisode(tr, t) {
     const ep = tr.episodes[t];
+    if (!ep) throw new Error(`${tr.roads[t].file} is a stand-in for a road the workers judge: no episode here`);
     const track = tr.trackOffset + t; // the road's place in the curriculum
     for (let i = 0; i < tr.seeds.length; i++)
       tr.seeds[i] = utils.deriveSeed(tr.options.seed, 3, tr.generation, track, tr.indexOffset + i * tr.indexStride);

@@ -227,6 +227,7 @@
     if (!Number.isInteger(cars) || cars < DEFAULTS.traffic)
       throw new Error(`a route's traffic must be a whole number ≥ ${DEFAULTS.traffic} (its default), got ${traffic}`);
     const more = cars - DEFAULTS.traffic;
+    const name = data.name + variantSuffix(seed, adversaries, open, traffic, yielding);
     const r = pickRoute(data, seed, { adversaries: level, moreTraffic: more });
     const route = Object.assign({}, data.route, { from: r.from, to: r.to });
     if (open) {
@@ -235,9 +236,8 @@
       delete route.via;
     }
     const streets = open ? ', open streets' : '';
-    const y = yielding ? '-y' : '';
     return Object.assign({}, data, {
-      name: `${data.name}-r${seed}${level ? `-a${level}` : ''}${more ? `-t${cars}` : ''}${y}${open ? '-open' : ''}`,
+      name,
       title:
         `${data.title || data.name} · route ${seed} (${poolOf(seed)})${adversaryText(level)}` +
         `${more ? `, ${cars} traffic cars` : ''}${yielding ? ', traffic that yields' : ''}${streets}`,
@@ -251,6 +251,15 @@
   /** A traffic car (no behaviour) as one that yields: adversary.js's yield, each car of a population meeting its
    * own copy, which brakes for that car when it is in its path ahead. Adversaries are left as they are. */
   const yieldingCar = (v) => (v.behaviour ? v : Object.assign({}, v, { behaviour: 'yield' }));
+
+  /** What variant's arguments add to the map's name: -rSEED[-aL][-tN][-y][-open] (parseName reads it back). */
+  function variantSuffix(seed, adversaries, open, traffic, yielding) {
+    const level = adversaries || 0;
+    const more = traffic === undefined ? 0 : traffic - DEFAULTS.traffic;
+    const a = level ? `-a${level}` : '';
+    const t = more ? `-t${traffic}` : '';
+    return `-r${seed}${a}${t}${yielding ? '-y' : ''}${open ? '-open' : ''}`;
+  }
 
   /** The parts of a route variant's name MAP-rSEED[-aL][-tN][-y][-open]: { map, seed, level, open,
    * traffic } (traffic undefined without -tN), or null. */
@@ -267,5 +276,6 @@
     return Array.from({ length: count }, (_, i) => RANGES[pool][0] + i);
   }
 
-  return { RANGES, DEFAULTS, poolOf, pickRoute, routeExtras, variant, parseName, seeds, mapInfo, inArea };
+  const api = { RANGES, DEFAULTS, poolOf, pickRoute, routeExtras, variant, variantSuffix, parseName, seeds };
+  return Object.assign(api, { mapInfo, inArea });
 });

@@ -49,7 +49,7 @@ async function evolve(names, options, workers, onGeneration, draw) {
       // the last generation's drawn roads may move the adversary level up, and below the last level the
       // mean-fitness target cannot end the run (as for trainrun.js's circuit families)
       curriculum.beforeGeneration(schedule, tr);
-      await parallel.useRoads(tr, pool, schedule.roadsFor(tr.generation));
+      await parallel.useDraws(tr, pool, schedule);
       levels.push(schedule.level());
       const r = pool ? await pool.step(tr) : trainer.step(tr);
       const xs = [];

@@ -178,4 +178,18 @@ async function useRoads(tr, pool, roads) {
   if (pool) await pool.setRoads(roads);
 }
 
-module.exports = { createPool, useRoads };
+/** The roads of generation tr.generation (schedule.roadsFor, eval/curriculum.js) for tr and the pool's workers. With
+ * a pool, each drawn road that a worker can build from its name (nodeio.isDrawnName) stays unbuilt here: tr gets a
+ * stand-in ({ file, standIn: true }, no episode: trainer.setRoads), the workers build it when they first judge cars
+ * on it. The main thread built every draw before the workers could start (1.6 s of a 20-generation city run, both
+ * workers waiting), for nothing but its name. The same results, bit for bit: the workers build by name as before. */
+async function useDraws(tr, pool, schedule) {
+  const g = tr.generation;
+  const names = schedule.drawNames(g);
+  if (!pool || !names.length) return useRoads(tr, pool, schedule.roadsFor(g));
+  const stand = (name, k) =>
+    nodeio.isDrawnName(name) ? { file: name, standIn: true } : schedule.roadAt(g, schedule.fixed.length + k);
+  return useRoads(tr, pool, schedule.fixed.concat(names.map(stand)));
+}
+
+module.exports = { createPool, useRoads, useDraws };

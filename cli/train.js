@@ -207,7 +207,7 @@ async function evolve(tr, pool, a, config, t0, schedule) {
   while (!tr.stopped && !run.interrupted) {
     let r;
     try {
-      await parallel.useRoads(tr, pool, schedule.roadsFor(tr.generation));
+      await parallel.useDraws(tr, pool, schedule);
       r = pool ? await pool.step(tr) : trainer.step(tr);
     } catch (e) {
       run.failure = e; // a worker threw: end the run with its error, but keep the best brain so far

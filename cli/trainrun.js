@@ -24,7 +24,7 @@ async function trainToStop(roads, opts, workers, onGeneration) {
   try {
     while (!tr.stopped) {
       curriculum.beforeGeneration(schedule, tr); // a competence curriculum (opts.families) moves up
-      await parallel.useRoads(tr, pool, schedule.roadsFor(tr.generation));
+      await parallel.useDraws(tr, pool, schedule);
       const before = tr.generation === 0 ? tr.population.slice() : null;
       if (pool) await pool.step(tr);
       else trainer.step(tr);

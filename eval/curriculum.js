@@ -68,7 +68,7 @@
   function circuit(seed, family) {
     const f = family ? trackgen.FAMILIES[family] : null;
     if (family && !f) throw new Error(`no circuit family ${JSON.stringify(family)}`);
-    return road.buildRoad(trackgen.generate(seed, f), `${family || 'gen'}-${seed}`);
+    return road.buildRoad(trackgen.generate(seed, f), circuitName(seed, family));
   }
 
   /** The draw of a city map: route `seed` of map { data, name, level, open, traffic, yielding } (name
@@ -77,6 +77,11 @@
     const data = cityroutes.variant(map.data, seed, map.level || 0, !!map.open, map.traffic, !!map.yielding);
     return road.buildRoad(data, map.name + data.name.slice(map.data.name.length)); // the map as named, then -rSEED…
   }
+
+  /** The name of circuit `seed` of family as circuit builds it, and of route `seed` of map as route builds it. */
+  const circuitName = (seed, family) => `${family || 'gen'}-${seed}`;
+  const routeName = (map, seed) =>
+    map.name + cityroutes.variantSuffix(seed, map.level || 0, !!map.open, map.traffic, !!map.yielding);
 
   /** fixed: built roads (road.buildRoad) always in the curriculum; options: DEFAULTS + seed, and
    * map ({ data, name, level }) to draw routes of a city map's training range instead of circuits. */
@@ -97,6 +102,7 @@
     const familyAt = (k) => (o.families ? (o.families[k] === 'circuits' ? null : o.families[k]) : o.family);
     const drawAt = (at) => (o.map ? (sd) => route(mapAt(at), sd) : (sd, k) => circuit(sd, familyOf(familyAt(at), k)));
     const draw = (sd, k) => drawAt(stage)(sd, k);
+    const nameOf = (sd, k) => (o.map ? routeName(mapAt(stage), sd) : circuitName(sd, familyOf(familyAt(stage), k)));
     return {
       fresh: o.fresh,
       select: o.select,
@@ -124,6 +130,12 @@
       roadsFor(generation) {
         if (!o.fresh) return fixed;
         return fixed.concat(freshSeeds(o.seed, generation, o.fresh, range).map(draw));
+      },
+      /** The names (road.file) of the roads roadsFor(generation) draws, in order, none of them built: a worker pool
+       * builds them in its workers (cli/parallel.js useDraws). */
+      drawNames(generation) {
+        if (!o.fresh) return [];
+        return freshSeeds(o.seed, generation, o.fresh, range).map(nameOf);
       },
       /** Road k of roadsFor(generation), the only one drawn (a learner whose roads start over one by
        * one: optimizers/ppo-rollout.js). */

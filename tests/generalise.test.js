@@ -357,3 +357,21 @@ test("npm run generalise's city section shows the reference controllers of the c
   assert.match(text, /collision feedback \(the shipped racers\) \| training area \| 65\.0 \[/);
   fs.rmSync(dir, { recursive: true });
 });
+
+test('a schedule names its draws as the roads it builds are named, none built (the workers build them by name)', () => {
+  const fixed = [road.buildRoad(trackgen.generate(3), 'gen-3')];
+  const kamppi = nodeio.loadMap('kamppi');
+  const maps = [kamppi, Object.assign({}, kamppi, { level: 2, open: true, traffic: 6, yielding: true })];
+  const options = [{ fresh: 3 }, { fresh: 4, family: 'mixed' }, ...maps.map((map) => ({ fresh: 2, map }))];
+  for (const o of options) {
+    const schedule = curriculum.createSchedule(fixed, Object.assign({ seed: 6 }, o));
+    const names = schedule.drawNames(4);
+    assert.equal(names.length, o.fresh);
+    assert.deepEqual(names, schedule.roadsFor(4).slice(1).map((rd) => rd.file), JSON.stringify(Object.keys(o)));
+    for (const name of names) assert.ok(nodeio.isDrawnName(name), `${name}: a worker builds it by name`);
+  }
+  assert.deepEqual(curriculum.createSchedule(fixed, { seed: 6 }).drawNames(4), [], 'no fresh draws: no names');
+  const tr = trainer.createTrainer(fixed, { seed: 6, populationSize: 4 });
+  trainer.setRoads(tr, [fixed[0], { file: 'gen-77', standIn: true }]);
+  assert.throws(() => trainer.evaluate(tr), /^Error: gen-77 is a stand-in for a road the workers judge/);
+});

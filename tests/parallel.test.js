@@ -58,7 +58,7 @@ test('a worker that throws ends train.js with its error, and the best brain so f
   assert.equal(brain.meta.generations, 2);
 });
 
-test('the workers build each road of fresh draws about once a generation, not each worker every road', async () => {
+test('fresh draws are built in the workers alone, about once a generation, with one thread\'s results', async () => {
   const road = require('../road.js');
   const trackgen = require('../eval/trackgen.js');
   const curriculum = require('../eval/curriculum.js');
@@ -74,10 +74,13 @@ test('the workers build each road of fresh draws about once a generation, not ea
     const tr = trainer.createTrainer(fixed, opts);
     const pool = parallel.createPool(fixed, opts, workers);
     try {
+      let standIns = 0;
       while (!tr.stopped) {
-        await parallel.useRoads(tr, pool, schedule.roadsFor(tr.generation));
+        await parallel.useDraws(tr, pool, schedule); // the drawn roads are not built in this thread
+        standIns += tr.roads.filter((rd) => rd.standIn === true).length;
         await pool.step(tr);
       }
+      assert.equal(standIns, 18, 'every draw a stand-in in this thread');
       assert.deepEqual(Array.from(tr.population), Array.from(one.population), `${workers} workers`);
       assert.deepEqual(tr.history, one.history, `${workers} workers`);
       // 3 generations of 6 draws and the fixed road: 19 roads. Every worker building every road of its

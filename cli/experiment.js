@@ -127,7 +127,7 @@ async function run(roads, testRoads, options) {
   let bestFitness = -Infinity;
   try {
     while (steps < (o.budgetSteps || Infinity) && elapsed() < (o.budgetSeconds || Infinity)) {
-      await parallel.useRoads(tr, pool, schedule.roadsFor(tr.generation)); // fresh draws (else the same roads)
+      await parallel.useDraws(tr, pool, schedule); // fresh draws (else the same roads)
       const rec = pool ? await pool.step(tr) : trainer.step(tr);
       steps += rec.carSteps;
       let b = 0;

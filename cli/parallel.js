@@ -134,6 +134,8 @@ async function evaluateGenomes(pool, population, n, size, generation, dropoutP) 
       }
       const msg = { track: u.t, first: u.s, stride: S, count, generation, dropoutP, genomes: genomes.buffer };
       const r = await ask(pool, pool.workers[w], msg);
+      const rd = pool.roads[u.t];
+      if (rd.standIn) rd.totalCheckpoints = r.totalCheckpoints; // what the main thread reads of a road it did not build
       const out = merged[u.t];
       for (const key of Object.keys(out)) {
         const src = r[key];
@@ -181,8 +183,9 @@ async function useRoads(tr, pool, roads) {
 /** The roads of generation tr.generation (schedule.roadsFor, eval/curriculum.js) for tr and the pool's workers. With
  * a pool, each drawn road that a worker can build from its name (nodeio.isDrawnName) stays unbuilt here: tr gets a
  * stand-in ({ file, standIn: true }, no episode: trainer.setRoads), the workers build it when they first judge cars
- * on it. The main thread built every draw before the workers could start (1.6 s of a 20-generation city run, both
- * workers waiting), for nothing but its name. The same results, bit for bit: the workers build by name as before. */
+ * on it, and once they have, it holds the road's totalCheckpoints (cli/experiment.js reads it). The main thread
+ * built every draw before the workers could start (1.6 s of a 20-generation city run, both workers waiting), for
+ * little but its name. The same results, bit for bit: the workers build by name as before. */
 async function useDraws(tr, pool, schedule) {
   const g = tr.generation;
   const names = schedule.drawNames(g);

@@ -25,7 +25,8 @@ function setTracks(tracks) {
   held = tracks.map((message) => (message.same !== undefined ? last[message.same] : fresh(message)));
 }
 
-/** Evaluates the slice of msg (cars first, first + stride, … of the population) on road msg.track; its results. */
+/** Evaluates the slice of msg (cars first, first + stride, … of the population) on road msg.track; its results, and
+ * the road's totalCheckpoints (a stand-in in the main thread learns it so: cli/parallel.js). */
 function evaluate(msg) {
   const h = held[msg.track];
   if (!h.rd) {
@@ -41,7 +42,7 @@ function evaluate(msg) {
   trainer.restore(tr, { population: new Float64Array(msg.genomes), generation: msg.generation });
   trainer.takeSlice(tr, msg.first, msg.stride, msg.track);
   trainer.evaluate(tr);
-  return tr.results[0];
+  return Object.assign({ totalCheckpoints: h.rd.totalCheckpoints }, tr.results[0]);
 }
 
 parentPort.on('message', (msg) => {

@@ -79,6 +79,8 @@ test('fresh draws are built in the workers alone, about once a generation, with 
         await parallel.useDraws(tr, pool, schedule); // the drawn roads are not built in this thread
         standIns += tr.roads.filter((rd) => rd.standIn === true).length;
         await pool.step(tr);
+        const built = schedule.roadsFor(tr.generation - 1).map((rd) => rd.totalCheckpoints);
+        assert.deepEqual(tr.roads.map((rd) => rd.totalCheckpoints), built, 'a stand-in learns its checkpoints');
       }
       assert.equal(standIns, 18, 'every draw a stand-in in this thread');
       assert.deepEqual(Array.from(tr.population), Array.from(one.population), `${workers} workers`);

@@ -11,6 +11,7 @@
  *   sparse      two maps that are mostly empty space: build and drive time, peak RSS (sparse.js)
  *   ab          with --against REV|DIR: that engine against this one in one process, in turns (ab.js);
  *               the way to measure an engine change on a machine that drifts (not in the defaults)
+ * Before them, a line on the cores: the highway scene pinned to each (cores.js), which says when they differ.
  * A car-step = sense (8 rays), think (forward pass), move and collide for one car; cars whose
  * episode ends start again at once, so all cars work every step. Node-only; speed lives here,
  * never in a test.
@@ -24,6 +25,7 @@ const { protocol } = require('./protocol.js');
 const prof = require('./profile.js');
 const { sparseMaps } = require('./sparse.js');
 const ab = require('./ab.js');
+const cores = require('./cores.js');
 
 const SECTIONS = ['throughput', 'scaling', 'protocol', 'profile', 'sparse', 'ab'];
 const DEFAULT_SECTIONS = SECTIONS.filter((s) => s !== 'ab');
@@ -107,6 +109,8 @@ async function main(argv) {
   const where = `${machine.date} · ${machine.cpu} (${machine.cores} cores) · Node ${machine.node}`;
   const medianOf = only.some((s) => s !== 'ab') ? `, median of ${a.runs}` : '';
   say(a, `${where} · ${a.cars} cars × ${a.steps} steps${medianOf}\n`);
+  machine.coreSpeeds = cores.coreSpeeds(machine.cores); // car-steps/s of the highway pinned to each core, or null
+  say(a, `${cores.coreLine(machine.coreSpeeds)}\n`);
   if (only.includes('throughput') || only.includes('scaling')) await throughputSection(a, tracks, only, out);
   if (only.includes('protocol')) protocolSection(a, out);
   if (only.includes('profile')) profileSection(a, tracks, out);

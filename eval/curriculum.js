@@ -63,6 +63,11 @@
     return mix ? mix[k % mix.length] : family;
   }
 
+  /** The name of circuit `seed` of family as circuit builds it, and of route `seed` of map as route builds it. */
+  const circuitName = (seed, family) => `${family || 'gen'}-${seed}`;
+  const routeName = (map, seed) =>
+    map.name + cityroutes.variantSuffix(seed, map.level || 0, !!map.open, map.traffic, !!map.yielding);
+
   /** A built road for circuit `seed` of the training range, of trackgen's default layouts or of
    * one of its families (named FAMILY-SEED, as cli/nodeio.js loads it). */
   function circuit(seed, family) {
@@ -75,13 +80,8 @@
    * MAP-rSEED[-aL][-tN][-y][-open], as cli/nodeio.js loads it; traffic unset: the route's own). */
   function route(map, seed) {
     const data = cityroutes.variant(map.data, seed, map.level || 0, !!map.open, map.traffic, !!map.yielding);
-    return road.buildRoad(data, map.name + data.name.slice(map.data.name.length)); // the map as named, then -rSEED…
+    return road.buildRoad(data, routeName(map, seed)); // the map as named, then -rSEED…
   }
-
-  /** The name of circuit `seed` of family as circuit builds it, and of route `seed` of map as route builds it. */
-  const circuitName = (seed, family) => `${family || 'gen'}-${seed}`;
-  const routeName = (map, seed) =>
-    map.name + cityroutes.variantSuffix(seed, map.level || 0, !!map.open, map.traffic, !!map.yielding);
 
   /** fixed: built roads (road.buildRoad) always in the curriculum; options: DEFAULTS + seed, and
    * map ({ data, name, level }) to draw routes of a city map's training range instead of circuits. */

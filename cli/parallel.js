@@ -89,9 +89,9 @@ async function evaluate(pool, tr) {
 
 // Units of work: road t and a slice of the population. A worker takes the next unit as soon as it is done with one,
 // so a worker that drew the long-lived cars or the long roads, or that runs on the slower core (this VM's two have
-// differed by 1.4–1.7×, docs/speed.md), does not keep the other waiting. A worker builds a road only when it first judges
-// cars on it (cli/worker.js), and is handed first the roads it has built (pickUnit), so each fresh draw is built
-// about once a generation, not once in every worker.
+// differed by 1.4–1.7×, docs/speed.md), does not keep the other waiting. A worker builds a road only when it first
+// judges cars on it (cli/worker.js), and is handed first the roads it has built (pickUnit), so each fresh draw is
+// built about once a generation, not once in every worker.
 const UNITS_PER_WORKER = 4;
 
 /** How many slices each road's population is cut into: at least one a worker, and enough units for

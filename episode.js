@@ -111,6 +111,7 @@
       ...brakeMemoryFields(count, sens, fans, spec),
       hazards: rd.obstacles.length + tr.count + adv.per > 0 || !!opts.solidCars,
       outputs: new Float64Array(count * 2),
+      ...recallFields(count, sens),
       hidden: new Float64Array(net.nHidden),
       rng: new Uint32Array(count),
       hits: new Uint8Array(count), // hits: each car's collision this step (car.HIT)
@@ -130,6 +131,18 @@
     };
     ep.world = createWorld(rd, tr, adv, ep.status, opts, sens, spec);
     return ep;
+  }
+
+  /** Without dropout, each car's inputs and controls of the last network pass it remembers: a car at a standstill
+   * that reads the same again gets the same controls without the pass (simulation.js think), while recallThoughts
+   * (tests turn it off). */
+  function recallFields(count, sens) {
+    return {
+      recallThoughts: true,
+      lastInputs: new Float64Array(count * sens.inputs).fill(NaN), // NaN equals nothing: not remembered
+      lastControls: new Float64Array(count * 2),
+      thoughtAgain: new Uint8Array(count), // where car i's controls this step came from (simulation.js THOUGHT)
+    };
   }
 
   /** The brakes' memory (brakes.js rememberBlocks): empty unless a car's sensor has brakeMemory. */

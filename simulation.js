@@ -43,6 +43,7 @@
     ep.nearMisses[i] = 0;
     ep.tailgating[i] = 0;
     ep.endHit[i] = car.HIT.NONE;
+    ep.lastInputs.fill(NaN, i * ep.sensor.inputs, (i + 1) * ep.sensor.inputs); // think passes its network afresh
     const mk = ep.spec.memoryPoints;
     if (ep.memoryAt.length > 0) ep.memoryAt.fill(-Infinity, i * mk, (i + 1) * mk); // sensor brakeMemory
     onstreets.resetCar(ep, i);
@@ -212,8 +213,6 @@
     const n = ep.count;
     const net = ep.net;
     const nIn = ep.sensor.inputs;
-    const cruise = ep.sensor.cruise;
-    const own = ep.carSensors; // a real race's racers each have their own (episode.js carSensors)
     const readings = ep.readings;
     const outputs = ep.outputs;
     const genomes = ep.genomes;
@@ -221,21 +220,67 @@
     const keys = ep.overrideIndex;
     const drop = ep.dropout;
     drop[0] = ep.dropoutP; // passed in an array, not as a number: that boxed it (network.passSums)
+    // Without dropout a network is a function of its inputs. A car at a standstill remembers the inputs and controls
+    // of its pass, and while it reads the same, to the bit, it gets those controls again without the pass (the same
+    // numbers: tests/thinkcache.test.js). Cars on the move are not compared: their readings change.
+    const recall = ep.dropoutP === 0 && ep.recallThoughts;
+    const speed = ep.cars.speed;
+    const lastIn = ep.lastInputs;
+    const again = ep.thoughtAgain;
     for (let i = 0; i < n; i++) {
       if (status[i] !== STATUS.RUNNING || i === keys) continue;
-      const g = i * ep.genomeStride;
-      network.passSums(net, genomes, g, readings, i * nIn, outputs, i * 2, ep.hidden, drop, ep.rng, i);
+      const b = i * nIn;
+      again[i] = THOUGHT.NEW;
+      if (recall && speed[i] === 0) {
+        let k = 0;
+        while (k < nIn && readings[b + k] === lastIn[b + k]) k++;
+        if (k === nIn) {
+          again[i] = THOUGHT.AGAIN;
+          continue;
+        }
+        for (k = 0; k < nIn; k++) lastIn[b + k] = readings[b + k];
+        again[i] = THOUGHT.KEPT;
+      }
+      network.passSums(net, genomes, i * ep.genomeStride, readings, b, outputs, i * 2, ep.hidden, drop, ep.rng, i);
     }
+    squash(ep);
+  }
+
+  // ep.thoughtAgain: car i's controls this step are from a new pass, from a new pass think remembers, or its last
+  // remembered pass's again
+  const THOUGHT = Object.freeze({ NEW: 0, KEPT: 1, AGAIN: 2 });
+
+  /** think's second loop: Eq. 4's tanh over every running car's sums, or the controls of its last pass (think's
+   * recall); a car driven by keys gets the keys' controls. */
+  function squash(ep) {
+    const n = ep.count;
+    const cruise = ep.sensor.cruise;
+    const own = ep.carSensors; // a real race's racers each have their own (episode.js carSensors)
+    const outputs = ep.outputs;
+    const status = ep.status;
+    const keys = ep.overrideIndex;
+    const again = ep.thoughtAgain;
+    const lastOut = ep.lastControls;
     for (let i = 0; i < n; i++) {
       if (status[i] !== STATUS.RUNNING) continue;
+      const o = i * 2;
       if (i === keys) {
-        outputs[i * 2] = ep.override[0];
-        outputs[i * 2 + 1] = ep.override[1];
+        outputs[o] = ep.override[0];
+        outputs[o + 1] = ep.override[1];
         continue;
       }
-      outputs[i * 2] = Math.tanh(outputs[i * 2]); // Eq. 4
-      outputs[i * 2 + 1] = Math.tanh(outputs[i * 2 + 1]);
-      if (own === null ? cruise : own[i].cruise) car.holdSpeed(ep.cars, i, outputs, i * 2, ep.spec);
+      if (again[i] === THOUGHT.AGAIN) {
+        outputs[o] = lastOut[o];
+        outputs[o + 1] = lastOut[o + 1];
+      } else {
+        outputs[o] = Math.tanh(outputs[o]); // Eq. 4
+        outputs[o + 1] = Math.tanh(outputs[o + 1]);
+        if (again[i] === THOUGHT.KEPT) {
+          lastOut[o] = outputs[o];
+          lastOut[o + 1] = outputs[o + 1];
+        }
+      }
+      if (own === null ? cruise : own[i].cruise) car.holdSpeed(ep.cars, i, outputs, o, ep.spec);
     }
   }
 

@@ -77,7 +77,13 @@ const SPEC = [
     def: 10,
     min: 0,
     max: 1000,
-    help: "real races per place: seeds 1–3's drivers of both kinds together, as the page races the shipped ones",
+    help: "real races per place: the --racers seeds' drivers, as the page races the shipped ones",
+  },
+  {
+    name: 'racers',
+    type: 'string',
+    def: '',
+    help: "the seeds whose drivers race, e.g. 4,8,3 (each within --seeds); '' for the first three",
   },
   {
     name: 'route-from',
@@ -306,6 +312,7 @@ async function main(argv) {
   if (a['route-speed'] && a.races) {
     throw new cli.UsageError('--route-speed: a real race feeds no speed reading (city/race.js); give --races 0');
   }
+  a.racerSeeds = racerSeeds(a);
   nodeio.checkWritable(path.join(a.out, 'report.json')); // after the usage checks: a refused command makes no folder
   for (const mode of Object.keys(MODES)) {
     if (a[FROM[mode]]) for (let s = 1; s <= a.seeds; s++) storedBrain(mode, a[FROM[mode]], s, a); // before training
@@ -347,6 +354,18 @@ async function main(argv) {
   for (const run of runs) writeBrain(a, run);
   process.stdout.write(report.md);
   return 0;
+}
+
+/** --racers as seeds: distinct whole numbers within --seeds (a UsageError names the flag), or seeds 1–3. */
+function racerSeeds(a) {
+  const text = a.racers;
+  if (text === '') return Array.from({ length: Math.min(3, a.seeds) }, (_, k) => k + 1);
+  const list = text.split(',').map((t) => t.trim());
+  const seeds = list.map(Number);
+  const bad = list.findIndex((t, k) => !/^[0-9]+$/.test(t) || seeds[k] < 1 || seeds[k] > a.seeds);
+  if (bad >= 0) throw new cli.UsageError(`--racers: "${list[bad]}" is not a seed of 1..${a.seeds} (--seeds)`);
+  if (new Set(seeds).size !== seeds.length) throw new cli.UsageError(`--racers: "${text}" names a seed twice`);
+  return seeds;
 }
 
 /** The command line that repeats the run: its size, then every option that changes what it computes and

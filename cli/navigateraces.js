@@ -1,4 +1,4 @@
-/* cli/navigateraces.js — the real races of `npm run navigate` (cli/navigate.js): seeds 1–3's route-aware racers
+/* cli/navigateraces.js — the real races of `npm run navigate` (cli/navigate.js): the --racers' route-aware racers
  * alone, as the page's real race ticks them, and beside the corridor drivers, on fresh routes of each place, summed
  * up for the report (cli/navigatereport.js raceLines). Node-only.
  */
@@ -7,14 +7,15 @@ const nodeio = require('./nodeio.js');
 const races = require('../eval/races.js');
 
 /** Real races (city/race.js open: open streets, solid racers) on fresh routes of each place (pools: the report's
- * two), of the first three seeds' drivers (fan: the route-aware racers' sensor fan): { routeAware: the route-aware
- * racers alone, as the page's real race ticks them; both: both kinds together, as before (2026-12-24): the corridor
- * racers do not know the way }, each { place: summary }. */
+ * two), of the drivers of the seeds a.racerSeeds (navigate.js racerSeeds; fan: the route-aware racers' fan):
+ * { routeAware: the route-aware racers alone, as the page's real race ticks them; both: both kinds together, as
+ * before (2026-12-24): the corridor racers do not know the way }, each { place: summary }. */
 function realRaces(a, runs, pools, fan) {
   const data = nodeio.loadMap(a.map).data;
   const corridor = [];
   const route = [];
-  for (const run of runs.slice(0, 3)) {
+  for (const seed of a.racerSeeds) {
+    const run = runs.find((r) => r.seed === seed);
     corridor.push({ name: `corridor ${run.seed}`, genome: Float64Array.from(run.genomes.corridor) });
     route.push({ name: `route-aware ${run.seed}`, genome: Float64Array.from(run.genomes.route), route: true, fan });
   }

@@ -82,11 +82,12 @@ function referenceRows(a, refs, json) {
 
 /** The real races' lines (navigate.js realRaces): finishes per kind, winners, how the races ended, for the
  * route-aware racers alone and for both kinds together. */
-function raceLines(raced) {
+function raceLines(raced, seeds) {
   if (!raced) return [];
   const L = ['', 'Real races (city/race.js with open streets: racers solid to each other, a starting grid in an'];
-  L.push("order drawn from the race's seed) of seeds 1–3's drivers on fresh routes of each place. The route-aware");
-  L.push("racers alone, as the page's real race ticks them:", '');
+  const who = `the drivers of seeds ${seeds.join(', ')}`;
+  L.push(`order drawn from the race's seed) of ${who} on fresh routes of each place.`);
+  L.push("The route-aware racers alone, as the page's real race ticks them:", '');
   const both = 'Both kinds together (the corridor drivers do not know the way):';
   L.push(...placeLines(raced.routeAware, false), '', both, '');
   L.push(...placeLines(raced.both, true));
@@ -143,7 +144,7 @@ function summarize(a, runs, tests, refs, elapsedS, raced, command) {
     '| driver | routes | reached destination % | wrong turns per km | detour m | crashed or off-road % | timed out % |',
     '| --- | --- | --- | --- | --- | --- | --- |',
     ...rows,
-    ...raceLines(raced),
+    ...raceLines(raced, a.racerSeeds),
     '',
     'Map data © OpenStreetMap contributors, ODbL 1.0.',
     '',

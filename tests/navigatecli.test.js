@@ -47,7 +47,9 @@ test('navigate.js: both drivers on open held-out streets, the references beside 
   const alone = json.racesRouteAware.heldout; // the route-aware racers alone, as the page's real race ticks them
   assert.deepEqual([alone.races, alone.perKind, Object.keys(alone.byRacer)], [1, 1, ['route-aware 1']]);
   assert.equal(alone.finished.corridor, 0);
-  assert.match(md, /The route-aware\nracers alone[^]*held-out north: 1 races; route-aware drivers finished \d of 1; /);
+  const aloneLine = /The route-aware racers alone[^]*held-out north: 1 races; route-aware drivers finished \d of 1; /;
+  assert.match(md, /of the drivers of seeds 1 on fresh routes/);
+  assert.match(md, aloneLine);
   assert.match(md, /--corridor-from/);
   assert.match(md, /route-aware driver \[10-10-2\].*\| training area \|/);
   const b = nodeio.readBrain(path.join(out, 'route-brain-1.json'));
@@ -225,4 +227,24 @@ test('navigate.js --target-mean: a phase stops at the first generation whose mea
   assert.notDeepEqual(Array.from(three.genome), Array.from(one.genome), 'three generations train another brain');
   assert.match(passed.meta.command, / --target-mean -1000000000/);
   assert.ok(fs.existsSync(path.join(out, 'passed', 'report.json')));
+});
+
+test('navigate.js --racers: the named seeds race, in that order; a seed not run, or named twice, refused', async () => {
+  const { fs, path, out, navigateCli, quietMain } = navigateFolder('navigate-racers-');
+  fs.copyFileSync(path.join(out, 'city', 'city-brain-1.json'), path.join(out, 'city', 'city-brain-2.json'));
+  const args = ['--seeds', '2', '--test', '1', '--generations', '1', '--fresh', '1', '--workers', '1', '--races', '1',
+    '--pool', 'validation', '--corridor-from', path.join(out, 'city'), '--other-map', ''];
+  for (const [racers, why] of [['3', /"3" is not a seed of 1\.\.2/], ['2,2', /names a seed twice/], ['x', /"x"/]]) {
+    const refused = args.concat(['--racers', racers, '--out', path.join(out, 'refused')]);
+    await assert.rejects(quietMain(navigateCli.main, refused), why, `--racers ${racers}`);
+  }
+  assert.ok(!fs.existsSync(path.join(out, 'refused')), 'refused before anything is written');
+  assert.equal(await quietMain(navigateCli.main, args.concat(['--racers', '2,1', '--out', out])), 0);
+  const json = JSON.parse(fs.readFileSync(path.join(out, 'report.json'), 'utf8'));
+  assert.deepEqual(Object.keys(json.racesRouteAware.test.byRacer), ['route-aware 2', 'route-aware 1']);
+  const both = ['corridor 2', 'route-aware 2', 'corridor 1', 'route-aware 1'];
+  assert.deepEqual(Object.keys(json.races.heldout.byRacer), both);
+  const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
+  assert.match(md, /of the drivers of seeds 2, 1 on fresh routes/);
+  assert.match(md, / --racers 2,1/, 'the repeat command names them');
 });

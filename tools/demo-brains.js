@@ -2,7 +2,7 @@
 /* tools/demo-brains.js — writes the evolved brains the page offers as racers (so a newcomer can race
  * evolved cars without training first): demos/city-brains.js from the brain files `npm run city`
  * wrote, or with --route demos/route-brains.js from the route-aware brains `npm run navigate` wrote
- * (seeds 1–3 each): node tools/demo-brains.js [--route] [FOLDER]. Node-only.
+ * (seeds 1–3 each, or --seeds A,B,C): node tools/demo-brains.js [--route] [--seeds A,B,C] [FOLDER]. Node-only.
  */
 'use strict';
 const fs = require('fs');
@@ -42,15 +42,24 @@ const KINDS = {
 
 const args = process.argv.slice(2);
 const kind = KINDS[args.includes('--route') ? 'route' : 'city'];
-const dir = args.find((a) => !a.startsWith('--')) || path.join(__dirname, '..', kind.dir);
-const COUNT = 3; // the page races seeds 1–3: the first three, not the three that measured best
+const at = args.indexOf('--seeds');
+// --seeds: the seeds that reached the most validation routes (docs/navigate.md), never chosen on the test pool
+const chosen = at >= 0 ? String(args[at + 1] || '') : '';
+const dir = args.find((a, k) => !a.startsWith('--') && k !== at + 1) || path.join(__dirname, '..', kind.dir);
+const COUNT = 3; // without --seeds the page races seeds 1–3
 const pattern = new RegExp(`^${kind.prefix}-(\\d+)\\.json$`);
 const seedOf = (f) => Number(pattern.exec(f)[1]);
-const files = fs
-  .readdirSync(dir)
-  .filter((f) => pattern.test(f))
-  .sort((a, b) => seedOf(a) - seedOf(b))
-  .slice(0, COUNT);
+const all = fs.readdirSync(dir).filter((f) => pattern.test(f));
+let files = all.sort((a, b) => seedOf(a) - seedOf(b)).slice(0, COUNT);
+if (at >= 0) {
+  files = chosen.split(',').map((t) => `${kind.prefix}-${t.trim()}.json`);
+  const missing = files.find((f) => !/^\d+$/.test(f.slice(kind.prefix.length + 1, -5)) || !all.includes(f));
+  if (missing !== undefined || !chosen) {
+    const why = chosen ? `${dir} has no ${missing}` : 'give the seeds, such as 4,8,3';
+    process.stderr.write(`demo-brains.js: --seeds "${chosen}": ${why}\n`);
+    process.exit(1);
+  }
+}
 if (!files.length) {
   process.stderr.write(`demo-brains.js: ${dir}: no ${kind.prefix}-SEED.json (run ${kind.run} first)\n`);
   process.exit(1);
@@ -61,7 +70,8 @@ const brains = files.map((f) => {
   const obj = JSON.parse(fs.readFileSync(file, 'utf8'));
   return Object.assign(obj, { name: `${kind.label} ${obj.seed}` });
 });
-const text = `/* demos/${kind.out} — ${brains.length} brains ${kind.about} (seeds 1–3). Written by
+const which = at >= 0 ? `seeds ${brains.map((b) => b.seed).join(', ')}` : 'seeds 1–3';
+const text = `/* demos/${kind.out} — ${brains.length} brains ${kind.about} (${which}). Written by
  * tools/demo-brains.js; each is an ordinary brain file (docs/formats.md).
  */
 (function (root, brains) {

@@ -44,6 +44,10 @@
     // the saved brain among the final candidates (finalchoice.js): 'fitness', the highest mean fitness (Eq. 7, the
     // paper's best); or beyond the paper 'finished', the most tracks finished, ties to the fitness
     finalChoice: 'fitness',
+    // beyond the paper: a car's fitness over a generation's tracks is the mean of its worst share of them (1: the
+    // mean over all, the paper's one track generalised; 0.5: its worse half), so that selection values doing well on
+    // every track over doing very well on most. The mean-fitness target and the history's mean stay the plain mean.
+    worstShare: 1,
   });
 
   /** Does track rd's fitness include collision feedback under options o? */
@@ -188,7 +192,8 @@
     }
   }
 
-  /** Summary of the scored generation: mean fitness over tracks per car, and counts. */
+  /** Summary of the scored generation: mean fitness over tracks per car, and counts; then, under worstShare < 1,
+   * each car's fitness the mean over its worst share of the tracks (worstOf). */
   function collect(tr) {
     const n = tr.fitness.length;
     const T = tr.results.length;
@@ -211,7 +216,12 @@
         if (r.progress[i] > maxProgress) maxProgress = r.progress[i];
       }
     }
+    let sum = 0;
+    for (let i = 0; i < n; i++) sum += f[i];
+    const plainMean = sum / n;
+    if (tr.options.worstShare < 1) worstOf(tr, tr.options.worstShare);
     return {
+      plainMean,
       finished,
       crashed,
       maxCheckpoints,
@@ -221,6 +231,21 @@
     };
   }
 
+  /** worstShare (beyond the paper): car i's fitness is the mean of its lowest k = max(1, round(share × T)) fitnesses
+   * over the generation's T tracks, ties in any order (the same values). */
+  function worstOf(tr, share) {
+    const T = tr.results.length;
+    const k = Math.max(1, Math.round(share * T));
+    const own = new Float64Array(T);
+    for (let i = 0; i < tr.fitness.length; i++) {
+      for (let t = 0; t < T; t++) own[t] = tr.results[t].fitness[i];
+      own.sort();
+      let sum = 0;
+      for (let t = 0; t < k; t++) sum += own[t];
+      tr.fitness[i] = sum / k;
+    }
+  }
+
   /** Scores the evaluated generation, updates the best and the stagnation count (step ix),
    * decides whether to stop, and otherwise breeds the next population (steps v–viii). */
   function finishGeneration(tr) {
@@ -228,12 +253,9 @@
     const f = tr.fitness;
     const n = f.length;
     let bestI = 0;
-    let sum = 0;
-    for (let i = 0; i < n; i++) {
-      sum += f[i];
-      if (f[i] > f[bestI]) bestI = i;
-    }
-    const mean = sum / n;
+    for (let i = 0; i < n; i++) if (f[i] > f[bestI]) bestI = i;
+    const mean = c.plainMean; // the stopping rule's and the history's (worstShare changes selection only)
+    delete c.plainMean;
     if (tr.options.keepGenerationBests)
       tr.generationBests.push(tr.population.slice(bestI * tr.net.size, (bestI + 1) * tr.net.size));
     if (f[bestI] > tr.best.fitness) {

@@ -169,6 +169,28 @@ const CONFIGS = Object.freeze({
     select: 100,
     finalChoice: 'finished',
   },
+  'worst50-fresh': {
+    label: "beyond the paper: [8-10-2], fresh draws, a car's fitness its mean over its worse half of the tracks",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    worstShare: 0.5,
+  },
+  'worst25-fresh': {
+    label: "beyond the paper: [8-10-2], fresh draws, a car's fitness its mean over its worst quarter of the tracks",
+    shape: '8-10-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    worstShare: 0.25,
+  },
+  'spread90-worst50': {
+    label: "beyond the paper: [8-10-2], 8 rays over 90°, fresh draws, fitness over a car's worse half of the tracks",
+    shape: '8-10-2',
+    spreadDeg: 90,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+    worstShare: 0.5,
+  },
   'nodropout-fresh': {
     label: "the paper's [8-10-2] without its training dropout (p = 0, not 0.2), fresh draws",
     shape: '8-10-2',
@@ -294,6 +316,7 @@ function trainerOptions(c, k, generations) {
   if (c.targetMeanFitness !== undefined) opts.targetMeanFitness = c.targetMeanFitness;
   if (c.select) opts.select = c.select;
   if (c.finalChoice) opts.finalChoice = c.finalChoice;
+  if (c.worstShare) opts.worstShare = c.worstShare;
   if (c.dropoutP !== undefined) opts.dropoutP = c.dropoutP;
   if (c.families) Object.assign(opts, { families: c.families, rise: c.rise });
   if (c.split || c.route || c.speed || c.spreadDeg || c.focus || c.reachPx || c.brake)

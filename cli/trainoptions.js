@@ -62,6 +62,16 @@ const SPEC = [
       'the paper the most tracks finished (a tie to the fitness)',
   },
   {
+    name: 'worst-share',
+    type: 'number',
+    def: trainer.DEFAULTS.worstShare,
+    min: 0.01,
+    max: 1,
+    help:
+      "beyond the paper: a car's fitness is its mean over this share of a generation's tracks, its worst " +
+      '(1: over all of them, the paper)',
+  },
+  {
     name: 'optimizer',
     type: 'string',
     def: 'ga',
@@ -326,6 +336,7 @@ function configFrom(a) {
     freshFrom: a['fresh-from'],
     select: a.select,
     finalChoice: a['final-choice'],
+    worstShare: a['worst-share'],
     bcEpochs: a['bc-epochs'],
     ppoSteps: a['ppo-steps'],
     seed: a.seed,

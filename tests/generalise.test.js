@@ -285,6 +285,30 @@ test('the final choice by tracks finished takes the candidate that finished most
   assert.equal(finished(finalchoice.finalBest(tr).genome, 1)[0], most);
 });
 
+test("worstShare: a car's fitness is its mean over its worst share of the tracks; the stop reads the mean", () => {
+  const roads = [straightRoad()].concat([21, 40, 41].map((k) => road.buildRoad(trackgen.generate(k), `gen-${k}`)));
+  const run = (worstShare) => {
+    const tr = trainer.createTrainer(roads, { seed: 3, populationSize: 12, maxGenerations: 1, worstShare });
+    trainer.evaluate(tr);
+    const perTrack = tr.results.map((r) => Array.from(r.fitness));
+    const record = trainer.finishGeneration(tr);
+    return { tr, perTrack, record };
+  };
+  const plain = run(1);
+  const half = run(0.5);
+  assert.deepEqual(half.perTrack, plain.perTrack, 'the same cars, the same episodes');
+  for (let i = 0; i < 12; i++) {
+    const own = plain.perTrack.map((f) => f[i]).sort((a, b) => a - b);
+    const mean = own.reduce((s, f) => s + f / 4, 0);
+    assert.ok(Math.abs(plain.tr.fitness[i] - mean) < 1e-9, `car ${i}: the mean over the 4 tracks`);
+    assert.ok(Math.abs(half.tr.fitness[i] - (own[0] + own[1]) / 2) < 1e-9, `car ${i}: the mean of its worse 2`);
+  }
+  assert.ok(half.tr.fitness.some((f, i) => f < plain.tr.fitness[i]), 'some car does better on some tracks');
+  assert.equal(half.record.mean, plain.record.mean, "the mean-fitness target reads the paper's mean");
+  const least = run(0.01);
+  for (let i = 0; i < 12; i++) assert.equal(least.tr.fitness[i], Math.min(...plain.perTrack.map((f) => f[i])));
+});
+
 test('npm run diagnose and npm run generalise end to end: counts add up, the report has every configuration', () => {
   const { spawnSync } = require('child_process');
   const fs = require('fs');

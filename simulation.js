@@ -368,5 +368,6 @@
     sensorOf,
     scoreCar,
     endCar,
-  }; // scoreCar, endCar: for bench/profile.js
+    think,
+  }; // scoreCar, endCar, think: for bench/profile.js
 });

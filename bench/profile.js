@@ -15,8 +15,10 @@ const utils = require('../utils.js');
 const { createScene, run } = require('./scene.js');
 
 const PHASES = ['sensing', 'network', 'physics', 'collision', 'bookkeeping'];
+const RECALLED = 2; // ep.thoughtAgain: the car's controls are its last pass's (simulation.js THOUGHT.AGAIN)
 
-/** One step of ep, phase by phase; adds each phase's ns into t[0..4]; returns ray–segment tests. */
+/** One step of ep, phase by phase; adds each phase's ns into t[0..4] and the network passes done into t[5] (a car at a
+ * standstill that recalls its last controls does none: simulation.js think); returns ray–segment tests. */
 function phasedStep(ep, t) {
   const n = ep.count;
   const cars = ep.cars;
@@ -36,15 +38,8 @@ function phasedStep(ep, t) {
   b = process.hrtime.bigint();
   t[0] += Number(b - a);
   a = b;
-  ep.dropout[0] = ep.dropoutP; // as simulation.js think
-  for (let i = 0; i < n; i++) {
-    if (st[i] !== 0) continue;
-    const g = i * ep.genomeStride;
-    const out = ep.outputs;
-    network.passSums(ep.net, ep.genomes, g, ep.readings, i * nr, out, i * 2, ep.hidden, ep.dropout, ep.rng, i);
-  }
-  // Eq. 4 in a loop of its own, as simulation.js think
-  for (let i = 0; i < 2 * n; i++) if (st[i >> 1] === 0) ep.outputs[i] = Math.tanh(ep.outputs[i]);
+  simulation.think(ep); // the step's own: a car at a standstill without dropout recalls its last controls
+  for (let i = 0; i < n; i++) if (st[i] === 0 && ep.thoughtAgain[i] !== RECALLED) t[5]++;
   b = process.hrtime.bigint();
   t[1] += Number(b - a);
   a = b;
@@ -147,16 +142,16 @@ function machineMacs() {
 function profile(track, a) {
   const scene = createScene(track, a.cars, a.seed);
   run(scene, a.warmup);
-  for (let k = 0; k < 200; k++) phasedStep(scene.ep, new Array(5).fill(0)); // warm the phased path too
+  for (let k = 0; k < 200; k++) phasedStep(scene.ep, new Array(6).fill(0)); // warm the phased path too
   scene.reset();
-  const t = [0, 0, 0, 0, 0];
+  const t = [0, 0, 0, 0, 0, 0];
   let carSteps = 0;
   let tests = 0;
   for (let k = 0; k < a.steps; k++) {
     carSteps += scene.ep.running;
     tests += phasedStep(scene.ep, t);
   }
-  const total = t.reduce((x, y) => x + y, 0);
+  const total = t.slice(0, 5).reduce((x, y) => x + y, 0);
   // the same steps unphased, right after: the engine's own rate, without the timers between phases
   scene.reset();
   const t0 = process.hrtime.bigint();
@@ -175,7 +170,7 @@ function profile(track, a) {
     plainNsPerCarStep: +(plainNs / plainCarSteps).toFixed(1),
     phases,
     rayTestsPerCarStep: +(tests / carSteps).toFixed(1),
-    macsPerCarStep: macs,
+    macsPerCarStep: +((macs * t[5]) / carSteps).toFixed(1), // the passes done: recalled controls need none
   };
 }
 

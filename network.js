@@ -283,7 +283,7 @@
     if (a === undefined) return;
     const ok = (d) => Number.isInteger(d) && d >= 1 && d <= 1000;
     if (!(Array.isArray(a) && a.length === 2 && a.every(ok)))
-      fail('sensor.routeAheadPx', `expected 2 whole numbers of px within 1..1000, nearest first, got ${shown(a)}`);
+      fail('sensor.routeAheadPx', `expected 2 whole numbers of px within 1..1000, got ${shown(a)}`);
     const isDefault = a[0] === DEFAULT_ROUTE_AHEAD_PX[0] && a[1] === DEFAULT_ROUTE_AHEAD_PX[1];
     if (!s.route && !isDefault) fail('sensor.routeAheadPx', 'is about the route inputs: it needs "route": true');
   }

@@ -192,6 +192,13 @@ test('route look-ahead: readings of the points NEAR and FAR px on; 60, 180 the o
   assert.throws(() => network.fromJSON(noRoute, 'h.json'), /h\.json: sensor\.routeAheadPx: .* it needs "route": true/);
   const plainRays = withSensor({ route: false, rayCount: 10, routeAheadPx: [60, 180] }); // the default, written out
   assert.deepEqual(network.fromJSON(plainRays, 'p.json').meta.sensor.routeAheadPx, [60, 180]);
+  // the readings may look in any order (the inputs are named by their px); the message claims none
+  const farFirst = network.fromJSON(withSensor({ routeAheadPx: [120, 30] }), 'f.json').meta.sensor;
+  const names = sensor.inputNames(sensor.createSensor(sensor.settingsOf(farFirst, 10)));
+  assert.deepEqual(names.slice(8), ['route 120', 'route 30']);
+  const huge = withSensor({ routeAheadPx: [30, 1e308] });
+  const says = /g\.json: sensor\.routeAheadPx: expected 2 whole numbers of px within 1\.\.1000, got \[30,1e\+308\]$/;
+  assert.throws(() => network.fromJSON(huge, 'g.json'), says);
   // the page, whose route sensor looks 60 and 180 px ahead, says why it cannot drive such a brain
   const settings = require('../page/settings.js');
   const storage = require('../page/storage.js');

@@ -83,6 +83,20 @@ const CONFIGS = Object.freeze({
     tracks: nodeio.DEFAULT_CURRICULUM.join(','),
     fresh: 8,
   },
+  'spread75-fresh': {
+    label: "paper's [8-10-2], its 8 rays over 75°, fresh draws",
+    shape: '8-10-2',
+    spreadDeg: 75,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+  'spread105-fresh': {
+    label: "paper's [8-10-2], its 8 rays over 105°, fresh draws",
+    shape: '8-10-2',
+    spreadDeg: 105,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
   'spread90-mixed': {
     label: "paper's [8-10-2], its 8 rays over 90°, fresh draws half 2-lane, half 3-lane circuits",
     shape: '8-10-2',

@@ -249,13 +249,12 @@
   /** Scores the evaluated generation, updates the best and the stagnation count (step ix),
    * decides whether to stop, and otherwise breeds the next population (steps v–viii). */
   function finishGeneration(tr) {
-    const c = collect(tr);
+    // the plain mean: the stopping rule's and the history's (worstShare changes selection only)
+    const { plainMean: mean, ...c } = collect(tr);
     const f = tr.fitness;
     const n = f.length;
     let bestI = 0;
     for (let i = 0; i < n; i++) if (f[i] > f[bestI]) bestI = i;
-    const mean = c.plainMean; // the stopping rule's and the history's (worstShare changes selection only)
-    delete c.plainMean;
     if (tr.options.keepGenerationBests)
       tr.generationBests.push(tr.population.slice(bestI * tr.net.size, (bestI + 1) * tr.net.size));
     if (f[bestI] > tr.best.fitness) {

@@ -91,6 +91,12 @@ function raceLines(raced, seeds) {
   const both = 'Both kinds together (the corridor drivers do not know the way):';
   L.push(...placeLines(raced.routeAware, false), '', both, '');
   L.push(...placeLines(raced.both, true));
+  const refs = 'The reference controllers, each alone on the same roads (their streets, destinations and traffic),';
+  L.push('', refs, 'destinations reached:', '');
+  for (const [where, f] of Object.entries(raced.references)) {
+    const each = references.NAMES.map((n) => `${references.TITLES[n]} ${f[n]}`).join(', ');
+    L.push(`- ${PLACES[where]}: ${each} of ${f.routes}`);
+  }
   return L;
 }
 
@@ -113,6 +119,7 @@ function summarize(a, runs, tests, refs, elapsedS, raced, command) {
   const json = { map: a.map, seeds: a.seeds, pool: a.pool, generations: a.generations, testRoutes: tests, elapsedS };
   json.races = raced && raced.both; // both kinds together, as reports before 2026-12-24 evening
   json.racesRouteAware = raced && raced.routeAware;
+  json.raceReferences = raced && raced.references; // each reference alone on the races' routes
   json.drivers = {};
   json.references = {};
   const rows = driverRows(a, runs, json).concat(referenceRows(a, refs, json));

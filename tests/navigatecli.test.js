@@ -247,4 +247,16 @@ test('navigate.js --racers: the named seeds race, in that order; a seed not run,
   const md = fs.readFileSync(path.join(out, 'report.md'), 'utf8');
   assert.match(md, /of the drivers of seeds 2, 1 on fresh routes/);
   assert.match(md, / --racers 2,1/, 'the repeat command names them');
+  // the floor and the ceiling: each reference alone on each race's road
+  const map = nodeio.loadMap('helsinki').data;
+  for (const place of ['test', 'heldout']) {
+    const refs = json.raceReferences[place];
+    assert.deepEqual([refs.routes, refs.parked, refs.random], [1, 0, 0], 'a parked car, a random brain: nothing');
+    const [r] = json.racesRouteAware[place].routes;
+    const track = require('../city/race.js').raceTrack(map, r.from, r.to, { seed: r.seed, open: true });
+    const raceRoad = require('../road.js').buildRoad(track, 'the race');
+    const expert = require('../eval/references.js').measureReference('expert', [raceRoad], { seed: 1 });
+    assert.equal(refs.expert, expert.perTrack[0].status === 'finished' ? 1 : 0, `${place}: the expert alone there`);
+  }
+  assert.match(md, /held-out north: parked car \(zero controls\) 0, random brain \(Eq\. 10 weights\) 0, .* of 1/);
 });

@@ -166,6 +166,7 @@ function afterTraining(a, runs, testRoads) {
     const r = races.raceCheck(data, racers, { races: a.races, pool, raySpreadRad, rayFocus });
     const place = ['test', 'heldout'][k];
     raceRuns[place] = { finished: r.finished, runs: r.runs, byRacer: r.byRacer, races: r.races.length };
+    raceRuns[place].references = races.referencesAlone(data, r); // each alone on the same roads
   });
   return { causes, races: raceRuns };
 }

@@ -138,6 +138,10 @@ function extraText(a, extra) {
     const ci = `[${pct(100 * w.lo)}, ${pct(100 * w.hi)}]`;
     const share = `${pct(100 * w.p)} % ${ci}`;
     L.push(`- ${pools[pool]}: ${r.races} races, ${r.finished} of ${r.runs} racer runs finished (${share})`);
+    const f = r.references;
+    if (!f) continue; // a report of before 2026-12-25
+    const each = references.NAMES.map((n) => `${references.TITLES[n]} ${f[n]}`).join(', ');
+    L.push(`  (each reference alone on the same roads, destinations reached: ${each} of ${f.routes})`);
   }
   return L.join('\n') + '\n';
 }

@@ -5,9 +5,6 @@
 'use strict';
 const nodeio = require('./nodeio.js');
 const races = require('../eval/races.js');
-const references = require('../eval/references.js');
-const road = require('../road.js');
-const race = require('../city/race.js');
 
 /** Real races (city/race.js open: open streets, solid racers) on fresh routes of each place (pools: the report's
  * two), of the drivers of the seeds a.racerSeeds (navigate.js racerSeeds; fan: the route-aware racers' fan):
@@ -28,18 +25,12 @@ function realRaces(a, runs, pools, fan) {
   return { routeAware, both: racesOf(a, data, both, pools), references: referencesOn(data, routeAware) };
 }
 
-/** The floor and the ceiling of the races: each reference controller alone on every race's road (city/race.js
- * raceTrack: its streets, destination and traffic, from the route's start), per place { parked, random, blind,
- * expert: the roads on which it reached the destination, routes }. */
+/** The floor and the ceiling of the races, per place: each reference alone on each race's road (eval/races.js
+ * referencesAlone). */
 function referencesOn(data, raced) {
   const out = {};
   for (const [place, r] of Object.entries(raced)) {
-    const track = (x) => race.raceTrack(data, x.from, x.to, { seed: x.seed, open: true });
-    const roads = r.routes.map((x) => road.buildRoad(track(x), `${data.name} race ${x.seed}`));
-    const all = references.measureAll(roads, { seed: 1 });
-    out[place] = { routes: roads.length };
-    for (const [name, m] of Object.entries(all))
-      out[place][name] = m.perTrack.filter((t) => t.status === 'finished').length;
+    out[place] = races.referencesAlone(data, { races: r.routes }, { open: true });
   }
   return out;
 }

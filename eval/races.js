@@ -4,9 +4,11 @@
  * optional adversary level), the racers' outcomes and their summary. DOM-free.
  */
 (typeof module === 'object' ? require('../define.js')(module) : define)('eval/races', [
+  'road',
   'city/race',
   'city/cityroutes',
-], function (race, cityroutes) {
+  'eval/references',
+], function (road, race, cityroutes, references) {
   'use strict';
 
   const DEFAULTS = Object.freeze({
@@ -58,6 +60,20 @@
     return out;
   }
 
+  /** The floor and the ceiling of a check's races: each reference controller (eval/references.js) alone on the road
+   * of each race (race.raceTrack: its streets, destination, traffic and adversaries, options as the check's: open,
+   * adversaries), from the route's start. check: raceCheck's result, or any { races: [{ seed, from, to }] }. Returns
+   * { routes, parked, random, blind, expert }: how many of the roads each reached the destination on. */
+  function referencesAlone(mapData, check, options) {
+    const o = Object.assign({}, DEFAULTS, options || {});
+    const settings = (r) => ({ seed: r.seed, open: o.open, adversaries: o.adversaries });
+    const roads = check.races.map((r) => road.buildRoad(race.raceTrack(mapData, r.from, r.to, settings(r)), 'race'));
+    const out = { routes: roads.length };
+    for (const [name, m] of Object.entries(references.measureAll(roads, { seed: 1 })))
+      out[name] = m.perTrack.filter((t) => t.status === 'finished').length;
+    return out;
+  }
+
   /** How a race ended: 'decided' (someone won, and not every racer in a dead heat with the winner),
    * 'dead heat' (all finished within deadHeatS of the winner), or 'nobody finished'. */
   function outcomeOf(rows, o) {
@@ -67,5 +83,5 @@
     return all && rows.length > 1 && Math.max(...times) - Math.min(...times) < o.deadHeatS ? 'dead heat' : 'decided';
   }
 
-  return { DEFAULTS, runRace, raceCheck };
+  return { DEFAULTS, runRace, raceCheck, referencesAlone };
 });

@@ -72,6 +72,11 @@ test('city.js writes a report with every brain, every place and the paired feedb
     assert.equal(Object.values(json.causes[where]).reduce((t, v) => t + v, 0), 2 * 2, where);
   for (const pool of ['test', 'heldout']) assert.deepEqual([json.races[pool].races, json.races[pool].runs], [2, 4]);
   assert.match(md, /Race mode \(city\/race\.js/);
+  // beside the race runs, their floor and ceiling: each reference alone on the same roads
+  const refs = json.races.heldout.references;
+  assert.deepEqual([refs.routes, refs.parked, refs.random], [2, 0, 0], 'a parked car, a random brain: nothing');
+  assert.ok(Number.isInteger(refs.expert) && refs.expert <= 2);
+  assert.match(md, /\(each reference alone on the same roads, destinations reached: parked car \(zero controls\) 0, /);
   assert.match(md, /plus 2 circuits drawn afresh every generation/);
   assert.match(md, /2 routes of helsinki's training range drawn afresh every generation/);
 });

@@ -75,5 +75,33 @@
     return { diff: mean(a) - mean(b), lo: quantileSorted(d, 0.025), hi: quantileSorted(d, 0.975) };
   }
 
-  return { Z95, wilson, quantile, quantileSorted, mean, bootstrapMean, bootstrapDiff };
+  /** Percentile bootstrap 95 % interval of the mean of a seeds × routes table (rows: one per seed, each a value per
+   * route, the same routes in the same order), resampling the seeds and the routes, each with replacement. An
+   * interval across seeds alone says how another seed would do on these routes; this one also how the seeds would
+   * do on other routes of the same pool, which a pool of 30 routes leaves wide. { mean, lo, hi }. */
+  function bootstrapSeedsRoutes(rows, seed, resamples) {
+    const S = rows.length;
+    const R = S ? rows[0].length : 0;
+    if (!S || !R) return { mean: null, lo: null, hi: null };
+    if (rows.some((r) => r.length !== R)) throw new Error('bootstrapSeedsRoutes: every seed needs a value per route');
+    const B = resamples || 4000;
+    const rng = utils.createRng(seed === undefined ? 1 : seed);
+    const means = new Float64Array(B);
+    const cols = new Int32Array(R);
+    for (let b = 0; b < B; b++) {
+      for (let j = 0; j < R; j++) cols[j] = utils.randInt(rng, R);
+      let s = 0;
+      for (let i = 0; i < S; i++) {
+        const row = rows[utils.randInt(rng, S)];
+        for (let j = 0; j < R; j++) s += row[cols[j]];
+      }
+      means[b] = s / (S * R);
+    }
+    means.sort();
+    let total = 0;
+    for (const row of rows) for (const v of row) total += v;
+    return { mean: total / (S * R), lo: quantileSorted(means, 0.025), hi: quantileSorted(means, 0.975) };
+  }
+
+  return { Z95, wilson, quantile, quantileSorted, mean, bootstrapMean, bootstrapDiff, bootstrapSeedsRoutes };
 });

@@ -32,3 +32,23 @@ test('the bootstrap interval brackets the mean, shrinks with more data, and is r
   assert.deepEqual(stats.bootstrapMean(small, 3), a);
   assert.equal(stats.bootstrapMean([], 1).mean, null);
 });
+
+test('bootstrapSeedsRoutes: the routes widen the interval that the seeds alone leave narrow', () => {
+  // 10 seeds that agree on 30 routes: each finishes the same 24 (one more or less), so the seeds barely differ, and
+  // a resample of the routes decides the mean
+  const row = (s) => Array.from({ length: 30 }, (_, r) => (r < 24 + (s % 3) - 1 ? 1 : 0));
+  const rows = Array.from({ length: 10 }, (_, s) => row(s));
+  const perSeed = rows.map((row) => row.reduce((t, v) => t + v, 0) / 30);
+  const seedsOnly = stats.bootstrapMean(perSeed, 3);
+  const both = stats.bootstrapSeedsRoutes(rows, 3);
+  assert.ok(Math.abs(both.mean - seedsOnly.mean) < 1e-12, 'the same mean');
+  assert.ok(seedsOnly.hi - seedsOnly.lo < 0.04, `seeds alone: ${seedsOnly.lo}–${seedsOnly.hi}`);
+  assert.ok(both.hi - both.lo > 0.2, `seeds and routes: ${both.lo}–${both.hi}`);
+  assert.ok(both.lo < both.mean && both.mean < both.hi);
+  assert.deepEqual(stats.bootstrapSeedsRoutes(rows, 3), both, 'seeded: the same interval again');
+  // one route for every seed: nothing to resample but the seeds
+  const one = stats.bootstrapSeedsRoutes([[1], [0], [1], [1]], 5);
+  assert.ok(one.lo >= 0 && one.hi <= 1 && one.mean === 0.75);
+  assert.throws(() => stats.bootstrapSeedsRoutes([[1, 0], [1]], 1), /a value per route/);
+  assert.deepEqual(stats.bootstrapSeedsRoutes([], 1), { mean: null, lo: null, hi: null });
+});

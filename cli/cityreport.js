@@ -32,7 +32,17 @@ function finishes(evals) {
   const k = evals.reduce((s, e) => s + Math.round(e.summary.outcomes.finished * e.summary.episodes), 0);
   const n = evals.reduce((s, e) => s + e.summary.episodes, 0);
   const w = stats.wilson(k, n);
-  return { value: 100 * w.p, lo: 100 * w.lo, hi: 100 * w.hi, k, n };
+  return { value: 100 * w.p, lo: 100 * w.lo, hi: 100 * w.hi, k, n, acrossRoutes: acrossSeedsAndRoutes(evals) };
+}
+
+/** The share of routes finished with a 95 % interval across the seeds and the routes (eval/stats.js
+ * bootstrapSeedsRoutes): Wilson's over the pooled episodes treats them as independent, and they are not, since
+ * every seed drives the same routes. null when a run holds no per-route results. */
+function acrossSeedsAndRoutes(evals) {
+  if (!evals.every((e) => Array.isArray(e.perTrack))) return null;
+  const rows = evals.map((e) => e.perTrack.map((t) => (t.status === 'finished' ? 1 : 0)));
+  const ci = stats.bootstrapSeedsRoutes(rows, 1);
+  return { lo: 100 * ci.lo, hi: 100 * ci.hi };
 }
 
 const KINDS = (a) => ({
@@ -169,8 +179,9 @@ function results(a, runs, json) {
         perSeed: evals.map((e) => e.summary),
       };
       const ci = (x) => `${pct(x.value)} [${pct(x.lo)}, ${pct(x.hi)}]`;
+      const routes = (x) => (x.acrossRoutes ? ` [${pct(x.acrossRoutes.lo)}, ${pct(x.acrossRoutes.hi)}]` : '');
       const count = (x) => (x ? `${pct(x.value)} (${x.k}/${x.n})` : '–');
-      const cells = [label, places[where], ci(s), ci(f), count(av), count(adv), pct(100 * crashed)];
+      const cells = [label, places[where], ci(s), ci(f) + routes(f), count(av), count(adv), pct(100 * crashed)];
       rows.push(`| ${cells.join(' | ')} |`);
     }
   }
@@ -253,7 +264,8 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
       a['adversaries-from'] === 'circuits' ? 'circuit brain' : 'city brain with feedback'
     }; ${a.generations}-generation`,
     `cap, Table 2 defaults. Evaluated alone, without dropout, on ${places3[0]} ${places3[1]} and ${places3[2]}.`,
-    'Intervals: Wilson 95 % over pooled checkpoints / episodes / encounters.',
+    'Intervals: Wilson 95 % over pooled checkpoints / episodes / encounters; routes finished also across the seeds ' +
+      'and the routes, a bootstrap of both (npm run measure-seeds): every seed drives the same routes.',
   ];
   if (a.fitness === 'points')
     setup.splice(-1, 0, "The city phases score with the paper's points form (Eq. 12–13), not Eq. 7, to the cap.");

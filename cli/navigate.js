@@ -289,11 +289,16 @@ async function runSeed(seed, a, roads, t0) {
     genome: Float64Array.from(genomes[mode]),
     meta: { sensor: sensorMeta(modes[mode]) },
   });
+  // each summary with the routes it reached, 1 or 0 a route (the report's interval across seeds and routes)
+  const measured = (b, list) => {
+    const m = measureBrain(b, list);
+    return Object.assign(m.summary, { reachedByRoute: m.perTrack.map((t) => (t.status === 'finished' ? 1 : 0)) });
+  };
   const summaries = { corridorOnCorridors: {}, corridor: {}, route: {} };
   for (const where of Object.keys(roads.open)) {
-    summaries.corridorOnCorridors[where] = measureBrain(brain('corridor'), roads.corridors[where]).summary;
-    summaries.corridor[where] = measureBrain(brain('corridor'), roads.open[where]).summary;
-    summaries.route[where] = measureBrain(brain('route'), roads.open[where]).summary;
+    summaries.corridorOnCorridors[where] = measured(brain('corridor'), roads.corridors[where]);
+    summaries.corridor[where] = measured(brain('corridor'), roads.open[where]);
+    summaries.route[where] = measured(brain('route'), roads.open[where]);
   }
   return { seed, summaries, genomes: { corridor: Array.from(genomes.corridor), route: Array.from(genomes.route) } };
 }

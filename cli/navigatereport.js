@@ -31,6 +31,14 @@ function acrossSeeds(values) {
   return { mean: ci.mean, lo: ci.lo, hi: ci.hi, perSeed: values };
 }
 
+/** Reached destination %, a 95 % interval across the seeds and the routes (eval/stats.js bootstrapSeedsRoutes),
+ * from each seed's 1 or 0 a route; null for runs without them (shard files of before 2026-12-25). */
+function acrossSeedsAndRoutes(rows) {
+  if (!rows.every(Array.isArray)) return null;
+  const ci = stats.bootstrapSeedsRoutes(rows, 1);
+  return { lo: 100 * ci.lo, hi: 100 * ci.hi };
+}
+
 /** The figures of one summary (eval/metrics.js summarize). */
 function figures(s) {
   return {
@@ -56,8 +64,11 @@ function driverRows(a, runs, json) {
     for (const where of Object.keys(places)) {
       const per = runs.map((r) => figures(r.summaries[k][where]));
       const out = Object.fromEntries(KEYS.map((f) => [f, acrossSeeds(per.map((p) => p[f]))]));
+      out.reached.acrossRoutes = acrossSeedsAndRoutes(runs.map((r) => r.summaries[k][where].reachedByRoute));
       json.drivers[k][where] = out;
-      const reached = `${f1(out.reached.mean)} [${f1(out.reached.lo)}, ${f1(out.reached.hi)}]`;
+      const r = out.reached;
+      const wide = r.acrossRoutes ? ` [${f1(r.acrossRoutes.lo)}, ${f1(r.acrossRoutes.hi)}]` : '';
+      const reached = `${f1(r.mean)} [${f1(r.lo)}, ${f1(r.hi)}]${wide}`;
       const cells = [label, places[where], reached, f2(out.wrongTurnsPerKm.mean), f1(out.detourM.mean)];
       rows.push(`| ${cells.concat(f1(out.crashed.mean), f1(out.timedOut.mean)).join(' | ')} |`);
     }
@@ -144,7 +155,8 @@ function summarize(a, runs, tests, refs, elapsedS, raced, command) {
     `generation, collision feedback, ${a.generations}-generation cap, Table 2 defaults); ${trained}. The corridor`,
     'driver learns on routes whose side streets are closed; the route-aware driver on open streets, reading its',
     'plan. Evaluated alone, without dropout, on the same held-out routes with the side streets open',
-    `(${firsts}; ${a.test} per place). Mean over seeds, bootstrap 95 % interval across seeds. A wrong`,
+    `(${firsts}; ${a.test} per place). Mean over seeds, bootstrap 95 % interval across seeds (reached: then across`,
+    'the seeds and the routes, a bootstrap of both: every seed drives the same routes). A wrong',
     "turn: settling on a street off the satnav's plan (city/navigate.js); detour: metres driven beyond the",
     'shortest way, reached destinations only. The references drive the planned route\'s centre line.',
     '',

@@ -72,6 +72,11 @@ test('city.js writes a report with every brain, every place and the paired feedb
     assert.equal(Object.values(json.causes[where]).reduce((t, v) => t + v, 0), 2 * 2, where);
   for (const pool of ['test', 'heldout']) assert.deepEqual([json.races[pool].races, json.races[pool].runs], [2, 4]);
   assert.match(md, /Race mode \(city\/race\.js/);
+  // routes finished, also across the seeds and the routes: the same routes for every seed
+  const f = json.results.city.heldout.finishRate;
+  assert.ok(f.acrossRoutes.lo <= f.value + 1e-9 && f.value <= f.acrossRoutes.hi + 1e-9, JSON.stringify(f));
+  const two = /\| circuits → city, collision feedback \| held-out[^|]*\| [^|]+ \| [\d.]+ \[[^\]]+\] \[[^\]]+\] \|/;
+  assert.match(md, two, 'Wilson, then across seeds and routes');
   // beside the race runs, their floor and ceiling: each reference alone on the same roads
   const refs = json.races.heldout.references;
   assert.deepEqual([refs.routes, refs.parked, refs.random], [2, 0, 0], 'a parked car, a random brain: nothing');

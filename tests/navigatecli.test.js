@@ -34,6 +34,8 @@ test('navigate.js: both drivers on open held-out streets, the references beside 
   assert.equal(json.drivers.route.other.reached.perSeed.length, 1);
   const route = json.drivers.route.test;
   assert.equal(route.reached.perSeed.length, 1);
+  const wide = route.reached.acrossRoutes; // across the seeds and the routes: with 2 routes, as wide as they differ
+  assert.ok(wide.lo <= route.reached.mean && route.reached.mean <= wide.hi, JSON.stringify(route.reached));
   assert.ok(Number.isFinite(route.wrongTurnsPerKm.mean), 'wrong turns per km measured on open streets');
   assert.equal(json.drivers.corridorOnCorridors.test.wrongTurnsPerKm.mean, null, 'no wrong turn on a corridor');
   assert.equal(json.references.expert.test.wrongTurnsPerKm, 0, 'the expert drives the plan');
@@ -51,7 +53,7 @@ test('navigate.js: both drivers on open held-out streets, the references beside 
   assert.match(md, /of the drivers of seeds 1 on fresh routes/);
   assert.match(md, aloneLine);
   assert.match(md, /--corridor-from/);
-  assert.match(md, /route-aware driver \[10-10-2\].*\| training area \|/);
+  assert.match(md, /route-aware driver \[10-10-2\].*\| training area \| [\d.]+ \[[^\]]+\] \[[^\]]+\] \|/);
   const b = nodeio.readBrain(path.join(out, 'route-brain-1.json'));
   assert.deepEqual([b.net.shape, b.meta.sensor.route], [[10, 10, 2], true]);
   assert.ok(md.includes(b.meta.command), 'the brain file carries the command that trains it again');

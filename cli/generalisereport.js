@@ -22,6 +22,9 @@ function markdown(rep) {
   return L.join('\n') + '\n';
 }
 
+/** ' [lo, hi]': the interval across seeds and circuits, when the runs hold their per-circuit outcomes. */
+const wide = (x) => (x ? ` [${f(x.lo)}, ${f(x.hi)}]` : '');
+
 /** The setting and the table of every configuration beside the reference controllers. */
 function headline(rep) {
   const fams = Object.keys(rep.families);
@@ -31,7 +34,8 @@ function headline(rep) {
       `driven alone on ${rep.testTracks.length} held-out circuits of the ${rep.pool} pool ` +
       `(${rep.testTracks[0]} … ${rep.testTracks[rep.testTracks.length - 1]}) and as many of each other family ` +
       `(${Object.values(rep.families).map((t) => t.about).join(', ')}: trackgen.FAMILIES, the same seeds). ` +
-      'Mean and 95 % interval across seeds (percentile bootstrap over the seeds).',
+      'Mean and 95 % interval across seeds (percentile bootstrap over the seeds); finished also across the seeds ' +
+      'and the circuits (a bootstrap of both: every seed drives the same circuits).',
     '',
     `Machine: ${rep.machine}. Wall time: ${f(rep.wallS, 0)} s. Command: \`${rep.command}\`.`,
     '',
@@ -43,8 +47,8 @@ function headline(rep) {
   for (const [name, a] of Object.entries(rep.aggregates)) {
     const c = rep.configs[name];
     L.push(
-      `| ${c.label} | ${ci(a.finishRate)} | ${ci(a.collisionAvoidance)} | ${ci(a.successRate)} | ` +
-        `${ci(a.navigationScore, 3)} | ${ci(a.efficiency)} | ${famCells(rep, a.familyFinish, ci)} | ` +
+      `| ${c.label} | ${ci(a.finishRate)}${wide(a.finishAcrossRoutes)} | ${ci(a.collisionAvoidance)} | ` +
+        `${ci(a.successRate)} | ${ci(a.navigationScore, 3)} | ${ci(a.efficiency)} | ${famCells(rep, a.familyFinish, ci)} | ` +
         `${f(a.minFinish)} | ${f(a.seconds, 0)} |`,
     );
   }

@@ -338,6 +338,11 @@ test('npm run diagnose and npm run generalise end to end: counts add up, the rep
   const said = `npm run generalise -- ${args.slice(0, -4).join(' ')} --city '' --out '${out2}'`;
   assert.equal(rep.command, said, 'the command as a shell reads it back: the empty --city and the spaced path kept');
   assert.deepEqual(Object.keys(rep.aggregates), ['fixed', 'split-fresh']);
+  const fin = rep.aggregates.fixed;
+  assert.equal(fin.finishAcrossRoutes.mean, fin.finishRate.mean, 'finished across seeds and circuits: the same mean');
+  const text = fs.readFileSync(path.join(out2, 'report.md'), 'utf8');
+  assert.match(text, /finished also across the seeds and the circuits/);
+  assert.match(text, /\| paper's \[8-10-2\], a fixed list of 12 tracks \(before\) \| [\d.]+ \[[^\]]+\] \[[^\]]+\] \|/);
   assert.deepEqual(rep.testTracks, ['gen-2000000', 'gen-2000001']);
   assert.deepEqual(rep.familyTracks.dense, ['dense-2000000', 'dense-2000001']);
   assert.deepEqual(rep.familyTracks.three, ['three-2000000', 'three-2000001'], '3-lane circuits on the same seeds');

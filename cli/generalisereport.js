@@ -48,8 +48,8 @@ function headline(rep) {
     const c = rep.configs[name];
     L.push(
       `| ${c.label} | ${ci(a.finishRate)}${wide(a.finishAcrossRoutes)} | ${ci(a.collisionAvoidance)} | ` +
-        `${ci(a.successRate)} | ${ci(a.navigationScore, 3)} | ${ci(a.efficiency)} | ${famCells(rep, a.familyFinish, ci)} | ` +
-        `${f(a.minFinish)} | ${f(a.seconds, 0)} |`,
+        `${ci(a.successRate)} | ${ci(a.navigationScore, 3)} | ${ci(a.efficiency)} | ` +
+        `${famCells(rep, a.familyFinish, ci)} | ${f(a.minFinish)} | ${f(a.seconds, 0)} |`,
     );
   }
   for (const [n, s] of Object.entries(rep.references)) {

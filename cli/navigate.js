@@ -9,169 +9,27 @@
  * Both, and the reference controllers, then drive held-out routes on open streets (the training
  * area and the held-out north): reached destination %, wrong turns per km, detour, crashes, with
  * intervals across seeds; the corridor driver also on the same routes as corridors. Writes
- * report.md, report.json (cli/navigatereport.js) and the route-aware brains into --out. Node-only.
+ * report.md, report.json (cli/navigatereport.js) and the route-aware brains into --out; its options are
+ * cli/navigateoptions.js, its races cli/navigateraces.js. Node-only.
  */
 'use strict';
 const fs = require('fs');
-const os = require('os');
 const path = require('path');
 const cli = require('./flags.js');
 const shards = require('./shards.js');
+const { SPEC, checkOptions, commandOf } = require('./navigateoptions.js');
 const nodeio = require('./nodeio.js');
 const city = require('./city.js');
 const carflags = require('./carflags.js');
 const navigatereport = require('./navigatereport.js');
 const navigateraces = require('./navigateraces.js');
 const network = require('../network.js');
-const genetic = require('../genetic.js');
 const sensor = require('../sensor.js');
 const { measureBrain } = require('../eval/measure.js');
 const references = require('../eval/references.js');
 const race = require('../city/race.js');
 const cityroutes = require('../city/cityroutes.js');
 
-const SPEC = [
-  { name: 'map', type: 'string', def: 'helsinki', help: 'the city map (a track with a road graph)' },
-  { name: 'seeds', type: 'int', def: 10, min: 1, help: 'runs (seeds 1..N)' },
-  { name: 'fresh', type: 'int', def: 8, min: 1, max: 1000, help: 'circuits, then routes, drawn afresh per generation' },
-  { name: 'test', type: 'int', def: 30, min: 1, help: 'held-out routes of each place' },
-  {
-    name: 'pool',
-    type: 'string',
-    def: 'test',
-    choices: ['test', 'validation'],
-    help: 'held-out routes: validation for design choices, test to report (as npm run city)',
-  },
-  {
-    name: 'other-map',
-    type: 'string',
-    def: 'kamppi',
-    help: "a map never trained on, whose routes (MAP:POOL:N) are a third place; '' for none",
-  },
-  { name: 'generations', type: 'int', def: 75, min: 1, help: 'generation cap of each phase' },
-  {
-    name: 'target-mean',
-    type: 'number',
-    def: genetic.DEFAULTS.targetMeanFitness,
-    help:
-      "each phase this command trains stops when a generation's mean fitness exceeds this (Section 3.C.2e); " +
-      'under fresh draws that is a draw easy enough, so a larger value lets every seed train to --generations',
-  },
-  {
-    name: 'train-traffic',
-    type: 'int',
-    def: cityroutes.DEFAULTS.traffic,
-    min: cityroutes.DEFAULTS.traffic,
-    max: 50,
-    help: "traffic cars on every drawn training route (held-out routes keep the pool's own), as npm run city's",
-  },
-  {
-    name: 'corridor-from',
-    type: 'string',
-    def: '',
-    help: 'a folder of `npm run city` brains (city-brain-SEED.json): the corridor drivers, instead of training them',
-  },
-  {
-    name: 'races',
-    type: 'int',
-    def: 10,
-    min: 0,
-    max: 1000,
-    help: "real races per place: the --racers seeds' drivers, as the page races the shipped ones",
-  },
-  {
-    name: 'racers',
-    type: 'string',
-    def: '',
-    help: "the seeds whose drivers race, e.g. 4,8,3 (each within --seeds); '' for the first three",
-  },
-  {
-    name: 'route-from',
-    type: 'string',
-    def: '',
-    help: 'a folder of this command\'s route-aware brains (route-brain-SEED.json), measured again instead of trained',
-  },
-  {
-    name: 'route-init',
-    type: 'string',
-    def: '',
-    help:
-      'a folder of `npm run city -- --route-inputs` brains (city-brain-SEED.json, of the same fan): the ' +
-      'route-aware driver starts its open streets from them instead of from circuits',
-  },
-  {
-    name: 'route-init-brain',
-    type: 'string',
-    def: 'city',
-    help:
-      "which of --route-init's brains start it: city (city-brain-SEED.json, trained on routes) or adv " +
-      '(adv-brain-SEED.json, trained on with adversaries)',
-  },
-  {
-    name: 'route-spread',
-    type: 'number',
-    def: 180,
-    min: 0,
-    max: 360,
-    help: "the route-aware driver's fan, degrees between its outermost rays (the corridor driver keeps 180°)",
-  },
-  {
-    name: 'traffic-yields',
-    type: 'bool',
-    help: "beyond the paper: the routes' traffic brakes for the car in its path (a route's -y); races keep theirs",
-  },
-  {
-    name: 'route-focus',
-    type: 'number',
-    def: 1,
-    min: 1,
-    max: 4,
-    help: "the route-aware driver's rays crowded to the heading (sensor.js rayFocus; 1 an even fan)",
-  },
-  {
-    name: 'route-speed',
-    type: 'bool',
-    help: 'the route-aware driver also reads its own speed (sensor.speed, beyond the paper): [11-10-2]',
-  },
-  {
-    name: 'route-lane',
-    type: 'bool',
-    help: "beyond the paper: the route-aware driver's route inputs point at its lane ahead, not the street's centre",
-  },
-  {
-    name: 'route-gain',
-    type: 'number',
-    def: 1,
-    min: 1,
-    max: 8,
-    help: "beyond the paper: the route-aware driver's route readings are G × the bearing over π, clamped to ±1",
-  },
-  {
-    name: 'route-ahead',
-    type: 'string',
-    def: sensor.ROUTE_AHEAD_PX.join(','),
-    help: "beyond the paper: how far ahead the route-aware driver's two route readings look, px, NEAR,FAR",
-  },
-  {
-    name: 'route-brake',
-    type: 'bool',
-    help: "beyond the paper: the route-aware driver's car brakes for what its middle rays see (emergencyBrake)",
-  },
-  {
-    name: 'route-brake-memory',
-    type: 'bool',
-    help: "beyond the paper, with --route-brake: the route-aware driver's brakes remember the blocks its rays saw",
-  },
-  {
-    name: 'route-back-out',
-    type: 'bool',
-    help: "beyond the paper, with --route-brake: the route-aware driver's car backs out when its brakes hold it",
-  },
-  { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
-  { name: 'out', type: 'string', def: path.join('reports', 'navigate'), help: 'folder for the report and brains' },
-  ...shards.SPEC,
-  { name: 'help', type: 'bool', help: 'show this help' },
-];
 
 // the two drivers: network, sensor, and the streets they train on
 const MODES = Object.freeze({
@@ -310,22 +168,12 @@ async function main(argv) {
     process.stdout.write(cli.help('navigate.js — reaching a destination on open streets, measured', usage, SPEC));
     return 0;
   }
-  if (a['route-back-out'] && !a['route-brake'])
-    throw new cli.UsageError('--route-back-out needs --route-brake (the car backs out when its brakes hold it)');
-  if (a['route-brake-memory'] && !a['route-brake'])
-    throw new cli.UsageError('--route-brake-memory needs --route-brake (what the car remembers is for its brakes)');
-  if (a['route-speed'] && a.races) {
-    throw new cli.UsageError('--route-speed: a real race feeds no speed reading (city/race.js); give --races 0');
-  }
-  a.racerSeeds = racerSeeds(a);
+  checkOptions(a); // a.racerSeeds too
   nodeio.checkWritable(path.join(a.out, 'report.json')); // after the usage checks: a refused command makes no folder
   for (const mode of Object.keys(MODES)) {
     if (a[FROM[mode]]) for (let s = 1; s <= a.seeds; s++) storedBrain(mode, a[FROM[mode]], s, a); // before training
   }
-  if (!['city', 'adv'].includes(a['route-init-brain']))
-    throw new cli.UsageError(`--route-init-brain: city or adv, got "${a['route-init-brain']}"`);
   const kind = a['route-init-brain'];
-  if (kind !== 'city' && !a['route-init']) throw new cli.UsageError('--route-init-brain needs --route-init');
   if (a['route-init']) for (let s = 1; s <= a.seeds; s++) storedBrain('route', a['route-init'], s, a, kind);
   const t0 = Date.now();
   const [near, north] = POOLS[a.pool];
@@ -359,26 +207,6 @@ async function main(argv) {
   for (const run of runs) writeBrain(a, run);
   process.stdout.write(report.md);
   return 0;
-}
-
-/** --racers as seeds: distinct whole numbers within --seeds (a UsageError names the flag), or seeds 1–3. */
-function racerSeeds(a) {
-  const text = a.racers;
-  if (text === '') return Array.from({ length: Math.min(3, a.seeds) }, (_, k) => k + 1);
-  const list = text.split(',').map((t) => t.trim());
-  const seeds = list.map(Number);
-  const bad = list.findIndex((t, k) => !/^[0-9]+$/.test(t) || seeds[k] < 1 || seeds[k] > a.seeds);
-  if (bad >= 0) throw new cli.UsageError(`--racers: "${list[bad]}" is not a seed of 1..${a.seeds} (--seeds)`);
-  if (new Set(seeds).size !== seeds.length) throw new cli.UsageError(`--racers: "${text}" names a seed twice`);
-  return seeds;
-}
-
-/** The command line that repeats the run: its size, then every option that changes what it computes and
- * is not its default, in the order --help lists them. */
-function commandOf(a) {
-  const always = ['seeds', 'fresh', 'test', 'generations', 'races'];
-  const how = ['workers', 'out', 'shard', 'merge', 'help'];
-  return cli.commandLine('node cli/navigate.js', SPEC, a, { always, how });
 }
 
 /** ' with N traffic cars each' when the training routes had more than the pools' own. */
@@ -417,4 +245,4 @@ if (require.main === module) {
   );
 }
 
-module.exports = { SPEC, MODES, main, commandOf, modesOf, storedBrain };
+module.exports = { SPEC, MODES, main, commandOf, modesOf, storedBrain }; // SPEC, commandOf: cli/navigateoptions.js

@@ -2,7 +2,7 @@
  * stop or breed the next generation (genetic.js).
  * Owns: the generation loop state (population, best so far, stagnation, history) and the
  * seeded streams each part draws from. Used by train.js in Node and by the page, which may
- * instead step the episodes itself and call finishGeneration. The brain a run saves: finalchoice.js.
+ * instead step the episodes itself and call finishGeneration. The brain a run saves: optimizers/finalchoice.js.
  * Never touches the browser.
  *
  * Streams: everything derives from one run seed. The initial population draws from
@@ -41,8 +41,8 @@
     // fresh draws (eval/curriculum.js): the best of every generation is a final candidate too, since
     // a generation's fitness is on its own tracks and the best seen may be the best of an easy draw
     keepGenerationBests: false,
-    // the saved brain among the final candidates (finalchoice.js): 'fitness', the highest mean fitness (Eq. 7, the
-    // paper's best); or beyond the paper 'finished', the most tracks finished, ties to the fitness
+    // the saved brain among the final candidates (optimizers/finalchoice.js): 'fitness', the highest mean fitness
+    // (Eq. 7, the paper's best); or beyond the paper 'finished', the most tracks finished, ties to the fitness
     finalChoice: 'fitness',
     // beyond the paper: a car's fitness over a generation's tracks is the mean of its worst share of them (1: the
     // mean over all, the paper's one track generalised; 0.5: its worse half), so that selection values doing well on

@@ -6,7 +6,7 @@
 const path = require('path');
 const { Worker } = require('worker_threads');
 const trainer = require('../trainer.js');
-const finalchoice = require('../finalchoice.js');
+const finalchoice = require('../optimizers/finalchoice.js');
 const nodeio = require('./nodeio.js');
 
 /** What a worker needs to build road rd: its name when cli/nodeio.js loads it by name (a drawn

@@ -6,7 +6,7 @@
 const network = require('../network.js');
 const sensor = require('../sensor.js');
 const trainer = require('../trainer.js');
-const finalchoice = require('../finalchoice.js');
+const finalchoice = require('../optimizers/finalchoice.js');
 const curriculum = require('../eval/curriculum.js');
 const parallel = require('./parallel.js');
 

@@ -6,7 +6,7 @@
  *
  * A schedule = the fixed roads (the --tracks list) + `fresh` circuits from trackgen's train range,
  * seed deriveSeed(runSeed, 9, g, k) mod the range, of one family or alternating (MIXES). The final
- * choice (finalchoice.finalBest) is made on the fixed roads + `select` circuits of the train range,
+ * choice (optimizers/finalchoice.js finalBest) is made on the fixed roads + `select` circuits of the train range,
  * drawn as for generation SELECTION, never on a validation or test seed. On a city map (option
  * map) the draws are routes of its training range
  * (city/cityroutes.js), with the map's adversary level — or, with option `levels`, a competence

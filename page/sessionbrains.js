@@ -7,7 +7,7 @@
   'network',
   'sensor',
   'trainer',
-  'finalchoice',
+  'optimizers/finalchoice',
   'utils',
   'optimizers/bc',
   'page/settings',

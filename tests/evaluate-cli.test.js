@@ -7,7 +7,7 @@ const path = require('path');
 const { spawnSync } = require('child_process');
 const network = require('../network.js');
 const trainer = require('../trainer.js');
-const finalchoice = require('../finalchoice.js');
+const finalchoice = require('../optimizers/finalchoice.js');
 const nodeio = require('../cli/nodeio.js');
 
 // Table 3's eight metrics, as evaluate --json and reproduce's report give them

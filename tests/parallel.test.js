@@ -6,7 +6,7 @@ const fs = require('fs');
 const os = require('os');
 const { spawnSync } = require('child_process');
 const trainer = require('../trainer.js');
-const finalchoice = require('../finalchoice.js');
+const finalchoice = require('../optimizers/finalchoice.js');
 const parallel = require('../cli/parallel.js');
 const nodeio = require('../cli/nodeio.js');
 

@@ -2,7 +2,7 @@
 const test = require('node:test');
 const assert = require('node:assert/strict');
 const trainer = require('../trainer.js');
-const finalchoice = require('../finalchoice.js');
+const finalchoice = require('../optimizers/finalchoice.js');
 const measure = require('../eval/measure.js');
 const nodeio = require('../cli/nodeio.js');
 

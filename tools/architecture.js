@@ -23,7 +23,10 @@ const FOLDERS = Object.freeze({
   },
   formats: { rule: 'what a data file may hold: its bytes, its JSON, the track format; DOM-free', may: ['', 'formats'] },
   city: { rule: 'road graph, junction borders, routes, OSM reading, races; DOM-free', may: ['', 'formats', 'city'] },
-  optimizers: { rule: 'the ask/tell optimizers, behaviour cloning and PPO; DOM-free', may: ['', 'optimizers'] },
+  optimizers: {
+    rule: "the ask/tell optimizers, behaviour cloning and PPO, and the choice of a run's saved brain; DOM-free",
+    may: ['', 'optimizers'],
+  },
   eval: {
     rule: 'metrics, reference controllers, statistics, the track generator, reports; DOM-free',
     may: ['', 'formats', 'city', 'optimizers', 'eval'],

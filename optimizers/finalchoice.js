@@ -1,10 +1,10 @@
-/* finalchoice.js — Algorithm 1, step xi: the brain a run saves. Its candidates (the final population, the best of
- * every generation under fresh draws, the best genome seen) are driven again without dropout on the run's tracks,
- * and one is chosen: the highest mean fitness (the paper's best), or beyond the paper the most tracks finished
- * (trainer.js finalChoice). Must not import anything but the root; never touches the browser. cli/parallel.js
- * drives the candidates in its workers and makes the same choice with chooseFinal.
+/* optimizers/finalchoice.js — Algorithm 1, step xi: the brain a run saves, whichever optimizer ran. Its candidates
+ * (the final population, the best of every generation under fresh draws, the best genome seen) are driven again
+ * without dropout on the run's tracks, and one is chosen: the highest mean fitness (the paper's best), or beyond the
+ * paper the most tracks finished (trainer.js finalChoice). Must not import anything but the root; never touches the
+ * browser. cli/parallel.js drives the candidates in its workers and makes the same choice with chooseFinal.
  */
-(typeof module === 'object' ? require('./define.js')(module) : define)('finalchoice', [
+(typeof module === 'object' ? require('../define.js')(module) : define)('optimizers/finalchoice', [
   'simulation',
   'fitness',
   'trainer',

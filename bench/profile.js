@@ -6,7 +6,6 @@
  */
 'use strict';
 const raycast = require('../raycast.js');
-const network = require('../network.js');
 const car = require('../car.js');
 const simulation = require('../simulation.js');
 const traffic = require('../traffic.js');

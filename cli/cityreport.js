@@ -7,6 +7,7 @@ const os = require('os');
 const cli = require('./flags.js');
 const nodeio = require('./nodeio.js');
 const stats = require('../eval/stats.js');
+const { finishedAcross } = require('../eval/measure.js');
 const references = require('../eval/references.js');
 const curriculum = require('../eval/curriculum.js');
 const cityroutes = require('../city/cityroutes.js');
@@ -32,17 +33,8 @@ function finishes(evals) {
   const k = evals.reduce((s, e) => s + Math.round(e.summary.outcomes.finished * e.summary.episodes), 0);
   const n = evals.reduce((s, e) => s + e.summary.episodes, 0);
   const w = stats.wilson(k, n);
-  return { value: 100 * w.p, lo: 100 * w.lo, hi: 100 * w.hi, k, n, acrossRoutes: acrossSeedsAndRoutes(evals) };
-}
-
-/** The share of routes finished with a 95 % interval across the seeds and the routes (eval/stats.js
- * bootstrapSeedsRoutes): Wilson's over the pooled episodes treats them as independent, and they are not, since
- * every seed drives the same routes. null when a run holds no per-route results. */
-function acrossSeedsAndRoutes(evals) {
-  if (!evals.every((e) => Array.isArray(e.perTrack))) return null;
-  const rows = evals.map((e) => e.perTrack.map((t) => (t.status === 'finished' ? 1 : 0)));
-  const ci = stats.bootstrapSeedsRoutes(rows, 1);
-  return { lo: 100 * ci.lo, hi: 100 * ci.hi };
+  const acrossRoutes = finishedAcross(evals.map((e) => e.perTrack && e.perTrack.map((t) => t.status)));
+  return { value: 100 * w.p, lo: 100 * w.lo, hi: 100 * w.hi, k, n, acrossRoutes };
 }
 
 const KINDS = (a) => ({

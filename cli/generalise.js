@@ -18,7 +18,7 @@ const network = require('../network.js');
 const stats = require('../eval/stats.js');
 const diagnose = require('../eval/diagnose.js');
 const references = require('../eval/references.js');
-const { measureBrain } = require('../eval/measure.js');
+const { measureBrain, finishedAcross } = require('../eval/measure.js');
 const { trainToStop } = require('./trainrun.js');
 const { markdown, cityRows, show: f } = require('./generalisereport.js');
 const { CONFIGS, DEFAULT_CONFIGS, trainerOptions } = require('./generaliseconfigs.js');
@@ -106,9 +106,7 @@ function aggregate(runs) {
   const agg = {};
   const present = (v) => v !== null && v !== undefined; // a seed that met no block has no avoidance
   for (const k of KEYS) agg[k] = stats.bootstrapMean(runs.map((r) => r.test[k]).filter(present), 7);
-  // finished also across the seeds and the circuits: every seed drives the same held-out circuits
-  const rows = runs.map((r) => (r.statuses || []).map((st) => (st === 'finished' ? 100 : 0)));
-  if (runs.every((r) => Array.isArray(r.statuses))) agg.finishAcrossRoutes = stats.bootstrapSeedsRoutes(rows, 7);
+  agg.finishAcrossRoutes = finishedAcross(runs.map((r) => r.statuses), 7); // every seed drives the same circuits
   agg.familyFinish = {};
   for (const fam of Object.keys(FAMILIES))
     agg.familyFinish[fam] = stats.bootstrapMean(runs.map((r) => r.families[fam].finishRate), 7);

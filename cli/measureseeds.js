@@ -10,7 +10,7 @@ const os = require('os');
 const cli = require('./flags.js');
 const nodeio = require('./nodeio.js');
 const stats = require('../eval/stats.js');
-const { measureBrain } = require('../eval/measure.js');
+const { measureBrain, finishedAcross } = require('../eval/measure.js');
 const references = require('../eval/references.js');
 
 const SPEC = [
@@ -31,23 +31,22 @@ const SPEC = [
   { name: 'help', type: 'bool', help: 'show this help' },
 ];
 
-const pct = (x) => (x === null ? '–' : (100 * x).toFixed(1));
+const pct = (x) => (x === null ? '–' : x.toFixed(1));
 const interval = (ci) => `[${pct(ci.lo)}, ${pct(ci.hi)}]`;
 
-/** One place: each seed's brain alone on its routes, and the references on the same routes. */
+/** One place: each seed's brain alone on its routes, and the references on the same routes (finished %). */
 function measurePlace(brains, place) {
   const roads = nodeio.expandTracks(place).map(nodeio.loadTrack);
-  const rows = brains.map((b) => measureBrain(b, roads).perTrack.map((t) => (t.status === 'finished' ? 1 : 0)));
-  const perSeed = rows.map((r) => r.reduce((s, v) => s + v, 0) / r.length);
+  const measured = brains.map((b) => measureBrain(b, roads));
+  const perSeed = measured.map((m) => m.summary.finishRate);
   const refs = references.measureAll(roads, { seed: 1, sensor: brains[0].meta.sensor });
-  const refFinished = Object.fromEntries(Object.entries(refs).map(([k, v]) => [k, v.summary.finishRate / 100]));
   return {
     place,
     routes: roads.length,
     perSeed,
     seeds: stats.bootstrapMean(perSeed, 1),
-    seedsAndRoutes: stats.bootstrapSeedsRoutes(rows, 1),
-    references: refFinished,
+    seedsAndRoutes: finishedAcross(measured.map((m) => m.perTrack.map((t) => t.status))),
+    references: Object.fromEntries(Object.entries(refs).map(([k, v]) => [k, v.summary.finishRate])),
   };
 }
 

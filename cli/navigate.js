@@ -147,10 +147,10 @@ async function runSeed(seed, a, roads, t0) {
     genome: Float64Array.from(genomes[mode]),
     meta: { sensor: sensorMeta(modes[mode]) },
   });
-  // each summary with the routes it reached, 1 or 0 a route (the report's interval across seeds and routes)
+  // each summary with its drives' statuses, route by route (the report's interval across seeds and routes)
   const measured = (b, list) => {
     const m = measureBrain(b, list);
-    return Object.assign(m.summary, { reachedByRoute: m.perTrack.map((t) => (t.status === 'finished' ? 1 : 0)) });
+    return Object.assign(m.summary, { statuses: m.perTrack.map((t) => t.status) });
   };
   const summaries = { corridorOnCorridors: {}, corridor: {}, route: {} };
   for (const where of Object.keys(roads.open)) {

@@ -189,4 +189,4 @@ function commandOf(a) {
   return cli.commandLine('node cli/navigate.js', SPEC, a, { always, how });
 }
 
-module.exports = { SPEC, checkOptions, racerSeeds, commandOf };
+module.exports = { SPEC, checkOptions, commandOf };

@@ -7,7 +7,7 @@ const nodeio = require('./nodeio.js');
 const races = require('../eval/races.js');
 
 /** Real races (city/race.js open: open streets, solid racers) on fresh routes of each place (pools: the report's
- * two), of the drivers of the seeds a.racerSeeds (navigate.js racerSeeds; fan: the route-aware racers' fan):
+ * two), of the drivers of the seeds a.racerSeeds (navigateoptions.js racerSeeds; fan: the route-aware racers' fan):
  * { routeAware: the route-aware racers alone, as the page's real race ticks them; both: both kinds together, as
  * before (2026-12-24): the corridor racers do not know the way }, each { place: summary }. */
 function realRaces(a, runs, pools, fan) {

@@ -7,6 +7,7 @@
 const os = require('os');
 const cli = require('./flags.js');
 const stats = require('../eval/stats.js');
+const { finishedAcross } = require('../eval/measure.js');
 const references = require('../eval/references.js');
 
 const f1 = (v) => (v === null || v === undefined ? '–' : v.toFixed(1));
@@ -29,14 +30,6 @@ const DRIVERS = Object.freeze({
 function acrossSeeds(values) {
   const ci = stats.bootstrapMean(values, 1);
   return { mean: ci.mean, lo: ci.lo, hi: ci.hi, perSeed: values };
-}
-
-/** Reached destination %, a 95 % interval across the seeds and the routes (eval/stats.js bootstrapSeedsRoutes),
- * from each seed's 1 or 0 a route; null for runs without them (shard files of before 2026-12-25). */
-function acrossSeedsAndRoutes(rows) {
-  if (!rows.every(Array.isArray)) return null;
-  const ci = stats.bootstrapSeedsRoutes(rows, 1);
-  return { lo: 100 * ci.lo, hi: 100 * ci.hi };
 }
 
 /** The figures of one summary (eval/metrics.js summarize). */
@@ -64,7 +57,7 @@ function driverRows(a, runs, json) {
     for (const where of Object.keys(places)) {
       const per = runs.map((r) => figures(r.summaries[k][where]));
       const out = Object.fromEntries(KEYS.map((f) => [f, acrossSeeds(per.map((p) => p[f]))]));
-      out.reached.acrossRoutes = acrossSeedsAndRoutes(runs.map((r) => r.summaries[k][where].reachedByRoute));
+      out.reached.acrossRoutes = finishedAcross(runs.map((r) => r.summaries[k][where].statuses));
       json.drivers[k][where] = out;
       const r = out.reached;
       const wide = r.acrossRoutes ? ` [${f1(r.acrossRoutes.lo)}, ${f1(r.acrossRoutes.hi)}]` : '';

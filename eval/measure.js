@@ -10,7 +10,8 @@
   'fitness',
   'trainer',
   'eval/metrics',
-], function (sensor, car, simulation, fitness, trainer, metrics) {
+  'eval/stats',
+], function (sensor, car, simulation, fitness, trainer, metrics, stats) {
   'use strict';
 
   /** The fitness (Eq. 7, as the trainer scores it) of one genome driving alone without dropout on
@@ -132,5 +133,16 @@
     return out.join('\n') + '\n';
   }
 
-  return { scoreBrain, measureBrain, table, beside };
+  /** Routes finished %, the mean with a 95 % interval across the seeds and the routes (stats.bootstrapSeedsRoutes),
+   * from each seed's statuses on the same routes in the same order (measureBrain's perTrack status); null when a
+   * seed has none (results saved before they were kept). Every seed drives the same routes, so an interval across
+   * the seeds alone, or Wilson's over the pooled drives, leaves out how other routes of the pool would go. seed: the
+   * bootstrap's (1 unless given). */
+  function finishedAcross(statusRows, seed) {
+    if (!statusRows.length || !statusRows.every(Array.isArray)) return null;
+    const rows = statusRows.map((r) => r.map((st) => (st === 'finished' ? 100 : 0)));
+    return stats.bootstrapSeedsRoutes(rows, seed === undefined ? 1 : seed);
+  }
+
+  return { scoreBrain, measureBrain, table, beside, finishedAcross };
 });

@@ -21,7 +21,7 @@ test('measure-seeds: per seed what each brain finishes alone; two intervals, the
   assert.deepEqual(out.places.map((p) => [p.place, p.routes]), [['helsinki:test:4', 4], ['helsinki:heldout:3', 3]]);
   const roads = nodeio.expandTracks('helsinki:test:4').map(nodeio.loadTrack);
   for (const seed of [1, 2]) {
-    const done = measureBrain(nodeio.readBrain(`${prefix}-${seed}.json`), roads).summary.finishRate / 100;
+    const done = measureBrain(nodeio.readBrain(`${prefix}-${seed}.json`), roads).summary.finishRate;
     assert.equal(out.places[0].perSeed[seed - 1], done, `seed ${seed} as evaluate.js drives it`);
   }
   for (const p of out.places) {

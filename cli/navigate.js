@@ -78,9 +78,9 @@ async function trainMode(seed, mode, a, say) {
 }
 
 /** A driver trained before (--corridor-from: by `npm run city`; --route-from: by this command;
- * --route-init: by `npm run city -- --route-inputs`, prefix 'city' or 'adv'): its genome, checked against the
- * mode's network and sensor. A --route-init brain is a start, so its route gain may differ (the GA trains on
- * with the readings of --route-gain), and so may its backing out (--route-back-out). */
+ * --route-init: by `npm run city -- --route-inputs`, prefix 'city' or 'adv', or by this command, prefix 'route'):
+ * its genome, checked against the mode's network and sensor. A --route-init brain is a start, so its route gain
+ * may differ (the GA trains on with the readings of --route-gain), and so may its backing out (--route-back-out). */
 function storedBrain(mode, dir, seed, a, prefix) {
   const file = path.join(dir, `${prefix || (mode === 'route' ? 'route' : 'city')}-brain-${seed}.json`);
   const m = modesOf(a)[mode];
@@ -219,7 +219,7 @@ const trafficOf = (a) => {
 /** route-brain-SEED.json: the route-aware driver of a seed, trained on open streets, with the command
  * that trains it again (its seed is one of that command's). */
 function writeBrain(a, run) {
-  const which = a['route-init-brain'] === 'adv' ? 'adversarial' : 'corridor';
+  const which = { adv: 'adversarial', city: 'corridor', route: 'route-aware' }[a['route-init-brain']];
   const start = a['route-init'] ? `the ${which} brain of ${a['route-init']}` : 'circuits';
   const meta = {
     sensor: sensorMeta(modesOf(a).route),

@@ -84,8 +84,9 @@ const SPEC = [
     type: 'string',
     def: 'city',
     help:
-      "which of --route-init's brains start it: city (city-brain-SEED.json, trained on routes) or adv " +
-      '(adv-brain-SEED.json, trained on with adversaries)',
+      "which of --route-init's brains start it: city (city-brain-SEED.json, trained on routes), adv " +
+      '(adv-brain-SEED.json, trained on with adversaries) or route (route-brain-SEED.json, a run of this ' +
+      'command: its open streets go on for another stage)',
   },
   {
     name: 'route-spread',
@@ -162,8 +163,8 @@ function checkOptions(a) {
   if (a['route-speed'] && a.races) {
     throw new cli.UsageError('--route-speed: a real race feeds no speed reading (city/race.js); give --races 0');
   }
-  if (!['city', 'adv'].includes(a['route-init-brain']))
-    throw new cli.UsageError(`--route-init-brain: city or adv, got "${a['route-init-brain']}"`);
+  if (!['city', 'adv', 'route'].includes(a['route-init-brain']))
+    throw new cli.UsageError(`--route-init-brain: city, adv or route, got "${a['route-init-brain']}"`);
   if (a['route-init-brain'] !== 'city' && !a['route-init'])
     throw new cli.UsageError('--route-init-brain needs --route-init');
   a.racerSeeds = racerSeeds(a);

@@ -130,8 +130,17 @@ test('navigate.js --route-init: open streets start from a route-input corridor b
   assert.match(adv.meta.curriculum, /^the adversarial brain of .*init, then helsinki routes on open streets/);
   assert.match(adv.meta.command, / --route-init-brain adv/);
   assert.notDeepEqual(Array.from(adv.genome), Array.from(b.genome), 'another start: another brain');
+  // --route-init-brain route: another stage of open streets, from this command's own route-aware brain
+  const stage = args.concat(['--route-init-brain', 'route']);
+  const noRoute = stage.concat(['--route-init', path.join(out, 'init'), '--out', path.join(out, 'refused')]);
+  await assert.rejects(quietMain(navigateCli.main, noRoute), /init.route-brain-1\.json/, 'no route-aware brain there');
+  const again = stage.concat(['--route-init', out, '--out', path.join(out, 's2')]);
+  assert.equal(await quietMain(navigateCli.main, again), 0);
+  const s2 = nodeio.readBrain(path.join(out, 's2', 'route-brain-1.json'));
+  assert.match(s2.meta.curriculum, /^the route-aware brain of .*navigate-init-\w+, then helsinki routes on open/);
+  assert.match(s2.meta.command, / --route-init-brain route/);
   const bad = args.concat(['--route-init', path.join(out, 'init'), '--route-init-brain', 'city2', '--out', out]);
-  await assert.rejects(quietMain(navigateCli.main, bad), /--route-init-brain: city or adv, got "city2"/);
+  await assert.rejects(quietMain(navigateCli.main, bad), /--route-init-brain: city, adv or route, got "city2"/);
   const alone = args.concat(['--route-init-brain', 'adv', '--out', out]);
   await assert.rejects(quietMain(navigateCli.main, alone), /--route-init-brain needs --route-init/);
   // --route-gain: a start of gain 1 trains on with readings of gain 4, stored; re-measured, the gain must match

@@ -71,7 +71,7 @@ async function trainMode(seed, mode, a, say) {
   const init = Object.assign({ initGenome: circuits.genome }, base);
   const map = nodeio.loadMap(a.map, 0, m.open);
   Object.assign(map, { traffic: a['train-traffic'], yielding: !!a['traffic-yields'] });
-  const routes = { fresh: a.fresh, map };
+  const routes = { fresh: a.fresh, map, select: a.select };
   const streets = m.open ? 'open streets' : 'corridors';
   const b = await city.evolve([], init, a.workers, say(`city, ${streets}`), routes);
   return b.genome;

@@ -9,11 +9,20 @@ const shards = require('./shards.js');
 const genetic = require('../genetic.js');
 const sensor = require('../sensor.js');
 const cityroutes = require('../city/cityroutes.js');
+const curriculum = require('../eval/curriculum.js');
 
 const SPEC = [
   { name: 'map', type: 'string', def: 'helsinki', help: 'the city map (a track with a road graph)' },
   { name: 'seeds', type: 'int', def: 10, min: 1, help: 'runs (seeds 1..N)' },
   { name: 'fresh', type: 'int', def: 8, min: 1, max: 1000, help: 'circuits, then routes, drawn afresh per generation' },
+  {
+    name: 'select',
+    type: 'int',
+    def: curriculum.DEFAULTS.select,
+    min: 1,
+    max: 1000,
+    help: "training-range routes each city phase's saved brain is chosen on (as npm run city)",
+  },
   { name: 'test', type: 'int', def: 30, min: 1, help: 'held-out routes of each place' },
   {
     name: 'pool',

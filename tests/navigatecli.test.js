@@ -180,7 +180,8 @@ test("navigate.js's repeat command names every option off its default, the maps 
   const other = command(['--map', 'kamppi', '--other-map', '/tmp/monaco.js', '--races', '0', '--workers', '1']);
   assert.equal(other, 'node cli/navigate.js --seeds 10 --fresh 8 --test 30 --generations 75 --races 0 --map kamppi ' +
     '--other-map /tmp/monaco.js', 'the two maps were left out before');
-  assert.match(command(['--select', '100', '--races', '0']), / --races 0 --select 100$/, 'the final choice is repeated');
+  const select = command(['--select', '100', '--races', '0']);
+  assert.match(select, / --races 0 --select 100$/, 'the final choice is repeated');
   assert.doesNotMatch(command(['--select', '20']), /--select/, 'the default is left out');
 });
 

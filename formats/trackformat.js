@@ -81,7 +81,8 @@
     const lanesOf = data.roads[route.road || 0].lanes || 1;
     validateStart(data, v);
     if (data.start && data.start.lane !== undefined) int(data.start.lane, 'start.lane', 0, lanesOf - 1);
-    validateObstacles(data, fail, num);
+    const routeRoad = data.roads[route.road || 0];
+    validateObstacles(data, fail, num, Math.max(...(routeRoad.widths || [routeRoad.width])) / 2);
     validateTraffic(data, v, (t, f) => {
       onlyFields(t, FIELDS.circuitTraffic, f, 'a traffic car on a circuit', fail);
       num(t.along, `${f}.along`, 0);
@@ -179,7 +180,7 @@
 
   /** Obstacles (both kinds of track): placed by along / offsetPx on the route, or by x, y. A field of another
    * name is refused, not ignored: `offset` for `offsetPx` would otherwise put the block in the middle of the road. */
-  function validateObstacles(data, fail, num) {
+  function validateObstacles(data, fail, num, halfWidthPx) {
     if (data.obstacles !== undefined && !Array.isArray(data.obstacles)) {
       fail('obstacles', `expected an array, got ${show(data.obstacles)}`);
     }
@@ -189,15 +190,29 @@
       onlyFields(o, OBSTACLE_FIELDS, f, 'an obstacle', fail);
       if (o.block !== undefined && typeof o.block !== 'boolean')
         fail(`${f}.block`, `expected true or false, got ${show(o.block)}`);
+      num(o.w, `${f}.w`, 1, 1000);
+      num(o.h, `${f}.h`, 1, 1000);
       if (o.x !== undefined || o.y !== undefined) {
         num(o.x, `${f}.x`, -MAX_COORD, MAX_COORD);
         num(o.y, `${f}.y`, -MAX_COORD, MAX_COORD);
+        // road.js places such a block by x, y alone: an along or offsetPx beside them would be ignored
+        for (const k of ['along', 'offsetPx'])
+          if (o[k] !== undefined) fail(`${f}.${k}`, `an obstacle placed by x, y takes no along or offsetPx`);
       } else num(o.along, `${f}.along`, 0);
-      if (o.offsetPx !== undefined) num(o.offsetPx, `${f}.offsetPx`);
+      if (o.offsetPx !== undefined) num(o.offsetPx, `${f}.offsetPx`, -MAX_COORD, MAX_COORD);
+      if (o.offsetPx !== undefined && halfWidthPx !== undefined) onTheRoad(o, f, halfWidthPx, fail);
       if (o.angleRad !== undefined) num(o.angleRad, `${f}.angleRad`);
-      num(o.w, `${f}.w`, 1, 1000);
-      num(o.h, `${f}.h`, 1, 1000);
     });
+  }
+
+  /** A circuit's block placed by along / offsetPx must touch its road: farther from the centre line than the
+   * road's widest half-width (halfWidthPx) + half the block's larger side, it never could (a typo: 570 for 57). */
+  function onTheRoad(o, f, halfWidthPx, fail) {
+    const reach = halfWidthPx + Math.max(o.w, o.h) / 2;
+    if (Math.abs(o.offsetPx) <= reach) return;
+    const side = Math.max(o.w, o.h);
+    const why = `the road reaches at most ${halfWidthPx} px either side of its centre line, the block is ${side} px`;
+    fail(`${f}.offsetPx`, `${o.offsetPx} px puts the block off the road (${why}): at most ±${reach}`);
   }
 
   // |x|, |y| of any point, px: 625 km at a city map's 16 px/m; past it a number is a typo (1e308)

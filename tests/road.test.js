@@ -212,6 +212,25 @@ test('a malformed track is rejected with one message naming the file and the fie
   rejects((t) => {
     t.obstacles = [{ along: 100, w: 10, h: 20, block: 'yes' }];
   }, 'obstacles[0].block');
+  // a block placed by x, y was placed there, and an along or offsetPx beside them was ignored
+  const byXY = /an obstacle placed by x, y takes no along or offsetPx/;
+  rejects((t) => {
+    t.obstacles = [{ x: 10, y: 20, offsetPx: 40, w: 10, h: 20 }];
+  }, 'obstacles[0].offsetPx', byXY);
+  rejects((t) => {
+    t.obstacles = [{ along: 300, x: 10, y: 20, w: 10, h: 20 }];
+  }, 'obstacles[0].along', byXY);
+  // a block placed by along / offsetPx wholly off its road (570 for 57) was accepted, and never met
+  const offRoad =
+    /570 px puts the block off the road \(the road reaches at most 50 px .*, the block is 40 px\): at most ±70$/u;
+  rejects((t) => {
+    t.obstacles = [{ along: 100, offsetPx: 570, w: 40, h: 30 }];
+  }, 'obstacles[0].offsetPx', offRoad);
+  rejects((t) => {
+    t.obstacles = [{ along: 100, offsetPx: -1e300, w: 40, h: 30 }];
+  }, 'obstacles[0].offsetPx', /must be at least -10000000/);
+  const touching = Object.assign(base(), { obstacles: [{ along: 100, offsetPx: -70, w: 40, h: 30 }] });
+  assert.ok(validateTrack(touching), 'a block whose side touches the road is on it');
   rejects((t) => {
     t.traffic = [{ along: 100, lane: 0, speed: NaN }];
   }, 'traffic[0].speed');

@@ -206,13 +206,15 @@
   }
 
   /** A circuit's block placed by along / offsetPx must touch its road: farther from the centre line than the
-   * road's widest half-width (halfWidthPx) + half the block's larger side, it never could (a typo: 570 for 57). */
+   * road's widest half-width (halfWidthPx) + half the block's larger side, it stands beyond the wall, where only
+   * split rays see it (a typo: 570 for 57). A block meant to stand there is placed by x, y. */
   function onTheRoad(o, f, halfWidthPx, fail) {
     const reach = halfWidthPx + Math.max(o.w, o.h) / 2;
     if (Math.abs(o.offsetPx) <= reach) return;
     const side = Math.max(o.w, o.h);
     const why = `the road reaches at most ${halfWidthPx} px either side of its centre line, the block is ${side} px`;
-    fail(`${f}.offsetPx`, `${o.offsetPx} px puts the block off the road (${why}): at most ±${reach}`);
+    const hint = 'a block meant to stand off the road is placed by x, y';
+    fail(`${f}.offsetPx`, `${o.offsetPx} px puts the block off the road (${why}): at most ±${reach}; ${hint}`);
   }
 
   // |x|, |y| of any point, px: 625 km at a city map's 16 px/m; past it a number is a typo (1e308)

@@ -220,12 +220,12 @@ test('a malformed track is rejected with one message naming the file and the fie
   rejects((t) => {
     t.obstacles = [{ along: 300, x: 10, y: 20, w: 10, h: 20 }];
   }, 'obstacles[0].along', byXY);
-  // a block placed by along / offsetPx wholly off its road (570 for 57) was accepted, and never met
-  const offRoad =
-    /570 px puts the block off the road \(the road reaches at most 50 px .*, the block is 40 px\): at most ±70$/u;
+  // a block placed by along / offsetPx wholly off its road (570 for 57) was accepted, and stood beyond the wall
+  const reach = 'the road reaches at most 50 px either side of its centre line, the block is 40 px';
+  const offRoad = `570 px puts the block off the road (${reach}): at most ±70; a block meant to stand off the road`;
   rejects((t) => {
     t.obstacles = [{ along: 100, offsetPx: 570, w: 40, h: 30 }];
-  }, 'obstacles[0].offsetPx', offRoad);
+  }, 'obstacles[0].offsetPx', new RegExp(`: ${offRoad.replace(/[()]/g, '\\$&')} is placed by x, y$`));
   rejects((t) => {
     t.obstacles = [{ along: 100, offsetPx: -1e300, w: 40, h: 30 }];
   }, 'obstacles[0].offsetPx', /must be at least -10000000/);

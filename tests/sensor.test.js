@@ -106,8 +106,8 @@ function splitPx(rd, x, y, options) {
 }
 
 test('occlude: a split sensor no longer sees objects through a wall, and still sees them past a barrier', () => {
-  // a block 110 px left of the centre line, behind the left border at 50 px
-  const rd = straightRoad({ obstacles: [{ along: 500, offsetPx: -110, w: 20, h: 20 }] });
+  // a block 110 px left of the centre line, behind the left border at 50 px (off the road: placed by x, y)
+  const rd = straightRoad({ obstacles: [{ x: -110, y: -500, w: 20, h: 20 }] });
   assert.deepEqual(splitPx(rd, 0, -500), [50, 150, 50, 100, 150, 150], 'without occlude: seen through the wall');
   assert.deepEqual(splitPx(rd, 0, -500, { occlude: true }), [50, 150, 50, 150, 150, 150], 'with it: hidden');
   // the plus junction, side streets closed by barriers 60 px right; a traffic car standing in the east street

@@ -121,6 +121,9 @@
         fail(`${f}.widths`, `expected one width per point (${road.points.length}), got ${show(road.widths)}`);
       }
       road.widths.forEach((w, i) => num(w, `${f}.widths[${i}]`, 20, 2000));
+      if (road.width !== undefined) {
+        fail(`${f}.width`, 'a road takes width or widths (one per point), not both: road.js would ignore width');
+      }
     } else num(road.width, `${f}.width`, 20, 2000);
     if (road.lanes !== undefined) int(road.lanes, `${f}.lanes`, 1, 16);
     if (road.smooth !== undefined) int(road.smooth, `${f}.smooth`, 0, 64);

@@ -212,6 +212,10 @@ test('a malformed track is rejected with one message naming the file and the fie
   rejects((t) => {
     t.obstacles = [{ along: 100, w: 10, h: 20, block: 'yes' }];
   }, 'obstacles[0].block');
+  // a road with widths took no notice of a width beside them
+  rejects((t) => {
+    t.roads[0].widths = t.roads[0].points.map(() => 120);
+  }, 'roads[0].width', /a road takes width or widths \(one per point\), not both/);
   // a block placed by x, y was placed there, and an along or offsetPx beside them was ignored
   const byXY = /an obstacle placed by x, y takes no along or offsetPx/;
   rejects((t) => {

@@ -327,6 +327,28 @@ test('a curve too tight for its width is rejected where it happens', () => {
   assert.throws(() => road.buildRoad(t, 'tight.json'), /tight\.json: roads\[0\]: the road border crosses itself/);
 });
 
+test('a block or a traffic car placed past the end of an open road is refused, where a closed one goes round', () => {
+  // both used to stand at the road's end (2000 px), wherever the file put them
+  const line = { points: [[0, 0], [0, -2000]], width: 100, lanes: 2 };
+  const open = (extra) => Object.assign(base(), { roads: [line] }, extra);
+  const past = (extra, field) =>
+    assert.throws(
+      () => road.buildRoad(open(extra), 'end.json'),
+      (e) => {
+        assert.equal(e.field, field);
+        assert.equal(e.message, `end.json: ${field}: 5000 px is past the end of the road (road length 2000 px)`);
+        return true;
+      },
+    );
+  past({ obstacles: [{ along: 900, w: 20, h: 20 }, { along: 5000, w: 20, h: 20 }] }, 'obstacles[1].along');
+  past({ traffic: [{ along: 5000, lane: 0, speed: 1 }] }, 'traffic[0].along');
+  const atTheEnd = road.buildRoad(open({ obstacles: [{ along: 2000, w: 20, h: 20 }] }), 'end.json');
+  assert.equal(atTheEnd.obstacles[0].y, -2000, 'at the end itself: accepted');
+  const square = { points: [[0, 0], [1000, 0], [1000, 1000], [0, 1000]], closed: true, smooth: 4, width: 140 };
+  const loop = Object.assign(base(), { roads: [square], obstacles: [{ along: 5000, w: 20, h: 20 }] });
+  assert.equal(road.buildRoad(loop, 'loop.json').obstacles.length, 1, 'a closed road goes round');
+});
+
 test('loadTrack names a missing track, bad JSON and a bad field by file', () => {
   const fs = require('fs');
   const os = require('os');

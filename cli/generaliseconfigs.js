@@ -313,6 +313,15 @@ const CONFIGS = Object.freeze({
     tracks: nodeio.DEFAULT_CURRICULUM.join(','),
     fresh: 8,
   },
+  'spread90-backout': {
+    label: "beyond the paper: the paper's [8-10-2] over 90°, emergency braking that backs out (backOut), fresh draws",
+    shape: '8-10-2',
+    spreadDeg: 90,
+    brake: true,
+    backOut: true,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
   'split-fresh': {
     label: 'beyond the paper: split rays [16-10-2], borders and objects read apart, fresh draws',
     shape: '16-10-2',

@@ -212,9 +212,9 @@
    * road's widest half-width (halfWidthPx) + half the block's larger side, it stands beyond the wall, where only
    * split rays see it (a typo: 570 for 57). A block meant to stand there is placed by x, y. */
   function onTheRoad(o, f, halfWidthPx, fail) {
-    const reach = halfWidthPx + Math.max(o.w, o.h) / 2;
-    if (Math.abs(o.offsetPx) <= reach) return;
     const side = Math.max(o.w, o.h);
+    const reach = halfWidthPx + side / 2;
+    if (Math.abs(o.offsetPx) <= reach) return;
     const why = `the road reaches at most ${halfWidthPx} px either side of its centre line, the block is ${side} px`;
     const hint = 'a block meant to stand off the road is placed by x, y';
     fail(`${f}.offsetPx`, `${o.offsetPx} px puts the block off the road (${why}): at most ±${reach}; ${hint}`);

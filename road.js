@@ -95,7 +95,7 @@
     }
     const laneOffset = (lane, width) => laneCentre(lane, width, lanes);
     const route = buildRoute(data, file, path, lanes, city, laneOffset);
-    if (!city && !path.closed) pastTheEnd(data, file, path.length);
+    if (!path.closed) pastTheEnd(data, file, path.length, city !== null);
     const obstacles = (data.obstacles || []).map((o) => placeObstacle(o, path, city, addSeg));
     const traffic = (data.traffic || []).map((t, i) => placeTraffic(t, i, path, city, laneOffset));
     const segs = Float64Array.from(segList);
@@ -239,17 +239,19 @@
     return { x, y, angleRad: a, w: o.w, h: o.h, poly, along };
   }
 
-  /** An open circuit road ends: a block or a traffic car placed along it farther than its length would stand at
-   * its end (pointAt stops there), so such a file is refused, naming the field (a closed road goes round). */
-  function pastTheEnd(data, file, length) {
+  /** An open circuit road ends, and so does a city map's route: a block (or on a circuit a traffic car) placed along
+   * it farther than its length would stand at its end (pointAt stops there: on a city route, at the destination), so
+   * such a file is refused, naming the field (a closed road goes round; a city's traffic drives paths of its own). */
+  function pastTheEnd(data, file, length, city) {
+    const what = city ? 'route' : 'road';
     const check = (list, name) =>
       (list || []).forEach((o, i) => {
         if (o.along === undefined || o.along <= length) return;
-        const problem = `${o.along} px is past the end of the road (road length ${length.toFixed(0)} px)`;
+        const problem = `${o.along} px is past the end of the ${what} (${what} length ${length.toFixed(0)} px)`;
         throw new trackformat.TrackError(file, `${name}[${i}].along`, problem);
       });
     check(data.obstacles, 'obstacles');
-    check(data.traffic, 'traffic');
+    if (!city) check(data.traffic, 'traffic');
   }
 
   /** Traffic car i: on a lane of the route, or (city) on a path of its own through the graph. */

@@ -349,6 +349,22 @@ test('a block or a traffic car placed past the end of an open road is refused, w
   assert.equal(road.buildRoad(loop, 'loop.json').obstacles.length, 1, 'a closed road goes round');
 });
 
+test("a block placed along a city map's route past its end is refused; it used to stand at the destination", () => {
+  const { PLUS_MAP } = require('./helpers.js');
+  const blocked = (along) => Object.assign({}, PLUS_MAP, { obstacles: [{ along, w: 20, h: 20 }] });
+  assert.throws(
+    () => road.buildRoad(blocked(99999), 'plus.json'),
+    (e) => {
+      assert.equal(e.field, 'obstacles[0].along');
+      const says = 'obstacles[0].along: 99999 px is past the end of the route (route length 3000 px)';
+      assert.equal(e.message, `plus.json: ${says}`);
+      return true;
+    },
+  );
+  const on = road.buildRoad(blocked(1000), 'plus.json');
+  assert.deepEqual([on.obstacles[0].x, on.obstacles[0].y], [0, 500], 'one along the route is placed on it');
+});
+
 test('loadTrack names a missing track, bad JSON and a bad field by file', () => {
   const fs = require('fs');
   const os = require('os');

@@ -27,10 +27,15 @@
       const m = c0 < c1 ? m0 : m1; // the ray of the nearer hit, and its reach
       let clear = c0 < c1 ? c0 : c1;
       if (s.brakeMemory && rememberBlocks(ep, i, s) === 1 && ep.memoryAhead[1] < clear) clear = ep.memoryAhead[1];
+      let kind = ep.rayKinds[i * nr + m];
+      if (s.brakeArc && arcClear(ep, i, s) === 1 && ep.arcAhead[0] < clear) {
+        clear = ep.arcAhead[0];
+        kind = ep.rayKinds[i * nr + ep.arcAhead[1]];
+      }
       const held = car.emergencyBrake(ep.cars, i, ep.outputs, i * 2, ep.spec, clear, s.rayLengthPx - ext[m]);
       if (!s.backOut) continue;
       // backing out is for what will not move: a border or a block (raycast.js kinds 1, 2), not a vehicle
-      const still = ep.rayKinds[i * nr + m] < 3 ? held : 0;
+      const still = kind < 3 ? held : 0;
       const soon = car.backingSoon(ep.cars, i, ep.spec, still);
       car.backOut(ep.cars, i, ep.outputs, i * 2, ep.spec, still, soon === 1 ? vehicleBehind(ep, i) : 0);
     }
@@ -74,6 +79,57 @@
     }
     ep.memoryAhead[1] = best;
     return best < FAR ? 1 : 0;
+  }
+
+  /** Beyond the paper (sensor.js brakeArc): 1 when a ray of car i hit a block or a vehicle (raycast.js kinds 2 and
+   * up) in the path its body sweeps along the arc its steering puts it on; then in arcAhead[0] how far the car
+   * drives along that arc before its body meets the nearest such hit, and in arcAhead[1] its ray. The arc does not
+   * depend on the speed: a car turns θ × steerRadPerStep × v / maxSpeedPx a step and moves v px (car.js
+   * accelerateAndTurn), so its curvature is θ × steerRadPerStep / maxSpeedPx per px, the arc it drives at any speed
+   * while its driver holds the wheel (θ, read after the driver set it). Every point of the body goes round the
+   * arc's centre (radius R = 1 / curvature), so the body sweeps the ring from R − w/2 (its inner side) to
+   * √((R + w/2)² + (l/2)²) (its outer front corner), arcMarginPx more either side; a hit in the ring is met first by
+   * the front edge, or nearer the centre than the inner front corner by the inner side. Straight ahead (θ = 0) the
+   * ring is the strip as wide as the body, met by the front. Written so that every formula holds as θ goes to 0. */
+  function arcClear(ep, i, s) {
+    const spec = ep.spec;
+    const k = ep.outputs[i * 2 + 1] * spec.steerRadPerStep / spec.maxSpeedPx; // signed, per px: θ > 0 turns left
+    const c = k < 0 ? -k : k;
+    const side = k > 0 ? -1 : 1; // lateral (+: right) multiplied by this is toward the arc's centre
+    const hw = spec.widthPx / 2;
+    const hl = spec.lengthPx / 2;
+    const oc = 1 + c * hw;
+    const ic = 1 - c * hw;
+    const outer = (2 * hw + c * (hw * hw + hl * hl)) / (Math.sqrt(oc * oc + c * hl * c * hl) + 1); // R_out − R
+    const frontIn2 = c * hl * c * hl + ic * ic; // (the inner front corner's radius / R)²
+    const nr = ep.sensor.rayCount;
+    let best = FAR;
+    let ray = -1;
+    for (let r = 0; r < s.rayCount; r++) {
+      if (ep.rayKinds[i * nr + r] < 2) continue; // nothing, or a border: the driver's to steer clear of
+      const d = ep.dists[i * nr + r];
+      const a = d * s.cosRel[r]; // the hit, ahead of the car's centre
+      const t = -d * s.sinRel[r] * side; // and toward the arc's centre (as brakes.js inTheWay's lateral, turned)
+      // its radius ρ less R, (ρ² − R²) / (ρ + R)
+      const ct = 1 - c * t;
+      const beyond = (c * (a * a + t * t) - 2 * t) / (Math.sqrt(c * a * c * a + ct * ct) + 1);
+      if (beyond < -hw - spec.arcMarginPx || beyond > outer + spec.arcMarginPx) continue;
+      const along = c > 1e-12 ? Math.atan2(c * a, ct) / c : a; // the arc's length to its angle, from the centre's
+      const cr = 1 + c * beyond; // ρ / R
+      let lead = hl; // the arc's length from the car's centre to the angle of the point of the body that meets it
+      if (c > 1e-12 && cr * cr >= frontIn2) lead = Math.atan2(c * hl, Math.sqrt(cr * cr - c * hl * c * hl)) / c;
+      else if (c > 1e-12) {
+        const b = beyond + hw > 0 ? beyond + hw : 0; // ρ − (R − w/2), within the margin of the inner side
+        lead = Math.atan2(Math.sqrt(b * c * (2 + c * (beyond - hw))), ic) / c;
+      }
+      if (along > lead && along - lead < best) {
+        best = along - lead;
+        ray = r;
+      }
+    }
+    ep.arcAhead[0] = best;
+    ep.arcAhead[1] = ray;
+    return ray >= 0 ? 1 : 0;
   }
 
   const FAR = 1e300; // px: ahead of everything (not Infinity, which a merge with a double boxes: docs/speed.md)
@@ -177,5 +233,5 @@
     return 1;
   }
 
-  return { emergencyBrakes };
+  return { emergencyBrakes, arcClear };
 });

@@ -34,6 +34,7 @@
     memoryPoints: 16, // the last this many points a ray hit on a block in the car's way, per car
     memorySteps: 600, // steps a point is kept (a block does not move: the bound is for the ring)
     memoryMarginPx: 1, // px beside the body within which a point is in the way (4 stopped the cars behind blocks)
+    arcMarginPx: 1, // px beside the path a turning body sweeps within which a hit is in its way (sensor brakeArc)
   });
 
   const HIT = Object.freeze({ NONE: 0, BORDER: 1, OBSTACLE: 2, TRAFFIC: 3, ADVERSARY: 4, RACER: 5 });

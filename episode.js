@@ -145,14 +145,16 @@
     };
   }
 
-  /** The brakes' memory (brakes.js rememberBlocks): empty unless a car's sensor has brakeMemory. */
+  /** The brakes' memory (brakes.js rememberBlocks): empty unless a car's sensor has brakeMemory; and the brakes'
+   * scratch. */
   function brakeMemoryFields(count, sens, fans, spec) {
     const on = sens.brakeMemory || (fans !== null && fans.some((f) => f.brakeMemory));
     const k = on ? count * spec.memoryPoints : 0;
     const memoryAt = new Float64Array(k).fill(-Infinity); // the step each point was seen: none yet
-    // rememberBlocks and inTheWay's scratch
+    // rememberBlocks and inTheWay's scratch, and arcClear's (sensor brakeArc): the gap along a car's arc, and its ray
     const kept = new Float64Array(on ? spec.memoryPoints : 0); // each kept point's distance ahead, this car
     const scratch = { memoryAhead: new Float64Array(2), memoryHit: new Float64Array(4), memoryKept: kept };
+    scratch.arcAhead = new Float64Array(2);
     return Object.assign({ memoryX: new Float64Array(k), memoryY: new Float64Array(k), memoryAt }, scratch);
   }
 

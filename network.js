@@ -214,6 +214,7 @@
     'emergencyBrake',
     'backOut',
     'brakeMemory',
+    'brakeArc',
   ]);
   const DEFAULT_RAY_LENGTH_PX = 150; // sensor.js DEFAULTS.rayLengthPx (network.js imports no sensor; a test pins it)
   const DEFAULT_ROUTE_AHEAD_PX = Object.freeze([60, 180]); // sensor.js ROUTE_AHEAD_PX (the same test pins it)
@@ -254,6 +255,10 @@
       fail('sensor.brakeMemory', `expected true or false, got ${shown(s.brakeMemory)}`);
     if (s.brakeMemory && !s.emergencyBrake)
       fail('sensor.brakeMemory', 'what the car remembers is for its brakes: it needs "emergencyBrake": true');
+    if (s.brakeArc !== undefined && typeof s.brakeArc !== 'boolean')
+      fail('sensor.brakeArc', `expected true or false, got ${shown(s.brakeArc)}`);
+    if (s.brakeArc && !s.emergencyBrake)
+      fail('sensor.brakeArc', 'the arc is where the brakes look: it needs "emergencyBrake": true');
     if (s.occlude !== undefined && typeof s.occlude !== 'boolean')
       fail('sensor.occlude', `expected true or false, got ${shown(s.occlude)}`);
     if (s.occlude && !s.split) fail('sensor.occlude', 'is about split rays\' object readings: it needs "split": true');

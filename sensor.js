@@ -60,6 +60,11 @@
     // that slips between the middle rays as the car nears it still stops the car (docs/navigate.md, "Brakes that
     // remember")
     brakeMemory: false,
+    // beyond the paper (opt-in), with emergencyBrake: the brakes also stop the car short of a block or a vehicle that
+    // any ray hit in the path its body will sweep along the arc its steering puts it on (brakes.js arcClear): a
+    // turning car's path is not straight ahead, where the middle rays look (docs/navigate.md, "Brakes that look
+    // along the turn")
+    brakeArc: false,
   });
 
   /** Refuses brake settings (beyond the paper) that are not true or false, or that need emergencyBrake without it. */
@@ -73,6 +78,9 @@
       throw new Error(`sensor.brakeMemory must be true or false, got ${o.brakeMemory}`);
     if (o.brakeMemory && !o.emergencyBrake)
       throw new Error('sensor.brakeMemory needs sensor.emergencyBrake (what it remembers is for the brakes)');
+    if (typeof o.brakeArc !== 'boolean') throw new Error(`sensor.brakeArc must be true or false, got ${o.brakeArc}`);
+    if (o.brakeArc && !o.emergencyBrake)
+      throw new Error('sensor.brakeArc needs sensor.emergencyBrake (the arc is where the brakes look)');
   }
 
   /** Refuses a route look-ahead that is not as many whole px (1..1000) as the network has route inputs, or that is
@@ -145,6 +153,7 @@
       emergencyBrake: o.emergencyBrake,
       backOut: o.backOut,
       brakeMemory: o.brakeMemory,
+      brakeArc: o.brakeArc,
       midRays: [(n - 1) >> 1, n >> 1], // the two middle rays (one, for an odd fan), which emergencyBrake reads
       routeBase: rayInputs, // where a car's route readings start among its inputs
       speedBase: afterRoute, // where its speed reading is
@@ -217,6 +226,7 @@
     if (s.emergencyBrake) out.emergencyBrake = true;
     if (s.backOut) out.backOut = true;
     if (s.brakeMemory) out.brakeMemory = true;
+    if (s.brakeArc) out.brakeArc = true;
     return out;
   }
 
@@ -254,6 +264,7 @@
     const emergencyBrake = meta.emergencyBrake === true;
     const backOut = meta.backOut === true;
     const brakeMemory = meta.brakeMemory === true;
+    const brakeArc = meta.brakeArc === true;
     const { rayCount, rayLengthPx, raySpreadRad, rayFocus } = meta;
     return {
       rayCount,
@@ -271,6 +282,7 @@
       emergencyBrake,
       backOut,
       brakeMemory,
+      brakeArc,
     };
   }
 

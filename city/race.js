@@ -114,6 +114,8 @@
     if (set.cruise === true) fan.cruise = true;
     if (set.emergencyBrake === true) fan.emergencyBrake = true;
     if (set.backOut === true) fan.backOut = true; // and backs out when they hold it (sensor.js backOut)
+    if (set.brakeMemory === true) fan.brakeMemory = true; // brakes that remember blocks (sensor.js brakeMemory)
+    if (set.brakeArc === true) fan.brakeArc = true; // and that look along the turn (sensor.js brakeArc)
     if (set.routeLane === true) fan.routeLane = true; // route inputs that point at the lane (sensor.js routeLane)
     if (typeof set.routeGain === 'number' && set.routeGain !== 1) fan.routeGain = set.routeGain; // sensor.js routeGain
     const ahead = set.routeAheadPx; // sensor.js routeAheadPx: only other points than the default need a sensor
@@ -126,7 +128,8 @@
    * gives racers fans of their own. */
   function racerSensors(racers, base, open) {
     const sameFan = (f) => !f || (f.raySpreadRad === base.raySpreadRad && f.rayFocus === base.rayFocus);
-    const own = (f) => f.cruise || f.emergencyBrake || f.backOut || f.routeLane || f.routeGain || f.routeAheadPx;
+    // (backOut, brakeMemory and brakeArc come only with emergencyBrake)
+    const own = (f) => f.cruise || f.emergencyBrake || f.routeLane || f.routeGain || f.routeAheadPx;
     const same = (f) => sameFan(f) && !(f && own(f));
     if (racers.every((r) => same(r.fan))) return null;
     if (!open && !racers.every((r) => sameFan(r.fan)))

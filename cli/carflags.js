@@ -40,6 +40,11 @@ const BRAKE_MEMORY = Object.freeze({
   type: 'bool',
   help: 'beyond the paper, with --emergency-brake: the brakes remember the blocks the rays saw (sensor.js brakeMemory)',
 });
+const BRAKE_ARC = Object.freeze({
+  name: 'brake-arc',
+  type: 'bool',
+  help: 'beyond the paper, with --emergency-brake: the brakes look along the arc the car turns on (sensor.js brakeArc)',
+});
 const RAY_FOCUS = Object.freeze({
   name: 'ray-focus',
   type: 'number',
@@ -62,7 +67,7 @@ function routeAhead(text) {
 }
 
 /** Refuses (a cli.UsageError) a flag that needs another one not given: --route-lane, --route-gain and
- * --route-ahead need --route-inputs, --back-out and --brake-memory need --emergency-brake. */
+ * --route-ahead need --route-inputs, --back-out, --brake-memory and --brake-arc need --emergency-brake. */
 function checkNeeds(a) {
   const route = !!a['route-inputs'];
   if (a['route-lane'] && !route)
@@ -75,6 +80,8 @@ function checkNeeds(a) {
     throw new cli.UsageError('--back-out needs --emergency-brake (the car backs out when its brakes hold it)');
   if (a['brake-memory'] && !a['emergency-brake'])
     throw new cli.UsageError('--brake-memory needs --emergency-brake (what the car remembers is for its brakes)');
+  if (a['brake-arc'] && !a['emergency-brake'])
+    throw new cli.UsageError('--brake-arc needs --emergency-brake (the arc is where the brakes look)');
 }
 
 module.exports = {
@@ -84,6 +91,7 @@ module.exports = {
   EMERGENCY_BRAKE,
   BACK_OUT,
   BRAKE_MEMORY,
+  BRAKE_ARC,
   RAY_FOCUS,
   routeAhead,
   checkNeeds,

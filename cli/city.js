@@ -126,13 +126,14 @@ async function main(argv) {
   return 0;
 }
 
-/** The reference controllers drive the paper's car, or with --emergency-brake (and --back-out, --brake-memory) the
+/** The reference controllers drive the paper's car, or with --emergency-brake (and its --back-out, --brake-*) the
  * same car as the brains: the brakes are the car's, so the floor shows what they do alone. */
 function referenceOptions(a) {
   if (!a['emergency-brake']) return { seed: 1, sensor: undefined };
   const sensor = { emergencyBrake: true };
   if (a['back-out']) sensor.backOut = true;
   if (a['brake-memory']) sensor.brakeMemory = true;
+  if (a['brake-arc']) sensor.brakeArc = true;
   return { seed: 1, sensor };
 }
 

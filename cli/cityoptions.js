@@ -78,6 +78,7 @@ const SPEC = [
   carflags.EMERGENCY_BRAKE,
   carflags.BACK_OUT,
   carflags.BRAKE_MEMORY,
+  carflags.BRAKE_ARC,
   {
     name: 'rays',
     type: 'int',
@@ -265,6 +266,7 @@ const sensorOf = (a) => ({
   emergencyBrake: !!a['emergency-brake'],
   backOut: !!a['back-out'],
   brakeMemory: !!a['brake-memory'],
+  brakeArc: !!a['brake-arc'],
 });
 const brainShape = (a) => [sensor.createSensor(sensorOf(a)).inputs, a.hidden, 2];
 const sensorMeta = (a) => sensor.sensorSettings(sensor.createSensor(sensorOf(a)));

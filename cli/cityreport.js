@@ -270,6 +270,9 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
   if (a['brake-memory'])
     setup.splice(-1, 0, 'Its brakes remember the blocks its rays saw (beyond the paper, sensor.js brakeMemory), the ' +
       "reference controllers' too.");
+  if (a['brake-arc'])
+    setup.splice(-1, 0, 'Its brakes look along the arc it is turning on (beyond the paper, sensor.js brakeArc), the ' +
+      "reference controllers' too.");
   const columns = [
     'brain',
     'routes',

@@ -322,6 +322,25 @@ const CONFIGS = Object.freeze({
     tracks: nodeio.DEFAULT_CURRICULUM.join(','),
     fresh: 8,
   },
+  'arc-backout-fresh': {
+    label: "beyond the paper: the paper's [8-10-2] over 90°, brakes that look along the turn, backing out, fresh draws",
+    shape: '8-10-2',
+    brake: true,
+    backOut: true,
+    brakeArc: true,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+  'spread90-arc-backout': {
+    label: "beyond the paper: the paper's [8-10-2] over 90°, brakes that look along the turn and back out, fresh draws",
+    shape: '8-10-2',
+    spreadDeg: 90,
+    brake: true,
+    backOut: true,
+    brakeArc: true,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
   'split-fresh': {
     label: 'beyond the paper: split rays [16-10-2], borders and objects read apart, fresh draws',
     shape: '16-10-2',
@@ -345,6 +364,7 @@ function trainerOptions(c, k, generations) {
   if (c.split || c.route || c.speed || c.spreadDeg || c.focus || c.reachPx || c.brake)
     opts.sensor = { rayCount: 8, split: !!c.split, route: !!c.route, speed: !!c.speed, emergencyBrake: !!c.brake };
   if (c.backOut) opts.sensor.backOut = true;
+  if (c.brakeArc) opts.sensor.brakeArc = true;
   if (c.spreadDeg) opts.sensor.raySpreadRad = (c.spreadDeg * Math.PI) / 180;
   if (c.focus) opts.sensor.rayFocus = c.focus;
   if (c.reachPx) opts.sensor.rayLengthPx = c.reachPx;

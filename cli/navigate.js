@@ -46,6 +46,7 @@ function modesOf(a) {
   if (a['route-brake']) extra.emergencyBrake = true;
   if (a['route-back-out']) extra.backOut = true;
   if (a['route-brake-memory']) extra.brakeMemory = true;
+  if (a['route-brake-arc']) extra.brakeArc = true;
   if (a['route-lane']) extra.routeLane = true;
   if (a['route-gain'] !== 1) extra.routeGain = a['route-gain'];
   const ahead = carflags.routeAhead(a['route-ahead']);
@@ -121,6 +122,10 @@ function storedBrain(mode, dir, seed, a, prefix) {
   if (!prefix && !!s.brakeMemory !== !!m.sensor.brakeMemory) {
     const want = m.sensor.brakeMemory ? 'brakes that remember (--route-brake-memory)' : 'brakes that do not remember';
     throw new network.BrainError(file, 'meta.sensor.brakeMemory', `expected ${want}, as the ${mode} driver has`);
+  }
+  if (!prefix && !!s.brakeArc !== !!m.sensor.brakeArc) {
+    const want = m.sensor.brakeArc ? 'brakes that look along the turn (--route-brake-arc)' : 'brakes that look ahead';
+    throw new network.BrainError(file, 'meta.sensor.brakeArc', `expected ${want}, as the ${mode} driver has`);
   }
   return b.genome;
 }

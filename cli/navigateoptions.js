@@ -153,6 +153,11 @@ const SPEC = [
     help: "beyond the paper, with --route-brake: the route-aware driver's brakes remember the blocks its rays saw",
   },
   {
+    name: 'route-brake-arc',
+    type: 'bool',
+    help: "beyond the paper, with --route-brake: the route-aware driver's brakes look along the arc it is turning on",
+  },
+  {
     name: 'route-back-out',
     type: 'bool',
     help: "beyond the paper, with --route-brake: the route-aware driver's car backs out when its brakes hold it",
@@ -169,6 +174,8 @@ function checkOptions(a) {
     throw new cli.UsageError('--route-back-out needs --route-brake (the car backs out when its brakes hold it)');
   if (a['route-brake-memory'] && !a['route-brake'])
     throw new cli.UsageError('--route-brake-memory needs --route-brake (what the car remembers is for its brakes)');
+  if (a['route-brake-arc'] && !a['route-brake'])
+    throw new cli.UsageError('--route-brake-arc needs --route-brake (the arc is where the brakes look)');
   if (a['route-speed'] && a.races) {
     throw new cli.UsageError('--route-speed: a real race feeds no speed reading (city/race.js); give --races 0');
   }

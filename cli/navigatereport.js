@@ -51,7 +51,8 @@ function driverRows(a, runs, json) {
   for (const [k, named] of Object.entries(DRIVERS)) {
     const speed = k === 'route' && a['route-speed'];
     const memory = a['route-brake-memory'] ? ' that remembers the blocks it saw' : '';
-    const brake = k === 'route' && a['route-brake'] ? `, in a car with emergency braking${memory}` : '';
+    const arc = a['route-brake-arc'] ? ' that looks along the turn' : '';
+    const brake = k === 'route' && a['route-brake'] ? `, in a car with emergency braking${memory}${arc}` : '';
     const label = (speed ? named.replace('[10-10-2]', '[11-10-2], its own speed read too,') : named) + brake;
     json.drivers[k] = {};
     for (const where of Object.keys(places)) {

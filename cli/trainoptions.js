@@ -224,6 +224,7 @@ const SPEC = [
   carflags.EMERGENCY_BRAKE,
   carflags.BACK_OUT,
   carflags.BRAKE_MEMORY,
+  carflags.BRAKE_ARC,
   { name: 'ray-length', type: 'number', def: sensor.DEFAULTS.rayLengthPx, min: 1, help: 'ray length, px' },
   { name: 'ray-spread', type: 'number', def: 180, min: 0, max: 360, help: 'angle between the outermost rays, degrees' },
   carflags.RAY_FOCUS,
@@ -380,6 +381,7 @@ function configFrom(a) {
       emergencyBrake: !!a['emergency-brake'],
       backOut: !!a['back-out'],
       brakeMemory: !!a['brake-memory'],
+      brakeArc: !!a['brake-arc'],
     },
   };
 }

@@ -98,6 +98,11 @@
           ? 'the brain was trained in a car whose brakes remember the blocks its rays saw (npm run navigate -- ' +
             '--route-brake-memory), which the page does not offer'
           : "the brain was trained in a car whose brakes forget, the current settings' remember";
+      if (!!s.brakeArc !== !!sensorSettings.brakeArc)
+        return s.brakeArc
+          ? 'the brain was trained in a car whose brakes look along the arc it turns on (npm run navigate -- ' +
+            '--route-brake-arc), which the page does not offer'
+          : "the brain was trained in a car whose brakes look straight ahead, the current settings' along the turn";
       if (s.raySpreadRad !== undefined && Math.abs(s.raySpreadRad - sensorSettings.raySpreadRad) > 1e-9) {
         const deg = (r) => Math.round((r * 180) / Math.PI);
         const now = deg(sensorSettings.raySpreadRad);

@@ -41,6 +41,12 @@ const SCENES = [
   { scene: 'open streets of Kamppi, route inputs', track: 'kamppi-r3-open', sensor: { route: true } },
   // brakes that remember the blocks their rays saw (brakes.js rememberBlocks)
   { scene: 'brakes that remember', track: 'helsinki-r5', sensor: { emergencyBrake: true, brakeMemory: true } },
+  // brakes that look along the turn, among the blocks and traffic of open streets (brakes.js arcClear)
+  {
+    scene: 'brakes that look along the turn',
+    track: 'helsinki-r5-t6-open',
+    sensor: { route: true, routeGain: 4, emergencyBrake: true, backOut: true, brakeArc: true },
+  },
 ];
 
 function scene(s) {

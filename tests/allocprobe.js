@@ -44,7 +44,7 @@ const SCENES = [
   // brakes that look along the turn, among the blocks and traffic of open streets (brakes.js arcClear)
   {
     scene: 'brakes that look along the turn',
-    track: 'helsinki-r5-t6-open',
+    track: 'helsinki-r5-open',
     sensor: { route: true, routeGain: 4, emergencyBrake: true, backOut: true, brakeArc: true },
   },
 ];

@@ -23,7 +23,7 @@ test(TITLE, () => {
     timeout: 120000,
   });
   const scenes = out.trim().split('\n').map((line) => JSON.parse(line));
-  assert.equal(scenes.length, 11);
+  assert.equal(scenes.length, 12);
   for (const s of scenes) {
     const least = Math.min(...s.windows) / s.carSteps;
     assert.ok(

@@ -151,16 +151,6 @@ function markdown(rep, a) {
   return L.join('\n') + '\n';
 }
 
-if (require.main === module) {
-  main(process.argv.slice(2)).then(
-    (c) => {
-      process.exitCode = c;
-    },
-    (e) => {
-      process.stderr.write(`ablate.js: ${e.message}\n`);
-      process.exitCode = e instanceof cli.UsageError ? 2 : 1;
-    },
-  );
-}
+cli.runMain(module, 'ablate.js', main);
 
 module.exports = { VARIANTS };

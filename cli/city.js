@@ -271,17 +271,7 @@ function writeBrain(out, run, trainNames, a) {
   }
 }
 
-if (require.main === module) {
-  main(process.argv.slice(2)).then(
-    (code) => {
-      process.exitCode = code;
-    },
-    (e) => {
-      process.stderr.write(`city.js: ${e.message}\n`);
-      process.exitCode = e instanceof cli.UsageError ? 2 : 1;
-    },
-  );
-}
+cli.runMain(module, 'city.js', main);
 
 module.exports = {
   SPEC,

@@ -349,16 +349,6 @@ function heldOutTable(b, steps) {
   return L;
 }
 
-if (require.main === module) {
-  main(process.argv.slice(2)).then(
-    (c) => {
-      process.exitCode = c;
-    },
-    (e) => {
-      process.stderr.write(`compare.js: ${e.message}\n`);
-      process.exitCode = e instanceof cli.UsageError ? 2 : 1;
-    },
-  );
-}
+cli.runMain(module, 'compare.js', main);
 
 module.exports = { summarizeGroup, markdown };

@@ -96,13 +96,6 @@ function main(argv) {
   return 0;
 }
 
-if (require.main === module) {
-  try {
-    process.exitCode = main(process.argv.slice(2));
-  } catch (e) {
-    process.stderr.write(`evaluate.js: ${e.message}\n`);
-    process.exitCode = e instanceof cli.UsageError ? 2 : 1;
-  }
-}
+cli.runMain(module, 'evaluate.js', main);
 
 module.exports = { SPEC, main };

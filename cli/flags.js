@@ -103,4 +103,25 @@ function commandText(script, argv) {
   return [script, ...argv.map(shellWord)].join(' ');
 }
 
-module.exports = { UsageError, parse, help, duration, commandLine, commandText, shellWord };
+/** Runs a command's main(argv) when its file (mod) is the one node was started with: main's exit code, or the code
+ * its promise resolves to, becomes the process's; an error prints `name: message` and exits 2 for a UsageError, 1 for
+ * any other. */
+function runMain(mod, name, main) {
+  if (require.main !== mod) return;
+  const fail = (e) => {
+    process.stderr.write(`${name}: ${e.message}\n`);
+    process.exitCode = e instanceof UsageError ? 2 : 1;
+  };
+  let out;
+  try {
+    out = main(process.argv.slice(2));
+  } catch (e) {
+    fail(e);
+    return;
+  }
+  Promise.resolve(out).then((code) => {
+    process.exitCode = code;
+  }, fail);
+}
+
+module.exports = { UsageError, parse, help, duration, commandLine, commandText, shellWord, runMain };

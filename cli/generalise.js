@@ -204,16 +204,6 @@ function writeReport(out, rep) {
   nodeio.writeFileAtomic(path.join(out, 'report.md'), markdown(rep));
 }
 
-if (require.main === module) {
-  main(process.argv.slice(2)).then(
-    (c) => {
-      process.exitCode = c;
-    },
-    (e) => {
-      process.stderr.write(`generalise.js: ${e.message}\n`);
-      process.exitCode = e instanceof cli.UsageError ? 2 : 1;
-    },
-  );
-}
+cli.runMain(module, 'generalise.js', main);
 
 module.exports = { CONFIGS, SPEC, aggregate, main };

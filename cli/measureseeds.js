@@ -88,13 +88,6 @@ function main(argv) {
   return 0;
 }
 
-if (require.main === module) {
-  try {
-    process.exitCode = main(process.argv.slice(2));
-  } catch (e) {
-    process.stderr.write(`measureseeds.js: ${e.message}\n`);
-    process.exitCode = e instanceof cli.UsageError ? 2 : 1;
-  }
-}
+cli.runMain(module, 'measureseeds.js', main);
 
 module.exports = { SPEC, main, measurePlace };

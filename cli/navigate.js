@@ -238,16 +238,6 @@ function writeBrain(a, run) {
   nodeio.writeFileAtomic(path.join(a.out, `route-brain-${run.seed}.json`), JSON.stringify(brain, null, 1) + '\n');
 }
 
-if (require.main === module) {
-  main(process.argv.slice(2)).then(
-    (code) => {
-      process.exitCode = code;
-    },
-    (e) => {
-      process.stderr.write(`navigate.js: ${e.message}\n`);
-      process.exitCode = e instanceof cli.UsageError ? 2 : 1;
-    },
-  );
-}
+cli.runMain(module, 'navigate.js', main);
 
 module.exports = { SPEC, MODES, main, commandOf, modesOf, storedBrain }; // SPEC, commandOf: cli/navigateoptions.js

@@ -129,13 +129,6 @@ function main(argv, out) {
   return 0;
 }
 
-if (require.main === module) {
-  try {
-    process.exitCode = main(process.argv.slice(2), process.stdout);
-  } catch (e) {
-    process.stderr.write(`osm2track.js: ${e.message}\n`);
-    process.exitCode = e instanceof cli.UsageError ? 2 : 1;
-  }
-}
+cli.runMain(module, 'osm2track.js', (argv) => main(argv, process.stdout));
 
 module.exports = { SPEC, main, parseBbox };

@@ -304,16 +304,6 @@ function report(a, argv, runs, trainNames, testNames, wallS) {
   };
 }
 
-if (require.main === module) {
-  main(process.argv.slice(2)).then(
-    (c) => {
-      process.exitCode = c;
-    },
-    (e) => {
-      process.stderr.write(`reproduce.js: ${e.message}\n`);
-      process.exitCode = e instanceof cli.UsageError ? 2 : 1;
-    },
-  );
-}
+cli.runMain(module, 'reproduce.js', main);
 
 module.exports = { PAPER, aggregate, markdown };

@@ -326,16 +326,6 @@ function trainBc(a, config, trackNames, roads) {
   return 0;
 }
 
-if (require.main === module) {
-  main(process.argv.slice(2)).then(
-    (code) => {
-      process.exitCode = code;
-    },
-    (e) => {
-      process.stderr.write(`train.js: ${e.message}\n`);
-      process.exitCode = e instanceof cli.UsageError ? 2 : 1;
-    },
-  );
-}
+cli.runMain(module, 'train.js', main);
 
 module.exports = { SPEC, configFrom, main };

@@ -133,16 +133,6 @@ function markdown(rep) {
   return L.join('\n') + '\n';
 }
 
-if (require.main === module) {
-  main(process.argv.slice(2)).then(
-    (c) => {
-      process.exitCode = c;
-    },
-    (e) => {
-      process.stderr.write(`tuneppo.js: ${e.message}\n`);
-      process.exitCode = e instanceof cli.UsageError ? 2 : 1;
-    },
-  );
-}
+cli.runMain(module, 'tuneppo.js', main);
 
 module.exports = { markdown };

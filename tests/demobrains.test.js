@@ -32,7 +32,7 @@ test('the shipped route-aware racers are the seeds their file says, genome for g
   const listed = named[1].includes('–') ? [1, 2, 3] : named[1].split(', ').map(Number);
   assert.deepEqual(seeds, listed);
   for (const b of shipped) {
-    const file = path.join(__dirname, '..', 'reports', 'navigate-full150', `route-brain-${b.seed}.json`);
+    const file = path.join(__dirname, '..', 'reports', 'navigate-arc', `route-brain-${b.seed}.json`);
     assert.deepEqual(b.genome, JSON.parse(fs.readFileSync(file, 'utf8')).genome, `seed ${b.seed}`);
   }
 });

@@ -26,7 +26,7 @@ const KINDS = {
   },
   route: {
     prefix: 'route-brain',
-    dir: path.join('reports', 'navigate-full150'), // every seed 150 generations on open streets: the best (navigate.md)
+    dir: path.join('reports', 'navigate-arc'), // 150 generations on open streets, brakes along the turn: navigate.md
     out: 'route-brains.js',
     global: 'ROUTE_BRAINS',
     shape: '10-10-2',

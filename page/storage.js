@@ -100,8 +100,8 @@
           : "the brain was trained in a car whose brakes forget, the current settings' remember";
       if (!!s.brakeArc !== !!sensorSettings.brakeArc)
         return s.brakeArc
-          ? 'the brain was trained in a car whose brakes look along the arc it turns on (npm run navigate -- ' +
-            '--route-brake-arc), which the page does not offer'
+          ? 'the brain was trained in a car whose brakes look along the arc it turns on (Brakes look: along the ' +
+            'turn), the current settings straight ahead'
           : "the brain was trained in a car whose brakes look straight ahead, the current settings' along the turn";
       if (s.raySpreadRad !== undefined && Math.abs(s.raySpreadRad - sensorSettings.raySpreadRad) > 1e-9) {
         const deg = (r) => Math.round((r * 180) / Math.PI);

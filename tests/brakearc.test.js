@@ -200,7 +200,11 @@ test('brakeArc: the sensor, the brain file, the page and a race carry it; it nee
     /c\.json: sensor\.brakeArc: the arc is where the brakes look/,
   );
   const page = Object.assign({}, settings.DEFAULT_SETTINGS, { emergencyBrake: true });
-  assert.match(storage.incompatibility(back, [8, 10, 2], settings.sensorOf(page)), /which the page does not offer/);
+  assert.match(storage.incompatibility(back, [8, 10, 2], settings.sensorOf(page)), /\(Brakes look: along the turn\)/);
+  const arc = settings.check(Object.assign({}, page, { brakeArc: true }));
+  assert.equal(settings.sensorOf(arc).brakeArc, true, "the page's setting");
+  assert.equal(storage.incompatibility(back, [8, 10, 2], settings.sensorOf(arc)), '', 'the page takes such a brain');
+  assert.throws(() => settings.check(Object.assign({}, settings.DEFAULT_SETTINGS, { brakeArc: true })), /needs/);
   const fan = { raySpreadRad: s.raySpreadRad, rayFocus: 1, emergencyBrake: true, brakeArc: true };
   assert.deepEqual(race.fanOf(file.sensor), fan, "a racer's own sensor brakes so too");
 });

@@ -364,24 +364,26 @@ pageTest('the page in headless Chromium', async (t, page) => {
     });
   }
 
-  await t.test('backing out (beyond the paper): refused with a notice without the brakes, kept with them', async () => {
-    const submit = (fields) =>
-      c.eval(
-        "(() => { const f = document.getElementById('settings-form'); " +
-          Object.entries(fields).map(([k, v]) => `f.elements.${k}.value = '${v}'; `).join('') +
-          'f.requestSubmit(); })()',
-      );
-    await submit({ backOut: 'true' });
-    await c.waitFor("document.getElementById('notice-text').textContent.includes('backOut')");
-    assert.match(await c.eval("document.getElementById('notice-text').textContent"), /needs sensor\.emergencyBrake/);
-    assert.equal(await c.eval('app.session.trainer.sensor.backOut'), false, 'nothing changed');
-    await submit({ backOut: 'true', emergencyBrake: 'true' });
-    assert.equal(await c.eval('app.session.trainer.sensor.backOut'), true);
-    assert.equal(await c.eval('app.session.trainer.sensor.emergencyBrake'), true);
-    await c.eval("document.getElementById('settings-reset').click()");
-    assert.equal(await c.eval('app.session.trainer.sensor.backOut'), false);
-    assert.equal(await c.eval("document.getElementById('settings-form').elements.backOut.value"), 'false');
-  });
+  for (const field of ['backOut', 'brakeArc']) {
+    await t.test(`${field} (beyond the paper): refused with a notice without the brakes, kept with them`, async () => {
+      const submit = (fields) =>
+        c.eval(
+          "(() => { const f = document.getElementById('settings-form'); " +
+            Object.entries(fields).map(([k, v]) => `f.elements.${k}.value = '${v}'; `).join('') +
+            'f.requestSubmit(); })()',
+        );
+      await submit({ [field]: 'true' });
+      await c.waitFor(`document.getElementById('notice-text').textContent.includes('${field}')`);
+      assert.match(await c.eval("document.getElementById('notice-text').textContent"), /needs sensor\.emergencyBrake/);
+      assert.equal(await c.eval(`app.session.trainer.sensor.${field}`), false, 'nothing changed');
+      await submit({ [field]: 'true', emergencyBrake: 'true' });
+      assert.equal(await c.eval(`app.session.trainer.sensor.${field}`), true);
+      assert.equal(await c.eval('app.session.trainer.sensor.emergencyBrake'), true);
+      await c.eval("document.getElementById('settings-reset').click()");
+      assert.equal(await c.eval(`app.session.trainer.sensor.${field}`), false);
+      assert.equal(await c.eval(`document.getElementById('settings-form').elements.${field}.value`), 'false');
+    });
+  }
 
   await t.test('a screenshot of the training page is not blank', async () => {
     await c.key('t', 'KeyT', 'keyDown');

@@ -92,6 +92,10 @@
    * the front edge, or nearer the centre than the inner front corner by the inner side. Straight ahead (θ = 0) the
    * ring is the strip as wide as the body, met by the front. Written so that every formula holds as θ goes to 0. */
   function arcClear(ep, i, s) {
+    const nr = ep.sensor.rayCount;
+    let seen = 0;
+    for (let r = 0; r < s.rayCount; r++) if (ep.rayKinds[i * nr + r] >= 2) seen = 1;
+    if (seen === 0) return 0; // no block or vehicle in sight, as on most steps: nothing to work out
     const spec = ep.spec;
     const k = ep.outputs[i * 2 + 1] * spec.steerRadPerStep / spec.maxSpeedPx; // signed, per px: θ > 0 turns left
     const c = k < 0 ? -k : k;
@@ -102,7 +106,6 @@
     const ic = 1 - c * hw;
     const outer = (2 * hw + c * (hw * hw + hl * hl)) / (Math.sqrt(oc * oc + c * hl * c * hl) + 1); // R_out − R
     const frontIn2 = c * hl * c * hl + ic * ic; // (the inner front corner's radius / R)²
-    const nr = ep.sensor.rayCount;
     let best = FAR;
     let ray = -1;
     for (let r = 0; r < s.rayCount; r++) {

@@ -313,6 +313,19 @@ const CONFIGS = Object.freeze({
     tracks: nodeio.DEFAULT_CURRICULUM.join(','),
     fresh: 8,
   },
+  'spread90-h16': {
+    label: "beyond the paper: [8-16-2], 16 hidden units, its 8 rays over 90°, fresh draws",
+    shape: '8-16-2',
+    spreadDeg: 90,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+  'h16-fresh': {
+    label: 'beyond the paper: [8-16-2], 16 hidden units, fresh draws',
+    shape: '8-16-2',
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
   'spread90-backout': {
     label: "beyond the paper: the paper's [8-10-2] over 90°, emergency braking that backs out (backOut), fresh draws",
     shape: '8-10-2',

@@ -326,6 +326,22 @@ const CONFIGS = Object.freeze({
     tracks: nodeio.DEFAULT_CURRICULUM.join(','),
     fresh: 8,
   },
+  'spread90-speed': {
+    label: "beyond the paper: the car's own speed as a ninth input [9-10-2], its 8 rays over 90°, fresh draws",
+    shape: '9-10-2',
+    speed: true,
+    spreadDeg: 90,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
+  'spread90-reach200': {
+    label: "paper's [8-10-2], its 8 rays over 90° and 200 px long (the paper gives neither), fresh draws",
+    shape: '8-10-2',
+    spreadDeg: 90,
+    reachPx: 200,
+    tracks: nodeio.DEFAULT_CURRICULUM.join(','),
+    fresh: 8,
+  },
   'spread90-backout': {
     label: "beyond the paper: the paper's [8-10-2] over 90°, emergency braking that backs out (backOut), fresh draws",
     shape: '8-10-2',

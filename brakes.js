@@ -1,8 +1,9 @@
 /* brakes.js — beyond the paper, the step's act phase for the cars that brake by themselves (sensor.js
  * emergencyBrake): the brakes for what the middle rays see, backing out when they hold the car (sensor.js backOut),
  * the blocks the rays saw, kept for the brakes (sensor.js brakeMemory), and what the rays saw along the arc the car
- * is turning on (sensor.js brakeArc); a car backing out looks behind it for vehicles first (vehicleBehind). Whoever drives the car, after its driver has set the controls and before it
- * moves. Must not import anything but car; never touches the browser; allocates nothing.
+ * is turning on (sensor.js brakeArc); a car backing out looks behind it for vehicles first (vehicleBehind).
+ * Whoever drives the car, after its driver has set the controls and before it moves. Must not import anything but
+ * car; never touches the browser; allocates nothing.
  */
 (typeof module === 'object' ? require('./define.js')(module) : define)('brakes', ['car'], function (car) {
   'use strict';

@@ -361,7 +361,7 @@ const CONFIGS = Object.freeze({
     fresh: 8,
   },
   'spread90-arc-backout': {
-    label: "beyond the paper: the paper's [8-10-2] over 90°, brakes that look along the turn, backing out, fresh draws",
+    label: "beyond the paper: the paper's [8-10-2] over 90°, brakes that look along the turn, backing out, fresh",
     shape: '8-10-2',
     spreadDeg: 90,
     brake: true,

@@ -76,8 +76,9 @@ test('arcClear: the gap along the arc is how far the car drives before its body 
         cases++;
         if (rho < Math.hypot(R - SPEC.widthPx / 2, SPEC.lengthPx / 2)) bySide++; // the inner side meets it
         const gap = arcGap(theta, ahead, lat);
-        assert.ok(gap !== null, `θ ${theta}, hit at ${ahead}, ${lat}: in the way (the body touches it after ${truth})`);
-        assert.ok(Math.abs(gap - truth) < 0.05, `θ ${theta}, hit at ${ahead}, ${lat}: ${gap} px against ${truth}`);
+        const where = `θ ${theta}, hit at ${ahead}, ${lat}`;
+        assert.ok(gap !== null, `${where}: in the way (the body touches it after ${truth})`);
+        assert.ok(Math.abs(gap - truth) < 0.05, `${where}: ${gap} px against ${truth}`);
       }
     }
   }

@@ -91,7 +91,8 @@
    * arc's centre (radius R = 1 / curvature), so the body sweeps the ring from R − w/2 (its inner side) to
    * √((R + w/2)² + (l/2)²) (its outer front corner), arcMarginPx more either side; a hit in the ring is met
    * first by the front edge, or nearer the centre than the inner front corner by the inner side. Straight ahead
-   * (θ = 0) the ring is the strip as wide as the body, met by the front. Written so that every formula holds as θ goes to 0. */
+   * (θ = 0) the ring is the strip as wide as the body, met by the front. Written so that every formula holds as θ
+   * goes to 0. */
   function arcClear(ep, i, s) {
     const nr = ep.sensor.rayCount;
     let seen = 0;

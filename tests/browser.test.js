@@ -1,6 +1,6 @@
 'use strict';
 // The page in a real browser (tests/page.js): loading from file://, training in the page and in its worker, brains
-// stored, exported and imported, manual driving, cloning, baselines.
+// stored, exported and imported, manual driving, cloning (the settings panel: tests/browser-settings.test.js).
 const assert = require('node:assert/strict');
 const fs = require('fs');
 const os = require('os');
@@ -10,7 +10,6 @@ const network = require('../network.js');
 const ppoRollout = require('../optimizers/ppo-rollout.js');
 const trainer = require('../trainer.js');
 const finalchoice = require('../optimizers/finalchoice.js');
-const pageSettings = require('../page/settings.js');
 const measure = require('../eval/measure.js');
 const { decodePng } = require('./png.js');
 const { pageTest, sleep } = require('./page.js');
@@ -264,126 +263,6 @@ pageTest('the page in headless Chromium', async (t, page) => {
     assert.equal(await c.eval('app.session.mode'), 'expert');
     await c.waitFor('app.session.episode.checkpoints[0] >= 3', 20000); // the expert drives round the oval
   });
-
-  await t.test('a baseline optimizer can be chosen in the settings and trains', async () => {
-    await c.eval(
-      "(() => { const f = document.getElementById('settings-form'); f.elements.optimizer.value = 'cma-es'; " +
-        'f.requestSubmit(); })()',
-    );
-    assert.equal(await c.eval('app.session.trainer.fitness.length'), 18); // CMA-ES's standard λ for 112 genes
-    await c.eval('document.querySelector(\'.speed[data-speed="3"]\').click()');
-    await c.waitFor('app.session.trainer.generation >= 3', 30000);
-    assert.equal(await c.eval('app.worker().running'), false); // baselines fast-forward on the page's thread
-    await c.eval("document.getElementById('settings-reset').click()");
-    assert.equal(await c.eval('app.session.trainer.fitness.length'), 150);
-  });
-
-  await t.test('route inputs (beyond the paper) chosen in the settings train as in Node', async () => {
-    await c.eval(
-      "(() => { const f = document.getElementById('settings-form'); f.elements.sensorKind.value = 'route'; " +
-        'f.requestSubmit(); })()',
-    );
-    assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [10, 10, 2]);
-    assert.equal(await c.eval('app.session.trainer.sensor.route'), true);
-    await c.eval('document.querySelector(\'.speed[data-speed="2"]\').click()'); // the page's own loop
-    await c.waitFor('app.session.trainer.history.length >= 1', 60000);
-    const inPage = await c.eval('app.session.trainer.history[0].best');
-    const route = Object.assign({}, pageSettings.DEFAULT_SETTINGS, { sensorKind: 'route' });
-    const tr = trainer.createTrainer([nodeio.loadTrack('oval')], pageSettings.trainerOptions(route));
-    const node = trainer.step(tr).best;
-    assert.ok(Object.is(inPage, node), `page ${inPage} vs node ${node}`);
-    // the route on the car's lane (sensor.js routeLane): the same network, the sensor says so
-    await c.eval(
-      "(() => { const f = document.getElementById('settings-form'); f.elements.sensorKind.value = 'route-lane'; " +
-        'f.requestSubmit(); })()',
-    );
-    assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [10, 10, 2]);
-    assert.equal(await c.eval('app.session.trainer.sensor.routeLane'), true);
-    // bends read 4 × as strong (sensor.js routeGain)
-    await c.eval(
-      "(() => { const f = document.getElementById('settings-form'); f.elements.sensorKind.value = 'route-steep'; " +
-        'f.requestSubmit(); })()',
-    );
-    assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [10, 10, 2]);
-    assert.equal(await c.eval('app.session.trainer.sensor.routeGain'), 4);
-    assert.equal(await c.eval('app.session.trainer.sensor.routeLane'), false);
-    // and nearer points, 20 and 90 px ahead (sensor.js routeAheadPx)
-    await c.eval(
-      "(() => { const f = document.getElementById('settings-form'); f.elements.sensorKind.value = 'route-near'; " +
-        'f.requestSubmit(); })()',
-    );
-    assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [10, 10, 2]);
-    assert.deepEqual(await c.eval('Array.from(app.session.trainer.sensor.routeAheadPx)'), [20, 90]);
-    assert.equal(await c.eval('app.session.trainer.sensor.routeGain'), 4);
-    await c.eval("document.getElementById('settings-reset').click()");
-    assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [8, 10, 2]);
-    assert.equal(await c.eval('app.session.trainer.sensor.routeLane'), false);
-  });
-
-  /** Sets the settings form's `field` to "true" and submits it; generation 1 in the page (at 16×)
-   * must be Node's with those settings. Resolves to that best fitness. */
-  const trainsAsNode = async (field) => {
-    await c.eval(
-      `(() => { const f = document.getElementById('settings-form'); f.elements.${field}.value = 'true'; ` +
-        'f.requestSubmit(); })()',
-    );
-    await c.eval('document.querySelector(\'.speed[data-speed="2"]\').click()');
-    await c.waitFor('app.session.trainer.history.length >= 1', 60000);
-    const inPage = await c.eval('app.session.trainer.history[0].best');
-    const chosen = Object.assign({}, pageSettings.DEFAULT_SETTINGS, { [field]: true });
-    const tr = trainer.createTrainer([nodeio.loadTrack('oval')], pageSettings.trainerOptions(chosen));
-    const node = trainer.step(tr).best;
-    assert.ok(Object.is(inPage, node), `page ${inPage} vs node ${node}`);
-    return node;
-  };
-
-  await t.test('the speed input (beyond the paper) chosen in the settings trains as in Node', async () => {
-    await trainsAsNode('speedInput');
-    assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [9, 10, 2]);
-    assert.equal(await c.eval('app.session.trainer.sensor.speed'), true);
-    await c.eval("document.getElementById('settings-reset').click()");
-    assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [8, 10, 2]);
-    assert.equal(await c.eval("document.getElementById('settings-form').elements.speedInput.value"), 'false');
-  });
-
-  const sameShape = [
-    ['cruise', 'the throttle as a target speed'],
-    ['emergencyBrake', 'emergency braking'],
-  ];
-  for (const [field, what] of sameShape) {
-    await t.test(`${what} (beyond the paper), chosen in the settings, trains as in Node`, async () => {
-      const node = await trainsAsNode(field);
-      assert.deepEqual(await c.eval('app.session.trainer.net.shape'), [8, 10, 2]);
-      assert.equal(await c.eval(`app.session.trainer.sensor.${field}`), true);
-      const paper = trainer.step(trainer.createTrainer([nodeio.loadTrack('oval')], pageSettings.trainerOptions(
-        pageSettings.DEFAULT_SETTINGS))).best;
-      assert.ok(!Object.is(paper, node), 'the paper\'s setting trains otherwise');
-      await c.eval("document.getElementById('settings-reset').click()");
-      assert.equal(await c.eval(`app.session.trainer.sensor.${field}`), false);
-      assert.equal(await c.eval(`document.getElementById('settings-form').elements.${field}.value`), 'false');
-    });
-  }
-
-  for (const field of ['backOut', 'brakeArc']) {
-    await t.test(`${field} (beyond the paper): refused with a notice without the brakes, kept with them`, async () => {
-      const submit = (fields) =>
-        c.eval(
-          "(() => { const f = document.getElementById('settings-form'); " +
-            Object.entries(fields).map(([k, v]) => `f.elements.${k}.value = '${v}'; `).join('') +
-            'f.requestSubmit(); })()',
-        );
-      await submit({ [field]: 'true' });
-      await c.waitFor(`document.getElementById('notice-text').textContent.includes('${field}')`);
-      assert.match(await c.eval("document.getElementById('notice-text').textContent"), /needs sensor\.emergencyBrake/);
-      assert.equal(await c.eval(`app.session.trainer.sensor.${field}`), false, 'nothing changed');
-      await submit({ [field]: 'true', emergencyBrake: 'true' });
-      assert.equal(await c.eval(`app.session.trainer.sensor.${field}`), true);
-      assert.equal(await c.eval('app.session.trainer.sensor.emergencyBrake'), true);
-      await c.eval("document.getElementById('settings-reset').click()");
-      assert.equal(await c.eval(`app.session.trainer.sensor.${field}`), false);
-      assert.equal(await c.eval(`document.getElementById('settings-form').elements.${field}.value`), 'false');
-    });
-  }
 
   await t.test('a screenshot of the training page is not blank', async () => {
     await c.key('t', 'KeyT', 'keyDown');

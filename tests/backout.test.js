@@ -16,7 +16,7 @@ const race = require('../city/race.js');
 const storage = require('../page/storage.js');
 const settings = require('../page/settings.js');
 const cli = require('../cli/flags.js');
-const { straightRoad, constantBrain, PLUS_MAP, trainWith, runCli } = require('./helpers.js');
+const { straightRoad, constantBrain, PLUS_MAP, trainWith, runCli, refusedCli } = require('./helpers.js');
 
 const BLOCK = { along: 600, w: 80, h: 20 }; // across the whole 1-lane road, its near face 390 px ahead
 
@@ -217,10 +217,11 @@ test('train.js --back-out writes a brain file that says so; without --emergency-
   const { out, brain: b } = trainWith('--emergency-brake', '--back-out');
   assert.deepEqual([b.net.shape, b.meta.sensor.emergencyBrake, b.meta.sensor.backOut], [[8, 10, 2], true, true]);
   fs.rmSync(out);
-  const r = runCli(['cli/train.js', '--back-out', '--generations', '1', '--out', out]);
-  assert.equal(r.status, 2);
-  assert.match(r.stderr, /--back-out needs --emergency-brake/);
-  assert.equal(fs.existsSync(out), false, 'nothing written');
+  refusedCli(
+    ['cli/train.js', '--back-out', '--generations', '1', '--out', out],
+    /--back-out needs --emergency-brake/,
+    out,
+  );
 });
 
 test('npm run city -- --back-out: its brains and the reference controllers drive a car that backs out', () => {

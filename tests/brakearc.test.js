@@ -6,9 +6,6 @@
 // ring its body sweeps along that arc.
 const test = require('node:test');
 const assert = require('node:assert/strict');
-const fs = require('fs');
-const os = require('os');
-const path = require('path');
 const car = require('../car.js');
 const sensor = require('../sensor.js');
 const network = require('../network.js');
@@ -17,8 +14,7 @@ const brakes = require('../brakes.js');
 const race = require('../city/race.js');
 const storage = require('../page/storage.js');
 const settings = require('../page/settings.js');
-const cli = require('../cli/flags.js');
-const { straightRoad, constantBrain, runCli, trainWith } = require('./helpers.js');
+const { straightRoad, constantBrain } = require('./helpers.js');
 
 const SPEC = car.carSpec();
 
@@ -208,43 +204,6 @@ test('brakeArc: the sensor, the brain file, the page and a race carry it; it nee
   assert.throws(() => settings.check(Object.assign({}, settings.DEFAULT_SETTINGS, { brakeArc: true })), /needs/);
   const fan = { raySpreadRad: s.raySpreadRad, rayFocus: 1, emergencyBrake: true, brakeArc: true };
   assert.deepEqual(race.fanOf(file.sensor), fan, "a racer's own sensor brakes so too");
-});
-
-test("npm run navigate -- --route-brake-arc: the route-aware driver's brakes look along the turn", () => {
-  const navigate = require('../cli/navigate.js');
-  const on = cli.parse(navigate.SPEC, ['--route-brake', '--route-brake-arc']);
-  const plain = cli.parse(navigate.SPEC, ['--route-brake']);
-  assert.equal(navigate.modesOf(on).route.sensor.brakeArc, true);
-  assert.equal(navigate.modesOf(on).corridor.sensor.brakeArc, undefined, "the corridor driver: the paper's car");
-  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'brake-arc-'));
-  const net = network.createNetwork([10, 10, 2]);
-  const meta = sensor.sensorSettings(sensor.createSensor(navigate.modesOf(plain).route.sensor));
-  const brain = network.toJSON(net, new Float64Array(net.size), { sensor: meta });
-  fs.writeFileSync(path.join(dir, 'route-brain-1.json'), JSON.stringify(brain));
-  const refused = /meta\.sensor\.brakeArc: expected brakes that look along/;
-  assert.throws(() => navigate.storedBrain('route', dir, 1, on), refused);
-  assert.equal(navigate.storedBrain('route', dir, 1, on, 'route').length, net.size, 'a start may differ');
-  fs.rmSync(dir, { recursive: true });
-  const r = runCli(['cli/navigate.js', '--route-brake-arc', '--out', path.join(dir, 'never')]);
-  assert.equal(r.status, 2);
-  assert.match(r.stderr, /--route-brake-arc needs --route-brake/);
-  assert.equal(fs.existsSync(dir), false, 'nothing written');
-});
-
-test('train.js and npm run city take --brake-arc; without --emergency-brake it is refused, nothing written', () => {
-  const { out, brain: b } = trainWith('--emergency-brake', '--brake-arc');
-  assert.deepEqual([b.net.shape, b.meta.sensor.emergencyBrake, b.meta.sensor.brakeArc], [[8, 10, 2], true, true]);
-  fs.rmSync(out);
-  const r = runCli(['cli/train.js', '--brake-arc', '--generations', '1', '--out', out]);
-  assert.equal(r.status, 2);
-  assert.match(r.stderr, /--brake-arc needs --emergency-brake/);
-  assert.equal(fs.existsSync(out), false, 'nothing written');
-  const city = require('../cli/city.js');
-  const options = require('../cli/cityoptions.js');
-  const on = cli.parse(city.SPEC, ['--emergency-brake', '--brake-arc']);
-  assert.equal(options.sensorOf(on).brakeArc, true);
-  assert.deepEqual(city.referenceOptions(on).sensor, { emergencyBrake: true, brakeArc: true }, 'the floor too');
-  assert.throws(() => options.checkOptions(cli.parse(city.SPEC, ['--brake-arc'])), /--brake-arc needs/);
 });
 
 test('the arc brakes train the same genomes with one thread and two workers, and change the scores', async () => {

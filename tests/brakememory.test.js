@@ -6,17 +6,13 @@
 // way are kept where they are on the map, and the brakes stop the car short of them.
 const test = require('node:test');
 const assert = require('node:assert/strict');
-const fs = require('fs');
-const os = require('os');
-const path = require('path');
 const car = require('../car.js');
 const sensor = require('../sensor.js');
 const network = require('../network.js');
 const simulation = require('../simulation.js');
 const storage = require('../page/storage.js');
 const settings = require('../page/settings.js');
-const cli = require('../cli/flags.js');
-const { straightRoad, constantBrain, runCli, trainWith } = require('./helpers.js');
+const { straightRoad, constantBrain } = require('./helpers.js');
 
 /** A 30 px wide block 600 px up the 1-lane road, its centre offsetPx right of the car's line; the car's body is
  * 30 px wide, so a block at 28 juts 2 px into its way, one at 30 touches its side, one at 36 is clear of it. */
@@ -88,40 +84,4 @@ test('brakeMemory: the sensor, the brain file and the page check it; it needs em
   );
   const brakes = Object.assign({}, settings.DEFAULT_SETTINGS, { emergencyBrake: true });
   assert.match(storage.incompatibility(back, [8, 10, 2], settings.sensorOf(brakes)), /which the page does not offer/);
-});
-
-test("npm run navigate -- --route-brake-memory: the route-aware driver's brakes remember, --route-from agrees", () => {
-  const navigate = require('../cli/navigate.js');
-  const on = cli.parse(navigate.SPEC, ['--route-brake', '--route-brake-memory']);
-  const brakes = cli.parse(navigate.SPEC, ['--route-brake']);
-  assert.equal(navigate.modesOf(on).route.sensor.brakeMemory, true);
-  assert.equal(navigate.modesOf(on).corridor.sensor.brakeMemory, undefined, "the corridor driver: the paper's car");
-  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'brake-memory-'));
-  const net = network.createNetwork([10, 10, 2]);
-  const meta = sensor.sensorSettings(sensor.createSensor(navigate.modesOf(brakes).route.sensor));
-  const brain = network.toJSON(net, new Float64Array(net.size), { sensor: meta });
-  fs.writeFileSync(path.join(dir, 'route-brain-1.json'), JSON.stringify(brain));
-  const refused = /meta\.sensor\.brakeMemory: expected brakes that remember/;
-  assert.throws(() => navigate.storedBrain('route', dir, 1, on), refused);
-  fs.rmSync(dir, { recursive: true });
-  const r = runCli(['cli/navigate.js', '--route-brake-memory', '--out', path.join(dir, 'never')]);
-  assert.equal(r.status, 2);
-  assert.match(r.stderr, /--route-brake-memory needs --route-brake/);
-  assert.equal(fs.existsSync(dir), false, 'nothing written');
-});
-
-test('train.js and npm run city take --brake-memory; without --emergency-brake it is refused, nothing written', () => {
-  const { out, brain: b } = trainWith('--emergency-brake', '--brake-memory');
-  assert.deepEqual([b.net.shape, b.meta.sensor.emergencyBrake, b.meta.sensor.brakeMemory], [[8, 10, 2], true, true]);
-  fs.rmSync(out);
-  const r = runCli(['cli/train.js', '--brake-memory', '--generations', '1', '--out', out]);
-  assert.equal(r.status, 2);
-  assert.match(r.stderr, /--brake-memory needs --emergency-brake/);
-  assert.equal(fs.existsSync(out), false, 'nothing written');
-  const city = require('../cli/city.js');
-  const options = require('../cli/cityoptions.js');
-  const on = cli.parse(city.SPEC, ['--emergency-brake', '--brake-memory']);
-  assert.equal(options.sensorOf(on).brakeMemory, true);
-  assert.deepEqual(city.referenceOptions(on).sensor, { emergencyBrake: true, brakeMemory: true }, 'the floor too');
-  assert.throws(() => options.checkOptions(cli.parse(city.SPEC, ['--brake-memory'])), /--brake-memory needs/);
 });

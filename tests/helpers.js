@@ -118,6 +118,15 @@ function runCli(args) {
   return spawnSync(process.execPath, args, { cwd: path.join(__dirname, '..'), encoding: 'utf8' });
 }
 
+/** Runs a command (runCli's args) that must refuse its flags: exit 2, stderr matching `message`, and nothing at
+ * `out` (a path it was told to write), as the guide asks of bad input. */
+function refusedCli(args, message, out) {
+  const r = runCli(args);
+  assert.equal(r.status, 2, r.stderr);
+  assert.match(r.stderr, message);
+  assert.equal(fs.existsSync(out), false, 'nothing written');
+}
+
 /** train.js with opt-in flags (--cruise, --emergency-brake): one generation of 4 cars on the oval,
  * written to a fresh temporary file. Asserts the run succeeded; returns the file and its brain. */
 function trainWith(...flags) {
@@ -152,6 +161,7 @@ module.exports = {
   bothWays,
   quietMain,
   runCli,
+  refusedCli,
   trainWith,
   refusedOptimizers,
 };

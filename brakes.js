@@ -38,7 +38,8 @@
       // backing out is for what will not move: a border or a block (raycast.js kinds 1, 2), not a vehicle
       const still = kind < 3 ? held : 0;
       const soon = car.backingSoon(ep.cars, i, ep.spec, still);
-      car.backOut(ep.cars, i, ep.outputs, i * 2, ep.spec, still, soon === 1 ? vehicleBehind(ep, i) : 0);
+      const behind = soon === 1 ? vehicleBehind(ep, i) : 0;
+      car.backOut(ep.cars, i, ep.outputs, i * 2, ep.spec, still, behind, s.backOutTurn ? 1 : 0);
     }
   }
 

@@ -186,12 +186,15 @@
    * backOutAfterSteps steps in a row (held: emergencyBrake's answer this step, 0 when what holds it is a
    * vehicle, which moves on: simulation.js) backs out straight for backOutSteps steps at full reverse; then
    * its driver has it again, with room to turn. Without it such a car stands until the stall clock ends its
-   * episode: turning needs speed. Straight, because it looks behind for vehicles only, not for the kerb: a wheel
-   * turned while backing swings the car's tail into the kerb of a street 100 px wide. blocked: 1 when a vehicle
-   * stands within backClearPx behind it (brakes.js vehicleBehind, asked only while it backs or is about to): it
-   * does not back out, or stops backing, and brakes what speed backwards it has; it tries again once held another
-   * backOutAfterSteps. */
-  function backOut(cars, i, controls, ci, spec, held, blocked) {
+   * episode: turning needs speed. Straight by default, because it looks behind for vehicles only, not for the
+   * kerb: a wheel turned while backing swings the car's tail into the kerb of a street 100 px wide
+   * (tests/backoutturn.test.js). blocked: 1 when a vehicle stands within backClearPx behind it (brakes.js
+   * vehicleBehind, asked only while it backs or is about to): it does not back out, or stops backing, and brakes
+   * what speed backwards it has; it tries again once held another backOutAfterSteps. turn (beyond the paper,
+   * sensor.js backOutTurn): 1 turns the wheel while backing against its driver's steering, so the nose swings the
+   * way the driver steers (going backwards the heading turns the other way: moveCar), as in a three-point turn;
+   * 0 backs out straight. */
+  function backOut(cars, i, controls, ci, spec, held, blocked, turn) {
     if (blocked === 1) {
       cars.backingSteps[i] = 0;
       cars.heldSteps[i] = 0;
@@ -203,7 +206,7 @@
     if (cars.backingSteps[i] > 0) {
       cars.backingSteps[i]--;
       controls[ci] = -1;
-      controls[ci + 1] = 0;
+      controls[ci + 1] = turn === 1 ? -controls[ci + 1] : 0;
       return;
     }
     if (held === 0) cars.heldSteps[i] = 0;

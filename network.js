@@ -213,6 +213,7 @@
     'cruise',
     'emergencyBrake',
     'backOut',
+    'backOutTurn',
     'brakeMemory',
     'brakeArc',
   ]);
@@ -251,6 +252,9 @@
       fail('sensor.backOut', `expected true or false, got ${shown(s.backOut)}`);
     if (s.backOut && !s.emergencyBrake)
       fail('sensor.backOut', 'backs out when the brakes hold the car: it needs "emergencyBrake": true');
+    if (s.backOutTurn !== undefined && typeof s.backOutTurn !== 'boolean')
+      fail('sensor.backOutTurn', `expected true or false, got ${shown(s.backOutTurn)}`);
+    if (s.backOutTurn && !s.backOut) fail('sensor.backOutTurn', 'turns as the car backs out: it needs "backOut": true');
     if (s.brakeMemory !== undefined && typeof s.brakeMemory !== 'boolean')
       fail('sensor.brakeMemory', `expected true or false, got ${shown(s.brakeMemory)}`);
     if (s.brakeMemory && !s.emergencyBrake)

@@ -55,6 +55,10 @@
     // block for 20 steps, its driver asking to go on, backs out straight for 40 steps, then its driver has it
     // again (car.js backOut; docs/navigate.md, "Backing out")
     backOut: false,
+    // beyond the paper (opt-in), with backOut: while it backs out, its wheel is turned against its driver's steering,
+    // so that its nose swings the way its driver steers, as in a three-point turn (car.js backOut; docs/city.md,
+    // "Backing out, turning")
+    backOutTurn: false,
     // beyond the paper (opt-in), with emergencyBrake: the brakes also stop the car short of the points its rays hit on
     // a block in its way over the last 600 steps, where it is now (brakes.js rememberBlocks): a block's corner
     // that slips between the middle rays as the car nears it still stops the car (docs/navigate.md, "Brakes that
@@ -74,6 +78,10 @@
     if (typeof o.backOut !== 'boolean') throw new Error(`sensor.backOut must be true or false, got ${o.backOut}`);
     if (o.backOut && !o.emergencyBrake)
       throw new Error('sensor.backOut needs sensor.emergencyBrake (it backs out when the brakes hold the car)');
+    if (typeof o.backOutTurn !== 'boolean')
+      throw new Error(`sensor.backOutTurn must be true or false, got ${o.backOutTurn}`);
+    if (o.backOutTurn && !o.backOut)
+      throw new Error('sensor.backOutTurn needs sensor.backOut (it turns as it backs out)');
     if (typeof o.brakeMemory !== 'boolean')
       throw new Error(`sensor.brakeMemory must be true or false, got ${o.brakeMemory}`);
     if (o.brakeMemory && !o.emergencyBrake)
@@ -152,6 +160,7 @@
       cruise: o.cruise,
       emergencyBrake: o.emergencyBrake,
       backOut: o.backOut,
+      backOutTurn: o.backOutTurn,
       brakeMemory: o.brakeMemory,
       brakeArc: o.brakeArc,
       midRays: [(n - 1) >> 1, n >> 1], // the two middle rays (one, for an odd fan), which emergencyBrake reads
@@ -225,6 +234,7 @@
     if (s.cruise) out.cruise = true;
     if (s.emergencyBrake) out.emergencyBrake = true;
     if (s.backOut) out.backOut = true;
+    if (s.backOutTurn) out.backOutTurn = true;
     if (s.brakeMemory) out.brakeMemory = true;
     if (s.brakeArc) out.brakeArc = true;
     return out;
@@ -263,6 +273,7 @@
     const cruise = meta.cruise === true;
     const emergencyBrake = meta.emergencyBrake === true;
     const backOut = meta.backOut === true;
+    const backOutTurn = meta.backOutTurn === true;
     const brakeMemory = meta.brakeMemory === true;
     const brakeArc = meta.brakeArc === true;
     const { rayCount, rayLengthPx, raySpreadRad, rayFocus } = meta;
@@ -281,6 +292,7 @@
       cruise,
       emergencyBrake,
       backOut,
+      backOutTurn,
       brakeMemory,
       brakeArc,
     };

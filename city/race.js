@@ -114,6 +114,7 @@
     if (set.cruise === true) fan.cruise = true;
     if (set.emergencyBrake === true) fan.emergencyBrake = true;
     if (set.backOut === true) fan.backOut = true; // and backs out when they hold it (sensor.js backOut)
+    if (set.backOutTurn === true) fan.backOutTurn = true; // turning as it does (sensor.js backOutTurn)
     if (set.brakeMemory === true) fan.brakeMemory = true; // brakes that remember blocks (sensor.js brakeMemory)
     if (set.brakeArc === true) fan.brakeArc = true; // and that look along the turn (sensor.js brakeArc)
     if (set.routeLane === true) fan.routeLane = true; // route inputs that point at the lane (sensor.js routeLane)
@@ -128,7 +129,7 @@
    * gives racers fans of their own. */
   function racerSensors(racers, base, open) {
     const sameFan = (f) => !f || (f.raySpreadRad === base.raySpreadRad && f.rayFocus === base.rayFocus);
-    // (backOut, brakeMemory and brakeArc come only with emergencyBrake)
+    // (backOut, backOutTurn, brakeMemory and brakeArc come only with emergencyBrake)
     const own = (f) => f.cruise || f.emergencyBrake || f.routeLane || f.routeGain || f.routeAheadPx;
     const same = (f) => sameFan(f) && !(f && own(f));
     if (racers.every((r) => same(r.fan))) return null;

@@ -35,6 +35,12 @@ const BACK_OUT = Object.freeze({
   type: 'bool',
   help: 'beyond the paper, with --emergency-brake: a car its brakes hold at a stop backs out (sensor.js backOut)',
 });
+const BACK_OUT_TURN = Object.freeze({
+  name: 'back-out-turn',
+  type: 'bool',
+  help: "beyond the paper, with --back-out: it backs out turning, its nose swung the way its driver steers " +
+    '(sensor.js backOutTurn)',
+});
 const BRAKE_MEMORY = Object.freeze({
   name: 'brake-memory',
   type: 'bool',
@@ -67,7 +73,8 @@ function routeAhead(text) {
 }
 
 /** Refuses (a cli.UsageError) a flag that needs another one not given: --route-lane, --route-gain and
- * --route-ahead need --route-inputs, --back-out, --brake-memory and --brake-arc need --emergency-brake. */
+ * --route-ahead need --route-inputs, --back-out, --brake-memory and --brake-arc need --emergency-brake, --back-out-turn
+ * needs --back-out. */
 function checkNeeds(a) {
   const route = !!a['route-inputs'];
   if (a['route-lane'] && !route)
@@ -78,6 +85,8 @@ function checkNeeds(a) {
     throw new cli.UsageError('--route-ahead needs --route-inputs (it says where the route readings look)');
   if (a['back-out'] && !a['emergency-brake'])
     throw new cli.UsageError('--back-out needs --emergency-brake (the car backs out when its brakes hold it)');
+  if (a['back-out-turn'] && !a['back-out'])
+    throw new cli.UsageError('--back-out-turn needs --back-out (it turns as the car backs out)');
   if (a['brake-memory'] && !a['emergency-brake'])
     throw new cli.UsageError('--brake-memory needs --emergency-brake (what the car remembers is for its brakes)');
   if (a['brake-arc'] && !a['emergency-brake'])
@@ -90,6 +99,7 @@ module.exports = {
   CRUISE,
   EMERGENCY_BRAKE,
   BACK_OUT,
+  BACK_OUT_TURN,
   BRAKE_MEMORY,
   BRAKE_ARC,
   RAY_FOCUS,

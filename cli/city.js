@@ -132,6 +132,7 @@ function referenceOptions(a) {
   if (!a['emergency-brake']) return { seed: 1, sensor: undefined };
   const sensor = { emergencyBrake: true };
   if (a['back-out']) sensor.backOut = true;
+  if (a['back-out-turn']) sensor.backOutTurn = true;
   if (a['brake-memory']) sensor.brakeMemory = true;
   if (a['brake-arc']) sensor.brakeArc = true;
   return { seed: 1, sensor };

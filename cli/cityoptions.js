@@ -77,6 +77,7 @@ const SPEC = [
   carflags.CRUISE,
   carflags.EMERGENCY_BRAKE,
   carflags.BACK_OUT,
+  carflags.BACK_OUT_TURN,
   carflags.BRAKE_MEMORY,
   carflags.BRAKE_ARC,
   {
@@ -265,6 +266,7 @@ const sensorOf = (a) => ({
   cruise: !!a.cruise,
   emergencyBrake: !!a['emergency-brake'],
   backOut: !!a['back-out'],
+  backOutTurn: !!a['back-out-turn'],
   brakeMemory: !!a['brake-memory'],
   brakeArc: !!a['brake-arc'],
 });

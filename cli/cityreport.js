@@ -267,6 +267,9 @@ function markdown(a, runs, trainNames, tests, elapsedS, rows, pairedLines) {
   if (a['back-out'])
     setup.splice(-1, 0, 'A car its brakes hold at a stop backs out (beyond the paper, sensor.js backOut), the ' +
       "reference controllers' too.");
+  if (a['back-out-turn'])
+    setup.splice(-1, 0, 'It backs out turning, its nose swung the way its driver steers (beyond the paper, ' +
+      "sensor.js backOutTurn), the reference controllers' too.");
   if (a['brake-memory'])
     setup.splice(-1, 0, 'Its brakes remember the blocks its rays saw (beyond the paper, sensor.js brakeMemory), the ' +
       "reference controllers' too.");

@@ -284,6 +284,13 @@ const CONFIGS = Object.freeze({
     backOut: true,
     brakeArc: true,
   }),
+  'turn-backout-fresh': drawn({
+    label: "beyond the paper: the paper's [8-10-2], emergency braking that backs out turning (backOutTurn), fresh",
+    shape: '8-10-2',
+    brake: true,
+    backOut: true,
+    backOutTurn: true,
+  }),
   'split-fresh': drawn({
     label: 'beyond the paper: split rays [16-10-2], borders and objects read apart, fresh draws',
     shape: '16-10-2',
@@ -305,6 +312,7 @@ function trainerOptions(c, k, generations) {
   if (c.split || c.route || c.speed || c.spreadDeg || c.focus || c.reachPx || c.brake)
     opts.sensor = { rayCount: 8, split: !!c.split, route: !!c.route, speed: !!c.speed, emergencyBrake: !!c.brake };
   if (c.backOut) opts.sensor.backOut = true;
+  if (c.backOutTurn) opts.sensor.backOutTurn = true;
   if (c.brakeArc) opts.sensor.brakeArc = true;
   if (c.spreadDeg) opts.sensor.raySpreadRad = (c.spreadDeg * Math.PI) / 180;
   if (c.focus) opts.sensor.rayFocus = c.focus;

@@ -45,6 +45,7 @@ function modesOf(a) {
   const extra = a['route-speed'] ? { speed: true } : {};
   if (a['route-brake']) extra.emergencyBrake = true;
   if (a['route-back-out']) extra.backOut = true;
+  if (a['route-back-out-turn']) extra.backOutTurn = true;
   if (a['route-brake-memory']) extra.brakeMemory = true;
   if (a['route-brake-arc']) extra.brakeArc = true;
   if (a['route-lane']) extra.routeLane = true;
@@ -118,6 +119,10 @@ function storedBrain(mode, dir, seed, a, prefix) {
   if (!prefix && !!s.backOut !== !!m.sensor.backOut) {
     const want = m.sensor.backOut ? 'a car that backs out (--route-back-out)' : 'a car that does not back out';
     throw new network.BrainError(file, 'meta.sensor.backOut', `expected ${want}, as the ${mode} driver has`);
+  }
+  if (!prefix && !!s.backOutTurn !== !!m.sensor.backOutTurn) {
+    const want = m.sensor.backOutTurn ? 'a car that backs out turning (--route-back-out-turn)' : 'backing out straight';
+    throw new network.BrainError(file, 'meta.sensor.backOutTurn', `expected ${want}, as the ${mode} driver has`);
   }
   if (!prefix && !!s.brakeMemory !== !!m.sensor.brakeMemory) {
     const want = m.sensor.brakeMemory ? 'brakes that remember (--route-brake-memory)' : 'brakes that do not remember';

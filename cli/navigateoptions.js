@@ -162,6 +162,11 @@ const SPEC = [
     type: 'bool',
     help: "beyond the paper, with --route-brake: the route-aware driver's car backs out when its brakes hold it",
   },
+  {
+    name: 'route-back-out-turn',
+    type: 'bool',
+    help: 'beyond the paper, with --route-back-out: it backs out turning, its nose swung the way its driver steers',
+  },
   { name: 'workers', type: 'int', def: os.cpus().length, min: 1, help: 'worker threads per run' },
   { name: 'out', type: 'string', def: path.join('reports', 'navigate'), help: 'folder for the report and brains' },
   ...shards.SPEC,
@@ -172,6 +177,8 @@ const SPEC = [
 function checkOptions(a) {
   if (a['route-back-out'] && !a['route-brake'])
     throw new cli.UsageError('--route-back-out needs --route-brake (the car backs out when its brakes hold it)');
+  if (a['route-back-out-turn'] && !a['route-back-out'])
+    throw new cli.UsageError('--route-back-out-turn needs --route-back-out (it turns as the car backs out)');
   if (a['route-brake-memory'] && !a['route-brake'])
     throw new cli.UsageError('--route-brake-memory needs --route-brake (what the car remembers is for its brakes)');
   if (a['route-brake-arc'] && !a['route-brake'])

@@ -33,6 +33,7 @@
     cruise: false, // beyond the paper: the network's a is a target speed the car holds (sensor.js cruise)
     emergencyBrake: false, // beyond the paper: the car brakes for what its middle rays see (sensor.js emergencyBrake)
     backOut: false, // beyond the paper, with emergencyBrake: it backs out when the brakes hold it (sensor.js backOut)
+    backOutTurn: false, // beyond the paper, with backOut: it turns as it backs out (sensor.js backOutTurn)
     brakeArc: false, // beyond the paper, with emergencyBrake: the brakes look along the turn too (sensor.js brakeArc)
     hiddenSize: 10,
     seed: 1,
@@ -76,6 +77,7 @@
       cruise: settings.cruise,
       emergencyBrake: settings.emergencyBrake,
       backOut: settings.backOut,
+      backOutTurn: settings.backOutTurn,
       brakeArc: settings.brakeArc,
     };
   }

@@ -93,6 +93,11 @@
           ? 'the brain was trained in a car that backs out when its brakes hold it (Held by the brakes: backs out), ' +
             'the current settings stay'
           : 'the brain was trained in a car that stays where its brakes hold it, the current settings back out';
+      if (!!s.backOutTurn !== !!sensorSettings.backOutTurn)
+        return s.backOutTurn
+          ? 'the brain was trained in a car that turns as it backs out (Backing out: turning), the current settings ' +
+            'back out straight'
+          : 'the brain was trained in a car that backs out straight, the current settings turn as it backs out';
       if (!!s.brakeMemory !== !!sensorSettings.brakeMemory)
         return s.brakeMemory
           ? 'the brain was trained in a car whose brakes remember the blocks its rays saw (npm run navigate -- ' +

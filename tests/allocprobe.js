@@ -41,11 +41,12 @@ const SCENES = [
   { scene: 'open streets of Kamppi, route inputs', track: 'kamppi-r3-open', sensor: { route: true } },
   // brakes that remember the blocks their rays saw (brakes.js rememberBlocks)
   { scene: 'brakes that remember', track: 'helsinki-r5', sensor: { emergencyBrake: true, brakeMemory: true } },
-  // brakes that look along the turn, among the blocks and traffic of open streets (brakes.js arcClear)
+  // brakes that look along the turn, among the blocks and traffic of open streets (brakes.js arcClear), and a car
+  // that backs out turning (car.js backOut)
   {
     scene: 'brakes that look along the turn',
     track: 'helsinki-r5-open',
-    sensor: { route: true, routeGain: 4, emergencyBrake: true, backOut: true, brakeArc: true },
+    sensor: { route: true, routeGain: 4, emergencyBrake: true, backOut: true, backOutTurn: true, brakeArc: true },
   },
 ];
 

@@ -110,21 +110,26 @@ pageTest('the settings panel in headless Chromium', async (t, page) => {
     });
   }
 
-  for (const field of ['backOut', 'brakeArc']) {
-    await t.test(`${field} (beyond the paper): refused with a notice without the brakes, kept with them`, async () => {
+  // each with what it needs: given all but the last of them it is refused, naming that one
+  const NEEDS = { backOut: ['emergencyBrake'], brakeArc: ['emergencyBrake'], backOutTurn: ['emergencyBrake', 'backOut'] };
+  for (const [field, needs] of Object.entries(NEEDS)) {
+    const need = needs[needs.length - 1];
+    const others = Object.fromEntries(needs.slice(0, -1).map((k) => [k, 'true']));
+    await t.test(`${field} (beyond the paper): refused with a notice without ${need}, kept with it`, async () => {
       const submit = (fields) =>
         c.eval(
           "(() => { const f = document.getElementById('settings-form'); " +
             Object.entries(fields).map(([k, v]) => `f.elements.${k}.value = '${v}'; `).join('') +
             'f.requestSubmit(); })()',
         );
-      await submit({ [field]: 'true' });
+      await submit({ ...others, [field]: 'true' });
       await c.waitFor(`document.getElementById('notice-text').textContent.includes('${field}')`);
-      assert.match(await c.eval("document.getElementById('notice-text').textContent"), /needs sensor\.emergencyBrake/);
+      const notice = await c.eval("document.getElementById('notice-text').textContent");
+      assert.match(notice, new RegExp(`needs sensor\\.${need}`));
       assert.equal(await c.eval(`app.session.trainer.sensor.${field}`), false, 'nothing changed');
-      await submit({ [field]: 'true', emergencyBrake: 'true' });
+      await submit({ ...others, [field]: 'true', [need]: 'true' });
       assert.equal(await c.eval(`app.session.trainer.sensor.${field}`), true);
-      assert.equal(await c.eval('app.session.trainer.sensor.emergencyBrake'), true);
+      for (const k of needs) assert.equal(await c.eval(`app.session.trainer.sensor.${k}`), true);
       await c.eval("document.getElementById('settings-reset').click()");
       assert.equal(await c.eval(`app.session.trainer.sensor.${field}`), false);
       assert.equal(await c.eval(`document.getElementById('settings-form').elements.${field}.value`), 'false');

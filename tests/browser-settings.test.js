@@ -111,7 +111,11 @@ pageTest('the settings panel in headless Chromium', async (t, page) => {
   }
 
   // each with what it needs: given all but the last of them it is refused, naming that one
-  const NEEDS = { backOut: ['emergencyBrake'], brakeArc: ['emergencyBrake'], backOutTurn: ['emergencyBrake', 'backOut'] };
+  const NEEDS = {
+    backOut: ['emergencyBrake'],
+    brakeArc: ['emergencyBrake'],
+    backOutTurn: ['emergencyBrake', 'backOut'],
+  };
   for (const [field, needs] of Object.entries(NEEDS)) {
     const need = needs[needs.length - 1];
     const others = Object.fromEntries(needs.slice(0, -1).map((k) => [k, 'true']));

@@ -1,8 +1,8 @@
 'use strict';
 // The page's settings panel in a real browser (tests/page.js): a baseline optimizer, and each choice beyond the paper
-// (route inputs, the speed input, the throttle as a target speed, emergency braking, backing out, brakes that look
-// along the turn) trains in the page as Node trains with the same settings, or is refused with a notice, nothing
-// changed, when it needs another.
+// (route inputs, the speed input, the throttle as a target speed, emergency braking, backing out, straight or
+// turning, brakes that look along the turn) trains in the page as Node trains with the same settings, or is refused
+// with a notice, nothing changed, when it needs another.
 const assert = require('node:assert/strict');
 const nodeio = require('../cli/nodeio.js');
 const trainer = require('../trainer.js');

@@ -2,7 +2,8 @@
 /* cli/measureseeds.js — `npm run measure-seeds`: the brains of a run's seeds (PREFIX-1.json … PREFIX-N.json, as
  * `npm run city`, `npm run navigate` and `npm run generalise` write them) on the same held-out places, each brain
  * alone: finished % per seed, the mean with its 95 % interval across the seeds and across the seeds and the routes
- * (eval/stats.js bootstrapSeedsRoutes), beside the reference controllers on the same routes. Node-only.
+ * (eval/stats.js bootstrapSeedsRoutes), beside the reference controllers on the same routes; with --back-out-turn
+ * (beyond the paper) in a car that also backs out turning. Node-only.
  */
 'use strict';
 const fs = require('fs');
@@ -26,6 +27,13 @@ const SPEC = [
     type: 'string',
     def: '',
     help: 'the held-out places, comma-separated track lists (e.g. helsinki:test:200,helsinki:heldout:200)',
+  },
+  {
+    name: 'back-out-turn',
+    type: 'bool',
+    help:
+      'beyond the paper: drive each brain (trained with emergency braking) in a car that also backs out turning ' +
+      '(sensor.js backOut, backOutTurn), the reference controllers too',
   },
   { name: 'json', type: 'bool', help: 'print one JSON object instead of the table' },
   { name: 'help', type: 'bool', help: 'show this help' },
@@ -66,6 +74,15 @@ function table(result) {
   return L.join('\n') + '\n';
 }
 
+/** --back-out-turn: brain b (from file) driven in a car that also backs out turning; its inputs are the same. A
+ * brain without emergency braking is refused, naming the file: backing out is for a car the brakes hold. */
+function backingOutTurning(b, file) {
+  const s = b.meta.sensor || {};
+  if (!s.emergencyBrake)
+    throw new cli.UsageError(`--back-out-turn: ${file} has no emergency braking (sensor.emergencyBrake)`);
+  b.meta = Object.assign({}, b.meta, { sensor: Object.assign({}, s, { backOut: true, backOutTurn: true }) });
+}
+
 function main(argv) {
   const a = cli.parse(SPEC, argv);
   if (a.help) {
@@ -79,12 +96,14 @@ function main(argv) {
   const missing = files.find((f) => !fs.existsSync(f));
   if (missing) throw new cli.UsageError(`--brains ${a.brains} --seeds ${a.seeds}: there is no ${missing}`);
   const brains = files.map((f) => nodeio.readBrain(f));
+  if (a['back-out-turn']) brains.forEach((b, k) => backingOutTurning(b, files[k]));
   const t0 = Date.now();
   const places = a.places.split(',').map((p) => measurePlace(brains, p.trim()));
   const machine = `${os.cpus()[0].model.trim()} (${os.cpus().length} cores) · Node ${process.version}`;
   const result = { brains: files, places, elapsedS: (Date.now() - t0) / 1000, machine };
+  const turning = a['back-out-turn'] ? ', driven backing out turning' : '';
   if (a.json) process.stdout.write(JSON.stringify(result) + '\n');
-  else process.stdout.write(`${a.seeds} seeds of ${a.brains}, each alone · ${machine}\n\n${table(result)}`);
+  else process.stdout.write(`${a.seeds} seeds of ${a.brains}${turning}, each alone · ${machine}\n\n${table(result)}`);
   return 0;
 }
 

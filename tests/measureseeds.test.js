@@ -44,3 +44,24 @@ test('measure-seeds refuses a missing brain, naming it, and a command without br
   assert.equal(run(['--places', 'helsinki:test:2']).status, 2);
   assert.match(run(['--brains', path.join(dir, 'x')]).stderr, /--places: give the held-out tracks/);
 });
+
+test('measure-seeds --back-out-turn: each brain in a car that backs out turning; one without brakes refused', () => {
+  const prefix = path.join(ROOT, 'reports', 'city-brake-route-sliver', 'adv-brain');
+  // routes of the held-out north where this brain stands at a junction turn taken wide until its clock runs out
+  const places = 'helsinki-r4000060,helsinki-r4000096,helsinki-r4000157';
+  const result = (extra) => {
+    const r = run(['--brains', prefix, '--seeds', '1', '--places', places, '--json', ...extra]);
+    assert.equal(r.status, 0, r.stderr);
+    return JSON.parse(r.stdout).places[0].perSeed[0];
+  };
+  const roads = places.split(',').map(nodeio.loadTrack);
+  const b = nodeio.readBrain(`${prefix}-1.json`);
+  const turning = Object.assign({}, b.meta.sensor, { backOut: true, backOutTurn: true });
+  b.meta = Object.assign({}, b.meta, { sensor: turning });
+  assert.equal(result(['--back-out-turn']), measureBrain(b, roads).summary.finishRate, 'as evaluate.js drives it so');
+  assert.deepEqual([result([]), result(['--back-out-turn'])], [0, 100], 'it stood on all three; backing, it finishes');
+  const paper = path.join(ROOT, 'reports', 'city-sliver', 'adv-brain');
+  const no = run(['--brains', paper, '--seeds', '1', '--places', places, '--back-out-turn']);
+  assert.equal(no.status, 2);
+  assert.match(no.stderr, /--back-out-turn: .*city-sliver\/adv-brain-1\.json has no emergency braking/);
+});

@@ -16,28 +16,13 @@ const race = require('../city/race.js');
 const storage = require('../page/storage.js');
 const settings = require('../page/settings.js');
 const cli = require('../cli/flags.js');
-const { straightRoad, constantBrain, PLUS_MAP, trainWith, runCli, refusedCli } = require('./helpers.js');
+const helpers = require('./helpers.js');
+const { straightRoad, constantBrain, driveIntoBrakes, brainFileOf, PLUS_MAP, trainWith, runCli, refusedCli } = helpers;
 
 const BLOCK = { along: 600, w: 80, h: 20 }; // across the whole 1-lane road, its near face 390 px ahead
 
-/** One car on rd driven by the keys: full throttle, the wheel at `steer` once the brakes have slowed it. */
-function drive(rd, backOut, steer, steps) {
-  const s = sensor.createSensor({ emergencyBrake: true, backOut });
-  const ep = simulation.createEpisode(rd, { count: 1, sensor: s, dropoutP: 0, stallSteps: 1e6 });
-  simulation.resetEpisode(ep, constantBrain(3, 0));
-  ep.overrideIndex = 0;
-  const trail = [];
-  let braked = false;
-  for (let t = 0; t < steps && ep.running > 0; t++) {
-    ep.override[0] = 1;
-    ep.override[1] = braked ? steer : 0;
-    simulation.stepEpisode(ep);
-    const v = ep.cars.speed[0];
-    if (t > 10 && v < 0.5) braked = true;
-    trail.push({ v, y: ep.cars.y[0], angle: ep.cars.angle[0] });
-  }
-  return { trail, status: car.statusName(ep.status[0]) };
-}
+/** One car on rd driven by the keys (tests/helpers.js driveIntoBrakes), with the brakes, backing out or not. */
+const drive = (rd, backOut, steer, steps) => driveIntoBrakes(rd, { emergencyBrake: true, backOut }, steer, steps);
 
 test('backing out: a car the brakes hold short of a block backs out, then its driver has it again', () => {
   const rd = straightRoad({ obstacles: [BLOCK] });
@@ -122,15 +107,15 @@ test('backing out in a real race: not into the racer that stopped behind it', ()
   assert.ok(queue.trail.slice(100).every((p) => p.v >= 0), 'the first does not back out into the second');
 });
 
-test('car.backOut: 20 held steps in a row, then 40 steps at full reverse with the wheel straight', () => {
+test('car.backOut: 20 held steps in a row, then 40 steps at full reverse with the wheel straight (or turned)', () => {
   const spec = car.carSpec();
   const cars = car.createCars(1);
   car.placeCar(cars, 0, 0, 0, 0, spec);
   const c = new Float64Array(2);
-  const step = (held) => {
+  const step = (held, turn = 0) => {
     c[0] = 0.8;
     c[1] = 0.3;
-    car.backOut(cars, 0, c, 0, spec, held);
+    car.backOut(cars, 0, c, 0, spec, held, 0, turn);
     return [c[0], c[1]];
   };
   for (let k = 0; k < 19; k++) assert.deepEqual(step(1), [0.8, 0.3], 'held, not yet 20 steps');
@@ -138,6 +123,10 @@ test('car.backOut: 20 held steps in a row, then 40 steps at full reverse with th
   for (let k = 0; k < 20; k++) assert.deepEqual(step(1), [0.8, 0.3]);
   for (let k = 0; k < 40; k++) assert.deepEqual(step(0), [-1, 0], `backing out, step ${k + 1}`);
   assert.deepEqual(step(0), [0.8, 0.3], 'then the driver again');
+  // backing out turning (sensor.backOutTurn, tests/backoutturn.test.js): the wheel against the driver's
+  for (let k = 0; k < 20; k++) step(1, 1);
+  for (let k = 0; k < 40; k++) assert.deepEqual(step(0, 1), [-1, -0.3], `backing out turning, step ${k + 1}`);
+  assert.deepEqual(step(0, 1), [0.8, 0.3], 'then the driver again');
   car.placeCar(cars, 0, 0, 0, 0, spec);
   assert.deepEqual([cars.heldSteps[0], cars.backingSteps[0]], [0, 0], 'placing the car starts it afresh');
   // a vehicle behind it (blocked): no backing out, and a car backing brakes what speed backwards it has
@@ -181,12 +170,9 @@ test('backing out: the sensor, the brain file and the page check it and keep it;
   assert.equal(s.inputs, 8, 'no input more: the same [8-10-2]');
   const brakesOnly = sensor.sensorSettings(sensor.createSensor({ emergencyBrake: true }));
   assert.equal(brakesOnly.backOut, undefined, 'the brakes\' files are kept');
-  const net = network.createNetwork('8-10-2');
-  const file = network.toJSON(net, new Float64Array(net.size), { sensor: sensor.sensorSettings(s) });
+  const { file, back, with: withSensor } = brainFileOf(s, 'bo.json');
   assert.equal(file.sensor.backOut, true);
-  const back = network.fromJSON(file, 'bo.json');
   assert.equal(sensor.createSensor(sensor.settingsOf(back.meta.sensor, 8)).backOut, true);
-  const withSensor = (extra) => Object.assign({}, file, { sensor: Object.assign({}, file.sensor, extra) });
   assert.throws(() => network.fromJSON(withSensor({ backOut: 'yes' }), 'b.json'), /b\.json: sensor\.backOut: expected/);
   assert.throws(
     () => network.fromJSON(withSensor({ emergencyBrake: false }), 'c.json'),

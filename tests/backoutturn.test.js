@@ -3,60 +3,24 @@
 // backs out (sensor.js backOut, tests/backout.test.js) straight, and its driver then takes the same way again; at a
 // junction turn taken too wide it stood there, or backed and came back, until its clock ran out (docs/city.md,
 // "Backing out, turning"). With backOutTurn the wheel is turned against its driver's steering while it backs, so
-// that its nose swings the way the driver steers, as in a three-point turn. The flags: tests/brakeflags.test.js.
+// that its nose swings the way the driver steers, as in a three-point turn. The flags: tests/brakeflags.test.js;
+// car.backOut's wheel: tests/backout.test.js.
 const test = require('node:test');
 const assert = require('node:assert/strict');
 const car = require('../car.js');
 const sensor = require('../sensor.js');
 const network = require('../network.js');
-const simulation = require('../simulation.js');
 const race = require('../city/race.js');
 const storage = require('../page/storage.js');
 const settings = require('../page/settings.js');
-const { straightRoad, constantBrain, PLUS_MAP } = require('./helpers.js');
+const { straightRoad, constantBrain, driveIntoBrakes, brainFileOf, PLUS_MAP } = require('./helpers.js');
 
 const BLOCK = { along: 600, w: 240, h: 20 }; // across the whole road, its near face 390 px ahead
 // a street 240 px wide: in one 100 px wide, backing out turning swings the car's tail into the kerb
 const WIDE = [{ points: [[0, 0], [0, -2000]], width: 240, lanes: 1 }];
 const TURN = { emergencyBrake: true, backOut: true, backOutTurn: true };
 
-/** One car on rd driven by the keys: full throttle, the wheel at `steer` once the brakes have slowed it; the
- * speed, heading and status of each step. */
-function drive(rd, sensorSettings, steer, steps) {
-  const s = sensor.createSensor(sensorSettings);
-  const ep = simulation.createEpisode(rd, { count: 1, sensor: s, dropoutP: 0, stallSteps: 1e6 });
-  simulation.resetEpisode(ep, constantBrain(3, 0));
-  ep.overrideIndex = 0;
-  const trail = [];
-  let braked = false;
-  for (let t = 0; t < steps && ep.running > 0; t++) {
-    ep.override[0] = 1;
-    ep.override[1] = braked ? steer : 0;
-    simulation.stepEpisode(ep);
-    const v = ep.cars.speed[0];
-    if (t > 10 && v < 0.5) braked = true;
-    trail.push({ v, angle: ep.cars.angle[0], status: ep.status[0] });
-  }
-  return { trail, status: car.statusName(ep.status[0]) };
-}
-
-test('car.backOut, turning: while it backs, the wheel is against its driver, [-1, -steer]; straight [-1, 0]', () => {
-  const spec = car.carSpec();
-  for (const [turn, wheel] of [[1, -0.3], [0, 0]]) {
-    const cars = car.createCars(1);
-    car.placeCar(cars, 0, 0, 0, 0, spec);
-    const c = new Float64Array(2);
-    const step = (held) => {
-      c[0] = 0.8;
-      c[1] = 0.3;
-      car.backOut(cars, 0, c, 0, spec, held, 0, turn);
-      return [c[0], c[1]];
-    };
-    for (let k = 0; k < 20; k++) assert.deepEqual(step(1), [0.8, 0.3], 'held, not yet 20 steps');
-    for (let k = 0; k < 40; k++) assert.deepEqual(step(0), [-1, wheel], `turn ${turn}: backing, step ${k + 1}`);
-    assert.deepEqual(step(0), [0.8, 0.3], 'then the driver again');
-  }
-});
+const drive = driveIntoBrakes; // one car driven by the keys into its brakes (tests/helpers.js)
 
 test('backing out turning: its nose swings the way its driver steers while it backs, and it drives on', () => {
   const rd = straightRoad({ roads: WIDE, obstacles: [BLOCK] });
@@ -97,12 +61,9 @@ test('backing out turning: the sensor, the brain file, the page and a race check
   assert.equal(s.inputs, 8, 'no input more: the same [8-10-2]');
   const straight = sensor.sensorSettings(sensor.createSensor({ emergencyBrake: true, backOut: true }));
   assert.equal(straight.backOutTurn, undefined, "the straight ones' files are kept");
-  const net = network.createNetwork('8-10-2');
-  const file = network.toJSON(net, new Float64Array(net.size), { sensor: sensor.sensorSettings(s) });
+  const { file, back, with: withSensor } = brainFileOf(s, 't.json');
   assert.equal(file.sensor.backOutTurn, true);
-  const back = network.fromJSON(file, 't.json');
   assert.equal(sensor.createSensor(sensor.settingsOf(back.meta.sensor, 8)).backOutTurn, true);
-  const withSensor = (extra) => Object.assign({}, file, { sensor: Object.assign({}, file.sensor, extra) });
   const bad = /b\.json: sensor\.backOutTurn: expected true or false, got "yes"/;
   assert.throws(() => network.fromJSON(withSensor({ backOutTurn: 'yes' }), 'b.json'), bad);
   const needs = /c\.json: sensor\.backOutTurn: turns as the car backs out: it needs "backOut": true/;

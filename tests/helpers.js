@@ -74,6 +74,39 @@ function constantBrain(accel, steer) {
   return g;
 }
 
+/** One car on rd with sensor settings s, driven by the keys: full throttle, the wheel at `steer` once the brakes have
+ * slowed it (backing out's tests). Returns each step's { v, y, angle, status } and its status name at the end. */
+function driveIntoBrakes(rd, s, steer, steps) {
+  const sensor = require('../sensor.js');
+  const simulation = require('../simulation.js');
+  const car = require('../car.js');
+  const ep = simulation.createEpisode(rd, { count: 1, sensor: sensor.createSensor(s), dropoutP: 0, stallSteps: 1e6 });
+  simulation.resetEpisode(ep, constantBrain(3, 0));
+  ep.overrideIndex = 0;
+  const trail = [];
+  let braked = false;
+  for (let t = 0; t < steps && ep.running > 0; t++) {
+    ep.override[0] = 1;
+    ep.override[1] = braked ? steer : 0;
+    simulation.stepEpisode(ep);
+    const v = ep.cars.speed[0];
+    if (t > 10 && v < 0.5) braked = true;
+    trail.push({ v, y: ep.cars.y[0], angle: ep.cars.angle[0], status: ep.status[0] });
+  }
+  return { trail, status: car.statusName(ep.status[0]) };
+}
+
+/** An [8-10-2] brain file of zeros whose sensor is s (a sensor.createSensor), read back as `name`: { file, back, with
+ * (extra): the file with those sensor fields changed }, for the brain-file checks of the options beyond the paper. */
+function brainFileOf(s, name) {
+  const sensor = require('../sensor.js');
+  const network = require('../network.js');
+  const net = network.createNetwork('8-10-2');
+  const file = network.toJSON(net, new Float64Array(net.size), { sensor: sensor.sensorSettings(s) });
+  const changed = (extra) => Object.assign({}, file, { sensor: Object.assign({}, file.sensor, extra) });
+  return { file, back: network.fromJSON(file, name), with: changed };
+}
+
 /** A brain (network, genome, meta, as eval/measure.js and eval/diagnose.js take) of the paper's
  * [8-10-2] whose outputs are constant: tanh(throttle bias), tanh(steer bias). */
 function constantDriver(throttleBias, steerBias) {
@@ -157,6 +190,8 @@ module.exports = {
   PLUS_MAP,
   cityPlus,
   constantBrain,
+  driveIntoBrakes,
+  brainFileOf,
   constantDriver,
   bothWays,
   quietMain,

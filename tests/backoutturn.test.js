@@ -89,22 +89,7 @@ test('backing out turning: the sensor, the brain file, the page and a race check
 
 test('backing out turning: one thread and two workers train the same genomes; the GA scores other drives', async () => {
   const nodeio = require('../cli/nodeio.js');
-  const trainer = require('../trainer.js');
-  const { bothWays } = require('./helpers.js');
+  const { optionTrainsAlike } = require('./helpers.js');
   const roads = [nodeio.loadTrack('obstacles'), nodeio.loadTrack('helsinki-r5')];
-  const opts = (extra) => ({
-    seed: 4,
-    populationSize: 12,
-    maxGenerations: 2,
-    shape: [10, 10, 2],
-    sensor: Object.assign({ route: true, emergencyBrake: true, backOut: true }, extra),
-  });
-  const turn = await bothWays(roads, opts({ backOutTurn: true }));
-  assert.deepEqual(turn.two, turn.one);
-  const scores = (extra) => {
-    const tr = trainer.createTrainer(roads, opts(extra));
-    while (!tr.stopped) trainer.step(tr);
-    return tr.history.map((h) => [h.best, h.mean]);
-  };
-  assert.notDeepEqual(scores({ backOutTurn: true }), scores({}), 'the drives the GA scores differ');
+  await optionTrainsAlike(roads, { route: true, emergencyBrake: true, backOut: true }, { backOutTurn: true });
 });

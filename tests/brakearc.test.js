@@ -208,23 +208,7 @@ test('brakeArc: the sensor, the brain file, the page and a race carry it; it nee
 
 test('the arc brakes train the same genomes with one thread and two workers, and change the scores', async () => {
   const nodeio = require('../cli/nodeio.js');
-  const trainer = require('../trainer.js');
-  const { bothWays } = require('./helpers.js');
+  const { optionTrainsAlike } = require('./helpers.js');
   const roads = [nodeio.loadTrack('obstacles'), nodeio.loadTrack('helsinki-r5-open')];
-  const route = { route: true, emergencyBrake: true, backOut: true };
-  const opts = (extra) => ({
-    seed: 4,
-    populationSize: 12,
-    maxGenerations: 2,
-    shape: [10, 10, 2],
-    sensor: Object.assign({}, route, extra),
-  });
-  const arc = await bothWays(roads, opts({ brakeArc: true }));
-  assert.deepEqual(arc.two, arc.one);
-  const scores = (extra) => {
-    const tr = trainer.createTrainer(roads, opts(extra));
-    while (!tr.stopped) trainer.step(tr);
-    return tr.history.map((h) => [h.best, h.mean]);
-  };
-  assert.notDeepEqual(scores({ brakeArc: true }), scores({}), 'the drives the GA scores differ');
+  await optionTrainsAlike(roads, { route: true, emergencyBrake: true, backOut: true }, { brakeArc: true });
 });

@@ -131,6 +131,28 @@ async function bothWays(roads, opts) {
   return { one: Array.from(one.population), two: Array.from(two.population) };
 }
 
+/** For an option beyond the paper (extra: its sensor fields) added to the car of `sensor`: 12 cars of an [10-10-2]
+ * brain, seed 4, trained 2 generations on roads with one thread and with two workers give the same populations, and
+ * each generation's best and mean fitness differ from those without it (the drives the GA scores are others). */
+async function optionTrainsAlike(roads, sensor, extra) {
+  const trainer = require('../trainer.js');
+  const opts = (more) => ({
+    seed: 4,
+    populationSize: 12,
+    maxGenerations: 2,
+    shape: [10, 10, 2],
+    sensor: Object.assign({}, sensor, more),
+  });
+  const both = await bothWays(roads, opts(extra));
+  assert.deepEqual(both.two, both.one);
+  const scores = (more) => {
+    const tr = trainer.createTrainer(roads, opts(more));
+    while (!tr.stopped) trainer.step(tr);
+    return tr.history.map((h) => [h.best, h.mean]);
+  };
+  assert.notDeepEqual(scores(extra), scores({}), 'the drives the GA scores differ');
+}
+
 /** Runs a command's main(argv) with its progress and report kept off the test output; resolves to
  * its exit code. */
 async function quietMain(main, argv) {
@@ -194,6 +216,7 @@ module.exports = {
   brainFileOf,
   constantDriver,
   bothWays,
+  optionTrainsAlike,
   quietMain,
   runCli,
   refusedCli,
